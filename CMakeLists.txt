@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(taugait VERSION 0.1.0 DESCRIPTION "Quadratot gait learning with NEAT, HyperNEAT and tau-HyperNEAT over DDS"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  # Physics-heavy tests want optimisation; debug info keeps gdb useful.
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(TAUGAIT_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(TAUGAIT_BUILD_BENCH "Build the benchmarks under bench/" ON)
+
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+include(cmake/TaugaitWarnings.cmake)
+include(cmake/TaugaitEmbed.cmake)
+
+enable_testing()
+
+add_subdirectory(idl)
+add_subdirectory(services)
+
+if(TAUGAIT_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

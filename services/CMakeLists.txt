@@ -1,0 +1,4 @@
+# The DDS plumbing every participant shares, the monitoring tool, and the `taugait` front end.
+add_subdirectory(dds)
+add_subdirectory(topic)
+add_subdirectory(cli)

@@ -1,0 +1,26 @@
+#include <taugait/cli/common_options.hpp>
+
+#include <cstdlib>
+
+namespace taugait::cli {
+
+void add_common_options(CLI::App& app, CommonOptions& o) {
+  o.dds = dds::options_from_environment();
+  if (const char* l = std::getenv("TAUGAIT_LOG_LEVEL"); l && *l) o.log_level = l;
+  app.add_option("--dds-profile", o.dds.profile,
+                 "Fast DDS participant profile: loopback, lan, discovery-server or one of --dds-profiles "
+                 "[env TAUGAIT_DDS_PROFILE]")
+      ->capture_default_str();
+  app.add_option_function<std::string>(
+         "--dds-profiles", [&o](const std::string& f) { o.dds.profiles_file = f; },
+         "Extra Fast DDS XML profiles file, loaded over the built-in one [env TAUGAIT_DDS_PROFILES_FILE]")
+      ->check(CLI::ExistingFile);
+  app.add_option("--domain", o.dds.domain, "DDS domain id [env TAUGAIT_DOMAIN]")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
+  app.add_option("--log-level", o.log_level, "trace, debug, info, warn, error, critical or off [env TAUGAIT_LOG_LEVEL]")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
+      ->capture_default_str();
+}
+
+}  // namespace taugait::cli

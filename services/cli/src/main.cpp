@@ -1,0 +1,35 @@
+// taugait: one front end for every component, in the manner of git or ros2.
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <exception>
+
+#include <taugait/cli/common_options.hpp>
+#include <taugait/cli/logging.hpp>
+#include <taugait/cli/topic_cli.hpp>
+#include <taugait/dds/shutdown.hpp>
+
+int main(int argc, char** argv) {
+  // Before any thread exists, so every thread inherits the blocked SIGINT/SIGTERM.
+  taugait::dds::Shutdown::install();
+
+  CLI::App app{"taugait: Quadratot gait learning with NEAT, HyperNEAT and tau-HyperNEAT over DDS"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "taugait 0.1.0");
+  taugait::cli::CommonOptions common;
+  taugait::cli::add_common_options(app, common);
+  app.parse_complete_callback([&] { taugait::cli::setup_logging(common.log_level); });
+
+  int status = 0;
+  taugait::cli::add_topic_command(app, common, status);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+  return status;
+}

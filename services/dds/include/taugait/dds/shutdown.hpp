@@ -1,0 +1,37 @@
+// Clean shutdown on SIGINT/SIGTERM. The signals are blocked in every thread and received by one
+// dedicated thread with sigwait(), so handlers run as ordinary code (they may lock, log, wake
+// WaitSets) instead of in async-signal context. A second signal ends the process at once.
+#pragma once
+
+#include <chrono>
+#include <functional>
+
+namespace taugait::dds {
+
+class Shutdown {
+ public:
+  // Installs the signal thread (once). Call first thing in main(), before any other thread
+  // starts, so that every thread inherits the blocked mask.
+  static Shutdown& install();
+  // The installed instance, or nullptr.
+  static Shutdown* instance();
+
+  bool requested() const;
+  int signal_number() const;  // 0 when requested in code
+  void request();
+
+  // Registers a callback run once when shutdown is requested (on the requesting thread).
+  // Returns a handle for remove(). Registering after the request runs it immediately.
+  int on_request(std::function<void()> callback);
+  void remove(int handle);
+
+  // Waits until shutdown is requested or `timeout` passes; true when requested.
+  bool wait_for(std::chrono::milliseconds timeout);
+
+ private:
+  Shutdown();
+  struct State;
+  State* state_;
+};
+
+}  // namespace taugait::dds

@@ -1,0 +1,25 @@
+#include <taugait/dds/options.hpp>
+
+#include <charconv>
+#include <cstdlib>
+#include <string_view>
+
+namespace taugait::dds {
+
+DdsOptions options_from_environment() {
+  DdsOptions o;
+  if (const char* p = std::getenv("TAUGAIT_DDS_PROFILE"); p && *p) o.profile = p;
+  if (const char* f = std::getenv("TAUGAIT_DDS_PROFILES_FILE"); f && *f) o.profiles_file = f;
+  if (const char* d = std::getenv("TAUGAIT_DOMAIN"); d && *d) {
+    std::string_view s(d);
+    std::uint32_t v = 0;
+    auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || ptr != s.data() + s.size() || v > 232) {
+      throw DdsError("TAUGAIT_DOMAIN='" + std::string(s) + "' is not a DDS domain id (0..232)");
+    }
+    o.domain = v;
+  }
+  return o;
+}
+
+}  // namespace taugait::dds

@@ -1,0 +1,147 @@
+#include <taugait/dds/profiles.hpp>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/rtps/attributes/ServerAttributes.h>
+#include <fastdds/rtps/common/Locator.h>
+#include <fastrtps/utils/IPLocator.h>
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cstdlib>
+#include <fstream>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+namespace taugait::embedded {
+std::string_view dds_profiles_xml();
+}
+
+namespace taugait::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+using ReturnCode_t = eprosima::fastrtps::types::ReturnCode_t;
+using eprosima::fastrtps::rtps::IPLocator;
+using eprosima::fastrtps::rtps::Locator_t;
+
+namespace {
+
+std::mutex g_mutex;
+std::vector<std::string> g_participant_profiles;
+std::set<std::string> g_loaded_files;
+bool g_embedded_loaded = false;
+
+// Collects <participant profile_name="..."> so errors can list what exists.
+void collect_names(const std::string& xml, const std::string& origin) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
+    throw DdsError("DDS profiles " + origin + " is not well-formed XML: " + doc.ErrorStr());
+  }
+  auto* root = doc.RootElement();
+  const tinyxml2::XMLElement* profiles = root ? root->FirstChildElement("profiles") : nullptr;
+  if (root && std::string_view(root->Name()) == "profiles") profiles = root;
+  if (!profiles) throw DdsError("DDS profiles " + origin + " has no <profiles> element");
+  for (auto* p = profiles->FirstChildElement("participant"); p; p = p->NextSiblingElement("participant")) {
+    if (const char* n = p->Attribute("profile_name")) {
+      if (std::find(g_participant_profiles.begin(), g_participant_profiles.end(), n) ==
+          g_participant_profiles.end()) {
+        g_participant_profiles.emplace_back(n);
+      }
+    }
+  }
+}
+
+void load_string(const std::string& xml, const std::string& origin) {
+  collect_names(xml, origin);
+  auto rc = fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_string(xml.c_str(), xml.size());
+  if (rc != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("Fast DDS rejected the profiles in " + origin + " (see its log above)");
+  }
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+}  // namespace
+
+void load_profiles(const DdsOptions& options) {
+  std::lock_guard lock(g_mutex);
+  if (!g_embedded_loaded) {
+    load_string(std::string(embedded::dds_profiles_xml()), "(embedded configs/dds/profiles.xml)");
+    g_embedded_loaded = true;
+  }
+  if (options.profiles_file) {
+    const std::string path = options.profiles_file->string();
+    if (g_loaded_files.count(path)) return;
+    std::ifstream in(path);
+    if (!in) throw DdsError("cannot read DDS profiles file '" + path + "'");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    load_string(ss.str(), "file '" + path + "'");
+    g_loaded_files.insert(path);
+  }
+}
+
+std::vector<std::string> participant_profile_names() {
+  std::lock_guard lock(g_mutex);
+  return g_participant_profiles;
+}
+
+ServerAddress parse_server_address(const std::string& text) {
+  ServerAddress a;
+  const auto colon = text.rfind(':');
+  a.host = text.substr(0, colon);
+  if (colon != std::string::npos) {
+    const std::string port = text.substr(colon + 1);
+    unsigned v = 0;
+    auto [ptr, ec] = std::from_chars(port.data(), port.data() + port.size(), v);
+    if (ec != std::errc() || ptr != port.data() + port.size() || v == 0 || v > 65535) {
+      throw DdsError("discovery server address '" + text + "': '" + port + "' is not a port");
+    }
+    a.port = static_cast<std::uint16_t>(v);
+  }
+  if (a.host.empty()) throw DdsError("discovery server address '" + text + "' has no host");
+  return a;
+}
+
+fdds::DomainParticipantQos participant_qos(const DdsOptions& options) {
+  load_profiles(options);
+  fdds::DomainParticipantQos qos;
+  auto rc = fdds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(options.profile, qos);
+  if (rc != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("unknown DDS profile '" + options.profile + "' (known: " + join(participant_profile_names()) +
+                   ")");
+  }
+  qos.name(options.participant_name);
+  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  using eprosima::fastrtps::rtps::DiscoveryProtocol_t;
+  if (discovery.discoveryProtocol == DiscoveryProtocol_t::CLIENT) {
+    const char* env = std::getenv("TAUGAIT_DISCOVERY_SERVER");
+    if (!env || !*env) {
+      throw DdsError("DDS profile '" + options.profile +
+                     "' needs TAUGAIT_DISCOVERY_SERVER=host:port (the `fastdds discovery` server)");
+    }
+    const ServerAddress addr = parse_server_address(env);
+    eprosima::fastrtps::rtps::RemoteServerAttributes server;
+    // Server id 0: the GUID prefix `fastdds discovery -i 0` uses (reference/dds.md 1.3).
+    if (!eprosima::fastrtps::rtps::get_server_client_default_guidPrefix(0, server.guidPrefix)) {
+      throw DdsError("cannot derive the discovery server's GUID prefix");
+    }
+    if (!IPLocator::isIPv4(addr.host)) {
+      throw DdsError("discovery server host '" + addr.host + "' is not an IPv4 address");
+    }
+    Locator_t loc;
+    IPLocator::setIPv4(loc, addr.host);
+    loc.port = addr.port;
+    server.metatrafficUnicastLocatorList.push_back(loc);
+    discovery.m_DiscoveryServers.push_back(server);
+    if (options.monitor) discovery.discoveryProtocol = DiscoveryProtocol_t::SUPER_CLIENT;
+  }
+  return qos;
+}
+
+}  // namespace taugait::dds
