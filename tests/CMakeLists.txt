@@ -1,1 +1,47 @@
-# placeholder until tests are written below
+# GoogleTest suites, run by ctest. Labels: unit (no network), integration (DDS participants,
+# processes; run inside the private network namespace of scripts/test.sh).
+add_library(taugait_test_support STATIC support/process.cpp support/isolation.cpp)
+target_include_directories(taugait_test_support PUBLIC support)
+target_link_libraries(taugait_test_support PUBLIC GTest::gtest taugait_warnings)
+target_compile_definitions(taugait_test_support PUBLIC
+  TAUGAIT_BIN="$<TARGET_FILE:taugait>"
+  TAUGAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_library(taugait_dds_test_main STATIC support/dds_test_main.cpp)
+target_link_libraries(taugait_dds_test_main PUBLIC taugait_test_support)
+
+# taugait_test(<name> LABEL <label> [DOMAIN <id>] SOURCES ... LIBS ...)
+# Every test of one executable shares a DDS domain and a resource lock, so tests of different
+# executables can run in parallel without hearing each other.
+function(taugait_test name)
+  cmake_parse_arguments(T "" "LABEL;DOMAIN;TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} taugait_test_support taugait_warnings)
+  if(T_LABEL STREQUAL "unit")
+    target_link_libraries(${name} PRIVATE GTest::gtest_main)
+  else()
+    target_link_libraries(${name} PRIVATE taugait_dds_test_main)
+    add_dependencies(${name} taugait)
+  endif()
+  if(NOT T_DOMAIN)
+    set(T_DOMAIN 0)
+  endif()
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 120)
+  endif()
+  gtest_discover_tests(${name}
+    DISCOVERY_TIMEOUT 30
+    PROPERTIES LABELS ${T_LABEL} ENVIRONMENT "TAUGAIT_DOMAIN=${T_DOMAIN}" RESOURCE_LOCK ${name}
+               TIMEOUT ${T_TIMEOUT})
+endfunction()
+
+taugait_test(test_topics LABEL unit SOURCES unit/test_topics.cpp LIBS taugait_msgs)
+taugait_test(test_rate_meter LABEL unit SOURCES unit/test_rate_meter.cpp LIBS taugait_topic)
+taugait_test(test_shm_cleanup LABEL unit SOURCES unit/test_shm_cleanup.cpp LIBS taugait_dds)
+taugait_test(test_dynamic_sample LABEL unit SOURCES unit/test_dynamic_sample.cpp LIBS taugait_dds)
+
+taugait_test(test_roundtrip LABEL integration DOMAIN 11 SOURCES integration/test_roundtrip.cpp LIBS taugait_dds)
+taugait_test(test_profiles LABEL integration DOMAIN 12 SOURCES integration/test_profiles.cpp LIBS taugait_dds)
+taugait_test(test_deadline LABEL integration DOMAIN 13 SOURCES integration/test_deadline.cpp LIBS taugait_dds)
+taugait_test(test_topic_cli LABEL integration DOMAIN 14 SOURCES integration/test_topic_cli.cpp LIBS taugait_dds)
+taugait_test(test_wire LABEL integration DOMAIN 15 SOURCES integration/test_wire.cpp LIBS taugait_dds)

@@ -29,7 +29,9 @@ constexpr std::array kTopics{
 };
 }  // namespace
 
-std::span<const TopicInfo> known_topics() { return kTopics; }
+std::span<const TopicInfo> known_topics() {
+  return kTopics;
+}
 
 const TopicInfo* find_topic(std::string_view name) {
   for (const auto& t : kTopics) {

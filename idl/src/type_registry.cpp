@@ -28,12 +28,15 @@ struct Alias {
   const ft::TypeObject* (*object)(bool);
 };
 
-#define TAUGAIT_ALIAS(T) Alias{"taugait::msg::" #T, &Get##T##Identifier, &Get##T##Object}
+#define TAUGAIT_ALIAS(T)                                      \
+  Alias {                                                     \
+    "taugait::msg::" #T, &Get##T##Identifier, &Get##T##Object \
+  }
 const Alias kAliases[] = {
-    TAUGAIT_ALIAS(JointCommand),   TAUGAIT_ALIAS(JointState),       TAUGAIT_ALIAS(Odometry),
-    TAUGAIT_ALIAS(NodeGene),       TAUGAIT_ALIAS(ConnectionGene),   TAUGAIT_ALIAS(Genome),
+    TAUGAIT_ALIAS(JointCommand),      TAUGAIT_ALIAS(JointState),       TAUGAIT_ALIAS(Odometry),
+    TAUGAIT_ALIAS(NodeGene),          TAUGAIT_ALIAS(ConnectionGene),   TAUGAIT_ALIAS(Genome),
     TAUGAIT_ALIAS(EvaluationRequest), TAUGAIT_ALIAS(EvaluationResult), TAUGAIT_ALIAS(WorkerStatus),
-    TAUGAIT_ALIAS(RunProgress),    TAUGAIT_ALIAS(Champion),
+    TAUGAIT_ALIAS(RunProgress),       TAUGAIT_ALIAS(Champion),
 };
 #undef TAUGAIT_ALIAS
 

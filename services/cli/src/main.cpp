@@ -1,6 +1,6 @@
 // taugait: one front end for every component, in the manner of git or ros2.
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include <exception>
 

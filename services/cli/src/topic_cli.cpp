@@ -19,7 +19,8 @@ void add_topic_command(CLI::App& app, CommonOptions& common, int& status) {
   auto* e = topic->add_subcommand("echo", "Print each sample of a topic as a YAML (or JSON) document");
   e->add_option("topic", echo->topic, "Topic name, e.g. rt/taugait/joint_state")->required();
   e->add_option("-n,--count", echo->count, "Stop after this many samples (0 = never)")->capture_default_str();
-  e->add_option("--timeout", echo->writer_timeout_s, "Seconds to wait for a writer (0 = forever)")->capture_default_str();
+  e->add_option("--timeout", echo->writer_timeout_s, "Seconds to wait for a writer (0 = forever)")
+      ->capture_default_str();
   e->add_flag("--json", echo->json, "One JSON document per line");
   e->callback([&, echo] { status = topic::topic_echo(common.dds, *echo, std::cout); });
 
@@ -27,7 +28,8 @@ void add_topic_command(CLI::App& app, CommonOptions& common, int& status) {
   auto* h = topic->add_subcommand("hz", "Print the publication rate, min/max period and jitter of a topic");
   h->add_option("topic", hz->topic, "Topic name")->required();
   h->add_option("-w,--window", hz->window, "Arrivals the statistics cover")->capture_default_str();
-  h->add_option("-n,--reports", hz->reports, "Stop after this many one-second reports (0 = never)")->capture_default_str();
+  h->add_option("-n,--reports", hz->reports, "Stop after this many one-second reports (0 = never)")
+      ->capture_default_str();
   h->add_option("--timeout", hz->writer_timeout_s, "Seconds to wait for a writer (0 = forever)")->capture_default_str();
   h->callback([&, hz] { status = topic::topic_hz(common.dds, *hz, std::cout); });
 

@@ -48,7 +48,9 @@ std::optional<DynamicTopicType> dynamic_type_from(const std::string& wire_name, 
   return wrap(wire_name, factory->build_dynamic_type(wire_name, &identifier, &object));
 }
 
-void DynamicDataDeleter::operator()(ft::DynamicData* d) const { ft::DynamicDataFactory::get_instance()->delete_data(d); }
+void DynamicDataDeleter::operator()(ft::DynamicData* d) const {
+  ft::DynamicDataFactory::get_instance()->delete_data(d);
+}
 
 DynamicDataPtr make_data(const ft::DynamicType_ptr& type) {
   return DynamicDataPtr(ft::DynamicDataFactory::get_instance()->create_data(type));
@@ -68,12 +70,21 @@ struct Value {
 
 bool is_basic(ft::TypeKind k) {
   switch (k) {
-    case ft::TK_BOOLEAN: case ft::TK_BYTE: case ft::TK_INT16: case ft::TK_INT32: case ft::TK_INT64:
-    case ft::TK_UINT16: case ft::TK_UINT32: case ft::TK_UINT64: case ft::TK_FLOAT32: case ft::TK_FLOAT64:
-    case ft::TK_FLOAT128: case ft::TK_CHAR8: case ft::TK_STRING8: case ft::TK_ENUM:
-      return true;
-    default:
-      return false;
+    case ft::TK_BOOLEAN:
+    case ft::TK_BYTE:
+    case ft::TK_INT16:
+    case ft::TK_INT32:
+    case ft::TK_INT64:
+    case ft::TK_UINT16:
+    case ft::TK_UINT32:
+    case ft::TK_UINT64:
+    case ft::TK_FLOAT32:
+    case ft::TK_FLOAT64:
+    case ft::TK_FLOAT128:
+    case ft::TK_CHAR8:
+    case ft::TK_STRING8:
+    case ft::TK_ENUM: return true;
+    default: return false;
   }
 }
 
@@ -125,7 +136,8 @@ Value read(ft::DynamicData& d, const ft::DynamicType_ptr& type_in) {
       std::map<ft::MemberId, ft::DynamicTypeMember*> members;
       type->get_all_members(members);
       Object obj;
-      for (const auto& [id, m] : members) obj.emplace_back(m->get_name(), read_element(d, id, m->get_descriptor()->get_type()));
+      for (const auto& [id, m] : members)
+        obj.emplace_back(m->get_name(), read_element(d, id, m->get_descriptor()->get_type()));
       return {obj};
     }
     case ft::TK_ARRAY:
@@ -138,8 +150,7 @@ Value read(ft::DynamicData& d, const ft::DynamicType_ptr& type_in) {
       for (std::uint32_t i = 0; i < n; ++i) arr.push_back(read_element(d, array ? d.get_array_index({i}) : i, elem));
       return {arr};
     }
-    default:
-      return {std::string("<unsupported kind>")};
+    default: return {std::string("<unsupported kind>")};
   }
 }
 
@@ -180,10 +191,14 @@ void write_json(std::string& out, const Value& v) {
   std::visit(
       [&](const auto& x) {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, bool>) out += x ? "true" : "false";
-        else if constexpr (std::is_same_v<T, std::int64_t> || std::is_same_v<T, std::uint64_t>) out += std::to_string(x);
-        else if constexpr (std::is_same_v<T, double>) out += format_double(x, true);
-        else if constexpr (std::is_same_v<T, std::string>) json_string(out, x);
+        if constexpr (std::is_same_v<T, bool>)
+          out += x ? "true" : "false";
+        else if constexpr (std::is_same_v<T, std::int64_t> || std::is_same_v<T, std::uint64_t>)
+          out += std::to_string(x);
+        else if constexpr (std::is_same_v<T, double>)
+          out += format_double(x, true);
+        else if constexpr (std::is_same_v<T, std::string>)
+          json_string(out, x);
         else if constexpr (std::is_same_v<T, Array>) {
           out += '[';
           for (std::size_t i = 0; i < x.size(); ++i) {
@@ -205,16 +220,22 @@ void write_json(std::string& out, const Value& v) {
       v.v);
 }
 
-bool is_scalar(const Value& v) { return !std::holds_alternative<Array>(v.v) && !std::holds_alternative<Object>(v.v); }
+bool is_scalar(const Value& v) {
+  return !std::holds_alternative<Array>(v.v) && !std::holds_alternative<Object>(v.v);
+}
 
 void write_yaml(YAML::Emitter& e, const Value& v) {
   std::visit(
       [&](const auto& x) {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, bool>) e << (x ? "true" : "false");
-        else if constexpr (std::is_same_v<T, std::int64_t> || std::is_same_v<T, std::uint64_t>) e << std::to_string(x);
-        else if constexpr (std::is_same_v<T, double>) e << format_double(x, false);
-        else if constexpr (std::is_same_v<T, std::string>) e << YAML::DoubleQuoted << x;
+        if constexpr (std::is_same_v<T, bool>)
+          e << (x ? "true" : "false");
+        else if constexpr (std::is_same_v<T, std::int64_t> || std::is_same_v<T, std::uint64_t>)
+          e << std::to_string(x);
+        else if constexpr (std::is_same_v<T, double>)
+          e << format_double(x, false);
+        else if constexpr (std::is_same_v<T, std::string>)
+          e << YAML::DoubleQuoted << x;
         else if constexpr (std::is_same_v<T, Array>) {
           const bool flat = std::all_of(x.begin(), x.end(), [](const Value& i) { return is_scalar(i); });
           if (flat) e << YAML::Flow;
@@ -288,13 +309,21 @@ void set_basic(ft::DynamicData& d, ft::MemberId id, ft::TypeKind kind, const YAM
   RC rc = RC::RETCODE_OK;
   switch (kind) {
     case ft::TK_BOOLEAN: rc = d.set_bool_value(scalar<bool>(n, path, "true or false"), id); break;
-    case ft::TK_BYTE: rc = d.set_byte_value(static_cast<ft::octet>(integer<std::uint8_t>(n, path, "an integer 0..255")), id); break;
+    case ft::TK_BYTE:
+      rc = d.set_byte_value(static_cast<ft::octet>(integer<std::uint8_t>(n, path, "an integer 0..255")), id);
+      break;
     case ft::TK_INT16: rc = d.set_int16_value(integer<std::int16_t>(n, path, "a 16-bit integer"), id); break;
     case ft::TK_INT32: rc = d.set_int32_value(integer<std::int32_t>(n, path, "a 32-bit integer"), id); break;
     case ft::TK_INT64: rc = d.set_int64_value(integer<std::int64_t>(n, path, "a 64-bit integer"), id); break;
-    case ft::TK_UINT16: rc = d.set_uint16_value(integer<std::uint16_t>(n, path, "an unsigned 16-bit integer"), id); break;
-    case ft::TK_UINT32: rc = d.set_uint32_value(integer<std::uint32_t>(n, path, "an unsigned 32-bit integer"), id); break;
-    case ft::TK_UINT64: rc = d.set_uint64_value(integer<std::uint64_t>(n, path, "an unsigned 64-bit integer"), id); break;
+    case ft::TK_UINT16:
+      rc = d.set_uint16_value(integer<std::uint16_t>(n, path, "an unsigned 16-bit integer"), id);
+      break;
+    case ft::TK_UINT32:
+      rc = d.set_uint32_value(integer<std::uint32_t>(n, path, "an unsigned 32-bit integer"), id);
+      break;
+    case ft::TK_UINT64:
+      rc = d.set_uint64_value(integer<std::uint64_t>(n, path, "an unsigned 64-bit integer"), id);
+      break;
     case ft::TK_FLOAT32: rc = d.set_float32_value(scalar<float>(n, path, "a number"), id); break;
     case ft::TK_FLOAT64: rc = d.set_float64_value(scalar<double>(n, path, "a number"), id); break;
     case ft::TK_FLOAT128: rc = d.set_float128_value(scalar<long double>(n, path, "a number"), id); break;
@@ -377,8 +406,7 @@ void fill(const YAML::Node& node, ft::DynamicData& d, const ft::DynamicType_ptr&
       }
       return;
     }
-    default:
-      fail(path, "this field's type cannot be set");
+    default: fail(path, "this field's type cannot be set");
   }
 }
 

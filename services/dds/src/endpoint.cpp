@@ -50,7 +50,8 @@ WriterEndpoint::WriterEndpoint(Participant& participant, std::string_view topic,
                                const WriterOptions& options)
     : participant_(participant), topic_name_(topic) {
   fdds::DataWriterQos qos = participant.writer_qos(resolve_role(topic, options.role));
-  if (options.ownership_strength) qos.ownership_strength().value = static_cast<std::uint32_t>(*options.ownership_strength);
+  if (options.ownership_strength)
+    qos.ownership_strength().value = static_cast<std::uint32_t>(*options.ownership_strength);
   if (options.adjust) options.adjust(qos);
   fdds::Topic& t = participant.topic(topic, type);
   writer_ = participant.publisher().create_datawriter(&t, qos, this, event_mask());

@@ -1,7 +1,7 @@
 #include <taugait/dds/participant.hpp>
 
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <spdlog/spdlog.h>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include <taugait/dds/profiles.hpp>
 #include <taugait/dds/shm_cleanup.hpp>
@@ -12,8 +12,7 @@ namespace taugait::dds {
 namespace fdds = eprosima::fastdds::dds;
 using ReturnCode_t = eprosima::fastrtps::types::ReturnCode_t;
 
-Participant::Participant(const DdsOptions& options, fdds::DomainParticipantListener* listener)
-    : options_(options) {
+Participant::Participant(const DdsOptions& options, fdds::DomainParticipantListener* listener) : options_(options) {
   msg::register_type_objects();
   remove_stale_shm_files_once();
   const fdds::DomainParticipantQos qos = participant_qos(options_);
@@ -46,8 +45,8 @@ fdds::Topic& Participant::topic(std::string_view name, const fdds::TypeSupport& 
   std::lock_guard lock(mutex_);
   if (auto it = topics_.find(name); it != topics_.end()) {
     if (it->second->get_type_name() != type.get_type_name()) {
-      throw DdsError("topic '" + std::string(name) + "' already has type " + it->second->get_type_name() +
-                     ", not " + type.get_type_name());
+      throw DdsError("topic '" + std::string(name) + "' already has type " + it->second->get_type_name() + ", not " +
+                     type.get_type_name());
     }
     return *it->second;
   }

@@ -1,10 +1,10 @@
 #include <taugait/dds/profiles.hpp>
 
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/common/Locator.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <tinyxml2.h>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include <algorithm>
 #include <charconv>
@@ -44,8 +44,7 @@ void collect_names(const std::string& xml, const std::string& origin) {
   if (!profiles) throw DdsError("DDS profiles " + origin + " has no <profiles> element");
   for (auto* p = profiles->FirstChildElement("participant"); p; p = p->NextSiblingElement("participant")) {
     if (const char* n = p->Attribute("profile_name")) {
-      if (std::find(g_participant_profiles.begin(), g_participant_profiles.end(), n) ==
-          g_participant_profiles.end()) {
+      if (std::find(g_participant_profiles.begin(), g_participant_profiles.end(), n) == g_participant_profiles.end()) {
         g_participant_profiles.emplace_back(n);
       }
     }
@@ -113,8 +112,7 @@ fdds::DomainParticipantQos participant_qos(const DdsOptions& options) {
   fdds::DomainParticipantQos qos;
   auto rc = fdds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(options.profile, qos);
   if (rc != ReturnCode_t::RETCODE_OK) {
-    throw DdsError("unknown DDS profile '" + options.profile + "' (known: " + join(participant_profile_names()) +
-                   ")");
+    throw DdsError("unknown DDS profile '" + options.profile + "' (known: " + join(participant_profile_names()) + ")");
   }
   qos.name(options.participant_name);
   auto& discovery = qos.wire_protocol().builtin.discovery_config;

@@ -69,7 +69,8 @@ std::vector<std::string> remove_stale_shm_files(const fs::path& dir, std::chrono
     std::error_code rm_ec;
     if (fs::remove(path, rm_ec)) removed.push_back(path.filename().string());
   }
-  if (!removed.empty()) spdlog::info("removed {} stale Fast DDS shared-memory file(s) from {}", removed.size(), dir.string());
+  if (!removed.empty())
+    spdlog::info("removed {} stale Fast DDS shared-memory file(s) from {}", removed.size(), dir.string());
   return removed;
 }
 

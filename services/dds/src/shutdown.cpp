@@ -2,13 +2,13 @@
 
 #include <spdlog/spdlog.h>
 
+#include <unistd.h>
 #include <atomic>
 #include <condition_variable>
 #include <csignal>
 #include <map>
 #include <mutex>
 #include <thread>
-#include <unistd.h>
 
 namespace taugait::dds {
 
@@ -44,7 +44,8 @@ Shutdown& Shutdown::install() {
           _exit(128 + sig);
         }
         s->state_->signal = sig;
-        spdlog::info("{} received, shutting down (send it again to quit at once)", sig == SIGINT ? "SIGINT" : "SIGTERM");
+        spdlog::info("{} received, shutting down (send it again to quit at once)",
+                     sig == SIGINT ? "SIGINT" : "SIGTERM");
         s->request();
       }
     }).detach();
@@ -54,10 +55,16 @@ Shutdown& Shutdown::install() {
   return *instance;
 }
 
-Shutdown* Shutdown::instance() { return g_instance.load(); }
+Shutdown* Shutdown::instance() {
+  return g_instance.load();
+}
 
-bool Shutdown::requested() const { return state_->requested.load(); }
-int Shutdown::signal_number() const { return state_->signal.load(); }
+bool Shutdown::requested() const {
+  return state_->requested.load();
+}
+int Shutdown::signal_number() const {
+  return state_->signal.load();
+}
 
 void Shutdown::request() {
   std::map<int, std::function<void()>> callbacks;

@@ -27,7 +27,7 @@ bool TakeLoop::run_once(std::chrono::nanoseconds timeout) {
   fdds::ConditionSeq active;
   const auto secs = std::chrono::duration_cast<std::chrono::seconds>(timeout);
   const eprosima::fastrtps::Duration_t wait(static_cast<std::int32_t>(secs.count()),
-                              static_cast<std::uint32_t>((timeout - secs).count()));
+                                            static_cast<std::uint32_t>((timeout - secs).count()));
   waitset_.wait(active, wait);
   if (stopped_) return false;
   // A wait may report conditions no longer triggered and miss none that are: drain every reader

@@ -1,9 +1,9 @@
 #include <taugait/topic/topic_commands.hpp>
 
-#include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastrtps/types/DynamicData.h>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
 
 #include <ostream>
 #include <sstream>
@@ -91,7 +91,8 @@ std::optional<Subscription> subscribe(ToolParticipant& tool, const std::string& 
   qos.history().depth = 100;
   qos.data_sharing().off();
   Subscription sub{*type, nullptr};
-  sub.reader = std::make_unique<dds::ReaderEndpoint>(tool.participant, topic, sub.type.support, qos, dds::ReaderOptions{});
+  sub.reader =
+      std::make_unique<dds::ReaderEndpoint>(tool.participant, topic, sub.type.support, qos, dds::ReaderOptions{});
   return sub;
 }
 
@@ -160,8 +161,9 @@ int topic_hz(const dds::DdsOptions& options, const HzOptions& hz, std::ostream& 
     if (s.samples < 2) {
       out << "no samples yet\n";
     } else {
-      out << fmt::format("average rate: {:.3f} Hz  min: {:.3f} ms  max: {:.3f} ms  jitter (std): {:.3f} ms  window: {}\n",
-                         s.rate_hz, s.min_period_s * 1e3, s.max_period_s * 1e3, s.jitter_s * 1e3, s.samples);
+      out << fmt::format(
+          "average rate: {:.3f} Hz  min: {:.3f} ms  max: {:.3f} ms  jitter (std): {:.3f} ms  window: {}\n", s.rate_hz,
+          s.min_period_s * 1e3, s.max_period_s * 1e3, s.jitter_s * 1e3, s.samples);
     }
     out.flush();
     if (hz.reports && ++reports >= hz.reports) loop.stop();
@@ -209,7 +211,8 @@ int topic_pub(const dds::DdsOptions& options, const PubOptions& pub, std::ostrea
   if (pub.wait_readers > 0 && !writer.wait_for_readers(pub.wait_readers, 10s)) {
     spdlog::warn("{}: fewer than {} reader(s) after 10 s; publishing anyway", pub.topic, pub.wait_readers);
   }
-  const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(1.0 / pub.rate_hz));
+  const auto period =
+      std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(1.0 / pub.rate_hz));
   auto next = std::chrono::steady_clock::now();
   std::uint64_t seq = 0;
   auto* shutdown = dds::Shutdown::instance();
@@ -225,7 +228,8 @@ int topic_pub(const dds::DdsOptions& options, const PubOptions& pub, std::ostrea
     if (!writer.native().write(data.get())) spdlog::warn("{}: sample {} refused", pub.topic, seq);
     next += period;
     if (shutdown) {
-      shutdown->wait_for(std::chrono::duration_cast<std::chrono::milliseconds>(next - std::chrono::steady_clock::now()));
+      shutdown->wait_for(
+          std::chrono::duration_cast<std::chrono::milliseconds>(next - std::chrono::steady_clock::now()));
     } else {
       std::this_thread::sleep_until(next);
     }

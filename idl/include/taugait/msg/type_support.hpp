@@ -17,10 +17,10 @@ namespace taugait::msg {
 template <class T>
 struct TypeSupport;  // specialised below for every topic type
 
-#define TAUGAIT_TYPE_SUPPORT(T)                                           \
-  template <>                                                             \
-  struct TypeSupport<T> {                                                 \
-    using PubSubType = T##PubSubType;                                     \
+#define TAUGAIT_TYPE_SUPPORT(T)                                                  \
+  template <>                                                                    \
+  struct TypeSupport<T> {                                                        \
+    using PubSubType = T##PubSubType;                                            \
     static constexpr std::string_view wire_name = "taugait::msg::dds_::" #T "_"; \
   }
 TAUGAIT_TYPE_SUPPORT(JointCommand);

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastrtps/qos/WriterQos.h>
 #include <fastrtps/types/TypeIdentifier.h>
 #include <fastrtps/types/TypeObject.h>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
 namespace taugait::dds {
 

@@ -7,12 +7,12 @@
 #include <optional>
 #include <string>
 
-#include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastrtps/types/DynamicData.h>
 #include <fastrtps/types/DynamicType.h>
 #include <fastrtps/types/TypeIdentifier.h>
 #include <fastrtps/types/TypeObject.h>
 #include <yaml-cpp/yaml.h>
+#include <fastdds/dds/topic/TypeSupport.hpp>
 
 namespace taugait::dds {
 

@@ -106,7 +106,8 @@ class ReaderEndpoint : private eprosima::fastdds::dds::DataReaderListener {
                                     const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& status) override;
   void on_requested_incompatible_qos(eprosima::fastdds::dds::DataReader*,
                                      const eprosima::fastdds::dds::RequestedIncompatibleQosStatus& status) override;
-  void on_sample_lost(eprosima::fastdds::dds::DataReader*, const eprosima::fastdds::dds::SampleLostStatus& status) override;
+  void on_sample_lost(eprosima::fastdds::dds::DataReader*,
+                      const eprosima::fastdds::dds::SampleLostStatus& status) override;
   void on_sample_rejected(eprosima::fastdds::dds::DataReader*,
                           const eprosima::fastdds::dds::SampleRejectedStatus& status) override;
   void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,

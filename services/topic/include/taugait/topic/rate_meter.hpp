@@ -14,7 +14,7 @@ struct RateStats {
   double min_period_s = 0;
   double max_period_s = 0;
   double mean_period_s = 0;
-  double jitter_s = 0;      // standard deviation of the periods
+  double jitter_s = 0;  // standard deviation of the periods
 };
 
 class RateMeter {

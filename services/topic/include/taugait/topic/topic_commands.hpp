@@ -20,27 +20,27 @@ int topic_list(const dds::DdsOptions& dds, const ListOptions& options, std::ostr
 
 struct EchoOptions {
   std::string topic;
-  std::size_t count = 0;        // samples to print, 0 = until interrupted
-  double writer_timeout_s = 10; // wait this long for a writer to appear (0 = forever)
-  bool json = false;            // one JSON document per line instead of YAML documents
+  std::size_t count = 0;         // samples to print, 0 = until interrupted
+  double writer_timeout_s = 10;  // wait this long for a writer to appear (0 = forever)
+  bool json = false;             // one JSON document per line instead of YAML documents
 };
 int topic_echo(const dds::DdsOptions& dds, const EchoOptions& options, std::ostream& out);
 
 struct HzOptions {
   std::string topic;
-  std::size_t window = 1000;     // arrivals the statistics are computed over
-  std::size_t reports = 0;       // reports to print (one per second), 0 = until interrupted
+  std::size_t window = 1000;  // arrivals the statistics are computed over
+  std::size_t reports = 0;    // reports to print (one per second), 0 = until interrupted
   double writer_timeout_s = 10;
 };
 int topic_hz(const dds::DdsOptions& dds, const HzOptions& options, std::ostream& out);
 
 struct PubOptions {
   std::string topic;
-  std::string values = "{}";     // YAML or JSON mapping of field values
+  std::string values = "{}";  // YAML or JSON mapping of field values
   double rate_hz = 1;
-  std::size_t count = 0;         // samples to publish, 0 = until interrupted
+  std::size_t count = 0;             // samples to publish, 0 = until interrupted
   std::optional<msg::QosRole> role;  // overrides the topic's QoS role
-  int wait_readers = 0;          // wait (up to 10 s) for this many readers before publishing
+  int wait_readers = 0;              // wait (up to 10 s) for this many readers before publishing
 };
 // Fields stamp_sec/stamp_nanosec/seq, when the type has them and `values` does not set them, are
 // filled per sample with the current time and 1, 2, 3, ...

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Installs exactly the Debian 12 packages taugait uses (as root, or through sudo), then
+# configures and builds. Idempotent: when everything is present it only runs the build.
+#   scripts/setup.sh [--build-dir DIR] [--build-type TYPE] [--no-build]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+build_dir=build
+build_type=RelWithDebInfo
+do_build=1
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --build-dir) build_dir=$2; shift 2 ;;
+    --build-type) build_type=$2; shift 2 ;;
+    --no-build) do_build=0; shift ;;
+    *) echo "setup.sh: unknown option '$1'" >&2; exit 2 ;;
+  esac
+done
+
+packages=(
+  build-essential cmake pkg-config git
+  libfastrtps-dev fastddsgen fastdds-tools     # Fast DDS 2.9, its IDL generator and CLI
+  libbullet-dev libbullet-extras-dev           # Bullet 3.24 (double precision: bullet-float64)
+  liburdfdom-dev liburdfdom-tools              # URDF parser, check_urdf
+  libeigen3-dev
+  libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev libtinyxml2-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  iproute2 util-linux                          # ip, unshare: the private network namespace of the tests
+  tshark                                       # the wire witness in the tests
+  openssl                                      # certificates for the secure profile
+  python3 python3-matplotlib python3-numpy     # figures
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [[ ${#missing[@]} -gt 0 ]]; then
+  echo "setup: installing ${missing[*]}"
+  sudo=""
+  [[ $(id -u) -eq 0 ]] || sudo="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  # tshark asks whether non-root users may capture; the default (no) is what we want.
+  echo "wireshark-common wireshark-common/install-setuid boolean false" | $sudo debconf-set-selections
+  $sudo apt-get update -qq
+  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  echo "setup: all ${#packages[@]} packages present"
+fi
+
+if [[ $do_build -eq 1 ]]; then
+  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE="$build_type" > "$build_dir.configure.log" 2>&1 ||
+    { cat "$build_dir.configure.log"; exit 1; }
+  cmake --build "$build_dir" -j"$(nproc)"
+fi
