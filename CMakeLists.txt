@@ -30,7 +30,12 @@ include(cmake/TaugaitEmbed.cmake)
 enable_testing()
 
 add_subdirectory(idl)
+add_subdirectory(evolution)
 add_subdirectory(services)
+
+if(TAUGAIT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
 
 if(TAUGAIT_BUILD_TESTS)
   find_package(GTest REQUIRED)

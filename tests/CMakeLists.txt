@@ -45,3 +45,11 @@ taugait_test(test_profiles LABEL integration DOMAIN 12 SOURCES integration/test_
 taugait_test(test_deadline LABEL integration DOMAIN 13 SOURCES integration/test_deadline.cpp LIBS taugait_dds)
 taugait_test(test_topic_cli LABEL integration DOMAIN 14 SOURCES integration/test_topic_cli.cpp LIBS taugait_dds)
 taugait_test(test_wire LABEL integration DOMAIN 15 SOURCES integration/test_wire.cpp LIBS taugait_dds)
+
+taugait_test(test_neat_config LABEL unit SOURCES unit/test_neat_config.cpp LIBS taugait_evolution)
+taugait_test(test_genome LABEL unit SOURCES unit/test_genome.cpp LIBS taugait_evolution)
+taugait_test(test_distance LABEL unit SOURCES unit/test_distance.cpp LIBS taugait_evolution)
+taugait_test(test_reproduction LABEL unit SOURCES unit/test_reproduction.cpp LIBS taugait_evolution)
+taugait_test(test_substrate LABEL unit SOURCES unit/test_substrate.cpp LIBS taugait_evolution)
+taugait_test(test_population LABEL unit SOURCES unit/test_population.cpp LIBS taugait_evolution TIMEOUT 300)
+taugait_test(test_serialization LABEL unit SOURCES unit/test_serialization.cpp LIBS taugait_evolution)

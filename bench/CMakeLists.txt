@@ -1,0 +1,7 @@
+# Benchmarks, separate from the tests. Build Release for numbers:
+#   cmake -S . -B build-release -DCMAKE_BUILD_TYPE=Release && cmake --build build-release -j
+#   build-release/bin/bench_evolution
+find_package(benchmark REQUIRED)
+add_executable(bench_evolution bench_evolution.cpp)
+target_link_libraries(bench_evolution PRIVATE taugait_evolution benchmark::benchmark taugait_warnings)
+target_compile_definitions(bench_evolution PRIVATE TAUGAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,65 @@
+// The HyperNEAT substrate: a fixed layered geometry (configs/substrate/quadratot.yaml) whose
+// connection weights, and for tau-HyperNEAT delays, a CPPN paints in; and the decoder that does so.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <taugait/evolution/cppn.hpp>
+
+namespace taugait::evolution {
+
+enum class Method { hyperneat, tau_hyperneat };
+std::string method_name(Method m);
+Method method_from_name(const std::string& name);  // InvalidInput for an unknown name
+
+struct SubstrateCell {
+  double x = 0, y = 0;
+  std::string role;  // what the cell carries: "joint 0".."joint 8", "sin", "cos", "" for hidden
+};
+
+struct SubstrateLayout {
+  std::vector<SubstrateCell> inputs;   // 11 in the paper: 9 joints + sin + cos
+  std::vector<SubstrateCell> hidden;   // 12
+  std::vector<SubstrateCell> outputs;  // 9 joints
+  // A link is expressed when |w_cppn| > threshold; expressed weights are scaled linearly so that
+  // +-threshold -> 0 and +-1 -> +-max_weight (the paper's code: 0.0111 and 0.111).
+  double weight_threshold = 0.0111;
+  double max_weight = 0.111;
+  // tau-HyperNEAT: delay ticks = round(max_delay_ticks / 2 * (tau + 1)), tau in [-1, 1]
+  std::uint32_t max_delay_ticks = 10;  // 10 ticks at 160 Hz = 62.5 ms
+  double tick_rate = 160.0;            // Hz
+  double gait_frequency = 1.32;        // Hz, of the sin/cos inputs
+  bool add_distance_input = true;      // CPPN input 5: |p1 - p2|
+  bool squash_inputs = true;           // input nodes pass their value through the sigmoid (paper's code)
+};
+
+SubstrateLayout load_substrate_layout(const std::filesystem::path& file);
+SubstrateLayout parse_substrate_layout(const std::string& yaml, const std::string& origin = "(string)");
+
+// CPPN inputs and outputs a method needs on `layout`: (x1, y1, x2, y2[, d]) -> 2 (weights
+// input->hidden, hidden->output) or 4 (interleaved w01, tau01, w12, tau12).
+std::uint32_t cppn_inputs(const SubstrateLayout& layout);
+std::uint32_t cppn_outputs(Method m);
+
+struct SubstrateLink {
+  std::uint32_t source = 0;  // index in the source layer
+  std::uint32_t target = 0;  // index in the target layer
+  double weight = 0;
+  std::uint32_t delay = 0;  // ticks
+};
+
+struct SubstrateSpec {
+  std::uint32_t num_inputs = 0, num_hidden = 0, num_outputs = 0;
+  std::uint32_t max_delay = 0;
+  std::vector<SubstrateLink> input_hidden;
+  std::vector<SubstrateLink> hidden_output;
+};
+
+// Queries the CPPN for every input->hidden and hidden->output pair. The genome's input/output
+// counts must fit the method (InvalidInput otherwise).
+SubstrateSpec decode(const Genome& genome, Method method, const SubstrateLayout& layout);
+
+}  // namespace taugait::evolution

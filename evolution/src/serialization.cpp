@@ -1,0 +1,501 @@
+#include <taugait/evolution/serialization.hpp>
+
+#include <fcntl.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <taugait/evolution/errors.hpp>
+
+namespace taugait::evolution {
+
+namespace {
+
+constexpr int kGenomeVersion = 1;
+constexpr int kCheckpointVersion = 1;
+
+std::string exact(double x) {
+  char buf[40];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, end);
+}
+
+const char* kind_name(NodeKind k) {
+  return k == NodeKind::input ? "input" : k == NodeKind::output ? "output" : "hidden";
+}
+
+// ---- writing -------------------------------------------------------------------------------
+
+void emit_genome(YAML::Emitter& e, const Genome& g) {
+  e << YAML::BeginMap;
+  e << YAML::Key << "id" << YAML::Value << g.id;
+  e << YAML::Key << "inputs" << YAML::Value << g.num_inputs;
+  e << YAML::Key << "outputs" << YAML::Value << g.num_outputs;
+  e << YAML::Key << "nodes" << YAML::Value << YAML::BeginSeq;
+  for (const auto& n : g.nodes) {
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "id" << YAML::Value << n.id << YAML::Key << "kind" << YAML::Value
+      << kind_name(n.kind) << YAML::Key << "activation" << YAML::Value << std::string(activation_name(n.activation))
+      << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "connections" << YAML::Value << YAML::BeginSeq;
+  for (const auto& c : g.connections) {
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "innovation" << YAML::Value << c.innovation << YAML::Key
+      << "source" << YAML::Value << c.source << YAML::Key << "target" << YAML::Value << c.target << YAML::Key
+      << "weight" << YAML::Value << exact(c.weight) << YAML::Key << "enabled" << YAML::Value << c.enabled
+      << YAML::EndMap;
+  }
+  e << YAML::EndSeq << YAML::EndMap;
+}
+
+// ---- reading -------------------------------------------------------------------------------
+
+struct Reader {
+  std::string origin;
+  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+    throw InvalidInput(origin + ": " + path + ": " + what);
+  }
+  const YAML::Node need(const YAML::Node& n, const char* key, const std::string& path) const {
+    if (!n.IsMap()) fail(path, "expected a mapping");
+    const YAML::Node v = n[key];
+    if (!v) fail(path.empty() ? key : path + "." + key, "missing");
+    return v;
+  }
+  template <class T>
+  T integer(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsScalar()) fail(path, "expected a whole number");
+    const std::string& s = n.Scalar();
+    T v{};
+    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || p != s.data() + s.size()) fail(path, "'" + s + "' is not a whole number in range");
+    return v;
+  }
+  double real(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsScalar()) fail(path, "expected a number");
+    const std::string& s = n.Scalar();
+    double v = 0;
+    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || p != s.data() + s.size()) fail(path, "'" + s + "' is not a number");
+    if (!std::isfinite(v)) fail(path, "is not finite");
+    return v;
+  }
+  bool flag(const YAML::Node& n, const std::string& path) const {
+    try {
+      return n.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(path, "expected true or false");
+    }
+  }
+  std::string text(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsScalar()) fail(path, "expected text");
+    return n.Scalar();
+  }
+  const YAML::Node list(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsSequence()) fail(path, "expected a list");
+    return n;
+  }
+
+  Genome genome(const YAML::Node& n, const std::string& path) const {
+    Genome g;
+    g.id = integer<std::uint64_t>(need(n, "id", path), path + ".id");
+    g.num_inputs = integer<std::uint32_t>(need(n, "inputs", path), path + ".inputs");
+    g.num_outputs = integer<std::uint32_t>(need(n, "outputs", path), path + ".outputs");
+    const auto nodes = list(need(n, "nodes", path), path + ".nodes");
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      const std::string p = path + ".nodes[" + std::to_string(i) + "]";
+      NodeGene node;
+      node.id = integer<std::uint32_t>(need(nodes[i], "id", p), p + ".id");
+      const std::string kind = text(need(nodes[i], "kind", p), p + ".kind");
+      if (kind == "input")
+        node.kind = NodeKind::input;
+      else if (kind == "output")
+        node.kind = NodeKind::output;
+      else if (kind == "hidden")
+        node.kind = NodeKind::hidden;
+      else
+        fail(p + ".kind", "'" + kind + "' is not input, output or hidden");
+      const std::string act = text(need(nodes[i], "activation", p), p + ".activation");
+      const auto a = activation_from_name(act);
+      if (!a) fail(p + ".activation", "unknown activation '" + act + "'");
+      node.activation = *a;
+      g.nodes.push_back(node);
+    }
+    const auto conns = list(need(n, "connections", path), path + ".connections");
+    for (std::size_t i = 0; i < conns.size(); ++i) {
+      const std::string p = path + ".connections[" + std::to_string(i) + "]";
+      ConnectionGene c;
+      c.innovation = integer<std::uint64_t>(need(conns[i], "innovation", p), p + ".innovation");
+      c.source = integer<std::uint32_t>(need(conns[i], "source", p), p + ".source");
+      c.target = integer<std::uint32_t>(need(conns[i], "target", p), p + ".target");
+      c.weight = real(need(conns[i], "weight", p), p + ".weight");
+      c.enabled = flag(need(conns[i], "enabled", p), p + ".enabled");
+      g.connections.push_back(c);
+    }
+    try {
+      validate(g);
+    } catch (const InvalidInput& e) {
+      fail(path, e.what());
+    }
+    return g;
+  }
+};
+
+YAML::Node load_yaml(const std::string& text, const std::string& origin) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InvalidInput(origin + ": not valid YAML (" + e.msg + " at line " + std::to_string(e.mark.line + 1) + ")");
+  }
+}
+
+std::uint64_t fnv1a(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+std::string read_text(const std::filesystem::path& path, const char* what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InvalidInput("cannot read " + std::string(what) + " '" + path.string() + "'");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+// ---- genome files ----------------------------------------------------------------------------
+
+std::string genome_to_yaml(const GenomeFile& file) {
+  YAML::Emitter e;
+  e << YAML::BeginMap;
+  e << YAML::Key << "taugait_genome" << YAML::Value << kGenomeVersion;
+  e << YAML::Key << "method" << YAML::Value << file.method;
+  if (!file.info.empty()) {
+    e << YAML::Key << "info" << YAML::Value << YAML::BeginMap;
+    for (const auto& [k, v] : file.info) e << YAML::Key << k << YAML::Value << exact(v);
+    e << YAML::EndMap;
+  }
+  e << YAML::Key << "genome" << YAML::Value;
+  emit_genome(e, file.genome);
+  e << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+GenomeFile parse_genome(const std::string& yaml, const std::string& origin) {
+  const YAML::Node root = load_yaml(yaml, origin);
+  Reader r{origin};
+  if (!root.IsMap() || !root["taugait_genome"]) r.fail("taugait_genome", "missing: this is not a taugait genome file");
+  const int version = r.integer<int>(root["taugait_genome"], "taugait_genome");
+  if (version != kGenomeVersion) r.fail("taugait_genome", "version " + std::to_string(version) + " is not supported");
+  GenomeFile f;
+  if (root["method"]) f.method = root["method"].IsNull() ? "" : r.text(root["method"], "method");
+  if (root["info"]) {
+    for (const auto& kv : root["info"])
+      f.info[kv.first.as<std::string>()] = r.real(kv.second, "info." + kv.first.as<std::string>());
+  }
+  f.genome = r.genome(r.need(root, "genome", ""), "genome");
+  return f;
+}
+
+void save_genome(const std::filesystem::path& path, const GenomeFile& file) {
+  write_file_atomically(path, genome_to_yaml(file));
+}
+
+GenomeFile load_genome(const std::filesystem::path& path) {
+  return parse_genome(read_text(path, "genome file"), path.string());
+}
+
+// ---- config --------------------------------------------------------------------------------
+
+std::string neat_config_to_yaml(const NeatConfig& c) {
+  auto name = [](auto v, std::initializer_list<std::pair<decltype(v), const char*>> names) {
+    for (const auto& [k, n] : names) {
+      if (k == v) return std::string(n);
+    }
+    return std::string("?");
+  };
+  std::ostringstream s;
+  s << "population_size: " << c.population_size << "\n"
+    << "generations: " << c.generations << "\n"
+    << "excess_coefficient: " << exact(c.excess_coefficient) << "\n"
+    << "disjoint_coefficient: " << exact(c.disjoint_coefficient) << "\n"
+    << "weight_coefficient: " << exact(c.weight_coefficient) << "\n"
+    << "distance_weights: "
+    << name(c.distance_weights, {{DistanceWeights::mean, "mean"}, {DistanceWeights::sum, "sum"}}) << "\n"
+    << "distance_small_genome: " << c.distance_small_genome << "\n"
+    << "compatibility_threshold: " << exact(c.compatibility_threshold) << "\n"
+    << "target_species: " << c.target_species << "\n"
+    << "threshold_step: " << exact(c.threshold_step) << "\n"
+    << "threshold_min: " << exact(c.threshold_min) << "\n"
+    << "selection: "
+    << name(c.selection, {{SelectionScheme::species, "species"}, {SelectionScheme::global_roulette, "global_roulette"}})
+    << "\n"
+    << "survival_threshold: " << exact(c.survival_threshold) << "\n"
+    << "species_elitism: " << c.species_elitism << "\n"
+    << "elitism_min_species_size: " << c.elitism_min_species_size << "\n"
+    << "stagnation_generations: " << c.stagnation_generations << "\n"
+    << "mutation_only_fraction: " << exact(c.mutation_only_fraction) << "\n"
+    << "interspecies_mating: " << exact(c.interspecies_mating) << "\n"
+    << "crossover_rule: "
+    << name(c.crossover_rule, {{CrossoverRule::fitter, "fitter"}, {CrossoverRule::union_, "union"}}) << "\n"
+    << "crossover_weight_mutation: " << (c.crossover_weight_mutation ? "true" : "false") << "\n"
+    << "disabled_gene_inherit_disabled: " << exact(c.disabled_gene_inherit_disabled) << "\n"
+    << "weight_mutation: "
+    << name(c.weight_mutation, {{WeightMutationMode::gaussian, "gaussian"}, {WeightMutationMode::blend, "blend"}})
+    << "\n"
+    << "weight_mutation_genome_rate: " << exact(c.weight_mutation_genome_rate) << "\n"
+    << "weight_mutation_connection_rate: " << exact(c.weight_mutation_connection_rate) << "\n"
+    << "perturb_power: " << exact(c.perturb_power) << "\n"
+    << "reset_rate: " << exact(c.reset_rate) << "\n"
+    << "blend_keep: " << exact(c.blend_keep) << "\n"
+    << "weight_limit: " << exact(c.weight_limit) << "\n"
+    << "init_range: " << exact(c.init_range) << "\n"
+    << "add_node_small: " << exact(c.add_node_small) << "\n"
+    << "add_node_large: " << exact(c.add_node_large) << "\n"
+    << "add_connection_small: " << exact(c.add_connection_small) << "\n"
+    << "add_connection_large: " << exact(c.add_connection_large) << "\n"
+    << "large_genome_connections: " << c.large_genome_connections << "\n"
+    << "toggle_enable_rate: " << exact(c.toggle_enable_rate) << "\n"
+    << "activations: [";
+  for (std::size_t i = 0; i < c.activations.size(); ++i) s << (i ? ", " : "") << activation_name(c.activations[i]);
+  s << "]\n"
+    << "activation_mutation_rate: " << exact(c.activation_mutation_rate) << "\n"
+    << "activation_scope: "
+    << name(c.activation_scope, {{ActivationScope::hidden, "hidden"},
+                                 {ActivationScope::hidden_and_outputs, "hidden_and_outputs"},
+                                 {ActivationScope::all, "all"}})
+    << "\n"
+    << "input_activation: " << activation_name(c.input_activation) << "\n"
+    << "output_activation: " << activation_name(c.output_activation) << "\n";
+  return s.str();
+}
+
+// ---- checkpoints -----------------------------------------------------------------------------
+
+std::string checkpoint_to_yaml(const NeatConfig& config, const PopulationState& st) {
+  YAML::Emitter e;
+  e << YAML::BeginMap;
+  e << YAML::Key << "taugait_checkpoint" << YAML::Value << kCheckpointVersion;
+  e << YAML::Key << "generation" << YAML::Value << st.generation;
+  e << YAML::Key << "inputs" << YAML::Value << st.num_inputs;
+  e << YAML::Key << "outputs" << YAML::Value << st.num_outputs;
+  e << YAML::Key << "config" << YAML::Value << YAML::Literal << neat_config_to_yaml(config);
+  e << YAML::Key << "rng" << YAML::Value << rng_state(st.rng);
+  e << YAML::Key << "next_genome_id" << YAML::Value << st.next_genome_id;
+  e << YAML::Key << "next_species_id" << YAML::Value << st.next_species_id;
+  e << YAML::Key << "threshold" << YAML::Value << exact(st.threshold);
+  e << YAML::Key << "innovations" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "next_node" << YAML::Value << st.innovations.next_node_id();
+  e << YAML::Key << "next_innovation" << YAML::Value << st.innovations.next_innovation();
+  e << YAML::Key << "connections" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const auto& [k, v] : st.innovations.connections())
+    e << YAML::Flow << YAML::BeginSeq << k.first << k.second << v << YAML::EndSeq;
+  e << YAML::EndSeq;
+  e << YAML::Key << "splits" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const auto& [k, v] : st.innovations.splits())
+    e << YAML::Flow << YAML::BeginSeq << k.first << k.second << v << YAML::EndSeq;
+  e << YAML::EndSeq << YAML::EndMap;
+  e << YAML::Key << "genomes" << YAML::Value << YAML::BeginSeq;
+  for (const auto& g : st.genomes) emit_genome(e, g);
+  e << YAML::EndSeq;
+  e << YAML::Key << "species" << YAML::Value << YAML::BeginSeq;
+  for (const auto& s : st.species) {
+    e << YAML::BeginMap << YAML::Key << "id" << YAML::Value << s.id << YAML::Key << "best_fitness" << YAML::Value
+      << exact(s.best_fitness) << YAML::Key << "last_improved" << YAML::Value << s.last_improved << YAML::Key
+      << "created" << YAML::Value << s.created << YAML::Key << "members" << YAML::Value << YAML::Flow << s.members
+      << YAML::Key << "representative" << YAML::Value;
+    emit_genome(e, s.representative);
+    e << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  if (st.champion) {
+    e << YAML::Key << "champion" << YAML::Value << YAML::BeginMap << YAML::Key << "fitness" << YAML::Value
+      << exact(st.champion->fitness) << YAML::Key << "generation" << YAML::Value << st.champion->generation << YAML::Key
+      << "genome" << YAML::Value;
+    emit_genome(e, st.champion->genome);
+    e << YAML::EndMap;
+  }
+  e << YAML::Key << "history" << YAML::Value << YAML::BeginSeq;
+  for (const auto& h : st.history) {
+    e << YAML::Flow << YAML::BeginSeq << h.generation << exact(h.best) << exact(h.mean) << exact(h.stddev)
+      << exact(h.worst) << h.best_genome << h.species << exact(h.threshold) << exact(h.mean_connections)
+      << exact(h.mean_hidden) << YAML::EndSeq;
+  }
+  e << YAML::EndSeq << YAML::EndMap;
+  std::string body = std::string(e.c_str()) + "\n";
+  char sum[64];
+  std::snprintf(sum, sizeof sum, "# checksum %016llx\n", static_cast<unsigned long long>(fnv1a(body)));
+  return body + sum;
+}
+
+Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) {
+  // The last line carries the checksum of everything before it: a truncated or altered file fails here.
+  const auto pos = text.rfind("# checksum ");
+  if (pos == std::string::npos || text.size() < pos + 28 || text.back() != '\n') {
+    throw InvalidInput(origin + ": checkpoint is truncated (no checksum line at its end)");
+  }
+  const std::string body = text.substr(0, pos);
+  unsigned long long want = 0;
+  if (std::sscanf(text.c_str() + pos, "# checksum %llx", &want) != 1 || want != fnv1a(body)) {
+    throw InvalidInput(origin + ": checkpoint checksum does not match its content (corrupt or edited)");
+  }
+  const YAML::Node root = load_yaml(body, origin);
+  Reader r{origin};
+  if (!root.IsMap() || !root["taugait_checkpoint"]) r.fail("taugait_checkpoint", "missing: not a taugait checkpoint");
+  const int version = r.integer<int>(root["taugait_checkpoint"], "taugait_checkpoint");
+  if (version != kCheckpointVersion)
+    r.fail("taugait_checkpoint", "version " + std::to_string(version) + " is not supported");
+  Checkpoint cp;
+  cp.config = parse_neat_config(r.text(r.need(root, "config", ""), "config"), origin + ": config");
+  auto& st = cp.state;
+  st.generation = r.integer<std::uint32_t>(r.need(root, "generation", ""), "generation");
+  st.num_inputs = r.integer<std::uint32_t>(r.need(root, "inputs", ""), "inputs");
+  st.num_outputs = r.integer<std::uint32_t>(r.need(root, "outputs", ""), "outputs");
+  try {
+    set_rng_state(st.rng, r.text(r.need(root, "rng", ""), "rng"));
+  } catch (const std::invalid_argument& e) {
+    r.fail("rng", e.what());
+  }
+  st.next_genome_id = r.integer<std::uint64_t>(r.need(root, "next_genome_id", ""), "next_genome_id");
+  st.next_species_id = r.integer<std::uint32_t>(r.need(root, "next_species_id", ""), "next_species_id");
+  st.threshold = r.real(r.need(root, "threshold", ""), "threshold");
+  const auto inn = r.need(root, "innovations", "");
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint64_t> conns;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> splits;
+  std::set<std::uint64_t> innovation_numbers;
+  const auto cl = r.list(r.need(inn, "connections", "innovations"), "innovations.connections");
+  for (std::size_t i = 0; i < cl.size(); ++i) {
+    const std::string p = "innovations.connections[" + std::to_string(i) + "]";
+    if (!cl[i].IsSequence() || cl[i].size() != 3) r.fail(p, "expected [source, target, innovation]");
+    const auto innovation = r.integer<std::uint64_t>(cl[i][2], p);
+    if (!innovation_numbers.insert(innovation).second) r.fail(p, "duplicate innovation " + std::to_string(innovation));
+    if (!conns
+             .emplace(std::pair{r.integer<std::uint32_t>(cl[i][0], p), r.integer<std::uint32_t>(cl[i][1], p)},
+                      innovation)
+             .second) {
+      r.fail(p, "duplicate link");
+    }
+  }
+  const auto sl = r.list(r.need(inn, "splits", "innovations"), "innovations.splits");
+  for (std::size_t i = 0; i < sl.size(); ++i) {
+    const std::string p = "innovations.splits[" + std::to_string(i) + "]";
+    if (!sl[i].IsSequence() || sl[i].size() != 3) r.fail(p, "expected [source, target, node]");
+    splits[{r.integer<std::uint32_t>(sl[i][0], p), r.integer<std::uint32_t>(sl[i][1], p)}] =
+        r.integer<std::uint32_t>(sl[i][2], p);
+  }
+  st.innovations = InnovationRecord::restore(
+      r.integer<std::uint32_t>(r.need(inn, "next_node", "innovations"), "innovations.next_node"),
+      r.integer<std::uint64_t>(r.need(inn, "next_innovation", "innovations"), "innovations.next_innovation"),
+      std::move(conns), std::move(splits));
+  auto check_against_record = [&](const Genome& g, const std::string& p) {
+    if (g.num_inputs != st.num_inputs || g.num_outputs != st.num_outputs)
+      r.fail(p, "input/output counts differ from the run's");
+    if (g.id >= st.next_genome_id) r.fail(p, "genome id " + std::to_string(g.id) + " is not below next_genome_id");
+    for (const auto& c : g.connections) {
+      const auto* known = st.innovations.find_connection(c.source, c.target);
+      if (!known || *known != c.innovation) {
+        r.fail(p, "connection " + std::to_string(c.source) + " -> " + std::to_string(c.target) +
+                      " does not match the innovation record");
+      }
+    }
+    for (const auto& n : g.nodes) {
+      if (n.id >= st.innovations.next_node_id())
+        r.fail(p, "node " + std::to_string(n.id) + " is beyond the innovation record");
+    }
+  };
+  const auto gl = r.list(r.need(root, "genomes", ""), "genomes");
+  std::set<std::uint64_t> ids;
+  for (std::size_t i = 0; i < gl.size(); ++i) {
+    const std::string p = "genomes[" + std::to_string(i) + "]";
+    Genome g = r.genome(gl[i], p);
+    check_against_record(g, p);
+    if (!ids.insert(g.id).second) r.fail(p, "duplicate genome id " + std::to_string(g.id));
+    st.genomes.push_back(std::move(g));
+  }
+  if (st.genomes.empty()) r.fail("genomes", "the population is empty");
+  std::set<std::uint64_t> assigned;
+  const auto spl = r.list(r.need(root, "species", ""), "species");
+  for (std::size_t i = 0; i < spl.size(); ++i) {
+    const std::string p = "species[" + std::to_string(i) + "]";
+    Species s;
+    s.id = r.integer<std::uint32_t>(r.need(spl[i], "id", p), p + ".id");
+    s.best_fitness = r.real(r.need(spl[i], "best_fitness", p), p + ".best_fitness");
+    s.last_improved = r.integer<std::uint32_t>(r.need(spl[i], "last_improved", p), p + ".last_improved");
+    s.created = r.integer<std::uint32_t>(r.need(spl[i], "created", p), p + ".created");
+    const auto members = r.list(r.need(spl[i], "members", p), p + ".members");
+    for (std::size_t m = 0; m < members.size(); ++m) {
+      const auto id = r.integer<std::uint64_t>(members[m], p + ".members");
+      if (!ids.count(id)) r.fail(p + ".members", "genome " + std::to_string(id) + " is not in the population");
+      if (!assigned.insert(id).second) r.fail(p + ".members", "genome " + std::to_string(id) + " is in two species");
+      s.members.push_back(id);
+    }
+    s.representative = r.genome(r.need(spl[i], "representative", p), p + ".representative");
+    st.species.push_back(std::move(s));
+  }
+  if (assigned.size() != ids.size()) r.fail("species", "some genomes belong to no species");
+  if (root["champion"]) {
+    const auto c = root["champion"];
+    ChampionRecord ch;
+    ch.fitness = r.real(r.need(c, "fitness", "champion"), "champion.fitness");
+    ch.generation = r.integer<std::uint32_t>(r.need(c, "generation", "champion"), "champion.generation");
+    ch.genome = r.genome(r.need(c, "genome", "champion"), "champion.genome");
+    st.champion = std::move(ch);
+  }
+  const auto hl = r.list(r.need(root, "history", ""), "history");
+  for (std::size_t i = 0; i < hl.size(); ++i) {
+    const std::string p = "history[" + std::to_string(i) + "]";
+    if (!hl[i].IsSequence() || hl[i].size() != 10) r.fail(p, "expected 10 values");
+    GenerationStats h;
+    h.generation = r.integer<std::uint32_t>(hl[i][0], p);
+    h.best = r.real(hl[i][1], p);
+    h.mean = r.real(hl[i][2], p);
+    h.stddev = r.real(hl[i][3], p);
+    h.worst = r.real(hl[i][4], p);
+    h.best_genome = r.integer<std::uint64_t>(hl[i][5], p);
+    h.species = r.integer<std::uint32_t>(hl[i][6], p);
+    h.threshold = r.real(hl[i][7], p);
+    h.mean_connections = r.real(hl[i][8], p);
+    h.mean_hidden = r.real(hl[i][9], p);
+    st.history.push_back(h);
+  }
+  return cp;
+}
+
+void write_checkpoint(const std::filesystem::path& path, const NeatConfig& config, const PopulationState& state) {
+  write_file_atomically(path, checkpoint_to_yaml(config, state));
+}
+
+Checkpoint read_checkpoint(const std::filesystem::path& path) {
+  return parse_checkpoint(read_text(path, "checkpoint"), path.string());
+}
+
+void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
+  const std::filesystem::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw InvalidInput("cannot write '" + tmp.string() + "'");
+  std::size_t done = 0;
+  while (done < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n <= 0) {
+      ::close(fd);
+      std::filesystem::remove(tmp);
+      throw InvalidInput("cannot write '" + tmp.string() + "' (disk full?)");
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  ::fsync(fd);
+  ::close(fd);
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace taugait::evolution

@@ -1,0 +1,164 @@
+#include <taugait/evolution/substrate.hpp>
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <taugait/evolution/errors.hpp>
+
+namespace taugait::evolution {
+
+std::string method_name(Method m) {
+  return m == Method::hyperneat ? "hyperneat" : "tau-hyperneat";
+}
+
+Method method_from_name(const std::string& name) {
+  if (name == "hyperneat") return Method::hyperneat;
+  if (name == "tau-hyperneat") return Method::tau_hyperneat;
+  throw InvalidInput("unknown method '" + name + "' (hyperneat, tau-hyperneat)");
+}
+
+std::uint32_t cppn_inputs(const SubstrateLayout& layout) {
+  return layout.add_distance_input ? 5 : 4;
+}
+std::uint32_t cppn_outputs(Method m) {
+  return m == Method::hyperneat ? 2 : 4;
+}
+
+namespace {
+
+std::vector<SubstrateCell> parse_layer(const YAML::Node& n, const std::string& origin, const std::string& key) {
+  if (!n || !n.IsSequence() || n.size() == 0)
+    throw InvalidInput(origin + ": key '" + key + "': expected a list of cells");
+  std::vector<SubstrateCell> cells;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const auto& c = n[i];
+    const std::string where = origin + ": " + key + "[" + std::to_string(i) + "]";
+    if (!c.IsMap() || !c["x"] || !c["y"]) throw InvalidInput(where + ": expected {x: .., y: .., role: ..}");
+    for (const auto& kv : c) {
+      const auto k = kv.first.as<std::string>();
+      if (k != "x" && k != "y" && k != "role") throw InvalidInput(where + ": unknown key '" + k + "'");
+    }
+    SubstrateCell cell;
+    try {
+      cell.x = c["x"].as<double>();
+      cell.y = c["y"].as<double>();
+      if (c["role"]) cell.role = c["role"].as<std::string>();
+    } catch (const YAML::Exception&) {
+      throw InvalidInput(where + ": x and y must be numbers");
+    }
+    if (std::fabs(cell.x) > 1 || std::fabs(cell.y) > 1) throw InvalidInput(where + ": coordinates must lie in [-1, 1]");
+    cells.push_back(cell);
+  }
+  return cells;
+}
+
+double scale_weight(double w, double threshold, double max_weight) {
+  // Linear map of (threshold, 1] -> (0, max] and [-1, -threshold) -> [-max, 0).
+  return w > 0 ? max_weight * (w - threshold) / (1 - threshold) : -max_weight * (-w - threshold) / (1 - threshold);
+}
+
+}  // namespace
+
+SubstrateLayout parse_substrate_layout(const std::string& yaml, const std::string& origin) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw InvalidInput(origin + ": not YAML: " + e.what());
+  }
+  if (!root.IsMap()) throw InvalidInput(origin + ": expected a mapping");
+  SubstrateLayout l;
+  for (const auto& kv : root) {
+    const auto k = kv.first.as<std::string>();
+    const auto& v = kv.second;
+    auto num = [&](double lo, double hi) {
+      double x = 0;
+      try {
+        x = v.as<double>();
+      } catch (const YAML::Exception&) {
+        throw InvalidInput(origin + ": key '" + k + "': expected a number");
+      }
+      if (!(x >= lo && x <= hi))
+        throw InvalidInput(origin + ": key '" + k + "': " + std::to_string(x) + " is outside [" + std::to_string(lo) +
+                           ", " + std::to_string(hi) + "]");
+      return x;
+    };
+    if (k == "inputs")
+      l.inputs = parse_layer(v, origin, k);
+    else if (k == "hidden")
+      l.hidden = parse_layer(v, origin, k);
+    else if (k == "outputs")
+      l.outputs = parse_layer(v, origin, k);
+    else if (k == "weight_threshold")
+      l.weight_threshold = num(0, 0.999);
+    else if (k == "max_weight")
+      l.max_weight = num(0, 1e3);
+    else if (k == "max_delay_ticks")
+      l.max_delay_ticks = static_cast<std::uint32_t>(num(0, 1000));
+    else if (k == "tick_rate")
+      l.tick_rate = num(1, 1e5);
+    else if (k == "gait_frequency")
+      l.gait_frequency = num(0, 1e3);
+    else if (k == "add_distance_input")
+      l.add_distance_input = v.as<bool>();
+    else if (k == "squash_inputs")
+      l.squash_inputs = v.as<bool>();
+    else
+      throw InvalidInput(origin + ": unknown key '" + k + "'");
+  }
+  if (l.inputs.empty() || l.hidden.empty() || l.outputs.empty()) {
+    throw InvalidInput(origin + ": needs inputs, hidden and outputs layers");
+  }
+  return l;
+}
+
+SubstrateLayout load_substrate_layout(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InvalidInput("cannot read substrate layout '" + file.string() + "'");
+  std::stringstream s;
+  s << in.rdbuf();
+  return parse_substrate_layout(s.str(), file.string());
+}
+
+SubstrateSpec decode(const Genome& genome, Method method, const SubstrateLayout& layout) {
+  validate(genome, cppn_inputs(layout), cppn_outputs(method));
+  Cppn cppn(genome);
+  SubstrateSpec spec;
+  spec.num_inputs = static_cast<std::uint32_t>(layout.inputs.size());
+  spec.num_hidden = static_cast<std::uint32_t>(layout.hidden.size());
+  spec.num_outputs = static_cast<std::uint32_t>(layout.outputs.size());
+  spec.max_delay = method == Method::tau_hyperneat ? layout.max_delay_ticks : 0;
+  double in[5];
+  double out[4];
+  const std::span<double> outputs(out, cppn_outputs(method));
+  auto query = [&](const std::vector<SubstrateCell>& from, const std::vector<SubstrateCell>& to, int stage,
+                   std::vector<SubstrateLink>& links) {
+    for (std::uint32_t j = 0; j < from.size(); ++j) {
+      for (std::uint32_t k = 0; k < to.size(); ++k) {
+        in[0] = from[j].x;
+        in[1] = from[j].y;
+        in[2] = to[k].x;
+        in[3] = to[k].y;
+        in[4] = std::hypot(to[k].x - from[j].x, to[k].y - from[j].y);
+        cppn.evaluate(std::span<const double>(in, cppn_inputs(layout)), outputs);
+        const double w = method == Method::hyperneat ? out[stage] : out[2 * stage];
+        if (!(std::fabs(w) > layout.weight_threshold)) continue;
+        SubstrateLink link{j, k, scale_weight(w, layout.weight_threshold, layout.max_weight), 0};
+        if (method == Method::tau_hyperneat) {
+          const double tau = std::clamp(out[2 * stage + 1], -1.0, 1.0);
+          link.delay = static_cast<std::uint32_t>(std::lround(layout.max_delay_ticks / 2.0 * (tau + 1.0)));
+        }
+        links.push_back(link);
+      }
+    }
+  };
+  query(layout.inputs, layout.hidden, 0, spec.input_hidden);
+  query(layout.hidden, layout.outputs, 1, spec.hidden_output);
+  return spec;
+}
+
+}  // namespace taugait::evolution

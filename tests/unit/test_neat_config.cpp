@@ -1,0 +1,57 @@
+#include <gtest/gtest.h>
+
+#include <taugait/evolution/errors.hpp>
+#include <taugait/evolution/neat_config.hpp>
+
+using namespace taugait::evolution;
+
+namespace {
+std::string error_of(const std::string& yaml) {
+  try {
+    parse_neat_config(yaml, "test.yaml");
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+const std::string kConfigs = std::string(TAUGAIT_SOURCE_DIR) + "/configs/neat/";
+}  // namespace
+
+TEST(NeatConfig, PaperYamlIsTable1) {
+  const NeatConfig c = load_neat_config(kConfigs + "paper.yaml");
+  EXPECT_EQ(c.population_size, 100u);
+  EXPECT_EQ(c.generations, 100u);
+  EXPECT_DOUBLE_EQ(c.mutation_only_fraction, 0.25);
+  EXPECT_DOUBLE_EQ(c.interspecies_mating, 0.001);
+  EXPECT_DOUBLE_EQ(c.add_node_small, 0.0008);
+  EXPECT_DOUBLE_EQ(c.add_node_large, 0.0006);
+  EXPECT_DOUBLE_EQ(c.add_connection_small, 0.0008);
+  EXPECT_DOUBLE_EQ(c.add_connection_large, 0.0006);
+  EXPECT_EQ(c.large_genome_connections, 10u);
+  EXPECT_DOUBLE_EQ(c.weight_mutation_connection_rate, 0.3);
+  EXPECT_DOUBLE_EQ(c.activation_mutation_rate, 0.1);
+}
+
+TEST(NeatConfig, PaperCodeAndStandardLoad) {
+  const NeatConfig code = load_neat_config(kConfigs + "paper-code.yaml");
+  EXPECT_EQ(code.selection, SelectionScheme::global_roulette);
+  EXPECT_EQ(code.crossover_rule, CrossoverRule::union_);
+  EXPECT_EQ(code.weight_mutation, WeightMutationMode::blend);
+  EXPECT_DOUBLE_EQ(code.add_connection_small, 0.0009);
+  const NeatConfig std_cfg = load_neat_config(kConfigs + "standard.yaml");
+  EXPECT_EQ(std_cfg.population_size, 150u);
+}
+
+TEST(NeatConfig, ErrorsNameTheKey) {
+  EXPECT_NE(error_of("populaton_size: 10").find("key 'populaton_size': unknown NEAT parameter"), std::string::npos);
+  EXPECT_NE(error_of("interspecies_mating: 1.5").find("key 'interspecies_mating': value 1.5 is outside [0, 1]"),
+            std::string::npos);
+  EXPECT_NE(error_of("population_size: 10.5").find("key 'population_size': expected a whole number"),
+            std::string::npos);
+  EXPECT_NE(error_of("selection: tournament").find("key 'selection': 'tournament' is not one of"), std::string::npos);
+  EXPECT_NE(error_of("activations: [sigmoid, relu]").find("'relu' is not an activation function"), std::string::npos);
+  EXPECT_NE(error_of("add_node_small: lots").find("expected a number, got 'lots'"), std::string::npos);
+  EXPECT_NE(error_of("[1, 2]").find("expected a mapping"), std::string::npos);
+  EXPECT_NE(error_of("a: [").find("not YAML"), std::string::npos);
+  EXPECT_THROW(load_neat_config("/nonexistent.yaml"), InvalidInput);
+}

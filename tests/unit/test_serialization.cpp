@@ -1,0 +1,165 @@
+// Genome files and checkpoints: exact round trips, atomic writes, and every malformed case
+// refused with a message that names it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <taugait/evolution/errors.hpp>
+#include <taugait/evolution/reproduction.hpp>
+#include <taugait/evolution/serialization.hpp>
+
+using namespace taugait::evolution;
+
+namespace {
+
+const std::string kConfigs = std::string(TAUGAIT_SOURCE_DIR) + "/configs/neat/";
+
+Genome sample() {
+  NeatConfig c;
+  c.activations = {Activation::sine, Activation::gaussian};
+  InnovationRecord r(9, 0);
+  Rng rng(11);
+  Genome g = initial_genome(5, 4, c, r, rng);
+  mutate_add_node(g, c, r, rng);
+  g.connections[0].weight = 1.0 / 3.0;
+  g.connections[1].weight = -5e-324;  // denormal: must survive
+  g.id = 5;
+  return g;
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_genome(text, "g.yaml");
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+std::string checkpoint_error(const std::string& text) {
+  try {
+    parse_checkpoint(text, "c.yaml");
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+PopulationState small_state(NeatConfig& config) {
+  config = load_neat_config(kConfigs + "paper.yaml");
+  config.population_size = 6;
+  Population p(config, 5, 4, 9);
+  std::vector<double> f(6, 1.0);
+  p.advance(f);
+  return p.state();
+}
+
+}  // namespace
+
+TEST(GenomeFile, RoundTripsExactly) {
+  GenomeFile f{sample(), "tau-hyperneat", {{"fitness", 7.25}, {"generation", 3}}};
+  const auto path = std::filesystem::path(::testing::TempDir()) / "champion.genome.yaml";
+  save_genome(path, f);
+  const GenomeFile back = load_genome(path);
+  EXPECT_EQ(back.genome, f.genome);
+  EXPECT_EQ(back.method, "tau-hyperneat");
+  EXPECT_EQ(back.info, f.info);
+}
+
+TEST(GenomeFile, MalformedFilesAreNamed) {
+  const std::string good = genome_to_yaml({sample(), "hyperneat", {}});
+  EXPECT_EQ(error_of(good), "(no error)");
+  auto replace = [&](const std::string& from, const std::string& to) {
+    std::string s = good;
+    const auto p = s.find(from);
+    EXPECT_NE(p, std::string::npos) << from;
+    return s.replace(p, from.size(), to);
+  };
+  EXPECT_NE(error_of(replace("activation: sine", "activation: relu")).find("unknown activation 'relu'"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace("weight: 0.3333333333333333", "weight: .nan")).find("is not a number"), std::string::npos);
+  EXPECT_NE(error_of(replace("target: 5", "target: 77")).find("dangling target 77"), std::string::npos);
+  EXPECT_NE(error_of(replace("innovation: 1,", "innovation: 0,")).find("duplicate innovation 0"), std::string::npos);
+  EXPECT_NE(error_of(replace("source: 0, target: 5", "source: 5, target: 0")).find("leads into input 0"),
+            std::string::npos);
+  EXPECT_NE(error_of(good.substr(0, good.size() / 2)).find("g.yaml"), std::string::npos);  // truncated
+  EXPECT_NE(error_of("taugait_genome: 9\n").find("version 9 is not supported"), std::string::npos);
+  EXPECT_NE(error_of("hello: 1\n").find("not a taugait genome file"), std::string::npos);
+  EXPECT_THROW(load_genome("/nonexistent.yaml"), InvalidInput);
+}
+
+TEST(GenomeFile, CyclesAreRejected) {
+  Genome g = sample();
+  // Close a loop through the hidden node: output -> hidden.
+  const auto hidden = g.nodes.back().id;
+  g.connections.push_back({999, 5, hidden, 0.5, true});
+  EXPECT_NE(error_of(genome_to_yaml({g, "", {}})).find("has a cycle"), std::string::npos);
+}
+
+TEST(Checkpoint, TruncatedOrCorruptFilesAreRefused) {
+  NeatConfig config;
+  const auto st = small_state(config);
+  const std::string text = checkpoint_to_yaml(config, st);
+  EXPECT_EQ(checkpoint_error(text), "(no error)");
+  EXPECT_NE(checkpoint_error(text.substr(0, text.size() * 2 / 3)).find("truncated"), std::string::npos);
+  EXPECT_NE(checkpoint_error(text.substr(0, text.size() - 5)).find("truncated"), std::string::npos);
+  std::string flipped = text;
+  flipped[flipped.size() / 2] ^= 1;
+  EXPECT_NE(checkpoint_error(flipped).find("checksum does not match"), std::string::npos);
+}
+
+TEST(Checkpoint, SemanticDefectsAreNamedEvenWithAValidChecksum) {
+  NeatConfig config;
+  auto expect = [&](PopulationState st, const std::string& what) {
+    const std::string e = checkpoint_error(checkpoint_to_yaml(config, st));
+    EXPECT_NE(e.find(what), std::string::npos) << e;
+  };
+  auto st = small_state(config);
+  {
+    auto bad = st;
+    bad.genomes[1].connections[0].innovation = 12345;
+    bad.genomes[1].connections[0].source = 1;  // 1 -> 5 already exists with another innovation
+    expect(bad, "genomes[1]");
+  }
+  {
+    auto bad = st;
+    bad.genomes[2].connections[3].target = 99;
+    expect(bad, "dangling target 99");
+  }
+  {
+    auto bad = st;
+    bad.genomes[2].id = bad.genomes[3].id;
+    expect(bad, "duplicate genome id");
+  }
+  {
+    auto bad = st;
+    bad.species[0].members.push_back(424242);
+    expect(bad, "genome 424242 is not in the population");
+  }
+  {
+    auto bad = st;
+    bad.genomes[0].connections[0].weight = INFINITY;
+    expect(bad, "genomes[0].connections[0].weight");
+  }
+  {
+    auto bad = st;
+    bad.genomes[0].num_inputs = 4;
+    expect(bad, "genomes[0]");
+  }
+}
+
+TEST(Checkpoint, WritesAreAtomic) {
+  NeatConfig config;
+  const auto st = small_state(config);
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "atomic";
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "checkpoint.yaml";
+  write_checkpoint(path, config, st);
+  write_checkpoint(path, config, st);  // replaces in one step
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1u);  // no temporary left behind
+  EXPECT_EQ(read_checkpoint(path).state, st);
+}

@@ -1,0 +1,197 @@
+// CPPN evaluation, the HyperNEAT / tau-HyperNEAT decoder and the substrate's delay lines.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include <taugait/evolution/cppn.hpp>
+#include <taugait/evolution/errors.hpp>
+#include <taugait/evolution/gait_controller.hpp>
+#include <taugait/evolution/substrate.hpp>
+#include <taugait/evolution/substrate_network.hpp>
+
+using namespace taugait::evolution;
+
+namespace {
+
+const std::string kLayout = std::string(TAUGAIT_SOURCE_DIR) + "/configs/substrate/quadratot.yaml";
+
+// A CPPN with 5 identity inputs whose output o is identity(input source[o]).
+Genome wiring(std::vector<std::uint32_t> source) {
+  Genome g;
+  g.num_inputs = 5;
+  g.num_outputs = static_cast<std::uint32_t>(source.size());
+  for (std::uint32_t i = 0; i < 5; ++i) g.nodes.push_back({i, NodeKind::input, Activation::identity});
+  for (std::uint32_t o = 0; o < source.size(); ++o) {
+    g.nodes.push_back({5 + o, NodeKind::output, Activation::identity});
+    g.connections.push_back({o, source[o], 5 + o, 1.0, true});
+  }
+  return g;
+}
+
+double scaled(double w) {
+  return w > 0 ? 0.111 * (w - 0.0111) / (1 - 0.0111) : -0.111 * (-w - 0.0111) / (1 - 0.0111);
+}
+
+}  // namespace
+
+TEST(Cppn, EvaluatesInTopologicalOrder) {
+  // out = sigmoid(2 * gaussian(0.5 * x0) - x1); an unconnected hidden node is ignored.
+  Genome g;
+  g.num_inputs = 2;
+  g.num_outputs = 1;
+  g.nodes = {{0, NodeKind::input, Activation::identity},
+             {1, NodeKind::input, Activation::identity},
+             {2, NodeKind::output, Activation::sigmoid},
+             {3, NodeKind::hidden, Activation::gaussian},
+             {4, NodeKind::hidden, Activation::sine}};
+  g.connections = {{0, 0, 3, 0.5, true}, {1, 3, 2, 2.0, true}, {2, 1, 2, -1.0, true}, {3, 1, 4, 9.0, true}};
+  Cppn cppn(g);
+  double out[1];
+  const double in[2] = {0.3, 0.2};
+  cppn.evaluate(in, out);
+  const double hidden = 2 * std::exp(-5 * 0.15 * 0.15) - 1;
+  EXPECT_DOUBLE_EQ(out[0], 2 / (1 + std::exp(-4.9 * (2 * hidden - 0.2))) - 1);
+  g.connections[1].enabled = false;  // disabled links carry nothing
+  Cppn cut(g);
+  cut.evaluate(in, out);
+  EXPECT_DOUBLE_EQ(out[0], 2 / (1 + std::exp(-4.9 * -0.2)) - 1);
+}
+
+TEST(Substrate, LayoutIsThePapers) {
+  const auto l = load_substrate_layout(kLayout);
+  EXPECT_EQ(l.inputs.size(), 11u);
+  EXPECT_EQ(l.hidden.size(), 12u);
+  EXPECT_EQ(l.outputs.size(), 9u);
+  EXPECT_DOUBLE_EQ(l.weight_threshold, 0.0111);
+  EXPECT_DOUBLE_EQ(l.max_weight, 0.111);
+  EXPECT_EQ(l.max_delay_ticks, 10u);
+  for (const auto& c : l.hidden) {
+    EXPECT_TRUE(std::fabs(std::fabs(c.x) - 0.3536) < 1e-12 || c.x == 0.0);
+  }
+}
+
+TEST(Substrate, HyperNeatDecodeOfAHandBuiltCppn) {
+  const auto l = load_substrate_layout(kLayout);
+  // w01 = x1 (source x), w12 = y2 (target y)
+  const auto spec = decode(wiring({0, 3}), Method::hyperneat, l);
+  EXPECT_EQ(spec.max_delay, 0u);
+  // Input cells with x = 0 give |w| = 0 < threshold: not expressed. 8 cells x 12 hidden.
+  ASSERT_EQ(spec.input_hidden.size(), 8u * 12u);
+  for (const auto& link : spec.input_hidden) {
+    EXPECT_DOUBLE_EQ(link.weight, scaled(l.inputs[link.source].x));
+    EXPECT_EQ(link.delay, 0u);
+  }
+  ASSERT_EQ(spec.hidden_output.size(), 12u * 9u);  // every output y is non-zero
+  for (const auto& link : spec.hidden_output) EXPECT_DOUBLE_EQ(link.weight, scaled(l.outputs[link.target].y));
+}
+
+TEST(Substrate, TauHyperNeatDecodesDelays) {
+  const auto l = load_substrate_layout(kLayout);
+  // w01 = x1, tau01 = x2 (target x), w12 = y2, tau12 = y1 (source y)
+  const auto spec = decode(wiring({0, 2, 3, 1}), Method::tau_hyperneat, l);
+  EXPECT_EQ(spec.max_delay, 10u);
+  ASSERT_EQ(spec.input_hidden.size(), 96u);
+  for (const auto& link : spec.input_hidden) {
+    EXPECT_EQ(link.delay, static_cast<std::uint32_t>(std::lround(5.0 * (l.hidden[link.target].x + 1.0))));
+  }
+  std::set<std::uint32_t> delays;
+  for (const auto& link : spec.hidden_output) {
+    EXPECT_EQ(link.delay, static_cast<std::uint32_t>(std::lround(5.0 * (l.hidden[link.source].y + 1.0))));
+    delays.insert(link.delay);
+  }
+  EXPECT_EQ(delays, (std::set<std::uint32_t>{3, 4, 6, 7}));
+  // tau = -1 -> 0 ticks, tau = +1 -> 10 ticks.
+  auto extremes = wiring({0, 4, 3, 4});  // tau from the distance input: 0 ... 0.94
+  EXPECT_NO_THROW(decode(extremes, Method::tau_hyperneat, l));
+}
+
+TEST(Substrate, DecodeRejectsAGenomeOfTheWrongShape) {
+  const auto l = load_substrate_layout(kLayout);
+  EXPECT_THROW(decode(wiring({0, 3}), Method::tau_hyperneat, l), InvalidInput);  // 2 outputs, needs 4
+}
+
+TEST(SubstrateNetwork, DelayLinesDelayByExactlyKTicks) {
+  for (std::uint32_t k1 = 0; k1 <= 10; ++k1) {
+    for (std::uint32_t k2 : {0u, 3u, 10u}) {
+      SubstrateSpec spec;
+      spec.num_inputs = spec.num_hidden = spec.num_outputs = 1;
+      spec.max_delay = 10;
+      spec.input_hidden = {{0, 0, 1.0, k1}};
+      spec.hidden_output = {{0, 0, 1.0, k2}};
+      SubstrateNetwork net(spec, /*squash_inputs=*/false);
+      for (std::uint32_t t = 0; t < 25; ++t) {
+        const double in = t == 0 ? 1.0 : 0.0;  // an impulse at tick 0
+        double out = 0;
+        net.step(std::span<const double>(&in, 1), std::span<double>(&out, 1));
+        if (t == k1 + k2) {
+          EXPECT_GT(out, 0.1) << "k1=" << k1 << " k2=" << k2 << " t=" << t;
+        } else {
+          EXPECT_EQ(out, 0.0) << "k1=" << k1 << " k2=" << k2 << " t=" << t;
+        }
+      }
+    }
+  }
+}
+
+TEST(SubstrateNetwork, ResetClearsHistoryAndBadSpecsAreRejected) {
+  SubstrateSpec spec;
+  spec.num_inputs = spec.num_hidden = spec.num_outputs = 1;
+  spec.max_delay = 2;
+  spec.input_hidden = {{0, 0, 1.0, 2}};
+  spec.hidden_output = {{0, 0, 1.0, 0}};
+  SubstrateNetwork net(spec, false);
+  double in = 1, out = 0;
+  net.step(std::span<const double>(&in, 1), std::span<double>(&out, 1));
+  net.reset();
+  in = 0;
+  for (int t = 0; t < 4; ++t) {
+    net.step(std::span<const double>(&in, 1), std::span<double>(&out, 1));
+    EXPECT_EQ(out, 0.0);
+  }
+  spec.input_hidden[0].delay = 3;
+  EXPECT_THROW(SubstrateNetwork bad(spec), InvalidInput);
+}
+
+TEST(GaitController, OutputsMapOntoJointRangesAndFeedBack) {
+  const auto l = load_substrate_layout(kLayout);
+  std::array<JointRange, kJoints> joints;
+  for (auto& j : joints) j = {-1.0471975511965976, 1.0471975511965976};
+  joints[8] = {-0.4014257279586958, 0.4014257279586958};
+  // All weights zero: every output is sigmoid(0) = 0 -> every joint at the middle of its range.
+  SubstrateSpec empty;
+  empty.num_inputs = 11;
+  empty.num_hidden = 12;
+  empty.num_outputs = 9;
+  GaitController still(empty, l, joints);
+  for (int t = 0; t < 5; ++t) {
+    for (double target : still.step()) EXPECT_DOUBLE_EQ(target, 0.0);
+  }
+  // A decoded network moves the joints within their ranges.
+  GaitController moving(decode(wiring({0, 2, 3, 1}), Method::tau_hyperneat, l), l, joints);
+  for (int t = 0; t < 320; ++t) {
+    const auto& targets = moving.step();
+    for (std::size_t j = 0; j < kJoints; ++j) {
+      EXPECT_GE(targets[j], joints[j].lower);
+      EXPECT_LE(targets[j], joints[j].upper);
+    }
+  }
+  EXPECT_EQ(moving.tick(), 320u);
+}
+
+TEST(Substrate, LayoutErrorsNameTheKey) {
+  EXPECT_THROW(parse_substrate_layout("inputs: []\n", "l.yaml"), InvalidInput);
+  try {
+    parse_substrate_layout("weight_threshold: 2\n", "l.yaml");
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'weight_threshold'"), std::string::npos);
+  }
+  try {
+    parse_substrate_layout("inputs: [{x: 0, y: 0, colour: red}]\nhidden: [{x: 0, y: 0}]\noutputs: [{x: 0, y: 0}]\n",
+                           "l.yaml");
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown key 'colour'"), std::string::npos);
+  }
+}
