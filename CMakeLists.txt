@@ -32,6 +32,7 @@ enable_testing()
 add_subdirectory(idl)
 add_subdirectory(evolution)
 add_subdirectory(services)
+add_subdirectory(sim)
 
 if(TAUGAIT_BUILD_BENCH)
   add_subdirectory(bench)

@@ -53,3 +53,5 @@ taugait_test(test_reproduction LABEL unit SOURCES unit/test_reproduction.cpp LIB
 taugait_test(test_substrate LABEL unit SOURCES unit/test_substrate.cpp LIBS taugait_evolution)
 taugait_test(test_population LABEL unit SOURCES unit/test_population.cpp LIBS taugait_evolution TIMEOUT 300)
 taugait_test(test_serialization LABEL unit SOURCES unit/test_serialization.cpp LIBS taugait_evolution)
+
+taugait_test(test_sim LABEL unit SOURCES unit/test_sim.cpp LIBS taugait_sim taugait_config TIMEOUT 300)

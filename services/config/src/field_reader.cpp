@@ -1,0 +1,86 @@
+#include <taugait/config/field_reader.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace taugait::config {
+
+YAML::Node load_text(const std::string& text, const std::string& origin) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(origin + ": not valid YAML (" + e.msg + " at line " + std::to_string(e.mark.line + 1) + ")");
+  }
+}
+
+YAML::Node load_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError("cannot read config file '" + path + "'");
+  std::stringstream s;
+  s << in.rdbuf();
+  return load_text(s.str(), path);
+}
+
+FieldReader::FieldReader(const YAML::Node& map, std::string origin) : map_(map), origin_(std::move(origin)) {
+  if (map_.IsNull() || !map_.IsDefined()) map_ = YAML::Node(YAML::NodeType::Map);
+  if (!map_.IsMap()) throw ConfigError(origin_ + ": expected a mapping of settings");
+}
+
+void FieldReader::fail(const std::string& key, const std::string& what) const {
+  throw ConfigError(origin_ + ": key '" + key + "': " + what);
+}
+
+YAML::Node FieldReader::node(const std::string& key) {
+  used_.insert(key);
+  return map_[key];
+}
+
+double FieldReader::number(const std::string& key, double fallback, double lo, double hi) {
+  const YAML::Node n = node(key);
+  if (!n) return fallback;
+  double v = 0;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    fail(key, "expected a number, got '" + (n.IsScalar() ? n.Scalar() : std::string("a non-scalar")) + "'");
+  }
+  if (!std::isfinite(v) || v < lo || v > hi) {
+    std::ostringstream s;
+    s << "value " << v << " is outside [" << lo << ", " << hi << "]";
+    fail(key, s.str());
+  }
+  return v;
+}
+
+int FieldReader::integer(const std::string& key, int fallback, int lo, int hi) {
+  const double v = number(key, fallback, lo, hi);
+  if (v != std::floor(v)) fail(key, "expected a whole number");
+  return static_cast<int>(v);
+}
+
+bool FieldReader::flag(const std::string& key, bool fallback) {
+  const YAML::Node n = node(key);
+  if (!n) return fallback;
+  try {
+    return n.as<bool>();
+  } catch (const YAML::Exception&) {
+    fail(key, "expected true or false");
+  }
+}
+
+std::string FieldReader::text(const std::string& key, const std::string& fallback) {
+  const YAML::Node n = node(key);
+  if (!n) return fallback;
+  if (!n.IsScalar()) fail(key, "expected text");
+  return n.Scalar();
+}
+
+void FieldReader::finish() const {
+  for (const auto& kv : map_) {
+    const std::string k = kv.first.as<std::string>();
+    if (!used_.count(k)) fail(k, "unknown setting");
+  }
+}
+
+}  // namespace taugait::config

@@ -1,0 +1,59 @@
+// The one seam that makes the simulator and the real robot interchangeable (design.md): a robot
+// is anything that takes joint targets and reports joint state, in the spirit of ros2_control's
+// hardware interface. BulletRobot (sim/), Ax12Robot (hardware/) and DdsRobot (services/) are
+// robots; the substrate controller only ever talks to this interface.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+
+namespace taugait::robot {
+
+inline constexpr std::size_t kJointCount = 9;
+using JointArray = std::array<double, kJointCount>;
+
+// Joint order everywhere = servo IDs: [hip, knee] of legs 0..3, then the midline joint.
+inline constexpr const char* kJointNames[kJointCount] = {"upper_left_hip",  "upper_left_knee",  "lower_left_hip",
+                                                         "lower_left_knee", "lower_right_hip",  "lower_right_knee",
+                                                         "upper_right_hip", "upper_right_knee", "midline"};
+
+// Per-servo error bits of RobotState::error_flags: the Dynamixel Protocol 1.0 status error byte
+// (bits 0..6) plus taugait's own. Equal to the JOINT_ERROR_* / JOINT_FLAG_* constants of
+// idl/joint.idl (checked at compile time where both are visible).
+namespace flags {
+inline constexpr std::uint16_t voltage = 1, angle_limit = 2, overheat = 4, range = 8, checksum = 16, overload = 32,
+                               instruction = 64;
+inline constexpr std::uint16_t command_clamped = 256, no_response = 512, torque_off = 1024;
+}  // namespace flags
+
+struct JointTargets {
+  std::uint64_t seq = 0;
+  JointArray position{};            // rad
+  std::optional<JointArray> speed;  // rad/s moving-speed limits
+};
+
+struct BasePose {
+  std::array<double, 3> position{};               // m, world
+  std::array<double, 4> orientation{0, 0, 0, 1};  // x, y, z, w
+  std::array<double, 3> linear_velocity{};
+  std::array<double, 3> angular_velocity{};
+};
+
+struct RobotState {
+  double time = 0;                // s since the robot (or trial) started
+  std::uint64_t command_seq = 0;  // seq of the last targets applied
+  JointArray position{}, velocity{}, load{}, temperature{};
+  std::array<std::uint16_t, kJointCount> error_flags{};  // robot::flags
+  std::optional<BasePose> base;                          // known in simulation or with a tracker
+};
+
+class Robot {
+ public:
+  virtual ~Robot() = default;
+  // Applies targets. A simulated robot then advances one control period (write -> step -> read).
+  virtual void write(const JointTargets& targets) = 0;
+  virtual RobotState read() = 0;
+};
+
+}  // namespace taugait::robot

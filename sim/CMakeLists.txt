@@ -1,0 +1,19 @@
+# The simulator: URDF (urdfdom) -> Bullet btMultiBody (double precision), the AX-12A servo model,
+# the gait trial and the paper's fitness. No DDS here; the participant lives in node/.
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET64 REQUIRED IMPORTED_TARGET bullet-float64)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+
+add_library(taugait_sim
+  src/robot_model.cpp
+  src/sim_config.cpp
+  src/servo_model.cpp
+  src/bullet_robot.cpp
+  src/fitness.cpp
+  src/trial.cpp)
+target_include_directories(taugait_sim PUBLIC include)
+target_link_libraries(taugait_sim
+  PUBLIC taugait_robot Eigen3::Eigen PkgConfig::BULLET64
+  PRIVATE taugait_config PkgConfig::URDFDOM taugait_warnings)
+target_compile_definitions(taugait_sim PRIVATE TAUGAIT_DEFAULT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")

@@ -1,0 +1,54 @@
+// The simulated Quadratot: a fresh Bullet world with the robot as one btMultiBody, built from
+// the URDF model by hand (not Bullet's importer): URDF inertias diagonalised into principal
+// frames, damping zeroed, self-collision as configured, friction from config (urdfdom ignores
+// <contact>), spawned just above the ground, double precision. One write() applies the joint
+// targets and advances one control period in `substeps` fixed physics steps (write -> step ->
+// read, as gz_ros2_control orders it), applying each servo's torque before every step.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <taugait/robot/robot.hpp>
+#include <taugait/sim/robot_model.hpp>
+#include <taugait/sim/servo_model.hpp>
+#include <taugait/sim/sim_config.hpp>
+
+namespace taugait::sim {
+
+class BulletRobot : public robot::Robot {
+ public:
+  BulletRobot(const RobotModel& model, const ServoParams& servo, const PhysicsParams& physics, double control_rate);
+  ~BulletRobot() override;
+  BulletRobot(const BulletRobot&) = delete;
+  BulletRobot& operator=(const BulletRobot&) = delete;
+
+  void write(const robot::JointTargets& targets) override;
+  robot::RobotState read() override;
+
+  double time() const { return time_; }
+  double control_period() const { return period_; }
+  // True when either torso half touches the ground now.
+  bool torso_on_ground() const;
+  // Deepest penetration of a foot into the ground seen so far (m, >= 0).
+  double max_foot_penetration() const { return max_penetration_; }
+  // A hash of the full physical state (joint positions and velocities, base pose and twist),
+  // bit-exact: equal hashes mean equal doubles.
+  std::uint64_t state_hash() const;
+  // The servo of joint j (for tests: recover from overload, inspect goals).
+  Ax12Model& servo(std::size_t j) { return servos_[j]; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::vector<Ax12Model> servos_;
+  double period_, dt_;
+  double time_ = 0;
+  std::uint64_t command_seq_ = 0;
+  robot::JointArray applied_torque_{};
+  double max_penetration_ = 0;
+};
+
+}  // namespace taugait::sim

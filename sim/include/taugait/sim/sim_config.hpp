@@ -1,0 +1,59 @@
+// Settings of the simulator: the AX-12A model (configs/robot/ax12a.yaml), Bullet
+// (configs/sim/bullet.yaml) and the trial with its fitness (configs/sim/trial.yaml). Every
+// loader refuses unknown keys and out-of-range values, naming them (config::ConfigError).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace taugait::sim {
+
+struct ServoParams {
+  double stall_torque = 1.5;    // N m
+  double no_load_speed = 6.18;  // rad/s
+  int compliance_margin = 1;    // units
+  int compliance_slope = 32;    // units
+  int punch = 32;               // of 1023
+  int torque_limit = 1023;      // of 1023
+  bool overload_shutdown = false;
+  double overload_torque = 1.2, overload_time = 1.0;
+  double ambient_temperature = 30, heating = 6.0, cooling_time = 60;
+};
+
+struct PhysicsParams {
+  int substeps = 3;
+  int solver_iterations = 10;
+  double erp = 0.2, contact_erp = 0.1, friction_erp = 0.2;
+  double linear_slop = 1e-5, residual_threshold = 1e-7;
+  double gravity = 9.81;
+  double ground_friction = 1.0, foot_friction = 0.7, link_friction = 0.5, restitution = 0;
+  double link_damping = 0;
+  bool self_collision = false;
+  double collision_margin = 0.001;
+  double spawn_clearance = 0.002;
+  double max_joint_velocity = 20;
+};
+
+enum class FallPolicy { fail, stop, ignore };
+enum class FrequencySignal { commanded, measured };
+
+struct TrialParams {
+  double control_rate = 160, duration = 6, settle_time = 0.5;
+  double frequency_window_start = 1.0, frequency_hysteresis = 0.005118;
+  FrequencySignal frequency_signal = FrequencySignal::commanded;
+  std::vector<std::vector<int>> legs{{0, 1}, {2, 3}, {4, 5}, {6, 7}, {8}};
+  double target_distance = 1.0, distance_sigma = 0.4;
+  double target_frequency = 1.32, frequency_sigma = 0.7, frequency_saturation = 6.5;
+  FallPolicy fall_policy = FallPolicy::fail;
+  bool record_signals = false;
+};
+
+ServoParams load_servo_params(const std::string& path);
+PhysicsParams load_physics_params(const std::string& path);
+TrialParams load_trial_params(const std::string& path);
+TrialParams parse_trial_params(const std::string& yaml, const std::string& origin);
+
+// Where the default configs live: $TAUGAIT_CONFIG_DIR, else the source tree's configs/.
+std::string config_dir();
+
+}  // namespace taugait::sim

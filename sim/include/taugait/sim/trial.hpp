@@ -1,0 +1,54 @@
+// One gait trial: the robot at rest on the ground (zero pose held for settle_time), then the
+// controller at the control rate with zero-order hold for `duration` seconds, recording
+// commands, joint positions and body pose; scored with the paper's fitness.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <taugait/robot/robot.hpp>
+#include <taugait/sim/robot_model.hpp>
+#include <taugait/sim/sim_config.hpp>
+
+namespace taugait::sim {
+
+// A controller: the next joint targets from the state after the previous tick.
+using Controller = std::function<robot::JointArray(const robot::RobotState&)>;
+
+struct TrialSignals {
+  std::vector<double> time;
+  std::vector<robot::JointArray> command, position;
+  std::vector<std::array<double, 3>> base_position;
+};
+
+struct TrialResult {
+  double fitness = 0;                 // F = min(F_d, F_m), or 0 after a fall with fall_policy fail
+  double fitness_distance = 0;        // F_d
+  double fitness_frequency = 0;       // F_m
+  double distance = 0;                // m, planar, trial start to end
+  std::vector<double> leg_frequency;  // phi_i, Hz
+  bool fell = false;
+  double fall_time = 0;             // s into the trial, when fell
+  double max_foot_penetration = 0;  // m
+  std::uint64_t state_hash = 0;     // of the final physical state
+  std::optional<TrialSignals> signals;
+};
+
+struct SimSetup {
+  RobotModel model;
+  ServoParams servo;
+  PhysicsParams physics;
+  TrialParams trial;
+};
+
+// Loads configs/robot/quadratot.urdf, configs/robot/ax12a.yaml, configs/sim/bullet.yaml and
+// configs/sim/trial.yaml from `dir` (default: config_dir()).
+SimSetup load_sim_setup(const std::string& dir = "");
+
+// Runs one trial in a fresh world. Deterministic: the same controller and setup give a
+// bit-identical result on the same binary.
+TrialResult run_trial(const SimSetup& setup, const Controller& controller);
+
+}  // namespace taugait::sim

@@ -1,0 +1,301 @@
+#include <taugait/sim/bullet_robot.hpp>
+
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
+#include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace taugait::sim {
+
+namespace {
+
+btVector3 bt(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
+btQuaternion bt(const Eigen::Quaterniond& q) {
+  return {q.x(), q.y(), q.z(), q.w()};
+}
+btTransform bt(const Eigen::Isometry3d& t) {
+  return btTransform(bt(Eigen::Quaterniond(t.linear()).normalized()), bt(Eigen::Vector3d(t.translation())));
+}
+
+// A link's principal COM frame (in the model frame at the zero pose) and principal moments.
+struct Principal {
+  Eigen::Isometry3d frame;
+  Eigen::Vector3d moments;
+};
+
+Principal principal(const LinkSpec& l) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(l.inertia);
+  Eigen::Matrix3d axes = eig.eigenvectors();
+  if (axes.determinant() < 0) axes.col(2) = -axes.col(2);  // keep it a rotation
+  Principal p;
+  p.frame = l.zero_pose * l.inertial;
+  p.frame.linear() = p.frame.linear() * axes;
+  p.moments = eig.eigenvalues().cwiseMax(1e-9);
+  return p;
+}
+
+}  // namespace
+
+struct BulletRobot::Impl {
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher{&collision_config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+  btStaticPlaneShape ground_shape{btVector3(0, 0, 1), 0};
+  btCollisionObject ground;
+  btMultiBody* body = nullptr;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
+  std::array<int, robot::kJointCount> link_of_joint{};  // btMultiBody link index of each servo
+  std::vector<const btCollisionObject*> torso;          // the two halves' colliders
+  std::vector<const btCollisionObject*> feet;           // colliders of links without children
+
+  ~Impl() {
+    for (auto& c : limits) world.removeMultiBodyConstraint(c.get());
+    for (auto& c : colliders) world.removeCollisionObject(c.get());
+    world.removeCollisionObject(&ground);
+    if (body) {
+      world.removeMultiBody(body);
+      delete body;
+    }
+  }
+};
+
+BulletRobot::BulletRobot(const RobotModel& model, const ServoParams& servo, const PhysicsParams& physics,
+                         double control_rate)
+    : impl_(std::make_unique<Impl>()), period_(1.0 / control_rate), dt_(period_ / physics.substeps) {
+  auto& w = impl_->world;
+  w.setGravity(btVector3(0, 0, -physics.gravity));
+  auto& si = w.getSolverInfo();
+  si.m_numIterations = physics.solver_iterations;
+  si.m_erp = physics.erp;
+  si.m_erp2 = physics.contact_erp;
+  si.m_frictionERP = physics.friction_erp;
+  si.m_linearSlop = physics.linear_slop;
+  si.m_leastSquaresResidualThreshold = physics.residual_threshold;
+  si.m_minimumSolverBatchSize = 0;
+  // Split impulse is on by default, but multibody constraints ignore its penetration part: joint
+  // limits violated by less than 0.04 rad would get no position correction at all (and m_erp2
+  // instead of m_erp). Off, limits and contacts use Baumgarte correction with their own ERP.
+  si.m_splitImpulse = false;
+  w.getDispatchInfo().m_deterministicOverlappingPairs = true;
+
+  impl_->ground.setCollisionShape(&impl_->ground_shape);
+  impl_->ground.setFriction(physics.ground_friction);
+  impl_->ground.setRestitution(physics.restitution);
+  w.addCollisionObject(&impl_->ground, btBroadphaseProxy::StaticFilter,
+                       btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+
+  // Spawn so the lowest point is `spawn_clearance` above the ground.
+  Eigen::Isometry3d lift = Eigen::Isometry3d::Identity();
+  lift.translation().z() = physics.spawn_clearance - model.lowest_point();
+
+  const std::size_t n = model.links.size();
+  std::vector<Principal> pr(n);
+  for (std::size_t i = 0; i < n; ++i) pr[i] = principal(model.links[i]);
+  // btMultiBody links are numbered 0..n-2 for URDF links 1..n-1 (the URDF root is the base).
+  auto* mb = new btMultiBody(static_cast<int>(n - 1), model.links[0].mass, bt(pr[0].moments), false, false);
+  impl_->body = mb;
+  for (std::size_t i = 1; i < n; ++i) {
+    const LinkSpec& l = model.links[i];
+    const JointSpec& j = model.joints[l.joint];
+    const Principal& parent = pr[l.parent];
+    const Principal& self = pr[i];
+    const Eigen::Vector3d pivot = l.zero_pose.translation();  // child link frame = joint frame
+    const Eigen::Matrix3d rot_parent_to_this = self.frame.linear().transpose() * parent.frame.linear();
+    const Eigen::Vector3d axis = self.frame.linear().transpose() * (l.zero_pose.linear() * j.axis);
+    const Eigen::Vector3d parent_com_to_pivot =
+        parent.frame.linear().transpose() * (pivot - parent.frame.translation());
+    const Eigen::Vector3d pivot_to_com = self.frame.linear().transpose() * (self.frame.translation() - pivot);
+    mb->setupRevolute(static_cast<int>(i - 1), l.mass, bt(self.moments), l.parent - 1,
+                      bt(Eigen::Quaterniond(rot_parent_to_this).normalized()), bt(axis), bt(parent_com_to_pivot),
+                      bt(pivot_to_com), /*disableParentCollision=*/true);
+    impl_->link_of_joint[l.joint] = static_cast<int>(i - 1);
+  }
+  mb->setLinearDamping(physics.link_damping);
+  mb->setAngularDamping(physics.link_damping);
+  mb->setHasSelfCollision(physics.self_collision);
+  mb->setCanSleep(false);
+  mb->setMaxCoordinateVelocity(physics.max_joint_velocity);
+  mb->finalizeMultiDof();
+  mb->setBaseWorldTransform(bt(lift * pr[0].frame));
+  w.addMultiBody(mb);
+
+  // Colliders: each link's shapes in one compound, placed relative to its principal COM frame.
+  std::vector<bool> has_child(n, false);
+  for (std::size_t i = 1; i < n; ++i) has_child[model.links[i].parent] = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const LinkSpec& l = model.links[i];
+    if (l.shapes.empty()) continue;
+    auto compound = std::make_unique<btCompoundShape>();
+    for (const auto& s : l.shapes) {
+      std::unique_ptr<btCollisionShape> shape;
+      switch (s.kind) {
+        case ShapeSpec::Kind::box: shape = std::make_unique<btBoxShape>(bt(Eigen::Vector3d(s.size / 2))); break;
+        case ShapeSpec::Kind::sphere: shape = std::make_unique<btSphereShape>(s.radius); break;
+        case ShapeSpec::Kind::cylinder:
+          shape = std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, s.length / 2));
+          break;
+      }
+      shape->setMargin(physics.collision_margin);
+      compound->addChildShape(bt(pr[i].frame.inverse() * l.zero_pose * s.origin), shape.get());
+      impl_->shapes.push_back(std::move(shape));
+    }
+    compound->setMargin(physics.collision_margin);
+    auto col = std::make_unique<btMultiBodyLinkCollider>(mb, static_cast<int>(i) - 1);
+    col->setCollisionShape(compound.get());
+    col->setWorldTransform(bt(lift * pr[i].frame));
+    const bool foot = !has_child[i];
+    col->setFriction(foot ? physics.foot_friction : physics.link_friction);
+    col->setRestitution(physics.restitution);
+    w.addCollisionObject(col.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
+    if (i == 0) {
+      mb->setBaseCollider(col.get());
+    } else {
+      mb->getLink(static_cast<int>(i) - 1).m_collider = col.get();
+    }
+    if (l.joint < 0 || l.joint == 8) impl_->torso.push_back(col.get());  // root and midline child
+    if (foot) impl_->feet.push_back(col.get());
+    impl_->shapes.push_back(std::move(compound));
+    impl_->colliders.push_back(std::move(col));
+  }
+  // Joint limits as unilateral constraints (rows only while violated).
+  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+    const JointSpec& js = model.joints[j];
+    auto c = std::make_unique<btMultiBodyJointLimitConstraint>(mb, impl_->link_of_joint[j], js.lower, js.upper);
+    w.addMultiBodyConstraint(c.get());
+    impl_->limits.push_back(std::move(c));
+    servos_.emplace_back(servo, js.lower, js.upper);
+  }
+  btAlignedObjectArray<btQuaternion> q;
+  btAlignedObjectArray<btVector3> m;
+  mb->forwardKinematics(q, m);
+  mb->updateCollisionObjectWorldTransforms(q, m);
+}
+
+BulletRobot::~BulletRobot() = default;
+
+void BulletRobot::write(const robot::JointTargets& targets) {
+  command_seq_ = targets.seq;
+  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+    servos_[j].set_goal(targets.position[j], targets.speed ? std::optional<double>((*targets.speed)[j]) : std::nullopt);
+  }
+  btMultiBody* mb = impl_->body;
+  applied_torque_.fill(0);
+  for (int s = 0; s < static_cast<int>(std::lround(period_ / dt_)); ++s) {
+    for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+      const int link = impl_->link_of_joint[j];
+      const double tau = servos_[j].torque(mb->getJointPos(link), mb->getJointVel(link));
+      mb->addJointTorque(link, tau);
+      servos_[j].update(tau, dt_);
+      applied_torque_[j] += tau;
+    }
+    impl_->world.stepSimulation(dt_, 0, dt_);
+    // Deepest foot contact of this step.
+    auto& d = impl_->dispatcher;
+    for (int i = 0; i < d.getNumManifolds(); ++i) {
+      const btPersistentManifold* man = d.getManifoldByIndexInternal(i);
+      const btCollisionObject* other = man->getBody0() == &impl_->ground   ? man->getBody1()
+                                       : man->getBody1() == &impl_->ground ? man->getBody0()
+                                                                           : nullptr;
+      if (!other || std::find(impl_->feet.begin(), impl_->feet.end(), other) == impl_->feet.end()) continue;
+      for (int c = 0; c < man->getNumContacts(); ++c)
+        max_penetration_ = std::max(max_penetration_, -man->getContactPoint(c).getDistance());
+    }
+  }
+  const double steps = std::lround(period_ / dt_);
+  for (auto& t : applied_torque_) t /= steps;
+  time_ += period_;
+}
+
+robot::RobotState BulletRobot::read() {
+  robot::RobotState s;
+  s.time = time_;
+  s.command_seq = command_seq_;
+  const btMultiBody* mb = impl_->body;
+  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+    const int link = impl_->link_of_joint[j];
+    const ServoReading r = servos_[j].read(mb->getJointPos(link), mb->getJointVel(link), applied_torque_[j]);
+    s.position[j] = r.position;
+    s.velocity[j] = r.velocity;
+    s.load[j] = r.load;
+    s.temperature[j] = r.temperature;
+    s.error_flags[j] = r.error_flags;
+  }
+  robot::BasePose base;
+  const btTransform& t = mb->getBaseWorldTransform();
+  for (int i = 0; i < 3; ++i) {
+    base.position[i] = t.getOrigin()[i];
+    base.linear_velocity[i] = mb->getBaseVel()[i];
+    base.angular_velocity[i] = mb->getBaseOmega()[i];
+  }
+  const btQuaternion q = t.getRotation();
+  base.orientation = {q.x(), q.y(), q.z(), q.w()};
+  s.base = base;
+  return s;
+}
+
+bool BulletRobot::torso_on_ground() const {
+  auto& d = impl_->dispatcher;
+  for (int i = 0; i < d.getNumManifolds(); ++i) {
+    const btPersistentManifold* man = d.getManifoldByIndexInternal(i);
+    const btCollisionObject* other = man->getBody0() == &impl_->ground   ? man->getBody1()
+                                     : man->getBody1() == &impl_->ground ? man->getBody0()
+                                                                         : nullptr;
+    if (!other || std::find(impl_->torso.begin(), impl_->torso.end(), other) == impl_->torso.end()) continue;
+    for (int c = 0; c < man->getNumContacts(); ++c) {
+      if (man->getContactPoint(c).getDistance() < 0) return true;
+    }
+  }
+  return false;
+}
+
+std::uint64_t BulletRobot::state_hash() const {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](double v) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    for (int i = 0; i < 8; ++i) {
+      h ^= (bits >> (8 * i)) & 0xff;
+      h *= 1099511628211ull;
+    }
+  };
+  const btMultiBody* mb = impl_->body;
+  for (int l = 0; l < mb->getNumLinks(); ++l) {
+    mix(mb->getJointPos(l));
+    mix(mb->getJointVel(l));
+  }
+  const btTransform& t = mb->getBaseWorldTransform();
+  for (int i = 0; i < 3; ++i) {
+    mix(t.getOrigin()[i]);
+    mix(mb->getBaseVel()[i]);
+    mix(mb->getBaseOmega()[i]);
+  }
+  const btQuaternion q = t.getRotation();
+  mix(q.x());
+  mix(q.y());
+  mix(q.z());
+  mix(q.w());
+  return h;
+}
+
+}  // namespace taugait::sim

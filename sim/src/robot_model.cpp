@@ -1,0 +1,150 @@
+#include <taugait/sim/robot_model.hpp>
+
+#include <urdf_parser/urdf_parser.h>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace taugait::sim {
+
+namespace {
+
+Eigen::Isometry3d to_eigen(const urdf::Pose& p) {
+  double x, y, z, w;
+  p.rotation.getQuaternion(x, y, z, w);
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
+  t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  return t;
+}
+
+}  // namespace
+
+double RobotModel::total_mass() const {
+  double m = 0;
+  for (const auto& l : links) m += l.mass;
+  return m;
+}
+
+double RobotModel::lowest_point() const {
+  double lowest = 1e9;
+  for (const auto& l : links) {
+    for (const auto& s : l.shapes) {
+      const Eigen::Isometry3d t = l.zero_pose * s.origin;
+      if (s.kind == ShapeSpec::Kind::sphere) {
+        lowest = std::min(lowest, t.translation().z() - s.radius);
+        continue;
+      }
+      const Eigen::Vector3d half = s.kind == ShapeSpec::Kind::box ? Eigen::Vector3d(s.size / 2)
+                                                                  : Eigen::Vector3d(s.radius, s.radius, s.length / 2);
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3d corner((c & 1 ? 1 : -1) * half.x(), (c & 2 ? 1 : -1) * half.y(),
+                                     (c & 4 ? 1 : -1) * half.z());
+        lowest = std::min(lowest, (t * corner).z());
+      }
+    }
+  }
+  return lowest;
+}
+
+RobotModel parse_robot_model(const std::string& xml, const std::string& origin) {
+  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(xml);
+  if (!urdf) throw ModelError(origin + ": not a valid URDF (urdfdom could not parse it)");
+  RobotModel model;
+  model.name = urdf->getName();
+  std::map<std::string, int> joint_slot;
+  for (std::size_t i = 0; i < robot::kJointCount; ++i) joint_slot[robot::kJointNames[i]] = static_cast<int>(i);
+  std::array<bool, robot::kJointCount> seen{};
+
+  // Depth-first from the root: parents get lower indices than their children (btMultiBody needs it).
+  struct Item {
+    urdf::LinkConstSharedPtr link;
+    int parent;
+    urdf::JointConstSharedPtr joint;
+  };
+  std::vector<Item> stack{{urdf->getRoot(), -1, nullptr}};
+  while (!stack.empty()) {
+    Item item = stack.back();
+    stack.pop_back();
+    LinkSpec l;
+    l.name = item.link->name;
+    l.parent = item.parent;
+    if (!item.link->inertial || item.link->inertial->mass <= 0)
+      throw ModelError(origin + ": link '" + l.name + "' has no positive mass");
+    const auto& in = *item.link->inertial;
+    l.mass = in.mass;
+    l.inertial = to_eigen(in.origin);
+    l.inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    for (const auto& c : item.link->collision_array) {
+      if (!c || !c->geometry) continue;
+      ShapeSpec s;
+      s.origin = to_eigen(c->origin);
+      switch (c->geometry->type) {
+        case urdf::Geometry::BOX: {
+          const auto& b = static_cast<const urdf::Box&>(*c->geometry);
+          s.kind = ShapeSpec::Kind::box;
+          s.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
+          break;
+        }
+        case urdf::Geometry::SPHERE:
+          s.kind = ShapeSpec::Kind::sphere;
+          s.radius = static_cast<const urdf::Sphere&>(*c->geometry).radius;
+          break;
+        case urdf::Geometry::CYLINDER: {
+          const auto& cy = static_cast<const urdf::Cylinder&>(*c->geometry);
+          s.kind = ShapeSpec::Kind::cylinder;
+          s.radius = cy.radius;
+          s.length = cy.length;
+          break;
+        }
+        default:
+          throw ModelError(origin + ": link '" + l.name + "': only box, sphere and cylinder collisions are supported");
+      }
+      l.shapes.push_back(s);
+    }
+    const int index = static_cast<int>(model.links.size());
+    if (item.joint) {
+      const auto& j = *item.joint;
+      auto slot = joint_slot.find(j.name);
+      if (slot == joint_slot.end())
+        throw ModelError(origin + ": joint '" + j.name + "' is not one of the nine servo joints");
+      if (j.type != urdf::Joint::REVOLUTE) throw ModelError(origin + ": joint '" + j.name + "' must be revolute");
+      if (!j.limits) throw ModelError(origin + ": joint '" + j.name + "' has no <limit>");
+      JointSpec& js = model.joints[slot->second];
+      seen[slot->second] = true;
+      js.name = j.name;
+      js.parent_link = item.parent;
+      js.child_link = index;
+      js.origin = to_eigen(j.parent_to_joint_origin_transform);
+      js.axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z).normalized();
+      js.lower = j.limits->lower;
+      js.upper = j.limits->upper;
+      js.effort = j.limits->effort;
+      js.velocity = j.limits->velocity;
+      if (!(js.lower < js.upper)) throw ModelError(origin + ": joint '" + j.name + "' has lower >= upper limit");
+      l.joint = slot->second;
+      l.zero_pose = model.links[item.parent].zero_pose * js.origin;
+    }
+    model.links.push_back(l);
+    // Children in reverse so they pop in document order.
+    for (auto it = item.link->child_joints.rbegin(); it != item.link->child_joints.rend(); ++it) {
+      const urdf::LinkConstSharedPtr child = urdf->getLink((*it)->child_link_name);
+      stack.push_back({child, index, *it});
+    }
+  }
+  for (std::size_t i = 0; i < robot::kJointCount; ++i) {
+    if (!seen[i]) throw ModelError(origin + ": servo joint '" + std::string(robot::kJointNames[i]) + "' is missing");
+  }
+  return model;
+}
+
+RobotModel load_robot_model(const std::filesystem::path& urdf) {
+  std::ifstream in(urdf);
+  if (!in) throw ModelError("cannot read URDF '" + urdf.string() + "'");
+  std::stringstream s;
+  s << in.rdbuf();
+  return parse_robot_model(s.str(), urdf.string());
+}
+
+}  // namespace taugait::sim

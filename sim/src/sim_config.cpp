@@ -1,0 +1,103 @@
+#include <taugait/sim/sim_config.hpp>
+
+#include <cstdlib>
+
+#include <taugait/config/field_reader.hpp>
+
+namespace taugait::sim {
+
+using config::FieldReader;
+
+ServoParams load_servo_params(const std::string& path) {
+  FieldReader r(config::load_file(path), path);
+  ServoParams p;
+  p.stall_torque = r.number("stall_torque", p.stall_torque, 0.01, 100);
+  p.no_load_speed = r.number("no_load_speed", p.no_load_speed, 0.01, 100);
+  p.compliance_margin = r.integer("compliance_margin", p.compliance_margin, 0, 255);
+  p.compliance_slope = r.integer("compliance_slope", p.compliance_slope, 1, 254);
+  p.punch = r.integer("punch", p.punch, 0, 1023);
+  p.torque_limit = r.integer("torque_limit", p.torque_limit, 0, 1023);
+  p.overload_shutdown = r.flag("overload_shutdown", p.overload_shutdown);
+  p.overload_torque = r.number("overload_torque", p.overload_torque, 0, 100);
+  p.overload_time = r.number("overload_time", p.overload_time, 0, 1000);
+  p.ambient_temperature = r.number("ambient_temperature", p.ambient_temperature, -40, 100);
+  p.heating = r.number("heating", p.heating, 0, 1000);
+  p.cooling_time = r.number("cooling_time", p.cooling_time, 0.001, 1e6);
+  r.finish();
+  return p;
+}
+
+PhysicsParams load_physics_params(const std::string& path) {
+  FieldReader r(config::load_file(path), path);
+  PhysicsParams p;
+  p.substeps = r.integer("substeps", p.substeps, 1, 100);
+  p.solver_iterations = r.integer("solver_iterations", p.solver_iterations, 1, 1000);
+  p.erp = r.number("erp", p.erp, 0, 1);
+  p.contact_erp = r.number("contact_erp", p.contact_erp, 0, 1);
+  p.friction_erp = r.number("friction_erp", p.friction_erp, 0, 1);
+  p.linear_slop = r.number("linear_slop", p.linear_slop, 0, 0.1);
+  p.residual_threshold = r.number("residual_threshold", p.residual_threshold, 0, 1);
+  p.gravity = r.number("gravity", p.gravity, 0, 100);
+  p.ground_friction = r.number("ground_friction", p.ground_friction, 0, 10);
+  p.foot_friction = r.number("foot_friction", p.foot_friction, 0, 10);
+  p.link_friction = r.number("link_friction", p.link_friction, 0, 10);
+  p.restitution = r.number("restitution", p.restitution, 0, 1);
+  p.link_damping = r.number("link_damping", p.link_damping, 0, 10);
+  p.self_collision = r.flag("self_collision", p.self_collision);
+  p.collision_margin = r.number("collision_margin", p.collision_margin, 0, 0.1);
+  p.spawn_clearance = r.number("spawn_clearance", p.spawn_clearance, 0, 1);
+  p.max_joint_velocity = r.number("max_joint_velocity", p.max_joint_velocity, 0.1, 1000);
+  r.finish();
+  return p;
+}
+
+TrialParams parse_trial_params(const std::string& yaml, const std::string& origin) {
+  FieldReader r(config::load_text(yaml, origin), origin);
+  TrialParams p;
+  p.control_rate = r.number("control_rate", p.control_rate, 1, 10000);
+  p.duration = r.number("duration", p.duration, 0.01, 3600);
+  p.settle_time = r.number("settle_time", p.settle_time, 0, 60);
+  p.frequency_window_start = r.number("frequency_window_start", p.frequency_window_start, 0, 3600);
+  p.frequency_hysteresis = r.number("frequency_hysteresis", p.frequency_hysteresis, 0, 1);
+  p.frequency_signal =
+      r.choice<FrequencySignal>("frequency_signal", p.frequency_signal,
+                                {{"commanded", FrequencySignal::commanded}, {"measured", FrequencySignal::measured}});
+  if (auto legs = r.node("legs")) {
+    if (!legs.IsSequence() || legs.size() == 0) r.fail("legs", "expected a list of joint lists");
+    p.legs.clear();
+    for (const auto& leg : legs) {
+      if (!leg.IsSequence() || leg.size() == 0) r.fail("legs", "each leg is a non-empty list of joint indices");
+      std::vector<int> joints;
+      for (const auto& j : leg) {
+        const int v = j.as<int>();
+        if (v < 0 || v > 8) r.fail("legs", "joint index " + std::to_string(v) + " is outside 0..8");
+        joints.push_back(v);
+      }
+      p.legs.push_back(joints);
+    }
+  }
+  p.target_distance = r.number("target_distance", p.target_distance, 1e-6, 1e6);
+  p.distance_sigma = r.number("distance_sigma", p.distance_sigma, 1e-6, 1e6);
+  p.target_frequency = r.number("target_frequency", p.target_frequency, 0, 1e3);
+  p.frequency_sigma = r.number("frequency_sigma", p.frequency_sigma, 1e-6, 1e3);
+  p.frequency_saturation = r.number("frequency_saturation", p.frequency_saturation, 0, 10);
+  p.fall_policy =
+      r.choice<FallPolicy>("fall_policy", p.fall_policy,
+                           {{"fail", FallPolicy::fail}, {"stop", FallPolicy::stop}, {"ignore", FallPolicy::ignore}});
+  p.record_signals = r.flag("record_signals", p.record_signals);
+  r.finish();
+  if (p.frequency_window_start >= p.duration) r.fail("frequency_window_start", "must be before the end of the trial");
+  return p;
+}
+
+TrialParams load_trial_params(const std::string& path) {
+  const YAML::Node n = config::load_file(path);
+  return parse_trial_params(YAML::Dump(n), path);
+}
+
+std::string config_dir() {
+  if (const char* d = std::getenv("TAUGAIT_CONFIG_DIR"); d && *d) return d;
+  return TAUGAIT_DEFAULT_CONFIG_DIR;
+}
+
+}  // namespace taugait::sim

@@ -1,0 +1,296 @@
+// The simulator: the URDF, the servo model, physical sanity, the paper's fitness, determinism.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include <taugait/config/field_reader.hpp>
+#include <taugait/robot/ax12_units.hpp>
+#include <taugait/sim/bullet_robot.hpp>
+#include <taugait/sim/fitness.hpp>
+#include <taugait/sim/trial.hpp>
+
+#include "process.hpp"
+
+using namespace taugait;
+using namespace taugait::sim;
+
+namespace {
+
+const std::string kConfigs = std::string(TAUGAIT_SOURCE_DIR) + "/configs";
+const SimSetup& setup() {
+  static const SimSetup s = load_sim_setup(kConfigs);
+  return s;
+}
+
+double deg(double d) {
+  return d * std::numbers::pi / 180.0;
+}
+
+// A trot-like open-loop gait: diagonal legs in phase, knees a quarter period behind the hips.
+Controller sine_gait(double amplitude, double frequency) {
+  auto tick = std::make_shared<long>(0);
+  return [=](const robot::RobotState&) {
+    robot::JointArray q{};
+    const double t = static_cast<double>((*tick)++) / 160.0, w = 2 * std::numbers::pi * frequency;
+    const double phase[4] = {0, std::numbers::pi, 0, std::numbers::pi};
+    for (int l = 0; l < 4; ++l) {
+      q[2 * l] = amplitude * std::sin(w * t + phase[l]);
+      q[2 * l + 1] = amplitude * std::sin(w * t + phase[l] + std::numbers::pi / 2);
+    }
+    q[8] = 0.2 * std::sin(w * t);
+    return q;
+  };
+}
+
+Controller still() {
+  return [](const robot::RobotState&) { return robot::JointArray{}; };
+}
+
+}  // namespace
+
+TEST(RobotModel, UrdfPassesCheckUrdf) {
+  test::Process check({"/usr/bin/check_urdf", kConfigs + "/robot/quadratot.urdf"});
+  ASSERT_EQ(check.wait(std::chrono::seconds(20)).value_or(-1), 0) << check.err();
+  EXPECT_NE(check.out().find("Successfully Parsed XML"), std::string::npos);
+}
+
+TEST(RobotModel, MassJointsAndLimitsMatchTheRobot) {
+  const RobotModel& m = setup().model;
+  EXPECT_NEAR(m.total_mass(), 1.88, 0.005);
+  EXPECT_EQ(m.links.size(), 10u);  // two torso halves + 4 legs x 2 segments
+  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+    const auto& js = m.joints[j];
+    EXPECT_EQ(js.name, robot::kJointNames[j]);
+    const double limit = j == 8 ? deg(23) : deg(60);
+    EXPECT_NEAR(js.lower, -limit, 1e-6) << js.name;
+    EXPECT_NEAR(js.upper, limit, 1e-6) << js.name;
+    EXPECT_DOUBLE_EQ(js.effort, 1.5);
+    EXPECT_DOUBLE_EQ(js.velocity, 6.18);
+  }
+  // Crouch span: foot tip to opposite foot tip, about 38 cm (robot.md 1.2).
+  EXPECT_NEAR(2 * (std::hypot(0.064, 0.070) + 0.100), 0.39, 0.02);
+}
+
+TEST(RobotModel, BadUrdfIsNamed) {
+  EXPECT_THROW(parse_robot_model("<robot name='x'>", "bad.urdf"), ModelError);
+  try {
+    parse_robot_model(
+        "<robot name='x'><link name='a'><inertial><mass value='1'/><inertia ixx='1' ixy='0' ixz='0' iyy='1' iyz='0' "
+        "izz='1'/></inertial></link></robot>",
+        "one-link.urdf");
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("servo joint 'upper_left_hip' is missing"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Ax12Units, RoundingAtTheLimits) {
+  using namespace robot::ax12;
+  EXPECT_EQ(position_units(0.0), 512);
+  EXPECT_EQ(position_units(kRadPerUnit * 0.49), 512);
+  EXPECT_EQ(position_units(kRadPerUnit * 0.51), 513);
+  EXPECT_EQ(position_units(-10.0), 0);
+  EXPECT_EQ(position_units(10.0), 1023);
+  EXPECT_NEAR(position_rad(1023) - position_rad(0), deg(300), 1e-12);
+  EXPECT_EQ(position_units(deg(60)), 512 + 205);  // 60 / 0.29326 = 204.6 -> 205
+  EXPECT_EQ(speed_units(6.18), 532);              // 59 rpm / 0.111 rpm
+  EXPECT_EQ(speed_units(0.0), 1);
+}
+
+TEST(ServoModel, UnloadedSixtyDegreeMoveTakesTheDatasheetTime) {
+  // In the simulator with gravity off: a knee swings its lower leg (no load but its inertia)
+  // from 0 to 60 degrees. The AX-12A datasheet: 59 rpm at 12 V = 0.169 s per 60 degrees.
+  SimSetup s = setup();
+  s.physics.gravity = 0;
+  BulletRobot robot(s.model, s.servo, s.physics, 1600.0);  // 10x the control rate, for timing resolution
+  robot::JointTargets t;
+  t.position[1] = deg(60);
+  std::vector<double> time{0}, q{0};
+  for (int i = 0; i < 800; ++i) {
+    robot.write(t);
+    const auto st = robot.read();
+    time.push_back(st.time);
+    q.push_back(st.position[1]);
+  }
+  auto crossing = [&](double level) {
+    for (std::size_t i = 1; i < q.size(); ++i) {
+      if (q[i] >= level) return time[i - 1] + (level - q[i - 1]) / (q[i] - q[i - 1]) * (time[i] - time[i - 1]);
+    }
+    return -1.0;
+  };
+  const double t10 = crossing(deg(6)), t90 = crossing(deg(54));
+  ASSERT_GT(t10, 0);
+  ASSERT_GT(t90, t10);
+  const double speed = deg(48) / (t90 - t10);
+  const double sixty_degrees = deg(60) / speed;
+  std::cout << "mid-move speed " << speed << " rad/s; 60 degrees at it: " << sixty_degrees
+            << " s; 10%->90%: " << t90 - t10 << " s; within 1 degree of the goal after " << crossing(deg(59)) << " s\n";
+  EXPECT_NEAR(sixty_degrees, 0.169, 0.01);
+  EXPECT_GT(crossing(deg(59)), 0);
+  EXPECT_LT(crossing(deg(59)), 0.3);  // the compliance slope slows the last 9 degrees
+}
+
+TEST(ServoModel, ComplianceAndQuantisation) {
+  Ax12Model servo(setup().servo, -deg(60), deg(60));
+  EXPECT_FALSE(servo.set_goal(deg(10)));
+  EXPECT_NEAR(servo.goal(), robot::ax12::quantise_position(deg(10)), 1e-12);
+  EXPECT_TRUE(servo.set_goal(deg(90)));  // clamped to the joint limit
+  EXPECT_LE(servo.goal(), deg(60) + 1e-9);
+  servo.set_goal(0);
+  EXPECT_EQ(servo.torque(0, 0), 0.0);                               // on goal: no drive
+  EXPECT_EQ(servo.torque(0.5 * robot::ax12::kRadPerUnit, 0), 0.0);  // inside the 1-unit margin
+  // 17 units off: punch + 16/32 of full drive, at rest
+  const double t = servo.torque(-17 * robot::ax12::kRadPerUnit, 0);
+  EXPECT_NEAR(t, 1.5 * (32.0 / 1023.0 + 16.0 / 32.0), 1e-9);
+  EXPECT_NEAR(servo.torque(-1.0, 0), 1.5, 1e-12);      // saturated at stall torque
+  EXPECT_NEAR(servo.torque(-1.0, 6.18), 0.0, 1e-12);   // no torque left at no-load speed
+  EXPECT_NEAR(servo.torque(-1.0, -6.18), 1.5, 1e-12);  // braking: clamped to stall
+  const auto r = servo.read(0.1234, 1.0, 0.3);
+  EXPECT_DOUBLE_EQ(r.position, robot::ax12::quantise_position(0.1234));
+}
+
+TEST(ServoModel, OverloadShutdownGoesLimpAndRecovers) {
+  ServoParams p = setup().servo;
+  p.overload_shutdown = true;
+  Ax12Model servo(p, -1, 1);
+  for (int i = 0; i < 100; ++i) servo.update(1.4, 0.011);  // 1.1 s above 1.2 N m
+  EXPECT_TRUE(servo.torque_off());
+  EXPECT_EQ(servo.torque(-1.0, 0), 0.0);
+  EXPECT_TRUE(servo.read(0, 0, 0).error_flags & robot::flags::overload);
+  servo.recover();
+  EXPECT_FALSE(servo.torque_off());
+  EXPECT_GT(std::fabs(servo.torque(-1.0, 0)), 1.0);
+}
+
+TEST(Trial, StandingStillStaysUprightAndPut) {
+  SimSetup s = setup();
+  s.trial.record_signals = true;
+  const TrialResult r = run_trial(s, still());
+  EXPECT_FALSE(r.fell);
+  EXPECT_LT(r.distance, 0.01);
+  const auto& last = r.signals->base_position.back();
+  const auto& first = r.signals->base_position.front();
+  EXPECT_LT(std::hypot(last[0] - first[0], last[1] - first[1], last[2] - first[2]), 0.01);
+  EXPECT_LE(r.max_foot_penetration, 0.003);
+  for (double f : r.leg_frequency) EXPECT_EQ(f, 0.0);
+  EXPECT_NEAR(r.fitness, distance_fitness(r.distance, s.trial), 1e-12);
+}
+
+TEST(Trial, JointLimitsHoldUnderSaturatedCommands) {
+  SimSetup s = setup();
+  s.trial.record_signals = true;
+  s.trial.fall_policy = FallPolicy::ignore;
+  auto tick = std::make_shared<long>(0);
+  const TrialResult r = run_trial(s, [tick](const robot::RobotState&) {
+    robot::JointArray q;
+    q.fill(((*tick)++ / 80) % 2 ? 5.0 : -5.0);  // far beyond every limit, flipping twice a second
+    return q;
+  });
+  // Bullet adds a limit row only once a limit is violated, so an impact can carry a joint one
+  // physics step past it (at most max_joint_velocity * dt = 20 rad/s * 2.1 ms = 2.4 degrees)
+  // before it is pushed back. Held limits: never beyond 3 degrees, corrected within two control
+  // ticks (12.5 ms), beyond 1 degree in at most 2 % of the ticks of this trial of repeated crashes
+  // (measured: 13 of 960, about one tick per impact).
+  double worst = 0;
+  std::size_t worst_joint = 0, beyond = 0, run = 0, longest_run = 0;
+  for (const auto& pos : r.signals->position) {
+    bool any = false;
+    for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+      const double over = std::fabs(pos[j]) - setup().model.joints[j].upper;
+      any = any || over > deg(1.0);
+      if (over > worst) {
+        worst = over;
+        worst_joint = j;
+      }
+    }
+    beyond += any;
+    run = any ? run + 1 : 0;
+    longest_run = std::max(longest_run, run);
+  }
+  std::cout << "worst excursion past a limit: " << worst << " rad (joint " << worst_joint
+            << "), ticks beyond 1 degree: " << beyond << " of " << r.signals->position.size() << ", longest run "
+            << longest_run << "\n";
+  EXPECT_LT(worst, deg(3.0));
+  EXPECT_LE(beyond, r.signals->position.size() / 50);
+  EXPECT_LE(longest_run, 2u);
+}
+
+TEST(Trial, SineGaitWalksFartherThanStanding) {
+  const TrialResult stand = run_trial(setup(), still());
+  const TrialResult walk = run_trial(setup(), sine_gait(0.4, 1.32));
+  std::cout << "standing " << stand.distance << " m, sine gait " << walk.distance << " m, penetration "
+            << walk.max_foot_penetration * 1e3 << " mm\n";
+  EXPECT_FALSE(walk.fell);
+  EXPECT_GT(walk.distance, 0.02);
+  EXPECT_GT(walk.distance, 10 * stand.distance);
+  EXPECT_LE(walk.max_foot_penetration, 0.003);
+  for (double f : walk.leg_frequency) EXPECT_NEAR(f, 1.32, 0.1);  // the commanded 1.32 Hz, measured
+  EXPECT_EQ(walk.fitness_frequency, 10.0);                        // all legs near the target: saturated
+}
+
+TEST(Trial, SameControllerSameTrialBitForBit) {
+  const TrialResult a = run_trial(setup(), sine_gait(0.3, 1.0));
+  const TrialResult b = run_trial(setup(), sine_gait(0.3, 1.0));
+  EXPECT_EQ(a.state_hash, b.state_hash);
+  EXPECT_EQ(a.distance, b.distance);
+  EXPECT_EQ(a.fitness, b.fitness);
+  const TrialResult c = run_trial(setup(), sine_gait(0.3, 1.01));
+  EXPECT_NE(a.state_hash, c.state_hash);
+}
+
+TEST(Trial, ATorsoOnTheGroundIsAFall) {
+  SimSetup s = setup();
+  // Every leg folded up: the body drops onto the ground.
+  const TrialResult r = run_trial(s, [](const robot::RobotState&) {
+    robot::JointArray q;
+    q.fill(deg(60));
+    q[8] = 0;
+    return q;
+  });
+  EXPECT_TRUE(r.fell);
+  EXPECT_GT(r.fall_time, 0.0);
+  EXPECT_EQ(r.fitness, 0.0);  // fall_policy: fail
+}
+
+TEST(Fitness, EquationsOneToThreeByHand) {
+  const TrialParams& p = setup().trial;
+  EXPECT_DOUBLE_EQ(distance_fitness(0.0, p), 10 * std::exp(-1.0 / (2 * 0.16)));
+  EXPECT_DOUBLE_EQ(distance_fitness(0.6, p), 10 * std::exp(-0.5));
+  EXPECT_DOUBLE_EQ(distance_fitness(1.0, p), 10.0);
+  EXPECT_DOUBLE_EQ(distance_fitness(1.7, p), 10.0);  // saturated past the target
+  EXPECT_DOUBLE_EQ(frequency_score(1.32, p), 10.0);
+  EXPECT_DOUBLE_EQ(frequency_score(0.0, p), 10 * std::exp(-1.32 * 1.32 / (2 * 0.49)));
+  const double f2 = 10 * std::exp(-0.68 * 0.68 / (2 * 0.49));  // 6.24 <= 6.5: not saturated
+  EXPECT_DOUBLE_EQ(frequency_score(2.0, p), f2);
+  EXPECT_LT(f2, 6.5);
+  EXPECT_DOUBLE_EQ(frequency_score(1.9, p), 10.0);  // 7.09 > 6.5: saturates to 10
+  EXPECT_DOUBLE_EQ(frequency_fitness({1.32, 1.32, 0.0, 2.0, 1.9}, p),
+                   (10 + 10 + 10 * std::exp(-1.32 * 1.32 / 0.98) + f2 + 10) / 5);
+}
+
+TEST(Fitness, ReversalsAreCountedWithHysteresis) {
+  ReversalCounter c(0.005);
+  for (int i = 0; i < 800; ++i) c.add(0.3 * std::sin(2 * std::numbers::pi * 1.32 * i / 160.0));  // 5 s
+  EXPECT_NEAR(static_cast<double>(c.reversals()) / 2.0 / 5.0, 1.32, 0.11);
+  ReversalCounter noise(0.005);
+  for (int i = 0; i < 800; ++i) noise.add(i % 2 ? 0.004 : 0.0);  // jitter below the hysteresis
+  EXPECT_EQ(noise.reversals(), 0u);
+}
+
+TEST(SimConfig, UnknownKeysAndBadValuesAreNamed) {
+  try {
+    parse_trial_params("duraton: 6\n", "trial.yaml");
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'duraton': unknown setting"), std::string::npos);
+  }
+  try {
+    parse_trial_params("fall_policy: bounce\n", "trial.yaml");
+    FAIL();
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("'bounce' is not one of"), std::string::npos);
+  }
+  EXPECT_THROW(parse_trial_params("legs: [[0, 9]]\n", "trial.yaml"), config::ConfigError);
+  EXPECT_THROW(load_physics_params("/nonexistent.yaml"), config::ConfigError);
+}
