@@ -5,3 +5,7 @@ find_package(benchmark REQUIRED)
 add_executable(bench_evolution bench_evolution.cpp)
 target_link_libraries(bench_evolution PRIVATE taugait_evolution benchmark::benchmark taugait_warnings)
 target_compile_definitions(bench_evolution PRIVATE TAUGAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_sim bench_sim.cpp)
+target_link_libraries(bench_sim PRIVATE taugait_sim benchmark::benchmark taugait_warnings)
+target_compile_definitions(bench_sim PRIVATE TAUGAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

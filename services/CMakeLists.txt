@@ -2,5 +2,6 @@
 add_subdirectory(robot)
 add_subdirectory(config)
 add_subdirectory(dds)
+add_subdirectory(robot_dds)
 add_subdirectory(topic)
 add_subdirectory(cli)

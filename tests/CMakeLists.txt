@@ -55,3 +55,4 @@ taugait_test(test_population LABEL unit SOURCES unit/test_population.cpp LIBS ta
 taugait_test(test_serialization LABEL unit SOURCES unit/test_serialization.cpp LIBS taugait_evolution)
 
 taugait_test(test_sim LABEL unit SOURCES unit/test_sim.cpp LIBS taugait_sim taugait_config TIMEOUT 300)
+taugait_test(test_sim_node LABEL integration DOMAIN 16 SOURCES integration/test_sim_node.cpp LIBS taugait_dds)

@@ -68,6 +68,7 @@ struct BulletRobot::Impl {
   std::array<int, robot::kJointCount> link_of_joint{};  // btMultiBody link index of each servo
   std::vector<const btCollisionObject*> torso;          // the two halves' colliders
   std::vector<const btCollisionObject*> feet;           // colliders of links without children
+  btTransform base_com_to_link;                         // the root link's frame relative to its principal COM frame
 
   ~Impl() {
     for (auto& c : limits) world.removeMultiBodyConstraint(c.get());
@@ -138,6 +139,7 @@ BulletRobot::BulletRobot(const RobotModel& model, const ServoParams& servo, cons
   mb->setMaxCoordinateVelocity(physics.max_joint_velocity);
   mb->finalizeMultiDof();
   mb->setBaseWorldTransform(bt(lift * pr[0].frame));
+  impl_->base_com_to_link = bt(Eigen::Isometry3d(pr[0].frame.inverse() * model.links[0].zero_pose));
   w.addMultiBody(mb);
 
   // Colliders: each link's shapes in one compound, placed relative to its principal COM frame.
@@ -241,11 +243,14 @@ robot::RobotState BulletRobot::read() {
     s.temperature[j] = r.temperature;
     s.error_flags[j] = r.error_flags;
   }
+  // Pose and twist of the root link's frame (not of its principal inertia frame).
   robot::BasePose base;
-  const btTransform& t = mb->getBaseWorldTransform();
+  const btTransform& com = mb->getBaseWorldTransform();
+  const btTransform t = com * impl_->base_com_to_link;
+  const btVector3 v = mb->getBaseVel() + mb->getBaseOmega().cross(t.getOrigin() - com.getOrigin());
   for (int i = 0; i < 3; ++i) {
     base.position[i] = t.getOrigin()[i];
-    base.linear_velocity[i] = mb->getBaseVel()[i];
+    base.linear_velocity[i] = v[i];
     base.angular_velocity[i] = mb->getBaseOmega()[i];
   }
   const btQuaternion q = t.getRotation();

@@ -6,6 +6,7 @@
 
 #include <taugait/cli/common_options.hpp>
 #include <taugait/cli/logging.hpp>
+#include <taugait/cli/sim_cli.hpp>
 #include <taugait/cli/topic_cli.hpp>
 #include <taugait/dds/shutdown.hpp>
 
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
 
   int status = 0;
   taugait::cli::add_topic_command(app, common, status);
+  taugait::cli::add_sim_command(app, common, status);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,65 @@
+// Cost of a 6 s gait trial (plus the 0.5 s settle) on one core, and what the physics settings buy.
+// Target: <= 40 ms per trial with the default settings (>= 150x real time), foot penetration
+// <= 3 mm. Counters: us per physics step, penetration (mm), distance (m, for convergence: a
+// setting whose distance differs from the finer ones changes the physics, not just its cost).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <numbers>
+
+#include <taugait/sim/trial.hpp>
+
+using namespace taugait;
+
+namespace {
+
+const sim::SimSetup& base() {
+  static const sim::SimSetup s = sim::load_sim_setup(std::string(TAUGAIT_SOURCE_DIR) + "/configs");
+  return s;
+}
+
+sim::Controller pace() {
+  auto tick = std::make_shared<long>(0);
+  return [tick](const robot::RobotState&) {
+    robot::JointArray q{};
+    const double t = static_cast<double>((*tick)++) / 160.0, w = 2 * std::numbers::pi * 1.32;
+    const double phase[4] = {0, 0, std::numbers::pi, std::numbers::pi};
+    for (int l = 0; l < 4; ++l) {
+      q[2 * l] = 0.5 * std::sin(w * t + phase[l]);
+      q[2 * l + 1] = 0.5 * std::sin(w * t + phase[l] + std::numbers::pi / 2);
+    }
+    return q;
+  };
+}
+
+sim::Controller standing() {
+  return [](const robot::RobotState&) { return robot::JointArray{}; };
+}
+
+void Trial(benchmark::State& state, bool walking) {
+  sim::SimSetup s = base();
+  s.physics.substeps = static_cast<int>(state.range(0));
+  s.physics.solver_iterations = static_cast<int>(state.range(1));
+  sim::TrialResult r;
+  for (auto _ : state) r = sim::run_trial(s, walking ? pace() : standing());
+  const double steps = (s.trial.duration + s.trial.settle_time) * s.trial.control_rate * s.physics.substeps;
+  state.counters["us_per_step"] =
+      benchmark::Counter(steps, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["penetration_mm"] = r.max_foot_penetration * 1e3;
+  state.counters["distance_m"] = r.distance;
+  state.counters["realtime_x"] = benchmark::Counter(s.trial.duration, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+}  // namespace
+
+// Args: substeps per 160 Hz tick, solver iterations. Default: 3, 10.
+BENCHMARK_CAPTURE(Trial, walking, true)
+    ->Args({3, 10})
+    ->Args({2, 10})
+    ->Args({3, 5})
+    ->Args({4, 10})
+    ->Args({6, 10})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Trial, standing, false)->Args({3, 10})->Args({2, 10})->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();

@@ -1,0 +1,132 @@
+#include <taugait/sim_node/sim_node.hpp>
+
+#include <spdlog/spdlog.h>
+
+#include <ctime>
+
+#include <taugait/dds/endpoint.hpp>
+#include <taugait/dds/participant.hpp>
+#include <taugait/dds/shutdown.hpp>
+#include <taugait/dds/take_loop.hpp>
+#include <taugait/robot_dds/conversions.hpp>
+#include <taugait/sim/bullet_robot.hpp>
+#include <taugait/sim/trial.hpp>
+
+namespace taugait::sim_node {
+
+namespace {
+
+bool shutting_down() {
+  auto* s = dds::Shutdown::instance();
+  return s && s->requested();
+}
+
+struct Node {
+  sim::SimSetup setup;
+  sim::BulletRobot robot;
+  dds::Participant participant;
+  dds::Reader<msg::JointCommand> commands;
+  dds::Writer<msg::JointState> states;
+  dds::Writer<msg::Odometry> odometry;
+  std::string source;
+  robot::JointTargets held;  // the last valid command
+  std::uint32_t rejected = 0;
+  std::uint64_t seq = 0;
+
+  Node(const dds::DdsOptions& dds_options, const SimNodeOptions& o, sim::SimSetup s)
+      : setup(std::move(s)),
+        robot(setup.model, setup.servo, setup.physics, setup.trial.control_rate),
+        participant(named(dds_options, "taugait sim")),
+        commands(participant, msg::kJointCommandTopic),
+        states(participant, msg::kJointStateTopic, strength(o.ownership_strength)),
+        odometry(participant, msg::kOdometryTopic, strength(o.ownership_strength)),
+        source(o.source) {}
+
+  static dds::DdsOptions named(dds::DdsOptions o, const char* name) {
+    o.participant_name = name;
+    return o;
+  }
+  static dds::WriterOptions strength(std::int32_t s) {
+    dds::WriterOptions w;
+    w.ownership_strength = s;
+    return w;
+  }
+
+  // Takes everything waiting; returns how many samples arrived (valid or not).
+  int take_commands() {
+    int n = 0;
+    msg::JointCommand cmd;
+    while (commands.take(cmd)) {
+      ++n;
+      auto checked = robot_dds::check_command(cmd);
+      if (!checked.targets) {
+        if (rejected++ % 100 == 0) {
+          spdlog::warn("rejected joint command {} from '{}': {} ({} rejected so far)", cmd.seq(), cmd.source(),
+                       checked.problem, rejected);
+        }
+        continue;
+      }
+      held = *checked.targets;
+    }
+    return n;
+  }
+
+  void tick() {
+    robot.write(held);
+    const robot::RobotState s = robot.read();
+    ++seq;
+    states.write(robot_dds::to_joint_state(s, seq, rejected, source));
+    odometry.write(robot_dds::to_odometry(s, seq, source));
+  }
+};
+
+}  // namespace
+
+int run_sim_node(const dds::DdsOptions& dds_options, const SimNodeOptions& o) {
+  sim::SimSetup setup = sim::load_sim_setup(o.config_dir);
+  Node node(dds_options, o, std::move(setup));
+  if (o.settle) {
+    const auto ticks = static_cast<long>(node.setup.trial.settle_time * node.setup.trial.control_rate);
+    for (long t = 0; t < ticks; ++t) node.robot.write(node.held);
+  }
+  spdlog::info("taugait sim up: {} clock, ownership strength {}, source '{}'",
+               o.clock == Clock::realtime ? "realtime" : "lockstep", o.ownership_strength, o.source);
+
+  if (o.clock == Clock::lockstep) {
+    dds::TakeLoop loop;
+    loop.add(node.commands, [&] {
+      // One control period per command received (an invalid one advances with the held command,
+      // so the peer is never left waiting).
+      msg::JointCommand cmd;
+      while (node.commands.take(cmd)) {
+        auto checked = robot_dds::check_command(cmd);
+        if (checked.targets) {
+          node.held = *checked.targets;
+        } else if (node.rejected++ % 100 == 0) {
+          spdlog::warn("rejected joint command {}: {}", cmd.seq(), checked.problem);
+        }
+        node.tick();
+        if (o.ticks && node.seq >= o.ticks) loop.stop();
+      }
+    });
+    loop.run();
+  } else {
+    const long period_ns = static_cast<long>(1e9 / node.setup.trial.control_rate);
+    timespec next{};
+    clock_gettime(CLOCK_MONOTONIC, &next);
+    while (!shutting_down() && (o.ticks == 0 || node.seq < o.ticks)) {
+      node.take_commands();
+      node.tick();
+      next.tv_nsec += period_ns;
+      while (next.tv_nsec >= 1000000000L) {
+        next.tv_nsec -= 1000000000L;
+        ++next.tv_sec;
+      }
+      clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+    }
+  }
+  spdlog::info("taugait sim down after {} ticks ({} commands rejected)", node.seq, node.rejected);
+  return 0;
+}
+
+}  // namespace taugait::sim_node
