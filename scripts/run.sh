@@ -1,20 +1,9 @@
 #!/usr/bin/env bash
-# The main job: set up, then run everything on this host inside a private network namespace
-# (loopback profile), so nothing leaves the machine.
-#
-# Until the evolution service exists this runs the most complete thing there is: a joint-command
-# publisher at 160 Hz, watched with `taugait topic list`, `hz` and `echo`.
+# The main job: set up (install what is missing, build), then evolve a Quadratot gait with every
+# participant on this host (the evolution service and one worker process per core, over DDS with
+# the loopback profile), inside a private network namespace so nothing leaves the machine.
+# Extra arguments go to `taugait evolve` (e.g. --method hyperneat, --paper, --seed 7).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
-exec scripts/isolated bash -c '
-  set -e
-  bin=build/bin/taugait
-  $bin topic pub rt/taugait/joint_command "{position: [0.3, -0.3, 0.3, -0.3, 0.3, -0.3, 0.3, -0.3, 0.1], source: demo}" \
-       --rate 160 --count 960 > /dev/null &
-  pub=$!
-  echo "== taugait topic list"; $bin topic list --wait 1
-  echo "== taugait topic hz rt/taugait/joint_command"; $bin topic hz rt/taugait/joint_command --reports 2
-  echo "== taugait topic echo rt/taugait/joint_command -n 1"; $bin topic echo rt/taugait/joint_command -n 1
-  wait $pub
-'
+exec scripts/isolated build/bin/taugait evolve --generations 30 --population 60 "$@"

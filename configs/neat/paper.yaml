@@ -20,12 +20,15 @@ weight_mutation_connection_rate: 0.3 # ... each connection with Table 1's 30 %
 activation_mutation_rate: 0.1        # Table 1: 10 % change of node function, per node
 
 # Not in Table 1. Speciation as in the paper's code (its Quadratot run files): c1, c2, c3 =
-# 1, 1, 0.4 (Stanley's values), threshold 6.
+# 1, 1, 0.4 (Stanley's values), threshold 6, with the code's distance: W = SUM of |dw| over
+# matching genes and N = 1 up to 10 genes. The threshold of 6 only separates species with that
+# sum (two random 20-link CPPNs: delta ~ 0.4 * 13.3 = 5.3); with Stanley's mean |dw| every genome
+# would fall into one species.
 excess_coefficient: 1.0
 disjoint_coefficient: 1.0
 weight_coefficient: 0.4
-distance_weights: mean               # Stanley: mean |dw| of matching genes
-distance_small_genome: 20            # Stanley: N = 1 for genomes under 20 genes
+distance_weights: sum
+distance_small_genome: 11
 compatibility_threshold: 6.0
 target_species: 0                    # fixed threshold
 # Not in Table 1: Stanley's selection.

@@ -256,6 +256,7 @@ robot::RobotState BulletRobot::read() {
   const btQuaternion q = t.getRotation();
   base.orientation = {q.x(), q.y(), q.z(), q.w()};
   s.base = base;
+  s.torso_contact = torso_on_ground();
   return s;
 }
 

@@ -88,6 +88,7 @@ msg::Odometry to_odometry(const robot::RobotState& s, std::uint64_t seq, const s
     o.linear_velocity(s.base->linear_velocity);
     o.angular_velocity(s.base->angular_velocity);
   }
+  o.torso_contact(s.torso_contact);
   o.source(source);
   return o;
 }

@@ -46,6 +46,7 @@ struct RobotState {
   JointArray position{}, velocity{}, load{}, temperature{};
   std::array<std::uint16_t, kJointCount> error_flags{};  // robot::flags
   std::optional<BasePose> base;                          // known in simulation or with a tracker
+  bool torso_contact = false;                            // the body touches the ground (known in simulation)
 };
 
 class Robot {

@@ -1,0 +1,30 @@
+// Child processes of `taugait evolve` / `taugait run`: this same executable with other
+// arguments, in the same network namespace, with the caller's environment.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace taugait::cli {
+
+class Child {
+ public:
+  // Runs /proc/self/exe with `args`; stdout and stderr go to `log` (appended) unless it is empty.
+  Child(const std::vector<std::string>& args, const std::string& log = "");
+  ~Child();  // SIGTERM, then SIGKILL after 5 s, if still running
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+  Child(Child&& other) noexcept : pid_(other.pid_), status_(other.status_) { other.pid_ = -1; }
+
+  int pid() const { return pid_; }
+  bool running();
+  void terminate();  // SIGTERM
+  // Waits for the exit (or 128 + signal); -1 if still running after `timeout_ms`.
+  int wait(int timeout_ms = -1);
+
+ private:
+  int pid_ = -1;
+  int status_ = -1;
+};
+
+}  // namespace taugait::cli

@@ -1,0 +1,173 @@
+#include <taugait/cli/evolution_cli.hpp>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include <taugait/cli/child.hpp>
+#include <taugait/dds/endpoint.hpp>
+#include <taugait/dds/participant.hpp>
+#include <taugait/dds/shutdown.hpp>
+#include <taugait/dds/take_loop.hpp>
+#include <taugait/evolution/serialization.hpp>
+#include <taugait/evolution_service/evolution_service.hpp>
+#include <taugait/evolution_service/worker.hpp>
+
+namespace taugait::cli {
+
+namespace es = evolution_service;
+
+namespace {
+
+void add_run_options(CLI::App* c, es::EvolutionOptions& o) {
+  c->add_option("--method", o.method, "hyperneat or tau-hyperneat")
+      ->check(CLI::IsMember({"hyperneat", "tau-hyperneat"}))
+      ->capture_default_str();
+  c->add_option("--seed", o.seed, "Seed of the run's random engine")->capture_default_str();
+  c->add_option("--generations", o.generations, "Generations (overrides the NEAT config)");
+  c->add_option("--population", o.population, "Genomes per generation (overrides the NEAT config)")
+      ->check(CLI::Range(2, 100000));
+  c->add_option("--neat", o.neat_config, "NEAT parameters (YAML) [default: configs/neat/paper.yaml]")
+      ->check(CLI::ExistingFile);
+  c->add_option("--config-dir", o.config_dir, "Robot, sim and substrate configs [default: the built-in configs/]")
+      ->check(CLI::ExistingDirectory);
+  c->add_option("--out", o.out, "Run directory [default: runs/<time>-<method>-s<seed>]");
+  c->add_option("--resume", o.resume, "Continue the run in this directory")->check(CLI::ExistingDirectory);
+}
+
+std::string bar(double fraction, int width) {
+  const int full = static_cast<int>(fraction * width + 0.5);
+  return std::string(static_cast<std::size_t>(full), '#') + std::string(static_cast<std::size_t>(width - full), '-');
+}
+
+std::string duration(double s) {
+  if (!(s >= 0) || s > 1e7) return "?";
+  const long t = std::lround(s);
+  return t >= 3600 ? fmt::format("{}h{:02}m", t / 3600, t / 60 % 60) : fmt::format("{}m{:02}s", t / 60, t % 60);
+}
+
+int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned workers, bool paper) {
+  if (paper) {
+    o.generations = 100;
+    o.population = 100;
+  }
+  if (o.resume.empty() && o.out.empty()) o.out = es::default_run_directory(o.method, o.seed);
+  const std::string dir = o.resume.empty() ? o.out : o.resume;
+  std::filesystem::create_directories(dir);
+  const std::string log = dir + "/processes.log";
+  // The service and the workers: separate processes, separate participants, this namespace.
+  std::vector<std::string> service{"evolution", "--out", dir, "--method", o.method, "--seed", std::to_string(o.seed)};
+  if (o.generations) service.insert(service.end(), {"--generations", std::to_string(*o.generations)});
+  if (o.population) service.insert(service.end(), {"--population", std::to_string(*o.population)});
+  if (!o.neat_config.empty()) service.insert(service.end(), {"--neat", o.neat_config});
+  if (!o.config_dir.empty()) service.insert(service.end(), {"--config-dir", o.config_dir});
+  if (!o.resume.empty()) {
+    service = {"evolution", "--resume", o.resume};
+    if (o.generations) service.insert(service.end(), {"--generations", std::to_string(*o.generations)});
+  }
+  std::vector<std::string> common{"--dds-profile", dds_options.profile, "--domain", std::to_string(dds_options.domain)};
+  if (dds_options.profiles_file) common.insert(common.end(), {"--dds-profiles", dds_options.profiles_file->string()});
+  auto with_common = [&](std::vector<std::string> args) {
+    args.insert(args.begin(), common.begin(), common.end());
+    return args;
+  };
+  std::vector<Child> children;
+  for (unsigned w = 0; w < workers; ++w) {
+    std::vector<std::string> args{"worker", "--id", fmt::format("worker-{}-{}", getpid(), w)};
+    if (!o.config_dir.empty()) args.insert(args.end(), {"--config-dir", o.config_dir});
+    children.emplace_back(with_common(args), log);
+  }
+  Child evolution(with_common(service), log);
+  std::cerr << fmt::format("taugait evolve: {} with {} worker process(es); run directory {} (logs: {})\n", o.method,
+                           workers, dir, log);
+
+  // Progress from rt/taugait/run_progress, like any other monitor would see it.
+  dds::DdsOptions mine = dds_options;
+  mine.participant_name = "taugait evolve";
+  dds::Participant participant(mine);
+  dds::Reader<msg::RunProgress> progress(participant, msg::kRunProgressTopic);
+  const bool tty = isatty(2);
+  dds::TakeLoop loop;
+  loop.add(progress, [&] {
+    msg::RunProgress p;
+    while (progress.take(p)) {
+      const double frac = p.generations() ? static_cast<double>(p.generation()) / p.generations() : 0;
+      std::cerr << (tty ? "\r" : "")
+                << fmt::format(
+                       "[{}] gen {}/{}  best {:.3f}  mean {:.3f}  ever {:.3f}  {} species  {:.1f} eval/s  ETA {}",
+                       bar(frac, 24), p.generation(), p.generations(), p.best_fitness(), p.mean_fitness(),
+                       p.best_fitness_ever(), p.species(), p.evaluations_per_second(), duration(p.eta()))
+                << (tty ? "" : "\n") << std::flush;
+    }
+  });
+  loop.run(std::chrono::milliseconds(100), [&] {
+    if (!evolution.running()) loop.stop();
+  });
+  if (tty) std::cerr << "\n";
+  auto* shutdown = dds::Shutdown::instance();
+  const bool interrupted = shutdown && shutdown->requested();
+  if (interrupted) evolution.terminate();
+  const int status = evolution.wait(30000);
+  for (auto& c : children) c.terminate();
+  for (auto& c : children) c.wait(10000);
+  if (interrupted) {
+    std::cerr << fmt::format(
+        "interrupted: the last finished generation is kept in {}/checkpoint.yaml; continue with\n"
+        "  taugait evolve --resume {}\n",
+        dir, dir);
+    return 130;
+  }
+  if (status != 0) {
+    std::cerr << fmt::format("the evolution service failed (status {}); see {}\n", status, log);
+    return status < 0 ? 1 : status;
+  }
+  try {
+    const auto champion = evolution::load_genome(dir + "/champion.genome.yaml");
+    auto info = [&](const char* k) { return champion.info.count(k) ? champion.info.at(k) : 0.0; };
+    std::cout << fmt::format(
+        "champion: fitness {:.3f} (F_d {:.3f}, F_m {:.3f}), distance {:.3f} m, generation {:.0f}, leg frequencies "
+        "[{:.2f} {:.2f} {:.2f} {:.2f} {:.2f}] Hz\nrun directory: {}\n",
+        info("fitness"), info("fitness_distance"), info("fitness_frequency"), info("distance"), info("generation"),
+        info("phi_0"), info("phi_1"), info("phi_2"), info("phi_3"), info("phi_4"), dir);
+  } catch (const std::exception& e) {
+    std::cerr << "no champion: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_evolution_commands(CLI::App& app, CommonOptions& common, int& status) {
+  auto wo = std::make_shared<es::WorkerOptions>();
+  auto* w = app.add_subcommand("worker", "Evaluation worker: runs the trials the evolution service sends it");
+  w->add_option("--id", wo->id, "Worker id [default: <host>-<pid>]");
+  w->add_option("--config-dir", wo->config_dir, "Robot, sim and substrate configs")->check(CLI::ExistingDirectory);
+  w->add_option("--max-requests", wo->max_requests, "Exit after this many evaluations (0 = never)");
+  w->callback([&, wo] { status = es::run_worker(common.dds, *wo); });
+
+  auto eo = std::make_shared<es::EvolutionOptions>();
+  auto* e = app.add_subcommand("evolution", "The evolution service: NEAT + (tau-)HyperNEAT, scoring on live workers");
+  add_run_options(e, *eo);
+  e->add_flag("--local", eo->local, "Evaluate in this process (thread pool) instead of on workers");
+  e->add_option("--threads", eo->threads, "Threads for --local (0 = all cores)");
+  e->add_flag("!--no-plot", eo->plot, "Do not draw fitness.png/svg at the end");
+  e->callback([&, eo] { status = es::run_evolution(common.dds, *eo); });
+
+  auto vo = std::make_shared<es::EvolutionOptions>();
+  auto workers = std::make_shared<unsigned>(std::max(1u, std::thread::hardware_concurrency()));
+  auto paper = std::make_shared<bool>(false);
+  auto* v =
+      app.add_subcommand("evolve", "The main job: evolve a gait with the evolution service and one worker per core");
+  add_run_options(v, *vo);
+  v->add_option("--workers", *workers, "Worker processes")->capture_default_str()->check(CLI::Range(1, 256));
+  v->add_flag("--paper", *paper, "The paper's budget: 100 generations x 100 genomes (Table 1)");
+  v->callback([&, vo, workers, paper] { status = evolve(common.dds, *vo, *workers, *paper); });
+}
+
+}  // namespace taugait::cli

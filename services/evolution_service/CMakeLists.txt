@@ -1,0 +1,7 @@
+# The evolution service, its DDS batch evaluator, and the evaluation worker.
+add_library(taugait_evolution_service src/evolution_service.cpp src/dds_evaluator.cpp src/worker.cpp)
+target_include_directories(taugait_evolution_service PUBLIC include)
+target_link_libraries(taugait_evolution_service
+  PUBLIC taugait_dds taugait_evolution
+  PRIVATE taugait_gait taugait_robot_dds taugait_warnings)
+target_compile_definitions(taugait_evolution_service PRIVATE TAUGAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,37 @@
+// `taugait evolution`: runs the evolution core with HyperNEAT or tau-HyperNEAT, scoring every
+// generation on the live workers (or in this process with --local), and keeps a run directory:
+//   run.yaml          what was run (method, seed, budget, configs), for --resume
+//   checkpoint.yaml   the whole population state after each generation (atomic, checksummed)
+//   generations.csv   per generation: best/mean/std of F, F_d and F_m, species, complexity, speed
+//   champion.genome.yaml  the best genome so far, with its fitness parts
+//   fitness.png/.svg  fitness per generation (plotted from the CSV)
+// It publishes rt/taugait/run_progress and rt/taugait/champion after each generation.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include <taugait/dds/options.hpp>
+
+namespace taugait::evolution_service {
+
+struct EvolutionOptions {
+  std::string out;     // the run directory (created); default runs/<time>-<method>-s<seed>
+  std::string resume;  // continue the run in this directory
+  std::string method = "tau-hyperneat";
+  std::string neat_config;  // default configs/neat/paper.yaml
+  std::string config_dir;   // robot, sim and substrate configs
+  std::uint64_t seed = 1;
+  std::optional<std::uint32_t> generations, population;  // override the NEAT config
+  bool local = false;                                    // evaluate in this process (thread pool) instead of on workers
+  unsigned threads = 0;                                  // for --local (0 = all cores)
+  bool plot = true;
+};
+
+int run_evolution(const dds::DdsOptions& dds, const EvolutionOptions& options);
+
+// The default run directory name: runs/<YYYYmmdd-HHMMSS>-<method>-s<seed>.
+std::string default_run_directory(const std::string& method, std::uint64_t seed);
+
+}  // namespace taugait::evolution_service

@@ -1,0 +1,272 @@
+#include <taugait/evolution_service/evolution_service.hpp>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <yaml-cpp/yaml.h>
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+
+#include <taugait/dds/endpoint.hpp>
+#include <taugait/dds/participant.hpp>
+#include <taugait/dds/shutdown.hpp>
+#include <taugait/evolution/errors.hpp>
+#include <taugait/evolution/population.hpp>
+#include <taugait/evolution/serialization.hpp>
+#include <taugait/evolution_service/dds_evaluator.hpp>
+#include <taugait/gait/gait.hpp>
+#include <taugait/gait/genome_msg.hpp>
+#include <taugait/robot_dds/conversions.hpp>
+
+namespace taugait::evolution_service {
+
+namespace fs = std::filesystem;
+namespace ev = evolution;
+
+std::string default_run_directory(const std::string& method, std::uint64_t seed) {
+  const std::time_t now = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
+  return fmt::format("runs/{}-{}-s{}", stamp, method, seed);
+}
+
+namespace {
+
+struct Moments {
+  double best = 0, mean = 0, stddev = 0;
+};
+Moments moments(const std::vector<double>& v) {
+  Moments m;
+  if (v.empty()) return m;
+  m.best = *std::max_element(v.begin(), v.end());
+  for (double x : v) m.mean += x;
+  m.mean /= static_cast<double>(v.size());
+  for (double x : v) m.stddev += (x - m.mean) * (x - m.mean);
+  m.stddev = std::sqrt(m.stddev / static_cast<double>(v.size()));
+  return m;
+}
+
+const char* kCsvHeader =
+    "generation,best_fitness,mean_fitness,std_fitness,best_fd,mean_fd,std_fd,best_fm,mean_fm,std_fm,"
+    "best_distance,mean_distance,falls,errors,species,threshold,mean_connections,mean_hidden,evaluations,"
+    "seconds,evaluations_per_second\n";
+
+struct RunFile {
+  std::string run_id, method, neat_config, config_dir;
+  std::uint64_t seed = 1;
+  std::uint32_t generations = 0, population = 0;
+  bool local = false;
+};
+
+void write_run_file(const fs::path& dir, const RunFile& r) {
+  YAML::Emitter e;
+  e << YAML::BeginMap << YAML::Key << "taugait_run" << YAML::Value << 1 << YAML::Key << "run_id" << YAML::Value
+    << r.run_id << YAML::Key << "method" << YAML::Value << r.method << YAML::Key << "seed" << YAML::Value << r.seed
+    << YAML::Key << "generations" << YAML::Value << r.generations << YAML::Key << "population" << YAML::Value
+    << r.population << YAML::Key << "neat_config" << YAML::Value << r.neat_config << YAML::Key << "config_dir"
+    << YAML::Value << r.config_dir << YAML::Key << "local" << YAML::Value << r.local << YAML::EndMap;
+  ev::write_file_atomically(dir / "run.yaml", std::string(e.c_str()) + "\n");
+}
+
+RunFile read_run_file(const fs::path& dir) {
+  const fs::path p = dir / "run.yaml";
+  YAML::Node n;
+  try {
+    n = YAML::LoadFile(p.string());
+  } catch (const YAML::Exception& e) {
+    throw ev::InvalidInput("cannot read run file '" + p.string() + "': " + e.what());
+  }
+  RunFile r;
+  try {
+    r.run_id = n["run_id"].as<std::string>();
+    r.method = n["method"].as<std::string>();
+    r.seed = n["seed"].as<std::uint64_t>();
+    r.generations = n["generations"].as<std::uint32_t>();
+    r.population = n["population"].as<std::uint32_t>();
+    r.neat_config = n["neat_config"].as<std::string>();
+    r.config_dir = n["config_dir"].as<std::string>();
+    r.local = n["local"].as<bool>();
+  } catch (const YAML::Exception& e) {
+    throw ev::InvalidInput("run file '" + p.string() + "' is incomplete: " + e.what());
+  }
+  return r;
+}
+
+void plot(const fs::path& dir) {
+  const std::string script = std::string(TAUGAIT_SOURCE_DIR) + "/scripts/plot_run.py";
+  if (!fs::exists(script)) return;
+  // Debian's interpreter, which has python3-matplotlib (a python3 earlier on PATH may not).
+  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string cmd =
+      python + " '" + script + "' '" + dir.string() + "' > '" + (dir / "plot.log").string() + "' 2>&1";
+  if (std::system(cmd.c_str()) != 0) spdlog::warn("plotting failed, see {}", (dir / "plot.log").string());
+}
+
+}  // namespace
+
+int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
+  RunFile run;
+  fs::path dir;
+  std::optional<ev::Population> population;
+  if (!o.resume.empty()) {
+    dir = o.resume;
+    run = read_run_file(dir);
+    const ev::Checkpoint cp = ev::read_checkpoint(dir / "checkpoint.yaml");
+    population.emplace(cp.config, cp.state);
+    if (o.generations && *o.generations != run.generations) {  // extend (or shorten) the budget
+      run.generations = *o.generations;
+      write_run_file(dir, run);
+    }
+    spdlog::info("resuming run {} at generation {} of {}", run.run_id, population->generation(), run.generations);
+  } else {
+    run.method = o.method;
+    run.seed = o.seed;
+    run.local = o.local;
+    run.config_dir = o.config_dir.empty() ? sim::config_dir() : o.config_dir;
+    run.neat_config = o.neat_config.empty() ? run.config_dir + "/neat/paper.yaml" : o.neat_config;
+    ev::NeatConfig config = ev::load_neat_config(run.neat_config);
+    if (o.population) config.population_size = *o.population;
+    if (o.generations) config.generations = *o.generations;
+    run.generations = config.generations;
+    run.population = config.population_size;
+    dir = o.out.empty() ? default_run_directory(o.method, o.seed) : o.out;
+    if (fs::exists(dir / "checkpoint.yaml")) {
+      throw ev::InvalidInput("'" + dir.string() +
+                             "' already holds a run; resume it with --resume or choose another --out");
+    }
+    fs::create_directories(dir);
+    run.run_id = fs::path(dir).filename().string();
+    const ev::Method method = ev::method_from_name(run.method);
+    const auto layout = ev::load_substrate_layout(run.config_dir + "/substrate/quadratot.yaml");
+    population.emplace(config, ev::cppn_inputs(layout), ev::cppn_outputs(method), run.seed);
+    write_run_file(dir, run);
+    std::ofstream(dir / "generations.csv") << kCsvHeader;
+  }
+  const ev::Method method = ev::method_from_name(run.method);
+  gait::GaitSetup setup = gait::load_gait_setup(method, run.config_dir);
+
+  dds::DdsOptions dds_options = dds_in;
+  dds_options.participant_name = "taugait evolution";
+  dds::Participant participant(dds_options);
+  dds::Writer<msg::RunProgress> progress(participant, msg::kRunProgressTopic);
+  dds::Writer<msg::Champion> champion_writer(participant, msg::kChampionTopic);
+  std::unique_ptr<ev::BatchEvaluator> evaluator;
+  DdsEvaluator* dds_evaluator = nullptr;
+  if (run.local) {
+    evaluator = std::make_unique<ev::ThreadPoolEvaluator>(gait::gait_evaluator(setup), o.threads);
+  } else {
+    DispatchSettings ds;
+    ds.run_id = run.run_id;
+    ds.method = run.method;
+    ds.trial_duration = setup.sim.trial.duration;
+    ds.control_rate = setup.sim.trial.control_rate;
+    auto d = std::make_unique<DdsEvaluator>(participant, ds);
+    dds_evaluator = d.get();
+    evaluator = std::move(d);
+  }
+  spdlog::info("run {}: {} x {} genomes, {}, seed {}, {} evaluation; writing to {}", run.run_id, run.generations,
+               run.population, run.method, run.seed, run.local ? "local" : "worker", dir.string());
+
+  auto* shutdown = dds::Shutdown::instance();
+  const auto started = std::chrono::steady_clock::now();
+  const std::uint32_t first = population->generation();
+  double best_ever = population->champion() ? population->champion()->fitness : 0;
+  while (population->generation() < run.generations) {
+    if (shutdown && shutdown->requested()) break;
+    const std::uint32_t g = population->generation();
+    if (dds_evaluator) dds_evaluator->set_generation(g);
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<ev::Outcome> outcomes;
+    try {
+      outcomes = evaluator->evaluate(population->genomes());
+    } catch (const ev::InvalidInput& e) {
+      if (shutdown && shutdown->requested()) break;  // interrupted mid-generation: the checkpoint stays
+      throw;
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::vector<double> f, fd, fm, dist;
+    int falls = 0, errors = 0;
+    for (std::size_t i = 0; i < outcomes.size(); ++i) {
+      const auto& out = outcomes[i];
+      if (!out.error.empty()) {
+        ++errors;
+        spdlog::warn("genome {}: {}", population->genomes()[i].id, out.error);
+      }
+      f.push_back(out.fitness);
+      fd.push_back(out.metrics.size() > 0 ? out.metrics[0] : 0);
+      fm.push_back(out.metrics.size() > 1 ? out.metrics[1] : 0);
+      dist.push_back(out.metrics.size() > 2 ? out.metrics[2] : 0);
+      falls += out.metrics.size() > 8 && out.metrics[8] > 0.5;
+    }
+    const std::size_t best = static_cast<std::size_t>(std::max_element(f.begin(), f.end()) - f.begin());
+    const ev::Genome best_genome = population->genomes()[best];
+    const ev::GenerationStats st = population->advance(f);
+    // The champion so far, with its fitness parts.
+    if (f[best] > best_ever || g == 0) {
+      best_ever = std::max(best_ever, f[best]);
+      ev::GenomeFile file{best_genome,
+                          run.method,
+                          {{"fitness", f[best]},
+                           {"fitness_distance", fd[best]},
+                           {"fitness_frequency", fm[best]},
+                           {"distance", dist[best]},
+                           {"generation", g}}};
+      for (std::size_t k = 3; k < 8 && k < outcomes[best].metrics.size(); ++k)
+        file.info["phi_" + std::to_string(k - 3)] = outcomes[best].metrics[k];
+      ev::save_genome(dir / "champion.genome.yaml", file);
+      msg::Champion c;
+      c.run_id(run.run_id);
+      c.generation(g);
+      c.fitness(f[best]);
+      c.fitness_distance(fd[best]);
+      c.fitness_frequency(fm[best]);
+      c.distance(dist[best]);
+      c.genome(gait::to_msg(best_genome, run.method));
+      champion_writer.write(c);
+    }
+    ev::write_checkpoint(dir / "checkpoint.yaml", population->config(), population->state());
+    const Moments mf = moments(f), mfd = moments(fd), mfm = moments(fm), md = moments(dist);
+    std::ofstream(dir / "generations.csv", std::ios::app) << fmt::format(
+        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.3f},{:.2f}\n", g, mf.best, mf.mean, mf.stddev,
+        mfd.best, mfd.mean, mfd.stddev, mfm.best, mfm.mean, mfm.stddev, md.best, md.mean, falls, errors, st.species,
+        st.threshold, st.mean_connections, st.mean_hidden, f.size(), seconds, static_cast<double>(f.size()) / seconds);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const double per_gen = elapsed / static_cast<double>(g + 1 - first);
+    msg::RunProgress p;
+    p.run_id(run.run_id);
+    p.method(run.method);
+    p.generation(g + 1);
+    p.generations(run.generations);
+    p.population(static_cast<std::uint32_t>(f.size()));
+    p.best_fitness(mf.best);
+    p.mean_fitness(mf.mean);
+    p.stddev_fitness(mf.stddev);
+    p.best_fitness_ever(best_ever);
+    p.species(st.species);
+    p.evaluations_per_second(static_cast<double>(f.size()) / seconds);
+    p.elapsed(elapsed);
+    p.eta(per_gen * (run.generations - g - 1));
+    robot_dds::stamp_now(p.stamp_sec(), p.stamp_nanosec());
+    progress.write(p);
+    spdlog::info("generation {}/{}: best {:.3f} mean {:.3f} (F_d {:.3f}, F_m {:.3f}), {} species, {:.1f} evaluations/s",
+                 g + 1, run.generations, mf.best, mf.mean, mfd.best, mfm.best, st.species,
+                 static_cast<double>(f.size()) / seconds);
+  }
+  if (o.plot) plot(dir);
+  const bool complete = population->generation() >= run.generations;
+  if (dds_evaluator) {
+    const auto& c = dds_evaluator->counters();
+    spdlog::info("dispatch: {} requests, {} re-dispatched, {} duplicate and {} stale results ignored, {} workers lost",
+                 c.sent, c.redispatched, c.duplicates, c.stale, c.workers_lost);
+  }
+  spdlog::info("{} run {} at generation {}; best fitness {:.3f}; see {}", complete ? "finished" : "stopped", run.run_id,
+               population->generation(), best_ever, dir.string());
+  // Give the latched samples a moment to reach late readers (e.g. `taugait evolve`).
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  return complete ? 0 : 130;
+}
+
+}  // namespace taugait::evolution_service

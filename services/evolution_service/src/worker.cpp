@@ -1,0 +1,105 @@
+#include <taugait/evolution_service/worker.hpp>
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <chrono>
+
+#include <taugait/dds/endpoint.hpp>
+#include <taugait/dds/participant.hpp>
+#include <taugait/dds/take_loop.hpp>
+#include <taugait/evolution/errors.hpp>
+#include <taugait/gait/gait.hpp>
+#include <taugait/gait/genome_msg.hpp>
+#include <taugait/robot_dds/conversions.hpp>
+
+namespace taugait::evolution_service {
+
+namespace {
+
+std::string default_id() {
+  char host[64] = {};
+  gethostname(host, sizeof host - 1);
+  return std::string(host) + "-" + std::to_string(getpid());
+}
+
+}  // namespace
+
+int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
+  const std::string id = o.id.empty() ? default_id() : o.id;
+  dds::DdsOptions dds_options = dds_in;
+  dds_options.participant_name = "taugait worker " + id;
+  dds::Participant participant(dds_options);
+  dds::Writer<msg::WorkerStatus> status(participant, msg::kWorkerStatusTopic);
+  dds::Reader<msg::EvaluationRequest> requests(participant, msg::kEvaluationRequestTopic);
+  dds::Writer<msg::EvaluationResult> results(participant, msg::kEvaluationResultTopic);
+  // One set-up per method, loaded once.
+  std::map<std::string, gait::GaitSetup> setups;
+  std::uint64_t completed = 0;
+  char host[64] = {};
+  gethostname(host, sizeof host - 1);
+
+  auto announce = [&](std::uint32_t busy) {
+    msg::WorkerStatus s;
+    s.worker_id(id);
+    s.host(host);
+    s.capacity(1);
+    s.busy(busy);
+    s.completed(completed);
+    robot_dds::stamp_now(s.stamp_sec(), s.stamp_nanosec());
+    status.write(s);
+  };
+  announce(0);
+  spdlog::info("worker {} ready", id);
+
+  dds::TakeLoop loop;
+  auto last_announce = std::chrono::steady_clock::now();
+  loop.add(requests, [&] {
+    msg::EvaluationRequest req;
+    while (requests.take(req)) {
+      if (req.worker_id().size() != 0 && req.worker_id().to_string() != id) continue;  // someone else's
+      const auto t0 = std::chrono::steady_clock::now();
+      msg::EvaluationResult r;
+      r.run_id(req.run_id());
+      r.generation(req.generation());
+      r.request_id(req.request_id());
+      r.genome_id(req.genome().id());
+      r.worker_id(id);
+      try {
+        const std::string method = req.genome().method().to_string();
+        auto it = setups.find(method);
+        if (it == setups.end())
+          it = setups.emplace(method, gait::load_gait_setup(evolution::method_from_name(method), o.config_dir)).first;
+        gait::GaitSetup setup = it->second;
+        setup.sim.trial.duration = req.trial_duration();
+        setup.sim.trial.control_rate = req.control_rate();
+        const sim::TrialResult t = gait::run_gait_trial(gait::from_msg(req.genome()), setup);
+        r.fitness(t.fitness);
+        r.fitness_distance(t.fitness_distance);
+        r.fitness_frequency(t.fitness_frequency);
+        r.distance(t.distance);
+        for (std::size_t i = 0; i < 5 && i < t.leg_frequency.size(); ++i) r.leg_frequency()[i] = t.leg_frequency[i];
+        r.fell(t.fell);
+      } catch (const std::exception& e) {
+        r.error(std::string(e.what()).substr(0, 255));
+        spdlog::warn("request {} (genome {}): {}", req.request_id(), req.genome().id(), e.what());
+      }
+      r.wall_time(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      ++completed;
+      results.write(r);
+      if (o.max_requests && completed >= o.max_requests) loop.stop();
+    }
+    announce(0);
+    last_announce = std::chrono::steady_clock::now();
+  });
+  loop.run(std::chrono::milliseconds(100), [&] {
+    if (std::chrono::steady_clock::now() - last_announce > std::chrono::milliseconds(500)) {
+      announce(0);
+      last_announce = std::chrono::steady_clock::now();
+    }
+  });
+  spdlog::info("worker {} down after {} evaluations", id, completed);
+  return 0;
+}
+
+}  // namespace taugait::evolution_service

@@ -1,0 +1,40 @@
+// What it takes to turn a CPPN genome into a walking attempt: the method (HyperNEAT or
+// tau-HyperNEAT), the substrate layout, the simulator set-up and the joint ranges from the URDF.
+// The evaluation is a pure function of (genome, setup): it can run in any process, in any order.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <taugait/evolution/batch_evaluator.hpp>
+#include <taugait/evolution/gait_controller.hpp>
+#include <taugait/evolution/substrate.hpp>
+#include <taugait/sim/trial.hpp>
+
+namespace taugait::gait {
+
+struct GaitSetup {
+  evolution::Method method = evolution::Method::tau_hyperneat;
+  evolution::SubstrateLayout layout;
+  sim::SimSetup sim;
+};
+
+// Loads configs/substrate/quadratot.yaml and the simulator configs from `config_dir`
+// (default: the built-in configs/, or $TAUGAIT_CONFIG_DIR).
+GaitSetup load_gait_setup(evolution::Method method, const std::string& config_dir = "");
+
+std::array<evolution::JointRange, evolution::kJoints> joint_ranges(const sim::RobotModel& model);
+
+// The substrate controller a genome decodes into (InvalidInput for a malformed genome).
+evolution::GaitController make_controller(const evolution::Genome& genome, const GaitSetup& setup);
+
+// One trial of the genome's gait in a fresh simulated world.
+sim::TrialResult run_gait_trial(const evolution::Genome& genome, const GaitSetup& setup, bool record_signals = false);
+
+// The evaluator the evolution core sees. Outcome::metrics, in this order:
+inline const std::vector<std::string> kMetricNames = {
+    "fitness_distance", "fitness_frequency", "distance", "phi_0", "phi_1", "phi_2", "phi_3", "phi_4", "fell"};
+evolution::Outcome to_outcome(const sim::TrialResult& r);
+evolution::GenomeEvaluator gait_evaluator(GaitSetup setup);
+
+}  // namespace taugait::gait

@@ -1,0 +1,56 @@
+#include <taugait/gait/gait.hpp>
+
+#include <taugait/evolution/errors.hpp>
+
+namespace taugait::gait {
+
+namespace ev = evolution;
+
+GaitSetup load_gait_setup(ev::Method method, const std::string& config_dir) {
+  const std::string dir = config_dir.empty() ? sim::config_dir() : config_dir;
+  GaitSetup s;
+  s.method = method;
+  s.layout = ev::load_substrate_layout(dir + "/substrate/quadratot.yaml");
+  s.sim = sim::load_sim_setup(dir);
+  if (s.layout.tick_rate != s.sim.trial.control_rate) {
+    throw ev::InvalidInput("substrate tick_rate " + std::to_string(s.layout.tick_rate) +
+                           " Hz differs from the trial's control_rate " + std::to_string(s.sim.trial.control_rate) +
+                           " Hz");
+  }
+  return s;
+}
+
+std::array<ev::JointRange, ev::kJoints> joint_ranges(const sim::RobotModel& model) {
+  std::array<ev::JointRange, ev::kJoints> r;
+  for (std::size_t j = 0; j < ev::kJoints; ++j) r[j] = {model.joints[j].lower, model.joints[j].upper};
+  return r;
+}
+
+ev::GaitController make_controller(const ev::Genome& genome, const GaitSetup& setup) {
+  return ev::GaitController(ev::decode(genome, setup.method, setup.layout), setup.layout,
+                            joint_ranges(setup.sim.model));
+}
+
+sim::TrialResult run_gait_trial(const ev::Genome& genome, const GaitSetup& setup, bool record_signals) {
+  auto controller = std::make_shared<ev::GaitController>(make_controller(genome, setup));
+  sim::SimSetup s = setup.sim;
+  s.trial.record_signals = s.trial.record_signals || record_signals;
+  return sim::run_trial(s, [controller](const robot::RobotState&) { return controller->step(); });
+}
+
+ev::Outcome to_outcome(const sim::TrialResult& r) {
+  ev::Outcome o;
+  o.fitness = r.fitness;
+  o.metrics = {r.fitness_distance, r.fitness_frequency, r.distance};
+  for (double phi : r.leg_frequency) o.metrics.push_back(phi);
+  while (o.metrics.size() < 8) o.metrics.push_back(0);
+  o.metrics.push_back(r.fell ? 1.0 : 0.0);
+  return o;
+}
+
+ev::GenomeEvaluator gait_evaluator(GaitSetup setup) {
+  auto shared = std::make_shared<const GaitSetup>(std::move(setup));
+  return [shared](const ev::Genome& g) { return to_outcome(run_gait_trial(g, *shared)); };
+}
+
+}  // namespace taugait::gait

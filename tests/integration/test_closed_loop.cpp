@@ -1,0 +1,148 @@
+// The closed loop over DDS: the evolution service with workers in other processes. Fitness is a
+// pure function of genome and settings, so where and in which order genomes are scored must not
+// change the run: the in-process path, one worker and two workers give the same statistics and
+// champion, a worker killed mid-generation loses and double-counts nothing, and a resumed run
+// equals an uninterrupted one.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "process.hpp"
+
+using taugait::test::Process;
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string bin() {
+  return taugait::test::taugait_bin();
+}
+
+fs::path dir_of(const std::string& name) {
+  return fs::path(::testing::TempDir()) / ("closed_loop_" + name);
+}
+fs::path fresh_dir(const std::string& name) {
+  fs::remove_all(dir_of(name));
+  return dir_of(name);
+}
+
+std::vector<std::string> evolution_args(const fs::path& dir, const std::string& generations = "3") {
+  return {bin(),          "evolution", "--out",         dir.string(), "--seed",   "1",
+          "--population", "12",        "--generations", generations,  "--no-plot"};
+}
+
+// generations.csv without the timing columns (seconds, evaluations per second).
+std::vector<std::string> statistics(const fs::path& dir) {
+  std::ifstream in(dir / "generations.csv");
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(in, line);) {
+    for (int k = 0; k < 2; ++k) line = line.substr(0, line.rfind(','));
+    rows.push_back(line);
+  }
+  return rows;
+}
+
+std::string text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int finish(Process& p, std::chrono::seconds timeout = 240s) {
+  const auto st = p.wait(timeout);
+  EXPECT_TRUE(st.has_value()) << p.err();
+  return st.value_or(-1);
+}
+
+const std::vector<std::string>& reference() {
+  static const std::vector<std::string> rows = [] {
+    const fs::path dir = fresh_dir("reference");
+    auto args = evolution_args(dir);
+    args.push_back("--local");
+    Process local(args);
+    EXPECT_EQ(finish(local), 0) << local.err();
+    return statistics(dir);
+  }();
+  return rows;
+}
+
+}  // namespace
+
+TEST(ClosedLoop, OneAndTwoWorkersGiveTheInProcessRun) {
+  ASSERT_EQ(reference().size(), 4u);  // header + 3 generations
+  for (int workers : {1, 2}) {
+    const fs::path dir = fresh_dir("workers" + std::to_string(workers));
+    std::vector<std::unique_ptr<Process>> pool;
+    for (int w = 0; w < workers; ++w) {
+      pool.push_back(
+          std::make_unique<Process>(std::vector<std::string>{bin(), "worker", "--id", "w" + std::to_string(w)}));
+    }
+    Process evolution(evolution_args(dir));
+    ASSERT_EQ(finish(evolution), 0) << evolution.err();
+    EXPECT_EQ(statistics(dir), reference()) << workers << " worker(s)";
+    EXPECT_EQ(text(dir / "champion.genome.yaml"), text(dir_of("reference") / "champion.genome.yaml"));
+    EXPECT_NE(evolution.err().find("0 re-dispatched"), std::string::npos) << evolution.err();
+  }
+}
+
+TEST(ClosedLoop, AWorkerKilledMidGenerationLosesNothing) {
+  const fs::path dir = fresh_dir("killed");
+  Process survivor({bin(), "worker", "--id", "survivor"});
+  Process victim({bin(), "worker", "--id", "victim"});
+  Process evolution(evolution_args(dir));
+  // Let generation 0 get under way, then kill one worker without warning.
+  ASSERT_TRUE(evolution.wait_for_stdout("", 1500ms) || true);
+  for (int i = 0; i < 100 && evolution.err().find("joined") == std::string::npos; ++i)
+    std::this_thread::sleep_for(20ms);
+  std::this_thread::sleep_for(300ms);
+  victim.signal(SIGKILL);
+  ASSERT_EQ(finish(evolution), 0) << evolution.err();
+  EXPECT_EQ(statistics(dir), reference());  // every genome scored once, with the same result
+  EXPECT_NE(evolution.err().find("worker victim silent"), std::string::npos) << evolution.err();
+  // It died holding work: at least one request went to the survivor instead.
+  const auto at = evolution.err().find("re-dispatched");
+  ASSERT_NE(at, std::string::npos);
+  const auto comma = evolution.err().rfind(", ", at);
+  EXPECT_GE(std::stoi(evolution.err().substr(comma + 2, at - comma - 2)), 1) << evolution.err().substr(comma, 60);
+}
+
+TEST(ClosedLoop, ResumedRunEqualsUninterruptedRun) {
+  const fs::path dir = fresh_dir("resumed");
+  auto first = evolution_args(dir, "1");
+  first.push_back("--local");
+  Process part1(first);
+  ASSERT_EQ(finish(part1), 0) << part1.err();
+  Process part2({bin(), "evolution", "--resume", dir.string(), "--generations", "3", "--local", "--no-plot"});
+  ASSERT_EQ(finish(part2), 0) << part2.err();
+  EXPECT_NE(part2.err().find("resuming run"), std::string::npos);
+  EXPECT_EQ(statistics(dir), reference());
+}
+
+TEST(ClosedLoop, EvolveRunsEndToEndAndWritesItsRunDirectory) {
+  const fs::path dir = fresh_dir("evolve");
+  Process evolve({bin(), "evolve", "--generations", "2", "--population", "8", "--workers", "2", "--out", dir.string()});
+  ASSERT_EQ(finish(evolve), 0) << evolve.err();
+  EXPECT_NE(evolve.out().find("champion: fitness"), std::string::npos) << evolve.out();
+  EXPECT_NE(evolve.err().find("gen 2/2"), std::string::npos) << evolve.err();
+  for (const char* f :
+       {"run.yaml", "checkpoint.yaml", "generations.csv", "champion.genome.yaml", "fitness.png", "fitness.svg"}) {
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  }
+  EXPECT_EQ(statistics(dir).size(), 3u);
+}
+
+TEST(ClosedLoop, AnExistingRunIsNotOverwritten) {
+  reference();
+  const fs::path dir = dir_of("reference");
+  auto args = evolution_args(dir);
+  args.push_back("--local");
+  Process again(args);
+  EXPECT_EQ(finish(again), 1);
+  EXPECT_NE(again.err().find("already holds a run; resume it with --resume"), std::string::npos) << again.err();
+}
