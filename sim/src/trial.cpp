@@ -17,6 +17,55 @@ SimSetup load_sim_setup(const std::string& dir_in) {
   return s;
 }
 
+TrialScorer::TrialScorer(const TrialParams& params, const robot::RobotState& start)
+    : p_(params),
+      t0_(start.time),
+      start_(start.base ? start.base->position : std::array<double, 3>{}),
+      end_(start_),
+      now_(start.time),
+      window_start_(std::lround(params.frequency_window_start * params.control_rate)),
+      counters_(robot::kJointCount, ReversalCounter(params.frequency_hysteresis)) {
+  if (p_.record_signals) r_.signals.emplace();
+}
+
+bool TrialScorer::tick(const robot::JointArray& targets, const robot::RobotState& state) {
+  if (ticks_ >= window_start_) {
+    const auto& signal = p_.frequency_signal == FrequencySignal::commanded ? targets : state.position;
+    for (std::size_t j = 0; j < robot::kJointCount; ++j) counters_[j].add(signal[j]);
+  }
+  ++ticks_;
+  now_ = state.time;
+  if (state.base) end_ = state.base->position;
+  if (r_.signals) {
+    r_.signals->time.push_back(state.time - t0_);
+    r_.signals->command.push_back(targets);
+    r_.signals->position.push_back(state.position);
+    r_.signals->base_position.push_back(end_);
+  }
+  if (!r_.fell && state.torso_contact) {
+    r_.fell = true;
+    r_.fall_time = state.time - t0_;
+    if (p_.fall_policy != FallPolicy::ignore) return false;
+  }
+  return true;
+}
+
+TrialResult TrialScorer::finish() const {
+  TrialResult r = r_;
+  const double window = (now_ - t0_) - p_.frequency_window_start;
+  for (const auto& leg : p_.legs) {
+    double sum = 0;
+    for (int j : leg) sum += window > 0 ? static_cast<double>(counters_[j].reversals()) / 2.0 / window : 0.0;
+    r.leg_frequency.push_back(sum / static_cast<double>(leg.size()));
+  }
+  r.distance = std::hypot(end_[0] - start_[0], end_[1] - start_[1]);
+  r.fitness_distance = distance_fitness(r.distance, p_);
+  r.fitness_frequency = frequency_fitness(r.leg_frequency, p_);
+  r.fitness = std::min(r.fitness_distance, r.fitness_frequency);
+  if (r.fell && p_.fall_policy == FallPolicy::fail) r.fitness = 0;
+  return r;
+}
+
 TrialResult run_trial(const SimSetup& setup, const Controller& controller) {
   const TrialParams& p = setup.trial;
   BulletRobot robot(setup.model, setup.servo, setup.physics, p.control_rate);
@@ -25,47 +74,16 @@ TrialResult run_trial(const SimSetup& setup, const Controller& controller) {
   const auto settle_ticks = static_cast<long>(std::lround(p.settle_time * p.control_rate));
   for (long t = 0; t < settle_ticks; ++t) robot.write(targets);
   robot::RobotState state = robot.read();
-  const double t0 = state.time;
-  const auto start = state.base->position;
-
+  TrialScorer scorer(p, state);
   const auto ticks = static_cast<long>(std::lround(p.duration * p.control_rate));
-  const auto window_start = static_cast<long>(std::lround(p.frequency_window_start * p.control_rate));
-  std::vector<ReversalCounter> counters(robot::kJointCount, ReversalCounter(p.frequency_hysteresis));
-  TrialResult r;
-  if (p.record_signals) r.signals.emplace();
   for (long t = 0; t < ticks; ++t) {
     targets.position = controller(state);
     targets.seq = static_cast<std::uint64_t>(t + 1);
     robot.write(targets);
     state = robot.read();
-    if (t >= window_start) {
-      const auto& signal = p.frequency_signal == FrequencySignal::commanded ? targets.position : state.position;
-      for (std::size_t j = 0; j < robot::kJointCount; ++j) counters[j].add(signal[j]);
-    }
-    if (r.signals) {
-      r.signals->time.push_back(state.time - t0);
-      r.signals->command.push_back(targets.position);
-      r.signals->position.push_back(state.position);
-      r.signals->base_position.push_back(state.base->position);
-    }
-    if (!r.fell && robot.torso_on_ground()) {
-      r.fell = true;
-      r.fall_time = state.time - t0;
-      if (p.fall_policy != FallPolicy::ignore) break;
-    }
+    if (!scorer.tick(targets.position, state)) break;
   }
-  const double window = (state.time - t0) - p.frequency_window_start;
-  for (const auto& leg : p.legs) {
-    double sum = 0;
-    for (int j : leg) sum += window > 0 ? static_cast<double>(counters[j].reversals()) / 2.0 / window : 0.0;
-    r.leg_frequency.push_back(sum / static_cast<double>(leg.size()));
-  }
-  const auto end = state.base->position;
-  r.distance = std::hypot(end[0] - start[0], end[1] - start[1]);
-  r.fitness_distance = distance_fitness(r.distance, p);
-  r.fitness_frequency = frequency_fitness(r.leg_frequency, p);
-  r.fitness = std::min(r.fitness_distance, r.fitness_frequency);
-  if (r.fell && p.fall_policy == FallPolicy::fail) r.fitness = 0;
+  TrialResult r = scorer.finish();
   r.max_foot_penetration = robot.max_foot_penetration();
   r.state_hash = robot.state_hash();
   return r;

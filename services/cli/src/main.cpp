@@ -5,6 +5,7 @@
 #include <exception>
 
 #include <taugait/cli/common_options.hpp>
+#include <taugait/cli/controller_cli.hpp>
 #include <taugait/cli/evolution_cli.hpp>
 #include <taugait/cli/logging.hpp>
 #include <taugait/cli/sim_cli.hpp>
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   taugait::cli::add_topic_command(app, common, status);
   taugait::cli::add_sim_command(app, common, status);
   taugait::cli::add_evolution_commands(app, common, status);
+  taugait::cli::add_controller_commands(app, common, status);
 
   try {
     app.parse(argc, argv);

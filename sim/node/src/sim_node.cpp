@@ -2,7 +2,10 @@
 
 #include <spdlog/spdlog.h>
 
+#include <chrono>
+#include <cmath>
 #include <ctime>
+#include <memory>
 
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/participant.hpp>
@@ -23,7 +26,7 @@ bool shutting_down() {
 
 struct Node {
   sim::SimSetup setup;
-  sim::BulletRobot robot;
+  std::unique_ptr<sim::BulletRobot> robot;
   dds::Participant participant;
   dds::Reader<msg::JointCommand> commands;
   dds::Writer<msg::JointState> states;
@@ -35,7 +38,7 @@ struct Node {
 
   Node(const dds::DdsOptions& dds_options, const SimNodeOptions& o, sim::SimSetup s)
       : setup(std::move(s)),
-        robot(setup.model, setup.servo, setup.physics, setup.trial.control_rate),
+        robot(std::make_unique<sim::BulletRobot>(setup.model, setup.servo, setup.physics, setup.trial.control_rate)),
         participant(named(dds_options, "taugait sim")),
         commands(participant, msg::kJointCommandTopic),
         states(participant, msg::kJointStateTopic, strength(o.ownership_strength)),
@@ -71,12 +74,24 @@ struct Node {
     return n;
   }
 
-  void tick() {
-    robot.write(held);
-    const robot::RobotState s = robot.read();
+  // A fresh world, settled at the zero pose for the trial's settle time (as run_trial does).
+  void reset(bool settle) {
+    robot = std::make_unique<sim::BulletRobot>(setup.model, setup.servo, setup.physics, setup.trial.control_rate);
+    held = robot::JointTargets{};
+    if (!settle) return;
+    const auto ticks = static_cast<long>(std::lround(setup.trial.settle_time * setup.trial.control_rate));
+    for (long t = 0; t < ticks; ++t) robot->write(held);
+  }
+
+  void publish(const robot::RobotState& s) {
     ++seq;
     states.write(robot_dds::to_joint_state(s, seq, rejected, source));
     odometry.write(robot_dds::to_odometry(s, seq, source));
+  }
+
+  void tick() {
+    robot->write(held);
+    publish(robot->read());
   }
 };
 
@@ -85,20 +100,20 @@ struct Node {
 int run_sim_node(const dds::DdsOptions& dds_options, const SimNodeOptions& o) {
   sim::SimSetup setup = sim::load_sim_setup(o.config_dir);
   Node node(dds_options, o, std::move(setup));
-  if (o.settle) {
-    const auto ticks = static_cast<long>(node.setup.trial.settle_time * node.setup.trial.control_rate);
-    for (long t = 0; t < ticks; ++t) node.robot.write(node.held);
-  }
+  node.reset(o.settle);
   spdlog::info("taugait sim up: {} clock, ownership strength {}, source '{}'",
                o.clock == Clock::realtime ? "realtime" : "lockstep", o.ownership_strength, o.source);
 
   if (o.clock == Clock::lockstep) {
     dds::TakeLoop loop;
+    bool started = false;
     loop.add(node.commands, [&] {
       // One control period per command received (an invalid one advances with the held command,
-      // so the peer is never left waiting).
+      // so the peer is never left waiting). Seq 1 starts a new trial in a fresh, settled world.
       msg::JointCommand cmd;
       while (node.commands.take(cmd)) {
+        if (cmd.seq() == 1 && started) node.reset(o.settle);
+        started = true;
         auto checked = robot_dds::check_command(cmd);
         if (checked.targets) {
           node.held = *checked.targets;
@@ -109,7 +124,14 @@ int run_sim_node(const dds::DdsOptions& dds_options, const SimNodeOptions& o) {
         if (o.ticks && node.seq >= o.ticks) loop.stop();
       }
     });
-    loop.run();
+    // Until commands come: the settled state, again and again (command_seq 0), so a peer can see
+    // the simulator is ready and where the robot starts (best effort may drop any one of them).
+    auto last = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+    loop.run(std::chrono::milliseconds(20), [&] {
+      if (started || std::chrono::steady_clock::now() - last < std::chrono::milliseconds(100)) return;
+      last = std::chrono::steady_clock::now();
+      node.publish(node.robot->read());
+    });
   } else {
     const long period_ns = static_cast<long>(1e9 / node.setup.trial.control_rate);
     timespec next{};

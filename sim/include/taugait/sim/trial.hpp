@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <taugait/robot/robot.hpp>
+#include <taugait/sim/fitness.hpp>
 #include <taugait/sim/robot_model.hpp>
 #include <taugait/sim/sim_config.hpp>
 
@@ -46,6 +47,29 @@ struct SimSetup {
 // Loads configs/robot/quadratot.urdf, configs/robot/ax12a.yaml, configs/sim/bullet.yaml and
 // configs/sim/trial.yaml from `dir` (default: config_dir()).
 SimSetup load_sim_setup(const std::string& dir = "");
+
+// Scores a trial tick by tick, wherever the robot is (in this process or across DDS): the
+// same arithmetic for both, so a lock-step trial over DDS gives the in-process trial's result.
+class TrialScorer {
+ public:
+  // `start`: the robot at rest just before the first tick (its base pose is needed).
+  TrialScorer(const TrialParams& params, const robot::RobotState& start);
+  // After each tick: the targets applied and the state that followed. False when the trial ends
+  // here (a fall, with fall_policy fail or stop).
+  bool tick(const robot::JointArray& targets, const robot::RobotState& state);
+  TrialResult finish() const;
+
+ private:
+  const TrialParams& p_;
+  double t0_;
+  std::array<double, 3> start_;
+  std::array<double, 3> end_{};
+  double now_ = 0;
+  long ticks_ = 0;
+  long window_start_;
+  std::vector<ReversalCounter> counters_;
+  TrialResult r_;
+};
 
 // Runs one trial in a fresh world. Deterministic: the same controller and setup give a
 // bit-identical result on the same binary.

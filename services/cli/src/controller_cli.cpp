@@ -1,0 +1,36 @@
+#include <taugait/cli/controller_cli.hpp>
+
+#include <taugait/controller/controller_node.hpp>
+
+namespace taugait::cli {
+
+void add_controller_commands(CLI::App& app, CommonOptions& common, int& status) {
+  auto co = std::make_shared<controller::ControllerOptions>();
+  auto* c =
+      app.add_subcommand("controller", "The substrate controller: a genome driving rt/taugait/joint_command at 160 Hz");
+  c->add_option("--genome", co->genome_file, "Genome file (e.g. a run's champion.genome.yaml)")
+      ->check(CLI::ExistingFile);
+  c->add_option("--follow", co->follow, "Also take genomes from rt/taugait/champion or rt/taugait/genome")
+      ->transform(
+          CLI::CheckedTransformer(std::map<std::string, controller::Follow>{{"none", controller::Follow::none},
+                                                                            {"champion", controller::Follow::champion},
+                                                                            {"genome", controller::Follow::genome}}))
+      ->default_str("none");
+  c->add_flag("--lockstep", co->lockstep, "Tick once per fresh joint state instead of on the 160 Hz clock");
+  c->add_option("--ticks", co->ticks, "Stop after this many ticks (0 = never)");
+  c->add_option("--config-dir", co->config_dir, "Robot, sim and substrate configs")->check(CLI::ExistingDirectory);
+  c->callback([&, co] { status = controller::run_controller(common.dds, *co); });
+
+  auto ro = std::make_shared<controller::ReplayOptions>();
+  auto* r = app.add_subcommand("run", "Replay a genome on the simulator over DDS and print its fitness parts");
+  r->add_option("genome", ro->genome_file, "Genome file (e.g. runs/<run>/champion.genome.yaml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  r->add_flag("--lockstep", ro->lockstep, "Lock-step with the simulator (deterministic) instead of real time");
+  r->add_option("--csv", ro->csv, "Write the commanded and measured joint signals here");
+  r->add_option("--config-dir", ro->config_dir, "Robot, sim and substrate configs")->check(CLI::ExistingDirectory);
+  r->add_flag("!--no-sim", ro->start_simulator, "Use an already running `taugait sim` instead of starting one");
+  r->callback([&, ro] { status = controller::run_replay(common.dds, *ro); });
+}
+
+}  // namespace taugait::cli

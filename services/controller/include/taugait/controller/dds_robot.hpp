@@ -1,0 +1,41 @@
+// The robot on the other side of the DDS topics (design.md's DdsRobot): write() publishes
+// rt/taugait/joint_command, read() returns the latest rt/taugait/joint_state plus the body pose
+// from rt/taugait/odometry. Whoever owns joint_state (simulator or hardware bridge) is the robot.
+#pragma once
+
+#include <chrono>
+#include <map>
+#include <optional>
+#include <string>
+
+#include <taugait/dds/endpoint.hpp>
+#include <taugait/dds/participant.hpp>
+#include <taugait/robot/robot.hpp>
+
+namespace taugait::controller {
+
+class DdsRobot : public robot::Robot {
+ public:
+  DdsRobot(dds::Participant& participant, std::string source, dds::ReaderOptions state_options = {});
+  void write(const robot::JointTargets& targets) override;
+  // The newest state heard (default-constructed before any).
+  robot::RobotState read() override;
+  // Takes everything waiting; true when a new state arrived.
+  bool poll();
+  // Waits for the state answering command `seq` (lock-step); nullopt after `timeout`.
+  std::optional<robot::RobotState> wait_for(std::uint64_t command_seq, std::chrono::milliseconds timeout);
+  bool connect(std::chrono::milliseconds timeout);  // matched both ways
+  dds::ReaderEndpoint& state_reader() { return states_; }
+  std::string owner() const { return owner_; }  // JointState.source of the newest state
+
+ private:
+  dds::Writer<msg::JointCommand> commands_;
+  dds::Reader<msg::JointState> states_;
+  dds::Reader<msg::Odometry> odometry_;
+  std::string source_;
+  robot::RobotState latest_;
+  std::string owner_;
+  std::map<std::uint64_t, msg::Odometry> pending_odometry_;  // by seq, for wait_for()
+};
+
+}  // namespace taugait::controller

@@ -1,0 +1,35 @@
+#include <taugait/controller/controller_core.hpp>
+
+namespace taugait::controller {
+
+ControllerCore::ControllerCore(gait::GaitSetup setup) : setup_(std::move(setup)) {}
+
+void ControllerCore::offer(const evolution::Genome& genome, evolution::Method method) {
+  gait::GaitSetup s = setup_;
+  s.method = method;
+  auto next = std::make_unique<evolution::GaitController>(gait::make_controller(genome, s));  // may throw
+  std::lock_guard lock(mutex_);
+  staged_ = std::move(next);
+  staged_id_ = genome.id;
+}
+
+bool ControllerCore::has_genome() {
+  std::lock_guard lock(mutex_);
+  return running_ || staged_;
+}
+
+robot::JointTargets ControllerCore::tick() {
+  {
+    std::lock_guard lock(mutex_);
+    if (staged_) {  // the tick boundary: swap whole controllers, never inside step()
+      running_ = std::move(staged_);
+      genome_id_ = staged_id_;
+    }
+  }
+  robot::JointTargets t;
+  t.seq = ++seq_;
+  if (running_) t.position = running_->step();
+  return t;
+}
+
+}  // namespace taugait::controller

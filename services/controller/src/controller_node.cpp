@@ -1,0 +1,225 @@
+#include <taugait/controller/controller_node.hpp>
+
+#include <fmt/format.h>
+#include <signal.h>
+#include <spawn.h>
+#include <spdlog/spdlog.h>
+#include <sys/wait.h>
+
+#include <atomic>
+#include <cmath>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include <taugait/controller/controller_core.hpp>
+#include <taugait/controller/dds_robot.hpp>
+#include <taugait/dds/shutdown.hpp>
+#include <taugait/evolution/errors.hpp>
+#include <taugait/evolution/serialization.hpp>
+#include <taugait/gait/genome_msg.hpp>
+#include <taugait/sim/trial.hpp>
+
+extern char** environ;
+
+namespace taugait::controller {
+
+namespace ev = evolution;
+
+namespace {
+
+bool stopping() {
+  auto* s = dds::Shutdown::instance();
+  return s && s->requested();
+}
+
+struct Ticker {  // an absolute 160 Hz schedule
+  long period_ns;
+  timespec next{};
+  explicit Ticker(double rate) : period_ns(static_cast<long>(1e9 / rate)) { clock_gettime(CLOCK_MONOTONIC, &next); }
+  void sleep() {
+    next.tv_nsec += period_ns;
+    while (next.tv_nsec >= 1000000000L) {
+      next.tv_nsec -= 1000000000L;
+      ++next.tv_sec;
+    }
+    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+  }
+};
+
+ev::Method method_of(const ev::GenomeFile& f) {
+  if (f.method.empty()) throw ev::InvalidInput("the genome file names no method (hyperneat or tau-hyperneat)");
+  return ev::method_from_name(f.method);
+}
+
+}  // namespace
+
+int run_controller(const dds::DdsOptions& dds_in, const ControllerOptions& o) {
+  dds::DdsOptions dds_options = dds_in;
+  dds_options.participant_name = "taugait controller";
+  dds::Participant participant(dds_options);
+  std::atomic<bool> deadline_missed{false};
+  dds::ReaderOptions ro;
+  ro.on_deadline_missed = [&] { deadline_missed = true; };
+  DdsRobot robot(participant, "controller", ro);
+  ControllerCore core(gait::load_gait_setup(ev::Method::tau_hyperneat, o.config_dir));
+  if (!o.genome_file.empty()) {
+    const auto f = ev::load_genome(o.genome_file);
+    core.offer(f.genome, method_of(f));
+    spdlog::info("genome {} ({}) from {}", f.genome.id, f.method, o.genome_file);
+  }
+  std::optional<dds::Reader<msg::Champion>> champions;
+  std::optional<dds::Reader<msg::Genome>> genomes;
+  if (o.follow == Follow::champion) champions.emplace(participant, msg::kChampionTopic);
+  if (o.follow == Follow::genome) genomes.emplace(participant, msg::kGenomeTopic);
+  auto take_genomes = [&] {
+    msg::Champion c;
+    while (champions && champions->take(c)) {
+      try {
+        core.offer(gait::from_msg(c.genome()), ev::method_from_name(c.genome().method().to_string()));
+        spdlog::info("champion of run {} (generation {}, fitness {:.3f}) staged", c.run_id().to_string(),
+                     c.generation(), c.fitness());
+      } catch (const ev::InvalidInput& e) {
+        spdlog::warn("champion refused: {}", e.what());
+      }
+    }
+    msg::Genome g;
+    while (genomes && genomes->take(g)) {
+      try {
+        core.offer(gait::from_msg(g), ev::method_from_name(g.method().to_string()));
+        spdlog::info("genome {} staged", g.id());
+      } catch (const ev::InvalidInput& e) {
+        spdlog::warn("genome refused: {}", e.what());
+      }
+    }
+  };
+  spdlog::info("controller up ({})", o.lockstep ? "lock-step" : "160 Hz real time");
+  robot::JointTargets last;
+  bool holding = false;
+  const double rate = core.setup().sim.trial.control_rate;
+  Ticker ticker(rate);
+  while (!stopping() && (o.ticks == 0 || core.ticks() < o.ticks)) {
+    take_genomes();
+    if (o.lockstep) {
+      // One tick per fresh state: send, then wait for the answer.
+      last = core.tick();
+      robot.write(last);
+      if (!robot.wait_for(last.seq, std::chrono::seconds(2))) {
+        spdlog::warn("no state answered command {} within 2 s; sending it again", last.seq);
+      }
+      continue;
+    }
+    const bool fresh = robot.poll();
+    if (deadline_missed.exchange(false) && !fresh) {
+      if (!holding) spdlog::warn("joint states stopped (deadline missed): holding the last command");
+      holding = true;
+    }
+    if (holding && fresh) {
+      spdlog::info("joint states are back (from '{}'): carrying on", robot.owner());
+      holding = false;
+    }
+    if (!holding) last = core.tick();
+    robot.write(last);
+    ticker.sleep();
+  }
+  spdlog::info("controller down after {} ticks", core.ticks());
+  return 0;
+}
+
+int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
+  const ev::GenomeFile file = ev::load_genome(o.genome_file);
+  gait::GaitSetup setup = gait::load_gait_setup(method_of(file), o.config_dir);
+  ControllerCore core(setup);
+  core.offer(file.genome, setup.method);
+  // The simulator: a second participant, a separate process, same namespace and domain.
+  pid_t sim_pid = -1;
+  if (o.start_simulator) {
+    std::vector<std::string> args{
+        "/proc/self/exe", "--dds-profile", dds_in.profile, "--domain", std::to_string(dds_in.domain),
+        "--log-level",    "warn",          "sim",          "--clock",  o.lockstep ? "lockstep" : "realtime"};
+    if (dds_in.profiles_file) args.insert(args.begin() + 1, {"--dds-profiles", dds_in.profiles_file->string()});
+    if (!o.config_dir.empty()) args.insert(args.end(), {"--config-dir", o.config_dir});
+    std::vector<char*> a;
+    for (auto& s : args) a.push_back(s.data());
+    a.push_back(nullptr);
+    posix_spawnattr_t attr;
+    posix_spawnattr_init(&attr);
+    sigset_t none;
+    sigemptyset(&none);
+    posix_spawnattr_setsigmask(&attr, &none);
+    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
+    if (posix_spawn(&sim_pid, "/proc/self/exe", nullptr, &attr, a.data(), environ) != 0) {
+      throw std::runtime_error("cannot start `taugait sim`");
+    }
+    posix_spawnattr_destroy(&attr);
+  }
+  struct StopSim {
+    pid_t pid;
+    ~StopSim() {
+      if (pid <= 0) return;
+      kill(pid, SIGTERM);
+      int st = 0;
+      waitpid(pid, &st, 0);
+    }
+  } stop_sim{sim_pid};
+
+  dds::DdsOptions dds_options = dds_in;
+  dds_options.participant_name = "taugait run";
+  dds::Participant participant(dds_options);
+  DdsRobot robot(participant, "run");
+  if (!robot.connect(std::chrono::seconds(20)))
+    throw std::runtime_error("no simulator answered on rt/taugait/joint_state within 20 s");
+  // The start: the simulator's settled state (lock-step: its ready state, command_seq 0).
+  std::optional<robot::RobotState> start = robot.wait_for(0, std::chrono::seconds(10));
+  if (!start) throw std::runtime_error("the simulator sent no settled state");
+  sim::TrialParams params = setup.sim.trial;
+  params.record_signals = !o.csv.empty();
+  sim::TrialScorer scorer(params, *start);
+  const auto ticks = static_cast<long>(std::lround(params.duration * params.control_rate));
+  spdlog::info("replaying genome {} ({}) for {} s, {}", file.genome.id, file.method, params.duration,
+               o.lockstep ? "lock-step" : "real time");
+  Ticker ticker(params.control_rate);
+  for (long t = 0; t < ticks && !stopping(); ++t) {
+    const robot::JointTargets targets = core.tick();
+    robot.write(targets);
+    std::optional<robot::RobotState> state;
+    if (o.lockstep) {
+      state = robot.wait_for(targets.seq, std::chrono::seconds(5));
+      if (!state) throw std::runtime_error(fmt::format("the simulator did not answer command {}", targets.seq));
+    } else {
+      ticker.sleep();
+      state = robot.read();
+    }
+    if (!scorer.tick(targets.position, *state)) break;
+  }
+  const sim::TrialResult r = scorer.finish();
+  std::cout << fmt::format(
+      "fitness {:.4f} (F_d {:.4f}, F_m {:.4f}), distance {:.4f} m, leg frequencies [{:.2f} {:.2f} {:.2f} {:.2f} "
+      "{:.2f}] Hz{}\n",
+      r.fitness, r.fitness_distance, r.fitness_frequency, r.distance, r.leg_frequency[0], r.leg_frequency[1],
+      r.leg_frequency[2], r.leg_frequency[3], r.leg_frequency[4], r.fell ? ", fell" : "");
+  // Exact values, for comparisons (doubles shortest-exact).
+  std::cout << fmt::format(
+      "result: {{\"fitness\": {}, \"fitness_distance\": {}, \"fitness_frequency\": {}, \"distance\": {}, \"fell\": "
+      "{}}}\n",
+      r.fitness, r.fitness_distance, r.fitness_frequency, r.distance, r.fell);
+  if (r.signals && !o.csv.empty()) {
+    std::ofstream csv(o.csv);
+    csv << "time";
+    for (const char* n : robot::kJointNames) csv << ",command_" << n;
+    for (const char* n : robot::kJointNames) csv << ",position_" << n;
+    csv << ",base_x,base_y,base_z\n";
+    for (std::size_t i = 0; i < r.signals->time.size(); ++i) {
+      csv << fmt::format("{}", r.signals->time[i]);
+      for (double v : r.signals->command[i]) csv << fmt::format(",{}", v);
+      for (double v : r.signals->position[i]) csv << fmt::format(",{}", v);
+      for (double v : r.signals->base_position[i]) csv << fmt::format(",{}", v);
+      csv << "\n";
+    }
+    spdlog::info("joint signals written to {}", o.csv);
+  }
+  return 0;
+}
+
+}  // namespace taugait::controller

@@ -1,0 +1,85 @@
+// The controller and the simulator as two participants: in lock-step a trial over DDS gives the
+// bit-identical fitness of the in-process trial; in real time the controller notices when the
+// simulator dies and holds its last command.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <filesystem>
+#include <thread>
+
+#include <fmt/format.h>
+#include <taugait/evolution/reproduction.hpp>
+#include <taugait/evolution/serialization.hpp>
+#include <taugait/gait/gait.hpp>
+
+#include "process.hpp"
+
+using taugait::test::Process;
+using namespace std::chrono_literals;
+namespace ev = taugait::evolution;
+
+namespace {
+
+// A tau-HyperNEAT genome that moves the robot (sine outputs), saved for `taugait run`.
+std::string genome_file(std::uint64_t seed) {
+  ev::NeatConfig c;
+  c.init_range = 2.0;
+  ev::InnovationRecord r(9, 0);
+  ev::Rng rng(seed);
+  ev::Genome g = ev::initial_genome(5, 4, c, r, rng);
+  for (auto& n : g.nodes) {
+    if (n.kind == ev::NodeKind::output) n.activation = n.id % 2 ? ev::Activation::sine : ev::Activation::gaussian;
+  }
+  g.id = seed;
+  const std::string path = ::testing::TempDir() + fmt::format("/genome_{}.yaml", seed);
+  ev::save_genome(path, {g, "tau-hyperneat", {}});
+  return path;
+}
+
+}  // namespace
+
+TEST(Controller, LockstepTrialOverDdsEqualsTheInProcessTrial) {
+  for (std::uint64_t seed : {11u, 12u}) {
+    const std::string file = genome_file(seed);
+    const auto in_process = taugait::gait::run_gait_trial(
+        ev::load_genome(file).genome,
+        taugait::gait::load_gait_setup(ev::Method::tau_hyperneat, std::string(TAUGAIT_SOURCE_DIR) + "/configs"));
+    Process run({taugait::test::taugait_bin(), "run", file, "--lockstep"});
+    ASSERT_EQ(run.wait(120s).value_or(-1), 0) << run.err();
+    const std::string expected = fmt::format(
+        "result: {{\"fitness\": {}, \"fitness_distance\": {}, \"fitness_frequency\": {}, \"distance\": {}, \"fell\": "
+        "{}}}",
+        in_process.fitness, in_process.fitness_distance, in_process.fitness_frequency, in_process.distance,
+        in_process.fell);
+    EXPECT_NE(run.out().find(expected), std::string::npos)
+        << "in process: " << expected << "\nover DDS:   " << run.out();
+  }
+}
+
+TEST(Controller, HoldsTheLastCommandWhenTheSimulatorDies) {
+  Process sim({taugait::test::taugait_bin(), "sim"});
+  Process controller({taugait::test::taugait_bin(), "controller", "--genome", genome_file(13)});
+  for (int i = 0; i < 200 && controller.err().find("controller up") == std::string::npos; ++i)
+    std::this_thread::sleep_for(20ms);
+  std::this_thread::sleep_for(1s);  // running, states flowing
+  sim.signal(SIGKILL);
+  const auto killed = std::chrono::steady_clock::now();
+  while (controller.err().find("holding the last command") == std::string::npos &&
+         std::chrono::steady_clock::now() - killed < 5s) {
+    std::this_thread::sleep_for(5ms);
+  }
+  const auto noticed = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - killed);
+  EXPECT_NE(controller.err().find("holding the last command"), std::string::npos) << controller.err();
+  EXPECT_LT(noticed.count(), 500) << "noticed after " << noticed.count() << " ms";
+  std::cout << "controller noticed the dead simulator after " << noticed.count() << " ms\n";
+  // A new simulator: the controller carries on.
+  Process sim2({taugait::test::taugait_bin(), "sim"});
+  const auto restarted = std::chrono::steady_clock::now();
+  while (controller.err().find("joint states are back") == std::string::npos &&
+         std::chrono::steady_clock::now() - restarted < 20s) {
+    std::this_thread::sleep_for(10ms);
+  }
+  EXPECT_NE(controller.err().find("joint states are back (from 'sim')"), std::string::npos) << controller.err();
+  controller.signal(SIGTERM);
+  EXPECT_EQ(controller.wait(10s).value_or(-1), 0);
+}
