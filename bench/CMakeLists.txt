@@ -9,3 +9,8 @@ target_compile_definitions(bench_evolution PRIVATE TAUGAIT_SOURCE_DIR="${PROJECT
 add_executable(bench_sim bench_sim.cpp)
 target_link_libraries(bench_sim PRIVATE taugait_sim benchmark::benchmark taugait_warnings)
 target_compile_definitions(bench_sim PRIVATE TAUGAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_realtime_loop realtime_loop.cpp)
+target_link_libraries(bench_realtime_loop PRIVATE taugait_dds taugait_warnings)
+add_executable(bench_trial bench_trial.cpp)
+target_link_libraries(bench_trial PRIVATE taugait_gait taugait_warnings)

@@ -91,6 +91,16 @@ TEST(ClosedLoop, OneAndTwoWorkersGiveTheInProcessRun) {
   }
 }
 
+TEST(ClosedLoop, AWorkerDrivingASeparateSimulatorGivesTheSameRun) {
+  // worker --loop dds: every trial runs against `taugait sim --clock lockstep` in another process.
+  const fs::path dir = fresh_dir("loop_dds");
+  Process sim({bin(), "sim", "--clock", "lockstep"});
+  Process worker({bin(), "worker", "--id", "over-dds", "--loop", "dds"});
+  Process evolution(evolution_args(dir));
+  ASSERT_EQ(finish(evolution), 0) << evolution.err() << worker.err();
+  EXPECT_EQ(statistics(dir), reference());
+}
+
 TEST(ClosedLoop, AWorkerKilledMidGenerationLosesNothing) {
   const fs::path dir = fresh_dir("killed");
   Process survivor({bin(), "worker", "--id", "survivor"});

@@ -149,6 +149,10 @@ void add_evolution_commands(CLI::App& app, CommonOptions& common, int& status) {
   w->add_option("--id", wo->id, "Worker id [default: <host>-<pid>]");
   w->add_option("--config-dir", wo->config_dir, "Robot, sim and substrate configs")->check(CLI::ExistingDirectory);
   w->add_option("--max-requests", wo->max_requests, "Exit after this many evaluations (0 = never)");
+  w->add_option_function<std::string>(
+       "--loop", [wo](const std::string& v) { wo->loop_dds = v == "dds"; },
+       "inprocess (default): controller + BulletRobot here; dds: against a separate `taugait sim --clock lockstep`")
+      ->check(CLI::IsMember({"inprocess", "dds"}));
   w->callback([&, wo] { status = es::run_worker(common.dds, *wo); });
 
   auto eo = std::make_shared<es::EvolutionOptions>();

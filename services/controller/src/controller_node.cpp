@@ -170,30 +170,31 @@ int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
   DdsRobot robot(participant, "run");
   if (!robot.connect(std::chrono::seconds(20)))
     throw std::runtime_error("no simulator answered on rt/taugait/joint_state within 20 s");
-  // The start: the simulator's settled state (lock-step: its ready state, command_seq 0).
-  std::optional<robot::RobotState> start = robot.wait_for(0, std::chrono::seconds(10));
-  if (!start) throw std::runtime_error("the simulator sent no settled state");
   sim::TrialParams params = setup.sim.trial;
   params.record_signals = !o.csv.empty();
-  sim::TrialScorer scorer(params, *start);
-  const auto ticks = static_cast<long>(std::lround(params.duration * params.control_rate));
   spdlog::info("replaying genome {} ({}) for {} s, {}", file.genome.id, file.method, params.duration,
                o.lockstep ? "lock-step" : "real time");
-  Ticker ticker(params.control_rate);
-  for (long t = 0; t < ticks && !stopping(); ++t) {
-    const robot::JointTargets targets = core.tick();
-    robot.write(targets);
-    std::optional<robot::RobotState> state;
-    if (o.lockstep) {
-      state = robot.wait_for(targets.seq, std::chrono::seconds(5));
-      if (!state) throw std::runtime_error(fmt::format("the simulator did not answer command {}", targets.seq));
-    } else {
+  const auto trial_start = std::chrono::steady_clock::now();
+  sim::TrialResult r;
+  if (o.lockstep) {
+    r = run_lockstep_trial(robot, core, params);
+  } else {
+    // Real time: the simulator's next state is the start; then one command per 1/160 s.
+    std::optional<robot::RobotState> start = robot.wait_for(0, std::chrono::seconds(10));
+    if (!start) throw std::runtime_error("the simulator sent no state");
+    sim::TrialScorer scorer(params, *start);
+    const auto ticks = static_cast<long>(std::lround(params.duration * params.control_rate));
+    Ticker ticker(params.control_rate);
+    for (long t = 0; t < ticks && !stopping(); ++t) {
+      const robot::JointTargets targets = core.tick();
+      robot.write(targets);
       ticker.sleep();
-      state = robot.read();
+      if (!scorer.tick(targets.position, robot.read())) break;
     }
-    if (!scorer.tick(targets.position, *state)) break;
+    r = scorer.finish();
   }
-  const sim::TrialResult r = scorer.finish();
+  spdlog::info("trial wall time {:.1f} ms",
+               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - trial_start).count());
   std::cout << fmt::format(
       "fitness {:.4f} (F_d {:.4f}, F_m {:.4f}), distance {:.4f} m, leg frequencies [{:.2f} {:.2f} {:.2f} {:.2f} "
       "{:.2f}] Hz{}\n",

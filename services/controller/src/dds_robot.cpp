@@ -1,6 +1,10 @@
 #include <taugait/controller/dds_robot.hpp>
 
+#include <cmath>
+#include <stdexcept>
 #include <thread>
+
+#include <taugait/controller/controller_core.hpp>
 
 #include <taugait/robot_dds/conversions.hpp>
 
@@ -77,6 +81,30 @@ std::optional<robot::RobotState> DdsRobot::wait_for(std::uint64_t command_seq, s
     std::this_thread::sleep_for(std::chrono::microseconds(50));
   }
   return std::nullopt;
+}
+
+sim::TrialResult run_lockstep_trial(DdsRobot& robot, ControllerCore& core, const sim::TrialParams& params) {
+  std::optional<robot::RobotState> start;
+  for (int attempt = 0; attempt < 50 && !start; ++attempt) {
+    robot::JointTargets reset;
+    reset.seq = 0;
+    robot.write(reset);
+    start = robot.wait_for(0, std::chrono::milliseconds(200));
+  }
+  if (!start) throw std::runtime_error("the lock-step simulator sent no settled state");
+  sim::TrialScorer scorer(params, *start);
+  const auto ticks = static_cast<long>(std::lround(params.duration * params.control_rate));
+  for (long t = 0; t < ticks; ++t) {
+    const robot::JointTargets targets = core.tick();
+    std::optional<robot::RobotState> state;
+    for (int attempt = 0; attempt < 10 && !state; ++attempt) {  // best effort: resend if lost
+      robot.write(targets);
+      state = robot.wait_for(targets.seq, std::chrono::milliseconds(500));
+    }
+    if (!state) throw std::runtime_error("the simulator did not answer command " + std::to_string(targets.seq));
+    if (!scorer.tick(targets.position, *state)) break;
+  }
+  return scorer.finish();
 }
 
 bool DdsRobot::connect(std::chrono::milliseconds timeout) {

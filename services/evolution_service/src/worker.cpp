@@ -5,6 +5,8 @@
 
 #include <chrono>
 
+#include <taugait/controller/controller_core.hpp>
+#include <taugait/controller/dds_robot.hpp>
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/participant.hpp>
 #include <taugait/dds/take_loop.hpp>
@@ -33,6 +35,14 @@ int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
   dds::Writer<msg::WorkerStatus> status(participant, msg::kWorkerStatusTopic);
   dds::Reader<msg::EvaluationRequest> requests(participant, msg::kEvaluationRequestTopic);
   dds::Writer<msg::EvaluationResult> results(participant, msg::kEvaluationResultTopic);
+  std::optional<controller::DdsRobot> dds_robot;
+  if (o.loop_dds) {
+    dds_robot.emplace(participant, id);
+    if (!dds_robot->connect(std::chrono::seconds(30))) {
+      spdlog::error("--loop dds: no `taugait sim --clock lockstep` answered within 30 s");
+      return 1;
+    }
+  }
   // One set-up per method, loaded once.
   std::map<std::string, gait::GaitSetup> setups;
   std::uint64_t completed = 0;
@@ -73,7 +83,14 @@ int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
         gait::GaitSetup setup = it->second;
         setup.sim.trial.duration = req.trial_duration();
         setup.sim.trial.control_rate = req.control_rate();
-        const sim::TrialResult t = gait::run_gait_trial(gait::from_msg(req.genome()), setup);
+        sim::TrialResult t;
+        if (dds_robot) {
+          controller::ControllerCore core(setup);
+          core.offer(gait::from_msg(req.genome()), setup.method);
+          t = controller::run_lockstep_trial(*dds_robot, core, setup.sim.trial);
+        } else {
+          t = gait::run_gait_trial(gait::from_msg(req.genome()), setup);
+        }
         r.fitness(t.fitness);
         r.fitness_distance(t.fitness_distance);
         r.fitness_frequency(t.fitness_frequency);

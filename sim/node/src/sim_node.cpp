@@ -109,11 +109,18 @@ int run_sim_node(const dds::DdsOptions& dds_options, const SimNodeOptions& o) {
     bool started = false;
     loop.add(node.commands, [&] {
       // One control period per command received (an invalid one advances with the held command,
-      // so the peer is never left waiting). Seq 1 starts a new trial in a fresh, settled world.
+      // so the peer is never left waiting). Seq 0 asks for a new trial: a fresh, settled world,
+      // answered with its state and no step.
       msg::JointCommand cmd;
       while (node.commands.take(cmd)) {
-        if (cmd.seq() == 1 && started) node.reset(o.settle);
         started = true;
+        if (cmd.seq() == 0) {
+          node.reset(o.settle);
+          robot::RobotState s = node.robot->read();
+          s.command_seq = 0;
+          node.publish(s);
+          continue;
+        }
         auto checked = robot_dds::check_command(cmd);
         if (checked.targets) {
           node.held = *checked.targets;

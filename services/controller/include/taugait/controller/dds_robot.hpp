@@ -11,6 +11,7 @@
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/participant.hpp>
 #include <taugait/robot/robot.hpp>
+#include <taugait/sim/trial.hpp>
 
 namespace taugait::controller {
 
@@ -37,5 +38,11 @@ class DdsRobot : public robot::Robot {
   std::string owner_;
   std::map<std::uint64_t, msg::Odometry> pending_odometry_;  // by seq, for wait_for()
 };
+
+// One lock-step trial against a lock-step simulator across DDS: ask it for a fresh settled world
+// (command seq 0), then one command per tick, each answered before the next; scored with the same
+// TrialScorer as the in-process trial, so the result is bit-identical to it.
+class ControllerCore;
+sim::TrialResult run_lockstep_trial(DdsRobot& robot, ControllerCore& core, const sim::TrialParams& params);
 
 }  // namespace taugait::controller

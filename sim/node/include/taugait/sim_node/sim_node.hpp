@@ -6,9 +6,9 @@
 // Clocks: realtime steps one control period per 1/160 s of wall time (absolute schedule, the
 // last valid command held when commands stop); lockstep steps one control period per command
 // received, as fast as the peer goes (deterministic networked trials: the same commands give the
-// same states as an in-process trial). In lockstep a command with seq 1 begins a new trial in a
-// fresh, settled world, and before the first command the settled state is re-published every
-// 0.1 s with command_seq 0. A command with a NaN or infinite value is refused and
+// same states as an in-process trial). In lockstep a command with seq 0 asks for a new trial: a
+// fresh world, settled, answered with its state (command_seq 0) and no step; before the first
+// command that settled state is re-published every 0.1 s. A command with a NaN or infinite value is refused and
 // counted (JointState.rejected_commands) and the last valid one holds; out-of-range values are
 // clamped by the servos and flagged (JOINT_FLAG_COMMAND_CLAMPED).
 #pragma once
