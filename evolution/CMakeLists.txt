@@ -16,4 +16,4 @@ add_library(taugait_evolution
   src/batch_evaluator.cpp
   src/serialization.cpp)
 target_include_directories(taugait_evolution PUBLIC include)
-target_link_libraries(taugait_evolution PUBLIC yaml-cpp Threads::Threads PRIVATE taugait_warnings)
+target_link_libraries(taugait_evolution PUBLIC yaml-cpp Threads::Threads PRIVATE taugait_config taugait_warnings)

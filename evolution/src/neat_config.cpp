@@ -2,169 +2,99 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cmath>
+#include <taugait/config/field_reader.hpp>
+
 #include <fstream>
-#include <functional>
-#include <map>
 #include <sstream>
 
 #include <taugait/evolution/errors.hpp>
 
 namespace taugait::evolution {
 
-namespace {
-
-struct Loader {
-  std::string origin;
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw InvalidInput(origin + ": key '" + key + "': " + what);
-  }
-  double number(const std::string& key, const YAML::Node& n, double lo, double hi) const {
-    double v = 0;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(key, "expected a number, got '" + (n.IsScalar() ? n.Scalar() : std::string("a non-scalar")) + "'");
-    }
-    if (!std::isfinite(v) || v < lo || v > hi) {
-      std::ostringstream s;
-      s << "value " << v << " is outside [" << lo << ", " << hi << "]";
-      fail(key, s.str());
-    }
-    return v;
-  }
-  std::uint32_t count(const std::string& key, const YAML::Node& n, std::uint32_t lo, std::uint32_t hi) const {
-    const double v = number(key, n, lo, hi);
-    if (v != std::floor(v)) fail(key, "expected a whole number");
-    return static_cast<std::uint32_t>(v);
-  }
-  bool flag(const std::string& key, const YAML::Node& n) const {
-    try {
-      return n.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(key, "expected true or false");
-    }
-  }
-  template <class E>
-  E choice(const std::string& key, const YAML::Node& n, const std::map<std::string, E>& options) const {
-    const std::string s = n.IsScalar() ? n.Scalar() : "";
-    auto it = options.find(s);
-    if (it == options.end()) {
-      std::string known;
-      for (const auto& [k, v] : options) known += (known.empty() ? "" : ", ") + k;
-      fail(key, "'" + s + "' is not one of " + known);
-    }
-    return it->second;
-  }
-  Activation activation(const std::string& key, const YAML::Node& n) const {
-    const auto a = activation_from_name(n.IsScalar() ? n.Scalar() : "");
-    if (!a) fail(key, "'" + (n.IsScalar() ? n.Scalar() : std::string()) + "' is not an activation function");
-    return *a;
-  }
-};
-
-}  // namespace
-
 NeatConfig parse_neat_config(const std::string& yaml, const std::string& origin) {
   YAML::Node root;
   try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    throw InvalidInput(origin + ": not YAML: " + e.what());
+    root = config::load_text(yaml, origin);
+  } catch (const config::ConfigError& e) {
+    throw InvalidInput(e.what());
   }
-  if (root.IsNull()) return {};
-  if (!root.IsMap()) throw InvalidInput(origin + ": expected a mapping of NEAT parameters");
   NeatConfig c;
-  Loader L{origin};
-  using Setter = std::function<void(const std::string&, const YAML::Node&)>;
-  auto prob = [&](double& field) -> Setter {
-    return [&](const std::string& k, const YAML::Node& n) { field = L.number(k, n, 0, 1); };
-  };
-  auto positive = [&](double& field, double hi) -> Setter {
-    return [&, hi](const std::string& k, const YAML::Node& n) { field = L.number(k, n, 0, hi); };
-  };
-  auto whole = [&](std::uint32_t& field, std::uint32_t lo, std::uint32_t hi) -> Setter {
-    return [&, lo, hi](const std::string& k, const YAML::Node& n) { field = L.count(k, n, lo, hi); };
-  };
-  const std::map<std::string, Setter> keys{
-      {"population_size", whole(c.population_size, 2, 100000)},
-      {"generations", whole(c.generations, 1, 1000000)},
-      {"excess_coefficient", positive(c.excess_coefficient, 100)},
-      {"disjoint_coefficient", positive(c.disjoint_coefficient, 100)},
-      {"weight_coefficient", positive(c.weight_coefficient, 100)},
-      {"distance_weights",
-       [&](const std::string& k, const YAML::Node& n) {
-         c.distance_weights =
-             L.choice<DistanceWeights>(k, n, {{"mean", DistanceWeights::mean}, {"sum", DistanceWeights::sum}});
-       }},
-      {"distance_small_genome", whole(c.distance_small_genome, 0, 1000000)},
-      {"compatibility_threshold", positive(c.compatibility_threshold, 1e6)},
-      {"target_species", whole(c.target_species, 0, 100000)},
-      {"threshold_step", positive(c.threshold_step, 1e6)},
-      {"threshold_min", positive(c.threshold_min, 1e6)},
-      {"selection",
-       [&](const std::string& k, const YAML::Node& n) {
-         c.selection = L.choice<SelectionScheme>(
-             k, n, {{"species", SelectionScheme::species}, {"global_roulette", SelectionScheme::global_roulette}});
-       }},
-      {"survival_threshold", prob(c.survival_threshold)},
-      {"species_elitism", whole(c.species_elitism, 0, 100000)},
-      {"elitism_min_species_size", whole(c.elitism_min_species_size, 0, 100000)},
-      {"stagnation_generations", whole(c.stagnation_generations, 0, 1000000)},
-      {"mutation_only_fraction", prob(c.mutation_only_fraction)},
-      {"interspecies_mating", prob(c.interspecies_mating)},
-      {"crossover_rule",
-       [&](const std::string& k, const YAML::Node& n) {
-         c.crossover_rule =
-             L.choice<CrossoverRule>(k, n, {{"fitter", CrossoverRule::fitter}, {"union", CrossoverRule::union_}});
-       }},
-      {"crossover_weight_mutation",
-       [&](const std::string& k, const YAML::Node& n) { c.crossover_weight_mutation = L.flag(k, n); }},
-      {"disabled_gene_inherit_disabled", prob(c.disabled_gene_inherit_disabled)},
-      {"weight_mutation",
-       [&](const std::string& k, const YAML::Node& n) {
-         c.weight_mutation = L.choice<WeightMutationMode>(
-             k, n, {{"gaussian", WeightMutationMode::gaussian}, {"blend", WeightMutationMode::blend}});
-       }},
-      {"weight_mutation_genome_rate", prob(c.weight_mutation_genome_rate)},
-      {"weight_mutation_connection_rate", prob(c.weight_mutation_connection_rate)},
-      {"perturb_power", positive(c.perturb_power, 1e3)},
-      {"reset_rate", prob(c.reset_rate)},
-      {"blend_keep", prob(c.blend_keep)},
-      {"weight_limit", positive(c.weight_limit, 1e6)},
-      {"init_range", positive(c.init_range, 1e6)},
-      {"add_node_small", prob(c.add_node_small)},
-      {"add_node_large", prob(c.add_node_large)},
-      {"add_connection_small", prob(c.add_connection_small)},
-      {"add_connection_large", prob(c.add_connection_large)},
-      {"large_genome_connections", whole(c.large_genome_connections, 0, 1000000)},
-      {"toggle_enable_rate", prob(c.toggle_enable_rate)},
-      {"activations",
-       [&](const std::string& k, const YAML::Node& n) {
-         if (!n.IsSequence() || n.size() == 0) L.fail(k, "expected a non-empty list of activation functions");
-         c.activations.clear();
-         for (const auto& a : n) c.activations.push_back(L.activation(k, a));
-       }},
-      {"activation_mutation_rate", prob(c.activation_mutation_rate)},
-      {"activation_scope",
-       [&](const std::string& k, const YAML::Node& n) {
-         c.activation_scope = L.choice<ActivationScope>(k, n,
-                                                        {{"hidden", ActivationScope::hidden},
-                                                         {"hidden_and_outputs", ActivationScope::hidden_and_outputs},
-                                                         {"all", ActivationScope::all}});
-       }},
-      {"input_activation", [&](const std::string& k, const YAML::Node& n) { c.input_activation = L.activation(k, n); }},
-      {"output_activation",
-       [&](const std::string& k, const YAML::Node& n) { c.output_activation = L.activation(k, n); }},
-  };
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    auto it = keys.find(key);
-    if (it == keys.end()) L.fail(key, "unknown NEAT parameter");
-    it->second(key, kv.second);
-  }
-  if (c.threshold_min > c.compatibility_threshold) {
-    L.fail("threshold_min", "is above compatibility_threshold");
+  try {
+    config::FieldReader r(root, origin);
+    auto prob = [&](const char* key, double& field) { field = r.number(key, field, 0, 1); };
+    auto whole = [&](const char* key, std::uint32_t& field, int lo, int hi) {
+      field = static_cast<std::uint32_t>(r.integer(key, static_cast<int>(field), lo, hi));
+    };
+    auto activation = [&](const char* key, Activation& field) {
+      const YAML::Node n = r.node(key);
+      if (!n) return;
+      const auto a = activation_from_name(n.IsScalar() ? n.Scalar() : "");
+      if (!a) r.fail(key, "'" + (n.IsScalar() ? n.Scalar() : std::string()) + "' is not an activation function");
+      field = *a;
+    };
+    whole("population_size", c.population_size, 2, 100000);
+    whole("generations", c.generations, 1, 1000000);
+    c.excess_coefficient = r.number("excess_coefficient", c.excess_coefficient, 0, 100);
+    c.disjoint_coefficient = r.number("disjoint_coefficient", c.disjoint_coefficient, 0, 100);
+    c.weight_coefficient = r.number("weight_coefficient", c.weight_coefficient, 0, 100);
+    c.distance_weights = r.choice<DistanceWeights>("distance_weights", c.distance_weights,
+                                                   {{"mean", DistanceWeights::mean}, {"sum", DistanceWeights::sum}});
+    whole("distance_small_genome", c.distance_small_genome, 0, 1000000);
+    c.compatibility_threshold = r.number("compatibility_threshold", c.compatibility_threshold, 0, 1e6);
+    whole("target_species", c.target_species, 0, 100000);
+    c.threshold_step = r.number("threshold_step", c.threshold_step, 0, 1e6);
+    c.threshold_min = r.number("threshold_min", c.threshold_min, 0, 1e6);
+    c.selection = r.choice<SelectionScheme>(
+        "selection", c.selection,
+        {{"species", SelectionScheme::species}, {"global_roulette", SelectionScheme::global_roulette}});
+    prob("survival_threshold", c.survival_threshold);
+    whole("species_elitism", c.species_elitism, 0, 100000);
+    whole("elitism_min_species_size", c.elitism_min_species_size, 0, 100000);
+    whole("stagnation_generations", c.stagnation_generations, 0, 1000000);
+    prob("mutation_only_fraction", c.mutation_only_fraction);
+    prob("interspecies_mating", c.interspecies_mating);
+    c.crossover_rule = r.choice<CrossoverRule>("crossover_rule", c.crossover_rule,
+                                               {{"fitter", CrossoverRule::fitter}, {"union", CrossoverRule::union_}});
+    c.crossover_weight_mutation = r.flag("crossover_weight_mutation", c.crossover_weight_mutation);
+    prob("disabled_gene_inherit_disabled", c.disabled_gene_inherit_disabled);
+    c.weight_mutation = r.choice<WeightMutationMode>(
+        "weight_mutation", c.weight_mutation,
+        {{"gaussian", WeightMutationMode::gaussian}, {"blend", WeightMutationMode::blend}});
+    prob("weight_mutation_genome_rate", c.weight_mutation_genome_rate);
+    prob("weight_mutation_connection_rate", c.weight_mutation_connection_rate);
+    c.perturb_power = r.number("perturb_power", c.perturb_power, 0, 1e3);
+    prob("reset_rate", c.reset_rate);
+    prob("blend_keep", c.blend_keep);
+    c.weight_limit = r.number("weight_limit", c.weight_limit, 0, 1e6);
+    c.init_range = r.number("init_range", c.init_range, 0, 1e6);
+    prob("add_node_small", c.add_node_small);
+    prob("add_node_large", c.add_node_large);
+    prob("add_connection_small", c.add_connection_small);
+    prob("add_connection_large", c.add_connection_large);
+    whole("large_genome_connections", c.large_genome_connections, 0, 1000000);
+    prob("toggle_enable_rate", c.toggle_enable_rate);
+    if (const YAML::Node list = r.node("activations")) {
+      if (!list.IsSequence() || list.size() == 0)
+        r.fail("activations", "expected a non-empty list of activation functions");
+      c.activations.clear();
+      for (const auto& a : list) {
+        const auto f = activation_from_name(a.IsScalar() ? a.Scalar() : "");
+        if (!f)
+          r.fail("activations", "'" + (a.IsScalar() ? a.Scalar() : std::string()) + "' is not an activation function");
+        c.activations.push_back(*f);
+      }
+    }
+    prob("activation_mutation_rate", c.activation_mutation_rate);
+    c.activation_scope = r.choice<ActivationScope>("activation_scope", c.activation_scope,
+                                                   {{"hidden", ActivationScope::hidden},
+                                                    {"hidden_and_outputs", ActivationScope::hidden_and_outputs},
+                                                    {"all", ActivationScope::all}});
+    activation("input_activation", c.input_activation);
+    activation("output_activation", c.output_activation);
+    r.finish();
+    if (c.threshold_min > c.compatibility_threshold) r.fail("threshold_min", "is above compatibility_threshold");
+  } catch (const config::ConfigError& e) {
+    throw InvalidInput(e.what());  // one error type for evolution's callers
   }
   return c;
 }

@@ -70,6 +70,23 @@ struct BulletRobot::Impl {
   std::vector<const btCollisionObject*> feet;           // colliders of links without children
   btTransform base_com_to_link;                         // the root link's frame relative to its principal COM frame
 
+  // Calls `fn(distance)` for every contact point between the ground and one of `bodies`; stops
+  // and returns true as soon as `fn` does.
+  template <class Fn>
+  bool for_each_ground_contact(const std::vector<const btCollisionObject*>& bodies, Fn&& fn) {
+    for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
+      const btPersistentManifold* man = dispatcher.getManifoldByIndexInternal(i);
+      const btCollisionObject* other = man->getBody0() == &ground   ? man->getBody1()
+                                       : man->getBody1() == &ground ? man->getBody0()
+                                                                    : nullptr;
+      if (!other || std::find(bodies.begin(), bodies.end(), other) == bodies.end()) continue;
+      for (int c = 0; c < man->getNumContacts(); ++c) {
+        if (fn(man->getContactPoint(c).getDistance())) return true;
+      }
+    }
+    return false;
+  }
+
   ~Impl() {
     for (auto& c : limits) world.removeMultiBodyConstraint(c.get());
     for (auto& c : colliders) world.removeCollisionObject(c.get());
@@ -213,16 +230,10 @@ void BulletRobot::write(const robot::JointTargets& targets) {
     }
     impl_->world.stepSimulation(dt_, 0, dt_);
     // Deepest foot contact of this step.
-    auto& d = impl_->dispatcher;
-    for (int i = 0; i < d.getNumManifolds(); ++i) {
-      const btPersistentManifold* man = d.getManifoldByIndexInternal(i);
-      const btCollisionObject* other = man->getBody0() == &impl_->ground   ? man->getBody1()
-                                       : man->getBody1() == &impl_->ground ? man->getBody0()
-                                                                           : nullptr;
-      if (!other || std::find(impl_->feet.begin(), impl_->feet.end(), other) == impl_->feet.end()) continue;
-      for (int c = 0; c < man->getNumContacts(); ++c)
-        max_penetration_ = std::max(max_penetration_, -man->getContactPoint(c).getDistance());
-    }
+    impl_->for_each_ground_contact(impl_->feet, [this](double distance) {
+      max_penetration_ = std::max(max_penetration_, -distance);
+      return false;
+    });
   }
   const double steps = std::lround(period_ / dt_);
   for (auto& t : applied_torque_) t /= steps;
@@ -261,18 +272,7 @@ robot::RobotState BulletRobot::read() {
 }
 
 bool BulletRobot::torso_on_ground() const {
-  auto& d = impl_->dispatcher;
-  for (int i = 0; i < d.getNumManifolds(); ++i) {
-    const btPersistentManifold* man = d.getManifoldByIndexInternal(i);
-    const btCollisionObject* other = man->getBody0() == &impl_->ground   ? man->getBody1()
-                                     : man->getBody1() == &impl_->ground ? man->getBody0()
-                                                                         : nullptr;
-    if (!other || std::find(impl_->torso.begin(), impl_->torso.end(), other) == impl_->torso.end()) continue;
-    for (int c = 0; c < man->getNumContacts(); ++c) {
-      if (man->getContactPoint(c).getDistance() < 0) return true;
-    }
-  }
-  return false;
+  return impl_->for_each_ground_contact(impl_->torso, [](double distance) { return distance < 0; });
 }
 
 std::uint64_t BulletRobot::state_hash() const {

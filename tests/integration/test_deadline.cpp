@@ -47,5 +47,7 @@ TEST(Deadline, MissedDeadlineIsReportedWhenTheWriterStops) {
   EXPECT_GT(reader.counters().deadline_missed.load(), missed_while_writing);
   EXPECT_LT(detection, 100ms);
   EXPECT_GT(callbacks.load(), 0);
+  // The writer's own deadline timer fires independently of the reader's: give it a moment.
+  for (int i = 0; i < 200 && writer.counters().deadline_missed.load() == 0; ++i) std::this_thread::sleep_for(1ms);
   EXPECT_GT(writer.counters().deadline_missed.load(), 0u);  // the writer knows it missed its offer too
 }

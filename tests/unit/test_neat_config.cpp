@@ -43,7 +43,7 @@ TEST(NeatConfig, PaperCodeAndStandardLoad) {
 }
 
 TEST(NeatConfig, ErrorsNameTheKey) {
-  EXPECT_NE(error_of("populaton_size: 10").find("key 'populaton_size': unknown NEAT parameter"), std::string::npos);
+  EXPECT_NE(error_of("populaton_size: 10").find("key 'populaton_size': unknown setting"), std::string::npos);
   EXPECT_NE(error_of("interspecies_mating: 1.5").find("key 'interspecies_mating': value 1.5 is outside [0, 1]"),
             std::string::npos);
   EXPECT_NE(error_of("population_size: 10.5").find("key 'population_size': expected a whole number"),
@@ -52,6 +52,7 @@ TEST(NeatConfig, ErrorsNameTheKey) {
   EXPECT_NE(error_of("activations: [sigmoid, relu]").find("'relu' is not an activation function"), std::string::npos);
   EXPECT_NE(error_of("add_node_small: lots").find("expected a number, got 'lots'"), std::string::npos);
   EXPECT_NE(error_of("[1, 2]").find("expected a mapping"), std::string::npos);
-  EXPECT_NE(error_of("a: [").find("not YAML"), std::string::npos);
+  EXPECT_NE(error_of("generations: 0").find("key 'generations': value 0 is outside [1, 1000000]"), std::string::npos);
+  EXPECT_NE(error_of("a: [").find("not valid YAML"), std::string::npos);
   EXPECT_THROW(load_neat_config("/nonexistent.yaml"), InvalidInput);
 }

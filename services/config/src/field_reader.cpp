@@ -1,5 +1,6 @@
 #include <taugait/config/field_reader.hpp>
 
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -46,9 +47,14 @@ double FieldReader::number(const std::string& key, double fallback, double lo, d
     fail(key, "expected a number, got '" + (n.IsScalar() ? n.Scalar() : std::string("a non-scalar")) + "'");
   }
   if (!std::isfinite(v) || v < lo || v > hi) {
-    std::ostringstream s;
-    s << "value " << v << " is outside [" << lo << ", " << hi << "]";
-    fail(key, s.str());
+    // Whole numbers as such (1000000, not 1e+06), others shortest-exact.
+    auto show = [](double x) {
+      if (x == std::floor(x) && std::fabs(x) < 1e15) return std::to_string(static_cast<long long>(x));
+      char buf[32];
+      auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
+      return std::string(buf, end);
+    };
+    fail(key, "value " + show(v) + " is outside [" + show(lo) + ", " + show(hi) + "]");
   }
   return v;
 }
