@@ -33,6 +33,7 @@ add_subdirectory(idl)
 add_subdirectory(evolution)
 add_subdirectory(services)
 add_subdirectory(sim)
+add_subdirectory(hardware)
 
 if(TAUGAIT_BUILD_BENCH)
   add_subdirectory(bench)

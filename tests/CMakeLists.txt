@@ -59,3 +59,5 @@ taugait_test(test_sim_node LABEL integration DOMAIN 16 SOURCES integration/test_
 taugait_test(test_closed_loop LABEL integration DOMAIN 17 SOURCES integration/test_closed_loop.cpp LIBS taugait_dds TIMEOUT 600)
 taugait_test(test_controller_core LABEL unit SOURCES unit/test_controller_core.cpp LIBS taugait_controller)
 taugait_test(test_controller LABEL integration DOMAIN 18 SOURCES integration/test_controller.cpp LIBS taugait_gait fmt::fmt TIMEOUT 300)
+
+taugait_test(test_protocol1 LABEL unit SOURCES unit/test_protocol1.cpp LIBS taugait_hardware)
