@@ -61,3 +61,4 @@ taugait_test(test_controller_core LABEL unit SOURCES unit/test_controller_core.c
 taugait_test(test_controller LABEL integration DOMAIN 18 SOURCES integration/test_controller.cpp LIBS taugait_gait fmt::fmt TIMEOUT 300)
 
 taugait_test(test_protocol1 LABEL unit SOURCES unit/test_protocol1.cpp LIBS taugait_hardware)
+taugait_test(test_ax12_bus LABEL unit SOURCES unit/test_ax12_bus.cpp LIBS taugait_hardware)

@@ -31,7 +31,8 @@ Bytes frame(std::uint8_t id, std::uint8_t third, std::span<const std::uint8_t> p
 // Finds a complete, well-formed frame at the front of `buf` (after dropping garbage); returns its
 // length, 0 if more bytes are needed, or -1 when the candidate was dropped (call again).
 template <class OnBad>
-long frame_at_front(Bytes& buf, std::size_t& skipped, OnBad on_bad, bool* bad_sum, std::uint8_t max_third) {
+long frame_at_front(Bytes& buf, std::size_t& skipped, OnBad on_bad, bool* bad_sum, std::uint8_t max_third,
+                    std::uint8_t* bad_id = nullptr) {
   // Drop bytes until FF FF starts the buffer.
   std::size_t start = 0;
   while (start + 1 < buf.size() && !(buf[start] == 0xFF && buf[start + 1] == 0xFF)) ++start;
@@ -63,6 +64,7 @@ long frame_at_front(Bytes& buf, std::size_t& skipped, OnBad on_bad, bool* bad_su
   if (sum != buf[total - 1]) {
     on_bad(true);
     if (bad_sum) *bad_sum = true;
+    if (bad_id) *bad_id = id;
     buf.erase(buf.begin(), buf.begin() + 2);
     return -1;
   }
@@ -138,11 +140,11 @@ void InstructionDecoder::feed(std::span<const std::uint8_t> bytes) {
   buffer_.insert(buffer_.end(), bytes.begin(), bytes.end());
 }
 
-std::optional<InstructionPacket> InstructionDecoder::next(bool* checksum_error) {
+std::optional<InstructionPacket> InstructionDecoder::next(bool* checksum_error, std::uint8_t* bad_id) {
   std::size_t skipped = 0;
   for (;;) {
     const long n = frame_at_front(
-        buffer_, skipped, [](bool) {}, checksum_error, 0xFF);
+        buffer_, skipped, [](bool) {}, checksum_error, 0xFF, bad_id);
     if (n == 0) return std::nullopt;
     if (n < 0) continue;
     InstructionPacket p;

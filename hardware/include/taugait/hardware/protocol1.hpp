@@ -93,9 +93,9 @@ struct InstructionPacket {
 class InstructionDecoder {
  public:
   void feed(std::span<const std::uint8_t> bytes);
-  // A packet, or nullopt; `checksum_error` tells that the last candidate failed its checksum
-  // (a servo answers that with the checksum error bit).
-  std::optional<InstructionPacket> next(bool* checksum_error = nullptr);
+  // A packet, or nullopt; `checksum_error` tells that a candidate failed its checksum, and
+  // `bad_id` whom it was for (a servo answers that with the checksum error bit).
+  std::optional<InstructionPacket> next(bool* checksum_error = nullptr, std::uint8_t* bad_id = nullptr);
 
  private:
   Bytes buffer_;

@@ -1,0 +1,47 @@
+// The master side of an AX-12A bus: one transaction at a time over a SerialPort (instruction
+// out, its status packet back within our own short timeout), ping/scan, register read and write,
+// and SYNC_WRITE (broadcast, never answered). AX servos have no SYNC_READ or BULK_READ
+// (robot.md 2.3), so reading the robot means one READ per servo.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <taugait/hardware/protocol1.hpp>
+#include <taugait/hardware/serial_port.hpp>
+
+namespace taugait::hardware {
+
+struct BusCounters {
+  std::size_t transactions = 0, timeouts = 0, bad_checksums = 0, wrong_id = 0;
+};
+
+class Ax12Bus {
+ public:
+  explicit Ax12Bus(SerialPort& port, std::chrono::microseconds timeout = std::chrono::milliseconds(3));
+
+  // The status answering `packet` (addressed to one servo), or nullopt after the timeout (the
+  // input is flushed then, so a late reply cannot be taken for the next one).
+  std::optional<protocol1::StatusPacket> transact(const protocol1::Bytes& packet, std::uint8_t id);
+  bool ping(std::uint8_t id);
+  std::vector<std::uint8_t> scan(std::span<const std::uint8_t> ids);
+  // The bytes read, or nullopt; `error` receives the status error bits when answered.
+  std::optional<protocol1::Bytes> read(std::uint8_t id, std::uint8_t address, std::uint8_t length,
+                                       protocol1::ErrorFlags* error = nullptr);
+  std::optional<protocol1::ErrorFlags> write(std::uint8_t id, std::uint8_t address, std::span<const std::uint8_t> data);
+  std::optional<protocol1::ErrorFlags> write_word(std::uint8_t id, std::uint8_t address, unsigned value);
+  void sync_write(std::uint8_t address, std::uint8_t length, std::span<const protocol1::SyncEntry> entries);
+  const BusCounters& counters() const { return counters_; }
+
+ private:
+  SerialPort& port_;
+  std::chrono::microseconds timeout_;
+  protocol1::StatusDecoder decoder_;
+  BusCounters counters_;
+};
+
+}  // namespace taugait::hardware

@@ -1,0 +1,36 @@
+// The virtual bus behind a pseudo-terminal (`taugait emulator`): a thread reads what the master
+// writes to the pty, answers as the servos would, and advances their dynamics in real time.
+#pragma once
+
+#include <atomic>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include <taugait/hardware/serial_port.hpp>
+#include <taugait/hardware/virtual_bus.hpp>
+
+namespace taugait::hardware {
+
+class Emulator {
+ public:
+  explicit Emulator(std::vector<std::uint8_t> ids = {0, 1, 2, 3, 4, 5, 6, 7, 8});
+  ~Emulator();
+  const std::string& port() const { return pty_.slave_path(); }
+  // Runs `fn(bus)` with the bus locked (to inspect servos or inject faults).
+  template <class Fn>
+  auto with_bus(Fn&& fn) {
+    std::lock_guard lock(mutex_);
+    return fn(bus_);
+  }
+
+ private:
+  void run();
+  PseudoTerminal pty_;
+  VirtualBus bus_;
+  std::mutex mutex_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+}  // namespace taugait::hardware

@@ -1,0 +1,55 @@
+// A serial port for the Dynamixel bus: raw 8N1 through termios at 1 Mbps by default, with our own
+// short read timeout (the vendor SDK's ~34 ms breaks a 25 ms bus cycle; robot.md 2.5), and the
+// pseudo-terminal pair the virtual bus sits behind.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace taugait::hardware {
+
+// Opening, configuring, reading or writing the port failed; the message names the port and why.
+struct SerialError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class SerialPort {
+ public:
+  // Opens `path` raw 8N1 at `baud` (a standard rate or 1000000); a pty accepts any rate.
+  SerialPort(const std::string& path, unsigned baud = 1000000);
+  ~SerialPort();
+  SerialPort(const SerialPort&) = delete;
+  SerialPort& operator=(const SerialPort&) = delete;
+
+  void write_all(std::span<const std::uint8_t> bytes);
+  // Reads what arrives within `timeout` (returns as soon as something came); empty on timeout.
+  std::vector<std::uint8_t> read_some(std::chrono::microseconds timeout);
+  void flush_input();  // drop unread bytes (after a timeout, to resynchronise)
+  const std::string& path() const { return path_; }
+  int fd() const { return fd_; }
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
+
+// A pseudo-terminal: the master end for the emulator, the slave path for the bridge.
+class PseudoTerminal {
+ public:
+  PseudoTerminal();
+  ~PseudoTerminal();
+  PseudoTerminal(const PseudoTerminal&) = delete;
+  PseudoTerminal& operator=(const PseudoTerminal&) = delete;
+  int master_fd() const { return master_; }
+  const std::string& slave_path() const { return slave_; }
+
+ private:
+  int master_ = -1;
+  std::string slave_;
+};
+
+}  // namespace taugait::hardware

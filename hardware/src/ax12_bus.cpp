@@ -1,0 +1,70 @@
+#include <taugait/hardware/ax12_bus.hpp>
+
+namespace taugait::hardware {
+
+namespace p1 = protocol1;
+
+Ax12Bus::Ax12Bus(SerialPort& port, std::chrono::microseconds timeout) : port_(port), timeout_(timeout) {}
+
+std::optional<p1::StatusPacket> Ax12Bus::transact(const p1::Bytes& packet, std::uint8_t id) {
+  ++counters_.transactions;
+  decoder_.clear();
+  const std::size_t bad_before = decoder_.bad_checksums();
+  port_.write_all(packet);
+  const auto end = std::chrono::steady_clock::now() + timeout_;
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::microseconds>(end - std::chrono::steady_clock::now());
+    if (left.count() <= 0) break;
+    decoder_.feed(port_.read_some(left));
+    while (auto s = decoder_.next()) {
+      if (s->id == id) {
+        counters_.bad_checksums += decoder_.bad_checksums() - bad_before;
+        return s;
+      }
+      ++counters_.wrong_id;  // someone else's late reply
+    }
+  }
+  counters_.bad_checksums += decoder_.bad_checksums() - bad_before;
+  ++counters_.timeouts;
+  port_.flush_input();
+  return std::nullopt;
+}
+
+bool Ax12Bus::ping(std::uint8_t id) {
+  return transact(p1::ping(id), id).has_value();
+}
+
+std::vector<std::uint8_t> Ax12Bus::scan(std::span<const std::uint8_t> ids) {
+  std::vector<std::uint8_t> found;
+  for (auto id : ids) {
+    if (ping(id)) found.push_back(id);
+  }
+  return found;
+}
+
+std::optional<p1::Bytes> Ax12Bus::read(std::uint8_t id, std::uint8_t address, std::uint8_t length,
+                                       p1::ErrorFlags* error) {
+  auto s = transact(p1::read(id, address, length), id);
+  if (!s) return std::nullopt;
+  if (error) *error = s->error;
+  if (s->params.size() != length) return std::nullopt;
+  return s->params;
+}
+
+std::optional<p1::ErrorFlags> Ax12Bus::write(std::uint8_t id, std::uint8_t address,
+                                             std::span<const std::uint8_t> data) {
+  auto s = transact(p1::write(id, address, data), id);
+  if (!s) return std::nullopt;
+  return s->error;
+}
+
+std::optional<p1::ErrorFlags> Ax12Bus::write_word(std::uint8_t id, std::uint8_t address, unsigned value) {
+  const std::uint8_t data[] = {static_cast<std::uint8_t>(value & 0xFF), static_cast<std::uint8_t>((value >> 8) & 0xFF)};
+  return write(id, address, data);
+}
+
+void Ax12Bus::sync_write(std::uint8_t address, std::uint8_t length, std::span<const p1::SyncEntry> entries) {
+  port_.write_all(p1::sync_write(address, length, entries));
+}
+
+}  // namespace taugait::hardware

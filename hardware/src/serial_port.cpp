@@ -1,0 +1,115 @@
+#include <taugait/hardware/serial_port.hpp>
+
+#include <fcntl.h>
+#include <poll.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+
+namespace taugait::hardware {
+
+namespace {
+[[noreturn]] void fail(const std::string& what, const std::string& path) {
+  throw SerialError(what + " '" + path + "': " + std::strerror(errno));
+}
+
+speed_t speed_of(unsigned baud) {
+  switch (baud) {
+    case 9600: return B9600;
+    case 19200: return B19200;
+    case 57600: return B57600;
+    case 115200: return B115200;
+    case 230400: return B230400;
+    case 500000: return B500000;
+    case 1000000: return B1000000;
+    default: throw SerialError("unsupported baud rate " + std::to_string(baud));
+  }
+}
+}  // namespace
+
+SerialPort::SerialPort(const std::string& path, unsigned baud) : path_(path) {
+  fd_ = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+  if (fd_ < 0) fail("cannot open serial port", path);
+  termios t{};
+  if (tcgetattr(fd_, &t) != 0) {
+    ::close(fd_);
+    fail("not a serial port", path);
+  }
+  cfmakeraw(&t);  // raw: no echo, no line discipline, 8 bits
+  t.c_cflag |= CLOCAL | CREAD;
+  t.c_cflag &= ~(CSTOPB | PARENB | CRTSCTS);  // 8N1, no flow control
+  t.c_cc[VMIN] = 0;
+  t.c_cc[VTIME] = 0;  // our own timeouts, through poll()
+  cfsetispeed(&t, speed_of(baud));
+  cfsetospeed(&t, speed_of(baud));
+  if (tcsetattr(fd_, TCSANOW, &t) != 0) {
+    ::close(fd_);
+    fail("cannot configure serial port", path);
+  }
+  tcflush(fd_, TCIOFLUSH);
+}
+
+SerialPort::~SerialPort() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void SerialPort::write_all(std::span<const std::uint8_t> bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
+    if (n > 0) {
+      done += static_cast<std::size_t>(n);
+    } else if (n < 0 && errno == EAGAIN) {
+      pollfd p{fd_, POLLOUT, 0};
+      ::poll(&p, 1, 10);
+    } else {
+      fail("cannot write to", path_);
+    }
+  }
+}
+
+std::vector<std::uint8_t> SerialPort::read_some(std::chrono::microseconds timeout) {
+  std::vector<std::uint8_t> out;
+  pollfd p{fd_, POLLIN, 0};
+  timespec ts{static_cast<time_t>(timeout.count() / 1000000), static_cast<long>(timeout.count() % 1000000) * 1000};
+  const int r = ::ppoll(&p, 1, &ts, nullptr);
+  if (r < 0) fail("cannot wait on", path_);
+  if (r == 0) return out;
+  if (p.revents & (POLLHUP | POLLERR | POLLNVAL)) {
+    errno = EIO;
+    fail("serial port went away:", path_);
+  }
+  std::uint8_t buf[512];
+  const ssize_t n = ::read(fd_, buf, sizeof buf);
+  if (n < 0 && errno != EAGAIN) fail("cannot read from", path_);
+  if (n > 0) out.assign(buf, buf + n);
+  return out;
+}
+
+void SerialPort::flush_input() {
+  tcflush(fd_, TCIFLUSH);
+}
+
+PseudoTerminal::PseudoTerminal() {
+  master_ = posix_openpt(O_RDWR | O_NOCTTY | O_CLOEXEC);
+  if (master_ < 0 || grantpt(master_) != 0 || unlockpt(master_) != 0)
+    fail("cannot make a pseudo-terminal", "/dev/ptmx");
+  char name[128];
+  if (ptsname_r(master_, name, sizeof name) != 0) fail("cannot name the pseudo-terminal", "/dev/ptmx");
+  slave_ = name;
+  // The master side raw as well, so bytes pass through untouched.
+  termios t{};
+  tcgetattr(master_, &t);
+  cfmakeraw(&t);
+  tcsetattr(master_, TCSANOW, &t);
+  fcntl(master_, F_SETFL, fcntl(master_, F_GETFL) | O_NONBLOCK);
+}
+
+PseudoTerminal::~PseudoTerminal() {
+  if (master_ >= 0) ::close(master_);
+}
+
+}  // namespace taugait::hardware

@@ -1,0 +1,28 @@
+#include <taugait/cli/hardware_cli.hpp>
+
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+
+#include <taugait/dds/shutdown.hpp>
+#include <taugait/hardware/emulator.hpp>
+
+namespace taugait::cli {
+
+void add_hardware_commands(CLI::App& app, CommonOptions&, int& status) {
+  auto ids = std::make_shared<std::vector<int>>(std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8});
+  auto* e = app.add_subcommand("emulator", "Nine virtual AX-12A servos behind a pseudo-terminal (prints its path)");
+  e->add_option("--ids", *ids, "Servo ids on the virtual bus")->check(CLI::Range(0, 253))->capture_default_str();
+  e->callback([&status, ids] {
+    std::vector<std::uint8_t> bus_ids(ids->begin(), ids->end());
+    hardware::Emulator emulator(bus_ids);
+    std::cout << emulator.port() << std::endl;  // for `taugait bridge --port` (issue 6) or any Dynamixel tool
+    spdlog::info("virtual AX-12A bus with {} servos on {}", bus_ids.size(), emulator.port());
+    auto* s = dds::Shutdown::instance();
+    while (s && !s->wait_for(std::chrono::milliseconds(500))) {
+    }
+    status = 0;
+  });
+}
+
+}  // namespace taugait::cli

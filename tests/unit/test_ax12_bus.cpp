@@ -1,0 +1,146 @@
+// The AX-12A bus driver against the virtual bus, over a real pseudo-terminal: scan, reads of what
+// the emulator holds, sync write moving all servos, a silent servo named while the others work,
+// overload recovery, the error bits, status return level and broadcast silence.
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include <taugait/hardware/ax12_bus.hpp>
+#include <taugait/hardware/emulator.hpp>
+
+using namespace taugait::hardware;
+namespace a = ax12_address;
+using namespace std::chrono_literals;
+
+namespace {
+const std::uint8_t kIds[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
+
+struct Rig {
+  Emulator emulator;
+  SerialPort port{emulator.port()};
+  Ax12Bus bus{port, std::chrono::milliseconds(20)};  // generous: the test machine may be loaded
+};
+}  // namespace
+
+TEST(Ax12Bus, ScanFindsTheNineServos) {
+  Rig rig;
+  EXPECT_EQ(rig.bus.scan(std::span<const std::uint8_t>(kIds)),
+            std::vector<std::uint8_t>(std::begin(kIds), std::end(kIds)));
+  const std::uint8_t absent[] = {9, 42};
+  EXPECT_TRUE(rig.bus.scan(absent).empty());
+}
+
+TEST(Ax12Bus, ReadsReturnWhatTheEmulatorHolds) {
+  Rig rig;
+  for (auto id : kIds) {
+    const auto model = rig.bus.read(id, a::model_number, 2);
+    ASSERT_TRUE(model) << int(id);
+    EXPECT_EQ((*model)[0] | ((*model)[1] << 8), 12);  // AX-12
+    const auto limits = rig.bus.read(id, a::cw_limit, 4);
+    ASSERT_TRUE(limits);
+    EXPECT_EQ((*limits)[2] | ((*limits)[3] << 8), 1023);
+  }
+  ASSERT_TRUE(rig.bus.write_word(3, a::goal_position, 700));
+  EXPECT_EQ(rig.emulator.with_bus([](VirtualBus& b) { return b.servo(3)->word(a::goal_position); }), 700u);
+}
+
+TEST(Ax12Bus, SyncWriteMovesAllServos) {
+  Rig rig;
+  std::vector<protocol1::SyncEntry> torque, goals;
+  for (auto id : kIds) {
+    torque.push_back({id, {1}});
+    const unsigned goal = 400 + 20 * id;
+    goals.push_back({id, {static_cast<std::uint8_t>(goal & 0xFF), static_cast<std::uint8_t>(goal >> 8), 0, 0}});
+  }
+  rig.bus.sync_write(a::torque_enable, 1, torque);
+  rig.bus.sync_write(a::goal_position, 4, goals);  // goal + moving speed 0 (full speed)
+  std::this_thread::sleep_for(400ms);              // 112 units at 59 rpm take ~20 ms
+  for (auto id : kIds) {
+    const auto pos = rig.bus.read(id, a::present_position, 2);
+    ASSERT_TRUE(pos) << int(id);
+    EXPECT_NEAR((*pos)[0] | ((*pos)[1] << 8), 400 + 20 * id, 1) << int(id);
+  }
+}
+
+TEST(Ax12Bus, ASilentServoIsNamedAndTheOthersKeepWorking) {
+  Rig rig;
+  rig.emulator.with_bus([](VirtualBus& b) { return b.faults().silent.insert(4); });
+  const auto found = rig.bus.scan(std::span<const std::uint8_t>(kIds));
+  EXPECT_EQ(found, (std::vector<std::uint8_t>{0, 1, 2, 3, 5, 6, 7, 8}));
+  EXPECT_EQ(rig.bus.counters().timeouts, 1u);
+  EXPECT_TRUE(rig.bus.read(5, a::present_position, 2));  // the next servo is not disturbed
+}
+
+TEST(Ax12Bus, OverloadShutdownAndRecovery) {
+  Rig rig;
+  rig.emulator.with_bus([](VirtualBus& b) {
+    b.servo(2)->overload();
+    return 0;
+  });
+
+  protocol1::ErrorFlags e;
+  const auto limit = rig.bus.read(2, a::torque_limit, 2, &e);
+  ASSERT_TRUE(limit);
+  EXPECT_TRUE(e.overload());
+  EXPECT_EQ((*limit)[0] | ((*limit)[1] << 8), 0);               // the alarm zeroed Torque Limit; it still answers
+  const auto w = rig.bus.write_word(2, a::torque_limit, 1023);  // recovery: rewrite Torque Limit
+  ASSERT_TRUE(w);
+  EXPECT_FALSE(rig.bus.read(2, a::torque_limit, 2, &e) && e.overload());
+}
+
+TEST(Ax12Bus, RangeInstructionAngleAndChecksumErrors) {
+  Rig rig;
+  auto w = rig.bus.write_word(1, a::goal_position, 2000);
+  ASSERT_TRUE(w);
+  EXPECT_TRUE(w->range());
+  EXPECT_EQ(rig.emulator.with_bus([](VirtualBus& b) { return b.servo(1)->word(a::goal_position); }),
+            512u);  // unchanged
+  const std::uint8_t position[] = {0, 2};
+  w = rig.bus.write(1, a::present_position, position);  // read-only
+  ASSERT_TRUE(w);
+  EXPECT_TRUE(w->range());
+  auto s = rig.bus.transact(protocol1::instruction_packet(1, static_cast<protocol1::Instruction>(0x07)), 1);
+  ASSERT_TRUE(s);
+  EXPECT_TRUE(s->error.instruction());
+  ASSERT_TRUE(rig.bus.write_word(1, a::cw_limit, 300));
+  ASSERT_TRUE(rig.bus.write_word(1, a::ccw_limit, 700));
+  w = rig.bus.write_word(1, a::goal_position, 800);
+  ASSERT_TRUE(w);
+  EXPECT_TRUE(w->angle_limit());
+  protocol1::Bytes corrupt = protocol1::ping(6);
+  corrupt.back() ^= 0x33;
+  s = rig.bus.transact(corrupt, 6);
+  ASSERT_TRUE(s);
+  EXPECT_TRUE(s->error.checksum());
+}
+
+TEST(Ax12Bus, StatusReturnLevelAndBroadcastSilence) {
+  Rig rig;
+  const std::uint8_t level1[] = {1};
+  // The new level already governs the reply to the write that sets it: level 1 answers no writes.
+  EXPECT_FALSE(rig.bus.write(7, a::status_return_level, level1));
+  const auto level = rig.bus.read(7, a::status_return_level, 1);
+  ASSERT_TRUE(level);
+  EXPECT_EQ((*level)[0], 1);
+  EXPECT_FALSE(rig.bus.write_word(7, a::goal_position, 600));  // level 1: writes are not answered
+  EXPECT_TRUE(rig.bus.read(7, a::goal_position, 2));           // reads still are
+  EXPECT_FALSE(rig.bus.transact(protocol1::ping(protocol1::kBroadcastId), protocol1::kBroadcastId));
+}
+
+TEST(Ax12Bus, CorruptedRepliesAreRefused) {
+  Rig rig;
+  rig.emulator.with_bus([](VirtualBus& b) { return b.faults().corrupt_reply = 1.0; });
+  EXPECT_FALSE(rig.bus.read(0, a::present_position, 2));
+  EXPECT_GE(rig.bus.counters().bad_checksums, 1u);
+  rig.emulator.with_bus([](VirtualBus& b) { return b.faults().corrupt_reply = 0.0; });
+  EXPECT_TRUE(rig.bus.read(0, a::present_position, 2));
+}
+
+TEST(SerialPort, MissingPortIsNamed) {
+  try {
+    SerialPort p("/dev/ttyNOPE");
+    FAIL();
+  } catch (const SerialError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot open serial port '/dev/ttyNOPE'"), std::string::npos) << e.what();
+  }
+}
