@@ -85,13 +85,14 @@
       </rtps>
     </participant>
 
-    <!-- command: 160 Hz joint commands. Deadline 15 ms = 2.4 periods. -->
+    <!-- command: 160 Hz joint commands. Deadline 12.5 ms = 2 periods: a dead writer is noticed, and
+         exclusive ownership handed on, within 3 control periods (measured: tests/integration/test_hotswap). -->
     <data_writer profile_name="command_writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>15000000</nanosec></period></deadline>
+        <deadline><period><sec>0</sec><nanosec>12500000</nanosec></period></deadline>
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <ownershipStrength><value>10</value></ownershipStrength>
         <data_sharing><kind>OFF</kind></data_sharing>
@@ -103,7 +104,7 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>15000000</nanosec></period></deadline>
+        <deadline><period><sec>0</sec><nanosec>12500000</nanosec></period></deadline>
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
@@ -115,7 +116,7 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>15000000</nanosec></period></deadline>
+        <deadline><period><sec>0</sec><nanosec>12500000</nanosec></period></deadline>
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <ownershipStrength><value>10</value></ownershipStrength>
         <data_sharing><kind>OFF</kind></data_sharing>
@@ -127,7 +128,7 @@
       <qos>
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
-        <deadline><period><sec>0</sec><nanosec>15000000</nanosec></period></deadline>
+        <deadline><period><sec>0</sec><nanosec>12500000</nanosec></period></deadline>
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>

@@ -37,7 +37,7 @@ TEST(Deadline, MissedDeadlineIsReportedWhenTheWriterStops) {
   EXPECT_GT(received, 40);
   const auto missed_while_writing = reader.counters().deadline_missed.load();
 
-  // Silence: the 15 ms deadline must be reported within a few periods.
+  // Silence: the 12.5 ms deadline must be reported within a few periods.
   const auto stop = std::chrono::steady_clock::now();
   while (reader.counters().deadline_missed.load() == missed_while_writing &&
          std::chrono::steady_clock::now() - stop < 1s) {

@@ -116,10 +116,10 @@ TEST(Profiles, RoleQosMatchesTheDesign) {
   EXPECT_EQ(cmd.history().kind, fdds::KEEP_LAST_HISTORY_QOS);
   EXPECT_EQ(cmd.history().depth, 1);
   EXPECT_EQ(cmd.ownership().kind, fdds::EXCLUSIVE_OWNERSHIP_QOS);
-  EXPECT_EQ(cmd.deadline().period, eprosima::fastrtps::Duration_t(0, 15000000));
+  EXPECT_EQ(cmd.deadline().period, eprosima::fastrtps::Duration_t(0, 12500000));
   const auto state = p.reader_qos(QosRole::state);
   EXPECT_EQ(state.ownership().kind, fdds::EXCLUSIVE_OWNERSHIP_QOS);
-  EXPECT_EQ(state.deadline().period, eprosima::fastrtps::Duration_t(0, 15000000));
+  EXPECT_EQ(state.deadline().period, eprosima::fastrtps::Duration_t(0, 12500000));
   const auto rel = p.writer_qos(QosRole::reliable);
   EXPECT_EQ(rel.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
   EXPECT_EQ(rel.history().kind, fdds::KEEP_ALL_HISTORY_QOS);

@@ -4,12 +4,24 @@
 
 #include <iostream>
 
+#include <taugait/bridge/bridge_node.hpp>
 #include <taugait/dds/shutdown.hpp>
 #include <taugait/hardware/emulator.hpp>
 
 namespace taugait::cli {
 
-void add_hardware_commands(CLI::App& app, CommonOptions&, int& status) {
+void add_hardware_commands(CLI::App& app, CommonOptions& common, int& status) {
+  auto bo = std::make_shared<bridge::BridgeOptions>();
+  auto* b =
+      app.add_subcommand("bridge", "The AX-12A robot (or `taugait emulator`) as a DDS participant owning joint_state");
+  b->add_option("--port", bo->port, "Serial port, e.g. /dev/ttyUSB0 or the emulator's pty [default: the config's]");
+  b->add_option("--config", bo->config, "Bus config [default: configs/hardware/quadratot.yaml]")
+      ->check(CLI::ExistingFile);
+  b->add_option("--strength", bo->ownership_strength, "Ownership strength of joint_state (the simulator's is 10)")
+      ->capture_default_str();
+  b->add_option("--source", bo->source, "Name in the source field of the states")->capture_default_str();
+  b->callback([&, bo] { status = bridge::run_bridge(common.dds, *bo); });
+
   auto ids = std::make_shared<std::vector<int>>(std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8});
   auto* e = app.add_subcommand("emulator", "Nine virtual AX-12A servos behind a pseudo-terminal (prints its path)");
   e->add_option("--ids", *ids, "Servo ids on the virtual bus")->check(CLI::Range(0, 253))->capture_default_str();

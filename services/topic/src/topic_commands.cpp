@@ -87,6 +87,9 @@ std::optional<Subscription> subscribe(ToolParticipant& tool, const std::string& 
   qos.reliability().kind = writer->qos.m_reliability.kind;
   qos.durability().kind = writer->qos.m_durability.kind;
   qos.ownership().kind = writer->qos.m_ownership.kind;
+  // Exclusive ownership moves to a stronger writer that appears later only for a reader with a
+  // finite deadline (Fast DDS 2.9): request the writer's own deadline.
+  qos.deadline().period = writer->qos.m_deadline.period;
   qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = 100;
   qos.data_sharing().off();

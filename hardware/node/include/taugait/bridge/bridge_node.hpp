@@ -1,0 +1,26 @@
+// `taugait bridge --port DEV`: the real robot (or the virtual bus) as a DDS participant. It takes
+// rt/taugait/joint_command, runs bus cycles at `cycle_rate` (sync write of the latest valid
+// command, clamped to the limits; reads of every servo) and publishes rt/taugait/joint_state at
+// 160 Hz with the hardware's ownership strength (20 > the simulator's 10), so it owns the topic
+// while it lives and the simulator takes over again when it stops. Safety: a command watchdog
+// (hold, then optionally limp), crouch-then-torque-off on SIGINT/SIGTERM, a silent servo reported
+// by id while the others go on, and reconnection when the serial port vanishes and returns.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <taugait/dds/options.hpp>
+
+namespace taugait::bridge {
+
+struct BridgeOptions {
+  std::string port;    // overrides the config's
+  std::string config;  // default configs/hardware/quadratot.yaml
+  std::int32_t ownership_strength = 20;
+  std::string source = "bridge";
+};
+
+int run_bridge(const dds::DdsOptions& dds, const BridgeOptions& options);
+
+}  // namespace taugait::bridge

@@ -1,0 +1,149 @@
+#include <taugait/bridge/bridge_node.hpp>
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <ctime>
+#include <memory>
+#include <thread>
+
+#include <taugait/dds/endpoint.hpp>
+#include <taugait/dds/participant.hpp>
+#include <taugait/dds/shutdown.hpp>
+#include <taugait/hardware/ax12_robot.hpp>
+#include <taugait/robot_dds/conversions.hpp>
+
+namespace taugait::bridge {
+
+namespace hw = hardware;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+bool stopping() {
+  auto* s = dds::Shutdown::instance();
+  return s && s->requested();
+}
+
+struct Hardware {  // port, bus and robot, rebuilt when the port comes back
+  std::unique_ptr<hw::SerialPort> port;
+  std::unique_ptr<hw::Ax12Bus> bus;
+  std::unique_ptr<hw::Ax12Robot> robot;
+  bool open(const hw::HardwareConfig& c) {
+    try {
+      port = std::make_unique<hw::SerialPort>(c.port, c.baud);
+      bus =
+          std::make_unique<hw::Ax12Bus>(*port, std::chrono::microseconds(static_cast<long>(c.read_timeout_ms * 1000)));
+      robot = std::make_unique<hw::Ax12Robot>(*bus, c);
+      const auto silent = robot->configure();
+      for (auto id : silent) spdlog::warn("servo {} does not answer; the others go on", id);
+      return true;
+    } catch (const hw::SerialError& e) {
+      robot.reset();
+      bus.reset();
+      port.reset();
+      spdlog::warn("{}", e.what());
+      return false;
+    }
+  }
+};
+
+}  // namespace
+
+int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
+  hw::HardwareConfig config = hw::load_hardware_config(
+      o.config.empty() ? std::string(TAUGAIT_DEFAULT_CONFIG_DIR) + "/hardware/quadratot.yaml" : o.config);
+  if (!o.port.empty()) config.port = o.port;
+  Hardware h;
+  if (!h.open(config)) return 1;
+  dds::DdsOptions dds_options = dds_in;
+  dds_options.participant_name = "taugait bridge";
+  dds::Participant participant(dds_options);
+  dds::Reader<msg::JointCommand> commands(participant, msg::kJointCommandTopic);
+  dds::WriterOptions wo;
+  wo.ownership_strength = o.ownership_strength;
+  dds::Writer<msg::JointState> states(participant, msg::kJointStateTopic, wo);
+
+  robot::RobotState state = h.robot->read();
+  robot::JointTargets held;
+  held.position = state.position;  // hold where the robot is until commanded
+  std::uint32_t rejected = 0;
+  std::uint64_t seq = 0;
+  auto last_command = Clock::now();
+  bool watchdog = false, limp = false;
+  spdlog::info("bridge up on {} ({} Hz bus cycles), ownership strength {}", config.port, config.cycle_rate,
+               o.ownership_strength);
+
+  const long period_ns = 6250000;  // joint_state at 160 Hz: the deadline of the state role
+  const int ticks_per_cycle = std::max(1, static_cast<int>(160.0 / config.cycle_rate + 0.5));
+  timespec next{};
+  clock_gettime(CLOCK_MONOTONIC, &next);
+  for (long tick = 0; !stopping(); ++tick) {
+    if (tick % ticks_per_cycle == 0) {
+      msg::JointCommand cmd;
+      while (commands.take(cmd)) {
+        auto checked = robot_dds::check_command(cmd);
+        if (!checked.targets) {
+          if (rejected++ % 100 == 0) spdlog::warn("rejected joint command {}: {}", cmd.seq(), checked.problem);
+          continue;
+        }
+        held = *checked.targets;
+        last_command = Clock::now();
+        if (watchdog) spdlog::info("commands are back");
+        watchdog = limp = false;
+      }
+      const double silence = std::chrono::duration<double>(Clock::now() - last_command).count();
+      if (!watchdog && silence > config.command_timeout) {
+        spdlog::warn("no command for {:.2f} s: holding position", silence);
+        watchdog = true;
+      }
+      try {
+        if (!h.robot && !h.open(config)) throw hw::SerialError("port still gone");
+        if (watchdog && config.limp_after > 0 && silence > config.command_timeout + config.limp_after) {
+          if (!limp) {
+            spdlog::warn("still no command: torque off");
+            h.robot->torque_off();
+            limp = true;
+          }
+        } else {
+          h.robot->write(held);
+        }
+        state = h.robot->read();
+      } catch (const hw::SerialError& e) {
+        if (h.robot) spdlog::warn("serial port lost ({}); reconnecting", e.what());
+        h = Hardware{};
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        continue;  // no states while the robot is unreachable: the simulator owns joint_state again
+      }
+    }
+    if (h.robot) states.write(robot_dds::to_joint_state(state, ++seq, rejected, o.source));
+    next.tv_nsec += period_ns;
+    while (next.tv_nsec >= 1000000000L) {
+      next.tv_nsec -= 1000000000L;
+      ++next.tv_sec;
+    }
+    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+  }
+  // Shutdown: crouch, then torque off (a servo without a brake drops the robot; crouch first).
+  if (h.robot) {
+    try {
+      const int steps = std::max(1, static_cast<int>(config.crouch_time * config.cycle_rate));
+      const robot::JointArray from = state.position;
+      for (int s = 1; s <= steps; ++s) {
+        robot::JointTargets t;
+        for (std::size_t j = 0; j < robot::kJointCount; ++j)
+          t.position[j] = from[j] + (config.crouch[j] - from[j]) * s / steps;
+        h.robot->write(t);
+        std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(1e6 / config.cycle_rate)));
+      }
+      h.robot->torque_off();
+      spdlog::info("crouched, torque off");
+    } catch (const hw::SerialError& e) {
+      spdlog::warn("could not crouch: {}", e.what());
+    }
+  }
+  spdlog::info("bridge down after {} states ({} commands rejected)", seq, rejected);
+  return 0;
+}
+
+}  // namespace taugait::bridge

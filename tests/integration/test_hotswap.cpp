@@ -1,0 +1,74 @@
+// Hot swap: with the simulator running, a hardware bridge (on the virtual AX-12A bus) that
+// appears owns rt/taugait/joint_state without anything restarting; when it is killed the
+// simulator owns it again. Both hand-overs are measured.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <thread>
+
+#include <taugait/dds/endpoint.hpp>
+#include <taugait/dds/participant.hpp>
+
+#include "process.hpp"
+
+namespace msg = taugait::msg;
+namespace tdds = taugait::dds;
+using taugait::test::Process;
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+namespace {
+
+// Reads joint_state with the controller's QoS (state role) and reports the owner changes.
+struct Watcher {
+  tdds::Participant participant{tdds::options_from_environment()};
+  tdds::Reader<msg::JointState> states{participant, msg::kJointStateTopic};
+  std::string owner;
+  Clock::time_point last_sample;
+  // Polls until a sample from `who` arrives (true) or `timeout`; `gap` gets the time since the
+  // previous owner's last sample.
+  bool wait_for_owner(const std::string& who, std::chrono::milliseconds timeout, double* gap_ms) {
+    const auto end = Clock::now() + timeout;
+    msg::JointState s;
+    while (Clock::now() < end) {
+      while (states.take(s)) {
+        const auto now = Clock::now();
+        if (s.source().to_string() == who && owner != who) {
+          if (gap_ms) *gap_ms = std::chrono::duration<double, std::milli>(now - last_sample).count();
+          owner = who;
+          last_sample = now;
+          return true;
+        }
+        owner = s.source().to_string();
+        last_sample = now;
+      }
+      std::this_thread::sleep_for(200us);
+    }
+    return false;
+  }
+};
+
+}  // namespace
+
+TEST(HotSwap, TheBridgeTakesJointStateAndTheSimulatorTakesItBack) {
+  Process sim({taugait::test::taugait_bin(), "sim"});
+  Watcher w;
+  ASSERT_TRUE(w.wait_for_owner("sim", 20s, nullptr)) << sim.err();
+  Process emulator({taugait::test::taugait_bin(), "emulator"});
+  ASSERT_TRUE(emulator.wait_for_stdout("/dev/pts/", 10s)) << emulator.err();
+  const std::string pty = emulator.out().substr(0, emulator.out().find('\n'));
+  Process bridge({taugait::test::taugait_bin(), "bridge", "--port", pty});
+  double take_over = 0, hand_back = 0;
+  ASSERT_TRUE(w.wait_for_owner("bridge", 20s, &take_over)) << bridge.err();
+  // It keeps the topic while it lives (watched for half a second).
+  EXPECT_FALSE(w.wait_for_owner("sim", 500ms, nullptr)) << "the simulator took joint_state back from a live bridge";
+  ASSERT_EQ(w.owner, "bridge");
+  bridge.signal(SIGKILL);
+  const auto killed = Clock::now();
+  ASSERT_TRUE(w.wait_for_owner("sim", 5s, &hand_back));
+  const double since_kill = std::chrono::duration<double, std::milli>(Clock::now() - killed).count();
+  std::cout << "take-over gap " << take_over << " ms; after SIGKILL of the bridge the simulator's states return in "
+            << since_kill << " ms (gap " << hand_back << " ms; the control period is 6.25 ms)\n";
+  EXPECT_LT(take_over, 3 * 6.25);
+  EXPECT_LT(since_kill, 3 * 6.25);  // the 12.5 ms deadline of the state role drives the fail-over
+}
