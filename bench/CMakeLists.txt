@@ -14,3 +14,6 @@ add_executable(bench_realtime_loop realtime_loop.cpp)
 target_link_libraries(bench_realtime_loop PRIVATE taugait_dds taugait_warnings)
 add_executable(bench_trial bench_trial.cpp)
 target_link_libraries(bench_trial PRIVATE taugait_gait taugait_warnings)
+
+add_executable(bench_bus bench_bus.cpp)
+target_link_libraries(bench_bus PRIVATE taugait_hardware benchmark::benchmark taugait_warnings)

@@ -108,6 +108,10 @@ robot::RobotState Ax12Robot::read() {
     last_.load[j] = c_.joints[j].direction * ((load & 1024) ? -1.0 : 1.0) * 1.5 * (load & 1023) / 1023.0;
     last_.temperature[j] = d[7];
     flags |= e.bits;
+    if (e.overload() && std::chrono::steady_clock::now() - last_recovery_[j] > std::chrono::seconds(1)) {
+      last_recovery_[j] = std::chrono::steady_clock::now();
+      if (bus_.write_word(c_.joints[j].id, a::torque_limit, static_cast<unsigned>(c_.torque_limit))) ++recoveries_;
+    }
     last_.error_flags[j] = flags;
   }
   return last_;

@@ -22,8 +22,15 @@ std::uint8_t checksum(std::span<const std::uint8_t> bytes) {
 
 namespace {
 Bytes frame(std::uint8_t id, std::uint8_t third, std::span<const std::uint8_t> params) {
-  Bytes p{0xFF, 0xFF, id, static_cast<std::uint8_t>(params.size() + 2), third};
-  p.insert(p.end(), params.begin(), params.end());
+  // Built byte by byte: GCC 12 at -O3 warns falsely (array-bounds) on insert() here.
+  Bytes p;
+  p.reserve(params.size() + 6);
+  p.push_back(0xFF);
+  p.push_back(0xFF);
+  p.push_back(id);
+  p.push_back(static_cast<std::uint8_t>(params.size() + 2));
+  p.push_back(third);
+  for (auto b : params) p.push_back(b);
   p.push_back(checksum(std::span<const std::uint8_t>(p).subspan(2)));
   return p;
 }

@@ -52,6 +52,8 @@ struct Watcher {
 
 TEST(HotSwap, TheBridgeTakesJointStateAndTheSimulatorTakesItBack) {
   Process sim({taugait::test::taugait_bin(), "sim"});
+  // A controller drives the robot throughout (no genome: it holds the zero pose at 160 Hz).
+  Process controller({taugait::test::taugait_bin(), "controller"});
   Watcher w;
   ASSERT_TRUE(w.wait_for_owner("sim", 20s, nullptr)) << sim.err();
   Process emulator({taugait::test::taugait_bin(), "emulator"});
@@ -70,5 +72,8 @@ TEST(HotSwap, TheBridgeTakesJointStateAndTheSimulatorTakesItBack) {
   std::cout << "take-over gap " << take_over << " ms; after SIGKILL of the bridge the simulator's states return in "
             << since_kill << " ms (gap " << hand_back << " ms; the control period is 6.25 ms)\n";
   EXPECT_LT(take_over, 3 * 6.25);
-  EXPECT_LT(since_kill, 3 * 6.25);  // the 12.5 ms deadline of the state role drives the fail-over
+  EXPECT_LT(since_kill, 3 * 6.25);
+  // Nothing restarted: the controller ran through both hand-overs.
+  EXPECT_FALSE(controller.wait(0ms).has_value())
+      << controller.err();  // the 12.5 ms deadline of the state role drives the fail-over
 }

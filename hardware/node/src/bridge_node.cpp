@@ -2,9 +2,11 @@
 
 #include <spdlog/spdlog.h>
 
+#include <atomic>
 #include <chrono>
 #include <ctime>
 #include <memory>
+#include <mutex>
 #include <thread>
 
 #include <taugait/dds/endpoint.hpp>
@@ -64,35 +66,47 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
   wo.ownership_strength = o.ownership_strength;
   dds::Writer<msg::JointState> states(participant, msg::kJointStateTopic, wo);
 
+  // The bus runs in its own thread at cycle_rate; this thread publishes the newest reading at
+  // 160 Hz, so a slow bus cycle never delays joint_state past its deadline (which would hand the
+  // topic back to the simulator).
+  std::mutex mutex;
   robot::RobotState state = h.robot->read();
-  robot::JointTargets held;
-  held.position = state.position;  // hold where the robot is until commanded
-  std::uint32_t rejected = 0;
-  std::uint64_t seq = 0;
+  bool connected = true;
+  std::atomic<std::uint32_t> rejected{0};
+  std::atomic<bool> done{false};
+  // The newest valid command, taken by the 160 Hz thread, executed by the bus thread.
+  robot::JointTargets commanded;
+  commanded.position = state.position;  // hold where the robot is until commanded
   auto last_command = Clock::now();
-  bool watchdog = false, limp = false;
-  spdlog::info("bridge up on {} ({} Hz bus cycles), ownership strength {}", config.port, config.cycle_rate,
-               o.ownership_strength);
-
-  const long period_ns = 6250000;  // joint_state at 160 Hz: the deadline of the state role
-  const int ticks_per_cycle = std::max(1, static_cast<int>(160.0 / config.cycle_rate + 0.5));
-  timespec next{};
-  clock_gettime(CLOCK_MONOTONIC, &next);
-  for (long tick = 0; !stopping(); ++tick) {
-    if (tick % ticks_per_cycle == 0) {
-      msg::JointCommand cmd;
-      while (commands.take(cmd)) {
-        auto checked = robot_dds::check_command(cmd);
-        if (!checked.targets) {
-          if (rejected++ % 100 == 0) spdlog::warn("rejected joint command {}: {}", cmd.seq(), checked.problem);
-          continue;
-        }
-        held = *checked.targets;
-        last_command = Clock::now();
-        if (watchdog) spdlog::info("commands are back");
+  auto take_commands = [&] {
+    msg::JointCommand cmd;
+    while (commands.take(cmd)) {
+      auto checked = robot_dds::check_command(cmd);
+      if (!checked.targets) {
+        if (rejected.fetch_add(1) % 100 == 0) spdlog::warn("rejected joint command {}: {}", cmd.seq(), checked.problem);
+        continue;
+      }
+      std::lock_guard lock(mutex);
+      commanded = *checked.targets;
+      last_command = Clock::now();
+    }
+  };
+  std::thread bus([&] {
+    robot::JointTargets held;
+    bool watchdog = false, limp = false;
+    const auto period = std::chrono::microseconds(static_cast<long>(1e6 / config.cycle_rate));
+    auto next = Clock::now();
+    while (!done) {
+      double silence = 0;
+      {
+        std::lock_guard lock(mutex);
+        held = commanded;
+        silence = std::chrono::duration<double>(Clock::now() - last_command).count();
+      }
+      if (watchdog && silence < config.command_timeout) {
+        spdlog::info("commands are back");
         watchdog = limp = false;
       }
-      const double silence = std::chrono::duration<double>(Clock::now() - last_command).count();
       if (!watchdog && silence > config.command_timeout) {
         spdlog::warn("no command for {:.2f} s: holding position", silence);
         watchdog = true;
@@ -108,22 +122,46 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
         } else {
           h.robot->write(held);
         }
-        state = h.robot->read();
+        const robot::RobotState fresh = h.robot->read();
+        std::lock_guard lock(mutex);
+        state = fresh;
+        connected = true;
       } catch (const hw::SerialError& e) {
         if (h.robot) spdlog::warn("serial port lost ({}); reconnecting", e.what());
         h = Hardware{};
+        {
+          std::lock_guard lock(mutex);
+          connected = false;  // no states while the robot is unreachable: the simulator owns joint_state
+        }
         std::this_thread::sleep_for(std::chrono::milliseconds(200));
-        continue;  // no states while the robot is unreachable: the simulator owns joint_state again
+        continue;
       }
+      next += period;
+      std::this_thread::sleep_until(next);
+      if (Clock::now() > next + period) next = Clock::now();  // fell behind: do not try to catch up
     }
-    if (h.robot) states.write(robot_dds::to_joint_state(state, ++seq, rejected, o.source));
-    next.tv_nsec += period_ns;
+  });
+  spdlog::info("bridge up on {} ({} Hz bus cycles), ownership strength {}", config.port, config.cycle_rate,
+               o.ownership_strength);
+
+  std::uint64_t seq = 0;
+  timespec next{};
+  clock_gettime(CLOCK_MONOTONIC, &next);
+  while (!stopping()) {
+    take_commands();
+    {
+      std::lock_guard lock(mutex);
+      if (connected) states.write(robot_dds::to_joint_state(state, ++seq, rejected.load(), o.source));
+    }
+    next.tv_nsec += 6250000;  // 160 Hz: the state role's deadline is two periods
     while (next.tv_nsec >= 1000000000L) {
       next.tv_nsec -= 1000000000L;
       ++next.tv_sec;
     }
     clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
   }
+  done = true;
+  bus.join();
   // Shutdown: crouch, then torque off (a servo without a brake drops the robot; crouch first).
   if (h.robot) {
     try {
@@ -142,7 +180,7 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
       spdlog::warn("could not crouch: {}", e.what());
     }
   }
-  spdlog::info("bridge down after {} states ({} commands rejected)", seq, rejected);
+  spdlog::info("bridge down after {} states ({} commands rejected)", seq, rejected.load());
   return 0;
 }
 

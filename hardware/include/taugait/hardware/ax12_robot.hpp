@@ -2,10 +2,12 @@
 // write() sync-writes the goals (NaN never gets here; out-of-range goals are clamped and
 // flagged); read() reads position, speed, load, voltage and temperature of every servo (one READ
 // each: AX servos have no sync read), reporting a servo that does not answer by its flag without
-// stopping the others.
+// stopping the others, and recovering a servo from an overload shutdown by rewriting its Torque
+// Limit (at most once per second, so a servo that keeps overloading is not hammered).
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <string>
 
 #include <taugait/hardware/ax12_bus.hpp>
@@ -49,6 +51,14 @@ class Ax12Robot : public robot::Robot {
   HardwareConfig c_;
   robot::RobotState last_;
   std::array<bool, robot::kJointCount> clamped_{};
+  // Overload recovery (rewrite Torque Limit), at most once per second per servo.
+  std::array<std::chrono::steady_clock::time_point, robot::kJointCount> last_recovery_{};
+
+ public:
+  std::size_t recoveries() const { return recoveries_; }
+
+ private:
+  std::size_t recoveries_ = 0;
   double limit(std::size_t j) const { return j == 8 ? c_.midline_limit : c_.leg_limit; }
 };
 
