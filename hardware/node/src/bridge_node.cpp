@@ -13,6 +13,7 @@
 #include <taugait/dds/participant.hpp>
 #include <taugait/dds/shutdown.hpp>
 #include <taugait/hardware/ax12_robot.hpp>
+#include <taugait/robot/periodic_clock.hpp>
 #include <taugait/robot_dds/conversions.hpp>
 
 namespace taugait::bridge {
@@ -145,20 +146,14 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
                o.ownership_strength);
 
   std::uint64_t seq = 0;
-  timespec next{};
-  clock_gettime(CLOCK_MONOTONIC, &next);
+  robot::PeriodicClock clock(160.0);  // the state role's deadline is two of these periods
   while (!stopping()) {
     take_commands();
     {
       std::lock_guard lock(mutex);
       if (connected) states.write(robot_dds::to_joint_state(state, ++seq, rejected.load(), o.source));
     }
-    next.tv_nsec += 6250000;  // 160 Hz: the state role's deadline is two periods
-    while (next.tv_nsec >= 1000000000L) {
-      next.tv_nsec -= 1000000000L;
-      ++next.tv_sec;
-    }
-    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+    clock.sleep();
   }
   done = true;
   bus.join();

@@ -61,15 +61,17 @@ int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned 
   std::filesystem::create_directories(dir);
   const std::string log = dir + "/processes.log";
   // The service and the workers: separate processes, separate participants, this namespace.
-  std::vector<std::string> service{"evolution", "--out", dir, "--method", o.method, "--seed", std::to_string(o.seed)};
-  if (o.generations) service.insert(service.end(), {"--generations", std::to_string(*o.generations)});
-  if (o.population) service.insert(service.end(), {"--population", std::to_string(*o.population)});
-  if (!o.neat_config.empty()) service.insert(service.end(), {"--neat", o.neat_config});
-  if (!o.config_dir.empty()) service.insert(service.end(), {"--config-dir", o.config_dir});
+  // A resumed run takes everything but an extended budget from its run.yaml.
+  std::vector<std::string> service{"evolution"};
   if (!o.resume.empty()) {
-    service = {"evolution", "--resume", o.resume};
-    if (o.generations) service.insert(service.end(), {"--generations", std::to_string(*o.generations)});
+    service.insert(service.end(), {"--resume", o.resume});
+  } else {
+    service.insert(service.end(), {"--out", dir, "--method", o.method, "--seed", std::to_string(o.seed)});
+    if (o.population) service.insert(service.end(), {"--population", std::to_string(*o.population)});
+    if (!o.neat_config.empty()) service.insert(service.end(), {"--neat", o.neat_config});
+    if (!o.config_dir.empty()) service.insert(service.end(), {"--config-dir", o.config_dir});
   }
+  if (o.generations) service.insert(service.end(), {"--generations", std::to_string(*o.generations)});
   std::vector<std::string> common{"--dds-profile", dds_options.profile, "--domain", std::to_string(dds_options.domain)};
   if (dds_options.profiles_file) common.insert(common.end(), {"--dds-profiles", dds_options.profiles_file->string()});
   auto with_common = [&](std::vector<std::string> args) {

@@ -19,6 +19,7 @@
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/gait/genome_msg.hpp>
+#include <taugait/robot/periodic_clock.hpp>
 #include <taugait/sim/trial.hpp>
 
 extern char** environ;
@@ -33,20 +34,6 @@ bool stopping() {
   auto* s = dds::Shutdown::instance();
   return s && s->requested();
 }
-
-struct Ticker {  // an absolute 160 Hz schedule
-  long period_ns;
-  timespec next{};
-  explicit Ticker(double rate) : period_ns(static_cast<long>(1e9 / rate)) { clock_gettime(CLOCK_MONOTONIC, &next); }
-  void sleep() {
-    next.tv_nsec += period_ns;
-    while (next.tv_nsec >= 1000000000L) {
-      next.tv_nsec -= 1000000000L;
-      ++next.tv_sec;
-    }
-    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
-  }
-};
 
 ev::Method method_of(const ev::GenomeFile& f) {
   if (f.method.empty()) throw ev::InvalidInput("the genome file names no method (hyperneat or tau-hyperneat)");
@@ -98,7 +85,7 @@ int run_controller(const dds::DdsOptions& dds_in, const ControllerOptions& o) {
   robot::JointTargets last;
   bool holding = false;
   const double rate = core.setup().sim.trial.control_rate;
-  Ticker ticker(rate);
+  robot::PeriodicClock ticker(rate);
   while (!stopping() && (o.ticks == 0 || core.ticks() < o.ticks)) {
     take_genomes();
     if (o.lockstep) {
@@ -184,7 +171,7 @@ int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
     if (!start) throw std::runtime_error("the simulator sent no state");
     sim::TrialScorer scorer(params, *start);
     const auto ticks = static_cast<long>(std::lround(params.duration * params.control_rate));
-    Ticker ticker(params.control_rate);
+    robot::PeriodicClock ticker(params.control_rate);
     for (long t = 0; t < ticks && !stopping(); ++t) {
       const robot::JointTargets targets = core.tick();
       robot.write(targets);

@@ -11,6 +11,7 @@
 #include <taugait/dds/participant.hpp>
 #include <taugait/dds/shutdown.hpp>
 #include <taugait/dds/take_loop.hpp>
+#include <taugait/robot/periodic_clock.hpp>
 #include <taugait/robot_dds/conversions.hpp>
 #include <taugait/sim/bullet_robot.hpp>
 #include <taugait/sim/trial.hpp>
@@ -55,23 +56,21 @@ struct Node {
     return w;
   }
 
-  // Takes everything waiting; returns how many samples arrived (valid or not).
-  int take_commands() {
-    int n = 0;
-    msg::JointCommand cmd;
-    while (commands.take(cmd)) {
-      ++n;
-      auto checked = robot_dds::check_command(cmd);
-      if (!checked.targets) {
-        if (rejected++ % 100 == 0) {
-          spdlog::warn("rejected joint command {} from '{}': {} ({} rejected so far)", cmd.seq(), cmd.source(),
-                       checked.problem, rejected);
-        }
-        continue;
-      }
+  // A valid command becomes the held one; an invalid one is refused and counted.
+  void accept(const msg::JointCommand& cmd) {
+    auto checked = robot_dds::check_command(cmd);
+    if (checked.targets) {
       held = *checked.targets;
+    } else if (rejected++ % 100 == 0) {
+      spdlog::warn("rejected joint command {} from '{}': {} ({} rejected so far)", cmd.seq(), cmd.source(),
+                   checked.problem, rejected);
     }
-    return n;
+  }
+
+  // Takes everything waiting (real time: the newest valid command holds).
+  void take_commands() {
+    msg::JointCommand cmd;
+    while (commands.take(cmd)) accept(cmd);
   }
 
   // A fresh world, settled at the zero pose for the trial's settle time (as run_trial does).
@@ -121,12 +120,7 @@ int run_sim_node(const dds::DdsOptions& dds_options, const SimNodeOptions& o) {
           node.publish(s);
           continue;
         }
-        auto checked = robot_dds::check_command(cmd);
-        if (checked.targets) {
-          node.held = *checked.targets;
-        } else if (node.rejected++ % 100 == 0) {
-          spdlog::warn("rejected joint command {}: {}", cmd.seq(), checked.problem);
-        }
+        node.accept(cmd);
         node.tick();
         if (o.ticks && node.seq >= o.ticks) loop.stop();
       }
@@ -140,18 +134,11 @@ int run_sim_node(const dds::DdsOptions& dds_options, const SimNodeOptions& o) {
       node.publish(node.robot->read());
     });
   } else {
-    const long period_ns = static_cast<long>(1e9 / node.setup.trial.control_rate);
-    timespec next{};
-    clock_gettime(CLOCK_MONOTONIC, &next);
+    robot::PeriodicClock clock(node.setup.trial.control_rate);
     while (!shutting_down() && (o.ticks == 0 || node.seq < o.ticks)) {
       node.take_commands();
       node.tick();
-      next.tv_nsec += period_ns;
-      while (next.tv_nsec >= 1000000000L) {
-        next.tv_nsec -= 1000000000L;
-        ++next.tv_sec;
-      }
-      clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+      clock.sleep();
     }
   }
   spdlog::info("taugait sim down after {} ticks ({} commands rejected)", node.seq, node.rejected);
