@@ -64,3 +64,8 @@ taugait_test(test_protocol1 LABEL unit SOURCES unit/test_protocol1.cpp LIBS taug
 taugait_test(test_ax12_bus LABEL unit SOURCES unit/test_ax12_bus.cpp LIBS taugait_hardware)
 taugait_test(test_hotswap LABEL integration DOMAIN 19 SOURCES integration/test_hotswap.cpp LIBS taugait_dds)
 taugait_test(test_bridge LABEL integration DOMAIN 20 SOURCES integration/test_bridge.cpp LIBS taugait_dds taugait_hardware)
+
+taugait_test(test_coordination LABEL unit SOURCES unit/test_coordination.cpp LIBS taugait_experiment)
+taugait_test(test_rank_sum_test LABEL unit SOURCES unit/test_rank_sum_test.cpp LIBS taugait_experiment)
+taugait_test(test_study LABEL unit SOURCES unit/test_study.cpp LIBS taugait_experiment)
+taugait_test(test_experiment LABEL integration DOMAIN 21 SOURCES integration/test_experiment.cpp LIBS taugait_dds TIMEOUT 600)

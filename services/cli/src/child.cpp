@@ -14,6 +14,12 @@ extern char** environ;
 
 namespace taugait::cli {
 
+std::vector<std::string> dds_arguments(const dds::DdsOptions& dds) {
+  std::vector<std::string> args{"--dds-profile", dds.profile, "--domain", std::to_string(dds.domain)};
+  if (dds.profiles_file) args.insert(args.end(), {"--dds-profiles", dds.profiles_file->string()});
+  return args;
+}
+
 Child::Child(const std::vector<std::string>& args, const std::string& log) {
   std::vector<std::string> argv{"/proc/self/exe"};
   argv.insert(argv.end(), args.begin(), args.end());

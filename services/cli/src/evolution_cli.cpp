@@ -10,6 +10,7 @@
 #include <thread>
 
 #include <taugait/cli/child.hpp>
+#include <taugait/cli/progress_format.hpp>
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/participant.hpp>
 #include <taugait/dds/shutdown.hpp>
@@ -40,17 +41,6 @@ void add_run_options(CLI::App* c, es::EvolutionOptions& o) {
   c->add_option("--resume", o.resume, "Continue the run in this directory")->check(CLI::ExistingDirectory);
 }
 
-std::string bar(double fraction, int width) {
-  const int full = static_cast<int>(fraction * width + 0.5);
-  return std::string(static_cast<std::size_t>(full), '#') + std::string(static_cast<std::size_t>(width - full), '-');
-}
-
-std::string duration(double s) {
-  if (!(s >= 0) || s > 1e7) return "?";
-  const long t = std::lround(s);
-  return t >= 3600 ? fmt::format("{}h{:02}m", t / 3600, t / 60 % 60) : fmt::format("{}m{:02}s", t / 60, t % 60);
-}
-
 int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned workers, bool paper) {
   if (paper) {
     o.generations = 100;
@@ -72,8 +62,7 @@ int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned 
     if (!o.config_dir.empty()) service.insert(service.end(), {"--config-dir", o.config_dir});
   }
   if (o.generations) service.insert(service.end(), {"--generations", std::to_string(*o.generations)});
-  std::vector<std::string> common{"--dds-profile", dds_options.profile, "--domain", std::to_string(dds_options.domain)};
-  if (dds_options.profiles_file) common.insert(common.end(), {"--dds-profiles", dds_options.profiles_file->string()});
+  const std::vector<std::string> common = dds_arguments(dds_options);
   auto with_common = [&](std::vector<std::string> args) {
     args.insert(args.begin(), common.begin(), common.end());
     return args;
@@ -102,8 +91,8 @@ int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned 
       std::cerr << (tty ? "\r" : "")
                 << fmt::format(
                        "[{}] gen {}/{}  best {:.3f}  mean {:.3f}  ever {:.3f}  {} species  {:.1f} eval/s  ETA {}",
-                       bar(frac, 24), p.generation(), p.generations(), p.best_fitness(), p.mean_fitness(),
-                       p.best_fitness_ever(), p.species(), p.evaluations_per_second(), duration(p.eta()))
+                       progress_bar(frac, 24), p.generation(), p.generations(), p.best_fitness(), p.mean_fitness(),
+                       p.best_fitness_ever(), p.species(), p.evaluations_per_second(), format_duration(p.eta()))
                 << (tty ? "" : "\n") << std::flush;
     }
   });

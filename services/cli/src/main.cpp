@@ -7,6 +7,7 @@
 #include <taugait/cli/common_options.hpp>
 #include <taugait/cli/controller_cli.hpp>
 #include <taugait/cli/evolution_cli.hpp>
+#include <taugait/cli/experiment_cli.hpp>
 #include <taugait/cli/hardware_cli.hpp>
 #include <taugait/cli/logging.hpp>
 #include <taugait/cli/sim_cli.hpp>
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   taugait::cli::add_topic_command(app, common, status);
   taugait::cli::add_sim_command(app, common, status);
   taugait::cli::add_evolution_commands(app, common, status);
+  taugait::cli::add_experiment_commands(app, common, status);
   taugait::cli::add_controller_commands(app, common, status);
   taugait::cli::add_hardware_commands(app, common, status);
 

@@ -168,7 +168,11 @@ std::vector<evolution::Outcome> DdsEvaluator::evaluate(std::span<const evolution
     loop.run_once(std::chrono::milliseconds(20));
     msg::EvaluationResult r;
     while (m.results.take(r)) {
-      if (r.run_id().to_string() != m.settings.run_id || r.generation() != m.generation) {
+      if (r.run_id().to_string() != m.settings.run_id) {
+        ++m.counters.foreign;  // another run's, on the shared workers
+        continue;
+      }
+      if (r.generation() != m.generation) {
         ++m.counters.stale;
         continue;
       }

@@ -259,8 +259,10 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
   const bool complete = population->generation() >= run.generations;
   if (dds_evaluator) {
     const auto& c = dds_evaluator->counters();
-    spdlog::info("dispatch: {} requests, {} re-dispatched, {} duplicate and {} stale results ignored, {} workers lost",
-                 c.sent, c.redispatched, c.duplicates, c.stale, c.workers_lost);
+    spdlog::info(
+        "dispatch: {} requests, {} re-dispatched, {} duplicate and {} stale results ignored, {} for other runs, {} "
+        "workers lost",
+        c.sent, c.redispatched, c.duplicates, c.stale, c.foreign, c.workers_lost);
   }
   spdlog::info("{} run {} at generation {}; best fitness {:.3f}; see {}", complete ? "finished" : "stopped", run.run_id,
                population->generation(), best_ever, dir.string());

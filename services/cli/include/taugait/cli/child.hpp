@@ -5,7 +5,12 @@
 #include <string>
 #include <vector>
 
+#include <taugait/dds/options.hpp>
+
 namespace taugait::cli {
+
+// The command-line options that put a child on the same DDS profile and domain as `dds`.
+std::vector<std::string> dds_arguments(const dds::DdsOptions& dds);
 
 class Child {
  public:

@@ -1,0 +1,195 @@
+#!/usr/bin/env python3
+"""Figures of a study directory (taugait experiment), drawn from its analysis/*.csv:
+fig5a_fitness, fig5b_delays, fig6_weights, fig7_joint_signals, fig8_leg_signals, coordination
+(each .png and .svg, in <study>/figures)."""
+import csv
+import sys
+from collections import defaultdict
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+METHODS = ["hyperneat", "tau-hyperneat"]
+LABEL = {"hyperneat": "HyperNEAT", "tau-hyperneat": "τ-HyperNEAT"}
+COLOR = {"hyperneat": "tab:blue", "tau-hyperneat": "tab:orange"}
+LIGHT = {"hyperneat": "#9ecae1", "tau-hyperneat": "#fdd0a2"}
+LEGS = [("upper left", "upper_left"), ("lower left", "lower_left"), ("lower right", "lower_right"),
+        ("upper right", "upper_right")]
+TICK_MS = 1000.0 / 160
+
+
+def rows(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def save(fig, out, name):
+    fig.tight_layout()
+    for ext in ("png", "svg"):
+        fig.savefig(out / f"{name}.{ext}", dpi=110)
+    plt.close(fig)
+
+
+def fitness(a, out):
+    by = defaultdict(list)
+    for r in rows(a / "fitness_by_generation.csv"):
+        by[r["method"]].append(r)
+    fig, ax = plt.subplots(figsize=(7.5, 4.5))
+    for m in METHODS:
+        if m not in by:
+            continue
+        g = [int(r["generation"]) for r in by[m]]
+        n = by[m][0]["runs"]
+        for key, style, what in (("mean_fitness", "-", "population mean F"), ("best_fitness", "--", "best F")):
+            mu = [float(r["mean_" + key]) for r in by[m]]
+            sd = [float(r["std_" + key]) for r in by[m]]
+            ax.plot(g, mu, style, color=COLOR[m], label=f"{LABEL[m]}: {what} (mean of {n} runs)")
+            ax.fill_between(g, [x - s for x, s in zip(mu, sd)], [x + s for x, s in zip(mu, sd)], color=COLOR[m],
+                            alpha=0.15 if key == "mean_fitness" else 0.07)
+    ax.set(xlabel="generation", ylabel="fitness F = min(F_d, F_m)", ylim=(0, 10.5),
+           title="Fig. 5a: fitness per generation, mean ± std across runs")
+    ax.legend(fontsize=8, loc="lower right")
+    save(fig, out, "fig5a_fitness")
+
+
+def delays(links, runs, out):
+    tau = [r for r in links if r["method"] == "tau-hyperneat"]
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    ticks = [int(r["delay_ticks"]) for r in tau]
+    if ticks:
+        counts = [ticks.count(k) for k in range(11)]
+        total = sum(counts)
+        ax.bar(range(11), [100 * c / total for c in counts], color=COLOR["tau-hyperneat"], edgecolor="black")
+        small = sum(counts[:2]) / total
+        rest = [k for k in ticks if k > 1]
+        mean_rest = TICK_MS * sum(rest) / len(rest) if rest else 0
+        ax.set_title(f"Fig. 5b: delays of the τ-HyperNEAT champions ({len(runs)} runs, {total} connections)\n"
+                     f"≤ 1 tick: {100 * small:.1f} % (paper 25 %); mean of the rest {mean_rest:.1f} ms (paper 37.5 ms)",
+                     fontsize=9)
+    else:
+        ax.set_title("Fig. 5b: no τ-HyperNEAT champion expressed a connection", fontsize=9)
+    ax.set(xlabel="delay (ticks of 1/160 s)", ylabel="% of expressed connections", xticks=range(11))
+    top = ax.secondary_xaxis("top", functions=(lambda t: t * TICK_MS, lambda ms: ms / TICK_MS))
+    top.set_xlabel("delay (ms)")
+    save(fig, out, "fig5b_delays")
+
+
+def weights(links, out):
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
+    for ax, m in zip(axes, METHODS):
+        w = [float(r["weight"]) for r in links if r["method"] == m]
+        if w:
+            ax.hist(w, bins=24, range=(-0.111, 0.111), color=COLOR[m], edgecolor="black")
+            neg = 100 * sum(x < 0 for x in w) / len(w)
+            ax.set_title(f"Fig. 6: {LABEL[m]} champions: {len(w)} weights,\n{neg:.1f} % inhibitory, "
+                         f"mean {sum(w) / len(w):+.4f}", fontsize=9)
+        else:
+            ax.set_title(f"{LABEL[m]}: no expressed connection", fontsize=9)
+        ax.axvline(0, color="black", lw=0.8)
+        ax.set(xlabel="connection weight")
+    axes[0].set(ylabel="connections")
+    save(fig, out, "fig6_weights")
+
+
+def best_signals(a, runs):
+    """The signals of the best champion of each method (highest champion F, then lowest run)."""
+    best = {}
+    for r in runs:
+        m = r["method"]
+        if m not in best or float(r["champion_fitness"]) > float(best[m]["champion_fitness"]):
+            best[m] = r
+    return {m: (r, rows(a / "signals" / f"{m}-{r['run']}.csv")) for m, r in best.items()}
+
+
+def joint_signals(signals, out):
+    fig, axes = plt.subplots(2, 2, figsize=(11, 6), sharex=True, sharey=True)
+    for i, m in enumerate(METHODS):
+        if m not in signals:
+            continue
+        run, s = signals[m]
+        t = [float(x["time"]) for x in s]
+        for j, (part, title) in enumerate((("hip", "proximal (hips)"), ("knee", "distal (knees)"))):
+            ax = axes[i][j]
+            for name, key in LEGS:
+                ax.plot(t, [float(x[f"command_{key}_{part}"]) for x in s], label=name)
+            ax.set_title(f"{LABEL[m]} run {run['run']} (F = {float(run['champion_fitness']):.2f}): {title}", fontsize=9)
+            ax.set(ylabel="commanded angle (rad)")
+    for ax in axes[1]:
+        ax.set(xlabel="time (s)")
+    axes[0][0].legend(fontsize=7, ncol=2)
+    fig.suptitle("Fig. 7: signals delivered to the leg joints by each method's best champion", fontsize=10)
+    save(fig, out, "fig7_joint_signals")
+
+
+def leg_signals(signals, out):
+    fig, axes = plt.subplots(2, 2, figsize=(11, 6), sharex=True, sharey=True)
+    for ax, (name, key) in zip([axes[0][0], axes[1][0], axes[1][1], axes[0][1]], LEGS):  # as seen from above
+        for m in METHODS:
+            if m not in signals:
+                continue
+            _, s = signals[m]
+            t = [float(x["time"]) for x in s]
+            ax.plot(t, [float(x[f"command_{key}_hip"]) for x in s], color=COLOR[m], label=f"{LABEL[m]} hip")
+            ax.plot(t, [float(x[f"command_{key}_knee"]) for x in s], color=LIGHT[m], label=f"{LABEL[m]} knee")
+        ax.set_title(f"{name} leg", fontsize=9)
+        ax.set(ylabel="commanded angle (rad)")
+    for ax in axes[1]:
+        ax.set(xlabel="time (s)")
+    axes[0][0].legend(fontsize=7)
+    fig.suptitle("Fig. 8: the best champions' signals by leg (dark: hip, light: knee)", fontsize=10)
+    save(fig, out, "fig8_leg_signals")
+
+
+def coordination(a, out):
+    c = [r for r in rows(a / "coordination.csv") if r["signal"] == "proximal"]
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    pairs = [k for k in c[0].keys() if k.startswith("lag_")] if c else []
+    short = ["UL", "LL", "LR", "UR"]
+    for i, m in enumerate(METHODS):
+        mine = [r for r in c if r["method"] == m and r["valid"] == "1"]
+        ys = [float(r["phase_shift"]) for r in mine]
+        axes[0].scatter([i] * len(ys), ys, color=COLOR[m], zorder=3)
+        if ys:
+            axes[0].hlines(sum(ys) / len(ys), i - 0.2, i + 0.2, color="black")
+        for j, p in enumerate(pairs):
+            v = [float(r[p]) for r in mine if r[p] != ""]
+            if v:
+                mu = sum(v) / len(v)
+                sd = (sum((x - mu) ** 2 for x in v) / (len(v) - 1)) ** 0.5 if len(v) > 1 else 0
+                axes[1].errorbar(j + (i - 0.5) * 0.25, mu, yerr=sd, fmt="o", color=COLOR[m],
+                                 label=LABEL[m] if j == 0 else None, capsize=3)
+    axes[0].set(xticks=[0, 1], xticklabels=[LABEL[m] for m in METHODS], ylim=(-0.05, 1.05),
+                ylabel="phase shift 1 − R (hips)", title="per champion (line: mean)")
+    axes[1].set(xticks=range(len(pairs)),
+                xticklabels=[f"{short[int(p[4])]}–{short[int(p[6])]}" for p in pairs], ylim=(-0.02, 0.52),
+                ylabel="lag (cycles; 0.5 = anti-phase)", title="lag between legs (mean ± std over champions)")
+    if pairs:
+        axes[1].legend(fontsize=8)
+    fig.suptitle("Gait coordination of the champions (commanded hip angles at the dominant frequency)", fontsize=10)
+    save(fig, out, "coordination")
+
+
+def main(study_dir):
+    d = Path(study_dir)
+    a, out = d / "analysis", d / "figures"
+    out.mkdir(exist_ok=True)
+    runs = rows(a / "runs.csv")
+    if not runs:
+        print(f"{a}/runs.csv lists no finished run", file=sys.stderr)
+        return 1
+    links = rows(a / "champion_links.csv")
+    fitness(a, out)
+    delays(links, [r for r in runs if r["method"] == "tau-hyperneat"], out)
+    weights(links, out)
+    signals = best_signals(a, runs)
+    joint_signals(signals, out)
+    leg_signals(signals, out)
+    coordination(a, out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1] if len(sys.argv) > 1 else "."))

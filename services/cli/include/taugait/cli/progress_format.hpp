@@ -1,0 +1,11 @@
+// Text for progress lines: a bar and a short duration.
+#pragma once
+
+#include <string>
+
+namespace taugait::cli {
+
+std::string progress_bar(double fraction, int width);  // "#####-----"
+std::string format_duration(double seconds);           // "4m05s", "1h02m"; "?" if unknown
+
+}  // namespace taugait::cli

@@ -1,0 +1,303 @@
+#include <taugait/cli/experiment_cli.hpp>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <deque>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <thread>
+
+#include <taugait/cli/child.hpp>
+#include <taugait/cli/progress_format.hpp>
+#include <taugait/dds/endpoint.hpp>
+#include <taugait/dds/participant.hpp>
+#include <taugait/dds/shutdown.hpp>
+#include <taugait/dds/take_loop.hpp>
+#include <taugait/evolution/errors.hpp>
+#include <taugait/experiment/study.hpp>
+#include <taugait/experiment/study_analysis.hpp>
+#include <taugait/experiment/study_report.hpp>
+#include <taugait/sim/sim_config.hpp>
+
+namespace taugait::cli {
+
+namespace fs = std::filesystem;
+namespace ex = experiment;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+struct StudyOptions {
+  ex::StudyPlan plan;
+  std::optional<std::uint32_t> generations;  // given on the command line (also extends a resumed study)
+  std::string out, resume;
+  unsigned workers = std::max(1u, std::thread::hardware_concurrency());
+  unsigned parallel_runs = 2;
+};
+
+std::string study_command(const fs::path& dir, const ex::StudyPlan& p) {
+  return fmt::format(
+      "scripts/isolated build/bin/taugait experiment paper --runs {} --generations {} --population {} "
+      "--seed {} --out {}",
+      p.runs, p.generations, p.population, p.seed, dir.string());
+}
+
+// Draws the figures (Debian's python3 has matplotlib; a python3 earlier on PATH may not).
+bool plot_study(const fs::path& dir) {
+  const std::string script = std::string(TAUGAIT_SOURCE_DIR) + "/scripts/plot_study.py";
+  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  fs::create_directories(dir / "figures");
+  const std::string cmd =
+      python + " '" + script + "' '" + dir.string() + "' > '" + (dir / "figures/plot.log").string() + "' 2>&1";
+  if (std::system(cmd.c_str()) != 0) {
+    spdlog::error("drawing the figures failed, see {}", (dir / "figures/plot.log").string());
+    return false;
+  }
+  return true;
+}
+
+int analyze(const fs::path& dir) {
+  std::cerr << "analysing the finished runs of " << dir.string() << " (replaying each champion)\n";
+  const ex::StudyAnalysis a = ex::analyse_study(dir);
+  const bool plotted = plot_study(dir);
+  const fs::path report = ex::write_study_report(dir, a, ex::read_timing_file(dir));
+  std::cout << fmt::format("{} finished runs analysed; report: {}\n", a.runs.size(), report.string());
+  return plotted ? 0 : 1;
+}
+
+// Evolves every unfinished run of the study: `parallel_runs` evolution services at once, all on
+// the same worker processes. Returns 0 when every run is finished.
+int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const ex::StudyPlan& plan,
+                const StudyOptions& o) {
+  const auto runs = ex::study_runs(plan, dir);
+  std::map<std::string, std::uint32_t> done;  // finished generations per run id
+  std::deque<ex::StudyRun> pending;
+  for (const auto& r : runs) {
+    done[r.id()] = ex::finished_generations(r.dir);
+    if (done[r.id()] < plan.generations) pending.push_back(r);
+  }
+  // Run 1 of every method, then run 2, ...: a study stopped half-way has both methods half-done.
+  std::stable_sort(pending.begin(), pending.end(),
+                   [](const ex::StudyRun& a, const ex::StudyRun& b) { return a.index < b.index; });
+  const double total = static_cast<double>(runs.size()) * plan.generations;
+  if (pending.empty()) return 0;
+  const std::string log = (dir / "processes.log").string();
+  ex::StudyTiming timing = ex::read_timing_file(dir);
+  timing.workers = o.workers;
+  timing.parallel_runs = o.parallel_runs;
+  timing.cores = std::thread::hardware_concurrency();
+  timing.command = study_command(dir, plan);
+  const double wall_before = timing.wall_seconds, evaluations_before = timing.evaluations;
+  std::cerr << fmt::format(
+      "taugait experiment: {} of {} runs to evolve ({} x {} genomes each), {} worker process(es), {} run(s) at once; "
+      "logs: {}\n",
+      pending.size(), runs.size(), plan.generations, plan.population, o.workers, o.parallel_runs, log);
+
+  const std::vector<std::string> common = dds_arguments(dds_options);
+  auto with_common = [&](std::vector<std::string> args) {
+    args.insert(args.begin(), common.begin(), common.end());
+    return args;
+  };
+  std::vector<Child> workers;
+  for (unsigned w = 0; w < o.workers; ++w) {
+    std::vector<std::string> args{"worker", "--id", fmt::format("study-{}-{}", getpid(), w)};
+    if (!plan.config_dir.empty()) args.insert(args.end(), {"--config-dir", plan.config_dir});
+    workers.emplace_back(with_common(args), log);
+  }
+  struct Active {
+    ex::StudyRun run;
+    std::unique_ptr<Child> service;
+  };
+  std::vector<Active> active;
+  auto start = [&](const ex::StudyRun& r) {
+    std::vector<std::string> args{"evolution", "--generations", std::to_string(plan.generations)};
+    if (fs::exists(r.dir / "checkpoint.yaml")) {
+      args.insert(args.end(), {"--resume", r.dir.string()});
+    } else {
+      args.insert(args.end(),
+                  {"--out", r.dir.string(), "--method", r.method, "--seed", std::to_string(r.seed), "--population",
+                   std::to_string(plan.population), "--neat", plan.neat_config, "--config-dir", plan.config_dir});
+    }
+    active.push_back({r, std::make_unique<Child>(with_common(args), log)});
+  };
+
+  dds::DdsOptions mine = dds_options;
+  mine.participant_name = "taugait experiment";
+  dds::Participant participant(mine);
+  dds::Reader<msg::RunProgress> progress(participant, msg::kRunProgressTopic);
+  std::map<std::string, msg::RunProgress> latest;
+  const bool tty = isatty(2);
+  const auto started = Clock::now();
+  std::uint32_t generations_now = 0;  // finished in this session
+  auto finished_total = [&] {
+    double s = 0;
+    for (const auto& [id, g] : done) s += std::min(g, plan.generations);
+    return s;
+  };
+  auto show = [&] {
+    const double f = finished_total();
+    const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
+    const double rate = generations_now ? elapsed / generations_now : 0;  // s per generation
+    std::string running;
+    for (const auto& a : active) {
+      auto it = latest.find(a.run.id());
+      running += it == latest.end() ? fmt::format("  {} starting", a.run.id())
+                                    : fmt::format("  {} {}/{} best {:.2f}", a.run.id(), it->second.generation(),
+                                                  plan.generations, it->second.best_fitness_ever());
+    }
+    std::cerr << (tty ? "\r\033[K" : "")
+              << fmt::format("[{}] {:.0f}/{:.0f} generations {:.1f}%  {:.1f} trials/s  ETA {} |{}",
+                             progress_bar(f / total, 20), f, total, 100 * f / total,
+                             elapsed > 0 ? generations_now * plan.population / elapsed : 0.0,
+                             rate > 0 ? format_duration(rate * (total - f)) : "?", running)
+              << (tty ? "" : "\n") << std::flush;
+  };
+  auto save_timing = [&] {
+    timing.wall_seconds = wall_before + std::chrono::duration<double>(Clock::now() - started).count();
+    timing.evaluations = evaluations_before + static_cast<double>(generations_now) * plan.population;
+    ex::write_timing_file(dir, timing);
+  };
+
+  dds::TakeLoop loop;
+  loop.add(progress, [&] {
+    msg::RunProgress p;
+    bool changed = false;
+    while (progress.take(p)) {
+      const std::string id = p.run_id().to_string();
+      if (!done.count(id)) continue;  // not one of this study's runs
+      if (p.generation() > done[id]) {
+        generations_now += p.generation() - done[id];
+        done[id] = p.generation();
+        changed = true;
+      }
+      latest[id] = p;
+    }
+    if (changed) show();
+  });
+  int failed = 0;
+  auto* shutdown = dds::Shutdown::instance();
+  loop.run(std::chrono::milliseconds(200), [&] {
+    if (shutdown && shutdown->requested()) {
+      loop.stop();
+      return;
+    }
+    for (auto it = active.begin(); it != active.end();) {
+      if (it->service->running()) {
+        ++it;
+        continue;
+      }
+      const int status = it->service->wait();
+      const std::uint32_t finished = ex::finished_generations(it->run.dir);
+      done[it->run.id()] = finished;
+      if (status != 0 || finished < plan.generations) {
+        spdlog::error("run {} stopped at generation {} (status {}); see {}", it->run.id(), finished, status, log);
+        failed = status ? status : 1;
+      }
+      it = active.erase(it);
+      save_timing();
+    }
+    if (failed) {
+      loop.stop();
+      return;
+    }
+    while (active.size() < o.parallel_runs && !pending.empty()) {
+      start(pending.front());
+      pending.pop_front();
+      show();
+    }
+    if (active.empty() && pending.empty()) loop.stop();
+  });
+  if (tty) std::cerr << "\n";
+  const bool interrupted = shutdown && shutdown->requested();
+  for (auto& a : active) a.service->terminate();
+  for (auto& a : active) a.service->wait(30000);
+  for (auto& w : workers) w.terminate();
+  for (auto& w : workers) w.wait(10000);
+  save_timing();
+  if (interrupted || failed) {
+    std::cerr << fmt::format(
+        "{}: every run keeps its last finished generation in {}; continue with\n"
+        "  taugait experiment paper --resume {}\n",
+        interrupted ? "interrupted" : "a run failed", dir.string(), dir.string());
+    return interrupted ? 130 : failed;
+  }
+  return 0;
+}
+
+int paper_study(const dds::DdsOptions& dds_options, StudyOptions o) {
+  fs::path dir;
+  ex::StudyPlan plan;
+  if (!o.resume.empty()) {
+    dir = o.resume;
+    plan = ex::read_study_file(dir);
+    if (o.generations && *o.generations != plan.generations) {
+      plan.generations = *o.generations;  // extend (or shorten) the budget of every run
+      ex::write_study_file(dir, plan);
+    }
+  } else {
+    plan = o.plan;
+    if (o.generations) plan.generations = *o.generations;
+    if (plan.config_dir.empty()) plan.config_dir = sim::config_dir();
+    plan.config_dir = fs::absolute(plan.config_dir).string();
+    if (plan.neat_config.empty()) plan.neat_config = plan.config_dir + "/neat/paper.yaml";
+    plan.neat_config = fs::absolute(plan.neat_config).string();
+    dir = o.out.empty() ? fs::path(fmt::format("studies/paper-s{}", plan.seed)) : fs::path(o.out);
+    if (fs::exists(dir / "study.yaml")) {
+      throw evolution::InvalidInput("'" + dir.string() + "' already holds a study; continue it with --resume " +
+                                    dir.string() + " or choose another --out");
+    }
+    fs::create_directories(dir);
+    ex::write_study_file(dir, plan);
+  }
+  const int status = evolve_runs(dds_options, dir, plan, o);
+  if (status != 0) return status;
+  return analyze(dir);
+}
+
+}  // namespace
+
+void add_experiment_commands(CLI::App& app, CommonOptions& common, int& status) {
+  auto* e = app.add_subcommand("experiment", "Studies over many runs: the seed paper's experiment and its report");
+  e->require_subcommand(1);
+
+  auto o = std::make_shared<StudyOptions>();
+  auto* p = e->add_subcommand(
+      "paper",
+      "HyperNEAT vs tau-HyperNEAT as in the paper (Table 1): runs x 2 methods on shared workers, then the analysis, "
+      "figures (Fig. 5-8) and report.md");
+  p->add_option("--runs", o->plan.runs, "Runs per method")->capture_default_str()->check(CLI::Range(1, 1000));
+  p->add_option("--generations", o->generations, "Generations per run [default: 100]")->check(CLI::Range(1, 100000));
+  p->add_option("--population", o->plan.population, "Genomes per generation")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 100000));
+  p->add_option("--seed", o->plan.seed, "Seed of run 1 (run k uses seed + k - 1, the same for both methods)")
+      ->capture_default_str();
+  p->add_option("--workers", o->workers, "Evaluation worker processes")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
+  p->add_option("--parallel-runs", o->parallel_runs,
+                "Evolution services at once (2 keeps the workers busy through each generation's tail)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  p->add_option("--neat", o->plan.neat_config, "NEAT parameters [default: configs/neat/paper.yaml]")
+      ->check(CLI::ExistingFile);
+  p->add_option("--config-dir", o->plan.config_dir, "Robot, sim and substrate configs")->check(CLI::ExistingDirectory);
+  p->add_option("--out", o->out, "Study directory [default: studies/paper-s<seed>]");
+  p->add_option("--resume", o->resume, "Continue the study in this directory (finished runs are kept)")
+      ->check(CLI::ExistingDirectory)
+      ->excludes("--out");
+  p->callback([&, o] { status = paper_study(common.dds, *o); });
+
+  auto dir = std::make_shared<std::string>();
+  auto* a = e->add_subcommand("analyze", "Recompute a study's analysis, figures and report.md from its runs");
+  a->add_option("dir", *dir, "Study directory")->required()->check(CLI::ExistingDirectory);
+  a->callback([&, dir] { status = analyze(*dir); });
+}
+
+}  // namespace taugait::cli

@@ -1,0 +1,21 @@
+#include <taugait/cli/progress_format.hpp>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace taugait::cli {
+
+std::string progress_bar(double fraction, int width) {
+  const int full = std::clamp(static_cast<int>(fraction * width + 0.5), 0, width);
+  return std::string(static_cast<std::size_t>(full), '#') + std::string(static_cast<std::size_t>(width - full), '-');
+}
+
+std::string format_duration(double s) {
+  if (!(s >= 0) || s > 1e7) return "?";
+  const long t = std::lround(s);
+  return t >= 3600 ? fmt::format("{}h{:02}m", t / 3600, t / 60 % 60) : fmt::format("{}m{:02}s", t / 60, t % 60);
+}
+
+}  // namespace taugait::cli

@@ -1,0 +1,33 @@
+// The Mann-Whitney U (Wilcoxon rank-sum) test of two independent samples: no normality assumed,
+// which matters with five runs per method. Exact (every split of the pooled ranks enumerated,
+// ties as mid-ranks) when the number of splits is at most `exact_limit`; otherwise the normal
+// approximation with tie and continuity corrections.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace taugait::experiment {
+
+struct RankSumTest {
+  std::size_t n1 = 0, n2 = 0;
+  double u = 0;            // U of the first sample: pairs (a_i, b_j) with a_i > b_j, ties count 1/2
+  double p_two_sided = 1;  // P(|U - n1 n2 / 2| >= observed) under H0
+  double effect = 0.5;     // U / (n1 n2): P(a > b) + P(a = b) / 2
+  bool exact = false;
+  std::string method() const;  // "Mann-Whitney U, exact" / "..., normal approximation"
+};
+
+// Throws std::invalid_argument if a sample is empty or holds a non-finite value.
+RankSumTest mann_whitney_u(const std::vector<double>& a, const std::vector<double>& b,
+                           std::size_t exact_limit = 1'000'000);
+
+struct Summary {
+  std::size_t n = 0;
+  double mean = 0, stddev = 0;  // stddev: sample (n - 1); 0 for n < 2
+  double min = 0, max = 0;
+};
+Summary summarize(const std::vector<double>& v);
+
+}  // namespace taugait::experiment

@@ -1,0 +1,61 @@
+// What a finished study's runs say, computed from their run directories alone (so it can be
+// recomputed at any time): per-generation fitness across runs, each run's champion decoded
+// (weights, delays) and replayed in the simulator with its joint signals recorded, and the
+// gait-coordination metric of every champion. Writes the CSVs under <study>/analysis/.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <taugait/experiment/coordination.hpp>
+#include <taugait/experiment/study.hpp>
+
+namespace taugait::experiment {
+
+// Delays at or below this many ticks count as "small" (the paper: "25 % of the delays are small").
+inline constexpr std::uint32_t kSmallDelayTicks = 1;
+
+struct ChampionSummary {
+  double fitness = 0, fitness_distance = 0, fitness_frequency = 0, distance = 0;
+  std::uint32_t generation = 0;
+  double replayed_fitness = 0;   // the champion's trial run again here (it must match: determinism)
+  std::size_t links = 0;         // expressed substrate connections
+  double negative_fraction = 0;  // of expressed weights < 0 (inhibitory)
+  double mean_weight = 0;
+  double mean_delay_ms = 0;         // tau-HyperNEAT only (0 for HyperNEAT)
+  double small_delay_fraction = 0;  // delays <= kSmallDelayTicks
+  double mean_large_delay_ms = 0;   // mean of the delays above kSmallDelayTicks
+  Coordination proximal;            // legs' hip joints (J1-J4), commanded signals
+  Coordination distal;              // legs' knee joints (J5-J8), commanded signals
+};
+
+struct RunAnalysis {
+  StudyRun run;
+  std::uint32_t generations = 0;  // rows of generations.csv
+  double final_best = 0, final_mean = 0;
+  double final_fd_mean = 0, final_fm_mean = 0;
+  double final_fall_fraction = 0;  // of the last generation's trials
+  double evaluation_seconds = 0;   // sum of the generations' evaluation times
+  ChampionSummary champion;
+};
+
+struct StudyAnalysis {
+  StudyPlan plan;
+  std::vector<RunAnalysis> runs;  // finished runs, in study_runs() order
+};
+
+// Reads every finished run of the study (all of its generations done), replays the champions and
+// writes analysis/{runs,fitness_by_generation,champion_links,coordination}.csv and
+// analysis/signals/<run>.csv. InvalidInput naming the run for a missing or malformed file.
+StudyAnalysis analyse_study(const std::filesystem::path& study_dir);
+
+// Legs of the Quadratot as joint indices (hip, knee), in servo-ID order: upper left, lower left,
+// lower right, upper right; joint 8 is the midline.
+inline constexpr std::size_t kLegs = 4;
+inline constexpr std::size_t kHip[kLegs] = {0, 2, 4, 6};
+inline constexpr std::size_t kKnee[kLegs] = {1, 3, 5, 7};
+inline const char* const kLegNames[kLegs] = {"upper left", "lower left", "lower right", "upper right"};
+
+}  // namespace taugait::experiment

@@ -1,0 +1,93 @@
+#include <taugait/experiment/study.hpp>
+
+#include <yaml-cpp/yaml.h>
+
+#include <taugait/evolution/errors.hpp>
+#include <taugait/evolution/serialization.hpp>
+#include <taugait/evolution/substrate.hpp>
+
+namespace taugait::experiment {
+
+namespace fs = std::filesystem;
+
+std::vector<StudyRun> study_runs(const StudyPlan& plan, const fs::path& study_dir) {
+  std::vector<StudyRun> runs;
+  for (const auto& method : plan.methods) {
+    for (std::uint32_t k = 1; k <= plan.runs; ++k) {
+      StudyRun r{method, k, plan.seed + k - 1, {}};
+      r.dir = study_dir / r.id();
+      runs.push_back(r);
+    }
+  }
+  return runs;
+}
+
+void write_study_file(const fs::path& study_dir, const StudyPlan& p) {
+  YAML::Emitter e;
+  e << YAML::BeginMap << YAML::Key << "taugait_study" << YAML::Value << 1;
+  e << YAML::Key << "name" << YAML::Value << p.name;
+  e << YAML::Key << "methods" << YAML::Value << YAML::Flow << p.methods;
+  e << YAML::Key << "runs" << YAML::Value << p.runs;
+  e << YAML::Key << "generations" << YAML::Value << p.generations;
+  e << YAML::Key << "population" << YAML::Value << p.population;
+  e << YAML::Key << "seed" << YAML::Value << p.seed;
+  e << YAML::Comment("run k of every method uses seed + k - 1");
+  e << YAML::Key << "neat_config" << YAML::Value << p.neat_config;
+  e << YAML::Key << "config_dir" << YAML::Value << p.config_dir;
+  e << YAML::EndMap;
+  evolution::write_file_atomically(study_dir / "study.yaml", std::string(e.c_str()) + "\n");
+}
+
+StudyPlan read_study_file(const fs::path& study_dir) {
+  const fs::path file = study_dir / "study.yaml";
+  if (!fs::exists(file)) {
+    throw evolution::InvalidInput("'" + study_dir.string() + "' is not a study directory: it has no study.yaml");
+  }
+  YAML::Node n;
+  try {
+    n = YAML::LoadFile(file.string());
+  } catch (const YAML::Exception& e) {
+    throw evolution::InvalidInput("cannot read '" + file.string() + "': " + e.what());
+  }
+  StudyPlan p;
+  const char* field = "";
+  try {
+    field = "name";
+    p.name = n[field].as<std::string>();
+    field = "methods";
+    p.methods = n[field].as<std::vector<std::string>>();
+    field = "runs";
+    p.runs = n[field].as<std::uint32_t>();
+    field = "generations";
+    p.generations = n[field].as<std::uint32_t>();
+    field = "population";
+    p.population = n[field].as<std::uint32_t>();
+    field = "seed";
+    p.seed = n[field].as<std::uint64_t>();
+    field = "neat_config";
+    p.neat_config = n[field].as<std::string>();
+    field = "config_dir";
+    p.config_dir = n[field].as<std::string>();
+  } catch (const YAML::Exception& e) {
+    throw evolution::InvalidInput("'" + file.string() + "': field '" + field + "' is missing or malformed");
+  }
+  for (const auto& m : p.methods) {
+    try {
+      evolution::method_from_name(m);
+    } catch (const evolution::InvalidInput& e) {
+      throw evolution::InvalidInput("'" + file.string() + "': " + e.what());
+    }
+  }
+  if (p.methods.empty() || p.runs == 0 || p.generations == 0 || p.population < 2) {
+    throw evolution::InvalidInput("'" + file.string() + "': needs a method, a run, a generation and 2 genomes");
+  }
+  return p;
+}
+
+std::uint32_t finished_generations(const fs::path& run_dir) {
+  const fs::path cp = run_dir / "checkpoint.yaml";
+  if (!fs::exists(cp)) return 0;
+  return evolution::read_checkpoint(cp).state.generation;
+}
+
+}  // namespace taugait::experiment

@@ -1,0 +1,229 @@
+#include <taugait/experiment/study_analysis.hpp>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <taugait/evolution/errors.hpp>
+#include <taugait/evolution/serialization.hpp>
+#include <taugait/evolution/substrate.hpp>
+#include <taugait/experiment/rank_sum_test.hpp>
+#include <taugait/gait/gait.hpp>
+
+namespace taugait::experiment {
+
+namespace fs = std::filesystem;
+namespace ev = evolution;
+
+namespace {
+
+using Table = std::vector<std::map<std::string, double>>;
+
+// generations.csv as rows of named numbers.
+Table read_csv(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw ev::InvalidInput("cannot read '" + file.string() + "'");
+  std::string line;
+  std::vector<std::string> header;
+  if (std::getline(in, line)) {
+    std::stringstream s(line);
+    for (std::string h; std::getline(s, h, ',');) header.push_back(h);
+  }
+  Table rows;
+  std::size_t line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    std::map<std::string, double> row;
+    std::stringstream s(line);
+    std::size_t col = 0;
+    for (std::string cell; std::getline(s, cell, ','); ++col) {
+      if (col >= header.size()) break;
+      try {
+        row[header[col]] = std::stod(cell);
+      } catch (const std::exception&) {
+        throw ev::InvalidInput(
+            fmt::format("'{}' line {}: column '{}' is not a number: '{}'", file.string(), line_no, header[col], cell));
+      }
+    }
+    if (col != header.size()) {
+      throw ev::InvalidInput(
+          fmt::format("'{}' line {}: {} columns, the header has {}", file.string(), line_no, col, header.size()));
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+double at(const std::map<std::string, double>& row, const std::string& key, const fs::path& file) {
+  auto it = row.find(key);
+  if (it == row.end()) throw ev::InvalidInput("'" + file.string() + "' has no column '" + key + "'");
+  return it->second;
+}
+
+std::vector<std::vector<double>> leg_signals(const sim::TrialSignals& s, const std::size_t (&joint)[kLegs]) {
+  std::vector<std::vector<double>> legs(kLegs);
+  for (std::size_t k = 0; k < kLegs; ++k)
+    for (const auto& c : s.command) legs[k].push_back(c[joint[k]]);
+  return legs;
+}
+
+void write_signals(const fs::path& file, const sim::TrialSignals& s, const sim::RobotModel& model) {
+  std::ofstream out(file);
+  out << "time";
+  for (const auto& j : model.joints) out << ",command_" << j.name;
+  for (const auto& j : model.joints) out << ",position_" << j.name;
+  out << ",base_x,base_y,base_z\n";
+  for (std::size_t i = 0; i < s.time.size(); ++i) {
+    out << fmt::format("{}", s.time[i]);
+    for (double v : s.command[i]) out << fmt::format(",{}", v);
+    for (double v : s.position[i]) out << fmt::format(",{}", v);
+    for (double v : s.base_position[i]) out << fmt::format(",{}", v);
+    out << "\n";
+  }
+}
+
+std::string coordination_row(const RunAnalysis& r, const char* signal, const Coordination& c) {
+  std::string row = fmt::format("{},{},{},{},{},{},{},{}", r.run.method, r.run.index, signal, c.valid ? 1 : 0,
+                                c.frequency, c.synchrony, c.phase_shift(), c.mean_pair_lag);
+  for (double lag : c.pair_lag) row += std::isnan(lag) ? std::string(",") : fmt::format(",{}", lag);
+  for (std::size_t k = 0; k < kLegs; ++k) row += fmt::format(",{},{}", c.amplitude[k], c.phase[k]);
+  return row + "\n";
+}
+
+}  // namespace
+
+StudyAnalysis analyse_study(const fs::path& dir) {
+  StudyAnalysis a;
+  a.plan = read_study_file(dir);
+  const fs::path out = dir / "analysis";
+  fs::create_directories(out / "signals");
+  std::ofstream links(out / "champion_links.csv");
+  links << "method,run,layer,source,target,weight,delay_ticks,delay_ms\n";
+  // Per method and generation, the runs' values (for mean and std across runs).
+  std::map<std::string, std::map<std::uint32_t, std::map<std::string, std::vector<double>>>> by_generation;
+  const std::vector<std::string> across = {"best_fitness", "mean_fitness", "mean_fd", "mean_fm", "best_fd", "best_fm"};
+
+  for (const StudyRun& run : study_runs(a.plan, dir)) {
+    if (finished_generations(run.dir) < a.plan.generations) continue;
+    RunAnalysis r;
+    r.run = run;
+    const fs::path csv = run.dir / "generations.csv";
+    const Table rows = read_csv(csv);
+    if (rows.empty()) throw ev::InvalidInput("'" + csv.string() + "' has no generations");
+    r.generations = static_cast<std::uint32_t>(rows.size());
+    r.final_best = at(rows.back(), "best_fitness", csv);
+    r.final_mean = at(rows.back(), "mean_fitness", csv);
+    r.final_fd_mean = at(rows.back(), "mean_fd", csv);
+    r.final_fm_mean = at(rows.back(), "mean_fm", csv);
+    r.final_fall_fraction = at(rows.back(), "falls", csv) / std::max(1.0, at(rows.back(), "evaluations", csv));
+    for (const auto& row : rows) {
+      r.evaluation_seconds += at(row, "seconds", csv);
+      auto& g = by_generation[run.method][static_cast<std::uint32_t>(at(row, "generation", csv))];
+      for (const auto& k : across) g[k].push_back(at(row, k, csv));
+    }
+
+    const ev::GenomeFile champion = ev::load_genome(run.dir / "champion.genome.yaml");
+    auto info = [&](const char* k) { return champion.info.count(k) ? champion.info.at(k) : 0.0; };
+    ChampionSummary& c = r.champion;
+    c.fitness = info("fitness");
+    c.fitness_distance = info("fitness_distance");
+    c.fitness_frequency = info("fitness_frequency");
+    c.distance = info("distance");
+    c.generation = static_cast<std::uint32_t>(info("generation"));
+    const ev::Method method = ev::method_from_name(run.method);
+    const gait::GaitSetup setup = gait::load_gait_setup(method, a.plan.config_dir);
+    const ev::SubstrateSpec spec = ev::decode(champion.genome, method, setup.layout);
+    std::vector<double> weights, delays_ms;
+    std::size_t small = 0;
+    double large_sum = 0;
+    const double tick_ms = 1000.0 / setup.layout.tick_rate;
+    auto add_links = [&](const std::vector<ev::SubstrateLink>& layer, const char* name) {
+      for (const auto& l : layer) {
+        weights.push_back(l.weight);
+        links << fmt::format("{},{},{},{},{},{},{},{}\n", run.method, run.index, name, l.source, l.target, l.weight,
+                             l.delay, l.delay * tick_ms);
+        if (method != ev::Method::tau_hyperneat) continue;
+        delays_ms.push_back(l.delay * tick_ms);
+        if (l.delay <= kSmallDelayTicks)
+          ++small;
+        else
+          large_sum += l.delay * tick_ms;
+      }
+    };
+    add_links(spec.input_hidden, "input_hidden");
+    add_links(spec.hidden_output, "hidden_output");
+    c.links = weights.size();
+    if (!weights.empty()) {
+      std::size_t negative = 0;
+      for (double w : weights) negative += w < 0;
+      c.negative_fraction = static_cast<double>(negative) / static_cast<double>(weights.size());
+      c.mean_weight = summarize(weights).mean;
+    }
+    if (!delays_ms.empty()) {
+      c.mean_delay_ms = summarize(delays_ms).mean;
+      c.small_delay_fraction = static_cast<double>(small) / static_cast<double>(delays_ms.size());
+      const std::size_t large = delays_ms.size() - small;
+      c.mean_large_delay_ms = large ? large_sum / static_cast<double>(large) : 0;
+    }
+    const sim::TrialResult trial = gait::run_gait_trial(champion.genome, setup, true);
+    c.replayed_fitness = trial.fitness;
+    if (std::abs(trial.fitness - c.fitness) > 1e-9) {
+      spdlog::warn("run {}: the champion replays to F = {} but was scored F = {}", run.id(), trial.fitness, c.fitness);
+    }
+    write_signals(out / "signals" / (run.id() + ".csv"), *trial.signals, setup.sim.model);
+    const double rate = setup.sim.trial.control_rate;
+    c.proximal = measure_coordination(leg_signals(*trial.signals, kHip), rate);
+    c.distal = measure_coordination(leg_signals(*trial.signals, kKnee), rate);
+    a.runs.push_back(std::move(r));
+  }
+
+  std::ofstream runs(out / "runs.csv");
+  runs << "method,run,seed,generations,final_best,final_mean,final_mean_fd,final_mean_fm,final_fall_fraction,"
+          "evaluation_seconds,"
+          "champion_fitness,champion_fd,champion_fm,champion_distance,champion_generation,replayed_fitness,links,"
+          "negative_fraction,mean_weight,mean_delay_ms,small_delay_fraction,mean_large_delay_ms,"
+          "proximal_phase_shift,proximal_mean_lag,distal_phase_shift,distal_mean_lag,gait_frequency\n";
+  for (const auto& r : a.runs) {
+    const auto& c = r.champion;
+    runs << fmt::format("{},{},{},{},{},{},{},{},{},{:.3f},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                        r.run.method, r.run.index, r.run.seed, r.generations, r.final_best, r.final_mean,
+                        r.final_fd_mean, r.final_fm_mean, r.final_fall_fraction, r.evaluation_seconds, c.fitness,
+                        c.fitness_distance, c.fitness_frequency, c.distance, c.generation, c.replayed_fitness, c.links,
+                        c.negative_fraction, c.mean_weight, c.mean_delay_ms, c.small_delay_fraction,
+                        c.mean_large_delay_ms, c.proximal.phase_shift(), c.proximal.mean_pair_lag,
+                        c.distal.phase_shift(), c.distal.mean_pair_lag, c.proximal.frequency);
+  }
+  std::ofstream coordination(out / "coordination.csv");
+  coordination << "method,run,signal,valid,frequency,synchrony,phase_shift,mean_pair_lag";
+  for (std::size_t i = 0; i < kLegs; ++i)
+    for (std::size_t j = i + 1; j < kLegs; ++j) coordination << fmt::format(",lag_{}_{}", i, j);
+  for (std::size_t k = 0; k < kLegs; ++k) coordination << fmt::format(",amplitude_{},phase_{}", k, k);
+  coordination << "\n";
+  for (const auto& r : a.runs) {
+    coordination << coordination_row(r, "proximal", r.champion.proximal)
+                 << coordination_row(r, "distal", r.champion.distal);
+  }
+  std::ofstream fitness(out / "fitness_by_generation.csv");
+  fitness << "method,generation,runs";
+  for (const auto& k : across) fitness << ",mean_" << k << ",std_" << k;
+  fitness << "\n";
+  for (const auto& [method, generations] : by_generation) {
+    for (const auto& [g, values] : generations) {
+      fitness << fmt::format("{},{},{}", method, g, values.at(across[0]).size());
+      for (const auto& k : across) {
+        const Summary s = summarize(values.at(k));
+        fitness << fmt::format(",{},{}", s.mean, s.stddev);
+      }
+      fitness << "\n";
+    }
+  }
+  return a;
+}
+
+}  // namespace taugait::experiment

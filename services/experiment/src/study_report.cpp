@@ -1,0 +1,240 @@
+#include <taugait/experiment/study_report.hpp>
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include <taugait/evolution/serialization.hpp>
+#include <taugait/experiment/rank_sum_test.hpp>
+
+namespace taugait::experiment {
+
+namespace fs = std::filesystem;
+
+void write_timing_file(const fs::path& dir, const StudyTiming& t) {
+  YAML::Emitter e;
+  e << YAML::BeginMap << YAML::Key << "wall_seconds" << YAML::Value << t.wall_seconds << YAML::Key << "evaluations"
+    << YAML::Value << t.evaluations << YAML::Key << "workers" << YAML::Value << t.workers << YAML::Key
+    << "parallel_runs" << YAML::Value << t.parallel_runs << YAML::Key << "cores" << YAML::Value << t.cores << YAML::Key
+    << "command" << YAML::Value << t.command << YAML::EndMap;
+  evolution::write_file_atomically(dir / "timing.yaml", std::string(e.c_str()) + "\n");
+}
+
+StudyTiming read_timing_file(const fs::path& dir) {
+  StudyTiming t;
+  if (!fs::exists(dir / "timing.yaml")) return t;
+  try {
+    const YAML::Node n = YAML::LoadFile((dir / "timing.yaml").string());
+    t.wall_seconds = n["wall_seconds"].as<double>(0);
+    t.evaluations = n["evaluations"].as<double>(0);
+    t.workers = n["workers"].as<unsigned>(0);
+    t.parallel_runs = n["parallel_runs"].as<unsigned>(0);
+    t.cores = n["cores"].as<unsigned>(0);
+    t.command = n["command"].as<std::string>("");
+  } catch (const YAML::Exception&) {
+    // A damaged timing file only loses the timing; the study itself is intact.
+  }
+  return t;
+}
+
+namespace {
+
+using Metric = std::function<double(const RunAnalysis&)>;
+
+std::vector<double> values(const StudyAnalysis& a, const std::string& method, const Metric& m) {
+  std::vector<double> v;
+  for (const auto& r : a.runs)
+    if (r.run.method == method) v.push_back(m(r));
+  return v;
+}
+
+std::string mean_std(const std::vector<double>& v, const char* format = "{:.3f}") {
+  if (v.empty()) return "–";
+  const Summary s = summarize(v);
+  return fmt::format(fmt::runtime(std::string(format) + " ± " + format), s.mean, s.stddev);
+}
+
+std::string test_cell(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.empty() || b.empty()) return "–";
+  const RankSumTest t = mann_whitney_u(a, b);
+  return fmt::format("U = {:.1f}, p = {:.3g} ({}; n = {}, {})", t.u, t.p_two_sided, t.exact ? "exact" : "normal", t.n1,
+                     t.n2);
+}
+
+// The exact test's smallest two-sided p: both extreme splits out of C(n1 + n2, n1).
+double min_two_sided_p(std::size_t n1, std::size_t n2) {
+  double c = 1;
+  for (std::size_t i = 1; i <= n1; ++i) c = c * static_cast<double>(n2 + i) / static_cast<double>(i);
+  return std::min(1.0, 2 / c);
+}
+
+std::string duration(double s) {
+  const long t = std::lround(s);
+  return t >= 3600 ? fmt::format("{} h {:02} min {:02} s", t / 3600, t / 60 % 60, t % 60)
+                   : fmt::format("{} min {:02} s", t / 60, t % 60);
+}
+
+}  // namespace
+
+fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const StudyTiming& timing) {
+  const auto& p = a.plan;
+  const std::string H = "hyperneat", T = "tau-hyperneat";
+  std::ostringstream md;
+  md << "# Study `" << p.name << "`: HyperNEAT vs τ-HyperNEAT gait learning on the Quadratot\n\n";
+  md << "Reproduces section 4 of Silva, Sigel and Escobar, *Time delays in a HyperNEAT network to improve gait "
+        "learning for legged robots*, in taugait's Bullet simulator.\n\n";
+
+  md << "## Settings\n\n";
+  md << fmt::format("- methods: {}; {} runs each; {} generations × {} genomes per run\n", fmt::join(p.methods, ", "),
+                    p.runs, p.generations, p.population);
+  md << fmt::format("- seeds: run k of each method uses seed {} + k − 1 (the methods share seeds)\n", p.seed);
+  md << fmt::format("- NEAT parameters: `{}` (Table 1); robot, simulator and substrate: `{}`\n",
+                    fs::path(p.neat_config).filename().string(), p.config_dir);
+  md << "- trial: 6 s at 160 Hz after 0.5 s settling, fitness F = min(F_d, F_m) (paper eqs. 1-3), a fall scores 0\n";
+  if (!timing.command.empty()) md << "- regenerate with: `" << timing.command << "`\n";
+  md << "\n## Wall time\n\n";
+  if (timing.wall_seconds > 0) {
+    md << fmt::format(
+        "{} for the evolution of all {} runs ({:.0f} trials, {:.1f} trials/s) with {} worker process(es) and {} "
+        "evolution service(s) at once on {} core(s). The paper's set-up needed more than 16 hours per run.\n\n",
+        duration(timing.wall_seconds), p.methods.size() * p.runs, timing.evaluations,
+        timing.evaluations / timing.wall_seconds, timing.workers, timing.parallel_runs, timing.cores);
+  } else {
+    md << "No timing recorded (timing.yaml is missing).\n\n";
+  }
+  std::size_t finished[2] = {values(a, H, [](auto&) { return 0.0; }).size(),
+                             values(a, T, [](auto&) { return 0.0; }).size()};
+  md << fmt::format("Finished runs analysed: {} HyperNEAT, {} τ-HyperNEAT.\n\n", finished[0], finished[1]);
+
+  md << "## The paper's claims vs this study\n\n";
+  md << "Mean ± standard deviation across runs (one value per run). The test compares the two methods' runs with "
+        "the two-sided Mann-Whitney U test (exact for these sample sizes).\n\n";
+  md << "| claim | paper | HyperNEAT | τ-HyperNEAT | HyperNEAT vs τ-HyperNEAT |\n|---|---|---|---|---|\n";
+  auto row = [&](const std::string& claim, const std::string& paper, const Metric& m, bool compare = true,
+                 const char* format = "{:.3f}") {
+    const auto h = values(a, H, m), t = values(a, T, m);
+    md << "| " << claim << " | " << paper << " | " << mean_std(h, format) << " | " << mean_std(t, format) << " | "
+       << (compare ? test_cell(h, t) : "–") << " |\n";
+  };
+  row("mean F of the population, last generation", "≈ 5 for both, no major difference",
+      [](const RunAnalysis& r) { return r.final_mean; });
+  row("best F, last generation", "≈ 10 (maximal performance)", [](const RunAnalysis& r) { return r.final_best; });
+  row("champion F (best of the run)", "≈ 10", [](const RunAnalysis& r) { return r.champion.fitness; });
+  row(
+      "trials that fell, last generation (%)", "not reported",
+      [](const RunAnalysis& r) { return 100 * r.final_fall_fraction; }, true, "{:.1f}");
+  row("champion distance (m)", "–", [](const RunAnalysis& r) { return r.champion.distance; });
+  md << "| τ champions' delays that are small (≤ " << kSmallDelayTicks
+     << " tick = " << fmt::format("{:.2f}", 1000.0 / 160 * kSmallDelayTicks) << " ms) | 25 % | – | "
+     << mean_std(values(a, T, [](const RunAnalysis& r) { return 100 * r.champion.small_delay_fraction; }), "{:.1f}")
+     << " % | – |\n";
+  md << "| τ champions' mean of the other delays (ms) | 37.5 ms, roughly Gaussian | – | "
+     << mean_std(values(a, T, [](const RunAnalysis& r) { return r.champion.mean_large_delay_ms; }), "{:.1f}")
+     << " | – |\n";
+  row(
+      "champions' inhibitory (negative) weights, %", "HyperNEAT mostly inhibitory, τ mostly excitatory",
+      [](const RunAnalysis& r) { return 100 * r.champion.negative_fraction; }, true, "{:.1f}");
+  row(
+      "champions' mean weight", "no significant difference",
+      [](const RunAnalysis& r) { return r.champion.mean_weight; }, true, "{:.4f}");
+  row("gait phase shift 1 − R, hips (0 = legs in phase)", "HyperNEAT in phase, τ phase-shifted (by eye)",
+      [](const RunAnalysis& r) { return r.champion.proximal.phase_shift(); });
+  row("mean lag between legs, hips (cycles; 0.5 = anti-phase)", "–",
+      [](const RunAnalysis& r) { return r.champion.proximal.mean_pair_lag; });
+  row("gait phase shift 1 − R, knees", "–", [](const RunAnalysis& r) { return r.champion.distal.phase_shift(); });
+  row("dominant gait frequency (Hz)", "target 1.32 Hz (F_m)",
+      [](const RunAnalysis& r) { return r.champion.proximal.frequency; });
+
+  md << "\n## Figures\n\n";
+  const char* captions[] = {
+      "Fig. 5a: fitness per generation, mean ± std across runs (population mean F solid, best F dashed)",
+      "Fig. 5b: delays of the τ-HyperNEAT champions' expressed connections, in ticks (1/160 s) and ms",
+      "Fig. 6: connection weights of the champions, per method",
+      "Fig. 7: the best champion of each method: commanded joint signals, proximal (hips) and distal (knees)",
+      "Fig. 8: the same signals by leg (HyperNEAT blue, τ-HyperNEAT orange; dark = hip, light = knee)",
+      "Coordination: per champion, the hips' phase shift 1 − R and the lag of every pair of legs"};
+  for (std::size_t i = 0; i < kStudyFigures.size(); ++i) {
+    const std::string f = "figures/" + kStudyFigures[i];
+    if (fs::exists(dir / (f + ".png"))) {
+      md << "![" << captions[i] << "](" << f << ".png)\n\n*" << captions[i] << "* ([SVG](" << f << ".svg))\n\n";
+    } else {
+      md << "*" << captions[i] << ": not drawn (see figures/plot.log).*\n\n";
+    }
+  }
+
+  md << "## Gait coordination\n\n";
+  md << "The paper judged coordination by eye from Figures 7 and 8. Here each champion's trial is replayed and "
+        "its commanded hip angles analysed: the legs' common dominant frequency f* is the peak of their summed "
+        "Hann-windowed spectrum (after the first second); at f* each leg has an amplitude a_k and a phase φ_k. The "
+        "synchrony R = |Σ a_k e^{iφ_k}| / Σ a_k is 1 when all legs swing together and 0 for a balanced gait (trot, "
+        "four-beat walk); the phase shift is 1 − R. The lag of two legs is |φ_i − φ_j| / 2π in cycles (0 in "
+        "phase, 0.5 anti-phase). Legs with less than 1 mrad of motion at f* take no part.\n\n";
+  md << "| method | run | F | f* (Hz) | phase shift 1 − R | mean lag | UL-LL | UL-LR | UL-UR | LL-LR | LL-UR | "
+        "LR-UR |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : a.runs) {
+    const auto& c = r.champion.proximal;
+    md << fmt::format("| {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.3f}", r.run.method, r.run.index, r.champion.fitness,
+                      c.frequency, c.phase_shift(), c.mean_pair_lag);
+    for (double lag : c.pair_lag) md << (std::isnan(lag) ? std::string(" | still") : fmt::format(" | {:.2f}", lag));
+    md << " |\n";
+  }
+  {
+    const auto h = values(a, H, [](const RunAnalysis& r) { return r.champion.proximal.phase_shift(); });
+    const auto t = values(a, T, [](const RunAnalysis& r) { return r.champion.proximal.phase_shift(); });
+    if (!h.empty() && !t.empty()) {
+      const RankSumTest test = mann_whitney_u(t, h);
+      const Summary sh = summarize(h), st = summarize(t);
+      md << fmt::format(
+          "\nPhase shift of the hips: τ-HyperNEAT {:.3f} ± {:.3f}, HyperNEAT {:.3f} ± {:.3f}. {} test, τ-HyperNEAT "
+          "vs HyperNEAT: U = {:.1f} of {}, P(τ > H) = {:.2f}, two-sided p = {:.3g}. ",
+          st.mean, st.stddev, sh.mean, sh.stddev, test.method(), test.u, test.n1 * test.n2, test.effect,
+          test.p_two_sided);
+      md << (test.p_two_sided < 0.05
+                 ? (st.mean > sh.mean ? "The τ-HyperNEAT gaits are significantly more phase-shifted (α = 0.05), "
+                                        "as the paper saw by eye.\n"
+                                      : "The HyperNEAT gaits are significantly more phase-shifted (α = 0.05): the "
+                                        "opposite of the paper's impression.\n")
+                 : fmt::format("The difference is not significant at α = 0.05 with these runs: this study does "
+                               "not confirm the paper's visual impression (nor refute it; with {} and {} runs the "
+                               "smallest possible two-sided p is {:.3g}).\n",
+                               test.n1, test.n2, min_two_sided_p(test.n1, test.n2)));
+    }
+  }
+
+  md << "\n## What differs from the paper, and why\n\n";
+  md << "- **Simulator and robot model.** The paper used V-REP with its Quadratot model; this study uses Bullet "
+        "3.24 (double precision, 480 Hz) with a URDF built from the robot's published dimensions, where masses, "
+        "inertias and friction are estimates (marked [E] in configs/robot/quadratot.urdf), and an explicit AX-12A "
+        "DC-motor model. Absolute distances and therefore F_d differ.\n";
+  md << "- **Falls.** A trial in which a torso half touches the ground scores F = 0, as in the paper's code (any "
+        "collision fails the trial). This pulls the population mean down; the paper does not say how many of its "
+        "trials fell.\n";
+  md << "- **NEAT parameters.** configs/neat/paper.yaml is Table 1; where the paper is silent it follows Stanley's "
+        "NEAT. The reference code (mjescobar/NEAT v2) deviates from Table 1 in ways listed in "
+        "configs/neat/paper-code.yaml (add-link 0.0009, summed weight differences, roulette over the whole "
+        "population, union crossover, blend weight mutation, no elitism); its identity-activation and back-link "
+        "evaluation bugs are not reproduced.\n";
+  md << "- **Substrate layout.** Which grid cell carries which joint is not in the paper; ours mirrors the robot "
+        "seen from above (configs/substrate/quadratot.yaml).\n";
+  md << "- **Signals.** Figures 7 and 8 and the coordination metric use the commanded joint angles (the signals "
+        "delivered to the motors, as in the paper's figures), not the measured ones; both are in "
+        "analysis/signals/.\n";
+  md << "- **Champions.** The paper's Fig. 5b shows one champion; here the delays of all τ-HyperNEAT runs' "
+        "champions are pooled and also summarised per run.\n";
+  md << "\n## Files\n\n";
+  md << "- `<method>-<k>/`: each run's directory (generations.csv with best/mean/std of F, F_d, F_m per "
+        "generation; champion.genome.yaml; checkpoint.yaml)\n";
+  md << "- `analysis/runs.csv`, `analysis/fitness_by_generation.csv`, `analysis/champion_links.csv`, "
+        "`analysis/coordination.csv`, `analysis/signals/<run>.csv`\n";
+  md << "- `figures/`: the figures above, PNG and SVG\n";
+  const fs::path file = dir / "report.md";
+  evolution::write_file_atomically(file, md.str());
+  return file;
+}
+
+}  // namespace taugait::experiment

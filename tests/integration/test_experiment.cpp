@@ -1,0 +1,177 @@
+// `taugait experiment paper` end to end, as a user runs it: a tiny study (2 runs x 2 methods x
+// 3 generations x 8 genomes) through worker processes over DDS must leave every CSV, figure and
+// report section; an interrupted study resumed must equal the uninterrupted one; `experiment
+// analyze` must recompute the same analysis; and a second study into the same directory is refused.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "process.hpp"
+
+using taugait::test::Process;
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = fs::path(::testing::TempDir()) / ("experiment_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+std::vector<std::string> study_args(const fs::path& dir) {
+  return {taugait::test::taugait_bin(),
+          "experiment",
+          "paper",
+          "--runs",
+          "2",
+          "--generations",
+          "3",
+          "--population",
+          "8",
+          "--workers",
+          "2",
+          "--out",
+          dir.string()};
+}
+
+std::string text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A run's generations.csv without its timing columns (seconds, evaluations per second).
+std::string statistics(const fs::path& run) {
+  std::istringstream in(text(run / "generations.csv"));
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    for (int k = 0; k < 2; ++k) line = line.substr(0, line.rfind(','));
+    out += line + "\n";
+  }
+  return out;
+}
+
+const char* kRuns[] = {"hyperneat-1", "hyperneat-2", "tau-hyperneat-1", "tau-hyperneat-2"};
+
+int run_to_end(Process& p) {
+  const auto st = p.wait(300s);
+  EXPECT_TRUE(st.has_value()) << p.err();
+  return st.value_or(-1);
+}
+
+}  // namespace
+
+class Experiment : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new fs::path(fresh("tiny"));
+    Process p(study_args(*dir_));
+    status_ = run_to_end(p);
+    err_ = new std::string(p.err());
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    delete err_;
+  }
+  static fs::path* dir_;
+  static std::string* err_;
+  static int status_;
+};
+fs::path* Experiment::dir_ = nullptr;
+std::string* Experiment::err_ = nullptr;
+int Experiment::status_ = -1;
+
+TEST_F(Experiment, TinyStudyLeavesEveryFile) {
+  ASSERT_EQ(status_, 0) << *err_;
+  const fs::path& d = *dir_;
+  EXPECT_TRUE(fs::exists(d / "study.yaml"));
+  EXPECT_TRUE(fs::exists(d / "timing.yaml"));
+  for (const char* run : kRuns) {
+    EXPECT_TRUE(fs::exists(d / run / "champion.genome.yaml")) << run;
+    // header + 3 generations, with best/mean/std of F, F_d and F_m
+    const std::string csv = text(d / run / "generations.csv");
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << run;
+    EXPECT_NE(csv.find("best_fitness,mean_fitness,std_fitness,best_fd,mean_fd,std_fd,best_fm,mean_fm,std_fm"),
+              std::string::npos);
+    EXPECT_TRUE(fs::exists(d / "analysis" / "signals" / (std::string(run) + ".csv"))) << run;
+  }
+  for (const char* f : {"runs.csv", "fitness_by_generation.csv", "champion_links.csv", "coordination.csv"}) {
+    EXPECT_GT(fs::file_size(d / "analysis" / f), 100u) << f;
+  }
+  const std::string runs = text(d / "analysis" / "runs.csv");
+  EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 5);
+  for (const char* fig :
+       {"fig5a_fitness", "fig5b_delays", "fig6_weights", "fig7_joint_signals", "fig8_leg_signals", "coordination"}) {
+    for (const char* ext : {".png", ".svg"}) {
+      const fs::path f = d / "figures" / (std::string(fig) + ext);
+      ASSERT_TRUE(fs::exists(f)) << f << "\n" << text(d / "figures" / "plot.log");
+      EXPECT_GT(fs::file_size(f), 5000u) << f;
+    }
+  }
+  const std::string report = text(d / "report.md");
+  for (const char* section :
+       {"## Settings", "## Wall time", "## The paper's claims vs this study", "## Figures", "## Gait coordination",
+        "## What differs from the paper", "Mann-Whitney U", "figures/fig5a_fitness.png", "figures/fig8_leg_signals.png",
+        "trials/s", "mean F of the population, last generation", "τ champions' delays that are small"}) {
+    EXPECT_NE(report.find(section), std::string::npos) << section;
+  }
+  EXPECT_EQ(report.find("not drawn"), std::string::npos);
+  // Each champion replays to the fitness it was scored with (in another process, over DDS).
+  EXPECT_EQ(err_->find("replays to"), std::string::npos) << *err_;
+}
+
+TEST_F(Experiment, AnalyzeRecomputesTheSameAnalysis) {
+  ASSERT_EQ(status_, 0) << *err_;
+  const std::string before = text(*dir_ / "analysis" / "coordination.csv");
+  const std::string links = text(*dir_ / "analysis" / "champion_links.csv");
+  fs::remove(*dir_ / "report.md");
+  Process p({taugait::test::taugait_bin(), "experiment", "analyze", dir_->string()});
+  ASSERT_EQ(run_to_end(p), 0) << p.err();
+  EXPECT_EQ(text(*dir_ / "analysis" / "coordination.csv"), before);
+  EXPECT_EQ(text(*dir_ / "analysis" / "champion_links.csv"), links);
+  EXPECT_TRUE(fs::exists(*dir_ / "report.md"));
+}
+
+TEST_F(Experiment, RefusesToOverwriteAStudy) {
+  ASSERT_EQ(status_, 0) << *err_;
+  Process p(study_args(*dir_));
+  EXPECT_EQ(run_to_end(p), 1);
+  EXPECT_NE(p.err().find("already holds a study"), std::string::npos) << p.err();
+  EXPECT_NE(p.err().find("--resume"), std::string::npos) << p.err();
+}
+
+TEST_F(Experiment, InterruptedAndResumedEqualsUninterrupted) {
+  ASSERT_EQ(status_, 0) << *err_;
+  const fs::path d = fresh("resumed");
+  {
+    Process p(study_args(d));
+    // Stop it once the first run has a finished generation.
+    const auto deadline = std::chrono::steady_clock::now() + 120s;
+    while (std::chrono::steady_clock::now() < deadline && !fs::exists(d / "hyperneat-1" / "checkpoint.yaml"))
+      std::this_thread::sleep_for(50ms);
+    p.signal(SIGINT);
+    EXPECT_EQ(run_to_end(p), 130) << p.err();
+    EXPECT_NE(p.err().find("experiment paper --resume"), std::string::npos) << p.err();
+  }
+  EXPECT_FALSE(fs::exists(d / "report.md"));
+  Process r({taugait::test::taugait_bin(), "experiment", "paper", "--resume", d.string()});
+  ASSERT_EQ(run_to_end(r), 0) << r.err();
+  for (const char* run : kRuns) EXPECT_EQ(statistics(d / run), statistics(*dir_ / run)) << run;
+  EXPECT_EQ(text(d / "analysis" / "coordination.csv"), text(*dir_ / "analysis" / "coordination.csv"));
+  EXPECT_TRUE(fs::exists(d / "report.md"));
+}
+
+TEST(ExperimentErrors, ResumeOfANonStudyIsNamed) {
+  const fs::path d = fresh("not_a_study");
+  fs::create_directories(d);
+  Process p({taugait::test::taugait_bin(), "experiment", "paper", "--resume", d.string()});
+  EXPECT_EQ(p.wait(60s).value_or(-1), 1);
+  EXPECT_NE(p.err().find("is not a study directory"), std::string::npos) << p.err();
+}
