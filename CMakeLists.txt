@@ -14,6 +14,15 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(TAUGAIT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(TAUGAIT_BUILD_BENCH "Build the benchmarks under bench/" ON)
+option(TAUGAIT_FUZZ "Build the libFuzzer targets (clang), everything with ASan and UBSan (scripts/fuzz.sh)" OFF)
+
+if(TAUGAIT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TAUGAIT_FUZZ needs clang (CXX=clang++-14); this is ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)

@@ -51,7 +51,7 @@ def fitness(a, out):
                             alpha=0.15 if key == "mean_fitness" else 0.07)
     ax.set(xlabel="generation", ylabel="fitness F = min(F_d, F_m)", ylim=(0, 10.5),
            title="Fig. 5a: fitness per generation, mean ± std across runs")
-    ax.legend(fontsize=8, loc="lower right")
+    ax.legend(fontsize=8, loc="center right")
     save(fig, out, "fig5a_fitness")
 
 

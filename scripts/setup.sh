@@ -25,6 +25,7 @@ packages=(
   libeigen3-dev
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev libtinyxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang-14 libclang-rt-14-dev                  # libFuzzer targets with ASan/UBSan (scripts/fuzz.sh)
   iproute2 util-linux                          # ip, unshare: the private network namespace of the tests
   tshark                                       # the wire witness in the tests
   openssl                                      # certificates for the secure profile

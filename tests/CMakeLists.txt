@@ -69,3 +69,16 @@ taugait_test(test_coordination LABEL unit SOURCES unit/test_coordination.cpp LIB
 taugait_test(test_rank_sum_test LABEL unit SOURCES unit/test_rank_sum_test.cpp LIBS taugait_experiment)
 taugait_test(test_study LABEL unit SOURCES unit/test_study.cpp LIBS taugait_experiment)
 taugait_test(test_experiment LABEL integration DOMAIN 21 SOURCES integration/test_experiment.cpp LIBS taugait_dds TIMEOUT 600)
+
+add_subdirectory(fuzz)
+taugait_test(test_faults LABEL fault DOMAIN 22 SOURCES integration/test_faults.cpp LIBS taugait_dds yaml-cpp TIMEOUT 600)
+
+# Multi-host: the tests run inside with_hosts.sh, which builds 4 hosts (network namespaces on a
+# bridge) inside the suite's private namespace. Needs root in that namespace (scripts/test.sh).
+add_executable(test_multihost multihost/test_multihost.cpp)
+target_link_libraries(test_multihost PRIVATE taugait_dds_test_main taugait_warnings)
+add_dependencies(test_multihost taugait)
+add_test(NAME multihost COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multihost/with_hosts.sh 4 $<TARGET_FILE:test_multihost>)
+set_tests_properties(multihost PROPERTIES LABELS multihost ENVIRONMENT "TAUGAIT_DOMAIN=23" RESOURCE_LOCK test_multihost
+                     TIMEOUT 900)
+taugait_test(test_security LABEL security DOMAIN 24 SOURCES integration/test_security.cpp LIBS taugait_dds yaml-cpp TIMEOUT 300)

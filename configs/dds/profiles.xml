@@ -13,6 +13,8 @@
     discovery-server  clients of a `fastdds discovery` server. The server address comes from
                       TAUGAIT_DISCOVERY_SERVER=host:port (taugait fills it in; tools become
                       SUPER_CLIENTs so that they see every topic).
+    loopback-udp      loopback without shared memory: every byte on UDP 127.0.0.1.
+  Any of them takes DDS Security with the option security-dir DIR (scripts/make_certs.sh).
 
   Data writer/reader profiles, one pair per QoS role of idl/include/taugait/msg/topics.hpp.
   Ownership strengths are set per writer in code (sim < bridge).
@@ -80,6 +82,28 @@
         <userTransports>
           <transport_id>taugait_udp</transport_id>
           <transport_id>taugait_shm</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+
+    <!-- loopback-udp: loopback without shared memory, so every byte between participants crosses
+         UDP on 127.0.0.1 where tshark can witness it (the DDS Security tests use it to show that
+         joint values never travel in the clear). -->
+    <participant profile_name="loopback-udp">
+      <rtps>
+        <name>taugait</name>
+        <builtin>
+          <initialPeersList>
+            <locator><udpv4><address>239.255.0.1</address></udpv4></locator>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </initialPeersList>
+          <metatrafficUnicastLocatorList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </metatrafficUnicastLocatorList>
+        </builtin>
+        <userTransports>
+          <transport_id>taugait_udp_loopback</transport_id>
         </userTransports>
         <useBuiltinTransports>false</useBuiltinTransports>
       </rtps>

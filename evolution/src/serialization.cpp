@@ -333,9 +333,13 @@ std::string checkpoint_to_yaml(const NeatConfig& config, const PopulationState& 
   }
   e << YAML::EndSeq << YAML::EndMap;
   std::string body = std::string(e.c_str()) + "\n";
+  return body + checkpoint_checksum_line(body);
+}
+
+std::string checkpoint_checksum_line(const std::string& body) {
   char sum[64];
   std::snprintf(sum, sizeof sum, "# checksum %016llx\n", static_cast<unsigned long long>(fnv1a(body)));
-  return body + sum;
+  return sum;
 }
 
 Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) {
@@ -477,6 +481,40 @@ void write_checkpoint(const std::filesystem::path& path, const NeatConfig& confi
 
 Checkpoint read_checkpoint(const std::filesystem::path& path) {
   return parse_checkpoint(read_text(path, "checkpoint"), path.string());
+}
+
+void save_run_checkpoint(const std::filesystem::path& dir, const NeatConfig& config, const PopulationState& state) {
+  const auto current = dir / kCheckpointFile;
+  std::error_code ec;
+  if (std::filesystem::exists(current)) std::filesystem::rename(current, dir / kPreviousCheckpointFile, ec);
+  if (ec) throw InvalidInput("cannot keep the previous checkpoint '" + current.string() + "': " + ec.message());
+  write_checkpoint(current, config, state);
+}
+
+bool has_run_checkpoint(const std::filesystem::path& dir) {
+  return std::filesystem::exists(dir / kCheckpointFile) || std::filesystem::exists(dir / kPreviousCheckpointFile);
+}
+
+LoadedCheckpoint load_run_checkpoint(const std::filesystem::path& dir) {
+  const auto current = dir / kCheckpointFile, previous = dir / kPreviousCheckpointFile;
+  std::string why;
+  if (std::filesystem::exists(current)) {
+    try {
+      return {read_checkpoint(current), current, ""};
+    } catch (const InvalidInput& e) {
+      why = e.what();
+    }
+  } else {
+    why = "'" + current.string() + "' is missing";
+  }
+  if (!std::filesystem::exists(previous)) {
+    throw InvalidInput(why + "; and there is no '" + previous.string() + "' to fall back to");
+  }
+  try {
+    return {read_checkpoint(previous), previous, why};
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(why + "; and the previous checkpoint is unusable too: " + e.what());
+  }
 }
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& content) {

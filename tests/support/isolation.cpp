@@ -30,8 +30,13 @@ std::string isolation_problem() {
     return "TAUGAIT_ISOLATED is not 1: run the suite through scripts/test.sh (or ../shared/bin/isolated)";
   }
   const auto names = network_interfaces();
+  // The multi-host harness (tests/multihost/with_hosts.sh) adds its bridge and veth ends, all
+  // named tg-*, inside the private namespace; nothing else may be there.
+  const char* multihost = std::getenv("TAUGAIT_MULTIHOST");
+  const bool harness = multihost && std::string(multihost) == "1";
   for (const auto& n : names) {
-    if (n != "lo") return "network interface '" + n + "' is visible: this is not a private network namespace";
+    if (n == "lo" || (harness && n.rfind("tg-", 0) == 0)) continue;
+    return "network interface '" + n + "' is visible: this is not a private network namespace";
   }
   return {};
 }

@@ -59,8 +59,7 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
   if (!o.port.empty()) config.port = o.port;
   Hardware h;
   if (!h.open(config)) return 1;
-  dds::DdsOptions dds_options = dds_in;
-  dds_options.participant_name = "taugait bridge";
+  const dds::DdsOptions dds_options = dds::for_component(dds_in, "taugait bridge", "bridge");
   dds::Participant participant(dds_options);
   dds::Reader<msg::JointCommand> commands(participant, msg::kJointCommandTopic);
   dds::WriterOptions wo;

@@ -15,6 +15,14 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
          "--dds-profiles", [&o](const std::string& f) { o.dds.profiles_file = f; },
          "Extra Fast DDS XML profiles file, loaded over the built-in one [env TAUGAIT_DDS_PROFILES_FILE]")
       ->check(CLI::ExistingFile);
+  app.add_option_function<std::string>(
+         "--security-dir", [&o](const std::string& d) { o.dds.security_dir = d; },
+         "DDS Security: certificates, keys, governance and permissions made by scripts/make_certs.sh "
+         "[env TAUGAIT_SECURITY_DIR]")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--security-role", o.dds.security_role,
+                 "DDS Security identity to use: evolution, worker, controller, sim, bridge or monitor [default: the "
+                 "command's own; env TAUGAIT_SECURITY_ROLE]");
   app.add_option("--domain", o.dds.domain, "DDS domain id [env TAUGAIT_DOMAIN]")
       ->check(CLI::Range(0, 232))
       ->capture_default_str();

@@ -78,8 +78,7 @@ int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned 
                            workers, dir, log);
 
   // Progress from rt/taugait/run_progress, like any other monitor would see it.
-  dds::DdsOptions mine = dds_options;
-  mine.participant_name = "taugait evolve";
+  const dds::DdsOptions mine = dds::for_component(dds_options, "taugait evolve", "monitor");
   dds::Participant participant(mine);
   dds::Reader<msg::RunProgress> progress(participant, msg::kRunProgressTopic);
   const bool tty = isatty(2);

@@ -20,6 +20,7 @@
 #include <taugait/dds/shutdown.hpp>
 #include <taugait/dds/take_loop.hpp>
 #include <taugait/evolution/errors.hpp>
+#include <taugait/evolution/serialization.hpp>
 #include <taugait/experiment/study.hpp>
 #include <taugait/experiment/study_analysis.hpp>
 #include <taugait/experiment/study_report.hpp>
@@ -117,7 +118,7 @@ int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const e
   std::vector<Active> active;
   auto start = [&](const ex::StudyRun& r) {
     std::vector<std::string> args{"evolution", "--generations", std::to_string(plan.generations)};
-    if (fs::exists(r.dir / "checkpoint.yaml")) {
+    if (evolution::has_run_checkpoint(r.dir)) {
       args.insert(args.end(), {"--resume", r.dir.string()});
     } else {
       args.insert(args.end(),
@@ -127,8 +128,7 @@ int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const e
     active.push_back({r, std::make_unique<Child>(with_common(args), log)});
   };
 
-  dds::DdsOptions mine = dds_options;
-  mine.participant_name = "taugait experiment";
+  const dds::DdsOptions mine = dds::for_component(dds_options, "taugait experiment", "monitor");
   dds::Participant participant(mine);
   dds::Reader<msg::RunProgress> progress(participant, msg::kRunProgressTopic);
   std::map<std::string, msg::RunProgress> latest;

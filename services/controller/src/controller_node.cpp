@@ -43,8 +43,7 @@ ev::Method method_of(const ev::GenomeFile& f) {
 }  // namespace
 
 int run_controller(const dds::DdsOptions& dds_in, const ControllerOptions& o) {
-  dds::DdsOptions dds_options = dds_in;
-  dds_options.participant_name = "taugait controller";
+  const dds::DdsOptions dds_options = dds::for_component(dds_in, "taugait controller", "controller");
   dds::Participant participant(dds_options);
   std::atomic<bool> deadline_missed{false};
   dds::ReaderOptions ro;
@@ -126,6 +125,7 @@ int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
         "/proc/self/exe", "--dds-profile", dds_in.profile, "--domain", std::to_string(dds_in.domain),
         "--log-level",    "warn",          "sim",          "--clock",  o.lockstep ? "lockstep" : "realtime"};
     if (dds_in.profiles_file) args.insert(args.begin() + 1, {"--dds-profiles", dds_in.profiles_file->string()});
+    if (dds_in.security_dir) args.insert(args.begin() + 1, {"--security-dir", dds_in.security_dir->string()});
     if (!o.config_dir.empty()) args.insert(args.end(), {"--config-dir", o.config_dir});
     std::vector<char*> a;
     for (auto& s : args) a.push_back(s.data());
@@ -151,8 +151,7 @@ int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
     }
   } stop_sim{sim_pid};
 
-  dds::DdsOptions dds_options = dds_in;
-  dds_options.participant_name = "taugait run";
+  const dds::DdsOptions dds_options = dds::for_component(dds_in, "taugait run", "controller");
   dds::Participant participant(dds_options);
   DdsRobot robot(participant, "run");
   if (!robot.connect(std::chrono::seconds(20)))

@@ -19,7 +19,15 @@ DdsOptions options_from_environment() {
     }
     o.domain = v;
   }
+  if (const char* d = std::getenv("TAUGAIT_SECURITY_DIR"); d && *d) o.security_dir = d;
+  if (const char* r = std::getenv("TAUGAIT_SECURITY_ROLE"); r && *r) o.security_role = r;
   return o;
+}
+
+DdsOptions for_component(DdsOptions options, std::string participant_name, const std::string& role) {
+  options.participant_name = std::move(participant_name);
+  if (options.security_role.empty()) options.security_role = role;
+  return options;
 }
 
 }  // namespace taugait::dds

@@ -107,6 +107,33 @@ ServerAddress parse_server_address(const std::string& text) {
   return a;
 }
 
+namespace {
+
+// The builtin security plugins' properties (reference/dds.md 1.11), from the security directory.
+void add_security(fdds::DomainParticipantQos& qos, const std::filesystem::path& dir, const std::string& role) {
+  auto file = [&](const std::string& name) {
+    const std::filesystem::path p = std::filesystem::absolute(dir / name);
+    if (!std::filesystem::exists(p)) {
+      throw DdsError("DDS Security: '" + p.string() + "' is missing (make the directory with scripts/make_certs.sh" +
+                     (role.empty() ? "" : "; role '" + role + "'") + ")");
+    }
+    return "file://" + p.string();
+  };
+  auto& props = qos.properties().properties();
+  const std::string pki = "dds.sec.auth.builtin.PKI-DH.", ac = "dds.sec.access.builtin.Access-Permissions.";
+  props.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  props.emplace_back(pki + "identity_ca", file("ca.cert.pem"));
+  props.emplace_back(pki + "identity_certificate", file(role + ".cert.pem"));
+  props.emplace_back(pki + "private_key", file(role + ".key.pem"));
+  props.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+  props.emplace_back(ac + "permissions_ca", file("ca.cert.pem"));
+  props.emplace_back(ac + "governance", file("governance.smime"));
+  props.emplace_back(ac + "permissions", file("permissions.smime"));
+  props.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
+}  // namespace
+
 fdds::DomainParticipantQos participant_qos(const DdsOptions& options) {
   load_profiles(options);
   fdds::DomainParticipantQos qos;
@@ -138,6 +165,9 @@ fdds::DomainParticipantQos participant_qos(const DdsOptions& options) {
     server.metatrafficUnicastLocatorList.push_back(loc);
     discovery.m_DiscoveryServers.push_back(server);
     if (options.monitor) discovery.discoveryProtocol = DiscoveryProtocol_t::SUPER_CLIENT;
+  }
+  if (options.security_dir) {
+    add_security(qos, *options.security_dir, options.security_role.empty() ? "monitor" : options.security_role);
   }
   return qos;
 }

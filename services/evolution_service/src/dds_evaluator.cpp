@@ -1,7 +1,9 @@
 #include <taugait/evolution_service/dds_evaluator.hpp>
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <deque>
 #include <map>
 #include <set>
@@ -25,6 +27,18 @@ evolution::Outcome outcome_of(const msg::EvaluationResult& r) {
   for (double phi : r.leg_frequency()) o.metrics.push_back(phi);
   o.metrics.push_back(r.fell() ? 1.0 : 0.0);
   return o;
+}
+// Why a result cannot be a trial's outcome ("" if it can): F, F_d and F_m lie in [0, 10], the
+// distance and the leg frequencies are finite and not negative.
+std::string implausible(const msg::EvaluationResult& r) {
+  auto score = [](double v) { return std::isfinite(v) && v >= 0 && v <= 10; };
+  if (!score(r.fitness())) return fmt::format("fitness {} outside [0, 10]", r.fitness());
+  if (!score(r.fitness_distance())) return fmt::format("F_d {} outside [0, 10]", r.fitness_distance());
+  if (!score(r.fitness_frequency())) return fmt::format("F_m {} outside [0, 10]", r.fitness_frequency());
+  if (!std::isfinite(r.distance()) || r.distance() < 0) return fmt::format("distance {}", r.distance());
+  for (double phi : r.leg_frequency())
+    if (!std::isfinite(phi) || phi < 0) return fmt::format("leg frequency {}", phi);
+  return "";
 }
 }  // namespace
 
@@ -179,6 +193,15 @@ std::vector<evolution::Outcome> DdsEvaluator::evaluate(std::span<const evolution
       auto sent = request_index.find(r.request_id());
       if (sent == request_index.end() || !answered.insert(r.request_id()).second) {
         ++m.counters.duplicates;  // not ours, or answered already
+        continue;
+      }
+      if (const std::string why = implausible(r); !why.empty()) {
+        // Not from an honest worker: the request stays in flight, to be answered (or re-sent).
+        if (m.counters.rejected++ % 100 == 0) {
+          spdlog::warn("result for request {} from '{}' rejected: {} ({} rejected so far)", r.request_id(),
+                       r.worker_id().to_string(), why, m.counters.rejected);
+        }
+        answered.erase(r.request_id());
         continue;
       }
       in_flight.erase(r.request_id());

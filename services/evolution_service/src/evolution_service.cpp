@@ -95,6 +95,26 @@ RunFile read_run_file(const fs::path& dir) {
   return r;
 }
 
+// Drops the rows of generations at or after `generation` (written after the checkpoint resumed from).
+void keep_generations_before(const fs::path& csv, std::uint32_t generation) {
+  std::ifstream in(csv);
+  if (!in) return;
+  std::string kept, line;
+  std::size_t dropped = 0;
+  for (bool header = true; std::getline(in, line); header = false) {
+    if (!header && !line.empty() && std::strtoul(line.c_str(), nullptr, 10) >= generation) {
+      ++dropped;
+      continue;
+    }
+    kept += line + "\n";
+  }
+  in.close();
+  if (dropped) {
+    spdlog::info("{}: {} row(s) after the checkpoint dropped; they are computed again", csv.string(), dropped);
+    ev::write_file_atomically(csv, kept);
+  }
+}
+
 void plot(const fs::path& dir) {
   const std::string script = std::string(TAUGAIT_SOURCE_DIR) + "/scripts/plot_run.py";
   if (!fs::exists(script)) return;
@@ -114,8 +134,14 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
   if (!o.resume.empty()) {
     dir = o.resume;
     run = read_run_file(dir);
-    const ev::Checkpoint cp = ev::read_checkpoint(dir / "checkpoint.yaml");
+    const ev::LoadedCheckpoint loaded = ev::load_run_checkpoint(dir);
+    if (!loaded.refused.empty()) {
+      spdlog::error("{}; resuming from the previous checkpoint '{}' (generation {}) instead", loaded.refused,
+                    loaded.file.string(), loaded.checkpoint.state.generation);
+    }
+    const ev::Checkpoint& cp = loaded.checkpoint;
     population.emplace(cp.config, cp.state);
+    keep_generations_before(dir / "generations.csv", cp.state.generation);
     if (o.generations && *o.generations != run.generations) {  // extend (or shorten) the budget
       run.generations = *o.generations;
       write_run_file(dir, run);
@@ -133,7 +159,7 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
     run.generations = config.generations;
     run.population = config.population_size;
     dir = o.out.empty() ? default_run_directory(o.method, o.seed) : o.out;
-    if (fs::exists(dir / "checkpoint.yaml")) {
+    if (ev::has_run_checkpoint(dir)) {
       throw ev::InvalidInput("'" + dir.string() +
                              "' already holds a run; resume it with --resume or choose another --out");
     }
@@ -148,8 +174,7 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
   const ev::Method method = ev::method_from_name(run.method);
   gait::GaitSetup setup = gait::load_gait_setup(method, run.config_dir);
 
-  dds::DdsOptions dds_options = dds_in;
-  dds_options.participant_name = "taugait evolution";
+  const dds::DdsOptions dds_options = dds::for_component(dds_in, "taugait evolution", "evolution");
   dds::Participant participant(dds_options);
   dds::Writer<msg::RunProgress> progress(participant, msg::kRunProgressTopic);
   dds::Writer<msg::Champion> champion_writer(participant, msg::kChampionTopic);
@@ -227,12 +252,14 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
       c.genome(gait::to_msg(best_genome, run.method));
       champion_writer.write(c);
     }
-    ev::write_checkpoint(dir / "checkpoint.yaml", population->config(), population->state());
     const Moments mf = moments(f), mfd = moments(fd), mfm = moments(fm), md = moments(dist);
     std::ofstream(dir / "generations.csv", std::ios::app) << fmt::format(
         "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.3f},{:.2f}\n", g, mf.best, mf.mean, mf.stddev,
         mfd.best, mfd.mean, mfd.stddev, mfm.best, mfm.mean, mfm.stddev, md.best, md.mean, falls, errors, st.species,
         st.threshold, st.mean_connections, st.mean_hidden, f.size(), seconds, static_cast<double>(f.size()) / seconds);
+    // The row first, then the checkpoint: a crash between the two leaves a row that the resumed
+    // run drops and writes again (identically), never a generation without its row.
+    ev::save_run_checkpoint(dir, population->config(), population->state());
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const double per_gen = elapsed / static_cast<double>(g + 1 - first);
     msg::RunProgress p;
@@ -261,8 +288,8 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
     const auto& c = dds_evaluator->counters();
     spdlog::info(
         "dispatch: {} requests, {} re-dispatched, {} duplicate and {} stale results ignored, {} for other runs, {} "
-        "workers lost",
-        c.sent, c.redispatched, c.duplicates, c.stale, c.foreign, c.workers_lost);
+        "implausible results rejected, {} workers lost",
+        c.sent, c.redispatched, c.duplicates, c.stale, c.foreign, c.rejected, c.workers_lost);
   }
   spdlog::info("{} run {} at generation {}; best fitness {:.3f}; see {}", complete ? "finished" : "stopped", run.run_id,
                population->generation(), best_ever, dir.string());

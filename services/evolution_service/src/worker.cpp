@@ -29,8 +29,7 @@ std::string default_id() {
 
 int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
   const std::string id = o.id.empty() ? default_id() : o.id;
-  dds::DdsOptions dds_options = dds_in;
-  dds_options.participant_name = "taugait worker " + id;
+  const dds::DdsOptions dds_options = dds::for_component(dds_in, "taugait worker " + id, "worker");
   dds::Participant participant(dds_options);
   dds::Writer<msg::WorkerStatus> status(participant, msg::kWorkerStatusTopic);
   dds::Reader<msg::EvaluationRequest> requests(participant, msg::kEvaluationRequestTopic);

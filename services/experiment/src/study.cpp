@@ -85,9 +85,8 @@ StudyPlan read_study_file(const fs::path& study_dir) {
 }
 
 std::uint32_t finished_generations(const fs::path& run_dir) {
-  const fs::path cp = run_dir / "checkpoint.yaml";
-  if (!fs::exists(cp)) return 0;
-  return evolution::read_checkpoint(cp).state.generation;
+  if (!evolution::has_run_checkpoint(run_dir)) return 0;
+  return evolution::load_run_checkpoint(run_dir).checkpoint.state.generation;
 }
 
 }  // namespace taugait::experiment

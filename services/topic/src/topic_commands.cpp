@@ -34,8 +34,7 @@ std::string str(const G& g) {
 
 dds::DdsOptions tool_options(dds::DdsOptions o, const char* name) {
   o.monitor = true;
-  o.participant_name = std::string("taugait topic ") + name;
-  return o;
+  return dds::for_component(o, std::string("taugait topic ") + name, "monitor");
 }
 
 std::chrono::milliseconds to_ms(double s) {

@@ -47,8 +47,7 @@ struct Node {
         source(o.source) {}
 
   static dds::DdsOptions named(dds::DdsOptions o, const char* name) {
-    o.participant_name = name;
-    return o;
+    return dds::for_component(std::move(o), name, "sim");
   }
   static dds::WriterOptions strength(std::int32_t s) {
     dds::WriterOptions w;

@@ -39,6 +39,25 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& origin =
 void write_checkpoint(const std::filesystem::path& path, const NeatConfig& config, const PopulationState& state);
 Checkpoint read_checkpoint(const std::filesystem::path& path);
 
+// A run directory keeps two checkpoints: checkpoint.yaml (the last finished generation) and
+// checkpoint.prev.yaml (the one before). Saving moves the current one to .prev first, so a crash
+// or a damaged file at any moment still leaves a readable checkpoint.
+inline constexpr const char* kCheckpointFile = "checkpoint.yaml";
+inline constexpr const char* kPreviousCheckpointFile = "checkpoint.prev.yaml";
+void save_run_checkpoint(const std::filesystem::path& run_dir, const NeatConfig& config, const PopulationState& state);
+struct LoadedCheckpoint {
+  Checkpoint checkpoint;
+  std::filesystem::path file;  // the one read
+  std::string refused;         // why checkpoint.yaml was refused, when the previous one was used
+};
+// The newest readable checkpoint of a run directory. InvalidInput naming both files and what is
+// wrong with each when neither is readable (nothing is deleted).
+LoadedCheckpoint load_run_checkpoint(const std::filesystem::path& run_dir);
+bool has_run_checkpoint(const std::filesystem::path& run_dir);
+
+// The checkpoint's last line, "# checksum <16 hex digits>\n", for a checkpoint body.
+std::string checkpoint_checksum_line(const std::string& body);
+
 // Writes `content` to `path` through a temporary file in the same directory, fsync and rename.
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
 

@@ -22,10 +22,19 @@ struct DdsOptions {
   // Monitoring tools see every topic: under the discovery-server profile they become
   // SUPER_CLIENTs instead of CLIENTs (reference/dds.md 1.3).
   bool monitor = false;
+  // DDS Security (scripts/make_certs.sh makes the directory): authentication with
+  // <dir>/<role>.cert.pem and .key.pem under <dir>/ca.cert.pem, access control with
+  // <dir>/governance.smime and <dir>/permissions.smime, AES-GCM-GMAC encryption.
+  std::optional<std::filesystem::path> security_dir;
+  std::string security_role;  // empty: the component's own (sim, worker, ...; tools: monitor)
 };
 
-// Defaults overridden by TAUGAIT_DDS_PROFILE, TAUGAIT_DDS_PROFILES_FILE and TAUGAIT_DOMAIN.
-// A malformed TAUGAIT_DOMAIN is a DdsError.
+// Defaults overridden by TAUGAIT_DDS_PROFILE, TAUGAIT_DDS_PROFILES_FILE, TAUGAIT_DOMAIN,
+// TAUGAIT_SECURITY_DIR and TAUGAIT_SECURITY_ROLE. A malformed TAUGAIT_DOMAIN is a DdsError.
 DdsOptions options_from_environment();
+
+// The options of one component: its participant name and, unless the user chose one, its
+// security role (the permissions grant it publishes under).
+DdsOptions for_component(DdsOptions options, std::string participant_name, const std::string& role);
 
 }  // namespace taugait::dds

@@ -4,7 +4,7 @@
 // `worker_timeout` (no status) is presumed gone and its requests go to others, as does a request
 // unanswered for `request_timeout`. Results for another run (several services may share the
 // workers, as in a study), from an earlier generation, or for a request already answered, are
-// ignored and counted. Since a trial is a pure function of its genome, the
+// ignored and counted; so are results no trial can produce (NaN or out-of-range scores). Since a trial is a pure function of its genome, the
 // outcome of a generation does not depend on which worker ran what, or in which order.
 #pragma once
 
@@ -29,7 +29,7 @@ struct DispatchSettings {
 };
 
 struct DispatchCounters {
-  std::uint64_t sent = 0, redispatched = 0, duplicates = 0, stale = 0, foreign = 0, workers_lost = 0;
+  std::uint64_t sent = 0, redispatched = 0, duplicates = 0, stale = 0, foreign = 0, rejected = 0, workers_lost = 0;
 };
 
 class DdsEvaluator : public evolution::BatchEvaluator {

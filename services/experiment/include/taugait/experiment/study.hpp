@@ -39,8 +39,8 @@ void write_study_file(const std::filesystem::path& study_dir, const StudyPlan& p
 // InvalidInput naming the file and the field for a missing, unreadable or inconsistent study.yaml.
 StudyPlan read_study_file(const std::filesystem::path& study_dir);
 
-// Generations a run directory has finished (its checkpoint's generation); 0 when it has none.
-// InvalidInput if the checkpoint exists but is unreadable.
+// Generations a run directory has finished (its newest readable checkpoint's generation); 0 when
+// it has none. InvalidInput if it has checkpoints but none is readable.
 std::uint32_t finished_generations(const std::filesystem::path& run_dir);
 
 }  // namespace taugait::experiment

@@ -1,0 +1,9 @@
+taugait_run: 1
+run_id: hyperneat-4
+method: hyperneat
+seed: 4
+generations: 100
+population: 100
+neat_config: /work/main/configs/neat/paper.yaml
+config_dir: /work/main/configs
+local: false

@@ -1,0 +1,231 @@
+// Faults, each with what must survive it:
+//   - the evolution service SIGKILLed mid-run, then --resume: the finished generations are kept
+//     and the run ends exactly as the uninterrupted one;
+//   - a truncated checkpoint: refused with a message naming it, the previous one used, the run
+//     ends as the uninterrupted one; with both damaged, a refusal naming both and nothing deleted;
+//   - a participant flooding NaN joint commands: the simulator rejects each, says why, counts
+//     them in joint_state, and keeps running;
+//   - malformed genomes sent to a worker (a cycle, a dangling node): refused with the reason, and
+//     the worker then serves a whole run correctly;
+//   - forged, implausible evaluation results (NaN fitness) flooding the service: rejected,
+//     counted, and the run is unchanged;
+//   - oversized sequences: refused by the writer's side, naming the field.
+// (Worker SIGKILL: test_closed_loop; simulator SIGKILL under real-time control: test_controller;
+// the bridge's serial port vanishing and returning: test_bridge.)
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "process.hpp"
+
+using taugait::test::Process;
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string bin() {
+  return taugait::test::taugait_bin();
+}
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = fs::path(::testing::TempDir()) / ("faults_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+std::vector<std::string> evolution(const fs::path& dir, const std::string& generations, bool local) {
+  std::vector<std::string> a{bin(),          "evolution", "--out",         dir.string(), "--seed",   "3",
+                             "--population", "10",        "--generations", generations,  "--no-plot"};
+  if (local) a.push_back("--local");
+  return a;
+}
+
+std::string text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// generations.csv without the timing columns.
+std::string statistics(const fs::path& dir) {
+  std::istringstream in(text(dir / "generations.csv"));
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    for (int k = 0; k < 2; ++k) line = line.substr(0, line.rfind(','));
+    out += line + "\n";
+  }
+  return out;
+}
+
+int finish(Process& p, std::chrono::seconds timeout = 240s) {
+  const auto st = p.wait(timeout);
+  EXPECT_TRUE(st.has_value()) << p.err();
+  return st.value_or(-1);
+}
+
+// The uninterrupted 3-generation run, in process.
+const std::string& reference() {
+  static const std::string stats = [] {
+    const fs::path d = fresh("reference");
+    Process p(evolution(d, "3", true));
+    EXPECT_EQ(finish(p), 0) << p.err();
+    return statistics(d);
+  }();
+  return stats;
+}
+
+bool wait_for(const std::function<bool()>& ready, std::chrono::milliseconds timeout) {
+  const auto end = std::chrono::steady_clock::now() + timeout;
+  while (!ready()) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(20ms);
+  }
+  return true;
+}
+
+std::size_t rows(const fs::path& dir) {
+  const std::string t = text(dir / "generations.csv");
+  return t.empty() ? 0 : static_cast<std::size_t>(std::count(t.begin(), t.end(), '\n')) - 1;
+}
+
+}  // namespace
+
+TEST(Faults, EvolutionServiceKilledThenResumedEndsAsTheUninterruptedRun) {
+  ASSERT_FALSE(reference().empty());
+  const fs::path dir = fresh("service_killed");
+  Process w1({bin(), "worker", "--id", "w1"}), w2({bin(), "worker", "--id", "w2"});
+  {
+    Process service(evolution(dir, "3", false));
+    ASSERT_TRUE(wait_for([&] { return rows(dir) >= 1 && fs::exists(dir / "checkpoint.yaml"); }, 120s))
+        << service.err();
+    service.signal(SIGKILL);
+    service.wait(10s);
+  }
+  const std::size_t kept = rows(dir);
+  EXPECT_GE(kept, 1u);
+  EXPECT_LT(kept, 3u) << "killed too late to test anything";
+  Process resumed({bin(), "evolution", "--resume", dir.string(), "--no-plot"});
+  ASSERT_EQ(finish(resumed), 0) << resumed.err();
+  EXPECT_NE(resumed.err().find("resuming run"), std::string::npos);
+  EXPECT_EQ(statistics(dir), reference());
+}
+
+TEST(Faults, ATruncatedCheckpointIsRefusedAndThePreviousOneUsed) {
+  ASSERT_FALSE(reference().empty());
+  const fs::path dir = fresh("truncated");
+  Process first(evolution(dir, "2", true));
+  ASSERT_EQ(finish(first), 0) << first.err();
+  ASSERT_TRUE(fs::exists(dir / "checkpoint.prev.yaml"));
+  const std::string whole = text(dir / "checkpoint.yaml");
+  std::ofstream(dir / "checkpoint.yaml", std::ios::trunc) << whole.substr(0, whole.size() / 2);
+  Process resumed({bin(), "evolution", "--resume", dir.string(), "--generations", "3", "--no-plot"});
+  ASSERT_EQ(finish(resumed), 0) << resumed.err();
+  EXPECT_NE(resumed.err().find("checkpoint.yaml: checkpoint is truncated"), std::string::npos) << resumed.err();
+  EXPECT_NE(resumed.err().find("resuming from the previous checkpoint"), std::string::npos) << resumed.err();
+  EXPECT_NE(resumed.err().find("(generation 1)"), std::string::npos) << resumed.err();
+  EXPECT_EQ(statistics(dir), reference());  // generation 1 computed again, identically
+}
+
+TEST(Faults, WithBothCheckpointsDamagedTheResumeIsRefusedAndNothingDeleted) {
+  const fs::path dir = fresh("both_damaged");
+  Process first(evolution(dir, "2", true));
+  ASSERT_EQ(finish(first), 0) << first.err();
+  std::ofstream(dir / "checkpoint.yaml", std::ios::trunc) << "garbage\n";
+  std::string prev = text(dir / "checkpoint.prev.yaml");
+  prev[prev.size() / 2] ^= 1;  // one flipped bit
+  std::ofstream(dir / "checkpoint.prev.yaml", std::ios::trunc) << prev;
+  const std::string csv = text(dir / "generations.csv");
+  Process resumed({bin(), "evolution", "--resume", dir.string(), "--generations", "3", "--no-plot"});
+  EXPECT_EQ(finish(resumed), 1);
+  EXPECT_NE(resumed.err().find("checkpoint.yaml: checkpoint is truncated"), std::string::npos) << resumed.err();
+  EXPECT_NE(resumed.err().find("previous checkpoint is unusable too"), std::string::npos) << resumed.err();
+  EXPECT_NE(resumed.err().find("checksum does not match"), std::string::npos) << resumed.err();
+  EXPECT_EQ(text(dir / "generations.csv"), csv);
+  EXPECT_TRUE(fs::exists(dir / "checkpoint.prev.yaml"));
+}
+
+TEST(Faults, NanJointCommandsAreRejectedCountedAndTheSimulatorCarriesOn) {
+  Process sim({bin(), "sim"});
+  ASSERT_TRUE(wait_for([&] { return sim.err().find("taugait sim up") != std::string::npos; }, 30s)) << sim.err();
+  Process flood({bin(), "topic", "pub", "rt/taugait/joint_command",
+                 "{source: flood, position: [.nan, 0, 0, 0, 0, 0, 0, 0, 0]}", "-r", "200", "-n", "400"});
+  ASSERT_EQ(finish(flood), 0) << flood.err();
+  EXPECT_NE(sim.err().find("rejected joint command"), std::string::npos) << sim.err();
+  EXPECT_NE(sim.err().find("position[0] is NaN"), std::string::npos) << sim.err();
+  // Still publishing, and counting what it refused.
+  Process echo({bin(), "topic", "echo", "rt/taugait/joint_state", "-n", "1", "--json", "--timeout", "10"});
+  ASSERT_EQ(finish(echo), 0) << echo.err();
+  const YAML::Node state = YAML::Load(echo.out());
+  EXPECT_GE(state["rejected_commands"].as<unsigned>(), 300u) << echo.out();
+  sim.signal(SIGTERM);
+  EXPECT_EQ(sim.wait(10s).value_or(-1), 0);
+}
+
+TEST(Faults, MalformedGenomesAreRefusedByTheWorkerWhichThenServesARun) {
+  ASSERT_FALSE(reference().empty());
+  Process worker({bin(), "worker", "--id", "target"});
+  ASSERT_TRUE(wait_for([&] { return worker.err().find("ready") != std::string::npos; }, 30s)) << worker.err();
+  // A connection from a node that does not exist, and a cycle through two hidden nodes.
+  const std::string dangling =
+      "{run_id: bad, request_id: 1, worker_id: target, trial_duration: 6, control_rate: 160, genome: {id: 1, "
+      "method: tau-hyperneat, num_inputs: 1, num_outputs: 1, nodes: [{id: 0, kind: 0, activation: identity}, "
+      "{id: 1, kind: 1, activation: sigmoid}], connections: [{innovation: 0, source: 7, target: 1, weight: 1, "
+      "enabled: true}]}}";
+  const std::string cycle =
+      "{run_id: bad, request_id: 2, worker_id: target, trial_duration: 6, control_rate: 160, genome: {id: 2, "
+      "method: tau-hyperneat, num_inputs: 1, num_outputs: 1, nodes: [{id: 0, kind: 0, activation: identity}, "
+      "{id: 1, kind: 1, activation: sigmoid}, {id: 2, kind: 2, activation: sine}, {id: 3, kind: 2, activation: "
+      "sine}], connections: [{innovation: 0, source: 0, target: 2, weight: 1, enabled: true}, {innovation: 1, "
+      "source: 2, target: 3, weight: 1, enabled: true}, {innovation: 2, source: 3, target: 2, weight: 1, enabled: "
+      "true}, {innovation: 3, source: 3, target: 1, weight: 1, enabled: true}]}}";
+  for (const auto& request : {dangling, cycle}) {
+    Process pub({bin(), "topic", "pub", "rt/taugait/evaluation_request", request, "-n", "10", "-r", "5"});
+    ASSERT_EQ(finish(pub), 0) << pub.err();
+  }
+  ASSERT_TRUE(wait_for([&] { return worker.err().find("request 2 (genome 2)") != std::string::npos; }, 20s))
+      << worker.err();
+  EXPECT_NE(worker.err().find("request 1 (genome 1)"), std::string::npos) << worker.err();
+  EXPECT_NE(worker.err().find("7"), std::string::npos) << worker.err();
+  EXPECT_NE(worker.err().find("cycle"), std::string::npos) << worker.err();
+  const fs::path dir = fresh("after_bad_genomes");
+  Process service(evolution(dir, "3", false));
+  ASSERT_EQ(finish(service), 0) << service.err();
+  EXPECT_EQ(statistics(dir), reference());
+}
+
+TEST(Faults, ForgedImplausibleResultsAreRejectedAndTheRunIsUnchanged) {
+  ASSERT_FALSE(reference().empty());
+  const fs::path dir = fresh("forged");
+  // The run id is the directory's name; request ids start at 1. The forger is on the air before
+  // the run starts, so its results arrive while request 1 is outstanding.
+  Process forger({bin(), "topic", "pub", "rt/taugait/evaluation_result",
+                  "{run_id: faults_forged, generation: 0, request_id: 1, worker_id: forger, fitness: .nan}", "-r",
+                  "200", "-n", "100000"});
+  std::this_thread::sleep_for(1s);
+  Process worker({bin(), "worker", "--id", "honest"});
+  Process service(evolution(dir, "3", false));
+  ASSERT_EQ(finish(service), 0) << service.err();
+  forger.signal(SIGTERM);
+  EXPECT_EQ(statistics(dir), reference());
+  EXPECT_NE(service.err().find("rejected: fitness nan outside [0, 10]"), std::string::npos) << service.err();
+  const auto at = service.err().find(" implausible results rejected");
+  ASSERT_NE(at, std::string::npos) << service.err();
+  const auto comma = service.err().rfind(", ", at);
+  EXPECT_GE(std::stoi(service.err().substr(comma + 2, at - comma - 2)), 1);
+}
+
+TEST(Faults, OversizedSequencesAreRefusedAtTheWriterNamingTheField) {
+  std::string nodes;
+  for (int i = 0; i < 300; ++i) nodes += (i ? ", " : "") + std::string("{id: ") + std::to_string(i) + "}";
+  Process pub({bin(), "topic", "pub", "rt/taugait/evaluation_request", "{genome: {nodes: [" + nodes + "]}}", "-n",
+               "1"});
+  EXPECT_EQ(finish(pub), 2);
+  EXPECT_NE(pub.err().find("nodes"), std::string::npos) << pub.err();
+}

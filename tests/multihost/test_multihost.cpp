@@ -1,0 +1,178 @@
+// Several hosts, built by with_hosts.sh as network namespaces on one bridge (10.77.0.k/24) inside
+// the suite's private namespace. Every component runs on a host of its own, as in a deployment:
+//   - simple discovery (the `lan` profile): the evolution service on host 1, workers on hosts 2
+//     and 3, a monitor on host 4; the run equals the one-host, in-process run (same seed);
+//   - a `fastdds discovery` server on host 1 with every participant its client (the
+//     `discovery-server` profile): the same run, the same result;
+//   - a worker host's link cut mid-generation (ip link set down): survived like a worker crash;
+//   - the simulator on host 2, the controller on host 3 and `taugait topic hz` on host 4: the
+//     joint states cross the bridge at 160 Hz.
+// Discovery-to-match times are printed (the time until the service sees its first worker).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "process.hpp"
+
+using taugait::test::Process;
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string bin() {
+  return taugait::test::taugait_bin();
+}
+
+// argv of `taugait ARGS...` on host k, with a DDS profile (and its environment).
+std::vector<std::string> on_host(int k, const std::string& profile, std::vector<std::string> args) {
+  std::vector<std::string> argv{"ip", "netns", "exec", "tgh" + std::to_string(k), bin(), "--dds-profile", profile};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return argv;
+}
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = fs::path(::testing::TempDir()) / ("multihost_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+std::string text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string statistics(const fs::path& dir) {
+  std::istringstream in(text(dir / "generations.csv"));
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    for (int k = 0; k < 2; ++k) line = line.substr(0, line.rfind(','));
+    out += line + "\n";
+  }
+  return out;
+}
+
+std::vector<std::string> evolution_args(const fs::path& dir, const std::string& generations = "3") {
+  return {"evolution", "--out", dir.string(), "--seed", "5", "--population", "12", "--generations", generations,
+          "--no-plot"};
+}
+
+int finish(Process& p, std::chrono::seconds timeout = 300s) {
+  const auto st = p.wait(timeout);
+  EXPECT_TRUE(st.has_value()) << p.err();
+  return st.value_or(-1);
+}
+
+const std::string& reference() {
+  static const std::string stats = [] {
+    const fs::path d = fresh("reference");
+    auto args = evolution_args(d);
+    args.insert(args.begin(), bin());
+    args.push_back("--local");
+    Process p(args);
+    EXPECT_EQ(finish(p), 0) << p.err();
+    return statistics(d);
+  }();
+  return stats;
+}
+
+// Milliseconds from `start` until `p` logs `needle` on stderr (or -1).
+long ms_until(Process& p, const std::string& needle, std::chrono::steady_clock::time_point start,
+              std::chrono::seconds timeout = 60s) {
+  while (p.err().find(needle) == std::string::npos) {
+    if (std::chrono::steady_clock::now() - start > timeout) return -1;
+    p.wait(10ms);
+  }
+  return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start).count();
+}
+
+void run_study_across_hosts(const std::string& profile, const std::string& name) {
+  ASSERT_FALSE(reference().empty());
+  const fs::path dir = fresh(name);
+  Process w2(on_host(2, profile, {"worker", "--id", "host2"}));
+  Process w3(on_host(3, profile, {"worker", "--id", "host3"}));
+  const auto start = std::chrono::steady_clock::now();
+  Process service(on_host(1, profile, evolution_args(dir)));
+  const long first = ms_until(service, "joined", start);
+  ASSERT_EQ(finish(service), 0) << service.err();
+  EXPECT_EQ(statistics(dir), reference());
+  EXPECT_NE(service.err().find("worker host2 on"), std::string::npos) << service.err();
+  EXPECT_NE(service.err().find("worker host3 on"), std::string::npos) << service.err();
+  std::cout << "[" << profile << "] the service on host 1 matched its first worker " << first
+            << " ms after it started\n";
+}
+
+}  // namespace
+
+TEST(MultiHost, HostsAreSeparateAndReachable) {
+  const char* hosts = std::getenv("TAUGAIT_HOSTS");
+  ASSERT_NE(hosts, nullptr) << "run through tests/multihost/with_hosts.sh";
+  Process addr({"ip", "netns", "exec", "tgh2", "ip", "-4", "-o", "addr", "show", "dev", "eth0"});
+  ASSERT_EQ(finish(addr), 0);
+  EXPECT_NE(addr.out().find("10.77.0.2/24"), std::string::npos) << addr.out();
+}
+
+TEST(MultiHost, LanDiscoveryStudyEqualsTheOneHostRun) {
+  run_study_across_hosts("lan", "lan");
+}
+
+TEST(MultiHost, DiscoveryServerStudyEqualsTheOneHostRun) {
+  Process server({"ip", "netns", "exec", "tgh1", "fastdds", "discovery", "-i", "0", "-l", "10.77.0.1", "-p", "11811"});
+  setenv("TAUGAIT_DISCOVERY_SERVER", "10.77.0.1:11811", 1);  // inherited by the participants started next
+  run_study_across_hosts("discovery-server", "discovery_server");
+  // A monitor on host 4 (a SUPER_CLIENT) sees the topics of the others through the server.
+  Process w2(on_host(2, "discovery-server", {"worker", "--id", "host2-again"}));
+  Process list(on_host(4, "discovery-server", {"topic", "list", "--wait", "3"}));
+  ASSERT_EQ(finish(list), 0) << list.err();
+  EXPECT_NE(list.out().find("rt/taugait/worker_status"), std::string::npos) << list.out();
+  unsetenv("TAUGAIT_DISCOVERY_SERVER");
+}
+
+TEST(MultiHost, AWorkerHostCutOffMidGenerationIsSurvived) {
+  ASSERT_FALSE(reference().empty());
+  const fs::path dir = fresh("cut");
+  Process w2(on_host(2, "lan", {"worker", "--id", "host2"}));
+  Process w3(on_host(3, "lan", {"worker", "--id", "host3"}));
+  const auto start = std::chrono::steady_clock::now();
+  Process service(on_host(1, "lan", evolution_args(dir)));
+  ASSERT_GE(ms_until(service, "worker host3 on", start), 0) << service.err();
+  ASSERT_GE(ms_until(service, "worker host2 on", start), 0) << service.err();
+  std::this_thread::sleep_for(400ms);  // generation 0 under way on both
+  Process cut({"ip", "link", "set", "tg-v3", "down"});
+  ASSERT_EQ(finish(cut), 0);
+  ASSERT_EQ(finish(service), 0) << service.err();
+  EXPECT_EQ(statistics(dir), reference());  // nothing lost, nothing counted twice
+  EXPECT_NE(service.err().find("worker host3 silent"), std::string::npos) << service.err();
+  Process up({"ip", "link", "set", "tg-v3", "up"});
+  finish(up);
+}
+
+TEST(MultiHost, SimulatorControllerAndMonitorOnThreeHosts) {
+  const fs::path genome = fresh("genome");
+  {
+    // A champion to drive the robot with: a one-generation run's.
+    Process p({bin(), "evolution", "--out", genome.string(), "--seed", "5", "--population", "8", "--generations", "1",
+               "--local", "--no-plot"});
+    ASSERT_EQ(finish(p), 0) << p.err();
+  }
+  Process sim(on_host(2, "lan", {"sim"}));
+  Process controller(
+      on_host(3, "lan", {"controller", "--genome", (genome / "champion.genome.yaml").string()}));
+  Process hz(on_host(4, "lan", {"topic", "hz", "rt/taugait/joint_state", "-n", "3", "--timeout", "20"}));
+  ASSERT_EQ(finish(hz), 0) << hz.err();
+  const auto at = hz.out().rfind(" Hz");
+  ASSERT_NE(at, std::string::npos) << hz.out();
+  const auto begin = hz.out().rfind(' ', at - 1);
+  const double rate = std::stod(hz.out().substr(begin + 1, at - begin - 1));
+  EXPECT_NEAR(rate, 160, 8) << hz.out();
+  EXPECT_EQ(controller.err().find("holding the last command"), std::string::npos) << controller.err();
+  std::cout << "joint_state from host 2, seen on host 4: " << rate << " Hz\n";
+}
