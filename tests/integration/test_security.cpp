@@ -137,7 +137,9 @@ TEST(Security, NoJointValueCrossesTheWireInTheClear) {
     Process pub(secure ? secured("controller", pub_args, "loopback-udp") : plain(pub_args, "loopback-udp"));
     EXPECT_EQ(pub.wait(30s).value_or(-1), 0) << pub.err();
     // The commands did reach the simulator (so an absent marker means encrypted, not unsent).
-    if (secure) EXPECT_GT(joint_state("loopback-udp")["command_seq"].as<unsigned long long>(), 0u);
+    if (secure) {
+      EXPECT_GT(joint_state("loopback-udp")["command_seq"].as<unsigned long long>(), 0u);
+    }
     sim.signal(SIGTERM);
     sim.wait(10s);
     tshark.signal(SIGINT);

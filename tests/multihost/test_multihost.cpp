@@ -26,13 +26,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
+const std::string kIp = "/usr/sbin/ip";  // Process runs programs by path
+
 std::string bin() {
   return taugait::test::taugait_bin();
 }
 
 // argv of `taugait ARGS...` on host k, with a DDS profile (and its environment).
 std::vector<std::string> on_host(int k, const std::string& profile, std::vector<std::string> args) {
-  std::vector<std::string> argv{"ip", "netns", "exec", "tgh" + std::to_string(k), bin(), "--dds-profile", profile};
+  std::vector<std::string> argv{kIp, "netns", "exec", "tgh" + std::to_string(k), bin(), "--dds-profile", profile};
   argv.insert(argv.end(), args.begin(), args.end());
   return argv;
 }
@@ -94,6 +96,19 @@ long ms_until(Process& p, const std::string& needle, std::chrono::steady_clock::
   return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start).count();
 }
 
+// Bytes host k's eth0 received so far: proof that the traffic crossed the bridge (and did not
+// take a shortcut such as shared memory).
+long long eth0_received(int k) {
+  Process cat({kIp, "netns", "exec", "tgh" + std::to_string(k), "cat", "/proc/net/dev"});
+  EXPECT_EQ(finish(cat), 0);
+  std::istringstream in(cat.out());
+  for (std::string line; std::getline(in, line);) {
+    const auto colon = line.find("eth0:");
+    if (colon != std::string::npos) return std::stoll(line.substr(colon + 5));
+  }
+  return -1;
+}
+
 void run_study_across_hosts(const std::string& profile, const std::string& name) {
   ASSERT_FALSE(reference().empty());
   const fs::path dir = fresh(name);
@@ -104,6 +119,8 @@ void run_study_across_hosts(const std::string& profile, const std::string& name)
   const long first = ms_until(service, "joined", start);
   ASSERT_EQ(finish(service), 0) << service.err();
   EXPECT_EQ(statistics(dir), reference());
+  // 36 genomes went to the workers over their links.
+  EXPECT_GT(eth0_received(2) + eth0_received(3), 36 * 200) << "the requests did not cross the bridge";
   EXPECT_NE(service.err().find("worker host2 on"), std::string::npos) << service.err();
   EXPECT_NE(service.err().find("worker host3 on"), std::string::npos) << service.err();
   std::cout << "[" << profile << "] the service on host 1 matched its first worker " << first
@@ -115,7 +132,7 @@ void run_study_across_hosts(const std::string& profile, const std::string& name)
 TEST(MultiHost, HostsAreSeparateAndReachable) {
   const char* hosts = std::getenv("TAUGAIT_HOSTS");
   ASSERT_NE(hosts, nullptr) << "run through tests/multihost/with_hosts.sh";
-  Process addr({"ip", "netns", "exec", "tgh2", "ip", "-4", "-o", "addr", "show", "dev", "eth0"});
+  Process addr({kIp, "netns", "exec", "tgh2", "ip", "-4", "-o", "addr", "show", "dev", "eth0"});
   ASSERT_EQ(finish(addr), 0);
   EXPECT_NE(addr.out().find("10.77.0.2/24"), std::string::npos) << addr.out();
 }
@@ -125,7 +142,7 @@ TEST(MultiHost, LanDiscoveryStudyEqualsTheOneHostRun) {
 }
 
 TEST(MultiHost, DiscoveryServerStudyEqualsTheOneHostRun) {
-  Process server({"ip", "netns", "exec", "tgh1", "fastdds", "discovery", "-i", "0", "-l", "10.77.0.1", "-p", "11811"});
+  Process server({kIp, "netns", "exec", "tgh1", "fastdds", "discovery", "-i", "0", "-l", "10.77.0.1", "-p", "11811"});
   setenv("TAUGAIT_DISCOVERY_SERVER", "10.77.0.1:11811", 1);  // inherited by the participants started next
   run_study_across_hosts("discovery-server", "discovery_server");
   // A monitor on host 4 (a SUPER_CLIENT) sees the topics of the others through the server.
@@ -146,12 +163,12 @@ TEST(MultiHost, AWorkerHostCutOffMidGenerationIsSurvived) {
   ASSERT_GE(ms_until(service, "worker host3 on", start), 0) << service.err();
   ASSERT_GE(ms_until(service, "worker host2 on", start), 0) << service.err();
   std::this_thread::sleep_for(400ms);  // generation 0 under way on both
-  Process cut({"ip", "link", "set", "tg-v3", "down"});
+  Process cut({kIp, "link", "set", "tg-v3", "down"});
   ASSERT_EQ(finish(cut), 0);
   ASSERT_EQ(finish(service), 0) << service.err();
   EXPECT_EQ(statistics(dir), reference());  // nothing lost, nothing counted twice
   EXPECT_NE(service.err().find("worker host3 silent"), std::string::npos) << service.err();
-  Process up({"ip", "link", "set", "tg-v3", "up"});
+  Process up({kIp, "link", "set", "tg-v3", "up"});
   finish(up);
 }
 
