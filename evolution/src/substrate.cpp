@@ -39,6 +39,7 @@ std::vector<SubstrateCell> parse_layer(const YAML::Node& n, const std::string& o
     const std::string where = origin + ": " + key + "[" + std::to_string(i) + "]";
     if (!c.IsMap() || !c["x"] || !c["y"]) throw InvalidInput(where + ": expected {x: .., y: .., role: ..}");
     for (const auto& kv : c) {
+      if (!kv.first.IsScalar()) throw InvalidInput(where + ": a key is not a name");
       const auto k = kv.first.as<std::string>();
       if (k != "x" && k != "y" && k != "role") throw InvalidInput(where + ": unknown key '" + k + "'");
     }
@@ -73,6 +74,7 @@ SubstrateLayout parse_substrate_layout(const std::string& yaml, const std::strin
   if (!root.IsMap()) throw InvalidInput(origin + ": expected a mapping");
   SubstrateLayout l;
   for (const auto& kv : root) {
+    if (!kv.first.IsScalar()) throw InvalidInput(origin + ": a key is not a name");
     const auto k = kv.first.as<std::string>();
     const auto& v = kv.second;
     auto num = [&](double lo, double hi) {
@@ -86,6 +88,13 @@ SubstrateLayout parse_substrate_layout(const std::string& yaml, const std::strin
         throw InvalidInput(origin + ": key '" + k + "': " + std::to_string(x) + " is outside [" + std::to_string(lo) +
                            ", " + std::to_string(hi) + "]");
       return x;
+    };
+    auto flag = [&] {
+      try {
+        return v.as<bool>();
+      } catch (const YAML::Exception&) {
+        throw InvalidInput(origin + ": key '" + k + "': expected true or false");
+      }
     };
     if (k == "inputs")
       l.inputs = parse_layer(v, origin, k);
@@ -104,9 +113,9 @@ SubstrateLayout parse_substrate_layout(const std::string& yaml, const std::strin
     else if (k == "gait_frequency")
       l.gait_frequency = num(0, 1e3);
     else if (k == "add_distance_input")
-      l.add_distance_input = v.as<bool>();
+      l.add_distance_input = flag();
     else if (k == "squash_inputs")
-      l.squash_inputs = v.as<bool>();
+      l.squash_inputs = flag();
     else
       throw InvalidInput(origin + ": unknown key '" + k + "'");
   }

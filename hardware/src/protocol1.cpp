@@ -39,7 +39,7 @@ Bytes frame(std::uint8_t id, std::uint8_t third, std::span<const std::uint8_t> p
 // length, 0 if more bytes are needed, or -1 when the candidate was dropped (call again).
 template <class OnBad>
 long frame_at_front(Bytes& buf, std::size_t& skipped, OnBad on_bad, bool* bad_sum, std::uint8_t max_third,
-                    std::uint8_t* bad_id = nullptr) {
+                    std::uint8_t max_id, std::uint8_t* bad_id = nullptr) {
   // Drop bytes until FF FF starts the buffer.
   std::size_t start = 0;
   while (start + 1 < buf.size() && !(buf[start] == 0xFF && buf[start + 1] == 0xFF)) ++start;
@@ -60,7 +60,7 @@ long frame_at_front(Bytes& buf, std::size_t& skipped, OnBad on_bad, bool* bad_su
   }
   if (buf.size() < 5) return 0;
   const std::uint8_t id = buf[2], len = buf[3], third = buf[4];
-  if (id > 0xFE || len < 2 || len > 250 || third > max_third) {
+  if (id > max_id || len < 2 || len > 250 || third > max_third) {
     on_bad(false);
     buf.erase(buf.begin(), buf.begin() + 2);  // resynchronise on the next FF FF
     return -1;
@@ -131,7 +131,8 @@ void StatusDecoder::clear() {
 std::optional<StatusPacket> StatusDecoder::next() {
   for (;;) {
     const long n = frame_at_front(
-        buffer_, skipped_, [this](bool sum) { ++(sum ? bad_checksums_ : bad_packets_); }, nullptr, 0x7F);
+        buffer_, skipped_, [this](bool sum) { ++(sum ? bad_checksums_ : bad_packets_); }, nullptr, 0x7F,
+        kMaxServoId);
     if (n == 0) return std::nullopt;
     if (n < 0) continue;
     StatusPacket p;
@@ -151,7 +152,7 @@ std::optional<InstructionPacket> InstructionDecoder::next(bool* checksum_error, 
   std::size_t skipped = 0;
   for (;;) {
     const long n = frame_at_front(
-        buffer_, skipped, [](bool) {}, checksum_error, 0xFF, bad_id);
+        buffer_, skipped, [](bool) {}, checksum_error, 0xFF, kBroadcastId, bad_id);
     if (n == 0) return std::nullopt;
     if (n < 0) continue;
     InstructionPacket p;

@@ -16,6 +16,7 @@ namespace taugait::hardware::protocol1 {
 using Bytes = std::vector<std::uint8_t>;
 
 inline constexpr std::uint8_t kBroadcastId = 0xFE;
+inline constexpr std::uint8_t kMaxServoId = 0xFD;  // the highest id a servo (and so a status packet) can have
 
 enum class Instruction : std::uint8_t {
   ping = 0x01,
