@@ -200,8 +200,11 @@ GenomeFile parse_genome(const std::string& yaml, const std::string& origin) {
   GenomeFile f;
   if (root["method"]) f.method = root["method"].IsNull() ? "" : r.text(root["method"], "method");
   if (root["info"]) {
-    for (const auto& kv : root["info"])
+    if (!root["info"].IsMap()) r.fail("info", "expected a mapping of names to numbers");
+    for (const auto& kv : root["info"]) {
+      if (!kv.first.IsScalar()) r.fail("info", "a key is not a name");
       f.info[kv.first.as<std::string>()] = r.real(kv.second, "info." + kv.first.as<std::string>());
+    }
   }
   f.genome = r.genome(r.need(root, "genome", ""), "genome");
   return f;

@@ -131,8 +131,7 @@ void StatusDecoder::clear() {
 std::optional<StatusPacket> StatusDecoder::next() {
   for (;;) {
     const long n = frame_at_front(
-        buffer_, skipped_, [this](bool sum) { ++(sum ? bad_checksums_ : bad_packets_); }, nullptr, 0x7F,
-        kMaxServoId);
+        buffer_, skipped_, [this](bool sum) { ++(sum ? bad_checksums_ : bad_packets_); }, nullptr, 0x7F, kMaxServoId);
     if (n == 0) return std::nullopt;
     if (n < 0) continue;
     StatusPacket p;

@@ -69,7 +69,12 @@ TrialParams parse_trial_params(const std::string& yaml, const std::string& origi
       if (!leg.IsSequence() || leg.size() == 0) r.fail("legs", "each leg is a non-empty list of joint indices");
       std::vector<int> joints;
       for (const auto& j : leg) {
-        const int v = j.as<int>();
+        int v = -1;
+        try {
+          v = j.IsScalar() ? j.as<int>() : -1;
+        } catch (const YAML::Exception&) {
+          r.fail("legs", "joint index '" + j.Scalar() + "' is not an integer");
+        }
         if (v < 0 || v > 8) r.fail("legs", "joint index " + std::to_string(v) + " is outside 0..8");
         joints.push_back(v);
       }

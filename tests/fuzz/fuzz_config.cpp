@@ -16,15 +16,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
   try {
     switch (data[0] % 3) {
-      case 0:
-        taugait::evolution::parse_neat_config(text, "fuzz");
-        break;
-      case 1:
-        taugait::evolution::parse_substrate_layout(text, "fuzz");
-        break;
-      default:
-        taugait::sim::parse_trial_params(text, "fuzz");
-        break;
+      case 0: taugait::evolution::parse_neat_config(text, "fuzz"); break;
+      case 1: taugait::evolution::parse_substrate_layout(text, "fuzz"); break;
+      default: taugait::sim::parse_trial_params(text, "fuzz"); break;
     }
   } catch (const taugait::config::ConfigError&) {
   } catch (const taugait::evolution::InvalidInput&) {

@@ -11,8 +11,11 @@
 #include <thread>
 
 #include "process.hpp"
+#include "run_files.hpp"
 
 using taugait::test::Process;
+using taugait::test::read_text;
+using taugait::test::run_statistics;
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
@@ -38,24 +41,6 @@ std::vector<std::string> study_args(const fs::path& dir) {
           "2",
           "--out",
           dir.string()};
-}
-
-std::string text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// A run's generations.csv without its timing columns (seconds, evaluations per second).
-std::string statistics(const fs::path& run) {
-  std::istringstream in(text(run / "generations.csv"));
-  std::string out;
-  for (std::string line; std::getline(in, line);) {
-    for (int k = 0; k < 2; ++k) line = line.substr(0, line.rfind(','));
-    out += line + "\n";
-  }
-  return out;
 }
 
 const char* kRuns[] = {"hyperneat-1", "hyperneat-2", "tau-hyperneat-1", "tau-hyperneat-2"};
@@ -96,7 +81,7 @@ TEST_F(Experiment, TinyStudyLeavesEveryFile) {
   for (const char* run : kRuns) {
     EXPECT_TRUE(fs::exists(d / run / "champion.genome.yaml")) << run;
     // header + 3 generations, with best/mean/std of F, F_d and F_m
-    const std::string csv = text(d / run / "generations.csv");
+    const std::string csv = read_text(d / run / "generations.csv");
     EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4) << run;
     EXPECT_NE(csv.find("best_fitness,mean_fitness,std_fitness,best_fd,mean_fd,std_fd,best_fm,mean_fm,std_fm"),
               std::string::npos);
@@ -105,17 +90,17 @@ TEST_F(Experiment, TinyStudyLeavesEveryFile) {
   for (const char* f : {"runs.csv", "fitness_by_generation.csv", "champion_links.csv", "coordination.csv"}) {
     EXPECT_GT(fs::file_size(d / "analysis" / f), 100u) << f;
   }
-  const std::string runs = text(d / "analysis" / "runs.csv");
+  const std::string runs = read_text(d / "analysis" / "runs.csv");
   EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 5);
   for (const char* fig :
        {"fig5a_fitness", "fig5b_delays", "fig6_weights", "fig7_joint_signals", "fig8_leg_signals", "coordination"}) {
     for (const char* ext : {".png", ".svg"}) {
       const fs::path f = d / "figures" / (std::string(fig) + ext);
-      ASSERT_TRUE(fs::exists(f)) << f << "\n" << text(d / "figures" / "plot.log");
+      ASSERT_TRUE(fs::exists(f)) << f << "\n" << read_text(d / "figures" / "plot.log");
       EXPECT_GT(fs::file_size(f), 5000u) << f;
     }
   }
-  const std::string report = text(d / "report.md");
+  const std::string report = read_text(d / "report.md");
   for (const char* section :
        {"## Settings", "## Wall time", "## The paper's claims vs this study", "## Figures", "## Gait coordination",
         "## What differs from the paper", "Mann-Whitney U", "figures/fig5a_fitness.png", "figures/fig8_leg_signals.png",
@@ -129,13 +114,13 @@ TEST_F(Experiment, TinyStudyLeavesEveryFile) {
 
 TEST_F(Experiment, AnalyzeRecomputesTheSameAnalysis) {
   ASSERT_EQ(status_, 0) << *err_;
-  const std::string before = text(*dir_ / "analysis" / "coordination.csv");
-  const std::string links = text(*dir_ / "analysis" / "champion_links.csv");
+  const std::string before = read_text(*dir_ / "analysis" / "coordination.csv");
+  const std::string links = read_text(*dir_ / "analysis" / "champion_links.csv");
   fs::remove(*dir_ / "report.md");
   Process p({taugait::test::taugait_bin(), "experiment", "analyze", dir_->string()});
   ASSERT_EQ(run_to_end(p), 0) << p.err();
-  EXPECT_EQ(text(*dir_ / "analysis" / "coordination.csv"), before);
-  EXPECT_EQ(text(*dir_ / "analysis" / "champion_links.csv"), links);
+  EXPECT_EQ(read_text(*dir_ / "analysis" / "coordination.csv"), before);
+  EXPECT_EQ(read_text(*dir_ / "analysis" / "champion_links.csv"), links);
   EXPECT_TRUE(fs::exists(*dir_ / "report.md"));
 }
 
@@ -163,8 +148,8 @@ TEST_F(Experiment, InterruptedAndResumedEqualsUninterrupted) {
   EXPECT_FALSE(fs::exists(d / "report.md"));
   Process r({taugait::test::taugait_bin(), "experiment", "paper", "--resume", d.string()});
   ASSERT_EQ(run_to_end(r), 0) << r.err();
-  for (const char* run : kRuns) EXPECT_EQ(statistics(d / run), statistics(*dir_ / run)) << run;
-  EXPECT_EQ(text(d / "analysis" / "coordination.csv"), text(*dir_ / "analysis" / "coordination.csv"));
+  for (const char* run : kRuns) EXPECT_EQ(run_statistics(d / run), run_statistics(*dir_ / run)) << run;
+  EXPECT_EQ(read_text(d / "analysis" / "coordination.csv"), read_text(*dir_ / "analysis" / "coordination.csv"));
   EXPECT_TRUE(fs::exists(d / "report.md"));
 }
 

@@ -22,8 +22,11 @@
 #include <thread>
 
 #include "process.hpp"
+#include "run_files.hpp"
 
 using taugait::test::Process;
+using taugait::test::read_text;
+using taugait::test::run_statistics;
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
@@ -46,24 +49,6 @@ std::vector<std::string> evolution(const fs::path& dir, const std::string& gener
   return a;
 }
 
-std::string text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// generations.csv without the timing columns.
-std::string statistics(const fs::path& dir) {
-  std::istringstream in(text(dir / "generations.csv"));
-  std::string out;
-  for (std::string line; std::getline(in, line);) {
-    for (int k = 0; k < 2; ++k) line = line.substr(0, line.rfind(','));
-    out += line + "\n";
-  }
-  return out;
-}
-
 int finish(Process& p, std::chrono::seconds timeout = 240s) {
   const auto st = p.wait(timeout);
   EXPECT_TRUE(st.has_value()) << p.err();
@@ -76,7 +61,7 @@ const std::string& reference() {
     const fs::path d = fresh("reference");
     Process p(evolution(d, "3", true));
     EXPECT_EQ(finish(p), 0) << p.err();
-    return statistics(d);
+    return run_statistics(d);
   }();
   return stats;
 }
@@ -91,7 +76,7 @@ bool wait_for(const std::function<bool()>& ready, std::chrono::milliseconds time
 }
 
 std::size_t rows(const fs::path& dir) {
-  const std::string t = text(dir / "generations.csv");
+  const std::string t = read_text(dir / "generations.csv");
   return t.empty() ? 0 : static_cast<std::size_t>(std::count(t.begin(), t.end(), '\n')) - 1;
 }
 
@@ -103,8 +88,7 @@ TEST(Faults, EvolutionServiceKilledThenResumedEndsAsTheUninterruptedRun) {
   Process w1({bin(), "worker", "--id", "w1"}), w2({bin(), "worker", "--id", "w2"});
   {
     Process service(evolution(dir, "3", false));
-    ASSERT_TRUE(wait_for([&] { return rows(dir) >= 1 && fs::exists(dir / "checkpoint.yaml"); }, 120s))
-        << service.err();
+    ASSERT_TRUE(wait_for([&] { return rows(dir) >= 1 && fs::exists(dir / "checkpoint.yaml"); }, 120s)) << service.err();
     service.signal(SIGKILL);
     service.wait(10s);
   }
@@ -114,7 +98,7 @@ TEST(Faults, EvolutionServiceKilledThenResumedEndsAsTheUninterruptedRun) {
   Process resumed({bin(), "evolution", "--resume", dir.string(), "--no-plot"});
   ASSERT_EQ(finish(resumed), 0) << resumed.err();
   EXPECT_NE(resumed.err().find("resuming run"), std::string::npos);
-  EXPECT_EQ(statistics(dir), reference());
+  EXPECT_EQ(run_statistics(dir), reference());
 }
 
 TEST(Faults, ATruncatedCheckpointIsRefusedAndThePreviousOneUsed) {
@@ -123,14 +107,14 @@ TEST(Faults, ATruncatedCheckpointIsRefusedAndThePreviousOneUsed) {
   Process first(evolution(dir, "2", true));
   ASSERT_EQ(finish(first), 0) << first.err();
   ASSERT_TRUE(fs::exists(dir / "checkpoint.prev.yaml"));
-  const std::string whole = text(dir / "checkpoint.yaml");
+  const std::string whole = read_text(dir / "checkpoint.yaml");
   std::ofstream(dir / "checkpoint.yaml", std::ios::trunc) << whole.substr(0, whole.size() / 2);
   Process resumed({bin(), "evolution", "--resume", dir.string(), "--generations", "3", "--no-plot"});
   ASSERT_EQ(finish(resumed), 0) << resumed.err();
   EXPECT_NE(resumed.err().find("checkpoint.yaml: checkpoint is truncated"), std::string::npos) << resumed.err();
   EXPECT_NE(resumed.err().find("resuming from the previous checkpoint"), std::string::npos) << resumed.err();
   EXPECT_NE(resumed.err().find("(generation 1)"), std::string::npos) << resumed.err();
-  EXPECT_EQ(statistics(dir), reference());  // generation 1 computed again, identically
+  EXPECT_EQ(run_statistics(dir), reference());  // generation 1 computed again, identically
 }
 
 TEST(Faults, WithBothCheckpointsDamagedTheResumeIsRefusedAndNothingDeleted) {
@@ -138,16 +122,16 @@ TEST(Faults, WithBothCheckpointsDamagedTheResumeIsRefusedAndNothingDeleted) {
   Process first(evolution(dir, "2", true));
   ASSERT_EQ(finish(first), 0) << first.err();
   std::ofstream(dir / "checkpoint.yaml", std::ios::trunc) << "garbage\n";
-  std::string prev = text(dir / "checkpoint.prev.yaml");
+  std::string prev = read_text(dir / "checkpoint.prev.yaml");
   prev[prev.size() / 2] ^= 1;  // one flipped bit
   std::ofstream(dir / "checkpoint.prev.yaml", std::ios::trunc) << prev;
-  const std::string csv = text(dir / "generations.csv");
+  const std::string csv = read_text(dir / "generations.csv");
   Process resumed({bin(), "evolution", "--resume", dir.string(), "--generations", "3", "--no-plot"});
   EXPECT_EQ(finish(resumed), 1);
   EXPECT_NE(resumed.err().find("checkpoint.yaml: checkpoint is truncated"), std::string::npos) << resumed.err();
   EXPECT_NE(resumed.err().find("previous checkpoint is unusable too"), std::string::npos) << resumed.err();
   EXPECT_NE(resumed.err().find("checksum does not match"), std::string::npos) << resumed.err();
-  EXPECT_EQ(text(dir / "generations.csv"), csv);
+  EXPECT_EQ(read_text(dir / "generations.csv"), csv);
   EXPECT_TRUE(fs::exists(dir / "checkpoint.prev.yaml"));
 }
 
@@ -197,7 +181,12 @@ TEST(Faults, MalformedGenomesAreRefusedByTheWorkerWhichThenServesARun) {
   const fs::path dir = fresh("after_bad_genomes");
   Process service(evolution(dir, "3", false));
   ASSERT_EQ(finish(service), 0) << service.err();
-  EXPECT_EQ(statistics(dir), reference());
+  EXPECT_EQ(run_statistics(dir), reference());
+  worker.signal(SIGTERM);
+  ASSERT_EQ(finish(worker), 0);
+  const auto at = worker.err().find(" refused as malformed");
+  ASSERT_NE(at, std::string::npos) << worker.err();
+  EXPECT_GE(std::stoi(worker.err().substr(worker.err().rfind('(', at) + 1)), 2) << worker.err().substr(at - 40, 80);
 }
 
 TEST(Faults, ForgedImplausibleResultsAreRejectedAndTheRunIsUnchanged) {
@@ -213,7 +202,7 @@ TEST(Faults, ForgedImplausibleResultsAreRejectedAndTheRunIsUnchanged) {
   Process service(evolution(dir, "3", false));
   ASSERT_EQ(finish(service), 0) << service.err();
   forger.signal(SIGTERM);
-  EXPECT_EQ(statistics(dir), reference());
+  EXPECT_EQ(run_statistics(dir), reference());
   EXPECT_NE(service.err().find("rejected: fitness nan outside [0, 10]"), std::string::npos) << service.err();
   const auto at = service.err().find(" implausible results rejected");
   ASSERT_NE(at, std::string::npos) << service.err();
@@ -224,8 +213,8 @@ TEST(Faults, ForgedImplausibleResultsAreRejectedAndTheRunIsUnchanged) {
 TEST(Faults, OversizedSequencesAreRefusedAtTheWriterNamingTheField) {
   std::string nodes;
   for (int i = 0; i < 300; ++i) nodes += (i ? ", " : "") + std::string("{id: ") + std::to_string(i) + "}";
-  Process pub({bin(), "topic", "pub", "rt/taugait/evaluation_request", "{genome: {nodes: [" + nodes + "]}}", "-n",
-               "1"});
+  Process pub(
+      {bin(), "topic", "pub", "rt/taugait/evaluation_request", "{genome: {nodes: [" + nodes + "]}}", "-n", "1"});
   EXPECT_EQ(finish(pub), 2);
   EXPECT_NE(pub.err().find("nodes"), std::string::npos) << pub.err();
 }

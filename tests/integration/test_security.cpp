@@ -57,8 +57,8 @@ bool wait_for_err(Process& p, const std::string& needle, std::chrono::seconds ti
 
 // One joint_state sample, read by a permitted monitor.
 YAML::Node joint_state(const std::string& profile = "loopback") {
-  Process echo(secured("monitor", {"topic", "echo", "rt/taugait/joint_state", "-n", "1", "--json", "--timeout", "20"},
-                       profile));
+  Process echo(
+      secured("monitor", {"topic", "echo", "rt/taugait/joint_state", "-n", "1", "--json", "--timeout", "20"}, profile));
   EXPECT_EQ(echo.wait(60s).value_or(-1), 0) << echo.err();
   return YAML::Load(echo.out());
 }
@@ -109,9 +109,9 @@ TEST(Security, OnlyTheControllerMayMoveTheSimulator) {
     EXPECT_LT(std::abs(s["position"][0].as<double>()), 0.05);
   }
   // The controller's identity may: the same command moves the joint.
-  Process pub(secured("controller", {"topic", "pub", "rt/taugait/joint_command",
-                                     "{source: controller, position: [0.4, 0, 0, 0, 0, 0, 0, 0, 0]}", "-r", "100",
-                                     "-n", "300"}));
+  Process pub(secured("controller",
+                      {"topic", "pub", "rt/taugait/joint_command",
+                       "{source: controller, position: [0.4, 0, 0, 0, 0, 0, 0, 0, 0]}", "-r", "100", "-n", "300"}));
   std::this_thread::sleep_for(2s);
   const YAML::Node s = joint_state();
   EXPECT_GT(s["command_seq"].as<unsigned long long>(), 0u);
@@ -128,9 +128,13 @@ TEST(Security, NoJointValueCrossesTheWireInTheClear) {
     Process tshark({"/usr/bin/tshark", "-i", "lo", "-q", "-w", capture.string()});
     EXPECT_TRUE(wait_for_err(tshark, "Capturing on", 10s)) << tshark.err();
     const std::vector<std::string> sim_args{"sim"};
-    const std::vector<std::string> pub_args{"topic",   "pub", "rt/taugait/joint_command",
+    const std::vector<std::string> pub_args{"topic",
+                                            "pub",
+                                            "rt/taugait/joint_command",
                                             "{source: marker, position: [0.123456789012345, 0, 0, 0, 0, 0, 0, 0, 0]}",
-                                            "-r",      "100", "-n",
+                                            "-r",
+                                            "100",
+                                            "-n",
                                             "200"};
     Process sim(secure ? secured("", sim_args, "loopback-udp") : plain(sim_args, "loopback-udp"));
     EXPECT_TRUE(wait_for_err(sim, "taugait sim up", 30s)) << sim.err();

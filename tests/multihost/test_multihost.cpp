@@ -19,8 +19,11 @@
 #include <thread>
 
 #include "process.hpp"
+#include "run_files.hpp"
 
 using taugait::test::Process;
+using taugait::test::read_text;
+using taugait::test::run_statistics;
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
@@ -45,26 +48,9 @@ fs::path fresh(const std::string& name) {
   return d;
 }
 
-std::string text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string statistics(const fs::path& dir) {
-  std::istringstream in(text(dir / "generations.csv"));
-  std::string out;
-  for (std::string line; std::getline(in, line);) {
-    for (int k = 0; k < 2; ++k) line = line.substr(0, line.rfind(','));
-    out += line + "\n";
-  }
-  return out;
-}
-
 std::vector<std::string> evolution_args(const fs::path& dir, const std::string& generations = "3") {
-  return {"evolution", "--out", dir.string(), "--seed", "5", "--population", "12", "--generations", generations,
-          "--no-plot"};
+  return {"evolution",    "--out", dir.string(),    "--seed",    "5",
+          "--population", "12",    "--generations", generations, "--no-plot"};
 }
 
 int finish(Process& p, std::chrono::seconds timeout = 300s) {
@@ -81,7 +67,7 @@ const std::string& reference() {
     args.push_back("--local");
     Process p(args);
     EXPECT_EQ(finish(p), 0) << p.err();
-    return statistics(d);
+    return run_statistics(d);
   }();
   return stats;
 }
@@ -118,7 +104,7 @@ void run_study_across_hosts(const std::string& profile, const std::string& name)
   Process service(on_host(1, profile, evolution_args(dir)));
   const long first = ms_until(service, "joined", start);
   ASSERT_EQ(finish(service), 0) << service.err();
-  EXPECT_EQ(statistics(dir), reference());
+  EXPECT_EQ(run_statistics(dir), reference());
   // 36 genomes went to the workers over their links.
   EXPECT_GT(eth0_received(2) + eth0_received(3), 36 * 200) << "the requests did not cross the bridge";
   EXPECT_NE(service.err().find("worker host2 on"), std::string::npos) << service.err();
@@ -166,7 +152,7 @@ TEST(MultiHost, AWorkerHostCutOffMidGenerationIsSurvived) {
   Process cut({kIp, "link", "set", "tg-v3", "down"});
   ASSERT_EQ(finish(cut), 0);
   ASSERT_EQ(finish(service), 0) << service.err();
-  EXPECT_EQ(statistics(dir), reference());  // nothing lost, nothing counted twice
+  EXPECT_EQ(run_statistics(dir), reference());  // nothing lost, nothing counted twice
   EXPECT_NE(service.err().find("worker host3 silent"), std::string::npos) << service.err();
   Process up({kIp, "link", "set", "tg-v3", "up"});
   finish(up);
@@ -181,8 +167,7 @@ TEST(MultiHost, SimulatorControllerAndMonitorOnThreeHosts) {
     ASSERT_EQ(finish(p), 0) << p.err();
   }
   Process sim(on_host(2, "lan", {"sim"}));
-  Process controller(
-      on_host(3, "lan", {"controller", "--genome", (genome / "champion.genome.yaml").string()}));
+  Process controller(on_host(3, "lan", {"controller", "--genome", (genome / "champion.genome.yaml").string()}));
   Process hz(on_host(4, "lan", {"topic", "hz", "rt/taugait/joint_state", "-n", "3", "--timeout", "20"}));
   ASSERT_EQ(finish(hz), 0) << hz.err();
   const auto at = hz.out().rfind(" Hz");

@@ -44,7 +44,7 @@ int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
   }
   // One set-up per method, loaded once.
   std::map<std::string, gait::GaitSetup> setups;
-  std::uint64_t completed = 0;
+  std::uint64_t completed = 0, refused = 0;  // refused: requests whose genome or set-up was unusable
   char host[64] = {};
   gethostname(host, sizeof host - 1);
 
@@ -97,6 +97,7 @@ int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
         for (std::size_t i = 0; i < 5 && i < t.leg_frequency.size(); ++i) r.leg_frequency()[i] = t.leg_frequency[i];
         r.fell(t.fell);
       } catch (const std::exception& e) {
+        ++refused;
         r.error(std::string(e.what()).substr(0, 255));
         spdlog::warn("request {} (genome {}): {}", req.request_id(), req.genome().id(), e.what());
       }
@@ -114,7 +115,7 @@ int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
       last_announce = std::chrono::steady_clock::now();
     }
   });
-  spdlog::info("worker {} down after {} evaluations", id, completed);
+  spdlog::info("worker {} down after {} evaluations ({} refused as malformed)", id, completed, refused);
   return 0;
 }
 

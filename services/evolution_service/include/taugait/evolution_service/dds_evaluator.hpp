@@ -4,8 +4,8 @@
 // `worker_timeout` (no status) is presumed gone and its requests go to others, as does a request
 // unanswered for `request_timeout`. Results for another run (several services may share the
 // workers, as in a study), from an earlier generation, or for a request already answered, are
-// ignored and counted; so are results no trial can produce (NaN or out-of-range scores). Since a trial is a pure function of its genome, the
-// outcome of a generation does not depend on which worker ran what, or in which order.
+// ignored and counted; so are results no trial can produce (NaN or out-of-range scores). Since a trial is a pure
+// function of its genome, the outcome of a generation does not depend on which worker ran what, or in which order.
 #pragma once
 
 #include <chrono>

@@ -1,0 +1,30 @@
+// Reading what a run leaves behind, for tests that compare runs.
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace taugait::test {
+
+inline std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A run's generations.csv without its timing columns (seconds, evaluations per second): what
+// must be equal between two runs of the same seed, wherever and however they were evaluated.
+inline std::string run_statistics(const std::filesystem::path& run_dir) {
+  std::istringstream in(read_text(run_dir / "generations.csv"));
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    for (int k = 0; k < 2; ++k) line = line.substr(0, line.rfind(','));
+    out += line + "\n";
+  }
+  return out;
+}
+
+}  // namespace taugait::test
