@@ -192,18 +192,19 @@ TEST(Faults, MalformedGenomesAreRefusedByTheWorkerWhichThenServesARun) {
 TEST(Faults, ForgedImplausibleResultsAreRejectedAndTheRunIsUnchanged) {
   ASSERT_FALSE(reference().empty());
   const fs::path dir = fresh("forged");
-  // The run id is the directory's name; request ids start at 1. The forger is on the air before
-  // the run starts, so its results arrive while request 1 is outstanding.
+  // The service waits in generation 0 for a worker while a forger floods results for it (the run
+  // id is the directory's name, request ids start at 1): they must be rejected as they come.
+  Process service(evolution(dir, "3", false));
   Process forger({bin(), "topic", "pub", "rt/taugait/evaluation_result",
                   "{run_id: faults_forged, generation: 0, request_id: 1, worker_id: forger, fitness: .nan}", "-r",
                   "200", "-n", "100000"});
-  std::this_thread::sleep_for(1s);
-  Process worker({bin(), "worker", "--id", "honest"});
-  Process service(evolution(dir, "3", false));
+  ASSERT_TRUE(wait_for([&] { return service.err().find("rejected: fitness nan") != std::string::npos; }, 60s))
+      << service.err();
+  EXPECT_NE(service.err().find("rejected: fitness nan outside [0, 10]"), std::string::npos) << service.err();
+  Process worker({bin(), "worker", "--id", "honest"});  // now the run itself, still under the flood
   ASSERT_EQ(finish(service), 0) << service.err();
   forger.signal(SIGTERM);
   EXPECT_EQ(run_statistics(dir), reference());
-  EXPECT_NE(service.err().find("rejected: fitness nan outside [0, 10]"), std::string::npos) << service.err();
   const auto at = service.err().find(" implausible results rejected");
   ASSERT_NE(at, std::string::npos) << service.err();
   const auto comma = service.err().rfind(", ", at);

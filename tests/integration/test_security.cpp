@@ -104,19 +104,25 @@ TEST(Security, OnlyTheControllerMayMoveTheSimulator) {
     pub.wait(30s);
     std::cout << "monitor publishing joint_command: exit " << pub.wait(1s).value_or(-1) << "; "
               << pub.err().substr(0, 300) << "\n";
+    EXPECT_NE(pub.err().find("rt/taugait/joint_command topic not found in allow rule"), std::string::npos) << pub.err();
     const YAML::Node s = joint_state();
     EXPECT_EQ(s["command_seq"].as<unsigned long long>(), 0u) << "a command got through";
     EXPECT_LT(std::abs(s["position"][0].as<double>()), 0.05);
   }
-  // The controller's identity may: the same command moves the joint.
+  // The controller's identity may: the same command moves the joint (within 20 s even on a
+  // loaded machine, where secure discovery and the real-time simulator may be slow).
   Process pub(secured("controller",
                       {"topic", "pub", "rt/taugait/joint_command",
-                       "{source: controller, position: [0.4, 0, 0, 0, 0, 0, 0, 0, 0]}", "-r", "100", "-n", "300"}));
-  std::this_thread::sleep_for(2s);
-  const YAML::Node s = joint_state();
+                       "{source: controller, position: [0.4, 0, 0, 0, 0, 0, 0, 0, 0]}", "-r", "100", "-n", "100000"}));
+  YAML::Node s;
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    std::this_thread::sleep_for(1s);
+    s = joint_state();
+    if (s["position"][0].as<double>() > 0.2) break;
+  }
   EXPECT_GT(s["command_seq"].as<unsigned long long>(), 0u);
   EXPECT_GT(s["position"][0].as<double>(), 0.2) << s;
-  EXPECT_EQ(pub.wait(30s).value_or(-1), 0) << pub.err();
+  pub.signal(SIGTERM);
 }
 
 TEST(Security, NoJointValueCrossesTheWireInTheClear) {
@@ -135,7 +141,7 @@ TEST(Security, NoJointValueCrossesTheWireInTheClear) {
                                             "-r",
                                             "100",
                                             "-n",
-                                            "200"};
+                                            "500"};
     Process sim(secure ? secured("", sim_args, "loopback-udp") : plain(sim_args, "loopback-udp"));
     EXPECT_TRUE(wait_for_err(sim, "taugait sim up", 30s)) << sim.err();
     Process pub(secure ? secured("controller", pub_args, "loopback-udp") : plain(pub_args, "loopback-udp"));

@@ -278,9 +278,10 @@ void add_experiment_commands(CLI::App& app, CommonOptions& common, int& status) 
       ->check(CLI::Range(2, 100000));
   p->add_option("--seed", o->plan.seed, "Seed of run 1 (run k uses seed + k - 1, the same for both methods)")
       ->capture_default_str();
-  p->add_option("--workers", o->workers, "Evaluation worker processes")
+  p->add_option("--workers", o->workers,
+                "Evaluation worker processes on this host (0: only workers started elsewhere, e.g. on other hosts)")
       ->capture_default_str()
-      ->check(CLI::Range(1, 256));
+      ->check(CLI::Range(0, 256));
   p->add_option("--parallel-runs", o->parallel_runs,
                 "Evolution services at once (2 keeps the workers busy through each generation's tail)")
       ->capture_default_str()

@@ -190,18 +190,18 @@ std::vector<evolution::Outcome> DdsEvaluator::evaluate(std::span<const evolution
         ++m.counters.stale;
         continue;
       }
-      auto sent = request_index.find(r.request_id());
-      if (sent == request_index.end() || !answered.insert(r.request_id()).second) {
-        ++m.counters.duplicates;  // not ours, or answered already
-        continue;
-      }
       if (const std::string why = implausible(r); !why.empty()) {
-        // Not from an honest worker: the request stays in flight, to be answered (or re-sent).
+        // Not from an honest worker: whatever request it names stays in flight, to be answered
+        // (or re-sent).
         if (m.counters.rejected++ % 100 == 0) {
           spdlog::warn("result for request {} from '{}' rejected: {} ({} rejected so far)", r.request_id(),
                        r.worker_id().to_string(), why, m.counters.rejected);
         }
-        answered.erase(r.request_id());
+        continue;
+      }
+      auto sent = request_index.find(r.request_id());
+      if (sent == request_index.end() || !answered.insert(r.request_id()).second) {
+        ++m.counters.duplicates;  // not ours, or answered already
         continue;
       }
       in_flight.erase(r.request_id());
