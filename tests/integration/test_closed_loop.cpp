@@ -12,7 +12,9 @@
 #include <thread>
 
 #include "process.hpp"
+#include "waiting.hpp"
 
+using taugait::test::finish;
 using taugait::test::Process;
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
@@ -52,12 +54,6 @@ std::string text(const fs::path& p) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-int finish(Process& p, std::chrono::seconds timeout = 240s) {
-  const auto st = p.wait(timeout);
-  EXPECT_TRUE(st.has_value()) << p.err();
-  return st.value_or(-1);
 }
 
 const std::vector<std::string>& reference() {

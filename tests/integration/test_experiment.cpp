@@ -12,7 +12,9 @@
 
 #include "process.hpp"
 #include "run_files.hpp"
+#include "waiting.hpp"
 
+using taugait::test::finish;
 using taugait::test::Process;
 using taugait::test::read_text;
 using taugait::test::run_statistics;
@@ -45,12 +47,6 @@ std::vector<std::string> study_args(const fs::path& dir) {
 
 const char* kRuns[] = {"hyperneat-1", "hyperneat-2", "tau-hyperneat-1", "tau-hyperneat-2"};
 
-int run_to_end(Process& p) {
-  const auto st = p.wait(300s);
-  EXPECT_TRUE(st.has_value()) << p.err();
-  return st.value_or(-1);
-}
-
 }  // namespace
 
 class Experiment : public ::testing::Test {
@@ -58,7 +54,7 @@ class Experiment : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new fs::path(fresh("tiny"));
     Process p(study_args(*dir_));
-    status_ = run_to_end(p);
+    status_ = finish(p);
     err_ = new std::string(p.err());
   }
   static void TearDownTestSuite() {
@@ -118,7 +114,7 @@ TEST_F(Experiment, AnalyzeRecomputesTheSameAnalysis) {
   const std::string links = read_text(*dir_ / "analysis" / "champion_links.csv");
   fs::remove(*dir_ / "report.md");
   Process p({taugait::test::taugait_bin(), "experiment", "analyze", dir_->string()});
-  ASSERT_EQ(run_to_end(p), 0) << p.err();
+  ASSERT_EQ(finish(p), 0) << p.err();
   EXPECT_EQ(read_text(*dir_ / "analysis" / "coordination.csv"), before);
   EXPECT_EQ(read_text(*dir_ / "analysis" / "champion_links.csv"), links);
   EXPECT_TRUE(fs::exists(*dir_ / "report.md"));
@@ -127,7 +123,7 @@ TEST_F(Experiment, AnalyzeRecomputesTheSameAnalysis) {
 TEST_F(Experiment, RefusesToOverwriteAStudy) {
   ASSERT_EQ(status_, 0) << *err_;
   Process p(study_args(*dir_));
-  EXPECT_EQ(run_to_end(p), 1);
+  EXPECT_EQ(finish(p), 1);
   EXPECT_NE(p.err().find("already holds a study"), std::string::npos) << p.err();
   EXPECT_NE(p.err().find("--resume"), std::string::npos) << p.err();
 }
@@ -142,12 +138,12 @@ TEST_F(Experiment, InterruptedAndResumedEqualsUninterrupted) {
     while (std::chrono::steady_clock::now() < deadline && !fs::exists(d / "hyperneat-1" / "checkpoint.yaml"))
       std::this_thread::sleep_for(50ms);
     p.signal(SIGINT);
-    EXPECT_EQ(run_to_end(p), 130) << p.err();
+    EXPECT_EQ(finish(p), 130) << p.err();
     EXPECT_NE(p.err().find("experiment paper --resume"), std::string::npos) << p.err();
   }
   EXPECT_FALSE(fs::exists(d / "report.md"));
   Process r({taugait::test::taugait_bin(), "experiment", "paper", "--resume", d.string()});
-  ASSERT_EQ(run_to_end(r), 0) << r.err();
+  ASSERT_EQ(finish(r), 0) << r.err();
   for (const char* run : kRuns) EXPECT_EQ(run_statistics(d / run), run_statistics(*dir_ / run)) << run;
   EXPECT_EQ(read_text(d / "analysis" / "coordination.csv"), read_text(*dir_ / "analysis" / "coordination.csv"));
   EXPECT_TRUE(fs::exists(d / "report.md"));

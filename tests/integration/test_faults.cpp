@@ -23,10 +23,13 @@
 
 #include "process.hpp"
 #include "run_files.hpp"
+#include "waiting.hpp"
 
+using taugait::test::finish;
 using taugait::test::Process;
 using taugait::test::read_text;
 using taugait::test::run_statistics;
+using taugait::test::wait_for;
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
@@ -49,12 +52,6 @@ std::vector<std::string> evolution(const fs::path& dir, const std::string& gener
   return a;
 }
 
-int finish(Process& p, std::chrono::seconds timeout = 240s) {
-  const auto st = p.wait(timeout);
-  EXPECT_TRUE(st.has_value()) << p.err();
-  return st.value_or(-1);
-}
-
 // The uninterrupted 3-generation run, in process.
 const std::string& reference() {
   static const std::string stats = [] {
@@ -64,15 +61,6 @@ const std::string& reference() {
     return run_statistics(d);
   }();
   return stats;
-}
-
-bool wait_for(const std::function<bool()>& ready, std::chrono::milliseconds timeout) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (!ready()) {
-    if (std::chrono::steady_clock::now() > end) return false;
-    std::this_thread::sleep_for(20ms);
-  }
-  return true;
 }
 
 std::size_t rows(const fs::path& dir) {

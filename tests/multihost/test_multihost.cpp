@@ -20,7 +20,9 @@
 
 #include "process.hpp"
 #include "run_files.hpp"
+#include "waiting.hpp"
 
+using taugait::test::finish;
 using taugait::test::Process;
 using taugait::test::read_text;
 using taugait::test::run_statistics;
@@ -51,12 +53,6 @@ fs::path fresh(const std::string& name) {
 std::vector<std::string> evolution_args(const fs::path& dir, const std::string& generations = "3") {
   return {"evolution",    "--out", dir.string(),    "--seed",    "5",
           "--population", "12",    "--generations", generations, "--no-plot"};
-}
-
-int finish(Process& p, std::chrono::seconds timeout = 300s) {
-  const auto st = p.wait(timeout);
-  EXPECT_TRUE(st.has_value()) << p.err();
-  return st.value_or(-1);
 }
 
 const std::string& reference() {

@@ -22,6 +22,18 @@ std::vector<std::string> dds_arguments(const dds::DdsOptions& dds) {
   return args;
 }
 
+std::vector<Child> start_workers(unsigned count, const std::string& id_prefix, const dds::DdsOptions& dds,
+                                 const std::string& config_dir, const std::string& log) {
+  std::vector<Child> workers;
+  for (unsigned w = 0; w < count; ++w) {
+    std::vector<std::string> args = dds_arguments(dds);
+    args.insert(args.end(), {"worker", "--id", id_prefix + "-" + std::to_string(getpid()) + "-" + std::to_string(w)});
+    if (!config_dir.empty()) args.insert(args.end(), {"--config-dir", config_dir});
+    workers.emplace_back(args, log);
+  }
+  return workers;
+}
+
 Child::Child(const std::vector<std::string>& args, const std::string& log) {
   std::vector<std::string> argv{"/proc/self/exe"};
   argv.insert(argv.end(), args.begin(), args.end());

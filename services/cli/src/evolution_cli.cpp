@@ -67,12 +67,7 @@ int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned 
     args.insert(args.begin(), common.begin(), common.end());
     return args;
   };
-  std::vector<Child> children;
-  for (unsigned w = 0; w < workers; ++w) {
-    std::vector<std::string> args{"worker", "--id", fmt::format("worker-{}-{}", getpid(), w)};
-    if (!o.config_dir.empty()) args.insert(args.end(), {"--config-dir", o.config_dir});
-    children.emplace_back(with_common(args), log);
-  }
+  std::vector<Child> children = start_workers(workers, "worker", dds_options, o.config_dir, log);
   Child evolution(with_common(service), log);
   std::cerr << fmt::format("taugait evolve: {} with {} worker process(es); run directory {} (logs: {})\n", o.method,
                            workers, dir, log);

@@ -21,6 +21,7 @@
 #include <taugait/dds/take_loop.hpp>
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
+#include <taugait/evolution_service/plot_script.hpp>
 #include <taugait/experiment/study.hpp>
 #include <taugait/experiment/study_analysis.hpp>
 #include <taugait/experiment/study_report.hpp>
@@ -49,24 +50,11 @@ std::string study_command(const fs::path& dir, const ex::StudyPlan& p) {
       p.runs, p.generations, p.population, p.seed, dir.string());
 }
 
-// Draws the figures (Debian's python3 has matplotlib; a python3 earlier on PATH may not).
-bool plot_study(const fs::path& dir) {
-  const std::string script = std::string(TAUGAIT_SOURCE_DIR) + "/scripts/plot_study.py";
-  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  fs::create_directories(dir / "figures");
-  const std::string cmd =
-      python + " '" + script + "' '" + dir.string() + "' > '" + (dir / "figures/plot.log").string() + "' 2>&1";
-  if (std::system(cmd.c_str()) != 0) {
-    spdlog::error("drawing the figures failed, see {}", (dir / "figures/plot.log").string());
-    return false;
-  }
-  return true;
-}
-
 int analyze(const fs::path& dir) {
   std::cerr << "analysing the finished runs of " << dir.string() << " (replaying each champion)\n";
   const ex::StudyAnalysis a = ex::analyse_study(dir);
-  const bool plotted = plot_study(dir);
+  fs::create_directories(dir / "figures");
+  const bool plotted = evolution_service::run_plot_script("plot_study.py", dir, dir / "figures" / "plot.log");
   const fs::path report = ex::write_study_report(dir, a, ex::read_timing_file(dir));
   std::cout << fmt::format("{} finished runs analysed; report: {}\n", a.runs.size(), report.string());
   return plotted ? 0 : 1;
@@ -105,12 +93,7 @@ int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const e
     args.insert(args.begin(), common.begin(), common.end());
     return args;
   };
-  std::vector<Child> workers;
-  for (unsigned w = 0; w < o.workers; ++w) {
-    std::vector<std::string> args{"worker", "--id", fmt::format("study-{}-{}", getpid(), w)};
-    if (!plan.config_dir.empty()) args.insert(args.end(), {"--config-dir", plan.config_dir});
-    workers.emplace_back(with_common(args), log);
-  }
+  std::vector<Child> workers = start_workers(o.workers, "study", dds_options, plan.config_dir, log);
   struct Active {
     ex::StudyRun run;
     std::unique_ptr<Child> service;

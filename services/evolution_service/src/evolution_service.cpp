@@ -17,6 +17,7 @@
 #include <taugait/evolution/population.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution_service/dds_evaluator.hpp>
+#include <taugait/evolution_service/plot_script.hpp>
 #include <taugait/gait/gait.hpp>
 #include <taugait/gait/genome_msg.hpp>
 #include <taugait/robot_dds/conversions.hpp>
@@ -113,16 +114,6 @@ void keep_generations_before(const fs::path& csv, std::uint32_t generation) {
     spdlog::info("{}: {} row(s) after the checkpoint dropped; they are computed again", csv.string(), dropped);
     ev::write_file_atomically(csv, kept);
   }
-}
-
-void plot(const fs::path& dir) {
-  const std::string script = std::string(TAUGAIT_SOURCE_DIR) + "/scripts/plot_run.py";
-  if (!fs::exists(script)) return;
-  // Debian's interpreter, which has python3-matplotlib (a python3 earlier on PATH may not).
-  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string cmd =
-      python + " '" + script + "' '" + dir.string() + "' > '" + (dir / "plot.log").string() + "' 2>&1";
-  if (std::system(cmd.c_str()) != 0) spdlog::warn("plotting failed, see {}", (dir / "plot.log").string());
 }
 
 }  // namespace
@@ -282,7 +273,7 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
                  g + 1, run.generations, mf.best, mf.mean, mfd.best, mfm.best, st.species,
                  static_cast<double>(f.size()) / seconds);
   }
-  if (o.plot) plot(dir);
+  if (o.plot) run_plot_script("plot_run.py", dir, dir / "plot.log");
   const bool complete = population->generation() >= run.generations;
   if (dds_evaluator) {
     const auto& c = dds_evaluator->counters();

@@ -92,6 +92,10 @@ RankSumTest mann_whitney_u(const std::vector<double>& a, const std::vector<doubl
   return t;
 }
 
+double smallest_two_sided_p(std::size_t n1, std::size_t n2) {
+  return std::min(1.0, 2 / choose(n1 + n2, n1));
+}
+
 Summary summarize(const std::vector<double>& v) {
   Summary s;
   s.n = v.size();

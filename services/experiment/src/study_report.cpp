@@ -66,13 +66,6 @@ std::string test_cell(const std::vector<double>& a, const std::vector<double>& b
                      t.n2);
 }
 
-// The exact test's smallest two-sided p: both extreme splits out of C(n1 + n2, n1).
-double min_two_sided_p(std::size_t n1, std::size_t n2) {
-  double c = 1;
-  for (std::size_t i = 1; i <= n1; ++i) c = c * static_cast<double>(n2 + i) / static_cast<double>(i);
-  return std::min(1.0, 2 / c);
-}
-
 std::string duration(double s) {
   const long t = std::lround(s);
   return t >= 3600 ? fmt::format("{} h {:02} min {:02} s", t / 3600, t / 60 % 60, t % 60)
@@ -107,9 +100,10 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
   } else {
     md << "No timing recorded (timing.yaml is missing).\n\n";
   }
-  std::size_t finished[2] = {values(a, H, [](auto&) { return 0.0; }).size(),
-                             values(a, T, [](auto&) { return 0.0; }).size()};
-  md << fmt::format("Finished runs analysed: {} HyperNEAT, {} τ-HyperNEAT.\n\n", finished[0], finished[1]);
+  auto finished = [&](const std::string& method) {
+    return std::count_if(a.runs.begin(), a.runs.end(), [&](const RunAnalysis& r) { return r.run.method == method; });
+  };
+  md << fmt::format("Finished runs analysed: {} HyperNEAT, {} τ-HyperNEAT.\n\n", finished(H), finished(T));
 
   md << "## The paper's claims vs this study\n\n";
   md << "Mean ± standard deviation across runs (one value per run). The test compares the two methods' runs with "
@@ -202,7 +196,7 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
                  : fmt::format("The difference is not significant at α = 0.05 with these runs: this study does "
                                "not confirm the paper's visual impression (nor refute it; with {} and {} runs the "
                                "smallest possible two-sided p is {:.3g}).\n",
-                               test.n1, test.n2, min_two_sided_p(test.n1, test.n2)));
+                               test.n1, test.n2, smallest_two_sided_p(test.n1, test.n2)));
     }
   }
 

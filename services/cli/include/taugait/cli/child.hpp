@@ -32,4 +32,9 @@ class Child {
   int status_ = -1;
 };
 
+// `count` `taugait worker` children on `dds`'s profile and domain, with ids <prefix>-<pid>-<k>,
+// logging to `log`.
+std::vector<Child> start_workers(unsigned count, const std::string& id_prefix, const dds::DdsOptions& dds,
+                                 const std::string& config_dir, const std::string& log);
+
 }  // namespace taugait::cli

@@ -23,6 +23,9 @@ struct RankSumTest {
 RankSumTest mann_whitney_u(const std::vector<double>& a, const std::vector<double>& b,
                            std::size_t exact_limit = 1'000'000);
 
+// The exact test's smallest two-sided p: both extreme splits out of C(n1 + n2, n1), ties aside.
+double smallest_two_sided_p(std::size_t n1, std::size_t n2);
+
 struct Summary {
   std::size_t n = 0;
   double mean = 0, stddev = 0;  // stddev: sample (n - 1); 0 for n < 2
