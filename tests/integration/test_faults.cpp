@@ -135,7 +135,9 @@ TEST(Faults, NanJointCommandsAreRejectedCountedAndTheSimulatorCarriesOn) {
   Process echo({bin(), "topic", "echo", "rt/taugait/joint_state", "-n", "1", "--json", "--timeout", "10"});
   ASSERT_EQ(finish(echo), 0) << echo.err();
   const YAML::Node state = YAML::Load(echo.out());
-  EXPECT_GE(state["rejected_commands"].as<unsigned>(), 300u) << echo.out();
+  // joint_command is best effort, keep-last 1, taken once per 160 Hz tick: of 400 sent at 200 Hz
+  // some are overwritten before the simulator takes them (how many depends on the load).
+  EXPECT_GE(state["rejected_commands"].as<unsigned>(), 100u) << echo.out();
   sim.signal(SIGTERM);
   EXPECT_EQ(sim.wait(10s).value_or(-1), 0);
 }
