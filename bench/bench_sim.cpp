@@ -47,6 +47,10 @@ void Trial(benchmark::State& state, bool walking) {
       benchmark::Counter(steps, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["penetration_mm"] = r.max_foot_penetration * 1e3;
   state.counters["distance_m"] = r.distance;
+  const auto per_step = [&r](std::uint64_t n) { return static_cast<double>(n) / static_cast<double>(r.solver_rows.steps); };
+  state.counters["rows_per_step"] = per_step(r.solver_rows.total());
+  state.counters["normal_rows"] = per_step(r.solver_rows.normal);
+  state.counters["limit_rows"] = per_step(r.solver_rows.limit);
   state.counters["realtime_x"] = benchmark::Counter(s.trial.duration, benchmark::Counter::kIsIterationInvariantRate);
 }
 

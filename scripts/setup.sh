@@ -50,7 +50,9 @@ else
 fi
 
 if [[ $do_build -eq 1 ]]; then
-  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE="$build_type" > "$build_dir.configure.log" 2>&1 ||
-    { cat "$build_dir.configure.log"; exit 1; }
+  # The configure log stays in the build tree, beside what it configured.
+  mkdir -p "$build_dir"
+  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE="$build_type" > "$build_dir/configure.log" 2>&1 ||
+    { cat "$build_dir/configure.log"; exit 1; }
   cmake --build "$build_dir" -j"$(nproc)"
 fi

@@ -51,13 +51,33 @@ Principal principal(const LinkSpec& l) {
   return p;
 }
 
+// The multibody solver, counting the constraint rows it builds each step (contact normals,
+// friction directions, joint limits): the setup of each row costs one articulated-body pass, so
+// rows are what a step costs.
+class CountingSolver : public btMultiBodyConstraintSolver {
+ public:
+  SolverRows rows;
+
+ protected:
+  btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds,
+                                        int num_manifolds, btTypedConstraint** constraints, int num_constraints,
+                                        const btContactSolverInfo& info, btIDebugDraw* draw) override {
+    const btScalar r = btMultiBodyConstraintSolver::solveGroupCacheFriendlySetup(
+        bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info, draw);
+    rows.normal += static_cast<std::uint64_t>(m_multiBodyNormalContactConstraints.size());
+    rows.friction += static_cast<std::uint64_t>(m_multiBodyFrictionContactConstraints.size());
+    rows.limit += static_cast<std::uint64_t>(m_multiBodyNonContactConstraints.size());
+    return r;
+  }
+};
+
 }  // namespace
 
 struct BulletRobot::Impl {
   btDefaultCollisionConfiguration collision_config;
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
+  CountingSolver solver;
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
   btStaticPlaneShape ground_shape{btVector3(0, 0, 1), 0};
   btCollisionObject ground;
@@ -229,6 +249,7 @@ void BulletRobot::write(const robot::JointTargets& targets) {
       applied_torque_[j] += tau;
     }
     impl_->world.stepSimulation(dt_, 0, dt_);
+    ++impl_->solver.rows.steps;
     // Deepest foot contact of this step.
     impl_->for_each_ground_contact(impl_->feet, [this](double distance) {
       max_penetration_ = std::max(max_penetration_, -distance);
@@ -269,6 +290,10 @@ robot::RobotState BulletRobot::read() {
   s.base = base;
   s.torso_contact = torso_on_ground();
   return s;
+}
+
+const SolverRows& BulletRobot::solver_rows() const {
+  return impl_->solver.rows;
 }
 
 bool BulletRobot::torso_on_ground() const {

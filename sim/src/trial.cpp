@@ -85,6 +85,7 @@ TrialResult run_trial(const SimSetup& setup, const Controller& controller) {
   }
   TrialResult r = scorer.finish();
   r.max_foot_penetration = robot.max_foot_penetration();
+  r.solver_rows = robot.solver_rows();
   r.state_hash = robot.state_hash();
   return r;
 }

@@ -18,6 +18,13 @@
 
 namespace taugait::sim {
 
+// Constraint rows the solver built, summed over the physics steps taken so far.
+struct SolverRows {
+  std::uint64_t steps = 0;
+  std::uint64_t normal = 0, friction = 0, limit = 0;  // contact normals, friction directions, joint limits
+  std::uint64_t total() const { return normal + friction + limit; }
+};
+
 class BulletRobot : public robot::Robot {
  public:
   BulletRobot(const RobotModel& model, const ServoParams& servo, const PhysicsParams& physics, double control_rate);
@@ -37,6 +44,7 @@ class BulletRobot : public robot::Robot {
   // A hash of the full physical state (joint positions and velocities, base pose and twist),
   // bit-exact: equal hashes mean equal doubles.
   std::uint64_t state_hash() const;
+  const SolverRows& solver_rows() const;
   // The servo of joint j (for tests: recover from overload, inspect goals).
   Ax12Model& servo(std::size_t j) { return servos_[j]; }
 

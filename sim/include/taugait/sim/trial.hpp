@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <taugait/robot/robot.hpp>
+#include <taugait/sim/bullet_robot.hpp>
 #include <taugait/sim/fitness.hpp>
 #include <taugait/sim/robot_model.hpp>
 #include <taugait/sim/sim_config.hpp>
@@ -33,6 +34,7 @@ struct TrialResult {
   bool fell = false;
   double fall_time = 0;             // s into the trial, when fell
   double max_foot_penetration = 0;  // m
+  SolverRows solver_rows;           // constraint rows over the whole trial (settling included)
   std::uint64_t state_hash = 0;     // of the final physical state
   std::optional<TrialSignals> signals;
 };
