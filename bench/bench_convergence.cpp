@@ -119,8 +119,8 @@ void report(const std::string& name, const Scored& c, const Scored& ref) {
     fall_same += a.fell == r.fell;
     f_same += std::fabs(a.fitness - r.fitness) <= kFitnessTolerance;
   }
-  std::printf("%-28s %8.1f %6.1f %8.1f %8.1f %8.1f %8.1f %7.1f %7.1f\n", name.c_str(), c.ms_per_trial,
-              c.rows_per_step, 100 * quantile(rel, 0.5), 100 * quantile(rel, 0.95), 1000 * quantile(abs_err, 0.5),
+  std::printf("%-28s %8.1f %6.1f %8.1f %8.1f %8.1f %8.1f %7.1f %7.1f\n", name.c_str(), c.ms_per_trial, c.rows_per_step,
+              100 * quantile(rel, 0.5), 100 * quantile(rel, 0.95), 1000 * quantile(abs_err, 0.5),
               1000 * quantile(abs_err, 0.95), 100.0 * static_cast<double>(fall_same) / static_cast<double>(n),
               100.0 * static_cast<double>(f_same) / static_cast<double>(n));
 }

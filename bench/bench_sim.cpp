@@ -42,12 +42,14 @@ void Trial(benchmark::State& state, bool walking) {
   s.physics.solver_iterations = static_cast<int>(state.range(1));
   sim::TrialResult r;
   for (auto _ : state) r = sim::run_trial(s, walking ? pace() : standing());
-  const double steps = (s.trial.duration + s.trial.settle_time) * s.trial.control_rate * s.physics.substeps;
+  const auto steps = static_cast<double>(r.solver_rows.steps);  // the trial's own (settling is done once)
   state.counters["us_per_step"] =
       benchmark::Counter(steps, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["penetration_mm"] = r.max_foot_penetration * 1e3;
   state.counters["distance_m"] = r.distance;
-  const auto per_step = [&r](std::uint64_t n) { return static_cast<double>(n) / static_cast<double>(r.solver_rows.steps); };
+  const auto per_step = [&r](std::uint64_t n) {
+    return static_cast<double>(n) / static_cast<double>(r.solver_rows.steps);
+  };
   state.counters["rows_per_step"] = per_step(r.solver_rows.total());
   state.counters["normal_rows"] = per_step(r.solver_rows.normal);
   state.counters["limit_rows"] = per_step(r.solver_rows.limit);

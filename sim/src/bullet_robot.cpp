@@ -71,10 +71,49 @@ class CountingSolver : public btMultiBodyConstraintSolver {
   }
 };
 
+std::unique_ptr<btCollisionShape> make_shape(const ShapeSpec& s) {
+  switch (s.kind) {
+    case ShapeSpec::Kind::box: return std::make_unique<btBoxShape>(bt(Eigen::Vector3d(s.size / 2)));
+    case ShapeSpec::Kind::sphere: return std::make_unique<btSphereShape>(s.radius);
+    case ShapeSpec::Kind::cylinder:
+      return std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, s.length / 2));
+  }
+  throw std::logic_error("unknown shape kind");
+}
+
+// A link with one shape centred on its COM needs no compound (whose collision algorithm costs a
+// tenth of a step): a sphere in any orientation, or a box whose axes are the principal axes in
+// some order, becomes a shape of its own with the same geometry. Null when that does not hold.
+std::unique_ptr<btCollisionShape> centred_shape(const ShapeSpec& s, const Eigen::Isometry3d& in_com_frame) {
+  if (in_com_frame.translation().norm() > 1e-12) return nullptr;
+  if (s.kind == ShapeSpec::Kind::sphere) return std::make_unique<btSphereShape>(s.radius);
+  if (s.kind != ShapeSpec::Kind::box) return nullptr;
+  // Each COM-frame axis must be one of the box's axes (up to sign): a signed permutation.
+  const Eigen::Matrix3d r = in_com_frame.linear();
+  Eigen::Vector3d half;
+  for (int a = 0; a < 3; ++a) {
+    int match = -1;
+    for (int b = 0; b < 3; ++b) {
+      if (std::fabs(std::fabs(r(a, b)) - 1) < 1e-12) match = b;
+    }
+    if (match < 0) return nullptr;
+    half[a] = s.size[match] / 2;
+  }
+  return std::make_unique<btBoxShape>(bt(half));
+}
+
 }  // namespace
 
 struct BulletRobot::Impl {
-  btDefaultCollisionConfiguration collision_config;
+  // One robot and the ground make at most a few dozen manifolds and algorithms; the default pools
+  // of 4096 each are allocated and cleared for every world, a trial's 2 % (pools grow if needed).
+  static btDefaultCollisionConstructionInfo small_pools() {
+    btDefaultCollisionConstructionInfo info;
+    info.m_defaultMaxPersistentManifoldPoolSize = 64;
+    info.m_defaultMaxCollisionAlgorithmPoolSize = 64;
+    return info;
+  }
+  btDefaultCollisionConfiguration collision_config{small_pools()};
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
   CountingSolver solver;
@@ -185,23 +224,28 @@ BulletRobot::BulletRobot(const RobotModel& model, const ServoParams& servo, cons
   for (std::size_t i = 0; i < n; ++i) {
     const LinkSpec& l = model.links[i];
     if (l.shapes.empty()) continue;
-    auto compound = std::make_unique<btCompoundShape>();
-    for (const auto& s : l.shapes) {
-      std::unique_ptr<btCollisionShape> shape;
-      switch (s.kind) {
-        case ShapeSpec::Kind::box: shape = std::make_unique<btBoxShape>(bt(Eigen::Vector3d(s.size / 2))); break;
-        case ShapeSpec::Kind::sphere: shape = std::make_unique<btSphereShape>(s.radius); break;
-        case ShapeSpec::Kind::cylinder:
-          shape = std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, s.length / 2));
-          break;
+    btCollisionShape* link_shape = nullptr;
+    if (l.shapes.size() == 1) {
+      if (auto single = centred_shape(l.shapes[0], pr[i].frame.inverse() * l.zero_pose * l.shapes[0].origin)) {
+        link_shape = single.get();
+        impl_->shapes.push_back(std::move(single));
       }
-      shape->setMargin(physics.collision_margin);
-      compound->addChildShape(bt(pr[i].frame.inverse() * l.zero_pose * s.origin), shape.get());
-      impl_->shapes.push_back(std::move(shape));
     }
-    compound->setMargin(physics.collision_margin);
+    if (!link_shape) {
+      // A handful of children: a linear pass beats the compound's own AABB tree.
+      auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false);
+      for (const auto& s : l.shapes) {
+        std::unique_ptr<btCollisionShape> shape = make_shape(s);
+        shape->setMargin(physics.collision_margin);
+        compound->addChildShape(bt(pr[i].frame.inverse() * l.zero_pose * s.origin), shape.get());
+        impl_->shapes.push_back(std::move(shape));
+      }
+      link_shape = compound.get();
+      impl_->shapes.push_back(std::move(compound));
+    }
+    link_shape->setMargin(physics.collision_margin);
     auto col = std::make_unique<btMultiBodyLinkCollider>(mb, static_cast<int>(i) - 1);
-    col->setCollisionShape(compound.get());
+    col->setCollisionShape(link_shape);
     col->setWorldTransform(bt(lift * pr[i].frame));
     const bool foot = !has_child[i];
     col->setFriction(foot ? physics.foot_friction : physics.link_friction);
@@ -214,7 +258,6 @@ BulletRobot::BulletRobot(const RobotModel& model, const ServoParams& servo, cons
     }
     if (l.joint < 0 || l.joint == 8) impl_->torso.push_back(col.get());  // root and midline child
     if (foot) impl_->feet.push_back(col.get());
-    impl_->shapes.push_back(std::move(compound));
     impl_->colliders.push_back(std::move(col));
   }
   // Joint limits as unilateral constraints (rows only while violated).
@@ -290,6 +333,51 @@ robot::RobotState BulletRobot::read() {
   s.base = base;
   s.torso_contact = torso_on_ground();
   return s;
+}
+
+BulletRobot::Snapshot BulletRobot::save() const {
+  const btMultiBody* mb = impl_->body;
+  Snapshot s;
+  // The stored quaternion itself: a round trip through a rotation matrix would change its last bits.
+  const btVector3& p = mb->getBasePos();
+  const btQuaternion& q = mb->getWorldToBaseRot();
+  s.base_pose = {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()};
+  s.base_twist = {mb->getBaseVel().x(),   mb->getBaseVel().y(),   mb->getBaseVel().z(),
+                  mb->getBaseOmega().x(), mb->getBaseOmega().y(), mb->getBaseOmega().z()};
+  for (int l = 0; l < mb->getNumLinks(); ++l) {
+    s.joint_position.push_back(mb->getJointPos(l));
+    s.joint_velocity.push_back(mb->getJointVel(l));
+  }
+  s.servos = servos_;
+  s.time = time_;
+  s.max_penetration = max_penetration_;
+  s.command_seq = command_seq_;
+  s.applied_torque = applied_torque_;
+  return s;
+}
+
+void BulletRobot::restore(const Snapshot& s) {
+  btMultiBody* mb = impl_->body;
+  if (s.joint_position.size() != static_cast<std::size_t>(mb->getNumLinks()) || s.servos.size() != servos_.size()) {
+    throw std::invalid_argument("BulletRobot::restore: the snapshot is of another robot model");
+  }
+  mb->setBasePos(btVector3(s.base_pose[0], s.base_pose[1], s.base_pose[2]));
+  mb->setWorldToBaseRot(btQuaternion(s.base_pose[3], s.base_pose[4], s.base_pose[5], s.base_pose[6]));
+  mb->setBaseVel(btVector3(s.base_twist[0], s.base_twist[1], s.base_twist[2]));
+  mb->setBaseOmega(btVector3(s.base_twist[3], s.base_twist[4], s.base_twist[5]));
+  for (int l = 0; l < mb->getNumLinks(); ++l) {
+    mb->setJointPos(l, s.joint_position[static_cast<std::size_t>(l)]);
+    mb->setJointVel(l, s.joint_velocity[static_cast<std::size_t>(l)]);
+  }
+  btAlignedObjectArray<btQuaternion> q;
+  btAlignedObjectArray<btVector3> m;
+  mb->forwardKinematics(q, m);
+  mb->updateCollisionObjectWorldTransforms(q, m);
+  servos_ = s.servos;
+  time_ = s.time;
+  max_penetration_ = s.max_penetration;
+  command_seq_ = s.command_seq;
+  applied_torque_ = s.applied_torque;
 }
 
 const SolverRows& BulletRobot::solver_rows() const {

@@ -1,6 +1,9 @@
 #include <taugait/sim/trial.hpp>
 
 #include <cmath>
+#include <cstring>
+#include <map>
+#include <mutex>
 
 #include <taugait/sim/bullet_robot.hpp>
 #include <taugait/sim/fitness.hpp>
@@ -66,13 +69,83 @@ TrialResult TrialScorer::finish() const {
   return r;
 }
 
+namespace {
+
+// Everything the settling depends on, as bytes: the key of the settled-state cache.
+class SettleKey {
+ public:
+  explicit SettleKey(const SimSetup& s) {
+    add(s.trial.control_rate), add(s.trial.settle_time);
+    const ServoParams& v = s.servo;
+    add(v.stall_torque), add(v.no_load_speed), add(v.compliance_margin), add(v.compliance_slope), add(v.punch);
+    add(v.torque_limit), add(v.overload_shutdown), add(v.overload_torque), add(v.overload_time);
+    add(v.ambient_temperature), add(v.heating), add(v.cooling_time);
+    const PhysicsParams& p = s.physics;
+    add(p.substeps), add(p.solver_iterations), add(p.erp), add(p.contact_erp), add(p.friction_erp);
+    add(p.linear_slop), add(p.residual_threshold), add(p.gravity), add(p.ground_friction), add(p.foot_friction);
+    add(p.link_friction), add(p.restitution), add(p.link_damping), add(p.self_collision), add(p.collision_margin);
+    add(p.spawn_clearance), add(p.max_joint_velocity);
+    for (const LinkSpec& l : s.model.links) {
+      bytes_ += l.name + '\0';
+      add(l.parent), add(l.joint), add(l.mass), add(l.inertial.matrix()), add(l.inertia), add(l.zero_pose.matrix());
+      for (const ShapeSpec& sh : l.shapes) {
+        add(static_cast<int>(sh.kind)), add(sh.size), add(sh.radius), add(sh.length), add(sh.origin.matrix());
+      }
+    }
+    for (const JointSpec& j : s.model.joints) {
+      add(j.parent_link), add(j.child_link), add(j.origin.matrix()), add(j.axis), add(j.lower), add(j.upper);
+    }
+  }
+  const std::string& bytes() const { return bytes_; }
+
+ private:
+  template <class T>
+  void add(const T& v) {
+    if constexpr (std::is_arithmetic_v<T>) {
+      bytes_.append(reinterpret_cast<const char*>(&v), sizeof v);
+    } else {
+      for (Eigen::Index i = 0; i < v.size(); ++i) add(static_cast<double>(v.data()[i]));
+    }
+  }
+  std::string bytes_;
+};
+// A new field in these structs must join the key: their sizes (x86-64) with the fields above.
+static_assert(sizeof(ServoParams) == 80 && sizeof(PhysicsParams) == 128,
+              "ServoParams or PhysicsParams changed: add the new field to SettleKey");
+
+}  // namespace
+
+std::unique_ptr<BulletRobot> settled_robot(const SimSetup& setup) {
+  static std::mutex mutex;
+  static std::map<std::string, BulletRobot::Snapshot> cache;
+  const TrialParams& p = setup.trial;
+  auto robot = std::make_unique<BulletRobot>(setup.model, setup.servo, setup.physics, p.control_rate);
+  const SettleKey key(setup);
+  {
+    std::lock_guard lock(mutex);
+    if (auto it = cache.find(key.bytes()); it != cache.end()) {
+      robot->restore(it->second);
+      return robot;
+    }
+  }
+  // Rest: the zero pose until the robot stands still on its feet; then, like every later call,
+  // continue from the restored state so that the first call is no different.
+  BulletRobot settler(setup.model, setup.servo, setup.physics, p.control_rate);
+  const auto settle_ticks = static_cast<long>(std::lround(p.settle_time * p.control_rate));
+  for (long t = 0; t < settle_ticks; ++t) settler.write(robot::JointTargets{});
+  const BulletRobot::Snapshot settled = settler.save();
+  robot->restore(settled);
+  std::lock_guard lock(mutex);
+  if (cache.size() >= 16) cache.clear();  // a process rarely sees more than a few setups
+  cache.emplace(key.bytes(), settled);
+  return robot;
+}
+
 TrialResult run_trial(const SimSetup& setup, const Controller& controller) {
   const TrialParams& p = setup.trial;
-  BulletRobot robot(setup.model, setup.servo, setup.physics, p.control_rate);
+  const std::unique_ptr<BulletRobot> robot_ptr = settled_robot(setup);
+  BulletRobot& robot = *robot_ptr;
   robot::JointTargets targets;
-  // Rest: the zero pose until the robot stands still on its feet.
-  const auto settle_ticks = static_cast<long>(std::lround(p.settle_time * p.control_rate));
-  for (long t = 0; t < settle_ticks; ++t) robot.write(targets);
   robot::RobotState state = robot.read();
   TrialScorer scorer(p, state);
   const auto ticks = static_cast<long>(std::lround(p.duration * p.control_rate));

@@ -240,6 +240,39 @@ TEST(Trial, SameControllerSameTrialBitForBit) {
   EXPECT_NE(a.state_hash, c.state_hash);
 }
 
+TEST(Trial, SettledStartIsOneStateHoweverItIsReached) {
+  SimSetup s = setup();
+  s.physics.spawn_clearance += 1e-4;  // a setup no other test has settled in this process
+  // Settled by hand, then saved: what the first call of settled_robot computes.
+  BulletRobot by_hand(s.model, s.servo, s.physics, s.trial.control_rate);
+  const auto ticks = std::lround(s.trial.settle_time * s.trial.control_rate);
+  for (long t = 0; t < ticks; ++t) by_hand.write(robot::JointTargets{});
+  const auto first = settled_robot(s);   // settles
+  const auto second = settled_robot(s);  // restores the cached state
+  EXPECT_EQ(first->state_hash(), by_hand.state_hash());
+  EXPECT_EQ(second->state_hash(), by_hand.state_hash());
+  EXPECT_EQ(second->time(), by_hand.time());
+  // Both continue alike (and differ from the hand-settled robot only by Bullet's contact cache).
+  robot::JointTargets step;
+  step.position.fill(0.2);
+  for (int t = 0; t < 160; ++t) {
+    first->write(step);
+    second->write(step);
+  }
+  EXPECT_EQ(first->state_hash(), second->state_hash());
+  // Another physics setting is another settled state, never the cached one.
+  SimSetup other = s;
+  other.physics.gravity = 9.7;
+  EXPECT_NE(settled_robot(other)->state_hash(), by_hand.state_hash());
+}
+
+TEST(Trial, SnapshotOfAnotherModelIsRefused) {
+  BulletRobot robot(setup().model, setup().servo, setup().physics, 160);
+  BulletRobot::Snapshot snap = robot.save();
+  snap.joint_position.pop_back();
+  EXPECT_THROW(robot.restore(snap), std::invalid_argument);
+}
+
 TEST(Trial, ATorsoOnTheGroundIsAFall) {
   SimSetup s = setup();
   // Every leg folded up: the body drops onto the ground.

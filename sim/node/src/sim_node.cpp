@@ -72,13 +72,12 @@ struct Node {
     while (commands.take(cmd)) accept(cmd);
   }
 
-  // A fresh world, settled at the zero pose for the trial's settle time (as run_trial does).
+  // A fresh world, settled at the zero pose for the trial's settle time (exactly as run_trial starts).
   void reset(bool settle) {
-    robot = std::make_unique<sim::BulletRobot>(setup.model, setup.servo, setup.physics, setup.trial.control_rate);
+    robot = settle ? sim::settled_robot(setup)
+                   : std::make_unique<sim::BulletRobot>(setup.model, setup.servo, setup.physics,
+                                                         setup.trial.control_rate);
     held = robot::JointTargets{};
-    if (!settle) return;
-    const auto ticks = static_cast<long>(std::lround(setup.trial.settle_time * setup.trial.control_rate));
-    for (long t = 0; t < ticks; ++t) robot->write(held);
   }
 
   void publish(const robot::RobotState& s) {

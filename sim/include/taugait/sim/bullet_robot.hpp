@@ -48,6 +48,22 @@ class BulletRobot : public robot::Robot {
   // The servo of joint j (for tests: recover from overload, inspect goals).
   Ax12Model& servo(std::size_t j) { return servos_[j]; }
 
+  // The robot's whole state: base pose and twist, joint positions and velocities, servos, clock.
+  // Restoring it into a fresh robot of the same model continues from the same doubles; only
+  // Bullet's contact cache is not carried (the next step finds the contacts anew).
+  struct Snapshot {
+    std::array<double, 7> base_pose{};  // COM position, then the world-to-base quaternion x y z w
+    std::array<double, 6> base_twist{};
+    std::vector<double> joint_position, joint_velocity;  // per btMultiBody link
+    std::vector<Ax12Model> servos;
+    double time = 0, max_penetration = 0;
+    std::uint64_t command_seq = 0;
+    robot::JointArray applied_torque{};
+  };
+  Snapshot save() const;
+  // Only into a robot built from the same model, before it has stepped.
+  void restore(const Snapshot& snapshot);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,7 +35,7 @@ struct TrialResult {
   bool fell = false;
   double fall_time = 0;             // s into the trial, when fell
   double max_foot_penetration = 0;  // m
-  SolverRows solver_rows;           // constraint rows over the whole trial (settling included)
+  SolverRows solver_rows;           // constraint rows over the trial's own steps (not the settling)
   std::uint64_t state_hash = 0;     // of the final physical state
   std::optional<TrialSignals> signals;
 };
@@ -72,6 +73,12 @@ class TrialScorer {
   std::vector<ReversalCounter> counters_;
   TrialResult r_;
 };
+
+// A fresh robot at rest on the ground, as every trial starts: the zero pose held for
+// settle_time. The settling is simulated once per (model, servo, physics, control rate, settle
+// time) in a process and its end state restored into a fresh world for every call, so the result
+// is the same whichever call settled first. Thread-safe.
+std::unique_ptr<BulletRobot> settled_robot(const SimSetup& setup);
 
 // Runs one trial in a fresh world. Deterministic: the same controller and setup give a
 // bit-identical result on the same binary.
