@@ -126,6 +126,7 @@ void report(const std::string& name, const Scored& c, const Scored& ref) {
 }
 
 bool g_scale_erp = true;
+bool g_dump = false;  // print every gait's result at each candidate (bit-level comparisons across binaries)
 
 // Baumgarte correction removes `erp` of an error per step, so the same erp at another step is
 // another contact law (a rate of erp/dt). Keeping erp/dt fixed compares the same physics.
@@ -163,7 +164,9 @@ int main(int argc, char** argv) {
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
-      if (a == "--fixed-erp") {
+      if (a == "--dump") {
+        g_dump = true;
+      } else if (a == "--fixed-erp") {
         g_scale_erp = false;
       } else if (a == "--gaits" && i + 1 < argc) {
         count = static_cast<std::size_t>(std::stoul(argv[++i]));
@@ -197,6 +200,14 @@ int main(int argc, char** argv) {
   sim::PhysicsParams floor = reference;
   floor.spawn_clearance += 1e-6;
   report("floor: reference +1 um spawn", score(gaits, floor), ref);
-  for (const auto& [name, p] : candidates) report(name, score(gaits, p), ref);
+  for (const auto& [name, p] : candidates) {
+    const Scored c = score(gaits, p);
+    report(name, c, ref);
+    for (std::size_t i = 0; g_dump && i < gaits.size(); ++i) {
+      std::printf("  %-20s distance %.17g F %.17g fell %d hash %016llx\n", gaits[i].name.c_str(),
+                  c.results[i].distance, c.results[i].fitness, c.results[i].fell ? 1 : 0,
+                  static_cast<unsigned long long>(c.results[i].state_hash));
+    }
+  }
   return 0;
 }
