@@ -22,3 +22,21 @@ target_link_libraries(bench_bus PRIVATE taugait_hardware benchmark::benchmark ta
 add_executable(bench_convergence bench_convergence.cpp)
 target_link_libraries(bench_convergence PRIVATE taugait_gait taugait_warnings)
 target_compile_definitions(bench_convergence PRIVATE TAUGAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The MuJoCo speed anchor, only where Debian's libmujoco-dev is installed (benchmark-only).
+# Found by header and library: Debian's mujocoConfig.cmake names /usr/include/libqhull_r, which
+# only libqhull-dev provides, and CMake refuses such a target.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(MUJOCO_LIBRARY mujoco)
+if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
+  add_executable(bench_mujoco bench_mujoco.cpp)
+  target_include_directories(bench_mujoco SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(bench_mujoco PRIVATE taugait_sim ${MUJOCO_LIBRARY} taugait_warnings)
+  target_compile_definitions(bench_mujoco PRIVATE TAUGAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+else()
+  message(STATUS "libmujoco-dev not found: bench_mujoco (the MuJoCo speed anchor) is not built")
+endif()
+
+# The raw Fast DDS ping-pong floor of a lock-step tick (bench/pingpong.sh).
+add_executable(bench_pingpong pingpong.cpp)
+target_link_libraries(bench_pingpong PRIVATE taugait_dds taugait_warnings)

@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <ctime>
 #include <thread>
+
+#include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <vector>
 
 #include <taugait/dds/endpoint.hpp>
@@ -26,8 +28,16 @@ static double pct(std::vector<double> v, double p) {
 int main(int argc, char** argv) {
   const int samples = argc > 1 ? std::atoi(argv[1]) : 1600;  // 10 s at 160 Hz
   tdds::Participant p(tdds::options_from_environment());
-  tdds::Writer<msg::JointCommand> cmd(p, msg::kJointCommandTopic);
-  tdds::Reader<msg::JointState> state(p, msg::kJointStateTopic);
+  // A lock-step simulator answers on the lock-step QoS role (reliable request/reply).
+  tdds::WriterOptions wo;
+  wo.role = msg::QosRole::lockstep;
+  tdds::ReaderOptions ro;
+  ro.role = msg::QosRole::lockstep;
+  tdds::Writer<msg::JointCommand> cmd(p, msg::kJointCommandTopic, wo);
+  tdds::Reader<msg::JointState> state(p, msg::kJointStateTopic, ro);
+  state.data_condition().set_enabled_statuses(eprosima::fastdds::dds::StatusMask::data_available());
+  eprosima::fastdds::dds::WaitSet arrivals;
+  arrivals.attach_condition(state.data_condition());
   if (!cmd.wait_for_readers(1, std::chrono::seconds(20)) || !state.wait_for_writers(1, std::chrono::seconds(20))) {
     std::fprintf(stderr, "no simulator: start `taugait sim --clock lockstep` in this namespace\n");
     return 2;
@@ -62,7 +72,10 @@ int main(int argc, char** argv) {
           answered = true;
         }
       }
-      if (!answered) std::this_thread::sleep_for(std::chrono::microseconds(20));
+      if (!answered) {  // woken by the state's arrival, at most half a period later
+        eprosima::fastdds::dds::ConditionSeq active;
+        arrivals.wait(active, eprosima::fastrtps::Duration_t(0, 3125000));
+      }
     }
     late += !answered;
   }

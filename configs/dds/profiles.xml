@@ -158,6 +158,41 @@
       </qos>
     </data_reader>
 
+    <!-- lockstep: a lock-step simulator and its peer, one command answered by one state. Reliable and
+         keep-all, so nothing is lost or resent by hand (a resent command would step the world twice;
+         a writer more than 256 samples ahead of its reader blocks, up to 1 s); no deadline,
+         since a lock-step world has no period; exclusive ownership as on the real-time topics.
+         A short heartbeat: a lost sample is repaired in milliseconds, not at the 3 s default. -->
+    <data_writer profile_name="lockstep_writer">
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos><max_samples>256</max_samples><allocated_samples>16</allocated_samples></resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec></max_blocking_time></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <ownershipStrength><value>10</value></ownershipStrength>
+        <data_sharing><kind>OFF</kind></data_sharing>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+      </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>5000000</nanosec></heartbeatPeriod>
+      </times>
+    </data_writer>
+    <data_reader profile_name="lockstep_reader">
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos><max_samples>256</max_samples><allocated_samples>16</allocated_samples></resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_reader>
+
     <!-- reliable: genomes, evaluation requests and results. Keep all, bounded. -->
     <data_writer profile_name="reliable_writer">
       <topic>

@@ -11,6 +11,7 @@ std::string_view role_name(QosRole role) {
     case QosRole::reliable: return "reliable";
     case QosRole::latched: return "latched";
     case QosRole::presence: return "presence";
+    case QosRole::lockstep: return "lockstep";
   }
   return "unknown";
 }

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
+#include <vector>
 #include <thread>
 
 #include <taugait/dds/endpoint.hpp>
@@ -17,18 +19,25 @@ using namespace std::chrono_literals;
 
 namespace {
 
+// The simulator's peer: the 160 Hz roles for a real-time simulator, the lock-step role
+// (reliable request/reply) for a lock-step one.
 struct Peer {
+  explicit Peer(std::optional<msg::QosRole> role = std::nullopt) : role(role) {}
+  std::optional<msg::QosRole> role;
   tdds::Participant participant{tdds::options_from_environment()};
-  tdds::Writer<msg::JointCommand> commands{participant, msg::kJointCommandTopic};
-  tdds::Reader<msg::JointState> states{participant, msg::kJointStateTopic};
+  tdds::Writer<msg::JointCommand> commands{participant, msg::kJointCommandTopic, tdds::WriterOptions{role, {}, {}}};
+  tdds::Reader<msg::JointState> states{participant, msg::kJointStateTopic, tdds::ReaderOptions{role, {}, {}}};
 
   bool connect() { return commands.wait_for_readers(1, 20s) && states.wait_for_writers(1, 20s); }
 
-  // Sends `cmd` (again every 100 ms: best effort may drop it) until a state answers it.
+  // Sends `cmd` until a state answers it: once on the reliable lock-step role, again every
+  // 100 ms on best effort (which may drop it).
   std::optional<msg::JointState> exchange(const msg::JointCommand& cmd, std::uint64_t expect_command_seq) {
     const auto end = std::chrono::steady_clock::now() + 5s;
+    bool sent = false;
     while (std::chrono::steady_clock::now() < end) {
-      commands.write(cmd);
+      if (!sent || !role) commands.write(cmd);
+      sent = true;
       const auto resend = std::chrono::steady_clock::now() + 100ms;
       msg::JointState s;
       while (std::chrono::steady_clock::now() < resend) {
@@ -54,7 +63,7 @@ msg::JointCommand command(std::uint64_t seq, double hip0) {
 
 TEST(SimNode, LockstepAnswersEveryCommand) {
   Process sim({taugait::test::taugait_bin(), "sim", "--clock", "lockstep"});
-  Peer peer;
+  Peer peer(msg::QosRole::lockstep);
   ASSERT_TRUE(peer.connect()) << sim.err();
   std::uint64_t last_state_seq = 0;
   for (std::uint64_t seq = 1; seq <= 40; ++seq) {
@@ -75,9 +84,36 @@ TEST(SimNode, LockstepAnswersEveryCommand) {
   ASSERT_TRUE(s);
   EXPECT_TRUE(s->error_flags()[0] & msg::JOINT_FLAG_COMMAND_CLAMPED);
   EXPECT_FALSE(s->error_flags()[1] & msg::JOINT_FLAG_COMMAND_CLAMPED);
+  // Written once each, 20 commands are answered by exactly 20 states, one per command, in order:
+  // request/reply on the reliable role (a duplicate would have stepped the world twice).
+  std::this_thread::sleep_for(200ms);
+  msg::JointState drained;
+  while (peer.states.take(drained)) {
+  }
+  for (std::uint64_t seq = 43; seq < 63; ++seq) peer.commands.write(command(seq, 0.1));
+  std::vector<std::uint64_t> answered;
+  const auto until = std::chrono::steady_clock::now() + 5s;
+  while (answered.size() < 20 && std::chrono::steady_clock::now() < until) {
+    while (peer.states.take(drained)) answered.push_back(drained.command_seq());
+    std::this_thread::sleep_for(1ms);
+  }
+  std::this_thread::sleep_for(200ms);
+  while (peer.states.take(drained)) answered.push_back(drained.command_seq());
+  ASSERT_EQ(answered.size(), 20u);
+  for (std::size_t i = 0; i < answered.size(); ++i) EXPECT_EQ(answered[i], 43 + i);
   sim.signal(SIGTERM);
   EXPECT_EQ(sim.wait(10s).value_or(-1), 0) << sim.err();
   EXPECT_NE(sim.err().find("commands rejected"), std::string::npos);
+}
+
+TEST(SimNode, LockstepIgnoresTheRealtimeRoles) {
+  // A lock-step world has no period: it offers no deadline, so a 160 Hz reader (which requests
+  // one) never matches it and cannot mistake a lock-step simulator for a real-time robot.
+  Process sim({taugait::test::taugait_bin(), "sim", "--clock", "lockstep"});
+  Peer lockstep(msg::QosRole::lockstep);
+  ASSERT_TRUE(lockstep.connect()) << sim.err();
+  Peer realtime;
+  EXPECT_FALSE(realtime.states.wait_for_writers(1, 2s));
 }
 
 TEST(SimNode, RealtimePublishesAt160HzAndFollowsCommands) {

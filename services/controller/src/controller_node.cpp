@@ -48,7 +48,7 @@ int run_controller(const dds::DdsOptions& dds_in, const ControllerOptions& o) {
   std::atomic<bool> deadline_missed{false};
   dds::ReaderOptions ro;
   ro.on_deadline_missed = [&] { deadline_missed = true; };
-  DdsRobot robot(participant, "controller", ro);
+  DdsRobot robot(participant, "controller", ro, o.lockstep ? Loop::lockstep : Loop::realtime);
   ControllerCore core(gait::load_gait_setup(ev::Method::tau_hyperneat, o.config_dir));
   if (!o.genome_file.empty()) {
     const auto f = ev::load_genome(o.genome_file);
@@ -92,7 +92,7 @@ int run_controller(const dds::DdsOptions& dds_in, const ControllerOptions& o) {
       last = core.tick();
       robot.write(last);
       if (!robot.wait_for(last.seq, std::chrono::seconds(2))) {
-        spdlog::warn("no state answered command {} within 2 s; sending it again", last.seq);
+        spdlog::warn("no state answered command {} within 2 s; going on with the next tick", last.seq);
       }
       continue;
     }
@@ -153,7 +153,7 @@ int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
 
   const dds::DdsOptions dds_options = dds::for_component(dds_in, "taugait run", "controller");
   dds::Participant participant(dds_options);
-  DdsRobot robot(participant, "run");
+  DdsRobot robot(participant, "run", {}, o.lockstep ? Loop::lockstep : Loop::realtime);
   if (!robot.connect(std::chrono::seconds(20)))
     throw std::runtime_error("no simulator answered on rt/taugait/joint_state within 20 s");
   sim::TrialParams params = setup.sim.trial;

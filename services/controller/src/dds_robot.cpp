@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <stdexcept>
-#include <thread>
 
 #include <taugait/controller/controller_core.hpp>
 
@@ -10,11 +9,30 @@
 
 namespace taugait::controller {
 
-DdsRobot::DdsRobot(dds::Participant& participant, std::string source, dds::ReaderOptions state_options)
-    : commands_(participant, msg::kJointCommandTopic),
-      states_(participant, msg::kJointStateTopic, state_options),
-      odometry_(participant, msg::kOdometryTopic),
-      source_(std::move(source)) {}
+namespace {
+
+dds::WriterOptions writer_role(Loop loop) {
+  dds::WriterOptions w;
+  if (loop == Loop::lockstep) w.role = msg::QosRole::lockstep;
+  return w;
+}
+dds::ReaderOptions reader_role(dds::ReaderOptions r, Loop loop) {
+  if (loop == Loop::lockstep) r.role = msg::QosRole::lockstep;
+  return r;
+}
+
+}  // namespace
+
+DdsRobot::DdsRobot(dds::Participant& participant, std::string source, dds::ReaderOptions state_options, Loop loop)
+    : commands_(participant, msg::kJointCommandTopic, writer_role(loop)),
+      states_(participant, msg::kJointStateTopic, reader_role(state_options, loop)),
+      odometry_(participant, msg::kOdometryTopic, reader_role({}, loop)),
+      source_(std::move(source)) {
+  states_.data_condition().set_enabled_statuses(eprosima::fastdds::dds::StatusMask::data_available());
+  odometry_.data_condition().set_enabled_statuses(eprosima::fastdds::dds::StatusMask::data_available());
+  arrivals_.attach_condition(states_.data_condition());
+  arrivals_.attach_condition(odometry_.data_condition());
+}
 
 void DdsRobot::write(const robot::JointTargets& targets) {
   commands_.write(robot_dds::to_command(targets, source_));
@@ -55,7 +73,7 @@ std::optional<robot::RobotState> DdsRobot::wait_for(std::uint64_t command_seq, s
   // The simulator numbers a tick's joint state and odometry alike; either may arrive first.
   const auto end = std::chrono::steady_clock::now() + timeout;
   std::optional<msg::JointState> state;
-  while (std::chrono::steady_clock::now() < end) {
+  for (;;) {
     msg::JointState s;
     while (states_.take(s)) {
       if (s.command_seq() == command_seq) state = s;
@@ -78,30 +96,32 @@ std::optional<robot::RobotState> DdsRobot::wait_for(std::uint64_t command_seq, s
         return r;
       }
     }
-    std::this_thread::sleep_for(std::chrono::microseconds(50));
+    const auto left = end - std::chrono::steady_clock::now();
+    if (left <= std::chrono::nanoseconds::zero()) return std::nullopt;
+    // Everything available was taken above, so the wait returns on the next sample (or times out).
+    eprosima::fastdds::dds::ConditionSeq active;
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(left).count();
+    arrivals_.wait(active, eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(ns / 1000000000),
+                                                          static_cast<std::uint32_t>(ns % 1000000000)));
   }
-  return std::nullopt;
 }
 
 sim::TrialResult run_lockstep_trial(DdsRobot& robot, ControllerCore& core, const sim::TrialParams& params) {
-  std::optional<robot::RobotState> start;
-  for (int attempt = 0; attempt < 50 && !start; ++attempt) {
-    robot::JointTargets reset;
-    reset.seq = 0;
-    robot.write(reset);
-    start = robot.wait_for(0, std::chrono::milliseconds(200));
-  }
-  if (!start) throw std::runtime_error("the lock-step simulator sent no settled state");
+  robot::JointTargets reset;
+  reset.seq = 0;
+  robot.write(reset);
+  const std::optional<robot::RobotState> start = robot.wait_for(0, std::chrono::seconds(10));
+  if (!start) throw std::runtime_error("the lock-step simulator sent no settled state within 10 s");
   sim::TrialScorer scorer(params, *start);
   const auto ticks = static_cast<long>(std::lround(params.duration * params.control_rate));
   for (long t = 0; t < ticks; ++t) {
     const robot::JointTargets targets = core.tick();
-    std::optional<robot::RobotState> state;
-    for (int attempt = 0; attempt < 10 && !state; ++attempt) {  // best effort: resend if lost
-      robot.write(targets);
-      state = robot.wait_for(targets.seq, std::chrono::milliseconds(500));
+    robot.write(targets);
+    const std::optional<robot::RobotState> state = robot.wait_for(targets.seq, std::chrono::seconds(5));
+    if (!state) {
+      throw std::runtime_error("the lock-step simulator did not answer command " + std::to_string(targets.seq) +
+                               " within 5 s");
     }
-    if (!state) throw std::runtime_error("the simulator did not answer command " + std::to_string(targets.seq));
     if (!scorer.tick(targets.position, *state)) break;
   }
   return scorer.finish();

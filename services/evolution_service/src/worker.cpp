@@ -36,7 +36,7 @@ int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
   dds::Writer<msg::EvaluationResult> results(participant, msg::kEvaluationResultTopic);
   std::optional<controller::DdsRobot> dds_robot;
   if (o.loop_dds) {
-    dds_robot.emplace(participant, id);
+    dds_robot.emplace(participant, id, dds::ReaderOptions{}, controller::Loop::lockstep);
     if (!dds_robot->connect(std::chrono::seconds(30))) {
       spdlog::error("--loop dds: no `taugait sim --clock lockstep` answered within 30 s");
       return 1;

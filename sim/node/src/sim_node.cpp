@@ -41,18 +41,25 @@ struct Node {
       : setup(std::move(s)),
         robot(std::make_unique<sim::BulletRobot>(setup.model, setup.servo, setup.physics, setup.trial.control_rate)),
         participant(named(dds_options, "taugait sim")),
-        commands(participant, msg::kJointCommandTopic),
-        states(participant, msg::kJointStateTopic, strength(o.ownership_strength)),
-        odometry(participant, msg::kOdometryTopic, strength(o.ownership_strength)),
+        commands(participant, msg::kJointCommandTopic, command_role(o.clock)),
+        states(participant, msg::kJointStateTopic, strength(o.ownership_strength, o.clock)),
+        odometry(participant, msg::kOdometryTopic, strength(o.ownership_strength, o.clock)),
         source(o.source) {}
 
   static dds::DdsOptions named(dds::DdsOptions o, const char* name) {
     return dds::for_component(std::move(o), name, "sim");
   }
-  static dds::WriterOptions strength(std::int32_t s) {
+  // Lock-step is request/reply with one peer (QosRole::lockstep); real time the 160 Hz roles.
+  static dds::WriterOptions strength(std::int32_t s, Clock clock) {
     dds::WriterOptions w;
     w.ownership_strength = s;
+    if (clock == Clock::lockstep) w.role = msg::QosRole::lockstep;
     return w;
+  }
+  static dds::ReaderOptions command_role(Clock clock) {
+    dds::ReaderOptions r;
+    if (clock == Clock::lockstep) r.role = msg::QosRole::lockstep;
+    return r;
   }
 
   // A valid command becomes the held one; an invalid one is refused and counted.

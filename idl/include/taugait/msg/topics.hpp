@@ -15,6 +15,8 @@ enum class QosRole {
   reliable,  // genomes, evaluation requests and results: reliable, keep all within limits
   latched,   // progress, champion: reliable, transient local, keep last 1
   presence,  // worker status: latched plus a liveliness lease
+  lockstep,  // joint commands and states between a lock-step simulator and its one peer:
+             // request/reply, reliable, no deadline (there is no period), exclusive ownership
 };
 
 std::string_view role_name(QosRole role);

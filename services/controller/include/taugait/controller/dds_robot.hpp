@@ -5,6 +5,8 @@
 
 #include <chrono>
 #include <map>
+
+#include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <optional>
 #include <string>
 
@@ -15,15 +17,22 @@
 
 namespace taugait::controller {
 
+enum class Loop {
+  realtime,  // the 160 Hz topics: best effort, keep last 1, deadline (a real robot or `sim --clock realtime`)
+  lockstep,  // request/reply with `taugait sim --clock lockstep`: reliable, no deadline (QosRole::lockstep)
+};
+
 class DdsRobot : public robot::Robot {
  public:
-  DdsRobot(dds::Participant& participant, std::string source, dds::ReaderOptions state_options = {});
+  DdsRobot(dds::Participant& participant, std::string source, dds::ReaderOptions state_options = {},
+           Loop loop = Loop::realtime);
   void write(const robot::JointTargets& targets) override;
   // The newest state heard (default-constructed before any).
   robot::RobotState read() override;
   // Takes everything waiting; true when a new state arrived.
   bool poll();
-  // Waits for the state answering command `seq` (lock-step); nullopt after `timeout`.
+  // Waits (on a WaitSet: woken by the sample, not polled) for the state answering command `seq`
+  // and its odometry; nullopt after `timeout`.
   std::optional<robot::RobotState> wait_for(std::uint64_t command_seq, std::chrono::milliseconds timeout);
   bool connect(std::chrono::milliseconds timeout);  // matched both ways
   dds::ReaderEndpoint& state_reader() { return states_; }
@@ -37,11 +46,14 @@ class DdsRobot : public robot::Robot {
   robot::RobotState latest_;
   std::string owner_;
   std::map<std::uint64_t, msg::Odometry> pending_odometry_;  // by seq, for wait_for()
+  eprosima::fastdds::dds::WaitSet arrivals_;                  // states_ and odometry_ have data
 };
 
-// One lock-step trial against a lock-step simulator across DDS: ask it for a fresh settled world
-// (command seq 0), then one command per tick, each answered before the next; scored with the same
-// TrialScorer as the in-process trial, so the result is bit-identical to it.
+// One lock-step trial against a lock-step simulator across DDS (a DdsRobot with Loop::lockstep):
+// ask it for a fresh settled world (command seq 0), then one command per tick, each answered
+// before the next; scored with the same TrialScorer as the in-process trial, so the result is
+// bit-identical to it. Reliable delivery: a command is written once (a resent one would step the
+// world twice); no answer within the timeout is an error.
 class ControllerCore;
 sim::TrialResult run_lockstep_trial(DdsRobot& robot, ControllerCore& core, const sim::TrialParams& params);
 
