@@ -1,7 +1,9 @@
-// Cost of a 6 s gait trial (plus the 0.5 s settle) on one core, and what the physics settings buy.
-// Target: <= 40 ms per trial with the default settings (>= 150x real time), foot penetration
-// <= 3 mm. Counters: us per physics step, penetration (mm), distance (m, for convergence: a
-// setting whose distance differs from the finer ones changes the physics, not just its cost).
+// Cost of a 6 s gait trial on one core (the 0.5 s settle is simulated once per setup and
+// restored), and what the physics settings buy. Goal: <= 25 ms per trial at the default settings
+// (>= 260x real time; not met, see docs/simulator-performance.md), foot penetration <= 3 mm.
+// Counters: us per physics step, constraint rows per step (all, contact normals, joint limits),
+// penetration (mm), distance (m; whether a setting changes the physics is bench_convergence's
+// question, not this benchmark's).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
