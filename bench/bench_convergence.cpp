@@ -204,8 +204,8 @@ int main(int argc, char** argv) {
     const Scored c = score(gaits, p);
     report(name, c, ref);
     for (std::size_t i = 0; g_dump && i < gaits.size(); ++i) {
-      std::printf("  %-20s distance %.17g F %.17g fell %d hash %016llx\n", gaits[i].name.c_str(),
-                  c.results[i].distance, c.results[i].fitness, c.results[i].fell ? 1 : 0,
+      std::printf("  %-20s distance %.17g F %.17g fell %d hash %016llx\n", gaits[i].name.c_str(), c.results[i].distance,
+                  c.results[i].fitness, c.results[i].fell ? 1 : 0,
                   static_cast<unsigned long long>(c.results[i].state_hash));
     }
   }

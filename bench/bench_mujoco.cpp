@@ -70,9 +70,9 @@ std::string mjcf(const sim::SimSetup& s) {
   lift.translation().z() = p.spawn_clearance - m.lowest_point();
   auto emit = [&](auto&& self, std::size_t i) -> void {
     const sim::LinkSpec& l = m.links[i];
-    const Eigen::Isometry3d local = l.parent < 0 ? lift * l.zero_pose
-                                                 : m.links[static_cast<std::size_t>(l.parent)].zero_pose.inverse() *
-                                                       l.zero_pose;
+    const Eigen::Isometry3d local = l.parent < 0
+                                        ? lift * l.zero_pose
+                                        : m.links[static_cast<std::size_t>(l.parent)].zero_pose.inverse() * l.zero_pose;
     x << "<body name=\"" << l.name << "\" " << pose(local) << ">\n";
     if (l.parent < 0) {
       x << "<freejoint/>\n";
@@ -84,8 +84,8 @@ std::string mjcf(const sim::SimSetup& s) {
     // fullinertia carries its own orientation: the tensor in the body frame, at the COM.
     const Eigen::Matrix3d I = l.inertial.linear() * l.inertia * l.inertial.linear().transpose();
     const Eigen::Vector3d c = l.inertial.translation();
-    x << "<inertial pos=\"" << c.x() << ' ' << c.y() << ' ' << c.z() << "\" mass=\"" << l.mass << "\" fullinertia=\"" << I(0, 0) << ' ' << I(1, 1)
-      << ' ' << I(2, 2) << ' ' << I(0, 1) << ' ' << I(0, 2) << ' ' << I(1, 2) << "\"/>\n";
+    x << "<inertial pos=\"" << c.x() << ' ' << c.y() << ' ' << c.z() << "\" mass=\"" << l.mass << "\" fullinertia=\""
+      << I(0, 0) << ' ' << I(1, 1) << ' ' << I(2, 2) << ' ' << I(0, 1) << ' ' << I(0, 2) << ' ' << I(1, 2) << "\"/>\n";
     const double friction = p.ground_friction * (has_child[i] ? p.link_friction : p.foot_friction);
     for (const auto& sh : l.shapes) {
       x << "<geom contype=\"1\" conaffinity=\"2\" friction=\"" << friction << " 0 0\" " << pose(sh.origin);

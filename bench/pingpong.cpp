@@ -62,8 +62,8 @@ struct Waiter {
 
 double pct(std::vector<double> v, double p) {
   std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(std::min<double>(static_cast<double>(v.size() - 1),
-                                                     std::floor(p * static_cast<double>(v.size() - 1) + 0.5)))];
+  return v[static_cast<std::size_t>(
+      std::min<double>(static_cast<double>(v.size() - 1), std::floor(p * static_cast<double>(v.size() - 1) + 0.5)))];
 }
 
 int echo(tdds::Participant& p) {
@@ -123,10 +123,12 @@ int ping(tdds::Participant& p, int n, double rate) {
     }
     if (i > 100) rtt.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
   }
-  std::printf("raw ping-pong (JointCommand -> JointState, %s QoS, %d round trips, %s): p50 %.3f ms  p99 %.3f ms  "
-              "max %.3f ms\n",
-              std::string(msg::role_name(g_role)).c_str(), n,
-              rate > 0 ? (std::to_string(static_cast<int>(rate)) + " Hz").c_str() : "back to back", pct(rtt, 0.5), pct(rtt, 0.99), *std::max_element(rtt.begin(), rtt.end()));
+  std::printf(
+      "raw ping-pong (JointCommand -> JointState, %s QoS, %d round trips, %s): p50 %.3f ms  p99 %.3f ms  "
+      "max %.3f ms\n",
+      std::string(msg::role_name(g_role)).c_str(), n,
+      rate > 0 ? (std::to_string(static_cast<int>(rate)) + " Hz").c_str() : "back to back", pct(rtt, 0.5),
+      pct(rtt, 0.99), *std::max_element(rtt.begin(), rtt.end()));
   return 0;
 }
 

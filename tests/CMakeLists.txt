@@ -71,6 +71,7 @@ taugait_test(test_study LABEL unit SOURCES unit/test_study.cpp LIBS taugait_expe
 taugait_test(test_experiment LABEL integration DOMAIN 21 SOURCES integration/test_experiment.cpp LIBS taugait_dds TIMEOUT 600)
 
 add_subdirectory(fuzz)
+taugait_test(test_bad_input LABEL fault DOMAIN 25 SOURCES integration/test_bad_input.cpp LIBS taugait_dds)
 taugait_test(test_faults LABEL fault DOMAIN 22 SOURCES integration/test_faults.cpp LIBS taugait_dds yaml-cpp TIMEOUT 600)
 
 # Multi-host: the tests run inside with_hosts.sh, which builds 4 hosts (network namespaces on a

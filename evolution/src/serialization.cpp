@@ -489,7 +489,17 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
 void save_run_checkpoint(const std::filesystem::path& dir, const NeatConfig& config, const PopulationState& state) {
   const auto current = dir / kCheckpointFile;
   std::error_code ec;
-  if (std::filesystem::exists(current)) std::filesystem::rename(current, dir / kPreviousCheckpointFile, ec);
+  if (std::filesystem::exists(current)) {
+    // Only a checkpoint that reads back becomes the previous one: renaming a damaged file over a
+    // good checkpoint.prev.yaml would leave nothing usable if this write failed too.
+    bool readable = true;
+    try {
+      read_checkpoint(current);
+    } catch (const InvalidInput&) {
+      readable = false;
+    }
+    std::filesystem::rename(current, dir / (readable ? kPreviousCheckpointFile : kUnreadableCheckpointFile), ec);
+  }
   if (ec) throw InvalidInput("cannot keep the previous checkpoint '" + current.string() + "': " + ec.message());
   write_checkpoint(current, config, state);
 }

@@ -4,8 +4,8 @@
 
 #include <cmath>
 #include <optional>
-#include <vector>
 #include <thread>
+#include <vector>
 
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/participant.hpp>

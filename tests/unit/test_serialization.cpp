@@ -163,3 +163,24 @@ TEST(Checkpoint, WritesAreAtomic) {
   EXPECT_EQ(files, 1u);  // no temporary left behind
   EXPECT_EQ(read_checkpoint(path).state, st);
 }
+
+TEST(Checkpoint, RotationNeverDemotesAnUnreadableCheckpoint) {
+  NeatConfig config;
+  const auto st = small_state(config);
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "rotation";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  save_run_checkpoint(dir, config, st);
+  save_run_checkpoint(dir, config, st);  // a verified current one becomes the previous one
+  EXPECT_EQ(read_checkpoint(dir / kPreviousCheckpointFile).state, st);
+  // checkpoint.yaml damaged (a crash, a bad disk): resume reads the previous one ...
+  std::ofstream(dir / kCheckpointFile) << "generation: 3\n# truncated";
+  EXPECT_EQ(load_run_checkpoint(dir).file, dir / kPreviousCheckpointFile);
+  // ... and the next save must not rename the damaged file over the good previous one.
+  Population p(config, st);
+  p.advance(std::vector<double>(6, 2.0));
+  save_run_checkpoint(dir, config, p.state());
+  EXPECT_EQ(read_checkpoint(dir / kPreviousCheckpointFile).state, st);
+  EXPECT_EQ(read_checkpoint(dir / kCheckpointFile).state, p.state());
+  EXPECT_TRUE(std::filesystem::exists(dir / "checkpoint.unreadable.yaml"));  // kept for a look, never used
+}

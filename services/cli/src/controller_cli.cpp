@@ -17,9 +17,15 @@ void add_controller_commands(CLI::App& app, CommonOptions& common, int& status) 
                                                                             {"genome", controller::Follow::genome}}))
       ->default_str("none");
   c->add_flag("--lockstep", co->lockstep, "Tick once per fresh joint state instead of on the 160 Hz clock");
-  c->add_option("--ticks", co->ticks, "Stop after this many ticks (0 = never)");
+  c->add_option("--ticks", co->ticks, "Stop after this many ticks (0 = never)")->check(CLI::NonNegativeNumber);
   c->add_option("--config-dir", co->config_dir, "Robot, sim and substrate configs")->check(CLI::ExistingDirectory);
-  c->callback([&, co] { status = controller::run_controller(common.dds, *co); });
+  c->callback([&, co] {
+    // Without a genome the controller would publish zeros at 160 Hz, which no one asked for.
+    if (co->genome_file.empty() && co->follow == controller::Follow::none) {
+      throw CLI::ValidationError("controller", "give a genome: --genome FILE and/or --follow champion|genome");
+    }
+    status = controller::run_controller(common.dds, *co);
+  });
 
   auto ro = std::make_shared<controller::ReplayOptions>();
   auto* r = app.add_subcommand("run", "Replay a genome on the simulator over DDS and print its fitness parts");

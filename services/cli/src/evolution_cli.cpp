@@ -29,8 +29,11 @@ void add_run_options(CLI::App* c, es::EvolutionOptions& o) {
   c->add_option("--method", o.method, "hyperneat or tau-hyperneat")
       ->check(CLI::IsMember({"hyperneat", "tau-hyperneat"}))
       ->capture_default_str();
-  c->add_option("--seed", o.seed, "Seed of the run's random engine")->capture_default_str();
-  c->add_option("--generations", o.generations, "Generations (overrides the NEAT config)");
+  c->add_option("--seed", o.seed, "Seed of the run's random engine")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  c->add_option("--generations", o.generations, "Generations (overrides the NEAT config)")
+      ->check(CLI::Range(1, 1000000));
   c->add_option("--population", o.population, "Genomes per generation (overrides the NEAT config)")
       ->check(CLI::Range(2, 100000));
   c->add_option("--neat", o.neat_config, "NEAT parameters (YAML) [default: configs/neat/paper.yaml]")
@@ -133,7 +136,8 @@ void add_evolution_commands(CLI::App& app, CommonOptions& common, int& status) {
   auto* w = app.add_subcommand("worker", "Evaluation worker: runs the trials the evolution service sends it");
   w->add_option("--id", wo->id, "Worker id [default: <host>-<pid>]");
   w->add_option("--config-dir", wo->config_dir, "Robot, sim and substrate configs")->check(CLI::ExistingDirectory);
-  w->add_option("--max-requests", wo->max_requests, "Exit after this many evaluations (0 = never)");
+  w->add_option("--max-requests", wo->max_requests, "Exit after this many evaluations (0 = never)")
+      ->check(CLI::NonNegativeNumber);
   w->add_option_function<std::string>(
        "--loop", [wo](const std::string& v) { wo->loop_dds = v == "dds"; },
        "inprocess (default): controller + BulletRobot here; dds: against a separate `taugait sim --clock lockstep`")
@@ -144,7 +148,7 @@ void add_evolution_commands(CLI::App& app, CommonOptions& common, int& status) {
   auto* e = app.add_subcommand("evolution", "The evolution service: NEAT + (tau-)HyperNEAT, scoring on live workers");
   add_run_options(e, *eo);
   e->add_flag("--local", eo->local, "Evaluate in this process (thread pool) instead of on workers");
-  e->add_option("--threads", eo->threads, "Threads for --local (0 = all cores)");
+  e->add_option("--threads", eo->threads, "Threads for --local (0 = all cores)")->check(CLI::Range(0, 1024));
   e->add_flag("!--no-plot", eo->plot, "Do not draw fitness.png/svg at the end");
   e->callback([&, eo] { status = es::run_evolution(common.dds, *eo); });
 

@@ -260,7 +260,8 @@ void add_experiment_commands(CLI::App& app, CommonOptions& common, int& status) 
       ->capture_default_str()
       ->check(CLI::Range(2, 100000));
   p->add_option("--seed", o->plan.seed, "Seed of run 1 (run k uses seed + k - 1, the same for both methods)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   p->add_option("--workers", o->workers,
                 "Evaluation worker processes on this host (0: only workers started elsewhere, e.g. on other hosts)")
       ->capture_default_str()

@@ -18,7 +18,8 @@ void add_hardware_commands(CLI::App& app, CommonOptions& common, int& status) {
   b->add_option("--config", bo->config, "Bus config [default: configs/hardware/quadratot.yaml]")
       ->check(CLI::ExistingFile);
   b->add_option("--strength", bo->ownership_strength, "Ownership strength of joint_state (the simulator's is 10)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0, 2147483647));
   b->add_option("--source", bo->source, "Name in the source field of the states")->capture_default_str();
   b->callback([&, bo] { status = bridge::run_bridge(common.dds, *bo); });
 

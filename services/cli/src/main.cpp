@@ -2,7 +2,14 @@
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
+#include <sys/prctl.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <string>
 
 #include <taugait/cli/common_options.hpp>
 #include <taugait/cli/controller_cli.hpp>
@@ -14,7 +21,26 @@
 #include <taugait/cli/topic_cli.hpp>
 #include <taugait/dds/shutdown.hpp>
 
+namespace {
+
+// Children die with their parent. Every taugait process that starts others (evolve, experiment,
+// run) starts them from its main thread, and they inherit TAUGAIT_PARENT_PID from it: a child
+// asks the kernel for SIGTERM when that parent dies (even by SIGKILL) — a clean shutdown, since
+// SIGTERM is handled — and leaves at once if the parent is already gone. Then it names itself
+// the parent of its own children.
+void die_with_parent() {
+  if (const char* p = std::getenv("TAUGAIT_PARENT_PID"); p && *p) {
+    const long parent = std::strtol(p, nullptr, 10);
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != static_cast<pid_t>(parent)) std::_Exit(1);  // orphaned before the link was made
+  }
+  setenv("TAUGAIT_PARENT_PID", std::to_string(getpid()).c_str(), 1);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  die_with_parent();
   // Before any thread exists, so every thread inherits the blocked SIGINT/SIGTERM.
   taugait::dds::Shutdown::install();
 
@@ -22,7 +48,12 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "taugait 0.1.0");
   taugait::cli::CommonOptions common;
-  taugait::cli::add_common_options(app, common);
+  try {
+    taugait::cli::add_common_options(app, common);  // reads TAUGAIT_* from the environment
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "taugait: %s\n", e.what());
+    return 2;
+  }
   app.parse_complete_callback([&] { taugait::cli::setup_logging(common.log_level); });
 
   int status = 0;

@@ -12,12 +12,16 @@ void add_sim_command(CLI::App& app, CommonOptions& common, int& status) {
       ->transform(CLI::CheckedTransformer(std::map<std::string, sim_node::Clock>{
           {"realtime", sim_node::Clock::realtime}, {"lockstep", sim_node::Clock::lockstep}}))
       ->default_str("realtime");
+  // DDS carries the strength unsigned: a negative one would wrap and outrank every bridge.
   c->add_option("--strength", o->ownership_strength, "Ownership strength of joint_state/odometry (bridge: 20)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0, 2147483647));
   c->add_option("--source", o->source, "Name in the source field of the states")->capture_default_str();
   c->add_option("--config-dir", o->config_dir,
                 "Directory with robot/ and sim/ configs [default: the built-in configs/]");
-  c->add_option("--ticks", o->ticks, "Stop after this many control ticks (0 = never)")->capture_default_str();
+  c->add_option("--ticks", o->ticks, "Stop after this many control ticks (0 = never)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   c->callback([&, o] { status = sim_node::run_sim_node(common.dds, *o); });
 }
 

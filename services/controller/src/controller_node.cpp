@@ -7,8 +7,11 @@
 #include <sys/wait.h>
 
 #include <atomic>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <thread>
@@ -115,6 +118,13 @@ int run_controller(const dds::DdsOptions& dds_in, const ControllerOptions& o) {
 
 int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
   const ev::GenomeFile file = ev::load_genome(o.genome_file);
+  // The signals file is opened before the trial, so a path that cannot be written fails at once.
+  std::ofstream csv;
+  if (!o.csv.empty()) {
+    if (std::filesystem::is_directory(o.csv)) throw std::runtime_error("--csv '" + o.csv + "' is a directory");
+    csv.open(o.csv);
+    if (!csv) throw std::runtime_error("cannot write the joint signals to '" + o.csv + "': " + std::strerror(errno));
+  }
   gait::GaitSetup setup = gait::load_gait_setup(method_of(file), o.config_dir);
   ControllerCore core(setup);
   core.offer(file.genome, setup.method);
@@ -191,8 +201,7 @@ int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
       "result: {{\"fitness\": {}, \"fitness_distance\": {}, \"fitness_frequency\": {}, \"distance\": {}, \"fell\": "
       "{}}}\n",
       r.fitness, r.fitness_distance, r.fitness_frequency, r.distance, r.fell);
-  if (r.signals && !o.csv.empty()) {
-    std::ofstream csv(o.csv);
+  if (r.signals && csv.is_open()) {
     csv << "time";
     for (const char* n : robot::kJointNames) csv << ",command_" << n;
     for (const char* n : robot::kJointNames) csv << ",position_" << n;
@@ -204,6 +213,8 @@ int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
       for (double v : r.signals->base_position[i]) csv << fmt::format(",{}", v);
       csv << "\n";
     }
+    csv.close();
+    if (csv.fail()) throw std::runtime_error("writing the joint signals to '" + o.csv + "' failed");
     spdlog::info("joint signals written to {}", o.csv);
   }
   return 0;

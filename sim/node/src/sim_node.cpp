@@ -81,9 +81,9 @@ struct Node {
 
   // A fresh world, settled at the zero pose for the trial's settle time (exactly as run_trial starts).
   void reset(bool settle) {
-    robot = settle ? sim::settled_robot(setup)
-                   : std::make_unique<sim::BulletRobot>(setup.model, setup.servo, setup.physics,
-                                                         setup.trial.control_rate);
+    robot = settle
+                ? sim::settled_robot(setup)
+                : std::make_unique<sim::BulletRobot>(setup.model, setup.servo, setup.physics, setup.trial.control_rate);
     held = robot::JointTargets{};
   }
 

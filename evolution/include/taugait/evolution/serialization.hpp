@@ -41,9 +41,11 @@ Checkpoint read_checkpoint(const std::filesystem::path& path);
 
 // A run directory keeps two checkpoints: checkpoint.yaml (the last finished generation) and
 // checkpoint.prev.yaml (the one before). Saving moves the current one to .prev first, so a crash
-// or a damaged file at any moment still leaves a readable checkpoint.
+// or a damaged file at any moment still leaves a readable checkpoint. A current one that does not
+// read back is never made the previous one: it is moved aside to checkpoint.unreadable.yaml.
 inline constexpr const char* kCheckpointFile = "checkpoint.yaml";
 inline constexpr const char* kPreviousCheckpointFile = "checkpoint.prev.yaml";
+inline constexpr const char* kUnreadableCheckpointFile = "checkpoint.unreadable.yaml";
 void save_run_checkpoint(const std::filesystem::path& run_dir, const NeatConfig& config, const PopulationState& state);
 struct LoadedCheckpoint {
   Checkpoint checkpoint;

@@ -46,7 +46,7 @@ class DdsRobot : public robot::Robot {
   robot::RobotState latest_;
   std::string owner_;
   std::map<std::uint64_t, msg::Odometry> pending_odometry_;  // by seq, for wait_for()
-  eprosima::fastdds::dds::WaitSet arrivals_;                  // states_ and odometry_ have data
+  eprosima::fastdds::dds::WaitSet arrivals_;                 // states_ and odometry_ have data
 };
 
 // One lock-step trial against a lock-step simulator across DDS (a DdsRobot with Loop::lockstep):
