@@ -61,7 +61,7 @@ taugait_test(test_controller_core LABEL unit SOURCES unit/test_controller_core.c
 taugait_test(test_controller LABEL integration DOMAIN 18 SOURCES integration/test_controller.cpp LIBS taugait_gait fmt::fmt TIMEOUT 300)
 
 taugait_test(test_protocol1 LABEL unit SOURCES unit/test_protocol1.cpp LIBS taugait_hardware)
-taugait_test(test_ax12_bus LABEL unit SOURCES unit/test_ax12_bus.cpp LIBS taugait_hardware)
+taugait_test(test_ax12_bus LABEL unit SOURCES unit/test_ax12_bus.cpp LIBS taugait_hardware yaml-cpp)
 taugait_test(test_hotswap LABEL integration DOMAIN 19 SOURCES integration/test_hotswap.cpp LIBS taugait_dds)
 taugait_test(test_bridge LABEL integration DOMAIN 20 SOURCES integration/test_bridge.cpp LIBS taugait_dds taugait_hardware)
 

@@ -36,11 +36,30 @@ HardwareConfig load_hardware_config(const std::string& path) {
     c.joints[j].offset = jr.number("offset", 0, -3.2, 3.2);
     c.joints[j].direction = jr.integer("direction", 1, -1, 1);
     if (c.joints[j].direction == 0) jr.fail("direction", "must be 1 or -1");
+    for (std::size_t k = 0; k < j; ++k) {
+      if (c.joints[k].id == c.joints[j].id) {
+        jr.fail("id", "servo id " + std::to_string(c.joints[j].id) + " is joint " + std::to_string(k) + "'s too");
+      }
+    }
     jr.finish();
   }
   if (const YAML::Node crouch = r.node("crouch")) {
     if (!crouch.IsSequence() || crouch.size() != robot::kJointCount) r.fail("crouch", "expected 9 angles");
-    for (std::size_t j = 0; j < robot::kJointCount; ++j) c.crouch[j] = crouch[j].as<double>();
+    for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+      // The pose every servo is sent to on shutdown: a NaN here would become goal 0 (-150 deg).
+      const double limit = j == 8 ? c.midline_limit : c.leg_limit;
+      double v = NAN;
+      try {
+        v = crouch[j].as<double>();
+      } catch (const YAML::Exception&) {
+        r.fail("crouch", "angle " + std::to_string(j) + " is not a number");
+      }
+      if (!std::isfinite(v) || std::fabs(v) > limit) {
+        r.fail("crouch", "angle " + std::to_string(j) + " is " + crouch[j].Scalar() + ", not within +-" +
+                             std::to_string(limit) + " rad");
+      }
+      c.crouch[j] = v;
+    }
   }
   r.finish();
   return c;

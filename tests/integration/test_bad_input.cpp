@@ -83,6 +83,10 @@ TEST(BadInput, AControllerWithoutAGenomeIsAnError) {
   expect_refused({"controller"}, "give a genome");
 }
 
+TEST(BadInput, AnEmulatorWithTheSameIdTwiceIsAnError) {
+  expect_refused({"emulator", "--ids", "1", "1", "1"}, "servo id 1 is given twice");
+}
+
 TEST(BadInput, AnUnwritableSignalsFileFailsBeforeTheTrial) {
   const fs::path dir = fs::path(::testing::TempDir()) / "csv-target";
   fs::create_directories(dir);

@@ -3,9 +3,14 @@
 // overload recovery, the error bits, status return level and broadcast silence.
 #include <gtest/gtest.h>
 
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <sstream>
 #include <thread>
 
 #include <taugait/hardware/ax12_bus.hpp>
+#include <taugait/hardware/ax12_robot.hpp>
 #include <taugait/hardware/emulator.hpp>
 
 using namespace taugait::hardware;
@@ -142,5 +147,39 @@ TEST(SerialPort, MissingPortIsNamed) {
     FAIL();
   } catch (const SerialError& e) {
     EXPECT_NE(std::string(e.what()).find("cannot open serial port '/dev/ttyNOPE'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(HardwareConfig, ANaNOrOutOfRangeCrouchPoseAndDuplicateIdsAreNamed) {
+  const std::string file = std::string(TAUGAIT_SOURCE_DIR) + "/configs/hardware/quadratot.yaml";
+  std::stringstream text;
+  text << std::ifstream(file).rdbuf();
+  const std::string good = text.str();
+  EXPECT_NO_THROW(taugait::hardware::load_hardware_config(file));
+  auto error_with = [&](const std::string& extra_yaml) {
+    const std::string path = ::testing::TempDir() + "/hardware.yaml";
+    YAML::Node n = YAML::Load(good);
+    YAML::Node e = YAML::Load(extra_yaml);
+    for (const auto& kv : e) n[kv.first.as<std::string>()] = kv.second;
+    std::ofstream(path) << n;
+    try {
+      taugait::hardware::load_hardware_config(path);
+    } catch (const std::exception& ex) {
+      return std::string(ex.what());
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_NE(error_with("crouch: [0, 0, 0, .nan, 0, 0, 0, 0, 0]").find("crouch"), std::string::npos);
+  EXPECT_NE(error_with("crouch: [0, 0, 0, 0, 0, 0, 0, 0, 5.0]").find("angle 8"), std::string::npos);
+  EXPECT_NE(error_with("crouch: [0, 0, 0, 0, x, 0, 0, 0, 0]").find("not a number"), std::string::npos);
+  YAML::Node n = YAML::Load(good);
+  n["joints"][3]["id"] = n["joints"][2]["id"].as<int>();
+  const std::string path = ::testing::TempDir() + "/hardware-dup.yaml";
+  std::ofstream(path) << n;
+  try {
+    taugait::hardware::load_hardware_config(path);
+    FAIL() << "duplicate servo id accepted";
+  } catch (const std::exception& ex) {
+    EXPECT_NE(std::string(ex.what()).find("is joint 2's too"), std::string::npos) << ex.what();
   }
 }

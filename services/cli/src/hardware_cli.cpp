@@ -1,5 +1,7 @@
 #include <taugait/cli/hardware_cli.hpp>
 
+#include <algorithm>
+
 #include <spdlog/spdlog.h>
 
 #include <iostream>
@@ -27,9 +29,14 @@ void add_hardware_commands(CLI::App& app, CommonOptions& common, int& status) {
   auto* e = app.add_subcommand("emulator", "Nine virtual AX-12A servos behind a pseudo-terminal (prints its path)");
   e->add_option("--ids", *ids, "Servo ids on the virtual bus")->check(CLI::Range(0, 253))->capture_default_str();
   e->callback([&status, ids] {
+    std::vector<int> sorted = *ids;
+    std::sort(sorted.begin(), sorted.end());
+    if (auto d = std::adjacent_find(sorted.begin(), sorted.end()); d != sorted.end()) {
+      throw CLI::ValidationError("--ids", "servo id " + std::to_string(*d) + " is given twice");
+    }
     std::vector<std::uint8_t> bus_ids(ids->begin(), ids->end());
     hardware::Emulator emulator(bus_ids);
-    std::cout << emulator.port() << std::endl;  // for `taugait bridge --port` (issue 6) or any Dynamixel tool
+    std::cout << emulator.port() << std::endl;  // for `taugait bridge --port` or any Dynamixel tool
     spdlog::info("virtual AX-12A bus with {} servos on {}", bus_ids.size(), emulator.port());
     auto* s = dds::Shutdown::instance();
     while (s && !s->wait_for(std::chrono::milliseconds(500))) {
