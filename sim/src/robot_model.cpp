@@ -1,7 +1,10 @@
 #include <taugait/sim/robot_model.hpp>
 
+#include <Eigen/Eigenvalues>
+
 #include <urdf_parser/urdf_parser.h>
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -9,6 +12,8 @@
 namespace taugait::sim {
 
 namespace {
+
+constexpr double kServoHalfRange = 2.6180;  // rad: 150 degrees, half of the AX-12A's 300
 
 Eigen::Isometry3d to_eigen(const urdf::Pose& p) {
   double x, y, z, w;
@@ -70,12 +75,21 @@ RobotModel parse_robot_model(const std::string& xml, const std::string& origin) 
     LinkSpec l;
     l.name = item.link->name;
     l.parent = item.parent;
-    if (!item.link->inertial || item.link->inertial->mass <= 0)
+    if (!item.link->inertial || !(item.link->inertial->mass > 0) || !std::isfinite(item.link->inertial->mass))
       throw ModelError(origin + ": link '" + l.name + "' has no positive mass");
     const auto& in = *item.link->inertial;
     l.mass = in.mass;
     l.inertial = to_eigen(in.origin);
     l.inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    // A physical inertia tensor is positive definite (and its moments obey the triangle
+    // inequality); anything else makes the dynamics meaningless (NaN trials).
+    {
+      const Eigen::Vector3d m = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(l.inertia).eigenvalues();
+      if (!l.inertia.allFinite() || !(m.minCoeff() > 0) || m[2] > m[0] + m[1] + 1e-12 * m[2]) {
+        throw ModelError(origin + ": link '" + l.name + "' has an inertia that is not a physical one (principal moments " +
+                         std::to_string(m[0]) + ", " + std::to_string(m[1]) + ", " + std::to_string(m[2]) + ")");
+      }
+    }
     for (const auto& c : item.link->collision_array) {
       if (!c || !c->geometry) continue;
       ShapeSpec s;
@@ -101,6 +115,11 @@ RobotModel parse_robot_model(const std::string& xml, const std::string& origin) 
         default:
           throw ModelError(origin + ": link '" + l.name + "': only box, sphere and cylinder collisions are supported");
       }
+      const bool sized = s.kind == ShapeSpec::Kind::box ? (s.size.array() > 0).all() && s.size.allFinite()
+                         : s.kind == ShapeSpec::Kind::sphere
+                             ? s.radius > 0 && std::isfinite(s.radius)
+                             : s.radius > 0 && s.length > 0 && std::isfinite(s.radius) && std::isfinite(s.length);
+      if (!sized) throw ModelError(origin + ": link '" + l.name + "' has a collision shape of zero or negative size");
       l.shapes.push_back(s);
     }
     const int index = static_cast<int>(model.links.size());
@@ -117,12 +136,20 @@ RobotModel parse_robot_model(const std::string& xml, const std::string& origin) 
       js.parent_link = item.parent;
       js.child_link = index;
       js.origin = to_eigen(j.parent_to_joint_origin_transform);
-      js.axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z).normalized();
+      const Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
+      if (!axis.allFinite() || !(axis.norm() > 1e-9)) {
+        throw ModelError(origin + ": joint '" + j.name + "' has no axis (a zero or non-finite vector)");
+      }
+      js.axis = axis.normalized();
       js.lower = j.limits->lower;
       js.upper = j.limits->upper;
       js.effort = j.limits->effort;
       js.velocity = j.limits->velocity;
       if (!(js.lower < js.upper)) throw ModelError(origin + ": joint '" + j.name + "' has lower >= upper limit");
+      // An AX-12A turns through 300 degrees: limits beyond +-150 degrees cannot be servo joints.
+      if (js.lower < -kServoHalfRange || js.upper > kServoHalfRange) {
+        throw ModelError(origin + ": joint '" + j.name + "' has limits beyond the servo's +-2.618 rad (+-150 deg)");
+      }
       l.joint = slot->second;
       l.zero_pose = model.links[item.parent].zero_pose * js.origin;
     }

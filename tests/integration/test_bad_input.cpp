@@ -83,6 +83,23 @@ TEST(BadInput, AControllerWithoutAGenomeIsAnError) {
   expect_refused({"controller"}, "give a genome");
 }
 
+TEST(BadInput, ARunNeverWritesIntoAnUnrelatedDirectory) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "someone-elses";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "generations.csv") << "not ours\n";
+  expect_refused({"evolve", "--out", dir.string(), "--generations", "1", "--population", "4"}, "is not empty");
+  expect_refused({"evolution", "--local", "--out", dir.string(), "--generations", "1", "--population", "4"},
+                 "is not empty (it holds 'generations.csv')");
+  expect_refused({"evolve", "--resume", dir.string()}, "is not a run directory");
+  std::ifstream in(dir / "generations.csv");
+  std::string kept;
+  std::getline(in, kept);
+  EXPECT_EQ(kept, "not ours");
+  EXPECT_FALSE(fs::exists(dir / "processes.log"));
+  EXPECT_FALSE(fs::exists(dir / "run.yaml"));
+}
+
 TEST(BadInput, AnEmulatorWithTheSameIdTwiceIsAnError) {
   expect_refused({"emulator", "--ids", "1", "1", "1"}, "servo id 1 is given twice");
 }

@@ -179,6 +179,27 @@ TEST(Faults, MalformedGenomesAreRefusedByTheWorkerWhichThenServesARun) {
   EXPECT_GE(std::stoi(worker.err().substr(worker.err().rfind('(', at) + 1)), 2) << worker.err().substr(at - 40, 80);
 }
 
+TEST(Faults, RequestsForTrialsTheWorkerCannotRunAsAskedAreRefused) {
+  Process worker({bin(), "worker", "--id", "strict"});
+  ASSERT_TRUE(wait_for([&] { return worker.err().find("ready") != std::string::npos; }, 30s)) << worker.err();
+  auto request = [](int id, const std::string& duration, const std::string& rate) {
+    return "{run_id: bad, request_id: " + std::to_string(id) + ", worker_id: strict, trial_duration: " + duration +
+           ", control_rate: " + rate +
+           ", genome: {id: 1, method: tau-hyperneat, num_inputs: 1, num_outputs: 1, nodes: [{id: 0, kind: 0, "
+           "activation: identity}, {id: 1, kind: 1, activation: sigmoid}], connections: []}}";
+  };
+  for (const auto& r : {request(1, "1e9", "160"), request(2, "6", "0"), request(3, "-1", "160")}) {
+    Process pub({bin(), "topic", "pub", "rt/taugait/evaluation_request", r, "-n", "5", "-r", "5"});
+    ASSERT_EQ(finish(pub), 0) << pub.err();
+  }
+  ASSERT_TRUE(wait_for([&] { return worker.err().find("request 3 ") != std::string::npos; }, 20s)) << worker.err();
+  EXPECT_NE(worker.err().find("trial_duration 1000000000"), std::string::npos) << worker.err();
+  EXPECT_NE(worker.err().find("control_rate 0.000000 Hz differs"), std::string::npos) << worker.err();
+  EXPECT_NE(worker.err().find("trial_duration -1"), std::string::npos) << worker.err();
+  worker.signal(SIGTERM);
+  ASSERT_EQ(finish(worker), 0);
+}
+
 TEST(Faults, ForgedImplausibleResultsAreRejectedAndTheRunIsUnchanged) {
   ASSERT_FALSE(reference().empty());
   const fs::path dir = fresh("forged");

@@ -53,7 +53,7 @@ struct Watcher {
 TEST(HotSwap, TheBridgeTakesJointStateAndTheSimulatorTakesItBack) {
   Process sim({taugait::test::taugait_bin(), "sim"});
   // A controller drives the robot throughout (no genome: it holds the zero pose at 160 Hz).
-  Process controller({taugait::test::taugait_bin(), "controller"});
+  Process controller({taugait::test::taugait_bin(), "controller", "--hold-zero"});
   Watcher w;
   ASSERT_TRUE(w.wait_for_owner("sim", 20s, nullptr)) << sim.err();
   Process emulator({taugait::test::taugait_bin(), "emulator"});

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <numbers>
 
 #include <taugait/config/field_reader.hpp>
@@ -84,6 +86,36 @@ TEST(RobotModel, BadUrdfIsNamed) {
   } catch (const ModelError& e) {
     EXPECT_NE(std::string(e.what()).find("servo joint 'upper_left_hip' is missing"), std::string::npos) << e.what();
   }
+}
+
+TEST(RobotModel, UnphysicalUrdfValuesAreNamed) {
+  std::stringstream text;
+  text << std::ifstream(kConfigs + "/robot/quadratot.urdf").rdbuf();
+  const std::string good = text.str();
+  ASSERT_NO_THROW(parse_robot_model(good, "quadratot.urdf"));
+  // Each edit replaces the first occurrence of `from` in the shipped URDF.
+  auto error_with = [&](const std::string& from, const std::string& to) {
+    std::string bad = good;
+    const auto at = bad.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at == std::string::npos) return std::string("(edit not applied)");
+    bad.replace(at, from.size(), to);
+    try {
+      parse_robot_model(bad, "edited.urdf");
+    } catch (const ModelError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_NE(error_with(R"(<axis xyz="1 0 0"/>)", R"(<axis xyz="0 0 0"/>)").find("has no axis"), std::string::npos);
+  EXPECT_NE(error_with(R"(ixx="1.808484e-03")", R"(ixx="0")").find("not a physical one"), std::string::npos);
+  EXPECT_NE(error_with(R"(ixx="1.808484e-03")", R"(ixx="-1e-3")").find("not a physical one"), std::string::npos);
+  EXPECT_NE(error_with(R"(<box size="0.1100 0.1890 0.0950"/>)", R"(<box size="-0.11 0.189 0.095"/>)")
+                .find("zero or negative size"),
+            std::string::npos);
+  EXPECT_NE(error_with(R"(lower="-1.047198" upper="1.047198")", R"(lower="-100" upper="100")")
+                .find("beyond the servo's"),
+            std::string::npos);
 }
 
 TEST(Ax12Units, RoundingAtTheLimits) {

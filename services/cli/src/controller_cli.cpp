@@ -17,12 +17,16 @@ void add_controller_commands(CLI::App& app, CommonOptions& common, int& status) 
                                                                             {"genome", controller::Follow::genome}}))
       ->default_str("none");
   c->add_flag("--lockstep", co->lockstep, "Tick once per fresh joint state instead of on the 160 Hz clock");
+  auto hold_zero = std::make_shared<bool>(false);
+  c->add_flag("--hold-zero", *hold_zero, "Without a genome: hold the zero pose at 160 Hz (until one comes by --follow)");
   c->add_option("--ticks", co->ticks, "Stop after this many ticks (0 = never)")->check(CLI::NonNegativeNumber);
   c->add_option("--config-dir", co->config_dir, "Robot, sim and substrate configs")->check(CLI::ExistingDirectory);
-  c->callback([&, co] {
-    // Without a genome the controller would publish zeros at 160 Hz, which no one asked for.
-    if (co->genome_file.empty() && co->follow == controller::Follow::none) {
-      throw CLI::ValidationError("controller", "give a genome: --genome FILE and/or --follow champion|genome");
+  c->callback([&, co, hold_zero] {
+    // Without a genome the controller publishes the zero pose at 160 Hz: only when asked to.
+    if (co->genome_file.empty() && co->follow == controller::Follow::none && !*hold_zero) {
+      throw CLI::ValidationError("controller",
+                                 "give a genome: --genome FILE and/or --follow champion|genome (or --hold-zero to "
+                                 "hold the zero pose)");
     }
     status = controller::run_controller(common.dds, *co);
   });

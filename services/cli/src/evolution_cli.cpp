@@ -51,6 +51,17 @@ int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned 
   }
   if (o.resume.empty() && o.out.empty()) o.out = es::default_run_directory(o.method, o.seed);
   const std::string dir = o.resume.empty() ? o.out : o.resume;
+  // Checked before anything is written into the directory (processes.log comes first).
+  namespace fs = std::filesystem;
+  if (!o.resume.empty() && !fs::exists(fs::path(dir) / "run.yaml")) {
+    std::cerr << fmt::format("taugait evolve: '{}' is not a run directory (no run.yaml): nothing to resume\n", dir);
+    return 2;
+  }
+  if (o.resume.empty() && fs::exists(dir) && !fs::is_empty(dir) && !fs::exists(fs::path(dir) / "run.yaml")) {
+    std::cerr << fmt::format(
+        "taugait evolve: '{}' exists and is not empty: choose another --out, or --resume the run in it\n", dir);
+    return 2;
+  }
   std::filesystem::create_directories(dir);
   const std::string log = dir + "/processes.log";
   // The service and the workers: separate processes, separate participants, this namespace.
@@ -111,7 +122,16 @@ int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned 
     return 130;
   }
   if (status != 0) {
+    // The service's own words, not just its status: the last errors it logged.
+    std::ifstream in(log);
+    std::vector<std::string> errors;
+    for (std::string line; std::getline(in, line);) {
+      if (line.find("[error]") != std::string::npos) errors.push_back(line);
+    }
     std::cerr << fmt::format("the evolution service failed (status {}); see {}\n", status, log);
+    for (std::size_t i = errors.size() > 3 ? errors.size() - 3 : 0; i < errors.size(); ++i) {
+      std::cerr << "  " << errors[i] << "\n";
+    }
     return status < 0 ? 1 : status;
   }
   try {

@@ -154,6 +154,19 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
       throw ev::InvalidInput("'" + dir.string() +
                              "' already holds a run; resume it with --resume or choose another --out");
     }
+    // Never into someone else's files: only `taugait evolve`'s processes.log may be there already,
+    // or a run of ours that never finished its first generation (run.yaml, no checkpoint), which
+    // starts again from scratch.
+    if (fs::exists(dir / "run.yaml")) {
+      spdlog::info("'{}' holds a run without a finished generation: starting it again", dir.string());
+    } else if (fs::exists(dir)) {
+      for (const auto& e : fs::directory_iterator(dir)) {
+        if (e.path().filename() != "processes.log") {
+          throw ev::InvalidInput("'" + dir.string() + "' is not empty (it holds '" + e.path().filename().string() +
+                                 "'): choose another --out");
+        }
+      }
+    }
     fs::create_directories(dir);
     run.run_id = fs::path(dir).filename().string();
     const ev::Method method = ev::method_from_name(run.method);

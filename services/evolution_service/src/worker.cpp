@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <stdexcept>
+#include <cmath>
 
 #include <taugait/controller/controller_core.hpp>
 #include <taugait/controller/dds_robot.hpp>
@@ -80,6 +82,18 @@ int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
         if (it == setups.end())
           it = setups.emplace(method, gait::load_gait_setup(evolution::method_from_name(method), o.config_dir)).first;
         gait::GaitSetup setup = it->second;
+        // The request's trial must be one this worker can run as asked: a duration the trial
+        // config would accept, at the substrate's own tick rate (a forged 1e9 s would take the
+        // worker out for good; a rate of 0 or NaN would divide by it).
+        if (!std::isfinite(req.trial_duration()) || req.trial_duration() < 0.01 || req.trial_duration() > 3600) {
+          throw std::invalid_argument("trial_duration " + std::to_string(req.trial_duration()) +
+                                      " s is outside 0.01..3600 s");
+        }
+        if (req.control_rate() != setup.layout.tick_rate) {
+          throw std::invalid_argument("control_rate " + std::to_string(req.control_rate()) +
+                                      " Hz differs from the substrate's tick rate " +
+                                      std::to_string(setup.layout.tick_rate) + " Hz");
+        }
         setup.sim.trial.duration = req.trial_duration();
         setup.sim.trial.control_rate = req.control_rate();
         sim::TrialResult t;
