@@ -86,8 +86,9 @@ RobotModel parse_robot_model(const std::string& xml, const std::string& origin) 
     {
       const Eigen::Vector3d m = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(l.inertia).eigenvalues();
       if (!l.inertia.allFinite() || !(m.minCoeff() > 0) || m[2] > m[0] + m[1] + 1e-12 * m[2]) {
-        throw ModelError(origin + ": link '" + l.name + "' has an inertia that is not a physical one (principal moments " +
-                         std::to_string(m[0]) + ", " + std::to_string(m[1]) + ", " + std::to_string(m[2]) + ")");
+        throw ModelError(origin + ": link '" + l.name +
+                         "' has an inertia that is not a physical one (principal moments " + std::to_string(m[0]) +
+                         ", " + std::to_string(m[1]) + ", " + std::to_string(m[2]) + ")");
       }
     }
     for (const auto& c : item.link->collision_array) {

@@ -189,7 +189,8 @@ TEST(Faults, RequestsForTrialsTheWorkerCannotRunAsAskedAreRefused) {
            "activation: identity}, {id: 1, kind: 1, activation: sigmoid}], connections: []}}";
   };
   for (const auto& r : {request(1, "1e9", "160"), request(2, "6", "0"), request(3, "-1", "160")}) {
-    Process pub({bin(), "topic", "pub", "rt/taugait/evaluation_request", r, "-n", "5", "-r", "5"});
+    Process pub(
+        {bin(), "topic", "pub", "rt/taugait/evaluation_request", r, "-n", "5", "-r", "5", "--wait-readers", "1"});
     ASSERT_EQ(finish(pub), 0) << pub.err();
   }
   ASSERT_TRUE(wait_for([&] { return worker.err().find("request 3 ") != std::string::npos; }, 20s)) << worker.err();

@@ -3,8 +3,8 @@
 
 #include <cmath>
 #include <fstream>
-#include <sstream>
 #include <numbers>
+#include <sstream>
 
 #include <taugait/config/field_reader.hpp>
 #include <taugait/robot/ax12_units.hpp>
@@ -113,9 +113,9 @@ TEST(RobotModel, UnphysicalUrdfValuesAreNamed) {
   EXPECT_NE(error_with(R"(<box size="0.1100 0.1890 0.0950"/>)", R"(<box size="-0.11 0.189 0.095"/>)")
                 .find("zero or negative size"),
             std::string::npos);
-  EXPECT_NE(error_with(R"(lower="-1.047198" upper="1.047198")", R"(lower="-100" upper="100")")
-                .find("beyond the servo's"),
-            std::string::npos);
+  EXPECT_NE(
+      error_with(R"(lower="-1.047198" upper="1.047198")", R"(lower="-100" upper="100")").find("beyond the servo's"),
+      std::string::npos);
 }
 
 TEST(Ax12Units, RoundingAtTheLimits) {

@@ -18,7 +18,8 @@ void add_controller_commands(CLI::App& app, CommonOptions& common, int& status) 
       ->default_str("none");
   c->add_flag("--lockstep", co->lockstep, "Tick once per fresh joint state instead of on the 160 Hz clock");
   auto hold_zero = std::make_shared<bool>(false);
-  c->add_flag("--hold-zero", *hold_zero, "Without a genome: hold the zero pose at 160 Hz (until one comes by --follow)");
+  c->add_flag("--hold-zero", *hold_zero,
+              "Without a genome: hold the zero pose at 160 Hz (until one comes by --follow)");
   c->add_option("--ticks", co->ticks, "Stop after this many ticks (0 = never)")->check(CLI::NonNegativeNumber);
   c->add_option("--config-dir", co->config_dir, "Robot, sim and substrate configs")->check(CLI::ExistingDirectory);
   c->callback([&, co, hold_zero] {

@@ -4,8 +4,8 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <stdexcept>
 #include <cmath>
+#include <stdexcept>
 
 #include <taugait/controller/controller_core.hpp>
 #include <taugait/controller/dds_robot.hpp>
