@@ -81,9 +81,10 @@ std::unique_ptr<btCollisionShape> make_shape(const ShapeSpec& s) {
   throw std::logic_error("unknown shape kind");
 }
 
-// A link with one shape centred on its COM needs no compound (whose collision algorithm costs a
-// tenth of a step): a sphere in any orientation, or a box whose axes are the principal axes in
-// some order, becomes a shape of its own with the same geometry. Null when that does not hold.
+// A link with one shape centred on its COM needs no compound (its collision algorithm and the
+// extra child transform cost about 4 % of a trial): a sphere in any orientation, or a box whose
+// axes are the principal axes in some order, becomes a shape of its own with the same geometry.
+// Null when that does not hold.
 std::unique_ptr<btCollisionShape> centred_shape(const ShapeSpec& s, const Eigen::Isometry3d& in_com_frame) {
   if (in_com_frame.translation().norm() > 1e-12) return nullptr;
   if (s.kind == ShapeSpec::Kind::sphere) return std::make_unique<btSphereShape>(s.radius);
@@ -106,7 +107,7 @@ std::unique_ptr<btCollisionShape> centred_shape(const ShapeSpec& s, const Eigen:
 
 struct BulletRobot::Impl {
   // One robot and the ground make at most a few dozen manifolds and algorithms; the default pools
-  // of 4096 each are allocated and cleared for every world, a trial's 2 % (pools grow if needed).
+  // of 4096 each are allocated and cleared for every world, 1.5 % of a trial (pools grow if needed).
   static btDefaultCollisionConstructionInfo small_pools() {
     btDefaultCollisionConstructionInfo info;
     info.m_defaultMaxPersistentManifoldPoolSize = 64;
