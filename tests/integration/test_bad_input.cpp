@@ -100,6 +100,15 @@ TEST(BadInput, ARunNeverWritesIntoAnUnrelatedDirectory) {
   EXPECT_FALSE(fs::exists(dir / "run.yaml"));
 }
 
+TEST(BadInput, OptionsThatWouldMakeAnotherRunAreRefusedWithResume) {
+  const fs::path dir = fs::path(::testing::TempDir());
+  for (const char* option : {"--population", "--seed", "--method", "--out"}) {
+    const std::string value = std::string(option) == "--method" ? "hyperneat" : "8";
+    expect_refused({"evolve", "--resume", dir.string(), option, value}, "excludes");
+    expect_refused({"evolution", "--resume", dir.string(), option, value}, "excludes");
+  }
+}
+
 TEST(BadInput, AnEmulatorWithTheSameIdTwiceIsAnError) {
   expect_refused({"emulator", "--ids", "1", "1", "1"}, "servo id 1 is given twice");
 }

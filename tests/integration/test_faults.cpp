@@ -201,6 +201,24 @@ TEST(Faults, RequestsForTrialsTheWorkerCannotRunAsAskedAreRefused) {
   ASSERT_EQ(finish(worker), 0);
 }
 
+TEST(Faults, ARunWhoseEveryTrialFailsStopsWithTheReason) {
+  // A worker whose configs lack the substrate: every request it takes fails, saying why.
+  const fs::path configs = fresh("no_substrate_configs");
+  fs::copy(std::string(TAUGAIT_SOURCE_DIR) + "/configs", configs, fs::copy_options::recursive);
+  fs::remove(configs / "substrate" / "quadratot.yaml");
+  Process worker({bin(), "worker", "--id", "broken", "--config-dir", configs.string()});
+  ASSERT_TRUE(wait_for([&] { return worker.err().find("ready") != std::string::npos; }, 30s)) << worker.err();
+  const fs::path dir = fresh("every_trial_fails");
+  Process service(evolution(dir, "3", false));
+  const int status = finish(service);
+  EXPECT_NE(status, 0) << service.err();
+  EXPECT_NE(service.err().find("every trial of generation 0 failed (10 of 10)"), std::string::npos) << service.err();
+  EXPECT_NE(service.err().find("quadratot.yaml"), std::string::npos) << service.err();
+  EXPECT_FALSE(fs::exists(dir / "champion.genome.yaml"));  // no champion made of failures
+  worker.signal(SIGTERM);
+  finish(worker);
+}
+
 TEST(Faults, ForgedImplausibleResultsAreRejectedAndTheRunIsUnchanged) {
   ASSERT_FALSE(reference().empty());
   const fs::path dir = fresh("forged");

@@ -26,22 +26,29 @@ namespace es = evolution_service;
 namespace {
 
 void add_run_options(CLI::App* c, es::EvolutionOptions& o) {
+  // A resumed run is what its run.yaml and checkpoint say: options that would define another run
+  // are refused with --resume rather than silently ignored (--generations extends the budget).
+  CLI::Option* resume =
+      c->add_option("--resume", o.resume, "Continue the run in this directory")->check(CLI::ExistingDirectory);
   c->add_option("--method", o.method, "hyperneat or tau-hyperneat")
       ->check(CLI::IsMember({"hyperneat", "tau-hyperneat"}))
-      ->capture_default_str();
+      ->capture_default_str()
+      ->excludes(resume);
   c->add_option("--seed", o.seed, "Seed of the run's random engine")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::NonNegativeNumber)
+      ->excludes(resume);
   c->add_option("--generations", o.generations, "Generations (overrides the NEAT config)")
       ->check(CLI::Range(1, 1000000));
   c->add_option("--population", o.population, "Genomes per generation (overrides the NEAT config)")
-      ->check(CLI::Range(2, 100000));
+      ->check(CLI::Range(2, 100000))
+      ->excludes(resume);
   c->add_option("--neat", o.neat_config, "NEAT parameters (YAML) [default: configs/neat/paper.yaml]")
-      ->check(CLI::ExistingFile);
+      ->check(CLI::ExistingFile)
+      ->excludes(resume);
   c->add_option("--config-dir", o.config_dir, "Robot, sim and substrate configs [default: the built-in configs/]")
       ->check(CLI::ExistingDirectory);
-  c->add_option("--out", o.out, "Run directory [default: runs/<time>-<method>-s<seed>]");
-  c->add_option("--resume", o.resume, "Continue the run in this directory")->check(CLI::ExistingDirectory);
+  c->add_option("--out", o.out, "Run directory [default: runs/<time>-<method>-s<seed>]")->excludes(resume);
 }
 
 int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned workers, bool paper) {

@@ -230,6 +230,14 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
       dist.push_back(out.metrics.size() > 2 ? out.metrics[2] : 0);
       falls += out.metrics.size() > 8 && out.metrics[8] > 0.5;
     }
+    // A generation in which no trial could run is no generation: stop before breeding from it,
+    // so the checkpoint stays at the last real one and the reason reaches the user.
+    if (!outcomes.empty() && errors == static_cast<int>(outcomes.size())) {
+      throw ev::InvalidInput(fmt::format(
+          "every trial of generation {} failed ({} of {}), e.g. genome {}: {}; the run stops at generation {} "
+          "(its checkpoint is kept)",
+          g, errors, outcomes.size(), population->genomes()[0].id, outcomes[0].error, g));
+    }
     const std::size_t best = static_cast<std::size_t>(std::max_element(f.begin(), f.end()) - f.begin());
     const ev::Genome best_genome = population->genomes()[best];
     const ev::GenerationStats st = population->advance(f);
