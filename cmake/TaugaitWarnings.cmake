@@ -3,7 +3,7 @@
 add_library(taugait_warnings INTERFACE)
 target_compile_options(taugait_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
 # No -ffast-math, no -march=native: bit-reproducible physics and control need IEEE semantics and
-# one instruction selection (see ../shared/reference/bullet.md, determinism).
+# one instruction selection (docs/simulator-performance.md; determinism needs the same binary and CPU class).
 # GCC 12 reports false -Wrestrict (and -Warray-bounds) errors inside libstdc++'s std::string
 # code at -O3 (GCC bug 105651); the Release build would fail on code that is correct. That one
 # diagnostic is left out on GCC 12; every other warning stays an error.

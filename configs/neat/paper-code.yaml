@@ -1,5 +1,5 @@
 # The paper's experiment as its code ran it (mjescobar/NEAT v2 with the Quadratot run files;
-# see ../shared/reference/neat-reference.md sections 1.3-1.9). Differences from paper.yaml:
+# as read from that code). Differences from paper.yaml:
 # - add-node/add-connection rates: the code uses only the LARGER_* keys, for every genome:
 #   add node 0.0006, add connection 0.0009 (not Table 1's 0.0008/0.0006 split);
 # - W in the distance is a sum, N = 1 up to 10 genes;

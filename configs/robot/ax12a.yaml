@@ -1,4 +1,4 @@
-# Dynamixel AX-12A servo model (../shared/reference/robot.md 2.1, 2.2, 3.1).
+# Dynamixel AX-12A servo model (ROBOTIS AX-12A e-Manual: control table, compliance, speed and torque).
 # Goals are quantised to the servo's units (0.2933 deg, 512 = centre) and clamped to the joint
 # limits. Position control follows the compliance law: no drive within `compliance_margin` of the
 # goal, then drive rising from `punch` to full over `compliance_slope` units. The motor is a DC

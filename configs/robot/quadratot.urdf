@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!--
   Quadratot (J. C. Zagal's "Trepen", Cornell CCSL, 2010), 9 x Dynamixel AX-12A, as modelled by taugait.
-  Numbers from ../shared/reference/robot.md: [P] published, [C] read from CAD/code, [E] estimated.
+  Numbers marked [P] published, [C] read from CAD/code, [E] estimated.
   Frame: origin on the midline (twist) axis at the top of the body; x along that axis, pointing into
   half A (battery half, legs 0 and 1); y along the seam between the halves; z up.
   Zero pose (all joints 0): upper legs horizontal, pointing out at +-45/+-135 degrees in plan, lower

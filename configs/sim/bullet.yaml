@@ -1,4 +1,4 @@
-# Bullet 3.24 btMultiBody settings of the simulator (../shared/reference/bullet.md sections 1, 4, 6).
+# Bullet 3.24 btMultiBody settings of the simulator; each key says why (speed and accuracy: docs/simulator-performance.md).
 # Physics is double precision (bullet-float64), stepped with stepSimulation(dt, 0): exactly one
 # internal step per call, `substeps` calls per 160 Hz control tick. A fresh world per trial.
 substeps: 3                # physics steps per control tick: 3 -> 480 Hz

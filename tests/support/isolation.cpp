@@ -27,7 +27,7 @@ std::vector<std::string> network_interfaces() {
 std::string isolation_problem() {
   const char* flag = std::getenv("TAUGAIT_ISOLATED");
   if (!flag || std::string(flag) != "1") {
-    return "TAUGAIT_ISOLATED is not 1: run the suite through scripts/test.sh (or ../shared/bin/isolated)";
+    return "TAUGAIT_ISOLATED is not 1: run the suite through scripts/test.sh (or scripts/isolated)";
   }
   const auto names = network_interfaces();
   // The multi-host harness (tests/multihost/with_hosts.sh) adds its bridge and veth ends, all
