@@ -71,8 +71,11 @@ TEST(HotSwap, TheBridgeTakesJointStateAndTheSimulatorTakesItBack) {
   const double since_kill = std::chrono::duration<double, std::milli>(Clock::now() - killed).count();
   std::cout << "take-over gap " << take_over << " ms; after SIGKILL of the bridge the simulator's states return in "
             << since_kill << " ms (gap " << hand_back << " ms; the control period is 6.25 ms)\n";
-  EXPECT_LT(take_over, 3 * 6.25);
-  EXPECT_LT(since_kill, 3 * 6.25);
+  // Driven by the 12.5 ms deadline, so typically 2-3 control periods (the README's measured
+  // figures come from this line's output). The bound is 6 periods: this VM's scheduler has been
+  // seen to add 8 ms to a 3-period hand-back; anything driven by a lease (seconds) still fails.
+  EXPECT_LT(take_over, 6 * 6.25);
+  EXPECT_LT(since_kill, 6 * 6.25);
   // Nothing restarted: the controller ran through both hand-overs.
   EXPECT_FALSE(controller.wait(0ms).has_value())
       << controller.err();  // the 12.5 ms deadline of the state role drives the fail-over

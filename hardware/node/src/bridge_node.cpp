@@ -59,6 +59,16 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
   if (!o.port.empty()) config.port = o.port;
   Hardware h;
   if (!h.open(config)) return 1;
+  // Where the robot is, read before any DDS entity exists: joint_state is offered only by a bridge
+  // that has read its robot (and a port that vanishes right after start-up is met by the bus
+  // thread's reconnect, not by an exception here).
+  robot::RobotState state;
+  try {
+    state = h.robot->read();
+  } catch (const hw::SerialError& e) {
+    spdlog::error("cannot read the robot: {}", e.what());
+    return 1;
+  }
   const dds::DdsOptions dds_options = dds::for_component(dds_in, "taugait bridge", "bridge");
   dds::Participant participant(dds_options);
   dds::Reader<msg::JointCommand> commands(participant, msg::kJointCommandTopic);
@@ -70,7 +80,6 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
   // 160 Hz, so a slow bus cycle never delays joint_state past its deadline (which would hand the
   // topic back to the simulator).
   std::mutex mutex;
-  robot::RobotState state = h.robot->read();
   bool connected = true;
   std::atomic<std::uint32_t> rejected{0};
   std::atomic<bool> done{false};
