@@ -1,9 +1,9 @@
 #include <taugait/sim/trial.hpp>
 
 #include <cmath>
-#include <cstring>
 #include <map>
 #include <mutex>
+#include <type_traits>
 
 #include <taugait/sim/bullet_robot.hpp>
 #include <taugait/sim/fitness.hpp>

@@ -15,6 +15,7 @@
 #include <taugait/dds/participant.hpp>
 #include <taugait/dds/shutdown.hpp>
 #include <taugait/dds/take_loop.hpp>
+#include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution_service/evolution_service.hpp>
 #include <taugait/evolution_service/worker.hpp>
@@ -64,10 +65,13 @@ int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned 
     std::cerr << fmt::format("taugait evolve: '{}' is not a run directory (no run.yaml): nothing to resume\n", dir);
     return 2;
   }
-  if (o.resume.empty() && fs::exists(dir) && !fs::is_empty(dir) && !fs::exists(fs::path(dir) / "run.yaml")) {
-    std::cerr << fmt::format(
-        "taugait evolve: '{}' exists and is not empty: choose another --out, or --resume the run in it\n", dir);
-    return 2;
+  if (o.resume.empty()) {
+    try {
+      es::check_new_run_directory(dir);  // the service's own rule, before processes.log is written
+    } catch (const evolution::InvalidInput& e) {
+      std::cerr << "taugait evolve: " << e.what() << "\n";
+      return 2;
+    }
   }
   std::filesystem::create_directories(dir);
   const std::string log = dir + "/processes.log";

@@ -118,6 +118,20 @@ void keep_generations_before(const fs::path& csv, std::uint32_t generation) {
 
 }  // namespace
 
+void check_new_run_directory(const fs::path& dir) {
+  if (ev::has_run_checkpoint(dir)) {
+    throw ev::InvalidInput("'" + dir.string() +
+                           "' already holds a run; resume it with --resume or choose another --out");
+  }
+  if (fs::exists(dir / "run.yaml") || !fs::exists(dir)) return;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().filename() != "processes.log") {
+      throw ev::InvalidInput("'" + dir.string() + "' is not empty (it holds '" + e.path().filename().string() +
+                             "'): choose another --out");
+    }
+  }
+}
+
 int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
   RunFile run;
   fs::path dir;
@@ -150,23 +164,7 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
     run.generations = config.generations;
     run.population = config.population_size;
     dir = o.out.empty() ? default_run_directory(o.method, o.seed) : o.out;
-    if (ev::has_run_checkpoint(dir)) {
-      throw ev::InvalidInput("'" + dir.string() +
-                             "' already holds a run; resume it with --resume or choose another --out");
-    }
-    // Never into someone else's files: only `taugait evolve`'s processes.log may be there already,
-    // or a run of ours that never finished its first generation (run.yaml, no checkpoint), which
-    // starts again from scratch.
-    if (fs::exists(dir / "run.yaml")) {
-      spdlog::info("'{}' holds a run without a finished generation: starting it again", dir.string());
-    } else if (fs::exists(dir)) {
-      for (const auto& e : fs::directory_iterator(dir)) {
-        if (e.path().filename() != "processes.log") {
-          throw ev::InvalidInput("'" + dir.string() + "' is not empty (it holds '" + e.path().filename().string() +
-                                 "'): choose another --out");
-        }
-      }
-    }
+    check_new_run_directory(dir);
     fs::create_directories(dir);
     run.run_id = fs::path(dir).filename().string();
     const ev::Method method = ev::method_from_name(run.method);

@@ -5,10 +5,10 @@
 
 #include <chrono>
 #include <map>
-
-#include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <optional>
 #include <string>
+
+#include <fastdds/dds/core/condition/WaitSet.hpp>
 
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/participant.hpp>

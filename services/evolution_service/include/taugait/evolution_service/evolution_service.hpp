@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -33,5 +34,11 @@ int run_evolution(const dds::DdsOptions& dds, const EvolutionOptions& options);
 
 // The default run directory name: runs/<YYYYmmdd-HHMMSS>-<method>-s<seed>.
 std::string default_run_directory(const std::string& method, std::uint64_t seed);
+
+// Whether a new run may be written into `dir`: it may not exist yet, be empty, hold only
+// `taugait evolve`'s processes.log, or hold a run of ours that never finished a generation
+// (run.yaml, no checkpoint; it starts again). InvalidInput for a directory that holds a run
+// (resume it) or anybody else's files, naming one of them.
+void check_new_run_directory(const std::filesystem::path& dir);
 
 }  // namespace taugait::evolution_service
