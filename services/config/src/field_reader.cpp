@@ -84,7 +84,9 @@ std::string FieldReader::text(const std::string& key, const std::string& fallbac
 
 void FieldReader::finish() const {
   for (const auto& kv : map_) {
-    const std::string k = kv.first.as<std::string>();
+    // A key that is a list, a map or empty names no setting (and would not convert to text).
+    if (!kv.first.IsScalar()) fail("(a key that is not a name)", "every key must be a plain setting name");
+    const std::string k = kv.first.Scalar();
     if (!used_.count(k)) fail(k, "unknown setting");
   }
 }
