@@ -366,7 +366,8 @@ void fill(const YAML::Node& node, ft::DynamicData& d, const ft::DynamicType_ptr&
       std::map<std::string, ft::DynamicTypeMember*> by_name;
       type->get_all_members_by_name(by_name);
       for (const auto& kv : node) {
-        const std::string key = kv.first.as<std::string>();
+        if (!kv.first.IsScalar()) fail(path.empty() ? "(sample)" : path, "a key is not a field name");
+        const std::string key = kv.first.Scalar();
         auto it = by_name.find(key);
         if (it == by_name.end()) {
           std::string known;
