@@ -2,6 +2,7 @@
 # runtime. No DDS here: evaluation goes through the BatchEvaluator seam.
 add_library(taugait_evolution
   src/random.cpp
+  src/verified_evaluator.cpp
   src/activation.cpp
   src/genome.cpp
   src/innovation_record.cpp

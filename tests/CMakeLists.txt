@@ -53,6 +53,9 @@ taugait_test(test_reproduction LABEL unit SOURCES unit/test_reproduction.cpp LIB
 taugait_test(test_substrate LABEL unit SOURCES unit/test_substrate.cpp LIBS taugait_evolution)
 taugait_test(test_population LABEL unit SOURCES unit/test_population.cpp LIBS taugait_evolution TIMEOUT 300)
 taugait_test(test_serialization LABEL unit SOURCES unit/test_serialization.cpp LIBS taugait_evolution)
+taugait_test(test_verified_evaluator LABEL unit SOURCES unit/test_verified_evaluator.cpp LIBS taugait_evolution)
+taugait_test(test_run_directory LABEL unit SOURCES unit/test_run_directory.cpp LIBS taugait_evolution_service)
+taugait_test(test_dispatcher LABEL unit SOURCES unit/test_dispatcher.cpp LIBS taugait_evolution_service)
 
 taugait_test(test_sim LABEL unit SOURCES unit/test_sim.cpp LIBS taugait_sim taugait_config TIMEOUT 300)
 taugait_test(test_sim_node LABEL integration DOMAIN 16 SOURCES integration/test_sim_node.cpp LIBS taugait_dds)

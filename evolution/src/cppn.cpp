@@ -30,24 +30,42 @@ Cppn::Cppn(const Genome& genome) {
     if (!needed.insert(n).second) continue;
     for (const auto* c : incoming[n]) stack.push_back(c->source);
   }
-  // Depth-first topological order (the genome is acyclic, checked by validate()).
+  // Depth-first post-order (the genome is acyclic, checked by validate()), with an explicit
+  // stack: a chain of tens of thousands of hidden nodes must not overflow the call stack.
   std::set<std::uint32_t> done;
   std::uint32_t next_slot = genome.num_inputs;
-  auto visit = [&](auto&& self, std::uint32_t n) -> void {
-    if (n < genome.num_inputs || done.count(n)) return;
-    for (const auto* c : incoming[n]) self(self, c->source);
+  auto emit = [&](std::uint32_t n) {
     done.insert(n);
-    const NodeGene* node = genome.node(n);
-    Op op{next_slot, node->activation, static_cast<std::uint32_t>(link_source_.size()),
-          static_cast<std::uint32_t>(incoming[n].size())};
-    for (const auto* c : incoming[n]) {
+    const auto& in = incoming[n];
+    Op op{next_slot, genome.node(n)->activation, static_cast<std::uint32_t>(link_source_.size()),
+          static_cast<std::uint32_t>(in.size())};
+    for (const auto* c : in) {
       link_source_.push_back(slot.at(c->source));
       link_weight_.push_back(c->weight);
     }
     slot[n] = next_slot++;
     ops_.push_back(op);
   };
-  for (auto n : needed) visit(visit, n);
+  struct Frame {
+    std::uint32_t node;
+    std::size_t next_input;
+  };
+  std::vector<Frame> path;
+  for (auto root : needed) {
+    if (root < genome.num_inputs || done.count(root)) continue;
+    path.push_back({root, 0});
+    while (!path.empty()) {
+      Frame& top = path.back();
+      const auto& in = incoming[top.node];
+      if (top.next_input < in.size()) {
+        const auto source = in[top.next_input++]->source;
+        if (source >= genome.num_inputs && !done.count(source)) path.push_back({source, 0});
+      } else {
+        emit(top.node);
+        path.pop_back();
+      }
+    }
+  }
   for (std::uint32_t o = 0; o < genome.num_outputs; ++o) output_slots_.push_back(slot.at(genome.num_inputs + o));
   values_.assign(next_slot, 0.0);
 }

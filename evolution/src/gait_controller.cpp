@@ -8,18 +8,6 @@
 
 namespace taugait::evolution {
 
-namespace {
-int joint_of(const std::string& role) {
-  if (role.rfind("joint ", 0) != 0) return -100;
-  try {
-    const int j = std::stoi(role.substr(6));
-    return j >= 0 && j < static_cast<int>(kJoints) ? j : -100;
-  } catch (...) {
-    return -100;
-  }
-}
-}  // namespace
-
 GaitController::GaitController(const SubstrateSpec& spec, const SubstrateLayout& layout,
                                const std::array<JointRange, kJoints>& joints)
     : net_(spec, layout.squash_inputs),
@@ -35,14 +23,14 @@ GaitController::GaitController(const SubstrateSpec& spec, const SubstrateLayout&
       input_joint_.push_back(-1);
     else if (c.role == "cos")
       input_joint_.push_back(-2);
-    else if (joint_of(c.role) >= 0)
-      input_joint_.push_back(joint_of(c.role));
+    else if (joint_of_role(c.role) >= 0)
+      input_joint_.push_back(joint_of_role(c.role));
     else
       throw InvalidInput("substrate input cell role '" + c.role + "' is not 'joint N', 'sin' or 'cos'");
   }
   std::array<bool, kJoints> seen{};
   for (std::size_t o = 0; o < layout.outputs.size(); ++o) {
-    const int j = joint_of(layout.outputs[o].role);
+    const int j = joint_of_role(layout.outputs[o].role);
     if (j < 0 || seen[j])
       throw InvalidInput("substrate output cell role '" + layout.outputs[o].role + "' is not a new 'joint N'");
     seen[j] = true;

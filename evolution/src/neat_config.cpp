@@ -72,6 +72,8 @@ NeatConfig parse_neat_config(const std::string& yaml, const std::string& origin)
     prob("add_connection_small", c.add_connection_small);
     prob("add_connection_large", c.add_connection_large);
     whole("large_genome_connections", c.large_genome_connections, 0, 1000000);
+    whole("max_nodes", c.max_nodes, 1, kGenomeMaxNodes);
+    whole("max_connections", c.max_connections, 1, kGenomeMaxConnections);
     prob("toggle_enable_rate", c.toggle_enable_rate);
     if (const YAML::Node list = r.node("activations")) {
       if (!list.IsSequence() || list.size() == 0)
@@ -104,6 +106,11 @@ NeatConfig load_neat_config(const std::filesystem::path& file) {
   if (!in) throw InvalidInput("cannot read NEAT config '" + file.string() + "'");
   std::stringstream s;
   s << in.rdbuf();
+  try {
+    config::load_file(file.string());  // refuses an empty file, which would mean 150 x 150 defaults
+  } catch (const config::ConfigError& e) {
+    throw InvalidInput(e.what());
+  }
   return parse_neat_config(s.str(), file.string());
 }
 

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <string>
+
+#include <taugait/evolution/errors.hpp>
 
 namespace taugait::evolution {
 
@@ -25,6 +28,12 @@ bool in_scope(const NodeGene& n, ActivationScope scope) {
 
 Genome initial_genome(std::uint32_t inputs, std::uint32_t outputs, const NeatConfig& config, InnovationRecord& record,
                       Rng& rng) {
+  if (inputs + outputs > config.max_nodes || inputs * outputs > config.max_connections) {
+    throw InvalidInput("NEAT config: max_nodes " + std::to_string(config.max_nodes) + " / max_connections " +
+                       std::to_string(config.max_connections) + " cannot hold the initial genome (" +
+                       std::to_string(inputs + outputs) + " nodes, " + std::to_string(inputs * outputs) +
+                       " connections)");
+  }
   Genome g;
   g.num_inputs = inputs;
   g.num_outputs = outputs;
@@ -55,6 +64,7 @@ void mutate_weights(Genome& g, const NeatConfig& config, Rng& rng) {
 }
 
 bool mutate_add_node(Genome& g, const NeatConfig& config, InnovationRecord& record, Rng& rng) {
+  if (g.nodes.size() + 1 > config.max_nodes || g.connections.size() + 2 > config.max_connections) return false;
   std::vector<std::size_t> candidates;
   for (std::size_t i = 0; i < g.connections.size(); ++i) {
     const auto& c = g.connections[i];
@@ -77,6 +87,7 @@ bool mutate_add_node(Genome& g, const NeatConfig& config, InnovationRecord& reco
 }
 
 bool mutate_add_connection(Genome& g, const NeatConfig& config, InnovationRecord& record, Rng& rng) {
+  if (g.connections.size() + 1 > config.max_connections) return false;
   std::vector<std::uint32_t> sources, targets;
   for (const auto& n : g.nodes) {
     if (n.kind != NodeKind::output) sources.push_back(n.id);
@@ -158,6 +169,9 @@ Genome crossover(const Genome& fitter, const Genome& other, std::uint64_t child_
     child.nodes.push_back(m && chance(rng, 0.5) ? *m : n);
   }
   for (const auto& c : from_other) {
+    const std::size_t new_nodes = !child.has_node(c.source) + !child.has_node(c.target);
+    if (child.connections.size() + 1 > config.max_connections || child.nodes.size() + new_nodes > config.max_nodes)
+      continue;  // the size cap
     for (std::uint32_t id : {c.source, c.target}) {
       if (!child.has_node(id)) child.add_node(*other.node(id));
     }

@@ -4,10 +4,12 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <initializer_list>
 #include <set>
 #include <sstream>
 
@@ -100,15 +102,37 @@ struct Reader {
     if (!n.IsSequence()) fail(path, "expected a list");
     return n;
   }
+  // A mapping with only these keys, each once (a typo like `methdo:` is an error, not ignored).
+  void only(const YAML::Node& n, std::initializer_list<const char*> keys, const std::string& path) const {
+    if (!n.IsMap()) fail(path.empty() ? "(top level)" : path, "expected a mapping");
+    std::set<std::string> seen;
+    for (const auto& kv : n) {
+      const std::string where = path.empty() ? "" : path + ".";
+      if (!kv.first.IsScalar()) fail(path.empty() ? "(top level)" : path, "a key is not a name");
+      const std::string& k = kv.first.Scalar();
+      if (std::find_if(keys.begin(), keys.end(), [&](const char* known) { return k == known; }) == keys.end())
+        fail(where + k, "unknown key");
+      if (!seen.insert(k).second) fail(where + k, "appears twice");
+    }
+  }
 
   Genome genome(const YAML::Node& n, const std::string& path) const {
+    only(n, {"id", "inputs", "outputs", "nodes", "connections"}, path);
     Genome g;
     g.id = integer<std::uint64_t>(need(n, "id", path), path + ".id");
     g.num_inputs = integer<std::uint32_t>(need(n, "inputs", path), path + ".inputs");
     g.num_outputs = integer<std::uint32_t>(need(n, "outputs", path), path + ".outputs");
     const auto nodes = list(need(n, "nodes", path), path + ".nodes");
+    const auto conns = list(need(n, "connections", path), path + ".connections");
+    // The largest genome the system carries; checked before anything is built.
+    if (nodes.size() > kGenomeMaxNodes)
+      fail(path + ".nodes", std::to_string(nodes.size()) + " nodes; at most " + std::to_string(kGenomeMaxNodes));
+    if (conns.size() > kGenomeMaxConnections)
+      fail(path + ".connections",
+           std::to_string(conns.size()) + " connections; at most " + std::to_string(kGenomeMaxConnections));
     for (std::size_t i = 0; i < nodes.size(); ++i) {
       const std::string p = path + ".nodes[" + std::to_string(i) + "]";
+      only(nodes[i], {"id", "kind", "activation"}, p);
       NodeGene node;
       node.id = integer<std::uint32_t>(need(nodes[i], "id", p), p + ".id");
       const std::string kind = text(need(nodes[i], "kind", p), p + ".kind");
@@ -126,9 +150,9 @@ struct Reader {
       node.activation = *a;
       g.nodes.push_back(node);
     }
-    const auto conns = list(need(n, "connections", path), path + ".connections");
     for (std::size_t i = 0; i < conns.size(); ++i) {
       const std::string p = path + ".connections[" + std::to_string(i) + "]";
+      only(conns[i], {"innovation", "source", "target", "weight", "enabled"}, p);
       ConnectionGene c;
       c.innovation = integer<std::uint64_t>(need(conns[i], "innovation", p), p + ".innovation");
       c.source = integer<std::uint32_t>(need(conns[i], "source", p), p + ".source");
@@ -191,10 +215,24 @@ std::string genome_to_yaml(const GenomeFile& file) {
   return std::string(e.c_str()) + "\n";
 }
 
-GenomeFile parse_genome(const std::string& yaml, const std::string& origin) {
+GenomeFile parse_genome(const std::string& text, const std::string& origin) {
+  // A first line "# checksum <fnv1a of the rest>" (save_genome writes it) catches truncated and
+  // corrupted files; a file without it (written by hand) is read as it is.
+  std::string yaml = text;
+  if (text.rfind("# checksum ", 0) == 0) {
+    const auto newline = text.find('\n');
+    yaml = newline == std::string::npos ? "" : text.substr(newline + 1);
+    unsigned long long want = 0;
+    if (std::sscanf(text.c_str(), "# checksum %llx", &want) != 1 || want != fnv1a(yaml)) {
+      throw InvalidInput(origin +
+                         ": the genome's checksum does not match its content (truncated, corrupt or edited; to keep "
+                         "a hand edit, delete the checksum line)");
+    }
+  }
   const YAML::Node root = load_yaml(yaml, origin);
   Reader r{origin};
   if (!root.IsMap() || !root["taugait_genome"]) r.fail("taugait_genome", "missing: this is not a taugait genome file");
+  r.only(root, {"taugait_genome", "method", "info", "genome"}, "");
   const int version = r.integer<int>(root["taugait_genome"], "taugait_genome");
   if (version != kGenomeVersion) r.fail("taugait_genome", "version " + std::to_string(version) + " is not supported");
   GenomeFile f;
@@ -211,10 +249,20 @@ GenomeFile parse_genome(const std::string& yaml, const std::string& origin) {
 }
 
 void save_genome(const std::filesystem::path& path, const GenomeFile& file) {
-  write_file_atomically(path, genome_to_yaml(file));
+  const std::string body = genome_to_yaml(file);
+  char sum[40];
+  std::snprintf(sum, sizeof sum, "# checksum %016llx\n", static_cast<unsigned long long>(fnv1a(body)));
+  write_file_atomically(path, sum + body);
 }
 
 GenomeFile load_genome(const std::filesystem::path& path) {
+  // A genome of the largest size the system carries is about 250 kB; far beyond is not a genome.
+  constexpr std::uintmax_t kMaxBytes = 16u << 20;
+  std::error_code ec;
+  if (const auto size = std::filesystem::file_size(path, ec); !ec && size > kMaxBytes) {
+    throw InvalidInput(path.string() + ": " + std::to_string(size) + " bytes; a genome file has at most " +
+                       std::to_string(kMaxBytes));
+  }
   return parse_genome(read_text(path, "genome file"), path.string());
 }
 

@@ -3,8 +3,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <taugait/evolution/errors.hpp>
@@ -28,18 +30,75 @@ std::uint32_t cppn_outputs(Method m) {
   return m == Method::hyperneat ? 2 : 4;
 }
 
+int joint_of_role(const std::string& role) {
+  if (role.size() != 7 || role.rfind("joint ", 0) != 0) return -1;  // one digit: kJoints <= 10
+  const char d = role[6];
+  return d >= '0' && d < static_cast<char>('0' + kJoints) ? d - '0' : -1;
+}
+
 namespace {
+
+// Duplicate keys: yaml-cpp keeps both and lookups see the first, so a repeated key would be
+// silently half-applied.
+void refuse_duplicate_keys(const YAML::Node& map, const std::string& where) {
+  std::set<std::string> seen;
+  for (const auto& kv : map) {
+    if (!kv.first.IsScalar()) throw InvalidInput(where + ": a key is not a name");
+    if (!seen.insert(kv.first.Scalar()).second)
+      throw InvalidInput(where + ": key '" + kv.first.Scalar() + "' appears twice");
+  }
+}
+
+// Roles as parse_substrate_layout's contract says.
+void check_roles(const SubstrateLayout& l, const std::string& origin) {
+  static_assert(kJoints <= 10, "joint_of_role reads one digit");
+  std::array<int, kJoints> inputs{}, outputs{};
+  int sin = 0, cos = 0;
+  for (std::size_t i = 0; i < l.inputs.size(); ++i) {
+    const auto& role = l.inputs[i].role;
+    const std::string where = origin + ": inputs[" + std::to_string(i) + "]: role '" + role + "'";
+    if (role == "sin")
+      ++sin;
+    else if (role == "cos")
+      ++cos;
+    else if (const int j = joint_of_role(role); j >= 0)
+      ++inputs[j];
+    else
+      throw InvalidInput(where + " is not 'joint N' (N in 0..8), 'sin' or 'cos'");
+    if (sin > 1 || cos > 1 || (joint_of_role(role) >= 0 && inputs[joint_of_role(role)] > 1))
+      throw InvalidInput(where + " appears twice in the input layer");
+  }
+  for (std::size_t i = 0; i < l.hidden.size(); ++i) {
+    if (!l.hidden[i].role.empty())
+      throw InvalidInput(origin + ": hidden[" + std::to_string(i) + "]: a hidden cell has no role");
+  }
+  for (std::size_t i = 0; i < l.outputs.size(); ++i) {
+    const auto& role = l.outputs[i].role;
+    const int j = joint_of_role(role);
+    const std::string where = origin + ": outputs[" + std::to_string(i) + "]: role '" + role + "'";
+    if (j < 0) throw InvalidInput(where + " is not 'joint N' (N in 0..8)");
+    if (++outputs[j] > 1) throw InvalidInput(where + " appears twice in the output layer");
+  }
+  for (std::size_t j = 0; j < kJoints; ++j) {
+    if (!inputs[j]) throw InvalidInput(origin + ": the input layer has no cell for 'joint " + std::to_string(j) + "'");
+    if (!outputs[j])
+      throw InvalidInput(origin + ": the output layer has no cell for 'joint " + std::to_string(j) + "'");
+  }
+}
 
 std::vector<SubstrateCell> parse_layer(const YAML::Node& n, const std::string& origin, const std::string& key) {
   if (!n || !n.IsSequence() || n.size() == 0)
     throw InvalidInput(origin + ": key '" + key + "': expected a list of cells");
+  if (n.size() > kMaxLayerCells)
+    throw InvalidInput(origin + ": key '" + key + "': " + std::to_string(n.size()) + " cells; at most " +
+                       std::to_string(kMaxLayerCells));
   std::vector<SubstrateCell> cells;
   for (std::size_t i = 0; i < n.size(); ++i) {
     const auto& c = n[i];
     const std::string where = origin + ": " + key + "[" + std::to_string(i) + "]";
     if (!c.IsMap() || !c["x"] || !c["y"]) throw InvalidInput(where + ": expected {x: .., y: .., role: ..}");
+    refuse_duplicate_keys(c, where);
     for (const auto& kv : c) {
-      if (!kv.first.IsScalar()) throw InvalidInput(where + ": a key is not a name");
       const auto k = kv.first.as<std::string>();
       if (k != "x" && k != "y" && k != "role") throw InvalidInput(where + ": unknown key '" + k + "'");
     }
@@ -51,7 +110,8 @@ std::vector<SubstrateCell> parse_layer(const YAML::Node& n, const std::string& o
     } catch (const YAML::Exception&) {
       throw InvalidInput(where + ": x and y must be numbers");
     }
-    if (std::fabs(cell.x) > 1 || std::fabs(cell.y) > 1) throw InvalidInput(where + ": coordinates must lie in [-1, 1]");
+    if (!(std::fabs(cell.x) <= 1 && std::fabs(cell.y) <= 1))
+      throw InvalidInput(where + ": coordinates must lie in [-1, 1]");
     cells.push_back(cell);
   }
   return cells;
@@ -72,9 +132,9 @@ SubstrateLayout parse_substrate_layout(const std::string& yaml, const std::strin
     throw InvalidInput(origin + ": not YAML: " + e.what());
   }
   if (!root.IsMap()) throw InvalidInput(origin + ": expected a mapping");
+  refuse_duplicate_keys(root, origin);
   SubstrateLayout l;
   for (const auto& kv : root) {
-    if (!kv.first.IsScalar()) throw InvalidInput(origin + ": a key is not a name");
     const auto k = kv.first.as<std::string>();
     const auto& v = kv.second;
     auto num = [&](double lo, double hi) {
@@ -106,9 +166,11 @@ SubstrateLayout parse_substrate_layout(const std::string& yaml, const std::strin
       l.weight_threshold = num(0, 0.999);
     else if (k == "max_weight")
       l.max_weight = num(0, 1e3);
-    else if (k == "max_delay_ticks")
-      l.max_delay_ticks = static_cast<std::uint32_t>(num(0, 1000));
-    else if (k == "tick_rate")
+    else if (k == "max_delay_ticks") {
+      const double ticks = num(0, 1000);
+      if (ticks != std::floor(ticks)) throw InvalidInput(origin + ": key '" + k + "': expected a whole number");
+      l.max_delay_ticks = static_cast<std::uint32_t>(ticks);
+    } else if (k == "tick_rate")
       l.tick_rate = num(1, 1e5);
     else if (k == "gait_frequency")
       l.gait_frequency = num(0, 1e3);
@@ -122,6 +184,7 @@ SubstrateLayout parse_substrate_layout(const std::string& yaml, const std::strin
   if (l.inputs.empty() || l.hidden.empty() || l.outputs.empty()) {
     throw InvalidInput(origin + ": needs inputs, hidden and outputs layers");
   }
+  check_roles(l, origin);
   return l;
 }
 

@@ -22,8 +22,9 @@ bool Ax12Model::set_goal(double rad, std::optional<double> speed) {
   // The outermost units still inside the joint limits (rounding could land just outside).
   const int lo = static_cast<int>(std::ceil(ax12::kCentre + lower_ / ax12::kRadPerUnit - 1e-9));
   const int hi = static_cast<int>(std::floor(ax12::kCentre + upper_ / ax12::kRadPerUnit + 1e-9));
-  const int want = static_cast<int>(std::lround(ax12::kCentre + rad / ax12::kRadPerUnit));
-  const int units = std::clamp(want, std::max(lo, 0), std::min(hi, ax12::kMaxUnit));
+  // In double first: a finite but huge goal (1e308) must land on its own side's limit.
+  const double want = std::round(ax12::kCentre + rad / ax12::kRadPerUnit);
+  const int units = ax12::clamped_units(want, std::max(lo, 0), std::min(hi, ax12::kMaxUnit));
   clamped_ = units != want;
   goal_ = ax12::position_rad(units);
   speed_ = speed ? std::optional<double>(ax12::speed_rad(ax12::speed_units(*speed))) : std::nullopt;

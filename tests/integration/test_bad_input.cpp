@@ -7,6 +7,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <thread>
 #include <vector>
@@ -154,4 +155,25 @@ TEST(BadInput, ChildrenDieWithTheirParentEvenOnSigkill) {
     stat >> pid >> comm >> state;
   }
   EXPECT_TRUE(!alive(sim) || state == "Z") << "the simulator " << sim << " outlived its parent";
+}
+
+TEST(BadInput, ARunDirectoryHasOneWriterAndARunIdOfItsOwn) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "locked" / "run";
+  fs::remove_all(dir.parent_path());
+  Process first({taugait_bin(), "evolution", "--local", "--threads", "1", "--out", dir.string(), "--generations", "500",
+                 "--population", "4"});
+  const auto until = std::chrono::steady_clock::now() + 60s;
+  while (!fs::exists(dir / "checkpoint.yaml") && std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(50ms);
+  ASSERT_TRUE(fs::exists(dir / "checkpoint.yaml")) << first.err();
+  const std::string holder = "in use by process " + std::to_string(first.pid());
+  expect_refused({"evolve", "--resume", dir.string()}, holder);
+  expect_refused({"evolution", "--local", "--resume", dir.string()}, holder);
+  EXPECT_FALSE(fs::exists(dir / "processes.log")) << "evolve wrote into a run in use";
+  // The run's id on the wire is its directory's name plus its own suffix.
+  std::ifstream run_file(dir / "run.yaml");
+  std::string text((std::istreambuf_iterator<char>(run_file)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("run_id: run-"), std::string::npos) << text;
+  first.signal(SIGINT);
+  EXPECT_TRUE(first.wait(30s).has_value());
 }

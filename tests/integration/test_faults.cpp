@@ -9,6 +9,10 @@
 //     the worker then serves a whole run correctly;
 //   - forged, implausible evaluation results (NaN fitness) flooding the service: rejected,
 //     counted, and the run is unchanged;
+//   - a phantom worker announcing capacity 1000 and answering nothing: bounded, struck after its
+//     requests time out, and the run ends as the uninterrupted one;
+//   - a worker scoring with other configs: the generation's best is re-scored by the service,
+//     the contradiction is named and the champion's fitness is the service's own;
 //   - oversized sequences: refused by the writer's side, naming the field.
 // (Worker SIGKILL: test_closed_loop; simulator SIGKILL under real-time control: test_controller;
 // the bridge's serial port vanishing and returning: test_bridge.)
@@ -61,6 +65,21 @@ const std::string& reference() {
     return run_statistics(d);
   }();
   return stats;
+}
+
+// The run's id on the wire, once its service has written run.yaml ("" after 30 s without).
+std::string run_id_of(const fs::path& dir) {
+  std::string id;
+  wait_for(
+      [&] {
+        try {
+          id = YAML::LoadFile((dir / "run.yaml").string())["run_id"].as<std::string>();
+        } catch (const std::exception&) {
+        }
+        return !id.empty();
+      },
+      30s);
+  return id;
 }
 
 std::size_t rows(const fs::path& dir) {
@@ -222,12 +241,14 @@ TEST(Faults, ARunWhoseEveryTrialFailsStopsWithTheReason) {
 TEST(Faults, ForgedImplausibleResultsAreRejectedAndTheRunIsUnchanged) {
   ASSERT_FALSE(reference().empty());
   const fs::path dir = fresh("forged");
-  // The service waits in generation 0 for a worker while a forger floods results for it (the run
-  // id is the directory's name, request ids start at 1): they must be rejected as they come.
+  // The service waits in generation 0 for a worker while a forger floods results for it (with
+  // the run's id from run.yaml; request ids start at 1): they must be rejected as they come.
   Process service(evolution(dir, "3", false));
+  const std::string id = run_id_of(dir);
+  ASSERT_FALSE(id.empty()) << service.err();
   Process forger({bin(), "topic", "pub", "rt/taugait/evaluation_result",
-                  "{run_id: faults_forged, generation: 0, request_id: 1, worker_id: forger, fitness: .nan}", "-r",
-                  "200", "-n", "100000"});
+                  "{run_id: " + id + ", generation: 0, request_id: 1, worker_id: forger, fitness: .nan}", "-r", "200",
+                  "-n", "100000"});
   ASSERT_TRUE(wait_for([&] { return service.err().find("rejected: fitness nan") != std::string::npos; }, 60s))
       << service.err();
   EXPECT_NE(service.err().find("rejected: fitness nan outside [0, 10]"), std::string::npos) << service.err();
@@ -248,4 +269,47 @@ TEST(Faults, OversizedSequencesAreRefusedAtTheWriterNamingTheField) {
       {bin(), "topic", "pub", "rt/taugait/evaluation_request", "{genome: {nodes: [" + nodes + "]}}", "-n", "1"});
   EXPECT_EQ(finish(pub), 2);
   EXPECT_NE(pub.err().find("nodes"), std::string::npos) << pub.err();
+}
+
+TEST(Faults, APhantomWorkerClaimingHugeCapacityCannotStallTheRun) {
+  ASSERT_FALSE(reference().empty());
+  const fs::path dir = fresh("phantom");
+  Process phantom({bin(), "topic", "pub", "rt/taugait/worker_status",
+                   "{worker_id: phantom, host: nowhere, capacity: 1000}", "-r", "5", "-n", "100000"});
+  Process honest({bin(), "worker", "--id", "honest"});
+  Process service(evolution(dir, "3", false));
+  ASSERT_EQ(finish(service, 240s), 0) << service.err();
+  phantom.signal(SIGTERM);
+  EXPECT_EQ(run_statistics(dir), reference());
+  EXPECT_NE(service.err().find("worker phantom announces capacity 1000; it gets at most 64"), std::string::npos)
+      << service.err();
+  EXPECT_NE(service.err().find("phantom gets no requests until it answers"), std::string::npos) << service.err();
+}
+
+TEST(Faults, AWorkerWithOtherConfigsCannotMakeTheChampion) {
+  // Its target gait frequency is 0.5 Hz instead of 1.32 Hz: every fitness it returns is another problem's.
+  const fs::path configs = fresh("near_target_configs");
+  fs::copy(std::string(TAUGAIT_SOURCE_DIR) + "/configs", configs, fs::copy_options::recursive);
+  {
+    std::string trial = read_text(configs / "sim" / "trial.yaml");
+    const auto at = trial.find("target_frequency:");
+    ASSERT_NE(at, std::string::npos);
+    trial.replace(at, trial.find('\n', at) - at, "target_frequency: 0.5");
+    std::ofstream(configs / "sim" / "trial.yaml") << trial;
+  }
+  Process worker({bin(), "worker", "--id", "other-configs", "--config-dir", configs.string()});
+  const fs::path dir = fresh("other_configs");
+  Process service(evolution(dir, "3", false));
+  ASSERT_EQ(finish(service), 0) << service.err();
+  EXPECT_NE(service.err().find("the result from worker 'other-configs'"), std::string::npos) << service.err();
+  EXPECT_NE(service.err().find("is not what this service computes"), std::string::npos);
+  // The recorded champion's fitness is the one a local replay of it gives.
+  const YAML::Node champion = YAML::LoadFile((dir / "champion.genome.yaml").string());
+  Process replay({bin(), "run", (dir / "champion.genome.yaml").string(), "--lockstep"});
+  ASSERT_EQ(finish(replay), 0) << replay.err();
+  std::ostringstream expected;
+  expected.precision(4);
+  expected << std::fixed << champion["info"]["fitness"].as<double>();
+  EXPECT_NE((replay.out() + replay.err()).find("fitness " + expected.str()), std::string::npos)
+      << replay.out() << replay.err() << "\nchampion " << expected.str();
 }

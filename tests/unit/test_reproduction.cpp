@@ -1,8 +1,11 @@
 // The variation operators keep every genome valid, and each does what NEAT says it does.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
+#include <taugait/evolution/errors.hpp>
+#include <taugait/evolution/neat_config.hpp>
 #include <taugait/evolution/reproduction.hpp>
 
 using namespace taugait::evolution;
@@ -138,4 +141,52 @@ TEST(Reproduction, BlendMutationIsTheReferenceFormula) {
   uniform01(copy);  // the per-connection rate draw
   const double u = uniform(copy, -1.0, 1.0);
   EXPECT_DOUBLE_EQ(g.connections[0].weight, 0.8 * 0.5 + 0.2 * u);
+}
+
+TEST(Reproduction, GrowthStopsAtTheSizeCap) {
+  // Every child splits a link and adds one; union crossover adds the other parent's genes. No
+  // genome ever exceeds the cap, and genomes do reach it: the connection cap in the first
+  // setting, the node cap in the second.
+  auto grow = [](std::uint32_t max_nodes, std::uint32_t max_connections) {
+    NeatConfig c = cppn_config();
+    c.add_node_small = c.add_node_large = 1.0;
+    c.add_connection_small = c.add_connection_large = 1.0;
+    c.crossover_rule = CrossoverRule::union_;
+    c.max_nodes = max_nodes;
+    c.max_connections = max_connections;
+    InnovationRecord r(9, 0);
+    Rng rng(4);
+    std::vector<Genome> pool;
+    for (int i = 0; i < 10; ++i) pool.push_back(initial_genome(5, 4, c, r, rng));
+    std::pair<std::size_t, std::size_t> largest{0, 0};
+    for (int step = 0; step < 2000; ++step) {
+      Genome& a = pool[below(rng, pool.size())];
+      if (chance(rng, 0.3)) {
+        Genome child = crossover(a, pool[below(rng, pool.size())], step, c, rng);
+        pool[below(rng, pool.size())] = std::move(child);
+      } else {
+        mutate_child(a, true, c, r, rng);
+      }
+      for (const auto& g : pool) {
+        EXPECT_LE(g.nodes.size(), max_nodes) << "step " << step;
+        EXPECT_LE(g.connections.size(), max_connections) << "step " << step;
+        largest.first = std::max(largest.first, g.nodes.size());
+        largest.second = std::max(largest.second, g.connections.size());
+      }
+    }
+    return largest;
+  };
+  EXPECT_GE(grow(30, 60).second + 2, 60u);  // add-node needs room for one node and two links
+  EXPECT_EQ(grow(20, 2048).first, 20u);
+}
+
+TEST(Reproduction, TheSizeCapIsAConfigKeyBoundedByTheWire) {
+  EXPECT_EQ(parse_neat_config("max_nodes: 40\nmax_connections: 90\n").max_connections, 90u);
+  EXPECT_EQ(parse_neat_config("population_size: 10\n").max_nodes, kGenomeMaxNodes);
+  try {
+    parse_neat_config("max_nodes: 257\n", "n.yaml");
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'max_nodes': value 257 is outside [1, 256]"), std::string::npos);
+  }
 }

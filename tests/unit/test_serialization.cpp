@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/reproduction.hpp>
@@ -88,6 +89,39 @@ TEST(GenomeFile, MalformedFilesAreNamed) {
   EXPECT_NE(error_of("taugait_genome: 9\n").find("version 9 is not supported"), std::string::npos);
   EXPECT_NE(error_of("hello: 1\n").find("not a taugait genome file"), std::string::npos);
   EXPECT_THROW(load_genome("/nonexistent.yaml"), InvalidInput);
+}
+
+TEST(GenomeFile, TyposTruncationAndOversizeAreRefused) {
+  const std::string good = genome_to_yaml({sample(), "hyperneat", {}});
+  auto replace = [&](const std::string& from, const std::string& to) {
+    std::string s = good;
+    const auto p = s.find(from);
+    EXPECT_NE(p, std::string::npos) << from;
+    return s.replace(p, from.size(), to);
+  };
+  EXPECT_NE(error_of(replace("method:", "methdo:")).find("g.yaml: methdo: unknown key"), std::string::npos);
+  EXPECT_NE(error_of(replace("method: hyperneat", "method: hyperneat\nmethod: tau-hyperneat")).find("appears twice"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace("weight: 0.3333333333333333", "wieght: 0.3333333333333333"))
+                .find("genome.connections[0].wieght: unknown key"),
+            std::string::npos);
+  // A saved file carries a checksum: cut at a line end it is still valid YAML, and refused.
+  const auto path = std::filesystem::path(::testing::TempDir()) / "truncated.genome.yaml";
+  save_genome(path, {sample(), "hyperneat", {}});
+  std::string saved;
+  {
+    std::ifstream in(path);
+    saved.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  EXPECT_EQ(saved.rfind("# checksum ", 0), 0u);
+  const std::string cut = saved.substr(0, saved.rfind("\n    - {", saved.size() - 2) + 1);
+  EXPECT_NE(error_of(cut).find("checksum does not match"), std::string::npos) << cut;
+  EXPECT_EQ(error_of(saved.substr(saved.find('\n') + 1)), "(no error)");  // without the line: as written by hand
+  // More genes than the system carries: refused before building anything.
+  Genome big = sample();
+  for (std::uint32_t i = 0; i < kGenomeMaxNodes; ++i)
+    big.nodes.push_back({1000 + i, NodeKind::hidden, Activation::sine});
+  EXPECT_NE(error_of(genome_to_yaml({big, "", {}})).find("nodes; at most 256"), std::string::npos);
 }
 
 TEST(GenomeFile, CyclesAreRejected) {

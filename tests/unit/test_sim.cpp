@@ -129,6 +129,12 @@ TEST(Ax12Units, RoundingAtTheLimits) {
   EXPECT_EQ(position_units(deg(60)), 512 + 205);  // 60 / 0.29326 = 204.6 -> 205
   EXPECT_EQ(speed_units(6.18), 532);              // 59 rpm / 0.111 rpm
   EXPECT_EQ(speed_units(0.0), 1);
+  // Finite but huge values land on their own side (rounding them to an int first did not).
+  EXPECT_EQ(position_units(1e308), 1023);
+  EXPECT_EQ(position_units(1e10), 1023);
+  EXPECT_EQ(position_units(-1e308), 0);
+  EXPECT_EQ(speed_units(1e308), 1023);  // the fastest, not the slowest
+  EXPECT_EQ(speed_units(-1e10), 1023);
 }
 
 TEST(ServoModel, UnloadedSixtyDegreeMoveTakesTheDatasheetTime) {
@@ -170,6 +176,12 @@ TEST(ServoModel, ComplianceAndQuantisation) {
   EXPECT_NEAR(servo.goal(), robot::ax12::quantise_position(deg(10)), 1e-12);
   EXPECT_TRUE(servo.set_goal(deg(90)));  // clamped to the joint limit
   EXPECT_LE(servo.goal(), deg(60) + 1e-9);
+  for (double huge : {1e308, 1e10}) {
+    EXPECT_TRUE(servo.set_goal(huge));
+    EXPECT_NEAR(servo.goal(), deg(60), deg(0.3));
+    EXPECT_TRUE(servo.set_goal(-huge));
+    EXPECT_NEAR(servo.goal(), -deg(60), deg(0.3));
+  }
   servo.set_goal(0);
   EXPECT_EQ(servo.torque(0, 0), 0.0);                               // on goal: no drive
   EXPECT_EQ(servo.torque(0.5 * robot::ax12::kRadPerUnit, 0), 0.0);  // inside the 1-unit margin

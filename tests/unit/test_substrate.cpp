@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <set>
+#include <sstream>
 
 #include <taugait/evolution/cppn.hpp>
 #include <taugait/evolution/errors.hpp>
@@ -56,6 +58,29 @@ TEST(Cppn, EvaluatesInTopologicalOrder) {
   Cppn cut(g);
   cut.evaluate(in, out);
   EXPECT_DOUBLE_EQ(out[0], 2 / (1 + std::exp(-4.9 * -0.2)) - 1);
+}
+
+TEST(Cppn, ADeepChainCompilesWithoutRecursion) {
+  // input -> 100,000 identity hidden nodes in a chain -> output: compiled with an explicit
+  // stack; a recursive compile overflowed the call stack at about 60,000 nodes.
+  constexpr std::uint32_t kChain = 100'000;
+  Genome g;
+  g.num_inputs = 1;
+  g.num_outputs = 1;
+  g.nodes = {{0, NodeKind::input, Activation::identity}, {1, NodeKind::output, Activation::identity}};
+  std::uint32_t previous = 0;
+  for (std::uint32_t h = 0; h < kChain; ++h) {
+    const std::uint32_t id = 2 + h;
+    g.nodes.push_back({id, NodeKind::hidden, Activation::identity});
+    g.connections.push_back({h, previous, id, 1.0, true});
+    previous = id;
+  }
+  g.connections.push_back({kChain, previous, 1, 0.5, true});
+  Cppn cppn(g);
+  double out[1];
+  const double in[1] = {0.8};
+  cppn.evaluate(in, out);
+  EXPECT_DOUBLE_EQ(out[0], 0.4);
 }
 
 TEST(Substrate, LayoutIsThePapers) {
@@ -194,4 +219,52 @@ TEST(Substrate, LayoutErrorsNameTheKey) {
   } catch (const InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("unknown key 'colour'"), std::string::npos);
   }
+}
+
+namespace {
+// The shipped layout with its first occurrence of `from` replaced by `to`; the error's text.
+std::string layout_error(const std::string& from, const std::string& to) {
+  std::ifstream in(kLayout);
+  std::stringstream s;
+  s << in.rdbuf();
+  std::string text = s.str();
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  try {
+    parse_substrate_layout(text, "l.yaml");
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+}  // namespace
+
+TEST(Substrate, LayoutRolesCoordinatesAndSizesAreChecked) {
+  EXPECT_NO_THROW(load_substrate_layout(kLayout));
+  // "joint 0x-typo" once read as joint 0 (a prefix parse).
+  EXPECT_NE(layout_error("role: joint 0}", "role: joint 0x-typo}").find("inputs[0]: role 'joint 0x-typo' is not"),
+            std::string::npos);
+  EXPECT_NE(layout_error("role: joint 1}", "role: joint 0}").find("appears twice in the input layer"),
+            std::string::npos);
+  EXPECT_NE(layout_error("role: sin}", "role: joint 9}").find("role 'joint 9' is not"), std::string::npos);
+  EXPECT_NE(layout_error("role: joint 8}   # midline", "role: cos}").find("appears twice"), std::string::npos);
+  // Output layer: every joint, once.
+  EXPECT_NE(layout_error("  - {x:  0.0,    y:  0.1178, role: joint 8}\n  - {x:  0.3536, y:  0.3536, role: joint 6}\n"
+                         "  - {x:  0.3536, y:  0.1178, role: joint 7}\n  - {x:  0.3536, y: -0.1178, role: joint 5}\n"
+                         "  - {x:  0.3536, y: -0.3536, role: joint 4}\n",
+                         "  - {x:  0.0,    y:  0.1178, role: joint 8}\n")
+                .find("the output layer has no cell for 'joint 4'"),
+            std::string::npos);
+  EXPECT_NE(layout_error("y:  0.3536, role: sin}", "y: .nan, role: sin}").find("inputs[4]: coordinates must lie in"),
+            std::string::npos);
+  EXPECT_NE(layout_error("max_delay_ticks: 10", "max_delay_ticks: 7.5").find("key 'max_delay_ticks': expected a whole"),
+            std::string::npos);
+  EXPECT_NE(
+      layout_error("max_weight: 0.111", "max_weight: 0.111\nmax_weight: 5").find("key 'max_weight' appears twice"),
+      std::string::npos);
+  std::string many = "hidden:\n";
+  for (int i = 0; i < 1025; ++i) many += "  - {x: 0, y: 0}\n";
+  EXPECT_NE(layout_error("hidden:\n", many + "unused:\n").find("key 'hidden': 1025 cells; at most 1024"),
+            std::string::npos);
 }

@@ -73,6 +73,12 @@ int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned 
       return 2;
     }
   }
+  // The service takes the lock itself; this only refuses early, before workers start.
+  if (std::string holder; es::run_directory_locked(dir, &holder)) {
+    std::cerr << fmt::format("taugait evolve: '{}' is in use by {} (an evolution of this run is already running)\n",
+                             dir, holder);
+    return 2;
+  }
   std::filesystem::create_directories(dir);
   const std::string log = dir + "/processes.log";
   // The service and the workers: separate processes, separate participants, this namespace.
@@ -102,10 +108,13 @@ int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned 
   dds::Participant participant(mine);
   dds::Reader<msg::RunProgress> progress(participant, msg::kRunProgressTopic);
   const bool tty = isatty(2);
+  std::string run_id = es::run_id_in(dir);
   dds::TakeLoop loop;
   loop.add(progress, [&] {
     msg::RunProgress p;
     while (progress.take(p)) {
+      // Only this run's progress: its id is in run.yaml once the service has written it.
+      if (p.run_id().to_string() != run_id && (run_id = es::run_id_in(dir)) != p.run_id().to_string()) continue;
       const double frac = p.generations() ? static_cast<double>(p.generation()) / p.generations() : 0;
       std::cerr << (tty ? "\r" : "")
                 << fmt::format(

@@ -22,6 +22,7 @@
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution_service/plot_script.hpp>
+#include <taugait/evolution_service/run_directory.hpp>
 #include <taugait/experiment/study.hpp>
 #include <taugait/experiment/study_analysis.hpp>
 #include <taugait/experiment/study_report.hpp>
@@ -31,6 +32,7 @@ namespace taugait::cli {
 
 namespace fs = std::filesystem;
 namespace ex = experiment;
+namespace es = evolution_service;
 using Clock = std::chrono::steady_clock;
 
 namespace {
@@ -115,6 +117,7 @@ int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const e
   dds::Participant participant(mine);
   dds::Reader<msg::RunProgress> progress(participant, msg::kRunProgressTopic);
   std::map<std::string, msg::RunProgress> latest;
+  std::map<std::string, std::string> study_run_of;  // wire run id -> the study's run name
   const bool tty = isatty(2);
   const auto started = Clock::now();
   std::uint32_t generations_now = 0;  // finished in this session
@@ -152,8 +155,14 @@ int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const e
     msg::RunProgress p;
     bool changed = false;
     while (progress.take(p)) {
-      const std::string id = p.run_id().to_string();
-      if (!done.count(id)) continue;  // not one of this study's runs
+      // A run's wire id is in its run.yaml (written by its service); map it to the study's name.
+      std::string id = p.run_id().to_string();
+      if (!study_run_of.count(id)) {
+        for (const auto& a : active) study_run_of[es::run_id_in(a.run.dir)] = a.run.id();
+      }
+      auto named = study_run_of.find(id);
+      if (named == study_run_of.end() || id.empty()) continue;  // not one of this study's runs
+      id = named->second;
       if (p.generation() > done[id]) {
         generations_now += p.generation() - done[id];
         done[id] = p.generation();

@@ -20,12 +20,20 @@ YAML::Node load_file(const std::string& path) {
   if (!in) throw ConfigError("cannot read config file '" + path + "'");
   std::stringstream s;
   s << in.rdbuf();
-  return load_text(s.str(), path);
+  YAML::Node n = load_text(s.str(), path);
+  // An empty file would silently mean "all built-in defaults", which are not the shipped configs.
+  if (n.IsNull() || !n.IsDefined()) throw ConfigError(path + ": the file has no settings");
+  return n;
 }
 
 FieldReader::FieldReader(const YAML::Node& map, std::string origin) : map_(map), origin_(std::move(origin)) {
   if (map_.IsNull() || !map_.IsDefined()) map_ = YAML::Node(YAML::NodeType::Map);
   if (!map_.IsMap()) throw ConfigError(origin_ + ": expected a mapping of settings");
+  // yaml-cpp keeps a repeated key and lookups see the first one: refuse it instead.
+  std::set<std::string> seen;
+  for (const auto& kv : map_) {
+    if (kv.first.IsScalar() && !seen.insert(kv.first.Scalar()).second) fail(kv.first.Scalar(), "appears twice");
+  }
 }
 
 void FieldReader::fail(const std::string& key, const std::string& what) const {

@@ -6,7 +6,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 
@@ -16,8 +15,10 @@
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/population.hpp>
 #include <taugait/evolution/serialization.hpp>
+#include <taugait/evolution/verified_evaluator.hpp>
 #include <taugait/evolution_service/dds_evaluator.hpp>
 #include <taugait/evolution_service/plot_script.hpp>
+#include <taugait/evolution_service/run_directory.hpp>
 #include <taugait/gait/gait.hpp>
 #include <taugait/gait/genome_msg.hpp>
 #include <taugait/robot_dds/conversions.hpp>
@@ -26,13 +27,6 @@ namespace taugait::evolution_service {
 
 namespace fs = std::filesystem;
 namespace ev = evolution;
-
-std::string default_run_directory(const std::string& method, std::uint64_t seed) {
-  const std::time_t now = std::time(nullptr);
-  char stamp[32];
-  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
-  return fmt::format("runs/{}-{}-s{}", stamp, method, seed);
-}
 
 namespace {
 
@@ -54,47 +48,6 @@ const char* kCsvHeader =
     "generation,best_fitness,mean_fitness,std_fitness,best_fd,mean_fd,std_fd,best_fm,mean_fm,std_fm,"
     "best_distance,mean_distance,falls,errors,species,threshold,mean_connections,mean_hidden,evaluations,"
     "seconds,evaluations_per_second\n";
-
-struct RunFile {
-  std::string run_id, method, neat_config, config_dir;
-  std::uint64_t seed = 1;
-  std::uint32_t generations = 0, population = 0;
-  bool local = false;
-};
-
-void write_run_file(const fs::path& dir, const RunFile& r) {
-  YAML::Emitter e;
-  e << YAML::BeginMap << YAML::Key << "taugait_run" << YAML::Value << 1 << YAML::Key << "run_id" << YAML::Value
-    << r.run_id << YAML::Key << "method" << YAML::Value << r.method << YAML::Key << "seed" << YAML::Value << r.seed
-    << YAML::Key << "generations" << YAML::Value << r.generations << YAML::Key << "population" << YAML::Value
-    << r.population << YAML::Key << "neat_config" << YAML::Value << r.neat_config << YAML::Key << "config_dir"
-    << YAML::Value << r.config_dir << YAML::Key << "local" << YAML::Value << r.local << YAML::EndMap;
-  ev::write_file_atomically(dir / "run.yaml", std::string(e.c_str()) + "\n");
-}
-
-RunFile read_run_file(const fs::path& dir) {
-  const fs::path p = dir / "run.yaml";
-  YAML::Node n;
-  try {
-    n = YAML::LoadFile(p.string());
-  } catch (const YAML::Exception& e) {
-    throw ev::InvalidInput("cannot read run file '" + p.string() + "': " + e.what());
-  }
-  RunFile r;
-  try {
-    r.run_id = n["run_id"].as<std::string>();
-    r.method = n["method"].as<std::string>();
-    r.seed = n["seed"].as<std::uint64_t>();
-    r.generations = n["generations"].as<std::uint32_t>();
-    r.population = n["population"].as<std::uint32_t>();
-    r.neat_config = n["neat_config"].as<std::string>();
-    r.config_dir = n["config_dir"].as<std::string>();
-    r.local = n["local"].as<bool>();
-  } catch (const YAML::Exception& e) {
-    throw ev::InvalidInput("run file '" + p.string() + "' is incomplete: " + e.what());
-  }
-  return r;
-}
 
 // Drops the rows of generations at or after `generation` (written after the checkpoint resumed from).
 void keep_generations_before(const fs::path& csv, std::uint32_t generation) {
@@ -118,27 +71,15 @@ void keep_generations_before(const fs::path& csv, std::uint32_t generation) {
 
 }  // namespace
 
-void check_new_run_directory(const fs::path& dir) {
-  if (ev::has_run_checkpoint(dir)) {
-    throw ev::InvalidInput("'" + dir.string() +
-                           "' already holds a run; resume it with --resume or choose another --out");
-  }
-  if (fs::exists(dir / "run.yaml") || !fs::exists(dir)) return;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    if (e.path().filename() != "processes.log") {
-      throw ev::InvalidInput("'" + dir.string() + "' is not empty (it holds '" + e.path().filename().string() +
-                             "'): choose another --out");
-    }
-  }
-}
-
 int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
   RunFile run;
   fs::path dir;
   std::optional<ev::Population> population;
+  std::optional<RunDirectoryLock> lock;
   if (!o.resume.empty()) {
     dir = o.resume;
     run = read_run_file(dir);
+    lock.emplace(dir);  // before anything in it is read for writing or rewritten
     const ev::LoadedCheckpoint loaded = ev::load_run_checkpoint(dir);
     if (!loaded.refused.empty()) {
       spdlog::error("{}; resuming from the previous checkpoint '{}' (generation {}) instead", loaded.refused,
@@ -166,7 +107,9 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
     dir = o.out.empty() ? default_run_directory(o.method, o.seed) : o.out;
     check_new_run_directory(dir);
     fs::create_directories(dir);
-    run.run_id = fs::path(dir).filename().string();
+    lock.emplace(dir);
+    check_new_run_directory(dir);  // again under the lock: another service may have started it
+    run.run_id = new_run_id(dir);
     const ev::Method method = ev::method_from_name(run.method);
     const auto layout = ev::load_substrate_layout(run.config_dir + "/substrate/quadratot.yaml");
     population.emplace(config, ev::cppn_inputs(layout), ev::cppn_outputs(method), run.seed);
@@ -180,8 +123,9 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
   dds::Participant participant(dds_options);
   dds::Writer<msg::RunProgress> progress(participant, msg::kRunProgressTopic);
   dds::Writer<msg::Champion> champion_writer(participant, msg::kChampionTopic);
-  std::unique_ptr<ev::BatchEvaluator> evaluator;
+  std::unique_ptr<ev::BatchEvaluator> evaluator, remote;
   DdsEvaluator* dds_evaluator = nullptr;
+  ev::BestVerifiedEvaluator* verifier = nullptr;
   if (run.local) {
     evaluator = std::make_unique<ev::ThreadPoolEvaluator>(gait::gait_evaluator(setup), o.threads);
   } else {
@@ -192,7 +136,19 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
     ds.control_rate = setup.sim.trial.control_rate;
     auto d = std::make_unique<DdsEvaluator>(participant, ds);
     dds_evaluator = d.get();
-    evaluator = std::move(d);
+    remote = std::move(d);
+    // The generation's best is scored again here before evolution ranks it or records it.
+    auto v = std::make_unique<ev::BestVerifiedEvaluator>(
+        *remote, gait::gait_evaluator(setup), [&](std::size_t i, const ev::Outcome& theirs, const ev::Outcome& ours) {
+          spdlog::warn(
+              "genome {}: the result from worker '{}' (F {:.6f}{}) is not what this service computes "
+              "(F {:.6f}{}); the local outcome is used",
+              population->genomes()[i].id, dds_evaluator->answered_by(i), theirs.fitness,
+              theirs.error.empty() ? "" : ", " + theirs.error, ours.fitness,
+              ours.error.empty() ? "" : ", " + ours.error);
+        });
+    verifier = v.get();
+    evaluator = std::move(v);
   }
   spdlog::info("run {}: {} x {} genomes, {}, seed {}, {} evaluation; writing to {}", run.run_id, run.generations,
                run.population, run.method, run.seed, run.local ? "local" : "worker", dir.string());
@@ -297,9 +253,10 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
   if (dds_evaluator) {
     const auto& c = dds_evaluator->counters();
     spdlog::info(
-        "dispatch: {} requests, {} re-dispatched, {} duplicate and {} stale results ignored, {} for other runs, {} "
-        "implausible results rejected, {} workers lost",
-        c.sent, c.redispatched, c.duplicates, c.stale, c.foreign, c.rejected, c.workers_lost);
+        "dispatch: {} requests, {} re-dispatched, {} backup copies, {} duplicate and {} stale results ignored, {} for "
+        "other runs, {} implausible results rejected, {} workers lost; {} best results re-scored here, {} contradicted",
+        c.sent, c.redispatched, c.backups, c.duplicates, c.stale, c.foreign, c.rejected, c.workers_lost,
+        verifier->rescored(), verifier->contradicted());
   }
   spdlog::info("{} run {} at generation {}; best fitness {:.3f}; see {}", complete ? "finished" : "stopped", run.run_id,
                population->generation(), best_ever, dir.string());

@@ -6,6 +6,9 @@ namespace taugait::gait {
 
 namespace ev = evolution;
 
+static_assert(ev::kGenomeMaxNodes == msg::GENOME_MAX_NODES && ev::kGenomeMaxConnections == msg::GENOME_MAX_CONNECTIONS,
+              "evolution's genome size cap must be the genome message's bounds");
+
 msg::Genome to_msg(const ev::Genome& g, const std::string& method) {
   if (g.nodes.size() > msg::GENOME_MAX_NODES || g.connections.size() > msg::GENOME_MAX_CONNECTIONS) {
     throw ev::InvalidInput("genome " + std::to_string(g.id) + " is too large for the wire (" +

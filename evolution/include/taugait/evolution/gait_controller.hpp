@@ -11,8 +11,6 @@
 
 namespace taugait::evolution {
 
-inline constexpr std::size_t kJoints = 9;
-
 struct JointRange {
   double lower = 0, upper = 0;  // rad
 };

@@ -12,6 +12,11 @@
 
 namespace taugait::evolution {
 
+// The largest genome the system carries (the genome message's bounds; the converter to the
+// message checks that they agree). Evolution never grows a genome past them.
+inline constexpr std::uint32_t kGenomeMaxNodes = 256;
+inline constexpr std::uint32_t kGenomeMaxConnections = 2048;
+
 enum class NodeKind : unsigned char { input, output, hidden };
 
 struct NodeGene {

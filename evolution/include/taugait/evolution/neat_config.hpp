@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <taugait/evolution/activation.hpp>
+#include <taugait/evolution/genome.hpp>
 
 namespace taugait::evolution {
 
@@ -75,6 +76,10 @@ struct NeatConfig {
   double add_connection_small = 0.05;
   double add_connection_large = 0.05;
   std::uint32_t large_genome_connections = 10;
+  // Growth stops here: add-node, add-connection and crossover's union genes are skipped when the
+  // child would exceed either (at most kGenomeMaxNodes / kGenomeMaxConnections).
+  std::uint32_t max_nodes = kGenomeMaxNodes;
+  std::uint32_t max_connections = kGenomeMaxConnections;
   double toggle_enable_rate = 0.0;
 
   // Activation functions

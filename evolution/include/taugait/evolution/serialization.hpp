@@ -23,10 +23,13 @@ struct GenomeFile {
 };
 
 std::string genome_to_yaml(const GenomeFile& file);
-// Parses and validates; InvalidInput names the defect and `origin`.
+// Parses and validates; InvalidInput names the defect and `origin`: unknown or repeated keys,
+// more than kGenomeMaxNodes / kGenomeMaxConnections genes, and a first line
+// "# checksum <hex>" that does not match the rest (files without that line are accepted).
 GenomeFile parse_genome(const std::string& yaml, const std::string& origin = "(string)");
+// Writes the checksum line, then genome_to_yaml (atomically).
 void save_genome(const std::filesystem::path& path, const GenomeFile& file);
-GenomeFile load_genome(const std::filesystem::path& path);
+GenomeFile load_genome(const std::filesystem::path& path);  // refuses files over 16 MB unread
 
 std::string neat_config_to_yaml(const NeatConfig& config);
 

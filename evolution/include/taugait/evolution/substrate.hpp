@@ -15,6 +15,12 @@ enum class Method { hyperneat, tau_hyperneat };
 std::string method_name(Method m);
 Method method_from_name(const std::string& name);  // InvalidInput for an unknown name
 
+inline constexpr std::size_t kJoints = 9;            // the joints the roles 'joint 0'..'joint 8' name
+inline constexpr std::size_t kMaxLayerCells = 1024;  // per layer; a bigger grid is a typo, not a design
+
+// The joint a role "joint N" names (N exactly a decimal in 0..kJoints-1), or -1.
+int joint_of_role(const std::string& role);
+
 struct SubstrateCell {
   double x = 0, y = 0;
   std::string role;  // what the cell carries: "joint 0".."joint 8", "sin", "cos", "" for hidden
@@ -36,6 +42,8 @@ struct SubstrateLayout {
   bool squash_inputs = true;           // input nodes pass their value through the sigmoid (paper's code)
 };
 
+// Parsing checks the roles: every input is 'sin', 'cos' or a 'joint N', each at most once, with
+// every joint present; every output is a distinct 'joint N' and all joints are outputs.
 SubstrateLayout load_substrate_layout(const std::filesystem::path& file);
 SubstrateLayout parse_substrate_layout(const std::string& yaml, const std::string& origin = "(string)");
 

@@ -17,7 +17,8 @@ struct ConfigError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Parses a file (or text) into a mapping; a missing file or bad YAML is a ConfigError.
+// Parses a file (or text) into a mapping; a missing file, an empty file or bad YAML is a
+// ConfigError. A FieldReader refuses a key that appears twice.
 YAML::Node load_file(const std::string& path);
 YAML::Node load_text(const std::string& text, const std::string& origin);
 

@@ -1,5 +1,6 @@
 // `taugait evolution`: runs the evolution core with HyperNEAT or tau-HyperNEAT, scoring every
-// generation on the live workers (or in this process with --local), and keeps a run directory:
+// generation on the live workers (or in this process with --local), and keeps a run directory
+// (run_directory.hpp; locked while the service runs):
 //   run.yaml          what was run (method, seed, budget, configs), for --resume
 //   checkpoint.yaml   the whole population state after each generation (atomic, checksummed)
 //   generations.csv   per generation: best/mean/std of F, F_d and F_m, species, complexity, speed
@@ -14,6 +15,7 @@
 #include <string>
 
 #include <taugait/dds/options.hpp>
+#include <taugait/evolution_service/run_directory.hpp>
 
 namespace taugait::evolution_service {
 
@@ -31,14 +33,5 @@ struct EvolutionOptions {
 };
 
 int run_evolution(const dds::DdsOptions& dds, const EvolutionOptions& options);
-
-// The default run directory name: runs/<YYYYmmdd-HHMMSS>-<method>-s<seed>.
-std::string default_run_directory(const std::string& method, std::uint64_t seed);
-
-// Whether a new run may be written into `dir`: it may not exist yet, be empty, hold only
-// `taugait evolve`'s processes.log, or hold a run of ours that never finished a generation
-// (run.yaml, no checkpoint; it starts again). InvalidInput for a directory that holds a run
-// (resume it) or anybody else's files, naming one of them.
-void check_new_run_directory(const std::filesystem::path& dir);
 
 }  // namespace taugait::evolution_service

@@ -15,9 +15,15 @@ inline constexpr int kCentre = 512;
 inline constexpr int kMaxUnit = 1023;
 inline constexpr double kRadPerSecPerSpeedUnit = 0.111 * 2.0 * std::numbers::pi / 60.0;  // 0.011624
 
-// Nearest unit for an angle from the centre (rad), clamped to 0..1023.
+// A register value in double, clamped before it is rounded: rounding 1e308 to an integer is
+// undefined (in practice LONG_MIN, the wrong end of the range).
+inline int clamped_units(double units, int lo, int hi) {
+  return static_cast<int>(std::lround(std::clamp(units, static_cast<double>(lo), static_cast<double>(hi))));
+}
+
+// Nearest unit for an angle from the centre (rad), clamped to 0..1023 (callers refuse NaN).
 inline int position_units(double rad) {
-  return std::clamp(static_cast<int>(std::lround(kCentre + rad / kRadPerUnit)), 0, kMaxUnit);
+  return clamped_units(kCentre + rad / kRadPerUnit, 0, kMaxUnit);
 }
 inline double position_rad(int units) {
   return (units - kCentre) * kRadPerUnit;
@@ -29,7 +35,7 @@ inline double quantise_position(double rad) {
 
 // Moving Speed register: 1..1023 (0 means "maximum, no control" on the AX-12).
 inline int speed_units(double rad_per_s) {
-  return std::clamp(static_cast<int>(std::lround(std::fabs(rad_per_s) / kRadPerSecPerSpeedUnit)), 1, kMaxUnit);
+  return clamped_units(std::fabs(rad_per_s) / kRadPerSecPerSpeedUnit, 1, kMaxUnit);
 }
 inline double speed_rad(int units) {
   return units * kRadPerSecPerSpeedUnit;

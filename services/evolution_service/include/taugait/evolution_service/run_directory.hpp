@@ -1,0 +1,57 @@
+// A run directory: what a run is (run.yaml), who may write it (an exclusive lock held by the
+// one evolution service that runs it), and when a new run may start in it.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+namespace taugait::evolution_service {
+
+// run.yaml. `run_id` names the run on the wire (requests, results, progress, champion): the
+// directory's name plus a random suffix, so that two runs whose directories share a name
+// (x/run and y/run, or run hyperneat-1 of two studies) never take each other's results.
+struct RunFile {
+  std::string run_id, method, neat_config, config_dir;
+  std::uint64_t seed = 1;
+  std::uint32_t generations = 0, population = 0;
+  bool local = false;
+};
+
+void write_run_file(const std::filesystem::path& dir, const RunFile& run);
+// InvalidInput naming the file and what is missing or malformed.
+RunFile read_run_file(const std::filesystem::path& dir);
+// The run id in dir/run.yaml, or "" while there is none (yet).
+std::string run_id_in(const std::filesystem::path& dir);
+
+// `<directory name>-<8 hex digits from the system's entropy>`, at most 64 characters (the wire's
+// bound). Not derived from the seed: it names the run, it does not change what it computes.
+std::string new_run_id(const std::filesystem::path& dir);
+
+// The default run directory name: runs/<YYYYmmdd-HHMMSS>-<method>-s<seed>.
+std::string default_run_directory(const std::string& method, std::uint64_t seed);
+
+// Whether a new run may be written into `dir`: it may not exist yet, be empty, hold only
+// `taugait evolve`'s processes.log, or hold a run of ours that never finished a generation
+// (run.yaml, no checkpoint; it starts again). InvalidInput for a directory that holds a run
+// (resume it) or anybody else's files, naming one of them.
+void check_new_run_directory(const std::filesystem::path& dir);
+
+// An exclusive advisory lock (flock) on dir/run.lock, released when this object or the process
+// goes, so a crash never leaves a stale lock. InvalidInput naming the holder's PID when another
+// process holds it: two services may never write one run.
+class RunDirectoryLock {
+ public:
+  explicit RunDirectoryLock(const std::filesystem::path& dir);
+  ~RunDirectoryLock();
+  RunDirectoryLock(const RunDirectoryLock&) = delete;
+  RunDirectoryLock& operator=(const RunDirectoryLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+// Whether some process holds dir's lock now (for an early, clear refusal before starting one).
+bool run_directory_locked(const std::filesystem::path& dir, std::string* holder = nullptr);
+
+}  // namespace taugait::evolution_service

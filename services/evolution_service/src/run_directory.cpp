@@ -1,0 +1,146 @@
+#include <taugait/evolution_service/run_directory.hpp>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cerrno>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <random>
+
+#include <taugait/evolution/errors.hpp>
+#include <taugait/evolution/serialization.hpp>
+
+namespace taugait::evolution_service {
+
+namespace fs = std::filesystem;
+namespace ev = evolution;
+
+void write_run_file(const fs::path& dir, const RunFile& r) {
+  YAML::Emitter e;
+  e << YAML::BeginMap << YAML::Key << "taugait_run" << YAML::Value << 1 << YAML::Key << "run_id" << YAML::Value
+    << r.run_id << YAML::Key << "method" << YAML::Value << r.method << YAML::Key << "seed" << YAML::Value << r.seed
+    << YAML::Key << "generations" << YAML::Value << r.generations << YAML::Key << "population" << YAML::Value
+    << r.population << YAML::Key << "neat_config" << YAML::Value << r.neat_config << YAML::Key << "config_dir"
+    << YAML::Value << r.config_dir << YAML::Key << "local" << YAML::Value << r.local << YAML::EndMap;
+  ev::write_file_atomically(dir / "run.yaml", std::string(e.c_str()) + "\n");
+}
+
+RunFile read_run_file(const fs::path& dir) {
+  const fs::path p = dir / "run.yaml";
+  YAML::Node n;
+  try {
+    n = YAML::LoadFile(p.string());
+  } catch (const YAML::Exception& e) {
+    throw ev::InvalidInput("cannot read run file '" + p.string() + "': " + e.what());
+  }
+  RunFile r;
+  try {
+    r.run_id = n["run_id"].as<std::string>();
+    r.method = n["method"].as<std::string>();
+    r.seed = n["seed"].as<std::uint64_t>();
+    r.generations = n["generations"].as<std::uint32_t>();
+    r.population = n["population"].as<std::uint32_t>();
+    r.neat_config = n["neat_config"].as<std::string>();
+    r.config_dir = n["config_dir"].as<std::string>();
+    r.local = n["local"].as<bool>();
+  } catch (const YAML::Exception& e) {
+    throw ev::InvalidInput("run file '" + p.string() + "' is incomplete: " + e.what());
+  }
+  if (r.run_id.empty() || r.run_id.size() > 64)
+    throw ev::InvalidInput("run file '" + p.string() + "': run_id must have 1 to 64 characters");
+  return r;
+}
+
+std::string run_id_in(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::exists(dir / "run.yaml", ec)) return "";
+  try {
+    return read_run_file(dir).run_id;
+  } catch (const ev::InvalidInput&) {
+    return "";  // being written (atomically, so only before it exists) or not ours
+  }
+}
+
+std::string new_run_id(const fs::path& dir) {
+  std::random_device entropy;
+  const std::uint32_t suffix = entropy();
+  fs::path path = fs::absolute(dir).lexically_normal();
+  if (path.filename().empty()) path = path.parent_path();  // "runs/x/" names x
+  std::string name = path.filename().string();
+  if (name.empty()) name = "run";
+  if (name.size() > 55) name.resize(55);
+  return fmt::format("{}-{:08x}", name, suffix);
+}
+
+std::string default_run_directory(const std::string& method, std::uint64_t seed) {
+  const std::time_t now = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
+  return fmt::format("runs/{}-{}-s{}", stamp, method, seed);
+}
+
+void check_new_run_directory(const fs::path& dir) {
+  if (ev::has_run_checkpoint(dir)) {
+    throw ev::InvalidInput("'" + dir.string() +
+                           "' already holds a run; resume it with --resume or choose another --out");
+  }
+  if (fs::exists(dir / "run.yaml") || !fs::exists(dir)) return;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const auto name = e.path().filename();
+    if (name != "processes.log" && name != "run.lock") {
+      throw ev::InvalidInput("'" + dir.string() + "' is not empty (it holds '" + name.string() +
+                             "'): choose another --out");
+    }
+  }
+}
+
+namespace {
+std::string holder_of(const fs::path& lock) {
+  std::ifstream in(lock);
+  std::string pid;
+  in >> pid;
+  return pid.empty() ? "another process" : "process " + pid;
+}
+}  // namespace
+
+RunDirectoryLock::RunDirectoryLock(const fs::path& dir) {
+  const fs::path path = dir / "run.lock";
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw ev::InvalidInput("cannot open '" + path.string() + "': " + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    ::close(fd_);
+    fd_ = -1;
+    if (err == EWOULDBLOCK)
+      throw ev::InvalidInput("'" + dir.string() + "' is in use by " + holder_of(path) +
+                             " (an evolution of this run is already running)");
+    throw ev::InvalidInput("cannot lock '" + path.string() + "': " + std::strerror(err));
+  }
+  // Who holds it, for the next one's message; the lock, not this text, is what excludes.
+  const std::string pid = std::to_string(::getpid()) + "\n";
+  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) < 0) {
+    // Only the message suffers.
+  }
+}
+
+RunDirectoryLock::~RunDirectoryLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing the last descriptor releases the flock
+}
+
+bool run_directory_locked(const fs::path& dir, std::string* holder) {
+  const fs::path path = dir / "run.lock";
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool locked = ::flock(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  ::close(fd);
+  if (locked && holder) *holder = holder_of(path);
+  return locked;
+}
+
+}  // namespace taugait::evolution_service

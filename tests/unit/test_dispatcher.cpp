@@ -1,0 +1,194 @@
+// The dispatch core under a fake clock: who gets which request when, and which results count.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include <taugait/evolution_service/dispatcher.hpp>
+
+using namespace taugait::evolution_service;
+using namespace std::chrono_literals;
+using Time = Dispatcher::Time;
+
+namespace {
+
+struct Harness {
+  Dispatcher d;
+  Time now{};  // the fake clock
+  std::map<std::uint64_t, Dispatch> out;
+  explicit Harness(DispatchSettings s = settings()) : d(std::move(s)) {}
+  static DispatchSettings settings() {
+    DispatchSettings s;
+    s.run_id = "r-1";
+    return s;
+  }
+  void begin(std::size_t n) {
+    std::vector<std::uint64_t> ids;
+    for (std::size_t i = 0; i < n; ++i) ids.push_back(100 + i);
+    d.begin(0, ids);
+  }
+  std::vector<Dispatch> tick() {
+    auto v = d.tick(now);
+    for (const auto& x : v) out[x.request_id] = x;
+    return v;
+  }
+  void advance(std::chrono::milliseconds dt) { now += dt; }
+  // The honest answer to a request: F = genome index / 10.
+  ArrivedResult honest(std::uint64_t request) const {
+    const Dispatch& x = out.at(request);
+    ArrivedResult r{"r-1", 0, request, 100 + x.index, x.worker, {}};
+    r.outcome.fitness = static_cast<double>(x.index) / 10;
+    r.outcome.metrics = {r.outcome.fitness, 10, 0.5, 1, 1, 1, 1, 1, 0};
+    return r;
+  }
+  void answer(std::uint64_t request) { d.result(honest(request), now); }
+  std::size_t held_by(const std::string& w) const {
+    std::size_t n = 0;
+    for (const auto& [id, x] : out) n += x.worker == w;
+    return n;
+  }
+};
+
+}  // namespace
+
+TEST(Dispatcher, EachWorkerHoldsItsCapacityPlusOneAndResultsLandInOrder) {
+  Harness h;
+  h.begin(10);
+  h.d.worker_seen("a", 1, h.now);
+  h.d.worker_seen("b", 3, h.now);
+  h.tick();
+  EXPECT_EQ(h.held_by("a"), 2u);
+  EXPECT_EQ(h.held_by("b"), 4u);
+  while (!h.d.done()) {
+    auto pending = h.out;
+    for (const auto& [id, x] : pending) h.answer(id);
+    h.advance(100ms);
+    h.d.worker_seen("a", 1, h.now);
+    h.d.worker_seen("b", 3, h.now);
+    h.tick();
+  }
+  const auto outcomes = h.d.outcomes();
+  for (std::size_t i = 0; i < 10; ++i) EXPECT_DOUBLE_EQ(outcomes[i].fitness, static_cast<double>(i) / 10);
+  EXPECT_EQ(h.d.counters().sent, 10u);
+  EXPECT_EQ(h.d.counters().duplicates, 6u);  // answered twice by the loop above, counted not used
+  EXPECT_EQ(h.d.counters().redispatched + h.d.counters().backups, 0u);
+}
+
+TEST(Dispatcher, ResultsFromElsewhereAreCountedAndIgnored) {
+  Harness h;
+  h.begin(2);
+  h.d.worker_seen("a", 1, h.now);
+  h.tick();
+  ArrivedResult r = h.honest(1);
+  r.run_id = "another-run";
+  h.d.result(r, h.now);
+  r = h.honest(1);
+  r.generation = 7;
+  h.d.result(r, h.now);
+  r = h.honest(1);
+  r.worker = "impostor";  // the request went to a
+  h.d.result(r, h.now);
+  r = h.honest(1);
+  r.genome_id = 999;  // it carried genome 100
+  h.d.result(r, h.now);
+  r = h.honest(1);
+  r.outcome.fitness = 99;
+  h.d.result(r, h.now);
+  r = h.honest(1);
+  r.outcome.metrics[2] = -1;  // a negative distance
+  h.d.result(r, h.now);
+  EXPECT_EQ(h.d.counters().foreign, 1u);
+  EXPECT_EQ(h.d.counters().stale, 1u);
+  EXPECT_EQ(h.d.counters().rejected, 4u);
+  EXPECT_FALSE(h.d.done());
+  h.answer(1);
+  h.answer(2);
+  EXPECT_TRUE(h.d.done());
+  EXPECT_EQ(h.d.answered_by(0), "a");
+  EXPECT_EQ(Dispatcher::implausible({0.5, {0.5, 10, 0.1}, ""}), "");
+}
+
+TEST(Dispatcher, ASilentWorkerIsDroppedAndItsRequestsGoElsewhere) {
+  Harness h;
+  h.begin(4);
+  h.d.worker_seen("victim", 1, h.now);
+  h.tick();
+  EXPECT_EQ(h.held_by("victim"), 2u);
+  h.d.worker_seen("survivor", 1, h.now);
+  h.advance(3001ms);
+  h.d.worker_seen("survivor", 1, h.now);
+  const auto sent = h.tick();
+  EXPECT_EQ(h.d.counters().workers_lost, 1u);
+  EXPECT_EQ(h.d.counters().redispatched, 2u);
+  ASSERT_EQ(sent.size(), 2u);
+  for (const auto& x : sent) EXPECT_EQ(x.worker, "survivor");
+  EXPECT_EQ(h.d.live_workers(), 1u);
+}
+
+TEST(Dispatcher, APhantomThatTakesEverythingIsBackedUpAndStruck) {
+  // A worker announcing capacity 1000 gets 64 + 1 at most; here it takes all 10 genomes before
+  // the honest worker is heard, and never answers.
+  Harness h;
+  h.begin(10);
+  h.d.worker_seen("phantom", 1000, h.now);
+  h.tick();
+  EXPECT_EQ(h.held_by("phantom"), 10u);
+  h.d.worker_seen("honest", 1, h.now);
+  EXPECT_TRUE(h.tick().empty());          // nothing queued; nothing old enough to back up
+  EXPECT_EQ(h.d.backup_delay(), 6000ms);  // twice worker_timeout before any round trip
+  int steps = 0;
+  while (!h.d.done() && steps++ < 1000) {
+    h.advance(50ms);
+    h.d.worker_seen("phantom", 1000, h.now);
+    h.d.worker_seen("honest", 1, h.now);
+    h.tick();
+    for (const auto& [id, x] : std::map<std::uint64_t, Dispatch>(h.out))
+      if (x.worker == "honest") h.answer(id);
+  }
+  ASSERT_TRUE(h.d.done());
+  EXPECT_LT(h.now - Time{}, 8s) << "a phantom may cost the backup delay once, not the request timeout";
+  // The first copies are backups; once the honest round trips are known, the phantom's requests
+  // also time out (30 x 50 ms < 3 s floor) and are re-sent.
+  EXPECT_GE(h.d.counters().backups, 1u);
+  EXPECT_EQ(h.d.counters().backups + h.d.counters().redispatched, 10u);
+  for (std::size_t i = 0; i < 10; ++i) EXPECT_EQ(h.d.answered_by(i), "honest");
+  // The next generation: the phantom is struck and gets nothing while the honest worker is live.
+  h.out.clear();
+  h.d.begin(1, {200, 201});
+  h.tick();
+  EXPECT_EQ(h.held_by("phantom"), 0u);
+  EXPECT_EQ(h.held_by("honest"), 2u);
+}
+
+TEST(Dispatcher, ARequestThatTimesOutIsResentAndTheTimeoutFollowsTheRoundTrips) {
+  Harness h;
+  EXPECT_EQ(h.d.request_timeout(), 120000ms);  // before any result
+  h.begin(3);
+  h.d.worker_seen("slow", 1, h.now);
+  h.d.worker_seen("fast", 1, h.now);
+  h.tick();  // fast: 2, slow: 1 (workers in name order)
+  EXPECT_EQ(h.held_by("slow"), 1u);
+  h.advance(200ms);
+  for (const auto& [id, x] : std::map<std::uint64_t, Dispatch>(h.out))
+    if (x.worker == "fast") h.answer(id);
+  EXPECT_EQ(h.d.request_timeout(), 6000ms);  // 30 x 0.2 s
+  // The slow worker stays alive but never answers; after the timeout its requests go to fast.
+  for (int i = 0; i < 200 && !h.d.done(); ++i) {
+    h.advance(100ms);
+    h.d.worker_seen("slow", 1, h.now);
+    h.d.worker_seen("fast", 1, h.now);
+    h.tick();
+    for (const auto& [id, x] : std::map<std::uint64_t, Dispatch>(h.out))
+      if (x.worker == "fast") h.answer(id);
+  }
+  ASSERT_TRUE(h.d.done());
+  EXPECT_EQ(h.d.counters().redispatched + h.d.counters().backups, 1u);
+  // A late, valid answer from the slow worker makes it usable again (and is not counted twice).
+  const auto before = h.d.counters().duplicates;
+  for (const auto& [id, x] : std::map<std::uint64_t, Dispatch>(h.out))
+    if (x.worker == "slow") h.answer(id);
+  EXPECT_EQ(h.d.counters().duplicates, before + 1);
+  h.out.clear();
+  h.d.begin(1, {300, 301, 302, 303});
+  h.tick();
+  EXPECT_EQ(h.held_by("slow"), 2u);
+}
