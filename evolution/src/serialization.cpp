@@ -188,6 +188,9 @@ std::uint64_t fnv1a(const std::string& s) {
 }
 
 std::string read_text(const std::filesystem::path& path, const char* what) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InvalidInput(std::string(what) + " '" + path.string() + "' is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InvalidInput("cannot read " + std::string(what) + " '" + path.string() + "'");
   std::stringstream s;

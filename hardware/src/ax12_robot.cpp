@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <taugait/config/field_reader.hpp>
+#include <taugait/hardware/serial_port.hpp>
 #include <taugait/hardware/virtual_bus.hpp>
 #include <taugait/robot/ax12_units.hpp>
 
@@ -17,6 +18,9 @@ HardwareConfig load_hardware_config(const std::string& path) {
   HardwareConfig c;
   c.port = r.text("port", c.port);
   c.baud = static_cast<unsigned>(r.integer("baud", static_cast<int>(c.baud), 9600, 1000000));
+  if (std::find(supported_bauds().begin(), supported_bauds().end(), c.baud) == supported_bauds().end())
+    r.fail("baud",
+           std::to_string(c.baud) + " is not a rate the serial port can be set to (" + supported_bauds_text() + ")");
   c.read_timeout_ms = r.number("read_timeout_ms", c.read_timeout_ms, 0.1, 1000);
   c.cycle_rate = r.number("cycle_rate", c.cycle_rate, 1, 500);
   c.command_timeout = r.number("command_timeout", c.command_timeout, 0.01, 60);

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <thread>
 
 namespace taugait::hardware {
 
@@ -18,6 +19,10 @@ void Emulator::run() {
   auto last = std::chrono::steady_clock::now();
   std::uint8_t buf[1024];
   while (!stop_) {
+    if (deaf_) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      continue;
+    }
     pollfd p{pty_.master_fd(), POLLIN, 0};
     ::poll(&p, 1, 1);
     protocol1::Bytes reply;

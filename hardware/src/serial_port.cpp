@@ -2,10 +2,13 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/file.h>
+#include <sys/ioctl.h>
 #include <termios.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 
@@ -25,14 +28,35 @@ speed_t speed_of(unsigned baud) {
     case 230400: return B230400;
     case 500000: return B500000;
     case 1000000: return B1000000;
-    default: throw SerialError("unsupported baud rate " + std::to_string(baud));
+    default: throw SerialError("unsupported baud rate " + std::to_string(baud) + " (" + supported_bauds_text() + ")");
   }
 }
 }  // namespace
 
-SerialPort::SerialPort(const std::string& path, unsigned baud) : path_(path) {
+const std::vector<unsigned>& supported_bauds() {
+  static const std::vector<unsigned> bauds{9600, 19200, 57600, 115200, 230400, 500000, 1000000};
+  return bauds;
+}
+
+std::string supported_bauds_text() {
+  std::string t;
+  for (unsigned b : supported_bauds()) t += (t.empty() ? "" : ", ") + std::to_string(b);
+  return t;
+}
+
+SerialPort::SerialPort(const std::string& path, unsigned baud) : path_(path), baud_(baud) {
   fd_ = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd_ < 0) fail("cannot open serial port", path);
+  // One bus, one master: a second bridge on the same port would interleave packets. The flock is
+  // released by the kernel when the holder dies; TIOCEXCL also refuses other non-root openers.
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    ::close(fd_);
+    fd_ = -1;
+    if (err == EWOULDBLOCK) throw SerialError("serial port '" + path + "' is in use by another process (a bridge?)");
+    errno = err;
+    fail("cannot lock serial port", path);
+  }
   termios t{};
   if (tcgetattr(fd_, &t) != 0) {
     ::close(fd_);
@@ -50,6 +74,7 @@ SerialPort::SerialPort(const std::string& path, unsigned baud) : path_(path) {
     fail("cannot configure serial port", path);
   }
   tcflush(fd_, TCIOFLUSH);
+  ::ioctl(fd_, TIOCEXCL);  // best effort: a pty or an unprivileged user may not have it
 }
 
 SerialPort::~SerialPort() {
@@ -57,14 +82,23 @@ SerialPort::~SerialPort() {
 }
 
 void SerialPort::write_all(std::span<const std::uint8_t> bytes) {
+  // A device that stops taking data (its buffer full) must not hang the bus thread: the bytes get
+  // four times their time on the wire (10 bits each), plus 20 ms, and then the write fails.
+  const auto wire = std::chrono::microseconds(static_cast<long long>(1e6 * 10.0 * bytes.size() / baud_));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(20) + 4 * wire;
   std::size_t done = 0;
   while (done < bytes.size()) {
     const ssize_t n = ::write(fd_, bytes.data() + done, bytes.size() - done);
     if (n > 0) {
       done += static_cast<std::size_t>(n);
     } else if (n < 0 && errno == EAGAIN) {
+      if (std::chrono::steady_clock::now() > deadline) {
+        tcflush(fd_, TCOFLUSH);
+        throw SerialError("serial port '" + path_ + "' takes no data: " + std::to_string(bytes.size() - done) + " of " +
+                          std::to_string(bytes.size()) + " bytes not written in time");
+      }
       pollfd p{fd_, POLLOUT, 0};
-      ::poll(&p, 1, 10);
+      ::poll(&p, 1, 5);
     } else {
       fail("cannot write to", path_);
     }

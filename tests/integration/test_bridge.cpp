@@ -116,3 +116,35 @@ TEST(Bridge, ReconnectsWhenItsPortVanishesAndReturns) {
   EXPECT_TRUE(again) << bridge.err();
   EXPECT_GT(second.with_bus([](hw::VirtualBus& b) { return b.packets_handled(); }), 9u);  // it configured the new bus
 }
+
+TEST(Bridge, ADeviceThatStopsReadingHandsJointStateBackAndStillStops) {
+  hw::Emulator emulator;
+  Process bridge({taugait::test::taugait_bin(), "bridge", "--port", emulator.port()});
+  tdds::Participant p(tdds::options_from_environment());
+  tdds::Reader<msg::JointState> states(p, msg::kJointStateTopic);
+  ASSERT_TRUE(states.wait_for_writers(1, 20s)) << bridge.err();
+  // A second bridge on the same port is refused, naming it.
+  Process second({taugait::test::taugait_bin(), "bridge", "--port", emulator.port()});
+  EXPECT_EQ(second.wait(20s).value_or(-1), 1);
+  EXPECT_NE(second.err().find("is in use by another process"), std::string::npos) << second.err();
+
+  emulator.stop_reading(true);
+  auto noticed = [&] {
+    return bridge.err().find("takes no data") != std::string::npos ||
+           bridge.err().find("no servo answers") != std::string::npos;
+  };
+  for (int i = 0; i < 3000 && !noticed(); ++i) std::this_thread::sleep_for(10ms);
+  ASSERT_TRUE(noticed()) << bridge.err();
+  // No states while the robot is unreachable: the topic is free for the simulator.
+  msg::JointState s;
+  std::this_thread::sleep_for(200ms);
+  while (states.take(s)) {
+  }
+  std::this_thread::sleep_for(500ms);
+  EXPECT_FALSE(states.take(s)) << "joint_state still published from a bus that takes no data";
+  // SIGINT still ends it, saying what it could not do.
+  bridge.signal(SIGINT);
+  const auto status = bridge.wait(15s);
+  ASSERT_TRUE(status.has_value()) << "the bridge hangs on a deaf device\n" << bridge.err();
+  EXPECT_NE(bridge.err().find("neither crouched nor switched off"), std::string::npos) << bridge.err();
+}

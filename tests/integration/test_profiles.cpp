@@ -108,6 +108,17 @@ TEST(Profiles, AUserFileAddsProfiles) {
   EXPECT_NE(std::find(names.begin(), names.end(), "custom-shm-only"), names.end());
 }
 
+TEST(Profiles, AUserFileCannotSilentlyRedefineABuiltInProfile) {
+  const std::string file = ::testing::TempDir() + "/redefining_profiles.xml";
+  std::ofstream(file) << R"(<?xml version="1.0"?>
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles"><profiles>
+  <participant profile_name="loopback"><rtps><name>mine</name></rtps></participant>
+</profiles></dds>)";
+  auto o = with_profile("loopback");
+  o.profiles_file = file;
+  EXPECT_NE(error_of(o).find("participant profile 'loopback' is defined already"), std::string::npos) << error_of(o);
+}
+
 TEST(Profiles, RoleQosMatchesTheDesign) {
   tdds::Participant p(tdds::options_from_environment());
   using taugait::msg::QosRole;

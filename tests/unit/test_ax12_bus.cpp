@@ -150,6 +150,31 @@ TEST(SerialPort, MissingPortIsNamed) {
   }
 }
 
+TEST(SerialPort, OnePortOneOpenerAndADeafDeviceFailsTheWrite) {
+  Emulator emulator;
+  SerialPort first(emulator.port());
+  try {
+    SerialPort second(emulator.port());
+    FAIL() << "a second opener";
+  } catch (const SerialError& e) {
+    EXPECT_NE(std::string(e.what()).find("is in use by another process"), std::string::npos) << e.what();
+  }
+  // The device stops reading: the pty's buffer fills, and a write fails in bounded time.
+  emulator.stop_reading(true);
+  const std::vector<std::uint8_t> packet(256, 0x55);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string error;
+  for (int i = 0; i < 10000 && error.empty(); ++i) {
+    try {
+      first.write_all(packet);
+    } catch (const SerialError& e) {
+      error = e.what();
+    }
+  }
+  EXPECT_NE(error.find("takes no data"), std::string::npos) << error;
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, 10s);
+}
+
 TEST(HardwareConfig, ANaNOrOutOfRangeCrouchPoseAndDuplicateIdsAreNamed) {
   const std::string file = std::string(TAUGAIT_SOURCE_DIR) + "/configs/hardware/quadratot.yaml";
   std::stringstream text;
@@ -172,6 +197,7 @@ TEST(HardwareConfig, ANaNOrOutOfRangeCrouchPoseAndDuplicateIdsAreNamed) {
   EXPECT_NE(error_with("crouch: [0, 0, 0, .nan, 0, 0, 0, 0, 0]").find("crouch"), std::string::npos);
   EXPECT_NE(error_with("crouch: [0, 0, 0, 0, 0, 0, 0, 0, 5.0]").find("angle 8"), std::string::npos);
   EXPECT_NE(error_with("crouch: [0, 0, 0, 0, x, 0, 0, 0, 0]").find("not a number"), std::string::npos);
+  EXPECT_NE(error_with("baud: 12345").find("12345 is not a rate the serial port can be set to"), std::string::npos);
   YAML::Node n = YAML::Load(good);
   n["joints"][3]["id"] = n["joints"][2]["id"].as<int>();
   const std::string path = ::testing::TempDir() + "/hardware-dup.yaml";

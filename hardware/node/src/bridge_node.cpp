@@ -1,7 +1,9 @@
 #include <taugait/bridge/bridge_node.hpp>
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <ctime>
@@ -32,6 +34,14 @@ struct Hardware {  // port, bus and robot, rebuilt when the port comes back
   std::unique_ptr<hw::SerialPort> port;
   std::unique_ptr<hw::Ax12Bus> bus;
   std::unique_ptr<hw::Ax12Robot> robot;
+  // Reopen attempts: the first failure is logged, then one line per 10 s, and the return.
+  int failures = 0;
+  Clock::time_point last_note{};
+  void close() {
+    robot.reset();
+    bus.reset();
+    port.reset();
+  }
   bool open(const hw::HardwareConfig& c) {
     try {
       port = std::make_unique<hw::SerialPort>(c.port, c.baud);
@@ -39,13 +49,18 @@ struct Hardware {  // port, bus and robot, rebuilt when the port comes back
           std::make_unique<hw::Ax12Bus>(*port, std::chrono::microseconds(static_cast<long>(c.read_timeout_ms * 1000)));
       robot = std::make_unique<hw::Ax12Robot>(*bus, c);
       const auto silent = robot->configure();
+      // Not one answer: whatever is on the port is not a robot we can drive (or it has hung).
+      if (silent.size() == robot::kJointCount) throw hw::SerialError("no servo answers on " + c.port);
       for (auto id : silent) spdlog::warn("servo {} does not answer; the others go on", id);
+      if (failures) spdlog::info("serial port {} is back after {} failed attempt(s)", c.port, failures);
+      failures = 0;
       return true;
     } catch (const hw::SerialError& e) {
-      robot.reset();
-      bus.reset();
-      port.reset();
-      spdlog::warn("{}", e.what());
+      close();
+      if (failures++ == 0 || Clock::now() - last_note > std::chrono::seconds(10)) {
+        spdlog::warn("{}{}", e.what(), failures > 1 ? fmt::format(" ({} attempts so far)", failures) : "");
+        last_note = Clock::now();
+      }
       return false;
     }
   }
@@ -132,12 +147,15 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
           h.robot->write(held);
         }
         const robot::RobotState fresh = h.robot->read();
+        if (std::all_of(fresh.error_flags.begin(), fresh.error_flags.end(),
+                        [](std::uint16_t f) { return (f & robot::flags::no_response) != 0; }))
+          throw hw::SerialError("no servo answers on " + config.port);
         std::lock_guard lock(mutex);
         state = fresh;
         connected = true;
       } catch (const hw::SerialError& e) {
         if (h.robot) spdlog::warn("serial port lost ({}); reconnecting", e.what());
-        h = Hardware{};
+        h.close();
         {
           std::lock_guard lock(mutex);
           connected = false;  // no states while the robot is unreachable: the simulator owns joint_state
@@ -182,6 +200,8 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
     } catch (const hw::SerialError& e) {
       spdlog::warn("could not crouch: {}", e.what());
     }
+  } else {
+    spdlog::warn("the robot is unreachable: it was neither crouched nor switched off by the bridge");
   }
   spdlog::info("bridge down after {} states ({} commands rejected)", seq, rejected.load());
   return 0;

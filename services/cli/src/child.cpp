@@ -35,7 +35,7 @@ std::vector<Child> start_workers(unsigned count, const std::string& id_prefix, c
 }
 
 Child::Child(const std::vector<std::string>& args, const std::string& log) {
-  std::vector<std::string> argv{"/proc/self/exe"};
+  std::vector<std::string> argv{"taugait"};  // as ps shows it; the program is this executable
   argv.insert(argv.end(), args.begin(), args.end());
   std::vector<char*> a;
   for (auto& s : argv) a.push_back(s.data());
@@ -51,7 +51,10 @@ Child::Child(const std::vector<std::string>& args, const std::string& log) {
   sigset_t none;
   sigemptyset(&none);
   posix_spawnattr_setsigmask(&attr, &none);  // the parent blocks SIGINT/SIGTERM; children must not
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
+  // Its own process group: a Ctrl-C in the terminal reaches the parent only, which then stops its
+  // children once (with the terminal's signal too, a child's second signal made it _exit early).
+  posix_spawnattr_setpgroup(&attr, 0);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETPGROUP);
   pid_t pid = -1;
   const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, &attr, a.data(), environ);
   posix_spawn_file_actions_destroy(&actions);

@@ -135,10 +135,14 @@ int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned 
   for (auto& c : children) c.terminate();
   for (auto& c : children) c.wait(10000);
   if (interrupted) {
-    std::cerr << fmt::format(
-        "interrupted: the last finished generation is kept in {}/checkpoint.yaml; continue with\n"
-        "  taugait evolve --resume {}\n",
-        dir, dir);
+    if (evolution::has_run_checkpoint(dir)) {
+      std::cerr << fmt::format(
+          "interrupted: the last finished generation is kept in {}/checkpoint.yaml; continue with\n"
+          "  taugait evolve --resume {}\n",
+          dir, dir);
+    } else {
+      std::cerr << "interrupted before the first generation finished: nothing to resume\n";
+    }
     return 130;
   }
   if (status != 0) {

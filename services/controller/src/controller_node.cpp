@@ -191,6 +191,11 @@ int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
   }
   spdlog::info("trial wall time {:.1f} ms",
                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - trial_start).count());
+  if (stopping()) {
+    // Part of a trial is not a score: nothing is printed or written as if it were.
+    std::cerr << "interrupted: the trial did not finish, so there is no fitness\n";
+    return 130;
+  }
   std::cout << fmt::format(
       "fitness {:.4f} (F_d {:.4f}, F_m {:.4f}), distance {:.4f} m, leg frequencies [{:.2f} {:.2f} {:.2f} {:.2f} "
       "{:.2f}] Hz{}\n",

@@ -30,9 +30,12 @@ namespace {
 std::mutex g_mutex;
 std::vector<std::string> g_participant_profiles;
 std::set<std::string> g_loaded_files;
+std::set<std::string> g_defined;  // "<element> <profile_name>" of everything loaded
 bool g_embedded_loaded = false;
 
-// Collects <participant profile_name="..."> so errors can list what exists.
+// Collects <participant profile_name="..."> so errors can list what exists, and refuses a profile
+// (participant, data_writer, data_reader, topic) or transport id that is already defined: Fast DDS
+// keeps the first definition and ignores the second, so a redefinition would silently not apply.
 void collect_names(const std::string& xml, const std::string& origin) {
   tinyxml2::XMLDocument doc;
   if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
@@ -42,6 +45,28 @@ void collect_names(const std::string& xml, const std::string& origin) {
   const tinyxml2::XMLElement* profiles = root ? root->FirstChildElement("profiles") : nullptr;
   if (root && std::string_view(root->Name()) == "profiles") profiles = root;
   if (!profiles) throw DdsError("DDS profiles " + origin + " has no <profiles> element");
+  std::set<std::string> here;
+  auto define = [&](const char* element, const char* name) {
+    const std::string key = std::string(element) + " " + name;
+    if (g_defined.count(key)) {
+      throw DdsError("DDS profiles " + origin + ": " + element + " profile '" + name +
+                     "' is defined already (taugait's built-in profiles, or an earlier file); Fast DDS would keep "
+                     "the first and ignore this one: give it another name and select that");
+    }
+    here.insert(key);
+  };
+  for (const char* element : {"participant", "data_writer", "data_reader", "topic"}) {
+    for (auto* p = profiles->FirstChildElement(element); p; p = p->NextSiblingElement(element)) {
+      if (const char* n = p->Attribute("profile_name")) define(element, n);
+    }
+  }
+  if (auto* transports = profiles->FirstChildElement("transport_descriptors")) {
+    for (auto* t = transports->FirstChildElement("transport_descriptor"); t;
+         t = t->NextSiblingElement("transport_descriptor")) {
+      if (auto* id = t->FirstChildElement("transport_id"); id && id->GetText()) define("transport", id->GetText());
+    }
+  }
+  g_defined.insert(here.begin(), here.end());
   for (auto* p = profiles->FirstChildElement("participant"); p; p = p->NextSiblingElement("participant")) {
     if (const char* n = p->Attribute("profile_name")) {
       if (std::find(g_participant_profiles.begin(), g_participant_profiles.end(), n) == g_participant_profiles.end()) {

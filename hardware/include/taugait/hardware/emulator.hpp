@@ -23,6 +23,9 @@ class Emulator {
     std::lock_guard lock(mutex_);
     return fn(bus_);
   }
+  // A device that stops taking data: nothing is read from the pty, so its buffer fills and the
+  // master's writes stall (a USB adapter whose far side hangs).
+  void stop_reading(bool stop) { deaf_ = stop; }
 
  private:
   void run();
@@ -30,6 +33,7 @@ class Emulator {
   VirtualBus bus_;
   std::mutex mutex_;
   std::atomic<bool> stop_{false};
+  std::atomic<bool> deaf_{false};
   std::thread thread_;
 };
 

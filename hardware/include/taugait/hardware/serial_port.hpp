@@ -17,14 +17,20 @@ struct SerialError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The rates a port can be set to here (termios), ascending; and as text for messages.
+const std::vector<unsigned>& supported_bauds();
+std::string supported_bauds_text();
+
 class SerialPort {
  public:
-  // Opens `path` raw 8N1 at `baud` (a standard rate or 1000000); a pty accepts any rate.
+  // Opens `path` raw 8N1 at `baud` (one of supported_bauds()) and takes it exclusively (flock):
+  // SerialError naming the port when it is missing, not a tty, or in use by another process.
   SerialPort(const std::string& path, unsigned baud = 1000000);
   ~SerialPort();
   SerialPort(const SerialPort&) = delete;
   SerialPort& operator=(const SerialPort&) = delete;
 
+  // SerialError when the device does not take the bytes within 4x their wire time + 20 ms.
   void write_all(std::span<const std::uint8_t> bytes);
   // Reads what arrives within `timeout` (returns as soon as something came); empty on timeout.
   std::vector<std::uint8_t> read_some(std::chrono::microseconds timeout);
@@ -34,6 +40,7 @@ class SerialPort {
 
  private:
   std::string path_;
+  unsigned baud_ = 1000000;
   int fd_ = -1;
 };
 
