@@ -60,20 +60,27 @@ evolve() {
 }
 evolve
 swaps=()
+bridge_failures=0
 start=$(stamp)
 end=$(echo "$start + $minutes * 60" | bc)
 echo "soak: $minutes min in $work (hot swap every minute; evolution runs of 20 x 20 beside it)"
 while (($(echo "$(stamp) < $end" | bc))); do
   swaps+=("$(stamp)")
-  "$bin" bridge --port "$port" > "$work/bridge-${#swaps[@]}.log" 2>&1 &
+  blog=$work/bridge-${#swaps[@]}.log
+  "$bin" bridge --port "$port" > "$blog" 2>&1 &
   bridge=$!
   for _ in $(seq 30); do
     alive "$evolution" || { wait "$evolution" || true; evolve; }
     sleep 1
   done
   swaps+=("$(stamp)")
-  kill -INT "$bridge"
-  wait "$bridge" || echo "bridge ${#swaps[@]} exited with $?"
+  if kill -INT "$bridge" 2>/dev/null; then
+    wait "$bridge" || echo "$(basename "$blog" .log) exited with $? after SIGINT"
+  else
+    wait "$bridge" || true
+    bridge_failures=$((bridge_failures + 1))
+    echo "$(basename "$blog" .log) had stopped by itself: $(tail -1 "$blog")"
+  fi
   for _ in $(seq 30); do
     alive "$evolution" || { wait "$evolution" || true; evolve; }
     sleep 1
@@ -117,4 +124,5 @@ for ((r = runs; r >= 1; --r)); do
   if grep -q "dispatch:" "$work/evolution-$r.log"; then grep -o "dispatch:.*" "$work/evolution-$r.log"; break; fi
 done
 echo "Fast DDS files in /dev/shm: $shm_before before, $shm_after after (all processes stopped)"
+echo "bridges that stopped by themselves before their swap: $bridge_failures of $(( ${#swaps[@]} / 2 ))"
 echo "largest RSS growth: $worst kB; logs in $work"

@@ -2,7 +2,9 @@
 # as read from that code). Differences from paper.yaml:
 # - add-node/add-connection rates: the code uses only the LARGER_* keys, for every genome:
 #   add node 0.0006, add connection 0.0009 (not Table 1's 0.0008/0.0006 split);
-# - W in the distance is a sum, N = 1 up to 10 genes;
+# - the distance: W is a sum, N = 1 up to 10 genes, and up to 10 genes the weight term is also
+#   divided by c3 (so HyperNEAT's 10-gene CPPNs weigh |dw| at 1, tau-HyperNEAT's 20-gene ones
+#   at 0.4); excess, disjoint and weights count enabled genes only;
 # - selection: drop members below their species' mean, roulette over the whole population on
 #   shared fitness, no elitism, no stagnation;
 # - crossover takes the union of both parents' genes; crossover children keep their weights;
@@ -25,6 +27,8 @@ disjoint_coefficient: 1.0
 weight_coefficient: 0.4
 distance_weights: sum
 distance_small_genome: 11
+distance_small_weight_adjust: true
+distance_enabled_only: true
 compatibility_threshold: 6.0
 target_species: 0
 selection: global_roulette

@@ -19,11 +19,15 @@ weight_mutation_genome_rate: 1.0     # every mutated child's weights are conside
 weight_mutation_connection_rate: 0.3 # ... each connection with Table 1's 30 %
 activation_mutation_rate: 0.1        # Table 1: 10 % change of node function, per node
 
-# Not in Table 1. Speciation as in the paper's code (its Quadratot run files): c1, c2, c3 =
-# 1, 1, 0.4 (Stanley's values), threshold 6, with the code's distance: W = SUM of |dw| over
-# matching genes and N = 1 up to 10 genes. The threshold of 6 only separates species with that
-# sum (two random 20-link CPPNs: delta ~ 0.4 * 13.3 = 5.3); with Stanley's mean |dw| every genome
-# would fall into one species.
+# Not in Table 1. Speciation with the paper's code's coefficients and threshold (its Quadratot run
+# files): c1, c2, c3 = 1, 1, 0.4 (Stanley's values), threshold 6, and two of the code's distance
+# rules: W = SUM of |dw| over matching genes, N = 1 up to 10 genes. The threshold of 6 only
+# separates species with that sum (two random 20-link CPPNs: delta ~ 0.4 * 13.3 = 5.3); with
+# Stanley's mean |dw| every genome would fall into one species. NOT the code's small-genome
+# adjustment (weight term / c3 up to 10 genes) nor its enabled-genes-only rule: those are in
+# paper-code.yaml. Without the adjustment HyperNEAT's 10-gene CPPNs (W summed over 10 genes)
+# are about half as far apart as tau-HyperNEAT's 20-gene ones, so HyperNEAT runs form fewer
+# species: a difference between the methods that comes from the gene count, not from delays.
 excess_coefficient: 1.0
 disjoint_coefficient: 1.0
 weight_coefficient: 0.4

@@ -2,12 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <vector>
 
 namespace taugait::evolution {
 
 double compatibility_distance(const Genome& a, const Genome& b, const NeatConfig& config) {
-  const auto& ca = a.connections;
-  const auto& cb = b.connections;
+  std::vector<ConnectionGene> enabled_a, enabled_b;
+  if (config.distance_enabled_only) {
+    std::copy_if(a.connections.begin(), a.connections.end(), std::back_inserter(enabled_a),
+                 [](const ConnectionGene& c) { return c.enabled; });
+    std::copy_if(b.connections.begin(), b.connections.end(), std::back_inserter(enabled_b),
+                 [](const ConnectionGene& c) { return c.enabled; });
+  }
+  const auto& ca = config.distance_enabled_only ? enabled_a : a.connections;
+  const auto& cb = config.distance_enabled_only ? enabled_b : b.connections;
   if (ca.empty() && cb.empty()) return 0;
   const std::uint64_t max_a = ca.empty() ? 0 : ca.back().innovation;
   const std::uint64_t max_b = cb.empty() ? 0 : cb.back().innovation;
@@ -28,11 +37,13 @@ double compatibility_distance(const Genome& a, const Genome& b, const NeatConfig
     }
   }
   const std::size_t larger = std::max(ca.size(), cb.size());
-  const double n = larger < config.distance_small_genome ? 1.0 : static_cast<double>(larger);
+  const bool small = larger < config.distance_small_genome;
+  const double n = small ? 1.0 : static_cast<double>(larger);
   double w = 0;
   if (matching > 0) w = config.distance_weights == DistanceWeights::mean ? weight_diff / matching : weight_diff;
-  return config.excess_coefficient * excess / n + config.disjoint_coefficient * disjoint / n +
-         config.weight_coefficient * w;
+  const double c3 = config.weight_coefficient;
+  const double adjust = config.distance_small_weight_adjust && small && c3 > 0 && c3 < 1 ? 1.0 / c3 : 1.0;
+  return config.excess_coefficient * excess / n + config.disjoint_coefficient * disjoint / n + c3 * w * adjust;
 }
 
 }  // namespace taugait::evolution

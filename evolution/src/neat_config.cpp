@@ -40,6 +40,8 @@ NeatConfig parse_neat_config(const std::string& yaml, const std::string& origin)
     c.distance_weights = r.choice<DistanceWeights>("distance_weights", c.distance_weights,
                                                    {{"mean", DistanceWeights::mean}, {"sum", DistanceWeights::sum}});
     whole("distance_small_genome", c.distance_small_genome, 0, 1000000);
+    c.distance_small_weight_adjust = r.flag("distance_small_weight_adjust", c.distance_small_weight_adjust);
+    c.distance_enabled_only = r.flag("distance_enabled_only", c.distance_enabled_only);
     c.compatibility_threshold = r.number("compatibility_threshold", c.compatibility_threshold, 0, 1e6);
     whole("target_species", c.target_species, 0, 100000);
     c.threshold_step = r.number("threshold_step", c.threshold_step, 0, 1e6);

@@ -287,6 +287,8 @@ std::string neat_config_to_yaml(const NeatConfig& c) {
     << "distance_weights: "
     << name(c.distance_weights, {{DistanceWeights::mean, "mean"}, {DistanceWeights::sum, "sum"}}) << "\n"
     << "distance_small_genome: " << c.distance_small_genome << "\n"
+    << "distance_small_weight_adjust: " << (c.distance_small_weight_adjust ? "true" : "false") << "\n"
+    << "distance_enabled_only: " << (c.distance_enabled_only ? "true" : "false") << "\n"
     << "compatibility_threshold: " << exact(c.compatibility_threshold) << "\n"
     << "target_species: " << c.target_species << "\n"
     << "threshold_step: " << exact(c.threshold_step) << "\n"
@@ -319,6 +321,8 @@ std::string neat_config_to_yaml(const NeatConfig& c) {
     << "add_connection_small: " << exact(c.add_connection_small) << "\n"
     << "add_connection_large: " << exact(c.add_connection_large) << "\n"
     << "large_genome_connections: " << c.large_genome_connections << "\n"
+    << "max_nodes: " << c.max_nodes << "\n"
+    << "max_connections: " << c.max_connections << "\n"
     << "toggle_enable_rate: " << exact(c.toggle_enable_rate) << "\n"
     << "activations: [";
   for (std::size_t i = 0; i < c.activations.size(); ++i) s << (i ? ", " : "") << activation_name(c.activations[i]);

@@ -11,8 +11,10 @@
 //     counted, and the run is unchanged;
 //   - a phantom worker announcing capacity 1000 and answering nothing: bounded, struck after its
 //     requests time out, and the run ends as the uninterrupted one;
-//   - a worker scoring with other configs: the generation's best is re-scored by the service,
-//     the contradiction is named and the champion's fitness is the service's own;
+//   - a worker with other configs: it refuses every request, naming the file that differs (the
+//     requests carry the service's set-up fingerprint), and the run stops with that reason;
+//   - forged, plausible results in an honest worker's name: the service re-scores each
+//     generation's best, replaces the forgeries, and the run ends as the uninterrupted one;
 //   - oversized sequences: refused by the writer's side, naming the field.
 // (Worker SIGKILL: test_closed_loop; simulator SIGKILL under real-time control: test_controller;
 // the bridge's serial port vanishing and returning: test_bridge.)
@@ -22,8 +24,10 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include "process.hpp"
 #include "run_files.hpp"
@@ -286,9 +290,9 @@ TEST(Faults, APhantomWorkerClaimingHugeCapacityCannotStallTheRun) {
   EXPECT_NE(service.err().find("phantom gets no requests until it answers"), std::string::npos) << service.err();
 }
 
-TEST(Faults, AWorkerWithOtherConfigsCannotMakeTheChampion) {
-  // Its target gait frequency is 0.5 Hz instead of 1.32 Hz: every fitness it returns is another problem's.
-  const fs::path configs = fresh("near_target_configs");
+TEST(Faults, AWorkerWithOtherConfigsRefusesAndNamesTheFile) {
+  // Its target gait frequency is 0.5 Hz instead of 1.32 Hz: it would score another problem.
+  const fs::path configs = fresh("other_target_configs");
   fs::copy(std::string(TAUGAIT_SOURCE_DIR) + "/configs", configs, fs::copy_options::recursive);
   {
     std::string trial = read_text(configs / "sim" / "trial.yaml");
@@ -300,16 +304,40 @@ TEST(Faults, AWorkerWithOtherConfigsCannotMakeTheChampion) {
   Process worker({bin(), "worker", "--id", "other-configs", "--config-dir", configs.string()});
   const fs::path dir = fresh("other_configs");
   Process service(evolution(dir, "3", false));
+  EXPECT_NE(finish(service), 0) << service.err();
+  EXPECT_NE(service.err().find("differ from the service's: sim/trial.yaml"), std::string::npos) << service.err();
+  EXPECT_FALSE(fs::exists(dir / "champion.genome.yaml"));
+  worker.signal(SIGTERM);
+  finish(worker);
+}
+
+TEST(Faults, ForgedPlausibleResultsCannotMakeTheChampionOrChangeTheRun) {
+  // Forgers answer generation 0's requests in the honest worker's name, for the right genomes,
+  // with F = 10, faster than any trial: the dispatcher takes them, and the service's re-score of
+  // each generation's best replaces them one by one. The run ends as the uninterrupted one.
+  ASSERT_FALSE(reference().empty());
+  const fs::path dir = fresh("forged_plausible");
+  Process service(evolution(dir, "3", false));
+  const std::string id = run_id_of(dir);
+  ASSERT_FALSE(id.empty()) << service.err();
+  std::vector<std::unique_ptr<Process>> forgers;
+  for (int k = 1; k <= 10; ++k) {
+    forgers.push_back(std::make_unique<Process>(
+        std::vector<std::string>{bin(), "topic", "pub", "rt/taugait/evaluation_result",
+                                 "{run_id: " + id + ", generation: 0, request_id: " + std::to_string(k) +
+                                     ", genome_id: " + std::to_string(k - 1) +
+                                     ", worker_id: honest, fitness: 10, fitness_distance: 10, "
+                                     "fitness_frequency: 10, distance: 5}",
+                                 "-r", "200", "-n", "100000"}));
+  }
+  std::this_thread::sleep_for(2s);  // the forgers' writers matched
+  Process worker({bin(), "worker", "--id", "honest"});
   ASSERT_EQ(finish(service), 0) << service.err();
-  EXPECT_NE(service.err().find("the result from worker 'other-configs'"), std::string::npos) << service.err();
-  EXPECT_NE(service.err().find("is not what this service computes"), std::string::npos);
-  // The recorded champion's fitness is the one a local replay of it gives.
-  const YAML::Node champion = YAML::LoadFile((dir / "champion.genome.yaml").string());
-  Process replay({bin(), "run", (dir / "champion.genome.yaml").string(), "--lockstep"});
-  ASSERT_EQ(finish(replay), 0) << replay.err();
-  std::ostringstream expected;
-  expected.precision(4);
-  expected << std::fixed << champion["info"]["fitness"].as<double>();
-  EXPECT_NE((replay.out() + replay.err()).find("fitness " + expected.str()), std::string::npos)
-      << replay.out() << replay.err() << "\nchampion " << expected.str();
+  for (auto& f : forgers) f->signal(SIGTERM);
+  EXPECT_EQ(run_statistics(dir), reference());
+  EXPECT_NE(service.err().find("is not what this service computes"), std::string::npos) << service.err();
+  const auto at = service.err().find(" contradicted");
+  ASSERT_NE(at, std::string::npos) << service.err();
+  const auto comma = service.err().rfind(", ", at);
+  EXPECT_GE(std::stoi(service.err().substr(comma + 2, at - comma - 2)), 1) << service.err().substr(comma, 80);
 }

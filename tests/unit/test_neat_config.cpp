@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/neat_config.hpp>
 
@@ -55,4 +57,26 @@ TEST(NeatConfig, ErrorsNameTheKey) {
   EXPECT_NE(error_of("generations: 0").find("key 'generations': value 0 is outside [1, 1000000]"), std::string::npos);
   EXPECT_NE(error_of("a: [").find("not valid YAML"), std::string::npos);
   EXPECT_THROW(load_neat_config("/nonexistent.yaml"), InvalidInput);
+}
+
+TEST(NeatConfig, ARepeatedKeyOrAnEmptyFileIsAnError) {
+  // yaml-cpp keeps both and a lookup sees the first: silently half-applied, so refused.
+  EXPECT_NE(error_of("population_size: 10\ngenerations: 5\npopulation_size: 20\n")
+                .find("test.yaml: key 'population_size': appears twice"),
+            std::string::npos);
+  // An empty (or comments-only) file would mean the built-in 150 x 150, not the file's intent.
+  const std::string empty = ::testing::TempDir() + "/empty-neat.yaml";
+  std::ofstream(empty) << "# nothing here\n";
+  try {
+    load_neat_config(empty);
+    FAIL() << "an empty NEAT config was accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("the file has no settings"), std::string::npos) << e.what();
+  }
+  try {
+    load_neat_config(::testing::TempDir());
+    FAIL() << "a directory was read as a config";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
+  }
 }

@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include <taugait/evolution/errors.hpp>
@@ -42,10 +44,17 @@ TEST(RunDirectory, RunFileRoundTripsAndItsIdIsReadable) {
   r.seed = 7;
   r.generations = 3;
   r.population = 10;
-  r.neat_config = "/c/neat.yaml";
-  r.config_dir = "/c";
+  const fs::path configs = fs::absolute(d.parent_path() / "configs");
+  r.neat_config = (configs / "neat" / "paper.yaml").string();
+  r.config_dir = configs.string();
   es::write_run_file(d, r);
+  // On disk relative to the run directory; read back absolute.
+  std::ifstream in(d / "run.yaml");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("config_dir: ../configs"), std::string::npos) << text;
   const es::RunFile back = es::read_run_file(d);
+  EXPECT_EQ(back.config_dir, r.config_dir);
+  EXPECT_EQ(back.neat_config, r.neat_config);
   EXPECT_EQ(back.run_id, r.run_id);
   EXPECT_EQ(back.seed, 7u);
   EXPECT_EQ(es::run_id_in(d), "file-0123abcd");

@@ -132,6 +132,60 @@ TEST(GenomeFile, CyclesAreRejected) {
   EXPECT_NE(error_of(genome_to_yaml({g, "", {}})).find("has a cycle"), std::string::npos);
 }
 
+TEST(Checkpoint, TheNeatConfigRoundTripsWithEveryFieldChanged) {
+  // Every field off its default: a field the checkpoint forgets would come back as the default,
+  // and a resumed run would not be the run it continues.
+  NeatConfig c;
+  c.population_size = 77;
+  c.generations = 66;
+  c.excess_coefficient = 1.1;
+  c.disjoint_coefficient = 1.2;
+  c.weight_coefficient = 0.3;
+  c.distance_weights = DistanceWeights::sum;
+  c.distance_small_genome = 11;
+  c.distance_small_weight_adjust = true;
+  c.distance_enabled_only = true;
+  c.compatibility_threshold = 5.5;
+  c.target_species = 9;
+  c.threshold_step = 0.25;
+  c.threshold_min = 0.5;
+  c.selection = SelectionScheme::global_roulette;
+  c.survival_threshold = 0.3;
+  c.species_elitism = 2;
+  c.elitism_min_species_size = 4;
+  c.stagnation_generations = 12;
+  c.mutation_only_fraction = 0.35;
+  c.interspecies_mating = 0.002;
+  c.crossover_rule = CrossoverRule::union_;
+  c.crossover_weight_mutation = false;
+  c.disabled_gene_inherit_disabled = 0.5;
+  c.weight_mutation = WeightMutationMode::blend;
+  c.weight_mutation_genome_rate = 0.7;
+  c.weight_mutation_connection_rate = 0.6;
+  c.perturb_power = 0.45;
+  c.reset_rate = 0.15;
+  c.blend_keep = 0.7;
+  c.weight_limit = 3.0;
+  c.init_range = 0.9;
+  c.add_node_small = 0.011;
+  c.add_node_large = 0.012;
+  c.add_connection_small = 0.013;
+  c.add_connection_large = 0.014;
+  c.large_genome_connections = 12;
+  c.max_nodes = 40;
+  c.max_connections = 90;
+  c.toggle_enable_rate = 0.01;
+  c.activations = {Activation::sine, Activation::gaussian};
+  c.activation_mutation_rate = 0.2;
+  c.activation_scope = ActivationScope::hidden_and_outputs;
+  c.input_activation = Activation::sigmoid;
+  c.output_activation = Activation::identity;
+  const NeatConfig back = parse_neat_config(neat_config_to_yaml(c), "round trip");
+  EXPECT_TRUE(back == c) << neat_config_to_yaml(back) << "\nexpected\n" << neat_config_to_yaml(c);
+  NeatConfig defaults;
+  EXPECT_FALSE(defaults == c);
+}
+
 TEST(Checkpoint, TruncatedOrCorruptFilesAreRefused) {
   NeatConfig config;
   const auto st = small_state(config);

@@ -48,8 +48,13 @@ struct Hardware {  // port, bus and robot, rebuilt when the port comes back
       bus =
           std::make_unique<hw::Ax12Bus>(*port, std::chrono::microseconds(static_cast<long>(c.read_timeout_ms * 1000)));
       robot = std::make_unique<hw::Ax12Robot>(*bus, c);
-      const auto silent = robot->configure();
-      // Not one answer: whatever is on the port is not a robot we can drive (or it has hung).
+      // Not one answer, three times over a few hundred ms: whatever is on the port is not a robot
+      // we can drive (or it has hung). One silent attempt may be a busy host.
+      auto silent = robot->configure();
+      for (int attempt = 1; attempt < 3 && silent.size() == robot::kJointCount; ++attempt) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        silent = robot->configure();
+      }
       if (silent.size() == robot::kJointCount) throw hw::SerialError("no servo answers on " + c.port);
       for (auto id : silent) spdlog::warn("servo {} does not answer; the others go on", id);
       if (failures) spdlog::info("serial port {} is back after {} failed attempt(s)", c.port, failures);
@@ -118,6 +123,7 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
   std::thread bus([&] {
     robot::JointTargets held;
     bool watchdog = false, limp = false;
+    int all_silent = 0;  // consecutive cycles in which no servo answered
     const auto period = std::chrono::microseconds(static_cast<long>(1e6 / config.cycle_rate));
     auto next = Clock::now();
     while (!done) {
@@ -147,15 +153,20 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
           h.robot->write(held);
         }
         const robot::RobotState fresh = h.robot->read();
-        if (std::all_of(fresh.error_flags.begin(), fresh.error_flags.end(),
-                        [](std::uint16_t f) { return (f & robot::flags::no_response) != 0; }))
-          throw hw::SerialError("no servo answers on " + config.port);
+        const bool none = std::all_of(fresh.error_flags.begin(), fresh.error_flags.end(),
+                                      [](std::uint16_t f) { return (f & robot::flags::no_response) != 0; });
+        all_silent = none ? all_silent + 1 : 0;
+        // A few silent cycles can be a loaded host; a quarter of a second is an unreachable bus.
+        if (all_silent >= std::max(3, static_cast<int>(config.cycle_rate / 4)))
+          throw hw::SerialError("no servo answered for " + std::to_string(all_silent) + " bus cycles on " +
+                                config.port);
         std::lock_guard lock(mutex);
         state = fresh;
         connected = true;
       } catch (const hw::SerialError& e) {
         if (h.robot) spdlog::warn("serial port lost ({}); reconnecting", e.what());
         h.close();
+        all_silent = 0;
         {
           std::lock_guard lock(mutex);
           connected = false;  // no states while the robot is unreachable: the simulator owns joint_state

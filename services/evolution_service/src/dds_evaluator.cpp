@@ -98,6 +98,7 @@ std::vector<evolution::Outcome> DdsEvaluator::evaluate(std::span<const evolution
       r.trial_duration(m.settings.trial_duration);
       r.control_rate(m.settings.control_rate);
       r.seed(batch[d.index].id);
+      r.setup_fingerprint(m.settings.setup_fingerprint);
       m.requests.write(r);
     }
     if (m.core.live_workers() == 0 && Clock::now() - last_wait_note > std::chrono::seconds(5)) {

@@ -21,6 +21,7 @@
 #include <taugait/evolution_service/run_directory.hpp>
 #include <taugait/gait/gait.hpp>
 #include <taugait/gait/genome_msg.hpp>
+#include <taugait/gait/setup_fingerprint.hpp>
 #include <taugait/robot_dds/conversions.hpp>
 
 namespace taugait::evolution_service {
@@ -97,8 +98,10 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
     run.method = o.method;
     run.seed = o.seed;
     run.local = o.local;
-    run.config_dir = o.config_dir.empty() ? sim::config_dir() : o.config_dir;
-    run.neat_config = o.neat_config.empty() ? run.config_dir + "/neat/paper.yaml" : o.neat_config;
+    // Absolute, so that a resume from another working directory reads the same files.
+    run.config_dir = fs::absolute(o.config_dir.empty() ? sim::config_dir() : o.config_dir).lexically_normal().string();
+    run.neat_config = o.neat_config.empty() ? run.config_dir + "/neat/paper.yaml"
+                                            : fs::absolute(o.neat_config).lexically_normal().string();
     ev::NeatConfig config = ev::load_neat_config(run.neat_config);
     if (o.population) config.population_size = *o.population;
     if (o.generations) config.generations = *o.generations;
@@ -134,6 +137,7 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
     ds.method = run.method;
     ds.trial_duration = setup.sim.trial.duration;
     ds.control_rate = setup.sim.trial.control_rate;
+    ds.setup_fingerprint = gait::setup_fingerprint(run.config_dir);
     auto d = std::make_unique<DdsEvaluator>(participant, ds);
     dds_evaluator = d.get();
     remote = std::move(d);

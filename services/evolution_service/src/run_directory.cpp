@@ -21,7 +21,25 @@ namespace taugait::evolution_service {
 namespace fs = std::filesystem;
 namespace ev = evolution;
 
-void write_run_file(const fs::path& dir, const RunFile& r) {
+namespace {
+// Config paths are kept relative to the run directory: a run (or a committed study) can move with
+// the configs it names, and a resume from any working directory reads the same files.
+std::string relative_to(const fs::path& dir, const std::string& path) {
+  const fs::path p(path);
+  if (p.is_relative()) return path;  // already relative to the run directory
+  const fs::path rel = p.lexically_normal().lexically_relative(fs::absolute(dir).lexically_normal());
+  return rel.empty() ? path : rel.string();
+}
+std::string resolved(const fs::path& dir, const std::string& path) {
+  const fs::path p(path);
+  return p.is_absolute() ? path : (fs::absolute(dir) / p).lexically_normal().string();
+}
+}  // namespace
+
+void write_run_file(const fs::path& dir, const RunFile& run) {
+  RunFile r = run;
+  r.neat_config = relative_to(dir, run.neat_config);
+  r.config_dir = relative_to(dir, run.config_dir);
   YAML::Emitter e;
   e << YAML::BeginMap << YAML::Key << "taugait_run" << YAML::Value << 1 << YAML::Key << "run_id" << YAML::Value
     << r.run_id << YAML::Key << "method" << YAML::Value << r.method << YAML::Key << "seed" << YAML::Value << r.seed
@@ -52,6 +70,8 @@ RunFile read_run_file(const fs::path& dir) {
   } catch (const YAML::Exception& e) {
     throw ev::InvalidInput("run file '" + p.string() + "' is incomplete: " + e.what());
   }
+  r.neat_config = resolved(dir, r.neat_config);
+  r.config_dir = resolved(dir, r.config_dir);
   if (r.run_id.empty() || r.run_id.size() > 64)
     throw ev::InvalidInput("run file '" + p.string() + "': run_id must have 1 to 64 characters");
   return r;

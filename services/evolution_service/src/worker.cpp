@@ -5,7 +5,10 @@
 
 #include <chrono>
 #include <cmath>
+#include <map>
+#include <optional>
 #include <stdexcept>
+#include <string>
 
 #include <taugait/controller/controller_core.hpp>
 #include <taugait/controller/dds_robot.hpp>
@@ -15,6 +18,7 @@
 #include <taugait/evolution/errors.hpp>
 #include <taugait/gait/gait.hpp>
 #include <taugait/gait/genome_msg.hpp>
+#include <taugait/gait/setup_fingerprint.hpp>
 #include <taugait/robot_dds/conversions.hpp>
 
 namespace taugait::evolution_service {
@@ -44,8 +48,9 @@ int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
       return 1;
     }
   }
-  // One set-up per method, loaded once.
+  // One set-up per method, loaded once; and the fingerprint of the configs they come from.
   std::map<std::string, gait::GaitSetup> setups;
+  std::optional<std::string> fingerprint;    // computed at the first request that carries one
   std::uint64_t completed = 0, refused = 0;  // refused: requests whose genome or set-up was unusable
   char host[64] = {};
   gethostname(host, sizeof host - 1);
@@ -88,6 +93,15 @@ int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
         if (!std::isfinite(req.trial_duration()) || req.trial_duration() < 0.01 || req.trial_duration() > 3600) {
           throw std::invalid_argument("trial_duration " + std::to_string(req.trial_duration()) +
                                       " s is outside 0.01..3600 s");
+        }
+        // The same problem as the service's, or no score at all (a fitness for other configs would
+        // be taken for this run's).
+        if (const std::string theirs = req.setup_fingerprint().to_string(); !theirs.empty()) {
+          if (!fingerprint) fingerprint = gait::setup_fingerprint(o.config_dir);  // throws for unreadable configs
+          if (const std::string differ = gait::fingerprint_difference(*fingerprint, theirs); !differ.empty()) {
+            throw std::invalid_argument("this worker's configs (" + (o.config_dir.empty() ? "built-in" : o.config_dir) +
+                                        ") differ from the service's: " + differ);
+          }
         }
         if (req.control_rate() != setup.layout.tick_rate) {
           throw std::invalid_argument("control_rate " + std::to_string(req.control_rate()) +

@@ -40,6 +40,12 @@ struct NeatConfig {
   double weight_coefficient = 0.4;
   DistanceWeights distance_weights = DistanceWeights::mean;
   std::uint32_t distance_small_genome = 20;  // N = 1 when both genomes have fewer connection genes
+  // The paper's code: below that size the weight term is also divided by c3 (when c3 < 1), so
+  // small genomes weigh weight differences at 1 instead of c3.
+  bool distance_small_weight_adjust = false;
+  // The paper's code: excess, disjoint and weight terms over enabled genes only (a gene disabled
+  // in one genome counts as absent there).
+  bool distance_enabled_only = false;
   double compatibility_threshold = 3.0;
   std::uint32_t target_species = 0;  // 0 = fixed threshold; else move it toward this species count
   double threshold_step = 0.3;
@@ -88,6 +94,8 @@ struct NeatConfig {
   ActivationScope activation_scope = ActivationScope::hidden;
   Activation input_activation = Activation::identity;
   Activation output_activation = Activation::sigmoid;
+
+  bool operator==(const NeatConfig&) const = default;
 };
 
 NeatConfig load_neat_config(const std::filesystem::path& file);

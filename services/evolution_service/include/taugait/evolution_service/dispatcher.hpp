@@ -41,6 +41,7 @@ struct DispatchSettings {
   std::string method;
   double trial_duration = 6.0;
   double control_rate = 160.0;
+  std::string setup_fingerprint;  // sent with every request; workers with other configs refuse
   std::chrono::milliseconds worker_timeout{3000};
   std::chrono::milliseconds request_timeout{120000};
   std::chrono::milliseconds min_request_timeout{3000};

@@ -18,6 +18,8 @@ struct RunFile {
   bool local = false;
 };
 
+// neat_config and config_dir are written relative to `dir` and read back as absolute paths, so
+// a run directory can move together with its configs, and resuming works from anywhere.
 void write_run_file(const std::filesystem::path& dir, const RunFile& run);
 // InvalidInput naming the file and what is missing or malformed.
 RunFile read_run_file(const std::filesystem::path& dir);

@@ -1,0 +1,22 @@
+// What a trial's outcome depends on besides the genome, as text that travels with every
+// evaluation request: per config file, 8 hex digits of a hash of its content. YAML files count
+// as parsed (sorted keys, no comments or layout), so a reformatted file matches; the trial's
+// duration and control_rate are left out because requests carry them. A worker whose
+// fingerprint differs from a request's would score another problem, so it refuses, naming the
+// files that differ. (The binary is not in it: one build per deployment is assumed.)
+#pragma once
+
+#include <string>
+
+namespace taugait::gait {
+
+// "robot/quadratot.urdf=1a2b3c4d robot/ax12a.yaml=… sim/bullet.yaml=… sim/trial.yaml=…
+// substrate/quadratot.yaml=…" for the configs in `config_dir` ("" = the default). At most 256
+// characters. InvalidInput when a file cannot be read or parsed.
+std::string setup_fingerprint(const std::string& config_dir = "");
+
+// "" when the two agree; else the files whose parts differ ("sim/trial.yaml, sim/bullet.yaml"),
+// or "the fingerprint's form" when they do not even name the same files.
+std::string fingerprint_difference(const std::string& mine, const std::string& theirs);
+
+}  // namespace taugait::gait
