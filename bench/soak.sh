@@ -50,6 +50,15 @@ for p in emulator sim controller w0 w1; do
   name[$pid]=$p
   rss0[$pid]=$(rss_kb "$pid")
 done
+# RSS once a minute, to tell a leak (growing all along) from a plateau.
+pids_in_order=("$emulator" "$sim" "$controller" "$w0" "$w1")
+echo "minute,emulator,sim,controller,w0,w1" > "$work/rss.csv"
+sample_rss() {
+  local row=$1 pid
+  for pid in "${pids_in_order[@]}"; do row+=",$(rss_kb "$pid")"; done
+  echo "$row" >> "$work/rss.csv"
+}
+sample_rss 0
 
 runs=0
 evolve() {
@@ -85,6 +94,7 @@ while (($(echo "$(stamp) < $end" | bc))); do
     alive "$evolution" || { wait "$evolution" || true; evolve; }
     sleep 1
   done
+  sample_rss "$(echo "($(stamp) - $start) / 60" | bc)"
   printf '\r%d/%d min, %d swaps, %d evolution runs' "$(echo "($(stamp) - $start) / 60" | bc)" "$minutes" \
     "${#swaps[@]}" "$runs"
 done
@@ -121,8 +131,17 @@ print(f"controller: {len(events)} 'joint states stopped' events, {len(outside)} 
 EOF
 echo "evolution runs: $runs; dispatch counters of the last finished one:"
 for ((r = runs; r >= 1; --r)); do
-  if grep -q "dispatch:" "$work/evolution-$r.log"; then grep -o "dispatch:.*" "$work/evolution-$r.log"; break; fi
+  if grep -q "finished run" "$work/evolution-$r.log"; then grep -o "dispatch:.*" "$work/evolution-$r.log"; break; fi
 done
+echo "RSS per minute (kB): $work/rss.csv; growth in the first and the second half:"
+python3 - "$work/rss.csv" <<'EOF'
+import csv, sys
+rows = list(csv.reader(open(sys.argv[1])))
+head, data = rows[0], [list(map(int, r)) for r in rows[1:]]
+mid = data[len(data) // 2]
+for i, name in enumerate(head[1:], 1):
+    print(f"  {name:10s} {mid[i] - data[0][i]:6d} kB then {data[-1][i] - mid[i]:6d} kB")
+EOF
 echo "Fast DDS files in /dev/shm: $shm_before before, $shm_after after (all processes stopped)"
 echo "bridges that stopped by themselves before their swap: $bridge_failures of $(( ${#swaps[@]} / 2 ))"
 echo "largest RSS growth: $worst kB; logs in $work"

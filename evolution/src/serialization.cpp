@@ -178,15 +178,6 @@ YAML::Node load_yaml(const std::string& text, const std::string& origin) {
   }
 }
 
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
 std::string read_text(const std::filesystem::path& path, const char* what) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
@@ -253,9 +244,7 @@ GenomeFile parse_genome(const std::string& text, const std::string& origin) {
 
 void save_genome(const std::filesystem::path& path, const GenomeFile& file) {
   const std::string body = genome_to_yaml(file);
-  char sum[40];
-  std::snprintf(sum, sizeof sum, "# checksum %016llx\n", static_cast<unsigned long long>(fnv1a(body)));
-  write_file_atomically(path, sum + body);
+  write_file_atomically(path, checksum_line(body) + body);
 }
 
 GenomeFile load_genome(const std::filesystem::path& path) {
@@ -391,10 +380,19 @@ std::string checkpoint_to_yaml(const NeatConfig& config, const PopulationState& 
   }
   e << YAML::EndSeq << YAML::EndMap;
   std::string body = std::string(e.c_str()) + "\n";
-  return body + checkpoint_checksum_line(body);
+  return body + checksum_line(body);
 }
 
-std::string checkpoint_checksum_line(const std::string& body) {
+std::uint64_t fnv1a(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+std::string checksum_line(const std::string& body) {
   char sum[64];
   std::snprintf(sum, sizeof sum, "# checksum %016llx\n", static_cast<unsigned long long>(fnv1a(body)));
   return sum;

@@ -14,7 +14,7 @@ namespace ev = taugait::evolution;
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
-  if (data[0] & 1) text += ev::checkpoint_checksum_line(text);
+  if (data[0] & 1) text += ev::checksum_line(text);
   try {
     const ev::Checkpoint cp = ev::parse_checkpoint(text, "fuzz");
     const std::string written = ev::checkpoint_to_yaml(cp.config, cp.state);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include <taugait/evolution/errors.hpp>
+#include <taugait/evolution/serialization.hpp>
 #include <taugait/sim/sim_config.hpp>
 
 namespace taugait::gait {
@@ -17,15 +18,6 @@ namespace {
 // The files load_gait_setup and load_sim_setup read, in a fixed order.
 const char* const kFiles[] = {"robot/quadratot.urdf", "robot/ax12a.yaml", "sim/bullet.yaml", "sim/trial.yaml",
                               "substrate/quadratot.yaml"};
-
-std::uint32_t fnv1a32(const std::string& s) {
-  std::uint32_t h = 2166136261u;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 16777619u;
-  }
-  return h;
-}
 
 // A YAML node as text with map keys sorted: equal for equal content, whatever the layout.
 void canonical(const YAML::Node& n, std::string& out, const std::string& skip_top_keys = "") {
@@ -92,7 +84,8 @@ std::string setup_fingerprint(const std::string& config_dir) {
         throw evolution::InvalidInput("'" + path + "' is not valid YAML: " + e.msg);
       }
     }
-    out += fmt::format("{}{}={:08x}", out.empty() ? "" : " ", file, fnv1a32(content));
+    out +=
+        fmt::format("{}{}={:08x}", out.empty() ? "" : " ", file, static_cast<std::uint32_t>(evolution::fnv1a(content)));
   }
   return out;
 }

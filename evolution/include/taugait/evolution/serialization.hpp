@@ -5,6 +5,7 @@
 // refused with a message instead of resuming from garbage.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -60,8 +61,10 @@ struct LoadedCheckpoint {
 LoadedCheckpoint load_run_checkpoint(const std::filesystem::path& run_dir);
 bool has_run_checkpoint(const std::filesystem::path& run_dir);
 
-// The checkpoint's last line, "# checksum <16 hex digits>\n", for a checkpoint body.
-std::string checkpoint_checksum_line(const std::string& body);
+// FNV-1a (64 bits) of a text: the checksum of checkpoint and genome files (not cryptographic).
+std::uint64_t fnv1a(const std::string& text);
+// "# checksum <16 hex digits>\n" for a body: a checkpoint's last line, a saved genome's first.
+std::string checksum_line(const std::string& body);
 
 // Writes `content` to `path` through a temporary file in the same directory, fsync and rename.
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);

@@ -6,6 +6,7 @@
 //   generations.csv   per generation: best/mean/std of F, F_d and F_m, species, complexity, speed
 //   champion.genome.yaml  the best genome so far, with its fitness parts
 //   fitness.png/.svg  fitness per generation (plotted from the CSV)
+//   run.lock          held (flock) while a service runs the run
 // It publishes rt/taugait/run_progress and rt/taugait/champion after each generation.
 #pragma once
 
