@@ -4,6 +4,6 @@ method: tau-hyperneat
 seed: 4
 generations: 100
 population: 100
-neat_config: /work/main/configs/neat/paper.yaml
-config_dir: /work/main/configs
+neat_config: ../../../../configs/neat/paper.yaml
+config_dir: ../../../../configs
 local: false
