@@ -31,8 +31,7 @@ ArrivedResult arrived(const msg::EvaluationResult& r) {
 }  // namespace
 
 struct DdsEvaluator::Impl {
-  DispatchSettings settings;
-  Dispatcher core;
+  Dispatcher core;  // holds the settings too
   dds::Writer<msg::EvaluationRequest> requests;
   dds::Reader<msg::EvaluationResult> results;
   dds::Reader<msg::WorkerStatus> statuses;
@@ -44,8 +43,7 @@ struct DdsEvaluator::Impl {
     return o;
   }
   Impl(dds::Participant& p, DispatchSettings s)
-      : settings(s),
-        core(std::move(s)),
+      : core(std::move(s)),
         requests(p, msg::kEvaluationRequestTopic),
         results(p, msg::kEvaluationResultTopic),
         statuses(p, msg::kWorkerStatusTopic, deep()) {}
@@ -73,7 +71,7 @@ std::vector<evolution::Outcome> DdsEvaluator::evaluate(std::span<const evolution
   std::vector<msg::Genome> wire;
   std::vector<std::uint64_t> ids;
   for (const auto& g : batch) {
-    wire.push_back(gait::to_msg(g, m.settings.method));
+    wire.push_back(gait::to_msg(g, m.core.settings().method));
     ids.push_back(g.id);
   }
   m.core.begin(m.generation, std::move(ids));
@@ -90,15 +88,15 @@ std::vector<evolution::Outcome> DdsEvaluator::evaluate(std::span<const evolution
       m.core.worker_seen(st.worker_id().to_string(), st.capacity(), Clock::now(), st.host().to_string());
     for (const Dispatch& d : m.core.tick(Clock::now())) {
       msg::EvaluationRequest r;
-      r.run_id(m.settings.run_id);
+      r.run_id(m.core.settings().run_id);
       r.generation(m.generation);
       r.request_id(d.request_id);
       r.worker_id(d.worker);
       r.genome(wire[d.index]);
-      r.trial_duration(m.settings.trial_duration);
-      r.control_rate(m.settings.control_rate);
+      r.trial_duration(m.core.settings().trial_duration);
+      r.control_rate(m.core.settings().control_rate);
       r.seed(batch[d.index].id);
-      r.setup_fingerprint(m.settings.setup_fingerprint);
+      r.setup_fingerprint(m.core.settings().setup_fingerprint);
       m.requests.write(r);
     }
     if (m.core.live_workers() == 0 && Clock::now() - last_wait_note > std::chrono::seconds(5)) {

@@ -51,20 +51,22 @@ void Dispatcher::worker_seen(const std::string& worker, std::uint32_t capacity, 
   if (fresh) spdlog::info("worker {} on {} joined (capacity {})", worker, host, capacity);
 }
 
-std::chrono::milliseconds Dispatcher::request_timeout() const {
-  if (round_trips_.empty()) return settings_.request_timeout;
+std::optional<std::chrono::milliseconds> Dispatcher::times_slowest(double factor) const {
+  if (round_trips_.empty()) return std::nullopt;
   const double slowest = *std::max_element(round_trips_.begin(), round_trips_.end());
-  const auto adaptive = std::chrono::milliseconds(static_cast<long long>(std::ceil(1000 * 30 * slowest)));
-  return std::clamp(adaptive, settings_.min_request_timeout, settings_.request_timeout);
+  return std::chrono::milliseconds(static_cast<long long>(std::ceil(1000 * factor * slowest)));
+}
+
+std::chrono::milliseconds Dispatcher::request_timeout() const {
+  const auto adaptive = times_slowest(30);
+  if (!adaptive) return settings_.request_timeout;
+  return std::clamp(*adaptive, settings_.min_request_timeout, settings_.request_timeout);
 }
 
 std::chrono::milliseconds Dispatcher::backup_delay() const {
   // Never before a dead worker would be noticed as such: its requests are re-sent, not copied.
   const auto floor = std::max(settings_.min_request_timeout, 2 * settings_.worker_timeout);
-  if (round_trips_.empty()) return floor;
-  const double slowest = *std::max_element(round_trips_.begin(), round_trips_.end());
-  const auto adaptive = std::chrono::milliseconds(static_cast<long long>(std::ceil(1000 * 5 * slowest)));
-  return std::max(adaptive, floor);
+  return std::max(times_slowest(5).value_or(floor), floor);
 }
 
 void Dispatcher::result(const ArrivedResult& r, Time now) {

@@ -89,6 +89,7 @@ class Dispatcher {
   std::vector<evolution::Outcome> outcomes() const;
   const std::string& answered_by(std::size_t index) const { return answered_by_.at(index); }
   const DispatchCounters& counters() const { return counters_; }
+  const DispatchSettings& settings() const { return settings_; }
   std::size_t live_workers() const { return workers_.size(); }
   std::chrono::milliseconds request_timeout() const;
   std::chrono::milliseconds backup_delay() const;
@@ -109,6 +110,8 @@ class Dispatcher {
   std::uint32_t load(const std::string& worker) const;
   bool usable(const std::string& worker) const;
   void send(std::size_t index, const std::string& worker, Time now, std::vector<Dispatch>& out);
+  // `factor` x the slowest round trip seen, or nothing before the first result.
+  std::optional<std::chrono::milliseconds> times_slowest(double factor) const;
 
   DispatchSettings settings_;
   DispatchCounters counters_;
