@@ -1,9 +1,13 @@
-# The real Quadratot's bus (robot.md 1.3, 2): nine AX-12A on one half-duplex TTL bus behind a USB
+# The real Quadratot's bus (docs/hardware.md): nine AX-12A on one half-duplex TTL bus behind a USB
 # adapter. Joint order = taugait's (services/robot/robot.hpp); `id` is the servo on the bus.
-# Angle = direction * (units - 512) * 0.2933 deg + offset.
+# Angle = direction * (units - 512) * 0.2933 deg + offset (`taugait bus calibrate` measures offsets).
 port: /dev/ttyUSB0
 baud: 1000000
-read_timeout_ms: 3          # our own; the vendor SDK's ~34 ms breaks a 25 ms bus cycle
+# Reply timeouts derive from the baud rate, the packet lengths, the return delay and the adapter's
+# latency: auto = its latency_timer in sysfs (set to 1 ms when allowed), 0 for a pseudo-terminal,
+# 1 ms for an adapter without one. The margin covers the host's scheduling.
+adapter_latency_ms: auto
+read_margin_ms: 2
 cycle_rate: 40              # Hz of bus cycles (sync write + reads); joint_state still goes out at 160 Hz
 command_timeout: 0.5        # s without a fresh command -> hold position (watchdog)
 limp_after: 0.0             # s more -> torque off (0 = never)
@@ -26,3 +30,19 @@ midline_limit: 0.4014257279586958
 # Shutdown: move to this pose (rad), then torque off.
 crouch: [0.5, -0.5, 0.5, -0.5, 0.5, -0.5, 0.5, -0.5, 0.0]
 crouch_time: 1.0
+# Start-up: read every servo's position (retrying for startup_timeout s) before any torque or goal;
+# goal = where it is, then torque on; the first moves are capped at ramp_speed (rad/s) for ramp_time s.
+# A servo that never answers gets no goal and no torque: `wait` starts without it (it is started
+# when it answers), `refuse` does not start the bridge.
+startup_timeout: 1.0
+missing_servo: wait
+ramp_time: 2.0
+ramp_speed: 1.0
+rejoin_after: 0.25          # s of silence after which a servo must be started again
+# Alarms (read with every servo reading): beyond these, that servo goes limp, the others crouch and
+# hold, and commands are ignored until the bridge is restarted. AX-12A: 9-12 V, shuts down at 70 C.
+max_temperature: 65
+min_voltage: 9.0
+max_voltage: 12.6
+overload_alarm_count: 3     # overload shutdowns within overload_alarm_window s (fewer are recovered)
+overload_alarm_window: 10

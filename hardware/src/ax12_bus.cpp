@@ -1,17 +1,32 @@
 #include <taugait/hardware/ax12_bus.hpp>
 
+#include <algorithm>
+
 namespace taugait::hardware {
 
 namespace p1 = protocol1;
 
-Ax12Bus::Ax12Bus(SerialPort& port, std::chrono::microseconds timeout) : port_(port), timeout_(timeout) {}
+using Clock = std::chrono::steady_clock;
 
-std::optional<p1::StatusPacket> Ax12Bus::transact(const p1::Bytes& packet, std::uint8_t id) {
+Ax12Bus::Ax12Bus(SerialPort& port, BusTiming timing) : port_(port), timing_(timing) {}
+Ax12Bus::Ax12Bus(SerialPort& port, std::chrono::microseconds timeout) : port_(port), fixed_timeout_(timeout) {}
+
+std::chrono::microseconds Ax12Bus::typical_transaction() const {
+  const std::size_t n = std::min(recent_count_, recent_.size());
+  if (n == 0) return std::chrono::microseconds(0);
+  std::array<std::chrono::microseconds, 31> sorted = recent_;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(n / 2), sorted.begin() + static_cast<long>(n));
+  return sorted[n / 2];
+}
+
+std::optional<p1::StatusPacket> Ax12Bus::transact(const p1::Bytes& packet, std::uint8_t id, std::size_t reply_params) {
   ++counters_.transactions;
   decoder_.clear();
   const std::size_t bad_before = decoder_.bad_checksums();
+  const auto start = Clock::now();
   port_.write_all(packet);
-  const auto end = std::chrono::steady_clock::now() + timeout_;
+  const auto end =
+      start + (fixed_timeout_ ? *fixed_timeout_ : timing_.timeout(packet.size(), p1::kStatusOverhead + reply_params));
   for (;;) {
     const auto left = std::chrono::duration_cast<std::chrono::microseconds>(end - std::chrono::steady_clock::now());
     if (left.count() <= 0) break;
@@ -19,6 +34,9 @@ std::optional<p1::StatusPacket> Ax12Bus::transact(const p1::Bytes& packet, std::
     while (auto s = decoder_.next()) {
       if (s->id == id) {
         counters_.bad_checksums += decoder_.bad_checksums() - bad_before;
+        last_answer_ = Clock::now();
+        recent_[recent_count_++ % recent_.size()] =
+            std::chrono::duration_cast<std::chrono::microseconds>(last_answer_ - start);
         return s;
       }
       ++counters_.wrong_id;  // someone else's late reply
@@ -44,7 +62,7 @@ std::vector<std::uint8_t> Ax12Bus::scan(std::span<const std::uint8_t> ids) {
 
 std::optional<p1::Bytes> Ax12Bus::read(std::uint8_t id, std::uint8_t address, std::uint8_t length,
                                        p1::ErrorFlags* error) {
-  auto s = transact(p1::read(id, address, length), id);
+  auto s = transact(p1::read(id, address, length), id, length);
   if (!s) return std::nullopt;
   if (error) *error = s->error;
   if (s->params.size() != length) return std::nullopt;

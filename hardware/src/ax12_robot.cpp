@@ -1,75 +1,39 @@
 #include <taugait/hardware/ax12_robot.hpp>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
-#include <taugait/config/field_reader.hpp>
-#include <taugait/hardware/serial_port.hpp>
-#include <taugait/hardware/virtual_bus.hpp>
+#include <taugait/hardware/control_table.hpp>
 #include <taugait/robot/ax12_units.hpp>
 
 namespace taugait::hardware {
 
 namespace a = ax12_address;
 namespace units = robot::ax12;
+namespace flags = robot::flags;
 
-HardwareConfig load_hardware_config(const std::string& path) {
-  config::FieldReader r(config::load_file(path), path);
-  HardwareConfig c;
-  c.port = r.text("port", c.port);
-  c.baud = static_cast<unsigned>(r.integer("baud", static_cast<int>(c.baud), 9600, 1000000));
-  if (std::find(supported_bauds().begin(), supported_bauds().end(), c.baud) == supported_bauds().end())
-    r.fail("baud",
-           std::to_string(c.baud) + " is not a rate the serial port can be set to (" + supported_bauds_text() + ")");
-  c.read_timeout_ms = r.number("read_timeout_ms", c.read_timeout_ms, 0.1, 1000);
-  c.cycle_rate = r.number("cycle_rate", c.cycle_rate, 1, 500);
-  c.command_timeout = r.number("command_timeout", c.command_timeout, 0.01, 60);
-  c.limp_after = r.number("limp_after", c.limp_after, 0, 3600);
-  c.torque_limit = r.integer("torque_limit", c.torque_limit, 0, 1023);
-  c.compliance_margin = r.integer("compliance_margin", c.compliance_margin, 0, 255);
-  c.compliance_slope = r.integer("compliance_slope", c.compliance_slope, 1, 254);
-  c.leg_limit = r.number("leg_limit", c.leg_limit, 0, 2.6);
-  c.midline_limit = r.number("midline_limit", c.midline_limit, 0, 2.6);
-  c.crouch_time = r.number("crouch_time", c.crouch_time, 0, 10);
-  const YAML::Node joints = r.node("joints");
-  if (!joints || !joints.IsSequence() || joints.size() != robot::kJointCount)
-    r.fail("joints", "expected 9 joints in taugait's joint order");
-  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
-    config::FieldReader jr(joints[j], path + ": joints[" + std::to_string(j) + "]");
-    c.joints[j].id = static_cast<std::uint8_t>(jr.integer("id", j, 0, 253));
-    c.joints[j].offset = jr.number("offset", 0, -3.2, 3.2);
-    c.joints[j].direction = jr.integer("direction", 1, -1, 1);
-    if (c.joints[j].direction == 0) jr.fail("direction", "must be 1 or -1");
-    for (std::size_t k = 0; k < j; ++k) {
-      if (c.joints[k].id == c.joints[j].id) {
-        jr.fail("id", "servo id " + std::to_string(c.joints[j].id) + " is joint " + std::to_string(k) + "'s too");
-      }
-    }
-    jr.finish();
-  }
-  if (const YAML::Node crouch = r.node("crouch")) {
-    if (!crouch.IsSequence() || crouch.size() != robot::kJointCount) r.fail("crouch", "expected 9 angles");
-    for (std::size_t j = 0; j < robot::kJointCount; ++j) {
-      // The pose every servo is sent to on shutdown: a NaN here would become goal 0 (-150 deg).
-      const double limit = j == 8 ? c.midline_limit : c.leg_limit;
-      double v = NAN;
-      try {
-        v = crouch[j].as<double>();
-      } catch (const YAML::Exception&) {
-        r.fail("crouch", "angle " + std::to_string(j) + " is not a number");
-      }
-      if (!std::isfinite(v) || std::fabs(v) > limit) {
-        r.fail("crouch", "angle " + std::to_string(j) + " is " + crouch[j].Scalar() + ", not within +-" +
-                             std::to_string(limit) + " rad");
-      }
-      c.crouch[j] = v;
-    }
-  }
-  r.finish();
-  return c;
+namespace {
+constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+// One READ of Torque Enable .. Present Temperature (24..43) tells whether torque is on, what goal
+// the servo holds and where it is: what start-up must know before it writes anything.
+constexpr std::uint8_t kProbeFrom = a::torque_enable, kProbeLength = a::present_temperature - a::torque_enable + 1;
+// One READ of Return Delay .. CCW Angle Limit (5..9): the EEPROM values we manage.
+constexpr std::uint8_t kEepromFrom = a::return_delay, kEepromLength = a::ccw_limit + 2 - a::return_delay;
+std::uint8_t lo8(unsigned v) {
+  return static_cast<std::uint8_t>(v & 0xFF);
 }
+std::uint8_t hi8(unsigned v) {
+  return static_cast<std::uint8_t>((v >> 8) & 0xFF);
+}
+}  // namespace
 
-Ax12Robot::Ax12Robot(Ax12Bus& bus, HardwareConfig config) : bus_(bus), c_(std::move(config)) {}
+Ax12Robot::Ax12Robot(Ax12Bus& bus, HardwareConfig config, Now now)
+    : bus_(bus), c_(std::move(config)), now_(std::move(now)) {
+  phase_.fill(ServoPhase::not_started);
+  last_.error_flags.fill(flags::not_started | flags::no_response);
+}
 
 int Ax12Robot::units_of(std::size_t j, double rad) const {
   return units::position_units(c_.joints[j].direction * (rad - c_.joints[j].offset));
@@ -77,65 +41,221 @@ int Ax12Robot::units_of(std::size_t j, double rad) const {
 double Ax12Robot::rad_of(std::size_t j, int u) const {
   return c_.joints[j].direction * units::position_rad(u) + c_.joints[j].offset;
 }
+std::string Ax12Robot::name(std::size_t j) const {
+  return fmt::format("joint {} ({}, servo {})", j, robot::kJointNames[j], int(c_.joints[j].id));
+}
+std::pair<int, int> Ax12Robot::limit_units(std::size_t j) const {
+  const int a1 = units_of(j, -c_.limit(j)), a2 = units_of(j, c_.limit(j));
+  return {std::min(a1, a2), std::max(a1, a2)};
+}
 
-std::vector<std::uint8_t> Ax12Robot::configure() {
-  std::vector<std::uint8_t> silent;
-  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
-    const auto id = c_.joints[j].id;
-    const int lo = std::min(units_of(j, -limit(j)), units_of(j, limit(j)));
-    const int hi = std::max(units_of(j, -limit(j)), units_of(j, limit(j)));
-    const std::uint8_t delay[] = {0};
-    const std::uint8_t compliance[] = {
-        static_cast<std::uint8_t>(c_.compliance_margin), static_cast<std::uint8_t>(c_.compliance_margin),
-        static_cast<std::uint8_t>(c_.compliance_slope), static_cast<std::uint8_t>(c_.compliance_slope)};
-    const std::uint8_t on[] = {1};
-    const bool ok =
-        bus_.write(id, a::return_delay, delay) && bus_.write_word(id, a::cw_limit, static_cast<unsigned>(lo)) &&
-        bus_.write_word(id, a::ccw_limit, static_cast<unsigned>(hi)) && bus_.write(id, a::cw_margin, compliance) &&
-        bus_.write_word(id, a::torque_limit, static_cast<unsigned>(c_.torque_limit)) &&
-        bus_.write(id, a::torque_enable, on);
-    if (!ok) silent.push_back(id);
+std::vector<std::string> Ax12Robot::take_events() {
+  std::vector<std::string> e;
+  e.swap(events_);
+  return e;
+}
+
+void Ax12Robot::set_reads_per_cycle(std::size_t n) {
+  reads_per_cycle_ = std::clamp<std::size_t>(n, 1, robot::kJointCount);
+}
+
+bool Ax12Robot::probe(std::size_t j) {
+  const auto d = bus_.read(c_.joints[j].id, kProbeFrom, kProbeLength);
+  if (!d) return false;
+  const auto at = [&](std::uint8_t address) { return (*d)[address - kProbeFrom]; };
+  const int pos = at(a::present_position) | (at(a::present_position + 1) << 8);
+  present_units_[j] = pos;
+  last_.position[j] = rad_of(j, pos);
+  last_.voltage[j] = at(a::present_voltage) / 10.0;
+  last_.temperature[j] = at(a::present_temperature);
+  last_answer_[j] = now_();
+  return true;
+}
+
+bool Ax12Robot::bring_up(std::size_t j, std::vector<std::string>& notes) {
+  const auto id = c_.joints[j].id;
+  const auto [lo, hi] = limit_units(j);
+  // EEPROM: read, compare, write only what differs (its write cycles are limited).
+  const auto eeprom = bus_.read(id, kEepromFrom, kEepromLength);
+  if (!eeprom) return false;
+  const auto& e = *eeprom;
+  if (e[0] != 0) {
+    const std::uint8_t zero[] = {0};
+    if (!bus_.write(id, a::return_delay, zero)) return false;
+    eeprom_bytes_ += 1;
+    notes.push_back(fmt::format("{}: return delay {} us -> 0", name(j), 2 * e[0]));
   }
-  return silent;
+  const int cw = e[1] | (e[2] << 8), ccw = e[3] | (e[4] << 8);
+  if (cw != lo || ccw != hi) {
+    const std::uint8_t limits[] = {lo8(static_cast<unsigned>(lo)), hi8(static_cast<unsigned>(lo)),
+                                   lo8(static_cast<unsigned>(hi)), hi8(static_cast<unsigned>(hi))};
+    if (!bus_.write(id, a::cw_limit, limits)) return false;
+    eeprom_bytes_ += 4;
+    notes.push_back(fmt::format("{}: angle limits {}..{} -> {}..{} units", name(j), cw, ccw, lo, hi));
+  }
+  // RAM (no wear): compliance and torque limit, then the goal where the servo is (or the nearest
+  // limit, approached at the ramp speed), and only then torque on.
+  const std::uint8_t compliance[] = {
+      static_cast<std::uint8_t>(c_.compliance_margin), static_cast<std::uint8_t>(c_.compliance_margin),
+      static_cast<std::uint8_t>(c_.compliance_slope), static_cast<std::uint8_t>(c_.compliance_slope)};
+  if (!bus_.write(id, a::cw_margin, compliance) ||
+      !bus_.write_word(id, a::torque_limit, static_cast<unsigned>(c_.torque_limit)))
+    return false;
+  const int here = present_units_[j];
+  const int goal = std::clamp(here, lo, hi);
+  if (goal != here)
+    notes.push_back(
+        fmt::format("{} is at {:.1f} deg, outside its limits of +-{:.1f} deg: it goes to the limit at {} rad/s",
+                    name(j), rad_of(j, here) * kDegPerRad, c_.limit(j) * kDegPerRad, c_.ramp_speed));
+  const unsigned speed = static_cast<unsigned>(units::speed_units(c_.ramp_speed));
+  const std::uint8_t goal_speed[] = {lo8(static_cast<unsigned>(goal)), hi8(static_cast<unsigned>(goal)), lo8(speed),
+                                     hi8(speed)};
+  const std::uint8_t on[] = {1};
+  if (!bus_.write(id, a::goal_position, goal_speed) || !bus_.write(id, a::torque_enable, on)) return false;
+  phase_[j] = ServoPhase::running;
+  last_answer_[j] = now_();
+  // The ramp covers at least the way back from outside the limits.
+  const double way = std::fabs(rad_of(j, goal) - rad_of(j, here)) / c_.ramp_speed;
+  ramp_until_[j] =
+      now_() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(std::max(c_.ramp_time, way)));
+  last_.error_flags[j] = 0;
+  return true;
+}
+
+StartReport Ax12Robot::start(const Sleep& sleep) {
+  StartReport r;
+  const auto t0 = now_();
+  const auto deadline =
+      t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(c_.startup_timeout));
+  std::array<bool, robot::kJointCount> known{};
+  for (;;) {
+    for (std::size_t j = 0; j < robot::kJointCount; ++j)
+      if (!known[j]) known[j] = probe(j);
+    if (std::all_of(known.begin(), known.end(), [](bool k) { return k; }) || now_() >= deadline) break;
+    sleep(std::chrono::milliseconds(20));
+  }
+  const std::size_t eeprom_before = eeprom_bytes_;
+  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+    if (known[j] && bring_up(j, r.notes)) continue;
+    r.missing.push_back(j);
+    phase_[j] = ServoPhase::not_started;
+    last_.error_flags[j] = flags::not_started | flags::no_response;
+  }
+  r.eeprom_bytes = eeprom_bytes_ - eeprom_before;
+  r.took = std::chrono::duration_cast<std::chrono::microseconds>(now_() - t0);
+  return r;
 }
 
 void Ax12Robot::write(const robot::JointTargets& t) {
   std::vector<protocol1::SyncEntry> entries;
+  const auto now = now_();
+  const unsigned ramp = static_cast<unsigned>(units::speed_units(c_.ramp_speed));
   for (std::size_t j = 0; j < robot::kJointCount; ++j) {
-    const double goal = std::clamp(t.position[j], -limit(j), limit(j));
+    if (phase_[j] != ServoPhase::running) continue;  // no goal for a servo we have not started
+    const double goal = std::clamp(t.position[j], -c_.limit(j), c_.limit(j));
     clamped_[j] = goal != t.position[j];
     const unsigned u = static_cast<unsigned>(units_of(j, goal));
-    const unsigned speed = t.speed ? static_cast<unsigned>(units::speed_units((*t.speed)[j])) : 0;
-    entries.push_back({c_.joints[j].id,
-                       {static_cast<std::uint8_t>(u & 0xFF), static_cast<std::uint8_t>(u >> 8),
-                        static_cast<std::uint8_t>(speed & 0xFF), static_cast<std::uint8_t>(speed >> 8)}});
+    unsigned speed = t.speed ? static_cast<unsigned>(units::speed_units((*t.speed)[j])) : 0;  // 0 = full speed
+    if (now < ramp_until_[j]) speed = speed == 0 ? ramp : std::min(speed, ramp);
+    entries.push_back({c_.joints[j].id, {lo8(u), hi8(u), lo8(speed), hi8(speed)}});
   }
-  bus_.sync_write(a::goal_position, 4, entries);  // goal + moving speed, one broadcast packet
+  if (!entries.empty()) bus_.sync_write(a::goal_position, 4, entries);  // goal + moving speed
   last_.command_seq = t.seq;
 }
 
-robot::RobotState Ax12Robot::read() {
-  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
-    protocol1::ErrorFlags e;
-    const auto data = bus_.read(c_.joints[j].id, a::present_position, 8, &e);  // position .. temperature
-    std::uint16_t flags = clamped_[j] ? robot::flags::command_clamped : 0;
-    if (!data) {
-      last_.error_flags[j] = flags | robot::flags::no_response;  // keep the last readings
-      continue;
+Ax12Robot::Clock::time_point Ax12Robot::last_answer() const {
+  return *std::max_element(last_answer_.begin(), last_answer_.end());
+}
+
+std::uint16_t Ax12Robot::alarm_flag(std::size_t j) const {
+  std::uint16_t f = 0;
+  for (const auto& a : alarms_)
+    if (a.joint == j) f |= a.flag;
+  return f;
+}
+
+void Ax12Robot::raise_alarm(std::size_t j, std::uint16_t flag, std::string why) {
+  const std::uint8_t off[] = {0};
+  bus_.write(c_.joints[j].id, a::torque_enable, off);  // best effort: the servo may be the problem
+  phase_[j] = ServoPhase::alarm;
+  events_.push_back(fmt::format("alarm: {} {}: torque off", name(j), why));
+  alarms_.push_back({j, flag, std::move(why)});
+}
+
+void Ax12Robot::read_running(std::size_t j) {
+  protocol1::ErrorFlags e;
+  const auto now = now_();
+  const auto data = bus_.read(c_.joints[j].id, a::present_position, 8, &e);  // position .. temperature
+  const std::uint16_t clamped = clamped_[j] ? flags::command_clamped : 0;
+  if (!data) {
+    last_.error_flags[j] =
+        static_cast<std::uint16_t>((last_.error_flags[j] & ~flags::command_clamped) | clamped | flags::no_response);
+    // Silent for rejoin_after, or for three of its own readings when a slow bus reads it rarely.
+    const double cycles_per_reading = std::ceil(double(robot::kJointCount) / double(reads_per_cycle_));
+    const double allowed = std::max(c_.rejoin_after, 3 * cycles_per_reading / c_.cycle_rate);
+    if (phase_[j] == ServoPhase::running && now - last_answer_[j] > std::chrono::duration<double>(allowed)) {
+      phase_[j] = ServoPhase::not_started;  // its position is unknown now: start it again when it answers
+      events_.push_back(fmt::format("{} has not answered for {:.2f} s: no goals until it answers and is restarted",
+                                    name(j), std::chrono::duration<double>(now - last_answer_[j]).count()));
     }
-    const auto& d = *data;
-    const int pos = d[0] | (d[1] << 8), speed = d[2] | (d[3] << 8), load = d[4] | (d[5] << 8);
-    last_.position[j] = rad_of(j, pos);
-    const double sign = (speed & 1024) ? -1.0 : 1.0;
-    last_.velocity[j] = c_.joints[j].direction * sign * units::speed_rad(speed & 1023);
-    last_.load[j] = c_.joints[j].direction * ((load & 1024) ? -1.0 : 1.0) * 1.5 * (load & 1023) / 1023.0;
-    last_.temperature[j] = d[7];
-    flags |= e.bits;
-    if (e.overload() && std::chrono::steady_clock::now() - last_recovery_[j] > std::chrono::seconds(1)) {
-      last_recovery_[j] = std::chrono::steady_clock::now();
+    return;
+  }
+  last_answer_[j] = now;
+  const auto& d = *data;
+  const int pos = d[0] | (d[1] << 8), speed = d[2] | (d[3] << 8), load = d[4] | (d[5] << 8);
+  present_units_[j] = pos;
+  last_.position[j] = rad_of(j, pos);
+  const double sign = (speed & 1024) ? -1.0 : 1.0;
+  last_.velocity[j] = c_.joints[j].direction * sign * units::speed_rad(speed & 1023);
+  last_.load[j] = c_.joints[j].direction * ((load & 1024) ? -1.0 : 1.0) * 1.5 * (load & 1023) / 1023.0;
+  last_.voltage[j] = d[6] / 10.0;
+  last_.temperature[j] = d[7];
+  std::uint16_t f = static_cast<std::uint16_t>(clamped | e.bits);
+  if (phase_[j] == ServoPhase::off) f |= flags::torque_off;
+  if (phase_[j] == ServoPhase::alarm) {
+    last_.error_flags[j] = static_cast<std::uint16_t>(f | flags::torque_off | alarm_flag(j));
+    return;
+  }
+  if (d[7] > c_.max_temperature || e.overheating())
+    raise_alarm(j, flags::overheat,
+                fmt::format("at {} deg C (limit {} deg C{})", int(d[7]), c_.max_temperature,
+                            e.overheating() ? ", the servo's own overheat alarm" : ""));
+  else if (last_.voltage[j] < c_.min_voltage || last_.voltage[j] > c_.max_voltage || e.input_voltage())
+    raise_alarm(
+        j, flags::voltage,
+        fmt::format("supply {:.1f} V (allowed {:.1f}..{:.1f} V)", last_.voltage[j], c_.min_voltage, c_.max_voltage));
+  else if (e.overload() && now - last_recovery_[j] > std::chrono::seconds(1)) {
+    auto& times = overloads_[j];
+    times.push_back(now);
+    while (!times.empty() && now - times.front() > std::chrono::duration<double>(c_.overload_alarm_window))
+      times.pop_front();
+    if (static_cast<int>(times.size()) >= c_.overload_alarm_count) {
+      raise_alarm(j, flags::overload,
+                  fmt::format("overloaded {} times within {} s", times.size(), c_.overload_alarm_window));
+    } else {
+      last_recovery_[j] = now;
       if (bus_.write_word(c_.joints[j].id, a::torque_limit, static_cast<unsigned>(c_.torque_limit))) ++recoveries_;
     }
-    last_.error_flags[j] = flags;
+  }
+  if (phase_[j] == ServoPhase::alarm) f |= static_cast<std::uint16_t>(flags::torque_off | alarm_flag(j));
+  last_.error_flags[j] = f;
+}
+
+robot::RobotState Ax12Robot::read() {
+  for (std::size_t k = 0; k < reads_per_cycle_; ++k) {
+    const std::size_t j = next_read_;
+    next_read_ = (next_read_ + 1) % robot::kJointCount;
+    if (phase_[j] != ServoPhase::not_started) {
+      read_running(j);
+      continue;
+    }
+    last_.error_flags[j] = flags::not_started | flags::no_response;
+    std::vector<std::string> notes;
+    if (probe(j) && bring_up(j, notes)) {
+      for (auto& n : notes) events_.push_back(std::move(n));
+      events_.push_back(fmt::format("{} answers: started at {:.3f} rad (goal = its position, then torque on)", name(j),
+                                    last_.position[j]));
+    }
   }
   return last_;
 }
@@ -144,6 +264,15 @@ void Ax12Robot::torque_off() {
   std::vector<protocol1::SyncEntry> entries;
   for (const auto& j : c_.joints) entries.push_back({j.id, {0}});
   bus_.sync_write(a::torque_enable, 1, entries);
+  for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+    last_.error_flags[j] |= flags::torque_off;
+    if (phase_[j] == ServoPhase::running) phase_[j] = ServoPhase::off;
+  }
+}
+
+void Ax12Robot::restart_switched_off() {
+  for (auto& p : phase_)
+    if (p == ServoPhase::off) p = ServoPhase::not_started;  // the next reads start them safely
 }
 
 }  // namespace taugait::hardware

@@ -38,6 +38,15 @@ const std::vector<unsigned>& supported_bauds() {
   return bauds;
 }
 
+unsigned line_baud(int fd) {
+  termios t{};
+  if (tcgetattr(fd, &t) != 0) return 0;
+  const speed_t s = cfgetospeed(&t);
+  for (unsigned b : supported_bauds())
+    if (speed_of(b) == s) return b;
+  return 0;
+}
+
 std::string supported_bauds_text() {
   std::string t;
   for (unsigned b : supported_bauds()) t += (t.empty() ? "" : ", ") + std::to_string(b);

@@ -9,7 +9,9 @@ namespace a = ax12_address;
 using protocol1::Bytes;
 
 namespace {
-constexpr std::uint8_t kRange = 0x08, kChecksum = 0x10, kInstruction = 0x40, kAngleLimit = 0x02, kOverload = 0x20;
+constexpr std::uint8_t kVoltage = 0x01, kRange = 0x08, kChecksum = 0x10, kInstruction = 0x40, kAngleLimit = 0x02,
+                       kOverheat = 0x04, kOverload = 0x20;
+constexpr std::size_t kGoalLog = 4096;
 constexpr double kUnitsPerSecondAtFullSpeed = 6.18 / 0.005118;  // 59 rpm in position units
 
 // Valid values of each writable register (inclusive); absent = read-only.
@@ -80,7 +82,7 @@ void VirtualServo::reset() {
   set_word(a::torque_limit, 1023);
   set_word(a::present_position, static_cast<unsigned>(std::lround(position_)));
   table_[a::present_voltage] = 120;
-  table_[a::present_temperature] = 32;
+  table_[a::present_temperature] = static_cast<std::uint8_t>(std::lround(temperature_));
   set_word(a::punch, 32);
   overloaded_ = false;
 }
@@ -100,6 +102,9 @@ std::uint8_t VirtualServo::write(std::uint8_t address, std::span<const std::uint
     i += static_cast<std::size_t>(rule.size);
   }
   for (std::size_t i = 0; i < data.size(); ++i) table_[address + i] = data[i];
+  if (address < 24) eeprom_bytes_written_ += std::min<std::size_t>(data.size(), 24u - address);
+  if (address <= a::goal_position + 1 && address + data.size() > a::goal_position && goal_writes_.size() < kGoalLog)
+    goal_writes_.push_back({word(a::goal_position), word(a::moving_speed), table_[a::torque_enable] != 0});
   if (address <= a::torque_limit + 1 && address + data.size() > a::torque_limit && word(a::torque_limit) > 0)
     overloaded_ = false;
   return 0;
@@ -115,7 +120,16 @@ std::uint8_t VirtualServo::status_error() const {
   const unsigned goal = word(a::goal_position);
   if (goal < word(a::cw_limit) || goal > word(a::ccw_limit)) e |= kAngleLimit;
   if (overloaded_) e |= kOverload;
+  if (table_[a::present_temperature] > table_[a::temperature_limit]) e |= kOverheat;
+  const std::uint8_t v = table_[a::present_voltage];
+  if (v < table_[a::min_voltage] || v > table_[a::max_voltage]) e |= kVoltage;
   return e;
+}
+
+void VirtualServo::place(double units, unsigned goal) {
+  position_ = std::clamp(units, 0.0, 1023.0);
+  set_word(a::present_position, static_cast<unsigned>(std::lround(position_)));
+  set_word(a::goal_position, goal);
 }
 
 void VirtualServo::overload() {
@@ -158,22 +172,32 @@ void VirtualServo::advance(double dt) {
       drives ? static_cast<unsigned>(std::min(1023.0, std::fabs(goal - position_) * 8 + (moving ? 100 : 0))) : 0;
   set_word(a::present_load, load | (v < 0 ? 1024u : 0u));
   table_[a::moving] = moving ? 1 : 0;
-  const double temperature =
-      table_[a::present_temperature] + dt * ((moving ? 0.5 : 0.0) - (table_[a::present_temperature] - 32) / 60.0);
-  table_[a::present_temperature] = static_cast<std::uint8_t>(std::clamp(std::lround(temperature), 0L, 99L));
+  temperature_ += dt * ((moving ? 0.5 : 0.0) - (temperature_ - 32) / 60.0);
+  table_[a::present_temperature] = static_cast<std::uint8_t>(std::clamp(std::lround(temperature_), 0L, 99L));
+  // Alarm shutdown: a condition selected in Shutdown (18) sets Torque Limit to 0; the servo goes
+  // limp but still answers with the bit set.
+  if ((status_error() & table_[a::shutdown] & (kVoltage | kOverheat | kAngleLimit)) && word(a::torque_limit) > 0)
+    set_word(a::torque_limit, 0);
+}
+
+bool VirtualBus::hears(const VirtualServo& s) const {
+  // A UART takes bytes within about 3 % of its own rate (57 600 against the servo's 57 142 works).
+  return line_baud_ == 0 || std::fabs(double(s.baud()) - line_baud_) <= 0.03 * line_baud_;
 }
 
 VirtualBus::VirtualBus(std::vector<std::uint8_t> ids, std::uint64_t seed) : rng_(seed) {
-  for (auto id : ids) servos_.emplace(id, VirtualServo(id));
+  for (auto id : ids) servos_.emplace_back(id);
 }
 
 VirtualServo* VirtualBus::servo(std::uint8_t id) {
-  auto it = servos_.find(id);
-  return it == servos_.end() ? nullptr : &it->second;
+  // By the ID register, not by the id it was made with: `bus set-id` renumbers servos.
+  for (auto& s : servos_)
+    if (s.id() == id) return &s;
+  return nullptr;
 }
 
 void VirtualBus::advance(double dt) {
-  for (auto& [id, s] : servos_) s.advance(dt);
+  for (auto& s : servos_) s.advance(dt);
 }
 
 Bytes VirtualBus::receive(std::span<const std::uint8_t> bytes) {
@@ -185,7 +209,7 @@ Bytes VirtualBus::receive(std::span<const std::uint8_t> bytes) {
     auto p = decoder_.next(&bad, &bad_id);
     if (bad) {
       VirtualServo* s = servo(bad_id);
-      if (s && !faults_.silent.count(bad_id)) reply(*s, kChecksum, {}, false, out);
+      if (s && !faults_.silent.count(bad_id) && hears(*s)) reply(*s, kChecksum, {}, false, out);
     }
     if (!p) break;
     handle(*p, out);
@@ -214,19 +238,21 @@ void VirtualBus::handle(const protocol1::InstructionPacket& p, Bytes& out) {
     if (inst == I::sync_write && p.params.size() >= 2) {
       const std::uint8_t address = p.params[0], length = p.params[1];
       for (std::size_t i = 2; i + length < p.params.size() + 1 && i + 1 + length <= p.params.size(); i += 1 + length) {
-        if (VirtualServo* s = servo(p.params[i])) {
+        if (VirtualServo* s = servo(p.params[i]); s && hears(*s)) {
           s->write(address, std::span<const std::uint8_t>(p.params).subspan(i + 1, length));
         }
       }
     } else if (inst == I::write && !p.params.empty()) {
-      for (auto& [id, s] : servos_) s.write(p.params[0], std::span<const std::uint8_t>(p.params).subspan(1));
+      for (auto& s : servos_)
+        if (hears(s)) s.write(p.params[0], std::span<const std::uint8_t>(p.params).subspan(1));
     } else if (inst == I::action) {
-      for (auto& [id, s] : servos_) s.apply_registered();
+      for (auto& s : servos_)
+        if (hears(s)) s.apply_registered();
     }
     return;
   }
   VirtualServo* s = servo(p.id);
-  if (!s || faults_.silent.count(p.id)) return;
+  if (!s || faults_.silent.count(p.id) || !hears(*s)) return;
   switch (inst) {
     case I::ping: reply(*s, 0, {}, true, out); return;
     case I::read: {

@@ -6,11 +6,13 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <functional>
 #include <thread>
 
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/participant.hpp>
 #include <taugait/hardware/emulator.hpp>
+#include <taugait/hardware/hardware_config.hpp>
 #include <taugait/robot/ax12_units.hpp>
 
 #include "process.hpp"
@@ -147,4 +149,105 @@ TEST(Bridge, ADeviceThatStopsReadingHandsJointStateBackAndStillStops) {
   const auto status = bridge.wait(15s);
   ASSERT_TRUE(status.has_value()) << "the bridge hangs on a deaf device\n" << bridge.err();
   EXPECT_NE(bridge.err().find("neither crouched nor switched off"), std::string::npos) << bridge.err();
+}
+
+namespace {
+std::string config_with(const std::function<void(hw::HardwareConfig&)>& change) {
+  static int n = 0;
+  hw::HardwareConfig c = hw::load_hardware_config(hw::default_hardware_config_path());
+  change(c);
+  const std::string path = ::testing::TempDir() + "/bridge_config_" + std::to_string(n++) + ".yaml";
+  hw::save_hardware_config(c, path);
+  return path;
+}
+}  // namespace
+
+TEST(Bridge, WithMissingServoRefuseItDoesNotStartAndNamesTheServo) {
+  hw::Emulator emulator;
+  emulator.with_bus([](hw::VirtualBus& b) { return b.faults().silent.insert(4); });
+  const std::string config = config_with([](hw::HardwareConfig& c) {
+    c.missing_servo = hw::MissingServo::refuse;
+    c.startup_timeout = 0.3;
+  });
+  Process bridge({taugait::test::taugait_bin(), "bridge", "--config", config, "--port", emulator.port()});
+  ASSERT_EQ(bridge.wait(20s).value_or(-1), 1) << bridge.err();
+  EXPECT_NE(
+      bridge.err().find("joint 4 (lower_right_hip, servo 4): position unknown after 0.3 s: no goal and no torque"),
+      std::string::npos)
+      << bridge.err();
+  EXPECT_NE(bridge.err().find("1 of 9 servos did not answer and missing_servo is refuse"), std::string::npos)
+      << bridge.err();
+  EXPECT_TRUE(emulator.with_bus([](hw::VirtualBus& b) { return b.servo(4)->goal_writes(); }).empty());
+  for (std::uint8_t id = 0; id < 9; ++id)  // the ones it had started are switched off again
+    EXPECT_EQ(emulator.with_bus([&](hw::VirtualBus& b) { return b.servo(id)->read(a::torque_enable, 1)->front(); }), 0)
+        << int(id);
+}
+
+TEST(Bridge, AServoSilentAtStartIsFlaggedAndStartedWhereItIsWhenItAnswers) {
+  hw::Emulator emulator;
+  emulator.with_bus([](hw::VirtualBus& b) {
+    b.servo(4)->place(650, 200);  // a stale goal in RAM from an earlier program
+    return b.faults().silent.insert(4);
+  });
+  Process bridge({taugait::test::taugait_bin(), "bridge", "--port", emulator.port()});
+  tdds::Participant p(tdds::options_from_environment());
+  tdds::Writer<msg::JointCommand> commands(p, msg::kJointCommandTopic);
+  tdds::Reader<msg::JointState> states(p, msg::kJointStateTopic);
+  ASSERT_TRUE(commands.wait_for_readers(1, 20s) && states.wait_for_writers(1, 20s)) << bridge.err();
+  msg::JointCommand c;  // all joints to 0 rad
+  auto command_for = [&](std::chrono::milliseconds d) {
+    for (auto end = std::chrono::steady_clock::now() + d; std::chrono::steady_clock::now() < end;) {
+      c.seq(c.seq() + 1);
+      commands.write(c);
+      std::this_thread::sleep_for(20ms);
+    }
+  };
+  command_for(500ms);
+  msg::JointState s;
+  bool got = false;
+  while (states.take(s)) got = true;
+  ASSERT_TRUE(got);
+  EXPECT_TRUE(s.error_flags()[4] & msg::JOINT_FLAG_NOT_STARTED);
+  EXPECT_FALSE(s.error_flags()[3] & msg::JOINT_FLAG_NOT_STARTED);
+  EXPECT_NE(bridge.err().find("joint 4 (lower_right_hip, servo 4): position unknown"), std::string::npos)
+      << bridge.err();
+  EXPECT_TRUE(emulator.with_bus([](hw::VirtualBus& b) { return b.servo(4)->goal_writes(); }).empty());
+
+  emulator.with_bus([](hw::VirtualBus& b) { return b.faults().silent.erase(4); });
+  command_for(500ms);
+  while (states.take(s)) {
+  }
+  EXPECT_FALSE(s.error_flags()[4] & msg::JOINT_FLAG_NOT_STARTED);
+  const auto goals = emulator.with_bus([](hw::VirtualBus& b) { return b.servo(4)->goal_writes(); });
+  ASSERT_FALSE(goals.empty());
+  EXPECT_EQ(goals[0].goal, 650u);  // where it was, not the stale 200 nor the commanded 512
+  EXPECT_FALSE(goals[0].torque);
+  EXPECT_NE(bridge.err().find("joint 4 (lower_right_hip, servo 4) answers: started"), std::string::npos)
+      << bridge.err();
+}
+
+TEST(BusCli, ScanMonitorAndCalibrateAgainstTheEmulator) {
+  hw::Emulator emulator;
+  Process scan({taugait::test::taugait_bin(), "bus", "scan", "--port", emulator.port(), "--last", "12"});
+  ASSERT_EQ(scan.wait(30s).value_or(-1), 0) << scan.err();
+  EXPECT_NE(scan.out().find("9 servo(s) on " + emulator.port()), std::string::npos) << scan.out();
+  Process monitor({taugait::test::taugait_bin(), "bus", "monitor", "--port", emulator.port(), "--count", "2"});
+  ASSERT_EQ(monitor.wait(30s).value_or(-1), 0) << monitor.err();
+  EXPECT_NE(monitor.out().find("midline             8    off   +0.000    512     0%  12.0V   32C  -"),
+            std::string::npos)
+      << monitor.out();
+  emulator.with_bus([](hw::VirtualBus& b) {
+    b.servo(0)->place(540, 540);
+    return 0;
+  });
+  const std::string out = ::testing::TempDir() + "/calibrated_cli.yaml";
+  std::filesystem::remove(out);
+  Process cal({taugait::test::taugait_bin(), "bus", "calibrate", "--port", emulator.port(), "--yes", "--out", out});
+  ASSERT_EQ(cal.wait(30s).value_or(-1), 0) << cal.err();
+  const hw::HardwareConfig c = hw::load_hardware_config(out);
+  EXPECT_DOUBLE_EQ(c.joints[0].offset, -taugait::robot::ax12::position_rad(540));
+  EXPECT_EQ(c.port, hw::load_hardware_config(hw::default_hardware_config_path()).port);  // not the session's --port
+  Process bad({taugait::test::taugait_bin(), "bus", "set-id", "--port", emulator.port(), "--id", "8", "--new-id", "3"});
+  EXPECT_EQ(bad.wait(30s).value_or(-1), 1);
+  EXPECT_NE(bad.err().find("a servo already answers as id 3"), std::string::npos) << bad.err();
 }

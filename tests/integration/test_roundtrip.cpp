@@ -66,6 +66,7 @@ msg::JointState make() {
     s.velocity()[i] = -0.2 * i;
     s.load()[i] = 0.05 * i;
     s.temperature()[i] = 30.0 + i;
+    s.voltage()[i] = 11.1 + 0.1 * i;
     s.error_flags()[i] = static_cast<std::uint16_t>(1u << i);
   }
   s.rejected_commands(7);

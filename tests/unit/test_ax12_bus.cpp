@@ -209,3 +209,69 @@ TEST(HardwareConfig, ANaNOrOutOfRangeCrouchPoseAndDuplicateIdsAreNamed) {
     EXPECT_NE(std::string(ex.what()).find("is joint 2's too"), std::string::npos) << ex.what();
   }
 }
+
+TEST(BusTiming, TimeoutsFollowTheWireTheReturnDelayAndTheAdapter) {
+  BusTiming t;  // 1 Mbps: 10 us a byte
+  t.margin_ms = 2;
+  // A READ of 8 bytes: 8 out, 14 back.
+  EXPECT_EQ(t.expected(8, 14), std::chrono::microseconds(220));
+  t.return_delay_us = 500;
+  EXPECT_EQ(t.expected(8, 14), std::chrono::microseconds(720));
+  t.return_delay_us = 0;
+  t.adapter_latency_ms = 16;
+  EXPECT_EQ(t.expected(8, 14), std::chrono::microseconds(16220));
+  EXPECT_EQ(t.timeout(8, 14), std::chrono::microseconds(16220 + 2000 + 4000));
+  t.baud = 57600;  // 173.6 us a byte
+  t.adapter_latency_ms = 0;
+  EXPECT_EQ(t.wire(14), std::chrono::microseconds(2431));
+  // 40 Hz: 80 % of 25 ms after a 53-byte SYNC_WRITE (530 us).
+  using us = std::chrono::microseconds;
+  EXPECT_EQ(reads_per_cycle(us(25000), us(530), us(16220), 9), 1u);
+  EXPECT_EQ(reads_per_cycle(us(25000), us(530), us(1220), 9), 9u);
+  EXPECT_EQ(reads_per_cycle(us(25000), us(530), us(3000), 9), 6u);
+  EXPECT_EQ(reads_per_cycle(us(5000), us(530), us(16220), 9), 1u);  // never none
+}
+
+TEST(HardwareConfig, SaveThenLoadGivesTheSameConfigAndTheOldTimeoutKeyIsExplained) {
+  HardwareConfig c;
+  c.port = "/dev/serial/by-id/usb-FTDI_FT232R-if00-port0";
+  c.baud = 57600;
+  c.adapter_latency_ms = 1.5;
+  c.read_margin_ms = 3.25;
+  c.cycle_rate = 50;
+  c.command_timeout = 0.7;
+  c.limp_after = 2;
+  c.torque_limit = 900;
+  c.compliance_margin = 2;
+  c.compliance_slope = 64;
+  for (std::size_t j = 0; j < 9; ++j)
+    c.joints[j] = {static_cast<std::uint8_t>(20 + j), 0.01 * j - 0.03, j % 2 ? -1 : 1};
+  c.leg_limit = 0.9;
+  c.midline_limit = 0.3;
+  c.crouch = {0.1, -0.1, 0.2, -0.2, 0.3, -0.3, 0.4, -0.4, 0.05};
+  c.crouch_time = 1.5;
+  c.startup_timeout = 2;
+  c.missing_servo = MissingServo::refuse;
+  c.ramp_time = 3;
+  c.ramp_speed = 0.7;
+  c.rejoin_after = 0.5;
+  c.max_temperature = 60;
+  c.min_voltage = 10;
+  c.max_voltage = 12.2;
+  c.overload_alarm_count = 4;
+  c.overload_alarm_window = 20;
+  const std::string path = ::testing::TempDir() + "/saved_hardware.yaml";
+  save_hardware_config(c, path, "a test");
+  EXPECT_EQ(load_hardware_config(path), c);
+  c.adapter_latency_ms.reset();
+  save_hardware_config(c, path);
+  EXPECT_EQ(load_hardware_config(path), c);
+  std::ofstream(path, std::ios::app) << "read_timeout_ms: 3\n";
+  try {
+    load_hardware_config(path);
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("read_timeout_ms"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("read_margin_ms"), std::string::npos) << e.what();
+  }
+}

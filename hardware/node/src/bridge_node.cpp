@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <ctime>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -14,7 +13,8 @@
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/participant.hpp>
 #include <taugait/dds/shutdown.hpp>
-#include <taugait/hardware/ax12_robot.hpp>
+#include <taugait/hardware/adapter_latency.hpp>
+#include <taugait/hardware/bus_supervisor.hpp>
 #include <taugait/robot/periodic_clock.hpp>
 #include <taugait/robot_dds/conversions.hpp>
 
@@ -30,14 +30,26 @@ bool stopping() {
   return s && s->requested();
 }
 
-struct Hardware {  // port, bus and robot, rebuilt when the port comes back
+void log(const std::vector<hw::BusSupervisor::Event>& events) {
+  for (const auto& e : events) {
+    if (e.warning)
+      spdlog::warn("{}", e.text);
+    else
+      spdlog::info("{}", e.text);
+  }
+}
+
+struct Hardware {  // port, bus, robot and supervisor, rebuilt when the port comes back
   std::unique_ptr<hw::SerialPort> port;
   std::unique_ptr<hw::Ax12Bus> bus;
   std::unique_ptr<hw::Ax12Robot> robot;
+  std::unique_ptr<hw::BusSupervisor> supervisor;
   // Reopen attempts: the first failure is logged, then one line per 10 s, and the return.
   int failures = 0;
   Clock::time_point last_note{};
+  std::atomic<bool> refused{false};  // missing_servo: refuse, and a servo was missing: do not retry
   void close() {
+    supervisor.reset();
     robot.reset();
     bus.reset();
     port.reset();
@@ -45,23 +57,64 @@ struct Hardware {  // port, bus and robot, rebuilt when the port comes back
   bool open(const hw::HardwareConfig& c) {
     try {
       port = std::make_unique<hw::SerialPort>(c.port, c.baud);
-      bus =
-          std::make_unique<hw::Ax12Bus>(*port, std::chrono::microseconds(static_cast<long>(c.read_timeout_ms * 1000)));
-      robot = std::make_unique<hw::Ax12Robot>(*bus, c);
-      // Not one answer, three times over a few hundred ms: whatever is on the port is not a robot
-      // we can drive (or it has hung). One silent attempt may be a busy host.
-      auto silent = robot->configure();
-      for (int attempt = 1; attempt < 3 && silent.size() == robot::kJointCount; ++attempt) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(100));
-        silent = robot->configure();
+      const hw::AdapterLatency latency = hw::tune_adapter_latency(c.port, port->fd(), c.adapter_latency_ms);
+      if (failures == 0) {
+        spdlog::info(
+            "{}: {}; {}", c.port,
+            latency.sysfs_file.empty() ? std::string("no USB latency timer")
+                                       : fmt::format("latency timer {} ms{}", latency.now_ms ? *latency.now_ms : -1,
+                                                     latency.found_ms != latency.now_ms
+                                                         ? fmt::format(" (was {} ms)", latency.found_ms.value_or(-1))
+                                                         : ""),
+            latency.low_latency ? "low-latency mode on" : "no low-latency mode: " + latency.low_latency_problem);
+        if (!latency.advice.empty()) spdlog::warn("{}", latency.advice);
       }
-      if (silent.size() == robot::kJointCount) throw hw::SerialError("no servo answers on " + c.port);
-      for (auto id : silent) spdlog::warn("servo {} does not answer; the others go on", id);
+      // What the bus really adds, whatever sysfs says: plan with the larger of the two.
+      std::vector<std::uint8_t> ids;
+      for (const auto& j : c.joints) ids.push_back(j.id);
+      const std::optional<double> measured = hw::measure_reply_latency(*port, c.baud, ids);
+      if (!measured) throw hw::SerialError("no servo answers on " + c.port);
+      hw::BusTiming timing;
+      timing.baud = c.baud;
+      timing.adapter_latency_ms =
+          c.adapter_latency_ms ? *c.adapter_latency_ms : std::max(latency.planned_ms, *measured);
+      if (failures == 0)
+        spdlog::info("reply latency measured {:.2f} ms; planning with {:.2f} ms", *measured, timing.adapter_latency_ms);
+      timing.margin_ms = c.read_margin_ms;
+      // Until start-up has set Return Delay Time to 0, a servo may wait its factory 500 us.
+      timing.return_delay_us = 500;
+      bus = std::make_unique<hw::Ax12Bus>(*port, timing);
+      robot = std::make_unique<hw::Ax12Robot>(*bus, c);
+      // Not one answer, three times over: whatever is on the port is not a robot we can drive
+      // (or it has hung). One silent attempt may be a busy host.
+      hw::StartReport report = robot->start();
+      for (int attempt = 1; attempt < 3 && report.missing.size() == robot::kJointCount; ++attempt)
+        report = robot->start();
+      if (report.missing.size() == robot::kJointCount) throw hw::SerialError("no servo answers on " + c.port);
+      timing.return_delay_us = 0;
+      bus->set_timing(timing);
+      for (const auto& n : report.notes) spdlog::info("{}", n);
+      for (auto j : report.missing)
+        spdlog::warn("{}: position unknown after {:.1f} s: no goal and no torque{}", robot->name(j), c.startup_timeout,
+                     c.missing_servo == hw::MissingServo::wait ? "; it is started when it answers" : "");
+      if (!report.missing.empty() && c.missing_servo == hw::MissingServo::refuse) {
+        refused = true;
+        robot->torque_off();
+        throw hw::SerialError(
+            fmt::format("{} of 9 servos did not answer and missing_servo is refuse", report.missing.size()));
+      }
+      spdlog::info("start-up: {} servos held where they are in {:.0f} ms, {} EEPROM bytes written",
+                   robot::kJointCount - report.missing.size(), report.took.count() / 1000.0, report.eeprom_bytes);
+      supervisor = std::make_unique<hw::BusSupervisor>(*robot, *bus, Clock::now());
       if (failures) spdlog::info("serial port {} is back after {} failed attempt(s)", c.port, failures);
       failures = 0;
       return true;
     } catch (const hw::SerialError& e) {
       close();
+      if (refused) {
+        spdlog::error("{}", e.what());
+        return false;
+      }
       if (failures++ == 0 || Clock::now() - last_note > std::chrono::seconds(10)) {
         spdlog::warn("{}{}", e.what(), failures > 1 ? fmt::format(" ({} attempts so far)", failures) : "");
         last_note = Clock::now();
@@ -74,21 +127,15 @@ struct Hardware {  // port, bus and robot, rebuilt when the port comes back
 }  // namespace
 
 int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
-  hw::HardwareConfig config = hw::load_hardware_config(
-      o.config.empty() ? std::string(TAUGAIT_DEFAULT_CONFIG_DIR) + "/hardware/quadratot.yaml" : o.config);
+  hw::HardwareConfig config =
+      hw::load_hardware_config(o.config.empty() ? hw::default_hardware_config_path() : o.config);
   if (!o.port.empty()) config.port = o.port;
   Hardware h;
-  if (!h.open(config)) return 1;
   // Where the robot is, read before any DDS entity exists: joint_state is offered only by a bridge
   // that has read its robot (and a port that vanishes right after start-up is met by the bus
   // thread's reconnect, not by an exception here).
-  robot::RobotState state;
-  try {
-    state = h.robot->read();
-  } catch (const hw::SerialError& e) {
-    spdlog::error("cannot read the robot: {}", e.what());
-    return 1;
-  }
+  if (!h.open(config)) return 1;
+  robot::RobotState state = h.robot->read();
   const dds::DdsOptions dds_options = dds::for_component(dds_in, "taugait bridge", "bridge");
   dds::Participant participant(dds_options);
   dds::Reader<msg::JointCommand> commands(participant, msg::kJointCommandTopic);
@@ -121,56 +168,34 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
     }
   };
   std::thread bus([&] {
-    robot::JointTargets held;
-    bool watchdog = false, limp = false;
-    int all_silent = 0;  // consecutive cycles in which no servo answered
-    const auto period = std::chrono::microseconds(static_cast<long>(1e6 / config.cycle_rate));
     auto next = Clock::now();
+    const auto period = std::chrono::microseconds(static_cast<long long>(1e6 / config.cycle_rate));
     while (!done) {
-      double silence = 0;
+      robot::JointTargets held;
+      Clock::time_point commanded_at;
       {
         std::lock_guard lock(mutex);
         held = commanded;
-        silence = std::chrono::duration<double>(Clock::now() - last_command).count();
-      }
-      if (watchdog && silence < config.command_timeout) {
-        spdlog::info("commands are back");
-        watchdog = limp = false;
-      }
-      if (!watchdog && silence > config.command_timeout) {
-        spdlog::warn("no command for {:.2f} s: holding position", silence);
-        watchdog = true;
+        commanded_at = last_command;
       }
       try {
-        if (!h.robot && !h.open(config)) throw hw::SerialError("port still gone");
-        if (watchdog && config.limp_after > 0 && silence > config.command_timeout + config.limp_after) {
-          if (!limp) {
-            spdlog::warn("still no command: torque off");
-            h.robot->torque_off();
-            limp = true;
-          }
-        } else {
-          h.robot->write(held);
-        }
-        const robot::RobotState fresh = h.robot->read();
-        const bool none = std::all_of(fresh.error_flags.begin(), fresh.error_flags.end(),
-                                      [](std::uint16_t f) { return (f & robot::flags::no_response) != 0; });
-        all_silent = none ? all_silent + 1 : 0;
-        // A few silent cycles can be a loaded host; a quarter of a second is an unreachable bus.
-        if (all_silent >= std::max(3, static_cast<int>(config.cycle_rate / 4)))
-          throw hw::SerialError("no servo answered for " + std::to_string(all_silent) + " bus cycles on " +
-                                config.port);
+        if (!h.supervisor && !h.open(config)) throw hw::SerialError("port still gone");
+        const robot::RobotState fresh = h.supervisor->cycle(Clock::now(), held, commanded_at);
+        log(h.supervisor->take_events());
         std::lock_guard lock(mutex);
         state = fresh;
         connected = true;
       } catch (const hw::SerialError& e) {
-        if (h.robot) spdlog::warn("serial port lost ({}); reconnecting", e.what());
+        if (h.supervisor) {
+          log(h.supervisor->take_events());
+          spdlog::warn("serial port lost ({}); reconnecting", e.what());
+        }
         h.close();
-        all_silent = 0;
         {
           std::lock_guard lock(mutex);
           connected = false;  // no states while the robot is unreachable: the simulator owns joint_state
         }
+        if (h.refused) return;
         std::this_thread::sleep_for(std::chrono::milliseconds(200));
         continue;
       }
@@ -184,7 +209,7 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
 
   std::uint64_t seq = 0;
   robot::PeriodicClock clock(160.0);  // the state role's deadline is two of these periods
-  while (!stopping()) {
+  while (!stopping() && !h.refused) {
     take_commands();
     {
       std::lock_guard lock(mutex);
@@ -195,18 +220,9 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
   done = true;
   bus.join();
   // Shutdown: crouch, then torque off (a servo without a brake drops the robot; crouch first).
-  if (h.robot) {
+  if (h.supervisor) {
     try {
-      const int steps = std::max(1, static_cast<int>(config.crouch_time * config.cycle_rate));
-      const robot::JointArray from = state.position;
-      for (int s = 1; s <= steps; ++s) {
-        robot::JointTargets t;
-        for (std::size_t j = 0; j < robot::kJointCount; ++j)
-          t.position[j] = from[j] + (config.crouch[j] - from[j]) * s / steps;
-        h.robot->write(t);
-        std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(1e6 / config.cycle_rate)));
-      }
-      h.robot->torque_off();
+      h.supervisor->crouch_and_stop(state.position, &hw::Ax12Robot::real_sleep);
       spdlog::info("crouched, torque off");
     } catch (const hw::SerialError& e) {
       spdlog::warn("could not crouch: {}", e.what());
@@ -215,7 +231,7 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
     spdlog::warn("the robot is unreachable: it was neither crouched nor switched off by the bridge");
   }
   spdlog::info("bridge down after {} states ({} commands rejected)", seq, rejected.load());
-  return 0;
+  return h.refused ? 1 : 0;
 }
 
 }  // namespace taugait::bridge

@@ -26,18 +26,24 @@ void add_hardware_commands(CLI::App& app, CommonOptions& common, int& status) {
   b->callback([&, bo] { status = bridge::run_bridge(common.dds, *bo); });
 
   auto ids = std::make_shared<std::vector<int>>(std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8});
+  auto latency_ms = std::make_shared<double>(0.0);
   auto* e = app.add_subcommand("emulator", "Nine virtual AX-12A servos behind a pseudo-terminal (prints its path)");
   e->add_option("--ids", *ids, "Servo ids on the virtual bus")->check(CLI::Range(0, 253))->capture_default_str();
-  e->callback([&status, ids] {
+  e->add_option("--latency-ms", *latency_ms,
+                "Emulated USB adapter latency: each reply is held this long (an FTDI chip's default is 16)")
+      ->check(CLI::Range(0.0, 255.0))
+      ->capture_default_str();
+  e->callback([&status, ids, latency_ms] {
     std::vector<int> sorted = *ids;
     std::sort(sorted.begin(), sorted.end());
     if (auto d = std::adjacent_find(sorted.begin(), sorted.end()); d != sorted.end()) {
       throw CLI::ValidationError("--ids", "servo id " + std::to_string(*d) + " is given twice");
     }
     std::vector<std::uint8_t> bus_ids(ids->begin(), ids->end());
-    hardware::Emulator emulator(bus_ids);
+    hardware::Emulator emulator(bus_ids, std::chrono::microseconds(static_cast<long>(*latency_ms * 1000)));
     std::cout << emulator.port() << std::endl;  // for `taugait bridge --port` or any Dynamixel tool
-    spdlog::info("virtual AX-12A bus with {} servos on {}", bus_ids.size(), emulator.port());
+    spdlog::info("virtual AX-12A bus with {} servos on {} (adapter latency {} ms)", bus_ids.size(), emulator.port(),
+                 *latency_ms);
     auto* s = dds::Shutdown::instance();
     while (s && !s->wait_for(std::chrono::milliseconds(500))) {
     }

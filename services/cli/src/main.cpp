@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
   taugait::cli::add_experiment_commands(app, common, status);
   taugait::cli::add_controller_commands(app, common, status);
   taugait::cli::add_hardware_commands(app, common, status);
+  taugait::cli::add_bus_commands(app, status);
 
   try {
     app.parse(argc, argv);

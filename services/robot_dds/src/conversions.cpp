@@ -14,7 +14,9 @@ static_assert(robot::flags::voltage == msg::JOINT_ERROR_VOLTAGE &&
               robot::flags::instruction == msg::JOINT_ERROR_INSTRUCTION &&
               robot::flags::command_clamped == msg::JOINT_FLAG_COMMAND_CLAMPED &&
               robot::flags::no_response == msg::JOINT_FLAG_NO_RESPONSE &&
-              robot::flags::torque_off == msg::JOINT_FLAG_TORQUE_OFF);
+              robot::flags::torque_off == msg::JOINT_FLAG_TORQUE_OFF &&
+              robot::flags::not_started == msg::JOINT_FLAG_NOT_STARTED &&
+              robot::flags::safety_hold == msg::JOINT_FLAG_SAFETY_HOLD);
 static_assert(msg::JOINT_COUNT == robot::kJointCount);
 
 void stamp_now(std::int32_t& sec, std::uint32_t& nanosec) {
@@ -71,6 +73,7 @@ msg::JointState to_joint_state(const robot::RobotState& s, std::uint64_t seq, st
   m.velocity(s.velocity);
   m.load(s.load);
   m.temperature(s.temperature);
+  m.voltage(s.voltage);
   m.error_flags(s.error_flags);
   m.rejected_commands(rejected);
   m.source(source);
@@ -100,6 +103,7 @@ robot::RobotState from_joint_state(const msg::JointState& m) {
   s.velocity = m.velocity();
   s.load = m.load();
   s.temperature = m.temperature();
+  s.voltage = m.voltage();
   s.error_flags = m.error_flags();
   return s;
 }

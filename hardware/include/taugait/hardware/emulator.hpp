@@ -1,8 +1,12 @@
 // The virtual bus behind a pseudo-terminal (`taugait emulator`): a thread reads what the master
-// writes to the pty, answers as the servos would, and advances their dynamics in real time.
+// writes to the pty, answers as the servos would, and advances their dynamics in real time. The
+// servos hear only the baud rate the port is set to (the pty carries the master's termios), and
+// an adapter latency can be emulated: each reply is held back that long, as an FTDI chip holds a
+// short packet until its latency timer expires (16 ms by default, 1 ms when tuned).
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -14,7 +18,8 @@ namespace taugait::hardware {
 
 class Emulator {
  public:
-  explicit Emulator(std::vector<std::uint8_t> ids = {0, 1, 2, 3, 4, 5, 6, 7, 8});
+  explicit Emulator(std::vector<std::uint8_t> ids = {0, 1, 2, 3, 4, 5, 6, 7, 8},
+                    std::chrono::microseconds adapter_latency = std::chrono::microseconds(0));
   ~Emulator();
   const std::string& port() const { return pty_.slave_path(); }
   // Runs `fn(bus)` with the bus locked (to inspect servos or inject faults).
@@ -34,6 +39,7 @@ class Emulator {
   std::mutex mutex_;
   std::atomic<bool> stop_{false};
   std::atomic<bool> deaf_{false};
+  std::chrono::microseconds latency_;
   std::thread thread_;
 };
 

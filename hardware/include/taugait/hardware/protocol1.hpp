@@ -1,4 +1,4 @@
-// Dynamixel Protocol 1.0 (robot.md 2.3; the ROBOTIS e-manual's protocol1 page).
+// Dynamixel Protocol 1.0 (docs/hardware.md 2; the ROBOTIS e-manual's protocol1 page).
 //   instruction: FF FF ID LEN INST P1..Pn CHK     LEN = n + 2
 //   status:      FF FF ID LEN ERR  P1..Pn CHK     CHK = ~(ID + LEN + INST|ERR + sum P) & 0xFF
 // The encoder builds instruction packets; the decoder reads status packets from a byte stream,
@@ -17,6 +17,7 @@ using Bytes = std::vector<std::uint8_t>;
 
 inline constexpr std::uint8_t kBroadcastId = 0xFE;
 inline constexpr std::uint8_t kMaxServoId = 0xFD;  // the highest id a servo (and so a status packet) can have
+inline constexpr std::size_t kStatusOverhead = 6;  // FF FF ID LEN ERR ... CHK: a status packet is its parameters + 6
 
 enum class Instruction : std::uint8_t {
   ping = 0x01,

@@ -1,5 +1,5 @@
 // A serial port for the Dynamixel bus: raw 8N1 through termios at 1 Mbps by default, with our own
-// short read timeout (the vendor SDK's ~34 ms breaks a 25 ms bus cycle; robot.md 2.5), and the
+// short reply timeouts (the vendor SDK's ~34 ms breaks a 25 ms bus cycle; docs/hardware.md 3), and the
 // pseudo-terminal pair the virtual bus sits behind.
 #pragma once
 
@@ -20,6 +20,8 @@ struct SerialError : std::runtime_error {
 // The rates a port can be set to here (termios), ascending; and as text for messages.
 const std::vector<unsigned>& supported_bauds();
 std::string supported_bauds_text();
+// The rate a tty (either end of a pty) is set to now, in bps; 0 when it is none of supported_bauds().
+unsigned line_baud(int fd);
 
 class SerialPort {
  public:

@@ -1,10 +1,13 @@
-// Nine AX-12A servos in software, byte-accurate to the control table (robot.md 2.2): EEPROM and
+// Nine AX-12A servos in software, byte-accurate to the control table (docs/hardware.md 1): EEPROM and
 // RAM areas with their defaults, read-only registers, range checks, Status Return Level, the
 // silence of broadcasts, and the error bits for angle limit, range, checksum and instruction.
 // Simple dynamics: a servo with torque on moves toward its goal at its Moving Speed (0 = full
 // speed, 59 rpm) and reports position, speed, a load figure, voltage and temperature. Faults can
 // be injected: dropped or corrupted replies, a servo that stops answering, an overload shutdown
-// that zeroes Torque Limit (recovered by writing Torque Limit again).
+// that zeroes Torque Limit (recovered by writing Torque Limit again), overheating and a supply
+// voltage outside the servo's limits (the alarm bits; a condition selected in the Shutdown register
+// zeroes Torque Limit, as the e-manual says). A servo hears only packets sent at its own baud rate
+// (the Baud Rate register) once the bus is told the line's rate.
 #pragma once
 
 #include <array>
@@ -15,20 +18,10 @@
 #include <span>
 #include <vector>
 
+#include <taugait/hardware/control_table.hpp>
 #include <taugait/hardware/protocol1.hpp>
 
 namespace taugait::hardware {
-
-namespace ax12_address {
-inline constexpr std::uint8_t model_number = 0, firmware = 2, id = 3, baud_rate = 4, return_delay = 5, cw_limit = 6,
-                              ccw_limit = 8, temperature_limit = 11, min_voltage = 12, max_voltage = 13,
-                              max_torque = 14, status_return_level = 16, alarm_led = 17, shutdown = 18,
-                              torque_enable = 24, led = 25, cw_margin = 26, ccw_margin = 27, cw_slope = 28,
-                              ccw_slope = 29, goal_position = 30, moving_speed = 32, torque_limit = 34,
-                              present_position = 36, present_speed = 38, present_load = 40, present_voltage = 42,
-                              present_temperature = 43, registered = 44, moving = 46, lock = 47, punch = 48;
-inline constexpr std::size_t table_size = 50;
-}  // namespace ax12_address
 
 class VirtualServo {
  public:
@@ -45,11 +38,31 @@ class VirtualServo {
   double position_units() const { return position_; }
   void set_registered(std::uint8_t address, protocol1::Bytes data);
   void apply_registered();
+  unsigned baud() const { return 2000000u / (table_[ax12_address::baud_rate] + 1u); }  // bps
+
+  // Test and bench hooks: where the horn is (torque off, so nothing moves it) and what the servo
+  // holds in Goal Position; its temperature (deg C) and supply (V).
+  void place(double position_units, unsigned goal_units);
+  void set_temperature(double celsius) { temperature_ = celsius; }
+  void set_voltage(double volts) {
+    table_[ax12_address::present_voltage] = static_cast<std::uint8_t>(volts * 10 + 0.5);
+  }
+  // Bytes written into the EEPROM area (addresses < 24), the wear that matters.
+  std::size_t eeprom_bytes_written() const { return eeprom_bytes_written_; }
+  // The first goals this servo was given (value, Moving Speed and Torque Enable at that moment).
+  struct GoalWrite {
+    unsigned goal, speed;
+    bool torque;
+  };
+  const std::vector<GoalWrite>& goal_writes() const { return goal_writes_; }
 
  private:
   std::array<std::uint8_t, ax12_address::table_size> table_{};
   double position_ = 512;  // units, continuous
+  double temperature_ = 32;
   bool overloaded_ = false;
+  std::size_t eeprom_bytes_written_ = 0;
+  std::vector<GoalWrite> goal_writes_;  // capped (kGoalLog) so a long emulator run stays small
   std::optional<std::pair<std::uint8_t, protocol1::Bytes>> registered_;
   void set_word(std::uint8_t address, unsigned v);
 };
@@ -68,17 +81,21 @@ class VirtualBus {
   void advance(double dt);
   VirtualServo* servo(std::uint8_t id);
   Faults& faults() { return faults_; }
+  // The line's rate (bps) as the port is set now; 0 = every servo hears every packet.
+  void set_line_baud(unsigned bps) { line_baud_ = bps; }
   std::size_t packets_handled() const { return handled_; }
 
  private:
   void handle(const protocol1::InstructionPacket& p, protocol1::Bytes& out);
   void reply(VirtualServo& s, std::uint8_t error, std::span<const std::uint8_t> params, bool is_ping_or_read,
              protocol1::Bytes& out);
-  std::map<std::uint8_t, VirtualServo> servos_;
+  std::vector<VirtualServo> servos_;  // never resized after construction: servo() pointers stay valid
   protocol1::InstructionDecoder decoder_;
   Faults faults_;
   std::mt19937_64 rng_;
   std::size_t handled_ = 0;
+  unsigned line_baud_ = 0;
+  bool hears(const VirtualServo& s) const;
 };
 
 }  // namespace taugait::hardware

@@ -6,7 +6,9 @@
 
 namespace taugait::cli {
 
-// Registers `taugait emulator` (the virtual AX-12A bus on a pseudo-terminal).
+// Registers `taugait bridge` and `taugait emulator` (the virtual AX-12A bus on a pseudo-terminal).
 void add_hardware_commands(CLI::App& app, CommonOptions& common, int& status);
+// Registers `taugait bus scan|set-id|set-baud|calibrate|monitor` (no DDS: serial only).
+void add_bus_commands(CLI::App& app, int& status);
 
 }  // namespace taugait::cli

@@ -1,4 +1,4 @@
-// Dynamixel AX-12A units (robot.md 2.1-2.2): positions 0..1023 over 300 degrees, 512 = centre,
+// Dynamixel AX-12A units (docs/hardware.md 1): positions 0..1023 over 300 degrees, 512 = centre,
 // 0.29326 degrees per unit; Moving Speed and Present Speed 0.111 rpm per unit; load in 1/1023 of
 // the maximum torque. Shared by the simulator's servo model and the hardware bridge.
 #pragma once

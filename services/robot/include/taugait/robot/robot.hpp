@@ -25,6 +25,9 @@ namespace flags {
 inline constexpr std::uint16_t voltage = 1, angle_limit = 2, overheat = 4, range = 8, checksum = 16, overload = 32,
                                instruction = 64;
 inline constexpr std::uint16_t command_clamped = 256, no_response = 512, torque_off = 1024;
+// not_started: the servo's position was never read (or was lost), so it gets no goal and no torque;
+// safety_hold: the robot ignores commands and holds a safe pose (another servo's alarm).
+inline constexpr std::uint16_t not_started = 2048, safety_hold = 4096;
 }  // namespace flags
 
 struct JointTargets {
@@ -44,6 +47,7 @@ struct RobotState {
   double time = 0;                // s since the robot (or trial) started
   std::uint64_t command_seq = 0;  // seq of the last targets applied
   JointArray position{}, velocity{}, load{}, temperature{};
+  JointArray voltage{};                                  // V at the servo (0 = not measured, as in simulation)
   std::array<std::uint16_t, kJointCount> error_flags{};  // robot::flags
   std::optional<BasePose> base;                          // known in simulation or with a tracker
   bool torso_contact = false;                            // the body touches the ground (known in simulation)

@@ -1,0 +1,64 @@
+// The real Quadratot's bus settings (configs/hardware/quadratot.yaml): the port, each joint's
+// servo id, offset and direction, the limits, the start-up and alarm policies. load refuses what
+// it does not understand, naming the key; save writes a file load reads back to the same config
+// (`taugait bus calibrate` writes its offsets that way, into a copy).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include <taugait/robot/robot.hpp>
+
+namespace taugait::hardware {
+
+// What the bridge does about a servo whose position it could not read at start-up: start without
+// it (no goal, no torque; it is brought up once it answers) or refuse to start.
+enum class MissingServo { wait, refuse };
+
+struct HardwareConfig {
+  struct Joint {
+    std::uint8_t id = 0;
+    double offset = 0;
+    int direction = 1;
+    bool operator==(const Joint&) const = default;
+  };
+  static constexpr std::array<Joint, robot::kJointCount> numbered_joints() {
+    std::array<Joint, robot::kJointCount> j{};
+    for (std::size_t i = 0; i < j.size(); ++i) j[i].id = static_cast<std::uint8_t>(i);
+    return j;
+  }
+  std::string port = "/dev/ttyUSB0";
+  unsigned baud = 1000000;
+  // The USB adapter's latency (ms) to plan with; nullopt = find out (sysfs latency_timer).
+  std::optional<double> adapter_latency_ms;
+  double read_margin_ms = 2;  // added to every reply timeout for the host's scheduling
+  double cycle_rate = 40;
+  double command_timeout = 0.5, limp_after = 0;
+  int torque_limit = 1023, compliance_margin = 1, compliance_slope = 32;
+  std::array<Joint, robot::kJointCount> joints = numbered_joints();  // servo id = joint index
+  double leg_limit = 1.0471975511965976, midline_limit = 0.4014257279586958;
+  robot::JointArray crouch{};
+  double crouch_time = 1.0;
+  // Start-up: how long to keep asking for positions, and the speed cap of the first moves.
+  double startup_timeout = 1.0;
+  MissingServo missing_servo = MissingServo::wait;
+  double ramp_time = 2.0, ramp_speed = 1.0;  // s, rad/s
+  double rejoin_after = 0.25;                // s of silence after which a servo is started again
+  // Alarms: beyond these a servo goes limp and the others crouch.
+  double max_temperature = 65, min_voltage = 9.0, max_voltage = 12.6;  // deg C, V
+  int overload_alarm_count = 3;                                        // overloads within the window
+  double overload_alarm_window = 10;                                   // s
+
+  double limit(std::size_t joint) const { return joint == 8 ? midline_limit : leg_limit; }
+  bool operator==(const HardwareConfig&) const = default;
+};
+
+HardwareConfig load_hardware_config(const std::string& path);
+// configs/hardware/quadratot.yaml of the source tree this was built from.
+std::string default_hardware_config_path();
+// Writes `c` as YAML with comments; `header` goes first as a comment (where the file came from).
+void save_hardware_config(const HardwareConfig& c, const std::string& path, const std::string& header = "");
+
+}  // namespace taugait::hardware

@@ -1,0 +1,212 @@
+// `taugait bus`: the serial-only tools for setting up a bus of AX-12A (no DDS participant).
+#include <unistd.h>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <ctime>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include <taugait/cli/hardware_cli.hpp>
+#include <taugait/dds/shutdown.hpp>
+#include <taugait/hardware/bus_tools.hpp>
+#include <taugait/hardware/control_table.hpp>
+#include <taugait/robot/ax12_units.hpp>
+
+namespace taugait::cli {
+
+namespace hw = hardware;
+
+namespace {
+
+struct BusOptions {
+  std::string port, config;
+  unsigned baud = 0;  // 0 = the config's
+  hw::HardwareConfig load() const {
+    hw::HardwareConfig c = hw::load_hardware_config(config.empty() ? hw::default_hardware_config_path() : config);
+    if (!port.empty()) c.port = port;
+    if (baud) c.baud = baud;
+    return c;
+  }
+};
+
+void add_bus_options(CLI::App* c, BusOptions& o) {
+  c->add_option("--port", o.port, "Serial port [default: the config's]");
+  c->add_option("--config", o.config, "Hardware config [default: configs/hardware/quadratot.yaml]")
+      ->check(CLI::ExistingFile);
+  c->add_option("--baud", o.baud, "Baud rate [default: the config's]");
+}
+
+bool stopping() {
+  auto* s = dds::Shutdown::instance();
+  return s && s->requested();
+}
+
+std::string now_text() {
+  const std::time_t t = std::time(nullptr);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&t));
+  return buf;
+}
+
+}  // namespace
+
+void add_bus_commands(CLI::App& app, int& status) {
+  auto* bus =
+      app.add_subcommand("bus", "Set up an AX-12A bus: scan, set-id, set-baud, calibrate, monitor (serial only)");
+  bus->require_subcommand(1);
+
+  // scan
+  auto so = std::make_shared<BusOptions>();
+  auto bauds = std::make_shared<std::vector<unsigned>>();
+  auto all_bauds = std::make_shared<bool>(false);
+  auto first = std::make_shared<int>(0), last = std::make_shared<int>(253);
+  auto* scan =
+      bus->add_subcommand("scan", "Ping servo ids at one or more baud rates; model, firmware, voltage, temperature");
+  scan->add_option("--port", so->port, "Serial port [default: the config's]");
+  scan->add_option("--config", so->config, "Hardware config [default: configs/hardware/quadratot.yaml]")
+      ->check(CLI::ExistingFile);
+  scan->add_option("--baud", *bauds, "Baud rate(s) to try [default: the config's]");
+  scan->add_flag("--all-bauds", *all_bauds, "Try every rate an AX-12A and this serial port share");
+  scan->add_option("--first", *first, "First id")->check(CLI::Range(0, 253))->capture_default_str();
+  scan->add_option("--last", *last, "Last id")->check(CLI::Range(0, 253))->capture_default_str();
+  scan->callback([so, bauds, all_bauds, first, last, &status] {
+    const hw::HardwareConfig c = so->load();
+    std::vector<unsigned> rates = *bauds;
+    if (*all_bauds) {
+      rates.clear();
+      for (unsigned b : hw::supported_bauds()) {
+        try {
+          hw::baud_register(b);
+          rates.push_back(b);
+        } catch (const hw::BusToolError&) {
+        }
+      }
+    }
+    if (rates.empty()) rates.push_back(c.baud);
+    for (unsigned b : rates) hw::baud_register(b);  // refuse a rate no servo has before scanning
+    if (*first > *last) throw CLI::ValidationError("--first", "is above --last");
+    std::vector<std::uint8_t> ids;
+    for (int id = *first; id <= *last; ++id) ids.push_back(static_cast<std::uint8_t>(id));
+    const bool tty = ::isatty(STDERR_FILENO);
+    const auto found = hw::scan_bus(c.port, rates, ids, [&](unsigned baud, std::uint8_t id) {
+      if (tty && id % 16 == 0) std::cerr << fmt::format("\rscanning {} bps, id {:3}", baud, int(id)) << std::flush;
+    });
+    if (tty) std::cerr << "\r" << std::string(40, ' ') << "\r";
+    std::cout << fmt::format("{:>4} {:>8} {:>6} {:>9} {:>8} {:>6}\n", "id", "baud", "model", "firmware", "voltage",
+                             "temp");
+    for (const auto& s : found)
+      std::cout << fmt::format("{:>4} {:>8} {:>6} {:>9} {:>7.1f}V {:>5}C\n", int(s.id), s.baud, s.model, s.firmware,
+                               s.voltage, s.temperature);
+    std::cout << found.size() << " servo(s) on " << c.port << "\n";
+    status = found.empty() ? 1 : 0;
+  });
+
+  // set-id
+  auto io = std::make_shared<BusOptions>();
+  auto from = std::make_shared<int>(1), to = std::make_shared<int>(-1);
+  auto* set_id = bus->add_subcommand("set-id", "Renumber one servo (new servos ship as id 1: connect one at a time)");
+  add_bus_options(set_id, *io);
+  set_id->add_option("--id", *from, "The servo's id now")->check(CLI::Range(0, 253))->capture_default_str();
+  set_id->add_option("--new-id", *to, "Its new id")->required()->check(CLI::Range(0, 253));
+  set_id->callback([io, from, to, &status] {
+    const hw::HardwareConfig c = io->load();
+    hw::SerialPort port(c.port, c.baud);
+    hw::Ax12Bus b(port, std::chrono::milliseconds(25));
+    hw::set_servo_id(b, static_cast<std::uint8_t>(*from), static_cast<std::uint8_t>(*to));
+    std::cout << "servo " << *from << " is now id " << *to << "\n";
+    status = 0;
+  });
+
+  // set-baud
+  auto bo = std::make_shared<BusOptions>();
+  auto id = std::make_shared<int>(1);
+  auto new_baud = std::make_shared<unsigned>(0);
+  auto* set_baud = bus->add_subcommand("set-baud", "Change one servo's baud rate (checked at the new rate)");
+  add_bus_options(set_baud, *bo);
+  set_baud->add_option("--id", *id, "The servo")->check(CLI::Range(0, 253))->capture_default_str();
+  set_baud->add_option("--new-baud", *new_baud, "Its new rate, e.g. 1000000")->required();
+  set_baud->callback([bo, id, new_baud, &status] {
+    const hw::HardwareConfig c = bo->load();
+    hw::set_servo_baud(c.port, c.baud, static_cast<std::uint8_t>(*id), *new_baud);
+    std::cout << "servo " << *id << " now talks at " << *new_baud << " bps\n";
+    status = 0;
+  });
+
+  // calibrate
+  auto co = std::make_shared<BusOptions>();
+  auto out = std::make_shared<std::string>();
+  auto yes = std::make_shared<bool>(false);
+  auto* cal = bus->add_subcommand("calibrate",
+                                  "Record each joint's offset in the zero pose into a copy of the hardware config");
+  add_bus_options(cal, *co);
+  cal->add_option("--out", *out, "Where to write the calibrated copy")->required();
+  cal->add_flag("--yes", *yes, "The robot is already in its zero pose: do not switch torque off or wait for Enter");
+  cal->callback([co, out, yes, &status] {
+    const std::string source = co->config.empty() ? hw::default_hardware_config_path() : co->config;
+    const hw::HardwareConfig c = co->load();
+    hw::SerialPort port(c.port, c.baud);
+    hw::Ax12Bus b(port, std::chrono::milliseconds(25));
+    if (!*yes) {
+      std::vector<hw::protocol1::SyncEntry> off;
+      for (const auto& j : c.joints) off.push_back({j.id, {0}});
+      b.sync_write(hw::ax12_address::torque_enable, 1, off);
+      std::cerr << "torque is off: put the robot in its zero pose (every joint at 0 rad, legs straight out), "
+                   "then press Enter\n";
+      std::string line;
+      std::getline(std::cin, line);
+    }
+    hw::HardwareConfig calibrated = hw::calibrate_offsets(b, c);
+    calibrated.port = hw::load_hardware_config(source).port;  // --port / --baud were for this session only
+    calibrated.baud = hw::load_hardware_config(source).baud;
+    hw::save_hardware_config(calibrated, *out,
+                             "calibrated by `taugait bus calibrate` on " + now_text() + " from " + source);
+    for (std::size_t j = 0; j < robot::kJointCount; ++j)
+      std::cout << fmt::format("{:<17} servo {:>3}  offset {:+.4f} rad ({:+.1f} deg)\n", robot::kJointNames[j],
+                               int(c.joints[j].id), calibrated.joints[j].offset,
+                               calibrated.joints[j].offset * 180 / 3.14159265358979323846);
+    std::cout << "written to " << *out << "\n";
+    status = 0;
+  });
+
+  // monitor
+  auto mo = std::make_shared<BusOptions>();
+  auto rate = std::make_shared<double>(5.0);
+  auto count = std::make_shared<int>(0);
+  auto* mon = bus->add_subcommand("monitor", "A live table of the nine servos (Ctrl-C ends it)");
+  add_bus_options(mon, *mo);
+  mon->add_option("--rate", *rate, "Refreshes per second")->check(CLI::Range(0.1, 50.0))->capture_default_str();
+  mon->add_option("--count", *count, "Stop after this many refreshes (0 = never)")->check(CLI::NonNegativeNumber);
+  mon->callback([mo, rate, count, &status] {
+    const hw::HardwareConfig c = mo->load();
+    hw::SerialPort port(c.port, c.baud);
+    hw::Ax12Bus b(port, std::chrono::milliseconds(25));
+    const bool tty = ::isatty(STDOUT_FILENO);
+    for (int n = 0; (*count == 0 || n < *count) && !stopping(); ++n) {
+      std::string table =
+          fmt::format("{} at {} bps, {}\n{:<17} {:>3} {:>6} {:>8} {:>6} {:>6} {:>6} {:>5}  {}\n", c.port, c.baud,
+                      now_text(), "joint", "id", "torque", "pos rad", "units", "load", "volt", "temp", "errors");
+      for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+        const auto r = hw::read_servo(b, c.joints[j].id);
+        if (!r) {
+          table += fmt::format("{:<17} {:>3}  (no answer)\n", robot::kJointNames[j], int(c.joints[j].id));
+          continue;
+        }
+        const double rad = c.joints[j].direction * robot::ax12::position_rad(r->position) + c.joints[j].offset;
+        const double load = ((r->load & 1024) ? -1.0 : 1.0) * (r->load & 1023) / 10.23;
+        table += fmt::format("{:<17} {:>3} {:>6} {:>+8.3f} {:>6} {:>5.0f}% {:>5.1f}V {:>4}C  {}\n",
+                             robot::kJointNames[j], int(c.joints[j].id), r->torque ? "on" : "off", rad, r->position,
+                             load, r->voltage, r->temperature, hw::error_names(r->error));
+      }
+      std::cout << (tty ? "\x1b[H\x1b[2J" : "") << table << std::flush;
+      if (*count == 0 || n + 1 < *count)
+        std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(1e6 / *rate)));
+    }
+    status = 0;
+  });
+}
+
+}  // namespace taugait::cli
