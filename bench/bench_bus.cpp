@@ -72,8 +72,11 @@ static void StartUp(benchmark::State& state) {
     hardware::Ax12Robot robot(bus, hardware::HardwareConfig{});
     state.ResumeTiming();
     const auto report = robot.start();
-    if (!report.missing.empty()) state.SkipWithError("a servo was missing");
     state.PauseTiming();
+    if (!report.missing.empty()) {
+      state.SkipWithError("a servo was missing");
+      break;
+    }
     emulator.reset();
     state.ResumeTiming();
   }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include <taugait/hardware/control_table.hpp>
 #include <taugait/robot/ax12_units.hpp>
@@ -16,11 +17,10 @@ namespace flags = robot::flags;
 
 namespace {
 constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
-// One READ of Torque Enable .. Present Temperature (24..43) tells whether torque is on, what goal
-// the servo holds and where it is: what start-up must know before it writes anything.
-constexpr std::uint8_t kProbeFrom = a::torque_enable, kProbeLength = a::present_temperature - a::torque_enable + 1;
-// One READ of Return Delay .. CCW Angle Limit (5..9): the EEPROM values we manage.
-constexpr std::uint8_t kEepromFrom = a::return_delay, kEepromLength = a::ccw_limit + 2 - a::return_delay;
+// One READ of Return Delay .. Present Temperature (5..43): the EEPROM values we manage, whether
+// torque is on, the goal the servo holds and where it is — what start-up must know before it
+// writes anything. (One transaction: on an untuned USB adapter each costs 16 ms.)
+constexpr std::uint8_t kProbeFrom = a::return_delay, kProbeLength = a::present_temperature - a::return_delay + 1;
 std::uint8_t lo8(unsigned v) {
   return static_cast<std::uint8_t>(v & 0xFF);
 }
@@ -63,9 +63,10 @@ bool Ax12Robot::probe(std::size_t j) {
   const auto d = bus_.read(c_.joints[j].id, kProbeFrom, kProbeLength);
   if (!d) return false;
   const auto at = [&](std::uint8_t address) { return (*d)[address - kProbeFrom]; };
-  const int pos = at(a::present_position) | (at(a::present_position + 1) << 8);
-  present_units_[j] = pos;
-  last_.position[j] = rad_of(j, pos);
+  const auto word = [&](std::uint8_t address) { return at(address) | (at(address + 1) << 8); };
+  present_units_[j] = word(a::present_position);
+  eeprom_[j] = {at(a::return_delay), word(a::cw_limit), word(a::ccw_limit)};
+  last_.position[j] = rad_of(j, present_units_[j]);
   last_.voltage[j] = at(a::present_voltage) / 10.0;
   last_.temperature[j] = at(a::present_temperature);
   last_answer_[j] = now_();
@@ -75,32 +76,25 @@ bool Ax12Robot::probe(std::size_t j) {
 bool Ax12Robot::bring_up(std::size_t j, std::vector<std::string>& notes) {
   const auto id = c_.joints[j].id;
   const auto [lo, hi] = limit_units(j);
-  // EEPROM: read, compare, write only what differs (its write cycles are limited).
-  const auto eeprom = bus_.read(id, kEepromFrom, kEepromLength);
-  if (!eeprom) return false;
-  const auto& e = *eeprom;
-  if (e[0] != 0) {
-    const std::uint8_t zero[] = {0};
-    if (!bus_.write(id, a::return_delay, zero)) return false;
-    eeprom_bytes_ += 1;
-    notes.push_back(fmt::format("{}: return delay {} us -> 0", name(j), 2 * e[0]));
+  // EEPROM: compare what probe() read, write only what differs (its write cycles are limited).
+  const Eeprom& e = eeprom_[j];
+  const bool delay = e.return_delay != 0, limits = e.cw_limit != lo || e.ccw_limit != hi;
+  const std::uint8_t wanted[] = {0, lo8(static_cast<unsigned>(lo)), hi8(static_cast<unsigned>(lo)),
+                                 lo8(static_cast<unsigned>(hi)), hi8(static_cast<unsigned>(hi))};
+  if (delay || limits) {
+    const std::span<const std::uint8_t> bytes = delay && limits ? std::span(wanted)
+                                                : delay         ? std::span(wanted).first(1)
+                                                                : std::span(wanted).subspan(1);
+    if (!bus_.write(id, delay ? a::return_delay : a::cw_limit, bytes)) return false;
+    eeprom_bytes_ += bytes.size();
+    eeprom_[j] = {0, lo, hi};
+    if (delay) notes.push_back(fmt::format("{}: return delay {} us -> 0", name(j), 2 * e.return_delay));
+    if (limits)
+      notes.push_back(fmt::format("{}: angle limits {}..{} -> {}..{} units", name(j), e.cw_limit, e.ccw_limit, lo, hi));
   }
-  const int cw = e[1] | (e[2] << 8), ccw = e[3] | (e[4] << 8);
-  if (cw != lo || ccw != hi) {
-    const std::uint8_t limits[] = {lo8(static_cast<unsigned>(lo)), hi8(static_cast<unsigned>(lo)),
-                                   lo8(static_cast<unsigned>(hi)), hi8(static_cast<unsigned>(hi))};
-    if (!bus_.write(id, a::cw_limit, limits)) return false;
-    eeprom_bytes_ += 4;
-    notes.push_back(fmt::format("{}: angle limits {}..{} -> {}..{} units", name(j), cw, ccw, lo, hi));
-  }
-  // RAM (no wear): compliance and torque limit, then the goal where the servo is (or the nearest
-  // limit, approached at the ramp speed), and only then torque on.
-  const std::uint8_t compliance[] = {
-      static_cast<std::uint8_t>(c_.compliance_margin), static_cast<std::uint8_t>(c_.compliance_margin),
-      static_cast<std::uint8_t>(c_.compliance_slope), static_cast<std::uint8_t>(c_.compliance_slope)};
-  if (!bus_.write(id, a::cw_margin, compliance) ||
-      !bus_.write_word(id, a::torque_limit, static_cast<unsigned>(c_.torque_limit)))
-    return false;
+  // RAM (no wear), one WRITE of 26..35: compliance, the goal where the servo is (or the nearest
+  // limit, approached at the ramp speed), Moving Speed = the ramp speed, Torque Limit. Only then
+  // torque on.
   const int here = present_units_[j];
   const int goal = std::clamp(here, lo, hi);
   if (goal != here)
@@ -108,10 +102,21 @@ bool Ax12Robot::bring_up(std::size_t j, std::vector<std::string>& notes) {
         fmt::format("{} is at {:.1f} deg, outside its limits of +-{:.1f} deg: it goes to the limit at {} rad/s",
                     name(j), rad_of(j, here) * kDegPerRad, c_.limit(j) * kDegPerRad, c_.ramp_speed));
   const unsigned speed = static_cast<unsigned>(units::speed_units(c_.ramp_speed));
-  const std::uint8_t goal_speed[] = {lo8(static_cast<unsigned>(goal)), hi8(static_cast<unsigned>(goal)), lo8(speed),
-                                     hi8(speed)};
+  const unsigned torque = static_cast<unsigned>(c_.torque_limit);
+  const auto margin = static_cast<std::uint8_t>(c_.compliance_margin);
+  const auto slope = static_cast<std::uint8_t>(c_.compliance_slope);
+  const std::uint8_t ram[] = {margin,
+                              margin,
+                              slope,
+                              slope,
+                              lo8(static_cast<unsigned>(goal)),
+                              hi8(static_cast<unsigned>(goal)),
+                              lo8(speed),
+                              hi8(speed),
+                              lo8(torque),
+                              hi8(torque)};
   const std::uint8_t on[] = {1};
-  if (!bus_.write(id, a::goal_position, goal_speed) || !bus_.write(id, a::torque_enable, on)) return false;
+  if (!bus_.write(id, a::cw_margin, ram) || !bus_.write(id, a::torque_enable, on)) return false;
   phase_[j] = ServoPhase::running;
   last_answer_[j] = now_();
   // The ramp covers at least the way back from outside the limits.
@@ -127,18 +132,21 @@ StartReport Ax12Robot::start(const Sleep& sleep) {
   const auto t0 = now_();
   const auto deadline =
       t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(c_.startup_timeout));
-  std::array<bool, robot::kJointCount> known{};
-  for (;;) {
-    for (std::size_t j = 0; j < robot::kJointCount; ++j)
-      if (!known[j]) known[j] = probe(j);
-    if (std::all_of(known.begin(), known.end(), [](bool k) { return k; }) || now_() >= deadline) break;
-    sleep(std::chrono::milliseconds(20));
-  }
   const std::size_t eeprom_before = eeprom_bytes_;
+  // Until every servo is started or the time is up: a servo is started only after its position
+  // was read, and a failed step (a lost reply) is tried again from the read.
+  // startup_timeout bounds the wait for servos that do not answer, not the work on those that do.
+  for (;;) {
+    bool progress = false;
+    for (std::size_t j = 0; j < robot::kJointCount; ++j)
+      if (phase_[j] == ServoPhase::not_started && probe(j)) progress |= bring_up(j, r.notes);
+    const bool all = std::all_of(phase_.begin(), phase_.end(), [](ServoPhase p) { return p == ServoPhase::running; });
+    if (all || (!progress && now_() >= deadline)) break;
+    if (!progress) sleep(std::chrono::milliseconds(20));
+  }
   for (std::size_t j = 0; j < robot::kJointCount; ++j) {
-    if (known[j] && bring_up(j, r.notes)) continue;
+    if (phase_[j] == ServoPhase::running) continue;
     r.missing.push_back(j);
-    phase_[j] = ServoPhase::not_started;
     last_.error_flags[j] = flags::not_started | flags::no_response;
   }
   r.eeprom_bytes = eeprom_bytes_ - eeprom_before;

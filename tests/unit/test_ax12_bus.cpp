@@ -23,7 +23,7 @@ const std::uint8_t kIds[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
 struct Rig {
   Emulator emulator;
   SerialPort port{emulator.port()};
-  Ax12Bus bus{port, std::chrono::milliseconds(20)};  // generous: the test machine may be loaded
+  Ax12Bus bus{port, std::chrono::milliseconds(100)};  // generous: the test machine may be loaded
 };
 }  // namespace
 

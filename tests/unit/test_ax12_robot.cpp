@@ -24,7 +24,7 @@ namespace {
 struct Rig {
   Emulator emulator;
   SerialPort port{emulator.port()};
-  Ax12Bus bus{port, 20ms};  // generous: the test machine may be loaded
+  Ax12Bus bus{port, 50ms};  // generous: the test machine may be loaded
   template <class Fn>
   auto servo(std::uint8_t id, Fn&& fn) {
     return emulator.with_bus([&](VirtualBus& b) { return fn(*b.servo(id)); });

@@ -92,6 +92,10 @@ class Ax12Robot : public robot::Robot {
   robot::RobotState last_;
   std::array<ServoPhase, robot::kJointCount> phase_{};
   std::array<int, robot::kJointCount> present_units_{};
+  struct Eeprom {
+    int return_delay = 0, cw_limit = 0, ccw_limit = 0;
+  };
+  std::array<Eeprom, robot::kJointCount> eeprom_{};  // as probe() last read it
   std::array<bool, robot::kJointCount> clamped_{};
   std::array<Clock::time_point, robot::kJointCount> ramp_until_{}, last_answer_{}, last_recovery_{};
   std::array<std::deque<Clock::time_point>, robot::kJointCount> overloads_;
