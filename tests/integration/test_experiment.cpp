@@ -120,6 +120,31 @@ TEST_F(Experiment, AnalyzeRecomputesTheSameAnalysis) {
   EXPECT_TRUE(fs::exists(*dir_ / "report.md"));
 }
 
+TEST_F(Experiment, TransferReplaysAChampionThroughTheBridgeAndComparesTheJoints) {
+  ASSERT_EQ(status_, 0) << *err_;
+  const fs::path out = *dir_ / "transfer-test";
+  Process p({taugait::test::taugait_bin(), "experiment", "transfer", dir_->string(), "--run", "tau-hyperneat-1",
+             "--out", out.string()});
+  ASSERT_EQ(finish(p), 0) << p.err();
+  std::istringstream csv(read_text(out / "transfer.csv"));
+  std::string header, row, extra;
+  ASSERT_TRUE(std::getline(csv, header) && std::getline(csv, row));
+  EXPECT_FALSE(std::getline(csv, extra)) << "only the run asked for";
+  EXPECT_EQ(header.rfind("run,sim_F,sim_F_d,sim_F_m,servo_F_m,ticks,position_rms,command_rms,", 0), 0u) << header;
+  std::vector<std::string> cells;
+  std::stringstream r(row);
+  for (std::string c; std::getline(r, c, ',');) cells.push_back(c);
+  ASSERT_EQ(cells.size(), 19u) << row;
+  EXPECT_EQ(cells[0], "tau-hyperneat-1");
+  EXPECT_GE(std::stoi(cells[5]), 900);  // a 6 s trial at 160 Hz, compared tick by tick
+  const double servo_tracking = std::stod(cells[9]);
+  EXPECT_GE(servo_tracking, 0.0);
+  EXPECT_LT(servo_tracking, 0.5) << "the emulated servos did not follow the commands";
+  EXPECT_NE(read_text(out / "transfer.md").find("| tau-hyperneat-1 |"), std::string::npos);
+  EXPECT_NE(read_text(out / "tau-hyperneat-1.bridge.log").find("start-up: 9 servos held"), std::string::npos);
+  EXPECT_NE(read_text(out / "tau-hyperneat-1.servo.log").find("no rt/taugait/odometry"), std::string::npos);
+}
+
 TEST_F(Experiment, RefusesToOverwriteAStudy) {
   ASSERT_EQ(status_, 0) << *err_;
   Process p(study_args(*dir_));

@@ -292,6 +292,7 @@ void add_experiment_commands(CLI::App& app, CommonOptions& common, int& status) 
   auto* a = e->add_subcommand("analyze", "Recompute a study's analysis, figures and report.md from its runs");
   a->add_option("dir", *dir, "Study directory")->required()->check(CLI::ExistingDirectory);
   a->callback([&, dir] { status = analyze(*dir); });
+  add_transfer_command(e, common, status);
 }
 
 }  // namespace taugait::cli

@@ -164,8 +164,14 @@ int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
   const dds::DdsOptions dds_options = dds::for_component(dds_in, "taugait run", "controller");
   dds::Participant participant(dds_options);
   DdsRobot robot(participant, "run", {}, o.lockstep ? Loop::lockstep : Loop::realtime);
-  if (!robot.connect(std::chrono::seconds(20)))
-    throw std::runtime_error("no simulator answered on rt/taugait/joint_state within 20 s");
+  // A simulator we started publishes odometry; a robot we did not start may have none (the bridge).
+  if (!robot.connect(std::chrono::seconds(20), o.start_simulator ? std::chrono::seconds(20) : std::chrono::seconds(2)))
+    throw std::runtime_error("no robot answered on rt/taugait/joint_state within 20 s");
+  if (!robot.has_odometry()) {
+    if (o.lockstep) throw std::runtime_error("a lock-step trial needs a simulator (no rt/taugait/odometry heard)");
+    spdlog::warn(
+        "no rt/taugait/odometry: the robot's distance is not measured, so F_d (and F) mean nothing here; F_m stands");
+  }
   sim::TrialParams params = setup.sim.trial;
   params.record_signals = !o.csv.empty();
   spdlog::info("replaying genome {} ({}) for {} s, {}", file.genome.id, file.method, params.duration,

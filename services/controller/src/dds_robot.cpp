@@ -44,9 +44,11 @@ bool DdsRobot::poll() {
   while (states_.take(s)) {
     const auto base = latest_.base;
     const bool contact = latest_.torso_contact;
+    const double time = latest_.time;
     latest_ = robot_dds::from_joint_state(s);
     latest_.base = base;
     latest_.torso_contact = contact;
+    latest_.time = has_odometry_ ? time : stamp_time(s);  // a robot without odometry: its own clock
     owner_ = s.source().to_string();
     fresh = true;
   }
@@ -82,6 +84,12 @@ std::optional<robot::RobotState> DdsRobot::wait_for(std::uint64_t command_seq, s
     while (odometry_.take(o)) {
       pending_odometry_[o.seq()] = o;
       while (pending_odometry_.size() > 64) pending_odometry_.erase(pending_odometry_.begin());
+    }
+    if (state && !has_odometry_) {  // a robot without odometry (the hardware bridge)
+      latest_ = robot_dds::from_joint_state(*state);
+      latest_.time = stamp_time(*state);
+      owner_ = state->source().to_string();
+      return latest_;
     }
     if (state) {
       auto it = pending_odometry_.find(state->seq());
@@ -127,9 +135,14 @@ sim::TrialResult run_lockstep_trial(DdsRobot& robot, ControllerCore& core, const
   return scorer.finish();
 }
 
-bool DdsRobot::connect(std::chrono::milliseconds timeout) {
-  return commands_.wait_for_readers(1, timeout) && states_.wait_for_writers(1, timeout) &&
-         odometry_.wait_for_writers(1, timeout);
+bool DdsRobot::connect(std::chrono::milliseconds timeout, std::chrono::milliseconds odometry_timeout) {
+  if (!commands_.wait_for_readers(1, timeout) || !states_.wait_for_writers(1, timeout)) return false;
+  has_odometry_ = odometry_.wait_for_writers(1, odometry_timeout);
+  return true;
+}
+
+double DdsRobot::stamp_time(const msg::JointState& s) {
+  return s.stamp_sec() + 1e-9 * s.stamp_nanosec();
 }
 
 }  // namespace taugait::controller

@@ -43,7 +43,7 @@ int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
   std::optional<controller::DdsRobot> dds_robot;
   if (o.loop_dds) {
     dds_robot.emplace(participant, id, dds::ReaderOptions{}, controller::Loop::lockstep);
-    if (!dds_robot->connect(std::chrono::seconds(30))) {
+    if (!dds_robot->connect(std::chrono::seconds(30), std::chrono::seconds(30)) || !dds_robot->has_odometry()) {
       spdlog::error("--loop dds: no `taugait sim --clock lockstep` answered within 30 s");
       return 1;
     }

@@ -1,6 +1,8 @@
-// The robot on the other side of the DDS topics (design.md's DdsRobot): write() publishes
-// rt/taugait/joint_command, read() returns the latest rt/taugait/joint_state plus the body pose
-// from rt/taugait/odometry. Whoever owns joint_state (simulator or hardware bridge) is the robot.
+// The robot on the other side of the DDS topics: write() publishes rt/taugait/joint_command,
+// read() returns the latest rt/taugait/joint_state plus the body pose from rt/taugait/odometry.
+// Whoever owns joint_state (simulator or hardware bridge) is the robot. A robot that publishes
+// no odometry (the bridge: a real robot has no tracker) has no base pose, and its time is the
+// joint states' stamps.
 #pragma once
 
 #include <chrono>
@@ -34,7 +36,11 @@ class DdsRobot : public robot::Robot {
   // Waits (on a WaitSet: woken by the sample, not polled) for the state answering command `seq`
   // and its odometry; nullopt after `timeout`.
   std::optional<robot::RobotState> wait_for(std::uint64_t command_seq, std::chrono::milliseconds timeout);
-  bool connect(std::chrono::milliseconds timeout);  // matched both ways
+  // Matched both ways on the joint topics within `timeout`; odometry is waited for
+  // `odometry_timeout` more, and has_odometry() says whether it came.
+  bool connect(std::chrono::milliseconds timeout,
+               std::chrono::milliseconds odometry_timeout = std::chrono::milliseconds(20000));
+  bool has_odometry() const { return has_odometry_; }
   dds::ReaderEndpoint& state_reader() { return states_; }
   std::string owner() const { return owner_; }  // JointState.source of the newest state
 
@@ -45,6 +51,8 @@ class DdsRobot : public robot::Robot {
   std::string source_;
   robot::RobotState latest_;
   std::string owner_;
+  bool has_odometry_ = true;
+  static double stamp_time(const msg::JointState& s);
   std::map<std::uint64_t, msg::Odometry> pending_odometry_;  // by seq, for wait_for()
   eprosima::fastdds::dds::WaitSet arrivals_;                 // states_ and odometry_ have data
 };
