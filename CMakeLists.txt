@@ -32,6 +32,7 @@ find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenSSL REQUIRED)  # the security check reads certificates and S/MIME like the plugins
 
 include(cmake/TaugaitWarnings.cmake)
 include(cmake/TaugaitEmbed.cmake)

@@ -1,26 +1,29 @@
 #!/usr/bin/env bash
 # make_certs.sh [OUTDIR]   (default: ./security; never commit it: it holds private keys)
-# A DDS Security deployment for taugait with the openssl CLI:
-#   ca.cert.pem / ca.key.pem        the identity and permissions CA (ECDSA P-256)
-#   <role>.cert.pem / <role>.key.pem  one identity per participant role:
-#                                   evolution worker controller sim bridge monitor
-#   expired.cert.pem / .key.pem     a controller identity that expired (for the tests)
-#   governance.smime                configs/dds/security/governance.xml, signed by the CA
-#   permissions.smime               one grant per role (below), signed by the CA
-# Permissions: every role may subscribe to every taugait topic; publishing is by role: only the
-# controller publishes joint commands, only sim and bridge publish joint states, only the
-# evolution service publishes evaluation requests.
-# Deploying on real hosts: copy ca.cert.pem, governance.smime, permissions.smime and that host's
-# <role>.cert.pem/<role>.key.pem to it (the CA key stays with whoever signs), then start every
-# participant with --security-dir DIR (and --security-role ROLE where the command's default role
-# is not the one wanted).
+# A DDS Security deployment for taugait with the openssl CLI, one directory per use:
+#   OUTDIR/ca/          the CA: ca.key.pem + ca.cert.pem (ECDSA P-256), its database, the
+#                       permissions source, the signed governance.smime and permissions.smime.
+#                       Keep it offline: whoever holds ca.key.pem can mint any identity.
+#   OUTDIR/<role>/      what one host running that role needs, and nothing more: ca.cert.pem,
+#                       governance.smime, permissions.smime, <role>.cert.pem, <role>.key.pem.
+#                       Roles: evolution worker controller sim bridge monitor.
+#   OUTDIR/all-roles/   every role's identity: for one host that runs everything (`taugait evolve`,
+#                       the tests).
+#   OUTDIR/expired/     a controller identity that expired in 2020, for the tests.
+# Participants refuse a directory that holds ca.key.pem. governance.smime signs
+# configs/dds/security/governance.xml; permissions.smime has one grant per role (below): every
+# role may subscribe to every taugait topic; only the controller publishes joint commands, only
+# sim and bridge publish joint states, only the evolution service publishes evaluation requests.
+# Deploying: copy OUTDIR/<role> to the host that runs that role and start its participant with
+# --security-dir that copy (and --security-role ROLE where the command's default is not the one).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-security}
 days=${TAUGAIT_CERT_DAYS:-365}
-mkdir -p "$out"
-cd "$out"
 umask 077
+mkdir -p "$out/ca"
+out=$(cd "$out" && pwd)
+cd "$out/ca"
 roles=(evolution worker controller sim bridge monitor)
 subject() { echo "/C=CL/O=taugait/OU=$1/CN=taugait $1"; }
 # The DN as Fast DDS compares it with the grant's subject_name.
@@ -104,4 +107,13 @@ openssl smime -sign -in "$here/configs/dds/security/governance.xml" -text -out g
   -signer ca.cert.pem -inkey ca.key.pem
 openssl smime -sign -in permissions.xml -text -out permissions.smime -signer ca.cert.pem -inkey ca.key.pem
 rm -f ecparam.pem
-echo "DDS Security material for ${roles[*]} (and an expired controller) in $(pwd)"
+# One directory per role, one for a host that runs them all; the role keys leave the CA's.
+rm -rf "$out/all-roles" && mkdir -p "$out/all-roles"
+for r in "${roles[@]}" expired; do
+  rm -rf "${out:?}/$r" && mkdir -p "$out/$r"
+  cp ca.cert.pem governance.smime permissions.smime "$r.cert.pem" "$r.key.pem" "$out/$r/"
+  [[ $r == expired ]] || cp "$r.cert.pem" "$r.key.pem" "$out/all-roles/"
+  rm -f "$r.key.pem"
+done
+cp ca.cert.pem governance.smime permissions.smime "$out/all-roles/"
+echo "DDS Security material in $out: ca/ (keep offline), ${roles[*]} (one per host role), all-roles/"

@@ -28,7 +28,7 @@ packages=(
   clang-14 libclang-rt-14-dev                  # libFuzzer targets with ASan/UBSan (scripts/fuzz.sh)
   iproute2 util-linux                          # ip, unshare: the private network namespace of the tests
   tshark                                       # the wire witness in the tests
-  openssl                                      # certificates for the secure profile
+  openssl libssl-dev                           # certificates for the secure profile; the security check
   python3 python3-matplotlib python3-numpy     # figures
 )
 

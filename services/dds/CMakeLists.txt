@@ -2,6 +2,8 @@ add_library(taugait_dds
   src/options.cpp
   src/profiles.cpp
   src/participant.cpp
+  src/authentication_log.cpp
+  src/security_check.cpp
   src/endpoint.cpp
   src/take_loop.cpp
   src/shutdown.cpp
@@ -12,4 +14,4 @@ taugait_embed_text(TARGET taugait_dds SYMBOL dds_profiles_xml FILE ${PROJECT_SOU
 target_include_directories(taugait_dds PUBLIC include)
 target_link_libraries(taugait_dds
   PUBLIC taugait_msgs fastrtps yaml-cpp spdlog::spdlog Threads::Threads
-  PRIVATE taugait_warnings tinyxml2::tinyxml2)
+  PRIVATE taugait_warnings tinyxml2::tinyxml2 OpenSSL::Crypto)

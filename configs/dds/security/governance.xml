@@ -3,8 +3,12 @@
   taugait's DDS Security governance (signed by scripts/make_certs.sh into governance.smime).
   Every participant must authenticate (no unauthenticated participants) and hold permissions
   (join access control). The topics that move the robot, joint_command and joint_state, are
-  encrypted and access-controlled; the others are access-controlled and sent in the clear (so a
-  permitted monitor can still read them with Wireshark). Discovery is encrypted too.
+  encrypted and access-controlled. Every other topic is access-controlled and signed: its
+  submessages carry a MAC (metadata protection SIGN), so a forged or altered sample is dropped,
+  while the payload stays readable in Wireshark. Secure discovery (SEDP) and liveliness are
+  encrypted for every topic. What the DDS Security spec leaves in the clear: SPDP (participant
+  GUIDs, locators, the identity certificate's subject) and the authentication handshake (the
+  certificates and the permissions document).
 -->
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd">
@@ -28,11 +32,11 @@
         </topic_rule>
         <topic_rule>
           <topic_expression>*</topic_expression>
-          <enable_discovery_protection>false</enable_discovery_protection>
-          <enable_liveliness_protection>false</enable_liveliness_protection>
+          <enable_discovery_protection>true</enable_discovery_protection>
+          <enable_liveliness_protection>true</enable_liveliness_protection>
           <enable_read_access_control>true</enable_read_access_control>
           <enable_write_access_control>true</enable_write_access_control>
-          <metadata_protection_kind>NONE</metadata_protection_kind>
+          <metadata_protection_kind>SIGN</metadata_protection_kind>
           <data_protection_kind>NONE</data_protection_kind>
         </topic_rule>
       </topic_access_rules>

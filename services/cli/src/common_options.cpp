@@ -20,6 +20,8 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
          "DDS Security: certificates, keys, governance and permissions made by scripts/make_certs.sh "
          "[env TAUGAIT_SECURITY_DIR]")
       ->check(CLI::ExistingDirectory);
+  app.add_flag("--require-security", o.dds.require_security,
+               "Refuse to start without DDS Security (no --security-dir) [env TAUGAIT_REQUIRE_SECURITY=1]");
   app.add_option("--security-role", o.dds.security_role,
                  "DDS Security identity to use: evolution, worker, controller, sim, bridge or monitor [default: the "
                  "command's own; env TAUGAIT_SECURITY_ROLE]");

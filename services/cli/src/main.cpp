@@ -17,6 +17,7 @@
 #include <taugait/cli/experiment_cli.hpp>
 #include <taugait/cli/hardware_cli.hpp>
 #include <taugait/cli/logging.hpp>
+#include <taugait/cli/security_cli.hpp>
 #include <taugait/cli/sim_cli.hpp>
 #include <taugait/cli/topic_cli.hpp>
 #include <taugait/dds/shutdown.hpp>
@@ -64,6 +65,7 @@ int main(int argc, char** argv) {
   taugait::cli::add_controller_commands(app, common, status);
   taugait::cli::add_hardware_commands(app, common, status);
   taugait::cli::add_bus_commands(app, status);
+  taugait::cli::add_security_commands(app, status);
 
   try {
     app.parse(argc, argv);

@@ -19,7 +19,20 @@ DdsOptions options_from_environment() {
     }
     o.domain = v;
   }
-  if (const char* d = std::getenv("TAUGAIT_SECURITY_DIR"); d && *d) o.security_dir = d;
+  // Set but empty is a deployment typo, not a request for no security: fail closed.
+  if (const char* d = std::getenv("TAUGAIT_SECURITY_DIR")) {
+    if (!*d)
+      throw DdsError(
+          "TAUGAIT_SECURITY_DIR is set but empty: give the directory scripts/make_certs.sh made for this "
+          "host, or unset it to run without DDS Security");
+    o.security_dir = d;
+  }
+  if (const char* r = std::getenv("TAUGAIT_REQUIRE_SECURITY"); r && *r) {
+    const std::string_view v(r);
+    if (v != "1" && v != "0" && v != "true" && v != "false")
+      throw DdsError("TAUGAIT_REQUIRE_SECURITY='" + std::string(v) + "' is not 1, 0, true or false");
+    o.require_security = v == "1" || v == "true";
+  }
   if (const char* r = std::getenv("TAUGAIT_SECURITY_ROLE"); r && *r) o.security_role = r;
   return o;
 }

@@ -1,7 +1,9 @@
 #include <taugait/dds/participant.hpp>
 
 #include <spdlog/spdlog.h>
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <mutex>
 
 #include <taugait/dds/profiles.hpp>
 #include <taugait/dds/shm_cleanup.hpp>
@@ -19,6 +21,10 @@ Participant::Participant(const DdsOptions& options, fdds::DomainParticipantListe
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   // Discovery callbacks are not status-driven; the mask only governs entity statuses, which the
   // endpoints' own listeners handle.
+  if (!listener && options_.security_dir) {
+    authentication_ = std::make_unique<AuthenticationLog>();
+    listener = authentication_.get();
+  }
   participant_ = factory->create_participant(options_.domain, qos, listener, fdds::StatusMask::none());
   if (!participant_) {
     throw DdsError("cannot create a DDS participant with profile '" + options_.profile + "' on domain " +
@@ -33,6 +39,18 @@ Participant::Participant(const DdsOptions& options, fdds::DomainParticipantListe
   }
   spdlog::debug("DDS participant '{}' up: profile {}, domain {}", options_.participant_name, options_.profile,
                 options_.domain);
+  // Once per process: whether this runs secured, as whom, under which governance.
+  static std::once_flag said;
+  std::call_once(said, [&] {
+    if (options_.security_dir) {
+      const std::string role = options_.security_role.empty() ? "monitor" : options_.security_role;
+      spdlog::info("DDS Security on: identity '{}' ({}), governance and permissions from {}", role,
+                   (*options_.security_dir / (role + ".cert.pem")).string(), options_.security_dir->string());
+    } else {
+      spdlog::info("DDS Security off: anyone on domain {} can read and write every topic (--security-dir turns it on)",
+                   options_.domain);
+    }
+  });
 }
 
 Participant::~Participant() {

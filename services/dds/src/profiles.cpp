@@ -1,5 +1,7 @@
 #include <taugait/dds/profiles.hpp>
 
+#include <taugait/dds/security_check.hpp>
+
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/common/Locator.h>
 #include <fastrtps/utils/IPLocator.h>
@@ -136,12 +138,23 @@ namespace {
 
 // The builtin security plugins' properties (reference/dds.md 1.11), from the security directory.
 void add_security(fdds::DomainParticipantQos& qos, const std::filesystem::path& dir, const std::string& role) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw DdsError("DDS Security: '" + dir.string() + "' is not a directory (make one with scripts/make_certs.sh)");
+  // A participant's directory never holds the CA's key: whoever has it can mint any identity.
+  if (fs::exists(dir / "ca.key.pem", ec))
+    throw DdsError("DDS Security: '" + dir.string() +
+                   "' holds the CA's private key (ca.key.pem); refusing to run with it. Give each host the "
+                   "directory scripts/make_certs.sh made for its role (DIR/<role> or DIR/all-roles) and keep DIR/ca "
+                   "offline");
   auto file = [&](const std::string& name) {
-    const std::filesystem::path p = std::filesystem::absolute(dir / name);
-    if (!std::filesystem::exists(p)) {
+    const fs::path p = fs::absolute(dir / name);
+    if (!fs::exists(p)) {
       throw DdsError("DDS Security: '" + p.string() + "' is missing (make the directory with scripts/make_certs.sh" +
                      (role.empty() ? "" : "; role '" + role + "'") + ")");
     }
+    if (!std::ifstream(p)) throw DdsError("DDS Security: '" + p.string() + "' cannot be read (permissions?)");
     return "file://" + p.string();
   };
   auto& props = qos.properties().properties();
@@ -155,6 +168,8 @@ void add_security(fdds::DomainParticipantQos& qos, const std::filesystem::path& 
   props.emplace_back(ac + "governance", file("governance.smime"));
   props.emplace_back(ac + "permissions", file("permissions.smime"));
   props.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+  // The plugins' own refusals say little ("initialization error"); check first and say why.
+  require_usable_identity(dir, role);
 }
 
 }  // namespace
@@ -193,6 +208,10 @@ fdds::DomainParticipantQos participant_qos(const DdsOptions& options) {
   }
   if (options.security_dir) {
     add_security(qos, *options.security_dir, options.security_role.empty() ? "monitor" : options.security_role);
+  } else if (options.require_security) {
+    throw DdsError(
+        "DDS Security is required (--require-security / TAUGAIT_REQUIRE_SECURITY) but no security "
+        "directory is given (--security-dir / TAUGAIT_SECURITY_DIR)");
   }
   return qos;
 }

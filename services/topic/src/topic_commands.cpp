@@ -239,6 +239,12 @@ int topic_pub(const dds::DdsOptions& options, const PubOptions& pub, std::ostrea
   out << "published " << seq << " sample(s) on " << pub.topic << '\n';
   // Give best-effort samples in flight a moment before the writer disappears.
   std::this_thread::sleep_for(100ms);
+  // Secured, refused by every peer that answered, accepted by none: nothing reached anyone.
+  if (const auto* auth = participant.authentication(); auth && auth->authorized() == 0 && auth->refused() > 0) {
+    spdlog::error("{}: no participant accepted this identity ({} refused the handshake): nothing was delivered",
+                  pub.topic, auth->refused());
+    return 1;
+  }
   return 0;
 }
 

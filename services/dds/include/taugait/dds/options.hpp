@@ -26,7 +26,8 @@ struct DdsOptions {
   // <dir>/<role>.cert.pem and .key.pem under <dir>/ca.cert.pem, access control with
   // <dir>/governance.smime and <dir>/permissions.smime, AES-GCM-GMAC encryption.
   std::optional<std::filesystem::path> security_dir;
-  std::string security_role;  // empty: the component's own (sim, worker, ...; tools: monitor)
+  std::string security_role;      // empty: the component's own (sim, worker, ...; tools: monitor)
+  bool require_security = false;  // refuse to open a participant without security_dir
 };
 
 // Defaults overridden by TAUGAIT_DDS_PROFILE, TAUGAIT_DDS_PROFILES_FILE, TAUGAIT_DOMAIN,

@@ -18,6 +18,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <taugait/dds/authentication_log.hpp>
 #include <taugait/dds/options.hpp>
 #include <taugait/msg/topics.hpp>
 
@@ -27,7 +28,9 @@ class Participant {
  public:
   // Loads the profiles, registers every taugait type object (before any endpoint exists, so type
   // information goes on the wire), and creates the participant. `listener` (optional, not owned,
-  // must outlive this object) receives discovery callbacks. Throws DdsError.
+  // must outlive this object) receives discovery callbacks; without one, a secured participant
+  // gets an AuthenticationLog (refused peers are logged). Logs once per process whether DDS
+  // Security is on. Throws DdsError.
   explicit Participant(const DdsOptions& options,
                        eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
   ~Participant();
@@ -38,6 +41,9 @@ class Participant {
   eprosima::fastdds::dds::Publisher& publisher() { return *publisher_; }
   eprosima::fastdds::dds::Subscriber& subscriber() { return *subscriber_; }
   const DdsOptions& options() const { return options_; }
+  bool secured() const { return options_.security_dir.has_value(); }
+  // The handshake counts, when this participant has its own AuthenticationLog (else nullptr).
+  const AuthenticationLog* authentication() const { return authentication_.get(); }
 
   // The topic `name` of `type`, created on first use. The type is registered under its own name.
   // Asking for an existing topic with another type name is a DdsError.
@@ -49,6 +55,7 @@ class Participant {
 
  private:
   DdsOptions options_;
+  std::unique_ptr<AuthenticationLog> authentication_;  // before participant_: it outlives it
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
