@@ -59,6 +59,12 @@ TEST(Study, FileRoundTrips) {
   EXPECT_EQ(q.seed, p.seed);
   EXPECT_EQ(q.neat_config, p.neat_config);
   EXPECT_EQ(q.config_dir, p.config_dir);
+  // On disk the paths are relative to the study directory, so a study can be moved or committed.
+  std::ifstream in(d / "study.yaml");
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(text.find("neat_config: /"), std::string::npos) << text;
+  EXPECT_EQ(text.find("config_dir: /"), std::string::npos) << text;
+  EXPECT_NE(text.find("x/paper.yaml"), std::string::npos) << text;
 }
 
 TEST(Study, DamagedFilesAreNamed) {

@@ -5,5 +5,5 @@ runs: 5
 generations: 100
 population: 100
 seed: 1  # run k of every method uses seed + k - 1
-neat_config: /work/main/configs/neat/paper.yaml
-config_dir: /work/main/configs
+neat_config: ../../../configs/neat/paper.yaml
+config_dir: ../../../configs  # paths relative to this file's directory

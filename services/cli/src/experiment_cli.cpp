@@ -46,10 +46,13 @@ struct StudyOptions {
 };
 
 std::string study_command(const fs::path& dir, const ex::StudyPlan& p) {
+  // The directory as seen from where the command was run (no machine's absolute path in reports).
+  std::error_code ec;
+  const fs::path out = fs::proximate(fs::absolute(dir), fs::current_path(), ec);
   return fmt::format(
       "scripts/isolated build/bin/taugait experiment paper --runs {} --generations {} --population {} "
       "--seed {} --out {}",
-      p.runs, p.generations, p.population, p.seed, dir.string());
+      p.runs, p.generations, p.population, p.seed, (ec ? dir : out).generic_string());
 }
 
 int analyze(const fs::path& dir) {

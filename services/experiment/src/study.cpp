@@ -22,6 +22,20 @@ std::vector<StudyRun> study_runs(const StudyPlan& plan, const fs::path& study_di
   return runs;
 }
 
+namespace {
+// Paths in study.yaml are relative to the study directory, so a study can be moved or committed.
+std::string relative_to(const fs::path& dir, const std::string& path) {
+  if (path.empty()) return path;
+  std::error_code ec;
+  const fs::path r = fs::proximate(fs::absolute(path), fs::absolute(dir), ec);
+  return ec ? path : r.generic_string();
+}
+std::string resolved_from(const fs::path& dir, const std::string& path) {
+  if (path.empty() || fs::path(path).is_absolute()) return path;
+  return fs::absolute(dir / path).lexically_normal().string();
+}
+}  // namespace
+
 void write_study_file(const fs::path& study_dir, const StudyPlan& p) {
   YAML::Emitter e;
   e << YAML::BeginMap << YAML::Key << "taugait_study" << YAML::Value << 1;
@@ -32,8 +46,9 @@ void write_study_file(const fs::path& study_dir, const StudyPlan& p) {
   e << YAML::Key << "population" << YAML::Value << p.population;
   e << YAML::Key << "seed" << YAML::Value << p.seed;
   e << YAML::Comment("run k of every method uses seed + k - 1");
-  e << YAML::Key << "neat_config" << YAML::Value << p.neat_config;
-  e << YAML::Key << "config_dir" << YAML::Value << p.config_dir;
+  e << YAML::Key << "neat_config" << YAML::Value << relative_to(study_dir, p.neat_config);
+  e << YAML::Key << "config_dir" << YAML::Value << relative_to(study_dir, p.config_dir);
+  e << YAML::Comment("paths relative to this file's directory");
   e << YAML::EndMap;
   evolution::write_file_atomically(study_dir / "study.yaml", std::string(e.c_str()) + "\n");
 }
@@ -65,9 +80,9 @@ StudyPlan read_study_file(const fs::path& study_dir) {
     field = "seed";
     p.seed = n[field].as<std::uint64_t>();
     field = "neat_config";
-    p.neat_config = n[field].as<std::string>();
+    p.neat_config = resolved_from(study_dir, n[field].as<std::string>());
     field = "config_dir";
-    p.config_dir = n[field].as<std::string>();
+    p.config_dir = resolved_from(study_dir, n[field].as<std::string>());
   } catch (const YAML::Exception& e) {
     throw evolution::InvalidInput("'" + file.string() + "': field '" + field + "' is missing or malformed");
   }

@@ -98,9 +98,27 @@ std::string coordination_row(const RunAnalysis& r, const char* signal, const Coo
 
 }  // namespace
 
+namespace {
+// Finished: its newest checkpoint says so, or, in a study kept without checkpoints (committed
+// results keep generations.csv and the champion), generations.csv has every generation.
+bool run_finished(const fs::path& run_dir, std::uint32_t generations) {
+  if (ev::has_run_checkpoint(run_dir)) return finished_generations(run_dir) >= generations;
+  const fs::path csv = run_dir / "generations.csv";
+  if (!fs::exists(run_dir / "champion.genome.yaml") || !fs::exists(csv)) return false;
+  return read_csv(csv).size() >= generations;
+}
+}  // namespace
+
 StudyAnalysis analyse_study(const fs::path& dir) {
   StudyAnalysis a;
   a.plan = read_study_file(dir);
+  std::vector<StudyRun> finished;
+  for (const StudyRun& run : study_runs(a.plan, dir))
+    if (run_finished(run.dir, a.plan.generations)) finished.push_back(run);
+  // Nothing to analyse leaves what an earlier analysis wrote as it is.
+  if (finished.empty())
+    throw ev::InvalidInput("'" + dir.string() + "' has no finished run (of " + std::to_string(a.plan.generations) +
+                           " generations): nothing was analysed or overwritten");
   const fs::path out = dir / "analysis";
   fs::create_directories(out / "signals");
   std::ofstream links(out / "champion_links.csv");
@@ -109,8 +127,7 @@ StudyAnalysis analyse_study(const fs::path& dir) {
   std::map<std::string, std::map<std::uint32_t, std::map<std::string, std::vector<double>>>> by_generation;
   const std::vector<std::string> across = {"best_fitness", "mean_fitness", "mean_fd", "mean_fm", "best_fd", "best_fm"};
 
-  for (const StudyRun& run : study_runs(a.plan, dir)) {
-    if (finished_generations(run.dir) < a.plan.generations) continue;
+  for (const StudyRun& run : finished) {
     RunAnalysis r;
     r.run = run;
     const fs::path csv = run.dir / "generations.csv";

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include <taugait/evolution/serialization.hpp>
+#include <taugait/experiment/effect_size.hpp>
 #include <taugait/experiment/rank_sum_test.hpp>
 
 namespace taugait::experiment {
@@ -66,6 +67,25 @@ std::string test_cell(const std::vector<double>& a, const std::vector<double>& b
                      t.n2);
 }
 
+// How big the difference is and how sure we are: Cliff's delta, the Hodges-Lehmann shift with its
+// distribution-free interval, a bootstrap interval of the difference of means, and Noether's runs
+// per method for 80 % power at the observed effect. A metric every run shares says so instead.
+std::string effect_cell(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.empty() || b.empty()) return "–";
+  const auto [lo_a, hi_a] = std::minmax_element(a.begin(), a.end());
+  const auto [lo_b, hi_b] = std::minmax_element(b.begin(), b.end());
+  if (*lo_a == *hi_a && *lo_b == *hi_b && *lo_a == *lo_b)
+    return fmt::format("every run is at {:.3g}: no information", *lo_a);
+  const RankSumTest t = mann_whitney_u(a, b);
+  const ShiftEstimate hl = hodges_lehmann(a, b);
+  const Interval boot = bootstrap_mean_difference(a, b);
+  const auto runs = runs_for_power(t.effect);
+  return fmt::format(
+      "δ = {:+.2f}; shift {:+.3g} [{:+.3g}, {:+.3g}] ({:.1f} %); Δmean [{:+.3g}, {:+.3g}]; {}", cliffs_delta(a, b),
+      hl.estimate, hl.low, hl.high, 100 * hl.coverage, boot.low, boot.high,
+      runs ? fmt::format("{:.0f} runs/method for 80 % power", *runs) : std::string("no effect to power"));
+}
+
 std::string duration(double s) {
   const long t = std::lround(s);
   return t >= 3600 ? fmt::format("{} h {:02} min {:02} s", t / 3600, t / 60 % 60, t % 60)
@@ -86,8 +106,12 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
   md << fmt::format("- methods: {}; {} runs each; {} generations × {} genomes per run\n", fmt::join(p.methods, ", "),
                     p.runs, p.generations, p.population);
   md << fmt::format("- seeds: run k of each method uses seed {} + k − 1 (the methods share seeds)\n", p.seed);
-  md << fmt::format("- NEAT parameters: `{}` (Table 1); robot, simulator and substrate: `{}`\n",
-                    fs::path(p.neat_config).filename().string(), p.config_dir);
+  std::error_code ec;
+  const fs::path configs = fs::proximate(fs::absolute(p.config_dir), fs::absolute(dir), ec);
+  md << fmt::format(
+      "- NEAT parameters: `{}` (Table 1); robot, simulator and substrate: `{}` (relative to this "
+      "report)\n",
+      fs::path(p.neat_config).filename().string(), ec ? p.config_dir : configs.generic_string());
   md << "- trial: 6 s at 160 Hz after 0.5 s settling, fitness F = min(F_d, F_m) (paper eqs. 1-3), a fall scores 0\n";
   if (!timing.command.empty()) md << "- regenerate with: `" << timing.command << "`\n";
   md << "\n## Wall time\n\n";
@@ -107,13 +131,19 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
 
   md << "## The paper's claims vs this study\n\n";
   md << "Mean ± standard deviation across runs (one value per run). The test compares the two methods' runs with "
-        "the two-sided Mann-Whitney U test (exact for these sample sizes).\n\n";
-  md << "| claim | paper | HyperNEAT | τ-HyperNEAT | HyperNEAT vs τ-HyperNEAT |\n|---|---|---|---|---|\n";
+        "the two-sided Mann-Whitney U test (exact for these sample sizes). Effect sizes, HyperNEAT minus "
+        "τ-HyperNEAT: Cliff's δ (P(H > τ) − P(H < τ)); the Hodges-Lehmann shift (median pairwise difference) with "
+        "its distribution-free interval and exact coverage; a 95 % percentile bootstrap interval of the difference "
+        "of means over runs (10 000 resamples, seed 1); and the runs per method a two-sided rank test at α = 0.05 "
+        "would need for 80 % power at the observed P(H > τ) (Noether). With 5 runs per method the smallest "
+        "possible two-sided p is 0.0079 and the intervals are wide.\n\n";
+  md << "| claim | paper | HyperNEAT | τ-HyperNEAT | HyperNEAT vs τ-HyperNEAT | effect (H − τ) |\n"
+        "|---|---|---|---|---|---|\n";
   auto row = [&](const std::string& claim, const std::string& paper, const Metric& m, bool compare = true,
                  const char* format = "{:.3f}") {
     const auto h = values(a, H, m), t = values(a, T, m);
     md << "| " << claim << " | " << paper << " | " << mean_std(h, format) << " | " << mean_std(t, format) << " | "
-       << (compare ? test_cell(h, t) : "–") << " |\n";
+       << (compare ? test_cell(h, t) : "–") << " | " << (compare ? effect_cell(h, t) : "–") << " |\n";
   };
   row("mean F of the population, last generation", "≈ 5 for both, no major difference",
       [](const RunAnalysis& r) { return r.final_mean; });
@@ -126,10 +156,10 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
   md << "| τ champions' delays that are small (≤ " << kSmallDelayTicks
      << " tick = " << fmt::format("{:.2f}", 1000.0 / 160 * kSmallDelayTicks) << " ms) | 25 % | – | "
      << mean_std(values(a, T, [](const RunAnalysis& r) { return 100 * r.champion.small_delay_fraction; }), "{:.1f}")
-     << " % | – |\n";
+     << " % | – | – |\n";
   md << "| τ champions' mean of the other delays (ms) | 37.5 ms, roughly Gaussian | – | "
      << mean_std(values(a, T, [](const RunAnalysis& r) { return r.champion.mean_large_delay_ms; }), "{:.1f}")
-     << " | – |\n";
+     << " | – | – |\n";
   row(
       "champions' inhibitory (negative) weights, %", "HyperNEAT mostly inhibitory, τ mostly excitatory",
       [](const RunAnalysis& r) { return 100 * r.champion.negative_fraction; }, true, "{:.1f}");
