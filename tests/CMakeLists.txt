@@ -76,6 +76,7 @@ taugait_test(test_rank_sum_test LABEL unit SOURCES unit/test_rank_sum_test.cpp L
 taugait_test(test_study LABEL unit SOURCES unit/test_study.cpp LIBS taugait_experiment)
 taugait_test(test_transfer LABEL unit SOURCES unit/test_transfer.cpp LIBS taugait_experiment)
 taugait_test(test_effect_size LABEL unit SOURCES unit/test_effect_size.cpp LIBS taugait_experiment)
+taugait_test(test_trial_options LABEL unit SOURCES unit/test_trial_options.cpp LIBS taugait_sim)
 taugait_test(test_experiment LABEL integration DOMAIN 21 SOURCES integration/test_experiment.cpp LIBS taugait_dds TIMEOUT 600)
 
 add_subdirectory(fuzz)

@@ -4,8 +4,10 @@ duration: 6.0              # s of trial (the paper: six seconds)
 settle_time: 0.5           # s at the zero pose before the trial, so the robot rests on its feet
 # Leg frequency phi_i: reversals of direction of each joint's commanded position, counted from
 # `frequency_window_start` to the end, with a hysteresis of `frequency_hysteresis` rad (one servo
-# unit) so quantisation noise is not counted; phi_i = reversals / 2 / window, averaged over the
-# joints of leg i (the paper's code: direction changes / 2 / seconds).
+# unit) so quantisation noise is not counted; phi_i = reversals / 2 / window (cycles per second,
+# the paper's text: a 1.32 Hz target), averaged over the joints of leg i. The paper's code counts
+# direction changes per second instead (its / 2 averages a leg's two joints) against a 2.64
+# target with the same sigma: `frequency_unit: reversals`, configs/sim/trial-paper-code.yaml.
 frequency_window_start: 1.0
 frequency_hysteresis: 0.005118
 frequency_signal: commanded   # commanded | measured
@@ -20,3 +22,8 @@ frequency_saturation: 6.5  # F(f_i) above this counts as 10
 # fails the trial); stop: end the trial there and score it; ignore: carry on.
 fall_policy: fail
 record_signals: false
+# The paper's text, where its code differs (trial-paper-code.yaml has the code's values):
+frequency_unit: cycles       # cycles | reversals (direction changes per second)
+command_averaging: 1         # motors get every tick (the code: the mean of 4 ticks, at 40 Hz)
+distance_window_start: 0.0   # s: the distance from the trial's start (the code: from 1 s)
+still_leg_fails: false       # a leg that never reverses only scores low (the code: F = 1e-5)

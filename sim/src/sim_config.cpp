@@ -90,8 +90,14 @@ TrialParams parse_trial_params(const std::string& yaml, const std::string& origi
       r.choice<FallPolicy>("fall_policy", p.fall_policy,
                            {{"fail", FallPolicy::fail}, {"stop", FallPolicy::stop}, {"ignore", FallPolicy::ignore}});
   p.record_signals = r.flag("record_signals", p.record_signals);
+  p.frequency_unit = r.choice<FrequencyUnit>(
+      "frequency_unit", p.frequency_unit, {{"cycles", FrequencyUnit::cycles}, {"reversals", FrequencyUnit::reversals}});
+  p.command_averaging = r.integer("command_averaging", p.command_averaging, 1, 64);
+  p.distance_window_start = r.number("distance_window_start", p.distance_window_start, 0, 3600);
+  p.still_leg_fails = r.flag("still_leg_fails", p.still_leg_fails);
   r.finish();
   if (p.frequency_window_start >= p.duration) r.fail("frequency_window_start", "must be before the end of the trial");
+  if (p.distance_window_start >= p.duration) r.fail("distance_window_start", "must be before the end of the trial");
   return p;
 }
 

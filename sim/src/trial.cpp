@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include <taugait/sim/bullet_robot.hpp>
+#include <taugait/sim/command_averager.hpp>
 #include <taugait/sim/fitness.hpp>
 
 namespace taugait::sim {
@@ -27,6 +28,7 @@ TrialScorer::TrialScorer(const TrialParams& params, const robot::RobotState& sta
       end_(start_),
       now_(start.time),
       window_start_(std::lround(params.frequency_window_start * params.control_rate)),
+      distance_start_(std::lround(params.distance_window_start * params.control_rate)),
       counters_(robot::kJointCount, ReversalCounter(params.frequency_hysteresis)) {
   if (p_.record_signals) r_.signals.emplace();
 }
@@ -39,6 +41,7 @@ bool TrialScorer::tick(const robot::JointArray& targets, const robot::RobotState
   ++ticks_;
   now_ = state.time;
   if (state.base) end_ = state.base->position;
+  if (distance_start_ > 0 && ticks_ == distance_start_) start_ = end_;  // the code measures from 1 s
   if (r_.signals) {
     r_.signals->time.push_back(state.time - t0_);
     r_.signals->command.push_back(targets);
@@ -56,9 +59,17 @@ bool TrialScorer::tick(const robot::JointArray& targets, const robot::RobotState
 TrialResult TrialScorer::finish() const {
   TrialResult r = r_;
   const double window = (now_ - t0_) - p_.frequency_window_start;
+  // Cycles: two reversals make one; the code counts reversals themselves.
+  const double per_cycle = p_.frequency_unit == FrequencyUnit::cycles ? 2.0 : 1.0;
+  bool still_leg = false;
   for (const auto& leg : p_.legs) {
     double sum = 0;
-    for (int j : leg) sum += window > 0 ? static_cast<double>(counters_[j].reversals()) / 2.0 / window : 0.0;
+    std::size_t reversals = 0;
+    for (int j : leg) {
+      reversals += counters_[j].reversals();
+      sum += window > 0 ? static_cast<double>(counters_[j].reversals()) / per_cycle / window : 0.0;
+    }
+    still_leg = still_leg || reversals == 0;
     r.leg_frequency.push_back(sum / static_cast<double>(leg.size()));
   }
   r.distance = std::hypot(end_[0] - start_[0], end_[1] - start_[1]);
@@ -66,6 +77,7 @@ TrialResult TrialScorer::finish() const {
   r.fitness_frequency = frequency_fitness(r.leg_frequency, p_);
   r.fitness = std::min(r.fitness_distance, r.fitness_frequency);
   if (r.fell && p_.fall_policy == FallPolicy::fail) r.fitness = 0;
+  if (still_leg && p_.still_leg_fails) r.fitness = 0;  // the code's FAILED_FITNESS (1e-5)
   return r;
 }
 
@@ -149,8 +161,9 @@ TrialResult run_trial(const SimSetup& setup, const Controller& controller) {
   robot::RobotState state = robot.read();
   TrialScorer scorer(p, state);
   const auto ticks = static_cast<long>(std::lround(p.duration * p.control_rate));
+  CommandAverager actuation(p.command_averaging);
   for (long t = 0; t < ticks; ++t) {
-    targets.position = controller(state);
+    targets.position = actuation.push(controller(state));
     targets.seq = static_cast<std::uint64_t>(t + 1);
     robot.write(targets);
     state = robot.read();

@@ -2,7 +2,8 @@
 
 namespace taugait::controller {
 
-ControllerCore::ControllerCore(gait::GaitSetup setup) : setup_(std::move(setup)) {}
+ControllerCore::ControllerCore(gait::GaitSetup setup)
+    : setup_(std::move(setup)), actuation_(setup_.sim.trial.command_averaging) {}
 
 void ControllerCore::offer(const evolution::Genome& genome, evolution::Method method) {
   gait::GaitSetup s = setup_;
@@ -28,7 +29,7 @@ robot::JointTargets ControllerCore::tick() {
   }
   robot::JointTargets t;
   t.seq = ++seq_;
-  if (running_) t.position = running_->step();
+  if (running_) t.position = actuation_.push(running_->step());
   return t;
 }
 

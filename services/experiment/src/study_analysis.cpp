@@ -139,7 +139,17 @@ StudyAnalysis analyse_study(const fs::path& dir) {
     r.final_fd_mean = at(rows.back(), "mean_fd", csv);
     r.final_fm_mean = at(rows.back(), "mean_fm", csv);
     r.final_fall_fraction = at(rows.back(), "falls", csv) / std::max(1.0, at(rows.back(), "evaluations", csv));
+    // The last 20 generations (or all, in a shorter run): the primary endpoint and the speciation.
+    const std::size_t tail = std::min<std::size_t>(20, rows.size());
+    for (std::size_t i = rows.size() - tail; i < rows.size(); ++i) {
+      r.last20_mean += at(rows[i], "mean_fitness", csv) / static_cast<double>(tail);
+      r.last20_species += at(rows[i], "species", csv) / static_cast<double>(tail);
+    }
+    r.final_hidden = at(rows.back(), "mean_hidden", csv);
+    r.final_connections = at(rows.back(), "mean_connections", csv);
     for (const auto& row : rows) {
+      if (r.first_at_ceiling < 0 && at(row, "best_fitness", csv) >= 10 - 1e-9)
+        r.first_at_ceiling = static_cast<int>(at(row, "generation", csv));
       r.evaluation_seconds += at(row, "seconds", csv);
       auto& g = by_generation[run.method][static_cast<std::uint32_t>(at(row, "generation", csv))];
       for (const auto& k : across) g[k].push_back(at(row, k, csv));
@@ -205,16 +215,19 @@ StudyAnalysis analyse_study(const fs::path& dir) {
           "evaluation_seconds,"
           "champion_fitness,champion_fd,champion_fm,champion_distance,champion_generation,replayed_fitness,links,"
           "negative_fraction,mean_weight,mean_delay_ms,small_delay_fraction,mean_large_delay_ms,"
-          "proximal_phase_shift,proximal_mean_lag,distal_phase_shift,distal_mean_lag,gait_frequency\n";
+          "proximal_phase_shift,proximal_mean_lag,distal_phase_shift,distal_mean_lag,gait_frequency,"
+          "last20_mean,first_at_ceiling,last20_species,final_hidden,final_connections\n";
   for (const auto& r : a.runs) {
     const auto& c = r.champion;
-    runs << fmt::format("{},{},{},{},{},{},{},{},{},{:.3f},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+    runs << fmt::format("{},{},{},{},{},{},{},{},{},{:.3f},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},",
                         r.run.method, r.run.index, r.run.seed, r.generations, r.final_best, r.final_mean,
                         r.final_fd_mean, r.final_fm_mean, r.final_fall_fraction, r.evaluation_seconds, c.fitness,
                         c.fitness_distance, c.fitness_frequency, c.distance, c.generation, c.replayed_fitness, c.links,
                         c.negative_fraction, c.mean_weight, c.mean_delay_ms, c.small_delay_fraction,
                         c.mean_large_delay_ms, c.proximal.phase_shift(), c.proximal.mean_pair_lag,
                         c.distal.phase_shift(), c.distal.mean_pair_lag, c.proximal.frequency);
+    runs << fmt::format("{},{},{},{},{}\n", r.last20_mean, r.first_at_ceiling, r.last20_species, r.final_hidden,
+                        r.final_connections);
   }
   std::ofstream coordination(out / "coordination.csv");
   coordination << "method,run,signal,valid,frequency,synchrony,phase_shift,mean_pair_lag";

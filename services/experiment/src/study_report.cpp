@@ -9,9 +9,11 @@
 #include <functional>
 #include <sstream>
 
+#include <taugait/evolution/neat_config.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/experiment/effect_size.hpp>
 #include <taugait/experiment/rank_sum_test.hpp>
+#include <taugait/sim/sim_config.hpp>
 
 namespace taugait::experiment {
 
@@ -145,6 +147,10 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
     md << "| " << claim << " | " << paper << " | " << mean_std(h, format) << " | " << mean_std(t, format) << " | "
        << (compare ? test_cell(h, t) : "–") << " | " << (compare ? effect_cell(h, t) : "–") << " |\n";
   };
+  row("**primary endpoint**: mean F of the population over the last 20 generations",
+      "≈ 5 for both, no major "
+      "difference",
+      [](const RunAnalysis& r) { return r.last20_mean; });
   row("mean F of the population, last generation", "≈ 5 for both, no major difference",
       [](const RunAnalysis& r) { return r.final_mean; });
   row("best F, last generation", "≈ 10 (maximal performance)", [](const RunAnalysis& r) { return r.final_best; });
@@ -173,6 +179,40 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
   row("gait phase shift 1 − R, knees", "–", [](const RunAnalysis& r) { return r.champion.distal.phase_shift(); });
   row("dominant gait frequency (Hz)", "target 1.32 Hz (F_m)",
       [](const RunAnalysis& r) { return r.champion.proximal.frequency; });
+
+  md << "\n## Each run: when it reached the ceiling, speciation, CPPN size\n\n";
+  {
+    std::size_t at_ceiling = 0;
+    for (const auto& r : a.runs) at_ceiling += r.first_at_ceiling >= 0;
+    md << fmt::format(
+        "{} of {} runs reach the fitness ceiling F = 10. From the first generation at the ceiling on, best F and "
+        "the champion's F carry no information: the champion is the first genome to touch the cap (later ones "
+        "that tie do not replace it). The population mean F stays informative, hence the primary endpoint "
+        "above.\n\n",
+        at_ceiling, a.runs.size());
+  }
+  md << "| method | run | first generation at F = 10 | champion's generation | mean species, last 20 gen. | CPPN "
+        "hidden nodes (mean, last gen.) | CPPN connections (mean, last gen.) |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& r : a.runs)
+    md << fmt::format("| {} | {} | {} | {} | {:.1f} | {:.2f} | {:.1f} |\n", r.run.method, r.run.index,
+                      r.first_at_ceiling < 0 ? std::string("never") : std::to_string(r.first_at_ceiling),
+                      r.champion.generation, r.last20_species, r.final_hidden, r.final_connections);
+  {
+    const auto hs = values(a, H, [](const RunAnalysis& r) { return r.last20_species; });
+    const auto ts = values(a, T, [](const RunAnalysis& r) { return r.last20_species; });
+    if (!hs.empty() && !ts.empty()) {
+      const Summary h = summarize(hs), t = summarize(ts);
+      md << fmt::format(
+          "\nSpecies over the last 20 generations: HyperNEAT {:.1f}–{:.1f}, τ-HyperNEAT {:.1f}–{:.1f}. Fitness is "
+          "shared within species and parents are drawn per species, so a method that splits its population into "
+          "more, smaller species has a different selection pressure. When the species counts differ this much, "
+          "the compatibility distance (which counts genes: a τ CPPN has twice the connections) confounds the "
+          "comparison of population mean F; it is not evidence about the delays. A speciation control (the "
+          "reference code's distance, configs/neat/paper-code.yaml, or a target species count) is needed to "
+          "separate the two.\n",
+          h.min, h.max, t.min, t.max);
+    }
+  }
 
   md << "\n## Figures\n\n";
   const char* captions[] = {
@@ -231,6 +271,29 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
   }
 
   md << "\n## What differs from the paper, and why\n\n";
+  {
+    // Every choice where the paper's text and its code disagree, and which one this study made.
+    const sim::TrialParams tp = sim::load_trial_params(p.config_dir + "/sim/trial.yaml");
+    const evolution::NeatConfig nc = evolution::load_neat_config(p.neat_config);
+    const bool reversals = tp.frequency_unit == sim::FrequencyUnit::reversals;
+    md << "| choice | paper's text | paper's code | this study |\n|---|---|---|---|\n";
+    md << fmt::format(
+        "| leg frequency φ | cycles/s, target 1.32 Hz, σ 0.7 | direction changes/s, target 2.64, σ 0.7 "
+        "(half as wide in cycles) | {}, target {}, σ {} |\n",
+        reversals ? "direction changes/s" : "cycles/s", tp.target_frequency, tp.frequency_sigma);
+    md << fmt::format("| motor commands | not stated (network at 160 Hz) | mean of 4 ticks, at 40 Hz | {} |\n",
+                      tp.command_averaging == 1 ? std::string("every tick, 160 Hz")
+                                                : fmt::format("mean of {} ticks", tp.command_averaging));
+    md << fmt::format("| distance measured | over the trial | from 1 s | from {} s |\n", tp.distance_window_start);
+    md << fmt::format("| a leg that never reverses | not stated | fails the trial (F = 1e-5) | {} |\n",
+                      tp.still_leg_fails ? "fails (F = 0)" : "scores low, does not fail");
+    md << fmt::format(
+        "| compatibility distance | Stanley's NEAT | weight term ÷ c3 for genomes of ≤ 10 genes; "
+        "enabled genes only | {}{} |\n",
+        nc.distance_small_weight_adjust ? "small-genome adjustment" : "Stanley's",
+        nc.distance_enabled_only ? ", enabled genes only" : "");
+    md << "\n";
+  }
   md << "- **Simulator and robot model.** The paper used V-REP with its Quadratot model; this study uses Bullet "
         "3.24 (double precision, 480 Hz) with a URDF built from the robot's published dimensions, where masses, "
         "inertias and friction are estimates (marked [E] in configs/robot/quadratot.urdf), and an explicit AX-12A "

@@ -4,8 +4,9 @@
 //   F_m = mean of F(f_i) over the N_l = 5 legs (four legs and the midline joint)
 //   F = min(F_d, F_m)
 // and how phi_i is measured: reversals of direction of each joint's signal (with a hysteresis
-// so that quantisation noise is not counted), phi = reversals / 2 / seconds, per leg the mean of
-// its joints (the paper's code: direction changes / 2 / seconds).
+// so that quantisation noise is not counted), phi = reversals / 2 / seconds (cycles per second),
+// per leg the mean of its joints. The paper's code counts direction changes per second (its / 2
+// averages a leg's two joints) against 2.64: TrialParams::frequency_unit = reversals.
 #pragma once
 
 #include <cstddef>

@@ -36,6 +36,9 @@ struct PhysicsParams {
 
 enum class FallPolicy { fail, stop, ignore };
 enum class FrequencySignal { commanded, measured };
+// phi_i in cycles per second (the paper's text: 1.32 Hz) or in direction changes per second (the
+// paper's code: target 2.64, twice the cycles, with the same sigma, so half as wide in cycles).
+enum class FrequencyUnit { cycles, reversals };
 
 struct TrialParams {
   double control_rate = 160, duration = 6, settle_time = 0.5;
@@ -46,6 +49,11 @@ struct TrialParams {
   double target_frequency = 1.32, frequency_sigma = 0.7, frequency_saturation = 6.5;
   FallPolicy fall_policy = FallPolicy::fail;
   bool record_signals = false;
+  // Where the paper's code differs from its text (configs/sim/trial-paper-code.yaml sets these):
+  FrequencyUnit frequency_unit = FrequencyUnit::cycles;
+  int command_averaging = 1;         // motors get the mean of this many ticks, held as long (code: 4 = 40 Hz)
+  double distance_window_start = 0;  // s: distance measured from here (code: 1 s)
+  bool still_leg_fails = false;      // a leg whose joints never reverse scores F = 0 (code: yes)
 };
 
 ServoParams load_servo_params(const std::string& path);

@@ -70,6 +70,7 @@ class TrialScorer {
   double now_ = 0;
   long ticks_ = 0;
   long window_start_;
+  long distance_start_;  // tick from which the distance is measured (0: from the start pose)
   std::vector<ReversalCounter> counters_;
   TrialResult r_;
 };

@@ -11,6 +11,7 @@
 #include <taugait/evolution/gait_controller.hpp>
 #include <taugait/gait/gait.hpp>
 #include <taugait/robot/robot.hpp>
+#include <taugait/sim/command_averager.hpp>
 
 namespace taugait::controller {
 
@@ -35,6 +36,7 @@ class ControllerCore {
   std::unique_ptr<evolution::GaitController> running_;
   std::uint64_t genome_id_ = 0;
   std::uint64_t seq_ = 0;
+  sim::CommandAverager actuation_;  // the trial's command_averaging (1: every tick)
 };
 
 }  // namespace taugait::controller

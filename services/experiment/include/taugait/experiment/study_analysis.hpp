@@ -36,8 +36,12 @@ struct RunAnalysis {
   std::uint32_t generations = 0;  // rows of generations.csv
   double final_best = 0, final_mean = 0;
   double final_fd_mean = 0, final_fm_mean = 0;
-  double final_fall_fraction = 0;  // of the last generation's trials
-  double evaluation_seconds = 0;   // sum of the generations' evaluation times
+  double final_fall_fraction = 0;                  // of the last generation's trials
+  double evaluation_seconds = 0;                   // sum of the generations' evaluation times
+  double last20_mean = 0;                          // population mean F averaged over the last 20 generations
+  int first_at_ceiling = -1;                       // first generation whose best F reached the ceiling (10), -1: never
+  double last20_species = 0;                       // mean species count over the last 20 generations
+  double final_hidden = 0, final_connections = 0;  // mean CPPN hidden nodes / connections, last generation
   ChampionSummary champion;
 };
 

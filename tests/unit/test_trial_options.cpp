@@ -1,0 +1,101 @@
+// The trial options that reproduce the paper's code where it differs from its text: frequency in
+// direction changes per second, 40 Hz command averaging, distance from 1 s, a still leg failing
+// the trial. Each on hand-made signals through the same TrialScorer every trial uses.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <taugait/sim/command_averager.hpp>
+#include <taugait/sim/sim_config.hpp>
+#include <taugait/sim/trial.hpp>
+
+using namespace taugait;
+
+namespace {
+// A trial of `ticks` at 160 Hz in which every joint follows a 1 Hz sine of 0.3 rad, except the
+// joints in `still`, and the base moves +1 mm per tick in x.
+sim::TrialResult score(sim::TrialParams p, long ticks, const std::vector<int>& still = {}) {
+  robot::RobotState s;
+  s.base = robot::BasePose{};
+  sim::TrialScorer scorer(p, s);
+  for (long t = 1; t <= ticks; ++t) {
+    robot::JointArray q{};
+    for (std::size_t j = 0; j < q.size(); ++j)
+      if (std::find(still.begin(), still.end(), static_cast<int>(j)) == still.end())
+        q[j] = 0.3 * std::sin(2 * M_PI * 1.0 * static_cast<double>(t) / 160);
+    s.time = static_cast<double>(t) / 160;
+    s.position = q;
+    s.base->position[0] = 0.001 * static_cast<double>(t);
+    scorer.tick(q, s);
+  }
+  return scorer.finish();
+}
+}  // namespace
+
+TEST(TrialOptions, FrequencyInCyclesOrInDirectionChanges) {
+  sim::TrialParams p;
+  const auto cycles = score(p, 960);  // 6 s of a 1 Hz sine, counted from 1 s: 10 reversals in 5 s
+  EXPECT_NEAR(cycles.leg_frequency[0], 1.0, 1e-9);
+  p.frequency_unit = sim::FrequencyUnit::reversals;
+  const auto reversals = score(p, 960);
+  EXPECT_NEAR(reversals.leg_frequency[0], 2.0, 1e-9);
+  // The code's target is 2.64 reversals/s with sigma 0.7: 0.5 Hz (1 reversal/s) is 1.64 away, where
+  // the text's cycles put it 0.82 away.
+  p.target_frequency = 2.64;
+  EXPECT_NEAR(sim::frequency_score(1.0, p), 10 * std::exp(-1.64 * 1.64 / (2 * 0.49)), 1e-12);
+  p.target_frequency = 1.32;
+  EXPECT_NEAR(sim::frequency_score(0.5, p), 10 * std::exp(-0.82 * 0.82 / (2 * 0.49)), 1e-12);
+}
+
+TEST(TrialOptions, DistanceFromOneSecond) {
+  sim::TrialParams p;
+  EXPECT_NEAR(score(p, 960).distance, 0.960, 1e-12);
+  p.distance_window_start = 1.0;  // from the state after tick 160
+  EXPECT_NEAR(score(p, 960).distance, 0.800, 1e-12);
+}
+
+TEST(TrialOptions, AStillLegFailsTheTrialOnlyWhenAsked) {
+  sim::TrialParams p;
+  const auto kept = score(p, 960, {2, 3});  // leg 1 never moves
+  EXPECT_GT(kept.fitness, 0.0);
+  EXPECT_EQ(kept.leg_frequency[1], 0.0);
+  p.still_leg_fails = true;
+  EXPECT_EQ(score(p, 960, {2, 3}).fitness, 0.0);
+  EXPECT_GT(score(p, 960, {2}).fitness, 0.0);  // its knee still reverses: the leg is not still
+}
+
+TEST(TrialOptions, CommandAveragingHoldsTheMeanOfFourTicks) {
+  sim::CommandAverager every(1), four(4);
+  robot::JointArray x{};
+  x[0] = 5;
+  EXPECT_EQ(every.push(x)[0], 5.0);
+  const double ticks[] = {1, 2, 3, 6, 10, 10, 10, 10};
+  std::vector<double> out;
+  for (double v : ticks) {
+    x[0] = v;
+    out.push_back(four.push(x)[0]);
+  }
+  // Zero until the first mean, (1+2+3+6)/4 = 3 held for four ticks, then 10.
+  EXPECT_EQ(out, (std::vector<double>{0, 0, 0, 3, 3, 3, 3, 10}));
+}
+
+TEST(TrialOptions, TheCodesSettingsParseAndBadOnesAreNamed) {
+  const auto p = sim::load_trial_params(std::string(TAUGAIT_SOURCE_DIR) + "/configs/sim/trial-paper-code.yaml");
+  EXPECT_EQ(p.frequency_unit, sim::FrequencyUnit::reversals);
+  EXPECT_EQ(p.command_averaging, 4);
+  EXPECT_EQ(p.distance_window_start, 1.0);
+  EXPECT_TRUE(p.still_leg_fails);
+  EXPECT_EQ(p.target_frequency, 2.64);
+  try {
+    sim::parse_trial_params("command_averaging: 0\n", "t.yaml");
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("command_averaging"), std::string::npos) << e.what();
+  }
+  try {
+    sim::parse_trial_params("frequency_unit: hertz\n", "t.yaml");
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("'hertz' is not one of cycles, reversals"), std::string::npos) << e.what();
+  }
+}
