@@ -8,7 +8,7 @@
                       Discovery stays on UDP (visible to tshark) and goes to the SPDP multicast
                       group and to 127.0.0.1 unicast (16 participant ids), so it also works where
                       lo has no multicast. Every participant and tool on the host must use it: Fast DDS
-                      2.9 cannot match asymmetric whitelists (reference/dds.md 1.2).
+                      2.9 cannot match asymmetric whitelists (docs/dds.md 1).
     lan               several hosts: simple discovery by multicast on every interface.
     discovery-server  clients of a `fastdds discovery` server. The server address comes from
                       TAUGAIT_DISCOVERY_SERVER=host:port (taugait fills it in; tools become

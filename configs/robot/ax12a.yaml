@@ -11,7 +11,7 @@ compliance_slope: 32       # units (default 32) [P]
 punch: 32                  # of 1023, the drive at the edge of the margin (default 32) [P]
 torque_limit: 1023         # of 1023 (Torque Limit register; Max Torque default) [P]
 # Overload shutdown (alarm): sustained load above `overload_torque` for `overload_time` sets
-# Torque Limit to 0 (limp) and raises the overload error bit, as the real servo does (robot.md 2.4).
+# Torque Limit to 0 (limp) and raises the overload error bit, as the real servo does (docs/hardware.md 1, Alarms).
 overload_shutdown: false
 overload_torque: 1.2       # N m [E]
 overload_time: 1.0         # s [E]

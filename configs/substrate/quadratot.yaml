@@ -3,7 +3,7 @@
 # The input layer uses 11 of the 12 cells (9 joints + sin + cos), hidden all 12, output 9.
 #
 # Which cell carries which joint is not in the paper's text; we lay the grid out like the robot
-# seen from above (robot.md 1.3: servos 0/1 upper-left leg, 2/3 lower-left, 4/5 lower-right,
+# seen from above (docs/hardware.md 6: servos 0/1 upper-left leg, 2/3 lower-left, 4/5 lower-right,
 # 6/7 upper-right, 8 on the midline): left legs in the left column, right legs in the right,
 # hips at the outer rows, the midline joint and the oscillators in the middle column. So
 # HyperNEAT's geometry reflects the body's left-right and front-back symmetry.

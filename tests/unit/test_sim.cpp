@@ -31,7 +31,7 @@ double deg(double d) {
 
 // An open-loop pace: legs on each side in phase, the sides half a period apart, knees a quarter
 // period ahead of the hips. (Measured at 0.5 rad, 1.32 Hz: 6.8 cm in 6 s, about the 1.09 cm/s of
-// the real QuadraTot's hand-coded gait, robot.md 1.7.)
+// the real QuadraTot's hand-coded gait, from the QuadraTot papers.)
 Controller sine_gait(double amplitude, double frequency) {
   auto tick = std::make_shared<long>(0);
   return [=](const robot::RobotState&) {
@@ -71,7 +71,7 @@ TEST(RobotModel, MassJointsAndLimitsMatchTheRobot) {
     EXPECT_DOUBLE_EQ(js.effort, 1.5);
     EXPECT_DOUBLE_EQ(js.velocity, 6.18);
   }
-  // Crouch span: foot tip to opposite foot tip, about 38 cm (robot.md 1.2).
+  // Crouch span: foot tip to opposite foot tip, about 38 cm (the QuadraTot papers).
   EXPECT_NEAR(2 * (std::hypot(0.064, 0.070) + 0.100), 0.39, 0.02);
 }
 

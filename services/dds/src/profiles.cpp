@@ -136,7 +136,7 @@ ServerAddress parse_server_address(const std::string& text) {
 
 namespace {
 
-// The builtin security plugins' properties (reference/dds.md 1.11), from the security directory.
+// The builtin security plugins' properties (docs/dds.md 5), from the security directory.
 void add_security(fdds::DomainParticipantQos& qos, const std::filesystem::path& dir, const std::string& role) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -192,7 +192,7 @@ fdds::DomainParticipantQos participant_qos(const DdsOptions& options) {
     }
     const ServerAddress addr = parse_server_address(env);
     eprosima::fastrtps::rtps::RemoteServerAttributes server;
-    // Server id 0: the GUID prefix `fastdds discovery -i 0` uses (reference/dds.md 1.3).
+    // Server id 0: the GUID prefix `fastdds discovery -i 0` uses (docs/dds.md 2).
     if (!eprosima::fastrtps::rtps::get_server_client_default_guidPrefix(0, server.guidPrefix)) {
       throw DdsError("cannot derive the discovery server's GUID prefix");
     }

@@ -31,7 +31,7 @@ bool TakeLoop::run_once(std::chrono::nanoseconds timeout) {
   waitset_.wait(active, wait);
   if (stopped_) return false;
   // A wait may report conditions no longer triggered and miss none that are: drain every reader
-  // whose status says data is there (reference/dds.md 1.9).
+  // whose status says data is there (docs/dds.md 3).
   for (auto& e : entries_) {
     if (e.reader->data_condition().get_trigger_value()) e.drain();
   }

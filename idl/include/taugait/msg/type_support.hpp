@@ -1,5 +1,5 @@
 // Compile-time link between each taugait message class and its Fast DDS type support, plus the
-// registration of type objects (so type information goes on the wire, see reference/dds.md M3).
+// registration of type objects (so type information goes on the wire, see docs/dds.md 4).
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-// The Dynamixel AX-12A as the simulator drives it (configs/robot/ax12a.yaml, robot.md 2 and 3.1).
+// The Dynamixel AX-12A as the simulator drives it (configs/robot/ax12a.yaml, docs/hardware.md 1).
 //
 // Goal: quantised to servo units (0.2933 deg, 512 = centre), clamped to the joint limits.
 // Drive fraction u from the compliance law on the error e (units): 0 within the margin, then

@@ -20,7 +20,7 @@ struct DdsOptions {
   std::uint32_t domain = 0;
   std::string participant_name = "taugait";
   // Monitoring tools see every topic: under the discovery-server profile they become
-  // SUPER_CLIENTs instead of CLIENTs (reference/dds.md 1.3).
+  // SUPER_CLIENTs instead of CLIENTs (docs/dds.md 2).
   bool monitor = false;
   // DDS Security (scripts/make_certs.sh makes the directory): authentication with
   // <dir>/<role>.cert.pem and .key.pem under <dir>/ca.cert.pem, access control with
