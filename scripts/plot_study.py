@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Figures of a study directory (taugait experiment), drawn from its analysis/*.csv:
-fig5a_fitness, fig5b_delays, fig6_weights, fig7_joint_signals, fig8_leg_signals, coordination
-(each .png and .svg, in <study>/figures)."""
+fig5a_fitness, fig5b_delays, fig6_weights, fig7_joint_signals, fig8_leg_signals, coordination,
+runs_species_cppn (each .png and .svg, in <study>/figures)."""
 import csv
 import sys
 from collections import defaultdict
@@ -33,7 +33,17 @@ def save(fig, out, name):
     plt.close(fig)
 
 
-def fitness(a, out):
+def run_generations(d, runs):
+    """Each finished run's generations.csv rows, by method."""
+    out = defaultdict(list)
+    for r in runs:
+        f = d / f"{r['method']}-{r['run']}" / "generations.csv"
+        if f.exists():
+            out[r["method"]].append(rows(f))
+    return out
+
+
+def fitness(a, out, per_run):
     by = defaultdict(list)
     for r in rows(a / "fitness_by_generation.csv"):
         by[r["method"]].append(r)
@@ -41,18 +51,43 @@ def fitness(a, out):
     for m in METHODS:
         if m not in by:
             continue
+        # Every run's population mean, thin: the band alone hides how the runs spread.
+        for run in per_run.get(m, []):
+            ax.plot([int(r["generation"]) for r in run], [float(r["mean_fitness"]) for r in run], "-",
+                    color=COLOR[m], lw=0.6, alpha=0.45)
         g = [int(r["generation"]) for r in by[m]]
         n = by[m][0]["runs"]
         for key, style, what in (("mean_fitness", "-", "population mean F"), ("best_fitness", "--", "best F")):
             mu = [float(r["mean_" + key]) for r in by[m]]
             sd = [float(r["std_" + key]) for r in by[m]]
             ax.plot(g, mu, style, color=COLOR[m], label=f"{LABEL[m]}: {what} (mean of {n} runs)")
-            ax.fill_between(g, [x - s for x, s in zip(mu, sd)], [x + s for x, s in zip(mu, sd)], color=COLOR[m],
-                            alpha=0.15 if key == "mean_fitness" else 0.07)
+            # F lies in [0, 10]: the band is clipped there rather than drawn across the ceiling.
+            ax.fill_between(g, [max(0.0, x - s) for x, s in zip(mu, sd)], [min(10.0, x + s) for x, s in zip(mu, sd)],
+                            color=COLOR[m], alpha=0.15 if key == "mean_fitness" else 0.07)
+    ax.axhline(10, color="0.5", lw=0.6, ls=":")
     ax.set(xlabel="generation", ylabel="fitness F = min(F_d, F_m)", ylim=(0, 10.5),
-           title="Fig. 5a: fitness per generation, mean ± std across runs")
+           title="Fig. 5a: fitness per generation: runs (thin), mean ± std clipped to [0, 10]")
     ax.legend(fontsize=8, loc="center right")
     save(fig, out, "fig5a_fitness")
+
+
+def species_and_cppn(per_run, out):
+    """Speciation and CPPN size over generations, per run: the plots that show a degenerate search."""
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.8))
+    for m in METHODS:
+        for k, run in enumerate(per_run.get(m, [])):
+            g = [int(r["generation"]) for r in run]
+            label = LABEL[m] if k == 0 else None
+            axes[0].plot(g, [float(r["species"]) for r in run], color=COLOR[m], lw=0.8, alpha=0.7, label=label)
+            axes[1].plot(g, [float(r["mean_connections"]) for r in run], color=COLOR[m], lw=0.8, alpha=0.7,
+                         label=label)
+            axes[2].plot(g, [float(r["mean_hidden"]) for r in run], color=COLOR[m], lw=0.8, alpha=0.7, label=label)
+    axes[0].set(xlabel="generation", ylabel="species", title="species per run")
+    axes[1].set(xlabel="generation", ylabel="mean CPPN connections", title="CPPN connections per run")
+    axes[2].set(xlabel="generation", ylabel="mean CPPN hidden nodes", title="CPPN hidden nodes per run")
+    for ax in axes:
+        ax.legend(fontsize=8)
+    save(fig, out, "runs_species_cppn")
 
 
 def delays(links, runs, out):
@@ -181,7 +216,9 @@ def main(study_dir):
         print(f"{a}/runs.csv lists no finished run", file=sys.stderr)
         return 1
     links = rows(a / "champion_links.csv")
-    fitness(a, out)
+    per_run = run_generations(d, runs)
+    fitness(a, out, per_run)
+    species_and_cppn(per_run, out)
     delays(links, [r for r in runs if r["method"] == "tau-hyperneat"], out)
     weights(links, out)
     signals = best_signals(a, runs)

@@ -216,12 +216,14 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
 
   md << "\n## Figures\n\n";
   const char* captions[] = {
-      "Fig. 5a: fitness per generation, mean ± std across runs (population mean F solid, best F dashed)",
+      "Fig. 5a: fitness per generation: each run's population mean (thin), mean ± std across runs clipped to "
+      "[0, 10] (population mean F solid, best F dashed)",
       "Fig. 5b: delays of the τ-HyperNEAT champions' expressed connections, in ticks (1/160 s) and ms",
       "Fig. 6: connection weights of the champions, per method",
       "Fig. 7: the best champion of each method: commanded joint signals, proximal (hips) and distal (knees)",
       "Fig. 8: the same signals by leg (HyperNEAT blue, τ-HyperNEAT orange; dark = hip, light = knee)",
-      "Coordination: per champion, the hips' phase shift 1 − R and the lag of every pair of legs"};
+      "Coordination: per champion, the hips' phase shift 1 − R and the lag of every pair of legs",
+      "Per run: species, mean CPPN connections and mean CPPN hidden nodes over the generations"};
   for (std::size_t i = 0; i < kStudyFigures.size(); ++i) {
     const std::string f = "figures/" + kStudyFigures[i];
     if (fs::exists(dir / (f + ".png"))) {

@@ -26,7 +26,8 @@ StudyTiming read_timing_file(const std::filesystem::path& study_dir);  // zeros 
 
 // The figures scripts/plot_study.py draws into <study>/figures (each as .png and .svg).
 inline const std::vector<std::string> kStudyFigures = {"fig5a_fitness",      "fig5b_delays",     "fig6_weights",
-                                                       "fig7_joint_signals", "fig8_leg_signals", "coordination"};
+                                                       "fig7_joint_signals", "fig8_leg_signals", "coordination",
+                                                       "runs_species_cppn"};
 
 // Writes <study>/report.md; returns its path.
 std::filesystem::path write_study_report(const std::filesystem::path& study_dir, const StudyAnalysis& analysis,
