@@ -145,6 +145,28 @@ TEST_F(Experiment, TransferReplaysAChampionThroughTheBridgeAndComparesTheJoints)
   EXPECT_NE(read_text(out / "tau-hyperneat-1.servo.log").find("no rt/taugait/odometry"), std::string::npos);
 }
 
+TEST_F(Experiment, AStudyRecordsItsSetUpAndRunsUnderOtherConfigsCannotJoinIt) {
+  ASSERT_EQ(status_, 0) << *err_;
+  const std::string plan = read_text(*dir_ / "study.yaml");
+  for (const char* key : {"source_commit: ", "setup_fingerprint: ", "neat_config_hash: "})
+    EXPECT_NE(plan.find(key), std::string::npos) << key << "\n" << plan;
+  // A study on a copy of the configs; the copy's trial then changes; the study cannot go on.
+  const fs::path configs = fresh("configs_copy"), d = fresh("setup_change");
+  fs::copy(fs::path(TAUGAIT_SOURCE_DIR) / "configs", configs, fs::copy_options::recursive);
+  Process first({taugait::test::taugait_bin(), "experiment", "paper", "--runs", "1", "--generations", "1",
+                 "--population", "4", "--workers", "1", "--config-dir", configs.string(), "--out", d.string()});
+  ASSERT_EQ(finish(first), 0) << first.err();
+  std::string trial = read_text(configs / "sim" / "trial.yaml");
+  const auto at = trial.find("frequency_sigma: 0.7");
+  ASSERT_NE(at, std::string::npos);
+  trial.replace(at, 20, "frequency_sigma: 0.6");
+  std::ofstream(configs / "sim" / "trial.yaml") << trial;
+  Process resumed({taugait::test::taugait_bin(), "experiment", "paper", "--resume", d.string(), "--generations", "2"});
+  EXPECT_NE(finish(resumed), 0);
+  EXPECT_NE(resumed.err().find("was begun with other configs (sim/trial.yaml changed since)"), std::string::npos)
+      << resumed.err();
+}
+
 TEST_F(Experiment, RefusesToOverwriteAStudy) {
   ASSERT_EQ(status_, 0) << *err_;
   Process p(study_args(*dir_));

@@ -67,6 +67,21 @@ TEST(Study, FileRoundTrips) {
   EXPECT_NE(text.find("x/paper.yaml"), std::string::npos) << text;
 }
 
+TEST(Study, RecordsTheSetUpItWasBegunWith) {
+  const auto d = fresh("plan_fields");
+  StudyPlan p;
+  p.neat_config = "/x/paper.yaml";
+  p.config_dir = "/x";
+  p.source_commit = "0123abcd-dirty";
+  p.setup_fingerprint = "sim/trial.yaml=1a2b3c4d";
+  p.neat_config_hash = "00000000deadbeef";
+  write_study_file(d, p);
+  const auto q = read_study_file(d);
+  EXPECT_EQ(q.source_commit, p.source_commit);
+  EXPECT_EQ(q.setup_fingerprint, p.setup_fingerprint);
+  EXPECT_EQ(q.neat_config_hash, p.neat_config_hash);
+}
+
 TEST(Study, DamagedFilesAreNamed) {
   const auto d = fresh("damaged");
   EXPECT_NE(error_of(d).find("has no study.yaml"), std::string::npos) << error_of(d);

@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <deque>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -26,6 +28,7 @@
 #include <taugait/experiment/study.hpp>
 #include <taugait/experiment/study_analysis.hpp>
 #include <taugait/experiment/study_report.hpp>
+#include <taugait/gait/setup_fingerprint.hpp>
 #include <taugait/sim/sim_config.hpp>
 
 namespace taugait::cli {
@@ -225,12 +228,54 @@ int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const e
   return 0;
 }
 
+// The git commit of the source tree this binary was built from ("-dirty" with local changes), or
+// "unknown" without git.
+std::string source_commit() {
+  const std::string dir = TAUGAIT_SOURCE_DIR;
+  auto run = [](const std::string& command) {
+    std::string out;
+    if (FILE* f = ::popen(command.c_str(), "r")) {
+      char buf[256];
+      while (std::fgets(buf, sizeof buf, f)) out += buf;
+      ::pclose(f);
+    }
+    while (!out.empty() && (out.back() == '\n' || out.back() == ' ')) out.pop_back();
+    return out;
+  };
+  const std::string head = run("git -C '" + dir + "' rev-parse HEAD 2>/dev/null");
+  if (head.empty()) return "unknown";
+  return head +
+         (run("git -C '" + dir + "' status --porcelain --untracked-files=no 2>/dev/null").empty() ? "" : "-dirty");
+}
+
+std::string file_hash(const std::string& path) {
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  return fmt::format("{:016x}", evolution::fnv1a(text));
+}
+
 int paper_study(const dds::DdsOptions& dds_options, StudyOptions o) {
   fs::path dir;
   ex::StudyPlan plan;
   if (!o.resume.empty()) {
     dir = o.resume;
     plan = ex::read_study_file(dir);
+    // One study, one set-up: runs evolved under other configs must not join it.
+    if (!plan.setup_fingerprint.empty()) {
+      const std::string now = gait::setup_fingerprint(plan.config_dir);
+      if (const std::string diff = gait::fingerprint_difference(now, plan.setup_fingerprint); !diff.empty())
+        throw evolution::InvalidInput("'" + dir.string() + "' was begun with other configs (" + diff +
+                                      " changed since): its runs and new ones would not be comparable; start a new "
+                                      "study");
+    }
+    if (!plan.neat_config_hash.empty() && file_hash(plan.neat_config) != plan.neat_config_hash)
+      throw evolution::InvalidInput("'" + dir.string() + "' was begun with other NEAT parameters (" + plan.neat_config +
+                                    " changed since); start a new study");
+    if (const std::string commit = source_commit(); !plan.source_commit.empty() && commit != plan.source_commit)
+      spdlog::warn(
+          "{} was begun by commit {}; this binary is from {}: if the simulator changed in between, the "
+          "runs are not from one physics",
+          dir.string(), plan.source_commit, commit);
     if (o.generations && *o.generations != plan.generations) {
       plan.generations = *o.generations;  // extend (or shorten) the budget of every run
       ex::write_study_file(dir, plan);
@@ -248,6 +293,9 @@ int paper_study(const dds::DdsOptions& dds_options, StudyOptions o) {
                                     dir.string() + " or choose another --out");
     }
     fs::create_directories(dir);
+    plan.source_commit = source_commit();
+    plan.setup_fingerprint = gait::setup_fingerprint(plan.config_dir);
+    plan.neat_config_hash = file_hash(plan.neat_config);
     ex::write_study_file(dir, plan);
   }
   const int status = evolve_runs(dds_options, dir, plan, o);

@@ -49,6 +49,9 @@ void write_study_file(const fs::path& study_dir, const StudyPlan& p) {
   e << YAML::Key << "neat_config" << YAML::Value << relative_to(study_dir, p.neat_config);
   e << YAML::Key << "config_dir" << YAML::Value << relative_to(study_dir, p.config_dir);
   e << YAML::Comment("paths relative to this file's directory");
+  if (!p.source_commit.empty()) e << YAML::Key << "source_commit" << YAML::Value << p.source_commit;
+  if (!p.setup_fingerprint.empty()) e << YAML::Key << "setup_fingerprint" << YAML::Value << p.setup_fingerprint;
+  if (!p.neat_config_hash.empty()) e << YAML::Key << "neat_config_hash" << YAML::Value << p.neat_config_hash;
   e << YAML::EndMap;
   evolution::write_file_atomically(study_dir / "study.yaml", std::string(e.c_str()) + "\n");
 }
@@ -83,6 +86,12 @@ StudyPlan read_study_file(const fs::path& study_dir) {
     p.neat_config = resolved_from(study_dir, n[field].as<std::string>());
     field = "config_dir";
     p.config_dir = resolved_from(study_dir, n[field].as<std::string>());
+    for (auto [key, value] :
+         {std::pair{"source_commit", &p.source_commit}, std::pair{"setup_fingerprint", &p.setup_fingerprint},
+          std::pair{"neat_config_hash", &p.neat_config_hash}}) {
+      field = key;
+      if (n[key]) *value = n[key].as<std::string>();
+    }
   } catch (const YAML::Exception& e) {
     throw evolution::InvalidInput("'" + file.string() + "': field '" + field + "' is missing or malformed");
   }

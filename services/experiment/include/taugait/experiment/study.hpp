@@ -22,6 +22,10 @@ struct StudyPlan {
   std::uint64_t seed = 1;
   std::string neat_config;  // the NEAT parameters (configs/neat/paper.yaml: Table 1)
   std::string config_dir;   // robot, sim and substrate configs
+  // What the runs were made with, recorded when the study began (empty in older study files):
+  std::string source_commit;      // git commit of the source tree ("-dirty" with local changes)
+  std::string setup_fingerprint;  // gait::setup_fingerprint of config_dir
+  std::string neat_config_hash;   // FNV-1a of the NEAT parameters file, 16 hex digits
 };
 
 struct StudyRun {
