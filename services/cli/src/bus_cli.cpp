@@ -33,6 +33,14 @@ struct BusOptions {
   }
 };
 
+// The port and bus a tool talks through: 25 ms reply timeouts, so an untuned USB adapter (16 ms)
+// and a servo's factory return delay still answer in time.
+struct ToolBus {
+  hw::SerialPort port;
+  hw::Ax12Bus bus;
+  explicit ToolBus(const hw::HardwareConfig& c) : port(c.port, c.baud), bus(port, std::chrono::milliseconds(25)) {}
+};
+
 void add_bus_options(CLI::App* c, BusOptions& o) {
   c->add_option("--port", o.port, "Serial port [default: the config's]");
   c->add_option("--config", o.config, "Hardware config [default: configs/hardware/quadratot.yaml]")
@@ -114,8 +122,8 @@ void add_bus_commands(CLI::App& app, int& status) {
   set_id->add_option("--new-id", *to, "Its new id")->required()->check(CLI::Range(0, 253));
   set_id->callback([io, from, to, &status] {
     const hw::HardwareConfig c = io->load();
-    hw::SerialPort port(c.port, c.baud);
-    hw::Ax12Bus b(port, std::chrono::milliseconds(25));
+    ToolBus tool(c);
+    hw::Ax12Bus& b = tool.bus;
     hw::set_servo_id(b, static_cast<std::uint8_t>(*from), static_cast<std::uint8_t>(*to));
     std::cout << "servo " << *from << " is now id " << *to << "\n";
     status = 0;
@@ -148,8 +156,8 @@ void add_bus_commands(CLI::App& app, int& status) {
   cal->callback([co, out, yes, &status] {
     const std::string source = co->config.empty() ? hw::default_hardware_config_path() : co->config;
     const hw::HardwareConfig c = co->load();
-    hw::SerialPort port(c.port, c.baud);
-    hw::Ax12Bus b(port, std::chrono::milliseconds(25));
+    ToolBus tool(c);
+    hw::Ax12Bus& b = tool.bus;
     if (!*yes) {
       std::vector<hw::protocol1::SyncEntry> off;
       for (const auto& j : c.joints) off.push_back({j.id, {0}});
@@ -182,8 +190,8 @@ void add_bus_commands(CLI::App& app, int& status) {
   mon->add_option("--count", *count, "Stop after this many refreshes (0 = never)")->check(CLI::NonNegativeNumber);
   mon->callback([mo, rate, count, &status] {
     const hw::HardwareConfig c = mo->load();
-    hw::SerialPort port(c.port, c.baud);
-    hw::Ax12Bus b(port, std::chrono::milliseconds(25));
+    ToolBus tool(c);
+    hw::Ax12Bus& b = tool.bus;
     const bool tty = ::isatty(STDOUT_FILENO);
     for (int n = 0; (*count == 0 || n < *count) && !stopping(); ++n) {
       std::string table =
