@@ -3,7 +3,7 @@
 # -typeros2: ROS 2 type names (taugait::msg::dds_::X_), so `ros2 topic echo` can read them.
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
-set(idl_names joint odometry genome evaluation run)
+set(idl_names joint odometry genome evaluation run ros_mirror)
 set(gen_root ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(gen_dir ${gen_root}/taugait/msg)
 file(MAKE_DIRECTORY ${gen_dir})

@@ -74,8 +74,8 @@ issue expired controller -startdate 20200101000000Z -enddate 20200102000000Z
 publish_evolution="rt/taugait/evaluation_request rt/taugait/run_progress rt/taugait/champion rt/taugait/genome"
 publish_worker="rt/taugait/evaluation_result rt/taugait/worker_status"
 publish_controller="rt/taugait/joint_command"
-publish_sim="rt/taugait/joint_state rt/taugait/odometry"
-publish_bridge="rt/taugait/joint_state rt/taugait/odometry"
+publish_sim="rt/taugait/joint_state rt/taugait/odometry rt/joint_states rt/tf rt/robot_description"
+publish_bridge="rt/taugait/joint_state rt/taugait/odometry rt/joint_states rt/robot_description"
 publish_monitor=""
 {
   echo '<?xml version="1.0" encoding="UTF-8"?>'
@@ -95,7 +95,7 @@ publish_monitor=""
       echo "      </allow_rule>"
     fi
     echo "      <allow_rule><domains><id_range><min>0</min><max>232</max></id_range></domains>"
-    echo "        <subscribe><topics><topic>rt/taugait/*</topic></topics></subscribe>"
+    echo "        <subscribe><topics><topic>rt/taugait/*</topic><topic>rt/joint_states</topic><topic>rt/tf</topic><topic>rt/robot_description</topic></topics></subscribe>"
     echo "      </allow_rule>"
     echo "      <default>DENY</default>"
     echo "    </grant>"

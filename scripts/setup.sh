@@ -28,6 +28,8 @@ packages=(
   clang-14 libclang-rt-14-dev                  # libFuzzer targets with ASan/UBSan (scripts/fuzz.sh)
   iproute2 util-linux                          # ip, unshare: the private network namespace of the tests
   tshark                                       # the wire witness in the tests
+  cyclonedds-dev cyclonedds-tools              # another vendor's DDS and idlc: the interoperability tests
+  graphviz                                     # genome and substrate drawings (dot -Tsvg)
   openssl libssl-dev                           # certificates for the secure profile; the security check
   python3 python3-matplotlib python3-numpy     # figures
 )

@@ -45,6 +45,7 @@ taugait_test(test_profiles LABEL integration DOMAIN 12 SOURCES integration/test_
 taugait_test(test_deadline LABEL integration DOMAIN 13 SOURCES integration/test_deadline.cpp LIBS taugait_dds)
 taugait_test(test_topic_cli LABEL integration DOMAIN 14 SOURCES integration/test_topic_cli.cpp LIBS taugait_dds)
 taugait_test(test_wire LABEL integration DOMAIN 15 SOURCES integration/test_wire.cpp LIBS taugait_dds)
+taugait_test(test_ros_mirror_topics LABEL integration DOMAIN 41 SOURCES integration/test_ros_mirror_topics.cpp LIBS taugait_dds)
 
 taugait_test(test_neat_config LABEL unit SOURCES unit/test_neat_config.cpp LIBS taugait_evolution)
 taugait_test(test_genome LABEL unit SOURCES unit/test_genome.cpp LIBS taugait_evolution)
@@ -92,3 +93,5 @@ add_test(NAME multihost COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multihost/with_hosts
 set_tests_properties(multihost PROPERTIES LABELS multihost ENVIRONMENT "TAUGAIT_DOMAIN=23" RESOURCE_LOCK test_multihost
                      TIMEOUT 900)
 taugait_test(test_security LABEL security DOMAIN 24 SOURCES integration/test_security.cpp LIBS taugait_dds yaml-cpp TIMEOUT 300)
+add_subdirectory(interop)
+taugait_test(test_ros_mirror LABEL unit SOURCES unit/test_ros_mirror.cpp LIBS taugait_robot_dds)

@@ -217,7 +217,8 @@
       </qos>
     </data_reader>
 
-    <!-- latched: run progress and champion; late joiners get the last sample. -->
+    <!-- latched: run progress, champion and the ROS mirror rt/robot_description (as
+         robot_state_publisher offers it); late joiners get the last sample. -->
     <data_writer profile_name="latched_writer">
       <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
       <qos>
@@ -231,6 +232,27 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_reader>
+
+    <!-- ros_stream: the ROS 2 mirrors rt/joint_states and rt/tf, with ROS 2's default QoS
+         (rclcpp::QoS(10): reliable, volatile, keep last 10, shared ownership), so that stock
+         RViz2, robot_state_publisher and foxglove_bridge readers match. A reliable writer also
+         serves best-effort (sensor-data QoS) readers. Keep-last never blocks the writer. -->
+    <data_writer profile_name="ros_stream_writer">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="ros_stream_reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>10</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>

@@ -12,6 +12,7 @@ std::string_view role_name(QosRole role) {
     case QosRole::latched: return "latched";
     case QosRole::presence: return "presence";
     case QosRole::lockstep: return "lockstep";
+    case QosRole::ros_stream: return "ros_stream";
   }
   return "unknown";
 }
@@ -27,6 +28,9 @@ constexpr std::array kTopics{
     TopicInfo{kWorkerStatusTopic, "taugait::msg::dds_::WorkerStatus_", QosRole::presence},
     TopicInfo{kRunProgressTopic, "taugait::msg::dds_::RunProgress_", QosRole::latched},
     TopicInfo{kChampionTopic, "taugait::msg::dds_::Champion_", QosRole::latched},
+    TopicInfo{kRosJointStatesTopic, "sensor_msgs::msg::dds_::JointState_", QosRole::ros_stream},
+    TopicInfo{kRosTfTopic, "tf2_msgs::msg::dds_::TFMessage_", QosRole::ros_stream},
+    TopicInfo{kRosRobotDescriptionTopic, "std_msgs::msg::dds_::String_", QosRole::latched},
 };
 }  // namespace
 

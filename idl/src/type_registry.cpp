@@ -8,6 +8,7 @@
 #include <taugait/msg/genomeTypeObject.h>
 #include <taugait/msg/jointTypeObject.h>
 #include <taugait/msg/odometryTypeObject.h>
+#include <taugait/msg/ros_mirrorTypeObject.h>
 #include <taugait/msg/runTypeObject.h>
 
 namespace taugait::msg {
@@ -24,19 +25,34 @@ namespace {
 
 struct Alias {
   const char* idl_name;
+  const char* wire_name;  // nullptr: ros_wire_name(idl_name)
   const ft::TypeIdentifier* (*identifier)(bool);
   const ft::TypeObject* (*object)(bool);
 };
 
-#define TAUGAIT_ALIAS(T)                                      \
-  Alias {                                                     \
-    "taugait::msg::" #T, &Get##T##Identifier, &Get##T##Object \
+#define TAUGAIT_ALIAS(T)                                               \
+  Alias {                                                              \
+    "taugait::msg::" #T, nullptr, &Get##T##Identifier, &Get##T##Object \
   }
 const Alias kAliases[] = {
-    TAUGAIT_ALIAS(JointCommand),      TAUGAIT_ALIAS(JointState),       TAUGAIT_ALIAS(Odometry),
-    TAUGAIT_ALIAS(NodeGene),          TAUGAIT_ALIAS(ConnectionGene),   TAUGAIT_ALIAS(Genome),
-    TAUGAIT_ALIAS(EvaluationRequest), TAUGAIT_ALIAS(EvaluationResult), TAUGAIT_ALIAS(WorkerStatus),
-    TAUGAIT_ALIAS(RunProgress),       TAUGAIT_ALIAS(Champion),
+    TAUGAIT_ALIAS(JointCommand),
+    TAUGAIT_ALIAS(JointState),
+    TAUGAIT_ALIAS(Odometry),
+    TAUGAIT_ALIAS(NodeGene),
+    TAUGAIT_ALIAS(ConnectionGene),
+    TAUGAIT_ALIAS(Genome),
+    TAUGAIT_ALIAS(EvaluationRequest),
+    TAUGAIT_ALIAS(EvaluationResult),
+    TAUGAIT_ALIAS(WorkerStatus),
+    TAUGAIT_ALIAS(RunProgress),
+    TAUGAIT_ALIAS(Champion),
+    // The ROS 2 mirrors' top-level types.
+    Alias{"sensor_msgs::msg::JointState", nullptr, &sensor_msgs::msg::GetJointStateIdentifier,
+          &sensor_msgs::msg::GetJointStateObject},
+    Alias{"tf2_msgs::msg::TFMessage", nullptr, &tf2_msgs::msg::GetTFMessageIdentifier,
+          &tf2_msgs::msg::GetTFMessageObject},
+    Alias{"std_msgs::msg::StringMessage", "std_msgs::msg::dds_::String_", &std_msgs::msg::GetStringMessageIdentifier,
+          &std_msgs::msg::GetStringMessageObject},
 };
 #undef TAUGAIT_ALIAS
 
@@ -50,9 +66,10 @@ void register_type_objects() {
     registergenomeTypes();
     registerevaluationTypes();
     registerrunTypes();
+    registerros_mirrorTypes();
     auto* factory = ft::TypeObjectFactory::get_instance();
     for (const auto& a : kAliases) {
-      const std::string wire = ros_wire_name(a.idl_name);
+      const std::string wire = a.wire_name ? a.wire_name : ros_wire_name(a.idl_name);
       for (bool complete : {true, false}) {
         factory->add_type_object(wire, a.identifier(complete), a.object(complete));
       }
@@ -63,7 +80,7 @@ void register_type_objects() {
 std::vector<std::string> registered_wire_names() {
   register_type_objects();
   std::vector<std::string> names;
-  for (const auto& a : kAliases) names.push_back(ros_wire_name(a.idl_name));
+  for (const auto& a : kAliases) names.push_back(a.wire_name ? a.wire_name : ros_wire_name(a.idl_name));
   return names;
 }
 

@@ -1,4 +1,8 @@
-# Between the robot seam and the DDS messages: conversions, command validation.
-add_library(taugait_robot_dds src/conversions.cpp)
+# Between the robot seam and the DDS messages: conversions, command validation, ROS 2 mirrors.
+# The ROS 2 standard mirrors (ros_mirror) publish through the DDS wrapper and read the URDF.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+add_library(taugait_robot_dds src/conversions.cpp src/ros_mirror.cpp)
 target_include_directories(taugait_robot_dds PUBLIC include)
-target_link_libraries(taugait_robot_dds PUBLIC taugait_robot taugait_msgs PRIVATE taugait_warnings)
+target_link_libraries(taugait_robot_dds PUBLIC taugait_robot taugait_msgs PRIVATE taugait_dds PkgConfig::URDFDOM
+                      taugait_warnings)

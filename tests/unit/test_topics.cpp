@@ -9,13 +9,21 @@ namespace msg = taugait::msg;
 
 TEST(Topics, NamesAreUniqueAndFollowRos2WireConvention) {
   std::set<std::string_view> names;
+  std::size_t mirrors = 0;
   for (const auto& t : msg::known_topics()) {
-    EXPECT_EQ(t.name.substr(0, 11), "rt/taugait/") << t.name;
     EXPECT_TRUE(names.insert(t.name).second) << "duplicate " << t.name;
-    EXPECT_EQ(t.type_name.substr(0, 20), "taugait::msg::dds_::") << t.type_name;
     EXPECT_EQ(t.type_name.back(), '_') << t.type_name;
+    EXPECT_NE(t.type_name.find("::msg::dds_::"), std::string_view::npos) << t.type_name;
+    if (t.name.substr(0, 11) == "rt/taugait/") {
+      EXPECT_EQ(t.type_name.substr(0, 20), "taugait::msg::dds_::") << t.type_name;
+    } else {
+      ++mirrors;  // a ROS 2 standard topic, with a ROS 2 standard type
+      EXPECT_EQ(t.name.substr(0, 3), "rt/") << t.name;
+      EXPECT_NE(t.type_name.substr(0, 9), "taugait::") << t.type_name;
+    }
   }
-  EXPECT_EQ(names.size(), 9u);
+  EXPECT_EQ(names.size(), 12u);
+  EXPECT_EQ(mirrors, 3u);
 }
 
 TEST(Topics, FindTopic) {
@@ -45,6 +53,9 @@ TEST(Topics, TableMatchesGeneratedTypeSupport) {
   expect_type<msg::WorkerStatus>(msg::kWorkerStatusTopic);
   expect_type<msg::RunProgress>(msg::kRunProgressTopic);
   expect_type<msg::Champion>(msg::kChampionTopic);
+  expect_type<sensor_msgs::msg::JointState>(msg::kRosJointStatesTopic);
+  expect_type<tf2_msgs::msg::TFMessage>(msg::kRosTfTopic);
+  expect_type<std_msgs::msg::StringMessage>(msg::kRosRobotDescriptionTopic);
 }
 
 TEST(TypeRegistry, RosWireName) {

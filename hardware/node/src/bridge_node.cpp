@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <filesystem>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -17,6 +18,7 @@
 #include <taugait/hardware/bus_supervisor.hpp>
 #include <taugait/robot/periodic_clock.hpp>
 #include <taugait/robot_dds/conversions.hpp>
+#include <taugait/robot_dds/ros_mirror.hpp>
 
 namespace taugait::bridge {
 
@@ -142,6 +144,14 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
   dds::WriterOptions wo;
   wo.ownership_strength = o.ownership_strength;
   dds::Writer<msg::JointState> states(participant, msg::kJointStateTopic, wo);
+  std::unique_ptr<robot_dds::RosMirror> mirror;
+  if (o.ros_mirror) {
+    const std::filesystem::path bus_config = o.config.empty() ? hw::default_hardware_config_path() : o.config;
+    const std::filesystem::path urdf = o.urdf.empty()
+                                           ? bus_config.parent_path().parent_path() / "robot" / "quadratot.urdf"
+                                           : std::filesystem::path(o.urdf);
+    mirror = std::make_unique<robot_dds::RosMirror>(participant, robot_dds::RosMirrorOptions{urdf});
+  }
 
   // The bus runs in its own thread at cycle_rate; this thread publishes the newest reading at
   // 160 Hz, so a slow bus cycle never delays joint_state past its deadline (which would hand the
@@ -213,7 +223,11 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
     take_commands();
     {
       std::lock_guard lock(mutex);
-      if (connected) states.write(robot_dds::to_joint_state(state, ++seq, rejected.load(), o.source));
+      if (connected) {
+        const msg::JointState joints = robot_dds::to_joint_state(state, ++seq, rejected.load(), o.source);
+        states.write(joints);
+        if (mirror) mirror->publish(state, joints.stamp_sec(), joints.stamp_nanosec());
+      }
     }
     clock.sleep();
   }

@@ -17,6 +17,7 @@ namespace taugait::cli {
 std::vector<std::string> dds_arguments(const dds::DdsOptions& dds) {
   std::vector<std::string> args{"--dds-profile", dds.profile, "--domain", std::to_string(dds.domain)};
   if (dds.profiles_file) args.insert(args.end(), {"--dds-profiles", dds.profiles_file->string()});
+  if (dds.type_information) args.push_back("--dds-type-information");
   // The same security directory; each child takes its own role.
   if (dds.security_dir) args.insert(args.end(), {"--security-dir", dds.security_dir->string()});
   return args;

@@ -25,6 +25,9 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--security-role", o.dds.security_role,
                  "DDS Security identity to use: evolution, worker, controller, sim, bridge or monitor [default: the "
                  "command's own; env TAUGAIT_SECURITY_ROLE]");
+  app.add_flag("--dds-type-information", o.dds.type_information,
+               "Announce XTypes TypeInformation with every endpoint (Fast DDS peers only: Cyclone DDS 0.10 then "
+               "ignores every taugait endpoint) [env TAUGAIT_DDS_TYPE_INFORMATION=1]");
   app.add_option("--domain", o.dds.domain, "DDS domain id [env TAUGAIT_DOMAIN]")
       ->check(CLI::Range(0, 232))
       ->capture_default_str();

@@ -23,7 +23,17 @@ void add_hardware_commands(CLI::App& app, CommonOptions& common, int& status) {
       ->capture_default_str()
       ->check(CLI::Range(0, 2147483647));
   b->add_option("--source", bo->source, "Name in the source field of the states")->capture_default_str();
-  b->callback([&, bo] { status = bridge::run_bridge(common.dds, *bo); });
+  auto no_mirror = std::make_shared<bool>(false);
+  b->add_flag("--no-ros-mirror", *no_mirror,
+              "Do not publish the ROS 2 mirrors rt/joint_states and rt/robot_description");
+  b->add_option("--urdf", bo->urdf,
+                "URDF for rt/robot_description [default: robot/quadratot.urdf beside the config's "
+                "hardware/ directory]")
+      ->check(CLI::ExistingFile);
+  b->callback([&, bo, no_mirror] {
+    bo->ros_mirror = !*no_mirror;
+    status = bridge::run_bridge(common.dds, *bo);
+  });
 
   auto ids = std::make_shared<std::vector<int>>(std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8});
   auto latency_ms = std::make_shared<double>(0.0);

@@ -22,7 +22,14 @@ void add_sim_command(CLI::App& app, CommonOptions& common, int& status) {
   c->add_option("--ticks", o->ticks, "Stop after this many control ticks (0 = never)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  c->callback([&, o] { status = sim_node::run_sim_node(common.dds, *o); });
+  auto no_mirror = std::make_shared<bool>(false);
+  c->add_flag("--no-ros-mirror", *no_mirror,
+              "Do not publish the ROS 2 mirrors rt/joint_states, rt/tf and rt/robot_description (realtime clock; "
+              "lockstep never does)");
+  c->callback([&, o, no_mirror] {
+    o->ros_mirror = o->clock == sim_node::Clock::realtime && !*no_mirror;
+    status = sim_node::run_sim_node(common.dds, *o);
+  });
 }
 
 }  // namespace taugait::cli

@@ -6,6 +6,21 @@
 
 namespace taugait::dds {
 
+namespace {
+
+// A yes/no environment variable: unset or empty keeps `fallback`; anything but 1, 0, true or
+// false is an error that names the variable.
+bool boolean_variable(const char* name, bool fallback) {
+  const char* r = std::getenv(name);
+  if (!r || !*r) return fallback;
+  const std::string_view v(r);
+  if (v != "1" && v != "0" && v != "true" && v != "false")
+    throw DdsError(std::string(name) + "='" + std::string(v) + "' is not 1, 0, true or false");
+  return v == "1" || v == "true";
+}
+
+}  // namespace
+
 DdsOptions options_from_environment() {
   DdsOptions o;
   if (const char* p = std::getenv("TAUGAIT_DDS_PROFILE"); p && *p) o.profile = p;
@@ -27,13 +42,9 @@ DdsOptions options_from_environment() {
           "host, or unset it to run without DDS Security");
     o.security_dir = d;
   }
-  if (const char* r = std::getenv("TAUGAIT_REQUIRE_SECURITY"); r && *r) {
-    const std::string_view v(r);
-    if (v != "1" && v != "0" && v != "true" && v != "false")
-      throw DdsError("TAUGAIT_REQUIRE_SECURITY='" + std::string(v) + "' is not 1, 0, true or false");
-    o.require_security = v == "1" || v == "true";
-  }
+  o.require_security = boolean_variable("TAUGAIT_REQUIRE_SECURITY", o.require_security);
   if (const char* r = std::getenv("TAUGAIT_SECURITY_ROLE"); r && *r) o.security_role = r;
+  o.type_information = boolean_variable("TAUGAIT_DDS_TYPE_INFORMATION", o.type_information);
   return o;
 }
 

@@ -172,6 +172,25 @@ void add_security(fdds::DomainParticipantQos& qos, const std::filesystem::path& 
   require_usable_identity(dir, role);
 }
 
+// A multicast initial peer written without a port (the loopback profiles' 239.255.0.1) means the
+// standard SPDP multicast group: that address at the domain's well-known port (PB + DG * domain
+// + d0, 7400 on domain 0), announced to and listened on. Left at port 0, Fast DDS 2.9 sends to
+// the address at the unicast ports of participant ids 0..15 instead, and does not listen on it at
+// all once metatraffic unicast locators are given, so another vendor (which announces to and
+// listens on the standard port) would never be heard nor hear taugait (docs/interoperability.md).
+void use_standard_spdp_multicast_port(fdds::DomainParticipantQos& qos, std::uint32_t domain) {
+  auto& builtin = qos.wire_protocol().builtin;
+  const auto& port = qos.wire_protocol().port;
+  const std::uint32_t spdp_port = port.portBase + port.domainIDGain * domain + port.offsetd0;
+  for (auto it = builtin.initialPeersList.begin(); it != builtin.initialPeersList.end(); ++it) {
+    if (!IPLocator::isMulticast(*it) || it->port != 0) continue;
+    it->port = spdp_port;
+    bool listening = false;
+    for (const auto& m : builtin.metatrafficMulticastLocatorList) listening = listening || m == *it;
+    if (!listening) builtin.metatrafficMulticastLocatorList.push_back(*it);
+  }
+}
+
 }  // namespace
 
 fdds::DomainParticipantQos participant_qos(const DdsOptions& options) {
@@ -182,6 +201,7 @@ fdds::DomainParticipantQos participant_qos(const DdsOptions& options) {
     throw DdsError("unknown DDS profile '" + options.profile + "' (known: " + join(participant_profile_names()) + ")");
   }
   qos.name(options.participant_name);
+  use_standard_spdp_multicast_port(qos, options.domain);
   auto& discovery = qos.wire_protocol().builtin.discovery_config;
   using eprosima::fastrtps::rtps::DiscoveryProtocol_t;
   if (discovery.discoveryProtocol == DiscoveryProtocol_t::CLIENT) {

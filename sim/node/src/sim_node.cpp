@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <filesystem>
 #include <memory>
 
 #include <taugait/dds/endpoint.hpp>
@@ -13,7 +14,9 @@
 #include <taugait/dds/take_loop.hpp>
 #include <taugait/robot/periodic_clock.hpp>
 #include <taugait/robot_dds/conversions.hpp>
+#include <taugait/robot_dds/ros_mirror.hpp>
 #include <taugait/sim/bullet_robot.hpp>
+#include <taugait/sim/sim_config.hpp>
 #include <taugait/sim/trial.hpp>
 
 namespace taugait::sim_node {
@@ -36,6 +39,12 @@ struct Node {
   robot::JointTargets held;  // the last valid command
   std::uint32_t rejected = 0;
   std::uint64_t seq = 0;
+  // The ROS 2 mirrors, and an exclusive-ownership reader of joint_state that tells whether a
+  // stronger writer (a bridge) owns the robot now: then the bridge mirrors and the sim is quiet,
+  // so ROS tools (which have no ownership) see one robot, not two.
+  std::unique_ptr<robot_dds::RosMirror> mirror;
+  std::unique_ptr<dds::Reader<msg::JointState>> owner;
+  std::chrono::steady_clock::time_point other_owner_seen{};
 
   Node(const dds::DdsOptions& dds_options, const SimNodeOptions& o, sim::SimSetup s)
       : setup(std::move(s)),
@@ -44,7 +53,25 @@ struct Node {
         commands(participant, msg::kJointCommandTopic, command_role(o.clock)),
         states(participant, msg::kJointStateTopic, strength(o.ownership_strength, o.clock)),
         odometry(participant, msg::kOdometryTopic, strength(o.ownership_strength, o.clock)),
-        source(o.source) {}
+        source(o.source) {
+    if (o.ros_mirror) {
+      mirror = std::make_unique<robot_dds::RosMirror>(
+          participant,
+          robot_dds::RosMirrorOptions{std::filesystem::path(o.config_dir.empty() ? sim::config_dir() : o.config_dir) /
+                                      "robot" / "quadratot.urdf"});
+      owner = std::make_unique<dds::Reader<msg::JointState>>(participant, msg::kJointStateTopic);
+    }
+  }
+
+  void mirror_unless_owned_elsewhere(const robot::RobotState& s, const msg::JointState& published) {
+    msg::JointState seen;
+    const auto now = std::chrono::steady_clock::now();
+    while (owner->take(seen)) {
+      if (seen.source() != source) other_owner_seen = now;
+    }
+    if (now - other_owner_seen > std::chrono::milliseconds(100))
+      mirror->publish(s, published.stamp_sec(), published.stamp_nanosec());
+  }
 
   static dds::DdsOptions named(dds::DdsOptions o, const char* name) {
     return dds::for_component(std::move(o), name, "sim");
@@ -89,8 +116,14 @@ struct Node {
 
   void publish(const robot::RobotState& s) {
     ++seq;
-    states.write(robot_dds::to_joint_state(s, seq, rejected, source));
-    odometry.write(robot_dds::to_odometry(s, seq, source));
+    const msg::JointState joints = robot_dds::to_joint_state(s, seq, rejected, source);
+    // One instant, one stamp: the odometry (and the mirrors) of a tick carry the joint state's.
+    msg::Odometry pose = robot_dds::to_odometry(s, seq, source);
+    pose.stamp_sec(joints.stamp_sec());
+    pose.stamp_nanosec(joints.stamp_nanosec());
+    states.write(joints);
+    odometry.write(pose);
+    if (mirror) mirror_unless_owned_elsewhere(s, joints);
   }
 
   void tick() {

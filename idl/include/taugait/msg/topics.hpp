@@ -10,13 +10,15 @@ namespace taugait::msg {
 // A QoS role names a pair of data writer/reader profiles in configs/dds/profiles.xml:
 // "<role>_writer" and "<role>_reader".
 enum class QosRole {
-  command,   // 160 Hz joint commands: best effort, keep last 1, deadline, exclusive ownership
-  state,     // joint states, odometry: as command; sim and bridge differ in ownership strength
-  reliable,  // genomes, evaluation requests and results: reliable, keep all within limits
-  latched,   // progress, champion: reliable, transient local, keep last 1
-  presence,  // worker status: latched plus a liveliness lease
-  lockstep,  // joint commands and states between a lock-step simulator and its one peer:
-             // request/reply, reliable, no deadline (there is no period), exclusive ownership
+  command,     // 160 Hz joint commands: best effort, keep last 1, deadline, exclusive ownership
+  state,       // joint states, odometry: as command; sim and bridge differ in ownership strength
+  reliable,    // genomes, evaluation requests and results: reliable, keep all within limits
+  latched,     // progress, champion: reliable, transient local, keep last 1
+  presence,    // worker status: latched plus a liveliness lease
+  lockstep,    // joint commands and states between a lock-step simulator and its one peer:
+               // request/reply, reliable, no deadline (there is no period), exclusive ownership
+  ros_stream,  // the ROS 2 mirrors joint_states and tf: ROS 2's default QoS (reliable, keep last
+               // 10, volatile, shared ownership)
 };
 
 std::string_view role_name(QosRole role);
@@ -30,6 +32,10 @@ inline constexpr std::string_view kEvaluationResultTopic = "rt/taugait/evaluatio
 inline constexpr std::string_view kWorkerStatusTopic = "rt/taugait/worker_status";
 inline constexpr std::string_view kRunProgressTopic = "rt/taugait/run_progress";
 inline constexpr std::string_view kChampionTopic = "rt/taugait/champion";
+// ROS 2 standard mirrors of the robot's state (robot_dds/ros_mirror.hpp), ROS 2's own names.
+inline constexpr std::string_view kRosJointStatesTopic = "rt/joint_states";
+inline constexpr std::string_view kRosTfTopic = "rt/tf";
+inline constexpr std::string_view kRosRobotDescriptionTopic = "rt/robot_description";
 
 struct TopicInfo {
   std::string_view name;

@@ -10,6 +10,7 @@
 #include <taugait/msg/genomePubSubTypes.h>
 #include <taugait/msg/jointPubSubTypes.h>
 #include <taugait/msg/odometryPubSubTypes.h>
+#include <taugait/msg/ros_mirrorPubSubTypes.h>
 #include <taugait/msg/runPubSubTypes.h>
 
 namespace taugait::msg {
@@ -33,6 +34,28 @@ TAUGAIT_TYPE_SUPPORT(WorkerStatus);
 TAUGAIT_TYPE_SUPPORT(RunProgress);
 TAUGAIT_TYPE_SUPPORT(Champion);
 #undef TAUGAIT_TYPE_SUPPORT
+
+// ROS 2's std_msgs/String under its wire name (the IDL calls it StringMessage: idl/ros_mirror.idl).
+struct RosStringPubSubType : std_msgs::msg::StringMessagePubSubType {
+  RosStringPubSubType() { setName("std_msgs::msg::dds_::String_"); }
+};
+
+// The ROS 2 standard messages of the mirrors, under ROS 2's wire names.
+template <>
+struct TypeSupport<sensor_msgs::msg::JointState> {
+  using PubSubType = sensor_msgs::msg::JointStatePubSubType;
+  static constexpr std::string_view wire_name = "sensor_msgs::msg::dds_::JointState_";
+};
+template <>
+struct TypeSupport<tf2_msgs::msg::TFMessage> {
+  using PubSubType = tf2_msgs::msg::TFMessagePubSubType;
+  static constexpr std::string_view wire_name = "tf2_msgs::msg::dds_::TFMessage_";
+};
+template <>
+struct TypeSupport<std_msgs::msg::StringMessage> {
+  using PubSubType = RosStringPubSubType;
+  static constexpr std::string_view wire_name = "std_msgs::msg::dds_::String_";
+};
 
 // Registers the TypeObjects of every taugait type with Fast DDS's TypeObjectFactory, under the
 // IDL name and under the ROS 2 wire name. Must run before any writer or reader is created.

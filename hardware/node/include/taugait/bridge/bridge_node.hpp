@@ -19,6 +19,11 @@ struct BridgeOptions {
   std::string config;  // default configs/hardware/quadratot.yaml
   std::int32_t ownership_strength = 20;
   std::string source = "bridge";
+  // The ROS 2 mirrors rt/joint_states and rt/robot_description (robot_dds/ros_mirror.hpp; no
+  // rt/tf: a real robot's base pose is not known). The URDF defaults to the robot/ directory
+  // beside the bus config's hardware/ directory.
+  bool ros_mirror = true;
+  std::string urdf;
 };
 
 int run_bridge(const dds::DdsOptions& dds, const BridgeOptions& options);

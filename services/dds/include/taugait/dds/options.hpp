@@ -28,10 +28,16 @@ struct DdsOptions {
   std::optional<std::filesystem::path> security_dir;
   std::string security_role;      // empty: the component's own (sim, worker, ...; tools: monitor)
   bool require_security = false;  // refuse to open a participant without security_dir
+  // Announce the XTypes 1.3 TypeInformation (PID 0x75) of every endpoint. Off by default: Cyclone
+  // DDS 0.10 (ROS 2 Humble's rmw_cyclonedds) rejects Fast DDS 2.9's TypeInformation and with it
+  // the whole endpoint, so no other vendor would match. The TypeObject (PID 0x72), which
+  // taugait's own tools read types from, is sent either way (docs/interoperability.md).
+  bool type_information = false;
 };
 
 // Defaults overridden by TAUGAIT_DDS_PROFILE, TAUGAIT_DDS_PROFILES_FILE, TAUGAIT_DOMAIN,
-// TAUGAIT_SECURITY_DIR and TAUGAIT_SECURITY_ROLE. A malformed TAUGAIT_DOMAIN is a DdsError.
+// TAUGAIT_SECURITY_DIR, TAUGAIT_SECURITY_ROLE, TAUGAIT_REQUIRE_SECURITY and
+// TAUGAIT_DDS_TYPE_INFORMATION. A malformed TAUGAIT_DOMAIN is a DdsError.
 DdsOptions options_from_environment();
 
 // The options of one component: its participant name and, unless the user chose one, its

@@ -29,6 +29,10 @@ struct SimNodeOptions {
   std::string config_dir;                // default: sim::config_dir()
   std::uint64_t ticks = 0;               // stop after this many control ticks (0 = until signalled)
   bool settle = true;                    // rest at the zero pose for trial.settle_time first
+  // The ROS 2 mirrors rt/joint_states, rt/tf, rt/robot_description (robot_dds/ros_mirror.hpp),
+  // published while no stronger writer owns joint_state. The CLI turns them on for the realtime
+  // clock only: a lock-step sim runs trials as fast as it can, for an evaluator, not a viewer.
+  bool ros_mirror = false;
 };
 
 // Runs until SIGINT/SIGTERM (or `ticks`); returns the exit status.
