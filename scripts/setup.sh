@@ -51,6 +51,21 @@ else
   echo "setup: all ${#packages[@]} packages present"
 fi
 
+# Node.js and npm for the independent decoders of the interoperability tests (Foxglove's ROS 2
+# CDR and MCAP readers, pinned in tests/interop/js/package-lock.json). A machine that already
+# has node and npm (e.g. from another Node.js distribution) keeps them; Debian's otherwise.
+if ! command -v node > /dev/null || ! command -v npm > /dev/null; then
+  echo "setup: installing nodejs npm"
+  sudo=""
+  [[ $(id -u) -eq 0 ]] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends nodejs npm
+fi
+if [[ ! -f tests/interop/js/node_modules/.package-lock.json ]] ||
+   [[ tests/interop/js/package-lock.json -nt tests/interop/js/node_modules/.package-lock.json ]]; then
+  (cd tests/interop/js && npm ci --no-audit --no-fund --loglevel=error)
+fi
+
 if [[ $do_build -eq 1 ]]; then
   # The configure log stays in the build tree, beside what it configured.
   mkdir -p "$build_dir"

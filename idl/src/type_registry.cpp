@@ -47,8 +47,8 @@ const Alias kAliases[] = {
     TAUGAIT_ALIAS(RunProgress),
     TAUGAIT_ALIAS(Champion),
     // The ROS 2 mirrors' top-level types.
-    Alias{"sensor_msgs::msg::JointState", nullptr, &sensor_msgs::msg::GetJointStateIdentifier,
-          &sensor_msgs::msg::GetJointStateObject},
+    Alias{"sensor_msgs::msg::JointStateMessage", "sensor_msgs::msg::dds_::JointState_",
+          &sensor_msgs::msg::GetJointStateMessageIdentifier, &sensor_msgs::msg::GetJointStateMessageObject},
     Alias{"tf2_msgs::msg::TFMessage", nullptr, &tf2_msgs::msg::GetTFMessageIdentifier,
           &tf2_msgs::msg::GetTFMessageObject},
     Alias{"std_msgs::msg::StringMessage", "std_msgs::msg::dds_::String_", &std_msgs::msg::GetStringMessageIdentifier,

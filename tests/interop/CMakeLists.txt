@@ -16,3 +16,6 @@ target_link_libraries(cyclone_peer PRIVATE taugait_cyclone_types CycloneDDS::dds
 taugait_test(test_cyclone LABEL integration DOMAIN 40 SOURCES test_cyclone.cpp LIBS taugait_dds)
 target_compile_definitions(test_cyclone PRIVATE CYCLONE_PEER="$<TARGET_FILE:cyclone_peer>")
 add_dependencies(test_cyclone cyclone_peer)
+
+# The shipped ROS 2 .msg files and the mirrors' bytes, decoded by Foxglove's ROS 2 CDR reader (npm).
+taugait_test(test_ros_msgs LABEL unit SOURCES test_ros_msgs.cpp LIBS taugait_dds)

@@ -54,7 +54,7 @@ static void print_odometry(const taugait_msg_Odometry* s) {
   printf("}\n");
 }
 
-static void print_ros_joint_states(const sensor_msgs_msg_JointState* s) {
+static void print_ros_joint_states(const sensor_msgs_msg_JointStateMessage* s) {
   printf("{\"stamp_sec\":%" PRId32 ",\"stamp_nanosec\":%" PRIu32 ",\"frame_id\":\"%s\",\"name\":[", s->header.stamp.sec,
          s->header.stamp.nanosec, s->header.frame_id);
   for (uint32_t i = 0; i < s->name._length; ++i) printf("%s\"%s\"", i ? "," : "", s->name._buffer[i]);
@@ -81,7 +81,7 @@ static int subscribe(dds_entity_t participant, const char* which, long count, do
     topic_name = "rt/taugait/odometry";
     dds_qset_ownership(qos, DDS_OWNERSHIP_EXCLUSIVE);
   } else if (strcmp(which, "joint_states") == 0) {
-    base = &sensor_msgs_msg_JointState_desc;
+    base = &sensor_msgs_msg_JointStateMessage_desc;
     wire_name = "sensor_msgs::msg::dds_::JointState_";
     topic_name = "rt/joint_states";
   } else {

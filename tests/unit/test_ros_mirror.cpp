@@ -84,7 +84,7 @@ TEST(RosMirror, RootLinkComesFromTheUrdf) {
 // The bytes ROS 2 readers decode, laid out by hand from the CDR rules and sensor_msgs/JointState
 // (header.stamp.sec, .nanosec, header.frame_id, name[], position[], velocity[], effort[]).
 TEST(RosMirror, JointStateSerialisesAsRos2Cdr) {
-  sensor_msgs::msg::JointState m;
+  sensor_msgs::msg::JointStateMessage m;
   m.header().stamp().sec(7);
   m.header().stamp().nanosec(9);
   m.header().frame_id("");
@@ -92,7 +92,7 @@ TEST(RosMirror, JointStateSerialisesAsRos2Cdr) {
   m.position({0.5});
   m.velocity({});
   m.effort({});
-  taugait::msg::TypeSupport<sensor_msgs::msg::JointState>::PubSubType pst;
+  taugait::msg::TypeSupport<sensor_msgs::msg::JointStateMessage>::PubSubType pst;
   EXPECT_EQ(std::string(pst.getName()), "sensor_msgs::msg::dds_::JointState_");
   eprosima::fastrtps::rtps::SerializedPayload_t payload(pst.getSerializedSizeProvider(&m)());
   ASSERT_TRUE(pst.serialize(&m, &payload));

@@ -53,7 +53,7 @@ TEST(Topics, TableMatchesGeneratedTypeSupport) {
   expect_type<msg::WorkerStatus>(msg::kWorkerStatusTopic);
   expect_type<msg::RunProgress>(msg::kRunProgressTopic);
   expect_type<msg::Champion>(msg::kChampionTopic);
-  expect_type<sensor_msgs::msg::JointState>(msg::kRosJointStatesTopic);
+  expect_type<sensor_msgs::msg::JointStateMessage>(msg::kRosJointStatesTopic);
   expect_type<tf2_msgs::msg::TFMessage>(msg::kRosTfTopic);
   expect_type<std_msgs::msg::StringMessage>(msg::kRosRobotDescriptionTopic);
 }

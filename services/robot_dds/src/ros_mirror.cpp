@@ -32,9 +32,9 @@ std::string read_text(const std::filesystem::path& path) {
 
 }  // namespace
 
-sensor_msgs::msg::JointState to_ros_joint_state(const robot::RobotState& state, std::int32_t sec,
-                                                std::uint32_t nanosec) {
-  sensor_msgs::msg::JointState m;
+sensor_msgs::msg::JointStateMessage to_ros_joint_state(const robot::RobotState& state, std::int32_t sec,
+                                                       std::uint32_t nanosec) {
+  sensor_msgs::msg::JointStateMessage m;
   m.header(header("", sec, nanosec));  // joint states name their joints, not a frame
   m.name().assign(std::begin(robot::kJointNames), std::end(robot::kJointNames));
   m.position().assign(state.position.begin(), state.position.end());
@@ -71,7 +71,7 @@ std::string urdf_root_link(const std::string& urdf_xml, const std::string& origi
 }
 
 struct RosMirror::Impl {
-  dds::Writer<sensor_msgs::msg::JointState> joint_states;
+  dds::Writer<sensor_msgs::msg::JointStateMessage> joint_states;
   dds::Writer<tf2_msgs::msg::TFMessage> tf;
   dds::Writer<std_msgs::msg::StringMessage> description;
   std::string odom_frame, base_frame;

@@ -35,15 +35,19 @@ TAUGAIT_TYPE_SUPPORT(RunProgress);
 TAUGAIT_TYPE_SUPPORT(Champion);
 #undef TAUGAIT_TYPE_SUPPORT
 
-// ROS 2's std_msgs/String under its wire name (the IDL calls it StringMessage: idl/ros_mirror.idl).
+// ROS 2's std_msgs/String and sensor_msgs/JointState under their wire names (the IDL calls them
+// StringMessage and JointStateMessage: idl/ros_mirror.idl says why).
 struct RosStringPubSubType : std_msgs::msg::StringMessagePubSubType {
   RosStringPubSubType() { setName("std_msgs::msg::dds_::String_"); }
+};
+struct RosJointStatePubSubType : sensor_msgs::msg::JointStateMessagePubSubType {
+  RosJointStatePubSubType() { setName("sensor_msgs::msg::dds_::JointState_"); }
 };
 
 // The ROS 2 standard messages of the mirrors, under ROS 2's wire names.
 template <>
-struct TypeSupport<sensor_msgs::msg::JointState> {
-  using PubSubType = sensor_msgs::msg::JointStatePubSubType;
+struct TypeSupport<sensor_msgs::msg::JointStateMessage> {
+  using PubSubType = RosJointStatePubSubType;
   static constexpr std::string_view wire_name = "sensor_msgs::msg::dds_::JointState_";
 };
 template <>

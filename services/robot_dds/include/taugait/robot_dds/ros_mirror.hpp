@@ -23,8 +23,8 @@ class Participant;
 namespace taugait::robot_dds {
 
 // name = the URDF joint names in servo order; position, velocity, effort (= load) per joint.
-sensor_msgs::msg::JointState to_ros_joint_state(const robot::RobotState& state, std::int32_t sec,
-                                                std::uint32_t nanosec);
+sensor_msgs::msg::JointStateMessage to_ros_joint_state(const robot::RobotState& state, std::int32_t sec,
+                                                       std::uint32_t nanosec);
 
 // One transform odom_frame -> base_frame from the base pose; nullopt when the state has none
 // (a real robot without a tracker).

@@ -1,0 +1,11 @@
+# One trial for a worker (taugait idl/evaluation.idl).
+string<=64 run_id
+uint32 generation
+uint64 request_id
+string<=64 worker_id
+Genome genome
+float64 trial_duration
+float64 control_rate
+uint64 seed
+bool record_signals
+string<=256 setup_fingerprint

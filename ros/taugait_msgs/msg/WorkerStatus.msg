@@ -1,0 +1,8 @@
+# A worker's presence (taugait idl/evaluation.idl).
+string<=64 worker_id
+string<=64 host
+uint32 capacity
+uint32 busy
+uint64 completed
+int32 stamp_sec
+uint32 stamp_nanosec
