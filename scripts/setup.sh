@@ -31,6 +31,7 @@ packages=(
   cyclonedds-dev cyclonedds-tools              # another vendor's DDS and idlc: the interoperability tests
   graphviz                                     # genome and substrate drawings (dot -Tsvg)
   openssl libssl-dev                           # certificates for the secure profile; the security check
+  libzstd-dev liblz4-dev zlib1g-dev            # MCAP recordings: zstd/lz4 chunk compression, CRC-32
   python3 python3-matplotlib python3-numpy     # figures
 )
 

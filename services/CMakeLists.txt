@@ -2,6 +2,7 @@
 add_subdirectory(robot)
 add_subdirectory(config)
 add_subdirectory(dds)
+add_subdirectory(recording)
 add_subdirectory(robot_dds)
 add_subdirectory(gait)
 add_subdirectory(evolution_service)

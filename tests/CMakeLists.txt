@@ -95,3 +95,4 @@ set_tests_properties(multihost PROPERTIES LABELS multihost ENVIRONMENT "TAUGAIT_
 taugait_test(test_security LABEL security DOMAIN 24 SOURCES integration/test_security.cpp LIBS taugait_dds yaml-cpp TIMEOUT 300)
 add_subdirectory(interop)
 taugait_test(test_ros_mirror LABEL unit SOURCES unit/test_ros_mirror.cpp LIBS taugait_robot_dds)
+taugait_test(test_mcap LABEL unit SOURCES unit/test_mcap.cpp LIBS taugait_recording)

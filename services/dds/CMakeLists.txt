@@ -9,7 +9,8 @@ add_library(taugait_dds
   src/shutdown.cpp
   src/shm_cleanup.cpp
   src/dynamic_sample.cpp
-  src/discovery_graph.cpp)
+  src/discovery_graph.cpp
+  src/raw_type.cpp)
 taugait_embed_text(TARGET taugait_dds SYMBOL dds_profiles_xml FILE ${PROJECT_SOURCE_DIR}/configs/dds/profiles.xml)
 target_include_directories(taugait_dds PUBLIC include)
 target_link_libraries(taugait_dds

@@ -19,3 +19,6 @@ add_dependencies(test_cyclone cyclone_peer)
 
 # The shipped ROS 2 .msg files and the mirrors' bytes, decoded by Foxglove's ROS 2 CDR reader (npm).
 taugait_test(test_ros_msgs LABEL unit SOURCES test_ros_msgs.cpp LIBS taugait_dds)
+
+# MCAP recordings read by Foxglove's MCAP reader (npm), replayed and re-recorded.
+taugait_test(test_recording LABEL integration DOMAIN 44 SOURCES test_recording.cpp LIBS taugait_recording yaml-cpp)

@@ -17,6 +17,7 @@
 #include <taugait/dds/dynamic_sample.hpp>
 #include <taugait/msg/type_support.hpp>
 
+#include "json_compare.hpp"
 #include "process.hpp"
 #include "sample_messages.hpp"
 
@@ -55,41 +56,6 @@ Sample sample(const std::string& ros_type) {
   EXPECT_TRUE(dynamic.deserialize(&payload, data.get())) << Support::wire_name;
   return {std::string(Support::wire_name), ros_type, hex(payload.data, payload.length),
           taugait::dds::to_json(*data, type->type)};
-}
-
-// Equal as numbers where both are numbers (64-bit integers exactly, others as doubles), else as
-// text; maps key by key (both ways), sequences element by element.
-void expect_same(const YAML::Node& ours, const YAML::Node& theirs, const std::string& path) {
-  ASSERT_EQ(ours.Type(), theirs.Type()) << path;
-  if (ours.IsMap()) {
-    EXPECT_EQ(ours.size(), theirs.size()) << path << ": fields differ";
-    for (const auto& kv : ours) {
-      const std::string key = kv.first.as<std::string>();
-      ASSERT_TRUE(theirs[key]) << path << "." << key << " is missing from the decoded message";
-      expect_same(kv.second, theirs[key], path + "." + key);
-    }
-  } else if (ours.IsSequence()) {
-    ASSERT_EQ(ours.size(), theirs.size()) << path;
-    for (std::size_t i = 0; i < ours.size(); ++i) expect_same(ours[i], theirs[i], path + "[" + std::to_string(i) + "]");
-  } else if (ours.IsScalar()) {
-    const std::string a = ours.as<std::string>(), b = theirs.as<std::string>();
-    if (a == b) return;
-    unsigned long long ua = 0, ub = 0;
-    long long ia = 0, ib = 0;
-    double da = 0, db = 0;
-    bool ba = false, bb = false;
-    if (YAML::convert<unsigned long long>::decode(ours, ua) && YAML::convert<unsigned long long>::decode(theirs, ub)) {
-      EXPECT_EQ(ua, ub) << path;
-    } else if (YAML::convert<long long>::decode(ours, ia) && YAML::convert<long long>::decode(theirs, ib)) {
-      EXPECT_EQ(ia, ib) << path;
-    } else if (YAML::convert<bool>::decode(ours, ba) && YAML::convert<bool>::decode(theirs, bb)) {
-      EXPECT_EQ(ba, bb) << path;
-    } else if (YAML::convert<double>::decode(ours, da) && YAML::convert<double>::decode(theirs, db)) {
-      EXPECT_EQ(da, db) << path;
-    } else {
-      EXPECT_EQ(a, b) << path;
-    }
-  }
 }
 
 }  // namespace
@@ -131,7 +97,7 @@ TEST(RosMessages, TheShippedMsgFilesAndRos2StandardTypesDecodeTaugaitsBytes) {
     const YAML::Node decoded = YAML::Load(line);
     EXPECT_EQ(decoded["ros_type"].as<std::string>(), samples[i].ros_type);
     SCOPED_TRACE(samples[i].wire_name);
-    expect_same(YAML::Load(samples[i].echo_json), decoded["message"], samples[i].ros_type);
+    taugait::test::expect_same_tree(YAML::Load(samples[i].echo_json), decoded["message"], samples[i].ros_type);
     ++i;
   }
   EXPECT_EQ(i, samples.size()) << node.out();

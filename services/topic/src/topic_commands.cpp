@@ -17,6 +17,8 @@
 #include <taugait/dds/take_loop.hpp>
 #include <taugait/topic/rate_meter.hpp>
 
+#include "tool_participant.hpp"
+
 namespace taugait::topic {
 
 namespace fdds = eprosima::fastdds::dds;
@@ -24,18 +26,6 @@ namespace ft = eprosima::fastrtps::types;
 using namespace std::chrono_literals;
 
 namespace {
-
-template <class G>
-std::string str(const G& g) {
-  std::ostringstream s;
-  s << g;
-  return s.str();
-}
-
-dds::DdsOptions tool_options(dds::DdsOptions o, const char* name) {
-  o.monitor = true;
-  return dds::for_component(o, std::string("taugait topic ") + name, "monitor");
-}
 
 std::chrono::milliseconds to_ms(double s) {
   return s <= 0 ? std::chrono::hours(24 * 365) : std::chrono::milliseconds(static_cast<long>(s * 1000));
@@ -45,15 +35,6 @@ bool interrupted() {
   auto* s = dds::Shutdown::instance();
   return s && s->requested();
 }
-
-// A participant that records discovery, minus its own endpoints.
-struct ToolParticipant {
-  dds::DiscoveryGraph graph;
-  dds::Participant participant;
-  ToolParticipant(const dds::DdsOptions& o, const char* name) : participant(tool_options(o, name), &graph) {
-    graph.ignore_participant(str(participant.native().guid().guidPrefix));
-  }
-};
 
 // A reader of whatever type a discovered writer publishes, with QoS that matches it.
 struct Subscription {
@@ -81,17 +62,7 @@ std::optional<Subscription> subscribe(ToolParticipant& tool, const std::string& 
                   topic);
     return std::nullopt;
   }
-  // Mirror the writer's QoS where matching depends on it; ask for at least what it offers.
-  fdds::DataReaderQos qos;
-  qos.reliability().kind = writer->qos.m_reliability.kind;
-  qos.durability().kind = writer->qos.m_durability.kind;
-  qos.ownership().kind = writer->qos.m_ownership.kind;
-  // Exclusive ownership moves to a stronger writer that appears later only for a reader with a
-  // finite deadline (Fast DDS 2.9): request the writer's own deadline.
-  qos.deadline().period = writer->qos.m_deadline.period;
-  qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = 100;
-  qos.data_sharing().off();
+  const fdds::DataReaderQos qos = reader_qos_matching(*writer, 100);
   Subscription sub{*type, nullptr};
   sub.reader =
       std::make_unique<dds::ReaderEndpoint>(tool.participant, topic, sub.type.support, qos, dds::ReaderOptions{});
@@ -101,7 +72,7 @@ std::optional<Subscription> subscribe(ToolParticipant& tool, const std::string& 
 }  // namespace
 
 int topic_list(const dds::DdsOptions& options, const ListOptions& list, std::ostream& out) {
-  ToolParticipant tool(options, "list");
+  ToolParticipant tool(options, "topic list");
   std::this_thread::sleep_for(to_ms(list.wait_s));
   const auto topics = tool.graph.topics();
   std::size_t width = 0;
@@ -118,7 +89,7 @@ int topic_list(const dds::DdsOptions& options, const ListOptions& list, std::ost
 }
 
 int topic_echo(const dds::DdsOptions& options, const EchoOptions& echo, std::ostream& out) {
-  ToolParticipant tool(options, "echo");
+  ToolParticipant tool(options, "topic echo");
   auto sub = subscribe(tool, echo.topic, echo.writer_timeout_s);
   if (!sub) return interrupted() ? 0 : 1;
   auto data = dds::make_data(sub->type.type);
@@ -144,7 +115,7 @@ int topic_echo(const dds::DdsOptions& options, const EchoOptions& echo, std::ost
 }
 
 int topic_hz(const dds::DdsOptions& options, const HzOptions& hz, std::ostream& out) {
-  ToolParticipant tool(options, "hz");
+  ToolParticipant tool(options, "topic hz");
   auto sub = subscribe(tool, hz.topic, hz.writer_timeout_s);
   if (!sub) return interrupted() ? 0 : 1;
   auto data = dds::make_data(sub->type.type);
@@ -192,7 +163,7 @@ int topic_pub(const dds::DdsOptions& options, const PubOptions& pub, std::ostrea
     return 2;
   }
   if (values.IsNull()) values = YAML::Node(YAML::NodeType::Map);
-  dds::Participant participant(tool_options(options, "pub"));
+  dds::Participant participant(dds::for_component(ToolParticipant::monitor(options), "taugait topic pub", "monitor"));
   auto type = dds::dynamic_type_for(std::string(known->type_name));
   if (!type) {
     spdlog::error("no type object for {}", known->type_name);

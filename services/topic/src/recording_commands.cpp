@@ -1,0 +1,269 @@
+#include <taugait/topic/recording_commands.hpp>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <memory>
+#include <ostream>
+#include <set>
+#include <thread>
+
+#include <taugait/dds/endpoint.hpp>
+#include <taugait/dds/raw_type.hpp>
+#include <taugait/dds/shutdown.hpp>
+#include <taugait/dds/take_loop.hpp>
+#include <taugait/recording/mcap.hpp>
+#include <taugait/recording/ros2msg_schemas.hpp>
+
+#include "tool_participant.hpp"
+
+namespace taugait::topic {
+
+namespace fdds = eprosima::fastdds::dds;
+namespace rec = taugait::recording;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+bool interrupted() {
+  auto* s = dds::Shutdown::instance();
+  return s && s->requested();
+}
+
+std::uint64_t wall_ns() {
+  return static_cast<std::uint64_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+          .count());
+}
+
+std::uint64_t to_ns(const eprosima::fastrtps::rtps::Time_t& t) {
+  return static_cast<std::uint64_t>(t.seconds()) * 1000000000ull + t.nanosec();
+}
+
+// The writer QoS a channel needs to be replayed as it was offered; also what a reader of the
+// file needs to know. Keys are taugait's own ("dds." prefix).
+std::map<std::string, std::string> qos_metadata(const dds::DiscoveredWriter& w) {
+  const auto& q = w.qos;
+  std::map<std::string, std::string> m;
+  m["dds.type"] = w.type_name;
+  m["dds.reliability"] =
+      q.m_reliability.kind == eprosima::fastrtps::RELIABLE_RELIABILITY_QOS ? "reliable" : "best_effort";
+  m["dds.durability"] =
+      q.m_durability.kind == eprosima::fastrtps::TRANSIENT_LOCAL_DURABILITY_QOS ? "transient_local" : "volatile";
+  m["dds.ownership"] = q.m_ownership.kind == eprosima::fastrtps::EXCLUSIVE_OWNERSHIP_QOS ? "exclusive" : "shared";
+  m["dds.ownership_strength"] = std::to_string(q.m_ownershipStrength.value);
+  const auto& d = q.m_deadline.period;
+  m["dds.deadline_ns"] = d == eprosima::fastrtps::c_TimeInfinite ? "infinite" : std::to_string(to_ns(d));
+  return m;
+}
+
+fdds::DataWriterQos writer_qos(const std::map<std::string, std::string>& m) {
+  fdds::DataWriterQos qos;
+  auto get = [&](const char* k, const char* fallback) {
+    const auto it = m.find(k);
+    return it == m.end() ? std::string(fallback) : it->second;
+  };
+  qos.reliability().kind = get("dds.reliability", "reliable") == "reliable" ? fdds::RELIABLE_RELIABILITY_QOS
+                                                                            : fdds::BEST_EFFORT_RELIABILITY_QOS;
+  qos.durability().kind = get("dds.durability", "volatile") == "transient_local" ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS
+                                                                                 : fdds::VOLATILE_DURABILITY_QOS;
+  qos.ownership().kind =
+      get("dds.ownership", "shared") == "exclusive" ? fdds::EXCLUSIVE_OWNERSHIP_QOS : fdds::SHARED_OWNERSHIP_QOS;
+  qos.ownership_strength().value = static_cast<std::uint32_t>(std::stoul(get("dds.ownership_strength", "0")));
+  const std::string deadline = get("dds.deadline_ns", "infinite");
+  if (deadline != "infinite") {
+    const auto ns = std::stoull(deadline);
+    qos.deadline().period = eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(ns / 1000000000ull),
+                                                           static_cast<std::uint32_t>(ns % 1000000000ull));
+  }
+  qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = 1;
+  qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_RESERVE_MEMORY_MODE;
+  qos.data_sharing().off();
+  return qos;
+}
+
+// One recorded topic: its reader, channel and a sample buffer.
+struct Recorded {
+  std::string topic;
+  std::uint16_t channel = 0;
+  fdds::TypeSupport type;
+  std::unique_ptr<dds::ReaderEndpoint> reader;
+  dds::RawSample sample;
+  std::uint32_t sequence = 0;
+};
+
+// A writer of serialized samples.
+struct RawWriter : dds::WriterEndpoint {
+  using WriterEndpoint::WriterEndpoint;
+  bool write(dds::RawSample& bytes) { return write_raw(&bytes); }
+};
+
+bool wanted(const RecordOptions& o, const std::string& topic, const std::set<std::string>& types) {
+  if (!o.topics.empty()) return std::find(o.topics.begin(), o.topics.end(), topic) != o.topics.end();
+  return std::any_of(types.begin(), types.end(),
+                     [](const std::string& t) { return rec::ros_type_name(t).has_value(); });
+}
+
+}  // namespace
+
+int topic_record(const dds::DdsOptions& options, const RecordOptions& o, std::ostream& out) {
+  rec::McapWriter writer(o.output, rec::parse_compression(o.compression), o.chunk_bytes);
+  ToolParticipant tool(options, "record");
+  std::map<std::string, std::unique_ptr<Recorded>> recorded;
+  std::map<std::string, std::uint16_t> schema_ids;
+  dds::TakeLoop loop;
+  const auto started = Clock::now();
+
+  auto subscribe_new_topics = [&] {
+    for (const auto& t : tool.graph.topics()) {
+      if (recorded.count(t.name) || t.writers == 0 || !wanted(o, t.name, t.type_names)) continue;
+      auto w = tool.graph.wait_for_writer(t.name, std::chrono::milliseconds(0));
+      if (!w) continue;
+      std::uint16_t schema_id = 0;
+      if (auto it = schema_ids.find(w->type_name); it != schema_ids.end()) {
+        schema_id = it->second;
+      } else if (auto schema = rec::ros2msg_schema(w->type_name)) {
+        schema_id = schema_ids[w->type_name] = writer.add_schema(*schema);
+      } else {
+        spdlog::warn("no ros2msg definition for type '{}' of {}: recorded without a schema", w->type_name, t.name);
+      }
+      auto r = std::make_unique<Recorded>();
+      r->topic = t.name;
+      r->channel = writer.add_channel(rec::McapChannel{schema_id, t.name, "cdr", qos_metadata(*w)});
+      r->type = fdds::TypeSupport(new dds::RawPubSubType(w->type_name));
+      fdds::DataReaderQos qos = reader_qos_matching(*w, 64);
+      qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_RESERVE_MEMORY_MODE;
+      r->reader = std::make_unique<dds::ReaderEndpoint>(tool.participant, t.name, r->type, qos, dds::ReaderOptions{});
+      Recorded* raw = r.get();
+      loop.add(*r->reader, [&writer, raw] {
+        fdds::SampleInfo info;
+        while (raw->reader->take_into(&raw->sample, &info)) {
+          if (!info.valid_data) continue;
+          rec::McapMessage m{raw->channel, ++raw->sequence, wall_ns(), to_ns(info.source_timestamp), {}};
+          m.data.swap(raw->sample);
+          writer.write(m);
+          raw->sample.swap(m.data);
+        }
+      });
+      spdlog::info("recording {} ({})", t.name, w->type_name);
+      recorded.emplace(t.name, std::move(r));
+    }
+  };
+
+  loop.run(std::chrono::milliseconds(100), [&] {
+    subscribe_new_topics();
+    if (o.duration_s > 0 && Clock::now() - started >= std::chrono::duration<double>(o.duration_s)) loop.stop();
+  });
+  const std::size_t topics = recorded.size();
+  std::vector<std::string> missing;
+  for (const auto& t : o.topics) {
+    if (!recorded.count(t)) missing.push_back(t);
+  }
+  recorded.clear();  // readers go before the file closes
+  writer.close();
+  out << fmt::format("recorded {} messages on {} topics to {} ({} bytes, {:.1f} % of uncompressed)\n",
+                     writer.message_count(), topics, o.output, writer.bytes_written(),
+                     writer.uncompressed_bytes() ? 100.0 * static_cast<double>(writer.bytes_written()) /
+                                                       static_cast<double>(writer.uncompressed_bytes())
+                                                 : 100.0);
+  for (const auto& t : missing) spdlog::warn("no writer of {} appeared: nothing recorded for it", t);
+  return 0;
+}
+
+int topic_play(const dds::DdsOptions& options, const PlayOptions& o, std::ostream& out) {
+  rec::McapContents file;
+  try {
+    file = rec::read_mcap(o.input);
+  } catch (const rec::McapError& e) {
+    spdlog::error("{} (`taugait record --recover {} -o FIXED.mcap` saves the readable part)", e.what(), o.input);
+    return 1;
+  }
+  if (!(o.rate > 0)) {
+    spdlog::error("--rate must be positive, got {}", o.rate);
+    return 1;
+  }
+  dds::Participant participant(dds::for_component(options, "taugait play", "monitor"));
+  struct Played {
+    fdds::TypeSupport type;
+    std::unique_ptr<RawWriter> writer;
+  };
+  std::map<std::uint16_t, Played> writers;
+  for (const auto& [id, ch] : file.channels) {
+    const auto type = ch.metadata.count("dds.type") ? ch.metadata.at("dds.type") : std::string();
+    if (type.empty()) {
+      spdlog::warn("channel {} ({}) names no DDS type: not played", id, ch.topic);
+      continue;
+    }
+    Played p{fdds::TypeSupport(new dds::RawPubSubType(type)), nullptr};
+    dds::WriterOptions wo;
+    wo.role = msg::QosRole::reliable;  // any role: the recorded QoS replaces it
+    wo.adjust = [qos = writer_qos(ch.metadata)](fdds::DataWriterQos& q) { q = qos; };
+    p.writer = std::make_unique<RawWriter>(participant, ch.topic, p.type, wo);
+    writers.emplace(id, std::move(p));
+  }
+  // Let readers discover the writers, so that the first samples are not lost.
+  const auto wait_until = Clock::now() + std::chrono::duration<double>(o.wait_readers_s);
+  for (auto& [id, p] : writers) {
+    while (!interrupted() && Clock::now() < wait_until &&
+           !p.writer->wait_for_readers(1, std::chrono::milliseconds(50))) {
+    }
+  }
+  std::vector<const rec::McapMessage*> order;
+  for (const auto& m : file.messages) order.push_back(&m);
+  std::stable_sort(order.begin(), order.end(), [](auto* a, auto* b) { return a->log_time < b->log_time; });
+  std::size_t played = 0;
+  do {
+    if (order.empty()) break;
+    const auto start = Clock::now();
+    const auto first = order.front()->log_time;
+    for (const auto* m : order) {
+      if (interrupted()) break;
+      const auto at =
+          start + std::chrono::nanoseconds(static_cast<long long>(static_cast<double>(m->log_time - first) / o.rate));
+      std::this_thread::sleep_until(at);
+      auto it = writers.find(m->channel_id);
+      if (it == writers.end()) continue;
+      dds::RawSample bytes = m->data;
+      it->second.writer->write(bytes);
+      ++played;
+    }
+  } while (o.loop && !interrupted());
+  out << fmt::format("played {} messages on {} topics from {}\n", played, writers.size(), o.input);
+  return 0;
+}
+
+int recording_recover(const std::string& input, const std::string& output, std::ostream& out) {
+  rec::McapContents file;
+  try {
+    file = rec::read_mcap(input, true);
+  } catch (const rec::McapError& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+  if (file.complete)
+    spdlog::info("{} is complete; copying it", input);
+  else
+    spdlog::warn("{}", file.problem);
+  rec::McapWriter writer(output, rec::Compression::zstd);
+  std::map<std::uint16_t, std::uint16_t> schema_ids, channel_ids;
+  for (const auto& [id, s] : file.schemas) schema_ids[id] = writer.add_schema(s);
+  for (const auto& [id, ch] : file.channels) {
+    rec::McapChannel copy = ch;
+    copy.schema_id = ch.schema_id ? schema_ids.at(ch.schema_id) : 0;
+    channel_ids[id] = writer.add_channel(copy);
+  }
+  for (auto m : file.messages) {
+    m.channel_id = channel_ids.at(m.channel_id);
+    writer.write(m);
+  }
+  writer.close();
+  out << fmt::format("recovered {} messages ({} of {} bytes readable) into {}\n", file.messages.size(),
+                     file.readable_bytes, std::filesystem::file_size(input), output);
+  return 0;
+}
+
+}  // namespace taugait::topic

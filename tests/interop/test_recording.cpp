@@ -1,0 +1,171 @@
+// `taugait record` and `taugait play` against independent readers: Foxglove's MCAP reader and
+// ROS 2 CDR decoder (npm) read the recording with the schemas inside it, and every message
+// decodes to what `topic echo --json` printed for the same sample; record -> play -> record
+// gives the same bytes; a truncated file is refused and its whole chunks recovered.
+#include <gtest/gtest.h>
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include <taugait/recording/mcap.hpp>
+
+#include "json_compare.hpp"
+#include "process.hpp"
+
+using taugait::test::Process;
+using taugait::test::taugait_bin;
+using namespace std::chrono_literals;
+namespace rec = taugait::recording;
+
+namespace {
+
+Process run_taugait(std::vector<std::string> args) {
+  args.insert(args.begin(), taugait_bin());
+  return Process(args);
+}
+
+std::vector<YAML::Node> json_lines(const std::string& s) {
+  std::vector<YAML::Node> out;
+  std::istringstream in(s);
+  for (std::string l; std::getline(in, l);) {
+    if (!l.empty() && l.front() == '{') out.push_back(YAML::Load(l));
+  }
+  return out;
+}
+
+std::string temp(const std::string& name) {
+  return ::testing::TempDir() + name;
+}
+
+// The messages of `topic` in a recording, in order.
+std::vector<std::vector<std::uint8_t>> payloads(const rec::McapContents& c, const std::string& topic) {
+  std::vector<std::vector<std::uint8_t>> out;
+  for (const auto& m : c.messages) {
+    if (c.channels.at(m.channel_id).topic == topic) out.push_back(m.data);
+  }
+  return out;
+}
+
+// Records from a running `taugait sim` for `seconds`.
+void record_sim(const std::string& file, const std::vector<std::string>& extra, double seconds) {
+  auto sim = run_taugait({"sim"});
+  std::vector<std::string> args = {"record",
+                                   "rt/taugait/joint_state",
+                                   "rt/taugait/odometry",
+                                   "rt/joint_states",
+                                   "rt/robot_description",
+                                   "-o",
+                                   file,
+                                   "--duration",
+                                   std::to_string(seconds)};
+  args.insert(args.end(), extra.begin(), extra.end());
+  auto recorder = run_taugait(args);
+  ASSERT_EQ(recorder.wait(60s), std::optional<int>(0)) << recorder.err();
+}
+
+}  // namespace
+
+TEST(Recording, AnIndependentReaderDecodesEveryMessageAsTopicEchoPrintsIt) {
+  const std::string file = temp("echo-compare.mcap");
+  auto sim = run_taugait({"sim"});
+  auto echo_state = run_taugait({"topic", "echo", "rt/taugait/joint_state", "--count", "400", "--json"});
+  auto echo_odom = run_taugait({"topic", "echo", "rt/taugait/odometry", "--count", "400", "--json"});
+  auto recorder = run_taugait({"record", "rt/taugait/joint_state", "rt/taugait/odometry", "rt/tf", "-o", file,
+                               "--duration", "2.5", "--compression", "lz4"});
+  ASSERT_EQ(recorder.wait(60s), std::optional<int>(0)) << recorder.err();
+  ASSERT_TRUE(echo_state.wait(30s).has_value());
+  ASSERT_TRUE(echo_odom.wait(30s).has_value());
+  const std::string js = std::string(TAUGAIT_SOURCE_DIR) + "/tests/interop/js";
+  Process reader({"/bin/sh", "-c", "exec node " + js + "/read_mcap.mjs " + file});
+  ASSERT_EQ(reader.wait(60s), std::optional<int>(0)) << reader.err();
+  const auto lines = json_lines(reader.out());
+  ASSERT_GT(lines.size(), 100u);
+  const YAML::Node summary = lines.front();
+  EXPECT_EQ(summary["profile"].as<std::string>(), "ros2");
+  EXPECT_EQ(summary["statistics"]["messageCount"].as<std::size_t>(), lines.size() - 1);
+  EXPECT_EQ(summary["statistics"]["channelCount"].as<int>(), 3);
+  std::map<std::string, std::map<std::string, YAML::Node>> echoed;  // topic -> seq -> sample
+  for (const auto& n : json_lines(echo_state.out())) echoed["rt/taugait/joint_state"][n["seq"].as<std::string>()] = n;
+  for (const auto& n : json_lines(echo_odom.out())) echoed["rt/taugait/odometry"][n["seq"].as<std::string>()] = n;
+  std::map<std::string, std::size_t> compared;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const std::string topic = lines[i]["topic"].as<std::string>();
+    if (topic == "rt/tf") {
+      EXPECT_EQ(lines[i]["schema"].as<std::string>(), "tf2_msgs/msg/TFMessage");
+      EXPECT_EQ(lines[i]["message"]["transforms"][0]["child_frame_id"].as<std::string>(), "torso_a");
+      continue;
+    }
+    const auto it = echoed[topic].find(lines[i]["message"]["seq"].as<std::string>());
+    if (it == echoed[topic].end()) continue;
+    ++compared[topic];
+    taugait::test::expect_same_tree(it->second, lines[i]["message"], topic);
+  }
+  EXPECT_GE(compared["rt/taugait/joint_state"], 100u);
+  EXPECT_GE(compared["rt/taugait/odometry"], 100u);
+}
+
+TEST(Recording, RecordPlayRecordGivesTheSameMessages) {
+  const std::string first = temp("first.mcap"), second = temp("second.mcap");
+  record_sim(first, {}, 2.0);
+  const auto a = rec::read_mcap(first);
+  ASSERT_GT(payloads(a, "rt/taugait/joint_state").size(), 200u);
+  // No sim now: the player is the only writer.
+  auto recorder = run_taugait({"record", "rt/taugait/joint_state", "rt/taugait/odometry", "rt/joint_states",
+                               "rt/robot_description", "-o", second, "--duration", "6"});
+  std::this_thread::sleep_for(1s);
+  auto player = run_taugait({"play", first});
+  ASSERT_EQ(player.wait(30s), std::optional<int>(0)) << player.err();
+  ASSERT_EQ(recorder.wait(30s), std::optional<int>(0)) << recorder.err();
+  const auto b = rec::read_mcap(second);
+  for (const auto& [id, ch] : a.channels) {
+    const auto want = payloads(a, ch.topic), got = payloads(b, ch.topic);
+    // Best-effort topics may drop a sample on the way; what arrives is in order and unchanged.
+    ASSERT_GE(got.size() * 100, want.size() * 95) << ch.topic << ": " << got.size() << " of " << want.size();
+    std::size_t j = 0;
+    for (const auto& g : got) {
+      while (j < want.size() && want[j] != g) ++j;
+      ASSERT_LT(j, want.size()) << ch.topic << ": a replayed message is not one of the recording's, in order";
+      ++j;
+    }
+    // The replay carries the recorded QoS.
+    const auto& replayed = [&]() -> const rec::McapChannel& {
+      for (const auto& [bid, bch] : b.channels) {
+        if (bch.topic == ch.topic) return bch;
+      }
+      throw std::runtime_error("topic " + ch.topic + " missing from the second recording");
+    }();
+    for (const auto* key : {"dds.type", "dds.reliability", "dds.durability", "dds.ownership"}) {
+      EXPECT_EQ(replayed.metadata.at(key), ch.metadata.at(key)) << ch.topic << " " << key;
+    }
+  }
+}
+
+TEST(Recording, ATruncatedRecordingIsRefusedAndItsWholeChunksRecovered) {
+  const std::string whole = temp("whole.mcap"), cut = temp("cut.mcap"), saved = temp("saved.mcap");
+  record_sim(whole, {"--chunk-bytes", "8192"}, 2.0);
+  const auto all = rec::read_mcap(whole);
+  {
+    std::ifstream in(whole, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(cut, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size() * 6 / 10));
+  }
+  auto play = run_taugait({"play", cut});
+  ASSERT_EQ(play.wait(30s), std::optional<int>(1));
+  EXPECT_NE(play.err().find(cut), std::string::npos) << play.err();
+  EXPECT_NE(play.err().find("truncated"), std::string::npos) << play.err();
+  EXPECT_NE(play.err().find("--recover"), std::string::npos) << play.err();
+  auto recover = run_taugait({"record", "--recover", cut, "-o", saved});
+  ASSERT_EQ(recover.wait(30s), std::optional<int>(0)) << recover.err();
+  const auto part = rec::read_mcap(saved);
+  EXPECT_TRUE(part.complete);
+  ASSERT_GT(part.messages.size(), 0u);
+  ASSERT_LT(part.messages.size(), all.messages.size());
+  for (std::size_t i = 0; i < part.messages.size(); ++i) {
+    EXPECT_EQ(part.messages[i].data, all.messages[i].data) << "message " << i;
+  }
+}
