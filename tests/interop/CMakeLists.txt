@@ -21,4 +21,4 @@ add_dependencies(test_cyclone cyclone_peer)
 taugait_test(test_ros_msgs LABEL unit SOURCES test_ros_msgs.cpp LIBS taugait_dds)
 
 # MCAP recordings read by Foxglove's MCAP reader (npm), replayed and re-recorded.
-taugait_test(test_recording LABEL integration DOMAIN 44 SOURCES test_recording.cpp LIBS taugait_recording yaml-cpp)
+taugait_test(test_recording LABEL integration DOMAIN 44 SOURCES test_recording.cpp LIBS taugait_recording taugait_hardware yaml-cpp)

@@ -6,12 +6,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <thread>
 
+#include <taugait/hardware/emulator.hpp>
 #include <taugait/recording/mcap.hpp>
 
 #include "json_compare.hpp"
@@ -168,4 +170,19 @@ TEST(Recording, ATruncatedRecordingIsRefusedAndItsWholeChunksRecovered) {
   for (std::size_t i = 0; i < part.messages.size(); ++i) {
     EXPECT_EQ(part.messages[i].data, all.messages[i].data) << "message " << i;
   }
+}
+
+TEST(Recording, TheBridgeRecordsItsSession) {
+  const std::string file = temp("bridge-session.mcap");
+  taugait::hardware::Emulator emulator;
+  auto bridge = run_taugait({"bridge", "--port", emulator.port(), "--record", file});
+  std::this_thread::sleep_for(3s);
+  bridge.signal(SIGTERM);
+  ASSERT_EQ(bridge.wait(30s), std::optional<int>(0)) << bridge.err();
+  const auto c = rec::read_mcap(file);
+  EXPECT_TRUE(c.complete);
+  const auto states = payloads(c, "rt/taugait/joint_state");
+  EXPECT_GT(states.size(), 160u) << "about 2 s of 160 Hz states";
+  EXPECT_GT(payloads(c, "rt/joint_states").size(), 160u);
+  ASSERT_EQ(payloads(c, "rt/robot_description").size(), 1u);
 }

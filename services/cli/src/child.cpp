@@ -1,5 +1,7 @@
 #include <taugait/cli/child.hpp>
 
+#include <spdlog/spdlog.h>
+
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -94,6 +96,22 @@ int Child::wait(int timeout_ms) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   return status_;
+}
+
+SessionRecording::SessionRecording(const dds::DdsOptions& dds, const std::string& file) {
+  if (file.empty()) return;
+  std::vector<std::string> args = dds_arguments(dds);
+  args.insert(args.end(), {"record", "-o", file});
+  recorder_.emplace_back(args);
+  // Give it a moment to come up, so the session's first samples are not lost to discovery.
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+}
+
+SessionRecording::~SessionRecording() {
+  for (auto& r : recorder_) {
+    r.terminate();
+    if (r.wait(10000) != 0) spdlog::warn("the session recorder did not finish cleanly");
+  }
 }
 
 }  // namespace taugait::cli

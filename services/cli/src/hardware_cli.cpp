@@ -1,5 +1,7 @@
 #include <taugait/cli/hardware_cli.hpp>
 
+#include <taugait/cli/child.hpp>
+
 #include <algorithm>
 
 #include <spdlog/spdlog.h>
@@ -30,8 +32,11 @@ void add_hardware_commands(CLI::App& app, CommonOptions& common, int& status) {
                 "URDF for rt/robot_description [default: robot/quadratot.urdf beside the config's "
                 "hardware/ directory]")
       ->check(CLI::ExistingFile);
-  b->callback([&, bo, no_mirror] {
+  auto record = std::make_shared<std::string>();
+  b->add_option("--record", *record, "Record the session's topics to this MCAP file (as `taugait record`)");
+  b->callback([&, bo, no_mirror, record] {
     bo->ros_mirror = !*no_mirror;
+    SessionRecording recording(common.dds, *record);
     status = bridge::run_bridge(common.dds, *bo);
   });
 

@@ -17,8 +17,8 @@
 #include <taugait/cli/experiment_cli.hpp>
 #include <taugait/cli/hardware_cli.hpp>
 #include <taugait/cli/logging.hpp>
-#include <taugait/cli/security_cli.hpp>
 #include <taugait/cli/recording_cli.hpp>
+#include <taugait/cli/security_cli.hpp>
 #include <taugait/cli/sim_cli.hpp>
 #include <taugait/cli/topic_cli.hpp>
 #include <taugait/dds/shutdown.hpp>

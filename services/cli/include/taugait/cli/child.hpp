@@ -32,6 +32,20 @@ class Child {
   int status_ = -1;
 };
 
+// `--record FILE` of the bridge: a `taugait record -o FILE` child (every topic with a
+// ROS 2 type name) for as long as this object lives. Its destructor SIGTERMs the recorder, which
+// then writes the file's summary, and waits for it.
+class SessionRecording {
+ public:
+  SessionRecording(const dds::DdsOptions& dds, const std::string& file);  // empty file: no recording
+  ~SessionRecording();
+  SessionRecording(const SessionRecording&) = delete;
+  SessionRecording& operator=(const SessionRecording&) = delete;
+
+ private:
+  std::vector<Child> recorder_;  // zero or one
+};
+
 // `count` `taugait worker` children on `dds`'s profile and domain, with ids <prefix>-<pid>-<k>,
 // logging to `log`.
 std::vector<Child> start_workers(unsigned count, const std::string& id_prefix, const dds::DdsOptions& dds,
