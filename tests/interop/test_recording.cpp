@@ -186,3 +186,42 @@ TEST(Recording, TheBridgeRecordsItsSession) {
   EXPECT_GT(payloads(c, "rt/joint_states").size(), 160u);
   ASSERT_EQ(payloads(c, "rt/robot_description").size(), 1u);
 }
+
+// A hot swap, kept: the simulator owns joint_state, a bridge (stronger) takes over, and the
+// recording holds the simulator's states, then the bridge's; played back, both sources are seen.
+TEST(Recording, AHotSwapIsRecordedAndPlaysBackWithBothSources) {
+  const std::string file = temp("hot-swap.mcap"), replayed = temp("hot-swap-replayed.mcap");
+  {
+    auto sim = run_taugait({"sim"});
+    auto recorder = run_taugait({"record", "rt/taugait/joint_state", "-o", file, "--duration", "5"});
+    std::this_thread::sleep_for(2s);
+    taugait::hardware::Emulator emulator;
+    auto bridge = run_taugait({"bridge", "--port", emulator.port()});
+    ASSERT_EQ(recorder.wait(30s), std::optional<int>(0)) << recorder.err();
+    bridge.signal(SIGTERM);
+    ASSERT_TRUE(bridge.wait(30s).has_value());
+  }
+  auto sources = [](const rec::McapContents& c) {
+    std::vector<std::string> order;  // the source field of each state, collapsed: sim, bridge, ...
+    for (const auto& m : c.messages) {
+      // JointState's source is its last field: a CDR string (length, bytes, NUL) ending the sample.
+      const auto& d = m.data;
+      for (const std::string s : {"sim", "bridge"}) {
+        const std::string tail = s + std::string(1, '\0');
+        if (d.size() > tail.size() &&
+            std::equal(tail.begin(), tail.end(), d.end() - static_cast<std::ptrdiff_t>(tail.size())) &&
+            (order.empty() || order.back() != s))
+          order.push_back(s);
+      }
+    }
+    return order;
+  };
+  const auto recorded = rec::read_mcap(file);
+  EXPECT_EQ(sources(recorded), (std::vector<std::string>{"sim", "bridge"}));
+  auto recorder = run_taugait({"record", "rt/taugait/joint_state", "-o", replayed, "--duration", "6"});
+  std::this_thread::sleep_for(1s);
+  auto player = run_taugait({"play", file});
+  ASSERT_EQ(player.wait(30s), std::optional<int>(0)) << player.err();
+  ASSERT_EQ(recorder.wait(30s), std::optional<int>(0)) << recorder.err();
+  EXPECT_EQ(sources(rec::read_mcap(replayed)), (std::vector<std::string>{"sim", "bridge"}));
+}
