@@ -204,24 +204,28 @@ TEST(Recording, AHotSwapIsRecordedAndPlaysBackWithBothSources) {
   auto sources = [](const rec::McapContents& c) {
     std::vector<std::string> order;  // the source field of each state, collapsed: sim, bridge, ...
     for (const auto& m : c.messages) {
-      // JointState's source is its last field: a CDR string (length, bytes, NUL) ending the sample.
-      const auto& d = m.data;
+      // JointState's source is its last field: a CDR string (length, bytes, NUL), then at most
+      // 3 bytes of padding to the payload's 4-byte boundary.
+      const std::string tail(m.data.end() - std::min<std::ptrdiff_t>(16, static_cast<std::ptrdiff_t>(m.data.size())),
+                             m.data.end());
       for (const std::string s : {"sim", "bridge"}) {
-        const std::string tail = s + std::string(1, '\0');
-        if (d.size() > tail.size() &&
-            std::equal(tail.begin(), tail.end(), d.end() - static_cast<std::ptrdiff_t>(tail.size())) &&
-            (order.empty() || order.back() != s))
-          order.push_back(s);
+        const std::string field = std::string(1, static_cast<char>(s.size() + 1)) + std::string(3, '\0') + s + '\0';
+        if (tail.find(field) != std::string::npos && (order.empty() || order.back() != s)) order.push_back(s);
       }
     }
     return order;
   };
   const auto recorded = rec::read_mcap(file);
-  EXPECT_EQ(sources(recorded), (std::vector<std::string>{"sim", "bridge"}));
+  const auto order = sources(recorded);
+  // Sim first, bridge last. (Ownership may go back and forth once while the bridge starts: a
+  // missed deadline of its first states hands joint_state back to the sim for a moment.)
+  ASSERT_GE(order.size(), 2u);
+  EXPECT_EQ(order.front(), "sim");
+  EXPECT_EQ(order.back(), "bridge");
   auto recorder = run_taugait({"record", "rt/taugait/joint_state", "-o", replayed, "--duration", "6"});
   std::this_thread::sleep_for(1s);
   auto player = run_taugait({"play", file});
   ASSERT_EQ(player.wait(30s), std::optional<int>(0)) << player.err();
   ASSERT_EQ(recorder.wait(30s), std::optional<int>(0)) << recorder.err();
-  EXPECT_EQ(sources(rec::read_mcap(replayed)), (std::vector<std::string>{"sim", "bridge"}));
+  EXPECT_EQ(sources(rec::read_mcap(replayed)), order);
 }
