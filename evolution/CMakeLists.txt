@@ -15,6 +15,7 @@ add_library(taugait_evolution
   src/substrate_network.cpp
   src/gait_controller.cpp
   src/batch_evaluator.cpp
-  src/serialization.cpp)
+  src/serialization.cpp
+  src/network_dot.cpp)
 target_include_directories(taugait_evolution PUBLIC include)
 target_link_libraries(taugait_evolution PUBLIC yaml-cpp Threads::Threads PRIVATE taugait_config taugait_warnings)

@@ -45,6 +45,7 @@ taugait_test(test_profiles LABEL integration DOMAIN 12 SOURCES integration/test_
 taugait_test(test_deadline LABEL integration DOMAIN 13 SOURCES integration/test_deadline.cpp LIBS taugait_dds)
 taugait_test(test_topic_cli LABEL integration DOMAIN 14 SOURCES integration/test_topic_cli.cpp LIBS taugait_dds)
 taugait_test(test_wire LABEL integration DOMAIN 15 SOURCES integration/test_wire.cpp LIBS taugait_dds)
+taugait_test(test_genome_draw LABEL integration SOURCES integration/test_genome_draw.cpp LIBS taugait_dds)
 taugait_test(test_ros_mirror_topics LABEL integration DOMAIN 41 SOURCES integration/test_ros_mirror_topics.cpp LIBS taugait_dds)
 
 taugait_test(test_neat_config LABEL unit SOURCES unit/test_neat_config.cpp LIBS taugait_evolution)
@@ -96,3 +97,4 @@ taugait_test(test_security LABEL security DOMAIN 24 SOURCES integration/test_sec
 add_subdirectory(interop)
 taugait_test(test_ros_mirror LABEL unit SOURCES unit/test_ros_mirror.cpp LIBS taugait_robot_dds)
 taugait_test(test_mcap LABEL unit SOURCES unit/test_mcap.cpp LIBS taugait_recording)
+taugait_test(test_network_dot LABEL unit SOURCES unit/test_network_dot.cpp LIBS taugait_evolution)

@@ -17,6 +17,7 @@
 #include <taugait/cli/experiment_cli.hpp>
 #include <taugait/cli/hardware_cli.hpp>
 #include <taugait/cli/logging.hpp>
+#include <taugait/cli/genome_cli.hpp>
 #include <taugait/cli/recording_cli.hpp>
 #include <taugait/cli/security_cli.hpp>
 #include <taugait/cli/sim_cli.hpp>
@@ -61,6 +62,7 @@ int main(int argc, char** argv) {
   int status = 0;
   taugait::cli::add_topic_command(app, common, status);
   taugait::cli::add_recording_commands(app, common, status);
+  taugait::cli::add_genome_commands(app, status);
   taugait::cli::add_sim_command(app, common, status);
   taugait::cli::add_evolution_commands(app, common, status);
   taugait::cli::add_experiment_commands(app, common, status);

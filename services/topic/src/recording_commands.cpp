@@ -14,7 +14,6 @@
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/raw_type.hpp>
 #include <taugait/dds/shutdown.hpp>
-#include <taugait/dds/take_loop.hpp>
 #include <taugait/recording/mcap.hpp>
 #include <taugait/recording/ros2msg_schemas.hpp>
 
@@ -31,12 +30,6 @@ namespace {
 bool interrupted() {
   auto* s = dds::Shutdown::instance();
   return s && s->requested();
-}
-
-std::uint64_t wall_ns() {
-  return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
-          .count());
 }
 
 std::uint64_t to_ns(const eprosima::fastrtps::rtps::Time_t& t) {
@@ -115,7 +108,6 @@ int topic_record(const dds::DdsOptions& options, const RecordOptions& o, std::os
   ToolParticipant tool(options, "record");
   std::map<std::string, std::unique_ptr<Recorded>> recorded;
   std::map<std::string, std::uint16_t> schema_ids;
-  dds::TakeLoop loop;
   const auto started = Clock::now();
 
   auto subscribe_new_topics = [&] {
@@ -138,26 +130,34 @@ int topic_record(const dds::DdsOptions& options, const RecordOptions& o, std::os
       fdds::DataReaderQos qos = reader_qos_matching(*w, 64);
       qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_RESERVE_MEMORY_MODE;
       r->reader = std::make_unique<dds::ReaderEndpoint>(tool.participant, t.name, r->type, qos, dds::ReaderOptions{});
-      Recorded* raw = r.get();
-      loop.add(*r->reader, [&writer, raw] {
-        fdds::SampleInfo info;
-        while (raw->reader->take_into(&raw->sample, &info)) {
-          if (!info.valid_data) continue;
-          rec::McapMessage m{raw->channel, ++raw->sequence, wall_ns(), to_ns(info.source_timestamp), {}};
-          m.data.swap(raw->sample);
-          writer.write(m);
-          raw->sample.swap(m.data);
-        }
-      });
       spdlog::info("recording {} ({})", t.name, w->type_name);
       recorded.emplace(t.name, std::move(r));
     }
   };
 
-  loop.run(std::chrono::milliseconds(100), [&] {
-    subscribe_new_topics();
-    if (o.duration_s > 0 && Clock::now() - started >= std::chrono::duration<double>(o.duration_s)) loop.stop();
-  });
+  // Polled every 20 ms rather than woken per sample: a 160 Hz topic then costs one wake-up per
+  // batch, not per sample (the readers keep 64 samples, 0.4 s at 160 Hz). Each message's log
+  // time is its reception time, so the timing survives the batching.
+  auto drain = [&](Recorded& r) {
+    fdds::SampleInfo info;
+    while (r.reader->take_into(&r.sample, &info)) {
+      if (!info.valid_data) continue;
+      rec::McapMessage m{r.channel, ++r.sequence, to_ns(info.reception_timestamp), to_ns(info.source_timestamp), {}};
+      m.data.swap(r.sample);
+      writer.write(m);
+      r.sample.swap(m.data);
+    }
+  };
+  auto next_look = Clock::now();
+  while (!interrupted() &&
+         !(o.duration_s > 0 && Clock::now() - started >= std::chrono::duration<double>(o.duration_s))) {
+    if (Clock::now() >= next_look) {
+      subscribe_new_topics();
+      next_look = Clock::now() + std::chrono::milliseconds(100);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    for (auto& [name, r] : recorded) drain(*r);
+  }
   const std::size_t topics = recorded.size();
   std::vector<std::string> missing;
   for (const auto& t : o.topics) {
