@@ -100,8 +100,20 @@ TEST_F(Experiment, TinyStudyLeavesEveryFile) {
   for (const char* section :
        {"## Settings", "## Wall time", "## The paper's claims vs this study", "## Figures", "## Gait coordination",
         "## What differs from the paper", "Mann-Whitney U", "figures/fig5a_fitness.png", "figures/fig8_leg_signals.png",
-        "trials/s", "mean F of the population, last generation", "τ champions' delays that are small"}) {
+        "trials/s", "mean F of the population, last generation", "τ champions' delays that are small",
+        "## Networks", "best champion run"}) {
     EXPECT_NE(report.find(section), std::string::npos) << section;
+  }
+  // Every champion drawn, CPPN and substrate, and the drawings the report shows exist.
+  for (const auto& entry : fs::directory_iterator(d)) {
+    const std::string run = entry.path().filename().string();
+    if (!entry.is_directory() || (run.rfind("hyperneat-", 0) != 0 && run.rfind("tau-hyperneat-", 0) != 0)) continue;
+    for (const char* what : {"cppn", "substrate"}) {
+      const fs::path svg = d / "figures" / "networks" / (run + "-" + what + ".svg");
+      ASSERT_TRUE(fs::exists(svg)) << svg;
+      EXPECT_NE(read_text(svg).find("<svg"), std::string::npos) << svg;
+      EXPECT_NE(report.find("figures/networks/" + run + "-" + what + ".svg"), std::string::npos) << run << " " << what;
+    }
   }
   EXPECT_EQ(report.find("not drawn"), std::string::npos);
   // Each champion replays to the fitness it was scored with (in another process, over DDS).

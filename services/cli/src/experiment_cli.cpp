@@ -25,6 +25,7 @@
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution_service/plot_script.hpp>
 #include <taugait/evolution_service/run_directory.hpp>
+#include <taugait/experiment/network_drawings.hpp>
 #include <taugait/experiment/study.hpp>
 #include <taugait/experiment/study_analysis.hpp>
 #include <taugait/experiment/study_report.hpp>
@@ -63,6 +64,7 @@ int analyze(const fs::path& dir) {
   const ex::StudyAnalysis a = ex::analyse_study(dir);
   fs::create_directories(dir / "figures");
   const bool plotted = evolution_service::run_plot_script("plot_study.py", dir, dir / "figures" / "plot.log");
+  ex::draw_champion_networks(dir, a);
   const fs::path report = ex::write_study_report(dir, a, ex::read_timing_file(dir));
   std::cout << fmt::format("{} finished runs analysed; report: {}\n", a.runs.size(), report.string());
   return plotted ? 0 : 1;

@@ -1,5 +1,7 @@
 #include <taugait/experiment/study_report.hpp>
 
+#include <taugait/experiment/network_drawings.hpp>
+
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
@@ -231,6 +233,54 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
     } else {
       md << "*" << captions[i] << ": not drawn (see figures/plot.log).*\n\n";
     }
+  }
+
+  // What evolution built: each method's best champion drawn (ties named), every run's linked.
+  if (fs::exists(dir / "figures" / "networks")) {
+    md << "## Networks\n\n"
+       << "The champions' CPPNs (inputs on top, outputs named by what they paint, edge colour = sign, width = |w|) "
+          "and the substrates they decode to, at the grid coordinates of configs/substrate (links coloured and "
+          "sized by weight; τ delays in the SVG tooltips).\n\n";
+    for (const std::string& method : a.plan.methods) {
+      std::vector<const RunAnalysis*> runs;
+      for (const auto& r : a.runs) {
+        if (r.run.method == method) runs.push_back(&r);
+      }
+      if (runs.empty()) continue;
+      double best = runs.front()->champion.fitness;
+      for (const auto* r : runs) best = std::max(best, r->champion.fitness);
+      std::vector<const RunAnalysis*> tied;
+      for (const auto* r : runs) {
+        if (r->champion.fitness == best) tied.push_back(r);
+      }
+      // Among ties: the champion found earliest, then the lowest run number.
+      const RunAnalysis* shown = *std::min_element(tied.begin(), tied.end(), [](const auto* x, const auto* y) {
+        return std::pair(x->champion.generation, x->run.index) < std::pair(y->champion.generation, y->run.index);
+      });
+      std::string tie;
+      if (tied.size() > 1) {
+        tie = " It ties with run";
+        tie += tied.size() > 2 ? "s" : "";
+        bool first = true;
+        for (const auto* r : tied) {
+          if (r == shown) continue;
+          tie += fmt::format("{} {}", first ? "" : ",", r->run.index);
+          first = false;
+        }
+        tie += fmt::format(" (all F = {:.4g}); shown is the one found earliest.", best);
+      }
+      md << fmt::format("**{}**: best champion run {} (F = {:.4g}, generation {}).{}\n\n", method, shown->run.index,
+                        best, shown->champion.generation, tie);
+      md << "![" << method << " champion CPPN](" << champion_drawing(shown->run, "cppn") << ")\n\n";
+      md << "![" << method << " champion substrate](" << champion_drawing(shown->run, "substrate") << ")\n\n";
+    }
+    md << "Every run's champion: ";
+    for (std::size_t i = 0; i < a.runs.size(); ++i) {
+      const auto& r = a.runs[i].run;
+      md << (i ? ", " : "") << r.id() << " ([CPPN](" << champion_drawing(r, "cppn") << "), [substrate]("
+         << champion_drawing(r, "substrate") << "))";
+    }
+    md << ".\n\n";
   }
 
   md << "## Gait coordination\n\n";

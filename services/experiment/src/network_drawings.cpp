@@ -1,0 +1,127 @@
+#include <taugait/experiment/network_drawings.hpp>
+
+#include <fmt/format.h>
+#include <spawn.h>
+#include <spdlog/spdlog.h>
+#include <sys/wait.h>
+
+#include <fcntl.h>
+
+#include <fstream>
+
+#include <taugait/evolution/errors.hpp>
+#include <taugait/evolution/network_dot.hpp>
+#include <taugait/gait/gait.hpp>
+
+extern char** environ;
+
+namespace taugait::experiment {
+
+namespace ev = taugait::evolution;
+namespace fs = std::filesystem;
+
+bool render_dot(const std::string& dot, const fs::path& out, bool fixed_positions, std::string& problem) {
+  const std::string ext = out.extension().string();
+  const fs::path source = fs::path(out).replace_extension(".dot");
+  {
+    std::ofstream f(source);
+    f << dot;
+    if (!f) {
+      problem = "cannot write " + source.string();
+      return false;
+    }
+  }
+  if (ext == ".dot" || ext == ".gv") return true;
+  if (ext != ".svg" && ext != ".png" && ext != ".pdf") {
+    problem = out.string() + ": give a .dot, .svg, .png or .pdf file";
+    return false;
+  }
+  const std::string program = fixed_positions ? "neato" : "dot";
+  std::vector<std::string> args{program};
+  if (fixed_positions) args.push_back("-n2");
+  args.insert(args.end(), {"-T" + ext.substr(1), "-o", out.string(), source.string()});
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  // Graphviz's own warnings (overlapping nodes and the like) are not ours to show.
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int rc = posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) {
+    problem = "Graphviz's `" + program + "` is not installed (scripts/setup.sh installs it); the DOT text is in " +
+              source.string();
+    return false;
+  }
+  int st = 0;
+  waitpid(pid, &st, 0);
+  if (!WIFEXITED(st) || WEXITSTATUS(st) != 0) {
+    problem = "Graphviz's `" + program + "` failed on " + source.string();
+    return false;
+  }
+  return true;
+}
+
+namespace {
+
+ev::Method method_of(const ev::GenomeFile& file) {
+  if (file.method.empty())
+    throw ev::InvalidInput(
+        "the genome file names no method (hyperneat or tau-hyperneat): cannot tell what its "
+        "CPPN outputs mean");
+  return ev::method_from_name(file.method);
+}
+
+}  // namespace
+
+std::string genome_cppn_dot(const ev::GenomeFile& file, const std::string& name) {
+  std::size_t hidden = 0, enabled = 0;
+  for (const auto& g : file.genome.nodes) hidden += g.kind == ev::NodeKind::hidden;
+  for (const auto& c : file.genome.connections) enabled += c.enabled;
+  return ev::cppn_dot(file.genome, method_of(file),
+                      fmt::format("{} ({}): {} hidden nodes, {} of {} connections enabled", name, file.method, hidden,
+                                  enabled, file.genome.connections.size()));
+}
+
+std::string genome_substrate_dot(const ev::GenomeFile& file, const ev::SubstrateLayout& layout,
+                                 const std::string& name) {
+  const ev::Method method = method_of(file);
+  const auto spec = ev::decode(file.genome, method, layout);
+  double delay_sum = 0;
+  for (const auto* ls : {&spec.input_hidden, &spec.hidden_output}) {
+    for (const auto& l : *ls) delay_sum += l.delay;
+  }
+  const std::size_t n = spec.input_hidden.size() + spec.hidden_output.size();
+  std::string title = fmt::format("{} ({}): {} of {} input-hidden and {} of {} hidden-output links expressed", name,
+                                  file.method, spec.input_hidden.size(), layout.inputs.size() * layout.hidden.size(),
+                                  spec.hidden_output.size(), layout.hidden.size() * layout.outputs.size());
+  if (method == ev::Method::tau_hyperneat && n > 0) {
+    title += fmt::format(", mean delay {:.2f} ticks", delay_sum / static_cast<double>(n));
+  }
+  return ev::substrate_dot(spec, layout, method, title);
+}
+
+std::string champion_drawing(const StudyRun& run, const std::string& what) {
+  return fmt::format("figures/networks/{}-{}-{}.svg", run.method, run.index, what);
+}
+
+bool draw_champion_networks(const fs::path& study_dir, const StudyAnalysis& a) {
+  fs::create_directories(study_dir / "figures" / "networks");
+  for (const auto& r : a.runs) {
+    const ev::GenomeFile file = ev::load_genome(r.run.dir / "champion.genome.yaml");
+    const auto setup = gait::load_gait_setup(method_of(file), a.plan.config_dir);
+    const std::string name = fmt::format("{} run {} champion", r.run.method, r.run.index);
+    std::string problem;
+    if (!render_dot(genome_cppn_dot(file, name), study_dir / champion_drawing(r.run, "cppn"), false, problem) ||
+        !render_dot(genome_substrate_dot(file, setup.layout, name), study_dir / champion_drawing(r.run, "substrate"),
+                    true, problem)) {
+      spdlog::warn("champion drawings not made: {}", problem);
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace taugait::experiment
