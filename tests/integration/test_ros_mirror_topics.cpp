@@ -10,8 +10,10 @@
 #include <sstream>
 #include <thread>
 
+#include "json_compare.hpp"
 #include "process.hpp"
 
+using taugait::test::json_lines;
 using taugait::test::Process;
 using taugait::test::taugait_bin;
 using namespace std::chrono_literals;
@@ -21,15 +23,6 @@ namespace {
 Process run_taugait(std::vector<std::string> args) {
   args.insert(args.begin(), taugait_bin());
   return Process(args);
-}
-
-std::vector<YAML::Node> json_lines(const std::string& out) {
-  std::vector<YAML::Node> nodes;
-  std::istringstream in(out);
-  for (std::string l; std::getline(in, l);) {
-    if (!l.empty() && l.front() == '{') nodes.push_back(YAML::Load(l));
-  }
-  return nodes;
 }
 
 YAML::Node first_json_line(const std::string& out) {

@@ -12,22 +12,15 @@
 #include <map>
 #include <sstream>
 
+#include "json_compare.hpp"
 #include "process.hpp"
 
+using taugait::test::json_lines;
 using taugait::test::Process;
 using taugait::test::taugait_bin;
 using namespace std::chrono_literals;
 
 namespace {
-
-std::vector<YAML::Node> json_lines(const std::string& s) {
-  std::vector<YAML::Node> out;
-  std::istringstream in(s);
-  for (std::string l; std::getline(in, l);) {
-    if (!l.empty() && l.front() == '{') out.push_back(YAML::Load(l));
-  }
-  return out;
-}
 
 Process cyclone(std::vector<std::string> args, std::vector<std::string> env = {}) {
   args.insert(args.begin(), CYCLONE_PEER);

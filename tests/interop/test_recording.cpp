@@ -19,6 +19,7 @@
 #include "json_compare.hpp"
 #include "process.hpp"
 
+using taugait::test::json_lines;
 using taugait::test::Process;
 using taugait::test::taugait_bin;
 using namespace std::chrono_literals;
@@ -29,15 +30,6 @@ namespace {
 Process run_taugait(std::vector<std::string> args) {
   args.insert(args.begin(), taugait_bin());
   return Process(args);
-}
-
-std::vector<YAML::Node> json_lines(const std::string& s) {
-  std::vector<YAML::Node> out;
-  std::istringstream in(s);
-  for (std::string l; std::getline(in, l);) {
-    if (!l.empty() && l.front() == '{') out.push_back(YAML::Load(l));
-  }
-  return out;
 }
 
 std::string temp(const std::string& name) {

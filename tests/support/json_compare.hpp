@@ -6,9 +6,21 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace taugait::test {
+
+// The JSON documents of `out`, one per line (lines that do not start with '{' are skipped: logs).
+inline std::vector<YAML::Node> json_lines(const std::string& out) {
+  std::vector<YAML::Node> nodes;
+  std::istringstream in(out);
+  for (std::string l; std::getline(in, l);) {
+    if (!l.empty() && l.front() == '{') nodes.push_back(YAML::Load(l));
+  }
+  return nodes;
+}
 
 inline void expect_same_tree(const YAML::Node& ours, const YAML::Node& theirs, const std::string& path) {
   ASSERT_EQ(ours.Type(), theirs.Type()) << path;
