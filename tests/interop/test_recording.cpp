@@ -113,7 +113,8 @@ TEST(Recording, RecordPlayRecordGivesTheSameMessages) {
   auto recorder = run_taugait({"record", "rt/taugait/joint_state", "rt/taugait/odometry", "rt/joint_states",
                                "rt/robot_description", "-o", second, "--duration", "6"});
   std::this_thread::sleep_for(1s);
-  auto player = run_taugait({"play", first});
+  // Every topic's reader matched before the first sample, however loaded the machine is.
+  auto player = run_taugait({"play", first, "--wait-readers", "20"});
   ASSERT_EQ(player.wait(30s), std::optional<int>(0)) << player.err();
   ASSERT_EQ(recorder.wait(30s), std::optional<int>(0)) << recorder.err();
   const auto b = rec::read_mcap(second);

@@ -1,12 +1,8 @@
 #include <taugait/cli/genome_cli.hpp>
 
-#include <fmt/format.h>
-#include <spawn.h>
 #include <spdlog/spdlog.h>
-#include <sys/wait.h>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include <taugait/evolution/serialization.hpp>

@@ -11,7 +11,6 @@
 
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/network_dot.hpp>
-#include <taugait/gait/gait.hpp>
 
 extern char** environ;
 
@@ -109,14 +108,15 @@ std::string champion_drawing(const StudyRun& run, const std::string& what) {
 
 bool draw_champion_networks(const fs::path& study_dir, const StudyAnalysis& a) {
   fs::create_directories(study_dir / "figures" / "networks");
+  // One substrate for every method and run (the path gait::load_gait_setup reads it from).
+  const auto layout = ev::load_substrate_layout(fs::path(a.plan.config_dir) / "substrate" / "quadratot.yaml");
   for (const auto& r : a.runs) {
     const ev::GenomeFile file = ev::load_genome(r.run.dir / "champion.genome.yaml");
-    const auto setup = gait::load_gait_setup(method_of(file), a.plan.config_dir);
     const std::string name = fmt::format("{} run {} champion", r.run.method, r.run.index);
     std::string problem;
     if (!render_dot(genome_cppn_dot(file, name), study_dir / champion_drawing(r.run, "cppn"), false, problem) ||
-        !render_dot(genome_substrate_dot(file, setup.layout, name), study_dir / champion_drawing(r.run, "substrate"),
-                    true, problem)) {
+        !render_dot(genome_substrate_dot(file, layout, name), study_dir / champion_drawing(r.run, "substrate"), true,
+                    problem)) {
       spdlog::warn("champion drawings not made: {}", problem);
       return false;
     }

@@ -318,12 +318,10 @@ struct Cursor {
   const std::string& bytes;
   std::size_t pos, end;
   const std::string& file;
-  std::size_t base;  // offset of `bytes[0]` in the file, for messages (0 inside a chunk: see what)
   std::string what;  // "" in the file, "chunk at N" inside a chunk
 
   [[noreturn]] void fail(const std::string& why) const {
-    throw McapError(file + ": " + why + " at byte " + std::to_string(base + pos) +
-                    (what.empty() ? "" : " of the " + what));
+    throw McapError(file + ": " + why + " at byte " + std::to_string(pos) + (what.empty() ? "" : " of the " + what));
   }
   void need(std::size_t n) const {
     if (end - pos < n) {
@@ -421,7 +419,7 @@ McapContents read_mcap(const std::filesystem::path& path, bool allow_incomplete)
   if (bytes.size() < kMagicSize || bytes.compare(0, kMagicSize, kMagic, kMagicSize) != 0)
     throw McapError(file + " is not an MCAP file (no MCAP magic at its start)");
   McapContents c;
-  Cursor r{bytes, kMagicSize, bytes.size(), file, 0, ""};
+  Cursor r{bytes, kMagicSize, bytes.size(), file, ""};
   c.readable_bytes = kMagicSize;
   try {
     bool in_summary = false;
@@ -432,7 +430,7 @@ McapContents read_mcap(const std::filesystem::path& path, bool allow_incomplete)
       const auto op = r.get<std::uint8_t>();
       const auto len = r.get<std::uint64_t>();
       r.need(len);
-      Cursor body{bytes, r.pos, r.pos + len, file, 0, ""};
+      Cursor body{bytes, r.pos, r.pos + len, file, ""};
       if (op == footer) {
         r.pos += len;
         if (r.end - r.pos != kMagicSize || bytes.compare(r.pos, kMagicSize, kMagic, kMagicSize) != 0)
@@ -454,7 +452,7 @@ McapContents read_mcap(const std::filesystem::path& path, bool allow_incomplete)
         body.need(packed_len);
         const std::string records = decompress(how, bytes.substr(body.pos, packed_len), size, body);
         if (crc != 0 && crc32_of(records) != crc) body.fail("chunk CRC mismatch (the chunk is corrupt)");
-        Cursor inner{records, 0, records.size(), file, 0, "chunk at byte " + std::to_string(r.pos - 9)};
+        Cursor inner{records, 0, records.size(), file, "chunk at byte " + std::to_string(r.pos - 9)};
         McapContents staged;  // a chunk counts whole or not at all
         staged.schemas = c.schemas;
         staged.channels = c.channels;
@@ -462,7 +460,7 @@ McapContents read_mcap(const std::filesystem::path& path, bool allow_incomplete)
           const auto iop = inner.get<std::uint8_t>();
           const auto ilen = inner.get<std::uint64_t>();
           inner.need(ilen);
-          Cursor rec{records, inner.pos, inner.pos + ilen, file, 0, inner.what};
+          Cursor rec{records, inner.pos, inner.pos + ilen, file, inner.what};
           take_data_record(iop, rec, staged);
           inner.pos += ilen;
         }

@@ -72,8 +72,14 @@ fdds::DataWriterQos writer_qos(const std::map<std::string, std::string>& m) {
     qos.deadline().period = eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(ns / 1000000000ull),
                                                            static_cast<std::uint32_t>(ns % 1000000000ull));
   }
+  // Discovery does not carry the writer's history depth. A transient-local topic is a latched
+  // one (a late joiner gets the last sample); a reliable volatile one keeps enough samples that
+  // a slow reader's repairs are not overwritten at 160 Hz.
   qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = 1;
+  qos.history().depth =
+      qos.durability().kind == fdds::VOLATILE_DURABILITY_QOS && qos.reliability().kind == fdds::RELIABLE_RELIABILITY_QOS
+          ? 64
+          : 1;
   qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_RESERVE_MEMORY_MODE;
   qos.data_sharing().off();
   return qos;
@@ -208,9 +214,12 @@ int topic_play(const dds::DdsOptions& options, const PlayOptions& o, std::ostrea
   // Let readers discover the writers, so that the first samples are not lost.
   const auto wait_until = Clock::now() + std::chrono::duration<double>(o.wait_readers_s);
   for (auto& [id, p] : writers) {
-    while (!interrupted() && Clock::now() < wait_until &&
-           !p.writer->wait_for_readers(1, std::chrono::milliseconds(50))) {
+    bool matched = false;
+    while (!interrupted() && !(matched = p.writer->wait_for_readers(1, std::chrono::milliseconds(50))) &&
+           Clock::now() < wait_until) {
     }
+    if (!matched)
+      spdlog::warn("{}: no reader yet after {} s; playing anyway", p.writer->topic_name(), o.wait_readers_s);
   }
   std::vector<const rec::McapMessage*> order;
   for (const auto& m : file.messages) order.push_back(&m);

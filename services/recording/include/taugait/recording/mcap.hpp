@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
