@@ -32,6 +32,8 @@ packages=(
   graphviz                                     # genome and substrate drawings (dot -Tsvg)
   openssl libssl-dev                           # certificates for the secure profile; the security check
   libzstd-dev liblz4-dev zlib1g-dev            # MCAP recordings: zstd/lz4 chunk compression, CRC-32
+  libcpp-httplib-dev nlohmann-json3-dev        # taugait view: HTTP server with server-sent events, JSON
+  chromium                                     # the view's browser tests (headless, driven by playwright-core)
   python3 python3-matplotlib python3-numpy     # figures
 )
 
@@ -52,9 +54,9 @@ else
   echo "setup: all ${#packages[@]} packages present"
 fi
 
-# Node.js and npm for the independent decoders of the interoperability tests (Foxglove's ROS 2
-# CDR and MCAP readers, pinned in tests/interop/js/package-lock.json). A machine that already
-# has node and npm (e.g. from another Node.js distribution) keeps them; Debian's otherwise.
+# Node.js and npm: the view's page is bundled at build time, and the interoperability and
+# browser tests run Node.js scripts. A machine that already has node and npm (e.g. from another
+# Node.js distribution) keeps them; Debian's otherwise.
 if ! command -v node > /dev/null || ! command -v npm > /dev/null; then
   echo "setup: installing nodejs npm"
   sudo=""
@@ -62,10 +64,14 @@ if ! command -v node > /dev/null || ! command -v npm > /dev/null; then
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends nodejs npm
 fi
-if [[ ! -f tests/interop/js/node_modules/.package-lock.json ]] ||
-   [[ tests/interop/js/package-lock.json -nt tests/interop/js/node_modules/.package-lock.json ]]; then
-  (cd tests/interop/js && npm ci --no-audit --no-fund --loglevel=error)
-fi
+# npm packages, each folder from its pinned package-lock.json: the view's page (three.js,
+# urdf-loader, uPlot, esbuild: bundled at build time), the interoperability witnesses, and the
+# browser tests' driver (playwright-core, which uses Debian's chromium: it downloads no browser).
+for dir in services/view/web tests/interop/js tests/view/js; do
+  if [[ ! -f $dir/node_modules/.package-lock.json ]] || [[ $dir/package-lock.json -nt $dir/node_modules/.package-lock.json ]]; then
+    (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
+  fi
+done
 
 if [[ $do_build -eq 1 ]]; then
   # The configure log stays in the build tree, beside what it configured.

@@ -58,6 +58,9 @@ taugait_test(test_serialization LABEL unit SOURCES unit/test_serialization.cpp L
 taugait_test(test_verified_evaluator LABEL unit SOURCES unit/test_verified_evaluator.cpp LIBS taugait_evolution)
 taugait_test(test_run_directory LABEL unit SOURCES unit/test_run_directory.cpp LIBS taugait_evolution_service)
 taugait_test(test_dispatcher LABEL unit SOURCES unit/test_dispatcher.cpp LIBS taugait_evolution_service)
+taugait_test(test_view_model LABEL unit SOURCES unit/test_view_model.cpp LIBS taugait_view_core)
+taugait_test(test_signals_csv LABEL unit SOURCES unit/test_signals_csv.cpp LIBS taugait_sim)
+taugait_test(test_replay_timeline LABEL unit SOURCES unit/test_replay_timeline.cpp LIBS taugait_view_core taugait_recording taugait_sim)
 
 taugait_test(test_sim LABEL unit SOURCES unit/test_sim.cpp LIBS taugait_sim taugait_config TIMEOUT 300)
 taugait_test(test_sim_node LABEL integration DOMAIN 16 SOURCES integration/test_sim_node.cpp LIBS taugait_dds)
@@ -95,6 +98,7 @@ set_tests_properties(multihost PROPERTIES LABELS multihost ENVIRONMENT "TAUGAIT_
                      TIMEOUT 900)
 taugait_test(test_security LABEL security DOMAIN 24 SOURCES integration/test_security.cpp LIBS taugait_dds yaml-cpp TIMEOUT 300)
 add_subdirectory(interop)
+add_subdirectory(view)
 taugait_test(test_ros_mirror LABEL unit SOURCES unit/test_ros_mirror.cpp LIBS taugait_robot_dds)
 taugait_test(test_mcap LABEL unit SOURCES unit/test_mcap.cpp LIBS taugait_recording)
 taugait_test(test_network_dot LABEL unit SOURCES unit/test_network_dot.cpp LIBS taugait_evolution)

@@ -47,6 +47,7 @@ bool TrialScorer::tick(const robot::JointArray& targets, const robot::RobotState
     r_.signals->command.push_back(targets);
     r_.signals->position.push_back(state.position);
     r_.signals->base_position.push_back(end_);
+    r_.signals->base_orientation.push_back(state.base ? state.base->orientation : std::array<double, 4>{0, 0, 0, 1});
   }
   if (!r_.fell && state.torso_contact) {
     r_.fell = true;

@@ -14,14 +14,24 @@ extern char** environ;
 namespace taugait::test {
 
 Process::Process(std::vector<std::string> argv, std::vector<std::string> env) {
-  int out[2], err[2];
+  start(std::move(argv), std::move(env), false);
+}
+
+Process::Process(WithStdin, std::vector<std::string> argv, std::vector<std::string> env) {
+  start(std::move(argv), std::move(env), true);
+}
+
+void Process::start(std::vector<std::string> argv, std::vector<std::string> env, bool pipe_stdin) {
+  int out[2], err[2], in[2] = {-1, -1};
   if (pipe2(out, O_CLOEXEC) != 0 || pipe2(err, O_CLOEXEC) != 0) throw std::runtime_error("pipe failed");
+  if (pipe_stdin && pipe2(in, O_CLOEXEC) != 0) throw std::runtime_error("pipe failed");
   std::vector<std::string> envs;
   for (char** e = environ; *e; ++e) envs.emplace_back(*e);
   for (auto& kv : env) envs.push_back(kv);
   pid_ = fork();
   if (pid_ < 0) throw std::runtime_error("fork failed");
   if (pid_ == 0) {
+    if (pipe_stdin) dup2(in[0], 0);
     dup2(out[1], 1);
     dup2(err[1], 2);
     // The parent may block SIGINT/SIGTERM; the child starts with defaults.
@@ -39,6 +49,10 @@ Process::Process(std::vector<std::string> argv, std::vector<std::string> env) {
   }
   close(out[1]);
   close(err[1]);
+  if (pipe_stdin) {
+    close(in[0]);
+    in_fd_ = in[1];
+  }
   out_fd_ = out[0];
   err_fd_ = err[0];
 }
@@ -52,8 +66,20 @@ Process::~Process() {
       wait(std::chrono::seconds(5));
     }
   }
+  if (in_fd_ >= 0) close(in_fd_);
   if (out_fd_ >= 0) close(out_fd_);
   if (err_fd_ >= 0) close(err_fd_);
+}
+
+bool Process::write_stdin(const std::string& text) {
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(in_fd_, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
 }
 
 void Process::signal(int sig) const {

@@ -14,11 +14,16 @@ class Process {
   // Starts `argv` (argv[0] is the program path); `env` entries "K=V" are added to the
   // inherited environment.
   explicit Process(std::vector<std::string> argv, std::vector<std::string> env = {});
+  // The same, with the child's stdin a pipe that write_stdin() feeds (otherwise it inherits ours).
+  struct WithStdin {};
+  Process(WithStdin, std::vector<std::string> argv, std::vector<std::string> env = {});
   ~Process();  // SIGTERMs a child still running (SIGKILL after 5 s)
   Process(const Process&) = delete;
   Process& operator=(const Process&) = delete;
 
   int pid() const { return pid_; }
+  // Writes all of `text` to the child's stdin (a WithStdin process); false when it is closed.
+  bool write_stdin(const std::string& text);
   void signal(int sig) const;
   // Exit status (or 128 + signal), or nullopt if it has not ended within `timeout`.
   std::optional<int> wait(std::chrono::milliseconds timeout);
@@ -29,7 +34,9 @@ class Process {
 
  private:
   void pump(std::chrono::milliseconds timeout);
+  void start(std::vector<std::string> argv, std::vector<std::string> env, bool pipe_stdin);
   int pid_ = -1;
+  int in_fd_ = -1;
   int out_fd_ = -1;
   int err_fd_ = -1;
   std::string out_, err_;

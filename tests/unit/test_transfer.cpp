@@ -47,8 +47,9 @@ TEST(Transfer, TheSignalsFileIsReadAndABadOneNamed) {
   {
     std::ofstream f(path);
     f << "time";
-    for (int i = 0; i < 9; ++i) f << ",command_j" << i;
-    for (int i = 0; i < 9; ++i) f << ",position_j" << i;
+    // A file from before the base quaternion was recorded: it still reads.
+    for (const char* n : taugait::robot::kJointNames) f << ",command_" << n;
+    for (const char* n : taugait::robot::kJointNames) f << ",position_" << n;
     f << ",base_x,base_y,base_z\n";
     for (int k = 0; k < 3; ++k) {
       f << k * 0.00625;
@@ -67,6 +68,9 @@ TEST(Transfer, TheSignalsFileIsReadAndABadOneNamed) {
     read_signals_csv(path);
     FAIL();
   } catch (const taugait::evolution::InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find(path + ":5: 3 columns, expected 22"), std::string::npos) << e.what();
+    EXPECT_NE(
+        std::string(e.what()).find(path + ":5: 3 cells, the header has 22: no value for 'position_upper_left_hip'"),
+        std::string::npos)
+        << e.what();
   }
 }

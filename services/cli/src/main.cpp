@@ -15,13 +15,14 @@
 #include <taugait/cli/controller_cli.hpp>
 #include <taugait/cli/evolution_cli.hpp>
 #include <taugait/cli/experiment_cli.hpp>
+#include <taugait/cli/genome_cli.hpp>
 #include <taugait/cli/hardware_cli.hpp>
 #include <taugait/cli/logging.hpp>
-#include <taugait/cli/genome_cli.hpp>
 #include <taugait/cli/recording_cli.hpp>
 #include <taugait/cli/security_cli.hpp>
 #include <taugait/cli/sim_cli.hpp>
 #include <taugait/cli/topic_cli.hpp>
+#include <taugait/cli/view_cli.hpp>
 #include <taugait/dds/shutdown.hpp>
 
 namespace {
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
   taugait::cli::add_experiment_commands(app, common, status);
   taugait::cli::add_controller_commands(app, common, status);
   taugait::cli::add_hardware_commands(app, common, status);
+  taugait::cli::add_view_command(app, common, status);
   taugait::cli::add_bus_commands(app, status);
   taugait::cli::add_security_commands(app, status);
 

@@ -23,6 +23,7 @@
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/gait/genome_msg.hpp>
 #include <taugait/robot/periodic_clock.hpp>
+#include <taugait/sim/signals_csv.hpp>
 #include <taugait/sim/trial.hpp>
 
 extern char** environ;
@@ -213,17 +214,7 @@ int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
       "{}}}\n",
       r.fitness, r.fitness_distance, r.fitness_frequency, r.distance, r.fell);
   if (r.signals && csv.is_open()) {
-    csv << "time";
-    for (const char* n : robot::kJointNames) csv << ",command_" << n;
-    for (const char* n : robot::kJointNames) csv << ",position_" << n;
-    csv << ",base_x,base_y,base_z\n";
-    for (std::size_t i = 0; i < r.signals->time.size(); ++i) {
-      csv << fmt::format("{}", r.signals->time[i]);
-      for (double v : r.signals->command[i]) csv << fmt::format(",{}", v);
-      for (double v : r.signals->position[i]) csv << fmt::format(",{}", v);
-      for (double v : r.signals->base_position[i]) csv << fmt::format(",{}", v);
-      csv << "\n";
-    }
+    sim::write_signals_csv(csv, *r.signals, {std::begin(robot::kJointNames), std::end(robot::kJointNames)});
     csv.close();
     if (csv.fail()) throw std::runtime_error("writing the joint signals to '" + o.csv + "' failed");
     spdlog::info("joint signals written to {}", o.csv);

@@ -14,6 +14,7 @@
 #include <taugait/evolution/substrate.hpp>
 #include <taugait/experiment/rank_sum_test.hpp>
 #include <taugait/gait/gait.hpp>
+#include <taugait/sim/signals_csv.hpp>
 
 namespace taugait::experiment {
 
@@ -75,17 +76,9 @@ std::vector<std::vector<double>> leg_signals(const sim::TrialSignals& s, const s
 
 void write_signals(const fs::path& file, const sim::TrialSignals& s, const sim::RobotModel& model) {
   std::ofstream out(file);
-  out << "time";
-  for (const auto& j : model.joints) out << ",command_" << j.name;
-  for (const auto& j : model.joints) out << ",position_" << j.name;
-  out << ",base_x,base_y,base_z\n";
-  for (std::size_t i = 0; i < s.time.size(); ++i) {
-    out << fmt::format("{}", s.time[i]);
-    for (double v : s.command[i]) out << fmt::format(",{}", v);
-    for (double v : s.position[i]) out << fmt::format(",{}", v);
-    for (double v : s.base_position[i]) out << fmt::format(",{}", v);
-    out << "\n";
-  }
+  std::vector<std::string> names;
+  for (const auto& j : model.joints) names.push_back(j.name);
+  sim::write_signals_csv(out, s, names);
 }
 
 std::string coordination_row(const RunAnalysis& r, const char* signal, const Coordination& c) {

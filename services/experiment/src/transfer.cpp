@@ -8,40 +8,21 @@
 #include <sstream>
 
 #include <taugait/evolution/errors.hpp>
+#include <taugait/sim/signals_csv.hpp>
 
 namespace taugait::experiment {
 
 JointSignals read_signals_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw evolution::InvalidInput("cannot read joint signals '" + path + "'");
-  std::string line;
-  if (!std::getline(in, line) || line.rfind("time,command_", 0) != 0)
-    throw evolution::InvalidInput("'" + path +
-                                  "' is not a `taugait run --csv` file (its header should start time,command_)");
-  JointSignals s;
-  constexpr std::size_t kColumns = 1 + 2 * robot::kJointCount + 3;
-  for (std::size_t n = 2; std::getline(in, line); ++n) {
-    std::vector<double> v;
-    std::stringstream row(line);
-    for (std::string cell; std::getline(row, cell, ',');) {
-      char* end = nullptr;
-      const double x = std::strtod(cell.c_str(), &end);
-      if (cell.empty() || *end != '\0' || !std::isfinite(x))
-        throw evolution::InvalidInput(fmt::format("{}:{}: '{}' is not a number", path, n, cell));
-      v.push_back(x);
-    }
-    if (v.size() != kColumns)
-      throw evolution::InvalidInput(fmt::format("{}:{}: {} columns, expected {}", path, n, v.size(), kColumns));
-    robot::JointArray c{}, p{};
-    for (std::size_t j = 0; j < robot::kJointCount; ++j) {
-      c[j] = v[1 + j];
-      p[j] = v[1 + robot::kJointCount + j];
-    }
-    s.time.push_back(v[0]);
-    s.command.push_back(c);
-    s.position.push_back(p);
+  sim::SignalsFile file;
+  try {
+    file = sim::read_signals_csv(path, {std::begin(robot::kJointNames), std::end(robot::kJointNames)});
+  } catch (const std::invalid_argument& e) {
+    throw evolution::InvalidInput(std::string(e.what()) + " (expected a `taugait run --csv` file)");
   }
-  return s;
+  if (!file.has_command)
+    throw evolution::InvalidInput("'" + path +
+                                  "' has no command_<joint> columns (expected a `taugait run --csv` file)");
+  return {std::move(file.signals.time), std::move(file.signals.command), std::move(file.signals.position)};
 }
 
 TransferComparison compare_signals(const JointSignals& sim, const JointSignals& servos, double from_time) {

@@ -24,6 +24,7 @@ struct TrialSignals {
   std::vector<double> time;
   std::vector<robot::JointArray> command, position;
   std::vector<std::array<double, 3>> base_position;
+  std::vector<std::array<double, 4>> base_orientation;  // x, y, z, w; identity without a base pose
 };
 
 struct TrialResult {

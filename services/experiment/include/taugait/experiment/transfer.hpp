@@ -13,7 +13,7 @@
 
 namespace taugait::experiment {
 
-// The `taugait run --csv` file: time, command_<joint> x 9, position_<joint> x 9, base_x/y/z.
+// The joint columns of a `taugait run --csv` file (sim/signals_csv.hpp).
 struct JointSignals {
   std::vector<double> time;
   std::vector<robot::JointArray> command, position;

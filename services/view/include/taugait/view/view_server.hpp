@@ -1,0 +1,63 @@
+// The HTTP side of `taugait view` (cpp-httplib): the page, the URDF, the page's configuration,
+// a replay's timeline, and /events, a server-sent event stream of a ViewModel. Only GET and HEAD
+// of these routes are served; anything else is refused (404 for another path, 405 for another
+// method) with a one-line reason. A stream sends at most `max_rate_hz` events of each kind per
+// second, always the newest, and ends when its client goes away.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include <taugait/view/view_model.hpp>
+
+namespace taugait::view {
+
+struct ServerOptions {
+  std::string bind = "127.0.0.1";  // loopback only, unless asked otherwise
+  int port = 8080;                 // 0: any free port (see ViewServer::port())
+  double max_rate_hz = 60;         // state events per second and stream, at most
+  int keepalive_ms = 1000;         // a comment line this often on an idle stream
+};
+
+struct PageData {
+  std::string urdf;                        // served as /robot.urdf
+  std::string config_json;                 // served as /api/config
+  std::optional<std::string> replay_json;  // /api/replay, in replay mode only
+};
+
+struct ServerCounters {
+  std::atomic<std::uint64_t> requests{0};  // every request, served or not
+  std::atomic<std::uint64_t> refused{0};   // 404 and 405 answers
+  std::atomic<std::uint64_t> streams_opened{0};
+  std::atomic<std::uint64_t> streams_closed{0};  // client gone, or the server stopping
+  std::atomic<std::uint64_t> events_sent{0};
+};
+
+class ViewServer {
+ public:
+  // Binds `bind:port` and starts serving on its own threads. Throws std::runtime_error naming the
+  // address when it cannot bind (a port in use, an address not of this host).
+  ViewServer(ViewModel& model, PageData page, ServerOptions options);
+  // Stops the model's streams and the server.
+  ~ViewServer();
+  ViewServer(const ViewServer&) = delete;
+  ViewServer& operator=(const ViewServer&) = delete;
+
+  int port() const { return port_; }
+  std::string url() const;
+  const ServerCounters& counters() const { return counters_; }
+  void stop();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  int port_ = 0;
+  ServerCounters counters_;
+  std::thread thread_;
+};
+
+}  // namespace taugait::view

@@ -1,0 +1,116 @@
+#include <taugait/view/view_node.hpp>
+
+#include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+
+#include <taugait/dds/endpoint.hpp>
+#include <taugait/dds/participant.hpp>
+#include <taugait/dds/shutdown.hpp>
+#include <taugait/dds/take_loop.hpp>
+#include <taugait/msg/topics.hpp>
+#include <taugait/robot/robot.hpp>
+#include <taugait/sim/sim_config.hpp>
+#include <taugait/view/replay_timeline.hpp>
+#include <taugait/view/view_json.hpp>
+#include <taugait/view/view_model.hpp>
+#include <taugait/view/view_server.hpp>
+
+namespace taugait::view {
+
+namespace {
+
+std::string read_urdf(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot read the URDF " + path + " for the view");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (text.str().find("<robot") == std::string::npos)
+    throw std::invalid_argument(path + " is not a URDF (no <robot> element)");
+  return text.str();
+}
+
+std::string config_json(const ViewOptions& o, const std::string& urdf_path) {
+  nlohmann::json names = nlohmann::json::array();
+  for (const char* n : robot::kJointNames) names.push_back(n);
+  return dump_strict({{"mode", o.replay.empty() ? "live" : "replay"},
+                      {"replay_file", o.replay},
+                      {"urdf_file", urdf_path},
+                      {"joint_names", names},
+                      {"max_rate_hz", o.max_rate_hz}});
+}
+
+// Serves until shutdown or the deadline, calling `tick` (the DDS take loop's turn) in between.
+void serve(const ViewOptions& o, const std::function<bool(std::chrono::milliseconds)>& tick) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                                               std::chrono::duration<double>(o.duration_s));
+  auto* shutdown = dds::Shutdown::instance();
+  while (!(shutdown && shutdown->requested())) {
+    if (o.duration_s > 0 && std::chrono::steady_clock::now() >= deadline) break;
+    if (!tick(std::chrono::milliseconds(100))) break;
+  }
+}
+
+}  // namespace
+
+int run_view(const dds::DdsOptions& dds_options, const ViewOptions& o, std::ostream& out) {
+  const std::string urdf_path = o.urdf.empty() ? sim::config_dir() + "/robot/quadratot.urdf" : o.urdf;
+  PageData page;
+  page.urdf = read_urdf(urdf_path);
+  page.config_json = config_json(o, urdf_path);
+  ServerOptions server_options{o.bind, o.port, o.max_rate_hz, 1000};
+  ViewModel model;
+
+  if (!o.replay.empty()) {
+    const ReplayTimeline timeline = load_replay(o.replay);
+    if (timeline.undecodable > 0)
+      spdlog::warn("view: {} recorded messages of {} did not decode and are left out", timeline.undecodable, o.replay);
+    page.replay_json = replay_json(timeline);
+    ViewServer server(model, std::move(page), server_options);
+    out << "view: " << server.url() << " (replay of " << o.replay << ": " << timeline.time.size() << " rows, "
+        << (timeline.time.empty() ? 0.0 : timeline.time.back()) << " s)" << std::endl;
+    auto* shutdown = dds::Shutdown::instance();
+    serve(o, [&](std::chrono::milliseconds wait) {
+      if (shutdown) shutdown->wait_for(wait);
+      return true;
+    });
+    return 0;
+  }
+
+  dds::Participant participant(dds_options);
+  dds::Reader<msg::JointState> states(participant, msg::kJointStateTopic);
+  dds::Reader<msg::Odometry> odometry(participant, msg::kOdometryTopic);
+  dds::Reader<msg::JointCommand> commands(participant, msg::kJointCommandTopic);
+  dds::Reader<msg::RunProgress> progress(participant, msg::kRunProgressTopic);
+  dds::Reader<msg::Champion> champions(participant, msg::kChampionTopic);
+  dds::TakeLoop loop;
+  loop.add(states, [&] {
+    for (msg::JointState s; states.take(s);) model.set_joint_state(s);
+  });
+  loop.add(odometry, [&] {
+    for (msg::Odometry s; odometry.take(s);) model.set_odometry(s);
+  });
+  loop.add(commands, [&] {
+    for (msg::JointCommand s; commands.take(s);) model.set_command(s);
+  });
+  loop.add(progress, [&] {
+    for (msg::RunProgress s; progress.take(s);) model.add_progress(s);
+  });
+  loop.add(champions, [&] {
+    for (msg::Champion s; champions.take(s);) model.set_champion(s);
+  });
+  ViewServer server(model, std::move(page), server_options);
+  out << "view: " << server.url() << " (live, domain " << dds_options.domain << ")" << std::endl;
+  serve(o, [&](std::chrono::milliseconds wait) { return loop.run_once(wait); });
+  const auto& c = server.counters();
+  spdlog::info("view: {} requests ({} refused), {} streams, {} events sent, {} state updates", c.requests.load(),
+               c.refused.load(), c.streams_opened.load(), c.events_sent.load(), model.state_updates());
+  return 0;
+}
+
+}  // namespace taugait::view

@@ -1,0 +1,169 @@
+#include <taugait/view/view_server.hpp>
+
+#include <httplib.h>
+#include <spdlog/spdlog.h>
+
+#include <sys/socket.h>
+
+#include <chrono>
+#include <stdexcept>
+
+#include <taugait/view/assets.hpp>
+
+namespace taugait::view {
+
+namespace {
+
+constexpr const char* kRoutes = "/, /app.js, /app.css, /favicon.ico, /robot.urdf, /api/config, /api/replay, /events";
+
+std::string sse(const StreamEvent& e) {
+  return "event: " + e.name + "\ndata: " + e.data + "\n\n";
+}
+
+}  // namespace
+
+struct ViewServer::Impl {
+  ViewModel& model;
+  PageData page;
+  ServerOptions options;
+  httplib::Server server;
+  std::atomic<bool> listen_returned{false};
+
+  Impl(ViewModel& m, PageData p, ServerOptions o) : model(m), page(std::move(p)), options(std::move(o)) {}
+};
+
+ViewServer::ViewServer(ViewModel& model, PageData page, ServerOptions options)
+    : impl_(std::make_unique<Impl>(model, std::move(page), std::move(options))) {
+  auto& server = impl_->server;
+  Impl* impl = impl_.get();
+  ServerCounters* counters = &counters_;
+  // Each open page holds one thread for its stream; 16 leave room for several pages and their files.
+  server.new_task_queue = [] { return new httplib::ThreadPool(16); };
+  server.set_keep_alive_max_count(100);
+  // SO_REUSEADDR only: httplib's default also sets SO_REUSEPORT, which would let a second view
+  // share the port silently (the kernel splitting pages between the two) instead of failing.
+  server.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
+
+  for (const Asset& asset : page_assets()) {
+    server.Get(std::string(asset.path), [asset](const httplib::Request&, httplib::Response& res) {
+      res.set_content(asset.bytes.data(), asset.bytes.size(), std::string(asset.content_type).c_str());
+      res.set_header("Cache-Control", "no-cache");
+    });
+  }
+  server.Get("/favicon.ico", [](const httplib::Request&, httplib::Response& res) { res.status = 204; });
+  server.Get("/robot.urdf", [impl](const httplib::Request&, httplib::Response& res) {
+    res.set_content(impl->page.urdf, "application/xml; charset=utf-8");
+  });
+  server.Get("/api/config", [impl](const httplib::Request&, httplib::Response& res) {
+    res.set_content(impl->page.config_json, "application/json");
+  });
+  server.Get("/api/replay", [impl, counters](const httplib::Request&, httplib::Response& res) {
+    if (!impl->page.replay_json) {
+      ++counters->refused;
+      res.status = 404;
+      res.set_content("no replay: this view is live (start it with --replay FILE)\n", "text/plain");
+      return;
+    }
+    res.set_content(*impl->page.replay_json, "application/json");
+  });
+  server.Get("/events", [impl, counters](const httplib::Request&, httplib::Response& res) {
+    ++counters->streams_opened;
+    res.set_header("Cache-Control", "no-cache");
+    res.set_header("X-Accel-Buffering", "no");
+    auto cursor = std::make_shared<StreamCursor>();
+    auto last_state = std::make_shared<std::chrono::steady_clock::time_point>();
+    res.set_chunked_content_provider(
+        "text/event-stream",
+        [impl, counters, cursor, last_state](std::size_t, httplib::DataSink& sink) {
+          // Holds back a state event until 1/max_rate after the previous one; meanwhile newer
+          // states replace it in the model, so what goes out is always the newest.
+          const auto min_gap = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+              std::chrono::duration<double>(1.0 / impl->options.max_rate_hz));
+          const auto wait_until = *last_state + min_gap;
+          if (const auto now = std::chrono::steady_clock::now(); now < wait_until)
+            std::this_thread::sleep_for(wait_until - now);
+          auto events = impl->model.next(*cursor, std::chrono::milliseconds(impl->options.keepalive_ms));
+          if (impl->model.stopped()) {
+            sink.done();
+            return false;
+          }
+          std::string out = events.empty() ? std::string(": idle\n\n") : std::string();
+          for (const auto& e : events) {
+            out += sse(e);
+            if (e.name == "state") *last_state = std::chrono::steady_clock::now();
+          }
+          // A failed write: the client went away. Ending here frees this stream's thread.
+          if (!sink.write(out.data(), out.size())) return false;
+          counters->events_sent += events.size();
+          return true;
+        },
+        [counters](bool) { ++counters->streams_closed; });
+  });
+  // Everything else: a clear refusal (no directory listing, no files from disk).
+  auto refuse_method = [counters](const httplib::Request& req, httplib::Response& res) {
+    ++counters->refused;
+    res.status = 405;
+    res.set_header("Allow", "GET, HEAD");
+    res.set_content("taugait view: " + req.method + " is not served; only GET and HEAD\n", "text/plain");
+  };
+  server.Post(".*", refuse_method);
+  server.Put(".*", refuse_method);
+  server.Patch(".*", refuse_method);
+  server.Delete(".*", refuse_method);
+  server.Options(".*", refuse_method);
+  server.set_error_handler([counters](const httplib::Request& req, httplib::Response& res) {
+    if (res.status == 404 && res.body.empty()) {  // no route (a route's own 404 says why itself)
+      ++counters->refused;
+      res.set_content("taugait view: no route " + req.path + " (routes: " + kRoutes + ")\n", "text/plain");
+    }
+  });
+  server.set_logger([counters](const httplib::Request& req, const httplib::Response& res) {
+    ++counters->requests;
+    spdlog::debug("view: {} {} -> {}", req.method, req.path, res.status);
+  });
+  server.set_exception_handler([](const httplib::Request& req, httplib::Response& res, std::exception_ptr ep) {
+    std::string what = "unknown error";
+    try {
+      std::rethrow_exception(ep);
+    } catch (const std::exception& e) {
+      what = e.what();
+    } catch (...) {
+    }
+    spdlog::error("view: {} {}: {}", req.method, req.path, what);
+    res.status = 500;
+    res.set_content("taugait view: " + what + "\n", "text/plain");
+  });
+
+  const auto& o = impl_->options;
+  port_ = o.port == 0 ? server.bind_to_any_port(o.bind) : (server.bind_to_port(o.bind, o.port) ? o.port : -1);
+  if (port_ < 0)
+    throw std::runtime_error("taugait view cannot listen on " + o.bind + ":" + std::to_string(o.port) +
+                             " (is the port in use, or the address not this host's?)");
+  thread_ = std::thread([impl] {
+    impl->server.listen_after_bind();
+    impl->listen_returned = true;
+  });
+  // httplib's stop() does nothing before the listen loop runs: wait for it, so that a server
+  // stopped at once (a failing test, an early signal) does not listen on forever.
+  while (!impl_->server.is_running() && !impl_->listen_returned)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+}
+
+ViewServer::~ViewServer() {
+  stop();
+}
+
+std::string ViewServer::url() const {
+  return "http://" + impl_->options.bind + ":" + std::to_string(port_) + "/";
+}
+
+void ViewServer::stop() {
+  impl_->model.stop();
+  impl_->server.stop();
+  if (thread_.joinable()) thread_.join();
+}
+
+}  // namespace taugait::view
