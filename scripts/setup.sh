@@ -33,7 +33,8 @@ packages=(
   openssl libssl-dev                           # certificates for the secure profile; the security check
   libzstd-dev liblz4-dev zlib1g-dev            # MCAP recordings: zstd/lz4 chunk compression, CRC-32
   libcpp-httplib-dev nlohmann-json3-dev        # taugait view: HTTP server with server-sent events, JSON
-  chromium                                     # the view's browser tests (headless, driven by playwright-core)
+  chromium                                     # the view's browser tests and `taugait render` (headless)
+  ffmpeg                                       # `taugait render`: frames to GIF / MP4
   python3 python3-matplotlib python3-numpy     # figures
 )
 

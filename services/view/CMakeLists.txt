@@ -24,8 +24,14 @@ add_library(taugait_view_core src/view_json.cpp src/view_model.cpp src/view_serv
                               ${assets_cpp})
 target_include_directories(taugait_view_core PUBLIC include)
 target_link_libraries(taugait_view_core
-  PUBLIC taugait_msgs taugait_robot nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::HTTPLIB taugait_recording taugait_sim spdlog::spdlog taugait_warnings)
+  PUBLIC taugait_msgs taugait_robot taugait_sim nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::HTTPLIB taugait_recording spdlog::spdlog taugait_warnings)
+
+# `taugait render`: frames from headless Chromium (web/render_frames.mjs), encoded by ffmpeg.
+add_library(taugait_view_render src/render.cpp)
+target_include_directories(taugait_view_render PUBLIC include)
+target_compile_definitions(taugait_view_render PRIVATE TAUGAIT_VIEW_WEB_DIR="${web}")
+target_link_libraries(taugait_view_render PUBLIC taugait_view_core PRIVATE fmt::fmt spdlog::spdlog taugait_warnings)
 
 add_library(taugait_view src/view_node.cpp)
 target_include_directories(taugait_view PUBLIC include)

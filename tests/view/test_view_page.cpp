@@ -14,6 +14,7 @@
 #include <thread>
 
 #include <taugait/robot/robot.hpp>
+#include <taugait/sim/signals_csv.hpp>
 
 #include "json_compare.hpp"
 #include "page_driver.hpp"
@@ -190,4 +191,37 @@ TEST_F(ViewPage, ReplaySeekToTwoSecondsPosesTheRobotFromThatRow) {
     EXPECT_NEAR(shown["pose"]["orientation"][k].get<double>(), row_at_2[base + 3 + k], 1e-6);
   ASSERT_TRUE(page.screenshot(::testing::TempDir() + "/view-replay.png"));
   keep_screenshot(::testing::TempDir() + "/view-replay.png", "view-replay.png");
+}
+
+// `taugait render`: a 1 s trial as a GIF and an MP4, checked by ffprobe (frames, size).
+TEST_F(ViewPage, RenderMakesAnAnimationOfEveryFrame) {
+  const std::string csv = ::testing::TempDir() + "/render.csv";
+  {
+    taugait::sim::TrialSignals s;  // 1 s at 160 Hz, a knee swinging, the torso moving on
+    for (int k = 0; k <= 160; ++k) {
+      taugait::robot::JointArray q{};
+      q[1] = 0.5 * std::sin(6.28 * k / 160.0);
+      s.time.push_back(k / 160.0);
+      s.command.push_back(q);
+      s.position.push_back(q);
+      s.base_position.push_back({0.1 * k / 160.0, 0, 0.15});
+      s.base_orientation.push_back({0, 0, 0, 1});
+    }
+    std::ofstream f(csv);
+    taugait::sim::write_signals_csv(f, s,
+                                    {std::begin(taugait::robot::kJointNames), std::end(taugait::robot::kJointNames)});
+  }
+  for (const std::string ext : {"gif", "mp4"}) {
+    const std::string out = ::testing::TempDir() + "/render." + ext;
+    std::filesystem::remove(out);
+    auto render = run_taugait({"render", csv, "-o", out, "--fps", "10", "--size", "320x180"});
+    ASSERT_EQ(finish(render, 180s), 0) << render.err();
+    Process probe({"/usr/bin/ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+                   "stream=width,height,nb_read_frames", "-of", "csv=p=0", out});
+    ASSERT_EQ(finish(probe, 60s), 0) << probe.err();
+    EXPECT_EQ(probe.out(), "320,180,11\n") << ext << ": 1 s at 10 frames/s is frames 0..10";
+  }
+  auto bad = run_taugait({"render", csv, "-o", ::testing::TempDir() + "/render.avi"});
+  EXPECT_EQ(finish(bad, 60s), 1);
+  EXPECT_NE(bad.err().find("must end .gif or .mp4"), std::string::npos) << bad.err();
 }

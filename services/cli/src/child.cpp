@@ -2,9 +2,12 @@
 
 #include <spdlog/spdlog.h>
 
+#include <arpa/inet.h>
 #include <fcntl.h>
+#include <netinet/in.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -111,6 +114,33 @@ SessionRecording::~SessionRecording() {
   for (auto& r : recorder_) {
     r.terminate();
     if (r.wait(10000) != 0) spdlog::warn("the session recorder did not finish cleanly");
+  }
+}
+
+SessionView::SessionView(const dds::DdsOptions& dds, int port) {
+  if (port < 0) return;
+  std::vector<std::string> args = dds_arguments(dds);
+  args.insert(args.end(), {"view", "--port", std::to_string(port)});
+  view_.emplace_back(args);
+  // Until its port accepts a connection: the page and its stream are then there to be opened.
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(static_cast<std::uint16_t>(port));
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  for (int i = 0; i < 200 && view_.front().running(); ++i) {
+    const int fd = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    const bool up = fd >= 0 && connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0;
+    if (fd >= 0) close(fd);
+    if (up) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  spdlog::warn("the view did not come up on 127.0.0.1:{}", port);
+}
+
+SessionView::~SessionView() {
+  for (auto& v : view_) {
+    v.terminate();
+    v.wait(10000);
   }
 }
 

@@ -1,6 +1,10 @@
 #include <taugait/cli/controller_cli.hpp>
 
+#include <spdlog/spdlog.h>
+
+#include <taugait/cli/child.hpp>
 #include <taugait/controller/controller_node.hpp>
+#include <taugait/dds/shutdown.hpp>
 
 namespace taugait::cli {
 
@@ -41,7 +45,26 @@ void add_controller_commands(CLI::App& app, CommonOptions& common, int& status) 
   r->add_option("--csv", ro->csv, "Write the commanded and measured joint signals here");
   r->add_option("--config-dir", ro->config_dir, "Robot, sim and substrate configs")->check(CLI::ExistingDirectory);
   r->add_flag("!--no-sim", ro->start_simulator, "Use an already running `taugait sim` instead of starting one");
-  r->callback([&, ro] { status = controller::run_replay(common.dds, *ro); });
+  auto view_port = std::make_shared<int>(-1);
+  r->add_option("--view", *view_port,
+                "Also serve `taugait view` on this port (8080 if none given) and keep it open after the trial, "
+                "until Ctrl-C")
+      ->expected(0, 1)
+      ->default_str("8080")
+      ->check(CLI::Range(1, 65535));
+  r->callback([&, ro, view_port] {
+    if (*view_port > 0 && ro->lockstep)
+      throw CLI::ValidationError("--view",
+                                 "a lock-step trial is over before a page connects: watch a real-time run "
+                                 "(no --lockstep), or write --csv and open it with `taugait view --replay`");
+    SessionView view(common.dds, *view_port);
+    status = controller::run_replay(common.dds, *ro);
+    if (*view_port > 0 && view.running() && !dds::Shutdown::install().requested()) {
+      spdlog::info("the trial is over; the view stays on http://127.0.0.1:{}/ until Ctrl-C", *view_port);
+      while (view.running() && !dds::Shutdown::install().wait_for(std::chrono::milliseconds(500))) {
+      }
+    }
+  });
 }
 
 }  // namespace taugait::cli

@@ -13,6 +13,7 @@
 #include <iostream>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <thread>
 
 #include <taugait/cli/child.hpp>
@@ -31,6 +32,7 @@
 #include <taugait/experiment/study_report.hpp>
 #include <taugait/gait/setup_fingerprint.hpp>
 #include <taugait/sim/sim_config.hpp>
+#include <taugait/view/render.hpp>
 
 namespace taugait::cli {
 
@@ -59,12 +61,42 @@ std::string study_command(const fs::path& dir, const ex::StudyPlan& p) {
       p.runs, p.generations, p.population, p.seed, (ec ? dir : out).generic_string());
 }
 
-int analyze(const fs::path& dir) {
+// Each method's best champion walking, from the signals analyse_study() wrote; false on failure
+// (logged: the rest of the analysis stands).
+bool animate_best_champions(const fs::path& dir, const ex::StudyAnalysis& a) {
+  fs::create_directories(dir / "figures" / "animations");
+  view::RenderOptions o;
+  o.width = 480, o.height = 270, o.fps = 15;
+  const std::string configs = a.plan.config_dir.empty() ? sim::config_dir() : a.plan.config_dir;
+  std::ifstream urdf(configs + "/robot/quadratot.urdf");
+  std::ostringstream text;
+  text << urdf.rdbuf();
+  o.urdf_text = text.str();
+  bool ok = true;
+  for (const std::string& method : a.plan.methods) {
+    const ex::BestChampion best = ex::best_champion(a, method);
+    if (!best.shown) continue;
+    o.out = dir / ex::champion_animation(method);
+    try {
+      view::ReplayTimeline t = view::load_replay(dir / "analysis" / "signals" / (best.shown->run.id() + ".csv"));
+      t.file = best.shown->run.id();  // the page's title, not a machine's path
+      view::render_animation(t, o);
+      std::cerr << "animated " << method << "'s best champion: " << o.out.string() << "\n";
+    } catch (const std::exception& e) {
+      spdlog::error("cannot animate {}'s best champion: {}", method, e.what());
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+int analyze(const fs::path& dir, bool animations = false) {
   std::cerr << "analysing the finished runs of " << dir.string() << " (replaying each champion)\n";
   const ex::StudyAnalysis a = ex::analyse_study(dir);
   fs::create_directories(dir / "figures");
-  const bool plotted = evolution_service::run_plot_script("plot_study.py", dir, dir / "figures" / "plot.log");
+  bool plotted = evolution_service::run_plot_script("plot_study.py", dir, dir / "figures" / "plot.log");
   ex::draw_champion_networks(dir, a);
+  if (animations) plotted &= animate_best_champions(dir, a);
   const fs::path report = ex::write_study_report(dir, a, ex::read_timing_file(dir));
   std::cout << fmt::format("{} finished runs analysed; report: {}\n", a.runs.size(), report.string());
   return plotted ? 0 : 1;
@@ -342,9 +374,12 @@ void add_experiment_commands(CLI::App& app, CommonOptions& common, int& status) 
   p->callback([&, o] { status = paper_study(common.dds, *o); });
 
   auto dir = std::make_shared<std::string>();
+  auto animations = std::make_shared<bool>(false);
   auto* a = e->add_subcommand("analyze", "Recompute a study's analysis, figures and report.md from its runs");
   a->add_option("dir", *dir, "Study directory")->required()->check(CLI::ExistingDirectory);
-  a->callback([&, dir] { status = analyze(*dir); });
+  a->add_flag("--animations", *animations,
+              "Also animate each method's best champion walking (headless Chromium and ffmpeg, about 30 s each)");
+  a->callback([&, dir, animations] { status = analyze(*dir, *animations); });
   add_transfer_command(e, common, status);
 }
 

@@ -1,10 +1,62 @@
 #include <taugait/cli/view_cli.hpp>
 
-#include <iostream>
+#include <spdlog/spdlog.h>
 
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <taugait/evolution/serialization.hpp>
+#include <taugait/evolution/substrate.hpp>
+#include <taugait/gait/gait.hpp>
+#include <taugait/sim/sim_config.hpp>
+#include <taugait/view/render.hpp>
 #include <taugait/view/view_node.hpp>
 
 namespace taugait::cli {
+
+namespace {
+
+struct RenderCommand {
+  std::string input, out, config_dir, size = "640x360";
+  double fps = 20;
+};
+
+bool is_genome_file(const std::string& path) {
+  const std::string name = std::filesystem::path(path).filename().string();
+  return name.size() > 5 && (name.ends_with(".yaml") || name.ends_with(".yml"));
+}
+
+int render(const RenderCommand& c) {
+  view::RenderOptions o;
+  o.out = c.out;
+  o.fps = c.fps;
+  if (std::sscanf(c.size.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 16 || o.height < 16)
+    throw std::invalid_argument("--size '" + c.size + "' is not WIDTHxHEIGHT (e.g. 640x360)");
+  const std::string dir = c.config_dir.empty() ? sim::config_dir() : c.config_dir;
+  std::ifstream urdf(dir + "/robot/quadratot.urdf");
+  if (!urdf) throw std::invalid_argument("cannot read " + dir + "/robot/quadratot.urdf");
+  std::ostringstream text;
+  text << urdf.rdbuf();
+  o.urdf_text = text.str();
+  view::ReplayTimeline timeline;
+  if (is_genome_file(c.input)) {
+    // A genome: its trial, in this process (the same lock-step trial as evolution scores).
+    const evolution::GenomeFile file = evolution::load_genome(c.input);
+    if (file.method.empty()) throw std::invalid_argument(c.input + " names no method (hyperneat or tau-hyperneat)");
+    const gait::GaitSetup setup = gait::load_gait_setup(evolution::method_from_name(file.method), c.config_dir);
+    const sim::TrialResult trial = gait::run_gait_trial(file.genome, setup, true);
+    spdlog::info("render: {} walks {:.3f} m, F = {}", c.input, trial.distance, trial.fitness);
+    timeline = view::timeline_of_trial(*trial.signals, c.input);
+  } else {
+    timeline = view::load_replay(c.input);  // a run --csv file or an MCAP recording
+  }
+  view::render_animation(timeline, o);
+  std::cout << c.out << "\n";
+  return 0;
+}
+
+}  // namespace
 
 void add_view_command(CLI::App& app, CommonOptions& common, int& status) {
   auto o = std::make_shared<view::ViewOptions>();
@@ -26,6 +78,17 @@ void add_view_command(CLI::App& app, CommonOptions& common, int& status) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   v->callback([&status, &common, o] { status = view::run_view(common.dds, *o, std::cout); });
+
+  auto r = std::make_shared<RenderCommand>();
+  auto* rc = app.add_subcommand("render", "Animate a gait for documents: frames from headless Chromium, ffmpeg");
+  rc->add_option("file", r->input, "A genome (its trial is run here), a `run --csv` file or an MCAP recording")
+      ->required()
+      ->check(CLI::ExistingFile);
+  rc->add_option("-o,--out", r->out, "gait.gif or gait.mp4")->required();
+  rc->add_option("--fps", r->fps, "Frames per second")->check(CLI::Range(1.0, 60.0))->capture_default_str();
+  rc->add_option("--size", r->size, "Frame size WIDTHxHEIGHT (even numbers)")->capture_default_str();
+  rc->add_option("--config-dir", r->config_dir, "Robot, sim and substrate configs")->check(CLI::ExistingDirectory);
+  rc->callback([&status, r] { status = render(*r); });
 }
 
 }  // namespace taugait::cli

@@ -102,6 +102,25 @@ bool run_finished(const fs::path& run_dir, std::uint32_t generations) {
 }
 }  // namespace
 
+BestChampion best_champion(const StudyAnalysis& a, const std::string& method) {
+  BestChampion b;
+  std::vector<const RunAnalysis*> runs;
+  for (const auto& r : a.runs)
+    if (r.run.method == method) runs.push_back(&r);
+  if (runs.empty()) return b;
+  b.fitness = runs.front()->champion.fitness;
+  for (const auto* r : runs) b.fitness = std::max(b.fitness, r->champion.fitness);
+  std::vector<const RunAnalysis*> at_best;
+  for (const auto* r : runs)
+    if (r->champion.fitness == b.fitness) at_best.push_back(r);
+  b.shown = *std::min_element(at_best.begin(), at_best.end(), [](const auto* x, const auto* y) {
+    return std::pair(x->champion.generation, x->run.index) < std::pair(y->champion.generation, y->run.index);
+  });
+  for (const auto* r : at_best)
+    if (r != b.shown) b.tied.push_back(r);
+  return b;
+}
+
 StudyAnalysis analyse_study(const fs::path& dir) {
   StudyAnalysis a;
   a.plan = read_study_file(dir);

@@ -98,6 +98,27 @@ std::string duration(double s) {
 
 }  // namespace
 
+namespace {
+
+// "**method**: best champion run k (F = .., generation g). It ties with runs .. ." and a blank line.
+std::string best_champion_line(const std::string& method, const BestChampion& best) {
+  std::string tie;
+  if (!best.tied.empty()) {
+    tie = best.tied.size() > 1 ? " It ties with runs" : " It ties with run";
+    for (std::size_t i = 0; i < best.tied.size(); ++i)
+      tie += fmt::format("{} {}", i ? "," : "", best.tied[i]->run.index);
+    tie += fmt::format(" (all F = {:.4g}); shown is the one found earliest.", best.fitness);
+  }
+  return fmt::format("**{}**: best champion run {} (F = {:.4g}, generation {}).{}\n\n", method, best.shown->run.index,
+                     best.fitness, best.shown->champion.generation, tie);
+}
+
+}  // namespace
+
+std::string champion_animation(const std::string& method) {
+  return "figures/animations/" + method + "-best.gif";
+}
+
 fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const StudyTiming& timing) {
   const auto& p = a.plan;
   const std::string H = "hyperneat", T = "tau-hyperneat";
@@ -235,6 +256,21 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
     }
   }
 
+  // The gaits themselves: each method's best champion walking (experiment analyze --animations).
+  bool animated = false;
+  for (const std::string& method : a.plan.methods) animated |= fs::exists(dir / champion_animation(method));
+  if (animated) {
+    md << "## Gaits\n\n"
+       << "Each method's best champion walking: its trial replayed in the simulator and drawn by `taugait render` "
+          "(the URDF's collision shapes, the torso's trail in red, a 10 cm grid).\n\n";
+    for (const std::string& method : a.plan.methods) {
+      const BestChampion best = best_champion(a, method);
+      if (!best.shown || !fs::exists(dir / champion_animation(method))) continue;
+      md << best_champion_line(method, best);
+      md << "![" << method << " best champion walking](" << champion_animation(method) << ")\n\n";
+    }
+  }
+
   // What evolution built: each method's best champion drawn (ties named), every run's linked.
   if (fs::exists(dir / "figures" / "networks")) {
     md << "## Networks\n\n"
@@ -242,37 +278,11 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
           "and the substrates they decode to, at the grid coordinates of configs/substrate (links coloured and "
           "sized by weight; τ delays in the SVG tooltips).\n\n";
     for (const std::string& method : a.plan.methods) {
-      std::vector<const RunAnalysis*> runs;
-      for (const auto& r : a.runs) {
-        if (r.run.method == method) runs.push_back(&r);
-      }
-      if (runs.empty()) continue;
-      double best = runs.front()->champion.fitness;
-      for (const auto* r : runs) best = std::max(best, r->champion.fitness);
-      std::vector<const RunAnalysis*> tied;
-      for (const auto* r : runs) {
-        if (r->champion.fitness == best) tied.push_back(r);
-      }
-      // Among ties: the champion found earliest, then the lowest run number.
-      const RunAnalysis* shown = *std::min_element(tied.begin(), tied.end(), [](const auto* x, const auto* y) {
-        return std::pair(x->champion.generation, x->run.index) < std::pair(y->champion.generation, y->run.index);
-      });
-      std::string tie;
-      if (tied.size() > 1) {
-        tie = " It ties with run";
-        tie += tied.size() > 2 ? "s" : "";
-        bool first = true;
-        for (const auto* r : tied) {
-          if (r == shown) continue;
-          tie += fmt::format("{} {}", first ? "" : ",", r->run.index);
-          first = false;
-        }
-        tie += fmt::format(" (all F = {:.4g}); shown is the one found earliest.", best);
-      }
-      md << fmt::format("**{}**: best champion run {} (F = {:.4g}, generation {}).{}\n\n", method, shown->run.index,
-                        best, shown->champion.generation, tie);
-      md << "![" << method << " champion CPPN](" << champion_drawing(shown->run, "cppn") << ")\n\n";
-      md << "![" << method << " champion substrate](" << champion_drawing(shown->run, "substrate") << ")\n\n";
+      const BestChampion best = best_champion(a, method);
+      if (!best.shown) continue;
+      md << best_champion_line(method, best);
+      md << "![" << method << " champion CPPN](" << champion_drawing(best.shown->run, "cppn") << ")\n\n";
+      md << "![" << method << " champion substrate](" << champion_drawing(best.shown->run, "substrate") << ")\n\n";
     }
     md << "Every run's champion: ";
     for (std::size_t i = 0; i < a.runs.size(); ++i) {

@@ -34,22 +34,29 @@ std::uint8_t source_index(ReplayTimeline& t, const std::string& name) {
   return static_cast<std::uint8_t>(t.sources.size() - 1);
 }
 
+ReplayTimeline from_signals(const sim::TrialSignals& s, std::string label, bool has_command, bool has_base,
+                            bool has_orientation) {
+  if (s.time.empty()) throw std::invalid_argument(label + " has no rows");
+  ReplayTimeline t;
+  t.file = std::move(label);
+  const double t0 = s.time.front();
+  for (double v : s.time) t.time.push_back(v - t0);
+  t.position = s.position;
+  if (has_command) t.command = s.command;
+  t.base_position = s.base_position;
+  t.base_orientation = s.base_orientation;
+  t.base_orientation.resize(t.time.size(), {0, 0, 0, 1});
+  t.has_base = has_base;
+  t.has_orientation = has_orientation;
+  t.sources = {"sim"};  // a lock-step simulated trial
+  t.source.assign(t.time.size(), 0);
+  return t;
+}
+
 ReplayTimeline from_csv(const std::filesystem::path& file) {
   const sim::SignalsFile f =
       sim::read_signals_csv(file, {std::begin(robot::kJointNames), std::end(robot::kJointNames)});
-  ReplayTimeline t;
-  t.file = file.string();
-  const double t0 = f.signals.time.front();
-  for (double v : f.signals.time) t.time.push_back(v - t0);
-  t.position = f.signals.position;
-  if (f.has_command) t.command = f.signals.command;
-  t.base_position = f.signals.base_position;
-  t.base_orientation = f.signals.base_orientation;
-  t.has_base = f.has_base;
-  t.has_orientation = f.has_orientation;
-  t.sources = {"sim"};  // `run --csv` records a lock-step simulated trial
-  t.source.assign(t.time.size(), 0);
-  return t;
+  return from_signals(f.signals, file.string(), f.has_command, f.has_base, f.has_orientation);
 }
 
 template <class T>
@@ -141,6 +148,10 @@ ReplayTimeline load_replay(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file))
     throw std::invalid_argument("cannot replay " + file.string() + ": not a readable file");
   return is_mcap(file) ? from_mcap(file) : from_csv(file);
+}
+
+ReplayTimeline timeline_of_trial(const sim::TrialSignals& signals, const std::string& label) {
+  return from_signals(signals, label, true, true, true);
 }
 
 std::string replay_json(const ReplayTimeline& t) {

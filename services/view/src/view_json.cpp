@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <taugait/robot/robot.hpp>
+
 namespace taugait::view {
 
 namespace {
@@ -70,6 +72,16 @@ json to_json(const msg::Champion& c) {
           {"fitness_distance", number(c.fitness_distance())},
           {"fitness_frequency", number(c.fitness_frequency())},
           {"distance", number(c.distance())}};
+}
+
+std::string page_config(bool replay, const std::string& replay_file, const std::string& urdf_file, double max_rate_hz) {
+  json names = json::array();
+  for (const char* n : robot::kJointNames) names.push_back(n);
+  return dump_strict({{"mode", replay ? "replay" : "live"},
+                      {"replay_file", replay_file},
+                      {"urdf_file", urdf_file},
+                      {"joint_names", names},
+                      {"max_rate_hz", max_rate_hz}});
 }
 
 std::string dump_strict(const json& value) {

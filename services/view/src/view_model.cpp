@@ -5,30 +5,15 @@
 namespace taugait::view {
 
 void ViewModel::set_joint_state(const msg::JointState& s) {
-  {
-    std::lock_guard lock(mutex_);
-    joint_state_ = s;
-    ++state_version_;
-  }
-  changed_.notify_all();
+  replace(joint_state_, s, state_version_);
 }
 
 void ViewModel::set_odometry(const msg::Odometry& o) {
-  {
-    std::lock_guard lock(mutex_);
-    odometry_ = o;
-    ++state_version_;
-  }
-  changed_.notify_all();
+  replace(odometry_, o, state_version_);
 }
 
 void ViewModel::set_command(const msg::JointCommand& c) {
-  {
-    std::lock_guard lock(mutex_);
-    command_ = c;
-    ++state_version_;
-  }
-  changed_.notify_all();
+  replace(command_, c, state_version_);
 }
 
 void ViewModel::add_progress(const msg::RunProgress& p) {
@@ -46,12 +31,7 @@ void ViewModel::add_progress(const msg::RunProgress& p) {
 }
 
 void ViewModel::set_champion(const msg::Champion& c) {
-  {
-    std::lock_guard lock(mutex_);
-    champion_ = c;
-    ++champion_version_;
-  }
-  changed_.notify_all();
+  replace(champion_, c, champion_version_);
 }
 
 std::vector<StreamEvent> ViewModel::next(StreamCursor& cursor, std::chrono::milliseconds timeout) {

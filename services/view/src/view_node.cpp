@@ -1,20 +1,18 @@
 #include <taugait/view/view_node.hpp>
 
 #include <spdlog/spdlog.h>
-#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <fstream>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/participant.hpp>
 #include <taugait/dds/shutdown.hpp>
-#include <taugait/dds/take_loop.hpp>
 #include <taugait/msg/topics.hpp>
-#include <taugait/robot/robot.hpp>
 #include <taugait/sim/sim_config.hpp>
 #include <taugait/view/replay_timeline.hpp>
 #include <taugait/view/view_json.hpp>
@@ -35,16 +33,6 @@ std::string read_urdf(const std::string& path) {
   return text.str();
 }
 
-std::string config_json(const ViewOptions& o, const std::string& urdf_path) {
-  nlohmann::json names = nlohmann::json::array();
-  for (const char* n : robot::kJointNames) names.push_back(n);
-  return dump_strict({{"mode", o.replay.empty() ? "live" : "replay"},
-                      {"replay_file", o.replay},
-                      {"urdf_file", urdf_path},
-                      {"joint_names", names},
-                      {"max_rate_hz", o.max_rate_hz}});
-}
-
 // Serves until shutdown or the deadline, calling `tick` (the DDS take loop's turn) in between.
 void serve(const ViewOptions& o, const std::function<bool(std::chrono::milliseconds)>& tick) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -62,7 +50,7 @@ int run_view(const dds::DdsOptions& dds_options, const ViewOptions& o, std::ostr
   const std::string urdf_path = o.urdf.empty() ? sim::config_dir() + "/robot/quadratot.urdf" : o.urdf;
   PageData page;
   page.urdf = read_urdf(urdf_path);
-  page.config_json = config_json(o, urdf_path);
+  page.config_json = page_config(!o.replay.empty(), o.replay, urdf_path, o.max_rate_hz);
   ServerOptions server_options{o.bind, o.port, o.max_rate_hz, 1000};
   ViewModel model;
 
@@ -88,25 +76,26 @@ int run_view(const dds::DdsOptions& dds_options, const ViewOptions& o, std::ostr
   dds::Reader<msg::JointCommand> commands(participant, msg::kJointCommandTopic);
   dds::Reader<msg::RunProgress> progress(participant, msg::kRunProgressTopic);
   dds::Reader<msg::Champion> champions(participant, msg::kChampionTopic);
-  dds::TakeLoop loop;
-  loop.add(states, [&] {
+  // Polled, not woken per sample: a page wants the newest state at most max_rate times a second,
+  // so waking for each of 480 samples a second would only cost CPU (the readers keep the newest).
+  auto drain = [&] {
     for (msg::JointState s; states.take(s);) model.set_joint_state(s);
-  });
-  loop.add(odometry, [&] {
     for (msg::Odometry s; odometry.take(s);) model.set_odometry(s);
-  });
-  loop.add(commands, [&] {
     for (msg::JointCommand s; commands.take(s);) model.set_command(s);
-  });
-  loop.add(progress, [&] {
     for (msg::RunProgress s; progress.take(s);) model.add_progress(s);
-  });
-  loop.add(champions, [&] {
     for (msg::Champion s; champions.take(s);) model.set_champion(s);
-  });
+  };
+  const auto poll =
+      std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::duration<double>(0.5 / o.max_rate_hz));
   ViewServer server(model, std::move(page), server_options);
   out << "view: " << server.url() << " (live, domain " << dds_options.domain << ")" << std::endl;
-  serve(o, [&](std::chrono::milliseconds wait) { return loop.run_once(wait); });
+  auto* shutdown = dds::Shutdown::instance();
+  serve(o, [&](std::chrono::milliseconds) {
+    drain();
+    if (shutdown) return !shutdown->wait_for(std::max(poll, std::chrono::milliseconds(1)));
+    std::this_thread::sleep_for(poll);
+    return true;
+  });
   const auto& c = server.counters();
   spdlog::info("view: {} requests ({} refused), {} streams, {} events sent, {} state updates", c.requests.load(),
                c.refused.load(), c.streams_opened.load(), c.events_sent.load(), model.state_updates());

@@ -146,7 +146,7 @@ async function startReplay(config, scene, jointPlot, api) {
   api.seek = (time) => {
     state.time = Math.min(Math.max(time, 0), duration);
     state.row = -1;  // redraw even when the row is the same
-    scene.clearTrail();
+    scene.clearTrail();  // (which also marks the scene for a redraw)
     if (base) for (let i = 0; i <= lastRowAtOrBefore(t, state.time); i += 4) scene.addTrailPoint(base[i]);
   };
   api.pause = () => { state.playing = false; play.textContent = 'Play'; };

@@ -46,6 +46,20 @@ class SessionRecording {
   std::vector<Child> recorder_;  // zero or one
 };
 
+// `run --view`: a `taugait view` child on 127.0.0.1:`port` (it prints its URL) for as long as
+// this object lives; the constructor returns once the page can be loaded (or after 10 s).
+class SessionView {
+ public:
+  SessionView(const dds::DdsOptions& dds, int port);  // port < 0: no view
+  ~SessionView();
+  SessionView(const SessionView&) = delete;
+  SessionView& operator=(const SessionView&) = delete;
+  bool running() { return !view_.empty() && view_.front().running(); }
+
+ private:
+  std::vector<Child> view_;  // zero or one
+};
+
 // `count` `taugait worker` children on `dds`'s profile and domain, with ids <prefix>-<pid>-<k>,
 // logging to `log`.
 std::vector<Child> start_workers(unsigned count, const std::string& id_prefix, const dds::DdsOptions& dds,

@@ -55,6 +55,16 @@ struct StudyAnalysis {
 // analysis/signals/<run>.csv. InvalidInput naming the run for a missing or malformed file.
 StudyAnalysis analyse_study(const std::filesystem::path& study_dir);
 
+// A method's best champion for the report's figures: among the runs whose champion has the
+// highest F, the one found earliest (then the lowest run number); `tied` names the others at
+// that F. `shown` is nullptr when the method has no finished run.
+struct BestChampion {
+  const RunAnalysis* shown = nullptr;
+  std::vector<const RunAnalysis*> tied;  // without `shown`
+  double fitness = 0;
+};
+BestChampion best_champion(const StudyAnalysis& analysis, const std::string& method);
+
 // Legs of the Quadratot as joint indices (hip, knee), in servo-ID order: upper left, lower left,
 // lower right, upper right; joint 8 is the midline.
 inline constexpr std::size_t kLegs = 4;

@@ -29,6 +29,10 @@ inline const std::vector<std::string> kStudyFigures = {"fig5a_fitness",      "fi
                                                        "fig7_joint_signals", "fig8_leg_signals", "coordination",
                                                        "runs_species_cppn"};
 
+// Where `experiment analyze --animations` puts a method's best champion walking (a GIF),
+// relative to the study directory; report.md shows it when it exists.
+std::string champion_animation(const std::string& method);
+
 // Writes <study>/report.md; returns its path.
 std::filesystem::path write_study_report(const std::filesystem::path& study_dir, const StudyAnalysis& analysis,
                                          const StudyTiming& timing);

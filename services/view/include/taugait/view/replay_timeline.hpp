@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <taugait/robot/robot.hpp>
+#include <taugait/sim/trial.hpp>
 
 namespace taugait::view {
 
@@ -31,6 +32,9 @@ struct ReplayTimeline {
 // it. Throws std::invalid_argument naming the file and what is wrong (no rows, no joint states,
 // a bad cell, a broken recording).
 ReplayTimeline load_replay(const std::filesystem::path& file);
+
+// A trial recorded in this process (sim::TrialResult::signals), named `label`.
+ReplayTimeline timeline_of_trial(const sim::TrialSignals& signals, const std::string& label);
 
 // The page's /api/replay document (strict JSON: a non-finite number is null).
 std::string replay_json(const ReplayTimeline& timeline);

@@ -58,6 +58,17 @@ class ViewModel {
   static constexpr std::size_t kMaxHistory = 100000;
 
  private:
+  // Puts `value` into `slot`, bumps `version` and wakes the streams.
+  template <class T>
+  void replace(std::optional<T>& slot, const T& value, std::uint64_t& version) {
+    {
+      std::lock_guard lock(mutex_);
+      slot = value;
+      ++version;
+    }
+    changed_.notify_all();
+  }
+
   mutable std::mutex mutex_;
   std::condition_variable changed_;
   bool stopped_ = false;
