@@ -51,6 +51,12 @@
           <metatrafficUnicastLocatorList>
             <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
           </metatrafficUnicastLocatorList>
+          <!-- A participant hears of one started after it at once, but the newcomer hears of it
+               only at its next announcement: every 0.5 s instead of Fast DDS's 3 s, so a
+               recorder or viewer started first sees a new simulator's topics within 0.5 s. -->
+          <discovery_config>
+            <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
+          </discovery_config>
         </builtin>
         <userTransports>
           <transport_id>taugait_udp_loopback</transport_id>
@@ -101,6 +107,9 @@
           <metatrafficUnicastLocatorList>
             <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
           </metatrafficUnicastLocatorList>
+          <discovery_config>  <!-- as in loopback -->
+            <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
+          </discovery_config>
         </builtin>
         <userTransports>
           <transport_id>taugait_udp_loopback</transport_id>

@@ -223,3 +223,33 @@ TEST(Recording, AHotSwapIsRecordedAndPlaysBackWithBothSources) {
   ASSERT_EQ(recorder.wait(30s), std::optional<int>(0)) << recorder.err();
   EXPECT_EQ(sources(rec::read_mcap(replayed)), order);
 }
+
+TEST(Recording, RunRecordsItsTrial) {
+  const std::string file = temp("run-session.mcap");
+  std::filesystem::remove(file);
+  const std::string genome =
+      std::string(TAUGAIT_SOURCE_DIR) + "/docs/results/paper-study/tau-hyperneat-1/champion.genome.yaml";
+  auto run = run_taugait({"run", genome, "--record", file});
+  ASSERT_EQ(run.wait(120s), std::optional<int>(0)) << run.err();
+  const auto c = rec::read_mcap(file);
+  EXPECT_TRUE(c.complete) << c.problem;
+  // A 6.5 s real-time trial at 160 Hz: the states, odometry and commands of most of it.
+  for (const char* topic : {"rt/taugait/joint_state", "rt/taugait/odometry", "rt/taugait/joint_command"})
+    EXPECT_GT(payloads(c, topic).size(), 600u) << topic;
+}
+
+TEST(Recording, EvolveRecordsItsRun) {
+  const std::string file = temp("evolve-session.mcap"), dir = temp("evolve-session-run");
+  std::filesystem::remove(file);
+  std::filesystem::remove_all(dir);
+  auto evolve = run_taugait(
+      {"evolve", "--generations", "8", "--population", "20", "--workers", "2", "--out", dir, "--record", file});
+  ASSERT_EQ(evolve.wait(300s), std::optional<int>(0)) << evolve.err();
+  const auto c = rec::read_mcap(file);
+  EXPECT_TRUE(c.complete) << c.problem;
+  EXPECT_FALSE(payloads(c, "rt/taugait/evaluation_result").empty());
+  EXPECT_FALSE(payloads(c, "rt/taugait/worker_status").empty());
+  // Latched: even when discovered late, the last generation's progress and the champion are in.
+  EXPECT_FALSE(payloads(c, "rt/taugait/run_progress").empty());
+  EXPECT_FALSE(payloads(c, "rt/taugait/champion").empty());
+}

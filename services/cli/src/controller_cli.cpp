@@ -52,12 +52,15 @@ void add_controller_commands(CLI::App& app, CommonOptions& common, int& status) 
       ->expected(0, 1)
       ->default_str("8080")
       ->check(CLI::Range(1, 65535));
-  r->callback([&, ro, view_port] {
+  auto record = std::make_shared<std::string>();
+  r->add_option("--record", *record, "Record the trial's topics to this MCAP file (as `taugait record`)");
+  r->callback([&, ro, view_port, record] {
     if (*view_port > 0 && ro->lockstep)
       throw CLI::ValidationError("--view",
                                  "a lock-step trial is over before a page connects: watch a real-time run "
                                  "(no --lockstep), or write --csv and open it with `taugait view --replay`");
     SessionView view(common.dds, *view_port);
+    SessionRecording recording(common.dds, *record);
     status = controller::run_replay(common.dds, *ro);
     if (*view_port > 0 && view.running() && !dds::Shutdown::install().requested()) {
       spdlog::info("the trial is over; the view stays on http://127.0.0.1:{}/ until Ctrl-C", *view_port);

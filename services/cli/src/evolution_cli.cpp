@@ -52,7 +52,8 @@ void add_run_options(CLI::App* c, es::EvolutionOptions& o) {
   c->add_option("--out", o.out, "Run directory [default: runs/<time>-<method>-s<seed>]")->excludes(resume);
 }
 
-int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned workers, bool paper) {
+int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned workers, bool paper,
+           const std::string& record) {
   if (paper) {
     o.generations = 100;
     o.population = 100;
@@ -98,6 +99,7 @@ int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned 
     args.insert(args.begin(), common.begin(), common.end());
     return args;
   };
+  SessionRecording recording(dds_options, record);  // first, so it sees the run from its start
   std::vector<Child> children = start_workers(workers, "worker", dds_options, o.config_dir, log);
   Child evolution(with_common(service), log);
   std::cerr << fmt::format("taugait evolve: {} with {} worker process(es); run directory {} (logs: {})\n", o.method,
@@ -204,7 +206,10 @@ void add_evolution_commands(CLI::App& app, CommonOptions& common, int& status) {
   add_run_options(v, *vo);
   v->add_option("--workers", *workers, "Worker processes")->capture_default_str()->check(CLI::Range(1, 256));
   v->add_flag("--paper", *paper, "The paper's budget: 100 generations x 100 genomes (Table 1)");
-  v->callback([&, vo, workers, paper] { status = evolve(common.dds, *vo, *workers, *paper); });
+  auto record = std::make_shared<std::string>();
+  v->add_option("--record", *record,
+                "Record the run's topics (progress, champions, evaluations) to this MCAP file (as `taugait record`)");
+  v->callback([&, vo, workers, paper, record] { status = evolve(common.dds, *vo, *workers, *paper, *record); });
 }
 
 }  // namespace taugait::cli
