@@ -2,8 +2,10 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <functional>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -33,14 +35,15 @@ std::string read_urdf(const std::string& path) {
   return text.str();
 }
 
-// Serves until shutdown or the deadline, calling `tick` (the DDS take loop's turn) in between.
-void serve(const ViewOptions& o, const std::function<bool(std::chrono::milliseconds)>& tick) {
+// Calls `poll` every `period` until SIGINT/SIGTERM or the --duration deadline.
+void serve(const ViewOptions& o, std::chrono::milliseconds period, const std::function<void()>& poll) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::nanoseconds>(
                                                                std::chrono::duration<double>(o.duration_s));
   auto* shutdown = dds::Shutdown::instance();
-  while (!(shutdown && shutdown->requested())) {
-    if (o.duration_s > 0 && std::chrono::steady_clock::now() >= deadline) break;
-    if (!tick(std::chrono::milliseconds(100))) break;
+  period = std::max(period, std::chrono::milliseconds(1));
+  while (!(o.duration_s > 0 && std::chrono::steady_clock::now() >= deadline)) {
+    poll();
+    if (shutdown ? shutdown->wait_for(period) : (std::this_thread::sleep_for(period), false)) break;
   }
 }
 
@@ -62,11 +65,7 @@ int run_view(const dds::DdsOptions& dds_options, const ViewOptions& o, std::ostr
     ViewServer server(model, std::move(page), server_options);
     out << "view: " << server.url() << " (replay of " << o.replay << ": " << timeline.time.size() << " rows, "
         << (timeline.time.empty() ? 0.0 : timeline.time.back()) << " s)" << std::endl;
-    auto* shutdown = dds::Shutdown::instance();
-    serve(o, [&](std::chrono::milliseconds wait) {
-      if (shutdown) shutdown->wait_for(wait);
-      return true;
-    });
+    serve(o, std::chrono::milliseconds(100), [] {});
     return 0;
   }
 
@@ -89,13 +88,7 @@ int run_view(const dds::DdsOptions& dds_options, const ViewOptions& o, std::ostr
       std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::duration<double>(0.5 / o.max_rate_hz));
   ViewServer server(model, std::move(page), server_options);
   out << "view: " << server.url() << " (live, domain " << dds_options.domain << ")" << std::endl;
-  auto* shutdown = dds::Shutdown::instance();
-  serve(o, [&](std::chrono::milliseconds) {
-    drain();
-    if (shutdown) return !shutdown->wait_for(std::max(poll, std::chrono::milliseconds(1)));
-    std::this_thread::sleep_for(poll);
-    return true;
-  });
+  serve(o, poll, drain);
   const auto& c = server.counters();
   spdlog::info("view: {} requests ({} refused), {} streams, {} events sent, {} state updates", c.requests.load(),
                c.refused.load(), c.streams_opened.load(), c.events_sent.load(), model.state_updates());
