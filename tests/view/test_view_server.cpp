@@ -80,7 +80,7 @@ TEST(ViewServer, RefusesWhatItDoesNotServeAndSaysWhy) {
   view::ViewModel model;
   view::ViewServer server(model, page(), any_port());
   httplib::Client client("127.0.0.1", server.port());
-  for (const char* path : {"/etc/passwd", "/../CMakeLists.txt", "/app.js.map", "/events/x"}) {
+  for (const char* path : {"/etc/passwd", "/../CMakeLists.txt", "/app.js.map", "/events/x", "/app_js", "/robotXurdf"}) {
     const auto r = client.Get(path);
     ASSERT_TRUE(r) << path;
     EXPECT_EQ(r->status, 404) << path;
@@ -94,7 +94,7 @@ TEST(ViewServer, RefusesWhatItDoesNotServeAndSaysWhy) {
   const auto replay = client.Get("/api/replay");
   EXPECT_EQ(replay->status, 404) << "a live view has no replay";
   EXPECT_NE(replay->body.find("--replay"), std::string::npos);
-  EXPECT_GE(server.counters().refused.load(), 7u);
+  EXPECT_GE(server.counters().refused.load(), 9u);
 }
 
 TEST(ViewServer, ServesTheReplayTimelineInReplayMode) {

@@ -47,14 +47,20 @@ ViewServer::ViewServer(ViewModel& model, PageData page, ServerOptions options)
     setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
   });
 
+  // httplib's routes are regular expressions: the paths' dots are escaped so they match only dots.
+  auto exactly = [](std::string_view path) {
+    std::string re;
+    for (char c : path) re += c == '.' ? std::string("\\.") : std::string(1, c);
+    return re;
+  };
   for (const Asset& asset : page_assets()) {
-    server.Get(std::string(asset.path), [asset](const httplib::Request&, httplib::Response& res) {
+    server.Get(exactly(asset.path), [asset](const httplib::Request&, httplib::Response& res) {
       res.set_content(asset.bytes.data(), asset.bytes.size(), std::string(asset.content_type).c_str());
       res.set_header("Cache-Control", "no-cache");
     });
   }
-  server.Get("/favicon.ico", [](const httplib::Request&, httplib::Response& res) { res.status = 204; });
-  server.Get("/robot.urdf", [impl](const httplib::Request&, httplib::Response& res) {
+  server.Get(exactly("/favicon.ico"), [](const httplib::Request&, httplib::Response& res) { res.status = 204; });
+  server.Get(exactly("/robot.urdf"), [impl](const httplib::Request&, httplib::Response& res) {
     res.set_content(impl->page.urdf, "application/xml; charset=utf-8");
   });
   server.Get("/api/config", [impl](const httplib::Request&, httplib::Response& res) {
