@@ -183,6 +183,11 @@ int topic_pub(const dds::DdsOptions& options, const PubOptions& pub, std::ostrea
   dds::WriterEndpoint writer(participant, pub.topic, type->support, wo);
   if (pub.wait_readers > 0 && !writer.wait_for_readers(pub.wait_readers, 10s)) {
     spdlog::warn("{}: fewer than {} reader(s) after 10 s; publishing anyway", pub.topic, pub.wait_readers);
+  } else if (pub.wait_readers > 0 && participant.secured()) {
+    // With DDS Security the writer matches before the reader holds the writer's key material,
+    // which is sent just after the match: a sample written at once can be dropped by the reader
+    // (seen under load: the first of 40). A moment lets the tokens arrive first.
+    std::this_thread::sleep_for(300ms);
   }
   const auto period =
       std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(1.0 / pub.rate_hz));
