@@ -13,7 +13,6 @@
 #include <iostream>
 #include <map>
 #include <optional>
-#include <sstream>
 #include <thread>
 
 #include <taugait/cli/child.hpp>
@@ -33,6 +32,7 @@
 #include <taugait/gait/setup_fingerprint.hpp>
 #include <taugait/sim/sim_config.hpp>
 #include <taugait/view/render.hpp>
+#include <taugait/view/view_node.hpp>
 
 namespace taugait::cli {
 
@@ -68,10 +68,12 @@ bool animate_best_champions(const fs::path& dir, const ex::StudyAnalysis& a) {
   view::RenderOptions o;
   o.width = 480, o.height = 270, o.fps = 15;
   const std::string configs = a.plan.config_dir.empty() ? sim::config_dir() : a.plan.config_dir;
-  std::ifstream urdf(configs + "/robot/quadratot.urdf");
-  std::ostringstream text;
-  text << urdf.rdbuf();
-  o.urdf_text = text.str();
+  try {
+    o.urdf_text = view::read_urdf(configs + "/robot/quadratot.urdf");
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("cannot animate the champions: {}", e.what());
+    return false;
+  }
   bool ok = true;
   for (const std::string& method : a.plan.methods) {
     const ex::BestChampion best = ex::best_champion(a, method);

@@ -2,9 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution/substrate.hpp>
@@ -34,11 +32,7 @@ int render(const RenderCommand& c) {
   if (std::sscanf(c.size.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 16 || o.height < 16)
     throw std::invalid_argument("--size '" + c.size + "' is not WIDTHxHEIGHT (e.g. 640x360)");
   const std::string dir = c.config_dir.empty() ? sim::config_dir() : c.config_dir;
-  std::ifstream urdf(dir + "/robot/quadratot.urdf");
-  if (!urdf) throw std::invalid_argument("cannot read " + dir + "/robot/quadratot.urdf");
-  std::ostringstream text;
-  text << urdf.rdbuf();
-  o.urdf_text = text.str();
+  o.urdf_text = view::read_urdf(dir + "/robot/quadratot.urdf");
   view::ReplayTimeline timeline;
   if (is_genome_file(c.input)) {
     // A genome: its trial, in this process (the same lock-step trial as evolution scores).

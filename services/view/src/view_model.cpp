@@ -19,12 +19,11 @@ void ViewModel::set_command(const msg::JointCommand& c) {
 void ViewModel::add_progress(const msg::RunProgress& p) {
   {
     std::lock_guard lock(mutex_);
-    if (last_progress_ && last_progress_->run_id() != p.run_id()) history_.clear();
+    if (!history_.empty() && history_.back().run_id() != p.run_id()) history_.clear();
     // A latched sample seen again (a reconnect) or a repeated generation replaces its point.
     while (!history_.empty() && history_.back().generation() >= p.generation()) history_.pop_back();
     history_.push_back(p);
     if (history_.size() > kMaxHistory) history_.erase(history_.begin());
-    last_progress_ = p;
     ++progress_version_;
   }
   changed_.notify_all();
@@ -39,7 +38,6 @@ std::vector<StreamEvent> ViewModel::next(StreamCursor& cursor, std::chrono::mill
   std::optional<msg::JointState> js;
   std::optional<msg::Odometry> odom;
   std::optional<msg::JointCommand> cmd;
-  std::optional<msg::RunProgress> last;
   std::vector<msg::RunProgress> history;
   std::optional<msg::Champion> champion;
   bool send_state = false, send_progress = false, send_champion = false;
@@ -57,7 +55,7 @@ std::vector<StreamEvent> ViewModel::next(StreamCursor& cursor, std::chrono::mill
     }
     if (progress_version_ > cursor.progress) {
       send_progress = true;
-      last = last_progress_, history = history_;
+      history = history_;
       cursor.progress = progress_version_;
     }
     if (champion_version_ > cursor.champion) {
@@ -74,12 +72,13 @@ std::vector<StreamEvent> ViewModel::next(StreamCursor& cursor, std::chrono::mill
                   {"command", cmd ? to_json(*cmd) : json(nullptr)}};
     events.push_back({"state", dump_strict(state)});
   }
-  if (send_progress && last) {
+  if (send_progress && !history.empty()) {
+    const msg::RunProgress& last = history.back();
     json points = json::array();
     for (const auto& p : history) points.push_back(to_json(p));
-    json progress = {{"run_id", last->run_id().to_string()},
-                     {"method", last->method().to_string()},
-                     {"generations", last->generations()},
+    json progress = {{"run_id", last.run_id().to_string()},
+                     {"method", last.method().to_string()},
+                     {"generations", last.generations()},
                      {"history", std::move(points)}};
     events.push_back({"progress", dump_strict(progress)});
   }

@@ -25,16 +25,6 @@ namespace taugait::view {
 
 namespace {
 
-std::string read_urdf(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot read the URDF " + path + " for the view");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (text.str().find("<robot") == std::string::npos)
-    throw std::invalid_argument(path + " is not a URDF (no <robot> element)");
-  return text.str();
-}
-
 // Calls `poll` every `period` until SIGINT/SIGTERM or the --duration deadline.
 void serve(const ViewOptions& o, std::chrono::milliseconds period, const std::function<void()>& poll) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -48,6 +38,16 @@ void serve(const ViewOptions& o, std::chrono::milliseconds period, const std::fu
 }
 
 }  // namespace
+
+std::string read_urdf(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot read the URDF " + path + " for the view");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (text.str().find("<robot") == std::string::npos)
+    throw std::invalid_argument(path + " is not a URDF (no <robot> element)");
+  return text.str();
+}
 
 int run_view(const dds::DdsOptions& dds_options, const ViewOptions& o, std::ostream& out) {
   const std::string urdf_path = o.urdf.empty() ? sim::config_dir() + "/robot/quadratot.urdf" : o.urdf;

@@ -76,8 +76,7 @@ class ViewModel {
   std::optional<msg::JointState> joint_state_;
   std::optional<msg::Odometry> odometry_;
   std::optional<msg::JointCommand> command_;
-  std::optional<msg::RunProgress> last_progress_;
-  std::vector<msg::RunProgress> history_;
+  std::vector<msg::RunProgress> history_;  // this run's generations; back() is the newest
   std::optional<msg::Champion> champion_;
 };
 

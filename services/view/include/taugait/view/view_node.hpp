@@ -19,6 +19,10 @@ struct ViewOptions {
   double duration_s = 0;    // stop after this long (0 = until interrupted)
 };
 
+// The text of a URDF for the page; std::invalid_argument naming the file when it cannot be read
+// or is not a URDF.
+std::string read_urdf(const std::string& path);
+
 // Prints "view: <url>" once serving (the line scripts and tests wait for), then serves until
 // SIGINT/SIGTERM or `duration_s`. Returns the exit status; throws std::invalid_argument for a bad
 // replay file or URDF, std::runtime_error when the address cannot be bound.
