@@ -28,7 +28,18 @@ struct Peer {
   tdds::Writer<msg::JointCommand> commands{participant, msg::kJointCommandTopic, tdds::WriterOptions{role, {}, {}}};
   tdds::Reader<msg::JointState> states{participant, msg::kJointStateTopic, tdds::ReaderOptions{role, {}, {}}};
 
-  bool connect() { return commands.wait_for_readers(1, 20s) && states.wait_for_writers(1, 20s); }
+  // Matched both ways, and a state heard: our reader matching the simulator's writer does not
+  // mean its writer has matched our reader yet, and a reply written before that is lost to us.
+  bool connect() {
+    if (!commands.wait_for_readers(1, 20s) || !states.wait_for_writers(1, 20s)) return false;
+    const auto end = std::chrono::steady_clock::now() + 20s;
+    msg::JointState s;
+    while (std::chrono::steady_clock::now() < end) {
+      if (states.take(s)) return true;
+      std::this_thread::sleep_for(5ms);
+    }
+    return false;
+  }
 
   // Sends `cmd` until a state answers it: once on the reliable lock-step role, again every
   // 100 ms on best effort (which may drop it).

@@ -115,10 +115,16 @@ std::optional<robot::RobotState> DdsRobot::wait_for(std::uint64_t command_seq, s
 }
 
 sim::TrialResult run_lockstep_trial(DdsRobot& robot, ControllerCore& core, const sim::TrialParams& params) {
+  // The reset is sent again until answered: our reader may have matched the simulator's writer
+  // before that writer matched our reader, and a reply written in between never reaches us. A
+  // repeated reset is harmless (the same settled world; its extra reply answers seq 0, not 1).
   robot::JointTargets reset;
   reset.seq = 0;
-  robot.write(reset);
-  const std::optional<robot::RobotState> start = robot.wait_for(0, std::chrono::seconds(10));
+  std::optional<robot::RobotState> start;
+  for (int attempt = 0; attempt < 20 && !start; ++attempt) {
+    robot.write(reset);
+    start = robot.wait_for(0, std::chrono::milliseconds(500));
+  }
   if (!start) throw std::runtime_error("the lock-step simulator sent no settled state within 10 s");
   sim::TrialScorer scorer(params, *start);
   const auto ticks = static_cast<long>(std::lround(params.duration * params.control_rate));
