@@ -27,3 +27,7 @@ frequency_unit: cycles       # cycles | reversals (direction changes per second)
 command_averaging: 1         # motors get every tick (the code: the mean of 4 ticks, at 40 Hz)
 distance_window_start: 0.0   # s: the distance from the trial's start (the code: from 1 s)
 still_leg_fails: false       # a leg that never reverses only scores low (the code: F = 1e-5)
+# Beyond the paper (configs/experiments/uncapped.yaml): whether F_d saturates at 10 past the
+# target distance (false: 10 d / target_distance), and how F_d and F_m make F.
+distance_cap: true           # false needs combine: product
+combine: min                 # min: F = min(F_d, F_m); product: F = F_d F_m / 10

@@ -43,7 +43,8 @@ const char* kCppnInputs[] = {"x1", "y1", "x2", "y2", "d"};
 std::string output_name(Method m, std::size_t k) {
   if (m == Method::hyperneat) return k == 0 ? "w in-hid" : k == 1 ? "w hid-out" : "out " + std::to_string(k);
   static const char* tau[] = {"w in-hid", "tau in-hid", "w hid-out", "tau hid-out"};
-  return k < 4 ? tau[k] : "out " + std::to_string(k);
+  if (k >= 4) return "out " + std::to_string(k);
+  return m == Method::tau_zero && k % 2 ? std::string(tau[k]) + " (forced 0)" : tau[k];
 }
 
 }  // namespace

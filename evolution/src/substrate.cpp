@@ -14,13 +14,19 @@
 namespace taugait::evolution {
 
 std::string method_name(Method m) {
-  return m == Method::hyperneat ? "hyperneat" : "tau-hyperneat";
+  switch (m) {
+    case Method::hyperneat: return "hyperneat";
+    case Method::tau_hyperneat: return "tau-hyperneat";
+    case Method::tau_zero: return "tau-zero";
+  }
+  return "?";
 }
 
 Method method_from_name(const std::string& name) {
   if (name == "hyperneat") return Method::hyperneat;
   if (name == "tau-hyperneat") return Method::tau_hyperneat;
-  throw InvalidInput("unknown method '" + name + "' (hyperneat, tau-hyperneat)");
+  if (name == "tau-zero") return Method::tau_zero;
+  throw InvalidInput("unknown method '" + name + "' (hyperneat, tau-hyperneat, tau-zero)");
 }
 
 std::uint32_t cppn_inputs(const SubstrateLayout& layout) {
@@ -178,6 +184,8 @@ SubstrateLayout parse_substrate_layout(const std::string& yaml, const std::strin
       l.add_distance_input = flag();
     else if (k == "squash_inputs")
       l.squash_inputs = flag();
+    else if (k == "oscillator")
+      l.oscillator = flag();
     else
       throw InvalidInput(origin + ": unknown key '" + k + "'");
   }
@@ -185,6 +193,9 @@ SubstrateLayout parse_substrate_layout(const std::string& yaml, const std::strin
     throw InvalidInput(origin + ": needs inputs, hidden and outputs layers");
   }
   check_roles(l, origin);
+  if (!l.oscillator) {
+    std::erase_if(l.inputs, [](const SubstrateCell& c) { return c.role == "sin" || c.role == "cos"; });
+  }
   return l;
 }
 

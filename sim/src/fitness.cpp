@@ -6,7 +6,7 @@
 namespace taugait::sim {
 
 double distance_fitness(double d, const TrialParams& p) {
-  if (d > p.target_distance) return 10.0;
+  if (d > p.target_distance) return p.distance_cap ? 10.0 : 10.0 * d / p.target_distance;
   const double z = (d - p.target_distance) / p.distance_sigma;
   return 10.0 * std::exp(-0.5 * z * z);
 }

@@ -95,10 +95,19 @@ TrialParams parse_trial_params(const std::string& yaml, const std::string& origi
   p.command_averaging = r.integer("command_averaging", p.command_averaging, 1, 64);
   p.distance_window_start = r.number("distance_window_start", p.distance_window_start, 0, 3600);
   p.still_leg_fails = r.flag("still_leg_fails", p.still_leg_fails);
+  p.distance_cap = r.flag("distance_cap", p.distance_cap);
+  p.combine = r.choice<FitnessCombination>(
+      "combine", p.combine, {{"min", FitnessCombination::min}, {"product", FitnessCombination::product}});
   r.finish();
+  if (!p.distance_cap && p.combine == FitnessCombination::min)
+    r.fail("distance_cap", "false needs 'combine: product' (with min, F stays capped at F_m <= 10)");
   if (p.frequency_window_start >= p.duration) r.fail("frequency_window_start", "must be before the end of the trial");
   if (p.distance_window_start >= p.duration) r.fail("distance_window_start", "must be before the end of the trial");
   return p;
+}
+
+double max_plausible_fitness(const TrialParams& p) {
+  return p.distance_cap ? 10.0 : 10.0 * 100.0 / p.target_distance;
 }
 
 TrialParams load_trial_params(const std::string& path) {

@@ -76,7 +76,8 @@ TrialResult TrialScorer::finish() const {
   r.distance = std::hypot(end_[0] - start_[0], end_[1] - start_[1]);
   r.fitness_distance = distance_fitness(r.distance, p_);
   r.fitness_frequency = frequency_fitness(r.leg_frequency, p_);
-  r.fitness = std::min(r.fitness_distance, r.fitness_frequency);
+  r.fitness = p_.combine == FitnessCombination::min ? std::min(r.fitness_distance, r.fitness_frequency)
+                                                    : r.fitness_distance * r.fitness_frequency / 10.0;
   if (r.fell && p_.fall_policy == FallPolicy::fail) r.fitness = 0;
   if (still_leg && p_.still_leg_fails) r.fitness = 0;  // the code's FAILED_FITNESS (1e-5)
   return r;

@@ -105,6 +105,10 @@ TEST(Dispatcher, ResultsFromElsewhereAreCountedAndIgnored) {
   EXPECT_TRUE(h.d.done());
   EXPECT_EQ(h.d.answered_by(0), "a");
   EXPECT_EQ(Dispatcher::implausible({0.5, {0.5, 10, 0.1}, ""}), "");
+  // An uncapped distance term raises the bound for F and F_d, not for F_m.
+  EXPECT_NE(Dispatcher::implausible({25, {25, 10, 2.5}, ""}), "");
+  EXPECT_EQ(Dispatcher::implausible({25, {25, 10, 2.5}, ""}, 1000), "");
+  EXPECT_EQ(Dispatcher::implausible({25, {25, 11, 2.5}, ""}, 1000), "F_m 11 outside [0, 10]");
 }
 
 TEST(Dispatcher, ASilentWorkerIsDroppedAndItsRequestsGoElsewhere) {

@@ -131,6 +131,39 @@ TEST(Substrate, TauHyperNeatDecodesDelays) {
   EXPECT_NO_THROW(decode(extremes, Method::tau_hyperneat, l));
 }
 
+TEST(Substrate, TauZeroIsTauHyperNeatWithEveryDelayZero) {
+  const auto l = load_substrate_layout(kLayout);
+  const Genome g = wiring({0, 2, 3, 1});
+  const auto tau = decode(g, Method::tau_hyperneat, l);
+  const auto zero = decode(g, Method::tau_zero, l);
+  EXPECT_EQ(zero.max_delay, 0u);
+  ASSERT_EQ(zero.input_hidden.size(), tau.input_hidden.size());
+  ASSERT_EQ(zero.hidden_output.size(), tau.hidden_output.size());
+  for (std::size_t i = 0; i < tau.input_hidden.size(); ++i) {
+    EXPECT_EQ(zero.input_hidden[i].weight, tau.input_hidden[i].weight);
+    EXPECT_EQ(zero.input_hidden[i].delay, 0u);
+  }
+  for (const auto& link : zero.hidden_output) EXPECT_EQ(link.delay, 0u);
+  EXPECT_EQ(cppn_outputs(Method::tau_zero), 4u);
+  EXPECT_EQ(method_from_name(method_name(Method::tau_zero)), Method::tau_zero);
+  EXPECT_THROW(decode(wiring({0, 3}), Method::tau_zero, l), InvalidInput);  // a HyperNEAT CPPN
+}
+
+TEST(Substrate, WithoutTheOscillatorTheInputLayerHasOnlyTheJoints) {
+  std::ifstream in(kLayout);
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto l = parse_substrate_layout(text.str() + "oscillator: false\n", "free.yaml");
+  ASSERT_EQ(l.inputs.size(), 9u);
+  for (const auto& c : l.inputs) EXPECT_GE(joint_of_role(c.role), 0) << c.role;
+  // The joints keep their cells; the decoded substrate has 9 x 12 input links at most.
+  const auto spec = decode(wiring({4, 4}), Method::hyperneat, l);
+  EXPECT_EQ(spec.num_inputs, 9u);
+  EXPECT_LE(spec.input_hidden.size(), 9u * 12u);
+  EXPECT_THROW(parse_substrate_layout(text.str() + "oscillator: 3\n", "free.yaml"), InvalidInput);
+  EXPECT_EQ(parse_substrate_layout(text.str(), "paper.yaml").inputs.size(), 11u);
+}
+
 TEST(Substrate, DecodeRejectsAGenomeOfTheWrongShape) {
   const auto l = load_substrate_layout(kLayout);
   EXPECT_THROW(decode(wiring({0, 3}), Method::tau_hyperneat, l), InvalidInput);  // 2 outputs, needs 4

@@ -99,3 +99,29 @@ TEST(TrialOptions, TheCodesSettingsParseAndBadOnesAreNamed) {
     EXPECT_NE(std::string(e.what()).find("'hertz' is not one of cycles, reversals"), std::string::npos) << e.what();
   }
 }
+
+TEST(TrialOptions, AnUncappedDistanceKeepsPayingThroughTheProduct) {
+  sim::TrialParams p;  // the paper: F_d saturates at 1 m, F = min(F_d, F_m)
+  EXPECT_EQ(sim::distance_fitness(2.5, p), 10.0);
+  EXPECT_EQ(sim::max_plausible_fitness(p), 10.0);
+  p.distance_cap = false;
+  p.combine = sim::FitnessCombination::product;
+  EXPECT_DOUBLE_EQ(sim::distance_fitness(2.5, p), 25.0);                 // 10 per target distance
+  EXPECT_DOUBLE_EQ(sim::distance_fitness(0.6, p), 10 * std::exp(-0.5));  // the Gaussian below it
+  EXPECT_DOUBLE_EQ(sim::max_plausible_fitness(p), 1000.0);
+  const auto r = score(p, 960);  // 0.96 m, legs at 1 Hz
+  EXPECT_NEAR(r.fitness, r.fitness_distance * r.fitness_frequency / 10, 1e-12);
+  p.target_distance = 0.5;  // 1.92 target distances: F_d = 19.2, no cap
+  const auto far = score(p, 960);
+  EXPECT_NEAR(far.fitness_distance, 19.2, 1e-9);
+  EXPECT_NEAR(far.fitness, 19.2 * far.fitness_frequency / 10, 1e-9);
+  EXPECT_GT(far.fitness, 10.0 * far.fitness_frequency / 10);
+  try {
+    sim::parse_trial_params("distance_cap: false\n", "t.yaml");
+    FAIL() << "an uncapped distance under min is still capped";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("combine: product"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(sim::parse_trial_params("distance_cap: false\ncombine: product\n", "t.yaml").combine,
+            sim::FitnessCombination::product);
+}

@@ -31,8 +31,8 @@ void add_run_options(CLI::App* c, es::EvolutionOptions& o) {
   // are refused with --resume rather than silently ignored (--generations extends the budget).
   CLI::Option* resume =
       c->add_option("--resume", o.resume, "Continue the run in this directory")->check(CLI::ExistingDirectory);
-  c->add_option("--method", o.method, "hyperneat or tau-hyperneat")
-      ->check(CLI::IsMember({"hyperneat", "tau-hyperneat"}))
+  c->add_option("--method", o.method, "hyperneat, tau-hyperneat or tau-zero (tau-HyperNEAT's CPPN, delays forced to 0)")
+      ->check(CLI::IsMember({"hyperneat", "tau-hyperneat", "tau-zero"}))
       ->capture_default_str()
       ->excludes(resume);
   c->add_option("--seed", o.seed, "Seed of the run's random engine")

@@ -16,11 +16,12 @@ double seconds(Dispatcher::Clock::duration d) {
 
 Dispatcher::Dispatcher(DispatchSettings settings) : settings_(std::move(settings)) {}
 
-std::string Dispatcher::implausible(const evolution::Outcome& o) {
-  auto score = [](double v) { return std::isfinite(v) && v >= 0 && v <= 10; };
-  if (!score(o.fitness)) return fmt::format("fitness {} outside [0, 10]", o.fitness);
-  if (o.metrics.size() > 0 && !score(o.metrics[0])) return fmt::format("F_d {} outside [0, 10]", o.metrics[0]);
-  if (o.metrics.size() > 1 && !score(o.metrics[1])) return fmt::format("F_m {} outside [0, 10]", o.metrics[1]);
+std::string Dispatcher::implausible(const evolution::Outcome& o, double max_fitness) {
+  auto within = [](double v, double hi) { return std::isfinite(v) && v >= 0 && v <= hi; };
+  if (!within(o.fitness, max_fitness)) return fmt::format("fitness {} outside [0, {}]", o.fitness, max_fitness);
+  if (o.metrics.size() > 0 && !within(o.metrics[0], max_fitness))
+    return fmt::format("F_d {} outside [0, {}]", o.metrics[0], max_fitness);
+  if (o.metrics.size() > 1 && !within(o.metrics[1], 10)) return fmt::format("F_m {} outside [0, 10]", o.metrics[1]);
   for (double m : o.metrics)
     if (!std::isfinite(m) || m < 0) return fmt::format("metric {} is negative or not finite", m);
   return "";
@@ -78,7 +79,7 @@ void Dispatcher::result(const ArrivedResult& r, Time now) {
     ++counters_.stale;
     return;
   }
-  if (const std::string why = implausible(r.outcome); !why.empty()) {
+  if (const std::string why = implausible(r.outcome, settings_.max_fitness); !why.empty()) {
     // Not from an honest worker: whatever request it names stays in flight, to be answered (or re-sent).
     if (counters_.rejected++ % 100 == 0) {
       spdlog::warn("result for request {} from '{}' rejected: {} ({} rejected so far)", r.request_id, r.worker, why,

@@ -23,6 +23,7 @@
 #include <taugait/gait/genome_msg.hpp>
 #include <taugait/gait/setup_fingerprint.hpp>
 #include <taugait/robot_dds/conversions.hpp>
+#include <taugait/sim/sim_config.hpp>
 
 namespace taugait::evolution_service {
 
@@ -138,6 +139,7 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
     ds.trial_duration = setup.sim.trial.duration;
     ds.control_rate = setup.sim.trial.control_rate;
     ds.setup_fingerprint = gait::setup_fingerprint(run.config_dir);
+    ds.max_fitness = sim::max_plausible_fitness(setup.sim.trial);
     auto d = std::make_unique<DdsEvaluator>(participant, ds);
     dds_evaluator = d.get();
     remote = std::move(d);

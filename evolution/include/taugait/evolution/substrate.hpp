@@ -11,7 +11,9 @@
 
 namespace taugait::evolution {
 
-enum class Method { hyperneat, tau_hyperneat };
+// tau_zero: tau-HyperNEAT's CPPN (weights and delays painted) with every delay forced to 0, the
+// control that tells "two more CPPN outputs" from "learned delays".
+enum class Method { hyperneat, tau_hyperneat, tau_zero };
 std::string method_name(Method m);
 Method method_from_name(const std::string& name);  // InvalidInput for an unknown name
 
@@ -40,6 +42,9 @@ struct SubstrateLayout {
   double gait_frequency = 1.32;        // Hz, of the sin/cos inputs
   bool add_distance_input = true;      // CPPN input 5: |p1 - p2|
   bool squash_inputs = true;           // input nodes pass their value through the sigmoid (paper's code)
+  // false: the sin/cos cells are left out of the input layer, so any rhythm must come from the
+  // output -> input recurrence and the delays (the free-rhythm experiment).
+  bool oscillator = true;
 };
 
 // Parsing checks the roles: every input is 'sin', 'cos' or a 'joint N', each at most once, with
@@ -48,7 +53,8 @@ SubstrateLayout load_substrate_layout(const std::filesystem::path& file);
 SubstrateLayout parse_substrate_layout(const std::string& yaml, const std::string& origin = "(string)");
 
 // CPPN inputs and outputs a method needs on `layout`: (x1, y1, x2, y2[, d]) -> 2 (weights
-// input->hidden, hidden->output) or 4 (interleaved w01, tau01, w12, tau12).
+// input->hidden, hidden->output) or 4 (interleaved w01, tau01, w12, tau12; tau_zero ignores the
+// taus).
 std::uint32_t cppn_inputs(const SubstrateLayout& layout);
 std::uint32_t cppn_outputs(Method m);
 

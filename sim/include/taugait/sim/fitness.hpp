@@ -3,6 +3,7 @@
 //   F(f_i) = 10 exp(-(phi_i - 1.32)^2 / (2 * 0.7^2)), counted as 10 when above 6.5
 //   F_m = mean of F(f_i) over the N_l = 5 legs (four legs and the midline joint)
 //   F = min(F_d, F_m)
+// (trial options beyond the paper: F_d = 10 d past the target, uncapped, and F = F_d F_m / 10)
 // and how phi_i is measured: reversals of direction of each joint's signal (with a hysteresis
 // so that quantisation noise is not counted), phi = reversals / 2 / seconds (cycles per second),
 // per leg the mean of its joints. The paper's code counts direction changes per second (its / 2

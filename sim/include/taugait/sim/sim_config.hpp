@@ -39,6 +39,9 @@ enum class FrequencySignal { commanded, measured };
 // phi_i in cycles per second (the paper's text: 1.32 Hz) or in direction changes per second (the
 // paper's code: target 2.64, twice the cycles, with the same sigma, so half as wide in cycles).
 enum class FrequencyUnit { cycles, reversals };
+// How F_d and F_m make F: the paper's min(F_d, F_m), or F_d * F_m / 10 (an uncapped F_d then
+// keeps paying for distance, in proportion to how well the rhythm scores).
+enum class FitnessCombination { min, product };
 
 struct TrialParams {
   double control_rate = 160, duration = 6, settle_time = 0.5;
@@ -54,7 +57,15 @@ struct TrialParams {
   int command_averaging = 1;         // motors get the mean of this many ticks, held as long (code: 4 = 40 Hz)
   double distance_window_start = 0;  // s: distance measured from here (code: 1 s)
   bool still_leg_fails = false;      // a leg whose joints never reverse scores F = 0 (code: yes)
+  // Beyond the paper (the `uncapped` experiment): F_d = 10 d / target_distance past the target
+  // instead of saturating at 10, combined by product (min would still cap F at F_m <= 10).
+  bool distance_cap = true;
+  FitnessCombination combine = FitnessCombination::min;
 };
+
+// The largest F a trial can honestly score: 10, or for an uncapped distance the F of 100 m (no
+// Quadratot walks that far in a trial); a worker's result above it is implausible.
+double max_plausible_fitness(const TrialParams& p);
 
 ServoParams load_servo_params(const std::string& path);
 PhysicsParams load_physics_params(const std::string& path);

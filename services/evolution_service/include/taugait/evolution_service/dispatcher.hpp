@@ -46,6 +46,7 @@ struct DispatchSettings {
   std::chrono::milliseconds request_timeout{120000};
   std::chrono::milliseconds min_request_timeout{3000};
   std::uint32_t max_worker_capacity = 64;
+  double max_fitness = 10;  // sim::max_plausible_fitness of the trial: a result above it is refused
 };
 
 struct DispatchCounters {
@@ -94,8 +95,9 @@ class Dispatcher {
   std::chrono::milliseconds request_timeout() const;
   std::chrono::milliseconds backup_delay() const;
 
-  // Why an outcome cannot be a trial's ("" if it can).
-  static std::string implausible(const evolution::Outcome& o);
+  // Why an outcome cannot be a trial's ("" if it can): F and F_d in [0, max_fitness], F_m in
+  // [0, 10], every metric finite and not negative.
+  static std::string implausible(const evolution::Outcome& o, double max_fitness = 10);
 
  private:
   struct Worker {
