@@ -12,10 +12,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-METHODS = ["hyperneat", "tau-hyperneat"]
-LABEL = {"hyperneat": "HyperNEAT", "tau-hyperneat": "τ-HyperNEAT"}
-COLOR = {"hyperneat": "tab:blue", "tau-hyperneat": "tab:orange"}
-LIGHT = {"hyperneat": "#9ecae1", "tau-hyperneat": "#fdd0a2"}
+CAPPED = True  # F <= 10 (the paper's fitness); main() reads the study's trial config
+METHODS = ["hyperneat", "tau-hyperneat"]  # replaced by the study's own (study.yaml) in main()
+LABEL = {"hyperneat": "HyperNEAT", "tau-hyperneat": "τ-HyperNEAT", "tau-zero": "τ-zero"}
+COLOR = {"hyperneat": "tab:blue", "tau-hyperneat": "tab:orange", "tau-zero": "tab:green"}
+LIGHT = {"hyperneat": "#9ecae1", "tau-hyperneat": "#fdd0a2", "tau-zero": "#a1d99b"}
 LEGS = [("upper left", "upper_left"), ("lower left", "lower_left"), ("lower right", "lower_right"),
         ("upper right", "upper_right")]
 TICK_MS = 1000.0 / 160
@@ -48,6 +49,9 @@ def fitness(a, out, per_run):
     for r in rows(a / "fitness_by_generation.csv"):
         by[r["method"]].append(r)
     fig, ax = plt.subplots(figsize=(7.5, 4.5))
+    # An uncapped fitness has no ceiling to clip the bands at.
+    capped = CAPPED
+    top = 10.0 if capped else float("inf")
     for m in METHODS:
         if m not in by:
             continue
@@ -62,11 +66,15 @@ def fitness(a, out, per_run):
             sd = [float(r["std_" + key]) for r in by[m]]
             ax.plot(g, mu, style, color=COLOR[m], label=f"{LABEL[m]}: {what} (mean of {n} runs)")
             # F lies in [0, 10]: the band is clipped there rather than drawn across the ceiling.
-            ax.fill_between(g, [max(0.0, x - s) for x, s in zip(mu, sd)], [min(10.0, x + s) for x, s in zip(mu, sd)],
+            ax.fill_between(g, [max(0.0, x - s) for x, s in zip(mu, sd)], [min(top, x + s) for x, s in zip(mu, sd)],
                             color=COLOR[m], alpha=0.15 if key == "mean_fitness" else 0.07)
-    ax.axhline(10, color="0.5", lw=0.6, ls=":")
-    ax.set(xlabel="generation", ylabel="fitness F = min(F_d, F_m)", ylim=(0, 10.5),
-           title="Fig. 5a: fitness per generation: runs (thin), mean ± std clipped to [0, 10]")
+    if capped:
+        ax.axhline(10, color="0.5", lw=0.6, ls=":")
+        ax.set(xlabel="generation", ylabel="fitness F = min(F_d, F_m)", ylim=(0, 10.5),
+               title="Fig. 5a: fitness per generation: runs (thin), mean ± std clipped to [0, 10]")
+    else:
+        ax.set(xlabel="generation", ylabel="fitness F (uncapped)", ylim=(0, None),
+               title="Fig. 5a: fitness per generation: runs (thin), mean ± std (no ceiling)")
     ax.legend(fontsize=8, loc="center right")
     save(fig, out, "fig5a_fitness")
 
@@ -207,8 +215,27 @@ def coordination(a, out):
     save(fig, out, "coordination")
 
 
+def fitness_capped(d):
+    """False when the study's own trial config lets F_d grow past 10 (distance_cap: false)."""
+    trial = d / "configs" / "sim" / "trial.yaml"
+    return not (trial.exists() and any(line.split("#")[0].replace(" ", "") == "distance_cap:false"
+                                       for line in trial.read_text().splitlines()))
+
+
+def study_methods(d):
+    """The methods in study.yaml's flow list (methods: [a, b]), in its order."""
+    for line in (d / "study.yaml").read_text().splitlines():
+        if line.startswith("methods:"):
+            return [m.strip() for m in line.split("[", 1)[1].split("]", 1)[0].split(",") if m.strip()]
+    return METHODS
+
+
 def main(study_dir):
+    global METHODS, CAPPED
     d = Path(study_dir)
+    CAPPED = fitness_capped(d)
+    if (d / "study.yaml").exists():
+        METHODS = study_methods(d)
     a, out = d / "analysis", d / "figures"
     out.mkdir(exist_ok=True)
     runs = rows(a / "runs.csv")

@@ -2,8 +2,9 @@
 # analysis of finished runs (champions decoded and replayed, gait coordination, rank tests) and
 # the report. No DDS: the runs themselves are the evolution service's.
 add_library(taugait_experiment src/study.cpp src/coordination.cpp src/rank_sum_test.cpp src/study_analysis.cpp
-                               src/study_report.cpp src/transfer.cpp src/effect_size.cpp src/network_drawings.cpp)
+                               src/study_report.cpp src/transfer.cpp src/effect_size.cpp src/network_drawings.cpp
+                               src/experiment_definition.cpp)
 target_include_directories(taugait_experiment PUBLIC include)
 target_link_libraries(taugait_experiment
-  PUBLIC taugait_evolution taugait_robot
-  PRIVATE taugait_gait taugait_sim yaml-cpp fmt::fmt spdlog::spdlog taugait_warnings)
+  PUBLIC taugait_evolution taugait_robot yaml-cpp
+  PRIVATE taugait_gait taugait_sim taugait_config fmt::fmt spdlog::spdlog taugait_warnings)

@@ -100,8 +100,8 @@ TEST_F(Experiment, TinyStudyLeavesEveryFile) {
   for (const char* section :
        {"## Settings", "## Wall time", "## The paper's claims vs this study", "## Figures", "## Gait coordination",
         "## What differs from the paper", "Mann-Whitney U", "figures/fig5a_fitness.png", "figures/fig8_leg_signals.png",
-        "trials/s", "mean F of the population, last generation", "τ champions' delays that are small",
-        "## Networks", "best champion run"}) {
+        "trials/s", "mean F of the population, last generation", "τ champions' delays that are small", "## Networks",
+        "best champion run"}) {
     EXPECT_NE(report.find(section), std::string::npos) << section;
   }
   // Every champion drawn, CPPN and substrate, and the drawings the report shows exist.
@@ -162,17 +162,20 @@ TEST_F(Experiment, AStudyRecordsItsSetUpAndRunsUnderOtherConfigsCannotJoinIt) {
   const std::string plan = read_text(*dir_ / "study.yaml");
   for (const char* key : {"source_commit: ", "setup_fingerprint: ", "neat_config_hash: "})
     EXPECT_NE(plan.find(key), std::string::npos) << key << "\n" << plan;
-  // A study on a copy of the configs; the copy's trial then changes; the study cannot go on.
+  // The study keeps its own copy of the configs: a change to the base configs does not reach it,
+  // a change to its copy stops it.
   const fs::path configs = fresh("configs_copy"), d = fresh("setup_change");
   fs::copy(fs::path(TAUGAIT_SOURCE_DIR) / "configs", configs, fs::copy_options::recursive);
   Process first({taugait::test::taugait_bin(), "experiment", "paper", "--runs", "1", "--generations", "1",
                  "--population", "4", "--workers", "1", "--config-dir", configs.string(), "--out", d.string()});
   ASSERT_EQ(finish(first), 0) << first.err();
-  std::string trial = read_text(configs / "sim" / "trial.yaml");
+  EXPECT_EQ(read_text(d / "configs" / "sim" / "trial.yaml"), read_text(configs / "sim" / "trial.yaml"));
+  fs::remove_all(configs);
+  std::string trial = read_text(d / "configs" / "sim" / "trial.yaml");
   const auto at = trial.find("frequency_sigma: 0.7");
   ASSERT_NE(at, std::string::npos);
   trial.replace(at, 20, "frequency_sigma: 0.6");
-  std::ofstream(configs / "sim" / "trial.yaml") << trial;
+  std::ofstream(d / "configs" / "sim" / "trial.yaml") << trial;
   Process resumed({taugait::test::taugait_bin(), "experiment", "paper", "--resume", d.string(), "--generations", "2"});
   EXPECT_NE(finish(resumed), 0);
   EXPECT_NE(resumed.err().find("was begun with other configs (sim/trial.yaml changed since)"), std::string::npos)
@@ -198,7 +201,7 @@ TEST_F(Experiment, InterruptedAndResumedEqualsUninterrupted) {
       std::this_thread::sleep_for(50ms);
     p.signal(SIGINT);
     EXPECT_EQ(finish(p), 130) << p.err();
-    EXPECT_NE(p.err().find("experiment paper --resume"), std::string::npos) << p.err();
+    EXPECT_NE(p.err().find("experiment run --resume"), std::string::npos) << p.err();
   }
   EXPECT_FALSE(fs::exists(d / "report.md"));
   Process r({taugait::test::taugait_bin(), "experiment", "paper", "--resume", d.string()});
@@ -214,4 +217,65 @@ TEST(ExperimentErrors, ResumeOfANonStudyIsNamed) {
   Process p({taugait::test::taugait_bin(), "experiment", "paper", "--resume", d.string()});
   EXPECT_EQ(p.wait(60s).value_or(-1), 1);
   EXPECT_NE(p.err().find("is not a study directory"), std::string::npos) << p.err();
+}
+
+// Every shipped variant, tiny, end to end: its study runs through workers, keeps its own configs
+// with the experiment's changes, and its report says what the variant changed.
+class ExperimentVariant : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
+  const std::string name = GetParam();
+  const fs::path d = fresh("variant_" + name);
+  Process p({taugait::test::taugait_bin(), "experiment", "run", name, "--runs", "1", "--generations", "2",
+             "--population", "6", "--workers", "2", "--out", d.string()});
+  ASSERT_EQ(finish(p), 0) << p.err();
+  const std::string plan = read_text(d / "study.yaml");
+  EXPECT_NE(plan.find("name: " + name), std::string::npos) << plan;
+  EXPECT_NE(plan.find("config_dir: configs"), std::string::npos) << plan;
+  EXPECT_NE(plan.find("primary_endpoint: "), std::string::npos) << plan;
+  EXPECT_EQ(read_text(d / "configs" / "experiment.yaml"),
+            read_text(fs::path(TAUGAIT_SOURCE_DIR) / "configs" / "experiments" / (name + ".yaml")));
+  const std::string report = read_text(d / "report.md");
+  EXPECT_NE(report.find("# Study `" + name + "`"), std::string::npos);
+  EXPECT_NE(report.find("**Experiment:**"), std::string::npos);
+  EXPECT_EQ(p.err().find("replays to"), std::string::npos) << p.err();  // champions replay to their F
+  if (name == "free-rhythm") {
+    EXPECT_NE(read_text(d / "configs" / "substrate" / "quadratot.yaml").find("oscillator: false"), std::string::npos);
+    EXPECT_NE(report.find("**no oscillator inputs** (free rhythm)"), std::string::npos);
+  } else if (name == "uncapped") {
+    EXPECT_NE(report.find("This study's fitness has no ceiling"), std::string::npos);
+    EXPECT_NE(report.find("**primary endpoint**: best F, last generation"), std::string::npos);
+  } else if (name == "tau-zero") {
+    ASSERT_TRUE(fs::exists(d / "tau-zero-1" / "champion.genome.yaml"));
+    std::istringstream links(read_text(d / "analysis" / "champion_links.csv"));
+    std::size_t zero_links = 0;
+    for (std::string line; std::getline(links, line);) {
+      if (line.rfind("tau-zero,", 0) != 0) continue;
+      ++zero_links;
+      EXPECT_TRUE(line.ends_with(",0,0")) << line;  // delay_ticks, delay_ms
+    }
+    EXPECT_GT(zero_links, 0u);
+    EXPECT_NE(report.find("# Study `tau-zero`: τ-HyperNEAT vs τ-zero"), std::string::npos);
+  } else if (name == "speciation-control") {
+    EXPECT_NE(report.find("**threshold adjusted toward 5 species**"), std::string::npos);
+  } else if (name == "paper-code") {
+    EXPECT_NE(report.find("| a leg that never reverses | not stated | fails the trial (F = 1e-5) | fails (F = 0) |"),
+              std::string::npos);
+    EXPECT_NE(report.find("small-genome adjustment"), std::string::npos);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, ExperimentVariant,
+                         ::testing::Values("free-rhythm", "uncapped", "tau-zero", "speciation-control", "paper-code"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
+TEST(ExperimentErrors, AnUnknownExperimentIsNamedWithTheKnownOnes) {
+  Process p({taugait::test::taugait_bin(), "experiment", "run", "free-rythm", "--out", fresh("unknown").string()});
+  EXPECT_EQ(p.wait(60s).value_or(-1), 1);
+  EXPECT_NE(p.err().find("no experiment 'free-rythm'"), std::string::npos) << p.err();
+  EXPECT_NE(p.err().find("free-rhythm"), std::string::npos) << p.err();
 }

@@ -25,6 +25,7 @@
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution_service/plot_script.hpp>
 #include <taugait/evolution_service/run_directory.hpp>
+#include <taugait/experiment/experiment_definition.hpp>
 #include <taugait/experiment/network_drawings.hpp>
 #include <taugait/experiment/study.hpp>
 #include <taugait/experiment/study_analysis.hpp>
@@ -44,8 +45,12 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 struct StudyOptions {
-  ex::StudyPlan plan;
-  std::optional<std::uint32_t> generations;  // given on the command line (also extends a resumed study)
+  std::string experiment = "paper";  // a name in configs/experiments/ or a file
+  // Given on the command line, these replace the experiment file's (--generations also extends a
+  // resumed study).
+  std::optional<std::uint32_t> runs, generations, population;
+  std::optional<std::uint64_t> seed;
+  std::string neat_config, config_dir;
   std::string out, resume;
   unsigned workers = std::max(1u, std::thread::hardware_concurrency());
   unsigned parallel_runs = 2;
@@ -56,9 +61,9 @@ std::string study_command(const fs::path& dir, const ex::StudyPlan& p) {
   std::error_code ec;
   const fs::path out = fs::proximate(fs::absolute(dir), fs::current_path(), ec);
   return fmt::format(
-      "scripts/isolated build/bin/taugait experiment paper --runs {} --generations {} --population {} "
+      "scripts/isolated build/bin/taugait experiment run {} --runs {} --generations {} --population {} "
       "--seed {} --out {}",
-      p.runs, p.generations, p.population, p.seed, (ec ? dir : out).generic_string());
+      p.name, p.runs, p.generations, p.population, p.seed, (ec ? dir : out).generic_string());
 }
 
 // Each method's best champion walking, from the signals analyse_study() wrote; false on failure
@@ -257,7 +262,7 @@ int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const e
   if (interrupted || failed) {
     std::cerr << fmt::format(
         "{}: every run keeps its last finished generation in {}; continue with\n"
-        "  taugait experiment paper --resume {}\n",
+        "  taugait experiment run --resume {}\n",
         interrupted ? "interrupted" : "a run failed", dir.string(), dir.string());
     return interrupted ? 130 : failed;
   }
@@ -290,7 +295,40 @@ std::string file_hash(const std::string& path) {
   return fmt::format("{:016x}", evolution::fnv1a(text));
 }
 
-int paper_study(const dds::DdsOptions& dds_options, StudyOptions o) {
+// A new study of the experiment `o.experiment`: its plan, and its own configs under <dir>/configs.
+std::pair<fs::path, ex::StudyPlan> begin_study(const StudyOptions& o) {
+  const std::string base = o.config_dir.empty() ? sim::config_dir() : o.config_dir;
+  const fs::path file = ex::find_experiment(o.experiment, base);
+  const ex::ExperimentDefinition def = ex::load_experiment(file);
+  ex::StudyPlan plan;
+  plan.name = def.name;
+  plan.description = def.description;
+  plan.methods = def.methods;
+  plan.runs = o.runs.value_or(def.runs);
+  plan.generations = o.generations.value_or(def.generations);
+  plan.population = o.population.value_or(def.population);
+  plan.seed = o.seed.value_or(def.seed);
+  plan.primary_endpoint = ex::endpoint_name(def.primary_endpoint);
+  const fs::path dir = o.out.empty() ? fs::path(fmt::format("studies/{}-s{}", plan.name, plan.seed)) : fs::path(o.out);
+  if (fs::exists(dir / "study.yaml")) {
+    throw evolution::InvalidInput("'" + dir.string() + "' already holds a study; continue it with --resume " +
+                                  dir.string() + " or choose another --out");
+  }
+  fs::create_directories(dir);
+  const fs::path neat = ex::write_study_configs(def, file, base, dir / "configs", o.neat_config);
+  fs::copy_file(file, dir / "configs" / "experiment.yaml", fs::copy_options::overwrite_existing);
+  plan.config_dir = fs::absolute(dir / "configs").lexically_normal().string();
+  plan.neat_config = fs::absolute(neat).lexically_normal().string();
+  plan.source_commit = source_commit();
+  plan.setup_fingerprint = gait::setup_fingerprint(plan.config_dir);
+  plan.neat_config_hash = file_hash(plan.neat_config);
+  ex::write_study_file(dir, plan);
+  std::cerr << fmt::format("study '{}' of {} ({}), its configs in {}\n", plan.name, file.string(),
+                           def.description.empty() ? "no description" : def.description, (dir / "configs").string());
+  return {dir, plan};
+}
+
+int run_study(const dds::DdsOptions& dds_options, StudyOptions o) {
   fs::path dir;
   ex::StudyPlan plan;
   if (!o.resume.empty()) {
@@ -317,22 +355,7 @@ int paper_study(const dds::DdsOptions& dds_options, StudyOptions o) {
       ex::write_study_file(dir, plan);
     }
   } else {
-    plan = o.plan;
-    if (o.generations) plan.generations = *o.generations;
-    if (plan.config_dir.empty()) plan.config_dir = sim::config_dir();
-    plan.config_dir = fs::absolute(plan.config_dir).string();
-    if (plan.neat_config.empty()) plan.neat_config = plan.config_dir + "/neat/paper.yaml";
-    plan.neat_config = fs::absolute(plan.neat_config).string();
-    dir = o.out.empty() ? fs::path(fmt::format("studies/paper-s{}", plan.seed)) : fs::path(o.out);
-    if (fs::exists(dir / "study.yaml")) {
-      throw evolution::InvalidInput("'" + dir.string() + "' already holds a study; continue it with --resume " +
-                                    dir.string() + " or choose another --out");
-    }
-    fs::create_directories(dir);
-    plan.source_commit = source_commit();
-    plan.setup_fingerprint = gait::setup_fingerprint(plan.config_dir);
-    plan.neat_config_hash = file_hash(plan.neat_config);
-    ex::write_study_file(dir, plan);
+    std::tie(dir, plan) = begin_study(o);
   }
   const int status = evolve_runs(dds_options, dir, plan, o);
   if (status != 0) return status;
@@ -345,35 +368,61 @@ void add_experiment_commands(CLI::App& app, CommonOptions& common, int& status) 
   auto* e = app.add_subcommand("experiment", "Studies over many runs: the seed paper's experiment and its report");
   e->require_subcommand(1);
 
-  auto o = std::make_shared<StudyOptions>();
-  auto* p = e->add_subcommand(
-      "paper",
-      "HyperNEAT vs tau-HyperNEAT as in the paper (Table 1): runs x 2 methods on shared workers, then the analysis, "
-      "figures (Fig. 5-8) and report.md");
-  p->add_option("--runs", o->plan.runs, "Runs per method")->capture_default_str()->check(CLI::Range(1, 1000));
-  p->add_option("--generations", o->generations, "Generations per run [default: 100]")->check(CLI::Range(1, 100000));
-  p->add_option("--population", o->plan.population, "Genomes per generation")
-      ->capture_default_str()
-      ->check(CLI::Range(2, 100000));
-  p->add_option("--seed", o->plan.seed, "Seed of run 1 (run k uses seed + k - 1, the same for both methods)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  p->add_option("--workers", o->workers,
-                "Evaluation worker processes on this host (0: only workers started elsewhere, e.g. on other hosts)")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 256));
-  p->add_option("--parallel-runs", o->parallel_runs,
-                "Evolution services at once (2 keeps the workers busy through each generation's tail)")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 64));
-  p->add_option("--neat", o->plan.neat_config, "NEAT parameters [default: configs/neat/paper.yaml]")
-      ->check(CLI::ExistingFile);
-  p->add_option("--config-dir", o->plan.config_dir, "Robot, sim and substrate configs")->check(CLI::ExistingDirectory);
-  p->add_option("--out", o->out, "Study directory [default: studies/paper-s<seed>]");
-  p->add_option("--resume", o->resume, "Continue the study in this directory (finished runs are kept)")
-      ->check(CLI::ExistingDirectory)
-      ->excludes("--out");
-  p->callback([&, o] { status = paper_study(common.dds, *o); });
+  // `run NAME|FILE` runs any experiment; `paper` is `run paper`, the seed paper's own study.
+  auto add_study = [&](CLI::App* p, std::shared_ptr<StudyOptions> o) {
+    CLI::Option* resume =
+        p->add_option("--resume", o->resume, "Continue the study in this directory (finished runs are kept)")
+            ->check(CLI::ExistingDirectory);
+    p->add_option("--runs", o->runs, "Runs per method [default: the experiment's]")
+        ->check(CLI::Range(1, 1000))
+        ->excludes(resume);
+    p->add_option("--generations", o->generations,
+                  "Generations per run [default: the experiment's; with --resume it extends the study]")
+        ->check(CLI::Range(1, 100000));
+    p->add_option("--population", o->population, "Genomes per generation [default: the experiment's]")
+        ->check(CLI::Range(2, 100000))
+        ->excludes(resume);
+    p->add_option("--seed", o->seed, "Seed of run 1 (run k uses seed + k - 1, the same for every method)")
+        ->check(CLI::NonNegativeNumber)
+        ->excludes(resume);
+    p->add_option("--workers", o->workers,
+                  "Evaluation worker processes on this host (0: only workers started elsewhere, e.g. on other hosts)")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 256));
+    p->add_option("--parallel-runs", o->parallel_runs,
+                  "Evolution services at once (2 keeps the workers busy through each generation's tail)")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 64));
+    p->add_option("--neat", o->neat_config, "Base NEAT parameters [default: the experiment's, in configs/neat/]")
+        ->check(CLI::ExistingFile)
+        ->excludes(resume);
+    p->add_option("--config-dir", o->config_dir,
+                  "Base robot, sim and substrate configs, and experiments/ [default: the built-in configs/]")
+        ->check(CLI::ExistingDirectory)
+        ->excludes(resume);
+    p->add_option("--out", o->out, "Study directory [default: studies/<experiment>-s<seed>]")->excludes(resume);
+    p->callback([&, o] { status = run_study(common.dds, *o); });
+  };
+  auto run_options = std::make_shared<StudyOptions>();
+  run_options->experiment.clear();
+  auto* run = e->add_subcommand(
+      "run",
+      "Run a study from configs/experiments/NAME.yaml (or a file): its methods x runs on shared workers, then the "
+      "analysis, figures and report.md; the study keeps its own copy of every config it changed or used");
+  run->add_option("experiment", run_options->experiment,
+                  "paper, free-rhythm, uncapped, tau-zero, speciation-control, ... or an experiment file");
+  add_study(run, run_options);
+  run->callback([&, run_options, run] {
+    if (run_options->experiment.empty() == run_options->resume.empty())
+      throw CLI::ValidationError("experiment run", "give an experiment to begin, or --resume DIR, not both");
+    status = run_study(common.dds, *run_options);
+  });
+  add_study(
+      e->add_subcommand(
+          "paper",
+          "HyperNEAT vs tau-HyperNEAT as in the paper (Table 1): `experiment run paper`, runs x 2 methods on shared "
+          "workers, then the analysis, figures (Fig. 5-8) and report.md"),
+      std::make_shared<StudyOptions>());
 
   auto dir = std::make_shared<std::string>();
   auto animations = std::make_shared<bool>(false);

@@ -5,6 +5,7 @@
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution/substrate.hpp>
+#include <taugait/experiment/experiment_definition.hpp>
 
 namespace taugait::experiment {
 
@@ -46,6 +47,8 @@ void write_study_file(const fs::path& study_dir, const StudyPlan& p) {
   e << YAML::Key << "population" << YAML::Value << p.population;
   e << YAML::Key << "seed" << YAML::Value << p.seed;
   e << YAML::Comment("run k of every method uses seed + k - 1");
+  if (!p.description.empty()) e << YAML::Key << "description" << YAML::Value << p.description;
+  e << YAML::Key << "primary_endpoint" << YAML::Value << p.primary_endpoint;
   e << YAML::Key << "neat_config" << YAML::Value << relative_to(study_dir, p.neat_config);
   e << YAML::Key << "config_dir" << YAML::Value << relative_to(study_dir, p.config_dir);
   e << YAML::Comment("paths relative to this file's directory");
@@ -88,7 +91,8 @@ StudyPlan read_study_file(const fs::path& study_dir) {
     p.config_dir = resolved_from(study_dir, n[field].as<std::string>());
     for (auto [key, value] :
          {std::pair{"source_commit", &p.source_commit}, std::pair{"setup_fingerprint", &p.setup_fingerprint},
-          std::pair{"neat_config_hash", &p.neat_config_hash}}) {
+          std::pair{"neat_config_hash", &p.neat_config_hash}, std::pair{"description", &p.description},
+          std::pair{"primary_endpoint", &p.primary_endpoint}}) {
       field = key;
       if (n[key]) *value = n[key].as<std::string>();
     }
@@ -101,6 +105,11 @@ StudyPlan read_study_file(const fs::path& study_dir) {
     } catch (const evolution::InvalidInput& e) {
       throw evolution::InvalidInput("'" + file.string() + "': " + e.what());
     }
+  }
+  try {
+    endpoint_from_name(p.primary_endpoint);
+  } catch (const evolution::InvalidInput& e) {
+    throw evolution::InvalidInput("'" + file.string() + "': " + e.what());
   }
   if (p.methods.empty() || p.runs == 0 || p.generations == 0 || p.population < 2) {
     throw evolution::InvalidInput("'" + file.string() + "': needs a method, a run, a generation and 2 genomes");

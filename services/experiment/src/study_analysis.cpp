@@ -15,6 +15,7 @@
 #include <taugait/experiment/rank_sum_test.hpp>
 #include <taugait/gait/gait.hpp>
 #include <taugait/sim/signals_csv.hpp>
+#include <taugait/sim/sim_config.hpp>
 
 namespace taugait::experiment {
 
@@ -139,6 +140,8 @@ StudyAnalysis analyse_study(const fs::path& dir) {
   std::map<std::string, std::map<std::uint32_t, std::map<std::string, std::vector<double>>>> by_generation;
   const std::vector<std::string> across = {"best_fitness", "mean_fitness", "mean_fd", "mean_fm", "best_fd", "best_fm"};
 
+  // An uncapped fitness has no ceiling: no run is ever "at" it.
+  const bool capped = sim::max_plausible_fitness(sim::load_trial_params(a.plan.config_dir + "/sim/trial.yaml")) <= 10;
   for (const StudyRun& run : finished) {
     RunAnalysis r;
     r.run = run;
@@ -160,7 +163,7 @@ StudyAnalysis analyse_study(const fs::path& dir) {
     r.final_hidden = at(rows.back(), "mean_hidden", csv);
     r.final_connections = at(rows.back(), "mean_connections", csv);
     for (const auto& row : rows) {
-      if (r.first_at_ceiling < 0 && at(row, "best_fitness", csv) >= 10 - 1e-9)
+      if (capped && r.first_at_ceiling < 0 && at(row, "best_fitness", csv) >= 10 - 1e-9)
         r.first_at_ceiling = static_cast<int>(at(row, "generation", csv));
       r.evaluation_seconds += at(row, "seconds", csv);
       auto& g = by_generation[run.method][static_cast<std::uint32_t>(at(row, "generation", csv))];

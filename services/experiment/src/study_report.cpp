@@ -13,6 +13,7 @@
 
 #include <taugait/evolution/neat_config.hpp>
 #include <taugait/evolution/serialization.hpp>
+#include <taugait/evolution/substrate.hpp>
 #include <taugait/experiment/effect_size.hpp>
 #include <taugait/experiment/rank_sum_test.hpp>
 #include <taugait/sim/sim_config.hpp>
@@ -90,6 +91,20 @@ std::string effect_cell(const std::vector<double>& a, const std::vector<double>&
       runs ? fmt::format("{:.0f} runs/method for 80 % power", *runs) : std::string("no effect to power"));
 }
 
+// The name a reader knows a method by.
+std::string label(const std::string& method) {
+  if (method == "hyperneat") return "HyperNEAT";
+  if (method == "tau-hyperneat") return "τ-HyperNEAT";
+  if (method == "tau-zero") return "τ-zero";
+  return method;
+}
+std::string short_label(const std::string& method) {
+  if (method == "hyperneat") return "H";
+  if (method == "tau-hyperneat") return "τ";
+  if (method == "tau-zero") return "τ0";
+  return method;
+}
+
 std::string duration(double s) {
   const long t = std::lround(s);
   return t >= 3600 ? fmt::format("{} h {:02} min {:02} s", t / 3600, t / 60 % 60, t % 60)
@@ -121,10 +136,19 @@ std::string champion_animation(const std::string& method) {
 
 fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const StudyTiming& timing) {
   const auto& p = a.plan;
-  const std::string H = "hyperneat", T = "tau-hyperneat";
+  // The two methods compared (the first against the second), whichever the experiment names.
+  const std::string H = p.methods.at(0), T = p.methods.size() > 1 ? p.methods[1] : p.methods[0];
+  const std::string LH = label(H), LT = label(T), SH = short_label(H), ST = short_label(T);
+  // The delay rows are about tau-HyperNEAT's champions, wherever it is in the plan.
+  const bool has_tau = std::count(p.methods.begin(), p.methods.end(), "tau-hyperneat") > 0;
+  const sim::TrialParams tp = sim::load_trial_params(p.config_dir + "/sim/trial.yaml");
+  const bool capped = sim::max_plausible_fitness(tp) <= 10;
+  const bool final_best = p.primary_endpoint == "final_best";
   std::ostringstream md;
-  md << "# Study `" << p.name << "`: HyperNEAT vs τ-HyperNEAT gait learning on the Quadratot\n\n";
-  md << "Reproduces section 4 of Silva, Sigel and Escobar, *Time delays in a HyperNEAT network to improve gait "
+  md << "# Study `" << p.name << "`: " << LH << " vs " << LT << " gait learning on the Quadratot\n\n";
+  if (!p.description.empty()) md << "**Experiment:** " << p.description << ".\n\n";
+  md << (p.name == "paper" ? "Reproduces" : "A variant of")
+     << " section 4 of Silva, Sigel and Escobar, *Time delays in a HyperNEAT network to improve gait "
         "learning for legged robots*, in taugait's Bullet simulator.\n\n";
 
   md << "## Settings\n\n";
@@ -137,7 +161,13 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
       "- NEAT parameters: `{}` (Table 1); robot, simulator and substrate: `{}` (relative to this "
       "report)\n",
       fs::path(p.neat_config).filename().string(), ec ? p.config_dir : configs.generic_string());
-  md << "- trial: 6 s at 160 Hz after 0.5 s settling, fitness F = min(F_d, F_m) (paper eqs. 1-3), a fall scores 0\n";
+  md << fmt::format("- trial: {} s at {} Hz after {} s settling, fitness {}, a fall scores 0\n", tp.duration,
+                    tp.control_rate, tp.settle_time,
+                    tp.combine == sim::FitnessCombination::min ? "F = min(F_d, F_m) (paper eqs. 1-3)"
+                                                               : "F = F_d F_m / 10 (F_d not capped past the target)");
+  md << fmt::format("- primary endpoint (fixed in the experiment before the runs): {}\n",
+                    final_best ? "best F of the last generation" : "population mean F over the last 20 generations");
+  md << "- the study's own configs (every file the runs read): `configs/` beside this report\n";
   if (!timing.command.empty()) md << "- regenerate with: `" << timing.command << "`\n";
   md << "\n## Wall time\n\n";
   if (timing.wall_seconds > 0) {
@@ -152,43 +182,51 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
   auto finished = [&](const std::string& method) {
     return std::count_if(a.runs.begin(), a.runs.end(), [&](const RunAnalysis& r) { return r.run.method == method; });
   };
-  md << fmt::format("Finished runs analysed: {} HyperNEAT, {} τ-HyperNEAT.\n\n", finished(H), finished(T));
+  md << fmt::format("Finished runs analysed: {} {}, {} {}.\n\n", finished(H), LH, finished(T), LT);
 
   md << "## The paper's claims vs this study\n\n";
-  md << "Mean ± standard deviation across runs (one value per run). The test compares the two methods' runs with "
-        "the two-sided Mann-Whitney U test (exact for these sample sizes). Effect sizes, HyperNEAT minus "
-        "τ-HyperNEAT: Cliff's δ (P(H > τ) − P(H < τ)); the Hodges-Lehmann shift (median pairwise difference) with "
-        "its distribution-free interval and exact coverage; a 95 % percentile bootstrap interval of the difference "
-        "of means over runs (10 000 resamples, seed 1); and the runs per method a two-sided rank test at α = 0.05 "
-        "would need for 80 % power at the observed P(H > τ) (Noether). With 5 runs per method the smallest "
-        "possible two-sided p is 0.0079 and the intervals are wide.\n\n";
-  md << "| claim | paper | HyperNEAT | τ-HyperNEAT | HyperNEAT vs τ-HyperNEAT | effect (H − τ) |\n"
-        "|---|---|---|---|---|---|\n";
+  md << fmt::format(
+      "Mean ± standard deviation across runs (one value per run). The test compares the two methods' runs with "
+      "the two-sided Mann-Whitney U test (exact for these sample sizes). Effect sizes, {0} minus {1}: Cliff's δ "
+      "(P({2} > {3}) − P({2} < {3})); the Hodges-Lehmann shift (median pairwise difference) with its "
+      "distribution-free interval and exact coverage; a 95 % percentile bootstrap interval of the difference of "
+      "means over runs (10 000 resamples, seed 1); and the runs per method a two-sided rank test at α = 0.05 would "
+      "need for 80 % power at the observed P({2} > {3}) (Noether). With {4} runs per method the smallest possible "
+      "two-sided p is {5:.2g}.\n\n",
+      LH, LT, SH, ST, p.runs, smallest_two_sided_p(p.runs, p.runs));
+  md << fmt::format("| claim | paper | {0} | {1} | {0} vs {1} | effect ({2} − {3}) |\n|---|---|---|---|---|---|\n", LH,
+                    LT, SH, ST);
   auto row = [&](const std::string& claim, const std::string& paper, const Metric& m, bool compare = true,
                  const char* format = "{:.3f}") {
     const auto h = values(a, H, m), t = values(a, T, m);
     md << "| " << claim << " | " << paper << " | " << mean_std(h, format) << " | " << mean_std(t, format) << " | "
        << (compare ? test_cell(h, t) : "–") << " | " << (compare ? effect_cell(h, t) : "–") << " |\n";
   };
-  row("**primary endpoint**: mean F of the population over the last 20 generations",
-      "≈ 5 for both, no major "
-      "difference",
-      [](const RunAnalysis& r) { return r.last20_mean; });
+  row(std::string(final_best ? "" : "**primary endpoint**: ") + "mean F of the population over the last 20 generations",
+      "≈ 5 for both, no major difference", [](const RunAnalysis& r) { return r.last20_mean; });
   row("mean F of the population, last generation", "≈ 5 for both, no major difference",
       [](const RunAnalysis& r) { return r.final_mean; });
-  row("best F, last generation", "≈ 10 (maximal performance)", [](const RunAnalysis& r) { return r.final_best; });
+  row(std::string(final_best ? "**primary endpoint**: " : "") + "best F, last generation", "≈ 10 (maximal performance)",
+      [](const RunAnalysis& r) { return r.final_best; });
   row("champion F (best of the run)", "≈ 10", [](const RunAnalysis& r) { return r.champion.fitness; });
   row(
       "trials that fell, last generation (%)", "not reported",
       [](const RunAnalysis& r) { return 100 * r.final_fall_fraction; }, true, "{:.1f}");
   row("champion distance (m)", "–", [](const RunAnalysis& r) { return r.champion.distance; });
-  md << "| τ champions' delays that are small (≤ " << kSmallDelayTicks
-     << " tick = " << fmt::format("{:.2f}", 1000.0 / 160 * kSmallDelayTicks) << " ms) | 25 % | – | "
-     << mean_std(values(a, T, [](const RunAnalysis& r) { return 100 * r.champion.small_delay_fraction; }), "{:.1f}")
-     << " % | – | – |\n";
-  md << "| τ champions' mean of the other delays (ms) | 37.5 ms, roughly Gaussian | – | "
-     << mean_std(values(a, T, [](const RunAnalysis& r) { return r.champion.mean_large_delay_ms; }), "{:.1f}")
-     << " | – | – |\n";
+  if (has_tau) {
+    // In the column of whichever compared method is tau-HyperNEAT.
+    auto tau_cells = [&](const Metric& m, const char* format, const char* unit) {
+      const std::string cell = mean_std(values(a, "tau-hyperneat", m), format) + unit;
+      return H == "tau-hyperneat" ? cell + " | – " : "– | " + cell;
+    };
+    md << "| τ champions' delays that are small (≤ " << kSmallDelayTicks
+       << " tick = " << fmt::format("{:.2f}", 1000.0 / 160 * kSmallDelayTicks) << " ms) | 25 % | "
+       << tau_cells([](const RunAnalysis& r) { return 100 * r.champion.small_delay_fraction; }, "{:.1f}", " %")
+       << " | – | – |\n";
+    md << "| τ champions' mean of the other delays (ms) | 37.5 ms, roughly Gaussian | "
+       << tau_cells([](const RunAnalysis& r) { return r.champion.mean_large_delay_ms; }, "{:.1f}", "")
+       << " | – | – |\n";
+  }
   row(
       "champions' inhibitory (negative) weights, %", "HyperNEAT mostly inhibitory, τ mostly excitatory",
       [](const RunAnalysis& r) { return 100 * r.champion.negative_fraction; }, true, "{:.1f}");
@@ -204,7 +242,11 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
       [](const RunAnalysis& r) { return r.champion.proximal.frequency; });
 
   md << "\n## Each run: when it reached the ceiling, speciation, CPPN size\n\n";
-  {
+  if (!capped) {
+    md << "This study's fitness has no ceiling (F_d grows past the target distance), so no run can be at one: "
+          "best F and the champion's F stay informative, and the primary endpoint is the last generation's best "
+          "F.\n\n";
+  } else {
     std::size_t at_ceiling = 0;
     for (const auto& r : a.runs) at_ceiling += r.first_at_ceiling >= 0;
     md << fmt::format(
@@ -223,28 +265,35 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
   {
     const auto hs = values(a, H, [](const RunAnalysis& r) { return r.last20_species; });
     const auto ts = values(a, T, [](const RunAnalysis& r) { return r.last20_species; });
-    if (!hs.empty() && !ts.empty()) {
+    if (!hs.empty() && !ts.empty() && H != T) {
       const Summary h = summarize(hs), t = summarize(ts);
-      md << fmt::format(
-          "\nSpecies over the last 20 generations: HyperNEAT {:.1f}–{:.1f}, τ-HyperNEAT {:.1f}–{:.1f}. Fitness is "
-          "shared within species and parents are drawn per species, so a method that splits its population into "
-          "more, smaller species has a different selection pressure. When the species counts differ this much, "
-          "the compatibility distance (which counts genes: a τ CPPN has twice the connections) confounds the "
-          "comparison of population mean F; it is not evidence about the delays. A speciation control (the "
-          "reference code's distance, configs/neat/paper-code.yaml, or a target species count) is needed to "
-          "separate the two.\n",
-          h.min, h.max, t.min, t.max);
+      // Apart when one method's range lies wholly above the other's by more than one species.
+      const bool apart = h.max + 1 < t.min || t.max + 1 < h.min;
+      md << fmt::format("\nSpecies over the last 20 generations: {} {:.1f}–{:.1f}, {} {:.1f}–{:.1f}. ", LH, h.min,
+                        h.max, LT, t.min, t.max);
+      md << (apart ? "Fitness is shared within species and parents are drawn per species, so a method that splits its "
+                     "population into more, smaller species has a different selection pressure. When the species "
+                     "counts differ this much, the compatibility distance (which counts genes: a τ CPPN has twice the "
+                     "connections) confounds the comparison of population mean F; it is not evidence about the "
+                     "delays. The speciation-control experiment (a target species count for both methods) separates "
+                     "the two.\n"
+                   : "The ranges overlap or nearly so: speciation does not separate the methods here.\n");
     }
   }
 
   md << "\n## Figures\n\n";
+  const std::string fig5a = std::string(
+                                "Fig. 5a: fitness per generation: each run's population mean (thin), mean ± "
+                                "std across runs ") +
+                            (capped ? "clipped to [0, 10]" : "(no ceiling)") +
+                            " (population mean F solid, best F dashed)";
   const char* captions[] = {
-      "Fig. 5a: fitness per generation: each run's population mean (thin), mean ± std across runs clipped to "
-      "[0, 10] (population mean F solid, best F dashed)",
+      fig5a.c_str(),
       "Fig. 5b: delays of the τ-HyperNEAT champions' expressed connections, in ticks (1/160 s) and ms",
       "Fig. 6: connection weights of the champions, per method",
       "Fig. 7: the best champion of each method: commanded joint signals, proximal (hips) and distal (knees)",
-      "Fig. 8: the same signals by leg (HyperNEAT blue, τ-HyperNEAT orange; dark = hip, light = knee)",
+      "Fig. 8: the same signals by leg (HyperNEAT blue, τ-HyperNEAT orange, τ-zero green; dark = hip, light = "
+      "knee)",
       "Coordination: per champion, the hips' phase shift 1 − R and the lag of every pair of legs",
       "Per run: species, mean CPPN connections and mean CPPN hidden nodes over the generations"};
   for (std::size_t i = 0; i < kStudyFigures.size(); ++i) {
@@ -316,15 +365,17 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
       const RankSumTest test = mann_whitney_u(t, h);
       const Summary sh = summarize(h), st = summarize(t);
       md << fmt::format(
-          "\nPhase shift of the hips: τ-HyperNEAT {:.3f} ± {:.3f}, HyperNEAT {:.3f} ± {:.3f}. {} test, τ-HyperNEAT "
-          "vs HyperNEAT: U = {:.1f} of {}, P(τ > H) = {:.2f}, two-sided p = {:.3g}. ",
-          st.mean, st.stddev, sh.mean, sh.stddev, test.method(), test.u, test.n1 * test.n2, test.effect,
+          "\nPhase shift of the hips: {4} {0:.3f} ± {1:.3f}, {5} {2:.3f} ± {3:.3f}. {6} test, {4} vs {5}: U = {7:.1f} "
+          "of {8}, P({9} > {10}) = {11:.2f}, two-sided p = {12:.3g}. ",
+          st.mean, st.stddev, sh.mean, sh.stddev, LT, LH, test.method(), test.u, test.n1 * test.n2, ST, SH, test.effect,
           test.p_two_sided);
+      const bool paper_pair = H == "hyperneat" && T == "tau-hyperneat";
       md << (test.p_two_sided < 0.05
-                 ? (st.mean > sh.mean ? "The τ-HyperNEAT gaits are significantly more phase-shifted (α = 0.05), "
-                                        "as the paper saw by eye.\n"
-                                      : "The HyperNEAT gaits are significantly more phase-shifted (α = 0.05): the "
-                                        "opposite of the paper's impression.\n")
+                 ? fmt::format("The {} gaits are significantly more phase-shifted (α = 0.05){}.\n",
+                               st.mean > sh.mean ? LT : LH,
+                               !paper_pair         ? ""
+                               : st.mean > sh.mean ? ", as the paper saw by eye"
+                                                   : ": the opposite of the paper's impression")
                  : fmt::format("The difference is not significant at α = 0.05 with these runs: this study does "
                                "not confirm the paper's visual impression (nor refute it; with {} and {} runs the "
                                "smallest possible two-sided p is {:.3g}).\n",
@@ -335,7 +386,6 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
   md << "\n## What differs from the paper, and why\n\n";
   {
     // Every choice where the paper's text and its code disagree, and which one this study made.
-    const sim::TrialParams tp = sim::load_trial_params(p.config_dir + "/sim/trial.yaml");
     const evolution::NeatConfig nc = evolution::load_neat_config(p.neat_config);
     const bool reversals = tp.frequency_unit == sim::FrequencyUnit::reversals;
     md << "| choice | paper's text | paper's code | this study |\n|---|---|---|---|\n";
@@ -354,6 +404,21 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
         "enabled genes only | {}{} |\n",
         nc.distance_small_weight_adjust ? "small-genome adjustment" : "Stanley's",
         nc.distance_enabled_only ? ", enabled genes only" : "");
+    // The experiments' own departures from the paper (each the same in text and code).
+    const evolution::SubstrateLayout layout =
+        evolution::load_substrate_layout(p.config_dir + "/substrate/quadratot.yaml");
+    md << fmt::format("| rhythm | sin/cos inputs at {} Hz | the same | {} |\n", 1.32,
+                      layout.oscillator ? fmt::format("sin/cos inputs at {} Hz", layout.gait_frequency)
+                                        : std::string("**no oscillator inputs** (free rhythm)"));
+    md << fmt::format("| F_d past the target distance | 10 (saturates) | the same | {} |\n",
+                      tp.distance_cap ? "10 (saturates)" : "**10 d / target, uncapped**");
+    md << fmt::format("| F from F_d and F_m | min | the same | {} |\n",
+                      tp.combine == sim::FitnessCombination::min ? "min" : "**F_d F_m / 10**");
+    md << fmt::format("| species | fixed threshold | the same | {} |\n",
+                      nc.target_species ? fmt::format("**threshold adjusted toward {} species**", nc.target_species)
+                                        : std::string("fixed threshold"));
+    if (std::count(p.methods.begin(), p.methods.end(), "tau-zero"))
+      md << "| τ-zero | – | – | **τ-HyperNEAT's CPPNs with every delay forced to 0** |\n";
     md << "\n";
   }
   md << "- **Simulator and robot model.** The paper used V-REP with its Quadratot model; this study uses Bullet "

@@ -20,8 +20,10 @@ struct StudyPlan {
   std::uint32_t generations = 100;
   std::uint32_t population = 100;
   std::uint64_t seed = 1;
-  std::string neat_config;  // the NEAT parameters (configs/neat/paper.yaml: Table 1)
-  std::string config_dir;   // robot, sim and substrate configs
+  std::string description;                       // what the experiment asks (its file's description)
+  std::string primary_endpoint = "last20_mean";  // experiment::PrimaryEndpoint, fixed before the runs
+  std::string neat_config;                       // the NEAT parameters (configs/neat/paper.yaml: Table 1)
+  std::string config_dir;  // robot, sim and substrate configs (a study's own copy: <study>/configs)
   // What the runs were made with, recorded when the study began (empty in older study files):
   std::string source_commit;      // git commit of the source tree ("-dirty" with local changes)
   std::string setup_fingerprint;  // gait::setup_fingerprint of config_dir
