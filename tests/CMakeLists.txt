@@ -79,6 +79,7 @@ taugait_test(test_bridge LABEL integration DOMAIN 20 SOURCES integration/test_br
 taugait_test(test_coordination LABEL unit SOURCES unit/test_coordination.cpp LIBS taugait_experiment)
 taugait_test(test_rank_sum_test LABEL unit SOURCES unit/test_rank_sum_test.cpp LIBS taugait_experiment)
 taugait_test(test_study LABEL unit SOURCES unit/test_study.cpp LIBS taugait_experiment)
+taugait_test(test_robustness LABEL unit SOURCES unit/test_robustness.cpp LIBS taugait_experiment taugait_sim)
 taugait_test(test_experiment_definition LABEL unit SOURCES unit/test_experiment_definition.cpp
              LIBS taugait_experiment taugait_sim)
 taugait_test(test_transfer LABEL unit SOURCES unit/test_transfer.cpp LIBS taugait_experiment)

@@ -31,3 +31,4 @@ still_leg_fails: false       # a leg that never reverses only scores low (the co
 # target distance (false: 10 d / target_distance), and how F_d and F_m make F.
 distance_cap: true           # false needs combine: product
 combine: min                 # min: F = min(F_d, F_m); product: F = F_d F_m / 10
+command_latency_ticks: 0     # ticks from controller to motors (experiment robustness varies it)

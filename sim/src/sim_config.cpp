@@ -96,6 +96,7 @@ TrialParams parse_trial_params(const std::string& yaml, const std::string& origi
   p.distance_window_start = r.number("distance_window_start", p.distance_window_start, 0, 3600);
   p.still_leg_fails = r.flag("still_leg_fails", p.still_leg_fails);
   p.distance_cap = r.flag("distance_cap", p.distance_cap);
+  p.command_latency_ticks = r.integer("command_latency_ticks", p.command_latency_ticks, 0, 64);
   p.combine = r.choice<FitnessCombination>(
       "combine", p.combine, {{"min", FitnessCombination::min}, {"product", FitnessCombination::product}});
   r.finish();

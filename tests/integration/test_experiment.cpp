@@ -7,6 +7,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <thread>
 
@@ -155,6 +156,42 @@ TEST_F(Experiment, TransferReplaysAChampionThroughTheBridgeAndComparesTheJoints)
   EXPECT_NE(read_text(out / "transfer.md").find("| tau-hyperneat-1 |"), std::string::npos);
   EXPECT_NE(read_text(out / "tau-hyperneat-1.bridge.log").find("start-up: 9 servos held"), std::string::npos);
   EXPECT_NE(read_text(out / "tau-hyperneat-1.servo.log").find("no rt/taugait/odometry"), std::string::npos);
+}
+
+TEST_F(Experiment, RobustnessReplaysEveryChampionUnderTheSamePerturbations) {
+  ASSERT_EQ(status_, 0) << *err_;
+  auto assess = [&] {
+    Process p({taugait::test::taugait_bin(), "experiment", "robustness", dir_->string(), "--perturbations", "3",
+               "--top", "1"});
+    EXPECT_EQ(finish(p), 0) << p.err();
+    return read_text(*dir_ / "robustness" / "robustness.csv");
+  };
+  const std::string csv = assess();
+  std::istringstream lines(csv);
+  std::string header, line;
+  ASSERT_TRUE(std::getline(lines, header));
+  EXPECT_EQ(header, "method,run,kind,genome,nominal_fitness,kept_fraction,f1,f2,f3");
+  std::map<std::string, int> kinds;  // "<method>-<run> <kind>"
+  while (std::getline(lines, line)) {
+    std::vector<std::string> cells;
+    std::stringstream r(line);
+    for (std::string c; std::getline(r, c, ',');) cells.push_back(c);
+    ASSERT_EQ(cells.size(), 9u) << line;
+    ++kinds[cells[0] + "-" + cells[1] + " " + cells[2]];
+    for (std::size_t i = 4; i < cells.size(); ++i) EXPECT_GE(std::stod(cells[i]), 0.0) << line;
+  }
+  // Each of the 4 runs: its champion and its final population's best genome, once each.
+  EXPECT_EQ(kinds.size(), 8u) << csv;
+  for (const char* run : kRuns) {
+    EXPECT_EQ(kinds[std::string(run) + " champion"], 1) << csv;
+    EXPECT_EQ(kinds[std::string(run) + " top 1"], 1) << csv;
+  }
+  EXPECT_EQ(assess(), csv) << "the same seed gives the same perturbations and scores";
+  const std::string report = read_text(*dir_ / "robustness" / "report.md");
+  EXPECT_NE(report.find("**champion: fraction of F kept**"), std::string::npos) << report;
+  EXPECT_NE(report.find("| HyperNEAT | τ-HyperNEAT |"), std::string::npos) << report;
+  const std::string perturbations = read_text(*dir_ / "robustness" / "perturbations.csv");
+  EXPECT_EQ(std::count(perturbations.begin(), perturbations.end(), '\n'), 4);
 }
 
 TEST_F(Experiment, AStudyRecordsItsSetUpAndRunsUnderOtherConfigsCannotJoinIt) {

@@ -372,3 +372,18 @@ TEST(SimConfig, UnknownKeysAndBadValuesAreNamed) {
   EXPECT_THROW(parse_trial_params("legs: [[0, 9]]\n", "trial.yaml"), config::ConfigError);
   EXPECT_THROW(load_physics_params("/nonexistent.yaml"), config::ConfigError);
 }
+
+TEST(Trial, CommandLatencyDeliversEachCommandThatManyTicksLater) {
+  // Two ticks of latency on a sine gait is the same world as the gait itself started two ticks
+  // late from the zero pose, bit for bit.
+  SimSetup late = setup();
+  late.trial.command_latency_ticks = 2;
+  const TrialResult delayed = run_trial(late, sine_gait(0.5, 1.32));
+  auto gait = sine_gait(0.5, 1.32);
+  auto tick = std::make_shared<long>(0);
+  const TrialResult shifted = run_trial(
+      setup(), [gait, tick](const robot::RobotState& s) { return (*tick)++ < 2 ? robot::JointArray{} : gait(s); });
+  EXPECT_EQ(delayed.state_hash, shifted.state_hash);
+  EXPECT_EQ(delayed.fitness, shifted.fitness);
+  EXPECT_NE(delayed.state_hash, run_trial(setup(), sine_gait(0.5, 1.32)).state_hash);
+}

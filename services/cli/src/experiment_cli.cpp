@@ -27,6 +27,7 @@
 #include <taugait/evolution_service/run_directory.hpp>
 #include <taugait/experiment/experiment_definition.hpp>
 #include <taugait/experiment/network_drawings.hpp>
+#include <taugait/experiment/robustness.hpp>
 #include <taugait/experiment/study.hpp>
 #include <taugait/experiment/study_analysis.hpp>
 #include <taugait/experiment/study_report.hpp>
@@ -431,6 +432,27 @@ void add_experiment_commands(CLI::App& app, CommonOptions& common, int& status) 
   a->add_flag("--animations", *animations,
               "Also animate each method's best champion walking (headless Chromium and ffmpeg, about 30 s each)");
   a->callback([&, dir, animations] { status = analyze(*dir, *animations); });
+  auto robust = std::make_shared<ex::RobustnessOptions>();
+  auto robust_dir = std::make_shared<std::string>();
+  auto* r = e->add_subcommand("robustness",
+                              "Replay every run's champion and its final population's best genomes under seeded "
+                              "perturbations (friction, masses, servo torque, command latency, 960 Hz physics) and "
+                              "report how much of F each method keeps (robustness/report.md)");
+  r->add_option("dir", *robust_dir, "Study directory")->required()->check(CLI::ExistingDirectory);
+  r->add_option("--perturbations", robust->perturbations, "Perturbations per genome")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  r->add_option("--top", robust->top, "Best genomes of each final population, besides the champion")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
+  r->add_option("--seed", robust->seed, "Seed of the perturbations")->capture_default_str();
+  r->add_option("--threads", robust->threads, "Trial threads (0: one per core)")->capture_default_str();
+  r->callback([&, robust, robust_dir] {
+    const ex::StudyRobustness result = ex::assess_robustness(*robust_dir, *robust);
+    std::cout << "robustness of " << result.genomes.size()
+              << " genomes: " << ex::write_robustness_report(*robust_dir, result).string() << "\n";
+    status = 0;
+  });
   add_transfer_command(e, common, status);
 }
 

@@ -16,6 +16,7 @@
 #include <taugait/evolution/substrate.hpp>
 #include <taugait/experiment/effect_size.hpp>
 #include <taugait/experiment/rank_sum_test.hpp>
+#include <taugait/experiment/report_cells.hpp>
 #include <taugait/sim/sim_config.hpp>
 
 namespace taugait::experiment {
@@ -57,52 +58,6 @@ std::vector<double> values(const StudyAnalysis& a, const std::string& method, co
   for (const auto& r : a.runs)
     if (r.run.method == method) v.push_back(m(r));
   return v;
-}
-
-std::string mean_std(const std::vector<double>& v, const char* format = "{:.3f}") {
-  if (v.empty()) return "–";
-  const Summary s = summarize(v);
-  return fmt::format(fmt::runtime(std::string(format) + " ± " + format), s.mean, s.stddev);
-}
-
-std::string test_cell(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.empty() || b.empty()) return "–";
-  const RankSumTest t = mann_whitney_u(a, b);
-  return fmt::format("U = {:.1f}, p = {:.3g} ({}; n = {}, {})", t.u, t.p_two_sided, t.exact ? "exact" : "normal", t.n1,
-                     t.n2);
-}
-
-// How big the difference is and how sure we are: Cliff's delta, the Hodges-Lehmann shift with its
-// distribution-free interval, a bootstrap interval of the difference of means, and Noether's runs
-// per method for 80 % power at the observed effect. A metric every run shares says so instead.
-std::string effect_cell(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.empty() || b.empty()) return "–";
-  const auto [lo_a, hi_a] = std::minmax_element(a.begin(), a.end());
-  const auto [lo_b, hi_b] = std::minmax_element(b.begin(), b.end());
-  if (*lo_a == *hi_a && *lo_b == *hi_b && *lo_a == *lo_b)
-    return fmt::format("every run is at {:.3g}: no information", *lo_a);
-  const RankSumTest t = mann_whitney_u(a, b);
-  const ShiftEstimate hl = hodges_lehmann(a, b);
-  const Interval boot = bootstrap_mean_difference(a, b);
-  const auto runs = runs_for_power(t.effect);
-  return fmt::format(
-      "δ = {:+.2f}; shift {:+.3g} [{:+.3g}, {:+.3g}] ({:.1f} %); Δmean [{:+.3g}, {:+.3g}]; {}", cliffs_delta(a, b),
-      hl.estimate, hl.low, hl.high, 100 * hl.coverage, boot.low, boot.high,
-      runs ? fmt::format("{:.0f} runs/method for 80 % power", *runs) : std::string("no effect to power"));
-}
-
-// The name a reader knows a method by.
-std::string label(const std::string& method) {
-  if (method == "hyperneat") return "HyperNEAT";
-  if (method == "tau-hyperneat") return "τ-HyperNEAT";
-  if (method == "tau-zero") return "τ-zero";
-  return method;
-}
-std::string short_label(const std::string& method) {
-  if (method == "hyperneat") return "H";
-  if (method == "tau-hyperneat") return "τ";
-  if (method == "tau-zero") return "τ0";
-  return method;
 }
 
 std::string duration(double s) {

@@ -61,6 +61,8 @@ struct TrialParams {
   // instead of saturating at 10, combined by product (min would still cap F at F_m <= 10).
   bool distance_cap = true;
   FitnessCombination combine = FitnessCombination::min;
+  // Ticks between the controller's command and the motors (a slower link; experiment robustness).
+  int command_latency_ticks = 0;
 };
 
 // The largest F a trial can honestly score: 10, or for an uncapped distance the F of 100 m (no

@@ -1,0 +1,232 @@
+#include <taugait/experiment/robustness.hpp>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include <taugait/evolution/batch_evaluator.hpp>
+#include <taugait/evolution/errors.hpp>
+#include <taugait/evolution/random.hpp>
+#include <taugait/evolution/serialization.hpp>
+#include <taugait/experiment/report_cells.hpp>
+#include <taugait/gait/gait.hpp>
+
+namespace taugait::experiment {
+
+namespace fs = std::filesystem;
+namespace ev = evolution;
+
+std::vector<Perturbation> draw_perturbations(std::size_t count, std::size_t links, std::uint64_t seed,
+                                             const PerturbationRanges& r) {
+  ev::Rng rng(seed);
+  std::vector<Perturbation> out(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    Perturbation& p = out[i];
+    p.friction = ev::uniform(rng, 1 - r.friction, 1 + r.friction);
+    for (std::size_t l = 0; l < links; ++l) p.link_mass.push_back(ev::uniform(rng, 1 - r.mass, 1 + r.mass));
+    p.torque = ev::uniform(rng, 1 - r.torque_drop, 1.0);
+    p.latency_ticks = static_cast<int>(ev::below(rng, static_cast<std::uint64_t>(r.max_latency_ticks) + 1));
+    p.substeps = i % 2 ? r.fine_substeps : 0;
+  }
+  return out;
+}
+
+sim::SimSetup perturbed(const sim::SimSetup& nominal, const Perturbation& p) {
+  sim::SimSetup s = nominal;
+  s.physics.ground_friction *= p.friction;
+  s.physics.foot_friction *= p.friction;
+  s.physics.link_friction *= p.friction;
+  for (std::size_t l = 0; l < p.link_mass.size() && l < s.model.links.size(); ++l) {
+    s.model.links[l].mass *= p.link_mass[l];
+    s.model.links[l].inertia *= p.link_mass[l];  // the same shape, denser or lighter
+  }
+  s.servo.stall_torque *= p.torque;
+  s.trial.command_latency_ticks += p.latency_ticks;
+  if (p.substeps > 0) s.physics.substeps = p.substeps;
+  return s;
+}
+
+double GenomeRobustness::kept() const {
+  if (!(nominal > 0) || perturbed.empty()) return 0;
+  double sum = 0;
+  for (double f : perturbed) sum += f / nominal;
+  return sum / static_cast<double>(perturbed.size());
+}
+
+namespace {
+
+struct Candidate {
+  GenomeRobustness result;
+  ev::Genome genome;
+};
+
+// A run's champion and the `top` best genomes of its final population (the offspring its last
+// generation left in checkpoint.yaml, which no trial scored yet: they are scored here).
+std::vector<Candidate> candidates(const StudyRun& run, const gait::GaitSetup& setup, std::size_t top,
+                                  unsigned threads) {
+  std::vector<Candidate> out;
+  Candidate champion;
+  champion.result.run = run;
+  champion.result.kind = "champion";
+  champion.genome = ev::load_genome(run.dir / "champion.genome.yaml").genome;
+  champion.result.genome_id = champion.genome.id;
+  out.push_back(champion);
+  if (top == 0) return out;
+  const auto population = ev::load_run_checkpoint(run.dir).checkpoint.state.genomes;
+  ev::ThreadPoolEvaluator pool(gait::gait_evaluator(setup), threads);
+  const std::vector<ev::Outcome> scored = pool.evaluate(population);
+  std::vector<std::size_t> order(population.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  // Best first; equal F by genome id, so the choice does not depend on the population's order.
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (scored[a].fitness != scored[b].fitness) return scored[a].fitness > scored[b].fitness;
+    return population[a].id < population[b].id;
+  });
+  for (std::size_t k = 0; k < top && k < order.size(); ++k) {
+    Candidate c;
+    c.result.run = run;
+    c.result.kind = fmt::format("top {}", k + 1);
+    c.genome = population[order[k]];
+    c.result.genome_id = c.genome.id;
+    out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace
+
+StudyRobustness assess_robustness(const fs::path& dir, const RobustnessOptions& o) {
+  StudyRobustness r;
+  r.plan = read_study_file(dir);
+  r.options = o;
+  std::map<std::string, gait::GaitSetup> setups;
+  for (const auto& m : r.plan.methods)
+    setups.emplace(m, gait::load_gait_setup(ev::method_from_name(m), r.plan.config_dir));
+  r.perturbations = draw_perturbations(o.perturbations, setups.begin()->second.sim.model.links.size(), o.seed);
+
+  std::vector<Candidate> all;
+  for (const StudyRun& run : study_runs(r.plan, dir)) {
+    if (!ev::has_run_checkpoint(run.dir) || finished_generations(run.dir) < r.plan.generations) continue;
+    for (auto& c : candidates(run, setups.at(run.method), o.top, o.threads)) all.push_back(std::move(c));
+  }
+  if (all.empty()) throw ev::InvalidInput("'" + dir.string() + "' has no finished run to assess");
+  // Nominal, then perturbation by perturbation: each a batch of every method's genomes.
+  for (std::size_t p = 0; p <= r.perturbations.size(); ++p) {
+    for (const auto& [method, setup] : setups) {
+      gait::GaitSetup s = setup;
+      if (p > 0) s.sim = perturbed(setup.sim, r.perturbations[p - 1]);
+      std::vector<ev::Genome> batch;
+      std::vector<Candidate*> of;
+      for (auto& c : all)
+        if (c.result.run.method == method) batch.push_back(c.genome), of.push_back(&c);
+      if (batch.empty()) continue;
+      ev::ThreadPoolEvaluator pool(gait::gait_evaluator(s), o.threads);
+      const auto scored = pool.evaluate(batch);
+      for (std::size_t i = 0; i < batch.size(); ++i) {
+        if (p == 0)
+          of[i]->result.nominal = scored[i].fitness;
+        else
+          of[i]->result.perturbed.push_back(scored[i].fitness);
+      }
+    }
+    std::cerr << fmt::format("\rrobustness: {}/{} perturbations x {} genomes", p, r.perturbations.size(), all.size())
+              << std::flush;
+  }
+  std::cerr << "\n";
+  for (auto& c : all) r.genomes.push_back(std::move(c.result));
+
+  fs::create_directories(dir / "robustness");
+  std::ostringstream pert;
+  pert << "perturbation,friction,mean_link_mass,torque,latency_ticks,substeps\n";
+  for (std::size_t i = 0; i < r.perturbations.size(); ++i) {
+    const auto& p = r.perturbations[i];
+    double mass = 0;
+    for (double m : p.link_mass) mass += m / static_cast<double>(p.link_mass.size());
+    pert << fmt::format("{},{},{},{},{},{}\n", i + 1, p.friction, mass, p.torque, p.latency_ticks,
+                        p.substeps ? p.substeps : setups.begin()->second.sim.physics.substeps);
+  }
+  ev::write_file_atomically(dir / "robustness" / "perturbations.csv", pert.str());
+  std::ostringstream csv;
+  csv << "method,run,kind,genome,nominal_fitness,kept_fraction";
+  for (std::size_t i = 0; i < r.perturbations.size(); ++i) csv << ",f" << i + 1;
+  csv << "\n";
+  for (const auto& g : r.genomes) {
+    csv << fmt::format("{},{},{},{},{},{}", g.run.method, g.run.index, g.kind, g.genome_id, g.nominal, g.kept());
+    for (double f : g.perturbed) csv << "," << f;
+    csv << "\n";
+  }
+  ev::write_file_atomically(dir / "robustness" / "robustness.csv", csv.str());
+  return r;
+}
+
+fs::path write_robustness_report(const fs::path& dir, const StudyRobustness& r) {
+  const auto& methods = r.plan.methods;
+  const std::string A = methods.at(0), B = methods.size() > 1 ? methods[1] : methods[0];
+  // One value per run: its champion's kept fraction, and the mean over its top genomes.
+  auto per_run = [&](const std::string& method, bool champion) {
+    std::map<std::uint32_t, std::pair<double, int>> by_run;
+    for (const auto& g : r.genomes) {
+      if (g.run.method != method || (g.kind == "champion") != champion) continue;
+      auto& [sum, n] = by_run[g.run.index];
+      sum += g.kept(), ++n;
+    }
+    std::vector<double> v;
+    for (const auto& [run, s] : by_run) v.push_back(s.first / s.second);
+    return v;
+  };
+  auto nominal = [&](const std::string& method, bool champion) {
+    std::vector<double> v;
+    for (const auto& g : r.genomes)
+      if (g.run.method == method && (g.kind == "champion") == champion) v.push_back(g.nominal);
+    return v;
+  };
+  std::ostringstream md;
+  md << "# Robustness of the evolved gaits: study `" << r.plan.name << "`\n\n";
+  md << fmt::format(
+      "Every finished run's champion and the {} best genomes of its final population (the offspring its last "
+      "generation left in checkpoint.yaml, scored here in the nominal simulator) were replayed under the same {} "
+      "perturbations, drawn with seed {}: friction of ground, feet and links × U[0.7, 1.3]; every link's mass "
+      "and inertia × U[0.9, 1.1]; the servos' stall torque × U[0.8, 1.0]; 0, 1 or 2 ticks of command latency; "
+      "and every other perturbation with the physics at 960 Hz instead of 480 Hz (robustness/perturbations.csv). "
+      "A genome's kept fraction is the mean over the perturbations of F_perturbed / F_nominal.\n\n",
+      r.options.top, r.perturbations.size(), r.options.seed);
+  md << fmt::format("| | {0} | {1} | {0} vs {1} | effect ({2} − {3}) |\n|---|---|---|---|---|\n", label(A), label(B),
+                    short_label(A), short_label(B));
+  auto row = [&](const std::string& what, const std::vector<double>& a, const std::vector<double>& b) {
+    md << "| " << what << " | " << mean_std(a) << " | " << mean_std(b) << " | " << test_cell(a, b) << " | "
+       << effect_cell(a, b) << " |\n";
+  };
+  row("champion's nominal F", nominal(A, true), nominal(B, true));
+  row("**champion: fraction of F kept**", per_run(A, true), per_run(B, true));
+  row(fmt::format("top {} of the final population: fraction of F kept (mean per run)", r.options.top),
+      per_run(A, false), per_run(B, false));
+  md << "\nOne value per run; the test is the two-sided Mann-Whitney U test, effects as in the study report "
+        "(Cliff's δ, Hodges-Lehmann shift with its interval, bootstrap interval of the difference of means).\n\n";
+  md << "| method | run | champion F | champion kept | top genomes' mean nominal F | top genomes kept |\n"
+        "|---|---|---|---|---|---|\n";
+  std::map<std::pair<std::string, std::uint32_t>, std::vector<const GenomeRobustness*>> runs;
+  for (const auto& g : r.genomes) runs[{g.run.method, g.run.index}].push_back(&g);
+  for (const auto& m : methods) {
+    for (const auto& [key, gs] : runs) {
+      if (key.first != m) continue;
+      double top_nominal = 0, top_kept = 0;
+      int n = 0;
+      for (const auto* g : gs)
+        if (g->kind != "champion") top_nominal += g->nominal, top_kept += g->kept(), ++n;
+      md << fmt::format("| {} | {} | {:.3f} | {:.3f} | {} | {} |\n", m, key.second, gs.front()->nominal,
+                        gs.front()->kept(), n ? fmt::format("{:.3f}", top_nominal / n) : "–",
+                        n ? fmt::format("{:.3f}", top_kept / n) : "–");
+    }
+  }
+  md << "\nThe emulated changes are small against a real robot's (no backlash, no sensor noise, no cable "
+        "drag): a gait that loses much here will not walk on the Quadratot; one that keeps its F here may still "
+        "fail there.\n";
+  const fs::path file = dir / "robustness" / "report.md";
+  ev::write_file_atomically(file, md.str());
+  return file;
+}
+
+}  // namespace taugait::experiment

@@ -1,0 +1,74 @@
+// The robustness perturbations: seeded and within their stated ranges, applied to the set-up as
+// stated, and the identity perturbation changes nothing (bit for bit).
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include <taugait/experiment/robustness.hpp>
+#include <taugait/sim/trial.hpp>
+
+using namespace taugait;
+using experiment::Perturbation;
+
+namespace {
+const sim::SimSetup& nominal() {
+  static const sim::SimSetup s = sim::load_sim_setup(std::string(TAUGAIT_SOURCE_DIR) + "/configs");
+  return s;
+}
+sim::Controller pace() {
+  auto tick = std::make_shared<long>(0);
+  return [tick](const robot::RobotState&) {
+    robot::JointArray q{};
+    const double t = static_cast<double>((*tick)++) / 160;
+    for (std::size_t j = 0; j < q.size(); ++j) q[j] = 0.4 * std::sin(2 * std::numbers::pi * 1.32 * t + 0.5 * j);
+    return q;
+  };
+}
+}  // namespace
+
+TEST(Robustness, PerturbationsAreSeededAndWithinTheirRanges) {
+  const auto a = experiment::draw_perturbations(200, 10, 7), b = experiment::draw_perturbations(200, 10, 7);
+  ASSERT_EQ(a.size(), 200u);
+  std::array<int, 3> latencies{};
+  int fine = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Perturbation& p = a[i];
+    EXPECT_EQ(p.friction, b[i].friction);
+    EXPECT_EQ(p.link_mass, b[i].link_mass);
+    EXPECT_GE(p.friction, 0.7);
+    EXPECT_LE(p.friction, 1.3);
+    ASSERT_EQ(p.link_mass.size(), 10u);
+    for (double m : p.link_mass) EXPECT_TRUE(m >= 0.9 && m <= 1.1) << m;
+    EXPECT_TRUE(p.torque >= 0.8 && p.torque <= 1.0) << p.torque;
+    ASSERT_TRUE(p.latency_ticks >= 0 && p.latency_ticks <= 2);
+    ++latencies[static_cast<std::size_t>(p.latency_ticks)];
+    fine += p.substeps == 6;
+  }
+  for (int n : latencies) EXPECT_GT(n, 40);  // each of 0, 1, 2 ticks drawn often
+  EXPECT_EQ(fine, 100);                      // every other one at 960 Hz
+  EXPECT_NE(experiment::draw_perturbations(1, 10, 8)[0].friction, a[0].friction);
+}
+
+TEST(Robustness, APerturbationChangesWhatItSaysAndTheIdentityNothing) {
+  const sim::SimSetup& s = nominal();
+  Perturbation p;
+  p.friction = 1.25;
+  p.link_mass.assign(s.model.links.size(), 1.0);
+  p.link_mass[0] = 0.9;
+  p.torque = 0.8;
+  p.latency_ticks = 2;
+  p.substeps = 6;
+  const sim::SimSetup q = experiment::perturbed(s, p);
+  EXPECT_DOUBLE_EQ(q.physics.ground_friction, 1.25 * s.physics.ground_friction);
+  EXPECT_DOUBLE_EQ(q.physics.foot_friction, 1.25 * s.physics.foot_friction);
+  EXPECT_DOUBLE_EQ(q.model.links[0].mass, 0.9 * s.model.links[0].mass);
+  EXPECT_TRUE(q.model.links[0].inertia.isApprox(0.9 * s.model.links[0].inertia));
+  EXPECT_EQ(q.model.links[1].mass, s.model.links[1].mass);
+  EXPECT_DOUBLE_EQ(q.servo.stall_torque, 0.8 * s.servo.stall_torque);
+  EXPECT_EQ(q.trial.command_latency_ticks, 2);
+  EXPECT_EQ(q.physics.substeps, 6);
+  // The identity: the same trial, bit for bit; a real perturbation: another one.
+  const auto same = sim::run_trial(experiment::perturbed(s, Perturbation{}), pace());
+  EXPECT_EQ(same.state_hash, sim::run_trial(s, pace()).state_hash);
+  EXPECT_NE(sim::run_trial(q, pace()).state_hash, same.state_hash);
+}
