@@ -89,6 +89,8 @@ TEST_F(Experiment, TinyStudyLeavesEveryFile) {
   }
   const std::string runs = read_text(d / "analysis" / "runs.csv");
   EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 5);
+  EXPECT_NE(runs.find(",top_genomes,top_mean_fitness,top_phase_shift\n"), std::string::npos);
+  EXPECT_NE(runs.find(",8,"), std::string::npos) << "all 8 genomes of each final population scored: " << runs;
   for (const char* fig :
        {"fig5a_fitness", "fig5b_delays", "fig6_weights", "fig7_joint_signals", "fig8_leg_signals", "coordination"}) {
     for (const char* ext : {".png", ".svg"}) {

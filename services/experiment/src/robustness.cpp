@@ -12,6 +12,7 @@
 #include <taugait/evolution/random.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/experiment/report_cells.hpp>
+#include <taugait/experiment/study_analysis.hpp>
 #include <taugait/gait/gait.hpp>
 
 namespace taugait::experiment {
@@ -63,9 +64,8 @@ struct Candidate {
   ev::Genome genome;
 };
 
-// A run's champion and the `top` best genomes of its final population (the offspring its last
-// generation left in checkpoint.yaml, which no trial scored yet: they are scored here).
-std::vector<Candidate> candidates(const StudyRun& run, const gait::GaitSetup& setup, std::size_t top,
+// A run's champion and the `top` best genomes of its final population.
+std::vector<Candidate> candidates(const StudyRun& run, const std::string& config_dir, std::size_t top,
                                   unsigned threads) {
   std::vector<Candidate> out;
   Candidate champion;
@@ -74,22 +74,12 @@ std::vector<Candidate> candidates(const StudyRun& run, const gait::GaitSetup& se
   champion.genome = ev::load_genome(run.dir / "champion.genome.yaml").genome;
   champion.result.genome_id = champion.genome.id;
   out.push_back(champion);
-  if (top == 0) return out;
-  const auto population = ev::load_run_checkpoint(run.dir).checkpoint.state.genomes;
-  ev::ThreadPoolEvaluator pool(gait::gait_evaluator(setup), threads);
-  const std::vector<ev::Outcome> scored = pool.evaluate(population);
-  std::vector<std::size_t> order(population.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  // Best first; equal F by genome id, so the choice does not depend on the population's order.
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    if (scored[a].fitness != scored[b].fitness) return scored[a].fitness > scored[b].fitness;
-    return population[a].id < population[b].id;
-  });
-  for (std::size_t k = 0; k < top && k < order.size(); ++k) {
+  const auto best = final_population_best(run, config_dir, top, threads);
+  for (std::size_t k = 0; k < best.size(); ++k) {
     Candidate c;
     c.result.run = run;
     c.result.kind = fmt::format("top {}", k + 1);
-    c.genome = population[order[k]];
+    c.genome = best[k].genome;
     c.result.genome_id = c.genome.id;
     out.push_back(c);
   }
@@ -110,7 +100,7 @@ StudyRobustness assess_robustness(const fs::path& dir, const RobustnessOptions& 
   std::vector<Candidate> all;
   for (const StudyRun& run : study_runs(r.plan, dir)) {
     if (!ev::has_run_checkpoint(run.dir) || finished_generations(run.dir) < r.plan.generations) continue;
-    for (auto& c : candidates(run, setups.at(run.method), o.top, o.threads)) all.push_back(std::move(c));
+    for (auto& c : candidates(run, r.plan.config_dir, o.top, o.threads)) all.push_back(std::move(c));
   }
   if (all.empty()) throw ev::InvalidInput("'" + dir.string() + "' has no finished run to assess");
   // Nominal, then perturbation by perturbation: each a batch of every method's genomes.

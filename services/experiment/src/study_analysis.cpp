@@ -122,6 +122,25 @@ BestChampion best_champion(const StudyAnalysis& a, const std::string& method) {
   return b;
 }
 
+std::vector<ScoredGenome> final_population_best(const StudyRun& run, const std::string& config_dir, std::size_t k,
+                                                unsigned threads) {
+  if (k == 0 || !ev::has_run_checkpoint(run.dir)) return {};
+  const auto population = ev::load_run_checkpoint(run.dir).checkpoint.state.genomes;
+  const gait::GaitSetup setup = gait::load_gait_setup(ev::method_from_name(run.method), config_dir);
+  ev::ThreadPoolEvaluator pool(gait::gait_evaluator(setup), threads);
+  const std::vector<ev::Outcome> scored = pool.evaluate(population);
+  std::vector<std::size_t> order(population.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (scored[a].fitness != scored[b].fitness) return scored[a].fitness > scored[b].fitness;
+    return population[a].id < population[b].id;
+  });
+  std::vector<ScoredGenome> best;
+  for (std::size_t i = 0; i < k && i < order.size(); ++i)
+    best.push_back({population[order[i]], scored[order[i]].fitness});
+  return best;
+}
+
 StudyAnalysis analyse_study(const fs::path& dir) {
   StudyAnalysis a;
   a.plan = read_study_file(dir);
@@ -222,6 +241,17 @@ StudyAnalysis analyse_study(const fs::path& dir) {
     const double rate = setup.sim.trial.control_rate;
     c.proximal = measure_coordination(leg_signals(*trial.signals, kHip), rate);
     c.distal = measure_coordination(leg_signals(*trial.signals, kKnee), rate);
+    // Coordination is a property of what a run converged to, not of one genome picked by a tie-break.
+    for (const ScoredGenome& g : final_population_best(run, a.plan.config_dir, kTopGenomes)) {
+      const sim::TrialResult t = gait::run_gait_trial(g.genome, setup, true);
+      ++r.top_genomes;
+      r.top_mean_fitness += t.fitness;
+      r.top_phase_shift += measure_coordination(leg_signals(*t.signals, kHip), rate).phase_shift();
+    }
+    if (r.top_genomes) {
+      r.top_mean_fitness /= static_cast<double>(r.top_genomes);
+      r.top_phase_shift /= static_cast<double>(r.top_genomes);
+    }
     a.runs.push_back(std::move(r));
   }
 
@@ -231,7 +261,8 @@ StudyAnalysis analyse_study(const fs::path& dir) {
           "champion_fitness,champion_fd,champion_fm,champion_distance,champion_generation,replayed_fitness,links,"
           "negative_fraction,mean_weight,mean_delay_ms,small_delay_fraction,mean_large_delay_ms,"
           "proximal_phase_shift,proximal_mean_lag,distal_phase_shift,distal_mean_lag,gait_frequency,"
-          "last20_mean,first_at_ceiling,last20_species,final_hidden,final_connections\n";
+          "last20_mean,first_at_ceiling,last20_species,final_hidden,final_connections,top_genomes,top_mean_fitness,"
+          "top_phase_shift\n";
   for (const auto& r : a.runs) {
     const auto& c = r.champion;
     runs << fmt::format("{},{},{},{},{},{},{},{},{},{:.3f},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},",
@@ -241,8 +272,8 @@ StudyAnalysis analyse_study(const fs::path& dir) {
                         c.negative_fraction, c.mean_weight, c.mean_delay_ms, c.small_delay_fraction,
                         c.mean_large_delay_ms, c.proximal.phase_shift(), c.proximal.mean_pair_lag,
                         c.distal.phase_shift(), c.distal.mean_pair_lag, c.proximal.frequency);
-    runs << fmt::format("{},{},{},{},{}\n", r.last20_mean, r.first_at_ceiling, r.last20_species, r.final_hidden,
-                        r.final_connections);
+    runs << fmt::format("{},{},{},{},{},{},{},{}\n", r.last20_mean, r.first_at_ceiling, r.last20_species,
+                        r.final_hidden, r.final_connections, r.top_genomes, r.top_mean_fitness, r.top_phase_shift);
   }
   std::ofstream coordination(out / "coordination.csv");
   coordination << "method,run,signal,valid,frequency,synchrony,phase_shift,mean_pair_lag";

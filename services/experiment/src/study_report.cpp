@@ -190,6 +190,21 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
       [](const RunAnalysis& r) { return r.champion.mean_weight; }, true, "{:.4f}");
   row("gait phase shift 1 − R, hips (0 = legs in phase)", "HyperNEAT in phase, τ phase-shifted (by eye)",
       [](const RunAnalysis& r) { return r.champion.proximal.phase_shift(); });
+  {
+    // The same measure over each run's final population's best genomes (runs that kept no
+    // checkpoint have none and take no part).
+    auto top = [&](const std::string& m) {
+      std::vector<double> v;
+      for (const auto& r : a.runs)
+        if (r.run.method == m && r.top_genomes) v.push_back(r.top_phase_shift);
+      return v;
+    };
+    const auto h = top(H), t = top(T);
+    if (!h.empty() || !t.empty())
+      md << "| gait phase shift 1 − R, hips: mean over the final population's best " << kTopGenomes
+         << " (one value per run) | HyperNEAT in phase, τ phase-shifted (by eye) | " << mean_std(h) << " | "
+         << mean_std(t) << " | " << test_cell(h, t) << " | " << effect_cell(h, t) << " |\n";
+  }
   row("mean lag between legs, hips (cycles; 0.5 = anti-phase)", "–",
       [](const RunAnalysis& r) { return r.champion.proximal.mean_pair_lag; });
   row("gait phase shift 1 − R, knees", "–", [](const RunAnalysis& r) { return r.champion.distal.phase_shift(); });

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include <taugait/evolution/genome.hpp>
 #include <taugait/experiment/coordination.hpp>
 #include <taugait/experiment/study.hpp>
 
@@ -43,7 +44,23 @@ struct RunAnalysis {
   double last20_species = 0;                       // mean species count over the last 20 generations
   double final_hidden = 0, final_connections = 0;  // mean CPPN hidden nodes / connections, last generation
   ChampionSummary champion;
+  // The best kTopGenomes of the final population, not one tie-broken champion (0 genomes when the
+  // run kept no checkpoint): their mean F and the mean of their hips' phase shift 1 - R.
+  std::size_t top_genomes = 0;
+  double top_mean_fitness = 0, top_phase_shift = 0;
 };
+
+inline constexpr std::size_t kTopGenomes = 10;
+
+struct ScoredGenome {
+  evolution::Genome genome;
+  double fitness = 0;
+};
+// The `k` best genomes of a run's final population: the offspring its last generation left in
+// checkpoint.yaml, which no trial has scored yet, so each is scored here (best first, equal F by
+// genome id). Empty when the run kept no checkpoint.
+std::vector<ScoredGenome> final_population_best(const StudyRun& run, const std::string& config_dir, std::size_t k,
+                                                unsigned threads = 0);
 
 struct StudyAnalysis {
   StudyPlan plan;
