@@ -17,7 +17,7 @@ max_weight: 0.111
 max_delay_ticks: 10
 tick_rate: 160.0
 gait_frequency: 1.32        # Hz of the sin/cos inputs
-oscillator: true            # false: no sin/cos cells; a rhythm must come from recurrence and delays
+oscillator: true            # false: the sin/cos cells carry a constant 1 (no drive; free rhythm)
 add_distance_input: true    # CPPN inputs (x1, y1, x2, y2, |p1 - p2|)
 squash_inputs: true         # input nodes pass values through the sigmoid (the paper's code)
 

@@ -13,6 +13,7 @@ GaitController::GaitController(const SubstrateSpec& spec, const SubstrateLayout&
     : net_(spec, layout.squash_inputs),
       joints_(joints),
       omega_(2 * std::numbers::pi * layout.gait_frequency / layout.tick_rate),
+      oscillator_(layout.oscillator),
       inputs_(spec.num_inputs, 0.0),
       outputs_(spec.num_outputs, 0.0) {
   if (layout.inputs.size() != spec.num_inputs || layout.outputs.size() != spec.num_outputs) {
@@ -53,7 +54,7 @@ const std::array<double, kJoints>& GaitController::step() {
   const double phase = omega_ * static_cast<double>(tick_);
   for (std::size_t i = 0; i < input_joint_.size(); ++i) {
     const int r = input_joint_[i];
-    inputs_[i] = r == -1 ? std::sin(phase) : r == -2 ? std::cos(phase) : previous_[r];
+    inputs_[i] = r >= 0 ? previous_[r] : !oscillator_ ? 1.0 : r == -1 ? std::sin(phase) : std::cos(phase);
   }
   net_.step(inputs_, outputs_);
   for (std::size_t j = 0; j < kJoints; ++j) {

@@ -193,9 +193,6 @@ SubstrateLayout parse_substrate_layout(const std::string& yaml, const std::strin
     throw InvalidInput(origin + ": needs inputs, hidden and outputs layers");
   }
   check_roles(l, origin);
-  if (!l.oscillator) {
-    std::erase_if(l.inputs, [](const SubstrateCell& c) { return c.role == "sin" || c.role == "cos"; });
-  }
   return l;
 }
 

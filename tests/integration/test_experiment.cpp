@@ -280,7 +280,7 @@ TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
   EXPECT_EQ(p.err().find("replays to"), std::string::npos) << p.err();  // champions replay to their F
   if (name == "free-rhythm") {
     EXPECT_NE(read_text(d / "configs" / "substrate" / "quadratot.yaml").find("oscillator: false"), std::string::npos);
-    EXPECT_NE(report.find("**no oscillator inputs** (free rhythm)"), std::string::npos);
+    EXPECT_NE(report.find("**no oscillator: the sin/cos cells carry a constant 1** (free rhythm)"), std::string::npos);
   } else if (name == "uncapped") {
     EXPECT_NE(report.find("This study's fitness has no ceiling"), std::string::npos);
     EXPECT_NE(report.find("**primary endpoint**: best F, last generation"), std::string::npos);

@@ -79,7 +79,7 @@ TEST(ExperimentDefinition, TheStudysConfigsCarryTheOverridesAndNothingElseChange
   EXPECT_EQ(neat, d / "configs" / "neat" / "paper.yaml");
   const auto layout = evolution::load_substrate_layout(d / "configs" / "substrate" / "quadratot.yaml");
   EXPECT_FALSE(layout.oscillator);
-  EXPECT_EQ(layout.inputs.size(), 9u);
+  EXPECT_EQ(layout.inputs.size(), 11u);  // the drive cells stay, carrying a bias
   EXPECT_EQ(layout.max_delay_ticks, 4u);
   EXPECT_EQ(layout.weight_threshold, 0.0111);  // untouched keys keep their values
   const auto trial = sim::load_trial_params((d / "configs" / "sim" / "trial.yaml").string());

@@ -149,19 +149,42 @@ TEST(Substrate, TauZeroIsTauHyperNeatWithEveryDelayZero) {
   EXPECT_THROW(decode(wiring({0, 3}), Method::tau_zero, l), InvalidInput);  // a HyperNEAT CPPN
 }
 
-TEST(Substrate, WithoutTheOscillatorTheInputLayerHasOnlyTheJoints) {
+TEST(Substrate, WithoutTheOscillatorTheDriveCellsAreABias) {
   std::ifstream in(kLayout);
   std::stringstream text;
   text << in.rdbuf();
-  const auto l = parse_substrate_layout(text.str() + "oscillator: false\n", "free.yaml");
-  ASSERT_EQ(l.inputs.size(), 9u);
-  for (const auto& c : l.inputs) EXPECT_GE(joint_of_role(c.role), 0) << c.role;
-  // The joints keep their cells; the decoded substrate has 9 x 12 input links at most.
-  const auto spec = decode(wiring({4, 4}), Method::hyperneat, l);
-  EXPECT_EQ(spec.num_inputs, 9u);
-  EXPECT_LE(spec.input_hidden.size(), 9u * 12u);
-  EXPECT_THROW(parse_substrate_layout(text.str() + "oscillator: 3\n", "free.yaml"), InvalidInput);
-  EXPECT_EQ(parse_substrate_layout(text.str(), "paper.yaml").inputs.size(), 11u);
+  auto with = [&](const std::string& value) {
+    std::string t = text.str();
+    const auto at = t.find("oscillator: true");
+    EXPECT_NE(at, std::string::npos);
+    return t.replace(at, 16, "oscillator: " + value);
+  };
+  const auto paper = parse_substrate_layout(text.str(), "paper.yaml");
+  const auto free = parse_substrate_layout(with("false"), "free.yaml");
+  EXPECT_TRUE(paper.oscillator);
+  EXPECT_FALSE(free.oscillator);
+  ASSERT_EQ(free.inputs.size(), 11u);  // the same geometry, so the CPPN paints the same substrate
+  EXPECT_THROW(parse_substrate_layout(with("3"), "free.yaml"), InvalidInput);
+  // w01 = the source cell's y, w12 = the link's length: every input cell (the sin cell among them)
+  // reaches every hidden cell and every hidden cell every output. With the oscillator the outputs
+  // follow the drive; without it they settle to a constant away from the zero state.
+  std::array<JointRange, kJoints> joints;
+  joints.fill(JointRange{-1, 1});
+  Genome g = wiring({1, 4});
+  auto outputs = [&](const SubstrateLayout& l) {
+    GaitController c(decode(g, Method::hyperneat, l), l, joints);
+    std::vector<double> hip;
+    for (int t = 0; t < 320; ++t) hip.push_back(c.step()[0]);
+    return hip;
+  };
+  const auto driven = outputs(paper), still = outputs(free);
+  auto spread = [](const std::vector<double>& v, std::size_t from) {
+    const auto [lo, hi] = std::minmax_element(v.begin() + static_cast<long>(from), v.end());
+    return *hi - *lo;
+  };
+  EXPECT_GT(spread(driven, 160), 1e-3);
+  EXPECT_LT(spread(still, 160), 1e-9);
+  EXPECT_NE(still.back(), 0.5 * (joints[0].lower + joints[0].upper)) << "the bias moves the zero state";
 }
 
 TEST(Substrate, DecodeRejectsAGenomeOfTheWrongShape) {

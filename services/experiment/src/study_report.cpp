@@ -378,8 +378,9 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
     const evolution::SubstrateLayout layout =
         evolution::load_substrate_layout(p.config_dir + "/substrate/quadratot.yaml");
     md << fmt::format("| rhythm | sin/cos inputs at {} Hz | the same | {} |\n", 1.32,
-                      layout.oscillator ? fmt::format("sin/cos inputs at {} Hz", layout.gait_frequency)
-                                        : std::string("**no oscillator inputs** (free rhythm)"));
+                      layout.oscillator
+                          ? fmt::format("sin/cos inputs at {} Hz", layout.gait_frequency)
+                          : std::string("**no oscillator: the sin/cos cells carry a constant 1** (free rhythm)"));
     md << fmt::format("| F_d past the target distance | 10 (saturates) | the same | {} |\n",
                       tp.distance_cap ? "10 (saturates)" : "**10 d / target, uncapped**");
     md << fmt::format("| F from F_d and F_m | min | the same | {} |\n",

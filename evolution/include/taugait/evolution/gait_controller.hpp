@@ -31,6 +31,7 @@ class GaitController {
   SubstrateNetwork net_;
   std::array<JointRange, kJoints> joints_;
   double omega_;                  // rad per tick
+  bool oscillator_;               // false: the sin/cos cells carry a constant 1
   std::vector<int> input_joint_;  // per input cell: joint index, -1 sin, -2 cos
   std::array<std::size_t, kJoints> output_of_joint_{};
   std::vector<double> inputs_, outputs_;

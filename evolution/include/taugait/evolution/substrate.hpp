@@ -42,8 +42,9 @@ struct SubstrateLayout {
   double gait_frequency = 1.32;        // Hz, of the sin/cos inputs
   bool add_distance_input = true;      // CPPN input 5: |p1 - p2|
   bool squash_inputs = true;           // input nodes pass their value through the sigmoid (paper's code)
-  // false: the sin/cos cells are left out of the input layer, so any rhythm must come from the
-  // output -> input recurrence and the delays (the free-rhythm experiment).
+  // false: the sin/cos cells carry a constant 1 instead (a bias: with no input at all the zero
+  // state is an exact equilibrium of the substrate and nothing would ever move), so any rhythm
+  // must come from the output -> input recurrence and the delays (the free-rhythm experiment).
   bool oscillator = true;
 };
 
