@@ -304,8 +304,23 @@ TEST(Faults, AWorkerWithOtherConfigsRefusesAndNamesTheFile) {
   Process worker({bin(), "worker", "--id", "other-configs", "--config-dir", configs.string()});
   const fs::path dir = fresh("other_configs");
   Process service(evolution(dir, "3", false));
-  EXPECT_NE(finish(service), 0) << service.err();
-  EXPECT_NE(service.err().find("differ from the service's: sim/trial.yaml"), std::string::npos) << service.err();
+  // The service sees its announcement and sends it nothing, naming the file that differs.
+  ASSERT_TRUE(wait_for([&] { return service.err().find("worker other-configs on") != std::string::npos; }, 60s))
+      << service.err();
+  EXPECT_NE(service.err().find("has other configs (sim/trial.yaml differ): it gets no requests of this run"),
+            std::string::npos)
+      << service.err();
+  // A worker that gets a request anyway (a service without the check) refuses it, naming the file.
+  Process forged({bin(), "topic", "pub", "rt/taugait/evaluation_request",
+                  "{run_id: x, request_id: 1, worker_id: other-configs, genome: {method: tau-hyperneat}, "
+                  "trial_duration: 6, control_rate: 160, "
+                  "setup_fingerprint: 'sim/trial.yaml=00000000'}",
+                  "-n", "1", "--wait-readers", "1"});
+  EXPECT_EQ(finish(forged), 0) << forged.err();
+  EXPECT_TRUE(wait_for([&] { return worker.err().find("differ from the service's") != std::string::npos; }, 30s))
+      << worker.err();
+  service.signal(SIGINT);
+  finish(service);
   EXPECT_FALSE(fs::exists(dir / "champion.genome.yaml"));
   worker.signal(SIGTERM);
   finish(worker);

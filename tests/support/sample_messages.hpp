@@ -97,8 +97,7 @@ inline msg::EvaluationRequest make() {
   r.genome(genome(2));
   r.trial_duration(6.0);
   r.control_rate(160.0);
-  r.seed(0xdeadbeefcafef00dull);
-  r.record_signals(true);
+  r.setup_fingerprint("robot/quadratot.urdf=f3b92aed sim/trial.yaml=3c103b31");
   return r;
 }
 template <>
@@ -125,8 +124,8 @@ inline msg::WorkerStatus make() {
   w.worker_id("worker-a");
   w.host("hostA");
   w.capacity(2);
-  w.busy(1);
   w.completed(12345);
+  w.setup_fingerprint("robot/quadratot.urdf=f3b92aed sim/trial.yaml=3c103b31");
   return w;
 }
 template <>

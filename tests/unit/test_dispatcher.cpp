@@ -196,3 +196,20 @@ TEST(Dispatcher, ARequestThatTimesOutIsResentAndTheTimeoutFollowsTheRoundTrips) 
   h.tick();
   EXPECT_EQ(h.held_by("slow"), 2u);
 }
+
+TEST(Dispatcher, AWorkerWithOtherConfigsGetsNothingAnIdenticalOneEverything) {
+  DispatchSettings s = Harness::settings();
+  s.setup_fingerprint = "robot/quadratot.urdf=f3b92aed sim/trial.yaml=3c103b31";
+  Harness h(s);
+  h.begin(6);
+  h.d.worker_seen("other", 4, h.now, "hostB", "robot/quadratot.urdf=f3b92aed sim/trial.yaml=00000000");
+  h.d.worker_seen("other", 4, h.now, "hostB", "robot/quadratot.urdf=f3b92aed sim/trial.yaml=00000000");
+  h.d.worker_seen("same", 1, h.now, "hostC", s.setup_fingerprint);  // e.g. identical configs in another directory
+  h.d.worker_seen("unchecked", 1, h.now, "hostD", "");                // an announcement without one: checked per request
+  h.tick();
+  EXPECT_EQ(h.held_by("other"), 0u);
+  EXPECT_EQ(h.held_by("same"), 2u);
+  EXPECT_EQ(h.held_by("unchecked"), 2u);
+  EXPECT_EQ(h.d.counters().mismatched_workers, 1u);  // counted once, however often it announces
+  EXPECT_EQ(h.d.live_workers(), 2u);
+}

@@ -6,6 +6,4 @@ string<=64 worker_id
 Genome genome
 float64 trial_duration
 float64 control_rate
-uint64 seed
-bool record_signals
 string<=256 setup_fingerprint

@@ -2,7 +2,7 @@
 string<=64 worker_id
 string<=64 host
 uint32 capacity
-uint32 busy
 uint64 completed
 int32 stamp_sec
 uint32 stamp_nanosec
+string<=256 setup_fingerprint

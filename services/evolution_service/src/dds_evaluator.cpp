@@ -6,6 +6,7 @@
 #include <taugait/dds/shutdown.hpp>
 #include <taugait/dds/take_loop.hpp>
 #include <taugait/evolution/errors.hpp>
+#include <taugait/gait/evaluation_msg.hpp>
 #include <taugait/gait/genome_msg.hpp>
 
 namespace taugait::evolution_service {
@@ -21,11 +22,7 @@ ArrivedResult arrived(const msg::EvaluationResult& r) {
   a.request_id = r.request_id();
   a.genome_id = r.genome_id();
   a.worker = r.worker_id().to_string();
-  a.outcome.error = r.error().to_string();
-  a.outcome.fitness = a.outcome.error.empty() ? r.fitness() : 0.0;
-  a.outcome.metrics = {r.fitness_distance(), r.fitness_frequency(), r.distance()};
-  for (double phi : r.leg_frequency()) a.outcome.metrics.push_back(phi);
-  a.outcome.metrics.push_back(r.fell() ? 1.0 : 0.0);
+  a.outcome = gait::outcome_of(r);
   return a;
 }
 }  // namespace
@@ -81,11 +78,12 @@ std::vector<evolution::Outcome> DdsEvaluator::evaluate(std::span<const evolution
   loop.add(m.statuses, [] {});
   while (!m.core.done()) {
     if (auto* s = dds::Shutdown::instance(); s && s->requested()) {
-      throw evolution::InvalidInput("interrupted during generation " + std::to_string(m.generation));
+      throw dds::ShutdownRequested("interrupted during generation " + std::to_string(m.generation));
     }
     msg::WorkerStatus st;
     while (m.statuses.take(st))
-      m.core.worker_seen(st.worker_id().to_string(), st.capacity(), Clock::now(), st.host().to_string());
+      m.core.worker_seen(st.worker_id().to_string(), st.capacity(), Clock::now(), st.host().to_string(),
+                         st.setup_fingerprint().to_string());
     for (const Dispatch& d : m.core.tick(Clock::now())) {
       msg::EvaluationRequest r;
       r.run_id(m.core.settings().run_id);
@@ -95,7 +93,6 @@ std::vector<evolution::Outcome> DdsEvaluator::evaluate(std::span<const evolution
       r.genome(wire[d.index]);
       r.trial_duration(m.core.settings().trial_duration);
       r.control_rate(m.core.settings().control_rate);
-      r.seed(batch[d.index].id);
       r.setup_fingerprint(m.core.settings().setup_fingerprint);
       m.requests.write(r);
     }

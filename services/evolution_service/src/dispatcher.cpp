@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <taugait/gait/gait.hpp>
+#include <taugait/gait/setup_fingerprint.hpp>
+
 namespace taugait::evolution_service {
 
 namespace {
@@ -19,9 +22,10 @@ Dispatcher::Dispatcher(DispatchSettings settings) : settings_(std::move(settings
 std::string Dispatcher::implausible(const evolution::Outcome& o, double max_fitness) {
   auto within = [](double v, double hi) { return std::isfinite(v) && v >= 0 && v <= hi; };
   if (!within(o.fitness, max_fitness)) return fmt::format("fitness {} outside [0, {}]", o.fitness, max_fitness);
-  if (o.metrics.size() > 0 && !within(o.metrics[0], max_fitness))
-    return fmt::format("F_d {} outside [0, {}]", o.metrics[0], max_fitness);
-  if (o.metrics.size() > 1 && !within(o.metrics[1], 10)) return fmt::format("F_m {} outside [0, 10]", o.metrics[1]);
+  const double fd = gait::metric(o, gait::Metric::fitness_distance),
+               fm = gait::metric(o, gait::Metric::fitness_frequency);
+  if (!within(fd, max_fitness)) return fmt::format("F_d {} outside [0, {}]", fd, max_fitness);
+  if (!within(fm, 10)) return fmt::format("F_m {} outside [0, 10]", fm);
   for (double m : o.metrics)
     if (!std::isfinite(m) || m < 0) return fmt::format("metric {} is negative or not finite", m);
   return "";
@@ -41,7 +45,19 @@ void Dispatcher::begin(std::uint32_t generation, std::vector<std::uint64_t> geno
   backed_up_.clear();
 }
 
-void Dispatcher::worker_seen(const std::string& worker, std::uint32_t capacity, Time now, const std::string& host) {
+void Dispatcher::worker_seen(const std::string& worker, std::uint32_t capacity, Time now, const std::string& host,
+                             const std::string& fingerprint) {
+  if (!fingerprint.empty() && !settings_.setup_fingerprint.empty()) {
+    if (const std::string differ = gait::fingerprint_difference(fingerprint, settings_.setup_fingerprint);
+        !differ.empty()) {
+      if (mismatched_.insert(worker).second) {
+        ++counters_.mismatched_workers;
+        spdlog::warn("worker {} on {} has other configs ({} differ): it gets no requests of this run", worker, host,
+                     differ);
+      }
+      return;
+    }
+  }
   auto [it, fresh] = workers_.try_emplace(worker);
   const std::uint32_t believed = std::clamp<std::uint32_t>(capacity, 1, settings_.max_worker_capacity);
   // A capacity beyond any host's is a claim to take the whole generation: bounded, said once.

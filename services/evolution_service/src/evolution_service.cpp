@@ -171,9 +171,8 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
     std::vector<ev::Outcome> outcomes;
     try {
       outcomes = evaluator->evaluate(population->genomes());
-    } catch (const ev::InvalidInput& e) {
-      if (shutdown && shutdown->requested()) break;  // interrupted mid-generation: the checkpoint stays
-      throw;
+    } catch (const dds::ShutdownRequested&) {
+      break;  // interrupted mid-generation: the checkpoint stays at the last finished generation
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::vector<double> f, fd, fm, dist;
@@ -185,10 +184,10 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
         spdlog::warn("genome {}: {}", population->genomes()[i].id, out.error);
       }
       f.push_back(out.fitness);
-      fd.push_back(out.metrics.size() > 0 ? out.metrics[0] : 0);
-      fm.push_back(out.metrics.size() > 1 ? out.metrics[1] : 0);
-      dist.push_back(out.metrics.size() > 2 ? out.metrics[2] : 0);
-      falls += out.metrics.size() > 8 && out.metrics[8] > 0.5;
+      fd.push_back(gait::metric(out, gait::Metric::fitness_distance));
+      fm.push_back(gait::metric(out, gait::Metric::fitness_frequency));
+      dist.push_back(gait::metric(out, gait::Metric::distance));
+      falls += gait::metric(out, gait::Metric::fell) > 0.5;
     }
     // A generation in which no trial could run is no generation: stop before breeding from it,
     // so the checkpoint stays at the last real one and the reason reaches the user.
@@ -211,8 +210,8 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
                            {"fitness_frequency", fm[best]},
                            {"distance", dist[best]},
                            {"generation", g}}};
-      for (std::size_t k = 3; k < 8 && k < outcomes[best].metrics.size(); ++k)
-        file.info["phi_" + std::to_string(k - 3)] = outcomes[best].metrics[k];
+      for (std::size_t leg = 0; leg < gait::kLegMetrics; ++leg)
+        file.info["phi_" + std::to_string(leg)] = gait::metric(outcomes[best], gait::leg_metric(leg));
       ev::save_genome(dir / "champion.genome.yaml", file);
       msg::Champion c;
       c.run_id(run.run_id);

@@ -16,6 +16,7 @@
 #include <taugait/dds/participant.hpp>
 #include <taugait/dds/take_loop.hpp>
 #include <taugait/evolution/errors.hpp>
+#include <taugait/gait/evaluation_msg.hpp>
 #include <taugait/gait/gait.hpp>
 #include <taugait/gait/genome_msg.hpp>
 #include <taugait/gait/setup_fingerprint.hpp>
@@ -50,22 +51,29 @@ int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
   }
   // One set-up per method, loaded once; and the fingerprint of the configs they come from.
   std::map<std::string, gait::GaitSetup> setups;
-  std::optional<std::string> fingerprint;    // computed at the first request that carries one
+  // Announced, so that a service with other configs sends nothing; configs that cannot be read
+  // are announced unchecked ("") and every request then fails, naming the file.
+  std::optional<std::string> fingerprint;
+  try {
+    fingerprint = gait::setup_fingerprint(o.config_dir);
+  } catch (const std::exception& e) {
+    spdlog::warn("this worker's configs cannot be read ({}): every request will fail", e.what());
+  }
   std::uint64_t completed = 0, refused = 0;  // refused: requests whose genome or set-up was unusable
   char host[64] = {};
   gethostname(host, sizeof host - 1);
 
-  auto announce = [&](std::uint32_t busy) {
+  auto announce = [&] {
     msg::WorkerStatus s;
     s.worker_id(id);
     s.host(host);
     s.capacity(1);
-    s.busy(busy);
     s.completed(completed);
+    s.setup_fingerprint(fingerprint.value_or(""));
     robot_dds::stamp_now(s.stamp_sec(), s.stamp_nanosec());
     status.write(s);
   };
-  announce(0);
+  announce();
   spdlog::info("worker {} ready", id);
 
   dds::TakeLoop loop;
@@ -118,12 +126,7 @@ int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
         } else {
           t = gait::run_gait_trial(gait::from_msg(req.genome()), setup);
         }
-        r.fitness(t.fitness);
-        r.fitness_distance(t.fitness_distance);
-        r.fitness_frequency(t.fitness_frequency);
-        r.distance(t.distance);
-        for (std::size_t i = 0; i < 5 && i < t.leg_frequency.size(); ++i) r.leg_frequency()[i] = t.leg_frequency[i];
-        r.fell(t.fell);
+        gait::put_score(r, t);
       } catch (const std::exception& e) {
         ++refused;
         r.error(std::string(e.what()).substr(0, 255));
@@ -134,12 +137,12 @@ int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
       results.write(r);
       if (o.max_requests && completed >= o.max_requests) loop.stop();
     }
-    announce(0);
+    announce();
     last_announce = std::chrono::steady_clock::now();
   });
   loop.run(std::chrono::milliseconds(100), [&] {
     if (std::chrono::steady_clock::now() - last_announce > std::chrono::milliseconds(500)) {
-      announce(0);
+      announce();
       last_announce = std::chrono::steady_clock::now();
     }
   });

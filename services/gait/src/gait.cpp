@@ -38,13 +38,25 @@ sim::TrialResult run_gait_trial(const ev::Genome& genome, const GaitSetup& setup
   return sim::run_trial(s, [controller](const robot::RobotState&) { return controller->step(); });
 }
 
+double metric(const ev::Outcome& o, Metric m) {
+  const auto i = static_cast<std::size_t>(m);
+  return i < o.metrics.size() ? o.metrics[i] : 0.0;
+}
+
 ev::Outcome to_outcome(const sim::TrialResult& r) {
+  static_assert(static_cast<std::size_t>(Metric::count) == 3 + kLegMetrics + 1);
+  if (r.leg_frequency.size() > kLegMetrics)
+    throw ev::InvalidInput("the trial scores " + std::to_string(r.leg_frequency.size()) +
+                           " legs; results carry at most " + std::to_string(kLegMetrics) + " (trial.yaml: legs)");
   ev::Outcome o;
   o.fitness = r.fitness;
-  o.metrics = {r.fitness_distance, r.fitness_frequency, r.distance};
-  for (double phi : r.leg_frequency) o.metrics.push_back(phi);
-  while (o.metrics.size() < 8) o.metrics.push_back(0);
-  o.metrics.push_back(r.fell ? 1.0 : 0.0);
+  o.metrics.assign(static_cast<std::size_t>(Metric::count), 0.0);
+  o.metrics[static_cast<std::size_t>(Metric::fitness_distance)] = r.fitness_distance;
+  o.metrics[static_cast<std::size_t>(Metric::fitness_frequency)] = r.fitness_frequency;
+  o.metrics[static_cast<std::size_t>(Metric::distance)] = r.distance;
+  for (std::size_t i = 0; i < r.leg_frequency.size(); ++i)
+    o.metrics[static_cast<std::size_t>(leg_metric(i))] = r.leg_frequency[i];
+  o.metrics[static_cast<std::size_t>(Metric::fell)] = r.fell ? 1.0 : 0.0;
   return o;
 }
 

@@ -5,8 +5,15 @@
 
 #include <chrono>
 #include <functional>
+#include <stdexcept>
 
 namespace taugait::dds {
+
+// Thrown by work that a shutdown request cut short (an evaluation mid-generation): not an error
+// of the input, so callers stop cleanly and keep what is finished.
+struct ShutdownRequested : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 class Shutdown {
  public:

@@ -51,7 +51,7 @@ struct DispatchSettings {
 
 struct DispatchCounters {
   std::uint64_t sent = 0, redispatched = 0, backups = 0, duplicates = 0, stale = 0, foreign = 0, rejected = 0,
-                workers_lost = 0;
+                workers_lost = 0, mismatched_workers = 0;
 };
 
 // One result as it arrives; `outcome` follows gait::kMetricNames (F_d, F_m, distance, phi_0..4, fell).
@@ -80,7 +80,10 @@ class Dispatcher {
 
   // Starts a batch: genome ids in batch order. Workers and round-trip history carry over.
   void begin(std::uint32_t generation, std::vector<std::uint64_t> genome_ids);
-  void worker_seen(const std::string& worker, std::uint32_t capacity, Time now, const std::string& host = "");
+  // A worker's announcement. One whose set-up fingerprint differs from the service's (both
+  // non-empty) gets no requests: it would score another problem. Named once, with the files.
+  void worker_seen(const std::string& worker, std::uint32_t capacity, Time now, const std::string& host = "",
+                   const std::string& fingerprint = "");
   void result(const ArrivedResult& r, Time now);
   // Lost workers, timeouts, then dispatch and backups: the requests to write now.
   std::vector<Dispatch> tick(Time now);
@@ -118,7 +121,8 @@ class Dispatcher {
   DispatchSettings settings_;
   DispatchCounters counters_;
   std::map<std::string, Worker> workers_;
-  std::deque<double> round_trips_;  // s, of the last 256 counted results
+  std::set<std::string> mismatched_;  // workers refused for their configs
+  std::deque<double> round_trips_;    // s, of the last 256 counted results
   std::uint64_t next_request_ = 1;
   // This batch:
   std::uint32_t generation_ = 0;

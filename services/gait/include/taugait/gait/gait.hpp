@@ -31,9 +31,28 @@ evolution::GaitController make_controller(const evolution::Genome& genome, const
 // One trial of the genome's gait in a fresh simulated world.
 sim::TrialResult run_gait_trial(const evolution::Genome& genome, const GaitSetup& setup, bool record_signals = false);
 
-// The evaluator the evolution core sees. Outcome::metrics, in this order:
+// The evaluator the evolution core sees. Outcome::metrics, in this order (kMetricNames):
+enum class Metric : std::size_t {
+  fitness_distance,
+  fitness_frequency,
+  distance,
+  phi_0,
+  phi_1,
+  phi_2,
+  phi_3,
+  phi_4,
+  fell,
+  count
+};
+inline constexpr std::size_t kLegMetrics = 5;  // phi_0..phi_4: the wire's msg::LEG_COUNT
 inline const std::vector<std::string> kMetricNames = {
     "fitness_distance", "fitness_frequency", "distance", "phi_0", "phi_1", "phi_2", "phi_3", "phi_4", "fell"};
+// A metric of an outcome; 0 when the outcome has none (an error, or another evaluator's).
+double metric(const evolution::Outcome& o, Metric m);
+inline Metric leg_metric(std::size_t leg) {
+  return static_cast<Metric>(static_cast<std::size_t>(Metric::phi_0) + leg);
+}
+// InvalidInput when the trial scores more than kLegMetrics legs.
 evolution::Outcome to_outcome(const sim::TrialResult& r);
 evolution::GenomeEvaluator gait_evaluator(GaitSetup setup);
 
