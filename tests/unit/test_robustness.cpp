@@ -2,10 +2,10 @@
 // stated, and the identity perturbation changes nothing (bit for bit).
 #include <gtest/gtest.h>
 
-#include <numbers>
-
 #include <taugait/experiment/robustness.hpp>
 #include <taugait/sim/trial.hpp>
+
+#include "sine_gait.hpp"
 
 using namespace taugait;
 using experiment::Perturbation;
@@ -14,15 +14,6 @@ namespace {
 const sim::SimSetup& nominal() {
   static const sim::SimSetup s = sim::load_sim_setup(std::string(TAUGAIT_SOURCE_DIR) + "/configs");
   return s;
-}
-sim::Controller pace() {
-  auto tick = std::make_shared<long>(0);
-  return [tick](const robot::RobotState&) {
-    robot::JointArray q{};
-    const double t = static_cast<double>((*tick)++) / 160;
-    for (std::size_t j = 0; j < q.size(); ++j) q[j] = 0.4 * std::sin(2 * std::numbers::pi * 1.32 * t + 0.5 * j);
-    return q;
-  };
 }
 }  // namespace
 
@@ -68,7 +59,7 @@ TEST(Robustness, APerturbationChangesWhatItSaysAndTheIdentityNothing) {
   EXPECT_EQ(q.trial.command_latency_ticks, 2);
   EXPECT_EQ(q.physics.substeps, 6);
   // The identity: the same trial, bit for bit; a real perturbation: another one.
-  const auto same = sim::run_trial(experiment::perturbed(s, Perturbation{}), pace());
-  EXPECT_EQ(same.state_hash, sim::run_trial(s, pace()).state_hash);
-  EXPECT_NE(sim::run_trial(q, pace()).state_hash, same.state_hash);
+  const auto same = sim::run_trial(experiment::perturbed(s, Perturbation{}), taugait::test::sine_gait(0.5, 1.32));
+  EXPECT_EQ(same.state_hash, sim::run_trial(s, taugait::test::sine_gait(0.5, 1.32)).state_hash);
+  EXPECT_NE(sim::run_trial(q, taugait::test::sine_gait(0.5, 1.32)).state_hash, same.state_hash);
 }
