@@ -54,3 +54,12 @@ if(TAUGAIT_BUILD_TESTS)
   include(GoogleTest)
   add_subdirectory(tests)
 endif()
+
+# An installed taugait: the binary, and its data in <prefix>/share/taugait, where the binary
+# finds them (config::data_dir). `taugait render` and the viewer's page bundling need the source
+# tree's node_modules and stay development tools.
+include(GNUInstallDirs)
+install(TARGETS taugait RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/taugait/configs)
+install(PROGRAMS scripts/plot_run.py scripts/plot_study.py scripts/isolated
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/taugait/scripts)

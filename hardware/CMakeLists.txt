@@ -3,7 +3,6 @@
 add_library(taugait_hardware src/protocol1.cpp src/serial_port.cpp src/virtual_bus.cpp src/ax12_bus.cpp src/emulator.cpp src/ax12_robot.cpp src/hardware_config.cpp src/bus_timing.cpp src/adapter_latency.cpp src/bus_supervisor.cpp src/bus_tools.cpp)
 target_link_libraries(taugait_hardware PUBLIC Threads::Threads taugait_robot PRIVATE taugait_config fmt::fmt)
 target_include_directories(taugait_hardware PUBLIC include)
-target_compile_definitions(taugait_hardware PRIVATE TAUGAIT_DEFAULT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 target_link_libraries(taugait_hardware PRIVATE taugait_warnings)
 
 # `taugait bridge`: the DDS participant around an Ax12Robot.

@@ -17,7 +17,6 @@ target_include_directories(taugait_sim PUBLIC include)
 target_link_libraries(taugait_sim
   PUBLIC taugait_robot Eigen3::Eigen PkgConfig::BULLET64
   PRIVATE taugait_config PkgConfig::URDFDOM fmt::fmt taugait_warnings)
-target_compile_definitions(taugait_sim PRIVATE TAUGAIT_DEFAULT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 
 # `taugait sim`: the DDS participant around a BulletRobot.
 add_library(taugait_sim_node node/src/sim_node.cpp)

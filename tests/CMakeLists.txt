@@ -45,6 +45,8 @@ taugait_test(test_profiles LABEL integration DOMAIN 12 SOURCES integration/test_
 taugait_test(test_deadline LABEL integration DOMAIN 13 SOURCES integration/test_deadline.cpp LIBS taugait_dds)
 taugait_test(test_topic_cli LABEL integration DOMAIN 14 SOURCES integration/test_topic_cli.cpp LIBS taugait_dds)
 taugait_test(test_wire LABEL integration DOMAIN 15 SOURCES integration/test_wire.cpp LIBS taugait_dds)
+taugait_test(test_install LABEL integration DOMAIN 42 SOURCES integration/test_install.cpp)
+target_compile_definitions(test_install PRIVATE TAUGAIT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 taugait_test(test_genome_draw LABEL integration SOURCES integration/test_genome_draw.cpp LIBS taugait_dds)
 taugait_test(test_ros_mirror_topics LABEL integration DOMAIN 41 SOURCES integration/test_ros_mirror_topics.cpp LIBS taugait_dds)
 

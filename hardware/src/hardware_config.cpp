@@ -6,13 +6,14 @@
 #include <cmath>
 #include <fstream>
 
+#include <taugait/config/data_dir.hpp>
 #include <taugait/config/field_reader.hpp>
 #include <taugait/hardware/serial_port.hpp>
 
 namespace taugait::hardware {
 
 std::string default_hardware_config_path() {
-  return std::string(TAUGAIT_DEFAULT_CONFIG_DIR) + "/hardware/quadratot.yaml";
+  return (config::data_dir() / "configs" / "hardware" / "quadratot.yaml").string();
 }
 
 HardwareConfig load_hardware_config(const std::string& path) {

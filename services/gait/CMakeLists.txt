@@ -3,4 +3,3 @@
 add_library(taugait_gait src/gait.cpp src/genome_msg.cpp src/setup_fingerprint.cpp src/evaluation_msg.cpp)
 target_include_directories(taugait_gait PUBLIC include)
 target_link_libraries(taugait_gait PUBLIC taugait_evolution taugait_sim taugait_msgs PRIVATE yaml-cpp fmt::fmt taugait_warnings)
-target_compile_definitions(taugait_gait PRIVATE TAUGAIT_DEFAULT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")

@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 
+#include <taugait/config/data_dir.hpp>
 #include <taugait/config/field_reader.hpp>
 
 namespace taugait::sim {
@@ -118,7 +119,7 @@ TrialParams load_trial_params(const std::string& path) {
 
 std::string config_dir() {
   if (const char* d = std::getenv("TAUGAIT_CONFIG_DIR"); d && *d) return d;
-  return TAUGAIT_DEFAULT_CONFIG_DIR;
+  return (config::data_dir() / "configs").string();
 }
 
 }  // namespace taugait::sim

@@ -4,12 +4,14 @@
 
 #include <cstdlib>
 
+#include <taugait/config/data_dir.hpp>
+
 namespace taugait::evolution_service {
 
 namespace fs = std::filesystem;
 
 bool run_plot_script(const std::string& script, const fs::path& dir, const fs::path& log) {
-  const std::string path = std::string(TAUGAIT_SOURCE_DIR) + "/scripts/" + script;
+  const std::string path = (config::data_dir() / "scripts" / script).string();
   if (!fs::exists(path)) {
     spdlog::warn("cannot draw figures: {} is missing", path);
     return false;
