@@ -108,3 +108,8 @@ add_subdirectory(view)
 taugait_test(test_ros_mirror LABEL unit SOURCES unit/test_ros_mirror.cpp LIBS taugait_robot_dds)
 taugait_test(test_mcap LABEL unit SOURCES unit/test_mcap.cpp LIBS taugait_recording)
 taugait_test(test_network_dot LABEL unit SOURCES unit/test_network_dot.cpp LIBS taugait_evolution)
+
+# The libraries' include graph keeps to docs/architecture.md's layers, with no cycle.
+add_test(NAME Layers.IncludesPointDownAndHaveNoCycle
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(Layers.IncludesPointDownAndHaveNoCycle PROPERTIES LABELS unit)
