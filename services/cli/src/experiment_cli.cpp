@@ -402,7 +402,6 @@ void add_experiment_commands(CLI::App& app, CommonOptions& common, int& status) 
         ->check(CLI::ExistingDirectory)
         ->excludes(resume);
     p->add_option("--out", o->out, "Study directory [default: studies/<experiment>-s<seed>]")->excludes(resume);
-    p->callback([&, o] { status = run_study(common.dds, *o); });
   };
   auto run_options = std::make_shared<StudyOptions>();
   run_options->experiment.clear();
@@ -413,17 +412,18 @@ void add_experiment_commands(CLI::App& app, CommonOptions& common, int& status) 
   run->add_option("experiment", run_options->experiment,
                   "paper, free-rhythm, uncapped, tau-zero, speciation-control, ... or an experiment file");
   add_study(run, run_options);
-  run->callback([&, run_options, run] {
+  run->callback([&, run_options] {
     if (run_options->experiment.empty() == run_options->resume.empty())
       throw CLI::ValidationError("experiment run", "give an experiment to begin, or --resume DIR, not both");
     status = run_study(common.dds, *run_options);
   });
-  add_study(
-      e->add_subcommand(
-          "paper",
-          "HyperNEAT vs tau-HyperNEAT as in the paper (Table 1): `experiment run paper`, runs x 2 methods on shared "
-          "workers, then the analysis, figures (Fig. 5-8) and report.md"),
-      std::make_shared<StudyOptions>());
+  auto paper_options = std::make_shared<StudyOptions>();
+  auto* paper = e->add_subcommand(
+      "paper",
+      "HyperNEAT vs tau-HyperNEAT as in the paper (Table 1): `experiment run paper`, runs x 2 methods on shared "
+      "workers, then the analysis, figures (Fig. 5-8) and report.md");
+  add_study(paper, paper_options);
+  paper->callback([&, paper_options] { status = run_study(common.dds, *paper_options); });
 
   auto dir = std::make_shared<std::string>();
   auto animations = std::make_shared<bool>(false);
