@@ -65,7 +65,7 @@ struct Candidate {
 };
 
 // A run's champion and the `top` best genomes of its final population.
-std::vector<Candidate> candidates(const StudyRun& run, const std::string& config_dir, std::size_t top,
+std::vector<Candidate> candidates(const StudyRun& run, const gait::GaitSetup& setup, std::size_t top,
                                   unsigned threads) {
   std::vector<Candidate> out;
   Candidate champion;
@@ -74,7 +74,7 @@ std::vector<Candidate> candidates(const StudyRun& run, const std::string& config
   champion.genome = ev::load_genome(run.dir / "champion.genome.yaml").genome;
   champion.result.genome_id = champion.genome.id;
   out.push_back(champion);
-  const auto best = final_population_best(run, config_dir, top, threads);
+  const auto best = final_population_best(run, gait::gait_evaluator(setup), top, threads);
   for (std::size_t k = 0; k < best.size(); ++k) {
     Candidate c;
     c.result.run = run;
@@ -100,7 +100,7 @@ StudyRobustness assess_robustness(const fs::path& dir, const RobustnessOptions& 
   std::vector<Candidate> all;
   for (const StudyRun& run : study_runs(r.plan, dir)) {
     if (!ev::has_run_checkpoint(run.dir) || finished_generations(run.dir) < r.plan.generations) continue;
-    for (auto& c : candidates(run, r.plan.config_dir, o.top, o.threads)) all.push_back(std::move(c));
+    for (auto& c : candidates(run, setups.at(run.method), o.top, o.threads)) all.push_back(std::move(c));
   }
   if (all.empty()) throw ev::InvalidInput("'" + dir.string() + "' has no finished run to assess");
   // Nominal, then perturbation by perturbation: each a batch of every method's genomes.

@@ -122,12 +122,11 @@ BestChampion best_champion(const StudyAnalysis& a, const std::string& method) {
   return b;
 }
 
-std::vector<ScoredGenome> final_population_best(const StudyRun& run, const std::string& config_dir, std::size_t k,
+std::vector<ScoredGenome> final_population_best(const StudyRun& run, const ev::GenomeEvaluator& evaluate, std::size_t k,
                                                 unsigned threads) {
   if (k == 0 || !ev::has_run_checkpoint(run.dir)) return {};
   const auto population = ev::load_run_checkpoint(run.dir).checkpoint.state.genomes;
-  const gait::GaitSetup setup = gait::load_gait_setup(ev::method_from_name(run.method), config_dir);
-  ev::ThreadPoolEvaluator pool(gait::gait_evaluator(setup), threads);
+  ev::ThreadPoolEvaluator pool(evaluate, threads);
   const std::vector<ev::Outcome> scored = pool.evaluate(population);
   std::vector<std::size_t> order(population.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -242,7 +241,7 @@ StudyAnalysis analyse_study(const fs::path& dir) {
     c.proximal = measure_coordination(leg_signals(*trial.signals, kHip), rate);
     c.distal = measure_coordination(leg_signals(*trial.signals, kKnee), rate);
     // Coordination is a property of what a run converged to, not of one genome picked by a tie-break.
-    for (const ScoredGenome& g : final_population_best(run, a.plan.config_dir, kTopGenomes)) {
+    for (const ScoredGenome& g : final_population_best(run, gait::gait_evaluator(setup), kTopGenomes)) {
       const sim::TrialResult t = gait::run_gait_trial(g.genome, setup, true);
       ++r.top_genomes;
       r.top_mean_fitness += t.fitness;

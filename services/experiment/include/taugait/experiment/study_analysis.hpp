@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include <taugait/evolution/batch_evaluator.hpp>
 #include <taugait/evolution/genome.hpp>
 #include <taugait/experiment/coordination.hpp>
 #include <taugait/experiment/study.hpp>
@@ -58,9 +59,10 @@ struct ScoredGenome {
 };
 // The `k` best genomes of a run's final population: the offspring its last generation left in
 // checkpoint.yaml, which no trial has scored yet, so each is scored here (best first, equal F by
-// genome id). Empty when the run kept no checkpoint.
-std::vector<ScoredGenome> final_population_best(const StudyRun& run, const std::string& config_dir, std::size_t k,
-                                                unsigned threads = 0);
+// genome id) with `evaluate` (the run's method's gait evaluator). Empty when the run kept no
+// checkpoint.
+std::vector<ScoredGenome> final_population_best(const StudyRun& run, const evolution::GenomeEvaluator& evaluate,
+                                                std::size_t k, unsigned threads = 0);
 
 struct StudyAnalysis {
   StudyPlan plan;
