@@ -12,8 +12,10 @@
 #include <thread>
 
 #include "process.hpp"
+#include "run_files.hpp"
 #include "waiting.hpp"
 
+using taugait::test::dispatch_count;
 using taugait::test::finish;
 using taugait::test::Process;
 using namespace std::chrono_literals;
@@ -83,7 +85,12 @@ TEST(ClosedLoop, OneAndTwoWorkersGiveTheInProcessRun) {
     ASSERT_EQ(finish(evolution), 0) << evolution.err();
     EXPECT_EQ(statistics(dir), reference()) << workers << " worker(s)";
     EXPECT_EQ(text(dir / "champion.genome.yaml"), text(dir_of("reference") / "champion.genome.yaml"));
-    EXPECT_NE(evolution.err().find("0 re-dispatched"), std::string::npos) << evolution.err();
+    // Every request reached a worker that answered it: none went out twice.
+    EXPECT_EQ(dispatch_count(dir, "requests"), 36) << evolution.err();
+    EXPECT_EQ(dispatch_count(dir, "redispatched"), 0) << evolution.err();
+    EXPECT_EQ(dispatch_count(dir, "backup_copies"), 0) << evolution.err();
+    EXPECT_EQ(dispatch_count(dir, "best_results_rescored"), 3) << evolution.err();
+    EXPECT_EQ(dispatch_count(dir, "rescored_contradicted"), 0) << evolution.err();
   }
 }
 
@@ -112,10 +119,8 @@ TEST(ClosedLoop, AWorkerKilledMidGenerationLosesNothing) {
   EXPECT_EQ(statistics(dir), reference());  // every genome scored once, with the same result
   EXPECT_NE(evolution.err().find("worker victim silent"), std::string::npos) << evolution.err();
   // It died holding work: at least one request went to the survivor instead.
-  const auto at = evolution.err().find("re-dispatched");
-  ASSERT_NE(at, std::string::npos);
-  const auto comma = evolution.err().rfind(", ", at);
-  EXPECT_GE(std::stoi(evolution.err().substr(comma + 2, at - comma - 2)), 1) << evolution.err().substr(comma, 60);
+  EXPECT_GE(dispatch_count(dir, "redispatched"), 1) << evolution.err();
+  EXPECT_EQ(dispatch_count(dir, "workers_lost"), 1) << evolution.err();
 }
 
 TEST(ClosedLoop, ResumedRunEqualsUninterruptedRun) {

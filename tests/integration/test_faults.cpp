@@ -33,6 +33,7 @@
 #include "run_files.hpp"
 #include "waiting.hpp"
 
+using taugait::test::dispatch_count;
 using taugait::test::finish;
 using taugait::test::Process;
 using taugait::test::read_text;
@@ -276,18 +277,26 @@ TEST(Faults, OversizedSequencesAreRefusedAtTheWriterNamingTheField) {
 }
 
 TEST(Faults, APhantomWorkerClaimingHugeCapacityCannotStallTheRun) {
+  // It announces itself (capacity 1000) from a participant with no reader of the requests: the
+  // service never takes it for a worker, says so once, and the honest worker does the run. (A
+  // phantom that takes requests and never answers: Dispatcher.APhantomThatTakesEverything...)
   ASSERT_FALSE(reference().empty());
   const fs::path dir = fresh("phantom");
   Process phantom({bin(), "topic", "pub", "rt/taugait/worker_status",
                    "{worker_id: phantom, host: nowhere, capacity: 1000}", "-r", "5", "-n", "100000"});
-  Process honest({bin(), "worker", "--id", "honest"});
+  // The service hears it before any worker: the run's first generation waits the 3 s it takes to
+  // name it, so the counter is certain to be written.
   Process service(evolution(dir, "3", false));
+  ASSERT_TRUE(
+      wait_for([&] { return service.err().find("phantom on nowhere announces itself") != std::string::npos; }, 60s))
+      << service.err();
+  Process honest({bin(), "worker", "--id", "honest"});
   ASSERT_EQ(finish(service, 240s), 0) << service.err();
   phantom.signal(SIGTERM);
   EXPECT_EQ(run_statistics(dir), reference());
-  EXPECT_NE(service.err().find("worker phantom announces capacity 1000; it gets at most 64"), std::string::npos)
-      << service.err();
-  EXPECT_NE(service.err().find("phantom gets no requests until it answers"), std::string::npos) << service.err();
+  EXPECT_EQ(dispatch_count(dir, "unreachable_workers"), 1) << service.err();
+  EXPECT_EQ(dispatch_count(dir, "requests"), 30) << "none went to the phantom\n" << service.err();
+  EXPECT_EQ(service.err().find("worker phantom on nowhere joined"), std::string::npos) << service.err();
 }
 
 TEST(Faults, AWorkerWithOtherConfigsRefusesAndNamesTheFile) {

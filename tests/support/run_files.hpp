@@ -27,4 +27,13 @@ inline std::string run_statistics(const std::filesystem::path& run_dir) {
   return out;
 }
 
+// One count of a run's dispatch.yaml (`key: N` per line); -1 when the file or key is missing.
+inline long long dispatch_count(const std::filesystem::path& run_dir, const std::string& key) {
+  std::istringstream in(read_text(run_dir / "dispatch.yaml"));
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(key + ": ", 0) == 0) return std::stoll(line.substr(key.size() + 2));
+  }
+  return -1;
+}
+
 }  // namespace taugait::test

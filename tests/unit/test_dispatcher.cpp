@@ -205,11 +205,39 @@ TEST(Dispatcher, AWorkerWithOtherConfigsGetsNothingAnIdenticalOneEverything) {
   h.d.worker_seen("other", 4, h.now, "hostB", "robot/quadratot.urdf=f3b92aed sim/trial.yaml=00000000");
   h.d.worker_seen("other", 4, h.now, "hostB", "robot/quadratot.urdf=f3b92aed sim/trial.yaml=00000000");
   h.d.worker_seen("same", 1, h.now, "hostC", s.setup_fingerprint);  // e.g. identical configs in another directory
-  h.d.worker_seen("unchecked", 1, h.now, "hostD", "");                // an announcement without one: checked per request
+  h.d.worker_seen("unchecked", 1, h.now, "hostD", "");              // an announcement without one: checked per request
   h.tick();
   EXPECT_EQ(h.held_by("other"), 0u);
   EXPECT_EQ(h.held_by("same"), 2u);
   EXPECT_EQ(h.held_by("unchecked"), 2u);
   EXPECT_EQ(h.d.counters().mismatched_workers, 1u);  // counted once, however often it announces
   EXPECT_EQ(h.d.live_workers(), 2u);
+}
+
+TEST(Dispatcher, AWorkerOurRequestsCannotReachGetsNothingAndIsNamedOnceAfterTheWorkerTimeout) {
+  Harness h;  // worker_timeout 3 s
+  h.begin(4);
+  h.d.worker_unreachable("one-way", h.now, "hostB");
+  h.tick();
+  EXPECT_EQ(h.held_by("one-way"), 0u);
+  EXPECT_EQ(h.d.live_workers(), 0u);
+  h.advance(2900ms);
+  h.d.worker_unreachable("one-way", h.now, "hostB");
+  EXPECT_EQ(h.d.counters().unreachable_workers, 0u) << "discovery may take a moment: not yet a fault";
+  h.advance(200ms);
+  h.d.worker_unreachable("one-way", h.now, "hostB");
+  h.advance(5s);
+  h.d.worker_unreachable("one-way", h.now, "hostB");
+  EXPECT_EQ(h.d.counters().unreachable_workers, 1u);  // once, however long it lasts
+  // Once reached, it is a worker like any other.
+  h.d.worker_seen("one-way", 1, h.now, "hostB");
+  h.tick();
+  EXPECT_EQ(h.held_by("one-way"), 2u);
+  // A worker that was reached only briefly unreachable (e.g. a match still settling) is not counted.
+  h.d.worker_unreachable("flicker", h.now);
+  h.advance(1s);
+  h.d.worker_seen("flicker", 1, h.now);
+  h.advance(5s);
+  h.d.worker_unreachable("flicker", h.now);
+  EXPECT_EQ(h.d.counters().unreachable_workers, 1u);
 }

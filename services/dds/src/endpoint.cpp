@@ -75,7 +75,24 @@ bool WriterEndpoint::wait_for_readers(int count, std::chrono::milliseconds timeo
 
 void WriterEndpoint::on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& status) {
   counters_.matched = status.current_count;
+  {
+    eprosima::fastrtps::rtps::GUID_t reader;
+    eprosima::fastrtps::rtps::iHandle2GUID(reader, status.last_subscription_handle);
+    std::lock_guard<std::mutex> lock(matched_mutex_);
+    if (status.current_count_change > 0) {
+      matched_readers_.insert(reader.guidPrefix);
+    } else if (status.current_count_change < 0) {
+      if (auto it = matched_readers_.find(reader.guidPrefix); it != matched_readers_.end()) matched_readers_.erase(it);
+    }
+  }
   spdlog::debug("{}: {} reader(s) matched", topic_name_, status.current_count);
+}
+
+bool WriterEndpoint::reaches_participant_of(const fdds::InstanceHandle_t& remote_endpoint) const {
+  eprosima::fastrtps::rtps::GUID_t endpoint;
+  eprosima::fastrtps::rtps::iHandle2GUID(endpoint, remote_endpoint);
+  std::lock_guard<std::mutex> lock(matched_mutex_);
+  return matched_readers_.count(endpoint.guidPrefix) > 0;
 }
 
 void WriterEndpoint::on_offered_deadline_missed(fdds::DataWriter*, const fdds::OfferedDeadlineMissedStatus& status) {

@@ -81,9 +81,16 @@ std::vector<evolution::Outcome> DdsEvaluator::evaluate(std::span<const evolution
       throw dds::ShutdownRequested("interrupted during generation " + std::to_string(m.generation));
     }
     msg::WorkerStatus st;
-    while (m.statuses.take(st))
+    eprosima::fastdds::dds::SampleInfo info;
+    while (m.statuses.take(st, &info)) {
+      // Not yet a worker to send to: a request written now would be lost. It announces again.
+      if (!m.requests.reaches_participant_of(info.publication_handle)) {
+        m.core.worker_unreachable(st.worker_id().to_string(), Clock::now(), st.host().to_string());
+        continue;
+      }
       m.core.worker_seen(st.worker_id().to_string(), st.capacity(), Clock::now(), st.host().to_string(),
                          st.setup_fingerprint().to_string());
+    }
     for (const Dispatch& d : m.core.tick(Clock::now())) {
       msg::EvaluationRequest r;
       r.run_id(m.core.settings().run_id);

@@ -58,6 +58,7 @@ void Dispatcher::worker_seen(const std::string& worker, std::uint32_t capacity, 
       return;
     }
   }
+  unreachable_since_.erase(worker);
   auto [it, fresh] = workers_.try_emplace(worker);
   const std::uint32_t believed = std::clamp<std::uint32_t>(capacity, 1, settings_.max_worker_capacity);
   // A capacity beyond any host's is a claim to take the whole generation: bounded, said once.
@@ -66,6 +67,17 @@ void Dispatcher::worker_seen(const std::string& worker, std::uint32_t capacity, 
   it->second.capacity = believed;
   it->second.last_seen = now;
   if (fresh) spdlog::info("worker {} on {} joined (capacity {})", worker, host, capacity);
+}
+
+void Dispatcher::worker_unreachable(const std::string& worker, Time now, const std::string& host) {
+  const auto since = unreachable_since_.try_emplace(worker, now).first->second;
+  if (now - since < settings_.worker_timeout || workers_.count(worker) || !unreachable_named_.insert(worker).second)
+    return;
+  ++counters_.unreachable_workers;
+  spdlog::warn(
+      "worker {} on {} announces itself, but for {:.1f} s no reader of its has matched our requests: it gets "
+      "none (a network that passes one direction only?)",
+      worker, host, seconds(now - since));
 }
 
 std::optional<std::chrono::milliseconds> Dispatcher::times_slowest(double factor) const {

@@ -156,6 +156,22 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
     verifier = v.get();
     evaluator = std::move(v);
   }
+  // The dispatch's counts and the local re-scoring's, as dispatch.yaml keeps them.
+  auto tally = [&] {
+    const DispatchCounters& c = dds_evaluator->counters();
+    return DispatchTally{c.sent,
+                         c.redispatched,
+                         c.backups,
+                         c.duplicates,
+                         c.stale,
+                         c.foreign,
+                         c.rejected,
+                         c.workers_lost,
+                         c.mismatched_workers,
+                         c.unreachable_workers,
+                         verifier->rescored(),
+                         verifier->contradicted()};
+  };
   spdlog::info("run {}: {} x {} genomes, {}, seed {}, {} evaluation; writing to {}", run.run_id, run.generations,
                run.population, run.method, run.seed, run.local ? "local" : "worker", dir.string());
 
@@ -231,6 +247,7 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
     // The row first, then the checkpoint: a crash between the two leaves a row that the resumed
     // run drops and writes again (identically), never a generation without its row.
     ev::save_run_checkpoint(dir, population->config(), population->state());
+    if (dds_evaluator) write_dispatch_file(dir, tally());
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const double per_gen = elapsed / static_cast<double>(g + 1 - first);
     msg::RunProgress p;
@@ -256,12 +273,14 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
   if (o.plot) run_plot_script("plot_run.py", dir, dir / "plot.log");
   const bool complete = population->generation() >= run.generations;
   if (dds_evaluator) {
-    const auto& c = dds_evaluator->counters();
+    const DispatchTally t = tally();
+    write_dispatch_file(dir, t);
     spdlog::info(
         "dispatch: {} requests, {} re-dispatched, {} backup copies, {} duplicate and {} stale results ignored, {} for "
-        "other runs, {} implausible results rejected, {} workers lost; {} best results re-scored here, {} contradicted",
-        c.sent, c.redispatched, c.backups, c.duplicates, c.stale, c.foreign, c.rejected, c.workers_lost,
-        verifier->rescored(), verifier->contradicted());
+        "other runs, {} implausible results rejected, {} workers lost, {} with other configs, {} unreachable; {} best "
+        "results re-scored here, {} contradicted (dispatch.yaml)",
+        t.sent, t.redispatched, t.backups, t.duplicates, t.stale, t.foreign, t.rejected, t.workers_lost,
+        t.mismatched_workers, t.unreachable_workers, t.rescored, t.contradicted);
   }
   spdlog::info("{} run {} at generation {}; best fitness {:.3f}; see {}", complete ? "finished" : "stopped", run.run_id,
                population->generation(), best_ever, dir.string());

@@ -49,6 +49,28 @@ void write_run_file(const fs::path& dir, const RunFile& run) {
   ev::write_file_atomically(dir / "run.yaml", std::string(e.c_str()) + "\n");
 }
 
+void write_dispatch_file(const fs::path& dir, const DispatchTally& t) {
+  YAML::Emitter e;
+  e << YAML::BeginMap;
+  const std::pair<const char*, std::uint64_t> rows[] = {
+      {"requests", t.sent},
+      {"redispatched", t.redispatched},
+      {"backup_copies", t.backups},
+      {"duplicate_results", t.duplicates},
+      {"stale_results", t.stale},
+      {"results_for_other_runs", t.foreign},
+      {"implausible_results", t.rejected},
+      {"workers_lost", t.workers_lost},
+      {"mismatched_workers", t.mismatched_workers},
+      {"unreachable_workers", t.unreachable_workers},
+      {"best_results_rescored", t.rescored},
+      {"rescored_contradicted", t.contradicted},
+  };
+  for (const auto& [key, value] : rows) e << YAML::Key << key << YAML::Value << value;
+  e << YAML::EndMap;
+  ev::write_file_atomically(dir / "dispatch.yaml", std::string(e.c_str()) + "\n");
+}
+
 RunFile read_run_file(const fs::path& dir) {
   const fs::path p = dir / "run.yaml";
   YAML::Node n;

@@ -63,7 +63,9 @@ int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
   char host[64] = {};
   gethostname(host, sizeof host - 1);
 
+  // Announced only once a service's reader is matched: a result written before that is lost.
   auto announce = [&] {
+    if (results.counters().matched.load() == 0) return;
     msg::WorkerStatus s;
     s.worker_id(id);
     s.host(host);

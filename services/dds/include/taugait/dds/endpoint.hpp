@@ -6,7 +6,9 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 
@@ -58,6 +60,11 @@ class WriterEndpoint : private eprosima::fastdds::dds::DataWriterListener {
   const std::string& topic_name() const { return topic_name_; }
   // Blocks up to `timeout` until at least `count` readers are matched.
   bool wait_for_readers(int count, std::chrono::milliseconds timeout) const;
+  // Whether a reader of the participant that owns `remote_endpoint` (any endpoint of it, e.g. the
+  // publication handle of a sample it sent) is matched now. Discovery is not symmetric: hearing
+  // from a participant does not mean our writer reaches its reader, and a volatile sample
+  // written before that match never reaches it.
+  bool reaches_participant_of(const eprosima::fastdds::dds::InstanceHandle_t& remote_endpoint) const;
 
  protected:
   bool write_raw(void* sample);
@@ -76,6 +83,8 @@ class WriterEndpoint : private eprosima::fastdds::dds::DataWriterListener {
   std::string topic_name_;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   EndpointCounters counters_;
+  mutable std::mutex matched_mutex_;
+  std::multiset<eprosima::fastrtps::rtps::GuidPrefix_t> matched_readers_;  // one entry per matched reader
 };
 
 // Untyped reader: owns one DataReader; its StatusCondition signals data_available.

@@ -51,7 +51,7 @@ struct DispatchSettings {
 
 struct DispatchCounters {
   std::uint64_t sent = 0, redispatched = 0, backups = 0, duplicates = 0, stale = 0, foreign = 0, rejected = 0,
-                workers_lost = 0, mismatched_workers = 0;
+                workers_lost = 0, mismatched_workers = 0, unreachable_workers = 0;
 };
 
 // One result as it arrives; `outcome` follows gait::kMetricNames (F_d, F_m, distance, phi_0..4, fell).
@@ -84,6 +84,10 @@ class Dispatcher {
   // non-empty) gets no requests: it would score another problem. Named once, with the files.
   void worker_seen(const std::string& worker, std::uint32_t capacity, Time now, const std::string& host = "",
                    const std::string& fingerprint = "");
+  // An announcement from a worker our requests cannot reach yet (the shell's request writer has
+  // no matched reader in its participant): it is not a worker. Named and counted once if it stays
+  // so for worker_timeout (a one-way network, or a process that only announces).
+  void worker_unreachable(const std::string& worker, Time now, const std::string& host = "");
   void result(const ArrivedResult& r, Time now);
   // Lost workers, timeouts, then dispatch and backups: the requests to write now.
   std::vector<Dispatch> tick(Time now);
@@ -122,7 +126,9 @@ class Dispatcher {
   DispatchCounters counters_;
   std::map<std::string, Worker> workers_;
   std::set<std::string> mismatched_;  // workers refused for their configs
-  std::deque<double> round_trips_;    // s, of the last 256 counted results
+  std::map<std::string, Time> unreachable_since_;
+  std::set<std::string> unreachable_named_;
+  std::deque<double> round_trips_;  // s, of the last 256 counted results
   std::uint64_t next_request_ = 1;
   // This batch:
   std::uint32_t generation_ = 0;

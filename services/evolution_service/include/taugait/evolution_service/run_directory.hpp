@@ -26,6 +26,16 @@ RunFile read_run_file(const std::filesystem::path& dir);
 // The run id in dir/run.yaml, or "" while there is none (yet).
 std::string run_id_in(const std::filesystem::path& dir);
 
+// dir/dispatch.yaml: what the DDS dispatch did in this process's session of the run (counts of
+// requests, re-dispatches, backups, ignored and rejected results, lost, mismatched and
+// unreachable workers, best results re-scored here and contradicted). Rewritten after every
+// generation, so a stopped run keeps it; a resumed run's file counts from its restart.
+struct DispatchTally {
+  std::uint64_t sent = 0, redispatched = 0, backups = 0, duplicates = 0, stale = 0, foreign = 0, rejected = 0,
+                workers_lost = 0, mismatched_workers = 0, unreachable_workers = 0, rescored = 0, contradicted = 0;
+};
+void write_dispatch_file(const std::filesystem::path& dir, const DispatchTally& tally);
+
 // `<directory name>-<8 hex digits from the system's entropy>`, at most 64 characters (the wire's
 // bound). Not derived from the seed: it names the run, it does not change what it computes.
 std::string new_run_id(const std::filesystem::path& dir);
