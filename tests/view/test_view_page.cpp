@@ -113,7 +113,7 @@ TEST_F(ViewPage, LiveItDrawsTheUrdfAndFollowsTheSimulatedTrial) {
   auto echo = run_taugait({"topic", "echo", "rt/taugait/joint_state", "--json", "--timeout", "120"});
   auto run = run_taugait({"run", kGenome});  // starts its own real-time sim: 6.5 s of trial
   ASSERT_TRUE(page.wait("taugait.statesReceived > 40 && taugait.lastState && taugait.lastState.seq > 40", 60000))
-      << page.log() << run.err();
+      << page.log() << run.err() << run.out();
   EXPECT_EQ(page.eval("document.getElementById('owner').textContent"), "sim");
   const std::string a = ::testing::TempDir() + "/view-live-a.png", b = ::testing::TempDir() + "/view-live-b.png";
   ASSERT_TRUE(page.screenshot(a, "#scene"));

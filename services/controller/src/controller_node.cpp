@@ -196,6 +196,9 @@ int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
     }
     r = scorer.finish();
   }
+  if (r.fell)
+    spdlog::info("the torso touched the ground {:.2f} s into the trial{}", r.fall_time,
+                 params.fall_policy == sim::FallPolicy::ignore ? "" : ": the trial ended there");
   spdlog::info("trial wall time {:.1f} ms",
                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - trial_start).count());
   if (stopping()) {
