@@ -40,10 +40,11 @@ include(cmake/TaugaitEmbed.cmake)
 enable_testing()
 
 add_subdirectory(idl)
+add_subdirectory(common)
 add_subdirectory(evolution)
-add_subdirectory(services)
 add_subdirectory(sim)
 add_subdirectory(hardware)
+add_subdirectory(services)
 
 if(TAUGAIT_BUILD_BENCH)
   add_subdirectory(bench)

@@ -4,7 +4,8 @@
 Every directory with an include/taugait/<name>/ is a component; a source or header under it
 belongs to it. An `#include <taugait/<name>/...>` is an arrow to the component that owns <name>.
 Fails (exit 1), naming the files, on an arrow from a lower layer to a higher one, on an arrow
-between two components of one layer that the table does not allow, and on any cycle."""
+between two components of one layer that the table does not allow, on an arrow between top-level
+folders that does not point down (FOLDERS), and on any cycle."""
 import re
 import sys
 from pathlib import Path
@@ -20,6 +21,9 @@ LAYERS = [
 PEERS = {  # allowed arrows within a layer: (from, to)
     ("evolution_service", "controller"),  # a worker's --loop dds drives the lock-step trial through DdsRobot
 }
+# The top-level folders, lowest first: an arrow from one folder to another points to a lower one
+# (the cores of one rank know nothing of each other).
+FOLDERS = {"idl": 0, "common": 0, "evolution": 1, "sim": 1, "hardware": 1, "services": 2}
 INCLUDE = re.compile(r'#include\s*[<"]taugait/([a-z_]+)/')
 
 
@@ -35,7 +39,7 @@ def components(root):
 def main(root):
     root = Path(root)
     owner = components(root)
-    dirs = sorted(owner.items(), key=lambda kv: -len(kv[1].parts))  # deepest first: sim/node before sim
+    dirs = sorted(owner.items(), key=lambda kv: -len(kv[1].parts))  # deepest first: a component inside another's folder
     layer_of = {name: i for i, names in enumerate(LAYERS) for name in names}
     missing = sorted(set(owner) - set(layer_of))
     if missing:
@@ -56,6 +60,9 @@ def main(root):
             ls, ld = layer_of[src], layer_of[dst]
             if ld > ls or (ld == ls and (src, dst) not in PEERS):
                 problems.append(f"{f.relative_to(root)}: {src} (layer {ls}) includes {dst} (layer {ld})")
+            fs, fd = (owner[c].relative_to(root).parts[0] for c in (src, dst))
+            if fs != fd and FOLDERS.get(fd, 99) >= FOLDERS.get(fs, -1):
+                problems.append(f"{f.relative_to(root)}: folder {fs}/ includes {dst} from folder {fd}/, not below it")
     # Cycles among components.
     graph = {}
     for (a, b) in edges:

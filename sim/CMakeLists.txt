@@ -1,5 +1,5 @@
 # The simulator: URDF (urdfdom) -> Bullet btMultiBody (double precision), the AX-12A servo model,
-# the gait trial and the paper's fitness. No DDS here; the participant lives in node/.
+# the gait trial and the paper's fitness. No DDS here; the participant is services/sim_node/.
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET64 REQUIRED IMPORTED_TARGET bullet-float64)
@@ -18,7 +18,3 @@ target_link_libraries(taugait_sim
   PUBLIC taugait_robot Eigen3::Eigen PkgConfig::BULLET64
   PRIVATE taugait_config PkgConfig::URDFDOM fmt::fmt taugait_warnings)
 
-# `taugait sim`: the DDS participant around a BulletRobot.
-add_library(taugait_sim_node node/src/sim_node.cpp)
-target_include_directories(taugait_sim_node PUBLIC node/include)
-target_link_libraries(taugait_sim_node PUBLIC taugait_dds PRIVATE taugait_sim taugait_robot_dds taugait_warnings)

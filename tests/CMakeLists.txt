@@ -82,6 +82,7 @@ taugait_test(test_bridge LABEL integration DOMAIN 20 SOURCES integration/test_br
 taugait_test(test_coordination LABEL unit SOURCES unit/test_coordination.cpp LIBS taugait_experiment)
 taugait_test(test_rank_sum_test LABEL unit SOURCES unit/test_rank_sum_test.cpp LIBS taugait_experiment)
 taugait_test(test_study LABEL unit SOURCES unit/test_study.cpp LIBS taugait_experiment)
+taugait_test(test_study_scheduler LABEL unit SOURCES unit/test_study_scheduler.cpp LIBS taugait_experiment)
 taugait_test(test_robustness LABEL unit SOURCES unit/test_robustness.cpp LIBS taugait_experiment taugait_sim)
 taugait_test(test_experiment_definition LABEL unit SOURCES unit/test_experiment_definition.cpp
              LIBS taugait_experiment taugait_sim)
@@ -113,3 +114,6 @@ taugait_test(test_network_dot LABEL unit SOURCES unit/test_network_dot.cpp LIBS 
 add_test(NAME Layers.IncludesPointDownAndHaveNoCycle
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(Layers.IncludesPointDownAndHaveNoCycle PROPERTIES LABELS unit)
+add_test(NAME Layers.TheCheckerNamesEveryKindOfWrongArrow
+         COMMAND /bin/bash ${PROJECT_SOURCE_DIR}/tests/layers/checker_catches.sh ${PROJECT_SOURCE_DIR}/scripts/check_layers.py)
+set_tests_properties(Layers.TheCheckerNamesEveryKindOfWrongArrow PROPERTIES LABELS unit)

@@ -1,5 +1,5 @@
 # The real Quadratot's bus (docs/hardware.md): nine AX-12A on one half-duplex TTL bus behind a USB
-# adapter. Joint order = taugait's (services/robot/robot.hpp); `id` is the servo on the bus.
+# adapter. Joint order = taugait's (common/robot/include/taugait/robot/robot.hpp); `id` is the servo on the bus.
 # Angle = direction * (units - 512) * 0.2933 deg + offset (`taugait bus calibrate` measures offsets).
 port: /dev/ttyUSB0
 baud: 1000000

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -31,6 +30,7 @@
 #include <taugait/experiment/study.hpp>
 #include <taugait/experiment/study_analysis.hpp>
 #include <taugait/experiment/study_report.hpp>
+#include <taugait/experiment/study_scheduler.hpp>
 #include <taugait/gait/setup_fingerprint.hpp>
 #include <taugait/sim/sim_config.hpp>
 #include <taugait/view/render.hpp>
@@ -111,21 +111,15 @@ int analyze(const fs::path& dir, bool animations = false) {
 }
 
 // Evolves every unfinished run of the study: `parallel_runs` evolution services at once, all on
-// the same worker processes. Returns 0 when every run is finished.
+// the same worker processes; StudyScheduler decides which run when. Returns 0 when every run is
+// finished.
 int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const ex::StudyPlan& plan,
                 const StudyOptions& o) {
   const auto runs = ex::study_runs(plan, dir);
-  std::map<std::string, std::uint32_t> done;  // finished generations per run id
-  std::deque<ex::StudyRun> pending;
-  for (const auto& r : runs) {
-    done[r.id()] = ex::finished_generations(r.dir);
-    if (done[r.id()] < plan.generations) pending.push_back(r);
-  }
-  // Run 1 of every method, then run 2, ...: a study stopped half-way has both methods half-done.
-  std::stable_sort(pending.begin(), pending.end(),
-                   [](const ex::StudyRun& a, const ex::StudyRun& b) { return a.index < b.index; });
-  const double total = static_cast<double>(runs.size()) * plan.generations;
-  if (pending.empty()) return 0;
+  std::map<std::string, std::uint32_t> finished;
+  for (const auto& r : runs) finished[r.id()] = ex::finished_generations(r.dir);
+  ex::StudyScheduler scheduler(runs, finished, plan.generations, o.parallel_runs);
+  if (scheduler.done()) return 0;
   const std::string log = (dir / "processes.log").string();
   ex::StudyTiming timing = ex::read_timing_file(dir);
   timing.workers = o.workers;
@@ -136,21 +130,14 @@ int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const e
   std::cerr << fmt::format(
       "taugait experiment: {} of {} runs to evolve ({} x {} genomes each), {} worker process(es), {} run(s) at once; "
       "logs: {}\n",
-      pending.size(), runs.size(), plan.generations, plan.population, o.workers, o.parallel_runs, log);
+      scheduler.runs_to_evolve(), scheduler.runs(), plan.generations, plan.population, o.workers, o.parallel_runs, log);
 
   const std::vector<std::string> common = dds_arguments(dds_options);
-  auto with_common = [&](std::vector<std::string> args) {
-    args.insert(args.begin(), common.begin(), common.end());
-    return args;
-  };
   std::vector<Child> workers = start_workers(o.workers, "study", dds_options, plan.config_dir, log);
-  struct Active {
-    ex::StudyRun run;
-    std::unique_ptr<Child> service;
-  };
-  std::vector<Active> active;
+  std::map<std::string, std::unique_ptr<Child>> services;  // by study run id
   auto start = [&](const ex::StudyRun& r) {
-    std::vector<std::string> args{"evolution", "--generations", std::to_string(plan.generations)};
+    std::vector<std::string> args = common;
+    args.insert(args.end(), {"evolution", "--generations", std::to_string(plan.generations)});
     if (evolution::has_run_checkpoint(r.dir)) {
       args.insert(args.end(), {"--resume", r.dir.string()});
     } else {
@@ -158,7 +145,7 @@ int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const e
                   {"--out", r.dir.string(), "--method", r.method, "--seed", std::to_string(r.seed), "--population",
                    std::to_string(plan.population), "--neat", plan.neat_config, "--config-dir", plan.config_dir});
     }
-    active.push_back({r, std::make_unique<Child>(with_common(args), log)});
+    services[r.id()] = std::make_unique<Child>(args, log);
   };
 
   const dds::DdsOptions mine = dds::for_component(dds_options, "taugait experiment", "monitor");
@@ -168,33 +155,29 @@ int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const e
   std::map<std::string, std::string> study_run_of;  // wire run id -> the study's run name
   const bool tty = isatty(2);
   const auto started = Clock::now();
-  std::uint32_t generations_now = 0;  // finished in this session
-  auto finished_total = [&] {
-    double s = 0;
-    for (const auto& [id, g] : done) s += std::min(g, plan.generations);
-    return s;
-  };
   auto show = [&] {
-    const double f = finished_total();
+    const double f = scheduler.finished_generations(), total = scheduler.total_generations();
+    const auto now_done = scheduler.generations_this_session();
     const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
-    const double rate = generations_now ? elapsed / generations_now : 0;  // s per generation
+    const double rate = now_done ? elapsed / now_done : 0;  // s per generation
     std::string running;
-    for (const auto& a : active) {
-      auto it = latest.find(a.run.id());
-      running += it == latest.end() ? fmt::format("  {} starting", a.run.id())
-                                    : fmt::format("  {} {}/{} best {:.2f}", a.run.id(), it->second.generation(),
+    for (const auto& r : scheduler.active()) {
+      auto it = latest.find(r.id());
+      running += it == latest.end() ? fmt::format("  {} starting", r.id())
+                                    : fmt::format("  {} {}/{} best {:.2f}", r.id(), it->second.generation(),
                                                   plan.generations, it->second.best_fitness_ever());
     }
     std::cerr << (tty ? "\r\033[K" : "")
               << fmt::format("[{}] {:.0f}/{:.0f} generations {:.1f}%  {:.1f} trials/s  ETA {} |{}",
                              progress_bar(f / total, 20), f, total, 100 * f / total,
-                             elapsed > 0 ? generations_now * plan.population / elapsed : 0.0,
+                             elapsed > 0 ? now_done * plan.population / elapsed : 0.0,
                              rate > 0 ? format_duration(rate * (total - f)) : "?", running)
               << (tty ? "" : "\n") << std::flush;
   };
   auto save_timing = [&] {
     timing.wall_seconds = wall_before + std::chrono::duration<double>(Clock::now() - started).count();
-    timing.evaluations = evaluations_before + static_cast<double>(generations_now) * plan.population;
+    timing.evaluations =
+        evaluations_before + static_cast<double>(scheduler.generations_this_session()) * plan.population;
     ex::write_timing_file(dir, timing);
   };
 
@@ -204,68 +187,61 @@ int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const e
     bool changed = false;
     while (progress.take(p)) {
       // A run's wire id is in its run.yaml (written by its service); map it to the study's name.
-      std::string id = p.run_id().to_string();
+      const std::string id = p.run_id().to_string();
       if (!study_run_of.count(id)) {
-        for (const auto& a : active) study_run_of[es::run_id_in(a.run.dir)] = a.run.id();
+        for (const auto& r : scheduler.active()) study_run_of[es::run_id_in(r.dir)] = r.id();
       }
       auto named = study_run_of.find(id);
       if (named == study_run_of.end() || id.empty()) continue;  // not one of this study's runs
-      id = named->second;
-      if (p.generation() > done[id]) {
-        generations_now += p.generation() - done[id];
-        done[id] = p.generation();
-        changed = true;
-      }
-      latest[id] = p;
+      changed |= scheduler.progress(named->second, p.generation());
+      latest[named->second] = p;
     }
     if (changed) show();
   });
-  int failed = 0;
   auto* shutdown = dds::Shutdown::instance();
   loop.run(std::chrono::milliseconds(200), [&] {
     if (shutdown && shutdown->requested()) {
       loop.stop();
       return;
     }
-    for (auto it = active.begin(); it != active.end();) {
-      if (it->service->running()) {
+    for (auto it = services.begin(); it != services.end();) {
+      if (it->second->running()) {
         ++it;
         continue;
       }
-      const int status = it->service->wait();
-      const std::uint32_t finished = ex::finished_generations(it->run.dir);
-      done[it->run.id()] = finished;
-      if (status != 0 || finished < plan.generations) {
-        spdlog::error("run {} stopped at generation {} (status {}); see {}", it->run.id(), finished, status, log);
-        failed = status ? status : 1;
-      }
-      it = active.erase(it);
+      const int status = it->second->wait();
+      const ex::StudyRun& r = *std::find_if(scheduler.active().begin(), scheduler.active().end(),
+                                            [&](const ex::StudyRun& a) { return a.id() == it->first; });
+      const std::uint32_t done = ex::finished_generations(r.dir);
+      scheduler.exited(it->first, status, done);
+      if (status != 0 || done < plan.generations)
+        spdlog::error("run {} stopped at generation {} (status {}); see {}", it->first, done, status, log);
+      it = services.erase(it);
       save_timing();
     }
-    if (failed) {
+    if (scheduler.failed()) {
       loop.stop();
       return;
     }
-    while (active.size() < o.parallel_runs && !pending.empty()) {
-      start(pending.front());
-      pending.pop_front();
+    for (const ex::StudyRun& r : scheduler.start()) {
+      start(r);
       show();
     }
-    if (active.empty() && pending.empty()) loop.stop();
+    if (scheduler.done()) loop.stop();
   });
   if (tty) std::cerr << "\n";
   const bool interrupted = shutdown && shutdown->requested();
-  for (auto& a : active) a.service->terminate();
-  for (auto& a : active) a.service->wait(30000);
+  for (auto& [id, service] : services) service->terminate();
+  for (auto& [id, service] : services) service->wait(30000);
   for (auto& w : workers) w.terminate();
   for (auto& w : workers) w.wait(10000);
   save_timing();
-  if (interrupted || failed) {
+  if (interrupted || scheduler.failed()) {
     std::cerr << fmt::format(
         "{}: every run keeps its last finished generation in {}; continue with\n"
         "  taugait experiment run --resume {}\n",
         interrupted ? "interrupted" : "a run failed", dir.string(), dir.string());
-    return interrupted ? 130 : failed;
+    return interrupted ? 130 : scheduler.failed();
   }
   return 0;
 }
