@@ -60,6 +60,7 @@ taugait_test(test_serialization LABEL unit SOURCES unit/test_serialization.cpp L
 taugait_test(test_verified_evaluator LABEL unit SOURCES unit/test_verified_evaluator.cpp LIBS taugait_evolution)
 taugait_test(test_run_directory LABEL unit SOURCES unit/test_run_directory.cpp LIBS taugait_evolution_service)
 taugait_test(test_dispatcher LABEL unit SOURCES unit/test_dispatcher.cpp LIBS taugait_evolution_service)
+taugait_test(test_evolution_run LABEL unit SOURCES unit/test_evolution_run.cpp LIBS taugait_evolution_service)
 taugait_test(test_view_model LABEL unit SOURCES unit/test_view_model.cpp LIBS taugait_view_core)
 taugait_test(test_signals_csv LABEL unit SOURCES unit/test_signals_csv.cpp LIBS taugait_sim)
 taugait_test(test_replay_timeline LABEL unit SOURCES unit/test_replay_timeline.cpp LIBS taugait_view_core taugait_recording taugait_sim)

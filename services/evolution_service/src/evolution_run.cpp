@@ -1,0 +1,165 @@
+#include <taugait/evolution_service/evolution_run.hpp>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+
+#include <taugait/evolution/errors.hpp>
+#include <taugait/evolution/serialization.hpp>
+#include <taugait/gait/gait.hpp>
+#include <taugait/sim/sim_config.hpp>
+
+namespace taugait::evolution_service {
+
+namespace fs = std::filesystem;
+namespace ev = evolution;
+
+namespace {
+
+Moments moments(const std::vector<double>& v) {
+  Moments m;
+  if (v.empty()) return m;
+  m.best = *std::max_element(v.begin(), v.end());
+  for (double x : v) m.mean += x;
+  m.mean /= static_cast<double>(v.size());
+  for (double x : v) m.stddev += (x - m.mean) * (x - m.mean);
+  m.stddev = std::sqrt(m.stddev / static_cast<double>(v.size()));
+  return m;
+}
+
+const char* kCsvHeader =
+    "generation,best_fitness,mean_fitness,std_fitness,best_fd,mean_fd,std_fd,best_fm,mean_fm,std_fm,"
+    "best_distance,mean_distance,falls,errors,species,threshold,mean_connections,mean_hidden,evaluations,"
+    "seconds,evaluations_per_second\n";
+
+// Drops the rows of generations at or after `generation` (written after the checkpoint resumed from).
+void keep_generations_before(const fs::path& csv, std::uint32_t generation) {
+  std::ifstream in(csv);
+  if (!in) return;
+  std::string kept, line;
+  std::size_t dropped = 0;
+  for (bool header = true; std::getline(in, line); header = false) {
+    if (!header && !line.empty() && std::strtoul(line.c_str(), nullptr, 10) >= generation) {
+      ++dropped;
+      continue;
+    }
+    kept += line + "\n";
+  }
+  in.close();
+  if (dropped) {
+    spdlog::info("{}: {} row(s) after the checkpoint dropped; they are computed again", csv.string(), dropped);
+    ev::write_file_atomically(csv, kept);
+  }
+}
+
+}  // namespace
+
+EvolutionRun::EvolutionRun(const EvolutionOptions& o) {
+  if (!o.resume.empty()) {
+    dir_ = o.resume;
+    run_ = read_run_file(dir_);
+    lock_ = std::make_unique<RunDirectoryLock>(dir_);  // before anything in it is read for writing or rewritten
+    const ev::LoadedCheckpoint loaded = ev::load_run_checkpoint(dir_);
+    if (!loaded.refused.empty()) {
+      spdlog::error("{}; resuming from the previous checkpoint '{}' (generation {}) instead", loaded.refused,
+                    loaded.file.string(), loaded.checkpoint.state.generation);
+    }
+    const ev::Checkpoint& cp = loaded.checkpoint;
+    population_.emplace(cp.config, cp.state);
+    keep_generations_before(dir_ / "generations.csv", cp.state.generation);
+    if (o.generations && *o.generations != run_.generations) {  // extend (or shorten) the budget
+      run_.generations = *o.generations;
+      write_run_file(dir_, run_);
+    }
+    spdlog::info("resuming run {} at generation {} of {}", run_.run_id, population_->generation(), run_.generations);
+  } else {
+    run_.method = o.method;
+    run_.seed = o.seed;
+    run_.local = o.local;
+    // Absolute, so that a resume from another working directory reads the same files.
+    run_.config_dir = fs::absolute(o.config_dir.empty() ? sim::config_dir() : o.config_dir).lexically_normal().string();
+    run_.neat_config = o.neat_config.empty() ? run_.config_dir + "/neat/paper.yaml"
+                                             : fs::absolute(o.neat_config).lexically_normal().string();
+    ev::NeatConfig config = ev::load_neat_config(run_.neat_config);
+    if (o.population) config.population_size = *o.population;
+    if (o.generations) config.generations = *o.generations;
+    run_.generations = config.generations;
+    run_.population = config.population_size;
+    dir_ = o.out.empty() ? default_run_directory(o.method, o.seed) : o.out;
+    check_new_run_directory(dir_);
+    fs::create_directories(dir_);
+    lock_ = std::make_unique<RunDirectoryLock>(dir_);
+    check_new_run_directory(dir_);  // again under the lock: another service may have started it
+    run_.run_id = new_run_id(dir_);
+    const ev::Method method = ev::method_from_name(run_.method);
+    const auto layout = ev::load_substrate_layout(run_.config_dir + "/substrate/quadratot.yaml");
+    population_.emplace(config, ev::cppn_inputs(layout), ev::cppn_outputs(method), run_.seed);
+    write_run_file(dir_, run_);
+    std::ofstream(dir_ / "generations.csv") << kCsvHeader;
+  }
+  best_ever_ = population_->champion() ? population_->champion()->fitness : 0;
+}
+
+GenerationRecord EvolutionRun::record(const std::vector<ev::Outcome>& outcomes, double seconds) {
+  ev::Population& population = *population_;
+  GenerationRecord r;
+  r.generation = population.generation();
+  const std::uint32_t g = r.generation;
+  std::vector<double> f, fd, fm, dist;
+  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+    const auto& out = outcomes[i];
+    if (!out.error.empty()) {
+      ++r.errors;
+      r.genome_errors.push_back(fmt::format("genome {}: {}", population.genomes()[i].id, out.error));
+    }
+    f.push_back(out.fitness);
+    fd.push_back(gait::metric(out, gait::Metric::fitness_distance));
+    fm.push_back(gait::metric(out, gait::Metric::fitness_frequency));
+    dist.push_back(gait::metric(out, gait::Metric::distance));
+    r.falls += gait::metric(out, gait::Metric::fell) > 0.5;
+  }
+  // A generation in which no trial could run is no generation: stop before breeding from it,
+  // so the checkpoint stays at the last real one and the reason reaches the user.
+  if (!outcomes.empty() && r.errors == static_cast<int>(outcomes.size())) {
+    throw ev::InvalidInput(fmt::format(
+        "every trial of generation {} failed ({} of {}), e.g. genome {}: {}; the run stops at generation {} "
+        "(its checkpoint is kept)",
+        g, r.errors, outcomes.size(), population.genomes()[0].id, outcomes[0].error, g));
+  }
+  const std::size_t best = static_cast<std::size_t>(std::max_element(f.begin(), f.end()) - f.begin());
+  const ev::Genome best_genome = population.genomes()[best];
+  r.stats = population.advance(f);  // F's best, mean and std are the population's own statistics
+  if (f[best] > best_ever_ || g == 0) {
+    best_ever_ = std::max(best_ever_, f[best]);
+    ev::GenomeFile file{best_genome,
+                        run_.method,
+                        {{"fitness", f[best]},
+                         {"fitness_distance", fd[best]},
+                         {"fitness_frequency", fm[best]},
+                         {"distance", dist[best]},
+                         {"generation", g}}};
+    for (std::size_t leg = 0; leg < gait::kLegMetrics; ++leg)
+      file.info["phi_" + std::to_string(leg)] = gait::metric(outcomes[best], gait::leg_metric(leg));
+    ev::save_genome(dir_ / "champion.genome.yaml", file);
+    r.new_champion = std::move(file);
+  }
+  r.best_ever = best_ever_;
+  r.fitness_distance = moments(fd);
+  r.fitness_frequency = moments(fm);
+  r.distance = moments(dist);
+  const ev::GenerationStats& st = r.stats;
+  std::ofstream(dir_ / "generations.csv", std::ios::app)
+      << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.3f},{:.2f}\n", g, st.best, st.mean,
+                     st.stddev, r.fitness_distance.best, r.fitness_distance.mean, r.fitness_distance.stddev,
+                     r.fitness_frequency.best, r.fitness_frequency.mean, r.fitness_frequency.stddev, r.distance.best,
+                     r.distance.mean, r.falls, r.errors, st.species, st.threshold, st.mean_connections, st.mean_hidden,
+                     f.size(), seconds, static_cast<double>(f.size()) / seconds);
+  ev::save_run_checkpoint(dir_, population.config(), population.state());
+  return r;
+}
+
+}  // namespace taugait::evolution_service

@@ -1,0 +1,156 @@
+// EvolutionRun: a run's generations as files, driven with outcomes of the test's own (no trial,
+// no DDS): the CSV row, the champion, the checkpoint, a failed generation, resuming.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <taugait/evolution/errors.hpp>
+#include <taugait/evolution/serialization.hpp>
+#include <taugait/evolution_service/evolution_run.hpp>
+
+namespace es = taugait::evolution_service;
+namespace ev = taugait::evolution;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = fs::path(::testing::TempDir()) / "evolution-run" / name;
+  fs::remove_all(d);
+  return d;
+}
+
+es::EvolutionOptions options(const fs::path& dir) {
+  es::EvolutionOptions o;
+  o.out = dir.string();
+  o.method = "tau-hyperneat";
+  o.config_dir = std::string(TAUGAIT_SOURCE_DIR) + "/configs";
+  o.seed = 5;
+  o.population = 8;
+  o.generations = 4;
+  o.local = true;
+  return o;
+}
+
+// Genome i scores F = (i + 1) / 10 * scale, with its parts; `fail` makes every trial an error.
+std::vector<ev::Outcome> outcomes(std::size_t n, double scale, bool fail = false) {
+  std::vector<ev::Outcome> v(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double f = static_cast<double>(i + 1) / 10 * scale;
+    v[i].fitness = fail ? 0 : f;
+    if (fail)
+      v[i].error = "no simulator";
+    else
+      v[i].metrics = {f, 10, f / 10, 1.3, 1.3, 1.3, 1.3, 1.3, i == 0 ? 1.0 : 0.0};
+  }
+  return v;
+}
+
+std::string text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> lines(const fs::path& p) {
+  std::istringstream in(text(p));
+  std::vector<std::string> v;
+  for (std::string l; std::getline(in, l);) v.push_back(l);
+  return v;
+}
+
+}  // namespace
+
+TEST(EvolutionRun, AGenerationBecomesARowACheckpointAndItsBestTheChampion) {
+  const fs::path dir = fresh("generation");
+  es::EvolutionRun run(options(dir));
+  EXPECT_EQ(es::read_run_file(dir).population, 8u);
+  const std::uint64_t best_id = run.population().genomes()[7].id;
+  const es::GenerationRecord r = run.record(outcomes(8, 1), 2.0);
+  EXPECT_EQ(r.generation, 0u);
+  EXPECT_EQ(run.population().generation(), 1u);
+  EXPECT_DOUBLE_EQ(r.stats.best, 0.8);
+  EXPECT_EQ(r.falls, 1);
+  ASSERT_TRUE(r.new_champion);
+  EXPECT_EQ(r.new_champion->genome.id, best_id);
+  const ev::GenomeFile champion = ev::load_genome(dir / "champion.genome.yaml");
+  EXPECT_EQ(champion.genome.id, best_id);
+  EXPECT_DOUBLE_EQ(champion.info.at("fitness"), 0.8);
+  EXPECT_DOUBLE_EQ(champion.info.at("distance"), 0.08);
+  EXPECT_DOUBLE_EQ(champion.info.at("phi_4"), 1.3);
+  const auto rows = lines(dir / "generations.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1].rfind("0,0.8,0.44999999999999996,", 0), 0u) << "generation, best, mean (shortest exact): " << rows[1];
+  EXPECT_NE(rows[1].find(",8,2.000,4.00"), std::string::npos) << "evaluations, seconds, rate: " << rows[1];
+  EXPECT_EQ(ev::load_run_checkpoint(dir).checkpoint.state.generation, 1u);
+
+  // A worse generation: a row, no new champion.
+  const std::string before = text(dir / "champion.genome.yaml");
+  const es::GenerationRecord worse = run.record(outcomes(8, 0.5), 1.0);
+  EXPECT_FALSE(worse.new_champion);
+  EXPECT_DOUBLE_EQ(worse.best_ever, 0.8);
+  EXPECT_EQ(text(dir / "champion.genome.yaml"), before);
+  EXPECT_EQ(lines(dir / "generations.csv").size(), 3u);
+}
+
+TEST(EvolutionRun, AGenerationWithNoTrialThatRanIsRefusedAndNothingIsWritten) {
+  const fs::path dir = fresh("failed");
+  es::EvolutionRun run(options(dir));
+  run.record(outcomes(8, 1), 1.0);
+  const std::string csv = text(dir / "generations.csv"), checkpoint = text(dir / "checkpoint.yaml");
+  try {
+    run.record(outcomes(8, 1, true), 1.0);
+    FAIL() << "a generation of errors was bred from";
+  } catch (const ev::InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("every trial of generation 1 failed (8 of 8)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no simulator"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(run.population().generation(), 1u);
+  EXPECT_EQ(text(dir / "generations.csv"), csv);
+  EXPECT_EQ(text(dir / "checkpoint.yaml"), checkpoint);
+  // Some errors are a generation: they are counted and named.
+  auto mixed = outcomes(8, 1);
+  mixed[3].error = "worker lost";
+  mixed[3].fitness = 0;
+  const es::GenerationRecord r = run.record(mixed, 1.0);
+  EXPECT_EQ(r.errors, 1);
+  ASSERT_EQ(r.genome_errors.size(), 1u);
+  EXPECT_NE(r.genome_errors[0].find("worker lost"), std::string::npos);
+}
+
+TEST(EvolutionRun, ResumingDropsRowsAfterTheCheckpointAndGivesTheSameNextGeneration) {
+  const fs::path a = fresh("straight"), b = fresh("resumed");
+  {
+    es::EvolutionRun run(options(a));
+    for (double s : {1.0, 0.7, 1.2}) run.record(outcomes(8, s), 1.0);
+  }
+  {
+    es::EvolutionRun run(options(b));
+    run.record(outcomes(8, 1.0), 1.0);
+    // A row written before a crash that lost its checkpoint: dropped on resume, written again.
+    std::ofstream(b / "generations.csv", std::ios::app) << "1,9,9,9\n";
+  }
+  es::EvolutionOptions resume;
+  resume.resume = b.string();
+  es::EvolutionRun run(resume);
+  EXPECT_EQ(run.population().generation(), 1u);
+  EXPECT_EQ(lines(b / "generations.csv").size(), 2u);
+  EXPECT_DOUBLE_EQ(run.best_ever(), 0.8);
+  for (double s : {0.7, 1.2}) run.record(outcomes(8, s), 1.0);
+  EXPECT_EQ(text(b / "generations.csv"), text(a / "generations.csv"));
+  EXPECT_EQ(ev::load_run_checkpoint(b).checkpoint.state, ev::load_run_checkpoint(a).checkpoint.state);
+}
+
+TEST(EvolutionRun, ALockedOrOccupiedDirectoryIsRefused) {
+  const fs::path dir = fresh("locked");
+  es::EvolutionRun first(options(dir));
+  es::EvolutionOptions resume;
+  resume.resume = dir.string();
+  EXPECT_THROW(es::EvolutionRun{resume}, ev::InvalidInput);
+  first.record(outcomes(8, 1), 1.0);
+  EXPECT_THROW(es::EvolutionRun{options(dir)}, ev::InvalidInput) << "a new run in a directory that holds one";
+}
