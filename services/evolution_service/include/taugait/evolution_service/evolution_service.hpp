@@ -1,12 +1,13 @@
 // `taugait evolution`: runs the evolution core with HyperNEAT or tau-HyperNEAT, scoring every
 // generation on the live workers (or in this process with --local), and keeps a run directory
-// (run_directory.hpp; locked while the service runs):
+// (run_directory.hpp; locked while the service runs; written by EvolutionRun, evolution_run.hpp):
 //   run.yaml          what was run (method, seed, budget, configs), for --resume
 //   checkpoint.yaml   the whole population state after each generation (atomic, checksummed)
 //   generations.csv   per generation: best/mean/std of F, F_d and F_m, species, complexity, speed
 //   champion.genome.yaml  the best genome so far, with its fitness parts
 //   fitness.png/.svg  fitness per generation (plotted from the CSV)
 //   run.lock          held (flock) while a service runs the run
+//   dispatch.yaml     with workers: the dispatch counters of this session (run_directory.hpp)
 // It publishes rt/taugait/run_progress and rt/taugait/champion after each generation.
 #pragma once
 
