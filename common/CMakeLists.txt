@@ -2,3 +2,4 @@
 # states, AX-12A units) and the strict YAML field reader. No DDS, no physics, no NEAT.
 add_subdirectory(robot)
 add_subdirectory(config)
+add_subdirectory(process)

@@ -3,4 +3,4 @@ add_library(taugait_controller src/dds_robot.cpp src/controller_core.cpp src/con
 target_include_directories(taugait_controller PUBLIC include)
 target_link_libraries(taugait_controller
   PUBLIC taugait_dds taugait_gait taugait_robot
-  PRIVATE taugait_robot_dds taugait_warnings)
+  PRIVATE taugait_robot_dds taugait_process taugait_warnings)

@@ -8,4 +8,4 @@ add_library(taugait_experiment src/study.cpp src/coordination.cpp src/rank_sum_t
 target_include_directories(taugait_experiment PUBLIC include)
 target_link_libraries(taugait_experiment
   PUBLIC taugait_evolution taugait_robot yaml-cpp
-  PRIVATE taugait_gait taugait_sim taugait_config fmt::fmt spdlog::spdlog taugait_warnings)
+  PRIVATE taugait_gait taugait_sim taugait_config taugait_process fmt::fmt spdlog::spdlog taugait_warnings)

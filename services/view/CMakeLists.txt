@@ -31,7 +31,7 @@ target_link_libraries(taugait_view_core
 add_library(taugait_view_render src/render.cpp)
 target_include_directories(taugait_view_render PUBLIC include)
 target_compile_definitions(taugait_view_render PRIVATE TAUGAIT_VIEW_WEB_DIR="${web}")
-target_link_libraries(taugait_view_render PUBLIC taugait_view_core PRIVATE fmt::fmt spdlog::spdlog taugait_warnings)
+target_link_libraries(taugait_view_render PUBLIC taugait_view_core PRIVATE taugait_process fmt::fmt spdlog::spdlog taugait_warnings)
 
 add_library(taugait_view src/view_node.cpp)
 target_include_directories(taugait_view PUBLIC include)

@@ -3,30 +3,15 @@
 #include <spdlog/spdlog.h>
 
 #include <arpa/inet.h>
-#include <fcntl.h>
 #include <netinet/in.h>
-#include <signal.h>
-#include <spawn.h>
 #include <sys/socket.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <stdexcept>
 #include <thread>
 
-extern char** environ;
-
 namespace taugait::cli {
-
-std::vector<std::string> dds_arguments(const dds::DdsOptions& dds) {
-  std::vector<std::string> args{"--dds-profile", dds.profile, "--domain", std::to_string(dds.domain)};
-  if (dds.profiles_file) args.insert(args.end(), {"--dds-profiles", dds.profiles_file->string()});
-  if (dds.type_information) args.push_back("--dds-type-information");
-  // The same security directory; each child takes its own role.
-  if (dds.security_dir) args.insert(args.end(), {"--security-dir", dds.security_dir->string()});
-  return args;
-}
 
 std::vector<Child> start_workers(unsigned count, const std::string& id_prefix, const dds::DdsOptions& dds,
                                  const std::string& config_dir, const std::string& log) {
@@ -40,66 +25,22 @@ std::vector<Child> start_workers(unsigned count, const std::string& id_prefix, c
   return workers;
 }
 
-Child::Child(const std::vector<std::string>& args, const std::string& log) {
+namespace {
+process::SpawnOptions own_group(const std::string& log) {
+  process::SpawnOptions o;
+  o.log = log;
+  o.own_process_group = true;
+  return o;
+}
+std::vector<std::string> named(const std::vector<std::string>& args) {
   std::vector<std::string> argv{"taugait"};  // as ps shows it; the program is this executable
   argv.insert(argv.end(), args.begin(), args.end());
-  std::vector<char*> a;
-  for (auto& s : argv) a.push_back(s.data());
-  a.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  if (!log.empty()) {
-    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  }
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  sigset_t none;
-  sigemptyset(&none);
-  posix_spawnattr_setsigmask(&attr, &none);  // the parent blocks SIGINT/SIGTERM; children must not
-  // Its own process group: a Ctrl-C in the terminal reaches the parent only, which then stops its
-  // children once (with the terminal's signal too, a child's second signal made it _exit early).
-  posix_spawnattr_setpgroup(&attr, 0);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETPGROUP);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, &attr, a.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attr);
-  if (rc != 0) throw std::runtime_error("cannot start a taugait child process");
-  pid_ = pid;
+  return argv;
 }
+}  // namespace
 
-Child::~Child() {
-  if (pid_ <= 0 || !running()) return;
-  terminate();
-  if (wait(5000) < 0) {
-    ::kill(pid_, SIGKILL);
-    wait();
-  }
-}
-
-bool Child::running() {
-  if (pid_ <= 0 || status_ >= 0) return false;
-  int st = 0;
-  if (waitpid(pid_, &st, WNOHANG) == pid_) {
-    status_ = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-    return false;
-  }
-  return true;
-}
-
-void Child::terminate() {
-  if (pid_ > 0 && status_ < 0) ::kill(pid_, SIGTERM);
-}
-
-int Child::wait(int timeout_ms) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
-  while (running()) {
-    if (timeout_ms >= 0 && std::chrono::steady_clock::now() >= end) return -1;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return status_;
-}
+Child::Child(const std::vector<std::string>& args, const std::string& log)
+    : process::ChildProcess(named(args), own_group(log)) {}
 
 SessionRecording::SessionRecording(const dds::DdsOptions& dds, const std::string& file) {
   if (file.empty()) return;
@@ -140,7 +81,7 @@ SessionView::SessionView(const dds::DdsOptions& dds, int port) {
 SessionView::~SessionView() {
   for (auto& v : view_) {
     v.terminate();
-    v.wait(10000);
+    if (v.wait(10000) < 0) spdlog::warn("the session view did not stop within 10 s");
   }
 }
 

@@ -135,7 +135,7 @@ int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned 
   if (interrupted) evolution.terminate();
   const int status = evolution.wait(30000);
   for (auto& c : children) c.terminate();
-  for (auto& c : children) c.wait(10000);
+  for (auto& c : children) (void)c.wait(10000);  // the rest: killed by the destructor
   if (interrupted) {
     if (evolution::has_run_checkpoint(dir)) {
       std::cerr << fmt::format(

@@ -232,9 +232,9 @@ int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const e
   if (tty) std::cerr << "\n";
   const bool interrupted = shutdown && shutdown->requested();
   for (auto& [id, service] : services) service->terminate();
-  for (auto& [id, service] : services) service->wait(30000);
+  for (auto& [id, service] : services) (void)service->wait(30000);  // the rest: killed by the destructor
   for (auto& w : workers) w.terminate();
-  for (auto& w : workers) w.wait(10000);
+  for (auto& w : workers) (void)w.wait(10000);
   save_timing();
   if (interrupted || scheduler.failed()) {
     std::cerr << fmt::format(

@@ -114,7 +114,7 @@ int transfer(const dds::DdsOptions& dds, const TransferOptions& o) {
       std::this_thread::sleep_for(std::chrono::duration<double>(hw.ramp_time + 0.2));
       servo = replay({"--no-sim"}, out / (run.id() + ".bridge.csv"), out / (run.id() + ".servo.log"));
       bridge.terminate();
-      bridge.wait(10000);
+      (void)bridge.wait(10000);  // one still running is killed by its destructor
     }
     const ex::JointSignals a = ex::read_signals_csv((out / (run.id() + ".sim.csv")).string());
     const ex::JointSignals b = ex::read_signals_csv((out / (run.id() + ".bridge.csv")).string());

@@ -1,10 +1,7 @@
 #include <taugait/controller/controller_node.hpp>
 
 #include <fmt/format.h>
-#include <signal.h>
-#include <spawn.h>
 #include <spdlog/spdlog.h>
-#include <sys/wait.h>
 
 #include <atomic>
 #include <cerrno>
@@ -14,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include <taugait/controller/controller_core.hpp>
@@ -22,11 +20,10 @@
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/gait/genome_msg.hpp>
+#include <taugait/process/child_process.hpp>
 #include <taugait/robot/periodic_clock.hpp>
 #include <taugait/sim/signals_csv.hpp>
 #include <taugait/sim/trial.hpp>
-
-extern char** environ;
 
 namespace taugait::controller {
 
@@ -129,38 +126,17 @@ int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
   gait::GaitSetup setup = gait::load_gait_setup(method_of(file), o.config_dir);
   ControllerCore core(setup);
   core.offer(file.genome, setup.method);
-  // The simulator: a second participant, a separate process, same namespace and domain.
-  pid_t sim_pid = -1;
+  // The simulator: a second participant, a separate process, same namespace and domain; stopped
+  // when this function returns, however it returns.
+  std::optional<process::ChildProcess> simulator;
   if (o.start_simulator) {
-    std::vector<std::string> args{
-        "/proc/self/exe", "--dds-profile", dds_in.profile, "--domain", std::to_string(dds_in.domain),
-        "--log-level",    "warn",          "sim",          "--clock",  o.lockstep ? "lockstep" : "realtime"};
-    if (dds_in.profiles_file) args.insert(args.begin() + 1, {"--dds-profiles", dds_in.profiles_file->string()});
-    if (dds_in.security_dir) args.insert(args.begin() + 1, {"--security-dir", dds_in.security_dir->string()});
+    std::vector<std::string> args{"taugait"};
+    const auto common = dds::command_line_arguments(dds_in);
+    args.insert(args.end(), common.begin(), common.end());
+    args.insert(args.end(), {"--log-level", "warn", "sim", "--clock", o.lockstep ? "lockstep" : "realtime"});
     if (!o.config_dir.empty()) args.insert(args.end(), {"--config-dir", o.config_dir});
-    std::vector<char*> a;
-    for (auto& s : args) a.push_back(s.data());
-    a.push_back(nullptr);
-    posix_spawnattr_t attr;
-    posix_spawnattr_init(&attr);
-    sigset_t none;
-    sigemptyset(&none);
-    posix_spawnattr_setsigmask(&attr, &none);
-    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
-    if (posix_spawn(&sim_pid, "/proc/self/exe", nullptr, &attr, a.data(), environ) != 0) {
-      throw std::runtime_error("cannot start `taugait sim`");
-    }
-    posix_spawnattr_destroy(&attr);
+    simulator.emplace(args);
   }
-  struct StopSim {
-    pid_t pid;
-    ~StopSim() {
-      if (pid <= 0) return;
-      kill(pid, SIGTERM);
-      int st = 0;
-      waitpid(pid, &st, 0);
-    }
-  } stop_sim{sim_pid};
 
   const dds::DdsOptions dds_options = dds::for_component(dds_in, "taugait run", "controller");
   dds::Participant participant(dds_options);

@@ -54,4 +54,12 @@ DdsOptions for_component(DdsOptions options, std::string participant_name, const
   return options;
 }
 
+std::vector<std::string> command_line_arguments(const DdsOptions& dds) {
+  std::vector<std::string> args{"--dds-profile", dds.profile, "--domain", std::to_string(dds.domain)};
+  if (dds.profiles_file) args.insert(args.end(), {"--dds-profiles", dds.profiles_file->string()});
+  if (dds.type_information) args.push_back("--dds-type-information");
+  if (dds.security_dir) args.insert(args.end(), {"--security-dir", dds.security_dir->string()});
+  return args;
+}
+
 }  // namespace taugait::dds

@@ -1,18 +1,13 @@
 #include <taugait/experiment/network_drawings.hpp>
 
 #include <fmt/format.h>
-#include <spawn.h>
 #include <spdlog/spdlog.h>
-#include <sys/wait.h>
-
-#include <fcntl.h>
 
 #include <fstream>
 
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/network_dot.hpp>
-
-extern char** environ;
+#include <taugait/process/child_process.hpp>
 
 namespace taugait::experiment {
 
@@ -39,24 +34,19 @@ bool render_dot(const std::string& dot, const fs::path& out, bool fixed_position
   std::vector<std::string> args{program};
   if (fixed_positions) args.push_back("-n2");
   args.insert(args.end(), {"-T" + ext.substr(1), "-o", out.string(), source.string()});
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
   // Graphviz's own warnings (overlapping nodes and the like) are not ours to show.
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = -1;
-  const int rc = posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) {
+  process::SpawnOptions graphviz;
+  graphviz.program = program;
+  graphviz.silence_stderr = true;
+  int status = 0;
+  try {
+    status = process::run_to_completion(args, graphviz);
+  } catch (const process::SpawnError&) {
     problem = "Graphviz's `" + program + "` is not installed (scripts/setup.sh installs it); the DOT text is in " +
               source.string();
     return false;
   }
-  int st = 0;
-  waitpid(pid, &st, 0);
-  if (!WIFEXITED(st) || WEXITSTATUS(st) != 0) {
+  if (status != 0) {
     problem = "Graphviz's `" + program + "` failed on " + source.string();
     return false;
   }

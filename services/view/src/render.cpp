@@ -3,10 +3,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
+#include <stdlib.h>
 
 #include <cstring>
 #include <fstream>
@@ -14,11 +11,10 @@
 #include <stdexcept>
 #include <vector>
 
+#include <taugait/process/child_process.hpp>
 #include <taugait/view/view_json.hpp>
 #include <taugait/view/view_model.hpp>
 #include <taugait/view/view_server.hpp>
-
-extern char** environ;
 
 namespace taugait::view {
 
@@ -28,21 +24,10 @@ namespace fs = std::filesystem;
 
 // Runs argv with stdout and stderr into `log`; the exit status (128 + signal when killed).
 int run(const std::vector<std::string>& argv, const fs::path& log) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  pid_t pid = -1;
-  const int err = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (err != 0) throw std::runtime_error(fmt::format("cannot start {}: {}", argv[0], std::strerror(err)));
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  process::SpawnOptions o;
+  o.program = argv.at(0);
+  o.log = log.string();
+  return process::run_to_completion(argv, o);
 }
 
 std::string tail_of(const fs::path& log) {

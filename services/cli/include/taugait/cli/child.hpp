@@ -6,30 +6,20 @@
 #include <vector>
 
 #include <taugait/dds/options.hpp>
+#include <taugait/process/child_process.hpp>
 
 namespace taugait::cli {
 
 // The command-line options that put a child on the same DDS profile and domain as `dds`.
-std::vector<std::string> dds_arguments(const dds::DdsOptions& dds);
+inline std::vector<std::string> dds_arguments(const dds::DdsOptions& dds) {
+  return dds::command_line_arguments(dds);
+}
 
-class Child {
+// A `taugait` child: this executable with `args`, in its own process group; stdout and stderr go
+// to `log` (appended) unless it is empty. Stopped (SIGTERM, then SIGKILL after 5 s) when it goes.
+class Child : public process::ChildProcess {
  public:
-  // Runs /proc/self/exe with `args`; stdout and stderr go to `log` (appended) unless it is empty.
-  Child(const std::vector<std::string>& args, const std::string& log = "");
-  ~Child();  // SIGTERM, then SIGKILL after 5 s, if still running
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
-  Child(Child&& other) noexcept : pid_(other.pid_), status_(other.status_) { other.pid_ = -1; }
-
-  int pid() const { return pid_; }
-  bool running();
-  void terminate();  // SIGTERM
-  // Waits for the exit (or 128 + signal); -1 if still running after `timeout_ms`.
-  int wait(int timeout_ms = -1);
-
- private:
-  int pid_ = -1;
-  int status_ = -1;
+  explicit Child(const std::vector<std::string>& args, const std::string& log = "");
 };
 
 // `--record FILE` of the bridge: a `taugait record -o FILE` child (every topic with a

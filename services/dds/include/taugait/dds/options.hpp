@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace taugait::dds {
 
@@ -43,5 +44,9 @@ DdsOptions options_from_environment();
 // The options of one component: its participant name and, unless the user chose one, its
 // security role (the permissions grant it publishes under).
 DdsOptions for_component(DdsOptions options, std::string participant_name, const std::string& role);
+
+// The `taugait` command-line options that put a child process on the same profile, domain,
+// type-information choice and security directory as `options` (each child takes its own role).
+std::vector<std::string> command_line_arguments(const DdsOptions& options);
 
 }  // namespace taugait::dds
