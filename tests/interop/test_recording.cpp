@@ -18,10 +18,12 @@
 
 #include "json_compare.hpp"
 #include "process.hpp"
+#include "waiting.hpp"
 
 using taugait::test::json_lines;
 using taugait::test::Process;
 using taugait::test::taugait_bin;
+using taugait::test::wait_for;
 using namespace std::chrono_literals;
 namespace rec = taugait::recording;
 
@@ -187,10 +189,15 @@ TEST(Recording, AHotSwapIsRecordedAndPlaysBackWithBothSources) {
   const std::string file = temp("hot-swap.mcap"), replayed = temp("hot-swap-replayed.mcap");
   {
     auto sim = run_taugait({"sim"});
-    auto recorder = run_taugait({"record", "rt/taugait/joint_state", "-o", file, "--duration", "7"});
+    auto recorder = run_taugait({"record", "rt/taugait/joint_state", "-o", file});
     std::this_thread::sleep_for(2s);
     taugait::hardware::Emulator emulator;
     auto bridge = run_taugait({"bridge", "--port", emulator.port()});
+    // The bridge's start-up (bus scan, servos held) takes a load-dependent while: the recording
+    // runs until the bridge publishes, and 3 s more, then stops as on Ctrl-C (summary written).
+    ASSERT_TRUE(wait_for([&] { return bridge.err().find("bridge up on") != std::string::npos; }, 60s)) << bridge.err();
+    std::this_thread::sleep_for(3s);
+    recorder.signal(SIGINT);
     ASSERT_EQ(recorder.wait(30s), std::optional<int>(0)) << recorder.err();
     bridge.signal(SIGTERM);
     ASSERT_TRUE(bridge.wait(30s).has_value());
@@ -216,10 +223,12 @@ TEST(Recording, AHotSwapIsRecordedAndPlaysBackWithBothSources) {
   ASSERT_GE(order.size(), 2u);
   EXPECT_EQ(order.front(), "sim");
   EXPECT_EQ(order.back(), "bridge");
-  auto recorder = run_taugait({"record", "rt/taugait/joint_state", "-o", replayed, "--duration", "9"});
+  auto recorder = run_taugait({"record", "rt/taugait/joint_state", "-o", replayed});
   std::this_thread::sleep_for(1s);
   auto player = run_taugait({"play", file});
-  ASSERT_EQ(player.wait(30s), std::optional<int>(0)) << player.err();
+  ASSERT_EQ(player.wait(60s), std::optional<int>(0)) << player.err();
+  std::this_thread::sleep_for(1s);  // the last samples reach the recorder
+  recorder.signal(SIGINT);
   ASSERT_EQ(recorder.wait(30s), std::optional<int>(0)) << recorder.err();
   EXPECT_EQ(sources(rec::read_mcap(replayed)), order);
 }
