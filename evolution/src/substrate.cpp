@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include <taugait/config/field_reader.hpp>
 #include <taugait/evolution/errors.hpp>
 
 namespace taugait::evolution {
@@ -43,17 +44,6 @@ int joint_of_role(const std::string& role) {
 }
 
 namespace {
-
-// Duplicate keys: yaml-cpp keeps both and lookups see the first, so a repeated key would be
-// silently half-applied.
-void refuse_duplicate_keys(const YAML::Node& map, const std::string& where) {
-  std::set<std::string> seen;
-  for (const auto& kv : map) {
-    if (!kv.first.IsScalar()) throw InvalidInput(where + ": a key is not a name");
-    if (!seen.insert(kv.first.Scalar()).second)
-      throw InvalidInput(where + ": key '" + kv.first.Scalar() + "' appears twice");
-  }
-}
 
 // Roles as parse_substrate_layout's contract says.
 void check_roles(const SubstrateLayout& l, const std::string& origin) {
@@ -100,24 +90,14 @@ std::vector<SubstrateCell> parse_layer(const YAML::Node& n, const std::string& o
                        std::to_string(kMaxLayerCells));
   std::vector<SubstrateCell> cells;
   for (std::size_t i = 0; i < n.size(); ++i) {
-    const auto& c = n[i];
     const std::string where = origin + ": " + key + "[" + std::to_string(i) + "]";
-    if (!c.IsMap() || !c["x"] || !c["y"]) throw InvalidInput(where + ": expected {x: .., y: .., role: ..}");
-    refuse_duplicate_keys(c, where);
-    for (const auto& kv : c) {
-      const auto k = kv.first.as<std::string>();
-      if (k != "x" && k != "y" && k != "role") throw InvalidInput(where + ": unknown key '" + k + "'");
-    }
+    if (!n[i].IsMap() || !n[i]["x"] || !n[i]["y"]) throw InvalidInput(where + ": expected {x: .., y: .., role: ..}");
+    config::FieldReader c(n[i], where);
     SubstrateCell cell;
-    try {
-      cell.x = c["x"].as<double>();
-      cell.y = c["y"].as<double>();
-      if (c["role"]) cell.role = c["role"].as<std::string>();
-    } catch (const YAML::Exception&) {
-      throw InvalidInput(where + ": x and y must be numbers");
-    }
-    if (!(std::fabs(cell.x) <= 1 && std::fabs(cell.y) <= 1))
-      throw InvalidInput(where + ": coordinates must lie in [-1, 1]");
+    cell.x = c.number("x", 0, -1, 1);
+    cell.y = c.number("y", 0, -1, 1);
+    cell.role = c.text("role", "");
+    c.finish();
     cells.push_back(cell);
   }
   return cells;
@@ -131,66 +111,24 @@ double scale_weight(double w, double threshold, double max_weight) {
 }  // namespace
 
 SubstrateLayout parse_substrate_layout(const std::string& yaml, const std::string& origin) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    throw InvalidInput(origin + ": not YAML: " + e.what());
-  }
-  if (!root.IsMap()) throw InvalidInput(origin + ": expected a mapping");
-  refuse_duplicate_keys(root, origin);
   SubstrateLayout l;
-  for (const auto& kv : root) {
-    const auto k = kv.first.as<std::string>();
-    const auto& v = kv.second;
-    auto num = [&](double lo, double hi) {
-      double x = 0;
-      try {
-        x = v.as<double>();
-      } catch (const YAML::Exception&) {
-        throw InvalidInput(origin + ": key '" + k + "': expected a number");
-      }
-      if (!(x >= lo && x <= hi))
-        throw InvalidInput(origin + ": key '" + k + "': " + std::to_string(x) + " is outside [" + std::to_string(lo) +
-                           ", " + std::to_string(hi) + "]");
-      return x;
-    };
-    auto flag = [&] {
-      try {
-        return v.as<bool>();
-      } catch (const YAML::Exception&) {
-        throw InvalidInput(origin + ": key '" + k + "': expected true or false");
-      }
-    };
-    if (k == "inputs")
-      l.inputs = parse_layer(v, origin, k);
-    else if (k == "hidden")
-      l.hidden = parse_layer(v, origin, k);
-    else if (k == "outputs")
-      l.outputs = parse_layer(v, origin, k);
-    else if (k == "weight_threshold")
-      l.weight_threshold = num(0, 0.999);
-    else if (k == "max_weight")
-      l.max_weight = num(0, 1e3);
-    else if (k == "max_delay_ticks") {
-      const double ticks = num(0, 1000);
-      if (ticks != std::floor(ticks)) throw InvalidInput(origin + ": key '" + k + "': expected a whole number");
-      l.max_delay_ticks = static_cast<std::uint32_t>(ticks);
-    } else if (k == "tick_rate")
-      l.tick_rate = num(1, 1e5);
-    else if (k == "gait_frequency")
-      l.gait_frequency = num(0, 1e3);
-    else if (k == "add_distance_input")
-      l.add_distance_input = flag();
-    else if (k == "squash_inputs")
-      l.squash_inputs = flag();
-    else if (k == "oscillator")
-      l.oscillator = flag();
-    else
-      throw InvalidInput(origin + ": unknown key '" + k + "'");
-  }
-  if (l.inputs.empty() || l.hidden.empty() || l.outputs.empty()) {
-    throw InvalidInput(origin + ": needs inputs, hidden and outputs layers");
+  try {
+    config::FieldReader r(config::load_text(yaml, origin), origin);
+    l.weight_threshold = r.number("weight_threshold", l.weight_threshold, 0, 0.999);
+    l.max_weight = r.number("max_weight", l.max_weight, 0, 1e3);
+    l.max_delay_ticks =
+        static_cast<std::uint32_t>(r.integer("max_delay_ticks", static_cast<int>(l.max_delay_ticks), 0, 1000));
+    l.tick_rate = r.number("tick_rate", l.tick_rate, 1, 1e5);
+    l.gait_frequency = r.number("gait_frequency", l.gait_frequency, 0, 1e3);
+    l.add_distance_input = r.flag("add_distance_input", l.add_distance_input);
+    l.squash_inputs = r.flag("squash_inputs", l.squash_inputs);
+    l.oscillator = r.flag("oscillator", l.oscillator);
+    l.inputs = parse_layer(r.node("inputs"), origin, "inputs");
+    l.hidden = parse_layer(r.node("hidden"), origin, "hidden");
+    l.outputs = parse_layer(r.node("outputs"), origin, "outputs");
+    r.finish();
+  } catch (const config::ConfigError& e) {
+    throw InvalidInput(e.what());
   }
   check_roles(l, origin);
   return l;

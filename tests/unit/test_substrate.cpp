@@ -273,7 +273,8 @@ TEST(Substrate, LayoutErrorsNameTheKey) {
                            "l.yaml");
     FAIL();
   } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown key 'colour'"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("l.yaml: inputs[0]: key 'colour': unknown setting"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -312,12 +313,13 @@ TEST(Substrate, LayoutRolesCoordinatesAndSizesAreChecked) {
                          "  - {x:  0.0,    y:  0.1178, role: joint 8}\n")
                 .find("the output layer has no cell for 'joint 4'"),
             std::string::npos);
-  EXPECT_NE(layout_error("y:  0.3536, role: sin}", "y: .nan, role: sin}").find("inputs[4]: coordinates must lie in"),
+  EXPECT_NE(layout_error("y:  0.3536, role: sin}", "y: .nan, role: sin}")
+                .find("inputs[4]: key 'y': value nan is outside [-1, 1]"),
             std::string::npos);
   EXPECT_NE(layout_error("max_delay_ticks: 10", "max_delay_ticks: 7.5").find("key 'max_delay_ticks': expected a whole"),
             std::string::npos);
   EXPECT_NE(
-      layout_error("max_weight: 0.111", "max_weight: 0.111\nmax_weight: 5").find("key 'max_weight' appears twice"),
+      layout_error("max_weight: 0.111", "max_weight: 0.111\nmax_weight: 5").find("key 'max_weight': appears twice"),
       std::string::npos);
   std::string many = "hidden:\n";
   for (int i = 0; i < 1025; ++i) many += "  - {x: 0, y: 0}\n";
