@@ -32,21 +32,24 @@ TEST(Bridge, DrivesTheServosReportsFaultsAndShutsDownSafely) {
   tdds::Reader<msg::JointState> states(p, msg::kJointStateTopic);
   ASSERT_TRUE(commands.wait_for_readers(1, 20s) && states.wait_for_writers(1, 20s)) << bridge.err();
 
-  // Command hip 0 to 0.3 rad and knee 1 beyond its limit, for a second at 50 Hz.
+  // Command hip 0 to 0.3 rad and knee 1 beyond its limit at 50 Hz: for a second, and on until the
+  // goals are there (the first commands after start-up are ramped in at the safe speed, which
+  // takes longer when the machine is loaded), 10 s at most.
   msg::JointCommand c;
   c.position()[0] = 0.3;
   c.position()[1] = 2.0;
-  for (int i = 0; i < 50; ++i) {
+  const auto goal = [&](std::uint8_t id) {
+    return emulator.with_bus([&](hw::VirtualBus& b) { return b.servo(id)->word(a::goal_position); });
+  };
+  const auto hip = static_cast<unsigned>(taugait::robot::ax12::position_units(0.3));
+  const auto knee = static_cast<unsigned>(taugait::robot::ax12::position_units(1.0471975511965976));  // +60 deg
+  for (int i = 0; i < 500 && (i < 50 || goal(0) != hip || goal(1) != knee); ++i) {
     c.seq(static_cast<std::uint64_t>(i + 1));
     commands.write(c);
     std::this_thread::sleep_for(20ms);
   }
-  const auto goal = [&](std::uint8_t id) {
-    return emulator.with_bus([&](hw::VirtualBus& b) { return b.servo(id)->word(a::goal_position); });
-  };
-  EXPECT_EQ(goal(0), static_cast<unsigned>(taugait::robot::ax12::position_units(0.3)));
-  EXPECT_EQ(goal(1),
-            static_cast<unsigned>(taugait::robot::ax12::position_units(1.0471975511965976)));  // clamped to +60 deg
+  EXPECT_EQ(goal(0), hip);
+  EXPECT_EQ(goal(1), knee) << "clamped to the knee's +60 deg";
   msg::JointState s;
   bool got = false;
   for (int i = 0; i < 100 && !got; ++i) {
