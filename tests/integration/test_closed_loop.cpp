@@ -18,6 +18,7 @@
 using taugait::test::dispatch_count;
 using taugait::test::finish;
 using taugait::test::Process;
+using taugait::test::read_text;
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
@@ -51,13 +52,6 @@ std::vector<std::string> statistics(const fs::path& dir) {
   return rows;
 }
 
-std::string text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 const std::vector<std::string>& reference() {
   static const std::vector<std::string> rows = [] {
     const fs::path dir = fresh_dir("reference");
@@ -84,7 +78,7 @@ TEST(ClosedLoop, OneAndTwoWorkersGiveTheInProcessRun) {
     Process evolution(evolution_args(dir));
     ASSERT_EQ(finish(evolution), 0) << evolution.err();
     EXPECT_EQ(statistics(dir), reference()) << workers << " worker(s)";
-    EXPECT_EQ(text(dir / "champion.genome.yaml"), text(dir_of("reference") / "champion.genome.yaml"));
+    EXPECT_EQ(read_text(dir / "champion.genome.yaml"), read_text(dir_of("reference") / "champion.genome.yaml"));
     // Every request reached a worker that answered it: none went out twice.
     EXPECT_EQ(dispatch_count(dir, "requests"), 36) << evolution.err();
     EXPECT_EQ(dispatch_count(dir, "redispatched"), 0) << evolution.err();

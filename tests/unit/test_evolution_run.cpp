@@ -11,9 +11,12 @@
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution_service/evolution_run.hpp>
 
+#include "run_files.hpp"
+
 namespace es = taugait::evolution_service;
 namespace ev = taugait::evolution;
 namespace fs = std::filesystem;
+using taugait::test::read_text;
 
 namespace {
 
@@ -49,15 +52,8 @@ std::vector<ev::Outcome> outcomes(std::size_t n, double scale, bool fail = false
   return v;
 }
 
-std::string text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::vector<std::string> lines(const fs::path& p) {
-  std::istringstream in(text(p));
+  std::istringstream in(taugait::test::read_text(p));
   std::vector<std::string> v;
   for (std::string l; std::getline(in, l);) v.push_back(l);
   return v;
@@ -84,16 +80,17 @@ TEST(EvolutionRun, AGenerationBecomesARowACheckpointAndItsBestTheChampion) {
   EXPECT_DOUBLE_EQ(champion.info.at("phi_4"), 1.3);
   const auto rows = lines(dir / "generations.csv");
   ASSERT_EQ(rows.size(), 2u);
-  EXPECT_EQ(rows[1].rfind("0,0.8,0.44999999999999996,", 0), 0u) << "generation, best, mean (shortest exact): " << rows[1];
+  EXPECT_EQ(rows[1].rfind("0,0.8,0.44999999999999996,", 0), 0u)
+      << "generation, best, mean (shortest exact): " << rows[1];
   EXPECT_NE(rows[1].find(",8,2.000,4.00"), std::string::npos) << "evaluations, seconds, rate: " << rows[1];
   EXPECT_EQ(ev::load_run_checkpoint(dir).checkpoint.state.generation, 1u);
 
   // A worse generation: a row, no new champion.
-  const std::string before = text(dir / "champion.genome.yaml");
+  const std::string before = read_text(dir / "champion.genome.yaml");
   const es::GenerationRecord worse = run.record(outcomes(8, 0.5), 1.0);
   EXPECT_FALSE(worse.new_champion);
   EXPECT_DOUBLE_EQ(worse.best_ever, 0.8);
-  EXPECT_EQ(text(dir / "champion.genome.yaml"), before);
+  EXPECT_EQ(read_text(dir / "champion.genome.yaml"), before);
   EXPECT_EQ(lines(dir / "generations.csv").size(), 3u);
 }
 
@@ -101,7 +98,7 @@ TEST(EvolutionRun, AGenerationWithNoTrialThatRanIsRefusedAndNothingIsWritten) {
   const fs::path dir = fresh("failed");
   es::EvolutionRun run(options(dir));
   run.record(outcomes(8, 1), 1.0);
-  const std::string csv = text(dir / "generations.csv"), checkpoint = text(dir / "checkpoint.yaml");
+  const std::string csv = read_text(dir / "generations.csv"), checkpoint = read_text(dir / "checkpoint.yaml");
   try {
     run.record(outcomes(8, 1, true), 1.0);
     FAIL() << "a generation of errors was bred from";
@@ -110,8 +107,8 @@ TEST(EvolutionRun, AGenerationWithNoTrialThatRanIsRefusedAndNothingIsWritten) {
     EXPECT_NE(std::string(e.what()).find("no simulator"), std::string::npos) << e.what();
   }
   EXPECT_EQ(run.population().generation(), 1u);
-  EXPECT_EQ(text(dir / "generations.csv"), csv);
-  EXPECT_EQ(text(dir / "checkpoint.yaml"), checkpoint);
+  EXPECT_EQ(read_text(dir / "generations.csv"), csv);
+  EXPECT_EQ(read_text(dir / "checkpoint.yaml"), checkpoint);
   // Some errors are a generation: they are counted and named.
   auto mixed = outcomes(8, 1);
   mixed[3].error = "worker lost";
@@ -141,7 +138,7 @@ TEST(EvolutionRun, ResumingDropsRowsAfterTheCheckpointAndGivesTheSameNextGenerat
   EXPECT_EQ(lines(b / "generations.csv").size(), 2u);
   EXPECT_DOUBLE_EQ(run.best_ever(), 0.8);
   for (double s : {0.7, 1.2}) run.record(outcomes(8, s), 1.0);
-  EXPECT_EQ(text(b / "generations.csv"), text(a / "generations.csv"));
+  EXPECT_EQ(read_text(b / "generations.csv"), read_text(a / "generations.csv"));
   EXPECT_EQ(ev::load_run_checkpoint(b).checkpoint.state, ev::load_run_checkpoint(a).checkpoint.state);
 }
 
