@@ -261,10 +261,8 @@ TEST(Faults, ForgedImplausibleResultsAreRejectedAndTheRunIsUnchanged) {
   ASSERT_EQ(finish(service), 0) << service.err();
   forger.signal(SIGTERM);
   EXPECT_EQ(run_statistics(dir), reference());
-  const auto at = service.err().find(" implausible results rejected");
-  ASSERT_NE(at, std::string::npos) << service.err();
-  const auto comma = service.err().rfind(", ", at);
-  EXPECT_GE(std::stoi(service.err().substr(comma + 2, at - comma - 2)), 1);
+  EXPECT_GE(dispatch_count(dir, "implausible_results"), 1) << service.err();
+  EXPECT_EQ(dispatch_count(dir, "rescored_contradicted"), 0) << "no forged result was counted\n" << service.err();
 }
 
 TEST(Faults, OversizedSequencesAreRefusedAtTheWriterNamingTheField) {
