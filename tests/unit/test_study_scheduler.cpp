@@ -61,7 +61,7 @@ TEST(StudyScheduler, AResumedStudyStartsOnlyTheUnfinishedRunsAndCountsFromWhereT
 
 TEST(StudyScheduler, AFailedRunStopsTheStudyFromStartingMore) {
   StudyScheduler s(plan(3), {}, 10, 2);
-  s.start();
+  EXPECT_EQ(s.start().size(), 2u);
   s.exited("hyperneat-1", 0, 7);  // exited "cleanly" but short of the generations
   EXPECT_EQ(s.failed(), 1);
   EXPECT_EQ(s.failed_run(), "hyperneat-1");

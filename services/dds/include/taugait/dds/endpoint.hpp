@@ -59,7 +59,7 @@ class WriterEndpoint : private eprosima::fastdds::dds::DataWriterListener {
   const EndpointCounters& counters() const { return counters_; }
   const std::string& topic_name() const { return topic_name_; }
   // Blocks up to `timeout` until at least `count` readers are matched.
-  bool wait_for_readers(int count, std::chrono::milliseconds timeout) const;
+  [[nodiscard]] bool wait_for_readers(int count, std::chrono::milliseconds timeout) const;
   // Whether a reader of the participant that owns `remote_endpoint` (any endpoint of it, e.g. the
   // publication handle of a sample it sent) is matched now. Discovery is not symmetric: hearing
   // from a participant does not mean our writer reaches its reader, and a volatile sample
@@ -102,7 +102,7 @@ class ReaderEndpoint : private eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::StatusCondition& data_condition() { return reader_->get_statuscondition(); }
   const EndpointCounters& counters() const { return counters_; }
   const std::string& topic_name() const { return topic_name_; }
-  bool wait_for_writers(int count, std::chrono::milliseconds timeout) const;
+  [[nodiscard]] bool wait_for_writers(int count, std::chrono::milliseconds timeout) const;
 
   // Takes the next valid sample into `sample`, which must be a sample of the reader's type
   // (a T for Reader<T>, a DynamicData for a dynamic type); false when none is left.

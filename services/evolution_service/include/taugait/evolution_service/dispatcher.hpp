@@ -90,7 +90,7 @@ class Dispatcher {
   void worker_unreachable(const std::string& worker, Time now, const std::string& host = "");
   void result(const ArrivedResult& r, Time now);
   // Lost workers, timeouts, then dispatch and backups: the requests to write now.
-  std::vector<Dispatch> tick(Time now);
+  [[nodiscard]] std::vector<Dispatch> tick(Time now);
 
   bool done() const { return done_ == outcomes_.size(); }
   // The batch's outcomes (once done()).

@@ -29,7 +29,7 @@ class StudyScheduler {
                  std::uint32_t generations, unsigned parallel_runs);
 
   // The runs to start now (and from now on active), in order.
-  std::vector<StudyRun> start();
+  [[nodiscard]] std::vector<StudyRun> start();
   // A run's service reports `generation` finished; true if that is news.
   bool progress(const std::string& run, std::uint32_t generation);
   // A run's service exited with `status`, its directory holding `finished` generations.
