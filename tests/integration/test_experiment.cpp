@@ -278,6 +278,22 @@ TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
   EXPECT_NE(report.find("# Study `" + name + "`"), std::string::npos);
   EXPECT_NE(report.find("**Experiment:**"), std::string::npos);
   EXPECT_EQ(p.err().find("replays to"), std::string::npos) << p.err();  // champions replay to their F
+  // A champion whose hips do not move has no gait: the report says so instead of a phase shift
+  // (1 − R of no motion would read as "maximally phase-shifted").
+  {
+    std::istringstream coordination(read_text(d / "analysis" / "coordination.csv"));
+    for (std::string line; std::getline(coordination, line);) {
+      std::vector<std::string> f;
+      std::stringstream cells(line);
+      for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
+      if (f.size() < 4 || f[2] != "proximal") continue;
+      const std::string row = "| " + f[0] + " | " + f[1] + " | ";
+      const auto at = report.find(row, report.find("## Gait coordination"));
+      ASSERT_NE(at, std::string::npos) << row;
+      const std::string shown = report.substr(at, report.find('\n', at) - at);
+      EXPECT_EQ(shown.find("no gait") != std::string::npos, f[3] == "0") << shown;
+    }
+  }
   if (name == "free-rhythm") {
     EXPECT_NE(read_text(d / "configs" / "substrate" / "quadratot.yaml").find("oscillator: false"), std::string::npos);
     EXPECT_NE(report.find("**no oscillator: the sin/cos cells carry a constant 1** (free rhythm)"), std::string::npos);
@@ -305,7 +321,8 @@ TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ExperimentVariant,
-                         ::testing::Values("free-rhythm", "uncapped", "tau-zero", "speciation-control", "paper-code"),
+                         ::testing::Values("free-rhythm", "free-rhythm-tau-zero", "uncapped", "tau-zero",
+                                           "speciation-control", "paper-code"),
                          [](const auto& info) {
                            std::string n = info.param;
                            std::replace(n.begin(), n.end(), '-', '_');

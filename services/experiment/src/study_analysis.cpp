@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -23,6 +24,11 @@ namespace fs = std::filesystem;
 namespace ev = evolution;
 
 namespace {
+
+// A coordination measure in the CSVs: nan for a champion whose legs do not move (no gait).
+double gait_measure(const Coordination& c, double value) {
+  return c.valid ? value : std::numeric_limits<double>::quiet_NaN();
+}
 
 using Table = std::vector<std::map<std::string, double>>;
 
@@ -245,12 +251,16 @@ StudyAnalysis analyse_study(const fs::path& dir) {
       const sim::TrialResult t = gait::run_gait_trial(g.genome, setup, true);
       ++r.top_genomes;
       r.top_mean_fitness += t.fitness;
-      r.top_phase_shift += measure_coordination(leg_signals(*t.signals, kHip), rate).phase_shift();
+      // A genome whose legs stand still has no gait to measure: it takes no part.
+      const Coordination hips = measure_coordination(leg_signals(*t.signals, kHip), rate);
+      if (hips.valid) {
+        ++r.top_with_gait;
+        r.top_phase_shift += hips.phase_shift();
+      }
     }
-    if (r.top_genomes) {
-      r.top_mean_fitness /= static_cast<double>(r.top_genomes);
-      r.top_phase_shift /= static_cast<double>(r.top_genomes);
-    }
+    if (r.top_genomes) r.top_mean_fitness /= static_cast<double>(r.top_genomes);
+    r.top_phase_shift = r.top_with_gait ? r.top_phase_shift / static_cast<double>(r.top_with_gait)
+                                        : std::numeric_limits<double>::quiet_NaN();
     a.runs.push_back(std::move(r));
   }
 
@@ -264,13 +274,14 @@ StudyAnalysis analyse_study(const fs::path& dir) {
           "top_phase_shift\n";
   for (const auto& r : a.runs) {
     const auto& c = r.champion;
-    runs << fmt::format("{},{},{},{},{},{},{},{},{},{:.3f},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},",
-                        r.run.method, r.run.index, r.run.seed, r.generations, r.final_best, r.final_mean,
-                        r.final_fd_mean, r.final_fm_mean, r.final_fall_fraction, r.evaluation_seconds, c.fitness,
-                        c.fitness_distance, c.fitness_frequency, c.distance, c.generation, c.replayed_fitness, c.links,
-                        c.negative_fraction, c.mean_weight, c.mean_delay_ms, c.small_delay_fraction,
-                        c.mean_large_delay_ms, c.proximal.phase_shift(), c.proximal.mean_pair_lag,
-                        c.distal.phase_shift(), c.distal.mean_pair_lag, c.proximal.frequency);
+    runs << fmt::format(
+        "{},{},{},{},{},{},{},{},{},{:.3f},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},", r.run.method,
+        r.run.index, r.run.seed, r.generations, r.final_best, r.final_mean, r.final_fd_mean, r.final_fm_mean,
+        r.final_fall_fraction, r.evaluation_seconds, c.fitness, c.fitness_distance, c.fitness_frequency, c.distance,
+        c.generation, c.replayed_fitness, c.links, c.negative_fraction, c.mean_weight, c.mean_delay_ms,
+        c.small_delay_fraction, c.mean_large_delay_ms, gait_measure(c.proximal, c.proximal.phase_shift()),
+        gait_measure(c.proximal, c.proximal.mean_pair_lag), gait_measure(c.distal, c.distal.phase_shift()),
+        gait_measure(c.distal, c.distal.mean_pair_lag), gait_measure(c.proximal, c.proximal.frequency));
     runs << fmt::format("{},{},{},{},{},{},{},{}\n", r.last20_mean, r.first_at_ceiling, r.last20_species,
                         r.final_hidden, r.final_connections, r.top_genomes, r.top_mean_fitness, r.top_phase_shift);
   }

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <sstream>
 
 #include <taugait/evolution/neat_config.hpp>
@@ -53,11 +54,23 @@ namespace {
 
 using Metric = std::function<double(const RunAnalysis&)>;
 
+// One value per run of `method`; a run whose measure is undefined (NaN, e.g. the gait of a robot
+// that stands still) takes no part.
 std::vector<double> values(const StudyAnalysis& a, const std::string& method, const Metric& m) {
   std::vector<double> v;
   for (const auto& r : a.runs)
-    if (r.run.method == method) v.push_back(m(r));
+    if (r.run.method == method && !std::isnan(m(r))) v.push_back(m(r));
   return v;
+}
+
+std::size_t runs_of(const StudyAnalysis& a, const std::string& method) {
+  return static_cast<std::size_t>(
+      std::count_if(a.runs.begin(), a.runs.end(), [&](const RunAnalysis& r) { return r.run.method == method; }));
+}
+
+// A gait measure, or NaN for a champion with fewer than two moving legs (no gait to measure).
+double of_gait(const Coordination& c, double value) {
+  return c.valid ? value : std::numeric_limits<double>::quiet_NaN();
 }
 
 std::string duration(double s) {
@@ -154,7 +167,12 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
   auto row = [&](const std::string& claim, const std::string& paper, const Metric& m, bool compare = true,
                  const char* format = "{:.3f}") {
     const auto h = values(a, H, m), t = values(a, T, m);
-    md << "| " << claim << " | " << paper << " | " << mean_std(h, format) << " | " << mean_std(t, format) << " | "
+    // Runs without the measure (no gait) are said, not silently dropped.
+    std::string label = claim;
+    if (h.size() < runs_of(a, H) || t.size() < runs_of(a, T))
+      label += fmt::format(" (measured where the champion moves: {} of {} {} runs, {} of {} {} runs)", h.size(),
+                           runs_of(a, H), SH, t.size(), runs_of(a, T), ST);
+    md << "| " << label << " | " << paper << " | " << mean_std(h, format) << " | " << mean_std(t, format) << " | "
        << (compare ? test_cell(h, t) : "–") << " | " << (compare ? effect_cell(h, t) : "–") << " |\n";
   };
   row(std::string(final_best ? "" : "**primary endpoint**: ") + "mean F of the population over the last 20 generations",
@@ -189,27 +207,33 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
       "champions' mean weight", "no significant difference",
       [](const RunAnalysis& r) { return r.champion.mean_weight; }, true, "{:.4f}");
   row("gait phase shift 1 − R, hips (0 = legs in phase)", "HyperNEAT in phase, τ phase-shifted (by eye)",
-      [](const RunAnalysis& r) { return r.champion.proximal.phase_shift(); });
+      [](const RunAnalysis& r) { return of_gait(r.champion.proximal, r.champion.proximal.phase_shift()); });
   {
     // The same measure over each run's final population's best genomes (runs that kept no
     // checkpoint have none and take no part).
     auto top = [&](const std::string& m) {
       std::vector<double> v;
       for (const auto& r : a.runs)
-        if (r.run.method == m && r.top_genomes) v.push_back(r.top_phase_shift);
+        if (r.run.method == m && r.top_genomes && !std::isnan(r.top_phase_shift)) v.push_back(r.top_phase_shift);
       return v;
     };
+    auto kept = [&](const std::string& m) {
+      return std::count_if(a.runs.begin(), a.runs.end(),
+                           [&](const RunAnalysis& r) { return r.run.method == m && r.top_genomes; });
+    };
     const auto h = top(H), t = top(T);
-    if (!h.empty() || !t.empty())
-      md << "| gait phase shift 1 − R, hips: mean over the final population's best " << kTopGenomes
-         << " (one value per run) | HyperNEAT in phase, τ phase-shifted (by eye) | " << mean_std(h) << " | "
-         << mean_std(t) << " | " << test_cell(h, t) << " | " << effect_cell(h, t) << " |\n";
+    if (kept(H) || kept(T))
+      md << "| gait phase shift 1 − R, hips: mean over the moving ones of the final population's best " << kTopGenomes
+         << " (one value per run; runs with a moving one: " << h.size() << " of " << kept(H) << " " << SH << ", "
+         << t.size() << " of " << kept(T) << " " << ST << ") | HyperNEAT in phase, τ phase-shifted (by eye) | "
+         << mean_std(h) << " | " << mean_std(t) << " | " << test_cell(h, t) << " | " << effect_cell(h, t) << " |\n";
   }
   row("mean lag between legs, hips (cycles; 0.5 = anti-phase)", "–",
-      [](const RunAnalysis& r) { return r.champion.proximal.mean_pair_lag; });
-  row("gait phase shift 1 − R, knees", "–", [](const RunAnalysis& r) { return r.champion.distal.phase_shift(); });
+      [](const RunAnalysis& r) { return of_gait(r.champion.proximal, r.champion.proximal.mean_pair_lag); });
+  row("gait phase shift 1 − R, knees", "–",
+      [](const RunAnalysis& r) { return of_gait(r.champion.distal, r.champion.distal.phase_shift()); });
   row("dominant gait frequency (Hz)", "target 1.32 Hz (F_m)",
-      [](const RunAnalysis& r) { return r.champion.proximal.frequency; });
+      [](const RunAnalysis& r) { return of_gait(r.champion.proximal, r.champion.proximal.frequency); });
 
   md << "\n## Each run: when it reached the ceiling, speciation, CPPN size\n\n";
   if (!capped) {
@@ -323,15 +347,31 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
         "LR-UR |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : a.runs) {
     const auto& c = r.champion.proximal;
+    if (!c.valid) {
+      md << fmt::format("| {} | {} | {:.3f} | – | no gait: fewer than two legs move | – |", r.run.method, r.run.index,
+                        r.champion.fitness);
+      for (std::size_t k = 0; k < c.pair_lag.size(); ++k) md << " – |";
+      md << "\n";
+      continue;
+    }
     md << fmt::format("| {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.3f}", r.run.method, r.run.index, r.champion.fitness,
                       c.frequency, c.phase_shift(), c.mean_pair_lag);
     for (double lag : c.pair_lag) md << (std::isnan(lag) ? std::string(" | still") : fmt::format(" | {:.2f}", lag));
     md << " |\n";
   }
   {
-    const auto h = values(a, H, [](const RunAnalysis& r) { return r.champion.proximal.phase_shift(); });
-    const auto t = values(a, T, [](const RunAnalysis& r) { return r.champion.proximal.phase_shift(); });
-    if (!h.empty() && !t.empty()) {
+    const Metric hips = [](const RunAnalysis& r) {
+      return of_gait(r.champion.proximal, r.champion.proximal.phase_shift());
+    };
+    const auto h = values(a, H, hips), t = values(a, T, hips);
+    if (h.size() < runs_of(a, H) || t.size() < runs_of(a, T))
+      md << fmt::format(
+          "\nChampions that do not move at least two hips have no gait to measure and take no part: {} of {} {} "
+          "runs and {} of {} {} runs have one.",
+          h.size(), runs_of(a, H), LH, t.size(), runs_of(a, T), LT);
+    if (h.size() < 2 || t.size() < 2) {
+      md << " Too few to compare the methods' coordination.\n";
+    } else {
       const RankSumTest test = mann_whitney_u(t, h);
       const Summary sh = summarize(h), st = summarize(t);
       md << fmt::format(

@@ -46,8 +46,9 @@ struct RunAnalysis {
   double final_hidden = 0, final_connections = 0;  // mean CPPN hidden nodes / connections, last generation
   ChampionSummary champion;
   // The best kTopGenomes of the final population, not one tie-broken champion (0 genomes when the
-  // run kept no checkpoint): their mean F and the mean of their hips' phase shift 1 - R.
-  std::size_t top_genomes = 0;
+  // run kept no checkpoint): their mean F, and the mean of their hips' phase shift 1 - R over the
+  // top_with_gait of them whose legs move (NaN when none does: a still robot has no gait).
+  std::size_t top_genomes = 0, top_with_gait = 0;
   double top_mean_fitness = 0, top_phase_shift = 0;
 };
 
