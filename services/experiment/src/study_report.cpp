@@ -348,7 +348,7 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
   for (const auto& r : a.runs) {
     const auto& c = r.champion.proximal;
     if (!c.valid) {
-      md << fmt::format("| {} | {} | {:.3f} | – | no gait: fewer than two legs move | – |", r.run.method, r.run.index,
+      md << fmt::format("| {} | {} | {:.3f} | – | no gait: fewer than two hips swing ≥ 1 mrad at a common frequency | – |", r.run.method, r.run.index,
                         r.champion.fitness);
       for (std::size_t k = 0; k < c.pair_lag.size(); ++k) md << " – |";
       md << "\n";
@@ -366,7 +366,7 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
     const auto h = values(a, H, hips), t = values(a, T, hips);
     if (h.size() < runs_of(a, H) || t.size() < runs_of(a, T))
       md << fmt::format(
-          "\nChampions that do not move at least two hips have no gait to measure and take no part: {} of {} {} "
+          "\nChampions with fewer than two hips swinging at least 1 mrad at a common frequency have no gait to measure and take no part: {} of {} {} "
           "runs and {} of {} {} runs have one.",
           h.size(), runs_of(a, H), LH, t.size(), runs_of(a, T), LT);
     if (h.size() < 2 || t.size() < 2) {
