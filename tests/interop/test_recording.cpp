@@ -230,7 +230,16 @@ TEST(Recording, AHotSwapIsRecordedAndPlaysBackWithBothSources) {
   std::this_thread::sleep_for(1s);  // the last samples reach the recorder
   recorder.signal(SIGINT);
   ASSERT_EQ(recorder.wait(30s), std::optional<int>(0)) << recorder.err();
-  EXPECT_EQ(sources(rec::read_mcap(replayed)), order);
+  // Both sources, in the same order at the ends. joint_state is best effort at 160 Hz, so the
+  // replay may lose a few samples, and with them a one-sample flap of the ownership at the swap
+  // (a recording of sim, bridge, sim, bridge then replays as sim, bridge).
+  const auto again = rec::read_mcap(replayed);
+  const auto replayed_order = sources(again);
+  ASSERT_GE(replayed_order.size(), 2u);
+  EXPECT_EQ(replayed_order.front(), "sim");
+  EXPECT_EQ(replayed_order.back(), "bridge");
+  EXPECT_GE(again.messages.size(), recorded.messages.size() * 9 / 10)
+      << again.messages.size() << " of " << recorded.messages.size() << " replayed";
 }
 
 TEST(Recording, RunRecordsItsTrial) {
