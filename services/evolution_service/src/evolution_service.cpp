@@ -73,21 +73,7 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
     evaluator = std::move(v);
   }
   // The dispatch's counts and the local re-scoring's, as dispatch.yaml keeps them.
-  auto tally = [&] {
-    const DispatchCounters& c = dds_evaluator->counters();
-    return DispatchTally{c.sent,
-                         c.redispatched,
-                         c.backups,
-                         c.duplicates,
-                         c.stale,
-                         c.foreign,
-                         c.rejected,
-                         c.workers_lost,
-                         c.mismatched_workers,
-                         c.unreachable_workers,
-                         verifier->rescored(),
-                         verifier->contradicted()};
-  };
+  auto tally = [&] { return DispatchTally{dds_evaluator->counters(), verifier->rescored(), verifier->contradicted()}; };
   spdlog::info("run {}: {} x {} genomes, {}, seed {}, {} evaluation; writing to {}", run.run_id, run.generations,
                run.population, run.method, run.seed, run.local ? "local" : "worker", dir.string());
 
@@ -153,8 +139,9 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
         "dispatch: {} requests, {} re-dispatched, {} backup copies, {} duplicate and {} stale results ignored, {} for "
         "other runs, {} implausible results rejected, {} workers lost, {} with other configs, {} unreachable; {} best "
         "results re-scored here, {} contradicted (dispatch.yaml)",
-        t.sent, t.redispatched, t.backups, t.duplicates, t.stale, t.foreign, t.rejected, t.workers_lost,
-        t.mismatched_workers, t.unreachable_workers, t.rescored, t.contradicted);
+        t.dispatch.sent, t.dispatch.redispatched, t.dispatch.backups, t.dispatch.duplicates, t.dispatch.stale,
+        t.dispatch.foreign, t.dispatch.rejected, t.dispatch.workers_lost, t.dispatch.mismatched_workers,
+        t.dispatch.unreachable_workers, t.rescored, t.contradicted);
   }
   spdlog::info("{} run {} at generation {}; best fitness {:.3f}; see {}", complete ? "finished" : "stopped", run.run_id,
                population->generation(), evolution_run.best_ever(), dir.string());

@@ -49,7 +49,8 @@ void write_run_file(const fs::path& dir, const RunFile& run) {
   ev::write_file_atomically(dir / "run.yaml", std::string(e.c_str()) + "\n");
 }
 
-void write_dispatch_file(const fs::path& dir, const DispatchTally& t) {
+void write_dispatch_file(const fs::path& dir, const DispatchTally& tally) {
+  const DispatchCounters& t = tally.dispatch;
   YAML::Emitter e;
   e << YAML::BeginMap;
   const std::pair<const char*, std::uint64_t> rows[] = {
@@ -63,8 +64,8 @@ void write_dispatch_file(const fs::path& dir, const DispatchTally& t) {
       {"workers_lost", t.workers_lost},
       {"mismatched_workers", t.mismatched_workers},
       {"unreachable_workers", t.unreachable_workers},
-      {"best_results_rescored", t.rescored},
-      {"rescored_contradicted", t.contradicted},
+      {"best_results_rescored", tally.rescored},
+      {"rescored_contradicted", tally.contradicted},
   };
   for (const auto& [key, value] : rows) e << YAML::Key << key << YAML::Value << value;
   e << YAML::EndMap;

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <string>
 
+#include <taugait/evolution_service/dispatcher.hpp>
+
 namespace taugait::evolution_service {
 
 // run.yaml. `run_id` names the run on the wire (requests, results, progress, champion): the
@@ -31,8 +33,8 @@ std::string run_id_in(const std::filesystem::path& dir);
 // unreachable workers, best results re-scored here and contradicted). Rewritten after every
 // generation, so a stopped run keeps it; a resumed run's file counts from its restart.
 struct DispatchTally {
-  std::uint64_t sent = 0, redispatched = 0, backups = 0, duplicates = 0, stale = 0, foreign = 0, rejected = 0,
-                workers_lost = 0, mismatched_workers = 0, unreachable_workers = 0, rescored = 0, contradicted = 0;
+  DispatchCounters dispatch;
+  std::uint64_t rescored = 0, contradicted = 0;  // the generations' best, scored again here
 };
 void write_dispatch_file(const std::filesystem::path& dir, const DispatchTally& tally);
 
