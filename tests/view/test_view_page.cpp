@@ -111,9 +111,13 @@ TEST_F(ViewPage, LiveItDrawsTheUrdfAndFollowsTheSimulatedTrial) {
 
   // The independent witness of what was published: taugait's own topic echo.
   auto echo = run_taugait({"topic", "echo", "rt/taugait/joint_state", "--json", "--timeout", "120"});
-  auto run = run_taugait({"run", kGenome});  // starts its own real-time sim: 6.5 s of trial
+  // A real-time sim and a controller, not `taugait run`: a replay ends its trial (and its sim)
+  // when the torso touches the ground, which a starved CPU can make happen in half a second; the
+  // sim publishes states whatever the robot does, until it is stopped.
+  auto sim = run_taugait({"sim", "--clock", "realtime"});
+  auto controller = run_taugait({"controller", "--genome", kGenome});
   ASSERT_TRUE(page.wait("taugait.statesReceived > 40 && taugait.lastState && taugait.lastState.seq > 40", 60000))
-      << page.log() << run.err() << run.out();
+      << page.log() << sim.err() << controller.err();
   EXPECT_EQ(page.eval("document.getElementById('owner').textContent"), "sim");
   const std::string a = ::testing::TempDir() + "/view-live-a.png", b = ::testing::TempDir() + "/view-live-b.png";
   ASSERT_TRUE(page.screenshot(a, "#scene"));
@@ -124,7 +128,10 @@ TEST_F(ViewPage, LiveItDrawsTheUrdfAndFollowsTheSimulatedTrial) {
   ASSERT_TRUE(page.screenshot(::testing::TempDir() + "/view-live.png"));
   keep_screenshot(::testing::TempDir() + "/view-live.png", "view-live.png");
 
-  ASSERT_EQ(finish(run, 120s), 0) << run.err();
+  controller.signal(SIGTERM);
+  ASSERT_EQ(finish(controller, 30s), 0) << controller.err();
+  sim.signal(SIGTERM);
+  ASSERT_EQ(finish(sim, 30s), 0) << sim.err();
   std::this_thread::sleep_for(1s);  // the last states reach both readers
   echo.signal(SIGTERM);
   finish(echo, 30s);
