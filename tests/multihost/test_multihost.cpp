@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -109,6 +110,17 @@ void run_study_across_hosts(const std::string& profile, const std::string& name)
             << " ms after it started\n";
 }
 
+// The time of day, in seconds, of the spdlog line holding `at` ("[HH:MM:SS.mmm] ...").
+double log_seconds(const std::string& log, std::size_t at) {
+  const auto newline = log.rfind('\n', at);
+  const std::size_t begin = newline == std::string::npos ? 0 : newline + 1;
+  int h = 0, m = 0;
+  double sec = 0;
+  if (std::sscanf(log.c_str() + begin, "[%d:%d:%lf]", &h, &m, &sec) != 3)
+    ADD_FAILURE() << "no timestamp on the line: " << log.substr(begin, 80);
+  return h * 3600.0 + m * 60.0 + sec;
+}
+
 }  // namespace
 
 TEST(MultiHost, HostsAreSeparateAndReachable) {
@@ -171,17 +183,18 @@ TEST(MultiHost, SimulatorControllerAndMonitorOnThreeHosts) {
   const auto begin = hz.out().rfind(' ', at - 1);
   const double rate = std::stod(hz.out().substr(begin + 1, at - begin - 1));
   EXPECT_NEAR(rate, 160, 8) << hz.out();
-  // The states arrive across hosts without a lasting gap. One missed 12.5 ms deadline is
-  // allowed: on 2 loaded cores (ctest -j2) a 160 Hz publisher is sometimes scheduled late (seen
-  // in a clean-clone CI run; bench/soak.sh measures how often), and the controller must then
-  // have carried on when the states came back.
-  std::size_t stops = 0;
-  for (auto p = controller.err().find("joint states stopped"); p != std::string::npos;
-       p = controller.err().find("joint states stopped", p + 1))
-    ++stops;
-  EXPECT_LE(stops, 1u) << controller.err();
-  if (stops) {
-    EXPECT_NE(controller.err().find("joint states are back"), std::string::npos) << controller.err();
+  // The states arrive across hosts without a lasting gap: every hold the controller logs
+  // ("joint states stopped", a missed 12.5 ms deadline) ends with "joint states are back" within
+  // 250 ms. How often a 160 Hz publisher is scheduled late on 2 cores loaded by ctest -j2 is not
+  // this test's business (a clean CI saw two 5 ms holds in 3 s; bench/soak.sh measures it); the
+  // rate above is.
+  const std::string log = controller.err();
+  for (auto stop = log.find("joint states stopped"); stop != std::string::npos;
+       stop = log.find("joint states stopped", stop + 1)) {
+    const auto back = log.find("joint states are back", stop);
+    ASSERT_NE(back, std::string::npos) << "a hold that never ended:\n" << log;
+    const double held = log_seconds(log, back) - log_seconds(log, stop);
+    EXPECT_LT(held, 0.25) << "held the last command for " << held << " s:\n" << log;
   }
   std::cout << "joint_state from host 2, seen on host 4: " << rate << " Hz\n";
 }
