@@ -178,8 +178,7 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
     }
   };
   std::thread bus([&] {
-    auto next = Clock::now();
-    const auto period = std::chrono::microseconds(static_cast<long long>(1e6 / config.cycle_rate));
+    robot::PeriodicClock cycle_clock(config.cycle_rate, 1);  // a late cycle skips, never bursts on the bus
     while (!done) {
       robot::JointTargets held;
       Clock::time_point commanded_at;
@@ -209,9 +208,7 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
         std::this_thread::sleep_for(std::chrono::milliseconds(200));
         continue;
       }
-      next += period;
-      std::this_thread::sleep_until(next);
-      if (Clock::now() > next + period) next = Clock::now();  // fell behind: do not try to catch up
+      cycle_clock.sleep();
     }
   });
   spdlog::info("bridge up on {} ({} Hz bus cycles), ownership strength {}", config.port, config.cycle_rate,

@@ -36,6 +36,13 @@ bool stopping() {
   return s && s->requested();
 }
 
+// Once a second: the ticks the 160 Hz clock skipped because this process fell behind.
+void warn_of_skipped_ticks(robot::PeriodicClock& clock) {
+  if (const auto skipped = clock.take_skipped())
+    spdlog::warn("fell behind real time: {} control periods ({:.0f} ms) skipped instead of sent in a burst", skipped,
+                 1e3 * static_cast<double>(skipped) * clock.period_seconds());
+}
+
 ev::Method method_of(const ev::GenomeFile& f) {
   if (f.method.empty()) throw ev::InvalidInput("the genome file names no method (hyperneat or tau-hyperneat)");
   return ev::method_from_name(f.method);
@@ -109,8 +116,9 @@ int run_controller(const dds::DdsOptions& dds_in, const ControllerOptions& o) {
     if (!holding) last = core.tick();
     robot.write(last);
     ticker.sleep();
+    if (core.ticks() % static_cast<std::uint64_t>(rate) == 0) warn_of_skipped_ticks(ticker);
   }
-  spdlog::info("controller down after {} ticks", core.ticks());
+  spdlog::info("controller down after {} ticks ({} periods skipped)", core.ticks(), ticker.skipped());
   return 0;
 }
 
@@ -170,6 +178,11 @@ int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
       ticker.sleep();
       if (!scorer.tick(targets.position, robot.read())) break;
     }
+    if (ticker.skipped())
+      spdlog::warn(
+          "the controller fell behind real time: {} control periods skipped; a stalled real-time trial "
+          "is not the trial the simulator scores in lock-step",
+          ticker.skipped());
     r = scorer.finish();
   }
   if (r.fell)

@@ -172,11 +172,19 @@ int run_sim_node(const dds::DdsOptions& dds_options, const SimNodeOptions& o) {
       node.publish(node.robot->read());
     });
   } else {
-    robot::PeriodicClock clock(node.setup.trial.control_rate);
+    const double rate = node.setup.trial.control_rate;
+    robot::PeriodicClock clock(rate);
     while (!shutting_down() && (o.ticks == 0 || node.seq < o.ticks)) {
       node.take_commands();
       node.tick();
       clock.sleep();
+      if (node.seq % static_cast<std::uint64_t>(rate) == 0) {
+        if (const auto skipped = clock.take_skipped())
+          spdlog::warn(
+              "fell behind real time: the world paused for {} control periods ({:.0f} ms) instead of "
+              "catching up ({} skipped since the start)",
+              skipped, 1e3 * static_cast<double>(skipped) * clock.period_seconds(), clock.skipped());
+      }
     }
   }
   spdlog::info("taugait sim down after {} ticks ({} commands rejected)", node.seq, node.rejected);
