@@ -43,6 +43,31 @@ void warn_of_skipped_ticks(robot::PeriodicClock& clock) {
                  1e3 * static_cast<double>(skipped) * clock.period_seconds());
 }
 
+// `taugait sim` for a replay: a second participant, a separate process, in this one's namespace
+// and domain, with its clock.
+std::vector<std::string> simulator_arguments(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
+  std::vector<std::string> args{"taugait"};
+  const auto common = dds::command_line_arguments(dds_in);
+  args.insert(args.end(), common.begin(), common.end());
+  args.insert(args.end(), {"--log-level", "warn", "sim", "--clock", o.lockstep ? "lockstep" : "realtime"});
+  if (!o.config_dir.empty()) args.insert(args.end(), {"--config-dir", o.config_dir});
+  return args;
+}
+
+// The score on stdout: a line for people, then exact values for comparisons (shortest-exact
+// doubles).
+void print_result(const sim::TrialResult& r) {
+  std::cout << fmt::format(
+      "fitness {:.4f} (F_d {:.4f}, F_m {:.4f}), distance {:.4f} m, leg frequencies [{:.2f} {:.2f} {:.2f} {:.2f} "
+      "{:.2f}] Hz{}\n",
+      r.fitness, r.fitness_distance, r.fitness_frequency, r.distance, r.leg_frequency[0], r.leg_frequency[1],
+      r.leg_frequency[2], r.leg_frequency[3], r.leg_frequency[4], r.fell ? ", fell" : "");
+  std::cout << fmt::format(
+      "result: {{\"fitness\": {}, \"fitness_distance\": {}, \"fitness_frequency\": {}, \"distance\": {}, \"fell\": "
+      "{}}}\n",
+      r.fitness, r.fitness_distance, r.fitness_frequency, r.distance, r.fell);
+}
+
 ev::Method method_of(const ev::GenomeFile& f) {
   if (f.method.empty()) throw ev::InvalidInput("the genome file names no method (hyperneat or tau-hyperneat)");
   return ev::method_from_name(f.method);
@@ -134,17 +159,8 @@ int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
   gait::GaitSetup setup = gait::load_gait_setup(method_of(file), o.config_dir);
   ControllerCore core(setup);
   core.offer(file.genome, setup.method);
-  // The simulator: a second participant, a separate process, same namespace and domain; stopped
-  // when this function returns, however it returns.
-  std::optional<process::ChildProcess> simulator;
-  if (o.start_simulator) {
-    std::vector<std::string> args{"taugait"};
-    const auto common = dds::command_line_arguments(dds_in);
-    args.insert(args.end(), common.begin(), common.end());
-    args.insert(args.end(), {"--log-level", "warn", "sim", "--clock", o.lockstep ? "lockstep" : "realtime"});
-    if (!o.config_dir.empty()) args.insert(args.end(), {"--config-dir", o.config_dir});
-    simulator.emplace(args);
-  }
+  std::optional<process::ChildProcess> simulator;  // stopped when this function returns, however it returns
+  if (o.start_simulator) simulator.emplace(simulator_arguments(dds_in, o));
 
   const dds::DdsOptions dds_options = dds::for_component(dds_in, "taugait run", "controller");
   dds::Participant participant(dds_options);
@@ -162,29 +178,8 @@ int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
   spdlog::info("replaying genome {} ({}) for {} s, {}", file.genome.id, file.method, params.duration,
                o.lockstep ? "lock-step" : "real time");
   const auto trial_start = std::chrono::steady_clock::now();
-  sim::TrialResult r;
-  if (o.lockstep) {
-    r = run_lockstep_trial(robot, core, params);
-  } else {
-    // Real time: the simulator's next state is the start; then one command per 1/160 s.
-    std::optional<robot::RobotState> start = robot.wait_for(0, std::chrono::seconds(10));
-    if (!start) throw std::runtime_error("the simulator sent no state");
-    sim::TrialScorer scorer(params, *start);
-    const auto ticks = static_cast<long>(std::lround(params.duration * params.control_rate));
-    robot::PeriodicClock ticker(params.control_rate);
-    for (long t = 0; t < ticks && !stopping(); ++t) {
-      const robot::JointTargets targets = core.tick();
-      robot.write(targets);
-      ticker.sleep();
-      if (!scorer.tick(targets.position, robot.read())) break;
-    }
-    if (ticker.skipped())
-      spdlog::warn(
-          "the controller fell behind real time: {} control periods skipped; a stalled real-time trial "
-          "is not the trial the simulator scores in lock-step",
-          ticker.skipped());
-    r = scorer.finish();
-  }
+  const sim::TrialResult r =
+      o.lockstep ? run_lockstep_trial(robot, core, params) : run_realtime_trial(robot, core, params, &stopping);
   if (r.fell)
     spdlog::info("the torso touched the ground {:.2f} s into the trial{}", r.fall_time,
                  params.fall_policy == sim::FallPolicy::ignore ? "" : ": the trial ended there");
@@ -195,16 +190,7 @@ int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
     std::cerr << "interrupted: the trial did not finish, so there is no fitness\n";
     return 130;
   }
-  std::cout << fmt::format(
-      "fitness {:.4f} (F_d {:.4f}, F_m {:.4f}), distance {:.4f} m, leg frequencies [{:.2f} {:.2f} {:.2f} {:.2f} "
-      "{:.2f}] Hz{}\n",
-      r.fitness, r.fitness_distance, r.fitness_frequency, r.distance, r.leg_frequency[0], r.leg_frequency[1],
-      r.leg_frequency[2], r.leg_frequency[3], r.leg_frequency[4], r.fell ? ", fell" : "");
-  // Exact values, for comparisons (doubles shortest-exact).
-  std::cout << fmt::format(
-      "result: {{\"fitness\": {}, \"fitness_distance\": {}, \"fitness_frequency\": {}, \"distance\": {}, \"fell\": "
-      "{}}}\n",
-      r.fitness, r.fitness_distance, r.fitness_frequency, r.distance, r.fell);
+  print_result(r);
   if (r.signals && csv.is_open()) {
     sim::write_signals_csv(csv, *r.signals, {std::begin(robot::kJointNames), std::end(robot::kJointNames)});
     csv.close();

@@ -3,7 +3,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <spdlog/spdlog.h>
+
 #include <taugait/controller/controller_core.hpp>
+#include <taugait/robot/periodic_clock.hpp>
 
 #include <taugait/robot_dds/conversions.hpp>
 
@@ -138,6 +141,27 @@ sim::TrialResult run_lockstep_trial(DdsRobot& robot, ControllerCore& core, const
     }
     if (!scorer.tick(targets.position, *state)) break;
   }
+  return scorer.finish();
+}
+
+sim::TrialResult run_realtime_trial(DdsRobot& robot, ControllerCore& core, const sim::TrialParams& params,
+                                    bool (*stop)()) {
+  std::optional<robot::RobotState> start = robot.wait_for(0, std::chrono::seconds(10));
+  if (!start) throw std::runtime_error("the simulator sent no state");
+  sim::TrialScorer scorer(params, *start);
+  const auto ticks = static_cast<long>(std::lround(params.duration * params.control_rate));
+  robot::PeriodicClock ticker(params.control_rate);
+  for (long t = 0; t < ticks && !stop(); ++t) {
+    const robot::JointTargets targets = core.tick();
+    robot.write(targets);
+    ticker.sleep();
+    if (!scorer.tick(targets.position, robot.read())) break;
+  }
+  if (ticker.skipped())
+    spdlog::warn(
+        "the controller fell behind real time: {} control periods skipped; a stalled real-time trial is not the "
+        "trial the simulator scores in lock-step",
+        ticker.skipped());
   return scorer.finish();
 }
 

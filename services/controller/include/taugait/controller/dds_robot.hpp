@@ -65,4 +65,11 @@ class DdsRobot : public robot::Robot {
 class ControllerCore;
 sim::TrialResult run_lockstep_trial(DdsRobot& robot, ControllerCore& core, const sim::TrialParams& params);
 
+// One real-time trial (a DdsRobot with Loop::realtime): the robot's next state is the start, then
+// one command per control period on the wall clock, scored from whatever state is newest. A
+// stall is skipped, not caught up (robot::PeriodicClock), and said. `stop` is asked every tick:
+// true ends the trial early (the caller must not report such a result as a score).
+sim::TrialResult run_realtime_trial(DdsRobot& robot, ControllerCore& core, const sim::TrialParams& params,
+                                    bool (*stop)());
+
 }  // namespace taugait::controller
