@@ -9,7 +9,9 @@
 #include <filesystem>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
+#include <utility>
 
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/participant.hpp>
@@ -126,6 +128,76 @@ struct Hardware {  // port, bus, robot and supervisor, rebuilt when the port com
   }
 };
 
+// What the 160 Hz DDS thread and the bus thread share: the newest valid command (and when it
+// came) one way, the newest reading (or that the robot is unreachable) the other.
+class BusMailbox {
+ public:
+  explicit BusMailbox(const robot::RobotState& first) : reading_(first), connected_(true) {
+    commanded_.position = first.position;  // hold where the robot is until commanded
+  }
+  void command(const robot::JointTargets& targets) {
+    std::lock_guard lock(mutex_);
+    commanded_ = targets;
+    commanded_at_ = Clock::now();
+  }
+  std::pair<robot::JointTargets, Clock::time_point> command() const {
+    std::lock_guard lock(mutex_);
+    return {commanded_, commanded_at_};
+  }
+  void reading(const robot::RobotState& s) {
+    std::lock_guard lock(mutex_);
+    reading_ = s;
+    connected_ = true;
+  }
+  // No states while the robot is unreachable: the simulator then owns joint_state.
+  void unreachable() {
+    std::lock_guard lock(mutex_);
+    connected_ = false;
+  }
+  std::optional<robot::RobotState> reading() const {
+    std::lock_guard lock(mutex_);
+    if (!connected_) return std::nullopt;
+    return reading_;
+  }
+  robot::RobotState last_reading() const {
+    std::lock_guard lock(mutex_);
+    return reading_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  robot::JointTargets commanded_;
+  Clock::time_point commanded_at_ = Clock::now();
+  robot::RobotState reading_;
+  bool connected_;
+};
+
+// The bus thread: one supervised cycle per period at cycle_rate with the newest command; a lost
+// port is reopened (every 200 ms) until `done` or a refusal.
+void run_bus(Hardware& h, const hw::HardwareConfig& config, BusMailbox& mailbox, const std::atomic<bool>& done) {
+  robot::PeriodicClock cycle_clock(config.cycle_rate, 1);  // a late cycle skips, never bursts on the bus
+  while (!done) {
+    const auto [held, commanded_at] = mailbox.command();
+    try {
+      if (!h.supervisor && !h.open(config)) throw hw::SerialError("port still gone");
+      const robot::RobotState fresh = h.supervisor->cycle(Clock::now(), held, commanded_at);
+      log(h.supervisor->take_events());
+      mailbox.reading(fresh);
+    } catch (const hw::SerialError& e) {
+      if (h.supervisor) {
+        log(h.supervisor->take_events());
+        spdlog::warn("serial port lost ({}); reconnecting", e.what());
+      }
+      h.close();
+      mailbox.unreachable();
+      if (h.refused) return;
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      continue;
+    }
+    cycle_clock.sleep();
+  }
+}
+
 }  // namespace
 
 int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
@@ -156,80 +228,34 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
   // The bus runs in its own thread at cycle_rate; this thread publishes the newest reading at
   // 160 Hz, so a slow bus cycle never delays joint_state past its deadline (which would hand the
   // topic back to the simulator).
-  std::mutex mutex;
-  bool connected = true;
-  std::atomic<std::uint32_t> rejected{0};
+  BusMailbox mailbox(state);
+  std::uint32_t rejected = 0;
   std::atomic<bool> done{false};
-  // The newest valid command, taken by the 160 Hz thread, executed by the bus thread.
-  robot::JointTargets commanded;
-  commanded.position = state.position;  // hold where the robot is until commanded
-  auto last_command = Clock::now();
-  auto take_commands = [&] {
-    msg::JointCommand cmd;
-    while (commands.take(cmd)) {
-      auto checked = robot_dds::check_command(cmd);
-      if (!checked.targets) {
-        if (rejected.fetch_add(1) % 100 == 0) spdlog::warn("rejected joint command {}: {}", cmd.seq(), checked.problem);
-        continue;
-      }
-      std::lock_guard lock(mutex);
-      commanded = *checked.targets;
-      last_command = Clock::now();
-    }
-  };
-  std::thread bus([&] {
-    robot::PeriodicClock cycle_clock(config.cycle_rate, 1);  // a late cycle skips, never bursts on the bus
-    while (!done) {
-      robot::JointTargets held;
-      Clock::time_point commanded_at;
-      {
-        std::lock_guard lock(mutex);
-        held = commanded;
-        commanded_at = last_command;
-      }
-      try {
-        if (!h.supervisor && !h.open(config)) throw hw::SerialError("port still gone");
-        const robot::RobotState fresh = h.supervisor->cycle(Clock::now(), held, commanded_at);
-        log(h.supervisor->take_events());
-        std::lock_guard lock(mutex);
-        state = fresh;
-        connected = true;
-      } catch (const hw::SerialError& e) {
-        if (h.supervisor) {
-          log(h.supervisor->take_events());
-          spdlog::warn("serial port lost ({}); reconnecting", e.what());
-        }
-        h.close();
-        {
-          std::lock_guard lock(mutex);
-          connected = false;  // no states while the robot is unreachable: the simulator owns joint_state
-        }
-        if (h.refused) return;
-        std::this_thread::sleep_for(std::chrono::milliseconds(200));
-        continue;
-      }
-      cycle_clock.sleep();
-    }
-  });
+  std::thread bus([&] { run_bus(h, config, mailbox, done); });
   spdlog::info("bridge up on {} ({} Hz bus cycles), ownership strength {}", config.port, config.cycle_rate,
                o.ownership_strength);
 
   std::uint64_t seq = 0;
   robot::PeriodicClock clock(160.0);  // the state role's deadline is two of these periods
   while (!stopping() && !h.refused) {
-    take_commands();
-    {
-      std::lock_guard lock(mutex);
-      if (connected) {
-        const msg::JointState joints = robot_dds::to_joint_state(state, ++seq, rejected.load(), o.source);
-        states.write(joints);
-        if (mirror) mirror->publish(state, joints.stamp_sec(), joints.stamp_nanosec());
-      }
+    msg::JointCommand cmd;
+    while (commands.take(cmd)) {
+      auto checked = robot_dds::check_command(cmd);
+      if (checked.targets)
+        mailbox.command(*checked.targets);
+      else if (rejected++ % 100 == 0)
+        spdlog::warn("rejected joint command {}: {}", cmd.seq(), checked.problem);
+    }
+    if (const auto reading = mailbox.reading()) {
+      const msg::JointState joints = robot_dds::to_joint_state(*reading, ++seq, rejected, o.source);
+      states.write(joints);
+      if (mirror) mirror->publish(*reading, joints.stamp_sec(), joints.stamp_nanosec());
     }
     clock.sleep();
   }
   done = true;
   bus.join();
+  state = mailbox.last_reading();
   // Shutdown: crouch, then torque off (a servo without a brake drops the robot; crouch first).
   if (h.supervisor) {
     try {
@@ -241,7 +267,7 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
   } else {
     spdlog::warn("the robot is unreachable: it was neither crouched nor switched off by the bridge");
   }
-  spdlog::info("bridge down after {} states ({} commands rejected)", seq, rejected.load());
+  spdlog::info("bridge down after {} states ({} commands rejected)", seq, rejected);
   return h.refused ? 1 : 0;
 }
 
