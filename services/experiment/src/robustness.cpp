@@ -100,6 +100,8 @@ StudyRobustness assess_robustness(const fs::path& dir, const RobustnessOptions& 
   std::vector<Candidate> all;
   for (const StudyRun& run : study_runs(r.plan, dir)) {
     if (!ev::has_run_checkpoint(run.dir) || finished_generations(run.dir) < r.plan.generations) continue;
+    // Scoring a final population takes a while: say which run is under way.
+    std::cerr << fmt::format("\rrobustness: the final population of {} ", run.id()) << std::flush;
     for (auto& c : candidates(run, setups.at(run.method), o.top, o.threads)) all.push_back(std::move(c));
   }
   if (all.empty()) throw ev::InvalidInput("'" + dir.string() + "' has no finished run to assess");
