@@ -191,6 +191,8 @@ TEST_F(Experiment, RobustnessReplaysEveryChampionUnderTheSamePerturbations) {
   EXPECT_EQ(assess(), csv) << "the same seed gives the same perturbations and scores";
   const std::string report = read_text(*dir_ / "robustness" / "report.md");
   EXPECT_NE(report.find("**champion: fraction of F kept**"), std::string::npos) << report;
+  EXPECT_NE(report.find("| champion: mean F under the perturbations |"), std::string::npos) << report;
+  EXPECT_NE(report.find("Replayed by the binary of commit "), std::string::npos) << report;
   EXPECT_NE(report.find("| HyperNEAT | τ-HyperNEAT |"), std::string::npos) << report;
   const std::string perturbations = read_text(*dir_ / "robustness" / "perturbations.csv");
   EXPECT_EQ(std::count(perturbations.begin(), perturbations.end(), '\n'), 4);

@@ -424,7 +424,8 @@ void add_experiment_commands(CLI::App& app, CommonOptions& common, int& status) 
   r->add_option("--seed", robust->seed, "Seed of the perturbations")->capture_default_str();
   r->add_option("--threads", robust->threads, "Trial threads (0: one per core)")->capture_default_str();
   r->callback([&, robust, robust_dir] {
-    const ex::StudyRobustness result = ex::assess_robustness(*robust_dir, *robust);
+    ex::StudyRobustness result = ex::assess_robustness(*robust_dir, *robust);
+    result.source_commit = source_commit();
     std::cout << "robustness of " << result.genomes.size()
               << " genomes: " << ex::write_robustness_report(*robust_dir, result).string() << "\n";
     status = 0;

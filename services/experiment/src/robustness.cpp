@@ -157,17 +157,29 @@ StudyRobustness assess_robustness(const fs::path& dir, const RobustnessOptions& 
 fs::path write_robustness_report(const fs::path& dir, const StudyRobustness& r) {
   const auto& methods = r.plan.methods;
   const std::string A = methods.at(0), B = methods.size() > 1 ? methods[1] : methods[0];
-  // One value per run: its champion's kept fraction, and the mean over its top genomes.
-  auto per_run = [&](const std::string& method, bool champion) {
+  // One value per run: its champion's, or the mean over its top genomes, of `measure`.
+  auto per_run_of = [&](const std::string& method, bool champion, double (*measure)(const GenomeRobustness&)) {
     std::map<std::uint32_t, std::pair<double, int>> by_run;
     for (const auto& g : r.genomes) {
       if (g.run.method != method || (g.kind == "champion") != champion) continue;
       auto& [sum, n] = by_run[g.run.index];
-      sum += g.kept(), ++n;
+      sum += measure(g), ++n;
     }
     std::vector<double> v;
     for (const auto& [run, s] : by_run) v.push_back(s.first / s.second);
     return v;
+  };
+  auto per_run = [&](const std::string& method, bool champion) {
+    return per_run_of(method, champion, [](const GenomeRobustness& g) { return g.kept(); });
+  };
+  // F itself under the perturbations: a kept fraction is relative to each genome's own nominal F,
+  // so a genome that barely moves "keeps" much of a small F; this row compares what is left.
+  auto perturbed_mean = [&](const std::string& method, bool champion) {
+    return per_run_of(method, champion, [](const GenomeRobustness& g) {
+      double sum = 0;
+      for (double f : g.perturbed) sum += f;
+      return g.perturbed.empty() ? 0.0 : sum / static_cast<double>(g.perturbed.size());
+    });
   };
   auto nominal = [&](const std::string& method, bool champion) {
     std::vector<double> v;
@@ -185,6 +197,11 @@ fs::path write_robustness_report(const fs::path& dir, const StudyRobustness& r) 
       "and every other perturbation with the physics at 960 Hz instead of 480 Hz (robustness/perturbations.csv). "
       "A genome's kept fraction is the mean over the perturbations of F_perturbed / F_nominal.\n\n",
       r.options.top, r.perturbations.size(), r.options.seed);
+  if (!r.source_commit.empty())
+    md << fmt::format("Replayed by the binary of commit {}{}.\n\n", r.source_commit,
+                      r.plan.source_commit.empty() || r.plan.source_commit == r.source_commit
+                          ? (r.plan.source_commit.empty() ? "" : ", the one that evolved the runs")
+                          : fmt::format("; the runs were evolved at {}", r.plan.source_commit));
   md << fmt::format("| | {0} | {1} | {0} vs {1} | effect ({2} − {3}) |\n|---|---|---|---|---|\n", label(A), label(B),
                     short_label(A), short_label(B));
   auto row = [&](const std::string& what, const std::vector<double>& a, const std::vector<double>& b) {
@@ -195,6 +212,9 @@ fs::path write_robustness_report(const fs::path& dir, const StudyRobustness& r) 
   row("**champion: fraction of F kept**", per_run(A, true), per_run(B, true));
   row(fmt::format("top {} of the final population: fraction of F kept (mean per run)", r.options.top),
       per_run(A, false), per_run(B, false));
+  row("champion: mean F under the perturbations", perturbed_mean(A, true), perturbed_mean(B, true));
+  row(fmt::format("top {}: mean F under the perturbations (mean per run)", r.options.top), perturbed_mean(A, false),
+      perturbed_mean(B, false));
   md << "\nOne value per run; the test is the two-sided Mann-Whitney U test, effects as in the study report "
         "(Cliff's δ, Hodges-Lehmann shift with its interval, bootstrap interval of the difference of means).\n\n";
   md << "| method | run | champion F | champion kept | top genomes' mean nominal F | top genomes kept |\n"

@@ -57,6 +57,7 @@ struct StudyRobustness {
   RobustnessOptions options;
   std::vector<Perturbation> perturbations;
   std::vector<GenomeRobustness> genomes;  // per finished run: its champion, then its top genomes
+  std::string source_commit;              // the replaying binary's commit, for the report (empty: not said)
 };
 
 // Replays the champions and the final populations' best genomes of every finished run, writes
