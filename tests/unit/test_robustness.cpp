@@ -63,3 +63,16 @@ TEST(Robustness, APerturbationChangesWhatItSaysAndTheIdentityNothing) {
   EXPECT_EQ(same.state_hash, sim::run_trial(s, taugait::test::sine_gait(0.5, 1.32)).state_hash);
   EXPECT_NE(sim::run_trial(q, taugait::test::sine_gait(0.5, 1.32)).state_hash, same.state_hash);
 }
+
+TEST(Robustness, KeptIsRelativeToTheNominalAndThePerturbedMeanIsNot) {
+  experiment::GenomeRobustness still, walking;
+  still.nominal = 1.7;
+  still.perturbed = {1.7, 0.85};
+  walking.nominal = 10;
+  walking.perturbed = {10, 2};
+  EXPECT_DOUBLE_EQ(still.kept(), 0.75);
+  EXPECT_DOUBLE_EQ(walking.kept(), 0.6);  // keeps less of its F...
+  EXPECT_DOUBLE_EQ(still.perturbed_mean(), 1.275);
+  EXPECT_DOUBLE_EQ(walking.perturbed_mean(), 6.0);  // ...but has far more left
+  EXPECT_EQ(experiment::GenomeRobustness{}.perturbed_mean(), 0.0);
+}

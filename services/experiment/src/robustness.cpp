@@ -57,6 +57,13 @@ double GenomeRobustness::kept() const {
   return sum / static_cast<double>(perturbed.size());
 }
 
+double GenomeRobustness::perturbed_mean() const {
+  if (perturbed.empty()) return 0;
+  double sum = 0;
+  for (double f : perturbed) sum += f;
+  return sum / static_cast<double>(perturbed.size());
+}
+
 namespace {
 
 struct Candidate {
@@ -175,11 +182,7 @@ fs::path write_robustness_report(const fs::path& dir, const StudyRobustness& r) 
   // F itself under the perturbations: a kept fraction is relative to each genome's own nominal F,
   // so a genome that barely moves "keeps" much of a small F; this row compares what is left.
   auto perturbed_mean = [&](const std::string& method, bool champion) {
-    return per_run_of(method, champion, [](const GenomeRobustness& g) {
-      double sum = 0;
-      for (double f : g.perturbed) sum += f;
-      return g.perturbed.empty() ? 0.0 : sum / static_cast<double>(g.perturbed.size());
-    });
+    return per_run_of(method, champion, [](const GenomeRobustness& g) { return g.perturbed_mean(); });
   };
   auto nominal = [&](const std::string& method, bool champion) {
     std::vector<double> v;
@@ -197,11 +200,14 @@ fs::path write_robustness_report(const fs::path& dir, const StudyRobustness& r) 
       "and every other perturbation with the physics at 960 Hz instead of 480 Hz (robustness/perturbations.csv). "
       "A genome's kept fraction is the mean over the perturbations of F_perturbed / F_nominal.\n\n",
       r.options.top, r.perturbations.size(), r.options.seed);
-  if (!r.source_commit.empty())
-    md << fmt::format("Replayed by the binary of commit {}{}.\n\n", r.source_commit,
-                      r.plan.source_commit.empty() || r.plan.source_commit == r.source_commit
-                          ? (r.plan.source_commit.empty() ? "" : ", the one that evolved the runs")
-                          : fmt::format("; the runs were evolved at {}", r.plan.source_commit));
+  if (!r.source_commit.empty()) {
+    std::string runs;
+    if (r.plan.source_commit == r.source_commit)
+      runs = ", the one that evolved the runs";
+    else if (!r.plan.source_commit.empty())
+      runs = "; the runs were evolved at " + r.plan.source_commit;
+    md << "Replayed by the binary of commit " << r.source_commit << runs << ".\n\n";
+  }
   md << fmt::format("| | {0} | {1} | {0} vs {1} | effect ({2} − {3}) |\n|---|---|---|---|---|\n", label(A), label(B),
                     short_label(A), short_label(B));
   auto row = [&](const std::string& what, const std::vector<double>& a, const std::vector<double>& b) {

@@ -50,6 +50,7 @@ struct GenomeRobustness {
   double nominal = 0;             // F in the nominal simulator
   std::vector<double> perturbed;  // F under each perturbation, in draw order
   double kept() const;            // mean of perturbed / nominal (0 when nominal is 0)
+  double perturbed_mean() const;  // mean of perturbed (0 when there is none)
 };
 
 struct StudyRobustness {
