@@ -225,8 +225,9 @@ TEST(Bridge, AServoSilentAtStartIsFlaggedAndStartedWhereItIsWhenItAnswers) {
   ASSERT_FALSE(goals.empty());
   EXPECT_EQ(goals[0].goal, 650u);  // where it was, not the stale 200 nor the commanded 512
   EXPECT_FALSE(goals[0].torque);
-  EXPECT_NE(bridge.err().find("joint 4 (lower_right_hip, servo 4) answers: started"), std::string::npos)
-      << bridge.err();
+  // Logged by the bus thread after the cycle that started it: it may reach our pipe a moment
+  // after the state and the emulator's goal did.
+  EXPECT_TRUE(bridge.wait_for_stderr("joint 4 (lower_right_hip, servo 4) answers: started", 5s)) << bridge.err();
 }
 
 TEST(BusCli, ScanMonitorAndCalibrateAgainstTheEmulator) {

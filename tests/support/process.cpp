@@ -120,14 +120,22 @@ std::optional<int> Process::wait(std::chrono::milliseconds timeout) {
 }
 
 bool Process::wait_for_stdout(const std::string& needle, std::chrono::milliseconds timeout) {
+  return wait_for(out_, needle, timeout);
+}
+
+bool Process::wait_for_stderr(const std::string& needle, std::chrono::milliseconds timeout) {
+  return wait_for(err_, needle, timeout);
+}
+
+bool Process::wait_for(const std::string& stream, const std::string& needle, std::chrono::milliseconds timeout) {
   const auto end = std::chrono::steady_clock::now() + timeout;
-  while (out_.find(needle) == std::string::npos) {
+  while (stream.find(needle) == std::string::npos) {
     if (std::chrono::steady_clock::now() >= end) return false;
     int st = 0;
     if (!status_ && waitpid(pid_, &st, WNOHANG) == pid_) {
       status_ = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
       pump(std::chrono::milliseconds(10));
-      return out_.find(needle) != std::string::npos;
+      return stream.find(needle) != std::string::npos;
     }
     pump(std::chrono::milliseconds(20));
   }

@@ -29,11 +29,14 @@ class Process {
   std::optional<int> wait(std::chrono::milliseconds timeout);
   // Reads output until `needle` appears in stdout (true) or `timeout` passes / the child ends.
   bool wait_for_stdout(const std::string& needle, std::chrono::milliseconds timeout);
+  // The same for stderr (where the taugait binary logs).
+  bool wait_for_stderr(const std::string& needle, std::chrono::milliseconds timeout);
   const std::string& out();  // stdout so far
   const std::string& err();  // stderr so far
 
  private:
   void pump(std::chrono::milliseconds timeout);
+  bool wait_for(const std::string& stream, const std::string& needle, std::chrono::milliseconds timeout);
   void start(std::vector<std::string> argv, std::vector<std::string> env, bool pipe_stdin);
   int pid_ = -1;
   int in_fd_ = -1;
