@@ -1,0 +1,9 @@
+taugait_run: 1
+run_id: tau-zero-2-eb8adafb
+method: tau-zero
+seed: 2
+generations: 100
+population: 100
+neat_config: ../configs/neat/paper.yaml
+config_dir: ../configs
+local: false

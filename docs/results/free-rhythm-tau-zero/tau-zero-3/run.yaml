@@ -1,0 +1,9 @@
+taugait_run: 1
+run_id: tau-zero-3-8765775d
+method: tau-zero
+seed: 3
+generations: 100
+population: 100
+neat_config: ../configs/neat/paper.yaml
+config_dir: ../configs
+local: false

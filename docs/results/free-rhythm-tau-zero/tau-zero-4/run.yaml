@@ -1,0 +1,9 @@
+taugait_run: 1
+run_id: tau-zero-4-26b1ed25
+method: tau-zero
+seed: 4
+generations: 100
+population: 100
+neat_config: ../configs/neat/paper.yaml
+config_dir: ../configs
+local: false

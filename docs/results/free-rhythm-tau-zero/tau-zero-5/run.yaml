@@ -1,0 +1,9 @@
+taugait_run: 1
+run_id: tau-zero-5-49d0dc2b
+method: tau-zero
+seed: 5
+generations: 100
+population: 100
+neat_config: ../configs/neat/paper.yaml
+config_dir: ../configs
+local: false

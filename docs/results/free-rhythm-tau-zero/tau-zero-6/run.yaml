@@ -1,0 +1,9 @@
+taugait_run: 1
+run_id: tau-zero-6-3b3533a6
+method: tau-zero
+seed: 6
+generations: 100
+population: 100
+neat_config: ../configs/neat/paper.yaml
+config_dir: ../configs
+local: false

@@ -1,0 +1,9 @@
+taugait_run: 1
+run_id: tau-zero-7-1881dab0
+method: tau-zero
+seed: 7
+generations: 100
+population: 100
+neat_config: ../configs/neat/paper.yaml
+config_dir: ../configs
+local: false

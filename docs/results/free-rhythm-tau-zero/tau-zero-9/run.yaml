@@ -1,0 +1,9 @@
+taugait_run: 1
+run_id: tau-zero-9-eeca4997
+method: tau-zero
+seed: 9
+generations: 100
+population: 100
+neat_config: ../configs/neat/paper.yaml
+config_dir: ../configs
+local: false
