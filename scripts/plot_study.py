@@ -14,9 +14,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 CAPPED = True  # F <= 10 (the paper's fitness); main() reads the study's trial config
 METHODS = ["hyperneat", "tau-hyperneat"]  # replaced by the study's own (study.yaml) in main()
-LABEL = {"hyperneat": "HyperNEAT", "tau-hyperneat": "τ-HyperNEAT", "tau-zero": "τ-zero"}
-COLOR = {"hyperneat": "tab:blue", "tau-hyperneat": "tab:orange", "tau-zero": "tab:green"}
-LIGHT = {"hyperneat": "#9ecae1", "tau-hyperneat": "#fdd0a2", "tau-zero": "#a1d99b"}
+LABEL = {"hyperneat": "HyperNEAT", "tau-hyperneat": "τ-HyperNEAT", "tau-zero": "τ-zero", "tau-fixed": "τ-fixed"}
+COLOR = {"hyperneat": "tab:blue", "tau-hyperneat": "tab:orange", "tau-zero": "tab:green", "tau-fixed": "tab:purple"}
+LIGHT = {"hyperneat": "#9ecae1", "tau-hyperneat": "#fdd0a2", "tau-zero": "#a1d99b", "tau-fixed": "#cbc9e2"}
 LEGS = [("upper left", "upper_left"), ("lower left", "lower_left"), ("lower right", "lower_right"),
         ("upper right", "upper_right")]
 TICK_MS = 1000.0 / 160
@@ -114,6 +114,13 @@ def delays(links, runs, out):
                      fontsize=9)
     else:
         ax.set_title("Fig. 5b: no τ-HyperNEAT champion expressed a connection", fontsize=9)
+    # τ-fixed's delays are not evolved: its champions' expressed links show what the fixed pattern
+    # gives by itself, the baseline for τ-HyperNEAT's bars.
+    fixed = [int(r["delay_ticks"]) for r in links if r["method"] == "tau-fixed"]
+    if fixed:
+        ax.step(range(11), [100 * fixed.count(k) / len(fixed) for k in range(11)], where="mid",
+                color=COLOR["tau-fixed"], linewidth=2, label=f"τ-fixed champions (not evolved; {len(fixed)} links)")
+        ax.legend(fontsize=8)
     ax.set(xlabel="delay (ticks of 1/160 s)", ylabel="% of expressed connections", xticks=range(11))
     top = ax.secondary_xaxis("top", functions=(lambda t: t * TICK_MS, lambda ms: ms / TICK_MS))
     top.set_xlabel("delay (ms)")

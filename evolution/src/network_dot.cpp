@@ -44,7 +44,9 @@ std::string output_name(Method m, std::size_t k) {
   if (m == Method::hyperneat) return k == 0 ? "w in-hid" : k == 1 ? "w hid-out" : "out " + std::to_string(k);
   static const char* tau[] = {"w in-hid", "tau in-hid", "w hid-out", "tau hid-out"};
   if (k >= 4) return "out " + std::to_string(k);
-  return m == Method::tau_zero && k % 2 ? std::string(tau[k]) + " (forced 0)" : tau[k];
+  if (k % 2 && m == Method::tau_zero) return std::string(tau[k]) + " (forced 0)";
+  if (k % 2 && m == Method::tau_fixed) return std::string(tau[k]) + " (ignored: fixed delays)";
+  return tau[k];
 }
 
 }  // namespace
@@ -116,8 +118,7 @@ std::string substrate_dot(const SubstrateSpec& spec, const SubstrateLayout& layo
     for (const auto& l : *links) max_abs = std::max(max_abs, std::abs(l.weight));
   }
   // Delays as edge labels while they stay legible; beyond that only in the tooltips (SVG).
-  const bool label_delays =
-      method == Method::tau_hyperneat && spec.input_hidden.size() + spec.hidden_output.size() <= 60;
+  const bool label_delays = has_delays(method) && spec.input_hidden.size() + spec.hidden_output.size() <= 60;
   auto links = [&](const char* from, const char* to, const std::vector<SubstrateLink>& ls) {
     for (const auto& l : ls) {
       o << "  " << from << l.source << " -> " << to << l.target << " [" << edge_style(l.weight, max_abs, 0.2, 2.5)

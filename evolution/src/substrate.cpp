@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 
@@ -19,15 +20,33 @@ std::string method_name(Method m) {
     case Method::hyperneat: return "hyperneat";
     case Method::tau_hyperneat: return "tau-hyperneat";
     case Method::tau_zero: return "tau-zero";
+    case Method::tau_fixed: return "tau-fixed";
   }
   return "?";
 }
 
 Method method_from_name(const std::string& name) {
-  if (name == "hyperneat") return Method::hyperneat;
-  if (name == "tau-hyperneat") return Method::tau_hyperneat;
-  if (name == "tau-zero") return Method::tau_zero;
-  throw InvalidInput("unknown method '" + name + "' (hyperneat, tau-hyperneat, tau-zero)");
+  for (std::size_t i = 0; i < std::size(kMethodNames); ++i) {
+    if (name == kMethodNames[i]) return static_cast<Method>(i);
+  }
+  std::string known;
+  for (const char* n : kMethodNames) known += (known.empty() ? "" : ", ") + std::string(n);
+  throw InvalidInput("unknown method '" + name + "' (" + known + ")");
+}
+
+bool has_delays(Method m) {
+  return m == Method::tau_hyperneat || m == Method::tau_fixed;
+}
+
+std::uint32_t fixed_delay(int stage, std::uint32_t source, std::uint32_t target, std::uint32_t max_ticks) {
+  // SplitMix64's finaliser of the link's place: stateless, cheap (decode runs once per trial) and the
+  // same on every platform.
+  std::uint64_t z = (static_cast<std::uint64_t>(stage) << 42) ^ (static_cast<std::uint64_t>(source) << 21) ^ target;
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  return static_cast<std::uint32_t>(z % (static_cast<std::uint64_t>(max_ticks) + 1));
 }
 
 std::uint32_t cppn_inputs(const SubstrateLayout& layout) {
@@ -149,7 +168,7 @@ SubstrateSpec decode(const Genome& genome, Method method, const SubstrateLayout&
   spec.num_inputs = static_cast<std::uint32_t>(layout.inputs.size());
   spec.num_hidden = static_cast<std::uint32_t>(layout.hidden.size());
   spec.num_outputs = static_cast<std::uint32_t>(layout.outputs.size());
-  spec.max_delay = method == Method::tau_hyperneat ? layout.max_delay_ticks : 0;
+  spec.max_delay = has_delays(method) ? layout.max_delay_ticks : 0;
   double in[5];
   double out[4];
   const std::span<double> outputs(out, cppn_outputs(method));
@@ -169,6 +188,8 @@ SubstrateSpec decode(const Genome& genome, Method method, const SubstrateLayout&
         if (method == Method::tau_hyperneat) {
           const double tau = std::clamp(out[2 * stage + 1], -1.0, 1.0);
           link.delay = static_cast<std::uint32_t>(std::lround(layout.max_delay_ticks / 2.0 * (tau + 1.0)));
+        } else if (method == Method::tau_fixed) {
+          link.delay = fixed_delay(stage, j, k, layout.max_delay_ticks);
         }
         links.push_back(link);
       }

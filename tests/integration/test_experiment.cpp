@@ -11,6 +11,8 @@
 #include <sstream>
 #include <thread>
 
+#include <taugait/evolution/substrate.hpp>
+
 #include "process.hpp"
 #include "run_files.hpp"
 #include "waiting.hpp"
@@ -313,6 +315,24 @@ TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
     }
     EXPECT_GT(zero_links, 0u);
     EXPECT_NE(report.find("# Study `tau-zero`: τ-HyperNEAT vs τ-zero"), std::string::npos);
+  } else if (name == "free-rhythm-tau-fixed") {
+    // The fixed delays are the decoder's, whatever the champion's CPPN painted.
+    std::istringstream links(read_text(d / "analysis" / "champion_links.csv"));
+    std::size_t fixed_links = 0;
+    for (std::string line; std::getline(links, line);) {
+      if (line.rfind("tau-fixed,", 0) != 0) continue;
+      std::vector<std::string> f;
+      std::stringstream cells(line);
+      for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
+      ASSERT_EQ(f.size(), 8u) << line;  // method,run,layer,source,target,weight,delay_ticks,delay_ms
+      const int stage = f[2] == "input_hidden" ? 0 : 1;
+      EXPECT_EQ(std::stoul(f[6]), taugait::evolution::fixed_delay(stage, static_cast<std::uint32_t>(std::stoul(f[3])),
+                                                                  static_cast<std::uint32_t>(std::stoul(f[4])), 10))
+          << line;
+      ++fixed_links;
+    }
+    EXPECT_GT(fixed_links, 0u);
+    EXPECT_NE(report.find("**τ-HyperNEAT's CPPNs with each link's delay fixed by its place"), std::string::npos);
   } else if (name == "speciation-control") {
     EXPECT_NE(report.find("**threshold adjusted toward 5 species**"), std::string::npos);
   } else if (name == "paper-code") {
@@ -323,8 +343,8 @@ TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ExperimentVariant,
-                         ::testing::Values("free-rhythm", "free-rhythm-tau-zero", "uncapped", "tau-zero",
-                                           "speciation-control", "paper-code"),
+                         ::testing::Values("free-rhythm", "free-rhythm-tau-zero", "free-rhythm-tau-fixed", "uncapped",
+                                           "tau-zero", "speciation-control", "paper-code"),
                          [](const auto& info) {
                            std::string n = info.param;
                            std::replace(n.begin(), n.end(), '-', '_');

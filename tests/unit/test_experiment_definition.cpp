@@ -47,7 +47,8 @@ std::string error_of(const std::function<void()>& f) {
 
 TEST(ExperimentDefinition, EveryShippedExperimentLoadsAndWritesValidConfigs) {
   const auto names = experiment::known_experiments(kConfigs);
-  for (const char* required : {"paper", "free-rhythm", "uncapped", "tau-zero", "speciation-control", "paper-code"})
+  for (const char* required :
+       {"paper", "free-rhythm", "uncapped", "tau-zero", "free-rhythm-tau-fixed", "speciation-control", "paper-code"})
     EXPECT_NE(std::find(names.begin(), names.end(), required), names.end()) << required;
   for (const auto& name : names) {
     const fs::path file = experiment::find_experiment(name, kConfigs);

@@ -149,6 +149,61 @@ TEST(Substrate, TauZeroIsTauHyperNeatWithEveryDelayZero) {
   EXPECT_THROW(decode(wiring({0, 3}), Method::tau_zero, l), InvalidInput);  // a HyperNEAT CPPN
 }
 
+TEST(Substrate, TauFixedPaintsTauHyperNeatsWeightsAndDelaysFixedByTheLinksPlace) {
+  const auto l = load_substrate_layout(kLayout);
+  // Two CPPNs with the same weight outputs and different delay outputs.
+  const Genome g = wiring({0, 2, 3, 1}), other = wiring({0, 4, 3, 0});
+  const auto tau = decode(g, Method::tau_hyperneat, l);
+  const auto fixed = decode(g, Method::tau_fixed, l), fixed_other = decode(other, Method::tau_fixed, l);
+  EXPECT_EQ(fixed.max_delay, l.max_delay_ticks);
+  ASSERT_EQ(fixed.input_hidden.size(), tau.input_hidden.size());
+  ASSERT_EQ(fixed.hidden_output.size(), tau.hidden_output.size());
+  ASSERT_EQ(fixed_other.input_hidden.size(), fixed.input_hidden.size());
+  std::set<std::uint32_t> seen;
+  std::size_t differs_from_painted = 0;
+  for (std::size_t i = 0; i < tau.input_hidden.size(); ++i) {
+    const auto& f = fixed.input_hidden[i];
+    EXPECT_EQ(f.weight, tau.input_hidden[i].weight);
+    EXPECT_EQ(f.delay, fixed_delay(0, f.source, f.target, l.max_delay_ticks));
+    EXPECT_EQ(f.delay, fixed_other.input_hidden[i].delay);  // not the CPPN's
+    differs_from_painted += f.delay != tau.input_hidden[i].delay;
+    seen.insert(f.delay);
+  }
+  for (const auto& f : fixed.hidden_output) EXPECT_EQ(f.delay, fixed_delay(1, f.source, f.target, l.max_delay_ticks));
+  EXPECT_GT(differs_from_painted, tau.input_hidden.size() / 2);
+  EXPECT_GE(seen.size(), 8u);  // spread over the range, not a constant
+  EXPECT_EQ(cppn_outputs(Method::tau_fixed), 4u);
+  EXPECT_TRUE(has_delays(Method::tau_fixed));
+  EXPECT_FALSE(has_delays(Method::tau_zero));
+  EXPECT_EQ(method_from_name(method_name(Method::tau_fixed)), Method::tau_fixed);
+  EXPECT_THROW(decode(wiring({0, 3}), Method::tau_fixed, l), InvalidInput);  // a HyperNEAT CPPN
+}
+
+TEST(Substrate, TheFixedDelaysAreUniformOverTheRangeAndPinnedBitForBit) {
+  // Over every link of a big grid each of the 11 values is drawn about equally often...
+  std::vector<int> counts(11);
+  for (int stage = 0; stage < 2; ++stage)
+    for (std::uint32_t j = 0; j < 100; ++j)
+      for (std::uint32_t k = 0; k < 100; ++k) ++counts[fixed_delay(stage, j, k, 10)];
+  for (int c : counts) EXPECT_NEAR(c, 20000 / 11.0, 20000 / 11.0 * 0.1);
+  // ...and the pattern is part of the method's definition: these values (from an independent
+  // Python SplitMix64 of (stage << 42) ^ (source << 21) ^ target) must never change, or tau-fixed
+  // studies stop reproducing.
+  EXPECT_EQ(fixed_delay(0, 0, 0, 10), 1u);
+  EXPECT_EQ(fixed_delay(0, 3, 5, 10), 3u);
+  EXPECT_EQ(fixed_delay(1, 11, 8, 10), 8u);
+  EXPECT_EQ(fixed_delay(1, 2, 2, 0), 0u);
+}
+
+TEST(Substrate, AnUnknownMethodIsNamedWithTheKnownOnes) {
+  try {
+    method_from_name("tau-hyper");
+    FAIL() << "no throw";
+  } catch (const InvalidInput& e) {
+    EXPECT_STREQ(e.what(), "unknown method 'tau-hyper' (hyperneat, tau-hyperneat, tau-zero, tau-fixed)");
+  }
+}
+
 TEST(Substrate, WithoutTheOscillatorTheDriveCellsAreABias) {
   std::ifstream in(kLayout);
   std::stringstream text;

@@ -7,7 +7,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include <taugait/cli/child.hpp>
 #include <taugait/cli/progress_format.hpp>
@@ -17,12 +20,14 @@
 #include <taugait/dds/take_loop.hpp>
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
+#include <taugait/evolution/substrate.hpp>
 #include <taugait/evolution_service/evolution_service.hpp>
 #include <taugait/evolution_service/worker.hpp>
 
 namespace taugait::cli {
 
 namespace es = evolution_service;
+namespace ev = evolution;
 
 namespace {
 
@@ -31,8 +36,10 @@ void add_run_options(CLI::App* c, es::EvolutionOptions& o) {
   // are refused with --resume rather than silently ignored (--generations extends the budget).
   CLI::Option* resume =
       c->add_option("--resume", o.resume, "Continue the run in this directory")->check(CLI::ExistingDirectory);
-  c->add_option("--method", o.method, "hyperneat, tau-hyperneat or tau-zero (tau-HyperNEAT's CPPN, delays forced to 0)")
-      ->check(CLI::IsMember({"hyperneat", "tau-hyperneat", "tau-zero"}))
+  c->add_option("--method", o.method,
+                "hyperneat, tau-hyperneat, tau-zero (tau-HyperNEAT's CPPN, delays forced to 0) or tau-fixed (its "
+                "CPPN, each link's delay fixed by the link's place)")
+      ->check(CLI::IsMember(std::vector<std::string>(std::begin(ev::kMethodNames), std::end(ev::kMethodNames))))
       ->capture_default_str()
       ->excludes(resume);
   c->add_option("--seed", o.seed, "Seed of the run's random engine")

@@ -86,7 +86,7 @@ std::string genome_substrate_dot(const ev::GenomeFile& file, const ev::Substrate
   std::string title = fmt::format("{} ({}): {} of {} input-hidden and {} of {} hidden-output links expressed", name,
                                   file.method, spec.input_hidden.size(), layout.inputs.size() * layout.hidden.size(),
                                   spec.hidden_output.size(), layout.hidden.size() * layout.outputs.size());
-  if (method == ev::Method::tau_hyperneat && n > 0) {
+  if (ev::has_delays(method) && n > 0) {
     title += fmt::format(", mean delay {:.2f} ticks", delay_sum / static_cast<double>(n));
   }
   return ev::substrate_dot(spec, layout, method, title);

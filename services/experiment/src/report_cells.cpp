@@ -13,12 +13,14 @@ std::string label(const std::string& method) {
   if (method == "hyperneat") return "HyperNEAT";
   if (method == "tau-hyperneat") return "τ-HyperNEAT";
   if (method == "tau-zero") return "τ-zero";
+  if (method == "tau-fixed") return "τ-fixed";
   return method;
 }
 std::string short_label(const std::string& method) {
   if (method == "hyperneat") return "H";
   if (method == "tau-hyperneat") return "τ";
   if (method == "tau-zero") return "τ0";
+  if (method == "tau-fixed") return "τf";
   return method;
 }
 

@@ -348,8 +348,9 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
   for (const auto& r : a.runs) {
     const auto& c = r.champion.proximal;
     if (!c.valid) {
-      md << fmt::format("| {} | {} | {:.3f} | – | no gait: fewer than two hips swing ≥ 1 mrad at a common frequency | – |", r.run.method, r.run.index,
-                        r.champion.fitness);
+      md << fmt::format(
+          "| {} | {} | {:.3f} | – | no gait: fewer than two hips swing ≥ 1 mrad at a common frequency | – |",
+          r.run.method, r.run.index, r.champion.fitness);
       for (std::size_t k = 0; k < c.pair_lag.size(); ++k) md << " – |";
       md << "\n";
       continue;
@@ -366,7 +367,8 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
     const auto h = values(a, H, hips), t = values(a, T, hips);
     if (h.size() < runs_of(a, H) || t.size() < runs_of(a, T))
       md << fmt::format(
-          "\nChampions with fewer than two hips swinging at least 1 mrad at a common frequency have no gait to measure and take no part: {} of {} {} "
+          "\nChampions with fewer than two hips swinging at least 1 mrad at a common frequency have no gait to measure "
+          "and take no part: {} of {} {} "
           "runs and {} of {} {} runs have one.",
           h.size(), runs_of(a, H), LH, t.size(), runs_of(a, T), LT);
     if (h.size() < 2 || t.size() < 2) {
@@ -430,6 +432,9 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
                                         : std::string("fixed threshold"));
     if (std::count(p.methods.begin(), p.methods.end(), "tau-zero"))
       md << "| τ-zero | – | – | **τ-HyperNEAT's CPPNs with every delay forced to 0** |\n";
+    if (std::count(p.methods.begin(), p.methods.end(), "tau-fixed"))
+      md << "| τ-fixed | – | – | **τ-HyperNEAT's CPPNs with each link's delay fixed by its place (uniform over 0 to "
+         << layout.max_delay_ticks << " ticks, the same in every genome), not painted** |\n";
     md << "\n";
   }
   md << "- **Simulator and robot model.** The paper used V-REP with its Quadratot model; this study uses Bullet "

@@ -12,10 +12,16 @@
 namespace taugait::evolution {
 
 // tau_zero: tau-HyperNEAT's CPPN (weights and delays painted) with every delay forced to 0, the
-// control that tells "two more CPPN outputs" from "learned delays".
-enum class Method { hyperneat, tau_hyperneat, tau_zero };
+// control that tells "two more CPPN outputs" from "delays".
+// tau_fixed: tau-HyperNEAT's CPPN with its delay outputs ignored; each substrate link's delay is
+// instead fixed by the link's place (fixed_delay below), the same in every genome and run: the
+// control that tells "the substrate has delays" from "evolution chose the delays".
+enum class Method { hyperneat, tau_hyperneat, tau_zero, tau_fixed };
+inline constexpr const char* kMethodNames[] = {"hyperneat", "tau-hyperneat", "tau-zero", "tau-fixed"};
 std::string method_name(Method m);
-Method method_from_name(const std::string& name);  // InvalidInput for an unknown name
+Method method_from_name(const std::string& name);  // InvalidInput for an unknown name, naming the known ones
+// Whether the method's substrate links carry delays (tau_hyperneat, tau_fixed).
+bool has_delays(Method m);
 
 inline constexpr std::size_t kJoints = 9;            // the joints the roles 'joint 0'..'joint 8' name
 inline constexpr std::size_t kMaxLayerCells = 1024;  // per layer; a bigger grid is a typo, not a design
@@ -54,8 +60,8 @@ SubstrateLayout load_substrate_layout(const std::filesystem::path& file);
 SubstrateLayout parse_substrate_layout(const std::string& yaml, const std::string& origin = "(string)");
 
 // CPPN inputs and outputs a method needs on `layout`: (x1, y1, x2, y2[, d]) -> 2 (weights
-// input->hidden, hidden->output) or 4 (interleaved w01, tau01, w12, tau12; tau_zero ignores the
-// taus).
+// input->hidden, hidden->output) or 4 (interleaved w01, tau01, w12, tau12; tau_zero and tau_fixed
+// ignore the taus).
 std::uint32_t cppn_inputs(const SubstrateLayout& layout);
 std::uint32_t cppn_outputs(Method m);
 
@@ -72,6 +78,11 @@ struct SubstrateSpec {
   std::vector<SubstrateLink> input_hidden;
   std::vector<SubstrateLink> hidden_output;
 };
+
+// tau_fixed's delay of the link source -> target of a stage (0 input->hidden, 1 hidden->output):
+// uniform over 0..max_ticks, from a hash (SplitMix64) of (stage, source, target), so it depends on
+// the link's place only (not on the genome, the run or which links are expressed).
+std::uint32_t fixed_delay(int stage, std::uint32_t source, std::uint32_t target, std::uint32_t max_ticks);
 
 // Queries the CPPN for every input->hidden and hidden->output pair. The genome's input/output
 // counts must fit the method (InvalidInput otherwise).
