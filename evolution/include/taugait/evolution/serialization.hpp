@@ -19,7 +19,7 @@ namespace taugait::evolution {
 
 struct GenomeFile {
   Genome genome;
-  std::string method;                  // "hyperneat" | "tau-hyperneat" | "" (plain NEAT)
+  std::string method;                  // one of kMethodNames (substrate.hpp), "" (plain NEAT)
   std::map<std::string, double> info;  // e.g. fitness, fitness_distance, generation
 };
 
