@@ -74,8 +74,14 @@ TEST(HotSwap, TheBridgeTakesJointStateAndTheSimulatorTakesItBack) {
   // Driven by the 12.5 ms deadline, so typically 2-3 control periods (the README's measured
   // figures come from this line's output). The bound is 6 periods: this VM's scheduler has been
   // seen to add 8 ms to a 3-period hand-back; anything driven by a lease (seconds) still fails.
-  EXPECT_LT(take_over, 6 * 6.25);
-  EXPECT_LT(since_kill, 6 * 6.25);
+  // On a failure the participants' logs say whether the sim itself stalled (its clock warns of
+  // skipped ticks) or the reader waited on the bridge's lease (about 1 s) instead of the deadline.
+  EXPECT_LT(take_over, 6 * 6.25) << "sim:\n" << sim.err() << "\nbridge:\n" << bridge.err();
+  EXPECT_LT(since_kill, 6 * 6.25) << "the watcher saw " << w.states.counters().deadline_missed
+                                  << " missed deadlines and " << w.states.counters().liveliness_changes
+                                  << " liveliness changes\nsim:\n"
+                                  << sim.err() << "\ncontroller:\n"
+                                  << controller.err();
   // Nothing restarted: the controller ran through both hand-overs.
   EXPECT_FALSE(controller.wait(0ms).has_value())
       << controller.err();  // the 12.5 ms deadline of the state role drives the fail-over
