@@ -16,13 +16,8 @@
 namespace taugait::evolution {
 
 std::string method_name(Method m) {
-  switch (m) {
-    case Method::hyperneat: return "hyperneat";
-    case Method::tau_hyperneat: return "tau-hyperneat";
-    case Method::tau_zero: return "tau-zero";
-    case Method::tau_fixed: return "tau-fixed";
-  }
-  return "?";
+  const auto i = static_cast<std::size_t>(m);
+  return i < std::size(kMethodNames) ? kMethodNames[i] : "?";
 }
 
 Method method_from_name(const std::string& name) {

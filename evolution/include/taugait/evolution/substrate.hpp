@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,8 @@ namespace taugait::evolution {
 // instead fixed by the link's place (fixed_delay below), the same in every genome and run: the
 // control that tells "the substrate has delays" from "evolution chose the delays".
 enum class Method { hyperneat, tau_hyperneat, tau_zero, tau_fixed };
-inline constexpr const char* kMethodNames[] = {"hyperneat", "tau-hyperneat", "tau-zero", "tau-fixed"};
+inline constexpr const char* kMethodNames[] = {"hyperneat", "tau-hyperneat", "tau-zero", "tau-fixed"};  // by Method
+static_assert(std::size(kMethodNames) == static_cast<std::size_t>(Method::tau_fixed) + 1);
 std::string method_name(Method m);
 Method method_from_name(const std::string& name);  // InvalidInput for an unknown name, naming the known ones
 // Whether the method's substrate links carry delays (tau_hyperneat, tau_fixed).
