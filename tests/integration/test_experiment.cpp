@@ -109,6 +109,14 @@ TEST_F(Experiment, TinyStudyLeavesEveryFile) {
         "best champion run"}) {
     EXPECT_NE(report.find(section), std::string::npos) << section;
   }
+  // Speciation is compared by the rank test, and Fig. 8's key names only this study's methods.
+  const auto species = report.find("Species over the last 20 generations: HyperNEAT ");
+  ASSERT_NE(species, std::string::npos) << report;
+  const std::string species_line = report.substr(species, report.find('\n', species) - species);
+  EXPECT_NE(species_line.find("U = "), std::string::npos) << species_line;
+  EXPECT_NE(species_line.find("Cliff's δ = "), std::string::npos) << species_line;
+  EXPECT_NE(report.find("(HyperNEAT blue, τ-HyperNEAT orange; dark = hip"), std::string::npos);
+  EXPECT_EQ(report.find("τ-zero green"), std::string::npos);
   // Every champion drawn, CPPN and substrate, and the drawings the report shows exist.
   for (const auto& entry : fs::directory_iterator(d)) {
     const std::string run = entry.path().filename().string();
@@ -315,6 +323,7 @@ TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
     }
     EXPECT_GT(zero_links, 0u);
     EXPECT_NE(report.find("# Study `tau-zero`: τ-HyperNEAT vs τ-zero"), std::string::npos);
+    EXPECT_NE(report.find("(τ-HyperNEAT orange, τ-zero green; dark = hip"), std::string::npos);
   } else if (name == "free-rhythm-tau-fixed") {
     // The fixed delays are the decoder's, whatever the champion's CPPN painted.
     std::istringstream links(read_text(d / "analysis" / "champion_links.csv"));

@@ -261,17 +261,23 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
     const auto ts = values(a, T, [](const RunAnalysis& r) { return r.last20_species; });
     if (!hs.empty() && !ts.empty() && H != T) {
       const Summary h = summarize(hs), t = summarize(ts);
-      // Apart when one method's range lies wholly above the other's by more than one species.
-      const bool apart = h.max + 1 < t.min || t.max + 1 < h.min;
-      md << fmt::format("\nSpecies over the last 20 generations: {} {:.1f}–{:.1f}, {} {:.1f}–{:.1f}. ", LH, h.min,
-                        h.max, LT, t.min, t.max);
+      // Judged by the rank test and Cliff's delta, not by whether the ranges touch: one outlying run
+      // makes ranges overlap while nearly every pair of runs is still ordered one way. A confound when
+      // the difference is both significant and large (|delta| >= 0.474, Romano et al.'s "large").
+      const double delta = cliffs_delta(hs, ts);
+      const bool apart = std::abs(delta) >= 0.474 && mann_whitney_u(hs, ts).p_two_sided < 0.05;
+      md << fmt::format(
+          "\nSpecies over the last 20 generations: {} {:.1f}–{:.1f} (mean {:.1f}), {} {:.1f}–{:.1f} (mean {:.1f}); {}, "
+          "Cliff's δ = {:+.2f} ({} − {}). ",
+          LH, h.min, h.max, h.mean, LT, t.min, t.max, t.mean, test_cell(hs, ts), delta, SH, ST);
       md << (apart ? "Fitness is shared within species and parents are drawn per species, so a method that splits its "
                      "population into more, smaller species has a different selection pressure. When the species "
                      "counts differ this much, the compatibility distance (which counts genes: a τ CPPN has twice the "
                      "connections) confounds the comparison of population mean F; it is not evidence about the "
                      "delays. The speciation-control experiment (a target species count for both methods) separates "
                      "the two.\n"
-                   : "The ranges overlap or nearly so: speciation does not separate the methods here.\n");
+                   : "The difference is small or not significant (|δ| < 0.47 or p ≥ 0.05): speciation is not a large "
+                     "confound here.\n");
     }
   }
 
@@ -281,13 +287,20 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
                                 "std across runs ") +
                             (capped ? "clipped to [0, 10]" : "(no ceiling)") +
                             " (population mean F solid, best F dashed)";
+  // Colours as scripts/plot_study.py's COLOR draws them; only this study's methods are named.
+  auto colour = [](const std::string& m) {
+    return m == "hyperneat" ? "blue" : m == "tau-hyperneat" ? "orange" : m == "tau-zero" ? "green" : "purple";
+  };
+  std::vector<std::string> keyed;
+  for (const auto& m : p.methods) keyed.push_back(label(m) + " " + colour(m));
+  const std::string fig8 =
+      fmt::format("Fig. 8: the same signals by leg ({}; dark = hip, light = knee)", fmt::join(keyed, ", "));
   const char* captions[] = {
       fig5a.c_str(),
       "Fig. 5b: delays of the τ-HyperNEAT champions' expressed connections, in ticks (1/160 s) and ms",
       "Fig. 6: connection weights of the champions, per method",
       "Fig. 7: the best champion of each method: commanded joint signals, proximal (hips) and distal (knees)",
-      "Fig. 8: the same signals by leg (HyperNEAT blue, τ-HyperNEAT orange, τ-zero green; dark = hip, light = "
-      "knee)",
+      fig8.c_str(),
       "Coordination: per champion, the hips' phase shift 1 − R and the lag of every pair of legs",
       "Per run: species, mean CPPN connections and mean CPPN hidden nodes over the generations"};
   for (std::size_t i = 0; i < kStudyFigures.size(); ++i) {
