@@ -1,0 +1,9 @@
+taugait_run: 1
+run_id: tau-hyperneat-7-8f1ca3ac
+method: tau-hyperneat
+seed: 7
+generations: 100
+population: 100
+neat_config: ../configs/neat/paper.yaml
+config_dir: ../configs
+local: false
