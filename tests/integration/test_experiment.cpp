@@ -295,9 +295,7 @@ TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
   {
     std::istringstream coordination(read_text(d / "analysis" / "coordination.csv"));
     for (std::string line; std::getline(coordination, line);) {
-      std::vector<std::string> f;
-      std::stringstream cells(line);
-      for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
+      const auto f = taugait::test::csv_cells(line);
       if (f.size() < 4 || f[2] != "proximal") continue;
       const std::string row = "| " + f[0] + " | " + f[1] + " | ";
       const auto at = report.find(row, report.find("## Gait coordination"));
@@ -330,9 +328,7 @@ TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
     std::size_t fixed_links = 0;
     for (std::string line; std::getline(links, line);) {
       if (line.rfind("tau-fixed,", 0) != 0) continue;
-      std::vector<std::string> f;
-      std::stringstream cells(line);
-      for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
+      const auto f = taugait::test::csv_cells(line);
       ASSERT_EQ(f.size(), 8u) << line;  // method,run,layer,source,target,weight,delay_ticks,delay_ms
       const int stage = f[2] == "input_hidden" ? 0 : 1;
       EXPECT_EQ(std::stoul(f[6]), taugait::evolution::fixed_delay(stage, static_cast<std::uint32_t>(std::stoul(f[3])),
