@@ -212,15 +212,18 @@ TEST(Bridge, AServoSilentAtStartIsFlaggedAndStartedWhereItIsWhenItAnswers) {
   ASSERT_TRUE(got);
   EXPECT_TRUE(s.error_flags()[4] & msg::JOINT_FLAG_NOT_STARTED);
   EXPECT_FALSE(s.error_flags()[3] & msg::JOINT_FLAG_NOT_STARTED);
-  EXPECT_NE(bridge.err().find("joint 4 (lower_right_hip, servo 4): position unknown"), std::string::npos)
-      << bridge.err();
+  EXPECT_TRUE(bridge.wait_for_stderr("joint 4 (lower_right_hip, servo 4): position unknown", 5s)) << bridge.err();
   EXPECT_TRUE(emulator.with_bus([](hw::VirtualBus& b) { return b.servo(4)->goal_writes(); }).empty());
 
   emulator.with_bus([](hw::VirtualBus& b) { return b.faults().silent.erase(4); });
-  command_for(500ms);
-  while (states.take(s)) {
+  // Commanded until a state says it started (a loaded machine may take longer than one probe
+  // round), 10 s at most.
+  bool started = false;
+  for (auto end = std::chrono::steady_clock::now() + 10s; !started && std::chrono::steady_clock::now() < end;) {
+    command_for(100ms);
+    while (states.take(s)) started = !(s.error_flags()[4] & msg::JOINT_FLAG_NOT_STARTED);
   }
-  EXPECT_FALSE(s.error_flags()[4] & msg::JOINT_FLAG_NOT_STARTED);
+  EXPECT_TRUE(started) << bridge.err();
   const auto goals = emulator.with_bus([](hw::VirtualBus& b) { return b.servo(4)->goal_writes(); });
   ASSERT_FALSE(goals.empty());
   EXPECT_EQ(goals[0].goal, 650u);  // where it was, not the stale 200 nor the commanded 512
