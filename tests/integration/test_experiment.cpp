@@ -109,6 +109,14 @@ TEST_F(Experiment, TinyStudyLeavesEveryFile) {
         "best champion run"}) {
     EXPECT_NE(report.find(section), std::string::npos) << section;
   }
+  // Secondary rows carry their Holm-adjusted p; the primary endpoint's stands alone.
+  const auto primary = report.find("| **primary endpoint**: ");
+  ASSERT_NE(primary, std::string::npos) << report;
+  EXPECT_EQ(report.substr(primary, report.find('\n', primary) - primary).find("Holm"), std::string::npos);
+  const auto secondary = report.find("| mean F of the population, last generation |");
+  ASSERT_NE(secondary, std::string::npos) << report;
+  EXPECT_NE(report.substr(secondary, report.find('\n', secondary) - secondary).find("; Holm p = "), std::string::npos);
+  EXPECT_NE(report.find("Holm adjustment over the "), std::string::npos);
   // Speciation is compared by the rank test, and Fig. 8's key names only this study's methods.
   const auto species = report.find("Species over the last 20 generations: HyperNEAT ");
   ASSERT_NE(species, std::string::npos) << report;

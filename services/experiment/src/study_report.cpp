@@ -16,6 +16,7 @@
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution/substrate.hpp>
 #include <taugait/experiment/effect_size.hpp>
+#include <taugait/experiment/multiple_comparisons.hpp>
 #include <taugait/experiment/rank_sum_test.hpp>
 #include <taugait/experiment/report_cells.hpp>
 #include <taugait/sim/sim_config.hpp>
@@ -162,8 +163,22 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
       "need for 80 % power at the observed P({2} > {3}) (Noether). With {4} runs per method the smallest possible "
       "two-sided p is {5:.2g}.\n\n",
       LH, LT, SH, ST, p.runs, smallest_two_sided_p(p.runs, p.runs));
-  md << fmt::format("| claim | paper | {0} | {1} | {0} vs {1} | effect ({2} − {3}) |\n|---|---|---|---|---|---|\n", LH,
-                    LT, SH, ST);
+  // The rows are collected first: a secondary row's Holm-adjusted p depends on all the others.
+  struct ClaimRow {
+    std::string claim, paper, h_cell, t_cell, test = "–", effect = "–";
+    double p = std::numeric_limits<double>::quiet_NaN();  // NaN: no test, or nothing to test
+    bool primary = false;
+  };
+  std::vector<ClaimRow> rows;
+  auto compared = [](ClaimRow r, const std::vector<double>& h, const std::vector<double>& t) {
+    r.test = test_cell(h, t);
+    r.effect = effect_cell(h, t);
+    if (h.empty() || t.empty()) return r;
+    const auto [lo, hi] = std::minmax({*std::min_element(h.begin(), h.end()), *std::max_element(h.begin(), h.end()),
+                                       *std::min_element(t.begin(), t.end()), *std::max_element(t.begin(), t.end())});
+    if (lo < hi) r.p = mann_whitney_u(h, t).p_two_sided;  // a measure every run shares tests nothing
+    return r;
+  };
   auto row = [&](const std::string& claim, const std::string& paper, const Metric& m, bool compare = true,
                  const char* format = "{:.3f}") {
     const auto h = values(a, H, m), t = values(a, T, m);
@@ -172,8 +187,9 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
     if (h.size() < runs_of(a, H) || t.size() < runs_of(a, T))
       label += fmt::format(" (measured where the champion moves: {} of {} {} runs, {} of {} {} runs)", h.size(),
                            runs_of(a, H), SH, t.size(), runs_of(a, T), ST);
-    md << "| " << label << " | " << paper << " | " << mean_std(h, format) << " | " << mean_std(t, format) << " | "
-       << (compare ? test_cell(h, t) : "–") << " | " << (compare ? effect_cell(h, t) : "–") << " |\n";
+    ClaimRow r{label, paper, mean_std(h, format), mean_std(t, format)};
+    r.primary = claim.starts_with("**primary endpoint**");
+    rows.push_back(compare ? compared(r, h, t) : r);
   };
   row(std::string(final_best ? "" : "**primary endpoint**: ") + "mean F of the population over the last 20 generations",
       "≈ 5 for both, no major difference", [](const RunAnalysis& r) { return r.last20_mean; });
@@ -188,17 +204,18 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
   row("champion distance (m)", "–", [](const RunAnalysis& r) { return r.champion.distance; });
   if (has_tau) {
     // In the column of whichever compared method is tau-HyperNEAT.
-    auto tau_cells = [&](const Metric& m, const char* format, const char* unit) {
+    auto tau_row = [&](const std::string& claim, const std::string& paper, const Metric& m, const char* format,
+                       const char* unit) {
       const std::string cell = mean_std(values(a, "tau-hyperneat", m), format) + unit;
-      return H == "tau-hyperneat" ? cell + " | – " : "– | " + cell;
+      rows.push_back(H == "tau-hyperneat" ? ClaimRow{claim, paper, cell, "–"} : ClaimRow{claim, paper, "–", cell});
     };
-    md << "| τ champions' delays that are small (≤ " << kSmallDelayTicks
-       << " tick = " << fmt::format("{:.2f}", 1000.0 / 160 * kSmallDelayTicks) << " ms) | 25 % | "
-       << tau_cells([](const RunAnalysis& r) { return 100 * r.champion.small_delay_fraction; }, "{:.1f}", " %")
-       << " | – | – |\n";
-    md << "| τ champions' mean of the other delays (ms) | 37.5 ms, roughly Gaussian | "
-       << tau_cells([](const RunAnalysis& r) { return r.champion.mean_large_delay_ms; }, "{:.1f}", "")
-       << " | – | – |\n";
+    tau_row(
+        fmt::format("τ champions' delays that are small (≤ {} tick = {:.2f} ms)", kSmallDelayTicks,
+                    1000.0 / 160 * kSmallDelayTicks),
+        "25 %", [](const RunAnalysis& r) { return 100 * r.champion.small_delay_fraction; }, "{:.1f}", " %");
+    tau_row(
+        "τ champions' mean of the other delays (ms)", "37.5 ms, roughly Gaussian",
+        [](const RunAnalysis& r) { return r.champion.mean_large_delay_ms; }, "{:.1f}", "");
   }
   row(
       "champions' inhibitory (negative) weights, %", "HyperNEAT mostly inhibitory, τ mostly excitatory",
@@ -223,10 +240,12 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
     };
     const auto h = top(H), t = top(T);
     if (kept(H) || kept(T))
-      md << "| gait phase shift 1 − R, hips: mean over the moving ones of the final population's best " << kTopGenomes
-         << " (one value per run; runs with a moving one: " << h.size() << " of " << kept(H) << " " << SH << ", "
-         << t.size() << " of " << kept(T) << " " << ST << ") | HyperNEAT in phase, τ phase-shifted (by eye) | "
-         << mean_std(h) << " | " << mean_std(t) << " | " << test_cell(h, t) << " | " << effect_cell(h, t) << " |\n";
+      rows.push_back(compared({fmt::format("gait phase shift 1 − R, hips: mean over the moving ones of the final "
+                                           "population's best {} (one value per run; runs with a moving one: {} of {} "
+                                           "{}, {} of {} {})",
+                                           kTopGenomes, h.size(), kept(H), SH, t.size(), kept(T), ST),
+                               "HyperNEAT in phase, τ phase-shifted (by eye)", mean_std(h), mean_std(t)},
+                              h, t));
   }
   row("mean lag between legs, hips (cycles; 0.5 = anti-phase)", "–",
       [](const RunAnalysis& r) { return of_gait(r.champion.proximal, r.champion.proximal.mean_pair_lag); });
@@ -234,6 +253,26 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
       [](const RunAnalysis& r) { return of_gait(r.champion.distal, r.champion.distal.phase_shift()); });
   row("dominant gait frequency (Hz)", "target 1.32 Hz (F_m)",
       [](const RunAnalysis& r) { return of_gait(r.champion.proximal, r.champion.proximal.frequency); });
+
+  // Holm over the secondary rows that test something; the primary endpoint's p stands alone.
+  std::vector<double> secondary_p;
+  for (const auto& r : rows)
+    if (!r.primary && !std::isnan(r.p)) secondary_p.push_back(r.p);
+  const std::vector<double> holm = holm_adjusted(secondary_p);
+  md << fmt::format(
+      "The primary endpoint's p stands alone. The other rows are secondary: beside each of their p is its Holm "
+      "adjustment over the {} secondary tests of this table (family-wise error rate α = 0.05; the rows share runs, "
+      "which Holm allows). A secondary row is evidence of a difference only if its Holm p is below 0.05.\n\n",
+      secondary_p.size());
+  md << fmt::format("| claim | paper | {0} | {1} | {0} vs {1} | effect ({2} − {3}) |\n|---|---|---|---|---|---|\n", LH,
+                    LT, SH, ST);
+  std::size_t next_holm = 0;
+  for (const auto& r : rows) {
+    std::string test = r.test;
+    if (!r.primary && !std::isnan(r.p)) test += fmt::format("; Holm p = {:.3g}", holm[next_holm++]);
+    md << "| " << r.claim << " | " << r.paper << " | " << r.h_cell << " | " << r.t_cell << " | " << test << " | "
+       << r.effect << " |\n";
+  }
 
   md << "\n## Each run: when it reached the ceiling, speciation, CPPN size\n\n";
   if (!capped) {
