@@ -9,6 +9,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+# The same data draw the same bytes: SVG ids from a fixed salt, and no creation date.
+plt.rcParams["svg.hashsalt"] = "taugait"
 
 def main(run_dir: str) -> int:
     d = Path(run_dir)
@@ -33,7 +35,7 @@ def main(run_dir: str) -> int:
     ax[1].legend()
     fig.tight_layout()
     for ext in ("png", "svg"):
-        fig.savefig(d / f"fitness.{ext}", dpi=110)
+        fig.savefig(d / f"fitness.{ext}", dpi=110, metadata={"Date": None} if ext == "svg" else None)
     return 0
 
 

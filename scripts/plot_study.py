@@ -12,6 +12,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+# The same data draw the same bytes: SVG ids from a fixed salt, and no creation date.
+plt.rcParams["svg.hashsalt"] = "taugait"
+
 CAPPED = True  # F <= 10 (the paper's fitness); main() reads the study's trial config
 METHODS = ["hyperneat", "tau-hyperneat"]  # replaced by the study's own (study.yaml) in main()
 LABEL = {"hyperneat": "HyperNEAT", "tau-hyperneat": "τ-HyperNEAT", "tau-zero": "τ-zero", "tau-fixed": "τ-fixed"}
@@ -30,7 +33,7 @@ def rows(path):
 def save(fig, out, name):
     fig.tight_layout()
     for ext in ("png", "svg"):
-        fig.savefig(out / f"{name}.{ext}", dpi=110)
+        fig.savefig(out / f"{name}.{ext}", dpi=110, metadata={"Date": None} if ext == "svg" else None)
     plt.close(fig)
 
 

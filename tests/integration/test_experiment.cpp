@@ -145,12 +145,19 @@ TEST_F(Experiment, AnalyzeRecomputesTheSameAnalysis) {
   ASSERT_EQ(status_, 0) << *err_;
   const std::string before = read_text(*dir_ / "analysis" / "coordination.csv");
   const std::string links = read_text(*dir_ / "analysis" / "champion_links.csv");
+  const std::string report = read_text(*dir_ / "report.md");
+  // The figures too, byte for byte: a regenerated study must not show a diff where nothing changed.
+  std::map<std::string, std::string> figures;
+  for (const auto& f : fs::directory_iterator(*dir_ / "figures"))
+    if (f.is_regular_file()) figures[f.path().filename().string()] = read_text(f.path());
+  ASSERT_GE(figures.size(), 14u);  // seven figures, PNG and SVG
   fs::remove(*dir_ / "report.md");
   Process p({taugait::test::taugait_bin(), "experiment", "analyze", dir_->string()});
   ASSERT_EQ(finish(p), 0) << p.err();
   EXPECT_EQ(read_text(*dir_ / "analysis" / "coordination.csv"), before);
   EXPECT_EQ(read_text(*dir_ / "analysis" / "champion_links.csv"), links);
-  EXPECT_TRUE(fs::exists(*dir_ / "report.md"));
+  EXPECT_EQ(read_text(*dir_ / "report.md"), report);
+  for (const auto& [name, bytes] : figures) EXPECT_TRUE(read_text(*dir_ / "figures" / name) == bytes) << name;
 }
 
 TEST_F(Experiment, TransferReplaysAChampionThroughTheBridgeAndComparesTheJoints) {
