@@ -112,7 +112,7 @@ def delays(links, runs, out):
         small = sum(counts[:2]) / total
         rest = [k for k in ticks if k > 1]
         mean_rest = TICK_MS * sum(rest) / len(rest) if rest else 0
-        ax.set_title(f"Fig. 5b: delays of the τ-HyperNEAT champions ({len(runs)} runs, {total} connections)\n"
+        ax.set_title(f"Fig. 5b: delays of the τ-HyperNEAT champions ({len(runs)} runs), pooled over {total} connections\n"
                      f"≤ 1 tick: {100 * small:.1f} % (paper 25 %); mean of the rest {mean_rest:.1f} ms (paper 37.5 ms)",
                      fontsize=9)
     else:

@@ -336,7 +336,9 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
       fmt::format("Fig. 8: the same signals by leg ({}; dark = hip, light = knee)", fmt::join(keyed, ", "));
   const char* captions[] = {
       fig5a.c_str(),
-      "Fig. 5b: delays of the τ-HyperNEAT champions' expressed connections, in ticks (1/160 s) and ms",
+      "Fig. 5b: delays of the τ-HyperNEAT champions' expressed connections, in ticks (1/160 s) and ms, pooled "
+      "over all champions (the claims table takes each champion's share first, then the mean over runs, so its "
+      "numbers differ a little)",
       "Fig. 6: connection weights of the champions, per method",
       "Fig. 7: the best champion of each method: commanded joint signals, proximal (hips) and distal (knees)",
       fig8.c_str(),
