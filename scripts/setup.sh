@@ -26,6 +26,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev libtinyxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev                  # libFuzzer targets with ASan/UBSan (scripts/fuzz.sh)
+  clang-format                                 # the format check of the test suite (.clang-format)
   iproute2 util-linux                          # ip, unshare: the private network namespace of the tests
   tshark                                       # the wire witness in the tests
   cyclonedds-dev cyclonedds-tools              # another vendor's DDS and idlc: the interoperability tests

@@ -122,3 +122,12 @@ set_tests_properties(Layers.IncludesPointDownAndHaveNoCycle PROPERTIES LABELS un
 add_test(NAME Layers.TheCheckerNamesEveryKindOfWrongArrow
          COMMAND /bin/bash ${PROJECT_SOURCE_DIR}/tests/layers/checker_catches.sh ${PROJECT_SOURCE_DIR}/scripts/check_layers.py)
 set_tests_properties(Layers.TheCheckerNamesEveryKindOfWrongArrow PROPERTIES LABELS unit)
+
+# Every C++ file follows .clang-format, and the check itself catches a misformatted file.
+add_test(NAME Format.EveryCxxFileFollowsClangFormat
+         COMMAND /bin/bash ${PROJECT_SOURCE_DIR}/tests/format/check_format.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(Format.EveryCxxFileFollowsClangFormat PROPERTIES LABELS unit)
+add_test(NAME Format.TheCheckNamesAMisformattedFile
+         COMMAND /bin/bash ${PROJECT_SOURCE_DIR}/tests/format/checker_catches.sh
+                 ${PROJECT_SOURCE_DIR}/tests/format/check_format.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(Format.TheCheckNamesAMisformattedFile PROPERTIES LABELS unit)

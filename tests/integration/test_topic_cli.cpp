@@ -114,7 +114,8 @@ TEST(TopicCli, EchoWithoutAWriterTimesOutWithAMessage) {
 TEST(TopicCli, UnknownProfileIsAClearError) {
   auto list = run_taugait({"--dds-profile", "nope", "topic", "list"});
   ASSERT_EQ(list.wait(20s).value_or(-1), 1);
-  EXPECT_NE(list.err().find("unknown DDS profile 'nope' (known: loopback, lan, discovery-server, loopback-udp)"), std::string::npos)
+  EXPECT_NE(list.err().find("unknown DDS profile 'nope' (known: loopback, lan, discovery-server, loopback-udp)"),
+            std::string::npos)
       << list.err();
 }
 
