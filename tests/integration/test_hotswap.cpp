@@ -1,9 +1,10 @@
 // Hot swap: with the simulator running, a hardware bridge (on the virtual AX-12A bus) that
 // appears owns rt/taugait/joint_state without anything restarting; when it is killed the
-// simulator owns it again. Both hand-overs are measured.
+// simulator owns it again. Both hand-overs are measured, with and without shared memory.
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <cstdlib>
 #include <thread>
 
 #include <taugait/dds/endpoint.hpp>
@@ -50,7 +51,16 @@ struct Watcher {
 
 }  // namespace
 
-TEST(HotSwap, TheBridgeTakesJointStateAndTheSimulatorTakesItBack) {
+// Run once per participant profile: `loopback` (user data over shared memory, the default) and
+// `loopback-udp` (none). Every process of the test, and its own watcher, use the profile.
+class HotSwap : public ::testing::TestWithParam<const char*> {
+ protected:
+  void SetUp() override { setenv("TAUGAIT_DDS_PROFILE", GetParam(), 1); }
+  void TearDown() override { unsetenv("TAUGAIT_DDS_PROFILE"); }
+};
+
+TEST_P(HotSwap, TheBridgeTakesJointStateAndTheSimulatorTakesItBack) {
+  const bool shared_memory = std::string(GetParam()) == "loopback";
   Process sim({taugait::test::taugait_bin(), "sim"});
   // A controller drives the robot throughout (no genome: it holds the zero pose at 160 Hz).
   Process controller({taugait::test::taugait_bin(), "controller", "--hold-zero"});
@@ -77,12 +87,26 @@ TEST(HotSwap, TheBridgeTakesJointStateAndTheSimulatorTakesItBack) {
   // On a failure the participants' logs say whether the sim itself stalled (its clock warns of
   // skipped ticks) or the reader waited on the bridge's lease (about 1 s) instead of the deadline.
   EXPECT_LT(take_over, 6 * 6.25) << "sim:\n" << sim.err() << "\nbridge:\n" << bridge.err();
-  EXPECT_LT(since_kill, 6 * 6.25) << "the watcher saw " << w.states.counters().deadline_missed
-                                  << " missed deadlines and " << w.states.counters().liveliness_changes
-                                  << " liveliness changes\nsim:\n"
-                                  << sim.err() << "\ncontroller:\n"
-                                  << controller.err();
+  // With shared memory one exception is known and bounded: a bridge killed while it held the
+  // lock of a reader's shared-memory port blocks every other writer to that port until Fast
+  // DDS's interprocess lock times out (1000 ms, fixed when Fast DDS is built); then the port is
+  // rebuilt. bench/kill_stall.sh measures it: 2 of 120 kills of a flooding writer. Without
+  // shared memory it cannot happen, so there the bound has no exception.
+  const bool lock_stall = shared_memory && since_kill >= 1000 && since_kill < 1500;
+  if (lock_stall)
+    std::cout << "hand-back stalled by the shared-memory port lock of the killed bridge (" << since_kill
+              << " ms): Fast DDS's 1000 ms interprocess lock timeout, not the deadline\n";
+  else
+    EXPECT_LT(since_kill, 6 * 6.25) << "the watcher saw " << w.states.counters().deadline_missed
+                                    << " missed deadlines and " << w.states.counters().liveliness_changes
+                                    << " liveliness changes\nsim:\n"
+                                    << sim.err() << "\ncontroller:\n"
+                                    << controller.err();
   // Nothing restarted: the controller ran through both hand-overs.
   EXPECT_FALSE(controller.wait(0ms).has_value())
       << controller.err();  // the 12.5 ms deadline of the state role drives the fail-over
 }
+
+INSTANTIATE_TEST_SUITE_P(Profiles, HotSwap, ::testing::Values("loopback", "loopback-udp"), [](const auto& info) {
+  return std::string(info.param) == "loopback" ? "SharedMemory" : "Udp";
+});
