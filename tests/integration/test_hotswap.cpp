@@ -72,8 +72,22 @@ TEST_P(HotSwap, TheBridgeTakesJointStateAndTheSimulatorTakesItBack) {
   Process bridge({taugait::test::taugait_bin(), "bridge", "--port", pty});
   double take_over = 0, hand_back = 0;
   ASSERT_TRUE(w.wait_for_owner("bridge", 20s, &take_over)) << bridge.err();
-  // It keeps the topic while it lives (watched for half a second).
-  EXPECT_FALSE(w.wait_for_owner("sim", 500ms, nullptr)) << "the simulator took joint_state back from a live bridge";
+  // It keeps the topic while it lives: half a second without the simulator's states. A take-back
+  // is the ownership rule at work, not a fault, when the bridge's states came further apart than
+  // the 12.5 ms deadline (a loaded machine; 1 ms of margin for this watcher's polling): the
+  // bridge then retakes the topic with its next state, and the half second starts again, 3 times
+  // at most. A take-back from a bridge whose states were on time fails at once.
+  for (int late = 0;; ++late) {
+    double gap = 0;
+    if (!w.wait_for_owner("sim", 500ms, &gap)) break;
+    ASSERT_GE(gap, 12.5 - 1) << "the simulator took joint_state back from a live bridge whose states were " << gap
+                             << " ms apart\nbridge:\n"
+                             << bridge.err();
+    std::cout << "the bridge's states came " << gap << " ms apart: the deadline gave the topic back to the simulator\n";
+    ASSERT_LT(late, 2) << "the bridge's states were late 3 times in a row: too loaded to test the hot swap\nbridge:\n"
+                       << bridge.err();
+    ASSERT_TRUE(w.wait_for_owner("bridge", 2s, nullptr)) << bridge.err();
+  }
   ASSERT_EQ(w.owner, "bridge");
   bridge.signal(SIGKILL);
   const auto killed = Clock::now();
