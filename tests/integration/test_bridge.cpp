@@ -50,25 +50,32 @@ TEST(Bridge, DrivesTheServosReportsFaultsAndShutsDownSafely) {
   }
   EXPECT_EQ(goal(0), hip);
   EXPECT_EQ(goal(1), knee) << "clamped to the knee's +60 deg";
+  // Still commanding, the newest state until `done` holds for it (5 s at most: a loaded machine
+  // delays the bridge's cycles, not what they report).
   msg::JointState s;
-  bool got = false;
-  for (int i = 0; i < 100 && !got; ++i) {
-    while (states.take(s)) got = true;
-    std::this_thread::sleep_for(5ms);
-  }
-  ASSERT_TRUE(got);
+  auto state_until = [&](const std::function<bool(const msg::JointState&)>& done) {
+    bool got = false;
+    for (auto end = std::chrono::steady_clock::now() + 5s; std::chrono::steady_clock::now() < end;) {
+      c.seq(c.seq() + 1);
+      commands.write(c);
+      std::this_thread::sleep_for(20ms);
+      while (states.take(s)) got = true;
+      if (got && done(s)) return true;
+    }
+    return false;
+  };
+  // The servo got there and reports it; the knee's command was clamped and says so.
+  EXPECT_TRUE(state_until([&](const msg::JointState& x) {
+    return std::abs(x.position()[0] - 0.3) < 0.01 && (x.error_flags()[1] & msg::JOINT_FLAG_COMMAND_CLAMPED);
+  })) << "newest state: hip 0 at "
+      << s.position()[0] << " rad, knee 1 flags " << s.error_flags()[1] << "\n"
+      << bridge.err();
   EXPECT_EQ(s.source(), "bridge");
-  EXPECT_NEAR(s.position()[0], 0.3, 0.01);  // the servo got there and reports it
-  EXPECT_TRUE(s.error_flags()[1] & msg::JOINT_FLAG_COMMAND_CLAMPED);
 
   // Servo 4 falls silent: it is reported by id, the others keep being read.
   emulator.with_bus([](hw::VirtualBus& b) { return b.faults().silent.insert(4); });
-  std::this_thread::sleep_for(300ms);
-  while (states.take(s)) {
-  }
-  std::this_thread::sleep_for(50ms);
-  ASSERT_TRUE(states.take(s) || (std::this_thread::sleep_for(50ms), states.take(s)));
-  EXPECT_TRUE(s.error_flags()[4] & msg::JOINT_FLAG_NO_RESPONSE);
+  ASSERT_TRUE(state_until([](const msg::JointState& x) { return x.error_flags()[4] & msg::JOINT_FLAG_NO_RESPONSE; }))
+      << bridge.err();
   EXPECT_FALSE(s.error_flags()[3] & msg::JOINT_FLAG_NO_RESPONSE);
   emulator.with_bus([](hw::VirtualBus& b) { return b.faults().silent.erase(4); });
 
