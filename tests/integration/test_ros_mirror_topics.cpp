@@ -44,7 +44,9 @@ TEST(RosMirrorTopics, ALateJoinerGetsTheUrdfOnRobotDescription) {
 
 TEST(RosMirrorTopics, TfCarriesTheOdometryPoseFromOdomToTheRootLink) {
   auto sim = run_taugait({"sim"});
-  auto odom = run_taugait({"topic", "echo", "rt/taugait/odometry", "--count", "300", "--json"});
+  // 5 s of odometry around tf's 0.3 s, so the two echoes overlap even when one of them is matched
+  // seconds after the other (a loaded machine).
+  auto odom = run_taugait({"topic", "echo", "rt/taugait/odometry", "--count", "800", "--json"});
   auto tf = run_taugait({"topic", "echo", "rt/tf", "--count", "50", "--json"});
   ASSERT_EQ(tf.wait(30s), std::optional<int>(0)) << tf.err();
   ASSERT_EQ(odom.wait(30s), std::optional<int>(0)) << odom.err();
