@@ -217,6 +217,7 @@ TEST_F(Experiment, RobustnessReplaysEveryChampionUnderTheSamePerturbations) {
   const std::string report = read_text(*dir_ / "robustness" / "report.md");
   EXPECT_NE(report.find("**champion: fraction of F kept**"), std::string::npos) << report;
   EXPECT_NE(report.find("| champion: mean F under the perturbations |"), std::string::npos) << report;
+  EXPECT_NE(report.find("Holm-adjusted over the "), std::string::npos) << report;
   EXPECT_NE(report.find("Replayed by the binary of commit "), std::string::npos) << report;
   EXPECT_NE(report.find("| HyperNEAT | τ-HyperNEAT |"), std::string::npos) << report;
   const std::string perturbations = read_text(*dir_ / "robustness" / "perturbations.csv");

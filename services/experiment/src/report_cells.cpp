@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include <taugait/experiment/effect_size.hpp>
 #include <taugait/experiment/rank_sum_test.hpp>
@@ -51,6 +53,18 @@ std::string effect_cell(const std::vector<double>& a, const std::vector<double>&
       "δ = {:+.2f}; shift {:+.3g} [{:+.3g}, {:+.3g}] ({:.1f} %); Δmean [{:+.3g}, {:+.3g}]; {}", cliffs_delta(a, b),
       hl.estimate, hl.low, hl.high, 100 * hl.coverage, boot.low, boot.high,
       runs ? fmt::format("{:.0f} runs/method for 80 % power", *runs) : std::string("no effect to power"));
+}
+
+double rank_test_p(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.empty() || b.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const auto [lo_a, hi_a] = std::minmax_element(a.begin(), a.end());
+  const auto [lo_b, hi_b] = std::minmax_element(b.begin(), b.end());
+  if (std::min(*lo_a, *lo_b) == std::max(*hi_a, *hi_b)) return std::numeric_limits<double>::quiet_NaN();
+  return mann_whitney_u(a, b).p_two_sided;
+}
+
+std::string with_holm(const std::string& test, double adjusted) {
+  return std::isnan(adjusted) ? test : fmt::format("{}; Holm p = {:.3g}", test, adjusted);
 }
 
 }  // namespace taugait::experiment

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -11,6 +13,7 @@
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/random.hpp>
 #include <taugait/evolution/serialization.hpp>
+#include <taugait/experiment/multiple_comparisons.hpp>
 #include <taugait/experiment/report_cells.hpp>
 #include <taugait/experiment/study_analysis.hpp>
 #include <taugait/gait/gait.hpp>
@@ -208,21 +211,39 @@ fs::path write_robustness_report(const fs::path& dir, const StudyRobustness& r) 
       runs = "; the runs were evolved at " + r.plan.source_commit;
     md << "Replayed by the binary of commit " << r.source_commit << runs << ".\n\n";
   }
+  // The rows are collected first: each secondary row's Holm p depends on the others.
+  struct Row {
+    std::string what;
+    std::vector<double> a, b;
+    bool primary = false;
+  };
+  const std::vector<Row> rows{
+      {"champion's nominal F", nominal(A, true), nominal(B, true)},
+      {"**champion: fraction of F kept**", per_run(A, true), per_run(B, true), true},
+      {fmt::format("top {} of the final population: fraction of F kept (mean per run)", r.options.top),
+       per_run(A, false), per_run(B, false)},
+      {"champion: mean F under the perturbations", perturbed_mean(A, true), perturbed_mean(B, true)},
+      {fmt::format("top {}: mean F under the perturbations (mean per run)", r.options.top), perturbed_mean(A, false),
+       perturbed_mean(B, false)}};
+  std::vector<double> secondary_p;
+  for (const auto& row : rows)
+    if (!row.primary && !std::isnan(rank_test_p(row.a, row.b))) secondary_p.push_back(rank_test_p(row.a, row.b));
+  const std::vector<double> holm = holm_adjusted(secondary_p);
   md << fmt::format("| | {0} | {1} | {0} vs {1} | effect ({2} − {3}) |\n|---|---|---|---|---|\n", label(A), label(B),
                     short_label(A), short_label(B));
-  auto row = [&](const std::string& what, const std::vector<double>& a, const std::vector<double>& b) {
-    md << "| " << what << " | " << mean_std(a) << " | " << mean_std(b) << " | " << test_cell(a, b) << " | "
-       << effect_cell(a, b) << " |\n";
-  };
-  row("champion's nominal F", nominal(A, true), nominal(B, true));
-  row("**champion: fraction of F kept**", per_run(A, true), per_run(B, true));
-  row(fmt::format("top {} of the final population: fraction of F kept (mean per run)", r.options.top),
-      per_run(A, false), per_run(B, false));
-  row("champion: mean F under the perturbations", perturbed_mean(A, true), perturbed_mean(B, true));
-  row(fmt::format("top {}: mean F under the perturbations (mean per run)", r.options.top), perturbed_mean(A, false),
-      perturbed_mean(B, false));
-  md << "\nOne value per run; the test is the two-sided Mann-Whitney U test, effects as in the study report "
-        "(Cliff's δ, Hodges-Lehmann shift with its interval, bootstrap interval of the difference of means).\n\n";
+  std::size_t next_holm = 0;
+  for (const auto& row : rows) {
+    const bool adjusted = !row.primary && !std::isnan(rank_test_p(row.a, row.b));
+    md << "| " << row.what << " | " << mean_std(row.a) << " | " << mean_std(row.b) << " | "
+       << with_holm(test_cell(row.a, row.b), adjusted ? holm[next_holm++] : std::numeric_limits<double>::quiet_NaN())
+       << " | " << effect_cell(row.a, row.b) << " |\n";
+  }
+  md << fmt::format(
+      "\nOne value per run; the test is the two-sided Mann-Whitney U test, effects as in the study report "
+      "(Cliff's δ, Hodges-Lehmann shift with its interval, bootstrap interval of the difference of means). The "
+      "champion's kept fraction (bold) is the primary comparison; the other rows carry their p also Holm-adjusted "
+      "over the {} secondary tests.\n\n",
+      secondary_p.size());
   md << "| method | run | champion F | champion kept | top genomes' mean nominal F | top genomes kept |\n"
         "|---|---|---|---|---|---|\n";
   std::map<std::pair<std::string, std::uint32_t>, std::vector<const GenomeRobustness*>> runs;

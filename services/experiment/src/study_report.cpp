@@ -173,10 +173,7 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
   auto compared = [](ClaimRow r, const std::vector<double>& h, const std::vector<double>& t) {
     r.test = test_cell(h, t);
     r.effect = effect_cell(h, t);
-    if (h.empty() || t.empty()) return r;
-    const auto [lo, hi] = std::minmax({*std::min_element(h.begin(), h.end()), *std::max_element(h.begin(), h.end()),
-                                       *std::min_element(t.begin(), t.end()), *std::max_element(t.begin(), t.end())});
-    if (lo < hi) r.p = mann_whitney_u(h, t).p_two_sided;  // a measure every run shares tests nothing
+    r.p = rank_test_p(h, t);
     return r;
   };
   auto row = [&](const std::string& claim, const std::string& paper, const Metric& m, bool compare = true,
@@ -268,8 +265,8 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
                     LT, SH, ST);
   std::size_t next_holm = 0;
   for (const auto& r : rows) {
-    std::string test = r.test;
-    if (!r.primary && !std::isnan(r.p)) test += fmt::format("; Holm p = {:.3g}", holm[next_holm++]);
+    const std::string test = with_holm(
+        r.test, !r.primary && !std::isnan(r.p) ? holm[next_holm++] : std::numeric_limits<double>::quiet_NaN());
     md << "| " << r.claim << " | " << r.paper << " | " << r.h_cell << " | " << r.t_cell << " | " << test << " | "
        << r.effect << " |\n";
   }

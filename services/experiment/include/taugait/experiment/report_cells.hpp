@@ -18,5 +18,11 @@ std::string test_cell(const std::vector<double>& a, const std::vector<double>& b
 // distribution-free interval, a bootstrap interval of the difference of means, and Noether's runs
 // per method for 80 % power at the observed effect. A metric every run shares says so instead.
 std::string effect_cell(const std::vector<double>& a, const std::vector<double>& b);
+// The two-sided Mann-Whitney p of a against b, or NaN when there is nothing to test (a side has
+// no values, or every value of both is the same): such a row does not count among the tests that
+// a multiple-comparison adjustment spreads alpha over.
+double rank_test_p(const std::vector<double>& a, const std::vector<double>& b);
+// `test` followed by "; Holm p = .." when `adjusted` is a number, else `test` unchanged.
+std::string with_holm(const std::string& test, double adjusted);
 
 }  // namespace taugait::experiment

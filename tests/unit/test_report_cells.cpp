@@ -1,0 +1,21 @@
+// The report cells that decide which rows count as tests, and how an adjusted p is shown.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <taugait/experiment/report_cells.hpp>
+
+namespace e = taugait::experiment;
+
+TEST(ReportCells, ARowWithNothingToTestHasNoP) {
+  EXPECT_TRUE(std::isnan(e::rank_test_p({}, {1, 2})));
+  EXPECT_TRUE(std::isnan(e::rank_test_p({1.32, 1.32}, {1.32, 1.32, 1.32})));  // every run the same
+  // Ties within each side but not across: a real test. 3 vs 3 fully separated: p = 2 / C(6, 3).
+  EXPECT_NEAR(e::rank_test_p({1, 1, 1}, {2, 2, 2}), 0.1, 1e-12);
+  EXPECT_NEAR(e::rank_test_p({1, 2, 3}, {4, 5, 6}), 0.1, 1e-12);
+}
+
+TEST(ReportCells, AnAdjustedPFollowsTheTestAndNaNLeavesItAlone) {
+  EXPECT_EQ(e::with_holm("U = 3.0, p = 0.1", 0.3), "U = 3.0, p = 0.1; Holm p = 0.3");
+  EXPECT_EQ(e::with_holm("U = 3.0, p = 0.1", NAN), "U = 3.0, p = 0.1");
+}
