@@ -22,6 +22,15 @@ constexpr auto kToolTimeout = 25ms;
 int word_at(const protocol1::Bytes& d, std::size_t i) {
   return d[i] | (d[i + 1] << 8);
 }
+// After an EEPROM change a servo may take a moment longer than the write's nominal time (and a
+// loaded host longer still to hear it): three pings 20 ms apart before calling it gone.
+bool answers_soon(Ax12Bus& bus, std::uint8_t id) {
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    if (bus.ping(id)) return true;
+    std::this_thread::sleep_for(20ms);
+  }
+  return false;
+}
 }  // namespace
 
 std::uint8_t baud_register(unsigned bps) {
@@ -79,7 +88,7 @@ void set_servo_id(Ax12Bus& bus, std::uint8_t from, std::uint8_t to) {
   // The servo answers with its new id (or not at all): the reply to this WRITE is not expected.
   bus.transact(protocol1::write(from, a::id, v), to);
   std::this_thread::sleep_for(20ms);  // EEPROM write
-  if (!bus.ping(to))
+  if (!answers_soon(bus, to))
     throw BusToolError(fmt::format("servo {} does not answer as id {} after the change", int(from), int(to)));
   if (bus.ping(from)) throw BusToolError(fmt::format("a servo still answers as id {}", int(from)));
 }
@@ -96,7 +105,7 @@ void set_servo_baud(const std::string& port, unsigned baud, std::uint8_t id, uns
   std::this_thread::sleep_for(20ms);
   SerialPort p(port, new_baud);
   Ax12Bus bus(p, kToolTimeout + std::chrono::microseconds(static_cast<long>(2e7 / new_baud)));
-  if (!bus.ping(id))
+  if (!answers_soon(bus, id))
     throw BusToolError(fmt::format("servo {} does not answer at {} bps after the change", int(id), new_baud));
 }
 
