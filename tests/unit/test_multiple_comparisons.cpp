@@ -7,6 +7,7 @@
 #include <taugait/experiment/multiple_comparisons.hpp>
 
 using taugait::experiment::holm_adjusted;
+using taugait::experiment::holm_adjusted_secondary;
 
 TEST(Holm, MatchesAHandWorkedExample) {
   // Sorted: 0.005 x 4 = 0.02; 0.01 x 3 = 0.03; 0.03 x 2 = 0.06; 0.04 x 1 = 0.04 -> max(0.06, 0.04).
@@ -52,4 +53,15 @@ TEST(Holm, ANonProbabilityIsNamed) {
   }
   EXPECT_THROW(holm_adjusted({1.5}), std::invalid_argument);
   EXPECT_THROW(holm_adjusted({-0.1}), std::invalid_argument);
+}
+
+TEST(Holm, OnlySecondaryRowsThatTestSomethingFormTheFamily) {
+  // Rows: primary 0.001, secondary 0.01, nothing to test, secondary 0.04 -> the family {0.01, 0.04}.
+  const auto a = holm_adjusted_secondary({0.001, 0.01, NAN, 0.04}, {true, false, false, false});
+  ASSERT_EQ(a.size(), 4u);
+  EXPECT_TRUE(std::isnan(a[0]));
+  EXPECT_DOUBLE_EQ(a[1], 0.02);  // 0.01 x 2
+  EXPECT_TRUE(std::isnan(a[2]));
+  EXPECT_DOUBLE_EQ(a[3], 0.04);  // max(0.02, 0.04 x 1)
+  EXPECT_THROW(holm_adjusted_secondary({0.1, 0.2}, {false}), std::invalid_argument);
 }

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -24,6 +26,20 @@ std::vector<double> holm_adjusted(const std::vector<double>& p) {
     adjusted[order[k]] = running;
   }
   return adjusted;
+}
+
+std::vector<double> holm_adjusted_secondary(const std::vector<double>& p, const std::vector<bool>& primary) {
+  if (p.size() != primary.size())
+    throw std::invalid_argument(
+        fmt::format("holm_adjusted_secondary: {} p-values but {} primary flags", p.size(), primary.size()));
+  std::vector<double> family;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!primary[i] && !std::isnan(p[i])) family.push_back(p[i]);
+  const std::vector<double> adjusted = holm_adjusted(family);
+  std::vector<double> out(p.size(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t i = 0, k = 0; i < p.size(); ++i)
+    if (!primary[i] && !std::isnan(p[i])) out[i] = adjusted[k++];
+  return out;
 }
 
 }  // namespace taugait::experiment

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
-#include <limits>
 #include <map>
 #include <sstream>
 
@@ -225,25 +224,22 @@ fs::path write_robustness_report(const fs::path& dir, const StudyRobustness& r) 
       {"champion: mean F under the perturbations", perturbed_mean(A, true), perturbed_mean(B, true)},
       {fmt::format("top {}: mean F under the perturbations (mean per run)", r.options.top), perturbed_mean(A, false),
        perturbed_mean(B, false)}};
-  std::vector<double> secondary_p;
-  for (const auto& row : rows)
-    if (!row.primary && !std::isnan(rank_test_p(row.a, row.b))) secondary_p.push_back(rank_test_p(row.a, row.b));
-  const std::vector<double> holm = holm_adjusted(secondary_p);
+  std::vector<double> row_p;
+  std::vector<bool> row_primary;
+  for (const auto& row : rows) row_p.push_back(rank_test_p(row.a, row.b)), row_primary.push_back(row.primary);
+  const std::vector<double> holm = holm_adjusted_secondary(row_p, row_primary);
+  const auto secondary_tests = std::count_if(holm.begin(), holm.end(), [](double x) { return !std::isnan(x); });
   md << fmt::format("| | {0} | {1} | {0} vs {1} | effect ({2} − {3}) |\n|---|---|---|---|---|\n", label(A), label(B),
                     short_label(A), short_label(B));
-  std::size_t next_holm = 0;
-  for (const auto& row : rows) {
-    const bool adjusted = !row.primary && !std::isnan(rank_test_p(row.a, row.b));
-    md << "| " << row.what << " | " << mean_std(row.a) << " | " << mean_std(row.b) << " | "
-       << with_holm(test_cell(row.a, row.b), adjusted ? holm[next_holm++] : std::numeric_limits<double>::quiet_NaN())
-       << " | " << effect_cell(row.a, row.b) << " |\n";
-  }
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    md << "| " << rows[i].what << " | " << mean_std(rows[i].a) << " | " << mean_std(rows[i].b) << " | "
+       << with_holm(test_cell(rows[i].a, rows[i].b), holm[i]) << " | " << effect_cell(rows[i].a, rows[i].b) << " |\n";
   md << fmt::format(
       "\nOne value per run; the test is the two-sided Mann-Whitney U test, effects as in the study report "
       "(Cliff's δ, Hodges-Lehmann shift with its interval, bootstrap interval of the difference of means). The "
       "champion's kept fraction (bold) is the primary comparison; the other rows carry their p also Holm-adjusted "
       "over the {} secondary tests.\n\n",
-      secondary_p.size());
+      secondary_tests);
   md << "| method | run | champion F | champion kept | top genomes' mean nominal F | top genomes kept |\n"
         "|---|---|---|---|---|---|\n";
   std::map<std::pair<std::string, std::uint32_t>, std::vector<const GenomeRobustness*>> runs;

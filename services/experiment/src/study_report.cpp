@@ -252,24 +252,21 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
       [](const RunAnalysis& r) { return of_gait(r.champion.proximal, r.champion.proximal.frequency); });
 
   // Holm over the secondary rows that test something; the primary endpoint's p stands alone.
-  std::vector<double> secondary_p;
-  for (const auto& r : rows)
-    if (!r.primary && !std::isnan(r.p)) secondary_p.push_back(r.p);
-  const std::vector<double> holm = holm_adjusted(secondary_p);
+  std::vector<double> row_p;
+  std::vector<bool> row_primary;
+  for (const auto& r : rows) row_p.push_back(r.p), row_primary.push_back(r.primary);
+  const std::vector<double> holm = holm_adjusted_secondary(row_p, row_primary);
+  const auto secondary_tests = std::count_if(holm.begin(), holm.end(), [](double x) { return !std::isnan(x); });
   md << fmt::format(
       "The primary endpoint's p stands alone. The other rows are secondary: beside each of their p is its Holm "
       "adjustment over the {} secondary tests of this table (family-wise error rate α = 0.05; the rows share runs, "
       "which Holm allows). A secondary row is evidence of a difference only if its Holm p is below 0.05.\n\n",
-      secondary_p.size());
+      secondary_tests);
   md << fmt::format("| claim | paper | {0} | {1} | {0} vs {1} | effect ({2} − {3}) |\n|---|---|---|---|---|---|\n", LH,
                     LT, SH, ST);
-  std::size_t next_holm = 0;
-  for (const auto& r : rows) {
-    const std::string test = with_holm(
-        r.test, !r.primary && !std::isnan(r.p) ? holm[next_holm++] : std::numeric_limits<double>::quiet_NaN());
-    md << "| " << r.claim << " | " << r.paper << " | " << r.h_cell << " | " << r.t_cell << " | " << test << " | "
-       << r.effect << " |\n";
-  }
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    md << "| " << rows[i].claim << " | " << rows[i].paper << " | " << rows[i].h_cell << " | " << rows[i].t_cell << " | "
+       << with_holm(rows[i].test, holm[i]) << " | " << rows[i].effect << " |\n";
 
   md << "\n## Each run: when it reached the ceiling, speciation, CPPN size\n\n";
   if (!capped) {

@@ -14,4 +14,9 @@ namespace taugait::experiment {
 // Throws std::invalid_argument for a p outside [0, 1] (NaN included).
 std::vector<double> holm_adjusted(const std::vector<double>& p);
 
+// A report table's Holm p per row: the family is every row that is not primary and has a p (NaN:
+// the row tests nothing); those rows get their adjusted p, the others NaN. `primary` has one
+// entry per row.
+std::vector<double> holm_adjusted_secondary(const std::vector<double>& p, const std::vector<bool>& primary);
+
 }  // namespace taugait::experiment
