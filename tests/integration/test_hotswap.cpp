@@ -84,7 +84,7 @@ TEST_P(HotSwap, TheBridgeTakesJointStateAndTheSimulatorTakesItBack) {
                              << " ms apart\nbridge:\n"
                              << bridge.err();
     std::cout << "the bridge's states came " << gap << " ms apart: the deadline gave the topic back to the simulator\n";
-    ASSERT_LT(late, 2) << "the bridge's states were late 3 times in a row: too loaded to test the hot swap\nbridge:\n"
+    ASSERT_LT(late, 2) << "the bridge's states were late 3 times: too loaded to test the hot swap\nbridge:\n"
                        << bridge.err();
     ASSERT_TRUE(w.wait_for_owner("bridge", 2s, nullptr)) << bridge.err();
   }
