@@ -19,3 +19,10 @@ TEST(ReportCells, AnAdjustedPFollowsTheTestAndNaNLeavesItAlone) {
   EXPECT_EQ(e::with_holm("U = 3.0, p = 0.1", 0.3), "U = 3.0, p = 0.1; Holm p = 0.3");
   EXPECT_EQ(e::with_holm("U = 3.0, p = 0.1", NAN), "U = 3.0, p = 0.1");
 }
+
+TEST(ReportCells, AnEffectCellSaysWhenEveryRunIsTied) {
+  EXPECT_EQ(e::effect_cell({10, 10}, {10, 10, 10}), "every run is at 10: no information");
+  // Each side tied, but apart: a full effect, not "no information".
+  const std::string apart = e::effect_cell({1, 1, 1}, {2, 2, 2});
+  EXPECT_NE(apart.find("δ = -1.00"), std::string::npos) << apart;
+}

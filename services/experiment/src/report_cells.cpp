@@ -32,6 +32,17 @@ std::string mean_std(const std::vector<double>& v, const char* format) {
   return fmt::format(fmt::runtime(std::string(format) + " ± " + format), s.mean, s.stddev);
 }
 
+namespace {
+
+// Every run of both methods has one value: a rank test and its effect sizes carry no information.
+bool every_value_equal(const std::vector<double>& a, const std::vector<double>& b) {
+  const auto [lo_a, hi_a] = std::minmax_element(a.begin(), a.end());
+  const auto [lo_b, hi_b] = std::minmax_element(b.begin(), b.end());
+  return std::min(*lo_a, *lo_b) == std::max(*hi_a, *hi_b);
+}
+
+}  // namespace
+
 std::string test_cell(const std::vector<double>& a, const std::vector<double>& b) {
   if (a.empty() || b.empty()) return "–";
   const RankSumTest t = mann_whitney_u(a, b);
@@ -41,10 +52,7 @@ std::string test_cell(const std::vector<double>& a, const std::vector<double>& b
 
 std::string effect_cell(const std::vector<double>& a, const std::vector<double>& b) {
   if (a.empty() || b.empty()) return "–";
-  const auto [lo_a, hi_a] = std::minmax_element(a.begin(), a.end());
-  const auto [lo_b, hi_b] = std::minmax_element(b.begin(), b.end());
-  if (*lo_a == *hi_a && *lo_b == *hi_b && *lo_a == *lo_b)
-    return fmt::format("every run is at {:.3g}: no information", *lo_a);
+  if (every_value_equal(a, b)) return fmt::format("every run is at {:.3g}: no information", a.front());
   const RankSumTest t = mann_whitney_u(a, b);
   const ShiftEstimate hl = hodges_lehmann(a, b);
   const Interval boot = bootstrap_mean_difference(a, b);
@@ -57,9 +65,7 @@ std::string effect_cell(const std::vector<double>& a, const std::vector<double>&
 
 double rank_test_p(const std::vector<double>& a, const std::vector<double>& b) {
   if (a.empty() || b.empty()) return std::numeric_limits<double>::quiet_NaN();
-  const auto [lo_a, hi_a] = std::minmax_element(a.begin(), a.end());
-  const auto [lo_b, hi_b] = std::minmax_element(b.begin(), b.end());
-  if (std::min(*lo_a, *lo_b) == std::max(*hi_a, *hi_b)) return std::numeric_limits<double>::quiet_NaN();
+  if (every_value_equal(a, b)) return std::numeric_limits<double>::quiet_NaN();
   return mann_whitney_u(a, b).p_two_sided;
 }
 

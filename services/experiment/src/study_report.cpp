@@ -298,7 +298,7 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
       // makes ranges overlap while nearly every pair of runs is still ordered one way. A confound when
       // the difference is both significant and large (|delta| >= 0.474, Romano et al.'s "large").
       const double delta = cliffs_delta(hs, ts);
-      const bool apart = std::abs(delta) >= 0.474 && mann_whitney_u(hs, ts).p_two_sided < 0.05;
+      const bool apart = std::abs(delta) >= 0.474 && rank_test_p(hs, ts) < 0.05;
       md << fmt::format(
           "\nSpecies over the last 20 generations: {} {:.1f}–{:.1f} (mean {:.1f}), {} {:.1f}–{:.1f} (mean {:.1f}); {}, "
           "Cliff's δ = {:+.2f} ({} − {}). ",
