@@ -1,0 +1,9 @@
+taugait_run: 1
+run_id: hyperneat-5-4d9e0be7
+method: hyperneat
+seed: 5
+generations: 100
+population: 100
+neat_config: ../configs/neat/paper.yaml
+config_dir: ../configs
+local: false

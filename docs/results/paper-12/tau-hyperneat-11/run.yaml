@@ -1,0 +1,9 @@
+taugait_run: 1
+run_id: tau-hyperneat-11-c3d1c01e
+method: tau-hyperneat
+seed: 11
+generations: 100
+population: 100
+neat_config: ../configs/neat/paper.yaml
+config_dir: ../configs
+local: false
