@@ -77,6 +77,22 @@ TEST(BusTools, SetIdRenumbersAndRefusesAnIdInUse) {
   EXPECT_FALSE(bus.ping(8));
 }
 
+TEST(BusTools, SetIdNamesAServoThatIsSilentAfterTheChange) {
+  Emulator emulator;
+  SerialPort port(emulator.port());
+  Ax12Bus bus(port, 20ms);
+  // Servo 7 takes the write but never answers as 13 (as if it lost power during the EEPROM write).
+  emulator.with_bus([](VirtualBus& b) { return b.faults().silent.insert(13); });
+  try {
+    set_servo_id(bus, 7, 13);
+    FAIL();
+  } catch (const BusToolError& e) {
+    EXPECT_NE(std::string(e.what()).find("servo 7 does not answer as id 13 after the change"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(bus.ping(7));  // it did change: the error is about the silence, not a refused write
+}
+
 TEST(BusTools, SetBaudChangesTheRateAndRefusesOnesAnAx12CannotRun) {
   Emulator emulator;
   set_servo_baud(emulator.port(), 1000000, 5, 57600);
