@@ -1,0 +1,9 @@
+taugait_run: 1
+run_id: hyperneat-10-9db25b17
+method: hyperneat
+seed: 10
+generations: 100
+population: 100
+neat_config: ../configs/neat/paper.yaml
+config_dir: ../configs
+local: false

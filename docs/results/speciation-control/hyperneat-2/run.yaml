@@ -1,0 +1,9 @@
+taugait_run: 1
+run_id: hyperneat-2-4616d7f9
+method: hyperneat
+seed: 2
+generations: 100
+population: 100
+neat_config: ../configs/neat/paper.yaml
+config_dir: ../configs
+local: false

@@ -1,0 +1,9 @@
+taugait_run: 1
+run_id: hyperneat-3-6e4e63d0
+method: hyperneat
+seed: 3
+generations: 100
+population: 100
+neat_config: ../configs/neat/paper.yaml
+config_dir: ../configs
+local: false

@@ -1,0 +1,9 @@
+taugait_run: 1
+run_id: hyperneat-4-0467783f
+method: hyperneat
+seed: 4
+generations: 100
+population: 100
+neat_config: ../configs/neat/paper.yaml
+config_dir: ../configs
+local: false

@@ -1,0 +1,9 @@
+taugait_run: 1
+run_id: hyperneat-5-18101f3e
+method: hyperneat
+seed: 5
+generations: 100
+population: 100
+neat_config: ../configs/neat/paper.yaml
+config_dir: ../configs
+local: false

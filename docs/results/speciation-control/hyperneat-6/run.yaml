@@ -1,0 +1,9 @@
+taugait_run: 1
+run_id: hyperneat-6-3b558f2c
+method: hyperneat
+seed: 6
+generations: 100
+population: 100
+neat_config: ../configs/neat/paper.yaml
+config_dir: ../configs
+local: false

@@ -1,0 +1,9 @@
+taugait_run: 1
+run_id: hyperneat-8-1d5d8673
+method: hyperneat
+seed: 8
+generations: 100
+population: 100
+neat_config: ../configs/neat/paper.yaml
+config_dir: ../configs
+local: false

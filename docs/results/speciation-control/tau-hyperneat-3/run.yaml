@@ -1,0 +1,9 @@
+taugait_run: 1
+run_id: tau-hyperneat-3-cde4d33d
+method: tau-hyperneat
+seed: 3
+generations: 100
+population: 100
+neat_config: ../configs/neat/paper.yaml
+config_dir: ../configs
+local: false

@@ -1,0 +1,9 @@
+taugait_run: 1
+run_id: tau-hyperneat-4-0f892ea7
+method: tau-hyperneat
+seed: 4
+generations: 100
+population: 100
+neat_config: ../configs/neat/paper.yaml
+config_dir: ../configs
+local: false

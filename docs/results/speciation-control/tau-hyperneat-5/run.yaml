@@ -1,0 +1,9 @@
+taugait_run: 1
+run_id: tau-hyperneat-5-d59f2e3f
+method: tau-hyperneat
+seed: 5
+generations: 100
+population: 100
+neat_config: ../configs/neat/paper.yaml
+config_dir: ../configs
+local: false

@@ -1,0 +1,9 @@
+taugait_run: 1
+run_id: tau-hyperneat-8-e47c339e
+method: tau-hyperneat
+seed: 8
+generations: 100
+population: 100
+neat_config: ../configs/neat/paper.yaml
+config_dir: ../configs
+local: false

@@ -1,0 +1,9 @@
+taugait_run: 1
+run_id: tau-hyperneat-9-53a97c67
+method: tau-hyperneat
+seed: 9
+generations: 100
+population: 100
+neat_config: ../configs/neat/paper.yaml
+config_dir: ../configs
+local: false
