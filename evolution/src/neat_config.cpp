@@ -1,3 +1,4 @@
+#include <taugait/config/input_file.hpp>
 #include <taugait/evolution/neat_config.hpp>
 
 #include <yaml-cpp/yaml.h>
@@ -104,16 +105,16 @@ NeatConfig parse_neat_config(const std::string& yaml, const std::string& origin)
 }
 
 NeatConfig load_neat_config(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InvalidInput("cannot read NEAT config '" + file.string() + "'");
-  std::stringstream s;
-  s << in.rdbuf();
+  const std::string text = config::read_input_file_or_throw<InvalidInput>(file, config::kMaxConfigBytes, "NEAT config");
   try {
-    config::load_file(file.string());  // refuses an empty file, which would mean 150 x 150 defaults
+    config::load_text(text, file.string());
   } catch (const config::ConfigError& e) {
     throw InvalidInput(e.what());
   }
-  return parse_neat_config(s.str(), file.string());
+  // An empty file would mean 150 x 150 defaults, not the shipped config.
+  if (const YAML::Node n = YAML::Load(text); n.IsNull() || !n.IsDefined())
+    throw InvalidInput(file.string() + ": the file has no settings");
+  return parse_neat_config(text, file.string());
 }
 
 }  // namespace taugait::evolution

@@ -1,3 +1,4 @@
+#include <taugait/config/input_file.hpp>
 #include <taugait/evolution/serialization.hpp>
 
 #include <fcntl.h>
@@ -178,15 +179,8 @@ YAML::Node load_yaml(const std::string& text, const std::string& origin) {
   }
 }
 
-std::string read_text(const std::filesystem::path& path, const char* what) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InvalidInput(std::string(what) + " '" + path.string() + "' is a directory, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InvalidInput("cannot read " + std::string(what) + " '" + path.string() + "'");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+std::string read_text(const std::filesystem::path& path, const char* what, std::size_t max_bytes) {
+  return config::read_input_file_or_throw<InvalidInput>(path, max_bytes, what);
 }
 
 }  // namespace
@@ -249,13 +243,7 @@ void save_genome(const std::filesystem::path& path, const GenomeFile& file) {
 
 GenomeFile load_genome(const std::filesystem::path& path) {
   // A genome of the largest size the system carries is about 250 kB; far beyond is not a genome.
-  constexpr std::uintmax_t kMaxBytes = 16u << 20;
-  std::error_code ec;
-  if (const auto size = std::filesystem::file_size(path, ec); !ec && size > kMaxBytes) {
-    throw InvalidInput(path.string() + ": " + std::to_string(size) + " bytes; a genome file has at most " +
-                       std::to_string(kMaxBytes));
-  }
-  return parse_genome(read_text(path, "genome file"), path.string());
+  return parse_genome(read_text(path, "genome file", config::kMaxConfigBytes), path.string());
 }
 
 // ---- config --------------------------------------------------------------------------------
@@ -536,7 +524,7 @@ void write_checkpoint(const std::filesystem::path& path, const NeatConfig& confi
 }
 
 Checkpoint read_checkpoint(const std::filesystem::path& path) {
-  return parse_checkpoint(read_text(path, "checkpoint"), path.string());
+  return parse_checkpoint(read_text(path, "checkpoint", config::kMaxTableBytes), path.string());
 }
 
 void save_run_checkpoint(const std::filesystem::path& dir, const NeatConfig& config, const PopulationState& state) {

@@ -1,3 +1,4 @@
+#include <taugait/config/input_file.hpp>
 #include <taugait/evolution/substrate.hpp>
 
 #include <yaml-cpp/yaml.h>
@@ -149,11 +150,8 @@ SubstrateLayout parse_substrate_layout(const std::string& yaml, const std::strin
 }
 
 SubstrateLayout load_substrate_layout(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InvalidInput("cannot read substrate layout '" + file.string() + "'");
-  std::stringstream s;
-  s << in.rdbuf();
-  return parse_substrate_layout(s.str(), file.string());
+  return parse_substrate_layout(
+      config::read_input_file_or_throw<InvalidInput>(file, config::kMaxConfigBytes, "substrate layout"), file.string());
 }
 
 SubstrateSpec decode(const Genome& genome, Method method, const SubstrateLayout& layout) {

@@ -15,4 +15,4 @@ taugait_embed_text(TARGET taugait_dds SYMBOL dds_profiles_xml FILE ${PROJECT_SOU
 target_include_directories(taugait_dds PUBLIC include)
 target_link_libraries(taugait_dds
   PUBLIC taugait_msgs fastrtps yaml-cpp spdlog::spdlog Threads::Threads
-  PRIVATE taugait_warnings tinyxml2::tinyxml2 OpenSSL::Crypto)
+  PRIVATE taugait_config taugait_warnings tinyxml2::tinyxml2 OpenSSL::Crypto)

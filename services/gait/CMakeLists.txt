@@ -2,4 +2,4 @@
 # trial. Joins the evolution core and the simulator; DDS only for the genome message conversion.
 add_library(taugait_gait src/gait.cpp src/genome_msg.cpp src/setup_fingerprint.cpp src/evaluation_msg.cpp)
 target_include_directories(taugait_gait PUBLIC include)
-target_link_libraries(taugait_gait PUBLIC taugait_evolution taugait_sim taugait_msgs PRIVATE yaml-cpp fmt::fmt taugait_warnings)
+target_link_libraries(taugait_gait PUBLIC taugait_evolution taugait_sim taugait_msgs PRIVATE taugait_config yaml-cpp tinyxml2::tinyxml2 fmt::fmt taugait_warnings)

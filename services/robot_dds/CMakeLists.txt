@@ -4,5 +4,5 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 add_library(taugait_robot_dds src/conversions.cpp src/ros_mirror.cpp)
 target_include_directories(taugait_robot_dds PUBLIC include)
-target_link_libraries(taugait_robot_dds PUBLIC taugait_robot taugait_msgs PRIVATE taugait_dds PkgConfig::URDFDOM
+target_link_libraries(taugait_robot_dds PUBLIC taugait_robot taugait_msgs PRIVATE taugait_dds taugait_config PkgConfig::URDFDOM
                       taugait_warnings)

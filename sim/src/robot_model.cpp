@@ -1,3 +1,4 @@
+#include <taugait/config/input_file.hpp>
 #include <taugait/sim/robot_model.hpp>
 
 #include <Eigen/Eigenvalues>
@@ -168,11 +169,8 @@ RobotModel parse_robot_model(const std::string& xml, const std::string& origin) 
 }
 
 RobotModel load_robot_model(const std::filesystem::path& urdf) {
-  std::ifstream in(urdf);
-  if (!in) throw ModelError("cannot read URDF '" + urdf.string() + "'");
-  std::stringstream s;
-  s << in.rdbuf();
-  return parse_robot_model(s.str(), urdf.string());
+  return parse_robot_model(config::read_input_file_or_throw<ModelError>(urdf, config::kMaxConfigBytes, "URDF"),
+                           urdf.string());
 }
 
 }  // namespace taugait::sim

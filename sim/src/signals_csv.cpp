@@ -1,3 +1,4 @@
+#include <taugait/config/input_file.hpp>
 #include <taugait/sim/signals_csv.hpp>
 
 #include <fmt/format.h>
@@ -48,11 +49,17 @@ void write_signals_csv(std::ostream& out, const TrialSignals& s, const std::vect
   }
 }
 
+namespace {
+constexpr double kMaxSignalsSpan = 86400;  // s: a day of signals is far beyond any trial or session
+}  // namespace
+
 SignalsFile read_signals_csv(const std::filesystem::path& file, const std::vector<std::string>& joint_names) {
-  std::ifstream in(file);
-  if (!in) throw std::invalid_argument("cannot read the signals file " + file.string());
+  std::istringstream in(
+      config::read_input_file_or_throw<std::invalid_argument>(file, config::kMaxTableBytes, "the signals file"));
   std::string line;
   if (!std::getline(in, line)) throw std::invalid_argument(file.string() + " is empty: expected a CSV header");
+  if (line.find('\0') != std::string::npos)
+    throw std::invalid_argument(file.string() + " is not a signals CSV (its first line holds binary bytes)");
   const auto header = split(line);
   std::map<std::string, std::size_t> column;
   for (std::size_t i = 0; i < header.size(); ++i) column[header[i]] = i;
@@ -106,7 +113,15 @@ SignalsFile read_signals_csv(const std::filesystem::path& file, const std::vecto
             fmt::format("{}:{}: column '{}' is '{}', not a finite number", file.string(), line_no, header[col], text));
       return v;
     };
-    s.time.push_back(value(time_col));
+    const double time = value(time_col);
+    if (!s.time.empty() && time < s.time.back())
+      throw std::invalid_argument(
+          fmt::format("{}:{}: time {} is before the previous row's {}: rows must be in time order", file.string(),
+                      line_no, time, s.time.back()));
+    if (!s.time.empty() && time - s.time.front() > kMaxSignalsSpan)
+      throw std::invalid_argument(fmt::format("{}:{}: time {} is more than {} s after the first row's: not a trial's",
+                                              file.string(), line_no, time, kMaxSignalsSpan));
+    s.time.push_back(time);
     robot::JointArray position{}, command{};
     for (std::size_t j = 0; j < position_cols.size() && j < position.size(); ++j) position[j] = value(position_cols[j]);
     if (command_cols)

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -176,4 +178,94 @@ TEST(BadInput, ARunDirectoryHasOneWriterAndARunIdOfItsOwn) {
   EXPECT_NE(text.find("run_id: run-"), std::string::npos) << text;
   first.signal(SIGINT);
   EXPECT_TRUE(first.wait(30s).has_value());
+}
+
+// A device or a FIFO where a file is expected is refused at once, by name: before, /dev/zero was
+// read until the OOM killer came, and a FIFO blocked the reader (and SIGTERM with it).
+TEST(BadInput, InputsThatAreNotRegularFilesAreRefusedAtOnce) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "not-regular";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string fifo = (dir / "fifo").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  // A config directory whose trial.yaml is a device.
+  const fs::path configs = dir / "configs";
+  fs::copy(fs::path(TAUGAIT_SOURCE_DIR) / "configs", configs, fs::copy_options::recursive);
+  fs::remove(configs / "sim" / "trial.yaml");
+  fs::create_symlink("/dev/zero", configs / "sim" / "trial.yaml");
+  const std::string out = (dir / "out").string();
+  for (const std::string& bad : {std::string("/dev/zero"), fifo}) {
+    const std::string kind =
+        bad == fifo ? "is a FIFO, not a regular file" : "is a character device, not a regular file";
+    expect_refused({"genome", "draw", bad, "-o", (dir / "g.svg").string()}, kind);
+    expect_refused({"evolution", "--local", "--neat", bad, "--out", out, "--generations", "1"}, kind);
+    expect_refused({"controller", "--genome", bad}, kind);
+    expect_refused({"bus", "scan", "--config", bad}, kind);
+    expect_refused({"--dds-profiles", bad, "topic", "list", "--wait", "0.1"}, kind);
+    expect_refused({"play", bad}, kind);
+    expect_refused({"view", "--replay", bad, "--port", "0", "--duration", "1"}, kind);
+  }
+  expect_refused({"evolution", "--local", "--config-dir", configs.string(), "--out", out, "--generations", "1"},
+                 "is a character device, not a regular file");
+  EXPECT_FALSE(fs::exists(dir / "g.svg"));
+}
+
+TEST(BadInput, NaNAndInfinitiesAreRefusedByEveryNumberOption) {
+  const std::string file = (fs::path(::testing::TempDir()) / "never.mcap").string();
+  expect_refused({"record", "-o", file, "--duration", "nan"}, "'nan' is not a finite number");
+  expect_refused({"topic", "list", "--wait", "nan"}, "not a finite number");
+  expect_refused({"topic", "echo", "rt/taugait/joint_state", "--timeout", "inf"}, "--timeout");
+  expect_refused({"topic", "echo", "rt/taugait/joint_state", "--timeout", "nan"}, "not a finite number");
+  expect_refused({"emulator", "--latency-ms", "nan"}, "not a finite number");
+  expect_refused({"view", "--max-rate", "NaN"}, "not a finite number");
+  expect_refused({"render", genome_file(), "-o", "x.gif", "--fps", "nan"}, "not a finite number");
+  expect_refused({"play", genome_file(), "--rate", "1e-300"}, "--rate");
+  expect_refused({"play", genome_file(), "--rate", "nan"}, "not a finite number");
+  expect_refused({"experiment", "robustness", ::testing::TempDir(), "--seed", "-1"}, "--seed");
+  expect_refused({"render", genome_file(), "-o", "x.gif", "--size", "640x360junk"}, "is not WIDTHxHEIGHT");
+  expect_refused({"render", genome_file(), "-o", "x.gif", "--size", "20000x20000"}, "larger than 4096x4096");
+  EXPECT_FALSE(fs::exists(file));
+}
+
+TEST(BadInput, ARecordingThatCannotBeWrittenStopsTheSessionBeforeItStarts) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "record-target";
+  fs::remove_all(dir);
+  expect_refused({"run", genome_file(), "--lockstep", "--record", "/nonexistent-dir/x.mcap"},
+                 "the directory '/nonexistent-dir' does not exist");
+  expect_refused({"evolve", "--out", dir.string(), "--generations", "1", "--population", "4", "--record",
+                  "/nonexistent-dir/x.mcap"},
+                 "does not exist");
+  EXPECT_FALSE(fs::exists(dir)) << "the run started without its recording";
+}
+
+TEST(BadInput, AStaleParentPidInTheEnvironmentIsIgnoredWithAWarning) {
+  // A living process that is not the parent (the test's own parent): not ours, so not fatal.
+  const Outcome o = run({"--version"}, {"TAUGAIT_PARENT_PID=" + std::to_string(::getppid())});
+  EXPECT_EQ(o.status, 0) << o.err;
+  EXPECT_NE(o.err.find("taugait 0.1.0"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("ignoring TAUGAIT_PARENT_PID="), std::string::npos) << o.err;
+  const Outcome junk = run({"--version"}, {"TAUGAIT_PARENT_PID=abc"});
+  EXPECT_EQ(junk.status, 0) << junk.err;
+}
+
+TEST(BadInput, AStudyNeverWritesIntoADirectoryItDidNotCreate) {
+  const fs::path p = fs::path(::testing::TempDir()) / "study-target";
+  fs::remove_all(p);
+  fs::create_directories(p);
+  std::ofstream(p / "mine.txt") << "mine\n";
+  expect_refused(
+      {"experiment", "run", "paper", "--runs", "1", "--generations", "1", "--population", "4", "--out", p.string()},
+      "is not empty (it holds 'mine.txt')");
+  // The base configs inside --out: a study would rewrite them with its overrides.
+  fs::remove(p / "mine.txt");
+  fs::copy(fs::path(TAUGAIT_SOURCE_DIR) / "configs", p / "configs", fs::copy_options::recursive);
+  std::ifstream before_in(p / "configs" / "sim" / "trial.yaml");
+  const std::string before((std::istreambuf_iterator<char>(before_in)), std::istreambuf_iterator<char>());
+  expect_refused({"experiment", "run", "free-rhythm", "--runs", "1", "--generations", "1", "--population", "4",
+                  "--config-dir", (p / "configs").string(), "--out", p.string()},
+                 "is not empty");
+  std::ifstream after_in(p / "configs" / "sim" / "trial.yaml");
+  const std::string after((std::istreambuf_iterator<char>(after_in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(after, before);
+  EXPECT_FALSE(fs::exists(p / "study.yaml"));
 }

@@ -256,6 +256,13 @@ TEST(BusCli, ScanMonitorAndCalibrateAgainstTheEmulator) {
   });
   const std::string out = ::testing::TempDir() + "/calibrated_cli.yaml";
   std::filesystem::remove(out);
+  // End of input is "no": nothing switched off, nothing written.
+  Process eof(Process::WithStdin{},
+              {taugait::test::taugait_bin(), "bus", "calibrate", "--port", emulator.port(), "--out", out});
+  eof.close_stdin();
+  EXPECT_EQ(eof.wait(30s).value_or(-1), 1) << eof.err();
+  EXPECT_NE(eof.err().find("standard input is at its end"), std::string::npos) << eof.err();
+  EXPECT_FALSE(std::filesystem::exists(out));
   Process cal({taugait::test::taugait_bin(), "bus", "calibrate", "--port", emulator.port(), "--yes", "--out", out});
   ASSERT_EQ(cal.wait(30s).value_or(-1), 0) << cal.err();
   const hw::HardwareConfig c = hw::load_hardware_config(out);

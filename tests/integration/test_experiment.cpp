@@ -118,7 +118,7 @@ TEST_F(Experiment, TinyStudyLeavesEveryFile) {
   EXPECT_NE(report.substr(secondary, report.find('\n', secondary) - secondary).find("; Holm p = "), std::string::npos);
   EXPECT_NE(report.find("Holm adjustment over the "), std::string::npos);
   // Speciation is compared by the rank test, and Fig. 8's key names only this study's methods.
-  const auto species = report.find("Species over the last 20 generations: HyperNEAT ");
+  const auto species = report.find("Species over the last 3 generations: HyperNEAT ");
   ASSERT_NE(species, std::string::npos) << report;
   const std::string species_line = report.substr(species, report.find('\n', species) - species);
   EXPECT_NE(species_line.find("U = "), std::string::npos) << species_line;

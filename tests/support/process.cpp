@@ -71,6 +71,11 @@ Process::~Process() {
   if (err_fd_ >= 0) close(err_fd_);
 }
 
+void Process::close_stdin() {
+  if (in_fd_ >= 0) ::close(in_fd_);
+  in_fd_ = -1;
+}
+
 bool Process::write_stdin(const std::string& text) {
   std::size_t done = 0;
   while (done < text.size()) {

@@ -24,6 +24,8 @@ class Process {
   int pid() const { return pid_; }
   // Writes all of `text` to the child's stdin (a WithStdin process); false when it is closed.
   bool write_stdin(const std::string& text);
+  // Closes the child's stdin (a WithStdin process): it reads end of input.
+  void close_stdin();
   void signal(int sig) const;
   // Exit status (or 128 + signal), or nullopt if it has not ended within `timeout`.
   std::optional<int> wait(std::chrono::milliseconds timeout);

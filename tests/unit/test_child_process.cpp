@@ -66,3 +66,17 @@ TEST(ChildProcess, AParentsBlockedSignalsAreNotPassedOnAndTheOwnerStopsItsChild)
   EXPECT_EQ(errno, ESRCH);
   pthread_sigmask(SIG_SETMASK, &old, nullptr);
 }
+
+// A log that cannot be written is named (a read-only file system, a full disk or a missing
+// directory used to read "cannot start `taugait`").
+TEST(ChildProcess, ALogThatCannotBeWrittenIsNamed) {
+  const std::string log = "/nonexistent-dir/child.log";
+  try {
+    (void)pr::run_to_completion({"sh", "-c", "exit 0"}, program("sh", log));
+    FAIL() << "started with a log that cannot be written";
+  } catch (const pr::SpawnError& e) {
+    EXPECT_EQ(e.code, ENOENT);
+    EXPECT_NE(std::string(e.what()).find("its log '/nonexistent-dir/child.log' cannot be written"), std::string::npos)
+        << e.what();
+  }
+}

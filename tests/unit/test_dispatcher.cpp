@@ -241,3 +241,27 @@ TEST(Dispatcher, AWorkerOurRequestsCannotReachGetsNothingAndIsNamedOnceAfterTheW
   h.d.worker_unreachable("flicker", h.now);
   EXPECT_EQ(h.d.counters().unreachable_workers, 1u);
 }
+
+TEST(Dispatcher, ABatchThatOnlyWorkersWithOtherConfigsCouldTakeIsCalledStalledAfterTheWorkerTimeout) {
+  DispatchSettings s = Harness::settings();  // worker_timeout 3 s
+  s.setup_fingerprint = "robot/quadratot.urdf=f3b92aed sim/trial.yaml=3c103b31";
+  const std::string other = "robot/quadratot.urdf=f3b92aed sim/trial.yaml=00000000";
+  Harness h(s);
+  h.begin(4);
+  EXPECT_EQ(h.d.stalled(h.now), "") << "no worker yet is not a refusal";
+  h.d.worker_seen("other", 2, h.now, "hostB", other);
+  h.advance(2900ms);
+  h.d.worker_seen("other", 2, h.now, "hostB", other);
+  EXPECT_EQ(h.d.stalled(h.now), "") << "a worker with our configs may still be starting";
+  h.advance(200ms);
+  const std::string why = h.d.stalled(h.now);
+  EXPECT_NE(why.find("other configs"), std::string::npos) << why;
+  EXPECT_NE(why.find("sim/trial.yaml differ"), std::string::npos) << why;
+  // One worker with our configs, and the batch goes on; when it is lost, the wait is for it again.
+  h.d.worker_seen("same", 1, h.now, "hostC", s.setup_fingerprint);
+  EXPECT_EQ(h.d.stalled(h.now), "");
+  h.tick();
+  EXPECT_EQ(h.held_by("same"), 2u);
+  h.advance(1s);
+  EXPECT_EQ(h.d.stalled(h.now), "");
+}

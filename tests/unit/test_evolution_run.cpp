@@ -151,3 +151,33 @@ TEST(EvolutionRun, ALockedOrOccupiedDirectoryIsRefused) {
   first.record(outcomes(8, 1), 1.0);
   EXPECT_THROW(es::EvolutionRun{options(dir)}, ev::InvalidInput) << "a new run in a directory that holds one";
 }
+
+// A run that moved to other configs, or whose configs changed, is not resumed as if nothing had.
+TEST(EvolutionRun, ResumingWithConfigsOtherThanTheRunStartedWithIsRefusedNamingTheFile) {
+  const fs::path dir = fresh("moved");
+  const fs::path configs = fresh("moved-configs");
+  fs::copy(fs::path(TAUGAIT_SOURCE_DIR) / "configs", configs, fs::copy_options::recursive);
+  es::EvolutionOptions o = options(dir);
+  o.config_dir = configs.string();
+  {
+    es::EvolutionRun run(o);
+    run.record(outcomes(8, 1.0), 1.0);
+  }
+  EXPECT_NE(read_text(dir / "run.yaml").find("setup_fingerprint: fp2 "), std::string::npos)
+      << read_text(dir / "run.yaml");
+  std::string trial = read_text(configs / "sim" / "trial.yaml");
+  trial.replace(trial.find("target_frequency: 1.32"), 22, "target_frequency: 0.50");
+  std::ofstream(configs / "sim" / "trial.yaml") << trial;
+  es::EvolutionOptions resume;
+  resume.resume = dir.string();
+  try {
+    es::EvolutionRun run(resume);
+    FAIL() << "resumed with other configs";
+  } catch (const ev::InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("sim/trial.yaml differs"), std::string::npos) << e.what();
+  }
+  // The same settings written differently are the same problem.
+  trial.replace(trial.find("target_frequency: 0.50"), 22, "target_frequency: 1.320");
+  std::ofstream(configs / "sim" / "trial.yaml") << trial;
+  EXPECT_NO_THROW(es::EvolutionRun{resume});
+}

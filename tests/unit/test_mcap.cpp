@@ -130,3 +130,103 @@ TEST(Ros2msgSchemas, CarryEveryUsedTypeAsASection) {
   EXPECT_NE(ros->data.find("MSG: builtin_interfaces/Time"), std::string::npos);
   EXPECT_FALSE(rec::ros2msg_schema("nav_msgs::msg::dds_::Odometry_").has_value());
 }
+
+namespace {
+std::string file_bytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+void put_bytes(const std::filesystem::path& p, const std::string& bytes) {
+  std::ofstream(p, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+// Where the k-th chunk record (from 1) starts, walking the data section's records.
+std::size_t chunk_at(const std::string& bytes, int k) {
+  std::size_t pos = 8;
+  for (int seen = 0; pos + 9 <= bytes.size();) {
+    std::uint64_t len = 0;
+    for (int i = 0; i < 8; ++i)
+      len |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[pos + 1 + i])) << (8 * i);
+    if (bytes[pos] == 0x06 && ++seen == k) return pos;
+    pos += 9 + len;
+  }
+  return 0;
+}
+}  // namespace
+
+TEST(Mcap, RecoveryGoesOnAfterADamagedChunkAndKeepsEveryIntactOne) {
+  const auto path = temp("damaged.mcap");
+  write_sample(path, rec::Compression::zstd, 400, 1024);
+  const auto whole = rec::read_mcap(path);
+  const std::string bytes = file_bytes(path);
+  const std::size_t second = chunk_at(bytes, 2), third = chunk_at(bytes, 3);
+  ASSERT_GT(second, 0u);
+  ASSERT_GT(third, second);
+  ASSERT_GT(chunk_at(bytes, 15), 0u) << "enough chunks for the test";
+  std::uint64_t len = 0;
+  for (int i = 0; i < 8; ++i)
+    len |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[second + 1 + i])) << (8 * i);
+  // One flipped bit inside chunk 2's compressed records, then one in the length of the message
+  // index after it (which sends a reader into the middle of chunk 4 or beyond).
+  for (const std::size_t at : {second + 9 + len / 2, second + 9 + len + 1}) {
+    std::string damaged = bytes;
+    damaged[at] ^= 0x10;
+    put_bytes(temp("flipped.mcap"), damaged);
+    EXPECT_THROW(rec::read_mcap(temp("flipped.mcap")), rec::McapError);
+    const auto part = rec::read_mcap(temp("flipped.mcap"), true);
+    EXPECT_FALSE(part.complete);
+    EXPECT_EQ(part.damaged_regions, 1u) << at;
+    EXPECT_NE(part.problem.find("flipped.mcap"), std::string::npos) << part.problem;
+    // Every message but chunk 2's (when the chunk itself is damaged), in file order.
+    const std::size_t lost = whole.messages.size() - part.messages.size();
+    if (at < second + 9 + len) {
+      EXPECT_GT(lost, 0u);
+      EXPECT_LT(lost, whole.messages.size() / 10) << "only one chunk's worth is lost";
+    } else {
+      EXPECT_EQ(lost, 0u) << "a damaged index loses no message";
+    }
+    std::size_t i = 0, j = 0;
+    while (j < part.messages.size() && whole.messages[i].sequence == part.messages[j].sequence) ++i, ++j;
+    i += lost;
+    for (; j < part.messages.size(); ++i, ++j) ASSERT_EQ(part.messages[j].sequence, whole.messages[i].sequence);
+    EXPECT_EQ(part.channels.size(), 2u);
+  }
+}
+
+TEST(Mcap, AChunkClaimingAHugeSizeIsRefusedWithoutAllocatingIt) {
+  const auto path = temp("claims.mcap");
+  write_sample(path, rec::Compression::zstd, 50, 1 << 20);
+  std::string bytes = file_bytes(path);
+  const std::size_t first = chunk_at(bytes, 1);
+  ASSERT_GT(first, 0u);
+  for (const std::uint64_t claim : {std::uint64_t{6} << 30, std::uint64_t{1} << 40}) {
+    for (int i = 0; i < 8; ++i) bytes[first + 9 + 16 + i] = static_cast<char>((claim >> (8 * i)) & 0xff);
+    put_bytes(temp("claims-bad.mcap"), bytes);
+    try {
+      rec::read_mcap(temp("claims-bad.mcap"));
+      FAIL() << "a chunk of " << claim << " bytes was believed";
+    } catch (const rec::McapError& e) {
+      EXPECT_NE(std::string(e.what()).find("bytes uncompressed, more than the 256 MiB a chunk may hold"),
+                std::string::npos)
+          << e.what();
+    }
+    EXPECT_FALSE(rec::read_mcap(temp("claims-bad.mcap"), true).complete);
+  }
+  EXPECT_THROW(rec::read_mcap("/dev/zero"), rec::McapError);
+}
+
+TEST(Mcap, AFinishedRecordingReplacesTheFileOnlyWhenClosedAndAnAbandonedOneNever) {
+  const auto path = temp("replace.mcap");
+  write_sample(path, rec::Compression::none, 10, 1 << 20);
+  const std::string good = file_bytes(path);
+  {
+    rec::McapWriter w(path, rec::Compression::none);
+    EXPECT_TRUE(std::filesystem::exists(temp("replace.mcap.part")));
+    EXPECT_EQ(file_bytes(path), good) << "the old file stays until the new one is finished";
+    w.abandon();
+  }
+  EXPECT_EQ(file_bytes(path), good);
+  EXPECT_FALSE(std::filesystem::exists(temp("replace.mcap.part")));
+  write_sample(path, rec::Compression::zstd, 20, 1 << 20);
+  EXPECT_EQ(rec::read_mcap(path).messages.size(), 20u);
+  EXPECT_FALSE(std::filesystem::exists(temp("replace.mcap.part")));
+}

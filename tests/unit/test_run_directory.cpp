@@ -1,6 +1,7 @@
 // The run directory: unique run ids, the exclusive lock, run.yaml round trip.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -79,4 +80,99 @@ TEST(RunDirectory, OnlyOneHolderOfTheLock) {
   }
   EXPECT_FALSE(es::run_directory_locked(d));
   EXPECT_NO_THROW(es::RunDirectoryLock again(d));
+}
+
+namespace {
+es::RunFile sample_run(const fs::path& d) {
+  es::RunFile r;
+  r.run_id = "strict-0123abcd";
+  r.method = "hyperneat";
+  r.seed = 7;
+  r.generations = 3;
+  r.population = 10;
+  r.neat_config = (d / "paper.yaml").string();
+  r.config_dir = d.string();
+  r.setup_fingerprint = "fp2 sim/trial.yaml=01234567";
+  return r;
+}
+std::string text_of(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+std::string refusal(const fs::path& d) {
+  try {
+    es::read_run_file(d);
+  } catch (const taugait::evolution::InvalidInput& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(RunDirectory, RunFileIsReadStrictlyAndAnEditIsNoticed) {
+  const fs::path d = fresh("strict");
+  es::write_run_file(d, sample_run(d));
+  EXPECT_EQ(es::read_run_file(d).setup_fingerprint, "fp2 sim/trial.yaml=01234567");
+  const std::string text = text_of(d / "run.yaml");
+  ASSERT_EQ(text.rfind("# checksum ", 0), 0u) << text;
+  const std::string body = text.substr(text.find('\n') + 1);
+  // An edited seed: the checksum says so, naming the file.
+  std::string edited = text;
+  edited.replace(edited.find("seed: 7"), 7, "seed: 8");
+  std::ofstream(d / "run.yaml") << edited;
+  EXPECT_NE(refusal(d).find("run.yaml': its checksum does not match"), std::string::npos) << refusal(d);
+  // Without the checksum line (a run from before it, or a hand edit owned up to), keys are checked.
+  std::ofstream(d / "run.yaml") << body;
+  EXPECT_EQ(refusal(d), "");
+  std::ofstream(d / "run.yaml") << body << "extra: 1\n";
+  EXPECT_NE(refusal(d).find("key 'extra'"), std::string::npos) << refusal(d);
+  std::ofstream(d / "run.yaml") << body << "seed: 9\n";
+  EXPECT_NE(refusal(d).find("key 'seed': appears twice"), std::string::npos) << refusal(d);
+  std::ofstream(d / "run.yaml") << "steps: []\n";
+  EXPECT_NE(refusal(d).find((d / "run.yaml").string()), std::string::npos) << refusal(d);
+  std::ofstream(d / "run.yaml") << "{{{";
+  EXPECT_NE(refusal(d).find((d / "run.yaml").string()), std::string::npos) << refusal(d);
+}
+
+TEST(RunDirectory, AFileMerelyNamedRunYamlDoesNotMakeADirectoryARun) {
+  const fs::path d = fresh("not-a-run");
+  std::ofstream(d / "run.yaml") << "steps: []\n";
+  std::ofstream(d / "notes.txt") << "mine\n";
+  try {
+    es::check_new_run_directory(d);
+    FAIL() << "a directory of somebody's files was taken for a run";
+  } catch (const taugait::evolution::InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("is not empty"), std::string::npos) << e.what();
+  }
+  fs::remove(d / "notes.txt");
+  EXPECT_THROW(es::check_new_run_directory(d), taugait::evolution::InvalidInput) << "run.yaml is not ours";
+  // A run of ours that never finished a generation may start again.
+  es::write_run_file(d, sample_run(d));
+  std::ofstream(d / "generations.csv") << "generation\n";
+  EXPECT_NO_THROW(es::check_new_run_directory(d));
+}
+
+TEST(RunDirectory, TheLockIsNeverFollowedThroughALinkNorTakenFromAnotherKindOfFile) {
+  const fs::path d = fresh("lock-link");
+  const fs::path precious = d.parent_path() / "precious.txt";
+  std::ofstream(precious) << "keep me\n";
+  fs::create_symlink(precious, d / "run.lock");
+  try {
+    es::RunDirectoryLock lock(d);
+    FAIL() << "the lock followed a symlink";
+  } catch (const taugait::evolution::InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("symbolic link"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(text_of(precious), "keep me\n");
+  fs::remove(d / "run.lock");
+  ASSERT_EQ(::mkfifo((d / "run.lock").c_str(), 0600), 0);
+  EXPECT_THROW(es::RunDirectoryLock lock(d), taugait::evolution::InvalidInput);
+  // Another purpose, another file and another message (a study's lock).
+  es::RunDirectoryLock study(d, "study.lock", "this study is already running");
+  try {
+    es::RunDirectoryLock second(d, "study.lock", "this study is already running");
+    FAIL() << "two holders";
+  } catch (const taugait::evolution::InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("(this study is already running)"), std::string::npos) << e.what();
+  }
 }

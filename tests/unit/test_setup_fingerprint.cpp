@@ -56,3 +56,38 @@ TEST(SetupFingerprint, ADifferentSettingNamesItsFile) {
   EXPECT_EQ(fingerprint_difference(mine, "garbage"), "the fingerprint's form");
   EXPECT_THROW(setup_fingerprint("/nonexistent/configs"), taugait::evolution::InvalidInput);
 }
+
+TEST(SetupFingerprint, NumbersCountByValueAndTheUrdfAsParsed) {
+  const std::string mine = setup_fingerprint(kConfigs.string());
+  EXPECT_EQ(mine.rfind("fp2 ", 0), 0u) << mine;
+  EXPECT_TRUE(taugait::gait::current_form(mine));
+  // 1.0 written as 1.00 or 1e0 is the same friction.
+  EXPECT_EQ(
+      setup_fingerprint(edited("zeros", "sim/bullet.yaml", "ground_friction: 1.0", "ground_friction: 1.00").string()),
+      mine);
+  EXPECT_EQ(
+      setup_fingerprint(edited("exp", "sim/bullet.yaml", "ground_friction: 1.0", "ground_friction: 1e0").string()),
+      mine);
+  // A comment or a line break in the URDF is not a change of the robot ...
+  EXPECT_EQ(
+      setup_fingerprint(edited("urdf-comment", "robot/quadratot.urdf", "<robot", "<!-- a note -->\n<robot").string()),
+      mine);
+  // ... a changed mass is.
+  const fs::path heavier = edited("urdf-mass", "robot/quadratot.urdf", "<mass value=\"", "<mass value=\"1");
+  EXPECT_EQ(fingerprint_difference(mine, setup_fingerprint(heavier.string())), "robot/quadratot.urdf");
+  // A fingerprint of the older form (hashes of text) is not compared as if it were of this one.
+  EXPECT_FALSE(taugait::gait::current_form("robot/quadratot.urdf=f3b92aed sim/trial.yaml=3c103b31"));
+  EXPECT_EQ(fingerprint_difference(mine, mine.substr(4)), "the fingerprint's form");
+}
+
+TEST(SetupFingerprint, AConfigThatIsADeviceIsRefusedAtOnce) {
+  const fs::path dir = edited("device", "sim/trial.yaml", "duration", "duration");
+  fs::remove(dir / "sim" / "trial.yaml");
+  fs::create_symlink("/dev/zero", dir / "sim" / "trial.yaml");
+  try {
+    setup_fingerprint(dir.string());
+    FAIL() << "a device was read";
+  } catch (const taugait::evolution::InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("is a character device, not a regular file"), std::string::npos) << e.what();
+  }
+}

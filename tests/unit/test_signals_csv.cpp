@@ -82,3 +82,25 @@ TEST(SignalsCsv, ABadFileIsNamedWithItsLineAndColumn) {
   EXPECT_THROW(sim::read_signals_csv(path, {"a", "b"}), std::invalid_argument);  // no position_a column
   EXPECT_THROW(sim::read_signals_csv(::testing::TempDir() + "/no-such.csv", kNames), std::invalid_argument);
 }
+
+TEST(SignalsCsv, RowsOutOfTimeOrderOrSpanningMoreThanADayAreRefused) {
+  auto refusal = [](double second_time) {
+    sim::TrialSignals s = sample();
+    s.time[1] = second_time;
+    try {
+      sim::read_signals_csv(write(s), kNames);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(refusal(-1).find(":3: time -1 is before the previous row's 0"), std::string::npos) << refusal(-1);
+  EXPECT_NE(refusal(1e308).find("more than 86400 s after the first row's"), std::string::npos) << refusal(1e308);
+  EXPECT_EQ(refusal(0.5 / 160), "");
+  try {
+    sim::read_signals_csv("/dev/zero", kNames);
+    FAIL() << "a device was read";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("is a character device, not a regular file"), std::string::npos) << e.what();
+  }
+}

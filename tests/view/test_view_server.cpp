@@ -5,8 +5,16 @@
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <thread>
+#include <vector>
 
 #include <taugait/view/assets.hpp>
 #include <taugait/view/view_server.hpp>
@@ -201,4 +209,57 @@ TEST(ViewServer, StoppingEndsOpenStreams) {
   server.reset();
   reader.join();
   EXPECT_LT(std::chrono::steady_clock::now() - start, 5s);
+}
+
+// Other clients cannot lock the page out: streams are capped (503 beyond), and connections that
+// never send a whole request, or never read, are served on threads of their own until they time out.
+TEST(ViewServer, ThePageLoadsWhateverOtherClientsHoldOpen) {
+  view::ViewModel model;
+  view::ServerOptions o = any_port();
+  o.max_streams = 4;
+  o.client_timeout_ms = 1000;
+  view::ViewServer server(model, page(), o);
+  // 4 streams, each read on its own thread until the test ends.
+  std::atomic<bool> done{false};
+  std::vector<std::thread> readers;
+  for (int i = 0; i < 4; ++i) {
+    readers.emplace_back([&] {
+      httplib::Client c("127.0.0.1", server.port());
+      c.Get("/events", [&](const char*, std::size_t) { return !done.load(); });
+    });
+  }
+  ASSERT_TRUE(taugait::test::wait_for([&] { return server.counters().streams_opened >= 4; }, 5s));
+  httplib::Client client("127.0.0.1", server.port());
+  const auto refused = client.Get("/events");
+  ASSERT_TRUE(refused);
+  EXPECT_EQ(refused->status, 503);
+  EXPECT_EQ(server.counters().streams_refused, 1u);
+  // 40 connections that send half a request and then nothing.
+  std::vector<int> silent;
+  for (int i = 0; i < 40; ++i) {
+    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(static_cast<std::uint16_t>(server.port()));
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ASSERT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+    const char half[] = "GET / HTTP/1.1\r\nHost: 127.0.0.1\r\n";
+    ASSERT_GT(::send(fd, half, sizeof half - 1, 0), 0);
+    silent.push_back(fd);
+  }
+  const auto page_response = client.Get("/");
+  ASSERT_TRUE(page_response);
+  EXPECT_EQ(page_response->status, 200);
+  // The silent ones are dropped after the client timeout: the server answers (if at all) and closes.
+  char buf[512];
+  timeval tv{4, 0};
+  setsockopt(silent.front(), SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  ssize_t n = 0;
+  while ((n = ::recv(silent.front(), buf, sizeof buf, 0)) > 0) {
+  }
+  EXPECT_EQ(n, 0) << "a silent client was not timed out (recv: " << std::strerror(errno) << ")";
+  for (int fd : silent) ::close(fd);
+  done = true;
+  model.stop();
+  for (auto& t : readers) t.join();
 }

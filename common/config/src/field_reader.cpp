@@ -1,4 +1,5 @@
 #include <taugait/config/field_reader.hpp>
+#include <taugait/config/input_file.hpp>
 
 #include <charconv>
 #include <cmath>
@@ -17,13 +18,7 @@ YAML::Node load_text(const std::string& text, const std::string& origin) {
 }
 
 YAML::Node load_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw ConfigError("config file '" + path + "' is a directory");
-  std::ifstream in(path);
-  if (!in) throw ConfigError("cannot read config file '" + path + "'");
-  std::stringstream s;
-  s << in.rdbuf();
-  YAML::Node n = load_text(s.str(), path);
+  YAML::Node n = load_text(read_input_file_or_throw<ConfigError>(path, kMaxConfigBytes, "config file"), path);
   // An empty file would silently mean "all built-in defaults", which are not the shipped configs.
   if (n.IsNull() || !n.IsDefined()) throw ConfigError(path + ": the file has no settings");
   return n;

@@ -21,10 +21,22 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const SpawnOpti
   std::vector<char*> a;
   for (auto& s : args) a.push_back(s.data());
   a.push_back(nullptr);
+  const std::string name = o.program.empty() ? "`" + argv[0] + "` (this executable)" : o.program;
+  // The log is opened here, not in the child, so that a log that cannot be written (a read-only
+  // file system, a full disk, a missing directory) is named instead of reported as a failed start.
+  int log_fd = -1;
+  if (!o.log.empty()) {
+    log_fd = ::open(o.log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+    if (log_fd < 0) {
+      const int err = errno;
+      throw SpawnError("cannot start " + name + ": its log '" + o.log + "' cannot be written: " + std::strerror(err),
+                       err);
+    }
+  }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  if (!o.log.empty()) {
-    posix_spawn_file_actions_addopen(&actions, 1, o.log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  if (log_fd >= 0) {
+    posix_spawn_file_actions_adddup2(&actions, log_fd, 1);
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
   }
   if (o.silence_stderr) posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
@@ -44,11 +56,8 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const SpawnOpti
                                    : posix_spawnp(&pid, o.program.c_str(), &actions, &attr, a.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
-  if (rc != 0) {
-    throw SpawnError("cannot start " + (o.program.empty() ? "`" + argv[0] + "` (this executable)" : o.program) + ": " +
-                         std::strerror(rc),
-                     rc);
-  }
+  if (log_fd >= 0) ::close(log_fd);
+  if (rc != 0) throw SpawnError("cannot start " + name + ": " + std::strerror(rc), rc);
   pid_ = pid;
 }
 

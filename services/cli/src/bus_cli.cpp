@@ -159,13 +159,25 @@ void add_bus_commands(CLI::App& app, int& status) {
     ToolBus tool(c);
     hw::Ax12Bus& b = tool.bus;
     if (!*yes) {
+      // End of input means "no": nothing is switched off, nothing calibrated (a closed stdin
+      // would otherwise calibrate whatever pose the limp robot fell into).
+      if (!isatty(0) && std::cin.peek() == std::char_traits<char>::eof()) {
+        std::cerr << "taugait bus calibrate: standard input is at its end, so nobody can press Enter: nothing "
+                     "changed (give --yes when the robot is already in its zero pose)\n";
+        status = 1;
+        return;
+      }
       std::vector<hw::protocol1::SyncEntry> off;
       for (const auto& j : c.joints) off.push_back({j.id, {0}});
       b.sync_write(hw::ax12_address::torque_enable, 1, off);
       std::cerr << "torque is off: put the robot in its zero pose (every joint at 0 rad, legs straight out), "
                    "then press Enter\n";
       std::string line;
-      std::getline(std::cin, line);
+      if (!std::getline(std::cin, line)) {
+        std::cerr << "taugait bus calibrate: end of input before Enter: no calibration written (torque stays off)\n";
+        status = 1;
+        return;
+      }
     }
     hw::HardwareConfig calibrated = hw::calibrate_offsets(b, c);
     calibrated.port = hw::load_hardware_config(source).port;  // --port / --baud were for this session only

@@ -7,7 +7,10 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
+#include <filesystem>
 #include <stdexcept>
 #include <thread>
 
@@ -42,8 +45,22 @@ std::vector<std::string> named(const std::vector<std::string>& args) {
 Child::Child(const std::vector<std::string>& args, const std::string& log)
     : process::ChildProcess(named(args), own_group(log)) {}
 
+void SessionRecording::check_target(const std::string& file) {
+  if (file.empty()) return;
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::absolute(file).parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw std::invalid_argument("--record " + file + ": the directory '" + dir.string() + "' does not exist");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw std::invalid_argument("--record " + file + ": the directory '" + dir.string() +
+                                "' is not writable: " + std::strerror(errno));
+  if (fs::is_directory(file, ec)) throw std::invalid_argument("--record " + file + " is a directory");
+}
+
 SessionRecording::SessionRecording(const dds::DdsOptions& dds, const std::string& file) {
   if (file.empty()) return;
+  check_target(file);
   std::vector<std::string> args = dds_arguments(dds);
   args.insert(args.end(), {"record", "-o", file});
   recorder_.emplace_back(args);

@@ -1,8 +1,33 @@
 #include <taugait/cli/common_options.hpp>
 
+#include <cmath>
 #include <cstdlib>
 
 namespace taugait::cli {
+
+void add_number_checks(CLI::App& app) {
+  const CLI::Validator finite(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end != text.c_str() && *end == '\0' && !std::isfinite(v)) return "'" + text + "' is not a finite number";
+        return "";
+      },
+      "", "finite");
+  const CLI::Validator not_negative(
+      [](std::string& text) -> std::string {
+        const auto first = text.find_first_not_of(" \t");
+        if (first != std::string::npos && text[first] == '-') return "'" + text + "' is negative";
+        return "";
+      },
+      "", "not negative");
+  for (CLI::Option* option : app.get_options()) {
+    const std::string type = option->get_type_name();
+    if (type.starts_with("FLOAT")) option->check(finite);
+    if (type.starts_with("UINT")) option->check(not_negative);
+  }
+  for (CLI::App* sub : app.get_subcommands({})) add_number_checks(*sub);
+}
 
 void add_common_options(CLI::App& app, CommonOptions& o) {
   o.dds = dds::options_from_environment();

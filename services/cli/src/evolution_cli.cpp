@@ -81,6 +81,12 @@ int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned 
       return 2;
     }
   }
+  try {
+    SessionRecording::check_target(record);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "taugait evolve: " << e.what() << "\n";
+    return 2;
+  }
   // The service takes the lock itself; this only refuses early, before workers start.
   if (std::string holder; es::run_directory_locked(dir, &holder)) {
     std::cerr << fmt::format("taugait evolve: '{}' is in use by {} (an evolution of this run is already running)\n",
@@ -161,10 +167,23 @@ int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned 
     for (std::string line; std::getline(in, line);) {
       if (line.find("[error]") != std::string::npos) errors.push_back(line);
     }
-    std::cerr << fmt::format("the evolution service failed (status {}); see {}\n", status, log);
+    std::cerr << fmt::format("the evolution service failed ({}); see {}\n",
+                             status < 0 ? "it was killed or did not stop" : "status " + std::to_string(status), log);
     for (std::size_t i = errors.size() > 3 ? errors.size() - 3 : 0; i < errors.size(); ++i) {
       std::cerr << "  " << errors[i] << "\n";
     }
+    if (errors.empty()) {
+      std::error_code ec;
+      const auto space = std::filesystem::space(dir, ec);
+      if (!ec && space.available < (1u << 20))
+        std::cerr << fmt::format("  it logged no error, and the disk holding {} is full ({} bytes free)\n", dir,
+                                 space.available);
+      else
+        std::cerr << "  it logged no error (killed from outside?)\n";
+    }
+    if (evolution::has_run_checkpoint(dir))
+      std::cerr << fmt::format("the last finished generation is kept; continue with\n  taugait evolve --resume {}\n",
+                               dir);
     return status < 0 ? 1 : status;
   }
   try {

@@ -16,6 +16,7 @@
 
 #include <taugait/cli/child.hpp>
 #include <taugait/cli/progress_format.hpp>
+#include <taugait/config/input_file.hpp>
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/participant.hpp>
 #include <taugait/dds/shutdown.hpp>
@@ -267,8 +268,8 @@ std::string source_commit() {
 }
 
 std::string file_hash(const std::string& path) {
-  std::ifstream in(path);
-  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::string text =
+      config::read_input_file_or_throw<evolution::InvalidInput>(path, config::kMaxConfigBytes, "NEAT config");
   return fmt::format("{:016x}", evolution::fnv1a(text));
 }
 
@@ -291,6 +292,19 @@ std::pair<fs::path, ex::StudyPlan> begin_study(const StudyOptions& o) {
     throw evolution::InvalidInput("'" + dir.string() + "' already holds a study; continue it with --resume " +
                                   dir.string() + " or choose another --out");
   }
+  // A study writes only into a directory it creates (or an empty one): never over somebody's
+  // files, and never over the base configs it reads.
+  if (fs::exists(dir) && !fs::is_empty(dir)) {
+    throw evolution::InvalidInput("'" + dir.string() + "' is not empty (it holds '" +
+                                  fs::directory_iterator(dir)->path().filename().string() +
+                                  "'): a study is written into a new directory; choose another --out");
+  }
+  const fs::path out_abs = fs::weakly_canonical(fs::absolute(dir));
+  const fs::path base_abs = fs::weakly_canonical(fs::absolute(base));
+  const auto [o_end, b_at] = std::mismatch(out_abs.begin(), out_abs.end(), base_abs.begin(), base_abs.end());
+  if (o_end == out_abs.end())
+    throw evolution::InvalidInput("--out '" + dir.string() + "' holds the base configs '" + base +
+                                  "' the study reads: choose a directory outside them");
   fs::create_directories(dir);
   const fs::path neat = ex::write_study_configs(def, file, base, dir / "configs", o.neat_config);
   fs::copy_file(file, dir / "configs" / "experiment.yaml", fs::copy_options::overwrite_existing);
@@ -312,7 +326,10 @@ int run_study(const dds::DdsOptions& dds_options, StudyOptions o) {
     dir = o.resume;
     plan = ex::read_study_file(dir);
     // One study, one set-up: runs evolved under other configs must not join it.
-    if (!plan.setup_fingerprint.empty()) {
+    if (!plan.setup_fingerprint.empty() && !gait::current_form(plan.setup_fingerprint)) {
+      spdlog::warn("{}'s set-up fingerprint is of an older form and cannot be compared: its configs are not checked",
+                   dir.string());
+    } else if (!plan.setup_fingerprint.empty()) {
       const std::string now = gait::setup_fingerprint(plan.config_dir);
       if (const std::string diff = gait::fingerprint_difference(now, plan.setup_fingerprint); !diff.empty())
         throw evolution::InvalidInput("'" + dir.string() + "' was begun with other configs (" + diff +
@@ -334,6 +351,8 @@ int run_study(const dds::DdsOptions& dds_options, StudyOptions o) {
   } else {
     std::tie(dir, plan) = begin_study(o);
   }
+  // One process per study: a second one would start the same runs and find them locked.
+  const es::RunDirectoryLock lock(dir, "study.lock", "this study is already running");
   const int status = evolve_runs(dds_options, dir, plan, o);
   if (status != 0) return status;
   return analyze(dir);
@@ -421,8 +440,12 @@ void add_experiment_commands(CLI::App& app, CommonOptions& common, int& status) 
   r->add_option("--top", robust->top, "Best genomes of each final population, besides the champion")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
-  r->add_option("--seed", robust->seed, "Seed of the perturbations")->capture_default_str();
-  r->add_option("--threads", robust->threads, "Trial threads (0: one per core)")->capture_default_str();
+  r->add_option("--seed", robust->seed, "Seed of the perturbations")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  r->add_option("--threads", robust->threads, "Trial threads (0: one per core)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1024));
   r->callback([&, robust, robust_dir] {
     ex::StudyRobustness result = ex::assess_robustness(*robust_dir, *robust);
     result.source_commit = source_commit();

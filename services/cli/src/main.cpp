@@ -5,6 +5,7 @@
 #include <sys/prctl.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -32,11 +33,37 @@ namespace {
 // asks the kernel for SIGTERM when that parent dies (even by SIGKILL) — a clean shutdown, since
 // SIGTERM is handled — and leaves at once if the parent is already gone. Then it names itself
 // the parent of its own children.
+// Whether `pid` is a process that has not ended (a zombie has: its parent has not reaped it yet).
+bool living(pid_t pid) {
+  std::FILE* f = std::fopen(("/proc/" + std::to_string(pid) + "/stat").c_str(), "r");
+  if (!f) return false;
+  char state = 'X';
+  const int read = std::fscanf(f, "%*d (%*[^)]) %c", &state);
+  std::fclose(f);
+  return read == 1 && state != 'Z' && state != 'X';
+}
+
+// A TAUGAIT_PARENT_PID that names a living process other than the parent is not ours (exported
+// by hand, or inherited through a shell): it is ignored with a warning instead of ending everything.
 void die_with_parent() {
   if (const char* p = std::getenv("TAUGAIT_PARENT_PID"); p && *p) {
-    const long parent = std::strtol(p, nullptr, 10);
-    prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (getppid() != static_cast<pid_t>(parent)) std::_Exit(1);  // orphaned before the link was made
+    char* end = nullptr;
+    const long parent = std::strtol(p, &end, 10);
+    if (*end != '\0' || parent <= 1) {
+      std::fprintf(stderr, "taugait: ignoring TAUGAIT_PARENT_PID='%s' (not a process id)\n", p);
+    } else if (getppid() == static_cast<pid_t>(parent)) {
+      prctl(PR_SET_PDEATHSIG, SIGTERM);
+      if (getppid() != static_cast<pid_t>(parent)) std::_Exit(1);  // the parent died just now
+    } else if (living(static_cast<pid_t>(parent))) {
+      std::fprintf(stderr,
+                   "taugait: ignoring TAUGAIT_PARENT_PID=%ld: that process is not this one's parent (%ld); "
+                   "unset it\n",
+                   parent, static_cast<long>(getppid()));
+    } else {
+      std::fprintf(stderr, "taugait: the taugait process that started this one (pid %ld) is gone; not starting\n",
+                   parent);
+      std::_Exit(1);  // orphaned before the link was made
+    }
   }
   setenv("TAUGAIT_PARENT_PID", std::to_string(getpid()).c_str(), 1);
 }
@@ -72,6 +99,7 @@ int main(int argc, char** argv) {
   taugait::cli::add_view_command(app, common, status);
   taugait::cli::add_bus_commands(app, status);
   taugait::cli::add_security_commands(app, status);
+  taugait::cli::add_number_checks(app);
 
   try {
     app.parse(argc, argv);

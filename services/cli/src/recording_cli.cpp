@@ -34,7 +34,7 @@ void add_recording_commands(CLI::App& app, CommonOptions& common, int& status) {
   auto* p = app.add_subcommand("play", "Publish an MCAP recording's messages again, at their recorded times");
   p->add_option("file", play->input, "The .mcap file")->required()->check(CLI::ExistingFile);
   p->add_option("--rate", play->rate, "Speed factor (2 = twice as fast)")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(topic::kMinPlayRate, topic::kMaxPlayRate))
       ->capture_default_str();
   p->add_flag("--loop", play->loop, "Start again at the end, until interrupted");
   p->add_option("--wait-readers", play->wait_readers_s,

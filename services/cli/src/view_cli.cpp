@@ -29,8 +29,13 @@ int render(const RenderCommand& c) {
   view::RenderOptions o;
   o.out = c.out;
   o.fps = c.fps;
-  if (std::sscanf(c.size.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 16 || o.height < 16)
+  // The whole text, and a size ffmpeg's H.264 and GIF encoders take (4096 is DCI 4K's width).
+  int consumed = 0;
+  if (std::sscanf(c.size.c_str(), "%dx%d%n", &o.width, &o.height, &consumed) != 2 ||
+      consumed != static_cast<int>(c.size.size()) || o.width < 16 || o.height < 16)
     throw std::invalid_argument("--size '" + c.size + "' is not WIDTHxHEIGHT (e.g. 640x360)");
+  if (o.width > 4096 || o.height > 4096)
+    throw std::invalid_argument("--size '" + c.size + "' is larger than 4096x4096, more than a gait video needs");
   const std::string dir = c.config_dir.empty() ? sim::config_dir() : c.config_dir;
   o.urdf_text = view::read_urdf(dir + "/robot/quadratot.urdf");
   view::ReplayTimeline timeline;

@@ -1,3 +1,4 @@
+#include <taugait/config/input_file.hpp>
 #include <taugait/dds/profiles.hpp>
 
 #include <taugait/dds/security_check.hpp>
@@ -103,11 +104,8 @@ void load_profiles(const DdsOptions& options) {
   if (options.profiles_file) {
     const std::string path = options.profiles_file->string();
     if (g_loaded_files.count(path)) return;
-    std::ifstream in(path);
-    if (!in) throw DdsError("cannot read DDS profiles file '" + path + "'");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    load_string(ss.str(), "file '" + path + "'");
+    load_string(config::read_input_file_or_throw<DdsError>(path, config::kMaxConfigBytes, "DDS profiles file"),
+                "file '" + path + "'");
     g_loaded_files.insert(path);
   }
 }

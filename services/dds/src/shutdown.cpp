@@ -46,6 +46,14 @@ Shutdown& Shutdown::install() {
         s->state_->signal = sig;
         spdlog::info("{} received, shutting down (send it again to quit at once)",
                      sig == SIGINT ? "SIGINT" : "SIGTERM");
+        // A signal always ends the process: work that never looks at the request (a read, a
+        // library call) is cut off after the grace period that a clean stop needs at most.
+        std::thread([sig] {
+          std::this_thread::sleep_for(kShutdownGrace);
+          spdlog::error("still running {} s after the signal: leaving now",
+                        std::chrono::duration_cast<std::chrono::seconds>(kShutdownGrace).count());
+          _exit(128 + sig);
+        }).detach();
         s->request();
       }
     }).detach();

@@ -91,6 +91,8 @@ std::vector<evolution::Outcome> DdsEvaluator::evaluate(std::span<const evolution
       m.core.worker_seen(st.worker_id().to_string(), st.capacity(), Clock::now(), st.host().to_string(),
                          st.setup_fingerprint().to_string());
     }
+    if (const std::string why = m.core.stalled(Clock::now()); !why.empty())
+      throw evolution::InvalidInput("generation " + std::to_string(m.generation) + " cannot be evaluated: " + why);
     for (const Dispatch& d : m.core.tick(Clock::now())) {
       msg::EvaluationRequest r;
       r.run_id(m.core.settings().run_id);

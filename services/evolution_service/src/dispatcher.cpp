@@ -50,6 +50,8 @@ void Dispatcher::worker_seen(const std::string& worker, std::uint32_t capacity, 
   if (!fingerprint.empty() && !settings_.setup_fingerprint.empty()) {
     if (const std::string differ = gait::fingerprint_difference(fingerprint, settings_.setup_fingerprint);
         !differ.empty()) {
+      if (!first_mismatch_) first_mismatch_ = now;
+      mismatch_files_ = differ;
       if (mismatched_.insert(worker).second) {
         ++counters_.mismatched_workers;
         spdlog::warn("worker {} on {} has other configs ({} differ): it gets no requests of this run", worker, host,
@@ -59,6 +61,7 @@ void Dispatcher::worker_seen(const std::string& worker, std::uint32_t capacity, 
     }
   }
   unreachable_since_.erase(worker);
+  last_usable_ = now;
   auto [it, fresh] = workers_.try_emplace(worker);
   const std::uint32_t believed = std::clamp<std::uint32_t>(capacity, 1, settings_.max_worker_capacity);
   // A capacity beyond any host's is a claim to take the whole generation: bounded, said once.
@@ -78,6 +81,15 @@ void Dispatcher::worker_unreachable(const std::string& worker, Time now, const s
       "worker {} on {} announces itself, but for {:.1f} s no reader of its has matched our requests: it gets "
       "none (a network that passes one direction only?)",
       worker, host, seconds(now - since));
+}
+
+std::string Dispatcher::stalled(Time now) const {
+  if (!workers_.empty() || !first_mismatch_ || now - *first_mismatch_ < settings_.worker_timeout) return "";
+  if (last_usable_ && now - *last_usable_ < settings_.worker_timeout) return "";
+  return fmt::format(
+      "every worker that answered has other configs than this run ({} worker(s); {} differ), and none with this "
+      "run's configs was heard for {:.1f} s: start workers with this run's configs",
+      mismatched_.size(), mismatch_files_, seconds(settings_.worker_timeout));
 }
 
 std::optional<std::chrono::milliseconds> Dispatcher::times_slowest(double factor) const {

@@ -11,6 +11,7 @@
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/gait/gait.hpp>
+#include <taugait/gait/setup_fingerprint.hpp>
 #include <taugait/sim/sim_config.hpp>
 
 namespace taugait::evolution_service {
@@ -63,6 +64,15 @@ EvolutionRun::EvolutionRun(const EvolutionOptions& o) {
     dir_ = o.resume;
     run_ = read_run_file(dir_);
     lock_ = std::make_unique<RunDirectoryLock>(dir_);  // before anything in it is read for writing or rewritten
+    // A run that moved, or whose configs changed, would go on with another problem than it began with.
+    if (!run_.setup_fingerprint.empty()) {
+      const std::string now = gait::setup_fingerprint(run_.config_dir);
+      if (const std::string differ = gait::fingerprint_difference(now, run_.setup_fingerprint); !differ.empty())
+        throw ev::InvalidInput(fmt::format(
+            "cannot resume '{}': the configs in '{}' are not those the run started with ({} differ{}); put the run "
+            "back beside its configs, or restore them",
+            dir_.string(), run_.config_dir, differ, differ.find(',') == std::string::npos ? "s" : ""));
+    }
     const ev::LoadedCheckpoint loaded = ev::load_run_checkpoint(dir_);
     if (!loaded.refused.empty()) {
       spdlog::error("{}; resuming from the previous checkpoint '{}' (generation {}) instead", loaded.refused,
@@ -95,6 +105,7 @@ EvolutionRun::EvolutionRun(const EvolutionOptions& o) {
     lock_ = std::make_unique<RunDirectoryLock>(dir_);
     check_new_run_directory(dir_);  // again under the lock: another service may have started it
     run_.run_id = new_run_id(dir_);
+    run_.setup_fingerprint = gait::setup_fingerprint(run_.config_dir);
     const ev::Method method = ev::method_from_name(run_.method);
     const auto layout = ev::load_substrate_layout(run_.config_dir + "/substrate/quadratot.yaml");
     population_.emplace(config, ev::cppn_inputs(layout), ev::cppn_outputs(method), run_.seed);

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -13,6 +14,8 @@
 #include <fstream>
 #include <random>
 
+#include <taugait/config/field_reader.hpp>
+#include <taugait/config/input_file.hpp>
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 
@@ -45,8 +48,11 @@ void write_run_file(const fs::path& dir, const RunFile& run) {
     << r.run_id << YAML::Key << "method" << YAML::Value << r.method << YAML::Key << "seed" << YAML::Value << r.seed
     << YAML::Key << "generations" << YAML::Value << r.generations << YAML::Key << "population" << YAML::Value
     << r.population << YAML::Key << "neat_config" << YAML::Value << r.neat_config << YAML::Key << "config_dir"
-    << YAML::Value << r.config_dir << YAML::Key << "local" << YAML::Value << r.local << YAML::EndMap;
-  ev::write_file_atomically(dir / "run.yaml", std::string(e.c_str()) + "\n");
+    << YAML::Value << r.config_dir << YAML::Key << "local" << YAML::Value << r.local;
+  if (!r.setup_fingerprint.empty()) e << YAML::Key << "setup_fingerprint" << YAML::Value << r.setup_fingerprint;
+  e << YAML::EndMap;
+  const std::string body = std::string(e.c_str()) + "\n";
+  ev::write_file_atomically(dir / "run.yaml", ev::checksum_line(body) + body);
 }
 
 void write_dispatch_file(const fs::path& dir, const DispatchTally& tally) {
@@ -74,24 +80,45 @@ void write_dispatch_file(const fs::path& dir, const DispatchTally& tally) {
 
 RunFile read_run_file(const fs::path& dir) {
   const fs::path p = dir / "run.yaml";
+  std::string text = config::read_input_file_or_throw<ev::InvalidInput>(p, 1u << 20, "run file");
+  if (text.rfind("# checksum ", 0) == 0) {
+    const auto eol = text.find('\n');
+    const std::string body = eol == std::string::npos ? "" : text.substr(eol + 1);
+    if (text.substr(0, eol + 1) != ev::checksum_line(body))
+      throw ev::InvalidInput("run file '" + p.string() +
+                             "': its checksum does not match its content (edited by hand, or damaged); a run's "
+                             "seed, method and budget are what its checkpoints were computed with");
+    text = body;
+  }
   YAML::Node n;
   try {
-    n = YAML::LoadFile(p.string());
-  } catch (const YAML::Exception& e) {
-    throw ev::InvalidInput("cannot read run file '" + p.string() + "': " + e.what());
+    n = config::load_text(text, "run file '" + p.string() + "'");
+  } catch (const config::ConfigError& e) {
+    throw ev::InvalidInput(e.what());
   }
   RunFile r;
   try {
-    r.run_id = n["run_id"].as<std::string>();
-    r.method = n["method"].as<std::string>();
-    r.seed = n["seed"].as<std::uint64_t>();
-    r.generations = n["generations"].as<std::uint32_t>();
-    r.population = n["population"].as<std::uint32_t>();
-    r.neat_config = n["neat_config"].as<std::string>();
-    r.config_dir = n["config_dir"].as<std::string>();
-    r.local = n["local"].as<bool>();
+    config::FieldReader f(n, "run file '" + p.string() + "'");
+    auto need = [&](const char* key) {
+      const YAML::Node v = f.node(key);
+      if (!v) f.fail(key, "is missing");
+      return v;
+    };
+    if (need("taugait_run").as<int>() != 1) f.fail("taugait_run", "only version 1 is known");
+    r.run_id = need("run_id").as<std::string>();
+    r.method = need("method").as<std::string>();
+    r.seed = need("seed").as<std::uint64_t>();
+    r.generations = need("generations").as<std::uint32_t>();
+    r.population = need("population").as<std::uint32_t>();
+    r.neat_config = need("neat_config").as<std::string>();
+    r.config_dir = need("config_dir").as<std::string>();
+    r.local = need("local").as<bool>();
+    r.setup_fingerprint = f.text("setup_fingerprint", "");
+    f.finish();
+  } catch (const config::ConfigError& e) {
+    throw ev::InvalidInput(e.what());
   } catch (const YAML::Exception& e) {
-    throw ev::InvalidInput("run file '" + p.string() + "' is incomplete: " + e.what());
+    throw ev::InvalidInput("run file '" + p.string() + "' has a malformed value: " + e.what());
   }
   r.neat_config = resolved(dir, r.neat_config);
   r.config_dir = resolved(dir, r.config_dir);
@@ -133,36 +160,51 @@ void check_new_run_directory(const fs::path& dir) {
     throw ev::InvalidInput("'" + dir.string() +
                            "' already holds a run; resume it with --resume or choose another --out");
   }
-  if (fs::exists(dir / "run.yaml") || !fs::exists(dir)) return;
+  if (!fs::exists(dir)) return;
+  // A run that never finished a generation starts again; anything else that calls itself run.yaml
+  // is somebody's file.
+  const bool our_run = fs::exists(dir / "run.yaml") && !run_id_in(dir).empty();
   for (const auto& e : fs::directory_iterator(dir)) {
     const auto name = e.path().filename();
-    if (name != "processes.log" && name != "run.lock") {
-      throw ev::InvalidInput("'" + dir.string() + "' is not empty (it holds '" + name.string() +
-                             "'): choose another --out");
+    const bool ours = name == "processes.log" || name == "run.lock" ||
+                      (our_run && (name == "run.yaml" || name == "generations.csv" || name == "dispatch.yaml"));
+    if (!ours) {
+      throw ev::InvalidInput("'" + dir.string() + "' is not empty (it holds '" + name.string() + "'" +
+                             (name == "run.yaml" ? ", which is not a taugait run file" : "") +
+                             "): choose another --out");
     }
   }
 }
 
 namespace {
 std::string holder_of(const fs::path& lock) {
-  std::ifstream in(lock);
-  std::string pid;
-  in >> pid;
+  std::string error;
+  const std::string text = config::read_input_file(lock, 64, "run lock", error);
+  const std::string pid = text.substr(0, text.find_first_not_of("0123456789"));
   return pid.empty() ? "another process" : "process " + pid;
 }
 }  // namespace
 
-RunDirectoryLock::RunDirectoryLock(const fs::path& dir) {
-  const fs::path path = dir / "run.lock";
-  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw ev::InvalidInput("cannot open '" + path.string() + "': " + std::strerror(errno));
+RunDirectoryLock::RunDirectoryLock(const fs::path& dir, const std::string& file, const std::string& holder_does) {
+  const fs::path path = dir / file;
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK, 0644);
+  if (fd_ < 0) {
+    const int err = errno;
+    throw ev::InvalidInput(
+        "cannot open '" + path.string() +
+        "': " + (err == ELOOP ? std::string("it is a symbolic link, which a run never makes") : std::strerror(err)));
+  }
+  if (struct stat st{}; ::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd_);
+    fd_ = -1;
+    throw ev::InvalidInput("'" + path.string() + "' is not a regular file: it is not a run's lock");
+  }
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;
     ::close(fd_);
     fd_ = -1;
     if (err == EWOULDBLOCK)
-      throw ev::InvalidInput("'" + dir.string() + "' is in use by " + holder_of(path) +
-                             " (an evolution of this run is already running)");
+      throw ev::InvalidInput("'" + dir.string() + "' is in use by " + holder_of(path) + " (" + holder_does + ")");
     throw ev::InvalidInput("cannot lock '" + path.string() + "': " + std::strerror(err));
   }
   // Who holds it, for the next one's message; the lock, not this text, is what excludes.
@@ -178,7 +220,7 @@ RunDirectoryLock::~RunDirectoryLock() {
 
 bool run_directory_locked(const fs::path& dir, std::string* holder) {
   const fs::path path = dir / "run.lock";
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
   if (fd < 0) return false;
   const bool locked = ::flock(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
   ::close(fd);

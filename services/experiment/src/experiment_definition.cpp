@@ -1,3 +1,4 @@
+#include <taugait/config/input_file.hpp>
 #include <taugait/experiment/experiment_definition.hpp>
 
 #include <algorithm>
@@ -29,11 +30,7 @@ PrimaryEndpoint endpoint_from_name(const std::string& name) {
 namespace {
 
 std::string read_all(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) throw InvalidInput("cannot read '" + p.string() + "'");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return config::read_input_file_or_throw<InvalidInput>(p, config::kMaxConfigBytes, "experiment file");
 }
 
 std::uint32_t whole(config::FieldReader& r, const std::string& key, std::uint32_t fallback, int lo, int hi) {

@@ -108,11 +108,19 @@ StudyRobustness assess_robustness(const fs::path& dir, const RobustnessOptions& 
 
   std::vector<Candidate> all;
   for (const StudyRun& run : study_runs(r.plan, dir)) {
-    if (!ev::has_run_checkpoint(run.dir) || finished_generations(run.dir) < r.plan.generations) continue;
+    if (!ev::has_run_checkpoint(run.dir)) {
+      r.left_out.push_back(run.id() + ": no checkpoint (not started, or its checkpoints were removed)");
+      continue;
+    }
+    if (const auto done = finished_generations(run.dir); done < r.plan.generations) {
+      r.left_out.push_back(fmt::format("{}: {} of {} generations finished", run.id(), done, r.plan.generations));
+      continue;
+    }
     // Scoring a final population takes a while: say which run is under way.
     std::cerr << fmt::format("\rrobustness: the final population of {} ", run.id()) << std::flush;
     for (auto& c : candidates(run, setups.at(run.method), o.top, o.threads)) all.push_back(std::move(c));
   }
+  for (const auto& why : r.left_out) std::cerr << "\nrobustness: left out " << why << "\n";
   if (all.empty()) throw ev::InvalidInput("'" + dir.string() + "' has no finished run to assess");
   // Nominal, then perturbation by perturbation: each a batch of every method's genomes.
   for (std::size_t p = 0; p <= r.perturbations.size(); ++p) {
@@ -202,6 +210,11 @@ fs::path write_robustness_report(const fs::path& dir, const StudyRobustness& r) 
       "and every other perturbation with the physics at 960 Hz instead of 480 Hz (robustness/perturbations.csv). "
       "A genome's kept fraction is the mean over the perturbations of F_perturbed / F_nominal.\n\n",
       r.options.top, r.perturbations.size(), r.options.seed);
+  if (!r.left_out.empty()) {
+    md << "Not assessed (" << r.left_out.size() << " run(s) of the study):\n\n";
+    for (const auto& why : r.left_out) md << "- " << why << "\n";
+    md << "\n";
+  }
   if (!r.source_commit.empty()) {
     std::string runs;
     if (r.plan.source_commit == r.source_commit)

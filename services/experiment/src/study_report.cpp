@@ -108,6 +108,9 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
   // The two methods compared (the first against the second), whichever the experiment names.
   const std::string H = p.methods.at(0), T = p.methods.size() > 1 ? p.methods[1] : p.methods[0];
   const std::string LH = label(H), LT = label(T), SH = short_label(H), ST = short_label(T);
+  // The tail the "last 20" numbers average: all of a shorter run's generations (study_analysis).
+  const unsigned tail = std::min(20u, std::max(1u, static_cast<unsigned>(p.generations)));
+  const std::string last_gens = tail == 1 ? "the last generation" : fmt::format("the last {} generations", tail);
   // The delay rows are about tau-HyperNEAT's champions, wherever it is in the plan.
   const bool has_tau = std::count(p.methods.begin(), p.methods.end(), "tau-hyperneat") > 0;
   const sim::TrialParams tp = sim::load_trial_params(p.config_dir + "/sim/trial.yaml");
@@ -135,7 +138,7 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
                     tp.combine == sim::FitnessCombination::min ? "F = min(F_d, F_m) (paper eqs. 1-3)"
                                                                : "F = F_d F_m / 10 (F_d not capped past the target)");
   md << fmt::format("- primary endpoint (fixed in the experiment before the runs): {}\n",
-                    final_best ? "best F of the last generation" : "population mean F over the last 20 generations");
+                    final_best ? "best F of the last generation" : fmt::format("population mean F over {}", last_gens));
   md << "- the study's own configs (every file the runs read): `configs/` beside this report\n";
   if (!timing.command.empty()) md << "- regenerate with: `" << timing.command << "`\n";
   md << "\n## Wall time\n\n";
@@ -188,7 +191,7 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
     r.primary = claim.starts_with("**primary endpoint**");
     rows.push_back(compare ? compared(r, h, t) : r);
   };
-  row(std::string(final_best ? "" : "**primary endpoint**: ") + "mean F of the population over the last 20 generations",
+  row(std::string(final_best ? "" : "**primary endpoint**: ") + "mean F of the population over " + last_gens,
       "≈ 5 for both, no major difference", [](const RunAnalysis& r) { return r.last20_mean; });
   row("mean F of the population, last generation", "≈ 5 for both, no major difference",
       [](const RunAnalysis& r) { return r.final_mean; });
@@ -283,7 +286,8 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
         "above.\n\n",
         at_ceiling, a.runs.size());
   }
-  md << "| method | run | first generation at F = 10 | champion's generation | mean species, last 20 gen. | CPPN "
+  md << "| method | run | first generation at F = 10 | champion's generation | mean species, " << last_gens
+     << " | CPPN "
         "hidden nodes (mean, last gen.) | CPPN connections (mean, last gen.) |\n|---|---|---|---|---|---|---|\n";
   for (const auto& r : a.runs)
     md << fmt::format("| {} | {} | {} | {} | {:.1f} | {:.2f} | {:.1f} |\n", r.run.method, r.run.index,
@@ -300,9 +304,9 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
       const double delta = cliffs_delta(hs, ts);
       const bool apart = std::abs(delta) >= 0.474 && rank_test_p(hs, ts) < 0.05;
       md << fmt::format(
-          "\nSpecies over the last 20 generations: {} {:.1f}–{:.1f} (mean {:.1f}), {} {:.1f}–{:.1f} (mean {:.1f}); {}, "
+          "\nSpecies over {}: {} {:.1f}–{:.1f} (mean {:.1f}), {} {:.1f}–{:.1f} (mean {:.1f}); {}, "
           "Cliff's δ = {:+.2f} ({} − {}). ",
-          LH, h.min, h.max, h.mean, LT, t.min, t.max, t.mean, test_cell(hs, ts), delta, SH, ST);
+          last_gens, LH, h.min, h.max, h.mean, LT, t.min, t.max, t.mean, test_cell(hs, ts), delta, SH, ST);
       md << (apart ? "Fitness is shared within species and parents are drawn per species, so a method that splits its "
                      "population into more, smaller species has a different selection pressure. When the species "
                      "counts differ this much, the compatibility distance (which counts genes: a τ CPPN has twice the "

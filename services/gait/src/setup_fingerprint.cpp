@@ -1,12 +1,17 @@
 #include <taugait/gait/setup_fingerprint.hpp>
 
 #include <fmt/format.h>
+#include <tinyxml2.h>
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
+#include <charconv>
+#include <cmath>
 #include <map>
+#include <optional>
 #include <sstream>
+#include <string_view>
 
+#include <taugait/config/input_file.hpp>
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/sim/sim_config.hpp>
@@ -19,10 +24,32 @@ namespace {
 const char* const kFiles[] = {"robot/quadratot.urdf", "robot/ax12a.yaml", "sim/bullet.yaml", "sim/trial.yaml",
                               "substrate/quadratot.yaml"};
 
-// A YAML node as text with map keys sorted: equal for equal content, whatever the layout.
+// A number as the shortest text that reads back to the same double ("0.50", "5e-1" -> "0.5"), or
+// nullopt when `text` is not wholly a finite number.
+std::optional<std::string> canonical_number(std::string_view text) {
+  double v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size() || text.empty() || !std::isfinite(v)) return std::nullopt;
+  if (v == 0) v = 0;  // -0 is 0
+  char buf[32];
+  const auto [e2, ec2] = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, e2);
+}
+
+void canonical_scalar(std::string_view text, std::string& out) {
+  if (const auto number = canonical_number(text)) {
+    out += "n:" + *number;
+  } else {
+    out += "s" + std::to_string(text.size()) + ":";
+    out += text;
+  }
+}
+
+// A YAML node as text with map keys sorted and numbers by value: equal for equal content,
+// whatever the layout, comments or spelling of a number.
 void canonical(const YAML::Node& n, std::string& out, const std::string& skip_top_keys = "") {
   switch (n.Type()) {
-    case YAML::NodeType::Scalar: out += "s" + std::to_string(n.Scalar().size()) + ":" + n.Scalar(); break;
+    case YAML::NodeType::Scalar: canonical_scalar(n.Scalar(), out); break;
     case YAML::NodeType::Sequence:
       out += "[";
       for (const auto& e : n) canonical(e, out), out += ",";
@@ -48,12 +75,56 @@ void canonical(const YAML::Node& n, std::string& out, const std::string& skip_to
   }
 }
 
+// An XML element as text: attributes sorted, every whitespace-separated token of an attribute or
+// a text node canonical (numbers by value), comments and layout left out.
+void canonical_xml(const tinyxml2::XMLElement& e, std::string& out) {
+  auto tokens = [&out](const char* text) {
+    std::istringstream in(text ? text : "");
+    for (std::string t; in >> t;) canonical_scalar(t, out), out += " ";
+  };
+  out += "<" + std::string(e.Name());
+  std::map<std::string, const char*> attributes;
+  for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a; a = a->Next()) attributes[a->Name()] = a->Value();
+  for (const auto& [name, value] : attributes) {
+    out += " " + name + "=";
+    tokens(value);
+  }
+  out += ">";
+  for (const tinyxml2::XMLNode* c = e.FirstChild(); c; c = c->NextSibling()) {
+    if (const auto* child = c->ToElement()) {
+      canonical_xml(*child, out);
+    } else if (const auto* text = c->ToText()) {
+      tokens(text->Value());
+    }
+  }
+  out += "</>";
+}
+
 std::string read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw evolution::InvalidInput("cannot read '" + path + "' for the set-up fingerprint");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return config::read_input_file_or_throw<evolution::InvalidInput>(path, config::kMaxConfigBytes,
+                                                                   "a config of the set-up fingerprint");
+}
+
+// The content that counts: YAML and XML as parsed, anything else as bytes.
+std::string content_of(const std::string& file, const std::string& path) {
+  const std::string text = read(path);
+  std::string content;
+  if (file.ends_with(".yaml")) {
+    try {
+      // Requests carry the trial's duration and rate; the worker uses theirs.
+      canonical(YAML::Load(text), content, file == "sim/trial.yaml" ? " duration control_rate " : "");
+    } catch (const YAML::Exception& e) {
+      throw evolution::InvalidInput("'" + path + "' is not valid YAML: " + e.msg);
+    }
+  } else if (file.ends_with(".urdf")) {
+    tinyxml2::XMLDocument doc;
+    if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS || !doc.RootElement())
+      throw evolution::InvalidInput("'" + path + "' is not valid XML: " + std::string(doc.ErrorStr()));
+    canonical_xml(*doc.RootElement(), content);
+  } else {
+    content = text;
+  }
+  return content;
 }
 
 std::map<std::string, std::string> parts_of(const std::string& fingerprint) {
@@ -70,27 +141,20 @@ std::map<std::string, std::string> parts_of(const std::string& fingerprint) {
 
 std::string setup_fingerprint(const std::string& config_dir) {
   const std::string dir = config_dir.empty() ? sim::config_dir() : config_dir;
-  std::string out;
+  std::string out = kFormat;
   for (const char* file : kFiles) {
-    const std::string path = dir + "/" + file;
-    const std::string text = read(path);
-    std::string content = text;
-    if (std::string(file).ends_with(".yaml")) {
-      content.clear();
-      try {
-        // Requests carry the trial's duration and rate; the worker uses theirs.
-        canonical(YAML::Load(text), content, std::string(file) == "sim/trial.yaml" ? " duration control_rate " : "");
-      } catch (const YAML::Exception& e) {
-        throw evolution::InvalidInput("'" + path + "' is not valid YAML: " + e.msg);
-      }
-    }
-    out +=
-        fmt::format("{}{}={:08x}", out.empty() ? "" : " ", file, static_cast<std::uint32_t>(evolution::fnv1a(content)));
+    const std::string content = content_of(file, dir + "/" + file);
+    out += fmt::format(" {}={:08x}", file, static_cast<std::uint32_t>(evolution::fnv1a(content)));
   }
   return out;
 }
 
+bool current_form(const std::string& fingerprint) {
+  return fingerprint.rfind(std::string(kFormat) + " ", 0) == 0;
+}
+
 std::string fingerprint_difference(const std::string& mine, const std::string& theirs) {
+  if (current_form(mine) != current_form(theirs)) return "the fingerprint's form";
   const auto a = parts_of(mine), b = parts_of(theirs);
   std::string differ;
   bool same_files = a.size() == b.size();

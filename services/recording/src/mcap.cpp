@@ -1,3 +1,4 @@
+#include <taugait/config/input_file.hpp>
 #include <taugait/recording/mcap.hpp>
 
 #include <lz4frame.h>
@@ -115,10 +116,11 @@ Compression parse_compression(const std::string& name) {
 
 McapWriter::McapWriter(const std::filesystem::path& path, Compression compression, std::size_t chunk_bytes)
     : path_(path),
-      out_(path, std::ios::binary | std::ios::trunc),
+      part_(path.string() + ".part"),
+      out_(part_, std::ios::binary | std::ios::trunc),
       compression_(compression),
       chunk_bytes_(chunk_bytes) {
-  if (!out_) throw McapError("cannot write the recording " + path.string());
+  if (!out_) throw McapError("cannot write the recording " + part_.string() + " (does its directory exist?)");
   std::string h;
   put_string(h, "ros2");
   put_string(h, "taugait");
@@ -134,7 +136,7 @@ McapWriter::~McapWriter() {
 
 void McapWriter::put(const std::string& bytes) {
   out_.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!out_) throw McapError("writing the recording " + path_.string() + " failed (disk full?)");
+  if (!out_) throw McapError("writing the recording " + part_.string() + " failed (disk full?)");
   offset_ += static_cast<std::streamoff>(bytes.size());
 }
 
@@ -306,7 +308,19 @@ void McapWriter::close() {
   put_int<std::uint32_t>(f, crc32_of(summary + offsets + footer_head));
   put(summary + offsets + record(footer, f) + std::string(kMagic, kMagicSize));
   out_.close();
-  if (!out_) throw McapError("closing the recording " + path_.string() + " failed");
+  if (!out_) throw McapError("closing the recording " + part_.string() + " failed (disk full?)");
+  std::error_code ec;
+  std::filesystem::rename(part_, path_, ec);
+  if (ec)
+    throw McapError("cannot move the finished recording " + part_.string() + " to " + path_.string() + ": " +
+                    ec.message());
+}
+
+void McapWriter::abandon() {
+  closed_ = true;
+  out_.close();
+  std::error_code ec;
+  std::filesystem::remove(part_, ec);
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -411,19 +425,116 @@ bool take_data_record(std::uint8_t op, Cursor& r, McapContents& c) {
 
 }  // namespace
 
+namespace {
+
+// One chunk record's body (the cursor spans it) into `c`: whole or not at all. McapError when the
+// chunk claims more than kMaxChunkBytes, does not decompress, fails its CRC, or holds a broken record.
+void read_chunk(Cursor& body, std::size_t record_start, McapContents& c, bool require_crc) {
+  body.get<std::uint64_t>();
+  body.get<std::uint64_t>();
+  const auto size = body.get<std::uint64_t>();
+  const auto crc = body.get<std::uint32_t>();
+  const std::string how = body.str();
+  const auto packed_len = body.get<std::uint64_t>();
+  body.need(packed_len);
+  if (how != "" && how != "zstd" && how != "lz4") body.fail("unknown chunk compression '" + how.substr(0, 16) + "'");
+  // The claimed size is what gets allocated: bound it before believing it.
+  if (size > kMaxChunkBytes)
+    body.fail("a chunk claims " + std::to_string(size) + " bytes uncompressed, more than the " +
+              std::to_string(kMaxChunkBytes >> 20) + " MiB a chunk may hold");
+  if (how.empty() && size != packed_len) body.fail("an uncompressed chunk's sizes disagree");
+  if (require_crc && crc == 0) body.fail("a chunk without a CRC");
+  const std::string records = decompress(how, body.bytes.substr(body.pos, packed_len), size, body);
+  if (crc != 0 && crc32_of(records) != crc) body.fail("chunk CRC mismatch (the chunk is corrupt)");
+  Cursor inner{records, 0, records.size(), body.file, "chunk at byte " + std::to_string(record_start)};
+  McapContents staged;
+  staged.schemas = c.schemas;
+  staged.channels = c.channels;
+  while (inner.pos < inner.end) {
+    const auto iop = inner.get<std::uint8_t>();
+    const auto ilen = inner.get<std::uint64_t>();
+    inner.need(ilen);
+    Cursor rec{records, inner.pos, inner.pos + ilen, body.file, inner.what};
+    take_data_record(iop, rec, staged);
+    inner.pos += ilen;
+  }
+  c.schemas = staged.schemas;
+  c.channels = staged.channels;
+  for (auto& m : staged.messages) c.messages.push_back(std::move(m));
+}
+
+// The schemas and channels of the summary section, when the file still ends with an intact
+// footer: a damaged chunk may have held the only other copy of a channel later chunks use.
+void take_summary_channels(const std::string& bytes, const std::string& file, McapContents& c) {
+  constexpr std::size_t kFooterRecord = 1 + 8 + 8 + 8 + 4;
+  if (bytes.size() < 2 * kMagicSize + kFooterRecord) return;
+  const std::size_t at = bytes.size() - kMagicSize - kFooterRecord;
+  if (bytes.compare(bytes.size() - kMagicSize, kMagicSize, kMagic, kMagicSize) != 0 ||
+      static_cast<std::uint8_t>(bytes[at]) != footer)
+    return;
+  try {
+    Cursor f{bytes, at + 9, bytes.size() - kMagicSize, file, ""};
+    const auto summary_start = f.get<std::uint64_t>();
+    if (summary_start < kMagicSize || summary_start >= at) return;
+    Cursor r{bytes, summary_start, at, file, ""};
+    McapContents summary;
+    while (r.pos < r.end) {
+      const auto op = r.get<std::uint8_t>();
+      const auto len = r.get<std::uint64_t>();
+      r.need(len);
+      Cursor body{bytes, r.pos, r.pos + len, file, ""};
+      if (op == schema || op == channel) take_data_record(op, body, summary);
+      r.pos += len;
+    }
+    c.schemas = summary.schemas;
+    c.channels = summary.channels;
+  } catch (const McapError&) {
+    // A damaged summary adds nothing; the data section is read as it is.
+  }
+}
+
+// Where the next chunk that reads whole (with a CRC) starts, at or after `from`; 0 when none.
+std::size_t next_intact_chunk(const std::string& bytes, std::size_t from, const McapContents& c,
+                              const std::string& file) {
+  for (std::size_t q = from; q + 9 < bytes.size(); ++q) {
+    if (static_cast<std::uint8_t>(bytes[q]) != chunk) continue;
+    try {
+      Cursor r{bytes, q + 1, bytes.size(), file, ""};
+      const auto len = r.get<std::uint64_t>();
+      r.need(len);
+      Cursor body{bytes, r.pos, r.pos + len, file, ""};
+      McapContents trial;
+      trial.schemas = c.schemas;
+      trial.channels = c.channels;
+      read_chunk(body, q, trial, true);
+      return q;
+    } catch (const McapError&) {
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
 McapContents read_mcap(const std::filesystem::path& path, bool allow_incomplete) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw McapError("cannot read the recording " + path.string());
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string error;
+  const std::string bytes = config::read_input_file(path, kMaxRecordingBytes, "the recording", error);
+  if (!error.empty()) throw McapError(error);
   const std::string file = path.string();
   if (bytes.size() < kMagicSize || bytes.compare(0, kMagicSize, kMagic, kMagicSize) != 0)
     throw McapError(file + " is not an MCAP file (no MCAP magic at its start)");
   McapContents c;
+  if (allow_incomplete) take_summary_channels(bytes, file, c);
   Cursor r{bytes, kMagicSize, bytes.size(), file, ""};
   c.readable_bytes = kMagicSize;
-  try {
-    bool in_summary = false;
-    while (true) {
+  bool in_summary = false;
+  // Where the last record that was checked (the header, a chunk with its CRC) ends. Records after
+  // it (message indexes, skipped unread) may have carried a damaged length that sent reading into
+  // the middle of something: resynchronisation searches from here, not from where reading failed.
+  std::size_t verified_end = kMagicSize;
+  while (true) {
+    const std::size_t record_start = r.pos;
+    try {
       if (r.end - r.pos == kMagicSize && bytes.compare(r.pos, kMagicSize, kMagic, kMagicSize) == 0)
         r.fail("closing magic without a footer");
       if (r.pos == r.end) r.fail("the recording ends without a footer (truncated: was its writer killed?)");
@@ -435,50 +546,35 @@ McapContents read_mcap(const std::filesystem::path& path, bool allow_incomplete)
         r.pos += len;
         if (r.end - r.pos != kMagicSize || bytes.compare(r.pos, kMagicSize, kMagic, kMagicSize) != 0)
           r.fail("no closing magic after the footer");
-        c.complete = true;
-        c.readable_bytes = bytes.size();
+        c.complete = c.problem.empty();
+        c.readable_bytes = c.complete ? bytes.size() : c.readable_bytes + (in_summary ? 0 : len + 9);
         break;
       }
       if (op == header) {
         c.profile = body.str();
         c.library = body.str();
+        verified_end = r.pos + len;
       } else if (op == chunk) {
-        body.get<std::uint64_t>();
-        body.get<std::uint64_t>();
-        const auto size = body.get<std::uint64_t>();
-        const auto crc = body.get<std::uint32_t>();
-        const std::string how = body.str();
-        const auto packed_len = body.get<std::uint64_t>();
-        body.need(packed_len);
-        const std::string records = decompress(how, bytes.substr(body.pos, packed_len), size, body);
-        if (crc != 0 && crc32_of(records) != crc) body.fail("chunk CRC mismatch (the chunk is corrupt)");
-        Cursor inner{records, 0, records.size(), file, "chunk at byte " + std::to_string(r.pos - 9)};
-        McapContents staged;  // a chunk counts whole or not at all
-        staged.schemas = c.schemas;
-        staged.channels = c.channels;
-        while (inner.pos < inner.end) {
-          const auto iop = inner.get<std::uint8_t>();
-          const auto ilen = inner.get<std::uint64_t>();
-          inner.need(ilen);
-          Cursor rec{records, inner.pos, inner.pos + ilen, file, inner.what};
-          take_data_record(iop, rec, staged);
-          inner.pos += ilen;
-        }
-        c.schemas = staged.schemas;
-        c.channels = staged.channels;
-        for (auto& m : staged.messages) c.messages.push_back(std::move(m));
+        read_chunk(body, record_start, c, false);
+        verified_end = r.pos + len;
       } else if (op == data_end) {
         in_summary = true;
       } else if (!in_summary) {
         take_data_record(op, body, c);  // unchunked records; indexes and others are skipped
       }
       r.pos += len;
-      if (!in_summary) c.readable_bytes = r.pos;
+      if (!in_summary) c.readable_bytes += r.pos - record_start;
+    } catch (const McapError& e) {
+      if (!allow_incomplete) throw;
+      if (c.problem.empty()) c.problem = e.what();
+      c.complete = false;
+      if (in_summary) break;  // the data section is read; a broken summary loses nothing
+      const std::size_t next = next_intact_chunk(bytes, verified_end, c, file);
+      if (next == 0) break;
+      c.skipped_bytes += next > record_start ? next - record_start : next - verified_end;
+      ++c.damaged_regions;
+      r.pos = next;
     }
-  } catch (const McapError& e) {
-    if (!allow_incomplete) throw;
-    c.complete = false;
-    c.problem = e.what();
   }
   return c;
 }

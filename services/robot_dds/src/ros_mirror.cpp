@@ -1,3 +1,4 @@
+#include <taugait/config/input_file.hpp>
 #include <taugait/robot_dds/ros_mirror.hpp>
 
 #include <urdf_parser/urdf_parser.h>
@@ -23,11 +24,8 @@ std_msgs::msg::Header header(const std::string& frame, std::int32_t sec, std::ui
 }
 
 std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot read the URDF " + path.string() + " for rt/robot_description");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return config::read_input_file_or_throw<std::invalid_argument>(path, config::kMaxConfigBytes,
+                                                                 "the URDF for rt/robot_description");
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <map>
 #include <memory>
@@ -53,7 +54,17 @@ std::map<std::string, std::string> qos_metadata(const dds::DiscoveredWriter& w) 
   return m;
 }
 
-fdds::DataWriterQos writer_qos(const std::map<std::string, std::string>& m) {
+// A recorded whole number, or an McapError naming the channel, the key and the text.
+std::uint64_t metadata_number(const std::string& topic, const char* key, const std::string& text, std::uint64_t max) {
+  std::uint64_t v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size() || v > max)
+    throw rec::McapError("the recording's channel " + topic + " has metadata " + key + " = '" + text.substr(0, 40) +
+                         "', not a whole number up to " + std::to_string(max));
+  return v;
+}
+
+fdds::DataWriterQos writer_qos(const std::string& topic, const std::map<std::string, std::string>& m) {
   fdds::DataWriterQos qos;
   auto get = [&](const char* k, const char* fallback) {
     const auto it = m.find(k);
@@ -65,10 +76,11 @@ fdds::DataWriterQos writer_qos(const std::map<std::string, std::string>& m) {
                                                                                  : fdds::VOLATILE_DURABILITY_QOS;
   qos.ownership().kind =
       get("dds.ownership", "shared") == "exclusive" ? fdds::EXCLUSIVE_OWNERSHIP_QOS : fdds::SHARED_OWNERSHIP_QOS;
-  qos.ownership_strength().value = static_cast<std::uint32_t>(std::stoul(get("dds.ownership_strength", "0")));
+  qos.ownership_strength().value = static_cast<std::uint32_t>(
+      metadata_number(topic, "dds.ownership_strength", get("dds.ownership_strength", "0"), 0xffffffffu));
   const std::string deadline = get("dds.deadline_ns", "infinite");
   if (deadline != "infinite") {
-    const auto ns = std::stoull(deadline);
+    const auto ns = metadata_number(topic, "dds.deadline_ns", deadline, 0x7fffffffull * 1000000000ull);
     qos.deadline().period = eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(ns / 1000000000ull),
                                                            static_cast<std::uint32_t>(ns % 1000000000ull));
   }
@@ -170,6 +182,11 @@ int topic_record(const dds::DdsOptions& options, const RecordOptions& o, std::os
     if (!recorded.count(t)) missing.push_back(t);
   }
   recorded.clear();  // readers go before the file closes
+  if (writer.message_count() == 0 && std::filesystem::exists(o.output)) {
+    writer.abandon();
+    spdlog::error("nothing was recorded: {} is left as it was", o.output);
+    return 1;
+  }
   writer.close();
   out << fmt::format("recorded {} messages on {} topics to {} ({} bytes, {:.1f} % of uncompressed)\n",
                      writer.message_count(), topics, o.output, writer.bytes_written(),
@@ -188,8 +205,8 @@ int topic_play(const dds::DdsOptions& options, const PlayOptions& o, std::ostrea
     spdlog::error("{} (`taugait record --recover {} -o FIXED.mcap` saves the readable part)", e.what(), o.input);
     return 1;
   }
-  if (!(o.rate > 0)) {
-    spdlog::error("--rate must be positive, got {}", o.rate);
+  if (!(o.rate >= kMinPlayRate && o.rate <= kMaxPlayRate)) {
+    spdlog::error("--rate must be within [{}, {}], got {}", kMinPlayRate, kMaxPlayRate, o.rate);
     return 1;
   }
   dds::Participant participant(dds::for_component(options, "taugait play", "monitor"));
@@ -207,7 +224,7 @@ int topic_play(const dds::DdsOptions& options, const PlayOptions& o, std::ostrea
     Played p{fdds::TypeSupport(new dds::RawPubSubType(type)), nullptr};
     dds::WriterOptions wo;
     wo.role = msg::QosRole::reliable;  // any role: the recorded QoS replaces it
-    wo.adjust = [qos = writer_qos(ch.metadata)](fdds::DataWriterQos& q) { q = qos; };
+    wo.adjust = [qos = writer_qos(ch.topic, ch.metadata)](fdds::DataWriterQos& q) { q = qos; };
     p.writer = std::make_unique<RawWriter>(participant, ch.topic, p.type, wo);
     writers.emplace(id, std::move(p));
   }
@@ -248,7 +265,7 @@ int topic_play(const dds::DdsOptions& options, const PlayOptions& o, std::ostrea
 int recording_recover(const std::string& input, const std::string& output, std::ostream& out) {
   rec::McapContents file;
   try {
-    file = rec::read_mcap(input, true);
+    file = rec::read_mcap(input, true);  // read whole first: the output may be the input itself
   } catch (const rec::McapError& e) {
     spdlog::error("{}", e.what());
     return 1;
@@ -257,12 +274,20 @@ int recording_recover(const std::string& input, const std::string& output, std::
     spdlog::info("{} is complete; copying it", input);
   else
     spdlog::warn("{}", file.problem);
-  rec::McapWriter writer(output, rec::Compression::zstd);
+  if (file.damaged_regions > 0)
+    spdlog::warn("{} damaged region(s), {} bytes, passed over; every intact chunk after them is kept",
+                 file.damaged_regions, file.skipped_bytes);
+  const auto input_bytes = std::filesystem::file_size(input);
+  rec::McapWriter writer(output, rec::Compression::zstd);  // a finished copy replaces `output`, nothing else
   std::map<std::uint16_t, std::uint16_t> schema_ids, channel_ids;
   for (const auto& [id, s] : file.schemas) schema_ids[id] = writer.add_schema(s);
   for (const auto& [id, ch] : file.channels) {
     rec::McapChannel copy = ch;
-    copy.schema_id = ch.schema_id ? schema_ids.at(ch.schema_id) : 0;
+    const auto schema = schema_ids.find(ch.schema_id);
+    if (ch.schema_id != 0 && schema == schema_ids.end())
+      spdlog::warn("channel {} ({}) names schema {}, which the file lost: copied without a schema", id, ch.topic,
+                   ch.schema_id);
+    copy.schema_id = schema == schema_ids.end() ? 0 : schema->second;
     channel_ids[id] = writer.add_channel(copy);
   }
   for (auto m : file.messages) {
@@ -271,7 +296,7 @@ int recording_recover(const std::string& input, const std::string& output, std::
   }
   writer.close();
   out << fmt::format("recovered {} messages ({} of {} bytes readable) into {}\n", file.messages.size(),
-                     file.readable_bytes, std::filesystem::file_size(input), output);
+                     file.readable_bytes, input_bytes, output);
   return 0;
 }
 

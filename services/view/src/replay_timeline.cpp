@@ -1,9 +1,11 @@
+#include <taugait/config/input_file.hpp>
 #include <taugait/view/replay_timeline.hpp>
 
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -24,6 +26,13 @@ bool is_mcap(const std::filesystem::path& file) {
   char magic[8] = {};
   in.read(magic, sizeof magic);
   return in && std::memcmp(magic, "\x89MCAP0\r\n", 8) == 0;
+}
+
+// A file named .mcap that lacks the magic is a damaged recording, not a CSV without columns.
+bool named_mcap(const std::filesystem::path& file) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext == ".mcap";
 }
 
 std::uint8_t source_index(ReplayTimeline& t, const std::string& name) {
@@ -145,9 +154,13 @@ nlohmann::json rows(const std::vector<std::array<double, N>>& values) {
 }  // namespace
 
 ReplayTimeline load_replay(const std::filesystem::path& file) {
-  if (!std::filesystem::is_regular_file(file))
-    throw std::invalid_argument("cannot replay " + file.string() + ": not a readable file");
-  return is_mcap(file) ? from_mcap(file) : from_csv(file);
+  if (const std::string problem = config::regular_file_problem(file, "the replay"); !problem.empty())
+    throw std::invalid_argument("cannot replay: " + problem);
+  if (is_mcap(file)) return from_mcap(file);
+  if (named_mcap(file))
+    throw std::invalid_argument(file.string() +
+                                " is not an MCAP recording (no MCAP magic at its start: damaged or not MCAP)");
+  return from_csv(file);
 }
 
 ReplayTimeline timeline_of_trial(const sim::TrialSignals& signals, const std::string& label) {

@@ -1,3 +1,4 @@
+#include <taugait/config/input_file.hpp>
 #include <taugait/view/view_node.hpp>
 
 #include <spdlog/spdlog.h>
@@ -40,13 +41,11 @@ void serve(const ViewOptions& o, std::chrono::milliseconds period, const std::fu
 }  // namespace
 
 std::string read_urdf(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot read the URDF " + path + " for the view");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (text.str().find("<robot") == std::string::npos)
+  const std::string text =
+      config::read_input_file_or_throw<std::invalid_argument>(path, config::kMaxConfigBytes, "the view's URDF");
+  if (text.find("<robot") == std::string::npos)
     throw std::invalid_argument(path + " is not a URDF (no <robot> element)");
-  return text.str();
+  return text;
 }
 
 int run_view(const dds::DdsOptions& dds_options, const ViewOptions& o, std::ostream& out) {

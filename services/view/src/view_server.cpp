@@ -6,7 +6,12 @@
 #include <sys/socket.h>
 
 #include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <mutex>
 #include <stdexcept>
+#include <vector>
 
 #include <taugait/view/assets.hpp>
 
@@ -20,6 +25,53 @@ std::string sse(const StreamEvent& e) {
   return "event: " + e.name + "\ndata: " + e.data + "\n\n";
 }
 
+// httplib serves each connection on a task of this queue, from accept to close. A fixed pool
+// lets a handful of slow or silent clients hold every thread while the page waits behind them;
+// this one starts another thread whenever none is idle, up to kMaxThreads, so that a new client
+// is served while others hang (until their timeout ends them).
+class ElasticTaskQueue : public httplib::TaskQueue {
+ public:
+  static constexpr std::size_t kMaxThreads = 512;
+  ~ElasticTaskQueue() override { shutdown(); }
+  void enqueue(std::function<void()> fn) override {
+    std::lock_guard lock(mutex_);
+    tasks_.push_back(std::move(fn));
+    if (idle_ == 0 && threads_.size() < kMaxThreads) threads_.emplace_back([this] { work(); });
+    cv_.notify_one();
+  }
+  void shutdown() override {
+    {
+      std::lock_guard lock(mutex_);
+      if (stopping_) return;
+      stopping_ = true;
+    }
+    cv_.notify_all();
+    for (auto& t : threads_) t.join();
+  }
+
+ private:
+  void work() {
+    std::unique_lock lock(mutex_);
+    for (;;) {
+      ++idle_;
+      cv_.wait(lock, [this] { return stopping_ || !tasks_.empty(); });
+      --idle_;
+      if (tasks_.empty()) return;  // stopping, and nothing left to serve
+      auto fn = std::move(tasks_.front());
+      tasks_.pop_front();
+      lock.unlock();
+      fn();
+      lock.lock();
+    }
+  }
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::deque<std::function<void()>> tasks_;
+  std::vector<std::thread> threads_;
+  std::size_t idle_ = 0;
+  bool stopping_ = false;
+};
+
 }  // namespace
 
 struct ViewServer::Impl {
@@ -28,6 +80,7 @@ struct ViewServer::Impl {
   ServerOptions options;
   httplib::Server server;
   std::atomic<bool> listen_returned{false};
+  std::atomic<int> open_streams{0};
 
   Impl(ViewModel& m, PageData p, ServerOptions o) : model(m), page(std::move(p)), options(std::move(o)) {}
 };
@@ -37,9 +90,13 @@ ViewServer::ViewServer(ViewModel& model, PageData page, ServerOptions options)
   auto& server = impl_->server;
   Impl* impl = impl_.get();
   ServerCounters* counters = &counters_;
-  // Each open page holds one thread for its stream; 16 leave room for several pages and their files.
-  server.new_task_queue = [] { return new httplib::ThreadPool(16); };
+  // Each open page holds one thread for its stream: the queue grows, and streams are capped.
+  server.new_task_queue = [] { return new ElasticTaskQueue; };
   server.set_keep_alive_max_count(100);
+  const auto client_timeout = std::chrono::milliseconds(impl_->options.client_timeout_ms);
+  server.set_read_timeout(client_timeout);
+  server.set_write_timeout(client_timeout);
+  server.set_keep_alive_timeout(std::max<time_t>(1, impl_->options.client_timeout_ms / 1000));
   // SO_REUSEADDR only: httplib's default also sets SO_REUSEPORT, which would let a second view
   // share the port silently (the kernel splitting pages between the two) instead of failing.
   server.set_socket_options([](socket_t sock) {
@@ -76,6 +133,16 @@ ViewServer::ViewServer(ViewModel& model, PageData page, ServerOptions options)
     res.set_content(*impl->page.replay_json, "application/json");
   });
   server.Get("/events", [impl, counters](const httplib::Request&, httplib::Response& res) {
+    if (impl->open_streams.fetch_add(1) >= impl->options.max_streams) {
+      --impl->open_streams;
+      ++counters->streams_refused;
+      res.status = 503;
+      res.set_header("Retry-After", "5");
+      res.set_content("taugait view: " + std::to_string(impl->options.max_streams) +
+                          " event streams are open already (close a page)\n",
+                      "text/plain");
+      return;
+    }
     ++counters->streams_opened;
     res.set_header("Cache-Control", "no-cache");
     res.set_header("X-Accel-Buffering", "no");
@@ -106,7 +173,10 @@ ViewServer::ViewServer(ViewModel& model, PageData page, ServerOptions options)
           counters->events_sent += events.size();
           return true;
         },
-        [counters](bool) { ++counters->streams_closed; });
+        [impl, counters](bool) {
+          --impl->open_streams;
+          ++counters->streams_closed;
+        });
   });
   // Everything else: a clear refusal (no directory listing, no files from disk).
   auto refuse_method = [counters](const httplib::Request& req, httplib::Response& res) {

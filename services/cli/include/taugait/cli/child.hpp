@@ -27,6 +27,9 @@ class Child : public process::ChildProcess {
 // then writes the file's summary, and waits for it.
 class SessionRecording {
  public:
+  // std::invalid_argument naming `file` when it could not be written (no such directory, not a
+  // directory, not writable), so that a session never runs unrecorded when a recording was asked for.
+  static void check_target(const std::string& file);
   SessionRecording(const dds::DdsOptions& dds, const std::string& file);  // empty file: no recording
   ~SessionRecording();
   SessionRecording(const SessionRecording&) = delete;

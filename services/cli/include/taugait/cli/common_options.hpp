@@ -17,4 +17,10 @@ struct CommonOptions {
 // the environment (TAUGAIT_DDS_PROFILE, TAUGAIT_DDS_PROFILES_FILE, TAUGAIT_DOMAIN, TAUGAIT_LOG_LEVEL).
 void add_common_options(CLI::App& app, CommonOptions& options);
 
+// Puts one check on every number option of `app` and its subcommands (call it after they are all
+// added): a floating-point option refuses NaN and infinities, an unsigned one a negative number.
+// CLI11's range checks compare, and every comparison with NaN is false, so without this
+// `--duration nan` would pass and run for ever; and "-1" would wrap to 2^64 - 1.
+void add_number_checks(CLI::App& app);
+
 }  // namespace taugait::cli

@@ -15,6 +15,10 @@ struct ShutdownRequested : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// How long a clean stop may take after the first signal before the process leaves regardless
+// (evolve waits up to 30 s for its service, then 10 s for its workers).
+inline constexpr std::chrono::seconds kShutdownGrace{60};
+
 class Shutdown {
  public:
   // Installs the signal thread (once). Call first thing in main(), before any other thread

@@ -101,6 +101,10 @@ class Dispatcher {
   std::size_t live_workers() const { return workers_.size(); }
   std::chrono::milliseconds request_timeout() const;
   std::chrono::milliseconds backup_delay() const;
+  // Why this batch can never finish, or "": every worker that announced itself has other configs,
+  // none with ours has been heard for worker_timeout, and the first refusal is that old too. The
+  // shell stops the run with this reason instead of waiting for ever.
+  std::string stalled(Time now) const;
 
   // Why an outcome cannot be a trial's ("" if it can): F and F_d in [0, max_fitness], F_m in
   // [0, 10], every metric finite and not negative.
@@ -126,6 +130,8 @@ class Dispatcher {
   DispatchCounters counters_;
   std::map<std::string, Worker> workers_;
   std::set<std::string> mismatched_;  // workers refused for their configs
+  std::string mismatch_files_;        // what differed, for the reason a run stops
+  std::optional<Time> first_mismatch_, last_usable_;
   std::map<std::string, Time> unreachable_since_;
   std::set<std::string> unreachable_named_;
   std::deque<double> round_trips_;  // s, of the last 256 counted results

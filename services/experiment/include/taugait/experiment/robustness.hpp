@@ -58,6 +58,7 @@ struct StudyRobustness {
   RobustnessOptions options;
   std::vector<Perturbation> perturbations;
   std::vector<GenomeRobustness> genomes;  // per finished run: its champion, then its top genomes
+  std::vector<std::string> left_out;      // "<run>: why" for every run not assessed (unfinished, no checkpoint)
   std::string source_commit;              // the replaying binary's commit, for the report (empty: not said)
 };
 

@@ -1,7 +1,8 @@
 // What a trial's outcome depends on besides the genome, as text that travels with every
-// evaluation request: per config file, 8 hex digits of a hash of its content. YAML files count
-// as parsed (sorted keys, no comments or layout), so a reformatted file matches; the trial's
-// duration and control_rate are left out because requests carry them. A worker whose
+// evaluation request: per config file, 8 hex digits of a hash of its content. YAML and URDF files
+// count as parsed (sorted keys and attributes, numbers by value, no comments or layout), so a
+// reformatted file, a comment or 0.50 for 0.5 matches; the trial's duration and control_rate are
+// left out because requests carry them. A worker whose
 // fingerprint differs from a request's would score another problem, so it refuses, naming the
 // files that differ. (The binary is not in it: one build per deployment is assumed.)
 #pragma once
@@ -10,10 +11,14 @@
 
 namespace taugait::gait {
 
-// "robot/quadratot.urdf=1a2b3c4d robot/ax12a.yaml=… sim/bullet.yaml=… sim/trial.yaml=…
+// "fp2 robot/quadratot.urdf=1a2b3c4d robot/ax12a.yaml=… sim/bullet.yaml=… sim/trial.yaml=…
 // substrate/quadratot.yaml=…" for the configs in `config_dir` ("" = the default). At most 256
-// characters. InvalidInput when a file cannot be read or parsed.
+// characters. InvalidInput when a file cannot be read or parsed. "fp2" names the form: older
+// fingerprints (hashes of YAML with numbers as text and of the URDF's bytes) have no such word.
+inline constexpr const char* kFormat = "fp2";
 std::string setup_fingerprint(const std::string& config_dir = "");
+// Whether `fingerprint` is of this form (fp2), so that it can be compared with one made now.
+bool current_form(const std::string& fingerprint);
 
 // "" when the two agree; else the files whose parts differ ("sim/trial.yaml, sim/bullet.yaml"),
 // or "the fingerprint's form" when they do not even name the same files.

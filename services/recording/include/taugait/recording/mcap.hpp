@@ -47,7 +47,9 @@ Compression parse_compression(const std::string& name);  // "none", "zstd", "lz4
 
 class McapWriter {
  public:
-  // Creates (truncates) `path`; McapError naming it when it cannot be written.
+  // Writes `<path>.part` and renames it to `path` when closed, so an existing `path` is replaced
+  // only by a finished recording (a killed writer leaves the .part file, for --recover).
+  // McapError naming the file when it cannot be written.
   McapWriter(const std::filesystem::path& path, Compression compression, std::size_t chunk_bytes = 1 << 20);
   ~McapWriter();  // closes (a recording is never left without its summary on a normal exit)
   McapWriter(const McapWriter&) = delete;
@@ -56,8 +58,10 @@ class McapWriter {
   std::uint16_t add_schema(const McapSchema& schema);     // ids from 1
   std::uint16_t add_channel(const McapChannel& channel);  // ids from 0; schema_id from add_schema
   void write(const McapMessage& message);
-  // Writes the last chunk, the summary and the footer. Idempotent.
+  // Writes the last chunk, the summary and the footer, then renames the file into place. Idempotent.
   void close();
+  // Removes the unfinished file and leaves `path` as it was.
+  void abandon();
 
   std::uint64_t message_count() const { return message_count_; }
   std::uint64_t bytes_written() const { return static_cast<std::uint64_t>(offset_); }
@@ -72,7 +76,7 @@ class McapWriter {
   void put(const std::string& bytes);
   void ensure_in_chunk(std::uint16_t channel_id);
 
-  std::filesystem::path path_;
+  std::filesystem::path path_, part_;
   std::ofstream out_;
   Compression compression_;
   std::size_t chunk_bytes_;
@@ -95,13 +99,20 @@ struct McapContents {
   std::map<std::uint16_t, McapChannel> channels;
   std::vector<McapMessage> messages;  // in file order
   bool complete = false;              // ended with a footer and the closing magic
-  std::string problem;                // why it is not complete ("" when it is)
-  std::uint64_t readable_bytes = 0;   // bytes up to the last complete record read
+  std::string problem;                // why it is not complete ("" when it is): the first defect
+  std::uint64_t readable_bytes = 0;   // bytes of records read intact
+  std::uint64_t skipped_bytes = 0;    // bytes passed over to reach the next intact chunk
+  std::size_t damaged_regions = 0;    // how many times reading had to resynchronise
 };
 
+// The most a chunk may claim to hold uncompressed (writers use 1-8 MiB), and the largest file read.
+inline constexpr std::uint64_t kMaxChunkBytes = 256ull << 20;
+inline constexpr std::uint64_t kMaxRecordingBytes = 8ull << 30;
+
 // Reads every record. A file that is not MCAP is an McapError. A broken or truncated one is an
-// McapError naming the offset and what is wrong, unless `allow_incomplete`: then it returns what
-// precedes the break, with `complete` false and `problem` saying why.
+// McapError naming the offset and what is wrong, unless `allow_incomplete`: then reading goes on
+// at the next chunk whose CRC checks (every intact chunk is kept), with `complete` false and
+// `problem` saying what was wrong first.
 McapContents read_mcap(const std::filesystem::path& path, bool allow_incomplete = false);
 
 }  // namespace taugait::recording

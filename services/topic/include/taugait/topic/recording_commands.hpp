@@ -24,6 +24,9 @@ struct RecordOptions {
 // chunks it had written, which --recover saves.
 int topic_record(const dds::DdsOptions& dds, const RecordOptions& options, std::ostream& out);
 
+// The speed factors play takes: slower than 1/1000 a 6 s trial would take 2 hours to play.
+inline constexpr double kMinPlayRate = 1e-3, kMaxPlayRate = 1e3;
+
 struct PlayOptions {
   std::string input;
   double rate = 1.0;          // playback speed factor

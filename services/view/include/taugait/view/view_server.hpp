@@ -21,6 +21,11 @@ struct ServerOptions {
   int port = 8080;                 // 0: any free port (see ViewServer::port())
   double max_rate_hz = 60;         // state events per second and stream, at most
   int keepalive_ms = 1000;         // a comment line this often on an idle stream
+  // A client that stops sending (a half-sent request, an idle keep-alive connection) or reading
+  // (a stream it never drains) is dropped after this long, and at most max_streams /events are
+  // open at once (more get 503): so the page itself always loads, whatever other clients do.
+  int client_timeout_ms = 3000;
+  int max_streams = 8;
 };
 
 struct PageData {
@@ -33,7 +38,8 @@ struct ServerCounters {
   std::atomic<std::uint64_t> requests{0};  // every request, served or not
   std::atomic<std::uint64_t> refused{0};   // 404 and 405 answers
   std::atomic<std::uint64_t> streams_opened{0};
-  std::atomic<std::uint64_t> streams_closed{0};  // client gone, or the server stopping
+  std::atomic<std::uint64_t> streams_closed{0};   // client gone, or the server stopping
+  std::atomic<std::uint64_t> streams_refused{0};  // beyond max_streams
   std::atomic<std::uint64_t> events_sent{0};
 };
 
