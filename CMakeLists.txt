@@ -14,6 +14,11 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(TAUGAIT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(TAUGAIT_BUILD_BENCH "Build the benchmarks under bench/" ON)
+option(TAUGAIT_BUILD_PYTHON "Build the Python module taugait (pybind11) under python/" ON)
+if(TAUGAIT_BUILD_PYTHON)
+  # The static libraries go into the Python module too, a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 option(TAUGAIT_FUZZ "Build the libFuzzer targets (clang), everything with ASan and UBSan (scripts/fuzz.sh)" OFF)
 
 if(TAUGAIT_FUZZ)
@@ -48,6 +53,11 @@ add_subdirectory(services)
 
 if(TAUGAIT_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+# The fuzz build instruments everything with ASan, which a module loaded into python3 cannot be.
+if(TAUGAIT_BUILD_PYTHON AND NOT TAUGAIT_FUZZ)
+  add_subdirectory(python)
 endif()
 
 if(TAUGAIT_BUILD_TESTS)

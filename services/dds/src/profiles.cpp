@@ -152,7 +152,8 @@ void add_security(fdds::DomainParticipantQos& qos, const std::filesystem::path& 
       throw DdsError("DDS Security: '" + p.string() + "' is missing (make the directory with scripts/make_certs.sh" +
                      (role.empty() ? "" : "; role '" + role + "'") + ")");
     }
-    if (!std::ifstream(p)) throw DdsError("DDS Security: '" + p.string() + "' cannot be read (permissions?)");
+    if (const std::string problem = config::regular_file_problem(p, "DDS Security file"); !problem.empty())
+      throw DdsError("DDS Security: " + problem);
     return "file://" + p.string();
   };
   auto& props = qos.properties().properties();

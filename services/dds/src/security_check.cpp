@@ -1,3 +1,4 @@
+#include <taugait/config/input_file.hpp>
 #include <taugait/dds/security_check.hpp>
 
 #include <openssl/bio.h>
@@ -39,8 +40,20 @@ std::string openssl_error() {
   return buf;
 }
 
+// A PEM or S/MIME file as a memory BIO, or nullptr when it is not a readable regular file of at
+// most 1 MiB (a device or FIFO in a security directory is refused, not read for ever).
+BioPtr open_file(const fs::path& p) {
+  std::string error;
+  const std::string text = config::read_input_file(p, 1u << 20, "a DDS Security file", error);
+  if (!error.empty()) return BioPtr(nullptr);
+  BioPtr bio(BIO_new(BIO_s_mem()));
+  if (bio && BIO_write(bio.get(), text.data(), static_cast<int>(text.size())) != static_cast<int>(text.size()))
+    return BioPtr(nullptr);
+  return bio;
+}
+
 X509Ptr load_cert(const fs::path& p) {
-  BioPtr in(BIO_new_file(p.c_str(), "r"));
+  BioPtr in = open_file(p);
   return X509Ptr(in ? PEM_read_bio_X509(in.get(), nullptr, nullptr, nullptr) : nullptr);
 }
 
@@ -72,7 +85,7 @@ std::string normalised(std::string dn) {
 
 // The signed document's content, or the reason it does not verify against `ca`.
 std::string verified_content(const fs::path& p, X509* ca, std::string& problem) {
-  BioPtr in(BIO_new_file(p.c_str(), "r"));
+  BioPtr in = open_file(p);
   if (!in) {
     problem = p.string() + ": cannot be read";
     return "";
@@ -145,7 +158,7 @@ IdentityReport check_identity(const fs::path& dir, const std::string& role, X509
     id.problems.push_back(cert_path.string() + ": expired on " + id.valid_until);
   if (X509_cmp_current_time(X509_get0_notBefore(cert.get())) > 0)
     id.problems.push_back(cert_path.string() + ": not valid before " + print_time(X509_get0_notBefore(cert.get())));
-  BioPtr kin(BIO_new_file(key_path.c_str(), "r"));
+  BioPtr kin = open_file(key_path);
   KeyPtr key(kin ? PEM_read_bio_PrivateKey(kin.get(), nullptr, nullptr, nullptr) : nullptr);
   if (!key)
     id.problems.push_back(key_path.string() +

@@ -1,3 +1,4 @@
+#include <taugait/config/input_file.hpp>
 #include <taugait/experiment/study.hpp>
 
 #include <yaml-cpp/yaml.h>
@@ -66,7 +67,7 @@ StudyPlan read_study_file(const fs::path& study_dir) {
   }
   YAML::Node n;
   try {
-    n = YAML::LoadFile(file.string());
+    n = YAML::Load(config::read_input_file_or_throw<evolution::InvalidInput>(file, 1u << 20, "study file"));
   } catch (const YAML::Exception& e) {
     throw evolution::InvalidInput("cannot read '" + file.string() + "': " + e.what());
   }

@@ -1,3 +1,4 @@
+#include <taugait/config/input_file.hpp>
 #include <taugait/experiment/study_analysis.hpp>
 
 #include <fmt/format.h>
@@ -34,8 +35,7 @@ using Table = std::vector<std::map<std::string, double>>;
 
 // generations.csv as rows of named numbers.
 Table read_csv(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw ev::InvalidInput("cannot read '" + file.string() + "'");
+  std::istringstream in(config::read_input_file_or_throw<ev::InvalidInput>(file, config::kMaxTableBytes, "table"));
   std::string line;
   std::vector<std::string> header;
   if (std::getline(in, line)) {

@@ -1,3 +1,4 @@
+#include <taugait/config/input_file.hpp>
 #include <taugait/experiment/study_report.hpp>
 
 #include <taugait/experiment/network_drawings.hpp>
@@ -38,7 +39,8 @@ StudyTiming read_timing_file(const fs::path& dir) {
   StudyTiming t;
   if (!fs::exists(dir / "timing.yaml")) return t;
   try {
-    const YAML::Node n = YAML::LoadFile((dir / "timing.yaml").string());
+    std::string error;
+    const YAML::Node n = YAML::Load(config::read_input_file(dir / "timing.yaml", 1u << 20, "timing file", error));
     t.wall_seconds = n["wall_seconds"].as<double>(0);
     t.evaluations = n["evaluations"].as<double>(0);
     t.workers = n["workers"].as<unsigned>(0);
