@@ -51,12 +51,12 @@ def test_a_committed_study_loads_with_its_runs_tables_and_champions():
 
 def test_tables_are_data_frames_when_pandas_is_there_and_dicts_when_asked():
     path = RESULTS / "paper-12" / "tau-hyperneat-1" / "generations.csv"
+    import pandas  # scripts/setup.sh installs Debian's python3-pandas
     table = taugait.read_table(path)
-    try:
-        import pandas  # noqa: F401
-        assert table.shape[0] == 100
-    except ImportError:
-        assert isinstance(table, dict)
+    assert isinstance(table, pandas.DataFrame) and table.shape[0] == 100
+    assert table["mean_fitness"].dtype == "float64"
+    runs = taugait.Study(RESULTS / "paper-12").analysis()["runs"]
+    assert isinstance(runs, pandas.DataFrame) and len(runs) == 24
     assert isinstance(taugait.read_table(path, frame=False), dict)
     with pytest.raises(taugait.InvalidInput, match="no table"):
         taugait.read_table(path.with_name("nope.csv"))
