@@ -269,3 +269,16 @@ TEST(BadInput, AStudyNeverWritesIntoADirectoryItDidNotCreate) {
   EXPECT_EQ(after, before);
   EXPECT_FALSE(fs::exists(p / "study.yaml"));
 }
+
+TEST(BadInput, ARecordingOfNothingNeverReplacesAGoodFile) {
+  const fs::path file = fs::path(::testing::TempDir()) / "good.mcap";
+  std::ofstream(file) << "a good recording\n";
+  const Outcome o = run({"record", "-o", file.string(), "--duration", "0.5", "rt/taugait/nobody_writes_this"});
+  EXPECT_EQ(o.status, 1) << o.err;
+  EXPECT_NE(o.err.find("nothing was recorded: " + file.string() + " is left as it was"), std::string::npos) << o.err;
+  std::ifstream in(file);
+  std::string kept;
+  std::getline(in, kept);
+  EXPECT_EQ(kept, "a good recording");
+  EXPECT_FALSE(fs::exists(file.string() + ".part"));
+}
