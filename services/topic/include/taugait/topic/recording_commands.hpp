@@ -20,8 +20,9 @@ struct RecordOptions {
 };
 // Each topic gets a reader as soon as a writer of it is discovered, with QoS that matches that
 // writer (exclusive ownership included: the owner's samples are what a recording keeps). The
-// summary is written on SIGINT/SIGTERM or after the duration; a killed recorder leaves the
-// chunks it had written, which --recover saves.
+// summary is written on SIGINT/SIGTERM or after the duration, then `<output>.part` is renamed to
+// `output`; a killed recorder leaves the .part file with the chunks it had written, which
+// --recover saves. When nothing was recorded and `output` exists, it is left as it was (exit 1).
 int topic_record(const dds::DdsOptions& dds, const RecordOptions& options, std::ostream& out);
 
 // The speed factors play takes: slower than 1/1000 a 6 s trial would take 2 hours to play.
