@@ -1,9 +1,9 @@
-#include <taugait/config/input_file.hpp>
 #include <taugait/evolution/neat_config.hpp>
 
 #include <yaml-cpp/yaml.h>
 
 #include <taugait/config/field_reader.hpp>
+#include <taugait/config/input_file.hpp>
 
 #include <fstream>
 #include <sstream>

@@ -1,4 +1,3 @@
-#include <taugait/config/input_file.hpp>
 #include <taugait/evolution/serialization.hpp>
 
 #include <fcntl.h>
@@ -14,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include <taugait/config/input_file.hpp>
 #include <taugait/evolution/errors.hpp>
 
 namespace taugait::evolution {

@@ -1,4 +1,3 @@
-#include <taugait/config/input_file.hpp>
 #include <taugait/evolution/substrate.hpp>
 
 #include <yaml-cpp/yaml.h>
@@ -12,6 +11,7 @@
 #include <sstream>
 
 #include <taugait/config/field_reader.hpp>
+#include <taugait/config/input_file.hpp>
 #include <taugait/evolution/errors.hpp>
 
 namespace taugait::evolution {

@@ -1,4 +1,3 @@
-#include <taugait/config/input_file.hpp>
 #include <taugait/sim/robot_model.hpp>
 
 #include <Eigen/Eigenvalues>
@@ -9,6 +8,8 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+
+#include <taugait/config/input_file.hpp>
 
 namespace taugait::sim {
 

@@ -1,4 +1,3 @@
-#include <taugait/config/input_file.hpp>
 #include <taugait/sim/signals_csv.hpp>
 
 #include <fmt/format.h>
@@ -11,6 +10,8 @@
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
+
+#include <taugait/config/input_file.hpp>
 
 namespace taugait::sim {
 

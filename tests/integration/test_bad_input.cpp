@@ -282,3 +282,8 @@ TEST(BadInput, ARecordingOfNothingNeverReplacesAGoodFile) {
   EXPECT_EQ(kept, "a good recording");
   EXPECT_FALSE(fs::exists(file.string() + ".part"));
 }
+
+TEST(BadInput, AViewOnANonLoopbackAddressMustBeAskedFor) {
+  expect_refused({"view", "--bind", "0.0.0.0", "--port", "0", "--duration", "1"},
+                 "--bind 0.0.0.0 is not a loopback address");
+}

@@ -263,3 +263,28 @@ TEST(ViewServer, ThePageLoadsWhateverOtherClientsHoldOpen) {
   model.stop();
   for (auto& t : readers) t.join();
 }
+
+// Against DNS rebinding: a page of another site whose name now points here sends that name as
+// Host; only IP literals, localhost and names given with --allow-host are served.
+TEST(ViewServer, RequestsNamingAnotherHostAreRefused) {
+  view::ServerOptions o = any_port();
+  o.allowed_hosts = {"robot.lab"};
+  for (const char* ok : {"", "127.0.0.1", "127.0.0.1:8080", "localhost", "LOCALHOST:80", "[::1]", "[::1]:8080",
+                         "10.1.2.3:8080", "robot.lab", "robot.lab:8080"})
+    EXPECT_TRUE(view::host_allowed(ok, o)) << ok;
+  for (const char* bad : {"evil.example", "evil.example:8080", "localhost.evil.example", "robot.lab.evil", "::1"})
+    EXPECT_FALSE(view::host_allowed(bad, o)) << bad;
+
+  view::ViewModel model;
+  view::ViewServer server(model, page(), any_port());
+  httplib::Client client("127.0.0.1", server.port());
+  EXPECT_EQ(client.Get("/")->status, 200);
+  const auto rebound = client.Get("/api/config", {{"Host", "attacker.example:8080"}});
+  ASSERT_TRUE(rebound);
+  EXPECT_EQ(rebound->status, 403);
+  EXPECT_EQ(rebound->body.find("mode"), std::string::npos) << "the telemetry's page config leaked";
+  EXPECT_NE(rebound->body.find("is not this view's"), std::string::npos) << rebound->body;
+  EXPECT_EQ(client.Get("/events", {{"Host", "attacker.example"}})->status, 403);
+  EXPECT_EQ(server.counters().hosts_refused, 2u);
+  EXPECT_EQ(server.counters().streams_opened, 0u);
+}

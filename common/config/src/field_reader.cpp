@@ -1,11 +1,12 @@
 #include <taugait/config/field_reader.hpp>
-#include <taugait/config/input_file.hpp>
 
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <taugait/config/input_file.hpp>
 
 namespace taugait::config {
 

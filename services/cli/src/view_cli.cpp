@@ -64,8 +64,15 @@ void add_view_command(CLI::App& app, CommonOptions& common, int& status) {
   v->add_option("--port", o->port, "TCP port (0 = any free port; the URL is printed)")
       ->check(CLI::Range(0, 65535))
       ->capture_default_str();
-  v->add_option("--bind", o->bind, "Address to listen on (loopback by default: the page has no access control)")
+  v->add_option("--bind", o->bind,
+                "Address to listen on (loopback by default: the page has no access control; another address needs "
+                "--allow-remote)")
       ->capture_default_str();
+  v->add_flag("--allow-remote", o->allow_remote,
+              "Allow a --bind address other than loopback (anyone who reaches it reads the telemetry)");
+  v->add_option("--allow-host", o->allowed_hosts,
+                "A host name the page may be loaded as, besides IP addresses and localhost (repeatable): other "
+                "Host headers are refused, against DNS rebinding");
   v->add_option("--replay", o->replay, "Play a `taugait run --csv` file or an MCAP recording instead of live topics")
       ->check(CLI::ExistingFile);
   v->add_option("--urdf", o->urdf, "Robot model the page draws [default: the built-in configs/robot/quadratot.urdf]")

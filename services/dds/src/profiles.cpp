@@ -1,6 +1,6 @@
-#include <taugait/config/input_file.hpp>
 #include <taugait/dds/profiles.hpp>
 
+#include <taugait/config/input_file.hpp>
 #include <taugait/dds/security_check.hpp>
 
 #include <fastdds/rtps/attributes/ServerAttributes.h>

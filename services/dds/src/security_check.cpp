@@ -1,4 +1,3 @@
-#include <taugait/config/input_file.hpp>
 #include <taugait/dds/security_check.hpp>
 
 #include <openssl/bio.h>
@@ -13,6 +12,7 @@
 #include <algorithm>
 #include <memory>
 
+#include <taugait/config/input_file.hpp>
 #include <taugait/dds/options.hpp>
 
 namespace taugait::dds {

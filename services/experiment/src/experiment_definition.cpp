@@ -1,4 +1,3 @@
-#include <taugait/config/input_file.hpp>
 #include <taugait/experiment/experiment_definition.hpp>
 
 #include <algorithm>
@@ -6,6 +5,7 @@
 #include <sstream>
 
 #include <taugait/config/field_reader.hpp>
+#include <taugait/config/input_file.hpp>
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/neat_config.hpp>
 #include <taugait/evolution/serialization.hpp>

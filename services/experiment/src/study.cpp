@@ -1,8 +1,8 @@
-#include <taugait/config/input_file.hpp>
 #include <taugait/experiment/study.hpp>
 
 #include <yaml-cpp/yaml.h>
 
+#include <taugait/config/input_file.hpp>
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution/substrate.hpp>

@@ -1,4 +1,3 @@
-#include <taugait/config/input_file.hpp>
 #include <taugait/experiment/study_analysis.hpp>
 
 #include <fmt/format.h>
@@ -11,6 +10,7 @@
 #include <map>
 #include <sstream>
 
+#include <taugait/config/input_file.hpp>
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution/substrate.hpp>

@@ -1,6 +1,6 @@
-#include <taugait/config/input_file.hpp>
 #include <taugait/experiment/study_report.hpp>
 
+#include <taugait/config/input_file.hpp>
 #include <taugait/experiment/network_drawings.hpp>
 
 #include <fmt/format.h>

@@ -1,4 +1,3 @@
-#include <taugait/config/input_file.hpp>
 #include <taugait/recording/mcap.hpp>
 
 #include <lz4frame.h>
@@ -8,6 +7,8 @@
 #include <algorithm>
 #include <cstring>
 #include <iterator>
+
+#include <taugait/config/input_file.hpp>
 
 namespace taugait::recording {
 

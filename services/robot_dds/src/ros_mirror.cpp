@@ -1,4 +1,3 @@
-#include <taugait/config/input_file.hpp>
 #include <taugait/robot_dds/ros_mirror.hpp>
 
 #include <urdf_parser/urdf_parser.h>
@@ -7,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <taugait/config/input_file.hpp>
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/participant.hpp>
 #include <taugait/msg/topics.hpp>

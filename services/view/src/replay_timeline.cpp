@@ -1,4 +1,3 @@
-#include <taugait/config/input_file.hpp>
 #include <taugait/view/replay_timeline.hpp>
 
 #include <fastdds/rtps/common/SerializedPayload.h>
@@ -11,6 +10,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <taugait/config/input_file.hpp>
 #include <taugait/msg/topics.hpp>
 #include <taugait/msg/type_support.hpp>
 #include <taugait/recording/mcap.hpp>

@@ -1,9 +1,9 @@
-#include <taugait/config/input_file.hpp>
 #include <taugait/view/view_node.hpp>
 
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <fstream>
 #include <functional>
@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include <taugait/config/input_file.hpp>
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/participant.hpp>
 #include <taugait/dds/shutdown.hpp>
@@ -48,12 +49,33 @@ std::string read_urdf(const std::string& path) {
   return text;
 }
 
+bool loopback_address(const std::string& address) {
+  return address == "localhost" || address == "::1" || address == "[::1]" || address.rfind("127.", 0) == 0;
+}
+
 int run_view(const dds::DdsOptions& dds_options, const ViewOptions& o, std::ostream& out) {
+  if (!loopback_address(o.bind)) {
+    if (!o.allow_remote)
+      throw std::invalid_argument("--bind " + o.bind +
+                                  " is not a loopback address: the page has no access control, so anyone who "
+                                  "reaches it reads the robot's telemetry; add --allow-remote to mean it");
+    spdlog::warn("view: listening on {}, not loopback: anyone who reaches {}:{} reads the robot's telemetry", o.bind,
+                 o.bind, o.port);
+  }
   const std::string urdf_path = o.urdf.empty() ? sim::config_dir() + "/robot/quadratot.urdf" : o.urdf;
   PageData page;
   page.urdf = read_urdf(urdf_path);
   page.config_json = page_config(!o.replay.empty(), o.replay, urdf_path, o.max_rate_hz);
-  ServerOptions server_options{o.bind, o.port, o.max_rate_hz, 1000};
+  ServerOptions server_options;
+  server_options.bind = o.bind;
+  server_options.port = o.port;
+  server_options.max_rate_hz = o.max_rate_hz;
+  server_options.keepalive_ms = 1000;
+  for (const auto& h : o.allowed_hosts) {
+    std::string name = h;
+    std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
+    server_options.allowed_hosts.push_back(name);
+  }
   ViewModel model;
 
   if (!o.replay.empty()) {

@@ -3,7 +3,12 @@
 #include <httplib.h>
 #include <spdlog/spdlog.h>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <sys/socket.h>
+
+#include <algorithm>
+#include <cctype>
 
 #include <chrono>
 #include <condition_variable>
@@ -72,7 +77,28 @@ class ElasticTaskQueue : public httplib::TaskQueue {
   bool stopping_ = false;
 };
 
+bool ip_literal(const std::string& name) {
+  if (name.size() > 2 && name.front() == '[' && name.back() == ']') {
+    in6_addr a6{};
+    return ::inet_pton(AF_INET6, name.substr(1, name.size() - 2).c_str(), &a6) == 1;
+  }
+  in_addr a4{};
+  return ::inet_pton(AF_INET, name.c_str(), &a4) == 1;
+}
+
 }  // namespace
+
+bool host_allowed(const std::string& host, const ServerOptions& options) {
+  if (host.empty()) return true;
+  // The name without its port: "[::1]:8080" -> "[::1]", "localhost:8080" -> "localhost".
+  std::string name = host;
+  if (const auto colon = name.rfind(':'); colon != std::string::npos && name.find(']', colon) == std::string::npos &&
+                                          (name.front() == '[' || name.find(':') == colon))
+    name = name.substr(0, colon);
+  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (name == "localhost" || ip_literal(name)) return true;
+  return std::find(options.allowed_hosts.begin(), options.allowed_hosts.end(), name) != options.allowed_hosts.end();
+}
 
 struct ViewServer::Impl {
   ViewModel& model;
@@ -97,6 +123,16 @@ ViewServer::ViewServer(ViewModel& model, PageData page, ServerOptions options)
   server.set_read_timeout(client_timeout);
   server.set_write_timeout(client_timeout);
   server.set_keep_alive_timeout(std::max<time_t>(1, impl_->options.client_timeout_ms / 1000));
+  server.set_pre_routing_handler([impl, counters](const httplib::Request& req, httplib::Response& res) {
+    const std::string host = req.get_header_value("Host");
+    if (host_allowed(host, impl->options)) return httplib::Server::HandlerResponse::Unhandled;
+    ++counters->hosts_refused;
+    res.status = 403;
+    res.set_content("taugait view: Host '" + host.substr(0, 100) +
+                        "' is not this view's (an IP address, localhost, or a name given with --allow-host)\n",
+                    "text/plain");
+    return httplib::Server::HandlerResponse::Handled;
+  });
   // SO_REUSEADDR only: httplib's default also sets SO_REUSEPORT, which would let a second view
   // share the port silently (the kernel splitting pages between the two) instead of failing.
   server.set_socket_options([](socket_t sock) {

@@ -5,6 +5,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include <taugait/dds/options.hpp>
 
@@ -12,12 +13,17 @@ namespace taugait::view {
 
 struct ViewOptions {
   std::string bind = "127.0.0.1";
-  int port = 8080;          // 0: any free port
-  std::string replay;       // a `run --csv` file or an MCAP recording; empty: live
-  std::string urdf;         // drawn by the page [default: the built-in configs/robot/quadratot.urdf]
-  double max_rate_hz = 60;  // state events per second to a page, at most
-  double duration_s = 0;    // stop after this long (0 = until interrupted)
+  int port = 8080;                         // 0: any free port
+  std::string replay;                      // a `run --csv` file or an MCAP recording; empty: live
+  std::string urdf;                        // drawn by the page [default: the built-in configs/robot/quadratot.urdf]
+  double max_rate_hz = 60;                 // state events per second to a page, at most
+  double duration_s = 0;                   // stop after this long (0 = until interrupted)
+  bool allow_remote = false;               // a bind address other than loopback must be asked for
+  std::vector<std::string> allowed_hosts;  // Host names served besides IP literals and localhost
 };
+
+// Whether `address` is a loopback address (127.0.0.0/8, ::1, localhost).
+bool loopback_address(const std::string& address);
 
 // The text of a URDF for the page; std::invalid_argument naming the file when it cannot be read
 // or is not a URDF.

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <taugait/view/view_model.hpp>
 
@@ -26,7 +27,14 @@ struct ServerOptions {
   // open at once (more get 503): so the page itself always loads, whatever other clients do.
   int client_timeout_ms = 3000;
   int max_streams = 8;
+  // Host names a request may carry besides IP literals and "localhost" (with or without the
+  // port). A request naming any other host is refused (403): a page of another site that has
+  // rebound its name to this address (DNS rebinding) cannot read the telemetry.
+  std::vector<std::string> allowed_hosts;
 };
+
+// Whether a request's Host header (empty: none, as from an HTTP/1.0 client) may be served.
+bool host_allowed(const std::string& host, const ServerOptions& options);
 
 struct PageData {
   std::string urdf;                        // served as /robot.urdf
@@ -40,6 +48,7 @@ struct ServerCounters {
   std::atomic<std::uint64_t> streams_opened{0};
   std::atomic<std::uint64_t> streams_closed{0};   // client gone, or the server stopping
   std::atomic<std::uint64_t> streams_refused{0};  // beyond max_streams
+  std::atomic<std::uint64_t> hosts_refused{0};    // a Host header that is not this view's
   std::atomic<std::uint64_t> events_sent{0};
 };
 
