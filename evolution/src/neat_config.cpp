@@ -107,13 +107,10 @@ NeatConfig parse_neat_config(const std::string& yaml, const std::string& origin)
 NeatConfig load_neat_config(const std::filesystem::path& file) {
   const std::string text = config::read_input_file_or_throw<InvalidInput>(file, config::kMaxConfigBytes, "NEAT config");
   try {
-    config::load_text(text, file.string());
+    config::load_settings(text, file.string());  // refuses an empty file, which would mean 150 x 150 defaults
   } catch (const config::ConfigError& e) {
     throw InvalidInput(e.what());
   }
-  // An empty file would mean 150 x 150 defaults, not the shipped config.
-  if (const YAML::Node n = YAML::Load(text); n.IsNull() || !n.IsDefined())
-    throw InvalidInput(file.string() + ": the file has no settings");
   return parse_neat_config(text, file.string());
 }
 

@@ -206,18 +206,12 @@ std::string genome_to_yaml(const GenomeFile& file) {
 GenomeFile parse_genome(const std::string& text, const std::string& origin) {
   // A first line "# checksum <fnv1a of the rest>" (save_genome writes it) catches truncated and
   // corrupted files; a file without it (written by hand) is read as it is.
-  std::string yaml = text;
-  if (text.rfind("# checksum ", 0) == 0) {
-    const auto newline = text.find('\n');
-    yaml = newline == std::string::npos ? "" : text.substr(newline + 1);
-    unsigned long long want = 0;
-    if (std::sscanf(text.c_str(), "# checksum %llx", &want) != 1 || want != fnv1a(yaml)) {
-      throw InvalidInput(origin +
-                         ": the genome's checksum does not match its content (truncated, corrupt or edited; to keep "
-                         "a hand edit, delete the checksum line)");
-    }
-  }
-  const YAML::Node root = load_yaml(yaml, origin);
+  const std::optional<std::string> yaml = body_after_checksum_line(text);
+  if (!yaml)
+    throw InvalidInput(origin +
+                       ": the genome's checksum does not match its content (truncated, corrupt or edited; to keep "
+                       "a hand edit, delete the checksum line)");
+  const YAML::Node root = load_yaml(*yaml, origin);
   Reader r{origin};
   if (!root.IsMap() || !root["taugait_genome"]) r.fail("taugait_genome", "missing: this is not a taugait genome file");
   r.only(root, {"taugait_genome", "method", "info", "genome"}, "");
@@ -378,6 +372,15 @@ std::uint64_t fnv1a(const std::string& s) {
     h *= 1099511628211ull;
   }
   return h;
+}
+
+std::optional<std::string> body_after_checksum_line(const std::string& text) {
+  if (text.rfind("# checksum ", 0) != 0) return text;
+  const auto newline = text.find('\n');
+  std::string body = newline == std::string::npos ? "" : text.substr(newline + 1);
+  unsigned long long want = 0;
+  if (std::sscanf(text.c_str(), "# checksum %llx", &want) != 1 || want != fnv1a(body)) return std::nullopt;
+  return body;
 }
 
 std::string checksum_line(const std::string& body) {

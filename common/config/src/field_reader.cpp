@@ -18,11 +18,15 @@ YAML::Node load_text(const std::string& text, const std::string& origin) {
   }
 }
 
-YAML::Node load_file(const std::string& path) {
-  YAML::Node n = load_text(read_input_file_or_throw<ConfigError>(path, kMaxConfigBytes, "config file"), path);
+YAML::Node load_settings(const std::string& text, const std::string& origin) {
+  YAML::Node n = load_text(text, origin);
   // An empty file would silently mean "all built-in defaults", which are not the shipped configs.
-  if (n.IsNull() || !n.IsDefined()) throw ConfigError(path + ": the file has no settings");
+  if (n.IsNull() || !n.IsDefined()) throw ConfigError(origin + ": the file has no settings");
   return n;
+}
+
+YAML::Node load_file(const std::string& path) {
+  return load_settings(read_input_file_or_throw<ConfigError>(path, kMaxConfigBytes, "config file"), path);
 }
 
 FieldReader::FieldReader(const YAML::Node& map, std::string origin) : map_(map), origin_(std::move(origin)) {

@@ -293,18 +293,12 @@ std::pair<fs::path, ex::StudyPlan> begin_study(const StudyOptions& o) {
                                   dir.string() + " or choose another --out");
   }
   // A study writes only into a directory it creates (or an empty one): never over somebody's
-  // files, and never over the base configs it reads.
+  // files, and so never over base configs inside it.
   if (fs::exists(dir) && !fs::is_empty(dir)) {
     throw evolution::InvalidInput("'" + dir.string() + "' is not empty (it holds '" +
                                   fs::directory_iterator(dir)->path().filename().string() +
                                   "'): a study is written into a new directory; choose another --out");
   }
-  const fs::path out_abs = fs::weakly_canonical(fs::absolute(dir));
-  const fs::path base_abs = fs::weakly_canonical(fs::absolute(base));
-  const auto [o_end, b_at] = std::mismatch(out_abs.begin(), out_abs.end(), base_abs.begin(), base_abs.end());
-  if (o_end == out_abs.end())
-    throw evolution::InvalidInput("--out '" + dir.string() + "' holds the base configs '" + base +
-                                  "' the study reads: choose a directory outside them");
   fs::create_directories(dir);
   const fs::path neat = ex::write_study_configs(def, file, base, dir / "configs", o.neat_config);
   fs::copy_file(file, dir / "configs" / "experiment.yaml", fs::copy_options::overwrite_existing);

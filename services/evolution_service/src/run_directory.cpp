@@ -80,19 +80,15 @@ void write_dispatch_file(const fs::path& dir, const DispatchTally& tally) {
 
 RunFile read_run_file(const fs::path& dir) {
   const fs::path p = dir / "run.yaml";
-  std::string text = config::read_input_file_or_throw<ev::InvalidInput>(p, 1u << 20, "run file");
-  if (text.rfind("# checksum ", 0) == 0) {
-    const auto eol = text.find('\n');
-    const std::string body = eol == std::string::npos ? "" : text.substr(eol + 1);
-    if (text.substr(0, eol + 1) != ev::checksum_line(body))
-      throw ev::InvalidInput("run file '" + p.string() +
-                             "': its checksum does not match its content (edited by hand, or damaged); a run's "
-                             "seed, method and budget are what its checkpoints were computed with");
-    text = body;
-  }
+  const std::optional<std::string> text =
+      ev::body_after_checksum_line(config::read_input_file_or_throw<ev::InvalidInput>(p, 1u << 20, "run file"));
+  if (!text)
+    throw ev::InvalidInput("run file '" + p.string() +
+                           "': its checksum does not match its content (edited by hand, or damaged); a run's "
+                           "seed, method and budget are what its checkpoints were computed with");
   YAML::Node n;
   try {
-    n = config::load_text(text, "run file '" + p.string() + "'");
+    n = config::load_text(*text, "run file '" + p.string() + "'");
   } catch (const config::ConfigError& e) {
     throw ev::InvalidInput(e.what());
   }

@@ -179,7 +179,7 @@ StudyAnalysis analyse_study(const fs::path& dir) {
     r.final_fm_mean = at(rows.back(), "mean_fm", csv);
     r.final_fall_fraction = at(rows.back(), "falls", csv) / std::max(1.0, at(rows.back(), "evaluations", csv));
     // The last 20 generations (or all, in a shorter run): the primary endpoint and the speciation.
-    const std::size_t tail = std::min<std::size_t>(20, rows.size());
+    const std::size_t tail = tail_generations(rows.size());
     for (std::size_t i = rows.size() - tail; i < rows.size(); ++i) {
       r.last20_mean += at(rows[i], "mean_fitness", csv) / static_cast<double>(tail);
       r.last20_species += at(rows[i], "species", csv) / static_cast<double>(tail);

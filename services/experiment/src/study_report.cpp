@@ -110,8 +110,7 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
   // The two methods compared (the first against the second), whichever the experiment names.
   const std::string H = p.methods.at(0), T = p.methods.size() > 1 ? p.methods[1] : p.methods[0];
   const std::string LH = label(H), LT = label(T), SH = short_label(H), ST = short_label(T);
-  // The tail the "last 20" numbers average: all of a shorter run's generations (study_analysis).
-  const unsigned tail = std::min(20u, std::max(1u, static_cast<unsigned>(p.generations)));
+  const std::size_t tail = tail_generations(p.generations);
   const std::string last_gens = tail == 1 ? "the last generation" : fmt::format("the last {} generations", tail);
   // The delay rows are about tau-HyperNEAT's champions, wherever it is in the plan.
   const bool has_tau = std::count(p.methods.begin(), p.methods.end(), "tau-hyperneat") > 0;

@@ -30,7 +30,7 @@ std::string genome_to_yaml(const GenomeFile& file);
 GenomeFile parse_genome(const std::string& yaml, const std::string& origin = "(string)");
 // Writes the checksum line, then genome_to_yaml (atomically).
 void save_genome(const std::filesystem::path& path, const GenomeFile& file);
-GenomeFile load_genome(const std::filesystem::path& path);  // refuses files over 16 MB unread
+GenomeFile load_genome(const std::filesystem::path& path);  // refuses anything but a regular file of <= 16 MiB
 
 std::string neat_config_to_yaml(const NeatConfig& config);
 
@@ -65,6 +65,9 @@ bool has_run_checkpoint(const std::filesystem::path& run_dir);
 std::uint64_t fnv1a(const std::string& text);
 // "# checksum <16 hex digits>\n" for a body: a checkpoint's last line, a saved genome's first.
 std::string checksum_line(const std::string& body);
+// A text that may start with a checksum line (saved genomes, run.yaml): the rest when the line
+// matches it, the text as it is when there is no such line, nullopt when the line does not match.
+std::optional<std::string> body_after_checksum_line(const std::string& text);
 
 // Writes `content` to `path` through a temporary file in the same directory, fsync and rename.
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);

@@ -21,6 +21,8 @@ struct ConfigError : std::runtime_error {
 // ConfigError. A FieldReader refuses a key that appears twice.
 YAML::Node load_file(const std::string& path);
 YAML::Node load_text(const std::string& text, const std::string& origin);
+// load_text, refusing an empty document as load_file does (it would mean "all defaults").
+YAML::Node load_settings(const std::string& text, const std::string& origin);
 
 class FieldReader {
  public:

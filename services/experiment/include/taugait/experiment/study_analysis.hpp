@@ -4,6 +4,7 @@
 // gait-coordination metric of every champion. Writes the CSVs under <study>/analysis/.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -64,6 +65,12 @@ struct ScoredGenome {
 // checkpoint.
 std::vector<ScoredGenome> final_population_best(const StudyRun& run, const evolution::GenomeEvaluator& evaluate,
                                                 std::size_t k, unsigned threads = 0);
+
+// The tail the "last 20" numbers average (the primary endpoint, the species): the last 20
+// generations, or all of a shorter run's.
+inline std::size_t tail_generations(std::size_t generations) {
+  return std::min<std::size_t>(20, std::max<std::size_t>(1, generations));
+}
 
 struct StudyAnalysis {
   StudyPlan plan;
