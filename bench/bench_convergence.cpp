@@ -1,23 +1,37 @@
-// Does a faster physics setting still compute the same gaits? A fixed suite of gaits (the
-// committed paper study's champions plus seeded first-generation genomes of both methods) is
-// scored at each candidate setting and at a fine reference; the report gives, per candidate, the
-// median and 95th-percentile distance error, the share of gaits whose fall decision and F agree
-// with the reference, and the time per trial. A "floor" row scores the reference itself with the
-// robot spawned 1 um higher: the trajectories are chaotic (contact events), so no setting can
-// agree with the reference better than the reference agrees with itself under a 1 um change.
+// Does a faster physics setting still compute the same gaits? A fixed suite of gaits is scored at
+// each candidate setting and at a fine reference, each gait in the set-up it was evolved in:
+//   - the paper set-up: the committed paper study's champions and seeded first-generation genomes
+//     of both methods (Table 1 settings);
+//   - the committed free-rhythm, free-rhythm-tau-zero and uncapped studies (their own config
+//     copies): every run's champion and the elites of its final population's top species (the
+//     species' best of the last evaluated generation, copied unchanged into the checkpoint).
+// The report gives, per candidate and per part of the suite, the median and 95th-percentile
+// distance error, the share of gaits whose fall decision and F agree with the reference, the time
+// per trial and whether the gate passes. A "floor" row scores the reference itself with the robot
+// spawned 1 um higher: the trajectories are chaotic (contact events), so no setting can agree with
+// the reference better than the reference agrees with itself under a 1 um change.
 //
-//   bench_convergence [--gaits N] [--reference SUBSTEPS,ITERATIONS] [--fixed-erp] [CANDIDATE...]
+//   bench_convergence [--gaits N] [--top K] [--threads T] [--reference SUBSTEPS,ITERATIONS]
+//                     [--fixed-erp] [--dump] [CANDIDATE...]
+//   N: first-generation genomes of the paper set-up (default 40); K: species elites per study run
+//   (default 2); T: trial threads (default: one per core).
 //   CANDIDATE: a bullet.yaml file, or SUBSTEPS,ITERATIONS on the default bullet.yaml, with the
 //   error-reduction parameters scaled to keep erp/dt (unless --fixed-erp)
 //   (default candidates: configs/sim/bullet.yaml)
 //
-// Gate of the defaults (README): median distance error <= 5 %, fall decision equal for >= 95 %.
+// Gate of the default physics (docs/simulator-performance.md): median distance error <= 5 %, fall
+// decision equal for >= 95 %, F within 0.5 of the reference for >= 90 %, over the whole suite and
+// within each of its four parts (a setting that is right on average and wrong for one study's
+// gaits would bias that study). The last column says whether a candidate passes it.
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <taugait/evolution/neat_config.hpp>
@@ -28,66 +42,119 @@
 namespace ev = taugait::evolution;
 namespace sim = taugait::sim;
 namespace gait = taugait::gait;
+namespace fs = std::filesystem;
 
 namespace {
 
 const std::string kSource = TAUGAIT_SOURCE_DIR;
+const char* const kStudies[] = {"free-rhythm", "free-rhythm-tau-zero", "uncapped"};
 
 struct Gait {
   std::string name;
+  std::string group;       // "paper" or the study's name: the report's parts
+  std::string config_dir;  // the set-up it was evolved in
   ev::Method method;
   ev::Genome genome;
 };
 
-// The study's champions, then generation-0 genomes of both methods (seed 1, Table 1 settings).
-std::vector<Gait> suite(std::size_t count) {
-  std::vector<Gait> gaits;
-  const std::filesystem::path study = kSource + "/docs/results/paper-study";
-  std::vector<std::filesystem::path> champions;
-  if (std::filesystem::exists(study)) {
-    for (const auto& run : std::filesystem::directory_iterator(study)) {
-      if (std::filesystem::exists(run.path() / "champion.genome.yaml")) champions.push_back(run.path());
-    }
+std::vector<fs::path> run_dirs(const fs::path& study) {
+  std::vector<fs::path> runs;
+  if (!fs::exists(study)) return runs;
+  for (const auto& run : fs::directory_iterator(study))
+    if (fs::exists(run.path() / "champion.genome.yaml")) runs.push_back(run.path());
+  std::sort(runs.begin(), runs.end());
+  return runs;
+}
+
+// The checkpoint's genomes that are the `top` best species' elites: each species' first member is
+// the copy of its best genome of the generation before (species_elitism), for species large enough.
+std::vector<ev::Genome> species_elites(const fs::path& run, std::size_t top) {
+  const ev::Checkpoint cp = ev::read_checkpoint(run / ev::kCheckpointFile);
+  std::vector<const ev::Species*> species;
+  for (const auto& s : cp.state.species)
+    if (!s.members.empty() && s.members.size() >= cp.config.elitism_min_species_size) species.push_back(&s);
+  std::stable_sort(species.begin(), species.end(),
+                   [](const ev::Species* a, const ev::Species* b) { return a->best_fitness > b->best_fitness; });
+  std::vector<ev::Genome> out;
+  for (const ev::Species* s : species) {
+    if (out.size() >= top) break;
+    for (const auto& g : cp.state.genomes)
+      if (g.id == s->members.front()) out.push_back(g);
   }
-  std::sort(champions.begin(), champions.end());
-  for (const auto& run : champions) {
+  return out;
+}
+
+std::vector<Gait> suite(std::size_t first_generation, std::size_t top) {
+  std::vector<Gait> gaits;
+  const std::string defaults = kSource + "/configs";
+  for (const auto& run : run_dirs(kSource + "/docs/results/paper-study")) {
     const ev::GenomeFile f = ev::load_genome(run / "champion.genome.yaml");
-    gaits.push_back({run.filename().string(), ev::method_from_name(f.method), f.genome});
+    gaits.push_back(
+        {"paper-study/" + run.filename().string(), "paper", defaults, ev::method_from_name(f.method), f.genome});
   }
   const ev::NeatConfig neat = ev::load_neat_config(kSource + "/configs/neat/paper.yaml");
   const ev::Population hyper(neat, 5, ev::cppn_outputs(ev::Method::hyperneat), 1);
   const ev::Population tau(neat, 5, ev::cppn_outputs(ev::Method::tau_hyperneat), 1);
-  for (std::size_t i = 0; gaits.size() < count; ++i) {
+  for (std::size_t i = 0; i < first_generation; ++i) {
     const bool use_tau = i % 2 == 1;
     const auto& pop = use_tau ? tau : hyper;
-    gaits.push_back({(use_tau ? "tau-gen0-" : "hyper-gen0-") + std::to_string(i / 2),
+    gaits.push_back({(use_tau ? "tau-gen0-" : "hyper-gen0-") + std::to_string(i / 2), "paper", defaults,
                      use_tau ? ev::Method::tau_hyperneat : ev::Method::hyperneat, pop.genomes()[i / 2]});
   }
-  gaits.resize(count);
+  for (const char* study : kStudies) {
+    const fs::path dir = kSource + "/docs/results/" + study;
+    for (const auto& run : run_dirs(dir)) {
+      const ev::GenomeFile f = ev::load_genome(run / "champion.genome.yaml");
+      const std::string name = std::string(study) + "/" + run.filename().string();
+      const ev::Method method = ev::method_from_name(f.method);
+      gaits.push_back({name, study, (dir / "configs").string(), method, f.genome});
+      const auto elites = species_elites(run, top);
+      for (std::size_t k = 0; k < elites.size(); ++k)
+        gaits.push_back(
+            {name + "/elite-" + std::to_string(k + 1), study, (dir / "configs").string(), method, elites[k]});
+    }
+  }
   return gaits;
 }
 
 struct Scored {
   std::vector<sim::TrialResult> results;
-  double ms_per_trial = 0;
+  double ms_per_trial = 0;  // CPU time of one trial (wall time of the suite x threads / trials)
   double rows_per_step = 0;
 };
 
+unsigned g_threads = std::max(1u, std::thread::hardware_concurrency());
+
 Scored score(const std::vector<Gait>& gaits, const sim::PhysicsParams& physics) {
-  Scored s;
-  gait::GaitSetup h = gait::load_gait_setup(ev::Method::hyperneat, kSource + "/configs");
-  h.sim.physics = physics;
-  gait::GaitSetup t = h;
-  t.method = ev::Method::tau_hyperneat;
-  double rows = 0, steps = 0;
-  const auto t0 = std::chrono::steady_clock::now();
+  // One set-up per (config dir, method), its physics replaced by the candidate's.
+  std::map<std::pair<std::string, ev::Method>, gait::GaitSetup> setups;
   for (const auto& g : gaits) {
-    s.results.push_back(gait::run_gait_trial(g.genome, g.method == ev::Method::hyperneat ? h : t));
-    rows += static_cast<double>(s.results.back().solver_rows.total());
-    steps += static_cast<double>(s.results.back().solver_rows.steps);
+    auto key = std::pair{g.config_dir, g.method};
+    if (setups.count(key)) continue;
+    gait::GaitSetup s = gait::load_gait_setup(g.method, g.config_dir);
+    s.sim.physics = physics;
+    setups.emplace(key, std::move(s));
   }
-  s.ms_per_trial = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() /
-                   static_cast<double>(gaits.size());
+  Scored s;
+  s.results.resize(gaits.size());
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i = next++; i < gaits.size(); i = next++)
+      s.results[i] = gait::run_gait_trial(gaits[i].genome, setups.at({gaits[i].config_dir, gaits[i].method}));
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  {
+    std::vector<std::jthread> pool;
+    for (unsigned t = 1; t < g_threads; ++t) pool.emplace_back(work);
+    work();
+  }
+  s.ms_per_trial = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() *
+                   g_threads / static_cast<double>(gaits.size());
+  double rows = 0, steps = 0;
+  for (const auto& r : s.results) {
+    rows += static_cast<double>(r.solver_rows.total());
+    steps += static_cast<double>(r.solver_rows.steps);
+  }
   s.rows_per_step = rows / steps;
   return s;
 }
@@ -106,46 +173,57 @@ double quantile(std::vector<double> v, double q) {
 // error covers every gait.
 constexpr double kMoving = 0.05;  // m
 constexpr double kFitnessTolerance = 0.5;
+constexpr double kGateMedianError = 0.05, kGateFall = 0.95, kGateFitness = 0.90;
 
-void report(const std::string& name, const Scored& c, const Scored& ref) {
+// One row: the candidate against the reference over the gaits of `group` ("" = all). True when
+// the row passes the gate.
+bool report(const std::string& name, const std::string& group, const std::vector<Gait>& gaits, const Scored& c,
+            const Scored& ref) {
   std::vector<double> rel, abs_err;
-  std::size_t fall_same = 0, f_same = 0;
-  const std::size_t n = ref.results.size();
-  for (std::size_t i = 0; i < n; ++i) {
+  std::size_t n = 0, fall_same = 0, f_same = 0;
+  for (std::size_t i = 0; i < gaits.size(); ++i) {
+    if (!group.empty() && gaits[i].group != group) continue;
     const auto& a = c.results[i];
     const auto& r = ref.results[i];
+    ++n;
     abs_err.push_back(std::fabs(a.distance - r.distance));
     if (r.distance >= kMoving) rel.push_back(std::fabs(a.distance - r.distance) / r.distance);
     fall_same += a.fell == r.fell;
     f_same += std::fabs(a.fitness - r.fitness) <= kFitnessTolerance;
   }
-  std::printf("%-28s %8.1f %6.1f %8.1f %8.1f %8.1f %8.1f %7.1f %7.1f\n", name.c_str(), c.ms_per_trial, c.rows_per_step,
-              100 * quantile(rel, 0.5), 100 * quantile(rel, 0.95), 1000 * quantile(abs_err, 0.5),
-              1000 * quantile(abs_err, 0.95), 100.0 * static_cast<double>(fall_same) / static_cast<double>(n),
-              100.0 * static_cast<double>(f_same) / static_cast<double>(n));
+  const double median = quantile(rel, 0.5);
+  const double fall = static_cast<double>(fall_same) / static_cast<double>(n);
+  const double fit = static_cast<double>(f_same) / static_cast<double>(n);
+  const bool pass = median <= kGateMedianError && fall >= kGateFall && fit >= kGateFitness;
+  std::printf("%-28s %-20s %4zu %8.1f %6.1f %8.1f %8.1f %8.1f %8.1f %7.1f %7.1f  %s\n", name.c_str(),
+              group.empty() ? "all" : group.c_str(), n, c.ms_per_trial, c.rows_per_step, 100 * median,
+              100 * quantile(rel, 0.95), 1000 * quantile(abs_err, 0.5), 1000 * quantile(abs_err, 0.95), 100 * fall,
+              100 * fit, pass ? "ok" : "no");
+  return pass;
+}
+
+void report_all(const std::string& name, const std::vector<Gait>& gaits, const Scored& c, const Scored& ref) {
+  bool pass = report(name, "", gaits, c, ref);
+  pass = report("", "paper", gaits, c, ref) && pass;
+  for (const char* study : kStudies) pass = report("", study, gaits, c, ref) && pass;
+  std::printf("%-28s gate (the suite and each part): %s\n", "", pass ? "PASS" : "FAIL");
 }
 
 bool g_scale_erp = true;
 bool g_dump = false;  // print every gait's result at each candidate (bit-level comparisons across binaries)
 
-// Baumgarte correction removes `erp` of an error per step, so the same erp at another step is
-// another contact law (a rate of erp/dt). Keeping erp/dt fixed compares the same physics.
-sim::PhysicsParams at_substeps(const sim::PhysicsParams& base, int substeps) {
+// Keeping erp/dt fixed compares the same physics (sim::at_substeps); --fixed-erp keeps erp per step.
+sim::PhysicsParams candidate_at(const sim::PhysicsParams& base, int substeps) {
+  if (g_scale_erp) return sim::at_substeps(base, substeps);
   sim::PhysicsParams p = base;
   p.substeps = substeps;
-  if (g_scale_erp) {
-    const double k = static_cast<double>(base.substeps) / substeps;
-    p.erp = std::min(1.0, base.erp * k);
-    p.contact_erp = std::min(1.0, base.contact_erp * k);
-    p.friction_erp = std::min(1.0, base.friction_erp * k);
-  }
   return p;
 }
 
 sim::PhysicsParams parse_candidate(const std::string& arg, const sim::PhysicsParams& base) {
   const auto comma = arg.find(',');
   if (comma != std::string::npos && !std::filesystem::exists(arg)) {
-    sim::PhysicsParams p = at_substeps(base, std::stoi(arg.substr(0, comma)));
+    sim::PhysicsParams p = candidate_at(base, std::stoi(arg.substr(0, comma)));
     p.solver_iterations = std::stoi(arg.substr(comma + 1));
     return p;
   }
@@ -155,7 +233,7 @@ sim::PhysicsParams parse_candidate(const std::string& arg, const sim::PhysicsPar
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::size_t count = 50;
+  std::size_t first_generation = 40, top = 2;
   const sim::PhysicsParams base = sim::load_physics_params(kSource + "/configs/sim/bullet.yaml");
   std::string reference_arg = "12,50";  // 1920 Hz, 50 iterations
   std::vector<std::string> candidate_args;
@@ -169,7 +247,11 @@ int main(int argc, char** argv) {
       } else if (a == "--fixed-erp") {
         g_scale_erp = false;
       } else if (a == "--gaits" && i + 1 < argc) {
-        count = static_cast<std::size_t>(std::stoul(argv[++i]));
+        first_generation = static_cast<std::size_t>(std::stoul(argv[++i]));
+      } else if (a == "--top" && i + 1 < argc) {
+        top = static_cast<std::size_t>(std::stoul(argv[++i]));
+      } else if (a == "--threads" && i + 1 < argc) {
+        g_threads = std::max(1u, static_cast<unsigned>(std::stoul(argv[++i])));
       } else if (a == "--reference" && i + 1 < argc) {
         reference_arg = argv[++i];
       } else {
@@ -184,7 +266,7 @@ int main(int argc, char** argv) {
   }
   if (candidates.empty()) candidates.emplace_back("configs/sim/bullet.yaml", base);
 
-  const std::vector<Gait> gaits = suite(count);
+  const std::vector<Gait> gaits = suite(first_generation, top);
   std::printf("suite: %zu gaits; reference %d substeps (%.0f Hz), %d iterations, contact erp %.4f\n", gaits.size(),
               reference.substeps, 160.0 * reference.substeps, reference.solver_iterations, reference.contact_erp);
   const Scored ref = score(gaits, reference);
@@ -195,14 +277,14 @@ int main(int argc, char** argv) {
   }
   std::printf("reference: %zu gaits move >= %.0f cm, %zu fall; %.1f ms per trial\n\n", moving, 100 * kMoving, fell,
               ref.ms_per_trial);
-  std::printf("%-28s %8s %6s %8s %8s %8s %8s %7s %7s\n", "setting", "ms/trial", "rows", "rel p50%", "rel p95%",
-              "abs p50mm", "abs p95mm", "fall=%", "F=%");
+  std::printf("%-28s %-20s %4s %8s %6s %8s %8s %8s %8s %7s %7s  %s\n", "setting", "gaits", "n", "ms/trial", "rows",
+              "rel p50%", "rel p95%", "abs p50mm", "abs p95mm", "fall=%", "F=%", "gate");
   sim::PhysicsParams floor = reference;
   floor.spawn_clearance += 1e-6;
-  report("floor: reference +1 um spawn", score(gaits, floor), ref);
+  report_all("floor: reference +1 um spawn", gaits, score(gaits, floor), ref);
   for (const auto& [name, p] : candidates) {
     const Scored c = score(gaits, p);
-    report(name, c, ref);
+    report_all(name, gaits, c, ref);
     for (std::size_t i = 0; g_dump && i < gaits.size(); ++i) {
       std::printf("  %-20s distance %.17g F %.17g fell %d hash %016llx\n", gaits[i].name.c_str(), c.results[i].distance,
                   c.results[i].fitness, c.results[i].fell ? 1 : 0,

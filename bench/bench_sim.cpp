@@ -62,11 +62,14 @@ void Trial(benchmark::State& state, bool walking) {
 
 // Args: substeps per 160 Hz tick, solver iterations. Default: 3, 10.
 BENCHMARK_CAPTURE(Trial, walking, true)
+    ->Args({5, 10})
     ->Args({3, 10})
+    ->Args({4, 10})
+    ->Args({4, 20})
+    ->Args({5, 7})
+    ->Args({6, 10})
     ->Args({2, 10})
     ->Args({3, 5})
-    ->Args({4, 10})
-    ->Args({6, 10})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Trial, standing, false)->Args({3, 10})->Args({2, 10})->Unit(benchmark::kMillisecond);
 

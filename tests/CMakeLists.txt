@@ -57,7 +57,7 @@ taugait_test(test_distance LABEL unit SOURCES unit/test_distance.cpp LIBS taugai
 taugait_test(test_reproduction LABEL unit SOURCES unit/test_reproduction.cpp LIBS taugait_evolution)
 taugait_test(test_substrate LABEL unit SOURCES unit/test_substrate.cpp LIBS taugait_evolution)
 taugait_test(test_population LABEL unit SOURCES unit/test_population.cpp LIBS taugait_evolution TIMEOUT 300)
-taugait_test(test_serialization LABEL unit SOURCES unit/test_serialization.cpp LIBS taugait_evolution)
+taugait_test(test_serialization LABEL unit SOURCES unit/test_serialization.cpp LIBS taugait_evolution taugait_config fmt::fmt)
 taugait_test(test_verified_evaluator LABEL unit SOURCES unit/test_verified_evaluator.cpp LIBS taugait_evolution)
 taugait_test(test_run_directory LABEL unit SOURCES unit/test_run_directory.cpp LIBS taugait_evolution_service)
 taugait_test(test_periodic_clock LABEL unit SOURCES unit/test_periodic_clock.cpp LIBS taugait_robot)
@@ -92,6 +92,7 @@ taugait_test(test_rank_sum_test LABEL unit SOURCES unit/test_rank_sum_test.cpp L
 taugait_test(test_study LABEL unit SOURCES unit/test_study.cpp LIBS taugait_experiment)
 taugait_test(test_study_scheduler LABEL unit SOURCES unit/test_study_scheduler.cpp LIBS taugait_experiment)
 taugait_test(test_robustness LABEL unit SOURCES unit/test_robustness.cpp LIBS taugait_experiment taugait_sim)
+taugait_test(test_delay_ablation LABEL unit SOURCES unit/test_delay_ablation.cpp LIBS taugait_experiment)
 taugait_test(test_experiment_definition LABEL unit SOURCES unit/test_experiment_definition.cpp
              LIBS taugait_experiment taugait_sim)
 taugait_test(test_transfer LABEL unit SOURCES unit/test_transfer.cpp LIBS taugait_experiment)

@@ -11,6 +11,11 @@ settle_time: 0.5           # s at the zero pose before the trial, so the robot r
 frequency_window_start: 1.0
 frequency_hysteresis: 0.005118
 frequency_signal: commanded   # commanded | measured
+# window: phi_i from the reversals of the whole window (the paper). sustained: the same when the
+# window's two halves hold as many reversals, give or take one; else the quieter half's rate, so a
+# rhythm that rings down after a few swings scores as the still leg it becomes (with
+# still_leg_fails: true, F = 0). docs/results/free-rhythm/sustained/ shows what it changes.
+frequency_rule: window
 # Legs for F_m (N_l = 5): four legs and the midline joint as a one-joint leg.
 legs: [[0, 1], [2, 3], [4, 5], [6, 7], [8]]
 target_distance: 1.0       # m, F_d saturates at 10 beyond it

@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include <taugait/config/fnv1a.hpp>
 #include <taugait/config/input_file.hpp>
 #include <taugait/evolution/errors.hpp>
 
@@ -365,27 +366,29 @@ std::string checkpoint_to_yaml(const NeatConfig& config, const PopulationState& 
   return body + checksum_line(body);
 }
 
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
+namespace {
+// A checksum line's hash against `body`: "# checksum fnv1a64 <hex>" is the standard FNV-1a; the
+// bare "# checksum <hex>" of older files is the same loop from the legacy basis.
+bool checksum_matches(const char* line, const std::string& body) {
+  unsigned long long want = 0;
+  if (std::sscanf(line, "# checksum fnv1a64 %llx", &want) == 1) return want == config::fnv1a64(body);
+  if (std::sscanf(line, "# checksum %llx", &want) == 1) return want == config::fnv1a64(body, config::kLegacyBasis);
+  return false;
 }
+}  // namespace
 
 std::optional<std::string> body_after_checksum_line(const std::string& text) {
   if (text.rfind("# checksum ", 0) != 0) return text;
   const auto newline = text.find('\n');
   std::string body = newline == std::string::npos ? "" : text.substr(newline + 1);
-  unsigned long long want = 0;
-  if (std::sscanf(text.c_str(), "# checksum %llx", &want) != 1 || want != fnv1a(body)) return std::nullopt;
+  if (!checksum_matches(text.c_str(), body)) return std::nullopt;
   return body;
 }
 
 std::string checksum_line(const std::string& body) {
   char sum[64];
-  std::snprintf(sum, sizeof sum, "# checksum %016llx\n", static_cast<unsigned long long>(fnv1a(body)));
+  std::snprintf(sum, sizeof sum, "# checksum fnv1a64 %016llx\n",
+                static_cast<unsigned long long>(config::fnv1a64(body)));
   return sum;
 }
 
@@ -396,8 +399,7 @@ Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) 
     throw InvalidInput(origin + ": checkpoint is truncated (no checksum line at its end)");
   }
   const std::string body = text.substr(0, pos);
-  unsigned long long want = 0;
-  if (std::sscanf(text.c_str() + pos, "# checksum %llx", &want) != 1 || want != fnv1a(body)) {
+  if (!checksum_matches(text.c_str() + pos, body)) {
     throw InvalidInput(origin + ": checkpoint checksum does not match its content (corrupt or edited)");
   }
   const YAML::Node root = load_yaml(body, origin);

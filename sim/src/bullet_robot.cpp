@@ -16,9 +16,12 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+
+#include <taugait/config/fnv1a.hpp>
 
 namespace taugait::sim {
 
@@ -390,14 +393,14 @@ bool BulletRobot::torso_on_ground() const {
 }
 
 std::uint64_t BulletRobot::state_hash() const {
-  std::uint64_t h = 1469598103934665603ull;
+  // FNV-1a of the state's doubles, each as its 8 bytes in little-endian order.
+  std::uint64_t h = config::kFnv1aBasis;
   auto mix = [&h](double v) {
     std::uint64_t bits;
     std::memcpy(&bits, &v, sizeof bits);
-    for (int i = 0; i < 8; ++i) {
-      h ^= (bits >> (8 * i)) & 0xff;
-      h *= 1099511628211ull;
-    }
+    std::array<unsigned char, 8> bytes;
+    for (int i = 0; i < 8; ++i) bytes[i] = static_cast<unsigned char>(bits >> (8 * i));
+    h = config::fnv1a64_add(h, bytes);
   };
   const btMultiBody* mb = impl_->body;
   for (int l = 0; l < mb->getNumLinks(); ++l) {

@@ -1,5 +1,6 @@
 #include <taugait/sim/sim_config.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 
 #include <taugait/config/data_dir.hpp>
@@ -52,6 +53,16 @@ PhysicsParams load_physics_params(const std::string& path) {
   return p;
 }
 
+PhysicsParams at_substeps(const PhysicsParams& base, int substeps) {
+  PhysicsParams p = base;
+  p.substeps = substeps;
+  const double k = static_cast<double>(base.substeps) / substeps;
+  p.erp = std::min(1.0, base.erp * k);
+  p.contact_erp = std::min(1.0, base.contact_erp * k);
+  p.friction_erp = std::min(1.0, base.friction_erp * k);
+  return p;
+}
+
 TrialParams parse_trial_params(const std::string& yaml, const std::string& origin) {
   FieldReader r(config::load_text(yaml, origin), origin);
   TrialParams p;
@@ -63,6 +74,8 @@ TrialParams parse_trial_params(const std::string& yaml, const std::string& origi
   p.frequency_signal =
       r.choice<FrequencySignal>("frequency_signal", p.frequency_signal,
                                 {{"commanded", FrequencySignal::commanded}, {"measured", FrequencySignal::measured}});
+  p.frequency_rule = r.choice<FrequencyRule>(
+      "frequency_rule", p.frequency_rule, {{"window", FrequencyRule::window}, {"sustained", FrequencyRule::sustained}});
   if (auto legs = r.node("legs")) {
     if (!legs.IsSequence() || legs.size() == 0) r.fail("legs", "expected a list of joint lists");
     p.legs.clear();

@@ -1,5 +1,6 @@
 #include <taugait/sim/trial.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -29,14 +30,19 @@ TrialScorer::TrialScorer(const TrialParams& params, const robot::RobotState& sta
       now_(start.time),
       window_start_(std::lround(params.frequency_window_start * params.control_rate)),
       distance_start_(std::lround(params.distance_window_start * params.control_rate)),
-      counters_(robot::kJointCount, ReversalCounter(params.frequency_hysteresis)) {
+      counters_(robot::kJointCount, ReversalCounter(params.frequency_hysteresis)),
+      reversal_ticks_(robot::kJointCount) {
   if (p_.record_signals) r_.signals.emplace();
 }
 
 bool TrialScorer::tick(const robot::JointArray& targets, const robot::RobotState& state) {
   if (ticks_ >= window_start_) {
     const auto& signal = p_.frequency_signal == FrequencySignal::commanded ? targets : state.position;
-    for (std::size_t j = 0; j < robot::kJointCount; ++j) counters_[j].add(signal[j]);
+    for (std::size_t j = 0; j < robot::kJointCount; ++j) {
+      const std::size_t before = counters_[j].reversals();
+      counters_[j].add(signal[j]);
+      if (counters_[j].reversals() != before) reversal_ticks_[j].push_back(ticks_);
+    }
   }
   ++ticks_;
   now_ = state.time;
@@ -62,15 +68,33 @@ TrialResult TrialScorer::finish() const {
   const double window = (now_ - t0_) - p_.frequency_window_start;
   // Cycles: two reversals make one; the code counts reversals themselves.
   const double per_cycle = p_.frequency_unit == FrequencyUnit::cycles ? 2.0 : 1.0;
+  // The sustained rule splits the window's ticks in two halves. A steady rhythm, split anywhere,
+  // puts the same number of reversals in both, give or take one: it keeps the whole window's rate
+  // (and its resolution). Otherwise the rhythm changed, and the quieter half's rate counts.
+  const long window_ticks = std::max(0L, ticks_ - window_start_);
+  const long mid = window_start_ + window_ticks / 2;
+  const double first = static_cast<double>(window_ticks / 2) / p_.control_rate;
+  const double second = static_cast<double>(window_ticks - window_ticks / 2) / p_.control_rate;
+  auto joint_frequency = [&](int j) {
+    if (p_.frequency_rule == FrequencyRule::window)
+      return window > 0 ? static_cast<double>(counters_[j].reversals()) / per_cycle / window : 0.0;
+    if (first <= 0) return 0.0;
+    const auto& at = reversal_ticks_[j];
+    const auto early = static_cast<double>(std::lower_bound(at.begin(), at.end(), mid) - at.begin());
+    const auto late = static_cast<double>(at.size()) - early;
+    if (std::fabs(early - late) <= 1) return window > 0 ? static_cast<double>(at.size()) / per_cycle / window : 0.0;
+    return std::min(early / first, late / second) / per_cycle;
+  };
   bool still_leg = false;
   for (const auto& leg : p_.legs) {
     double sum = 0;
-    std::size_t reversals = 0;
+    bool still = true;
     for (int j : leg) {
-      reversals += counters_[j].reversals();
-      sum += window > 0 ? static_cast<double>(counters_[j].reversals()) / per_cycle / window : 0.0;
+      const double phi = joint_frequency(j);
+      still = still && phi == 0;
+      sum += phi;
     }
-    still_leg = still_leg || reversals == 0;
+    still_leg = still_leg || still;
     r.leg_frequency.push_back(sum / static_cast<double>(leg.size()));
   }
   r.distance = std::hypot(end_[0] - start_[0], end_[1] - start_[1]);

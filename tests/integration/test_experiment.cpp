@@ -50,6 +50,11 @@ std::vector<std::string> study_args(const fs::path& dir) {
 
 const char* kRuns[] = {"hyperneat-1", "hyperneat-2", "tau-hyperneat-1", "tau-hyperneat-2"};
 
+// The ablation report's heading of a physics setting: "## 960 Hz physics (6 steps per tick)".
+std::string fmt_physics(const std::string& substeps) {
+  return "## " + std::to_string(160 * std::stoi(substeps)) + " Hz physics (" + substeps + " steps per tick)";
+}
+
 }  // namespace
 
 class Experiment : public ::testing::Test {
@@ -222,6 +227,57 @@ TEST_F(Experiment, RobustnessReplaysEveryChampionUnderTheSamePerturbations) {
   EXPECT_NE(report.find("| HyperNEAT | τ-HyperNEAT |"), std::string::npos) << report;
   const std::string perturbations = read_text(*dir_ / "robustness" / "perturbations.csv");
   EXPECT_EQ(std::count(perturbations.begin(), perturbations.end(), '\n'), 4);
+}
+
+TEST_F(Experiment, AblationScoresEveryTauChampionsDelaysEvolvedZeroedShuffledAndRedrawn) {
+  ASSERT_EQ(status_, 0) << *err_;
+  auto ablate = [&] {
+    Process p({taugait::test::taugait_bin(), "experiment", "ablate", dir_->string(), "--shuffles", "3", "--redraws",
+               "2", "--fine-substeps", "6"});
+    EXPECT_EQ(finish(p), 0) << p.err();
+    return read_text(*dir_ / "ablation" / "ablation.csv");
+  };
+  const std::string csv = ablate();
+  std::istringstream lines(csv);
+  std::string header, line;
+  ASSERT_TRUE(std::getline(lines, header));
+  EXPECT_EQ(header, "method,run,genome,substeps,ablation,draw,fitness");
+  std::map<std::string, int> rows;             // "<run> <substeps> <ablation>"
+  std::map<std::string, std::string> evolved;  // "<run> <substeps>" -> F
+  while (std::getline(lines, line)) {
+    std::vector<std::string> cells;
+    std::stringstream r(line);
+    for (std::string c; std::getline(r, c, ',');) cells.push_back(c);
+    ASSERT_EQ(cells.size(), 7u) << line;
+    EXPECT_EQ(cells[0], "tau-hyperneat") << "only evolved delays are ablated: " << line;
+    ++rows[cells[1] + " " + cells[3] + " " + cells[4]];
+    if (cells[4] == "evolved") evolved[cells[1] + " " + cells[3]] = cells[6];
+    EXPECT_GE(std::stod(cells[6]), 0.0) << line;
+  }
+  // 2 tau runs x 2 physics (the study's steps per tick and 6) x (1 + 1 + 3 + 2) rows.
+  const std::string bullet = read_text(*dir_ / "configs" / "sim" / "bullet.yaml");
+  const std::string study_substeps = std::to_string(std::stoi(bullet.substr(bullet.find("\nsubsteps:") + 10)));
+  ASSERT_NE(study_substeps, "6");
+  for (const char* run : {"1", "2"})
+    for (const std::string& substeps : {study_substeps, std::string("6")}) {
+      const std::string k = std::string(run) + " " + substeps;
+      EXPECT_EQ(rows[k + " evolved"], 1) << csv;
+      EXPECT_EQ(rows[k + " zeroed"], 1) << csv;
+      EXPECT_EQ(rows[k + " shuffled"], 3) << csv;
+      EXPECT_EQ(rows[k + " redrawn"], 2) << csv;
+    }
+  // The evolved delays at the study's physics score what the run recorded for its champion.
+  for (const char* run : {"1", "2"}) {
+    const std::string champion = read_text(*dir_ / (std::string("tau-hyperneat-") + run) / "champion.genome.yaml");
+    const double recorded = std::stod(champion.substr(champion.find("fitness: ") + 9));
+    EXPECT_DOUBLE_EQ(std::stod(evolved[std::string(run) + " " + study_substeps]), recorded) << champion;
+  }
+  EXPECT_EQ(ablate(), csv) << "the same seed gives the same draws and scores";
+  const std::string report = read_text(*dir_ / "ablation" / "report.md");
+  EXPECT_NE(report.find(fmt_physics(study_substeps) + ", the study's"), std::string::npos) << report;
+  EXPECT_NE(report.find(fmt_physics("6") + "\n"), std::string::npos) << report;
+  EXPECT_NE(report.find("| zeroed |"), std::string::npos) << report;
+  EXPECT_NE(report.find("post hoc"), std::string::npos) << report;
 }
 
 TEST_F(Experiment, AStudyRecordsItsSetUpAndRunsUnderOtherConfigsCannotJoinIt) {

@@ -164,7 +164,7 @@ TEST(EvolutionRun, ResumingWithConfigsOtherThanTheRunStartedWithIsRefusedNamingT
     es::EvolutionRun run(o);
     run.record(outcomes(8, 1.0), 1.0);
   }
-  EXPECT_NE(read_text(dir / "run.yaml").find("setup_fingerprint: fp2 "), std::string::npos)
+  EXPECT_NE(read_text(dir / "run.yaml").find("setup_fingerprint: fp3 "), std::string::npos)
       << read_text(dir / "run.yaml");
   std::string trial = read_text(configs / "sim" / "trial.yaml");
   trial.replace(trial.find("target_frequency: 1.32"), 22, "target_frequency: 0.50");

@@ -1,5 +1,6 @@
 // Genome files and checkpoints: exact round trips, atomic writes, and every malformed case
 // refused with a message that names it.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +8,7 @@
 #include <fstream>
 #include <iterator>
 
+#include <taugait/config/fnv1a.hpp>
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/reproduction.hpp>
 #include <taugait/evolution/serialization.hpp>
@@ -113,7 +115,18 @@ TEST(GenomeFile, TyposTruncationAndOversizeAreRefused) {
     std::ifstream in(path);
     saved.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
-  EXPECT_EQ(saved.rfind("# checksum ", 0), 0u);
+  EXPECT_EQ(saved.rfind("# checksum fnv1a64 ", 0), 0u);
+  // The checksum is the standard FNV-1a of the rest; a file of an older build carries the legacy
+  // basis' value without the word, and still reads.
+  const std::string body = saved.substr(saved.find('\n') + 1);
+  EXPECT_EQ(saved.substr(0, saved.find('\n')),
+            fmt::format("# checksum fnv1a64 {:016x}", taugait::config::fnv1a64(body)));
+  const std::string legacy =
+      fmt::format("# checksum {:016x}\n", taugait::config::fnv1a64(body, taugait::config::kLegacyBasis)) + body;
+  EXPECT_EQ(error_of(legacy), "(no error)");
+  EXPECT_NE(error_of(fmt::format("# checksum {:016x}\n", taugait::config::fnv1a64(body)) + body)
+                .find("checksum does not match"),
+            std::string::npos);
   const std::string cut = saved.substr(0, saved.rfind("\n    - {", saved.size() - 2) + 1);
   EXPECT_NE(error_of(cut).find("checksum does not match"), std::string::npos) << cut;
   EXPECT_EQ(error_of(saved.substr(saved.find('\n') + 1)), "(no error)");  // without the line: as written by hand

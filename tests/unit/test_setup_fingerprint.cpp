@@ -59,8 +59,8 @@ TEST(SetupFingerprint, ADifferentSettingNamesItsFile) {
 
 TEST(SetupFingerprint, NumbersCountByValueAndTheUrdfAsParsed) {
   const std::string mine = setup_fingerprint(kConfigs.string());
-  EXPECT_EQ(mine.rfind("fp2 ", 0), 0u) << mine;
-  EXPECT_TRUE(taugait::gait::current_form(mine));
+  EXPECT_EQ(mine.rfind("fp3 ", 0), 0u) << mine;
+  EXPECT_TRUE(taugait::gait::comparable_form(mine));
   // 1.0 written as 1.00 or 1e0 is the same friction.
   EXPECT_EQ(
       setup_fingerprint(edited("zeros", "sim/bullet.yaml", "ground_friction: 1.0", "ground_friction: 1.00").string()),
@@ -76,7 +76,7 @@ TEST(SetupFingerprint, NumbersCountByValueAndTheUrdfAsParsed) {
   const fs::path heavier = edited("urdf-mass", "robot/quadratot.urdf", "<mass value=\"", "<mass value=\"1");
   EXPECT_EQ(fingerprint_difference(mine, setup_fingerprint(heavier.string())), "robot/quadratot.urdf");
   // A fingerprint of the older form (hashes of text) is not compared as if it were of this one.
-  EXPECT_FALSE(taugait::gait::current_form("robot/quadratot.urdf=f3b92aed sim/trial.yaml=3c103b31"));
+  EXPECT_FALSE(taugait::gait::comparable_form("robot/quadratot.urdf=f3b92aed sim/trial.yaml=3c103b31"));
   EXPECT_EQ(fingerprint_difference(mine, mine.substr(4)), "the fingerprint's form");
 }
 
@@ -90,4 +90,21 @@ TEST(SetupFingerprint, AConfigThatIsADeviceIsRefusedAtOnce) {
   } catch (const taugait::evolution::InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("is a character device, not a regular file"), std::string::npos) << e.what();
   }
+}
+
+TEST(SetupFingerprint, TheStandardFnv1aAndTheLegacyFormStillCompares) {
+  const std::string mine = setup_fingerprint(kConfigs.string());
+  // Each part is the low 32 bits of the standard FNV-1a of the file's canonical content: the
+  // trial file's part changes with the file, and the legacy form (fp2) is another hash of it.
+  const std::string legacy = setup_fingerprint(kConfigs.string(), "fp2 sim/trial.yaml=00000000");
+  EXPECT_EQ(legacy.rfind("fp2 ", 0), 0u) << legacy;
+  EXPECT_TRUE(taugait::gait::comparable_form(legacy));
+  EXPECT_NE(legacy.substr(4), mine.substr(4));
+  // A run begun by a build of the legacy form compares with a fingerprint made in its form ...
+  EXPECT_EQ(fingerprint_difference(setup_fingerprint(kConfigs.string(), legacy), legacy), "");
+  const std::string target = setup_fingerprint(
+      edited("legacy-target", "sim/trial.yaml", "target_frequency: 1.32", "target_frequency: 0.5").string(), legacy);
+  EXPECT_EQ(fingerprint_difference(target, legacy), "sim/trial.yaml");
+  // ... and never across forms.
+  EXPECT_EQ(fingerprint_difference(mine, legacy), "the fingerprint's form");
 }

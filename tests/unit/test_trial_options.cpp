@@ -64,6 +64,65 @@ TEST(TrialOptions, AStillLegFailsTheTrialOnlyWhenAsked) {
   EXPECT_GT(score(p, 960, {2}).fitness, 0.0);  // its knee still reverses: the leg is not still
 }
 
+// A 1.3 Hz hip rhythm through the scorer, all joints alike: amplitude a(t) (rad) at time t (s).
+template <class Amplitude>
+sim::TrialResult score_rhythm(const sim::TrialParams& p, Amplitude a) {
+  robot::RobotState s;
+  s.base = robot::BasePose{};
+  sim::TrialScorer scorer(p, s);
+  for (long t = 1; t <= 960; ++t) {
+    const double time = static_cast<double>(t) / 160;
+    robot::JointArray q{};
+    q.fill(a(time) * std::sin(2 * M_PI * 1.3 * time));
+    s.time = time;
+    s.position = q;
+    s.base->position[0] = 0.2 * time;  // 1.2 m in 6 s: F_d = 10, F is F_m
+    scorer.tick(q, s);
+  }
+  return scorer.finish();
+}
+
+TEST(TrialOptions, TheSustainedRuleScoresARingDownAsItsQuietHalfAndASustainedSineInFull) {
+  sim::TrialParams paper;
+  sim::TrialParams sustained;
+  sustained.frequency_rule = sim::FrequencyRule::sustained;
+  sustained.still_leg_fails = true;
+  // A ring-down: 0.3 rad decaying with a 0.5 s time constant, its swings under the 5.1 mrad
+  // hysteresis from about 2.4 s; under the paper's rule its swings from 1 s to then still count.
+  const auto ring = [](double t) { return 0.3 * std::exp(-t / 0.5); };
+  const auto ring_paper = score_rhythm(paper, ring);
+  EXPECT_GT(ring_paper.leg_frequency[0], 0.0);
+  const auto ring_sustained = score_rhythm(sustained, ring);
+  EXPECT_EQ(ring_sustained.leg_frequency[0], 0.0);
+  EXPECT_EQ(ring_sustained.fitness, 0.0);  // every leg is still in the late half
+  // A sustained 1.3 Hz sine of 0.2 rad scores the same under both rules, bit for bit.
+  const auto sine = [](double) { return 0.2; };
+  const auto sine_paper = score_rhythm(paper, sine);
+  const auto sine_sustained = score_rhythm(sustained, sine);
+  EXPECT_NEAR(sine_paper.leg_frequency[0], 1.3, 0.1);
+  EXPECT_EQ(sine_sustained.leg_frequency, sine_paper.leg_frequency);
+  EXPECT_EQ(sine_sustained.fitness, sine_paper.fitness);
+  EXPECT_GT(sine_sustained.fitness, 9.0);
+  // One that rings down slowly over the window keeps the rate of its quieter, later half.
+  const auto slow = [](double t) { return 0.02 * std::exp(-(t - 1) / 1.5); };  // swings under h from about 4.1 s
+  const auto slow_paper = score_rhythm(paper, slow);
+  const auto slow_sustained = score_rhythm(sustained, slow);
+  EXPECT_LT(slow_sustained.leg_frequency[0], slow_paper.leg_frequency[0]);
+  EXPECT_LT(slow_sustained.fitness, slow_paper.fitness);
+}
+
+TEST(TrialOptions, TheFrequencyRuleParsesAndABadOneIsNamed) {
+  EXPECT_EQ(sim::parse_trial_params("frequency_rule: sustained\n", "t.yaml").frequency_rule,
+            sim::FrequencyRule::sustained);
+  EXPECT_EQ(sim::parse_trial_params("{}\n", "t.yaml").frequency_rule, sim::FrequencyRule::window);
+  try {
+    sim::parse_trial_params("frequency_rule: halves\n", "t.yaml");
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("'halves' is not one of sustained, window"), std::string::npos) << e.what();
+  }
+}
+
 TEST(TrialOptions, CommandAveragingHoldsTheMeanOfFourTicks) {
   sim::CommandAverager every(1), four(4);
   robot::JointArray x{};
@@ -124,4 +183,18 @@ TEST(TrialOptions, AnUncappedDistanceKeepsPayingThroughTheProduct) {
   }
   EXPECT_EQ(sim::parse_trial_params("distance_cap: false\ncombine: product\n", "t.yaml").combine,
             sim::FitnessCombination::product);
+}
+
+TEST(PhysicsAtSubsteps, AFinerStepKeepsTheCorrectionPerSecond) {
+  sim::PhysicsParams p;
+  p.substeps = 3, p.erp = 0.2, p.contact_erp = 0.1, p.friction_erp = 0.2;
+  const auto fine = sim::at_substeps(p, 6);
+  EXPECT_EQ(fine.substeps, 6);
+  EXPECT_DOUBLE_EQ(fine.erp, 0.1);
+  EXPECT_DOUBLE_EQ(fine.contact_erp, 0.05);
+  EXPECT_DOUBLE_EQ(fine.friction_erp, 0.1);
+  EXPECT_DOUBLE_EQ(sim::at_substeps(p, 1).erp, 0.6);
+  EXPECT_EQ(sim::at_substeps(p, 3).contact_erp, p.contact_erp);  // the same rate: unchanged
+  p.erp = 0.9;
+  EXPECT_EQ(sim::at_substeps(p, 1).erp, 1.0);  // capped: more than the whole error is no correction
 }

@@ -17,6 +17,7 @@
 #include <taugait/build_info/build_info.hpp>
 #include <taugait/cli/child.hpp>
 #include <taugait/cli/progress_format.hpp>
+#include <taugait/config/fnv1a.hpp>
 #include <taugait/config/input_file.hpp>
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/participant.hpp>
@@ -26,6 +27,7 @@
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution_service/plot_script.hpp>
 #include <taugait/evolution_service/run_directory.hpp>
+#include <taugait/experiment/delay_ablation.hpp>
 #include <taugait/experiment/experiment_definition.hpp>
 #include <taugait/experiment/network_drawings.hpp>
 #include <taugait/experiment/robustness.hpp>
@@ -256,10 +258,14 @@ std::string source_commit() {
   return std::string(build_info::commit());
 }
 
-std::string file_hash(const std::string& path) {
+// "fnv1a64:<16 hex digits>" of a file's bytes; `like` "<16 hex digits>" alone (studies begun by a
+// build with the legacy FNV basis) gives the hash in that form.
+std::string file_hash(const std::string& path, const std::string& like = "") {
   const std::string text =
       config::read_input_file_or_throw<evolution::InvalidInput>(path, config::kMaxConfigBytes, "NEAT config");
-  return fmt::format("{:016x}", evolution::fnv1a(text));
+  const bool legacy = !like.empty() && like.find(':') == std::string::npos;
+  if (legacy) return fmt::format("{:016x}", config::fnv1a64(text, config::kLegacyBasis));
+  return fmt::format("fnv1a64:{:016x}", config::fnv1a64(text));
 }
 
 // A new study of the experiment `o.experiment`: its plan, and its own configs under <dir>/configs.
@@ -309,17 +315,17 @@ int run_study(const dds::DdsOptions& dds_options, StudyOptions o) {
     dir = o.resume;
     plan = ex::read_study_file(dir);
     // One study, one set-up: runs evolved under other configs must not join it.
-    if (!plan.setup_fingerprint.empty() && !gait::current_form(plan.setup_fingerprint)) {
+    if (!plan.setup_fingerprint.empty() && !gait::comparable_form(plan.setup_fingerprint)) {
       spdlog::warn("{}'s set-up fingerprint is of an older form and cannot be compared: its configs are not checked",
                    dir.string());
     } else if (!plan.setup_fingerprint.empty()) {
-      const std::string now = gait::setup_fingerprint(plan.config_dir);
+      const std::string now = gait::setup_fingerprint(plan.config_dir, plan.setup_fingerprint);
       if (const std::string diff = gait::fingerprint_difference(now, plan.setup_fingerprint); !diff.empty())
         throw evolution::InvalidInput("'" + dir.string() + "' was begun with other configs (" + diff +
                                       " changed since): its runs and new ones would not be comparable; start a new "
                                       "study");
     }
-    if (!plan.neat_config_hash.empty() && file_hash(plan.neat_config) != plan.neat_config_hash)
+    if (!plan.neat_config_hash.empty() && file_hash(plan.neat_config, plan.neat_config_hash) != plan.neat_config_hash)
       throw evolution::InvalidInput("'" + dir.string() + "' was begun with other NEAT parameters (" + plan.neat_config +
                                     " changed since); start a new study");
     // One study, one binary: runs of another build are not from one program (the simulator, the
@@ -445,6 +451,36 @@ void add_experiment_commands(CLI::App& app, CommonOptions& common, int& status) 
     result.source_commit = source_commit();
     std::cout << "robustness of " << result.genomes.size()
               << " genomes: " << ex::write_robustness_report(*robust_dir, result).string() << "\n";
+    status = 0;
+  });
+  auto ablation = std::make_shared<ex::AblationOptions>();
+  auto ablation_dir = std::make_shared<std::string>();
+  auto* ab = e->add_subcommand("ablate",
+                               "Score every tau-hyperneat champion with its delays as evolved, zeroed, shuffled over "
+                               "the links and redrawn at random, at the study's physics and a finer one "
+                               "(ablation/report.md)");
+  ab->add_option("dir", *ablation_dir, "Study directory")->required()->check(CLI::ExistingDirectory);
+  ab->add_option("--shuffles", ablation->shuffles, "Shuffles of each champion's delays")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
+  ab->add_option("--redraws", ablation->redraws, "Random redraws of each champion's delays")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
+  ab->add_option("--seed", ablation->seed, "Seed of the shuffles and redraws")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  ab->add_option("--fine-substeps", ablation->fine_substeps,
+                 "Physics steps per tick of the finer physics (0: only the study's)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 64));
+  ab->add_option("--threads", ablation->threads, "Trial threads (0: one per core)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1024));
+  ab->callback([&, ablation, ablation_dir] {
+    ex::StudyAblation result = ex::ablate_study(*ablation_dir, *ablation);
+    result.source_commit = source_commit();
+    std::cout << "delay ablation of " << result.genomes.size()
+              << " champion scorings: " << ex::write_ablation_report(*ablation_dir, result).string() << "\n";
     status = 0;
   });
   add_transfer_command(e, common, status);

@@ -3,6 +3,8 @@
 #include <cstring>
 #include <utility>
 
+#include <taugait/config/fnv1a.hpp>
+
 namespace taugait::dds {
 
 namespace {
@@ -30,12 +32,6 @@ std::uint32_t u32(const std::uint8_t* p, bool little) {
   return little
              ? (std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 | std::uint32_t{p[3]} << 24)
              : (std::uint32_t{p[3]} | std::uint32_t{p[2]} << 8 | std::uint32_t{p[1]} << 16 | std::uint32_t{p[0]} << 24);
-}
-
-std::uint64_t fnv1a(std::span<const std::uint8_t> bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const std::uint8_t b : bytes) h = (h ^ b) * 0x100000001b3ull;
-  return h;
 }
 
 // What one SPDP DATA says: about whom, whether it is alive, its payload and its lease.
@@ -83,7 +79,7 @@ SpdpData read_spdp(std::span<const std::uint8_t> sub, std::uint8_t flags) {
   }
   if ((data || key) && o + 4 <= sub.size()) {
     const std::span<const std::uint8_t> payload = sub.subspan(o);
-    d.payload_hash = fnv1a(payload);
+    d.payload_hash = config::fnv1a64_add(config::kFnv1aBasis, payload);
     const bool payload_little = payload[1] & 0x01;  // PL_CDR_LE 0x0003, PL_CDR_BE 0x0002
     parameters(payload.subspan(4), payload_little, [&](std::uint16_t pid, std::span<const std::uint8_t> v) {
       if (pid == kPidParticipantGuid && v.size() >= 16) d.guid = prefix_of(v);

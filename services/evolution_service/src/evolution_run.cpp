@@ -83,7 +83,9 @@ EvolutionRun::EvolutionRun(const EvolutionOptions& o) {
     // A run that moved, or whose configs changed, would go on with another problem than it began with.
     const std::string now = gait::setup_fingerprint(run_.config_dir);
     if (!run_.setup_fingerprint.empty()) {
-      if (const std::string differ = gait::fingerprint_difference(now, run_.setup_fingerprint); !differ.empty())
+      // In the run's own form: a run begun by a build with the legacy hash compares as it was made.
+      const std::string same_form = gait::setup_fingerprint(run_.config_dir, run_.setup_fingerprint);
+      if (const std::string differ = gait::fingerprint_difference(same_form, run_.setup_fingerprint); !differ.empty())
         throw ev::InvalidInput(fmt::format(
             "cannot resume '{}': the configs in '{}' are not those the run started with ({} differ{}); put the run "
             "back beside its configs, or restore them",

@@ -462,6 +462,12 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
                       tp.command_averaging == 1 ? std::string("every tick, 160 Hz")
                                                 : fmt::format("mean of {} ticks", tp.command_averaging));
     md << fmt::format("| distance measured | over the trial | from 1 s | from {} s |\n", tp.distance_window_start);
+    md << fmt::format("| reversals counted | not stated | from 1 s, every direction change | from {} s, {} |\n",
+                      tp.frequency_window_start,
+                      tp.frequency_rule == sim::FrequencyRule::window
+                          ? fmt::format("over the whole window, hysteresis {} rad", tp.frequency_hysteresis)
+                          : fmt::format("**sustained: the lower rate of the window's two halves**, hysteresis {} rad",
+                                        tp.frequency_hysteresis));
     md << fmt::format("| a leg that never reverses | not stated | fails the trial (F = 1e-5) | {} |\n",
                       tp.still_leg_fails ? "fails (F = 0)" : "scores low, does not fail");
     md << fmt::format(

@@ -32,7 +32,11 @@ ev::GaitController make_controller(const ev::Genome& genome, const GaitSetup& se
 }
 
 sim::TrialResult run_gait_trial(const ev::Genome& genome, const GaitSetup& setup, bool record_signals) {
-  auto controller = std::make_shared<ev::GaitController>(make_controller(genome, setup));
+  return run_substrate_trial(ev::decode(genome, setup.method, setup.layout), setup, record_signals);
+}
+
+sim::TrialResult run_substrate_trial(const ev::SubstrateSpec& spec, const GaitSetup& setup, bool record_signals) {
+  auto controller = std::make_shared<ev::GaitController>(spec, setup.layout, joint_ranges(setup.sim.model));
   sim::SimSetup s = setup.sim;
   s.trial.record_signals = s.trial.record_signals || record_signals;
   return sim::run_trial(s, [controller](const robot::RobotState&) { return controller->step(); });

@@ -11,9 +11,9 @@
 #include <sstream>
 #include <string_view>
 
+#include <taugait/config/fnv1a.hpp>
 #include <taugait/config/input_file.hpp>
 #include <taugait/evolution/errors.hpp>
-#include <taugait/evolution/serialization.hpp>
 #include <taugait/sim/sim_config.hpp>
 
 namespace taugait::gait {
@@ -139,22 +139,36 @@ std::map<std::string, std::string> parts_of(const std::string& fingerprint) {
 
 }  // namespace
 
-std::string setup_fingerprint(const std::string& config_dir) {
+namespace {
+constexpr const char* kLegacyFormat = "fp2";  // the same hashes from the legacy FNV basis
+
+// The first word when it names a form ("fp3"), "" for the oldest fingerprints, which begin with a
+// file's part ("robot/quadratot.urdf=…").
+std::string form_of(const std::string& fingerprint) {
+  const std::string first = fingerprint.substr(0, fingerprint.find(' '));
+  return first.find('=') == std::string::npos ? first : "";
+}
+}  // namespace
+
+std::string setup_fingerprint(const std::string& config_dir, const std::string& like) {
   const std::string dir = config_dir.empty() ? sim::config_dir() : config_dir;
-  std::string out = kFormat;
+  const bool legacy = form_of(like) == kLegacyFormat;
+  std::string out = legacy ? kLegacyFormat : kFormat;
   for (const char* file : kFiles) {
     const std::string content = content_of(file, dir + "/" + file);
-    out += fmt::format(" {}={:08x}", file, static_cast<std::uint32_t>(evolution::fnv1a(content)));
+    const std::uint64_t h = config::fnv1a64(content, legacy ? config::kLegacyBasis : config::kFnv1aBasis);
+    out += fmt::format(" {}={:08x}", file, static_cast<std::uint32_t>(h));
   }
   return out;
 }
 
-bool current_form(const std::string& fingerprint) {
-  return fingerprint.rfind(std::string(kFormat) + " ", 0) == 0;
+bool comparable_form(const std::string& fingerprint) {
+  const std::string form = form_of(fingerprint);
+  return form == kFormat || form == kLegacyFormat;
 }
 
 std::string fingerprint_difference(const std::string& mine, const std::string& theirs) {
-  if (current_form(mine) != current_form(theirs)) return "the fingerprint's form";
+  if (form_of(mine) != form_of(theirs)) return "the fingerprint's form";
   const auto a = parts_of(mine), b = parts_of(theirs);
   std::string differ;
   bool same_files = a.size() == b.size();

@@ -61,9 +61,9 @@ struct LoadedCheckpoint {
 LoadedCheckpoint load_run_checkpoint(const std::filesystem::path& run_dir);
 bool has_run_checkpoint(const std::filesystem::path& run_dir);
 
-// FNV-1a (64 bits) of a text: the checksum of checkpoint and genome files (not cryptographic).
-std::uint64_t fnv1a(const std::string& text);
-// "# checksum <16 hex digits>\n" for a body: a checkpoint's last line, a saved genome's first.
+// "# checksum fnv1a64 <16 hex digits>\n" for a body (FNV-1a, config/fnv1a.hpp): a checkpoint's
+// last line, a saved genome's and run.yaml's first. Older files' "# checksum <16 hex digits>"
+// (the legacy basis) still check.
 std::string checksum_line(const std::string& body);
 // A text that may start with a checksum line (saved genomes, run.yaml): the rest when the line
 // matches it, the text as it is when there is no such line, nullopt when the line does not match.

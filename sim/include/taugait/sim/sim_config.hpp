@@ -39,6 +39,11 @@ enum class FrequencySignal { commanded, measured };
 // phi_i in cycles per second (the paper's text: 1.32 Hz) or in direction changes per second (the
 // paper's code: target 2.64, twice the cycles, with the same sigma, so half as wide in cycles).
 enum class FrequencyUnit { cycles, reversals };
+// How a joint's reversals make its frequency: over the whole window (the paper), or sustained:
+// the whole window's rate when its two halves hold the same number of reversals give or take one
+// (a steady rhythm), else the lower half's rate, so a rhythm that rings down within the trial
+// scores as its quieter half and an early transient cannot stand in for a gait.
+enum class FrequencyRule { window, sustained };
 // How F_d and F_m make F: the paper's min(F_d, F_m), or F_d * F_m / 10 (an uncapped F_d then
 // keeps paying for distance, in proportion to how well the rhythm scores).
 enum class FitnessCombination { min, product };
@@ -47,6 +52,7 @@ struct TrialParams {
   double control_rate = 160, duration = 6, settle_time = 0.5;
   double frequency_window_start = 1.0, frequency_hysteresis = 0.005118;
   FrequencySignal frequency_signal = FrequencySignal::commanded;
+  FrequencyRule frequency_rule = FrequencyRule::window;
   std::vector<std::vector<int>> legs{{0, 1}, {2, 3}, {4, 5}, {6, 7}, {8}};
   double target_distance = 1.0, distance_sigma = 0.4;
   double target_frequency = 1.32, frequency_sigma = 0.7, frequency_saturation = 6.5;
@@ -71,6 +77,10 @@ double max_plausible_fitness(const TrialParams& p);
 
 ServoParams load_servo_params(const std::string& path);
 PhysicsParams load_physics_params(const std::string& path);
+// `p` stepped `substeps` times per tick with the same contact law: Baumgarte correction removes
+// `erp` of an error per step, so the error-reduction parameters are scaled by old/new substeps
+// (capped at 1) to keep erp/dt. A finer integration of the same physics, not another physics.
+PhysicsParams at_substeps(const PhysicsParams& p, int substeps);
 TrialParams load_trial_params(const std::string& path);
 TrialParams parse_trial_params(const std::string& yaml, const std::string& origin);
 

@@ -73,6 +73,7 @@ class TrialScorer {
   long window_start_;
   long distance_start_;  // tick from which the distance is measured (0: from the start pose)
   std::vector<ReversalCounter> counters_;
+  std::vector<std::vector<long>> reversal_ticks_;  // per joint, the sustained rule's halves
   TrialResult r_;
 };
 

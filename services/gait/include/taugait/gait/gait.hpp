@@ -30,6 +30,10 @@ evolution::GaitController make_controller(const evolution::Genome& genome, const
 
 // One trial of the genome's gait in a fresh simulated world.
 sim::TrialResult run_gait_trial(const evolution::Genome& genome, const GaitSetup& setup, bool record_signals = false);
+// The same for a decoded substrate (run_gait_trial decodes, then runs this): for substrates
+// changed after decoding, such as a delay ablation's.
+sim::TrialResult run_substrate_trial(const evolution::SubstrateSpec& spec, const GaitSetup& setup,
+                                     bool record_signals = false);
 
 // The evaluator the evolution core sees. Outcome::metrics, in this order (kMetricNames):
 enum class Metric : std::size_t {

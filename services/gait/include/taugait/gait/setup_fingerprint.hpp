@@ -11,14 +11,18 @@
 
 namespace taugait::gait {
 
-// "fp2 robot/quadratot.urdf=1a2b3c4d robot/ax12a.yaml=… sim/bullet.yaml=… sim/trial.yaml=…
-// substrate/quadratot.yaml=…" for the configs in `config_dir` ("" = the default). At most 256
-// characters. InvalidInput when a file cannot be read or parsed. "fp2" names the form: older
-// fingerprints (hashes of YAML with numbers as text and of the URDF's bytes) have no such word.
-inline constexpr const char* kFormat = "fp2";
-std::string setup_fingerprint(const std::string& config_dir = "");
-// Whether `fingerprint` is of this form (fp2), so that it can be compared with one made now.
-bool current_form(const std::string& fingerprint);
+// "fp3 robot/quadratot.urdf=1a2b3c4d robot/ax12a.yaml=… sim/bullet.yaml=… sim/trial.yaml=…
+// substrate/quadratot.yaml=…" for the configs in `config_dir` ("" = the default): per file, the
+// low 32 bits of the standard FNV-1a of its canonical content. At most 256 characters.
+// InvalidInput when a file cannot be read or parsed. The first word names the form: "fp2" is the
+// same with the legacy FNV basis (config/fnv1a.hpp); older fingerprints (hashes of YAML with
+// numbers as text and of the URDF's bytes) have no such word.
+// `like`: a fingerprint of either form to compare with (a run begun by an earlier build); the
+// result is then made in its form. Empty: the current form.
+inline constexpr const char* kFormat = "fp3";
+std::string setup_fingerprint(const std::string& config_dir = "", const std::string& like = "");
+// Whether `fingerprint` is of a form that can be made now (fp2, fp3), so that it can be compared.
+bool comparable_form(const std::string& fingerprint);
 
 // "" when the two agree; else the files whose parts differ ("sim/trial.yaml, sim/bullet.yaml"),
 // or "the fingerprint's form" when they do not even name the same files.
