@@ -17,9 +17,12 @@ plt.rcParams["svg.hashsalt"] = "taugait"
 
 CAPPED = True  # F <= 10 (the paper's fitness); main() reads the study's trial config
 METHODS = ["hyperneat", "tau-hyperneat"]  # replaced by the study's own (study.yaml) in main()
-LABEL = {"hyperneat": "HyperNEAT", "tau-hyperneat": "τ-HyperNEAT", "tau-zero": "τ-zero", "tau-fixed": "τ-fixed"}
-COLOR = {"hyperneat": "tab:blue", "tau-hyperneat": "tab:orange", "tau-zero": "tab:green", "tau-fixed": "tab:purple"}
-LIGHT = {"hyperneat": "#9ecae1", "tau-hyperneat": "#fdd0a2", "tau-zero": "#a1d99b", "tau-fixed": "#cbc9e2"}
+LABEL = {"hyperneat": "HyperNEAT", "tau-hyperneat": "τ-HyperNEAT", "tau-zero": "τ-zero", "tau-fixed": "τ-fixed",
+         "hyperneat-leaky": "HyperNEAT-leaky"}
+COLOR = {"hyperneat": "tab:blue", "tau-hyperneat": "tab:orange", "tau-zero": "tab:green", "tau-fixed": "tab:purple",
+         "hyperneat-leaky": "tab:brown"}
+LIGHT = {"hyperneat": "#9ecae1", "tau-hyperneat": "#fdd0a2", "tau-zero": "#a1d99b", "tau-fixed": "#cbc9e2",
+         "hyperneat-leaky": "#d9b38c"}
 LEGS = [("upper left", "upper_left"), ("lower left", "lower_left"), ("lower right", "lower_right"),
         ("upper right", "upper_right")]
 TICK_MS = 1000.0 / 160
@@ -131,7 +134,8 @@ def delays(links, runs, out):
 
 
 def weights(links, out):
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
+    fig, axes = plt.subplots(1, len(METHODS), figsize=(5 * len(METHODS), 4), sharey=True, squeeze=False)
+    axes = axes[0]
     for ax, m in zip(axes, METHODS):
         w = [float(r["weight"]) for r in links if r["method"] == m]
         if w:
@@ -158,7 +162,7 @@ def best_signals(a, runs):
 
 
 def joint_signals(signals, out):
-    fig, axes = plt.subplots(2, 2, figsize=(11, 6), sharex=True, sharey=True)
+    fig, axes = plt.subplots(len(METHODS), 2, figsize=(11, 3 * len(METHODS)), sharex=True, sharey=True, squeeze=False)
     for i, m in enumerate(METHODS):
         if m not in signals:
             continue
@@ -170,7 +174,7 @@ def joint_signals(signals, out):
                 ax.plot(t, [float(x[f"command_{key}_{part}"]) for x in s], label=name)
             ax.set_title(f"{LABEL[m]} run {run['run']} (F = {float(run['champion_fitness']):.2f}): {title}", fontsize=9)
             ax.set(ylabel="commanded angle (rad)")
-    for ax in axes[1]:
+    for ax in axes[-1]:
         ax.set(xlabel="time (s)")
     axes[0][0].legend(fontsize=7, ncol=2)
     fig.suptitle("Fig. 7: signals delivered to the leg joints by each method's best champion", fontsize=10)
@@ -212,9 +216,9 @@ def coordination(a, out):
             if v:
                 mu = sum(v) / len(v)
                 sd = (sum((x - mu) ** 2 for x in v) / (len(v) - 1)) ** 0.5 if len(v) > 1 else 0
-                axes[1].errorbar(j + (i - 0.5) * 0.25, mu, yerr=sd, fmt="o", color=COLOR[m],
+                axes[1].errorbar(j + (i - (len(METHODS) - 1) / 2) * 0.5 / len(METHODS), mu, yerr=sd, fmt="o", color=COLOR[m],
                                  label=LABEL[m] if j == 0 else None, capsize=3)
-    axes[0].set(xticks=[0, 1], xticklabels=[LABEL[m] for m in METHODS], ylim=(-0.05, 1.05),
+    axes[0].set(xticks=list(range(len(METHODS))), xticklabels=[LABEL[m] for m in METHODS], ylim=(-0.05, 1.05),
                 ylabel="phase shift 1 − R (hips)", title="per champion (line: mean)")
     axes[1].set(xticks=range(len(pairs)),
                 xticklabels=[f"{short[int(p[4])]}–{short[int(p[6])]}" for p in pairs], ylim=(-0.02, 0.52),

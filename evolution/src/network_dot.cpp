@@ -41,7 +41,7 @@ std::string escape(const std::string& s) {
 const char* kCppnInputs[] = {"x1", "y1", "x2", "y2", "d"};
 
 std::string output_name(Method m, std::size_t k) {
-  if (m == Method::hyperneat) return k == 0 ? "w in-hid" : k == 1 ? "w hid-out" : "out " + std::to_string(k);
+  if (cppn_outputs(m) == 2) return k == 0 ? "w in-hid" : k == 1 ? "w hid-out" : "out " + std::to_string(k);
   static const char* tau[] = {"w in-hid", "tau in-hid", "w hid-out", "tau hid-out"};
   if (k >= 4) return "out " + std::to_string(k);
   if (k % 2 && m == Method::tau_zero) return std::string(tau[k]) + " (forced 0)";

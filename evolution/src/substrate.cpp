@@ -49,7 +49,7 @@ std::uint32_t cppn_inputs(const SubstrateLayout& layout) {
   return layout.add_distance_input ? 5 : 4;
 }
 std::uint32_t cppn_outputs(Method m) {
-  return m == Method::hyperneat ? 2 : 4;
+  return m == Method::hyperneat || m == Method::hyperneat_leaky ? 2 : 4;
 }
 
 int joint_of_role(const std::string& role) {
@@ -133,6 +133,7 @@ SubstrateLayout parse_substrate_layout(const std::string& yaml, const std::strin
     l.max_weight = r.number("max_weight", l.max_weight, 0, 1e3);
     l.max_delay_ticks =
         static_cast<std::uint32_t>(r.integer("max_delay_ticks", static_cast<int>(l.max_delay_ticks), 0, 1000));
+    l.leak_ticks = r.number("leak_ticks", l.leak_ticks, 1, 1e4);
     l.tick_rate = r.number("tick_rate", l.tick_rate, 1, 1e5);
     l.gait_frequency = r.number("gait_frequency", l.gait_frequency, 0, 1e3);
     l.add_distance_input = r.flag("add_distance_input", l.add_distance_input);
@@ -162,6 +163,7 @@ SubstrateSpec decode(const Genome& genome, Method method, const SubstrateLayout&
   spec.num_hidden = static_cast<std::uint32_t>(layout.hidden.size());
   spec.num_outputs = static_cast<std::uint32_t>(layout.outputs.size());
   spec.max_delay = has_delays(method) ? layout.max_delay_ticks : 0;
+  if (method == Method::hyperneat_leaky) spec.leak = 1.0 / layout.leak_ticks;
   double in[5];
   double out[4];
   const std::span<double> outputs(out, cppn_outputs(method));
@@ -175,7 +177,7 @@ SubstrateSpec decode(const Genome& genome, Method method, const SubstrateLayout&
         in[3] = to[k].y;
         in[4] = std::hypot(to[k].x - from[j].x, to[k].y - from[j].y);
         cppn.evaluate(std::span<const double>(in, cppn_inputs(layout)), outputs);
-        const double w = method == Method::hyperneat ? out[stage] : out[2 * stage];
+        const double w = cppn_outputs(method) == 2 ? out[stage] : out[2 * stage];
         if (!(std::fabs(w) > layout.weight_threshold)) continue;
         SubstrateLink link{j, k, scale_weight(w, layout.weight_threshold, layout.max_weight), 0};
         if (method == Method::tau_hyperneat) {

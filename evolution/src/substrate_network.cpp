@@ -28,7 +28,9 @@ SubstrateNetwork::SubstrateNetwork(const SubstrateSpec& spec, bool squash_inputs
       num_hidden_(spec.num_hidden),
       num_outputs_(spec.num_outputs),
       depth_(spec.max_delay + 1),
-      squash_inputs_(squash_inputs) {
+      squash_inputs_(squash_inputs),
+      leak_(spec.leak) {
+  if (!(leak_ > 0 && leak_ <= 1)) throw InvalidInput("substrate leak " + std::to_string(leak_) + " is not in (0, 1]");
   for (const auto* layer : {&spec.input_hidden, &spec.hidden_output}) {
     for (const auto& l : *layer) {
       if (l.delay > spec.max_delay) {
@@ -49,11 +51,13 @@ SubstrateNetwork::SubstrateNetwork(const SubstrateSpec& spec, bool squash_inputs
   ho_ = pack(spec.hidden_output, spec.num_outputs);
   input_history_.assign(static_cast<std::size_t>(depth_) * num_inputs_, 0.0);
   hidden_history_.assign(static_cast<std::size_t>(depth_) * num_hidden_, 0.0);
+  output_state_.assign(num_outputs_, 0.0);
 }
 
 void SubstrateNetwork::reset() {
   std::fill(input_history_.begin(), input_history_.end(), 0.0);
   std::fill(hidden_history_.begin(), hidden_history_.end(), 0.0);
+  std::fill(output_state_.begin(), output_state_.end(), 0.0);
   head_ = 0;
 }
 
@@ -71,12 +75,15 @@ void SubstrateNetwork::step(std::span<const double> inputs, std::span<double> ou
   // Slot of `delay` ticks ago.
   auto slot = [this](std::uint32_t delay) { return head_ >= delay ? head_ - delay : head_ + depth_ - delay; };
   double* hid_now = &hidden_history_[static_cast<std::size_t>(head_) * num_hidden_];
+  // A node's value one tick ago (its leak's memory): read before this tick's slot is written.
+  const double* hid_before = &hidden_history_[static_cast<std::size_t>(slot(1)) * num_hidden_];
   for (std::size_t h = 0; h < num_hidden_; ++h) {
     double sum = 0;
     for (std::uint32_t l = ih_.begin[h]; l < ih_.begin[h + 1]; ++l) {
       sum += ih_.weight[l] * input_history_[static_cast<std::size_t>(slot(ih_.delay[l])) * num_inputs_ + ih_.source[l]];
     }
-    hid_now[h] = activate(Activation::sigmoid, sum);
+    const double a = activate(Activation::sigmoid, sum);
+    hid_now[h] = leak_ == 1 ? a : hid_before[h] + leak_ * (a - hid_before[h]);
   }
   for (std::size_t o = 0; o < num_outputs_; ++o) {
     double sum = 0;
@@ -84,7 +91,9 @@ void SubstrateNetwork::step(std::span<const double> inputs, std::span<double> ou
       sum +=
           ho_.weight[l] * hidden_history_[static_cast<std::size_t>(slot(ho_.delay[l])) * num_hidden_ + ho_.source[l]];
     }
-    outputs[o] = activate(Activation::sigmoid, sum);
+    const double a = activate(Activation::sigmoid, sum);
+    output_state_[o] = leak_ == 1 ? a : output_state_[o] + leak_ * (a - output_state_[o]);
+    outputs[o] = output_state_[o];
   }
 }
 

@@ -438,6 +438,28 @@ TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
     EXPECT_NE(report.find("**τ-HyperNEAT's CPPNs with each link's delay fixed by its place"), std::string::npos);
   } else if (name == "speciation-control") {
     EXPECT_NE(report.find("**threshold adjusted toward 5 species**"), std::string::npos);
+  } else if (name == "delays") {
+    // Five arms: every one ran, the leaky arm without delays, and the report says it compares
+    // only the first two and names the pre-registered primary endpoint.
+    for (const char* run : {"tau-hyperneat-1", "hyperneat-1", "tau-zero-1", "tau-fixed-1", "hyperneat-leaky-1"})
+      EXPECT_TRUE(fs::exists(d / run / "champion.genome.yaml")) << run;
+    std::istringstream links(read_text(d / "analysis" / "champion_links.csv"));
+    std::size_t leaky_links = 0;
+    for (std::string line; std::getline(links, line);) {
+      if (line.rfind("hyperneat-leaky,", 0) != 0) continue;
+      ++leaky_links;
+      EXPECT_TRUE(line.ends_with(",0,0")) << line;  // delay_ticks, delay_ms
+    }
+    EXPECT_GT(leaky_links, 0u);
+    EXPECT_NE(report.find("**This study has 5 arms"), std::string::npos) << report;
+    EXPECT_NE(report.find("keep F ≥ 5 in ≥ 90 of 100 perturbations"), std::string::npos) << report;
+    EXPECT_EQ(report.find("**primary endpoint**"), std::string::npos) << report;
+    EXPECT_NE(report.find("**HyperNEAT's CPPNs on a substrate of leaky-integrator nodes (time constant 5 ticks)"),
+              std::string::npos);
+    EXPECT_NE(
+        report.find(
+            "**sustained: the quieter half's rate unless both halves of the window hold as many reversals (± 1)**"),
+        std::string::npos);
   } else if (name == "paper-code") {
     EXPECT_NE(report.find("| a leg that never reverses | not stated | fails the trial (F = 1e-5) | fails (F = 0) |"),
               std::string::npos);
@@ -447,7 +469,7 @@ TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ExperimentVariant,
                          ::testing::Values("free-rhythm", "free-rhythm-tau-zero", "free-rhythm-tau-fixed", "uncapped",
-                                           "tau-zero", "speciation-control", "paper-code"),
+                                           "tau-zero", "speciation-control", "paper-code", "delays"),
                          [](const auto& info) {
                            std::string n = info.param;
                            std::replace(n.begin(), n.end(), '-', '_');

@@ -58,6 +58,9 @@ TEST(Robustness, APerturbationChangesWhatItSaysAndTheIdentityNothing) {
   EXPECT_DOUBLE_EQ(q.servo.stall_torque, 0.8 * s.servo.stall_torque);
   EXPECT_EQ(q.trial.command_latency_ticks, 2);
   EXPECT_EQ(q.physics.substeps, 6);
+  // The same correction per second at the finer step: the same contact law.
+  EXPECT_DOUBLE_EQ(q.physics.contact_erp * 6, s.physics.contact_erp * s.physics.substeps);
+  EXPECT_DOUBLE_EQ(q.physics.erp * 6, s.physics.erp * s.physics.substeps);
   // The identity: the same trial, bit for bit; a real perturbation: another one.
   const auto same = sim::run_trial(experiment::perturbed(s, Perturbation{}), taugait::test::sine_gait(0.5, 1.32));
   EXPECT_EQ(same.state_hash, sim::run_trial(s, taugait::test::sine_gait(0.5, 1.32)).state_hash);

@@ -200,7 +200,7 @@ TEST(Substrate, AnUnknownMethodIsNamedWithTheKnownOnes) {
     method_from_name("tau-hyper");
     FAIL() << "no throw";
   } catch (const InvalidInput& e) {
-    EXPECT_STREQ(e.what(), "unknown method 'tau-hyper' (hyperneat, tau-hyperneat, tau-zero, tau-fixed)");
+    EXPECT_STREQ(e.what(), "unknown method 'tau-hyper' (hyperneat, tau-hyperneat, tau-zero, tau-fixed, hyperneat-leaky)");
   }
 }
 
@@ -380,4 +380,60 @@ TEST(Substrate, LayoutRolesCoordinatesAndSizesAreChecked) {
   for (int i = 0; i < 1025; ++i) many += "  - {x: 0, y: 0}\n";
   EXPECT_NE(layout_error("hidden:\n", many + "unused:\n").find("key 'hidden': 1025 cells; at most 1024"),
             std::string::npos);
+}
+
+TEST(Substrate, HyperNeatLeakyPaintsHyperNeatsWeightsOnLeakyNodesWithoutDelays) {
+  const auto l = load_substrate_layout(kLayout);
+  const Genome g = wiring({0, 3});
+  const auto plain = decode(g, Method::hyperneat, l), leaky = decode(g, Method::hyperneat_leaky, l);
+  EXPECT_EQ(plain.leak, 1.0);
+  EXPECT_DOUBLE_EQ(leaky.leak, 1.0 / l.leak_ticks);
+  EXPECT_EQ(leaky.max_delay, 0u);
+  ASSERT_EQ(leaky.input_hidden.size(), plain.input_hidden.size());
+  for (std::size_t i = 0; i < plain.input_hidden.size(); ++i) {
+    EXPECT_EQ(leaky.input_hidden[i].weight, plain.input_hidden[i].weight);
+    EXPECT_EQ(leaky.input_hidden[i].delay, 0u);
+  }
+  EXPECT_EQ(cppn_outputs(Method::hyperneat_leaky), 2u);
+  EXPECT_FALSE(has_delays(Method::hyperneat_leaky));
+  EXPECT_EQ(method_from_name("hyperneat-leaky"), Method::hyperneat_leaky);
+  EXPECT_THROW(decode(wiring({0, 2, 3, 1}), Method::hyperneat_leaky, l), InvalidInput);  // a tau CPPN
+  std::ifstream in(kLayout);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_DOUBLE_EQ(parse_substrate_layout(text + "\nleak_ticks: 8\n").leak_ticks, 8.0);
+  try {
+    parse_substrate_layout(text + "\nleak_ticks: 0.5\n");
+    ADD_FAILURE() << "a time constant under one tick was accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("leak_ticks"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SubstrateNetwork, ALeakyNodeMovesItsLeakOfTheWayToItsActivationEachTick) {
+  // One input -> one hidden -> one output, weights 1, no delays.
+  SubstrateSpec s;
+  s.num_inputs = s.num_hidden = s.num_outputs = 1;
+  s.input_hidden = {{0, 0, 1.0, 0}};
+  s.hidden_output = {{0, 0, 1.0, 0}};
+  auto sig = [](double x) { return 2 / (1 + std::exp(-4.9 * x)) - 1; };
+  SubstrateNetwork plain(s, false);
+  s.leak = 0.25;
+  SubstrateNetwork leaky(s, false);
+  double out = 0, out_leaky = 0;
+  double h = 0, o = 0;  // the leaky nodes' states, by hand
+  for (int t = 0; t < 6; ++t) {
+    const double in = t < 3 ? 1.0 : 0.0;  // a step up, then down
+    plain.step(std::span<const double>(&in, 1), std::span<double>(&out, 1));
+    leaky.step(std::span<const double>(&in, 1), std::span<double>(&out_leaky, 1));
+    EXPECT_DOUBLE_EQ(out, sig(sig(in)));  // no leak: the activation itself, bit for bit
+    h += 0.25 * (sig(in) - h);
+    o += 0.25 * (sig(h) - o);
+    EXPECT_DOUBLE_EQ(out_leaky, o) << "tick " << t;
+  }
+  leaky.reset();
+  const double one = 1.0;
+  leaky.step(std::span<const double>(&one, 1), std::span<double>(&out_leaky, 1));
+  EXPECT_DOUBLE_EQ(out_leaky, 0.25 * sig(0.25 * sig(1.0)));  // reset cleared the memory
+  s.leak = 0;
+  EXPECT_THROW(SubstrateNetwork bad(s), InvalidInput);
 }

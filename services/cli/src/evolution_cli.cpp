@@ -37,8 +37,9 @@ void add_run_options(CLI::App* c, es::EvolutionOptions& o) {
   CLI::Option* resume =
       c->add_option("--resume", o.resume, "Continue the run in this directory")->check(CLI::ExistingDirectory);
   c->add_option("--method", o.method,
-                "hyperneat, tau-hyperneat, tau-zero (tau-HyperNEAT's CPPN, delays forced to 0) or tau-fixed (its "
-                "CPPN, each link's delay fixed by the link's place)")
+                "hyperneat, tau-hyperneat, tau-zero (tau-HyperNEAT's CPPN, delays forced to 0), tau-fixed (its "
+                "CPPN, each link's delay fixed by the link's place) or hyperneat-leaky (HyperNEAT on leaky-integrator "
+                "nodes: memory without delays)")
       ->check(CLI::IsMember(std::vector<std::string>(std::begin(ev::kMethodNames), std::end(ev::kMethodNames))))
       ->capture_default_str()
       ->excludes(resume);

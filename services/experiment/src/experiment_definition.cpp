@@ -18,13 +18,18 @@ namespace fs = std::filesystem;
 using evolution::InvalidInput;
 
 std::string endpoint_name(PrimaryEndpoint e) {
-  return e == PrimaryEndpoint::last20_mean ? "last20_mean" : "final_best";
+  switch (e) {
+    case PrimaryEndpoint::last20_mean: return "last20_mean";
+    case PrimaryEndpoint::final_best: return "final_best";
+    case PrimaryEndpoint::robust_top10: return "robust_top10";
+  }
+  return "?";
 }
 
 PrimaryEndpoint endpoint_from_name(const std::string& name) {
-  if (name == "last20_mean") return PrimaryEndpoint::last20_mean;
-  if (name == "final_best") return PrimaryEndpoint::final_best;
-  throw InvalidInput("unknown primary endpoint '" + name + "' (last20_mean, final_best)");
+  for (auto e : {PrimaryEndpoint::last20_mean, PrimaryEndpoint::final_best, PrimaryEndpoint::robust_top10})
+    if (name == endpoint_name(e)) return e;
+  throw InvalidInput("unknown primary endpoint '" + name + "' (last20_mean, final_best, robust_top10)");
 }
 
 namespace {

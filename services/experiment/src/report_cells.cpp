@@ -16,6 +16,7 @@ std::string label(const std::string& method) {
   if (method == "tau-hyperneat") return "τ-HyperNEAT";
   if (method == "tau-zero") return "τ-zero";
   if (method == "tau-fixed") return "τ-fixed";
+  if (method == "hyperneat-leaky") return "HyperNEAT-leaky";
   return method;
 }
 std::string short_label(const std::string& method) {
@@ -23,6 +24,7 @@ std::string short_label(const std::string& method) {
   if (method == "tau-hyperneat") return "τ";
   if (method == "tau-zero") return "τ0";
   if (method == "tau-fixed") return "τf";
+  if (method == "hyperneat-leaky") return "Hℓ";
   return method;
 }
 

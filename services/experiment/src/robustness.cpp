@@ -48,7 +48,8 @@ sim::SimSetup perturbed(const sim::SimSetup& nominal, const Perturbation& p) {
   }
   s.servo.stall_torque *= p.torque;
   s.trial.command_latency_ticks += p.latency_ticks;
-  if (p.substeps > 0) s.physics.substeps = p.substeps;
+  // A finer step of the same contact law (erp scaled to keep erp/dt), not a stiffer one.
+  if (p.substeps > 0) s.physics = sim::at_substeps(s.physics, p.substeps);
   return s;
 }
 

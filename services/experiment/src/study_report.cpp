@@ -117,9 +117,15 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
   const sim::TrialParams tp = sim::load_trial_params(p.config_dir + "/sim/trial.yaml");
   const bool capped = sim::max_plausible_fitness(tp) <= 10;
   const bool final_best = p.primary_endpoint == "final_best";
+  const bool robust_primary = p.primary_endpoint == "robust_top10";
   std::ostringstream md;
   md << "# Study `" << p.name << "`: " << LH << " vs " << LT << " gait learning on the Quadratot\n\n";
   if (!p.description.empty()) md << "**Experiment:** " << p.description << ".\n\n";
+  if (p.methods.size() > 2)
+    md << fmt::format(
+        "**This study has {} arms ({}); this report compares the first two only, and none of its tests is the "
+        "study's pre-registered analysis**, which its own pre-registration file names.\n\n",
+        p.methods.size(), fmt::join(p.methods, ", "));
   md << (p.name == "paper" ? "Reproduces" : "A variant of")
      << " section 4 of Silva, Sigel and Escobar, *Time delays in a HyperNEAT network to improve gait "
         "learning for legged robots*, in taugait's Bullet simulator.\n\n";
@@ -139,7 +145,11 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
                     tp.combine == sim::FitnessCombination::min ? "F = min(F_d, F_m) (paper eqs. 1-3)"
                                                                : "F = F_d F_m / 10 (F_d not capped past the target)");
   md << fmt::format("- primary endpoint (fixed in the experiment before the runs): {}\n",
-                    final_best ? "best F of the last generation" : fmt::format("population mean F over {}", last_gens));
+                    robust_primary ? std::string("the share of each run's final best 10 genomes that keep F ≥ 5 in "
+                                                 "≥ 90 of 100 perturbations (`experiment robustness`; not in this "
+                                                 "report, whose rows are all secondary)")
+                    : final_best   ? std::string("best F of the last generation")
+                                   : fmt::format("population mean F over {}", last_gens));
   md << "- the study's own configs (every file the runs read): `configs/` beside this report\n";
   if (!timing.command.empty()) md << "- regenerate with: `" << timing.command << "`\n";
   md << "\n## Wall time\n\n";
@@ -192,7 +202,8 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
     r.primary = claim.starts_with("**primary endpoint**");
     rows.push_back(compare ? compared(r, h, t) : r);
   };
-  row(std::string(final_best ? "" : "**primary endpoint**: ") + "mean F of the population over " + last_gens,
+  row(std::string(final_best || robust_primary ? "" : "**primary endpoint**: ") + "mean F of the population over " +
+          last_gens,
       "≈ 5 for both, no major difference", [](const RunAnalysis& r) { return r.last20_mean; });
   row("mean F of the population, last generation", "≈ 5 for both, no major difference",
       [](const RunAnalysis& r) { return r.final_mean; });
@@ -466,7 +477,9 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
                       tp.frequency_window_start,
                       tp.frequency_rule == sim::FrequencyRule::window
                           ? fmt::format("over the whole window, hysteresis {} rad", tp.frequency_hysteresis)
-                          : fmt::format("**sustained: the lower rate of the window's two halves**, hysteresis {} rad",
+                          : fmt::format("**sustained: the quieter half's rate unless both halves of the window hold as "
+                                        "many reversals (± 1)**, "
+                                        "hysteresis {} rad",
                                         tp.frequency_hysteresis));
     md << fmt::format("| a leg that never reverses | not stated | fails the trial (F = 1e-5) | {} |\n",
                       tp.still_leg_fails ? "fails (F = 0)" : "scores low, does not fail");
@@ -491,6 +504,9 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
                                         : std::string("fixed threshold"));
     if (std::count(p.methods.begin(), p.methods.end(), "tau-zero"))
       md << "| τ-zero | – | – | **τ-HyperNEAT's CPPNs with every delay forced to 0** |\n";
+    if (std::count(p.methods.begin(), p.methods.end(), "hyperneat-leaky"))
+      md << "| HyperNEAT-leaky | – | – | **HyperNEAT's CPPNs on a substrate of leaky-integrator nodes (time constant "
+         << layout.leak_ticks << " ticks), no delays** |\n";
     if (std::count(p.methods.begin(), p.methods.end(), "tau-fixed"))
       md << "| τ-fixed | – | – | **τ-HyperNEAT's CPPNs with each link's delay fixed by its place (uniform over 0 to "
          << layout.max_delay_ticks << " ticks, the same in every genome), not painted** |\n";

@@ -17,9 +17,14 @@ namespace taugait::evolution {
 // tau_fixed: tau-HyperNEAT's CPPN with its delay outputs ignored; each substrate link's delay is
 // instead fixed by the link's place (fixed_delay below), the same in every genome and run: the
 // control that tells "the substrate has delays" from "evolution chose the delays".
-enum class Method { hyperneat, tau_hyperneat, tau_zero, tau_fixed };
-inline constexpr const char* kMethodNames[] = {"hyperneat", "tau-hyperneat", "tau-zero", "tau-fixed"};  // by Method
-static_assert(std::size(kMethodNames) == static_cast<std::size_t>(Method::tau_fixed) + 1);
+// hyperneat_leaky: HyperNEAT (its CPPN, no delays) on a substrate whose hidden and output nodes
+// are leaky integrators with the layout's time constant (leak_ticks): memory of the recent past
+// without delay lines and without a parameter for evolution to set. The control that tells
+// "delays" from "any memory in the substrate".
+enum class Method { hyperneat, tau_hyperneat, tau_zero, tau_fixed, hyperneat_leaky };
+inline constexpr const char* kMethodNames[] = {"hyperneat", "tau-hyperneat", "tau-zero", "tau-fixed",
+                                               "hyperneat-leaky"};  // by Method
+static_assert(std::size(kMethodNames) == static_cast<std::size_t>(Method::hyperneat_leaky) + 1);
 std::string method_name(Method m);
 Method method_from_name(const std::string& name);  // InvalidInput for an unknown name, naming the known ones
 // Whether the method's substrate links carry delays (tau_hyperneat, tau_fixed).
@@ -46,10 +51,14 @@ struct SubstrateLayout {
   double max_weight = 0.111;
   // tau-HyperNEAT: delay ticks = round(max_delay_ticks / 2 * (tau + 1)), tau in [-1, 1]
   std::uint32_t max_delay_ticks = 10;  // 10 ticks at 160 Hz = 62.5 ms
-  double tick_rate = 160.0;            // Hz
-  double gait_frequency = 1.32;        // Hz, of the sin/cos inputs
-  bool add_distance_input = true;      // CPPN input 5: |p1 - p2|
-  bool squash_inputs = true;           // input nodes pass their value through the sigmoid (paper's code)
+  // hyperneat-leaky: each hidden and output node's time constant, in ticks. Each tick a node moves
+  // 1/leak_ticks of the way to its new activation. 5 ticks (31 ms) is the mean of the delays
+  // tau-HyperNEAT paints, uniform over 0..max_delay_ticks.
+  double leak_ticks = 5.0;
+  double tick_rate = 160.0;        // Hz
+  double gait_frequency = 1.32;    // Hz, of the sin/cos inputs
+  bool add_distance_input = true;  // CPPN input 5: |p1 - p2|
+  bool squash_inputs = true;       // input nodes pass their value through the sigmoid (paper's code)
   // false: the sin/cos cells carry a constant 1 instead (a bias: with no input at all the zero
   // state is an exact equilibrium of the substrate and nothing would ever move), so any rhythm
   // must come from the output -> input recurrence and the delays (the free-rhythm experiment).
@@ -77,6 +86,9 @@ struct SubstrateLink {
 struct SubstrateSpec {
   std::uint32_t num_inputs = 0, num_hidden = 0, num_outputs = 0;
   std::uint32_t max_delay = 0;
+  // Per tick, the fraction of the way each hidden and output node moves to its new activation:
+  // 1 (the default) is no leak, the node is its activation.
+  double leak = 1.0;
   std::vector<SubstrateLink> input_hidden;
   std::vector<SubstrateLink> hidden_output;
 };

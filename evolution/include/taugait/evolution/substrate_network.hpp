@@ -18,7 +18,8 @@ class SubstrateNetwork {
 
   std::size_t num_inputs() const { return num_inputs_; }
   std::size_t num_outputs() const { return num_outputs_; }
-  // Hidden and output nodes are bipolar sigmoids of their delayed, weighted inputs.
+  // Hidden and output nodes are bipolar sigmoids of their delayed, weighted inputs; with a leak
+  // below 1, leaky integrators of them (x += leak * (sigmoid - x) each tick).
   void step(std::span<const double> inputs, std::span<double> outputs);
   // Clears every delay line (all history zero) and the tick counter.
   void reset();
@@ -35,9 +36,11 @@ class SubstrateNetwork {
   std::size_t num_inputs_, num_hidden_, num_outputs_;
   std::uint32_t depth_;  // history slots per node = max delay + 1
   bool squash_inputs_;
+  double leak_;
   Links ih_, ho_;
   std::vector<double> input_history_;   // depth_ x num_inputs
   std::vector<double> hidden_history_;  // depth_ x num_hidden
+  std::vector<double> output_state_;    // the outputs' last values (the leak's memory)
   std::uint32_t head_ = 0;              // slot of the current tick
 };
 

@@ -19,6 +19,9 @@ namespace taugait::experiment {
 enum class PrimaryEndpoint {
   last20_mean,  // the population's mean F, averaged over the last 20 generations
   final_best,   // the best F of the last generation (for an uncapped fitness, which keeps improving)
+  // per run, the share of its final population's best 10 genomes that keep F >= 5 in >= 90 of
+  // 100 seeded perturbations (960 Hz physics in every other one): `experiment robustness` measures it
+  robust_top10,
 };
 std::string endpoint_name(PrimaryEndpoint e);
 PrimaryEndpoint endpoint_from_name(const std::string& name);  // InvalidInput naming the choices

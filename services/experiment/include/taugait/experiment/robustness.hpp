@@ -19,7 +19,7 @@ struct Perturbation {
   std::vector<double> link_mass;  // factor per link on its mass and inertia (empty: all 1)
   double torque = 1;              // factor on the servos' stall torque
   int latency_ticks = 0;          // ticks from the controller's command to the motors
-  int substeps = 0;               // physics steps per control tick (0: the nominal setting)
+  int substeps = 0;               // physics steps per control tick (0: the nominal setting), erp/dt kept
 };
 
 struct PerturbationRanges {
