@@ -200,7 +200,8 @@ TEST(Substrate, AnUnknownMethodIsNamedWithTheKnownOnes) {
     method_from_name("tau-hyper");
     FAIL() << "no throw";
   } catch (const InvalidInput& e) {
-    EXPECT_STREQ(e.what(), "unknown method 'tau-hyper' (hyperneat, tau-hyperneat, tau-zero, tau-fixed, hyperneat-leaky)");
+    EXPECT_STREQ(e.what(),
+                 "unknown method 'tau-hyper' (hyperneat, tau-hyperneat, tau-zero, tau-fixed, hyperneat-leaky)");
   }
 }
 
