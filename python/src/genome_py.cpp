@@ -97,7 +97,8 @@ void bind_genome(py::module_& m) {
           "A (targets, sources) matrix of the stage's delays in ticks, NaN where no link is expressed");
 
   py::class_<ev::GenomeFile>(m, "Genome", "A CPPN genome with the method it is for and what its file records.")
-      .def_readonly("method", &ev::GenomeFile::method, "hyperneat, tau-hyperneat, tau-zero, tau-fixed or hyperneat-leaky")
+      .def_readonly("method", &ev::GenomeFile::method,
+                    "hyperneat, tau-hyperneat, tau-zero, tau-fixed or hyperneat-leaky")
       .def_readonly("info", &ev::GenomeFile::info, "What the file records: fitness, distance, generation, ...")
       .def_property_readonly("id", [](const ev::GenomeFile& g) { return g.genome.id; })
       .def_property_readonly("nodes", [](const ev::GenomeFile& g) { return g.genome.nodes.size(); })
