@@ -152,16 +152,32 @@ def weights(links, out):
 
 
 def best_signals(a, runs):
-    """The signals of the best champion of each method (highest champion F, then lowest run)."""
+    """The signals of each method's best champion as the report names it: the highest F, and among
+    ties the one found in the earliest generation, then the lowest-numbered run."""
     best = {}
+    rank = lambda r: (-float(r["champion_fitness"]), int(r["champion_generation"]), int(r["run"]))
     for r in runs:
         m = r["method"]
-        if m not in best or float(r["champion_fitness"]) > float(best[m]["champion_fitness"]):
+        if m not in best or rank(r) < rank(best[m]):
             best[m] = r
     return {m: (r, rows(a / "signals" / f"{m}-{r['run']}.csv")) for m, r in best.items()}
 
 
-def joint_signals(signals, out):
+def tied(runs, signals):
+    """Per method, how many runs' champions share the plotted champion's F, for the captions."""
+    return {m: sum(1 for r in runs if r["method"] == m and r["champion_fitness"] == run["champion_fitness"])
+            for m, (run, _) in signals.items()}
+
+
+def which_champion(runs, signals):
+    ties = tied(runs, signals)
+    if all(n == 1 for n in ties.values()):
+        return "each method's highest-F champion"
+    said = ", ".join(f"{LABEL[m]}: {n} runs tie" for m, n in ties.items() if n > 1)
+    return f"each method's highest-F champion, of a tie the one found earliest ({said})"
+
+
+def joint_signals(signals, out, runs):
     fig, axes = plt.subplots(len(METHODS), 2, figsize=(11, 3 * len(METHODS)), sharex=True, sharey=True, squeeze=False)
     for i, m in enumerate(METHODS):
         if m not in signals:
@@ -177,11 +193,11 @@ def joint_signals(signals, out):
     for ax in axes[-1]:
         ax.set(xlabel="time (s)")
     axes[0][0].legend(fontsize=7, ncol=2)
-    fig.suptitle("Fig. 7: signals delivered to the leg joints by each method's best champion", fontsize=10)
+    fig.suptitle(f"Fig. 7: signals delivered to the leg joints by {which_champion(runs, signals)}", fontsize=10)
     save(fig, out, "fig7_joint_signals")
 
 
-def leg_signals(signals, out):
+def leg_signals(signals, out, runs):
     fig, axes = plt.subplots(2, 2, figsize=(11, 6), sharex=True, sharey=True)
     for ax, (name, key) in zip([axes[0][0], axes[1][0], axes[1][1], axes[0][1]], LEGS):  # as seen from above
         for m in METHODS:
@@ -196,7 +212,8 @@ def leg_signals(signals, out):
     for ax in axes[1]:
         ax.set(xlabel="time (s)")
     axes[0][0].legend(fontsize=7)
-    fig.suptitle("Fig. 8: the best champions' signals by leg (dark: hip, light: knee)", fontsize=10)
+    fig.suptitle(f"Fig. 8: signals by leg of {which_champion(runs, signals)} (dark: hip, light: knee)",
+                 fontsize=10)
     save(fig, out, "fig8_leg_signals")
 
 
@@ -263,8 +280,8 @@ def main(study_dir):
     delays(links, [r for r in runs if r["method"] == "tau-hyperneat"], out)
     weights(links, out)
     signals = best_signals(a, runs)
-    joint_signals(signals, out)
-    leg_signals(signals, out)
+    joint_signals(signals, out, runs)
+    leg_signals(signals, out, runs)
     coordination(a, out)
     return 0
 

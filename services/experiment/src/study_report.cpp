@@ -303,7 +303,9 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
         "hidden nodes (mean, last gen.) | CPPN connections (mean, last gen.) |\n|---|---|---|---|---|---|---|\n";
   for (const auto& r : a.runs)
     md << fmt::format("| {} | {} | {} | {} | {:.1f} | {:.2f} | {:.1f} |\n", r.run.method, r.run.index,
-                      r.first_at_ceiling < 0 ? std::string("never") : std::to_string(r.first_at_ceiling),
+                      !capped                  ? std::string("– (no ceiling)")
+                      : r.first_at_ceiling < 0 ? std::string("never")
+                                               : std::to_string(r.first_at_ceiling),
                       r.champion.generation, r.last20_species, r.final_hidden, r.final_connections);
   {
     const auto hs = values(a, H, [](const RunAnalysis& r) { return r.last20_species; });
@@ -338,7 +340,11 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
                             " (population mean F solid, best F dashed)";
   // Colours as scripts/plot_study.py's COLOR draws them; only this study's methods are named.
   auto colour = [](const std::string& m) {
-    return m == "hyperneat" ? "blue" : m == "tau-hyperneat" ? "orange" : m == "tau-zero" ? "green" : "purple";
+    return m == "hyperneat"         ? "blue"
+           : m == "tau-hyperneat"   ? "orange"
+           : m == "tau-zero"        ? "green"
+           : m == "hyperneat-leaky" ? "brown"
+                                    : "purple";
   };
   std::vector<std::string> keyed;
   for (const auto& m : p.methods) keyed.push_back(label(m) + " " + colour(m));
@@ -350,7 +356,8 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
       "over all champions (the claims table takes each champion's share first, then the mean over runs, so its "
       "numbers differ a little)",
       "Fig. 6: connection weights of the champions, per method",
-      "Fig. 7: the best champion of each method: commanded joint signals, proximal (hips) and distal (knees)",
+      "Fig. 7: the best champion of each method as named above (highest F; of a tie, the one found earliest): "
+      "commanded joint signals, proximal (hips) and distal (knees)",
       fig8.c_str(),
       "Coordination: per champion, the hips' phase shift 1 − R and the lag of every pair of legs",
       "Per run: species, mean CPPN connections and mean CPPN hidden nodes over the generations"};
