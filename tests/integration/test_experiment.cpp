@@ -329,6 +329,13 @@ TEST_F(Experiment, AStudyBegunByAnotherBinaryResumesOnlyWhenAllowedAndEachRunRec
   for (auto p = run.find("- commit: "); p != std::string::npos; p = run.find("- commit: ", p + 1)) ++sessions;
   EXPECT_EQ(sessions, 2u) << run;
   EXPECT_EQ(run.find("other_binary"), std::string::npos) << run;
+  // The report names every run whose sessions are not the study's commit.
+  const std::string report = read_text(d / "report.md");
+  EXPECT_NE(report.find("- 0 of 2 analysed runs were computed in every session by the study's commit "
+                        "0123456789abcdef0123456789abcdef01234567."),
+            std::string::npos)
+      << report;
+  EXPECT_NE(report.find("**Computed by another binary**: hyperneat-1 (2 sessions: "), std::string::npos) << report;
 }
 
 TEST_F(Experiment, RefusesToOverwriteAStudy) {
@@ -387,6 +394,11 @@ TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
   const std::string report = read_text(d / "report.md");
   EXPECT_NE(report.find("# Study `" + name + "`"), std::string::npos);
   EXPECT_NE(report.find("**Experiment:**"), std::string::npos);
+  // Every run of a fresh study was computed by the study's own binary, and the report says so.
+  EXPECT_NE(report.find("## Which binary computed each run"), std::string::npos) << report;
+  EXPECT_NE(report.find(" analysed runs were computed in every session by the study's commit "), std::string::npos)
+      << report;
+  EXPECT_EQ(report.find("**Computed by another binary**"), std::string::npos) << report;
   EXPECT_EQ(p.err().find("replays to"), std::string::npos) << p.err();  // champions replay to their F
   // A champion whose hips do not move has no gait: the report says so instead of a phase shift
   // (1 − R of no motion would read as "maximally phase-shifted").

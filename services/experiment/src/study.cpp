@@ -118,6 +118,23 @@ StudyPlan read_study_file(const fs::path& study_dir) {
   return p;
 }
 
+RunProvenance read_run_provenance(const fs::path& run_dir) {
+  const fs::path file = run_dir / "run.yaml";
+  RunProvenance p;
+  try {
+    // The checksum line is a YAML comment; the run file's own reader checks it when a run resumes.
+    const YAML::Node root = YAML::Load(
+        config::read_input_file_or_throw<evolution::InvalidInput>(file, config::kMaxConfigBytes, "run file"));
+    for (const auto& s : root["sessions"]) {
+      p.commits.push_back(s["commit"] ? s["commit"].as<std::string>() : "");
+      p.other_binary = p.other_binary || (s["other_binary"] && s["other_binary"].as<bool>());
+    }
+  } catch (const YAML::Exception& e) {
+    throw evolution::InvalidInput("'" + file.string() + "' is not a readable run file: " + e.msg);
+  }
+  return p;
+}
+
 std::uint32_t finished_generations(const fs::path& run_dir) {
   if (!evolution::has_run_checkpoint(run_dir)) return 0;
   return evolution::load_run_checkpoint(run_dir).checkpoint.state.generation;

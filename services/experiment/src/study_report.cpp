@@ -152,6 +152,34 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
                                    : fmt::format("population mean F over {}", last_gens));
   md << "- the study's own configs (every file the runs read): `configs/` beside this report\n";
   if (!timing.command.empty()) md << "- regenerate with: `" << timing.command << "`\n";
+  md << "\n## Which binary computed each run\n\n";
+  {
+    // One study, one binary: say which runs were not, from each run's own session records.
+    std::size_t same = 0, unrecorded = 0;
+    std::vector<std::string> other;
+    for (const auto& r : a.runs) {
+      const RunProvenance pv = read_run_provenance(r.run.dir);
+      if (pv.commits.empty()) {
+        ++unrecorded;
+        continue;
+      }
+      const bool all_same =
+          std::all_of(pv.commits.begin(), pv.commits.end(), [&](const std::string& c) { return c == p.source_commit; });
+      if (all_same && !pv.other_binary) {
+        ++same;
+        continue;
+      }
+      other.push_back(fmt::format("{} ({} session{}: {}{})", r.run.id(), pv.commits.size(),
+                                  pv.commits.size() == 1 ? "" : "s", fmt::join(pv.commits, ", "),
+                                  pv.other_binary ? "; resumed with --allow-other-binary" : ""));
+    }
+    md << fmt::format("- {} of {} analysed runs were computed in every session by the study's commit {}.\n", same,
+                      a.runs.size(), p.source_commit.empty() ? "(not recorded)" : p.source_commit);
+    if (unrecorded)
+      md << fmt::format("- {} run{} predate session records: which binary resumed them is not known.\n", unrecorded,
+                        unrecorded == 1 ? "" : "s");
+    if (!other.empty()) md << fmt::format("- **Computed by another binary**: {}.\n", fmt::join(other, "; "));
+  }
   md << "\n## Wall time\n\n";
   if (timing.wall_seconds > 0) {
     md << fmt::format(

@@ -49,4 +49,13 @@ StudyPlan read_study_file(const std::filesystem::path& study_dir);
 // it has none. InvalidInput if it has checkpoints but none is readable.
 std::uint32_t finished_generations(const std::filesystem::path& run_dir);
 
+// Which binaries computed a run: the commit of each session (start or resume) its run.yaml lists,
+// and whether a session was forced past a binary check (--allow-other-binary). Empty commits: the
+// run predates session records. InvalidInput when run.yaml is missing or unreadable.
+struct RunProvenance {
+  std::vector<std::string> commits;  // per session, in order
+  bool other_binary = false;
+};
+RunProvenance read_run_provenance(const std::filesystem::path& run_dir);
+
 }  // namespace taugait::experiment
