@@ -472,6 +472,18 @@ TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
         report.find(
             "**sustained: the quieter half's rate unless both halves of the window hold as many reversals (± 1)**"),
         std::string::npos);
+    // The pre-registered analysis: robustness of each run's final best genomes, tau against each arm.
+    Process robustness({taugait::test::taugait_bin(), "experiment", "robustness", d.string(), "--perturbations", "2",
+                        "--top", "2"});
+    ASSERT_EQ(finish(robustness), 0) << robustness.err();
+    const std::string robust = read_text(d / "robustness" / "report.md");
+    EXPECT_NE(robust.find("## Primary endpoint (pre-registered): robust_top10"), std::string::npos) << robust;
+    for (const char* arm : {"| HyperNEAT |", "| τ-zero |", "| τ-fixed |", "| HyperNEAT-leaky |"})
+      EXPECT_NE(robust.find(arm), std::string::npos) << arm << "\n" << robust;
+    EXPECT_NE(robust.find("Holm over the 4 comparisons"), std::string::npos) << robust;
+    EXPECT_NE(robust.find("instead of the study's 800 Hz"), std::string::npos) << robust;
+    const std::string shares = read_text(d / "robustness" / "robust_top10.csv");
+    EXPECT_EQ(std::count(shares.begin(), shares.end(), '\n'), 6) << shares;  // header + one row per run
   } else if (name == "paper-code") {
     EXPECT_NE(report.find("| a leg that never reverses | not stated | fails the trial (F = 1e-5) | fails (F = 0) |"),
               std::string::npos);

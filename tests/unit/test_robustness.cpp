@@ -79,3 +79,27 @@ TEST(Robustness, KeptIsRelativeToTheNominalAndThePerturbedMeanIsNot) {
   EXPECT_DOUBLE_EQ(walking.perturbed_mean(), 6.0);  // ...but has far more left
   EXPECT_EQ(experiment::GenomeRobustness{}.perturbed_mean(), 0.0);
 }
+
+TEST(Robustness, ARobustGenomeKeepsFAtLeastFiveInNinetyOfAHundredAndTheShareIsPerRun) {
+  auto genome = [](const std::string& method, std::uint32_t run, const std::string& kind, int above) {
+    experiment::GenomeRobustness g;
+    g.run.method = method;
+    g.run.index = run;
+    g.kind = kind;
+    g.perturbed.assign(100, 4.99);
+    for (int i = 0; i < above; ++i) g.perturbed[i] = 5.0;
+    return g;
+  };
+  EXPECT_TRUE(experiment::robust(genome("m", 1, "top 1", 90)));
+  EXPECT_FALSE(experiment::robust(genome("m", 1, "top 1", 89)));
+  EXPECT_FALSE(experiment::robust(experiment::GenomeRobustness{}));  // nothing replayed: not robust
+  experiment::StudyRobustness r;
+  r.genomes = {genome("tau-hyperneat", 1, "champion", 100), genome("tau-hyperneat", 1, "top 1", 95),
+               genome("tau-hyperneat", 1, "top 2", 10), genome("hyperneat", 1, "champion", 0),
+               genome("hyperneat", 1, "top 1", 0), genome("hyperneat", 2, "top 1", 100)};
+  const auto share = experiment::robust_share(r);
+  ASSERT_EQ(share.size(), 3u);
+  EXPECT_EQ(share.at({"tau-hyperneat", 1}), 0.5);  // the champion does not count
+  EXPECT_EQ(share.at({"hyperneat", 1}), 0.0);
+  EXPECT_EQ(share.at({"hyperneat", 2}), 1.0);
+}

@@ -67,7 +67,64 @@ double GenomeRobustness::perturbed_mean() const {
   return sum / static_cast<double>(perturbed.size());
 }
 
+bool robust(const GenomeRobustness& g) {
+  if (g.perturbed.empty()) return false;
+  const auto kept = std::count_if(g.perturbed.begin(), g.perturbed.end(), [](double f) { return f >= kRobustFitness; });
+  // Counted, not averaged: 90 of 100 is robust, 89 is not (no rounding at the line).
+  return static_cast<double>(kept) >= kRobustShare * static_cast<double>(g.perturbed.size()) - 1e-9;
+}
+
+std::map<std::pair<std::string, std::uint32_t>, double> robust_share(const StudyRobustness& r) {
+  std::map<std::pair<std::string, std::uint32_t>, std::pair<int, int>> counts;  // robust, of
+  for (const auto& g : r.genomes) {
+    if (g.kind == "champion") continue;
+    auto& [yes, of] = counts[{g.run.method, g.run.index}];
+    yes += robust(g), ++of;
+  }
+  std::map<std::pair<std::string, std::uint32_t>, double> share;
+  for (const auto& [key, c] : counts) share[key] = static_cast<double>(c.first) / c.second;
+  return share;
+}
+
 namespace {
+
+// The pre-registered robust_top10 analysis: the first method against each other one, Holm over
+// those comparisons, and the per-run values in robustness/robust_top10.csv.
+void robust_top10_section(std::ostringstream& md, const fs::path& dir, const StudyRobustness& r) {
+  const auto share = robust_share(r);
+  std::ostringstream csv;
+  csv << "method,run,robust_share\n";
+  for (const auto& [key, v] : share) csv << fmt::format("{},{},{}\n", key.first, key.second, v);
+  ev::write_file_atomically(dir / "robustness" / "robust_top10.csv", csv.str());
+  auto of = [&](const std::string& m) {
+    std::vector<double> v;
+    for (const auto& [key, x] : share)
+      if (key.first == m) v.push_back(x);
+    return v;
+  };
+  const auto& methods = r.plan.methods;
+  const std::string ref = methods.at(0);
+  std::vector<double> p;
+  for (std::size_t i = 1; i < methods.size(); ++i) p.push_back(rank_test_p(of(ref), of(methods[i])));
+  // A comparison that tests nothing (every value the same) is left out of the family: NaN.
+  const std::vector<double> holm = holm_adjusted_secondary(p, std::vector<bool>(p.size(), false));
+  md << "## Primary endpoint (pre-registered): robust_top10\n\n";
+  md << fmt::format(
+      "Per run, the share of its final population's {} best genomes that keep F ≥ {} in at least {:.0f} % of the "
+      "{} perturbations (`robust_top10.csv`). {} against each other arm; two-sided Mann-Whitney U; Holm over the "
+      "{} comparisons. A comparison is a finding only if its Holm p is below 0.05.\n\n",
+      r.options.top, kRobustFitness, 100 * kRobustShare, r.perturbations.size(), label(ref), p.size());
+  md << fmt::format(
+      "| {} against | {} | other arm | test | Holm p | effect ({} − other) |\n|---|---|---|---|---|---|\n", label(ref),
+      label(ref), short_label(ref));
+  for (std::size_t i = 1; i < methods.size(); ++i) {
+    const auto a = of(ref), b = of(methods[i]);
+    md << fmt::format("| {} | {} | {} | {} | {} | {} |\n", label(methods[i]), mean_std(a), mean_std(b), test_cell(a, b),
+                      std::isnan(holm[i - 1]) ? std::string("–") : fmt::format("{:.3g}", holm[i - 1]),
+                      effect_cell(a, b));
+  }
+  md << "\n";
+}
 
 struct Candidate {
   GenomeRobustness result;
@@ -106,6 +163,7 @@ StudyRobustness assess_robustness(const fs::path& dir, const RobustnessOptions& 
   for (const auto& m : r.plan.methods)
     setups.emplace(m, gait::load_gait_setup(ev::method_from_name(m), r.plan.config_dir));
   r.perturbations = draw_perturbations(o.perturbations, setups.begin()->second.sim.model.links.size(), o.seed);
+  r.study_substeps = setups.begin()->second.sim.physics.substeps;
 
   std::vector<Candidate> all;
   for (const StudyRun& run : study_runs(r.plan, dir)) {
@@ -208,9 +266,11 @@ fs::path write_robustness_report(const fs::path& dir, const StudyRobustness& r) 
       "generation left in checkpoint.yaml, scored here in the nominal simulator) were replayed under the same {} "
       "perturbations, drawn with seed {}: friction of ground, feet and links × U[0.7, 1.3]; every link's mass "
       "and inertia × U[0.9, 1.1]; the servos' stall torque × U[0.8, 1.0]; 0, 1 or 2 ticks of command latency; "
-      "and every other perturbation with the physics at 960 Hz instead of 480 Hz (robustness/perturbations.csv). "
-      "A genome's kept fraction is the mean over the perturbations of F_perturbed / F_nominal.\n\n",
-      r.options.top, r.perturbations.size(), r.options.seed);
+      "and every other perturbation with the physics at {:.0f} Hz instead of the study's {:.0f} Hz, the error "
+      "reduction per second kept (robustness/perturbations.csv). A genome's kept fraction is the mean over the "
+      "perturbations of F_perturbed / F_nominal.\n\n",
+      r.options.top, r.perturbations.size(), r.options.seed, 160.0 * PerturbationRanges{}.fine_substeps,
+      160.0 * r.study_substeps);
   if (!r.left_out.empty()) {
     md << "Not assessed (" << r.left_out.size() << " run(s) of the study):\n\n";
     for (const auto& why : r.left_out) md << "- " << why << "\n";
@@ -224,6 +284,8 @@ fs::path write_robustness_report(const fs::path& dir, const StudyRobustness& r) 
       runs = "; the runs were evolved at " + r.plan.source_commit;
     md << "Replayed by the binary of commit " << r.source_commit << runs << ".\n\n";
   }
+  const bool robust_primary = r.plan.primary_endpoint == "robust_top10";
+  if (robust_primary) robust_top10_section(md, dir, r);
   // The rows are collected first: each secondary row's Holm p depends on the others.
   struct Row {
     std::string what;
@@ -232,7 +294,8 @@ fs::path write_robustness_report(const fs::path& dir, const StudyRobustness& r) 
   };
   const std::vector<Row> rows{
       {"champion's nominal F", nominal(A, true), nominal(B, true)},
-      {"**champion: fraction of F kept**", per_run(A, true), per_run(B, true), true},
+      {robust_primary ? "champion: fraction of F kept" : "**champion: fraction of F kept**", per_run(A, true),
+       per_run(B, true), !robust_primary},
       {fmt::format("top {} of the final population: fraction of F kept (mean per run)", r.options.top),
        per_run(A, false), per_run(B, false)},
       {"champion: mean F under the perturbations", perturbed_mean(A, true), perturbed_mean(B, true)},
@@ -251,8 +314,11 @@ fs::path write_robustness_report(const fs::path& dir, const StudyRobustness& r) 
   md << fmt::format(
       "\nOne value per run; the test is the two-sided Mann-Whitney U test, effects as in the study report "
       "(Cliff's δ, Hodges-Lehmann shift with its interval, bootstrap interval of the difference of means). The "
-      "champion's kept fraction (bold) is the primary comparison; the other rows carry their p also Holm-adjusted "
-      "over the {} secondary tests.\n\n",
+      "{}; the other rows carry their p also Holm-adjusted over the {} secondary tests.\n\n",
+      robust_primary ? fmt::format("study's primary endpoint is robust_top10 (above), so every row here is secondary, "
+                                   "and compares only {} and {}",
+                                   label(A), label(B))
+                     : std::string("champion's kept fraction (bold) is the primary comparison"),
       secondary_tests);
   md << "| method | run | champion F | champion kept | top genomes' mean nominal F | top genomes kept |\n"
         "|---|---|---|---|---|---|\n";

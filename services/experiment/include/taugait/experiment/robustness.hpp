@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -57,10 +58,18 @@ struct StudyRobustness {
   StudyPlan plan;
   RobustnessOptions options;
   std::vector<Perturbation> perturbations;
+  int study_substeps = 0;                 // the study's own physics steps per tick
   std::vector<GenomeRobustness> genomes;  // per finished run: its champion, then its top genomes
   std::vector<std::string> left_out;      // "<run>: why" for every run not assessed (unfinished, no checkpoint)
   std::string source_commit;              // the replaying binary's commit, for the report (empty: not said)
 };
+
+// robust_top10's genome rule: F >= kRobustFitness in at least kRobustShare of the perturbations.
+inline constexpr double kRobustFitness = 5.0, kRobustShare = 0.9;
+bool robust(const GenomeRobustness& g);
+// Per run, the share of its top genomes (not the champion) that are robust: the robust_top10
+// endpoint when the run has 10. Keyed by (method, run index).
+std::map<std::pair<std::string, std::uint32_t>, double> robust_share(const StudyRobustness& r);
 
 // Replays the champions and the final populations' best genomes of every finished run, writes
 // <study>/robustness/{perturbations,robustness}.csv and returns what it measured.
