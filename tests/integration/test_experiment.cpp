@@ -473,8 +473,8 @@ TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
             "**sustained: the quieter half's rate unless both halves of the window hold as many reversals (± 1)**"),
         std::string::npos);
     // The pre-registered analysis: robustness of each run's final best genomes, tau against each arm.
-    Process robustness({taugait::test::taugait_bin(), "experiment", "robustness", d.string(), "--perturbations", "2",
-                        "--top", "2"});
+    Process robustness(
+        {taugait::test::taugait_bin(), "experiment", "robustness", d.string(), "--perturbations", "2", "--top", "2"});
     ASSERT_EQ(finish(robustness), 0) << robustness.err();
     const std::string robust = read_text(d / "robustness" / "report.md");
     EXPECT_NE(robust.find("## Primary endpoint (pre-registered): robust_top10"), std::string::npos) << robust;

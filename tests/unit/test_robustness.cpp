@@ -95,8 +95,8 @@ TEST(Robustness, ARobustGenomeKeepsFAtLeastFiveInNinetyOfAHundredAndTheShareIsPe
   EXPECT_FALSE(experiment::robust(experiment::GenomeRobustness{}));  // nothing replayed: not robust
   experiment::StudyRobustness r;
   r.genomes = {genome("tau-hyperneat", 1, "champion", 100), genome("tau-hyperneat", 1, "top 1", 95),
-               genome("tau-hyperneat", 1, "top 2", 10), genome("hyperneat", 1, "champion", 0),
-               genome("hyperneat", 1, "top 1", 0), genome("hyperneat", 2, "top 1", 100)};
+               genome("tau-hyperneat", 1, "top 2", 10),     genome("hyperneat", 1, "champion", 0),
+               genome("hyperneat", 1, "top 1", 0),          genome("hyperneat", 2, "top 1", 100)};
   const auto share = experiment::robust_share(r);
   ASSERT_EQ(share.size(), 3u);
   EXPECT_EQ(share.at({"tau-hyperneat", 1}), 0.5);  // the champion does not count
