@@ -139,3 +139,13 @@ add_test(NAME Format.TheCheckNamesAMisformattedFile
          COMMAND /bin/bash ${PROJECT_SOURCE_DIR}/tests/format/checker_catches.sh
                  ${PROJECT_SOURCE_DIR}/tests/format/check_format.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(Format.TheCheckNamesAMisformattedFile PROPERTIES LABELS unit)
+
+# The results page's multiplicity policy covers every test it prints: page_tests.csv, made from
+# the page by scripts/page_tests.py, must match it (a p added to the page without rerunning the
+# script fails here), and the script's adjustments are checked against hand-computed values.
+add_test(NAME ResultsPage.EveryPrintedTestIsInThePageWidePolicy
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/page_tests.py --check)
+set_tests_properties(ResultsPage.EveryPrintedTestIsInThePageWidePolicy PROPERTIES LABELS unit)
+add_test(NAME ResultsPage.TheAdjustmentsAreBenjaminiHochbergAndHolm
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/results/test_page_tests.py)
+set_tests_properties(ResultsPage.TheAdjustmentsAreBenjaminiHochbergAndHolm PROPERTIES LABELS unit)
