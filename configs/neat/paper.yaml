@@ -35,7 +35,8 @@ distance_weights: sum
 distance_small_genome: 11
 compatibility_threshold: 6.0
 target_species: 0                    # fixed threshold
-# Not in Table 1: Stanley's selection.
+# Not in Table 1: Stanley's selection (species | global_roulette, the paper code's | random_search, no
+# selection: each generation drawn afresh from the initial prior, a baseline).
 selection: species
 survival_threshold: 0.2
 species_elitism: 1                   # Stanley: champion of each species of more than 5 copied

@@ -47,9 +47,10 @@ NeatConfig parse_neat_config(const std::string& yaml, const std::string& origin)
     whole("target_species", c.target_species, 0, 100000);
     c.threshold_step = r.number("threshold_step", c.threshold_step, 0, 1e6);
     c.threshold_min = r.number("threshold_min", c.threshold_min, 0, 1e6);
-    c.selection = r.choice<SelectionScheme>(
-        "selection", c.selection,
-        {{"species", SelectionScheme::species}, {"global_roulette", SelectionScheme::global_roulette}});
+    c.selection = r.choice<SelectionScheme>("selection", c.selection,
+                                            {{"species", SelectionScheme::species},
+                                             {"global_roulette", SelectionScheme::global_roulette},
+                                             {"random_search", SelectionScheme::random_search}});
     prob("survival_threshold", c.survival_threshold);
     whole("species_elitism", c.species_elitism, 0, 100000);
     whole("elitism_min_species_size", c.elitism_min_species_size, 0, 100000);

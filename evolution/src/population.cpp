@@ -113,8 +113,10 @@ const GenerationStats& Population::advance(std::span<const double> fitness) {
     }
   }
 
-  std::vector<Genome> children =
-      config_.selection == SelectionScheme::species ? breed_species(fitness) : breed_global_roulette(fitness);
+  std::vector<Genome> children = config_.selection == SelectionScheme::species ? breed_species(fitness)
+                                 : config_.selection == SelectionScheme::global_roulette
+                                     ? breed_global_roulette(fitness)
+                                     : fresh_genomes();
   // New representatives: a random member of each species from the generation just scored.
   std::map<std::uint64_t, const Genome*> genome_by_id;
   for (const auto& g : genomes) genome_by_id[g.id] = &g;
@@ -234,6 +236,16 @@ std::vector<Genome> Population::breed_species(std::span<const double> fitness) {
     }
   }
   return children;
+}
+
+std::vector<Genome> Population::fresh_genomes() {
+  std::vector<Genome> out;
+  for (std::uint32_t i = 0; i < config_.population_size; ++i) {
+    Genome g = initial_genome(state_.num_inputs, state_.num_outputs, config_, state_.innovations, state_.rng);
+    g.id = new_id();
+    out.push_back(std::move(g));
+  }
+  return out;
 }
 
 std::vector<Genome> Population::breed_global_roulette(std::span<const double> fitness) {

@@ -266,7 +266,9 @@ std::string neat_config_to_yaml(const NeatConfig& c) {
     << "threshold_step: " << exact(c.threshold_step) << "\n"
     << "threshold_min: " << exact(c.threshold_min) << "\n"
     << "selection: "
-    << name(c.selection, {{SelectionScheme::species, "species"}, {SelectionScheme::global_roulette, "global_roulette"}})
+    << name(c.selection, {{SelectionScheme::species, "species"},
+                          {SelectionScheme::global_roulette, "global_roulette"},
+                          {SelectionScheme::random_search, "random_search"}})
     << "\n"
     << "survival_threshold: " << exact(c.survival_threshold) << "\n"
     << "species_elitism: " << c.species_elitism << "\n"

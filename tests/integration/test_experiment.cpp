@@ -450,6 +450,12 @@ TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
     EXPECT_NE(report.find("**τ-HyperNEAT's CPPNs with each link's delay fixed by its place"), std::string::npos);
   } else if (name == "speciation-control") {
     EXPECT_NE(report.find("**threshold adjusted toward 5 species**"), std::string::npos);
+  } else if (name == "delays-random-search") {
+    // No selection: the last generation is as minimal as the first (every CPPN has no hidden node).
+    EXPECT_NE(read_text(d / "configs" / "neat" / "paper.yaml").find("selection: random_search"), std::string::npos);
+    EXPECT_NE(report.find("**random search: no selection, each generation drawn from the initial prior**"),
+              std::string::npos)
+        << report;
   } else if (name == "delays") {
     // Five arms: every one ran, the leaky arm without delays, and the report says it compares
     // only the first two and names the pre-registered primary endpoint.
@@ -493,7 +499,8 @@ TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ExperimentVariant,
                          ::testing::Values("free-rhythm", "free-rhythm-tau-zero", "free-rhythm-tau-fixed", "uncapped",
-                                           "tau-zero", "speciation-control", "paper-code", "delays"),
+                                           "tau-zero", "speciation-control", "paper-code", "delays",
+                                           "delays-random-search"),
                          [](const auto& info) {
                            std::string n = info.param;
                            std::replace(n.begin(), n.end(), '-', '_');

@@ -158,3 +158,33 @@ TEST(Population, ChampionAndHistoryAreKept) {
   EXPECT_EQ(p.history().size(), 5u);
   EXPECT_EQ(p.genomes().size(), 100u);
 }
+
+TEST(Population, RandomSearchDrawsEveryGenerationFromTheInitialPriorAndKeepsTheBest) {
+  NeatConfig c = paper_config();
+  c.selection = SelectionScheme::random_search;
+  Population p(c, 5, 4, 11), again(c, 5, 4, 11);
+  const Genome first = p.genomes().front();
+  double best = 0;
+  for (int g = 0; g < 3; ++g) {
+    const auto f = score_like_gait(p);
+    best = std::max(best, *std::max_element(f.begin(), f.end()));
+    p.advance(f);
+    again.advance(score_like_gait(again));
+  }
+  // Every genome is an initial one, fresh: the minimal topology (inputs x outputs, no hidden node,
+  // every link enabled), new weights, new ids.
+  ASSERT_EQ(p.genomes().size(), c.population_size);
+  for (const auto& g : p.genomes()) {
+    EXPECT_EQ(g.nodes.size(), 9u);
+    EXPECT_EQ(g.connections.size(), 20u);
+    for (const auto& link : g.connections) EXPECT_TRUE(link.enabled);
+    EXPECT_GE(g.id, 3u * c.population_size);
+  }
+  EXPECT_NE(p.genomes().front().connections.front().weight, first.connections.front().weight);
+  EXPECT_EQ(p.champion()->fitness, best);  // the best of every draw is kept
+  EXPECT_EQ(p.state(), again.state());     // seeded: the same draws
+  // The scheme survives a checkpoint.
+  const auto path = std::filesystem::path(::testing::TempDir()) / "random.checkpoint.yaml";
+  write_checkpoint(path, p.config(), p.state());
+  EXPECT_EQ(read_checkpoint(path).config.selection, SelectionScheme::random_search);
+}

@@ -534,6 +534,9 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
                       tp.distance_cap ? "10 (saturates)" : "**10 d / target, uncapped**");
     md << fmt::format("| F from F_d and F_m | min | the same | {} |\n",
                       tp.combine == sim::FitnessCombination::min ? "min" : "**F_d F_m / 10**");
+    if (nc.selection == evolution::SelectionScheme::random_search)
+      md << "| selection | NEAT (species, offspring by fitness) | the same | **random search: no selection, each "
+            "generation drawn from the initial prior** |\n";
     md << fmt::format("| species | fixed threshold | the same | {} |\n",
                       nc.target_species ? fmt::format("**threshold adjusted toward {} species**", nc.target_species)
                                         : std::string("fixed threshold"));

@@ -18,6 +18,8 @@ enum class SelectionScheme {
                     // parents from the best `survival_threshold` of their species
   global_roulette,  // the paper's code: drop members below their species' mean, then roulette over
                     // the whole population on shared fitness
+  random_search,    // no selection: every generation is drawn afresh from the initial-genome
+                    // prior, the baseline that tells learning from the prior (same trial budget)
 };
 enum class CrossoverRule {
   fitter,  // matching genes from either parent, disjoint and excess from the fitter (NEAT)
