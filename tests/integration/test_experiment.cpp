@@ -331,7 +331,7 @@ TEST_F(Experiment, AStudyBegunByAnotherBinaryResumesOnlyWhenAllowedAndEachRunRec
   EXPECT_EQ(run.find("other_binary"), std::string::npos) << run;
   // The report names every run whose sessions are not the study's commit.
   const std::string report = read_text(d / "report.md");
-  EXPECT_NE(report.find("- 0 of 2 analysed runs were computed in every session by the study's commit "
+  EXPECT_NE(report.find("- 0 of 2 runs with session records were computed in every session by the study's commit "
                         "0123456789abcdef0123456789abcdef01234567."),
             std::string::npos)
       << report;
@@ -396,7 +396,8 @@ TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
   EXPECT_NE(report.find("**Experiment:**"), std::string::npos);
   // Every run of a fresh study was computed by the study's own binary, and the report says so.
   EXPECT_NE(report.find("## Which binary computed each run"), std::string::npos) << report;
-  EXPECT_NE(report.find(" analysed runs were computed in every session by the study's commit "), std::string::npos)
+  EXPECT_NE(report.find(" runs with session records were computed in every session by the study's commit "),
+            std::string::npos)
       << report;
   EXPECT_EQ(report.find("**Computed by another binary**"), std::string::npos) << report;
   EXPECT_EQ(p.err().find("replays to"), std::string::npos) << p.err();  // champions replay to their F

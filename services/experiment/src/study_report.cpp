@@ -173,11 +173,16 @@ fs::path write_study_report(const fs::path& dir, const StudyAnalysis& a, const S
                                   pv.commits.size() == 1 ? "" : "s", fmt::join(pv.commits, ", "),
                                   pv.other_binary ? "; resumed with --allow-other-binary" : ""));
     }
-    md << fmt::format("- {} of {} analysed runs were computed in every session by the study's commit {}.\n", same,
-                      a.runs.size(), p.source_commit.empty() ? "(not recorded)" : p.source_commit);
+    const std::string commit = p.source_commit.empty() ? "(not recorded)" : p.source_commit;
+    if (unrecorded < a.runs.size())
+      md << fmt::format(
+          "- {} of {} runs with session records were computed in every session by the study's commit {}.\n", same,
+          a.runs.size() - unrecorded, commit);
     if (unrecorded)
-      md << fmt::format("- {} run{} predate session records: which binary resumed them is not known.\n", unrecorded,
-                        unrecorded == 1 ? "" : "s");
+      md << fmt::format(
+          "- {} of {} analysed runs predate session records: the study was begun by commit {}, but which binary "
+          "resumed a run is not recorded.\n",
+          unrecorded, a.runs.size(), commit);
     if (!other.empty()) md << fmt::format("- **Computed by another binary**: {}.\n", fmt::join(other, "; "));
   }
   md << "\n## Wall time\n\n";
