@@ -3,8 +3,8 @@
 //   - the paper set-up: the committed paper study's champions and seeded first-generation genomes
 //     of both methods (Table 1 settings);
 //   - the committed free-rhythm, free-rhythm-tau-zero and uncapped studies (their own config
-//     copies): every run's champion and the elites of its final population's top species (the
-//     species' best of the last evaluated generation, copied unchanged into the checkpoint).
+//     copies): every run's champion and the first members of its final checkpoint's top species
+//     (usually, by species elitism, copies of those species' best genomes of the generation before).
 // The report gives, per candidate and per part of the suite, the median and 95th-percentile
 // distance error, the share of gaits whose fall decision and F agree with the reference, the time
 // per trial and whether the gate passes. A "floor" row scores the reference itself with the robot
@@ -66,8 +66,9 @@ std::vector<fs::path> run_dirs(const fs::path& study) {
   return runs;
 }
 
-// The checkpoint's genomes that are the `top` best species' elites: each species' first member is
-// the copy of its best genome of the generation before (species_elitism), for species large enough.
+// The first members of the checkpoint's `top` best species (by best F ever) large enough for
+// elitism. Elitism puts a copy of each such species' best genome first among its offspring, and
+// speciation usually keeps it there: usually, not always, that species' elite.
 std::vector<ev::Genome> species_elites(const fs::path& run, std::size_t top) {
   const ev::Checkpoint cp = ev::read_checkpoint(run / ev::kCheckpointFile);
   std::vector<const ev::Species*> species;
