@@ -1,0 +1,12 @@
+requests: 5583
+redispatched: 231
+backup_copies: 0
+duplicate_results: 83
+stale_results: 1
+results_for_other_runs: 5477
+implausible_results: 0
+workers_lost: 121
+mismatched_workers: 0
+unreachable_workers: 0
+best_results_rescored: 54
+rescored_contradicted: 0

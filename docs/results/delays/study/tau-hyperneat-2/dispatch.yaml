@@ -1,0 +1,12 @@
+requests: 4754
+redispatched: 234
+backup_copies: 0
+duplicate_results: 85
+stale_results: 4
+results_for_other_runs: 4757
+implausible_results: 0
+workers_lost: 121
+mismatched_workers: 0
+unreachable_workers: 0
+best_results_rescored: 46
+rescored_contradicted: 0
