@@ -24,7 +24,6 @@
 // within each of its four parts (a setting that is right on average and wrong for one study's
 // gaits would bias that study). The last column says whether a candidate passes it.
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -34,6 +33,7 @@
 #include <thread>
 #include <vector>
 
+#include <taugait/evolution/batch_evaluator.hpp>
 #include <taugait/evolution/neat_config.hpp>
 #include <taugait/evolution/population.hpp>
 #include <taugait/evolution/serialization.hpp>
@@ -138,17 +138,10 @@ Scored score(const std::vector<Gait>& gaits, const sim::PhysicsParams& physics) 
   }
   Scored s;
   s.results.resize(gaits.size());
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t i = next++; i < gaits.size(); i = next++)
-      s.results[i] = gait::run_gait_trial(gaits[i].genome, setups.at({gaits[i].config_dir, gaits[i].method}));
-  };
   const auto t0 = std::chrono::steady_clock::now();
-  {
-    std::vector<std::jthread> pool;
-    for (unsigned t = 1; t < g_threads; ++t) pool.emplace_back(work);
-    work();
-  }
+  ev::parallel_for(gaits.size(), g_threads, [&](std::size_t i) {
+    s.results[i] = gait::run_gait_trial(gaits[i].genome, setups.at({gaits[i].config_dir, gaits[i].method}));
+  });
   s.ms_per_trial = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() *
                    g_threads / static_cast<double>(gaits.size());
   double rows = 0, steps = 0;

@@ -25,19 +25,23 @@ std::vector<Outcome> SerialEvaluator::evaluate(std::span<const Genome> batch) {
   return out;
 }
 
+void parallel_for(std::size_t n, unsigned threads, const std::function<void(std::size_t)>& fn) {
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i = next++; i < n; i = next++) fn(i);
+  };
+  std::vector<std::jthread> pool;
+  for (unsigned t = 1; t < threads && t < n; ++t) pool.emplace_back(work);
+  work();
+}  // the pool joins here
+
 ThreadPoolEvaluator::ThreadPoolEvaluator(GenomeEvaluator fn, unsigned threads)
     : fn_(std::move(fn)), threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())) {}
 
 std::vector<Outcome> ThreadPoolEvaluator::evaluate(std::span<const Genome> batch) {
   std::vector<Outcome> out(batch.size());
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t i = next++; i < batch.size(); i = next++) out[i] = guarded(fn_, batch[i]);
-  };
-  std::vector<std::jthread> pool;
-  for (unsigned t = 1; t < threads_ && t < batch.size(); ++t) pool.emplace_back(work);
-  work();
-  pool.clear();  // joins
+  parallel_for(batch.size(), threads_, [&](std::size_t i) { out[i] = guarded(fn_, batch[i]); });
   return out;
 }
 

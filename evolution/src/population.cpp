@@ -19,11 +19,7 @@ Population::Population(const NeatConfig& config, std::uint32_t inputs, std::uint
   state_.num_outputs = outputs;
   state_.innovations = InnovationRecord(inputs + outputs, 0);
   state_.threshold = config.compatibility_threshold;
-  for (std::uint32_t i = 0; i < config.population_size; ++i) {
-    Genome g = initial_genome(inputs, outputs, config_, state_.innovations, state_.rng);
-    g.id = new_id();
-    state_.genomes.push_back(std::move(g));
-  }
+  state_.genomes = fresh_genomes();
   speciate();
 }
 

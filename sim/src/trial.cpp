@@ -41,7 +41,9 @@ bool TrialScorer::tick(const robot::JointArray& targets, const robot::RobotState
     for (std::size_t j = 0; j < robot::kJointCount; ++j) {
       const std::size_t before = counters_[j].reversals();
       counters_[j].add(signal[j]);
-      if (counters_[j].reversals() != before) reversal_ticks_[j].push_back(ticks_);
+      // Only the sustained rule needs to know when: the window rule counts.
+      if (p_.frequency_rule == FrequencyRule::sustained && counters_[j].reversals() != before)
+        reversal_ticks_[j].push_back(ticks_);
     }
   }
   ++ticks_;

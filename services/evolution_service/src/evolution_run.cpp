@@ -84,7 +84,8 @@ EvolutionRun::EvolutionRun(const EvolutionOptions& o) {
     const std::string now = gait::setup_fingerprint(run_.config_dir);
     if (!run_.setup_fingerprint.empty()) {
       // In the run's own form: a run begun by a build with the legacy hash compares as it was made.
-      const std::string same_form = gait::setup_fingerprint(run_.config_dir, run_.setup_fingerprint);
+      const bool current = run_.setup_fingerprint.rfind(std::string(gait::kFormat) + " ", 0) == 0;
+      const std::string same_form = current ? now : gait::setup_fingerprint(run_.config_dir, run_.setup_fingerprint);
       if (const std::string differ = gait::fingerprint_difference(same_form, run_.setup_fingerprint); !differ.empty())
         throw ev::InvalidInput(fmt::format(
             "cannot resume '{}': the configs in '{}' are not those the run started with ({} differ{}); put the run "

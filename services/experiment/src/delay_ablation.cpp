@@ -3,12 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <iostream>
 #include <sstream>
-#include <thread>
 
+#include <taugait/evolution/batch_evaluator.hpp>
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/gait/gait.hpp>
@@ -54,8 +53,7 @@ namespace {
 
 struct Job {
   std::size_t genome;  // index into the champions
-  DelayAblation how;
-  std::size_t draw;
+  DelayAblation how;   // draws of one kind are scored in draw order
   ev::SubstrateSpec spec;
 };
 
@@ -70,7 +68,7 @@ StudyAblation ablate_study(const fs::path& dir, const AblationOptions& o) {
 
   // Each champion decoded once; its ablated substrates drawn from a generator of its own run, so
   // adding or leaving out another run changes nothing here.
-  std::vector<StudyRun> runs;
+  std::vector<GenomeAblation> champions;
   std::vector<Job> jobs;
   for (const StudyRun& run : study_runs(a.plan, dir)) {
     if (run.method != "tau-hyperneat") continue;
@@ -81,44 +79,30 @@ StudyAblation ablate_study(const fs::path& dir, const AblationOptions& o) {
     const ev::Genome genome = ev::load_genome(run.dir / "champion.genome.yaml").genome;
     const ev::SubstrateSpec spec = ev::decode(genome, ev::Method::tau_hyperneat, nominal.layout);
     ev::Rng rng(o.seed * 0x9e3779b97f4a7c15ull + run.index);
-    const std::size_t g = runs.size();
-    runs.push_back(run);
-    jobs.push_back({g, DelayAblation::evolved, 0, spec});
-    jobs.push_back({g, DelayAblation::zeroed, 0, ablate_delays(spec, DelayAblation::zeroed, rng)});
+    const std::size_t g = champions.size();
+    champions.push_back({run, genome.id, 0, 0, 0, {}, {}});
+    jobs.push_back({g, DelayAblation::evolved, spec});
+    jobs.push_back({g, DelayAblation::zeroed, ablate_delays(spec, DelayAblation::zeroed, rng)});
     for (std::size_t d = 0; d < o.shuffles; ++d)
-      jobs.push_back({g, DelayAblation::shuffled, d, ablate_delays(spec, DelayAblation::shuffled, rng)});
+      jobs.push_back({g, DelayAblation::shuffled, ablate_delays(spec, DelayAblation::shuffled, rng)});
     for (std::size_t d = 0; d < o.redraws; ++d)
-      jobs.push_back({g, DelayAblation::redrawn, d, ablate_delays(spec, DelayAblation::redrawn, rng)});
-    a.genomes.push_back({run, genome.id, 0, 0, 0, {}, {}});
+      jobs.push_back({g, DelayAblation::redrawn, ablate_delays(spec, DelayAblation::redrawn, rng)});
   }
   for (const auto& why : a.left_out) std::cerr << "ablation: left out " << why << "\n";
-  if (runs.empty()) throw ev::InvalidInput("'" + dir.string() + "' has no finished tau-hyperneat run to ablate");
+  if (champions.empty()) throw ev::InvalidInput("'" + dir.string() + "' has no finished tau-hyperneat run to ablate");
 
   std::vector<int> physics{a.study_substeps};
   if (o.fine_substeps > 0 && o.fine_substeps != a.study_substeps) physics.push_back(o.fine_substeps);
-  const std::vector<GenomeAblation> templates = a.genomes;
-  a.genomes.clear();
-  const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
   for (const int substeps : physics) {
     gait::GaitSetup setup = nominal;
     // The finer step keeps the error reduction per second, as the convergence benchmark does: the
     // same contact law, integrated more finely.
     setup.sim.physics = sim::at_substeps(nominal.sim.physics, substeps);
     std::vector<double> f(jobs.size());
-    std::atomic<std::size_t> next{0}, done{0};
-    auto work = [&] {
-      for (std::size_t i = next++; i < jobs.size(); i = next++) {
-        f[i] = gait::run_substrate_trial(jobs[i].spec, setup).fitness;
-        ++done;
-      }
-    };
-    {
-      std::vector<std::jthread> pool;
-      for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-      work();
-    }
+    ev::parallel_for(jobs.size(), o.threads,
+                     [&](std::size_t i) { f[i] = gait::run_substrate_trial(jobs[i].spec, setup).fitness; });
     std::cerr << fmt::format("ablation: {} trials at {} substeps per tick\n", jobs.size(), substeps);
-    std::vector<GenomeAblation> rows = templates;
+    std::vector<GenomeAblation> rows = champions;
     for (auto& r : rows) r.substeps = substeps;
     for (std::size_t i = 0; i < jobs.size(); ++i) {
       GenomeAblation& r = rows[jobs[i].genome];

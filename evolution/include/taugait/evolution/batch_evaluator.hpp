@@ -21,6 +21,11 @@ struct Outcome {
 
 using GenomeEvaluator = std::function<Outcome(const Genome&)>;
 
+// Calls fn(i) for every i in [0, n) on `threads` threads (0 = hardware concurrency, this one
+// among them), each taking the next index from a shared counter; returns when all are done. fn
+// must be thread-safe and must not throw.
+void parallel_for(std::size_t n, unsigned threads, const std::function<void(std::size_t)>& fn);
+
 class BatchEvaluator {
  public:
   virtual ~BatchEvaluator() = default;

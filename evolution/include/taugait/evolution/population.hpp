@@ -84,7 +84,8 @@ class Population {
   void speciate();
   std::vector<Genome> breed_species(std::span<const double> fitness);
   std::vector<Genome> breed_global_roulette(std::span<const double> fitness);
-  // random_search: a whole population drawn from the initial-genome prior, as generation 0 is.
+  // A whole population drawn from the initial-genome prior: generation 0, and every generation of
+  // random_search.
   std::vector<Genome> fresh_genomes();
   std::uint64_t new_id() { return state_.next_genome_id++; }
 
