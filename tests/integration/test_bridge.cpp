@@ -26,6 +26,23 @@ namespace a = taugait::hardware::ax12_address;
 using taugait::test::Process;
 using namespace std::chrono_literals;
 
+namespace {
+// Torque off is a broadcast with no reply, so the bridge may exit before the emulator's thread has
+// taken the bytes off the line: every servo must be off within 2 s of the bridge's exit.
+void expect_torque_goes_off(hw::Emulator& emulator) {
+  const auto torque = [&](std::uint8_t id) {
+    return emulator.with_bus([&](hw::VirtualBus& b) { return b.servo(id)->read(a::torque_enable, 1)->front(); });
+  };
+  const auto all_off = [&] {
+    for (std::uint8_t id = 0; id < 9; ++id)
+      if (torque(id) != 0) return false;
+    return true;
+  };
+  for (int i = 0; i < 200 && !all_off(); ++i) std::this_thread::sleep_for(10ms);
+  for (std::uint8_t id = 0; id < 9; ++id) EXPECT_EQ(torque(id), 0) << int(id);
+}
+}  // namespace
+
 TEST(Bridge, DrivesTheServosReportsFaultsAndShutsDownSafely) {
   hw::Emulator emulator;
   Process bridge({taugait::test::taugait_bin(), "bridge", "--port", emulator.port()});
@@ -93,10 +110,7 @@ TEST(Bridge, DrivesTheServosReportsFaultsAndShutsDownSafely) {
   bridge.signal(SIGTERM);
   ASSERT_EQ(bridge.wait(10s).value_or(-1), 0) << bridge.err();
   EXPECT_NE(bridge.err().find("crouched, torque off"), std::string::npos) << bridge.err();
-  for (std::uint8_t id = 0; id < 9; ++id) {
-    EXPECT_EQ(emulator.with_bus([&](hw::VirtualBus& b) { return b.servo(id)->read(a::torque_enable, 1)->front(); }), 0)
-        << int(id);
-  }
+  expect_torque_goes_off(emulator);
   EXPECT_EQ(goal(0), static_cast<unsigned>(taugait::robot::ax12::position_units(0.5)));  // the crouch pose
 }
 
@@ -190,9 +204,8 @@ TEST(Bridge, WithMissingServoRefuseItDoesNotStartAndNamesTheServo) {
   EXPECT_NE(bridge.err().find("1 of 9 servos did not answer and missing_servo is refuse"), std::string::npos)
       << bridge.err();
   EXPECT_TRUE(emulator.with_bus([](hw::VirtualBus& b) { return b.servo(4)->goal_writes(); }).empty());
-  for (std::uint8_t id = 0; id < 9; ++id)  // the ones it had started are switched off again
-    EXPECT_EQ(emulator.with_bus([&](hw::VirtualBus& b) { return b.servo(id)->read(a::torque_enable, 1)->front(); }), 0)
-        << int(id);
+  // The ones it had started are switched off again.
+  expect_torque_goes_off(emulator);
 }
 
 TEST(Bridge, AServoSilentAtStartIsFlaggedAndStartedWhereItIsWhenItAnswers) {
