@@ -27,11 +27,15 @@ namespace taugait::sim {
 
 namespace {
 
+// btScalar is double in the project's build; the casts matter only in the float32 measurement build.
+btScalar bt(double x) {
+  return static_cast<btScalar>(x);
+}
 btVector3 bt(const Eigen::Vector3d& v) {
-  return {v.x(), v.y(), v.z()};
+  return {bt(v.x()), bt(v.y()), bt(v.z())};
 }
 btQuaternion bt(const Eigen::Quaterniond& q) {
-  return {q.x(), q.y(), q.z(), q.w()};
+  return {bt(q.x()), bt(q.y()), bt(q.z()), bt(q.w())};
 }
 btTransform bt(const Eigen::Isometry3d& t) {
   return btTransform(bt(Eigen::Quaterniond(t.linear()).normalized()), bt(Eigen::Vector3d(t.translation())));
