@@ -38,6 +38,8 @@ packages=(
   ffmpeg                                       # `taugait render`: frames to GIF / MP4
   python3 python3-matplotlib python3-numpy     # figures
   pybind11-dev python3-dev python3-pytest      # the Python module (python/) and its tests
+  munge slurmctld slurmd slurm-client          # deploy/slurm: a real one-node Slurm in the tests
+  systemd                                      # systemd-analyze verify: deploy/systemd's units
   python3-pandas                               # its tables as DataFrames (optional for users; tested here)
 )
 

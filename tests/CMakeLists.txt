@@ -115,6 +115,14 @@ add_dependencies(test_multihost taugait)
 add_test(NAME multihost COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multihost/with_hosts.sh 4 $<TARGET_FILE:test_multihost>)
 set_tests_properties(multihost PROPERTIES LABELS multihost ENVIRONMENT "TAUGAIT_DOMAIN=23" RESOURCE_LOCK test_multihost
                      TIMEOUT 900)
+# A study through a real Slurm (munge, slurmctld, slurmd on 127.0.0.1) in a nested namespace.
+add_test(NAME Slurm.AStudyCancelledAndSubmittedAgainEqualsTheLocalRun
+         COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm.sh $<TARGET_FILE:taugait> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Slurm.AStudyCancelledAndSubmittedAgainEqualsTheLocalRun PROPERTIES LABELS integration
+                     ENVIRONMENT "TAUGAIT_DOMAIN=46" TIMEOUT 600)
+add_test(NAME Deploy.TheSystemdUnitsVerifyAndATypoIsCaught
+         COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/deploy/check_units.sh $<TARGET_FILE:taugait> ${PROJECT_SOURCE_DIR})
+set_tests_properties(Deploy.TheSystemdUnitsVerifyAndATypoIsCaught PROPERTIES LABELS unit)
 taugait_test(test_security LABEL security DOMAIN 24 SOURCES integration/test_security.cpp LIBS taugait_dds yaml-cpp TIMEOUT 300)
 taugait_test(test_forgery LABEL security DOMAIN 43 SOURCES integration/test_forgery.cpp LIBS yaml-cpp TIMEOUT 300)
 add_subdirectory(interop)
