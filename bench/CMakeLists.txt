@@ -43,3 +43,7 @@ target_link_libraries(bench_pingpong PRIVATE taugait_dds taugait_warnings)
 
 add_executable(bench_rtps_guard bench_rtps_guard.cpp)
 target_link_libraries(bench_rtps_guard PRIVATE taugait_dds benchmark::benchmark taugait_warnings)
+
+# One evolution service against N zero-cost workers (bench-only, in a child process): its capacity.
+add_executable(bench_service_capacity bench_service_capacity.cpp)
+target_link_libraries(bench_service_capacity PRIVATE taugait_evolution_service taugait_gait taugait_robot_dds taugait_config taugait_process taugait_warnings)

@@ -12,6 +12,8 @@
 #include <initializer_list>
 #include <set>
 #include <sstream>
+#include <string_view>
+#include <type_traits>
 
 #include <taugait/config/fnv1a.hpp>
 #include <taugait/config/input_file.hpp>
@@ -314,58 +316,127 @@ std::string neat_config_to_yaml(const NeatConfig& c) {
 
 // ---- checkpoints -----------------------------------------------------------------------------
 
+namespace {
+// The checkpoint's YAML written directly, byte for byte what yaml-cpp's emitter wrote for it
+// (every committed checkpoint re-emits to its own bytes: test_serialization), at a fraction of
+// the emitter's cost: the service writes a checkpoint every generation.
+class CheckpointText {
+ public:
+  std::string out;
+
+  template <class... Parts>
+  void line(int indent, const Parts&... parts) {
+    out.append(static_cast<std::size_t>(indent), ' ');
+    (put(parts), ...);
+    out += '\n';
+  }
+  // A genome as a block mapping; its first key follows `first` ("- " of a sequence item, or
+  // nothing), the others are at `indent`.
+  void genome(int indent, std::string_view first, const Genome& g) {
+    line(indent - static_cast<int>(first.size()), first, "id: ", g.id);
+    line(indent, "inputs: ", g.num_inputs);
+    line(indent, "outputs: ", g.num_outputs);
+    line(indent, "nodes:");
+    if (g.nodes.empty()) line(indent + 2, "[]");
+    for (const auto& n : g.nodes)
+      line(indent + 2, "- {id: ", n.id, ", kind: ", kind_name(n.kind), ", activation: ", activation_name(n.activation),
+           "}");
+    line(indent, "connections:");
+    if (g.connections.empty()) line(indent + 2, "[]");
+    for (const auto& c : g.connections)
+      line(indent + 2, "- {innovation: ", c.innovation, ", source: ", c.source, ", target: ", c.target,
+           ", weight: ", Exact{c.weight}, ", enabled: ", c.enabled ? "true" : "false", "}");
+  }
+  // A flow sequence of triples: [[a, b, c], ...].
+  template <class Map>
+  void triples(const Map& m) {
+    out += '[';
+    bool first = true;
+    for (const auto& [k, v] : m) {
+      if (!first) out += ", ";
+      first = false;
+      out += '[';
+      put(k.first), out += ", ", put(k.second), out += ", ", put(v);
+      out += ']';
+    }
+    out += "]\n";
+  }
+
+  struct Exact {
+    double x;
+  };
+
+ private:
+  void put(std::string_view s) { out += s; }
+  void put(const char* s) { out += s; }
+  void put(Exact e) { out += exact(e.x); }
+  template <class T>
+  requires std::is_integral_v<T>
+  void put(T v) { out += std::to_string(v); }
+};
+}  // namespace
+
 std::string checkpoint_to_yaml(const NeatConfig& config, const PopulationState& st) {
-  YAML::Emitter e;
-  e << YAML::BeginMap;
-  e << YAML::Key << "taugait_checkpoint" << YAML::Value << kCheckpointVersion;
-  e << YAML::Key << "generation" << YAML::Value << st.generation;
-  e << YAML::Key << "inputs" << YAML::Value << st.num_inputs;
-  e << YAML::Key << "outputs" << YAML::Value << st.num_outputs;
-  e << YAML::Key << "config" << YAML::Value << YAML::Literal << neat_config_to_yaml(config);
-  e << YAML::Key << "rng" << YAML::Value << rng_state(st.rng);
-  e << YAML::Key << "next_genome_id" << YAML::Value << st.next_genome_id;
-  e << YAML::Key << "next_species_id" << YAML::Value << st.next_species_id;
-  e << YAML::Key << "threshold" << YAML::Value << exact(st.threshold);
-  e << YAML::Key << "innovations" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "next_node" << YAML::Value << st.innovations.next_node_id();
-  e << YAML::Key << "next_innovation" << YAML::Value << st.innovations.next_innovation();
-  e << YAML::Key << "connections" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (const auto& [k, v] : st.innovations.connections())
-    e << YAML::Flow << YAML::BeginSeq << k.first << k.second << v << YAML::EndSeq;
-  e << YAML::EndSeq;
-  e << YAML::Key << "splits" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (const auto& [k, v] : st.innovations.splits())
-    e << YAML::Flow << YAML::BeginSeq << k.first << k.second << v << YAML::EndSeq;
-  e << YAML::EndSeq << YAML::EndMap;
-  e << YAML::Key << "genomes" << YAML::Value << YAML::BeginSeq;
-  for (const auto& g : st.genomes) emit_genome(e, g);
-  e << YAML::EndSeq;
-  e << YAML::Key << "species" << YAML::Value << YAML::BeginSeq;
+  using Exact = CheckpointText::Exact;
+  CheckpointText t;
+  t.line(0, "taugait_checkpoint: ", kCheckpointVersion);
+  t.line(0, "generation: ", st.generation);
+  t.line(0, "inputs: ", st.num_inputs);
+  t.line(0, "outputs: ", st.num_outputs);
+  // A literal block: each line indented, empty lines left empty, and a blank line after it
+  // (the text's last newline, then the one before the next key).
+  t.line(0, "config: |");
+  const std::string text = neat_config_to_yaml(config);
+  for (std::size_t b = 0; b < text.size();) {
+    const std::size_t e = std::min(text.find('\n', b), text.size());
+    if (e > b)
+      t.line(2, std::string_view(text).substr(b, e - b));
+    else
+      t.line(0);
+    b = e + 1;
+  }
+  t.line(0);
+  t.line(0, "rng: ", rng_state(st.rng));
+  t.line(0, "next_genome_id: ", st.next_genome_id);
+  t.line(0, "next_species_id: ", st.next_species_id);
+  t.line(0, "threshold: ", Exact{st.threshold});
+  t.line(0, "innovations:");
+  t.line(2, "next_node: ", st.innovations.next_node_id());
+  t.line(2, "next_innovation: ", st.innovations.next_innovation());
+  t.out += "  connections: ";
+  t.triples(st.innovations.connections());
+  t.out += "  splits: ";
+  t.triples(st.innovations.splits());
+  t.line(0, "genomes:");
+  if (st.genomes.empty()) t.line(2, "[]");
+  for (const auto& g : st.genomes) t.genome(4, "- ", g);
+  t.line(0, "species:");
+  if (st.species.empty()) t.line(2, "[]");
   for (const auto& s : st.species) {
-    e << YAML::BeginMap << YAML::Key << "id" << YAML::Value << s.id << YAML::Key << "best_fitness" << YAML::Value
-      << exact(s.best_fitness) << YAML::Key << "last_improved" << YAML::Value << s.last_improved << YAML::Key
-      << "created" << YAML::Value << s.created << YAML::Key << "members" << YAML::Value << YAML::Flow << s.members
-      << YAML::Key << "representative" << YAML::Value;
-    emit_genome(e, s.representative);
-    e << YAML::EndMap;
+    t.line(2, "- id: ", s.id);
+    t.line(4, "best_fitness: ", Exact{s.best_fitness});
+    t.line(4, "last_improved: ", s.last_improved);
+    t.line(4, "created: ", s.created);
+    std::string members = "[";
+    for (std::size_t i = 0; i < s.members.size(); ++i) members += (i ? ", " : "") + std::to_string(s.members[i]);
+    t.line(4, "members: ", members, "]");
+    t.line(4, "representative:");
+    t.genome(6, "", s.representative);
   }
-  e << YAML::EndSeq;
   if (st.champion) {
-    e << YAML::Key << "champion" << YAML::Value << YAML::BeginMap << YAML::Key << "fitness" << YAML::Value
-      << exact(st.champion->fitness) << YAML::Key << "generation" << YAML::Value << st.champion->generation << YAML::Key
-      << "genome" << YAML::Value;
-    emit_genome(e, st.champion->genome);
-    e << YAML::EndMap;
+    t.line(0, "champion:");
+    t.line(2, "fitness: ", Exact{st.champion->fitness});
+    t.line(2, "generation: ", st.champion->generation);
+    t.line(2, "genome:");
+    t.genome(4, "", st.champion->genome);
   }
-  e << YAML::Key << "history" << YAML::Value << YAML::BeginSeq;
-  for (const auto& h : st.history) {
-    e << YAML::Flow << YAML::BeginSeq << h.generation << exact(h.best) << exact(h.mean) << exact(h.stddev)
-      << exact(h.worst) << h.best_genome << h.species << exact(h.threshold) << exact(h.mean_connections)
-      << exact(h.mean_hidden) << YAML::EndSeq;
-  }
-  e << YAML::EndSeq << YAML::EndMap;
-  std::string body = std::string(e.c_str()) + "\n";
-  return body + checksum_line(body);
+  t.line(0, "history:");
+  if (st.history.empty()) t.line(2, "[]");
+  for (const auto& h : st.history)
+    t.line(2, "- [", h.generation, ", ", Exact{h.best}, ", ", Exact{h.mean}, ", ", Exact{h.stddev}, ", ",
+           Exact{h.worst}, ", ", h.best_genome, ", ", h.species, ", ", Exact{h.threshold}, ", ",
+           Exact{h.mean_connections}, ", ", Exact{h.mean_hidden}, "]");
+  return t.out + checksum_line(t.out);
 }
 
 namespace {
@@ -394,16 +465,24 @@ std::string checksum_line(const std::string& body) {
   return sum;
 }
 
-Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) {
-  // The last line carries the checksum of everything before it: a truncated or altered file fails here.
+namespace {
+// The checkpoint's text without its last line, which carries the checksum of everything before
+// it: a truncated or altered file fails here.
+std::string checked_checkpoint_body(const std::string& text, const std::string& origin) {
   const auto pos = text.rfind("# checksum ");
   if (pos == std::string::npos || text.size() < pos + 28 || text.back() != '\n') {
     throw InvalidInput(origin + ": checkpoint is truncated (no checksum line at its end)");
   }
-  const std::string body = text.substr(0, pos);
+  std::string body = text.substr(0, pos);
   if (!checksum_matches(text.c_str() + pos, body)) {
     throw InvalidInput(origin + ": checkpoint checksum does not match its content (corrupt or edited)");
   }
+  return body;
+}
+}  // namespace
+
+Checkpoint parse_checkpoint(const std::string& text, const std::string& origin) {
+  const std::string body = checked_checkpoint_body(text, origin);
   const YAML::Node root = load_yaml(body, origin);
   Reader r{origin};
   if (!root.IsMap() || !root["taugait_checkpoint"]) r.fail("taugait_checkpoint", "missing: not a taugait checkpoint");
@@ -538,11 +617,13 @@ void save_run_checkpoint(const std::filesystem::path& dir, const NeatConfig& con
   const auto current = dir / kCheckpointFile;
   std::error_code ec;
   if (std::filesystem::exists(current)) {
-    // Only a checkpoint that reads back becomes the previous one: renaming a damaged file over a
-    // good checkpoint.prev.yaml would leave nothing usable if this write failed too.
+    // Only an intact checkpoint becomes the previous one: renaming a damaged file over a good
+    // checkpoint.prev.yaml would leave nothing usable if this write failed too. Intact means its
+    // checksum holds: it is then the text this writer emitted, which parses. (Parsing it again
+    // each generation cost as much as the rest of the service's work per genome.)
     bool readable = true;
     try {
-      read_checkpoint(current);
+      checked_checkpoint_body(read_text(current, "checkpoint", config::kMaxTableBytes), current.string());
     } catch (const InvalidInput&) {
       readable = false;
     }

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -284,4 +285,41 @@ TEST(Checkpoint, RotationNeverDemotesAnUnreadableCheckpoint) {
   EXPECT_EQ(read_checkpoint(dir / kPreviousCheckpointFile).state, st);
   EXPECT_EQ(read_checkpoint(dir / kCheckpointFile).state, p.state());
   EXPECT_TRUE(std::filesystem::exists(dir / "checkpoint.unreadable.yaml"));  // kept for a look, never used
+}
+
+// The checkpoint writer emits exactly what yaml-cpp's emitter wrote: every committed checkpoint
+// (written by it, in every study) parses and writes back to its own bytes. So does a population
+// with empty sequences (no splits, no history yet), in the layout yaml-cpp gives them.
+TEST(Checkpoint, EveryCommittedCheckpointWritesBackToItsOwnBytes) {
+  std::size_t checked = 0, legacy = 0;
+  for (const auto& e :
+       std::filesystem::recursive_directory_iterator(std::string(TAUGAIT_SOURCE_DIR) + "/docs/results")) {
+    const std::string name = e.path().filename().string();
+    if (name != kCheckpointFile && name != kPreviousCheckpointFile) continue;
+    std::ifstream in(e.path(), std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const Checkpoint cp = parse_checkpoint(text, e.path().string());
+    std::string again = checkpoint_to_yaml(cp.config, cp.state);
+    // Files from before the standard FNV-1a carry a legacy checksum line: their bodies compare.
+    if (text.find("\n# checksum fnv1a64 ") == std::string::npos) {
+      again = again.substr(0, again.rfind("# checksum ")) + text.substr(text.rfind("# checksum "));
+      ++legacy;
+    }
+    const auto at = std::mismatch(again.begin(), again.end(), text.begin(), text.end()).first - again.begin();
+    ASSERT_EQ(again, text) << e.path() << " differs at byte " << at << ": written '" << again.substr(at, 60)
+                           << "', committed '" << text.substr(at, 60) << "'";
+    ++checked;
+  }
+  EXPECT_GE(checked, 100u);    // the studies under docs/results hold over a hundred
+  EXPECT_LT(legacy, checked);  // and some of the current form, checksum line included
+}
+
+TEST(Checkpoint, EmptySequencesAreWrittenAsYamlCppWroteThem) {
+  NeatConfig config = load_neat_config(kConfigs + "paper.yaml");
+  config.population_size = 2;
+  const Population p(config, 5, 4, 9);  // generation 0: no splits, no history
+  const std::string text = checkpoint_to_yaml(config, p.state());
+  EXPECT_NE(text.find("\n  splits: []\n"), std::string::npos);
+  EXPECT_NE(text.find("\nhistory:\n  []\n# checksum fnv1a64 "), std::string::npos) << text;
+  EXPECT_EQ(parse_checkpoint(text).state, p.state());
 }
