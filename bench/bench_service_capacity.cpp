@@ -12,15 +12,16 @@
 // score hashed from the genome (so a run is a pure function of its seed, whoever answers), and
 // they announce a set-up fingerprint made up for this process ("bench-only ..."): a real service
 // sends them nothing and a real worker refuses this service's requests, so neither can be mixed
-// into a real run (tests/integration/test_bench_workers.cpp checks the first).
+// into a real run (test_bench_workers checks the first).
 // Not measured here: the real service also re-scores each generation's best in its own process
 // (one trial per generation, see bench_sim), which this service does not do.
-#include <fcntl.h>
+#include <pthread.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -37,6 +38,7 @@
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/participant.hpp>
 #include <taugait/dds/take_loop.hpp>
+#include <taugait/evolution_service/addressee_filter.hpp>
 #include <taugait/evolution_service/dds_evaluator.hpp>
 #include <taugait/evolution_service/evolution_run.hpp>
 #include <taugait/gait/evaluation_msg.hpp>
@@ -90,7 +92,10 @@ void fake_worker(const std::string& id, const std::string& fingerprint, std::chr
                  const std::atomic<bool>& stop) {
   tdds::Participant p(tdds::for_component(tdds::options_from_environment(), "bench zero-cost worker " + id, "worker"));
   tdds::Writer<msg::WorkerStatus> status(p, msg::kWorkerStatusTopic);
-  tdds::Reader<msg::EvaluationRequest> requests(p, msg::kEvaluationRequestTopic);
+  es::register_addressee_filter(p);
+  tdds::ReaderOptions own_requests;
+  own_requests.content_filter = es::addressee_filter(id);
+  tdds::Reader<msg::EvaluationRequest> requests(p, msg::kEvaluationRequestTopic, own_requests);
   tdds::Writer<msg::EvaluationResult> results(p, msg::kEvaluationResultTopic);
   std::uint64_t completed = 0;
   auto announce = [&] {
@@ -132,15 +137,19 @@ void fake_worker(const std::string& id, const std::string& fingerprint, std::chr
   std::printf("%s %llu\n", id.c_str(), static_cast<unsigned long long>(completed));
 }
 
+// Until SIGTERM or SIGINT; then each worker's id and the requests it answered, on stdout.
 int run_fake_workers(unsigned n, const std::string& fingerprint, std::chrono::milliseconds delay) {
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGTERM);
+  sigaddset(&stop_signals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);  // before any thread: all inherit it
   std::atomic<bool> stop{false};
   std::vector<std::thread> threads;
   for (unsigned i = 0; i < n; ++i)
     threads.emplace_back(fake_worker, "zero-cost-" + std::to_string(i + 1), fingerprint, delay, std::cref(stop));
-  // Until stdin closes or SIGTERM (the default action ends us; the parent only needs us gone).
-  char c;
-  while (::read(0, &c, 1) > 0) {
-  }
+  int sig = 0;
+  sigwait(&stop_signals, &sig);
   stop = true;
   for (auto& t : threads) t.join();
   return 0;
@@ -175,19 +184,11 @@ Measured measure(unsigned population, unsigned generations, unsigned workers, st
                  const fs::path& scratch) {
   std::random_device rd;
   const std::string fingerprint = "bench-only " + std::to_string(rd()) + std::to_string(rd());
-  // The workers' process, fed a pipe as stdin: closing it stops them.
-  int pipe_fds[2];
-  if (::pipe2(pipe_fds, O_CLOEXEC) != 0) throw std::runtime_error("pipe");
-  const int saved_stdin = ::dup(0);
-  ::dup2(pipe_fds[0], 0);
   process::SpawnOptions spawn;
   spawn.log = (scratch / "workers.log").string();
   process::ChildProcess child({"bench_service_capacity", "--fake-workers", std::to_string(workers), "--fingerprint",
                                fingerprint, "--delay-ms", std::to_string(delay.count())},
                               spawn);
-  ::dup2(saved_stdin, 0);
-  ::close(saved_stdin);
-  ::close(pipe_fds[0]);
 
   es::EvolutionOptions o;
   o.out = (scratch / ("run-" + std::to_string(population) + "-" + std::to_string(workers))).string();
@@ -230,7 +231,7 @@ Measured measure(unsigned population, unsigned generations, unsigned workers, st
   m.cpu_us_per_eval = 1e6 * (cpu_seconds() - cpu0) / static_cast<double>(evaluated);
   m.bytes_per_eval = (loopback_bytes() - bytes0) / static_cast<double>(evaluated);
   m.live = static_cast<unsigned>(evaluator.live_workers());
-  ::close(pipe_fds[1]);
+  child.terminate();
   if (child.wait(20000) < 0) child.kill();
   return m;
 }

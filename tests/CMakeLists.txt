@@ -63,6 +63,7 @@ taugait_test(test_run_directory LABEL unit SOURCES unit/test_run_directory.cpp L
 taugait_test(test_periodic_clock LABEL unit SOURCES unit/test_periodic_clock.cpp LIBS taugait_robot)
 taugait_test(test_child_process LABEL unit SOURCES unit/test_child_process.cpp LIBS taugait_process)
 taugait_test(test_dispatcher LABEL unit SOURCES unit/test_dispatcher.cpp LIBS taugait_evolution_service)
+taugait_test(test_addressee_filter LABEL unit SOURCES unit/test_addressee_filter.cpp LIBS taugait_evolution_service)
 taugait_test(test_evolution_run LABEL unit SOURCES unit/test_evolution_run.cpp LIBS taugait_evolution_service taugait_build_info)
 taugait_test(test_view_model LABEL unit SOURCES unit/test_view_model.cpp LIBS taugait_view_core)
 taugait_test(test_signals_csv LABEL unit SOURCES unit/test_signals_csv.cpp LIBS taugait_sim)
@@ -123,6 +124,8 @@ set_tests_properties(Slurm.AStudyCancelledAndSubmittedAgainEqualsTheLocalRun PRO
 add_test(NAME Deploy.TheSystemdUnitsVerifyAndATypoIsCaught
          COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/deploy/check_units.sh $<TARGET_FILE:taugait> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Deploy.TheSystemdUnitsVerifyAndATypoIsCaught PROPERTIES LABELS unit)
+taugait_test(test_bench_workers LABEL integration DOMAIN 47 SOURCES integration/test_bench_workers.cpp LIBS taugait_dds)
+add_dependencies(test_bench_workers bench_service_capacity)
 taugait_test(test_security LABEL security DOMAIN 24 SOURCES integration/test_security.cpp LIBS taugait_dds yaml-cpp TIMEOUT 300)
 taugait_test(test_forgery LABEL security DOMAIN 43 SOURCES integration/test_forgery.cpp LIBS yaml-cpp TIMEOUT 300)
 add_subdirectory(interop)

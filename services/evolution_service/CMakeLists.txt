@@ -1,5 +1,5 @@
 # The evolution service, its DDS batch evaluator, and the evaluation worker.
-add_library(taugait_evolution_service src/evolution_service.cpp src/dds_evaluator.cpp src/worker.cpp src/plot_script.cpp
+add_library(taugait_evolution_service src/addressee_filter.cpp src/evolution_service.cpp src/dds_evaluator.cpp src/worker.cpp src/plot_script.cpp
   src/run_directory.cpp src/dispatcher.cpp src/evolution_run.cpp)
 target_include_directories(taugait_evolution_service PUBLIC include)
 target_link_libraries(taugait_evolution_service

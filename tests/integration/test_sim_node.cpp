@@ -26,7 +26,7 @@ struct Peer {
   std::optional<msg::QosRole> role;
   tdds::Participant participant{tdds::options_from_environment()};
   tdds::Writer<msg::JointCommand> commands{participant, msg::kJointCommandTopic, tdds::WriterOptions{role, {}, {}}};
-  tdds::Reader<msg::JointState> states{participant, msg::kJointStateTopic, tdds::ReaderOptions{role, {}, {}}};
+  tdds::Reader<msg::JointState> states{participant, msg::kJointStateTopic, tdds::ReaderOptions{role, {}, {}, {}}};
 
   // Matched both ways, and a state heard: our reader matching the simulator's writer does not
   // mean its writer has matched our reader yet, and a reply written before that is lost to us.

@@ -1,5 +1,9 @@
 #include <taugait/dds/endpoint.hpp>
 
+#include <atomic>
+
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
+
 #include <spdlog/spdlog.h>
 
 #include <thread>
@@ -115,7 +119,19 @@ ReaderEndpoint::ReaderEndpoint(Participant& participant, std::string_view topic,
     : participant_(participant), topic_name_(topic), options_(std::move(options)) {
   if (options_.adjust) options_.adjust(qos);
   fdds::Topic& t = participant.topic(topic, type);
-  reader_ = participant.subscriber().create_datareader(&t, qos, this, event_mask());
+  fdds::TopicDescription* description = &t;
+  if (const auto& f = options_.content_filter) {
+    // Each filtered view has a name of its own within the participant.
+    static std::atomic<unsigned> views{0};
+    const std::string name = topic_name_ + "/filtered/" + std::to_string(views++);
+    filtered_ =
+        participant.native().create_contentfilteredtopic(name, &t, f->expression, f->parameters, f->class_name.c_str());
+    if (!filtered_)
+      throw DdsError("cannot create the content filter '" + f->class_name + "' on '" + topic_name_ +
+                     "' (is its factory registered? see the Fast DDS log above)");
+    description = filtered_;
+  }
+  reader_ = participant.subscriber().create_datareader(description, qos, this, event_mask());
   if (!reader_) throw DdsError("cannot create a reader on '" + topic_name_ + "' (see the Fast DDS log above)");
   reader_->get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available());
 }
@@ -128,6 +144,7 @@ ReaderEndpoint::ReaderEndpoint(Participant& participant, std::string_view topic,
 ReaderEndpoint::~ReaderEndpoint() {
   reader_->set_listener(nullptr);
   participant_.subscriber().delete_datareader(reader_);
+  if (filtered_) participant_.native().delete_contentfilteredtopic(filtered_);
 }
 
 bool ReaderEndpoint::take_into(void* sample, fdds::SampleInfo* info) {

@@ -6,6 +6,7 @@
 #include <taugait/dds/shutdown.hpp>
 #include <taugait/dds/take_loop.hpp>
 #include <taugait/evolution/errors.hpp>
+#include <taugait/evolution_service/addressee_filter.hpp>
 #include <taugait/gait/evaluation_msg.hpp>
 #include <taugait/gait/genome_msg.hpp>
 
@@ -39,9 +40,19 @@ struct DdsEvaluator::Impl {
     o.adjust = [](eprosima::fastdds::dds::DataReaderQos& q) { q.history().depth = 256; };
     return o;
   }
+  // The writer filters for each worker's reader (addressee_filter.hpp), for as many workers as
+  // the dispatcher may use at once and more (Fast DDS's default allows 32).
+  static dds::WriterOptions filtering(dds::Participant& p) {
+    register_addressee_filter(p);
+    dds::WriterOptions o;
+    o.adjust = [](eprosima::fastdds::dds::DataWriterQos& q) {
+      q.writer_resource_limits().reader_filters_allocation = {0, 1024, 1};
+    };
+    return o;
+  }
   Impl(dds::Participant& p, DispatchSettings s)
       : core(std::move(s)),
-        requests(p, msg::kEvaluationRequestTopic),
+        requests(p, msg::kEvaluationRequestTopic, filtering(p)),
         results(p, msg::kEvaluationResultTopic),
         statuses(p, msg::kWorkerStatusTopic, deep()) {}
 };

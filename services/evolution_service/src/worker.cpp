@@ -16,6 +16,7 @@
 #include <taugait/dds/participant.hpp>
 #include <taugait/dds/take_loop.hpp>
 #include <taugait/evolution/errors.hpp>
+#include <taugait/evolution_service/addressee_filter.hpp>
 #include <taugait/gait/evaluation_msg.hpp>
 #include <taugait/gait/gait.hpp>
 #include <taugait/gait/genome_msg.hpp>
@@ -39,7 +40,10 @@ int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
   const dds::DdsOptions dds_options = dds::for_component(dds_in, "taugait worker " + id, "worker");
   dds::Participant participant(dds_options);
   dds::Writer<msg::WorkerStatus> status(participant, msg::kWorkerStatusTopic);
-  dds::Reader<msg::EvaluationRequest> requests(participant, msg::kEvaluationRequestTopic);
+  register_addressee_filter(participant);
+  dds::ReaderOptions own_requests;
+  own_requests.content_filter = addressee_filter(id);
+  dds::Reader<msg::EvaluationRequest> requests(participant, msg::kEvaluationRequestTopic, own_requests);
   dds::Writer<msg::EvaluationResult> results(participant, msg::kEvaluationResultTopic);
   std::optional<controller::DdsRobot> dds_robot;
   if (o.loop_dds) {

@@ -11,6 +11,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <fastdds/dds/core/condition/StatusCondition.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -18,6 +19,7 @@
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 
 #include <taugait/dds/participant.hpp>
 #include <taugait/msg/type_support.hpp>
@@ -39,11 +41,23 @@ struct WriterOptions {
   std::function<void(eprosima::fastdds::dds::DataWriterQos&)> adjust;  // last word on the QoS
 };
 
+// A reader on a content-filtered view of its topic: `class_name` names a filter factory that the
+// participant has registered (register_content_filter_factory). A writer whose participant has the
+// same factory filters for the reader before sending, so a sample the filter refuses never leaves
+// the writer's host (Fast DDS 2.9: for readers without data sharing or multicast, and at most
+// WriterResourceLimits' reader_filters_allocation of them per writer).
+struct ContentFilter {
+  std::string class_name;
+  std::string expression;
+  std::vector<std::string> parameters;
+};
+
 struct ReaderOptions {
   std::optional<msg::QosRole> role;
   std::function<void(eprosima::fastdds::dds::DataReaderQos&)> adjust;
   // Called on a Fast DDS thread when the requested deadline is missed; must not block.
   std::function<void()> on_deadline_missed;
+  std::optional<ContentFilter> content_filter;  // a filtered view of the topic (above)
 };
 
 // Untyped writer: owns one DataWriter.
@@ -125,6 +139,7 @@ class ReaderEndpoint : private eprosima::fastdds::dds::DataReaderListener {
   Participant& participant_;
   std::string topic_name_;
   ReaderOptions options_;
+  eprosima::fastdds::dds::ContentFilteredTopic* filtered_ = nullptr;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   EndpointCounters counters_;
 };
