@@ -10,7 +10,7 @@
 //
 // The zero-cost workers exist only here. They answer every request after --delay-ms with a
 // score hashed from the genome (so a run is a pure function of its seed, whoever answers), and
-// they announce a set-up fingerprint made up for this process ("bench-only ..."): a real service
+// they announce a set-up fingerprint made up for this process ("bench-only ..."), four to a process: a real service
 // sends them nothing and a real worker refuses this service's requests, so neither can be mixed
 // into a real run (test_bench_workers checks the first).
 // Not measured here: the real service also re-scores each generation's best in its own process
@@ -19,6 +19,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -27,6 +28,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <random>
 #include <span>
 #include <sstream>
@@ -138,7 +140,7 @@ void fake_worker(const std::string& id, const std::string& fingerprint, std::chr
 }
 
 // Until SIGTERM or SIGINT; then each worker's id and the requests it answered, on stdout.
-int run_fake_workers(unsigned n, const std::string& fingerprint, std::chrono::milliseconds delay) {
+int run_fake_workers(unsigned first, unsigned n, const std::string& fingerprint, std::chrono::milliseconds delay) {
   sigset_t stop_signals;
   sigemptyset(&stop_signals);
   sigaddset(&stop_signals, SIGTERM);
@@ -147,7 +149,7 @@ int run_fake_workers(unsigned n, const std::string& fingerprint, std::chrono::mi
   std::atomic<bool> stop{false};
   std::vector<std::thread> threads;
   for (unsigned i = 0; i < n; ++i)
-    threads.emplace_back(fake_worker, "zero-cost-" + std::to_string(i + 1), fingerprint, delay, std::cref(stop));
+    threads.emplace_back(fake_worker, "zero-cost-" + std::to_string(first + i), fingerprint, delay, std::cref(stop));
   int sig = 0;
   sigwait(&stop_signals, &sig);
   stop = true;
@@ -184,11 +186,20 @@ Measured measure(unsigned population, unsigned generations, unsigned workers, st
                  const fs::path& scratch) {
   std::random_device rd;
   const std::string fingerprint = "bench-only " + std::to_string(rd()) + std::to_string(rd());
+  // At most kPerProcess workers per process, as real workers are one per process: dozens of
+  // participants in one process on a small machine starve each other's discovery.
+  constexpr unsigned kPerProcess = 4;
   process::SpawnOptions spawn;
   spawn.log = (scratch / "workers.log").string();
-  process::ChildProcess child({"bench_service_capacity", "--fake-workers", std::to_string(workers), "--fingerprint",
-                               fingerprint, "--delay-ms", std::to_string(delay.count())},
-                              spawn);
+  std::vector<std::unique_ptr<process::ChildProcess>> children;
+  for (unsigned first = 1; first <= workers; first += kPerProcess) {
+    const unsigned n = std::min(kPerProcess, workers - first + 1);
+    children.push_back(std::make_unique<process::ChildProcess>(
+        std::vector<std::string>{"bench_service_capacity", "--fake-workers", std::to_string(n), "--first-id",
+                                 std::to_string(first), "--fingerprint", fingerprint, "--delay-ms",
+                                 std::to_string(delay.count())},
+        spawn));
+  }
 
   es::EvolutionOptions o;
   o.out = (scratch / ("run-" + std::to_string(population) + "-" + std::to_string(workers))).string();
@@ -231,8 +242,9 @@ Measured measure(unsigned population, unsigned generations, unsigned workers, st
   m.cpu_us_per_eval = 1e6 * (cpu_seconds() - cpu0) / static_cast<double>(evaluated);
   m.bytes_per_eval = (loopback_bytes() - bytes0) / static_cast<double>(evaluated);
   m.live = static_cast<unsigned>(evaluator.live_workers());
-  child.terminate();
-  if (child.wait(20000) < 0) child.kill();
+  for (auto& c : children) c->terminate();
+  for (auto& c : children)
+    if (c->wait(20000) < 0) c->kill();
   return m;
 }
 
@@ -241,7 +253,7 @@ Measured measure(unsigned population, unsigned generations, unsigned workers, st
 int main(int argc, char** argv) {
   std::string populations = "100,1000", workers = "1,2,4,8,16,32,64", generations = "100:20,1000:4";
   std::string fingerprint;
-  unsigned fake = 0;
+  unsigned fake = 0, first_id = 1;
   long delay_ms = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i], v = argv[i + 1];
@@ -257,6 +269,8 @@ int main(int argc, char** argv) {
       fake = static_cast<unsigned>(std::stoul(v));
     else if (k == "--fingerprint")
       fingerprint = v;
+    else if (k == "--first-id")
+      first_id = static_cast<unsigned>(std::stoul(v));
     else {
       std::fprintf(stderr, "bench_service_capacity: unknown option '%s'\n", k.c_str());
       return 2;
@@ -266,7 +280,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_service_capacity: option '%s' needs a value\n", argv[argc - 1]);
     return 2;
   }
-  if (fake) return run_fake_workers(fake, fingerprint, std::chrono::milliseconds(delay_ms));
+  if (fake) return run_fake_workers(first_id, fake, fingerprint, std::chrono::milliseconds(delay_ms));
   if (!std::getenv("TAUGAIT_ISOLATED")) {
     std::fprintf(stderr, "bench_service_capacity: run it inside scripts/isolated (it opens DDS participants)\n");
     return 2;
