@@ -619,8 +619,8 @@ void save_run_checkpoint(const std::filesystem::path& dir, const NeatConfig& con
   if (std::filesystem::exists(current)) {
     // Only an intact checkpoint becomes the previous one: renaming a damaged file over a good
     // checkpoint.prev.yaml would leave nothing usable if this write failed too. Intact means its
-    // checksum holds: it is then the text this writer emitted, which parses. (Parsing it again
-    // each generation cost as much as the rest of the service's work per genome.)
+    // checksum holds, which catches truncation and damage; a resume still parses it in full.
+    // (Parsing it here each generation cost more than the rest of the service's work per genome.)
     bool readable = true;
     try {
       checked_checkpoint_body(read_text(current, "checkpoint", config::kMaxTableBytes), current.string());
