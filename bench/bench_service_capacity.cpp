@@ -16,6 +16,7 @@
 // Not measured here: the real service also re-scores each generation's best in its own process
 // (one trial per generation, see bench_sim), which this service does not do.
 #include <pthread.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -91,7 +92,7 @@ sim::TrialResult fake_trial(const msg::Genome& g) {
 
 // One zero-cost worker: the real worker's announcements and request filter, no trial.
 void fake_worker(const std::string& id, const std::string& fingerprint, std::chrono::milliseconds delay,
-                 const std::atomic<bool>& stop) {
+                 std::atomic<std::uint64_t>& completed) {
   tdds::Participant p(tdds::for_component(tdds::options_from_environment(), "bench zero-cost worker " + id, "worker"));
   tdds::Writer<msg::WorkerStatus> status(p, msg::kWorkerStatusTopic);
   es::register_addressee_filter(p);
@@ -99,7 +100,6 @@ void fake_worker(const std::string& id, const std::string& fingerprint, std::chr
   own_requests.content_filter = es::addressee_filter(id);
   tdds::Reader<msg::EvaluationRequest> requests(p, msg::kEvaluationRequestTopic, own_requests);
   tdds::Writer<msg::EvaluationResult> results(p, msg::kEvaluationResultTopic);
-  std::uint64_t completed = 0;
   auto announce = [&] {
     if (results.counters().matched.load() == 0) return;
     msg::WorkerStatus s;
@@ -129,32 +129,36 @@ void fake_worker(const std::string& id, const std::string& fingerprint, std::chr
       results.write(r);
     }
   });
-  while (!stop.load()) {
+  for (;;) {  // until the process ends
     loop.run_once(std::chrono::milliseconds(50));
     if (Clock::now() - last > std::chrono::milliseconds(500)) {
       announce();
       last = Clock::now();
     }
   }
-  std::printf("%s %llu\n", id.c_str(), static_cast<unsigned long long>(completed));
 }
 
 // Until SIGTERM or SIGINT; then each worker's id and the requests it answered, on stdout.
 int run_fake_workers(unsigned first, unsigned n, const std::string& fingerprint, std::chrono::milliseconds delay) {
+  prctl(PR_SET_PDEATHSIG, SIGTERM);  // a benchmark killed outright takes its workers along
+  if (getppid() == 1) return 0;      // it was gone already
   sigset_t stop_signals;
   sigemptyset(&stop_signals);
   sigaddset(&stop_signals, SIGTERM);
   sigaddset(&stop_signals, SIGINT);
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);  // before any thread: all inherit it
-  std::atomic<bool> stop{false};
-  std::vector<std::thread> threads;
+  std::vector<std::atomic<std::uint64_t>> completed(n);
   for (unsigned i = 0; i < n; ++i)
-    threads.emplace_back(fake_worker, "zero-cost-" + std::to_string(first + i), fingerprint, delay, std::cref(stop));
+    std::thread(fake_worker, "zero-cost-" + std::to_string(first + i), fingerprint, delay, std::ref(completed[i]))
+        .detach();
   int sig = 0;
   sigwait(&stop_signals, &sig);
-  stop = true;
-  for (auto& t : threads) t.join();
-  return 0;
+  for (unsigned i = 0; i < n; ++i)
+    std::printf("zero-cost-%u %llu\n", first + i, static_cast<unsigned long long>(completed[i].load()));
+  std::fflush(stdout);
+  // No participant is torn down: one whose peer has gone can block for seconds in a reliable
+  // write or in its destructor, and a benchmark's workers owe nobody a clean goodbye.
+  std::_Exit(0);
 }
 
 double cpu_seconds() {
