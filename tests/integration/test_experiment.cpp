@@ -491,6 +491,20 @@ TEST_P(ExperimentVariant, RunsEndToEndWithItsOwnConfigs) {
     EXPECT_NE(robust.find("instead of the study's 800 Hz"), std::string::npos) << robust;
     const std::string shares = read_text(d / "robustness" / "robust_top10.csv");
     EXPECT_EQ(std::count(shares.begin(), shares.end(), '\n'), 6) << shares;  // header + one row per run
+    // The pre-registered secondary endpoints: 5 endpoints x 4 comparisons under one Holm, and their
+    // per-run values, every one a number (the champion's fine-physics F and the sustained share
+    // are measured, not left NaN).
+    EXPECT_NE(robust.find("## Secondary endpoints (pre-registered)"), std::string::npos) << robust;
+    EXPECT_NE(robust.find("Holm over all 20 secondary tests together"), std::string::npos) << robust;
+    for (const char* row : {"| champion's F at 960 Hz | τ-zero |", "| species, last 20 generations (confound check) |",
+                            "whose hips swing ≥ 50 mrad late in the window | HyperNEAT-leaky |"})
+      EXPECT_NE(robust.find(row), std::string::npos) << row << "\n" << robust;
+    const std::string secondary = read_text(d / "robustness" / "secondary.csv");
+    EXPECT_EQ(std::count(secondary.begin(), secondary.end(), '\n'), 6) << secondary;
+    EXPECT_EQ(secondary.find("nan"), std::string::npos) << secondary;
+    EXPECT_NE(
+        secondary.find("method,run,last20_mean,final_best,champion_fine_fitness,sustained_share,last20_species\n"),
+        std::string::npos);
   } else if (name == "paper-code") {
     EXPECT_NE(report.find("| a leg that never reverses | not stated | fails the trial (F = 1e-5) | fails (F = 0) |"),
               std::string::npos);

@@ -8,6 +8,8 @@
 #include "sine_gait.hpp"
 
 using namespace taugait;
+using experiment::kSustainedHipAmplitude;
+using experiment::late_hip_amplitude;
 using experiment::Perturbation;
 
 namespace {
@@ -102,4 +104,32 @@ TEST(Robustness, ARobustGenomeKeepsFAtLeastFiveInNinetyOfAHundredAndTheShareIsPe
   EXPECT_EQ(share.at({"tau-hyperneat", 1}), 0.5);  // the champion does not count
   EXPECT_EQ(share.at({"hyperneat", 1}), 0.0);
   EXPECT_EQ(share.at({"hyperneat", 2}), 1.0);
+}
+
+// The secondary endpoint's amplitude: the hips' largest half peak-to-peak command after the
+// window's midpoint only, so a gait that rang down before it has none; knees do not count.
+TEST(Robustness, TheLateHipAmplitudeSeesOnlyTheHipsInTheWindowsSecondHalf) {
+  const sim::RobotModel model =
+      sim::load_robot_model(std::string(TAUGAIT_SOURCE_DIR) + "/configs/robot/quadratot.urdf");
+  std::size_t hip = model.joints.size(), knee = model.joints.size();
+  for (std::size_t j = 0; j < model.joints.size(); ++j) {
+    if (model.joints[j].name.ends_with("_hip") && hip == model.joints.size()) hip = j;
+    if (!model.joints[j].name.ends_with("_hip") && knee == model.joints.size()) knee = j;
+  }
+  ASSERT_LT(hip, model.joints.size());
+  ASSERT_LT(knee, model.joints.size());
+  sim::TrialSignals s;
+  for (int t = 0; t <= 600; ++t) {  // 6 s at 100 Hz; window from 1 s, so its midpoint is 3.5 s
+    const double time = t / 100.0;
+    robot::JointArray c{};
+    c[hip] = time < 3.5 ? 0.4 * std::sin(8 * time) : 0.02 * std::sin(8 * time);  // rings down at 3.5 s
+    c[knee] = 0.5 * std::sin(8 * time);                                          // a knee keeps swinging
+    s.time.push_back(time);
+    s.command.push_back(c);
+  }
+  EXPECT_NEAR(late_hip_amplitude(s, 1.0, model), 0.02, 1e-3);
+  EXPECT_LT(late_hip_amplitude(s, 1.0, model), kSustainedHipAmplitude);
+  for (auto& c : s.command) c[hip] = 0.3 * std::sin(8 * (&c - s.command.data()) / 100.0);
+  EXPECT_NEAR(late_hip_amplitude(s, 1.0, model), 0.3, 2e-3);
+  EXPECT_EQ(late_hip_amplitude(sim::TrialSignals{}, 1.0, model), 0);
 }

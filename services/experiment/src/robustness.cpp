@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -86,7 +87,102 @@ std::map<std::pair<std::string, std::uint32_t>, double> robust_share(const Study
   return share;
 }
 
+double late_hip_amplitude(const sim::TrialSignals& signals, double window_start, const sim::RobotModel& model) {
+  if (signals.time.empty()) return 0;
+  const double mid = window_start + (signals.time.back() - window_start) / 2;
+  double largest = 0;
+  for (std::size_t j = 0; j < model.joints.size(); ++j) {
+    const std::string& name = model.joints[j].name;
+    if (name.size() < 4 || name.compare(name.size() - 4, 4, "_hip") != 0) continue;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (std::size_t t = 0; t < signals.time.size(); ++t) {
+      if (signals.time[t] < mid) continue;
+      lo = std::min(lo, signals.command[t][j]);
+      hi = std::max(hi, signals.command[t][j]);
+    }
+    if (hi >= lo) largest = std::max(largest, (hi - lo) / 2);
+  }
+  return largest;
+}
+
 namespace {
+
+// The pre-registered secondary endpoints of a robust_top10 study (its PREREGISTRATION.md): per
+// run the population's mean F over the last 20 generations, the last generation's best F, the
+// champion's F at the fine physics, the share of its final best genomes whose hips still swing
+// kSustainedHipAmplitude in the window's second half, and the species over the last 20
+// generations (a confound check); the first method against each other one, Holm over all of
+// these tests together, values per run in robustness/secondary.csv.
+void secondary_section(std::ostringstream& md, const fs::path& dir, const StudyRobustness& r) {
+  struct PerRun {
+    RunTail tail;
+    double champion_fine = 0, sustained = 0;
+    int top = 0;
+  };
+  std::map<std::pair<std::string, std::uint32_t>, PerRun> runs;
+  for (const auto& g : r.genomes) {
+    PerRun& p = runs[{g.run.method, g.run.index}];
+    if (g.kind == "champion") {
+      p.tail = read_run_tail(g.run.dir);
+      p.champion_fine = g.fine_nominal;
+    } else {
+      p.sustained += g.late_hip_amplitude >= kSustainedHipAmplitude, ++p.top;
+    }
+  }
+  for (auto& [key, p] : runs)
+    if (p.top) p.sustained /= p.top;
+  std::ostringstream csv;
+  csv << "method,run,last20_mean,final_best,champion_fine_fitness,sustained_share,last20_species\n";
+  for (const auto& [key, p] : runs)
+    csv << fmt::format("{},{},{},{},{},{},{}\n", key.first, key.second, p.tail.last20_mean, p.tail.final_best,
+                       p.champion_fine, p.sustained, p.tail.last20_species);
+  ev::write_file_atomically(dir / "robustness" / "secondary.csv", csv.str());
+
+  struct Endpoint {
+    std::string what;
+    double (*value)(const PerRun&);
+  };
+  const std::vector<Endpoint> endpoints{
+      {"population mean F, last 20 generations", [](const PerRun& p) { return p.tail.last20_mean; }},
+      {"best F, last generation", [](const PerRun& p) { return p.tail.final_best; }},
+      {fmt::format("champion's F at {:.0f} Hz", 160.0 * PerturbationRanges{}.fine_substeps),
+       [](const PerRun& p) { return p.champion_fine; }},
+      {fmt::format("share of the final best {} whose hips swing ≥ {:.0f} mrad late in the window", r.options.top,
+                   1000 * kSustainedHipAmplitude),
+       [](const PerRun& p) { return p.sustained; }},
+      {"species, last 20 generations (confound check)", [](const PerRun& p) { return p.tail.last20_species; }}};
+  const auto& methods = r.plan.methods;
+  const std::string ref = methods.at(0);
+  auto of = [&](const std::string& m, const Endpoint& e) {
+    std::vector<double> v;
+    for (const auto& [key, p] : runs)
+      if (key.first == m) v.push_back(e.value(p));
+    return v;
+  };
+  std::vector<double> p;
+  for (const auto& e : endpoints)
+    for (std::size_t i = 1; i < methods.size(); ++i) p.push_back(rank_test_p(of(ref, e), of(methods[i], e)));
+  const std::vector<double> holm = holm_adjusted_secondary(p, std::vector<bool>(p.size(), false));
+  md << "## Secondary endpoints (pre-registered)\n\n";
+  md << fmt::format(
+      "Per run (`secondary.csv`); {} against each other arm; two-sided Mann-Whitney U; Holm over all {} secondary "
+      "tests together. Each is secondary: it qualifies the primary endpoint and decides nothing on its own.\n\n",
+      label(ref), p.size());
+  md << fmt::format(
+      "| endpoint | other arm | {} | that arm | test | Holm p | effect ({} − other) |\n"
+      "|---|---|---|---|---|---|---|\n",
+      label(ref), short_label(ref));
+  std::size_t k = 0;
+  for (const auto& e : endpoints) {
+    for (std::size_t i = 1; i < methods.size(); ++i, ++k) {
+      const auto a = of(ref, e), b = of(methods[i], e);
+      md << fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", e.what, label(methods[i]), mean_std(a), mean_std(b),
+                        test_cell(a, b), std::isnan(holm[k]) ? std::string("–") : fmt::format("{:.3g}", holm[k]),
+                        effect_cell(a, b));
+    }
+  }
+  md << "\n";
+}
 
 // The pre-registered robust_top10 analysis: the first method against each other one, Holm over
 // those comparisons, and the per-run values in robustness/robust_top10.csv.
@@ -204,6 +300,23 @@ StudyRobustness assess_robustness(const fs::path& dir, const RobustnessOptions& 
               << std::flush;
   }
   std::cerr << "\n";
+  if (r.plan.primary_endpoint == "robust_top10") {
+    // The secondary endpoints' own replays: nominal with the signals recorded, and at the fine physics.
+    ev::parallel_for(all.size(), o.threads, [&](std::size_t i) {
+      Candidate& c = all[i];
+      const gait::GaitSetup& setup = setups.at(c.result.run.method);
+      try {
+        const sim::TrialResult t = gait::run_gait_trial(c.genome, setup, true);
+        c.result.late_hip_amplitude =
+            late_hip_amplitude(*t.signals, setup.sim.trial.frequency_window_start, setup.sim.model);
+        gait::GaitSetup fine = setup;
+        fine.sim.physics = sim::at_substeps(setup.sim.physics, PerturbationRanges{}.fine_substeps);
+        c.result.fine_nominal = gait::run_gait_trial(c.genome, fine).fitness;
+      } catch (const std::exception&) {
+        // A genome that cannot be replayed keeps NaN: the rank test then has no value for it.
+      }
+    });
+  }
   for (auto& c : all) r.genomes.push_back(std::move(c.result));
 
   fs::create_directories(dir / "robustness");
@@ -285,7 +398,7 @@ fs::path write_robustness_report(const fs::path& dir, const StudyRobustness& r) 
     md << "Replayed by the binary of commit " << r.source_commit << runs << ".\n\n";
   }
   const bool robust_primary = r.plan.primary_endpoint == "robust_top10";
-  if (robust_primary) robust_top10_section(md, dir, r);
+  if (robust_primary) robust_top10_section(md, dir, r), secondary_section(md, dir, r);
   // The rows are collected first: each secondary row's Holm p depends on the others.
   struct Row {
     std::string what;

@@ -146,6 +146,24 @@ std::vector<ScoredGenome> final_population_best(const StudyRun& run, const ev::G
   return best;
 }
 
+RunTail read_run_tail(const fs::path& run_dir) {
+  const fs::path csv = run_dir / "generations.csv";
+  const Table rows = read_csv(csv);
+  if (rows.empty()) throw ev::InvalidInput("'" + csv.string() + "' has no generations");
+  RunTail t;
+  t.final_best = at(rows.back(), "best_fitness", csv);
+  // The last 20 generations (or all, in a shorter run): the primary endpoint and the speciation.
+  const std::size_t tail = tail_generations(rows.size());
+  std::vector<double> fitness, species;
+  for (std::size_t i = rows.size() - tail; i < rows.size(); ++i) {
+    fitness.push_back(at(rows[i], "mean_fitness", csv));
+    species.push_back(at(rows[i], "species", csv));
+  }
+  t.last20_mean = tail_mean(fitness);
+  t.last20_species = tail_mean(species);
+  return t;
+}
+
 StudyAnalysis analyse_study(const fs::path& dir) {
   StudyAnalysis a;
   a.plan = read_study_file(dir);
@@ -173,20 +191,14 @@ StudyAnalysis analyse_study(const fs::path& dir) {
     const Table rows = read_csv(csv);
     if (rows.empty()) throw ev::InvalidInput("'" + csv.string() + "' has no generations");
     r.generations = static_cast<std::uint32_t>(rows.size());
-    r.final_best = at(rows.back(), "best_fitness", csv);
+    const RunTail tail_values = read_run_tail(run.dir);
+    r.final_best = tail_values.final_best;
     r.final_mean = at(rows.back(), "mean_fitness", csv);
     r.final_fd_mean = at(rows.back(), "mean_fd", csv);
     r.final_fm_mean = at(rows.back(), "mean_fm", csv);
     r.final_fall_fraction = at(rows.back(), "falls", csv) / std::max(1.0, at(rows.back(), "evaluations", csv));
-    // The last 20 generations (or all, in a shorter run): the primary endpoint and the speciation.
-    const std::size_t tail = tail_generations(rows.size());
-    std::vector<double> fitness, species;
-    for (std::size_t i = rows.size() - tail; i < rows.size(); ++i) {
-      fitness.push_back(at(rows[i], "mean_fitness", csv));
-      species.push_back(at(rows[i], "species", csv));
-    }
-    r.last20_mean = tail_mean(fitness);
-    r.last20_species = tail_mean(species);
+    r.last20_mean = tail_values.last20_mean;
+    r.last20_species = tail_values.last20_species;
     r.final_hidden = at(rows.back(), "mean_hidden", csv);
     r.final_connections = at(rows.back(), "mean_connections", csv);
     for (const auto& row : rows) {

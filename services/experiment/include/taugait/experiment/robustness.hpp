@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -50,6 +51,11 @@ struct GenomeRobustness {
   std::uint64_t genome_id = 0;
   double nominal = 0;             // F in the nominal simulator
   std::vector<double> perturbed;  // F under each perturbation, in draw order
+  // Measured for a study whose primary endpoint is robust_top10 only (NaN otherwise): F in the
+  // nominal simulator at the fine physics (PerturbationRanges::fine_substeps, erp/dt kept), and
+  // the hips' commanded amplitude in the second half of the frequency window (late_hip_amplitude).
+  double fine_nominal = std::numeric_limits<double>::quiet_NaN();
+  double late_hip_amplitude = std::numeric_limits<double>::quiet_NaN();
   double kept() const;            // mean of perturbed / nominal (0 when nominal is 0)
   double perturbed_mean() const;  // mean of perturbed (0 when there is none)
 };
@@ -70,6 +76,13 @@ bool robust(const GenomeRobustness& g);
 // Per run, the share of its top genomes (not the champion) that are robust: the robust_top10
 // endpoint when the run has 10. Keyed by (method, run index).
 std::map<std::pair<std::string, std::uint32_t>, double> robust_share(const StudyRobustness& r);
+
+// The largest half peak-to-peak, over the hip joints (names ending in "_hip"), of the commanded
+// positions in the second half of the frequency window, from `window_start` (s after the trial's
+// start) to the last tick: a rhythm that has died has none left there.
+double late_hip_amplitude(const sim::TrialSignals& signals, double window_start, const sim::RobotModel& model);
+// A genome sustains a gait when its hips still swing this far (rad) in the window's second half.
+inline constexpr double kSustainedHipAmplitude = 0.05;
 
 // Replays the champions and the final populations' best genomes of every finished run, writes
 // <study>/robustness/{perturbations,robustness}.csv and returns what it measured.

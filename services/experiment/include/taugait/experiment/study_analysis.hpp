@@ -80,6 +80,14 @@ inline double tail_mean(const std::vector<double>& values) {
   return values.empty() ? 0 : sum / static_cast<double>(values.size());
 }
 
+// What a run's generations.csv says about its end: the last generation's best F, and the
+// population mean F and the species count averaged over the last 20 generations (tail_mean).
+// InvalidInput naming the file when it is missing, empty or malformed.
+struct RunTail {
+  double final_best = 0, last20_mean = 0, last20_species = 0;
+};
+RunTail read_run_tail(const std::filesystem::path& run_dir);
+
 struct StudyAnalysis {
   StudyPlan plan;
   std::vector<RunAnalysis> runs;  // finished runs, in study_runs() order
