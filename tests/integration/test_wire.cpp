@@ -5,6 +5,7 @@
 
 #include <csignal>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <string>
 #include <thread>
@@ -78,20 +79,27 @@ TEST(Wire, TheRosMirrorsAnnounceRosTypeNamesAndQos) {
   // robot_state_publisher (joint_states and tf reliable and volatile, robot_description reliable
   // and transient local), as Wireshark's dissector reads them from taugait sim's DATA(w).
   ASSERT_TRUE(std::filesystem::exists("/usr/bin/tshark")) << "tshark is missing: run scripts/setup.sh";
-  const std::string capture = ::testing::TempDir() + "/taugait_mirrors.pcapng";
-  std::filesystem::remove(capture);
-  Process tshark({"/usr/bin/tshark", "-i", "lo", "-q", "-w", capture});
-  for (int i = 0; i < 100 && tshark.err().find("Capturing on") == std::string::npos; ++i)
-    std::this_thread::sleep_for(100ms);
-  ASSERT_NE(tshark.err().find("Capturing on"), std::string::npos) << tshark.err();
-  Process sim({taugait::test::taugait_bin(), "sim", "--clock", "realtime"});
-  Process echo({taugait::test::taugait_bin(), "topic", "echo", "rt/joint_states", "-n", "3"});
-  ASSERT_EQ(echo.wait(30s).value_or(-1), 0) << echo.err();
-  sim.signal(SIGINT);
-  sim.wait(10s);
-  tshark.signal(SIGINT);
-  ASSERT_TRUE(tshark.wait(10s).has_value());
-  const auto pubs = announced_publications(capture);
+  // A capture that holds no publication announcement at all missed the traffic (under load the
+  // packet socket can drop; "Capturing on" can come before it captures): that says nothing about
+  // the product, so it is taken again, up to three times. A capture with announcements is judged.
+  std::map<std::string, std::string> pubs;
+  for (int attempt = 1; attempt <= 3 && pubs.empty(); ++attempt) {
+    const std::string capture = ::testing::TempDir() + "/taugait_mirrors.pcapng";
+    std::filesystem::remove(capture);
+    Process tshark({"/usr/bin/tshark", "-i", "lo", "-q", "-w", capture});
+    for (int i = 0; i < 100 && tshark.err().find("Capturing on") == std::string::npos; ++i)
+      std::this_thread::sleep_for(100ms);
+    ASSERT_NE(tshark.err().find("Capturing on"), std::string::npos) << tshark.err();
+    Process sim({taugait::test::taugait_bin(), "sim", "--clock", "realtime"});
+    Process echo({taugait::test::taugait_bin(), "topic", "echo", "rt/joint_states", "-n", "3"});
+    ASSERT_EQ(echo.wait(30s).value_or(-1), 0) << echo.err();
+    sim.signal(SIGINT);
+    sim.wait(10s);
+    tshark.signal(SIGINT);
+    ASSERT_TRUE(tshark.wait(10s).has_value());
+    pubs = announced_publications(capture);
+    if (pubs.empty()) std::cerr << "capture " << attempt << " holds no publication announcement: taken again\n";
+  }
   auto of = [&](const std::string& topic) {
     auto it = pubs.find(topic);
     return it == pubs.end() ? std::string("(not announced)") : it->second;
