@@ -1,5 +1,5 @@
-wall_seconds: 3816.9086350020002
-evaluations: 50000
+wall_seconds: 9382.4390874279998
+evaluations: 182000
 workers: 2
 parallel_runs: 2
 cores: 2

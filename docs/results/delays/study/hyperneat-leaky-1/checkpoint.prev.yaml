@@ -1,5 +1,5 @@
 taugait_checkpoint: 1
-generation: 53
+generation: 99
 inputs: 5
 outputs: 2
 config: |
@@ -48,2245 +48,2248 @@ config: |
   input_activation: sigmoid
   output_activation: sigmoid
 
-rng: 10527305480914962084 14589994172838360407 13807029088525942995 11545051682849458246 14163150741144262141 10140164264302662659 10906572967920106 9768021314002683446 13430864560066627544 11634813984244832343 9471401681365003575 7997537605901257841 8146520446119081387 5191016511932843157 9161406124595600793 7632783308685096205 12737542213894149791 2094209506560424310 5338895541117853546 7289024562191462208 1311542213815004473 5315775999199945338 5073643439355549021 696273767667187464 17022933692774473141 17087708160598745637 6134268865195972192 2646957873103498074 13665815757620343282 15702281635301846995 15449207133353435744 15329291344190601651 1971223411229551902 694832353147669920 16932392591256255769 4615263297369927880 2176446526157046819 2077345547896497640 12514094346619196866 5232949851026701858 14432461281574239836 13150038339163302530 16908182014199065653 17709356206877915324 16098856853856907723 5328515688102364742 8849630929640145106 16334620286223757124 777232675504334395 3444328989031451112 13244798657209726308 11098233245654967554 13342873748161459756 17033263356125331216 1117951991580335861 3214718674964502952 11816121090627404227 7516270247867759566 15183091450344610813 13369538333503347146 12387160083048340231 14925179570726489494 13574921083458173182 14979320791828660351 13598087890560868138 4329466070805385404 3295720291419772556 9247307714072799918 15250425365955704756 15874233090595728858 17163453969080034221 11372887727854041928 17099637387051006742 3605152543006085559 8185123685025286545 16244680708483036884 10841518557077324452 10580997207564437967 8014942471506694787 5309490332787423461 17155167330160777656 14286273716634233453 14788646380589222158 17292155911477080067 15293583844012904363 2451851602662832432 10349201244625791484 4246379290337409850 8257400303916697480 16828643027532330631 15191074051409117864 16939601456028093325 14609212642420289106 10626659891672457407 5212891833164771995 17882677594387277180 15245489220042552295 3991635757532544909 16866512644887455786 16057861747427746950 17224927448373960699 6131896721528058116 12895131718121349291 7171588615002337488 2910242793587758859 7188089721815480041 18027222866753628393 12905326901961011597 13909341023701116452 14615281051102480384 2503059008313502176 9137425631648550926 9760172372773482380 5597226054525202008 16520530389572684152 9399121140468204807 2142011196356912252 3060330390808295382 18287892043712308335 5114917651297301232 17801566793100559506 15481520607909071858 17437153269552372718 4765975487746123423 17859550419371859476 16573997273424362068 3258504537815721649 10415866410632970615 17921720595956068427 13208320833938082271 2556453540333799980 12198150567233870179 421331595756362750 2716038460650659652 10416093118873880042 4691316802587215171 16254381301563515672 4959137942631564976 11837459048433757557 4903781314684227919 17900964970917618460 12306404850327884620 15100205422917720623 15619996586552721982 5427449823969013662 9227815552172870637 9224146802216887925 11026725156547842756 12299796149582633415 2578379124381500021 13497753872330857712 801314009966255345 8517844458420602571 9176064986088382694 4852451257419726755 5370531246606209081 4371934244996382891 4503977327322417762 2564610012055482214 14806995172704935822 12417716531339825341 2773709739638194617 16989119760667861504 9637082410115452348 2677964864905438022 9028935406707318516 7575853311455258009 8629551205788424458 2491034979448402654 1162831414644540561 9764601772434437335 13176473965295972491 1146387533577978031 13479072298189269037 2608139969314155041 17862190268679394299 8938715305614548867 11350467717986570454 7004080692299202164 6603748196619365817 5850226628870899942 9791694246609347720 14266091136402032251 3128631824042204953 4482849377603965429 13141516232555051422 5491327464527919502 3470432286336137856 2655827319516337165 6571177226918396800 9824407431959178059 5302307011194659446 6442523473392049301 2933421171942016434 6877859686761582855 14029587766895047935 16526093695335163364 8024911886101730148 10619258885558615251 838126094761963930 2742556422948281086 10159647465296806122 17687566681807164740 5171790840683592165 15063132665111870287 1374409664380151857 6505724496203828204 15165766433699441665 11640880780550320876 17472018841212076562 1222244790823219152 7654468068768058161 8052752553390182591 7751909083571674976 10522596158323996301 8666795272480640343 3852734287807446472 7839843113521948491 9394350633471328411 12088666141204754453 3106802160790847887 2021707721259994191 10936489715197160845 10518442731898627527 13994540482753519023 585136183141637038 7999228297492205128 6582487920447906510 337141087702357523 13906274921925839874 12895721062095851126 9687423789210674434 4040018838732357309 5639634751943324041 15120741927674417129 16327795773562008280 769383176342217040 7931931109246956576 6395171905168762933 16305607276286182781 13010250528062612539 15415655489113457077 1695707111130784286 12343427818366687320 3886726413054570795 8574128734615202917 18061279652103243050 17971757002592365833 7254525881506587321 10402920101429287152 5754806342140751781 7076176993681841587 2581187246472538983 15622435697896020531 3673949876934035585 7924171123308659308 9628348114258379901 10865668644424971387 13884206984270808002 1320625284236321485 8651038546567832013 4112529633565354544 365059451564702789 1380803229534992722 3883670771792834724 8706266332647915413 7183565777062639741 15103777957182648847 12513677636332310943 5499392891089916225 6177493436763985121 11375188794676644491 9309334393691106868 8679952056457896563 17398749501969336587 11082312324286325974 2397046538594112290 6006590673407517719 3104444831744234508 10276291301854862648 1902955577022209618 3976709580004404034 4295629719022333547 15786164570795788528 11240318097051696904 7207498670648001329 16821836157540672865 6762488974564341713 18307771230432820730 7206765690344248415 14623481696198039519 7814917218087822334 6298730697245116083 7242665411364062943 7039674706098356669 5365028980667526282 4453674018996293739 129140601406751084 61865526485500267 255281782992370810 7027636159916732919 6425081999520941404 9107014973654575881 17046150532430699283 18032425899560586897 16499443216299944524 14533406095163841094 7742665207681997407 4252755517184204131 4704321367558235758 17038684974518492483 552161916557169515 218
-next_genome_id: 5400
-next_species_id: 7
+rng: 10472327925303053581 13263065183564400486 1122350238122583536 17916498062456779957 6829165112739837603 13190747205072802155 12321075102666487761 7561082312405035214 3588279841899651418 5642433925803825937 8718348070923232998 15299917014667406806 14939091881026035731 3981651572442608124 16725915706891489060 2877756789573771209 16808877288253711034 5105743835123900669 6288891680399897501 7093015091219598289 5620079524042125555 6224259589949073735 14802279399650964202 5784238097896927767 5635186675116134735 7235411723189045205 2606833980531221654 15251236380569490083 3897243405941773516 14495707053198736707 7095001577423091854 5035723225321239233 6937648889230587315 12613396236867711242 3637438524578046171 7020114081799661851 15655224450787686599 13640675379617523834 1536971037030366869 6336802553639432783 3425767899592528193 1096895769839528767 10491462240980870973 13739058221143956171 12210542203593807073 2566858489552871374 4272865105324147665 10677730105678745689 1074204645730634639 14931280713760224557 17051311914833050632 2082686599825505729 2155747337487045774 16925523836078861778 4743975820548014282 5873524335437132570 8819623370539983978 10529042461059179707 1271588833916934503 3182271556296018075 7338135918506405997 12551478238110757175 451985163927701615 2776454316839207008 2568268833609730743 13002003593281001856 5197796458333156559 13725083374506419884 14174522538257627315 14346979595197054053 7296416360309209091 7872622795998214124 2978064152884684020 16887148447950357119 14430757540929573345 10634308391357376360 7804911347627810830 8617892636670576957 8509928231499123236 6150198837389637736 9380446277239973496 7545960583847201267 4971140175645666140 13886000408687291472 11879914750618852885 1887748025854146378 15762742822012464973 3620021533013053955 1433657670141225641 4920237185812118377 13764238204905487619 3574065974443019346 15891366012257374974 1317887379957954533 14174259397277932580 7884459560661249483 10325253303172271100 17901855272329849299 11639269924606224588 13550181753087163573 2986509674924720984 11975436572098977621 727903020080812849 4611870761955423820 18207542050657012799 5924331626679770287 325506334127574435 11785581877150796158 7096820698814439790 669706968598227210 10309667913448859865 11907939873962468035 15222646423385140129 1966616933633243755 629657940407082062 11041693360713744324 5238559468004909377 16384804455836001894 14193090704129390409 9418431778480814313 5435912651348000855 11064967201775647395 9902111120443674544 11833004666867992896 2322629288128974264 1168475228077143145 12647008153700562632 3871309890495113560 4622510738115491714 18020282029496174463 2609118033303029407 1275894177117379438 15012092430555546277 5657475941636443574 7587448640825904647 970825310443594778 17068267770444843897 12994715669270952111 12015997067370759370 11101534949071483694 3599289828771759064 14091182482880665422 8913940871461848686 5445208801114082420 1072074928869504403 3568659314094174042 12927775274885522360 3874117900668738697 12821609247237345867 3553414340027855313 300427002702962502 8345703965727562807 8043851444097958887 10827113835686743123 785093521632883037 14599259926773578785 40068327450005433 14545860681941836827 4431197499620276302 7953756741964808766 18059495625679249399 11792507776522144010 5362962896304733033 15786975426867951382 8632044124532470750 15453361823097314476 4890611199325404864 11350657528928583001 15871975473835651591 4240110838743552312 12985533272359175927 17266326586074069174 13146773441150347394 2644002061265521095 2800279659790100964 12552036251915227016 10386896403040565034 12918044365070358450 6217255009738594978 13900711644257992208 1440927132981343015 2209835321970231534 15568596500121405939 1357695242230663803 15559090021867903750 10731418229633727762 2486358416666732993 4263520462562406086 13358945024958817759 4503999948889804402 5116243616490727122 7836332511422134126 6306494976570487095 9041269271166028313 2666966587782116206 10797800588600593971 745965765858022117 14405123708173503202 14505869158396233970 4944838680158973635 4562753581052542210 4623387087499220877 16471934978301683646 1787241834114815262 12131592161190307635 2246535894918679490 17351279546842452283 1532207571954261949 9198266760046060801 9360076332768734009 7961045099537318919 10214582929680133126 17187677330736204380 10534165312413101288 1669456816348726979 4673337059162909917 14345084961412470831 16681869575723970443 13969155029442642390 16768274482559544534 16244709700394671552 13133896426793230953 15124799301710321181 2833723906508254506 15909443741514804006 11511831261408533951 5535124325255501384 15253190192565161210 10689554192424382409 6745570900035079176 8976190423286499724 16113500777007061842 12004651116457726471 12073270456436576444 13894724069303564033 18442131700356653467 13600012666770239451 15734647043303474130 12753105008536941170 4116602034875154842 13401497306240878598 8169107508918773855 8940539321746508567 9023245925597810262 16782154356795892001 12564707920954268383 15809250852005895639 2091314026076449570 1124357790795644896 11850504864786084378 13399008566346398300 12486286897756103707 3396684382891268674 7035246157932813851 6345080209183251851 2019089325010461712 14355144415114309936 3830061892581838225 14971957619144732198 12434412702475428427 5159800255853619555 7845641415761559606 9914769679479982726 11223834842872000506 15135102973796103175 2811338722910437500 12483155001431826499 2626613378910563826 3147031378418810302 9735829535708320528 12262246289871007325 6053658390154307243 5799998001995020293 5833979874581496432 7141724625139512482 9068270347153617636 8066495901323824984 12639387181389419119 5050476857501405013 6998941869614906662 4944703503872505001 8055848890468055189 14133590695986225271 6489051008490587734 2274390785344169040 17430445719264804520 6420908726375086848 9179435531994922266 2853940471330859067 17285721638356652932 953866623654400680 17264435441339308071 14816255277442232295 5218096768818530955 13684050712815551711 8507930624727674096 13060978408692996420 16756566053150606506 17246461908096803398 6380082793743112577 14146708447993350671 2405073795811036013 5451962636587495256 7714801188329484494 8797895438716189148 8470447651365363222 9275619867941488482 14834462222675224841 3423608069729792480 10232467036722891338 8867541048028639882 2901819261901267790 223
+next_genome_id: 10000
+next_species_id: 27
 threshold: 6
 innovations:
-  next_node: 9
-  next_innovation: 14
-  connections: [[0, 5, 0], [0, 6, 5], [0, 8, 12], [1, 5, 1], [1, 6, 6], [1, 7, 10], [2, 5, 2], [2, 6, 7], [3, 5, 3], [3, 6, 8], [4, 5, 4], [4, 6, 9], [7, 5, 11], [8, 6, 13]]
-  splits: [[0, 6, 8], [1, 5, 7]]
+  next_node: 11
+  next_innovation: 18
+  connections: [[0, 5, 0], [0, 6, 5], [0, 8, 12], [1, 5, 1], [1, 6, 6], [1, 7, 10], [2, 5, 2], [2, 6, 7], [2, 9, 14], [3, 5, 3], [3, 6, 8], [4, 5, 4], [4, 6, 9], [4, 10, 16], [7, 5, 11], [8, 6, 13], [9, 6, 15], [10, 6, 17]]
+  splits: [[0, 6, 8], [1, 5, 7], [2, 6, 9], [4, 6, 10]]
 genomes:
-  - id: 5300
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8942705629811774, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.4150408578928593, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718803451667316, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.264261118541857, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.09377438443023689, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.000318070222915, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7255090921147177, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.518377659640071, enabled: true}
-  - id: 5301
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.438307580620748, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.7245624314425, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718803451667316, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.3085043439429795, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8997264167824981, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.34978502307882064, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7161737545069683, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3848549834978625, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.832221716306548, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.7066102237552836, enabled: true}
-  - id: 5302
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1046537328071118, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2137172756609134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4997215149785377, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9482069054474181, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7475233573021528, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.77820761567542, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17480577894648786, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.298205486941199, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
-  - id: 5303
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.11446035537489, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0276955912449344, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.7780276476227423, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3128567278606959, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4644666791917458, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.964047212932952, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
-  - id: 5304
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.475172962520008, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.7245624314425, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0138148975776684, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.0930958180758896, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2577790470747168, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1516692483096633, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1399379906624503, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.4542026154111927, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.832221716306548, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.7066102237552836, enabled: true}
-  - id: 5305
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.1980063512689172, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.7939722424382083, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.168504434304769, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6939314871711442, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8166156897457012, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.321628631529934, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.000318070222915, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5374681198904292, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.3899971404401956, enabled: true}
-  - id: 5306
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.2377613940849399, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 5.6536248456566325, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.709275678311447, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.3783378214575164, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2850991528532152, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.09377438443023689, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9722860568490224, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.4025033610194861, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.518377659640071, enabled: true}
-  - id: 5307
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.05232975801552309, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.26102303369531765, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5911528242367963, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.0183846441188935, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.31400801626030533, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.6895838494738395, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5867045475450442, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.1552321191817727, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.761860970345999, enabled: true}
-  - id: 5308
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.2454761606329232, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.710268792577663, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1487557121195209, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7016840027739926, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.5440228924984218, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6214007406548374, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.297173668477864, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.028342653261233752, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.1552321191817727, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.518377659640071, enabled: true}
-  - id: 5309
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.23443388131313742, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.2004741341023557, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6536516277224647, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4997215149785377, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0563249073533092, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.03997692118710772, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.2370428438047396, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.16702527699931782, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.890751664071958, enabled: true}
-  - id: 5310
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.7779397524033276, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.3442581929729096, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5436370591178931, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.28121535984055, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.38833966660289526, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1479151679516346, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.393574536002438, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7061320295001854, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.5814501297847396, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.0735775697984513, enabled: true}
-  - id: 5311
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.3495634304967008, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.07423115076206, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2983783227171548, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4997215149785377, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.48810794100614596, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.057122331124677905, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3003774696613508, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8445349654265317, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.298205486941199, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.4344238898877038, enabled: true}
-  - id: 5312
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.7606787536587003, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.7939722424382083, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6536516277224647, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.145735697239221, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8929101117947524, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.6334414391417846, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4026257081765927, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5374681198904292, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.0695097824666706, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.3899971404401956, enabled: true}
-  - id: 5313
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7490933397930941, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.474798069274457, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2983783227171548, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.327427833440221, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.09377438443023689, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4644666791917458, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.9474339212778493, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.6946308504682284, enabled: true}
-  - id: 5314
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.2377613940849399, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.874944141134742, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.570101595184327, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.825082297997502, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1372167860230058, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5796771499847702, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7475332165835503, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6299286492360523, enabled: true}
-  - id: 5315
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.05232975801552309, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7415015622783003, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5911528242367963, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7959922361661644, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.3941816131311655, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6348070783804356, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9432213162048246, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8585882707608734, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.1552321191817727, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.217936970310329, enabled: true}
-  - id: 5316
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.438307580620748, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.7245624314425, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3279830390154088, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.3756180684089117, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7161737545069683, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7808020984790904, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.832221716306548, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.7066102237552836, enabled: true}
-  - id: 5317
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.7606787536587003, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.7939722424382083, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6536516277224647, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4237755308241917, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6198946144943256, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4026257081765927, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5374681198904292, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.5155461083102875, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.518377659640071, enabled: true}
-  - id: 5318
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.1265948625464657, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 5.268931322176278, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0276955912449344, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.7780276476227423, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.012316262237460157, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.8619331524932576, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.21025838714218853, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.8426716720802554, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.761860970345999, enabled: true}
-  - id: 5319
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3351041457522865, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.535334361483363, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.7780276476227423, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8939055938085461, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4644666791917458, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.964047212932952, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.109943254379082, enabled: true}
-  - id: 5320
+  - id: 9900
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2137172756609134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.288688242539737, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3607548518541882, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7962531055076447, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0511214188839109, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4606942831327, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
-  - id: 5321
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5134042094685224, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7203745907141874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 9901
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.7779397524033276, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.058073686942058556, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.1386073545177866, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.4536721889287363, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3748034576503221, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0511214188839109, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4606942831327, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.5814501297847396, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.286426730937891, enabled: true}
-  - id: 5322
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.438307580620748, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.9542065174139864, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.906528966427786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7959922361661644, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8166156897457012, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9432213162048246, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17480577894648786, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 4.046198904505217, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
-  - id: 5323
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.7779397524033276, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.4190329229924, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.450384080027201, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.28121535984055, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8166156897457012, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6214007406548374, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.6692587596245858, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.47196373357392984, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.5814501297847396, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.109943254379082, enabled: true}
-  - id: 5324
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.226975210445736, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.4150408578928593, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718803451667316, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.264261118541857, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0563249073533092, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.03997692118710772, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3392335445175163, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7255090921147177, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.518377659640071, enabled: true}
-  - id: 5325
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: cosine}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.7606787536587003, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2137172756609134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.096839663046834, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2151680535367202, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7398135940064339, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0511214188839109, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.436771331636568, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.3899971404401956, enabled: true}
-  - id: 5326
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.7779397524033276, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.3442581929729096, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.450384080027201, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.0183846441188935, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2200568922523285, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7636222264880648, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7061320295001854, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.5814501297847396, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.89444901834968, enabled: true}
-  - id: 5327
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.2377613940849399, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.396651896927921, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0276955912449344, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8486310344553327, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.1660845719966832, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.2207132817173623, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.2577861744151508, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.165563390473746, enabled: true}
-  - id: 5328
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.1980063512689172, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.07423115076206, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6196887999530012, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4997215149785377, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7721416065731017, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.03997692118710772, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.8117552482238826, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7616100600123838, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.298205486941199, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.890751664071958, enabled: true}
-  - id: 5329
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2588590525819494, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6921355386294665, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9482069054474181, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9432213162048246, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6493474307694571, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.9253372598990628, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.109943254379082, enabled: true}
-  - id: 5330
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.8495603195644613, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.630780530431148, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.7437706457817008, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.080329681771969, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.3970465885803722, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7958498378589013, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.6315969743951078, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.47196373357392984, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.1552321191817727, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.693707270655004, enabled: true}
-  - id: 5331
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.9155879794377049, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.2380540084866265, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718803451667316, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.088134091459426, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9482069054474181, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3128567278606959, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8007519659263482, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.5017984988093964, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.832221716306548, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.528330245113505, enabled: true}
-  - id: 5332
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17890038797386912, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.264261118541857, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7962531055076447, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.000318070222915, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4606942831327, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.0735775697984513, enabled: true}
-  - id: 5333
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.438307580620748, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3279830390154088, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.7780276476227423, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2132728659095342, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3842721221670312, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4644666791917458, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.964047212932952, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.761860970345999, enabled: true}
-  - id: 5334
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.101002550867569, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.4150408578928593, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5873054715091245, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.083254397207828, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.09377438443023689, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0511214188839109, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9389148907804988, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.937304994115964, enabled: true}
-  - id: 5335
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.320841661158148, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.710268792577663, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.906528966427786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7959922361661644, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8166156897457012, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.297173668477864, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.10130168202209411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 4.312543193986468, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.9530983965476656, enabled: true}
-  - id: 5336
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2137172756609134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5304063369358734, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0563249073533092, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.002526241718996486, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.469835245507388, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0693305780098605, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.890751664071958, enabled: true}
-  - id: 5337
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.05232975801552309, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.4190329229924, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.942965514189775, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.0183846441188935, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2200568922523285, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6348070783804356, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.6895838494738395, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3848549834978625, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.832221716306548, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.7066102237552836, enabled: true}
-  - id: 5338
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8942705629811774, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.7939722424382083, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1927222159750626, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.951730321080423, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.0243880000165735, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6198946144943256, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8574780891694388, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7255090921147177, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.9189674365937726, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.518377659640071, enabled: true}
-  - id: 5339
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.7779397524033276, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.3442581929729096, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.450384080027201, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.28121535984055, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8166156897457012, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5305064164333464, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7636222264880648, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7061320295001854, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.5814501297847396, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.153413189326848, enabled: true}
-  - id: 5340
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.0421945553183716, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.06959410084944642, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.096839663046834, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2200568922523285, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.15393363949667638, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.6895838494738395, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5382131938996055, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.0783971488640143, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
-  - id: 5341
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.3196910853175632, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.7939722424382083, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.1791759902148473, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4018999517285873, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.0505758920977154, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6198946144943256, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4026257081765927, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5374681198904292, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.985376850472946, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.475513143301812, enabled: true}
-  - id: 5342
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.438307580620748, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7415015622783003, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.906528966427786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.770571845855039, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8166156897457012, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.000318070222915, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.23634413250719627, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.109943254379082, enabled: true}
-  - id: 5343
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.7438137764991193, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.4150408578928593, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.450384080027201, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.264261118541857, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8166156897457012, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.09377438443023689, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.3399823909981308, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7061320295001854, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.109943254379082, enabled: true}
-  - id: 5344
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.7396201804855287, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.4190329229924, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6236258349236954, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.2322690063187536, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6332173064904846, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.3700875774678052, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9432213162048246, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8701613838531442, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.1552321191817727, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.109943254379082, enabled: true}
-  - id: 5345
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.7023396149401557, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.2380540084866265, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718803451667316, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.6772544581255895, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6715897348141348, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.000318070222915, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3848549834978625, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.832221716306548, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.518377659640071, enabled: true}
-  - id: 5346
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.1441446682444532, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.0749369765184746, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718803451667316, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.28121535984055, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8166156897457012, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.0347657560291732, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1499910488100278, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.013511212733312128, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.5687518542952352, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.7379186014578756, enabled: true}
-  - id: 5347
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.0333046709590707, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.815937229781315, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.906528966427786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.9930690612282111, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8166156897457012, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9432213162048246, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.10130168202209411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 4.212186672759734, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.837208167436127, enabled: true}
-  - id: 5348
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.7606787536587003, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7135594649281107, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.570101595184327, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4018999517285873, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.3745987033281108, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6198946144943256, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.095511807207563, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.4248256360540075, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.3899971404401956, enabled: true}
-  - id: 5349
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7640924045220254, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7415015622783003, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7782282195236203, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1576638116517597, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.4775177692010697, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9133998645557322, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.563338596830439, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.10130168202209411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 4.404557630858407, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.175473856236576, enabled: true}
-  - id: 5350
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.7606787536587003, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.24177455513414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6536516277224647, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.080329681771969, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8166156897457012, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.11026035644086662, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.857356839438678, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5374681198904292, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.6753725838688032, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.4342237335569545, enabled: true}
-  - id: 5351
+      - {innovation: 0, source: 0, target: 5, weight: 0.45837693776867783, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.317837494546522, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3578915908236415, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9128060854398146, enabled: true}
+  - id: 9902
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.05232975801552309, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5911528242367963, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.0183846441188935, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2200568922523285, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6348070783804356, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0511214188839109, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0630749488230138, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.2766161601634574, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.7938266371653504, enabled: true}
-  - id: 5352
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.5108793585432325, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2137172756609134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.2605249091949973, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9482069054474181, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7475233573021528, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.77820761567542, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.27964634964826357, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7073562326343985, enabled: true}
-  - id: 5353
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2137172756609134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.352799272821267, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.21610131732821736, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3128567278606959, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8007519659263482, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4606942831327, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.0783971488640143, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
-  - id: 5354
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5028738242978342, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5263657322866093, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1487557121195209, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.0183846441188935, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.6943810670544042, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.0980805642935638, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.6692587596245858, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.1298355553720722, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.8479458936859263, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.3790144154451034, enabled: true}
-  - id: 5355
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5498102030153942, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.1862711980111085, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7526208260838134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.7780276476227423, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.3932408146847237, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7962531055076447, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0511214188839109, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0630749488230138, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.2766161601634574, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.4188496575554983, enabled: true}
-  - id: 5356
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.7779397524033276, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7415015622783003, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.906528966427786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.28121535984055, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.1333760137569353, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.37570018048800957, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7636222264880648, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7061320295001854, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.5814501297847396, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.8640949183683677, enabled: true}
-  - id: 5357
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.475172962520008, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.2380540084866265, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718803451667316, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.080329681771969, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.77737444482799, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7958498378589013, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.345222308750443, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3848549834978625, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.452833612837214, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.087809765954685, enabled: true}
-  - id: 5358
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.505270152929006, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.4190329229924, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718803451667316, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.538205333021883, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.18344783647606, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.0993586055241318, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.3307174703956925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2583779493576086, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.832221716306548, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.252719579903507, enabled: true}
-  - id: 5359
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5028738242978342, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7415015622783003, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6236258349236954, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7959922361661644, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.955431125149129, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9791903511625539, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9432213162048246, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8701613838531442, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.8479458936859263, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.109943254379082, enabled: true}
-  - id: 5360
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.436520756032685, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.4190329229924, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7177299503689271, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.0183846441188935, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2200568922523285, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6214007406548374, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.6692587596245858, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.35163658887096494, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.1552321191817727, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.252719579903507, enabled: true}
-  - id: 5361
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.438307580620748, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7415015622783003, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.906528966427786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7959922361661644, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.012018706767643, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.964047212932952, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.761860970345999, enabled: true}
-  - id: 5362
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.436520756032685, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.4190329229924, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1487557121195209, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.2999609612079204, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2200568922523285, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7962531055076447, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0511214188839109, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.47196373357392984, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.6175500100614797, enabled: true}
-  - id: 5363
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.438307580620748, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.874944141134742, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.570101595184327, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.304932778547808, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.09605010154543048, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.141055077459302, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9496787444597024, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 4.046198904505217, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.109943254379082, enabled: true}
-  - id: 5364
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3351041457522865, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0276955912449344, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.096839663046834, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.6631277165187939, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7962531055076447, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.164166731787576, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4606942831327, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6715207210775274, enabled: true}
-  - id: 5365
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.7779397524033276, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.3442581929729096, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.450384080027201, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.28121535984055, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8166156897457012, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7636222264880648, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5804663695111612, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.8858076356864975, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.5198755409335987, enabled: true}
-  - id: 5366
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.693484943531327, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718803451667316, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.7477751487308697, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8166156897457012, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3128567278606959, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.297173668477864, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6138688047212227, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.832221716306548, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.518377659640071, enabled: true}
-  - id: 5367
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5028738242978342, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.477857267437531, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.9282863466780695, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.9930690612282111, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.3932408146847237, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3691651306995544, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.2452048854011637, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.1507615601249508, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 4.046198904505217, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.109943254379082, enabled: true}
-  - id: 5368
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.438307580620748, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.874944141134742, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.570101595184327, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.7282022522521823, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1372167860230058, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5796771499847702, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0630749488230138, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.2766161601634574, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.6218763477858147, enabled: true}
-  - id: 5369
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.1980063512689172, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.07423115076206, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6536516277224647, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4997215149785377, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.09377438443023689, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3003774696613508, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.06910573492815411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.298205486941199, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.890751664071958, enabled: true}
-  - id: 5370
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.044307076144120355, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6083893797270186, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5911528242367963, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.0183846441188935, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7114224818171668, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6840419594042164, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.6895838494738395, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7255090921147177, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.518377659640071, enabled: true}
-  - id: 5371
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5028738242978342, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.477857267437531, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.9282863466780695, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.9930690612282111, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8865636267176769, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3691651306995544, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9432213162048246, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.3603368415824145, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 4.046198904505217, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.109943254379082, enabled: true}
-  - id: 5372
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5028738242978342, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.7182025331265383, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6236258349236954, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3443845938440984, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.312912106276536, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3003774696613508, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8701613838531442, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5124951823459098, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.109943254379082, enabled: true}
-  - id: 5373
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.150170404753169, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.4190329229924, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9020535872207829, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.0183846441188935, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8905780775501908, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6348070783804356, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.6895838494738395, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.47196373357392984, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.1552321191817727, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.217936970310329, enabled: true}
-  - id: 5374
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.3495634304967008, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.07423115076206, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2137172756609134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.353427172871081, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.6631277165187939, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.09377438443023689, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3003774696613508, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.16702527699931782, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.393772323432773, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.0735775697984513, enabled: true}
-  - id: 5375
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.1980063512689172, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.7939722424382083, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6378885605691729, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1443198094823981, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0563249073533092, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.03997692118710772, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1748017084373836, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5294722657231317, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.890751664071958, enabled: true}
-  - id: 5376
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9369851766607833, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9850539048769598, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5944476588226295, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4018999517285873, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9482069054474181, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7475233573021528, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.77820761567542, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17480577894648786, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.299997153132436, enabled: true}
-  - id: 5377
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.945591259129855, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2137172756609134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.096839663046834, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9482069054474181, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7475233573021528, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3458451026791797, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17480577894648786, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
-  - id: 5378
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718803451667316, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.9981765322837544, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9482069054474181, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.297173668477864, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6367643609993763, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5845321416129656, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
-  - id: 5379
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.06687431391826923, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.096839663046834, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9482069054474181, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7475233573021528, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.039870706256166843, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17480577894648786, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.422667374218924, enabled: true}
-  - id: 5380
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2137172756609134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.096839663046834, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2428923972973434, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3128567278606959, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7522041465172378, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.3812534266775627, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.0783971488640143, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.37918851183168734, enabled: true}
-  - id: 5381
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.438307580620748, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.7245624314425, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.7536710810474216, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.080329681771969, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5902744870892637, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7161737545069683, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3848549834978625, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.3327896564471438, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.7066102237552836, enabled: true}
-  - id: 5382
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.1980063512689172, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.710268792577663, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718803451667316, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.28121535984055, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6695932115875598, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.000318070222915, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.138029792997696, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.832221716306548, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.890751664071958, enabled: true}
-  - id: 5383
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.1980063512689172, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.48869398347152837, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.7780276476227423, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.4030487397109574, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7962531055076447, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.000318070222915, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.18333579366939293, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.2766161601634574, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.890751664071958, enabled: true}
-  - id: 5384
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.2377613940849399, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.366522033700112, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.570101595184327, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.3783378214575164, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1372167860230058, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.109369163158499, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.4025033610194861, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.165563390473746, enabled: true}
-  - id: 5385
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.8958606692915123, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2137172756609134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.096839663046834, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.3814823739152162, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7475233573021528, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.0756273178619542, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17480577894648786, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
-  - id: 5386
+      - {innovation: 0, source: 0, target: 5, weight: 0.2700632269211982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.546071902470517, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.2375529465236106, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.6079918927850159, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.485202127042257, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -5.190245083295091, enabled: true}
+  - id: 9903
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: gaussian}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.3495634304967008, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.8144543462517824, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.906528966427786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.9896577162792446, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5546186388002339, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.09377438443023689, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3003774696613508, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.10130168202209411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 4.046198904505217, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.23280368673950957, enabled: true}
-  - id: 5387
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.7779397524033276, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.3442581929729096, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7670634195523498, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.8407460218673206, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8166156897457012, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7636222264880648, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7061320295001854, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.8928463868553465, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.109943254379082, enabled: true}
-  - id: 5388
+      - {innovation: 0, source: 0, target: 5, weight: 0.3663777996832807, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.974346181754972, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7958366610660432, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.5090287821359167, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 4.231130661088117, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.239286311696159, enabled: true}
+  - id: 9904
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3064904835445872, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.366522033700112, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8060489479391788, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.7780276476227423, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7962531055076447, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3522107787958197, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5072561063428824, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.4188496575554983, enabled: true}
-  - id: 5389
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.0650753456442428, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.239841200128306, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2983783227171548, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7959922361661644, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8063707246643101, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9133998645557322, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5957006352283574, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.1833027319552251, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.8479458936859263, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.890751664071958, enabled: true}
-  - id: 5390
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.438307580620748, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6536516277224647, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8141566582504876, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0563249073533092, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7962531055076447, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.000318070222915, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.16702527699931782, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.013636851153134, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.295688038677527, enabled: true}
-  - id: 5391
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.523517763007117, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.094577870562795, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.219101702941989, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07418141481068552, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047939041867094, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.72458367907595, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.48907082207182717, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6116920333922673, enabled: true}
+  - id: 9905
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.1649803859781822, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.477857267437531, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.9282863466780695, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7477471697657656, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.47708011399050565, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3003774696613508, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.21749535781389404, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 4.594089037256398, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.079904712950789, enabled: true}
-  - id: 5392
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.108813453197207, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.689470225419557, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0276955912449344, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.080329681771969, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1372167860230058, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.286647519105986, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3848549834978625, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.964047212932952, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.7066102237552836, enabled: true}
-  - id: 5393
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3351041457522865, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0276955912449344, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.7780276476227423, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9727927765513908, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4644666791917458, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.964047212932952, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.203301280703183, enabled: true}
-  - id: 5394
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6742825303643831, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7415015622783003, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.660518113735052, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7959922361661644, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0289808284636481, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.2331585004088588, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.10130168202209411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 4.046198904505217, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.109943254379082, enabled: true}
-  - id: 5395
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718803451667316, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.264261118541857, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.3709364786234, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.11867782592634524, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.49017449811866665, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7255090921147177, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.212101214572276, enabled: true}
-  - id: 5396
+      - {innovation: 0, source: 0, target: 5, weight: -0.11204867478491004, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.584346353913945, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7125862354200938, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.05616510745068258, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.867452110825615, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.1651424011291507, enabled: true}
+  - id: 9906
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3351041457522865, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.2380540084866265, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718803451667316, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.0887926893379984, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.890953028407216, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.345677287391295, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3848549834978625, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.832221716306548, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.959010065574386, enabled: true}
-  - id: 5397
+      - {innovation: 0, source: 0, target: 5, weight: 0.2700632269211982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.15789054887832044, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.5189701391316675, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4022132687489153, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7070763071772943, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.545267275731971, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.1045054834198975, enabled: true}
+  - id: 9907
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.2797855087236652, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7415015622783003, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6536516277224647, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4997215149785377, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6332173064904846, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9133998645557322, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9432213162048246, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.16702527699931782, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.8479458936859263, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.890751664071958, enabled: true}
-  - id: 5398
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.523517763007117, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.098013711363068, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.16387885081272724, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9128060854398146, enabled: true}
+  - id: 9908
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.2800788050295338, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.146630038584224, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.489768592282165, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 4.072395572731246, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 4.231130661088117, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.3019485346251614, enabled: true}
+  - id: 9909
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.7779397524033276, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.874944141134742, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3176463583724374, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.8258881838380105, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8166156897457012, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5796771499847702, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.14095092339816706, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.4277825202898646, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.315277613874074, enabled: true}
-  - id: 5399
+      - {innovation: 0, source: 0, target: 5, weight: 1.4221456688040635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.106822534845991, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5825527854240609, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.5381358548386763, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.20992098479106885, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 4.231130661088117, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.094493455979886, enabled: true}
+  - id: 9910
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6205668370580562, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.218144119739868, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.9268214252086011, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.2797746956926255, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9128060854398146, enabled: true}
+  - id: 9911
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.108934047955574, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.0647408628651114, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7470409021276369, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.16387885081272724, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7817096720754653, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.416207832964061, enabled: true}
+  - id: 9912
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4221456688040635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.849215828620057, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.457485949356596, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.796289244331744, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4311507331996407, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7392733116636492, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.4259019390448585, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.83795670966359, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.094493455979886, enabled: true}
+  - id: 9913
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4221456688040635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.801553605623817, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.4327208765793191, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7789405319449947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.3907024441804483, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.442519764380684, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.2108114367215076, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.716807610862789, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8458023039461167, enabled: true}
+  - id: 9914
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.9678984696745772, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.801553605623817, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7789405319449947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.27730348574798935, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.545267275731971, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 9915
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.218793330021268, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.9592028692064396, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2763916038396474, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.94876362196722, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.17859572917574304, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.094493455979886, enabled: true}
+  - id: 9916
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7688875028420018, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.199653698115718, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.9025403838303774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.5090287821359167, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.08332796950046584, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.369972735508147, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8458023039461167, enabled: true}
+  - id: 9917
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7336882447694131, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.199653698115718, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.2044922392773225, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2455051296102788, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.5090287821359167, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5843007134166474, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.369972735508147, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8458023039461167, enabled: true}
+  - id: 9918
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.3148661471567864, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.801553605623817, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.498322112420331, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.4493844231894712, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6311515652568133, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.16553939661465783, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.545267275731971, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6705490593367145, enabled: true}
+  - id: 9919
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.7114564135405685, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.138603691984445, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.098013711363068, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.02498474113361218, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2122608836155875, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7745731211747275, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7900129923426826, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.976025339599281, enabled: true}
+  - id: 9920
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.7114564135405685, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.490565114363787, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5637069639786714, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7958366610660432, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.817052383297226, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.48907082207182717, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.2906233452542173, enabled: true}
+  - id: 9921
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4221456688040635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.457485949356596, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4311507331996407, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.4425910626956373, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.48907082207182717, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.906105144705566, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.2943990316455025, enabled: true}
+  - id: 9922
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.7114564135405685, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.138603691984445, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.094577870562795, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.098013711363068, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.16921218923700115, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3221901751782164, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.48907082207182717, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.50014817456368, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.2906233452542173, enabled: true}
+  - id: 9923
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1184871748928815, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.9592028692064396, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.5090287821359167, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.17859572917574304, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.094493455979886, enabled: true}
+  - id: 9924
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.2700632269211982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.523517763007117, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.094577870562795, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7958366610660432, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.005975828244115494, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8143440795544421, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.4906891736098404, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.42313433248286125, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 4.231130661088117, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.239286311696159, enabled: true}
+  - id: 9925
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.7114564135405685, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.077038628296986, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.3320074447810566, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.098013711363068, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.008699474326698306, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047939041867094, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.4169955309601565, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.8820460996176456, enabled: true}
+  - id: 9926
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 10, kind: hidden, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.523517763007117, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.094577870562795, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.90532328877683, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.2726747127372864, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.48907082207182717, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.760716737370041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6116920333922673, enabled: false}
+      - {innovation: 16, source: 4, target: 10, weight: 1, enabled: true}
+      - {innovation: 17, source: 10, target: 6, weight: -3.6116920333922673, enabled: true}
+  - id: 9927
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.384890117867955, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.902071822592441, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.02312903847437607, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3935709399748732, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5134042094685224, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7203745907141874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 9928
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.885181082422403, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8724228080313097, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.091522656905814, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5134042094685224, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7203745907141874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 9929
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.45837693776867783, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.218144119739868, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8005957338839502, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9128060854398146, enabled: true}
+  - id: 9930
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.2700632269211982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.801553605623817, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7958366610660432, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.03211726642789939, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9894031538155631, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.4425910626956373, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.974383145476977, enabled: true}
+  - id: 9931
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.2800788050295338, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.674154250559578, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.326758596889516, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.146834223733656, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8075546356966272, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.6762288143902135, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.726761209507051, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.869057706161966, enabled: true}
+  - id: 9932
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.2700632269211982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.490565114363787, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.975513021914733, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.4236799259097963, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.29055536283331845, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.638829288663481, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6243652983817284, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 4.231130661088117, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.239286311696159, enabled: true}
+  - id: 9933
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.6415044015907956, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.764422779277933, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.9306914758808604, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.17129546603208723, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8786963148662589, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.5090287821359167, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.2746033128345659, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7203745907141874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.869057706161966, enabled: true}
+  - id: 9934
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4221456688040635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.849215828620057, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.4425910626956373, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.17859572917574304, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.83795670966359, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.094493455979886, enabled: true}
+  - id: 9935
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.764422779277933, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.116199903846928, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.394334611807705, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07418141481068552, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.6138237026233146, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.6762288143902135, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5134042094685224, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7203745907141874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8624750214587658, enabled: true}
+  - id: 9936
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.530195519769167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.6571797456874044, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7789405319449947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.2463325497329913, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.36710284918439334, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.671619799746201, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.86564369506769, enabled: true}
+  - id: 9937
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1184871748928815, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.138603691984445, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.9592028692064396, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.654567942423702, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07418141481068552, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047939041867094, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.48907082207182717, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.094493455979886, enabled: true}
+  - id: 9938
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.9678984696745772, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.801553605623817, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7789405319449947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.11025381763050185, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.27730348574798935, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.545267275731971, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 9939
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.2700632269211982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.218144119739868, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.90532328877683, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7306867669325, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9128060854398146, enabled: true}
+  - id: 9940
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.17638965599875545, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3578915908236415, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.20992098479106885, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.094493455979886, enabled: true}
+  - id: 9941
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.2700632269211982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.490565114363787, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.1594005690594993, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.10954680726193705, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9146947040742719, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.6079918927850159, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.139398640976098, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.485202127042257, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.300280453309884, enabled: true}
+  - id: 9942
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4221456688040635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.793561875755041, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.457485949356596, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4311507331996407, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.4425910626956373, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.17859572917574304, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7177628712838824, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.076244025086706, enabled: true}
+  - id: 9943
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1184871748928815, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.523517763007117, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.9592028692064396, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.098013711363068, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047939041867094, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.5090287821359167, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.48907082207182717, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 4.269920002398746, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.094493455979886, enabled: true}
+  - id: 9944
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.3392123806450222, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.713431349585203, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7789405319449947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.41230316066145567, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.27730348574798935, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.713521141807628, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 9945
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.25395085982408, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.131909961659419, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07418141481068552, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6044302674825578, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5134042094685224, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.6849821219314998, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.2589433201570888, enabled: true}
+  - id: 9946
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.230089019680159, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.5231762697360174, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.5090287821359167, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.20992098479106885, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.626166193880174, enabled: true}
+  - id: 9947
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3351041457522865, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9546387331245185, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.7780276476227423, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4644666791917458, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.964047212932952, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.761860970345999, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 2.2800788050295338, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.865242695481368, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.094577870562795, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.098013711363068, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5462727845266446, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.487083291527391, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.27730348574798935, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.7789879376589184, enabled: true}
+  - id: 9948
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7789405319449947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07418141481068552, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6044302674825578, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.48907082207182717, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8624750214587658, enabled: true}
+  - id: 9949
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.2800788050295338, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.146630038584224, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.146834223733656, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.6901369512171478, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.6079918927850159, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.25943148426847634, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.1111204577482385, enabled: true}
+  - id: 9950
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.523517763007117, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.098013711363068, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.3142929151163087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7470409021276369, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.4460473894916772, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.408809506270766, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.20891886238240787, enabled: true}
+  - id: 9951
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.9678984696745772, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.801553605623817, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.806353085234776, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.9200406182525835, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7470409021276369, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.16387885081272724, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.335766732377907, enabled: true}
+  - id: 9952
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.2800788050295338, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4291591642817054, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.5090287821359167, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.17859572917574304, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.094493455979886, enabled: true}
+  - id: 9953
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.2700632269211982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.764422779277933, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.251846042232292, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.269261729132972, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.6079918927850159, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8559240974570652, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7203745907141874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.869057706161966, enabled: true}
+  - id: 9954
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.523517763007117, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.098013711363068, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.3254011216997272, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.2086656774645013, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.15851271741438788, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.335766732377907, enabled: true}
+  - id: 9955
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6726312622948236, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.146630038584224, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.146834223733656, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7958572257949947, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.16373085976457324, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.5250758249951106, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.335766732377907, enabled: true}
+  - id: 9956
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4221456688040635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.849215828620057, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.483418748979632, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7041542423315836, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4311507331996407, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.17859572917574304, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.2081538910322247, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.094493455979886, enabled: true}
+  - id: 9957
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.2800788050295338, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.199653698115718, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5825527854240609, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 4.072395572731246, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 4.231130661088117, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 9958
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.2256827283921243, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.146630038584224, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07418141481068552, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.487047375304172, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.0320374492449642, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.190239858752063, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.1111204577482385, enabled: true}
+  - id: 9959
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1184871748928815, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.9592028692064396, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.895734618876644, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.5090287821359167, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.27730348574798935, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.545267275731971, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.67228934159217, enabled: true}
+  - id: 9960
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.523517763007117, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.098013711363068, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.7097932554272981, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.6848247062222654, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.27730348574798935, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.335766732377907, enabled: true}
+  - id: 9961
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6933083468018153, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.194551206036663, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.457485949356596, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.9104287265653332, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4311507331996407, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5172695495519373, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.17859572917574304, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.83795670966359, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.6741428469311233, enabled: true}
+  - id: 9962
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.918081034150954, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.9630718643088856, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.3925102658318355, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.674451005805538, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5134042094685224, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7203745907141874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.869057706161966, enabled: true}
+  - id: 9963
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.313627383841026, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.865242695481368, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6654388539667797, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.14318314412420063, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.366605590974332, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.4906891736098404, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.27730348574798935, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.748444918533605, enabled: true}
+  - id: 9964
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.2800788050295338, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.075269971086976, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.098013711363068, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3732719345741934, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0200279858960812, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.1334107667536553, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7730064788666586, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.335766732377907, enabled: true}
+  - id: 9965
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.2700632269211982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.490565114363787, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.1594005690594993, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7856642802570628, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 4.072395572731246, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.485202127042257, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.7723813154249863, enabled: true}
+  - id: 9966
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4601014831937815, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.3798417460658953, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5134042094685224, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7203745907141874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.04187794135872913, enabled: true}
+  - id: 9967
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7152608132153717, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.199653698115718, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7958366610660432, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5825527854240609, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4158118085316062, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 4.072395572731246, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 4.231130661088117, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.1451693609169142, enabled: true}
+  - id: 9968
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1184871748928815, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.409348236084631, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.5691005171107624, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2789408926643355, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1661719818294332, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.757590713167901, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.17859572917574304, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.1744281981410456, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.094493455979886, enabled: true}
+  - id: 9969
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4221456688040635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.801553605623817, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.8805173831077697, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8303009261417205, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.4425910626956373, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.27730348574798935, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8458023039461167, enabled: true}
+  - id: 9970
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.2800788050295338, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.865242695481368, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.5755737946034767, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7789405319449947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.21036802847655972, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.6050972134020611, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.830996385728492, enabled: true}
+  - id: 9971
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4221456688040635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.457485949356596, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.218144119739868, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4311507331996407, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.9320884733369335, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.17859572917574304, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.83795670966359, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.094493455979886, enabled: true}
+  - id: 9972
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4163544306719107, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.6843965602300335, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.4871368364887183, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6560078654669894, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.426174095870447, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047939041867094, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.4906891736098404, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.48907082207182717, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.8329295078663357, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.239286311696159, enabled: true}
+  - id: 9973
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.2700632269211982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.490565114363787, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.094577870562795, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.098013711363068, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9760420713406912, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.6079918927850159, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.020154140281120683, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.06788115259047, enabled: true}
+  - id: 9974
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.2700632269211982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.179904488918096, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7338481371882228, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.0930081033106005, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.760716737370041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.094493455979886, enabled: true}
+  - id: 9975
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.45837693776867783, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.199653698115718, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 4.072395572731246, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3689672511963051, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9128060854398146, enabled: true}
+  - id: 9976
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4221456688040635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.801553605623817, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.3192478740133926, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.97517763732921, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.4425910626956373, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.06488587608638954, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.314948853691497, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8458023039461167, enabled: true}
+  - id: 9977
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07418141481068552, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6044302674825578, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.48907082207182717, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8624750214587658, enabled: true}
+  - id: 9978
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4221456688040635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.849215828620057, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.8805173831077697, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7322238634002394, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.4425910626956373, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.4991952169174777, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.83795670966359, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.094493455979886, enabled: true}
+  - id: 9979
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.098013711363068, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5861094319616824, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6044302674825578, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.699268349296088, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6285350286062943, enabled: true}
+  - id: 9980
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.16334084202177968, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.40817728768545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.457485949356596, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5873965741670854, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.4425910626956373, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.17859572917574304, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.83795670966359, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.094493455979886, enabled: true}
+  - id: 9981
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.702968864566762, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.200775304759136, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07418141481068552, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6044302674825578, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.48907082207182717, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8624750214587658, enabled: true}
+  - id: 9982
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9272731808464125, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.002700080751907, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.098013711363068, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.16639300133901058, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7470409021276369, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.686609046227915, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.4616462388245668, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8458023039461167, enabled: true}
+  - id: 9983
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.45183861362330197, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.863791392232629, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9128060854398146, enabled: true}
+  - id: 9984
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.7114564135405685, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 7.009822119471034, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.1594005690594993, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07418141481068552, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047939041867094, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.6079918927850159, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.2906233452542173, enabled: true}
+  - id: 9985
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.307948815908175, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5134042094685224, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.6449985319308995, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 9986
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.9678984696745772, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.801553605623817, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.8424022413816454, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.5639487241445433, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2758017320780397, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.14117524179768162, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.545267275731971, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8458023039461167, enabled: true}
+  - id: 9987
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.590977834198377, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 7.291954998913193, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.9873563947222888, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8003068767422317, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.76869473842206, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.5090287821359167, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.17859572917574304, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.83795670966359, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.094493455979886, enabled: true}
+  - id: 9988
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.347533007957686, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.186455503209462, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4212702877238719, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5134042094685224, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7203745907141874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.094493455979886, enabled: true}
+  - id: 9989
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.2700632269211982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.490565114363787, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.1594005690594993, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7789405319449947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.5353642559409306, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.4425910626956373, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.03976460958929094, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.485202127042257, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.239286311696159, enabled: true}
+  - id: 9990
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.8562194402617322, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9735086223458294, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3578915908236415, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5134042094685224, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.980276422540852, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 9991
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7336882447694131, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.714179981279005, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1700622969883354, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.19064136278903387, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.5090287821359167, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5843007134166474, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.369972735508147, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8458023039461167, enabled: true}
+  - id: 9992
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.7114564135405685, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.138603691984445, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.276107250129347, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8211738135957791, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.392196613038582, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.760716737370041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.2906233452542173, enabled: true}
+  - id: 9993
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.2700632269211982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.138603691984445, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.094577870562795, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.098013711363068, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07418141481068552, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.90532328877683, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.609163818149562, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.09587670053597708, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.5095810023951595, enabled: true}
+  - id: 9994
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1184871748928815, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.9592028692064396, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07418141481068552, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.4906891736098404, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.17859572917574304, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.04307306539555, enabled: true}
+  - id: 9995
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4221456688040635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.199653698115718, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5825527854240609, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.27730348574798935, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 4.080223768754912, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.748444918533605, enabled: true}
+  - id: 9996
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.2800788050295338, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.146630038584224, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.396152104561751, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.131909961659419, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8075546356966272, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.781774784666527, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5134042094685224, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.2843651042487445, enabled: true}
+  - id: 9997
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07418141481068552, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6044302674825578, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.22688803531277857, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8624750214587658, enabled: true}
+  - id: 9998
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4221456688040635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.504721809402998, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7054945074211068, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5825527854240609, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 4.072395572731246, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 4.231130661088117, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9012612526123567, enabled: true}
+  - id: 9999
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.2800788050295338, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.146630038584224, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.146834223733656, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8075546356966272, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.6762288143902135, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5134042094685224, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7203745907141874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.869057706161966, enabled: true}
 species:
   - id: 0
     best_fitness: 10
     last_improved: 11
     created: 0
-    members: [5300, 5301, 5302, 5303, 5304, 5305, 5306, 5307, 5308, 5309, 5310, 5311, 5312, 5313, 5314, 5315, 5316, 5317, 5318, 5319, 5320, 5321, 5322, 5323, 5324, 5325, 5326, 5327, 5328, 5329, 5330, 5331, 5332, 5333, 5334, 5335, 5336, 5337, 5338, 5339, 5340, 5341, 5342, 5343, 5344, 5345, 5346, 5347, 5348, 5349, 5350, 5351, 5352, 5353, 5354, 5355, 5356, 5357, 5358, 5359, 5360, 5361, 5362, 5363, 5364, 5365, 5366, 5367, 5368, 5369, 5370, 5371, 5372, 5373, 5374, 5375, 5376, 5377, 5378, 5379, 5380, 5381, 5382, 5383, 5384, 5385, 5386, 5387, 5388, 5389, 5390, 5391, 5392, 5393, 5394, 5395, 5396, 5397, 5398, 5399]
+    members: [9900, 9901, 9902, 9903, 9904, 9905, 9906, 9907, 9908, 9909, 9910, 9911, 9912, 9913, 9914, 9915, 9916, 9917, 9918, 9919, 9920, 9921, 9922, 9923, 9924, 9925, 9926, 9927, 9928, 9929, 9930, 9931, 9932, 9933, 9934, 9935, 9936, 9937, 9938, 9939, 9940, 9941, 9942, 9943, 9944, 9945, 9946, 9947, 9948, 9949, 9950, 9951, 9952, 9953, 9954, 9955, 9956, 9957, 9958, 9959, 9960, 9961, 9962, 9963, 9964, 9965, 9966, 9967, 9968, 9969, 9970, 9971, 9972, 9973, 9974, 9975, 9976, 9977, 9978, 9979, 9980, 9981, 9982, 9983, 9984, 9985, 9986, 9987, 9988, 9989, 9990, 9991, 9992, 9993, 9994, 9995, 9996, 9997, 9998, 9999]
     representative:
-      id: 5240
+      id: 9881
       inputs: 5
       outputs: 2
       nodes:
-        - {id: 0, kind: input, activation: sine}
+        - {id: 0, kind: input, activation: gaussian}
         - {id: 1, kind: input, activation: sine}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: sine}
-        - {id: 4, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: gaussian}
+        - {id: 3, kind: input, activation: sigmoid}
+        - {id: 4, kind: input, activation: identity}
         - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: sigmoid}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: -1.287709540649731, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 3.010600726335189, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -1.2068389211799917, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 3.080329681771969, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.8251548093995681, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -0.3588644280791577, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.0979817159229196, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.08556058635404507, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 2.1579309215615456, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -2.0105542825215625, enabled: true}
+        - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 6.7016515818699, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -2.0278349050974094, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 3.5090287821359167, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 3.7203745907141874, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -4.239286311696159, enabled: true}
 champion:
   fitness: 10
   generation: 11
@@ -2367,4 +2370,50 @@ history:
   - [50, 10, 2.3896577600626183, 3.7052898945746677, 0, 5000, 1, 6, 10, 0]
   - [51, 10, 2.6668394401905773, 3.7824580086856896, 0, 5100, 1, 6, 10, 0]
   - [52, 10, 2.672601145582704, 4.020918853511282, 0, 5200, 1, 6, 10, 0]
-# checksum fnv1a64 30cf90c9d5c8deb4
+  - [53, 10, 1.8766266815832109, 3.301547020169708, 0, 5300, 1, 6, 10, 0]
+  - [54, 10, 2.4906644667348785, 3.7043126707546654, 0, 5400, 2, 6, 10, 0]
+  - [55, 10, 2.542387709853281, 3.661572623394015, 0, 5500, 1, 6, 10, 0]
+  - [56, 10, 2.714547290910636, 3.9384288833603227, 0, 5600, 1, 6, 10, 0]
+  - [57, 10, 2.8174637259530266, 4.037666003738669, 0, 5700, 1, 6, 10, 0]
+  - [58, 10, 2.4530438221393656, 3.7612214992201145, 0, 5800, 1, 6, 10, 0]
+  - [59, 10, 2.7946268398007588, 4.071541843009548, 0, 5900, 1, 6, 10, 0]
+  - [60, 10, 2.612439639019858, 4.0604394383544, 0, 6000, 1, 6, 10.01, 0.01]
+  - [61, 10, 2.4681956917921393, 3.8265297650089893, 0, 6100, 1, 6, 10, 0]
+  - [62, 10, 2.213668790243639, 3.797102931085651, 0, 6200, 2, 6, 10, 0]
+  - [63, 10, 2.5686215302386217, 3.83876646427065, 0, 6300, 1, 6, 10, 0]
+  - [64, 10, 2.4586431037986456, 3.822386749090521, 0, 6400, 1, 6, 10.01, 0.01]
+  - [65, 10, 3.294786755103009, 4.074967045014244, 0, 6500, 1, 6, 10, 0]
+  - [66, 10, 2.133934861860738, 3.580430365174433, 0, 6600, 1, 6, 10, 0]
+  - [67, 10, 2.439008005915515, 3.633693086835536, 0, 6700, 1, 6, 10, 0]
+  - [68, 10, 1.878490219908795, 3.3715183545507177, 0, 6800, 2, 6, 10, 0]
+  - [69, 10, 2.5261368701841556, 3.6368205695044957, 0, 6900, 1, 6, 10, 0]
+  - [70, 10, 1.7888872080729745, 3.4231419048580634, 0, 7000, 2, 6, 10, 0]
+  - [71, 10, 2.11631121712391, 3.3434858627102515, 0, 7100, 2, 6, 10, 0]
+  - [72, 10, 2.426752587036132, 3.7266039700435725, 0, 7200, 2, 6, 10, 0]
+  - [73, 10, 2.2986832580399774, 3.6240429081028824, 0, 7300, 2, 6, 10, 0]
+  - [74, 10, 1.8757784254558703, 3.3834275947710903, 0, 7400, 3, 6, 10, 0]
+  - [75, 10, 2.5008500592757548, 3.9422931873337737, 0, 7500, 3, 6, 10, 0]
+  - [76, 10, 1.8609840871960004, 3.6252285026837945, 0, 7600, 3, 6, 10, 0]
+  - [77, 10, 2.8827648595105164, 3.87869462515607, 0, 7700, 3, 6, 10, 0]
+  - [78, 10, 1.8761095595375719, 3.062413627870096, 0, 7800, 3, 6, 10, 0]
+  - [79, 10, 3.1084768211687446, 3.811758515521464, 0, 7900, 2, 6, 10, 0]
+  - [80, 10, 3.0608065061245817, 4.133631223112555, 0, 8000, 2, 6, 10, 0]
+  - [81, 10, 3.1366544615812098, 4.242865089995782, 0, 8100, 3, 6, 10, 0]
+  - [82, 10, 1.767213470143985, 3.1368358780001304, 0, 8200, 4, 6, 10, 0]
+  - [83, 10, 2.1533110089948053, 3.6183200354570837, 0, 8300, 3, 6, 10, 0]
+  - [84, 10, 2.1281714308760256, 3.5933241367042474, 0, 8400, 3, 6, 10, 0]
+  - [85, 10, 2.2228322261671867, 3.5698950052899945, 0, 8500, 3, 6, 10.01, 0.01]
+  - [86, 10, 2.3868009145103413, 3.896881711502797, 0, 8600, 2, 6, 10.01, 0.01]
+  - [87, 10, 2.7484508022865515, 4.2812995599204555, 0, 8700, 2, 6, 10, 0]
+  - [88, 10, 3.138325253028605, 4.2567000959739145, 0, 8800, 2, 6, 10, 0]
+  - [89, 10, 2.862256674876983, 4.196376241627682, 0, 8900, 3, 6, 10, 0]
+  - [90, 10, 2.644335775569962, 4.0825398380255935, 0, 9000, 3, 6, 10, 0]
+  - [91, 10, 3.0367225875917443, 4.101777231862631, 0, 9100, 2, 6, 10, 0]
+  - [92, 10, 3.3486778383912155, 4.416776784871011, 0, 9200, 3, 6, 10, 0]
+  - [93, 10, 3.291367683871783, 4.329722383700624, 0, 9300, 4, 6, 10, 0]
+  - [94, 10, 3.704008889303371, 4.491248016810854, 0, 9400, 3, 6, 10, 0]
+  - [95, 10, 2.906477496562745, 4.090805725286849, 0, 9500, 2, 6, 10, 0]
+  - [96, 10, 2.96550382366145, 4.0671793449498885, 0, 9600, 2, 6, 10, 0]
+  - [97, 10, 3.3426337567380617, 4.3563187482213435, 0, 9700, 2, 6, 10, 0]
+  - [98, 10, 3.8555950684836433, 4.506098987336962, 0, 9800, 1, 6, 10, 0]
+# checksum fnv1a64 488b19cd955438d0

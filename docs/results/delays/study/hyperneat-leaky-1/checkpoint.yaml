@@ -1,5 +1,5 @@
 taugait_checkpoint: 1
-generation: 54
+generation: 100
 inputs: 5
 outputs: 2
 config: |
@@ -48,985 +48,2107 @@ config: |
   input_activation: sigmoid
   output_activation: sigmoid
 
-rng: 3988194944542482333 10982516200883120541 14011754079284050295 4847986963711375250 1140981317899260818 9341914113397647991 12071172420331657870 18255274856699120462 16199491041159745134 2329302937321972649 684118721546274572 8314023946782859097 9278336290188366274 16262986041359006064 13506083049316016497 17015882507565280489 4929286030495582715 14671155330178070230 18103983019503926296 2014053821094440336 17114199661873937293 7344895537788726897 18091855643746771128 16215014285205370501 8340357699605418983 17819923178861126206 1147196386798352815 444026649886364009 16593780198415747265 12724978854964393447 4079224939371913166 12749499896364583186 9380149345106399672 16521785607420090991 9719452059011071907 1140647648542786042 16161024085148169847 11859591539934297253 1184631766312973974 7734109601260009867 163588453114624504 3476922502099273492 13999984072824977905 11256631950266924553 15673684674354688618 7272334711161460428 12318851613661296018 4649646997603110257 10434828183521156138 5684257373682977043 10325460604639139286 11537848511131374374 8683105468737895754 7162007336059039384 5405935516233657925 11710930918462864440 2992163110805259019 12805190386998066939 6006504711971945173 651524565480835521 15084432136861659619 9385888140400333242 18356351298266017468 17422303358658955419 467507397958451171 7950376100266632317 14772120024730374170 3368501795068194914 17066390738212567043 13199324542737538038 12524543934889821235 5407542292839060774 5521136041448964032 16199231180267843579 3733314358876690619 18256184903308380078 7371432505358074490 16875912909300245276 4863301622764239760 9454997289967940321 15557030641830971546 15284140845802146418 8638877288973465708 8634956665526421804 10989400209548137098 11673289819082323993 964976903888069181 15024809862442143642 4985427933412648392 536826219321939907 5409677360373224614 17021428494918305687 17555531773066093924 4067985417308418962 15520844871231667873 7616345083448387238 5244570095493246351 10998431340302296158 8038981189574558650 10221391595726895026 16208361820338896654 11775215225234183120 5971265072996191851 3189964529057027040 7459749141556987841 5797953833577452371 2784781719435871180 3188897106610847961 10385142206069663962 888331355045130351 17630735744873230551 5055746646625761157 13773991226029644976 15893380884341050979 2526884897943913736 3484490174083004497 13842478037441483816 11880158911462173930 15456442730491338749 10154454058320284274 5619154860497131912 12154276567601923057 4358660796024694762 14286199938471250177 2547720401412065027 3016352882833796418 8455208638481933938 6333788381870435537 3886993129836621190 10532505267515893592 12023347514588859602 74026431039845925 5590139712404175073 5110748783689677857 6317403164982005955 17129794756227129317 5520063266881774880 12217203080242700011 7063309149377063868 14924949831649549326 3969763349544221608 5347303525103960908 5055052799301988806 18060750573346922975 12260808968548891755 1445844751852943489 1020697617161215731 4709843255266570666 3569600937442937706 9126291823719342388 17833917560841915177 8383882854461615756 2102211766478520375 8447336381816762805 15531573652789183405 16585029161504943518 2726875187265653531 572516053247002923 16526144089124259393 1565499345838704852 140456459265295568 11858178396083653743 5077076245909414388 1894782451983933251 12383707237061080220 10387323310889233104 9754022198210969310 1703587386207203713 78741827686574743 1219285402825501560 10148979622793662274 8902883392998388591 2952923722633975850 12857585452666732294 7762899293370315833 16458933193586009884 8354725903686324285 18248418573534447006 1073053573259276059 4383394921742250544 12812970854703500649 4513571148475138711 14540984582201046393 15798415444940228145 14655770262651252127 9488271505028806968 3174768150530803648 14239616189893963020 2518275160820211722 3243370926726317876 11215009755358442108 9008887639641686887 6571412021929329204 7043818150934467485 1881086518452384537 5231295630623415293 5380290678526126414 16439566835214436433 13332929865288466342 7113192431120663247 2852391677602767646 14117925301444883474 12220631891727399397 7145613423839949559 11131131797526454471 973547962922370177 4403202989425383126 12720445602612525988 16183989356818870135 4515947166301857110 17438114993477149583 9122568016525219445 1215785844609190246 6792215452609813141 2969716893284333869 5970587641005290914 3602902900595171945 9401960012893944167 11754299998074197345 15960206338922099411 12029075026685246109 15820267764489912426 9602289750207310423 9608445489457362644 13476792320381154765 13320243638876580127 2468081701146237145 4885091272620246997 14410562958781560694 4673045905001764636 15746503656700845304 9946430203398386318 15074333150095564633 16962669422826462541 14736591759752606177 16827594272413711975 10053260757311076363 16161791812475486522 5834298129790434859 17407391441204519415 10569676448272394926 9631980654078508462 17362550904670236792 5663725234370831860 10285901349255940634 13874654131274707887 12013525714576807118 8225015776864353499 4619153540583191451 16202768410332154289 17508501239943062201 4209097851049419336 9672646415331889798 2573403853550080443 6897305991097960124 9826959183290771643 6881185782422366905 5899970505945788949 14337849266585994275 1390791407099852853 6496755142177560489 18081871271704387618 12310853043843487319 2657997885219823562 364897711790104222 13692314228895996379 17738428821216946575 15716522140977214813 14520186735392153534 14689307434088274000 7231823826340617197 10159065218208432762 18238068838762672470 3633086486838505500 4894202232461359471 2151527956165651744 6092912225200874684 17399083977735191454 9309516983841469459 17983359171291601276 5095349471179827321 13820819445393003510 10426099874435718552 15756941494646091992 7849752883432434065 8596314535779302705 14527721592330539699 13499860718859091232 16205547648561434529 13421107525714059061 7290545564538422034 8347487536441540926 14933794879821640716 14277597274175048350 2233953929305691582 13829014823123156563 13686655749746364762 5271194004400717041 5546653158482322145 12999330569230050037 10330125589858352589 16973486948410465017 293190796150938073 17430094062138936529 1748381449939542558 198594529303985127 7009440676787199818 54584505917446757 5232926462430188776 17260511167414881413 15442497266474167967 3654139458567175097 227
-next_genome_id: 5500
-next_species_id: 8
+rng: 7306479136051333337 7373710351677564825 17035419161655942957 9240727244446571278 13017190642259309755 1896143927409804694 14580759107433140989 5871129046904781316 8114095536505869711 17405329244003150443 8574038691373511954 1366607919713908853 11510571225945658711 10918650646724836825 13958622914242252702 4692483737445712551 14028834565054491581 11031897392976515672 10557646624078952787 4321567618225672666 6042666027268751495 4050164150006567375 3254332188539088746 13420044689828005183 10415379909218112620 11188943885545397495 18172163881486417887 5620544203068136447 11540048332750265763 9854237124284680070 6953240569711516278 8239716770568306735 14802125793989998854 1643953842388642712 7699801437323104426 10574090530735791127 14865023456886495487 4242386401218613811 4640994370262282934 8521650114685585462 13869541378682542246 9353195220750335297 771185212106958880 19605293709327971 1008202386623525851 14417871910427297921 3138725440769722529 4467720969857765515 7617377929988908738 15607789793688890294 5017716032767049766 5429814396696360417 10069672796595599967 17076701126107186357 13851236986461632993 7933823912499860239 11819659260279513093 10764740313943255962 1166688544940392437 14668036419240315977 7612974831139036261 15664119371080152963 7791268279763957218 15550560595220900891 2979317687220327073 15840099287724175741 1420202425366660030 1541511671113109991 7547159088106340172 12104428777762193009 7164383052818052904 5470180481255861888 920290780864482169 4956297913062780958 16308455093976120865 11862104327834153519 10810469217412842982 2156816464404996151 15321037279783949787 9468588912996165784 16565211125540033598 918899409587700258 15769619614383505230 7880434112577031126 12966528824688980050 8186511607253916555 5585006769177155197 5732182981491807115 1412758473272962305 10950004108332718379 6198230161956419597 3604696872137002800 14206426889128521166 13523944274347352804 5322284304571982167 215133271942667404 2058405192341255050 8778479475754459823 9211231994012242630 3013260280176095931 9485569054785221587 3478051237766810079 1820126476127111982 16269953421897638685 12802376924125372452 13134387293941751967 8814764259234974065 15605283253731433116 5784412381535376412 17289210953868657899 10342790071787060395 12764199843331255042 7265173244731191475 15824384515065139141 10907987106809124745 12592501692563514052 6076157473698518133 4048722538800921202 16567282917281170003 11290239597598647759 11289355490801373254 13894320461483993638 11222286230215240697 15214234175023345196 2211582714644576509 17491617655746149367 1902135793520599875 6633515907751715191 1532183045507713481 10116389284574179251 6552021304617787309 2866986736217396309 13279938360938552873 12860663989482149809 5109153612576057522 7211330611076528954 12970629168195526224 15177436071818602561 18008990461463483508 16686906902791358725 3996676474835315177 4292240890808463494 16528809974919302416 18230986209544354028 10043148612985570854 2054394421543689496 4073264231092289863 1330212498629551577 3376016423642069857 18180817413644061055 9441611856845116337 9679841009886955728 14681347182573129 11280207511212951020 14512176996606977160 14864195019734761374 3355712840244610554 10203276098681399035 7402486811043555539 10292788242816083128 7787233651715804245 10463907790144334579 8292974326542726039 17149640640261709664 9667185326026825497 3444438601265417348 2239809649028613754 5466511469155740891 14552804559286743419 10977901735536224265 8708831732268262605 15461556004471068692 8331169900923001030 7046697617656621626 2600587303076604705 4111993335787143360 6483195602064676949 1840793311619104885 14071879845190957521 4437742429729166506 5543882956317727305 3965180080780542230 10173168934093094365 7746263125893414769 1303494239143958054 5674391500319303719 15569622186744619601 8729182849876699798 10158244257598252480 16334261898073602224 16970476644425988890 11588462973472852807 4351517363039249636 82377429002251060 14699966800229057962 12379425026100453075 8846426327164147838 8316157582248584899 10993649545038085161 16172333445124901186 15426784761080545577 3593447789304149780 17608537048625777476 11876281648188619651 2314963756976071773 4476003045595434875 18178021838664589574 12890493282019780146 2304741165084983783 7525002016960184278 3692859968017616162 11421158678413250978 6798934929755683030 4783551394503764890 5291176474531590102 4411272459298076585 13591389488121207534 10776956165413391413 8784698313032910374 17269405264515276271 12630608559866222747 3536859682793243205 12467717525080381400 12362371986167795249 13109780400434202707 5296809300441432435 1755711739020917828 1849130649986329082 9006065031997985982 1337113368168013396 13731234512337113902 15868374101868090657 10349581561168337732 13553219807374054381 5743744241981500582 14994869382953180970 12059983507735345818 5765772596146859706 13911264447062603421 12529373418709348402 10857339429295274533 16603980266078349351 409002315617556182 9533033742472947513 9010867071630244332 6517536537430092818 2120466000593981224 9203444244268126338 4874993325923742022 1660726176164137844 7537222949451302621 15113395120174165274 641124700008869890 14611184027721430988 13274298632925073089 12218223302043643074 17784845126191899244 15552027010261161471 17261585844701254433 4442714084764145370 3895319247368745724 3684594919117520622 1422558099711031982 17269888110320226621 10512602404490256279 10344609096143470929 17617941227944337803 1833806308094097354 15260886727213641911 6897961937818097722 9020230449180242401 17096283454305993724 18044002598192068581 18309622534793311071 11640634382227368887 9969846599783233350 6757680032012972537 16332314350263358035 848132136756030088 7205570590085786697 12178054051988039472 5113450841447196721 6539063496876746092 13386601294177547992 4679512901103052149 10646272156343473471 2540851394714764813 1355760804858766365 12294814571506847076 9244556945885461481 5493164978148814983 3088050398587788354 12153454287604195989 15327653364057058014 1645250058532786243 17809183382767077999 6539848796852628383 2452338647844396733 3234220256647228003 4347425368211502086 12511881156756064814 1650766153184567990 3633747290177595012 18241028494647327465 6489065508754092491 11004909442561168488 411861305418145831 10461095180194654092 16796624484769945084 17651756533884601016 5215601721326181126 879845238558941723 70
+next_genome_id: 10100
+next_species_id: 28
 threshold: 6
 innovations:
-  next_node: 9
-  next_innovation: 14
-  connections: [[0, 5, 0], [0, 6, 5], [0, 8, 12], [1, 5, 1], [1, 6, 6], [1, 7, 10], [2, 5, 2], [2, 6, 7], [3, 5, 3], [3, 6, 8], [4, 5, 4], [4, 6, 9], [7, 5, 11], [8, 6, 13]]
-  splits: [[0, 6, 8], [1, 5, 7]]
+  next_node: 11
+  next_innovation: 18
+  connections: [[0, 5, 0], [0, 6, 5], [0, 8, 12], [1, 5, 1], [1, 6, 6], [1, 7, 10], [2, 5, 2], [2, 6, 7], [2, 9, 14], [3, 5, 3], [3, 6, 8], [4, 5, 4], [4, 6, 9], [4, 10, 16], [7, 5, 11], [8, 6, 13], [9, 6, 15], [10, 6, 17]]
+  splits: [[0, 6, 8], [1, 5, 7], [2, 6, 9], [4, 6, 10]]
 genomes:
-  - id: 5400
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8942705629811774, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.4150408578928593, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718803451667316, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.264261118541857, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.09377438443023689, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.000318070222915, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7255090921147177, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.518377659640071, enabled: true}
-  - id: 5401
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.3495634304967008, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.07423115076206, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.997600076658077, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.861320889466821, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8166156897457012, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5796771499847702, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.14095092339816706, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.14211075830013842, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.315277613874074, enabled: true}
-  - id: 5402
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.4190329229924, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2137172756609134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.18580547246557955, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.21610131732821736, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3128567278606959, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9432213162048246, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.20173865855096706, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.1552321191817727, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
-  - id: 5403
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0276955912449344, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.7780276476227423, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9482069054474181, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.012316262237460157, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9305223868177266, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8036088784546842, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5845321416129656, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.9244789686841965, enabled: true}
-  - id: 5404
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5498102030153942, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.474798069274457, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7526208260838134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.5481312546193053, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7962531055076447, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0511214188839109, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.9474339212778493, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.6946308504682284, enabled: true}
-  - id: 5405
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7490933397930941, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.474798069274457, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2983783227171548, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.327427833440221, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.23737710888034624, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4330706681699867, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.9474339212778493, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.202182868044405, enabled: true}
-  - id: 5406
+  - id: 10000
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.0198908200834578, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.973992755170492, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7526208260838134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.7780276476227423, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.3932408146847237, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7962531055076447, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0511214188839109, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0630749488230138, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.2766161601634574, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.4188496575554983, enabled: true}
-  - id: 5407
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.807287167243644, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9850539048769598, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718803451667316, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.9981765322837544, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9482069054474181, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6851286071613532, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.77820761567542, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6367643609993763, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5721264698007125, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.299997153132436, enabled: true}
-  - id: 5408
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.3495634304967008, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.07423115076206, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.15997236350680982, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.353427172871081, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.21610131732821736, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3128567278606959, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3003774696613508, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.16702527699931782, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6959816658467384, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.0735775697984513, enabled: true}
-  - id: 5409
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9369851766607833, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2137172756609134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.8642474695029785, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.21610131732821736, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3128567278606959, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8007519659263482, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4606942831327, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.0783971488640143, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.620167761287343, enabled: true}
-  - id: 5410
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.4558941447122337, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7415015622783003, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7782282195236203, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1576638116517597, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.4775177692010697, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9133998645557322, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.563338596830439, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8021689041912207, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 4.404557630858407, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.175473856236576, enabled: true}
-  - id: 5411
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.438307580620748, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7415015622783003, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.906528966427786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.352953018602451, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.012018706767643, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5465981685981347, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.5854826166291627, enabled: true}
-  - id: 5412
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5134042094685224, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7203745907141874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 10001
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718803451667316, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.3085043439429795, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9482069054474181, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.34978502307882064, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.297173668477864, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6367643609993763, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5845321416129656, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.7066102237552836, enabled: true}
-  - id: 5413
+      - {innovation: 0, source: 0, target: 5, weight: 1.9678984696745772, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.199653698115718, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7789405319449947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8333939427504657, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 4.072395572731246, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.6585420730873754, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 4.231130661088117, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8989767156806154, enabled: true}
+  - id: 10002
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5463786194195959, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718803451667316, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.6294215805185894, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9482069054474181, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.6040853860262136, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6367643609993763, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.2263846117409236, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
-  - id: 5414
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7990408782042984, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.874944141134742, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6637030889582901, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.8258881838380105, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7721416065731017, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9982719438625733, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5796771499847702, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.14095092339816706, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.4277825202898646, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.019450750442858, enabled: true}
-  - id: 5415
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: gaussian}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9369851766607833, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9850539048769598, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.04213828985225809, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.352799272821267, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.21610131732821736, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1910655588810921, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5271109643839412, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4606942831327, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.9624407797491545, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
-  - id: 5416
+      - {innovation: 0, source: 0, target: 5, weight: 2.6498223732106485, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.334425728732272, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.2046307355301105, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.3519986124732366, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.4396753809732784, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047939041867094, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.72458367907595, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.15851271741438788, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.87515338115867, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.4372524599282475, enabled: true}
+  - id: 10003
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.11204867478491004, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.9507794377898535, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.218144119739868, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5991611631458446, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.19158425773414, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.099902527003813, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9128060854398146, enabled: true}
+  - id: 10004
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.218793330021268, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.6385556518475344, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.26049438571606787, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.94876362196722, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.17859572917574304, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.0061653309842122, enabled: true}
+  - id: 10005
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.523517763007117, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.525069118537361, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4242796884053712, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.2877966130745754, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9128060854398146, enabled: true}
+  - id: 10006
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.066644139838376, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.199653698115718, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.2044922392773225, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.38205510811841004, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2455051296102788, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.1982517948207605, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.7922156220579595, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.335766732377907, enabled: true}
+  - id: 10007
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.523517763007117, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.039341307820982, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.3254011216997272, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.2052410194525973, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.15851271741438788, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.335766732377907, enabled: true}
+  - id: 10008
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7336882447694131, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.457613762624711, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.2044922392773225, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.5090287821359167, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8226758080572207, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.369972735508147, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.703647142836532, enabled: true}
+  - id: 10009
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.30603533066681554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.43980753144438, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.349279056555856, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.348576392836741, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.17638965599875545, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8447118987396964, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.20992098479106885, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.560801519472744, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.335766732377907, enabled: true}
+  - id: 10010
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.584346353913945, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.7078982460209855, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7125862354200938, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3578915908236415, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.20992098479106885, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.2616457161801815, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.094493455979886, enabled: true}
+  - id: 10011
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.530195519769167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.793561875755041, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.430817494185258, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.374906348793111, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4311507331996407, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.2463325497329913, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.17859572917574304, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7177628712838824, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.076244025086706, enabled: true}
+  - id: 10012
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.23968533985727225, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.4776872223420354, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.0771401747018417, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.94876362196722, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.17859572917574304, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.111651334278459, enabled: true}
+  - id: 10013
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.1980063512689172, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.07423115076206, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.906528966427786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7959922361661644, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7721416065731017, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.31586882380405384, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.012018706767643, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9507807675648792, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.298205486941199, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.761860970345999, enabled: true}
-  - id: 5417
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7789405319449947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8724228080313097, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.091522656905814, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.6447846248752753, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7203745907141874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8624750214587658, enabled: true}
+  - id: 10014
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4221456688040635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.523517763007117, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4311507331996407, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.2599344363355789, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.17859572917574304, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.021230111414046737, enabled: true}
+  - id: 10015
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.173853319129941, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7789405319449947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4222824877205336, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.2463325497329913, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.0069229518674339, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.671619799746201, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6116920333922673, enabled: true}
+  - id: 10016
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.530195519769167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.6571797456874044, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7789405319449947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.2463325497329913, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.36710284918439334, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.109613525652071, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.87543768988398, enabled: true}
+  - id: 10017
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4221456688040635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.793561875755041, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.457485949356596, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.311642315950533, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4311507331996407, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.4425910626956373, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.04953644849747918, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7177628712838824, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.076244025086706, enabled: true}
+  - id: 10018
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.384890117867955, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.3541219123043673, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.02312903847437607, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7125862354200938, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3083314099514267, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.05616510745068258, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 4.311952986477535, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.1651424011291507, enabled: true}
+  - id: 10019
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.530195519769167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.6571797456874044, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.119346142670485, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.47628537067118, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.16387885081272724, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.671619799746201, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.326888372088205, enabled: true}
+  - id: 10020
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4221456688040635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.793561875755041, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.457485949356596, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.7709722057790457, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.4425910626956373, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.17859572917574304, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7177628712838824, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.076244025086706, enabled: true}
+  - id: 10021
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.66851847961805, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4833429369417463, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.17638965599875545, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3578915908236415, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.20992098479106885, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.834560477823414, enabled: true}
+  - id: 10022
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.9678984696745772, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.801553605623817, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7789405319449947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.20325832853993628, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.545267275731971, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 10023
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.332437082398365, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.3986177890903069, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7789405319449947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5478487579060558, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8724228080313097, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.091522656905814, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.27730348574798935, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.545267275731971, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 10024
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.25395085982408, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7789405319449947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07418141481068552, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6044302674825578, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5134042094685224, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.6849821219314998, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.2589433201570888, enabled: true}
+  - id: 10025
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.45837693776867783, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.8015109907365825, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.547048671125473, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.2728425948646358, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.17859572917574304, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.7008483995366332, enabled: true}
+  - id: 10026
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.218793330021268, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.9592028692064396, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.609125408773235, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2763916038396474, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.94876362196722, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.555199235917637, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.094493455979886, enabled: true}
+  - id: 10027
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.782024807360368, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.285139354825103, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.17638965599875545, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3578915908236415, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.20992098479106885, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.800173224375788, enabled: true}
+  - id: 10028
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4221456688040635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.199653698115718, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.1868616913338, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8140583055436121, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.4425910626956373, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.5904712331121907, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7177628712838824, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.5779286478369263, enabled: true}
+  - id: 10029
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.299157481373696, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7198081636407123, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5134042094685224, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7203745907141874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6150596477471466, enabled: true}
+  - id: 10030
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.5400953293745667, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.219101702941989, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8005957338839502, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047939041867094, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.48907082207182717, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.768628999420121, enabled: true}
+  - id: 10031
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7336882447694131, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.199653698115718, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.2044922392773225, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.25542242190138653, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2455051296102788, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.5090287821359167, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.18545894709087613, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.369972735508147, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8458023039461167, enabled: true}
+  - id: 10032
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.11204867478491004, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.584346353913945, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.5054150521276691, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.05616510745068258, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.780844666577325, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.1651424011291507, enabled: true}
+  - id: 10033
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.021286839547428, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.744984368858249, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07418141481068552, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6044302674825578, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.4172392979780155, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8624750214587658, enabled: true}
+  - id: 10034
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4221456688040635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.793561875755041, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.8536093431626384, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.885181082422403, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.47962755964847015, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.5575124909784295, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5134042094685224, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.6971172053727654, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.076244025086706, enabled: true}
+  - id: 10035
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.052903633046491705, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.218144119739868, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.06910530318511898, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.41908642378680727, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8291421614231693, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5088974075396918, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7203745907141874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9128060854398146, enabled: true}
+  - id: 10036
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4011095542312724, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.013626104495468, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5825527854240609, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 4.072395572731246, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 4.154656111382932, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 10037
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.523517763007117, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.098013711363068, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.17647698457958733, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.2086656774645013, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.15851271741438788, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.779073512661578, enabled: true}
+  - id: 10038
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.885181082422403, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8005957338839502, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7151043295401694, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.37799709797624714, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7203745907141874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9128060854398146, enabled: true}
+  - id: 10039
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.2546051008730217, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.8114045147258415, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07418141481068552, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.5333961631749844, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9102601374984534, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.1885419667655452, enabled: true}
+  - id: 10040
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.2800788050295338, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.5460290324537262, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.37979557539547, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5446637941251191, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.5750216186936408, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 4.231130661088117, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.1083279516527575, enabled: true}
+  - id: 10041
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.7297716732029385, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.885181082422403, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8724228080313097, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6469643762789952, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.2947736987314701, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.5857102956946245, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9128060854398146, enabled: true}
+  - id: 10042
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.2800788050295338, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.199653698115718, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5825527854240609, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.6342411279708413, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 4.231130661088117, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 10043
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.523517763007117, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.952663807529211, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.3254011216997272, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.2086656774645013, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.15851271741438788, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.5975626014962, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.7022673178089276, enabled: true}
+  - id: 10044
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.11204867478491004, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.584346353913945, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.8454876633295485, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.740903435644576, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2098334140240499, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.6625486215019145, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.05616510745068258, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.842150203672026, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.1651424011291507, enabled: true}
+  - id: 10045
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8426033346601591, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.965744780091078, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.006097314143228075, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.3254011216997272, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.2086656774645013, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.15851271741438788, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.672142547820281, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.260184425621612, enabled: true}
+  - id: 10046
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.9678984696745772, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.623767209469606, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.5806740541688784, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7789405319449947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2675003590864464, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.16387885081272724, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 4.13033854783885, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 10047
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5009108414256433, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.885181082422403, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8724228080313097, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.091522656905814, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.04776984606372703, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7203745907141874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 10048
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.0937814060330773, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.9592028692064396, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.46760557681715587, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9127624136212509, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7906595715716798, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.3629685846811976, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.076244025086706, enabled: true}
+  - id: 10049
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.523517763007117, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1789595313748276, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9731244408328139, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.5313194342961607, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.00258690650561, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.27730348574798935, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 10050
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.2800788050295338, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.199653698115718, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5825527854240609, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 4.072395572731246, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 4.299625363926526, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 10051
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.384890117867955, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.3160598373545804, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.902071822592441, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.02312903847437607, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3935709399748732, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.28990486749064, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.20023772016433483, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7203745907141874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 10052
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.2763399802506674, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7789405319449947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8005957338839502, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.6585872408993314, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.904734893544261, enabled: true}
+  - id: 10053
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.6797570786653955, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.094577870562795, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.796362250399768, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07418141481068552, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.038774191621484, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.8393585691264662, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.48907082207182717, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.149796741178249, enabled: true}
+  - id: 10054
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.398967552168032, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.0330622907606255, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5825527854240609, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2455051296102788, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 4.072395572731246, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.369972735508147, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 10055
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.768406951101919, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.523517763007117, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1839015508802317, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.219101702941989, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07418141481068552, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2455051296102788, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.72458367907595, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.48907082207182717, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8458023039461167, enabled: true}
+  - id: 10056
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.801553605623817, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.902071822592441, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2890716553249699, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5134042094685224, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.335766732377907, enabled: true}
+  - id: 10057
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7336882447694131, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.6490078636576677, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.17638965599875545, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3578915908236415, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5843007134166474, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.846238170079219, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.094493455979886, enabled: true}
+  - id: 10058
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.218793330021268, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.383166519452631, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2763916038396474, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.0378770425205652, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5134042094685224, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.094493455979886, enabled: true}
+  - id: 10059
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.523517763007117, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.094577870562795, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.219101702941989, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8972378057154814, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.047939041867094, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.72458367907595, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.48907082207182717, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.8889831782654505, enabled: true}
+  - id: 10060
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.912376854787265, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.511207703891512, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.1785779947379278, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.2484663123546587, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5134042094685224, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.570980868286849, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 10061
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4221456688040635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.801553605623817, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7789405319449947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.3907024441804483, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.091522656905814, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.2108114367215076, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.716807610862789, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8458023039461167, enabled: true}
+  - id: 10062
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4221456688040635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.793561875755041, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.457485949356596, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.9922276892547828, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5229670882265136, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2949443471766737, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.3268434844973, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.2661253332553622, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7177628712838824, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.076244025086706, enabled: true}
+  - id: 10063
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.6571797456874044, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.098013711363068, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.364157746268566, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.15851271741438788, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.86564369506769, enabled: true}
+  - id: 10064
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.4330011940933954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.559999163123274, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.218144119739868, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8005957338839502, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3290028992836156, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 4.252082303336417, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.433958565814106, enabled: true}
+  - id: 10065
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.9495011557209048, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.69953423979335, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7789405319449947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0145346413471747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.15851271741438788, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.8849379144055389, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 10066
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.40726316505299, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.2520801365786052, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07418141481068552, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.3254011216997272, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.48907082207182717, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8624750214587658, enabled: true}
+  - id: 10067
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.010727814900371072, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.801553605623817, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.6037462492558197, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.08345190616730525, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7473303063859258, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.2962657390300115, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.867452110825615, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.1651424011291507, enabled: true}
+  - id: 10068
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4221456688040635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.793561875755041, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.372048648447999, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.4425910626956373, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.27730348574798935, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.545267275731971, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 10069
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7336882447694131, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.801553605623817, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4999876444902376, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7789405319449947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4629325068781637, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.5090287821359167, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5843007134166474, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.189487506370406, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.640436776667127, enabled: true}
+  - id: 10070
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.584346353913945, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4192446651224278, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5134042094685224, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.867452110825615, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 10071
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.801553605623817, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.4327208765793191, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.098013711363068, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.053271223033831416, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.5045115876402156, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.2086656774645013, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5946000475194564, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8458023039461167, enabled: true}
+  - id: 10072
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1916578659200994, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.885181082422403, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.17638965599875545, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3578915908236415, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.20992098479106885, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7203745907141874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.110262529115391, enabled: true}
+  - id: 10073
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.218793330021268, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.9592028692064396, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.189898863627471, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2763916038396474, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.94876362196722, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.10434356480926439, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.378345558316318, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.094493455979886, enabled: true}
+  - id: 10074
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.35491145508520044, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.7205714569790427, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3612611187541541, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.17859572917574304, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9128060854398146, enabled: true}
+  - id: 10075
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.25395085982408, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.020565528349404, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.131909961659419, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.25169201369033556, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.6849821219314998, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 10076
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.118553229745627, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.523517763007117, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.529964577041258, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.392751212720642, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.16387885081272724, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.552110475635169, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9128060854398146, enabled: true}
+  - id: 10077
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.4169660145748684, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.218144119739868, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5825527854240609, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.1394658514560838, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 10078
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.265553212609902, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.2635700604018325, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.902071822592441, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.02312903847437607, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3935709399748732, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1262705479571586, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7203745907141874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.2716573791623644, enabled: true}
+  - id: 10079
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.363030611869396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.25395085982408, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.5890925178327224, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.131909961659419, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.652457216424309, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6044302674825578, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5134042094685224, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.6849821219314998, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.2589433201570888, enabled: true}
+  - id: 10080
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.496521667706373, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.36684938119105953, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.48907082207182717, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.490456164118743, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8624750214587658, enabled: true}
+  - id: 10081
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4221456688040635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.3506721832352016, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.254447686361587, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7789405319449947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07418141481068552, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.3907024441804483, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.48907082207182717, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.716807610862789, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8624750214587658, enabled: true}
+  - id: 10082
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.530195519769167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.6571797456874044, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.520731685622132, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7789405319449947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.49954560884806265, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.2463325497329913, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.36710284918439334, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.671619799746201, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.86564369506769, enabled: true}
+  - id: 10083
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.9678984696745772, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.199653698115718, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.1225355995926667, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2455051296102788, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.4324947720303713, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5843007134166474, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.369972735508147, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.779386754549375, enabled: true}
+  - id: 10084
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.530195519769167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.6571797456874044, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9087658265839986, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.03330588972260953, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3751469559864442, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.2463325497329913, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.36710284918439334, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.671619799746201, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.86564369506769, enabled: true}
+  - id: 10085
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.11204867478491004, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.584346353913945, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7125862354200938, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.4775755452340458, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.867452110825615, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.1651424011291507, enabled: true}
+  - id: 10086
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6250775335908003, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4755794413625922, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.775466101594418, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.6840624010303706, enabled: true}
+  - id: 10087
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.04382564355402163, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.8622826063290665, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.2533648306463636, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.5173811093858958, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.2696054743508861, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.634058900593344, enabled: true}
+  - id: 10088
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.044262426803309, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.572375074533815, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5997188854711846, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.305004965431573, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.11638337898681061, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7203745907141874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9128060854398146, enabled: true}
+  - id: 10089
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7336882447694131, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 5.762438233517609, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.1005850182570851, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9985451658743117, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.5090287821359167, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5843007134166474, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.2088983156337845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8458023039461167, enabled: true}
+  - id: 10090
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.199653698115718, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 4.072395572731246, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.10116782443710665, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 4.719194165115353, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 10091
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.891265232627205, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.384890117867955, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.902071822592441, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3935709399748732, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7744450048879346, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.05616510745068258, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7203745907141874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 10092
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.11204867478491004, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.25395085982408, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.9282260305815186, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.131909961659419, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7125862354200938, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.4667797991421887, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.6849821219314998, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.2589433201570888, enabled: true}
+  - id: 10093
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.2046070281694827, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.199653698115718, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5825527854240609, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 4.072395572731246, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.29569239729414104, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 4.400217077196193, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 10094
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2137172756609134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.309452012419224, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.396886138219524, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.09377438443023689, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.297173668477864, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6367643609993763, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5845321416129656, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
-  - id: 5418
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.17828162773667766, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0276955912449344, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.872655984259713, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9727927765513908, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0781074736942664, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.964047212932952, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.203301280703183, enabled: true}
-  - id: 5419
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.7779397524033276, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.474798069274457, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7670634195523498, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8421243813598096, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4644666791917458, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.9474339212778493, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.6946308504682284, enabled: true}
-  - id: 5420
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.05567788261205, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.4302516793867555, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.9981765322837544, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9482069054474181, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.297173668477864, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4793559953127059, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5845321416129656, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
-  - id: 5421
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5498102030153942, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.8538879767430954, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718803451667316, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.7780276476227423, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7962531055076447, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.000318070222915, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7255090921147177, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.4188496575554983, enabled: true}
-  - id: 5422
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.2806439291382466, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.07423115076206, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5908011748847684, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.699734214211839, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8997264167824981, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.03997692118710772, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7161737545069683, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3848549834978625, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.832221716306548, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.7066102237552836, enabled: true}
-  - id: 5423
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.613571024062508, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2983783227171548, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.327427833440221, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.09377438443023689, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4644666791917458, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.14025964692779008, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.9474339212778493, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.6946308504682284, enabled: true}
-  - id: 5424
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3351041457522865, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0276955912449344, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.7780276476227423, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9727927765513908, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4644666791917458, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.4379212575671163, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.203301280703183, enabled: true}
-  - id: 5425
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8942705629811774, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 5.033089022764814, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1502144464890365, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.264261118541857, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.130468164085226, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.09377438443023689, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.0581453387065634, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.5159363443581677, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.6946308504682284, enabled: true}
-  - id: 5426
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5498102030153942, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.23555563038673, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.3271725346978443, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.7780276476227423, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.3932408146847237, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5497255226440323, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0511214188839109, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0630749488230138, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.2766161601634574, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.985390310063094, enabled: true}
-  - id: 5427
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6236258349236954, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.288688242539737, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6332173064904846, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7962531055076447, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9432213162048246, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8701613838531442, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.1552321191817727, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
-  - id: 5428
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.1492128715543732, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.411249112675776, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.21610131732821736, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3128567278606959, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8007519659263482, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4606942831327, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.0783971488640143, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
-  - id: 5429
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.438307580620748, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5392697643877926, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.906528966427786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.372263485687831, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.012018706767643, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.964047212932952, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.761860970345999, enabled: true}
-  - id: 5430
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.7396201804855287, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 5.268931322176278, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6236258349236954, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.7780276476227423, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6332173064904846, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.3700875774678052, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.098199699358705, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8701613838531442, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.8426716720802554, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.1147620841706103, enabled: true}
-  - id: 5431
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8942705629811774, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.495573825455739, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0276955912449344, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.264261118541857, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.012316262237460157, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4195130140206115, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.21025838714218853, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.518377659640071, enabled: true}
-  - id: 5432
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.1265948625464657, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.474798069274457, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0276955912449344, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8322543479945215, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.012316262237460157, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.8619331524932576, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.21025838714218853, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.8426716720802554, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.6946308504682284, enabled: true}
-  - id: 5433
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.1980063512689172, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7415015622783003, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8653050043044777, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7959922361661644, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.711885407254105, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7616100600123838, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.298205486941199, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.761860970345999, enabled: true}
-  - id: 5434
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7640924045220254, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.7245624314425, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7782282195236203, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8545629429711563, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.4775177692010697, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9133998645557322, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.563338596830439, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3848549834978625, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.4076281666955204, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.7066102237552836, enabled: true}
-  - id: 5435
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5726566431529793, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.3442581929729096, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.0787672321013193, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7959922361661644, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.012018706767643, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7061320295001854, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.964047212932952, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.830226564667844, enabled: true}
-  - id: 5436
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.19944798924359475, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.3929023415106725, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7978413351088959, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.4210631382660828, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2200568922523285, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.8701658698014354, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0511214188839109, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2830584486708785, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.115384832580597, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.890751664071958, enabled: true}
-  - id: 5437
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.1980063512689172, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.07423115076206, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6536516277224647, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4997215149785377, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6348070783804356, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3003774696613508, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.06910573492815411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.298205486941199, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.561242759988018, enabled: true}
-  - id: 5438
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.1265948625464657, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 5.268931322176278, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0276955912449344, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.56663233498723, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.34978502307882064, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.1428913057617054, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.16069138040422593, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.7358721432500617, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.5735648116077963, enabled: true}
-  - id: 5439
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7490933397930941, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.474798069274457, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2983783227171548, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.327427833440221, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.09332340234338149, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.750426389246666, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.624175341152678, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.6946308504682284, enabled: true}
-  - id: 5440
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6880248695333719, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2137172756609134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.288688242539737, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3607548518541882, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7475233573021528, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.77820761567542, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6704517849354157, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.299997153132436, enabled: true}
-  - id: 5441
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.1980063512689172, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.7826549438149586, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5362050116252393, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.288688242539737, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3607548518541882, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.03997692118710772, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.8117552482238826, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4606942831327, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.298205486941199, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.2326324135908386, enabled: true}
-  - id: 5442
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3560826273006676, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7782282195236203, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.2407642951207554, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2918036442176679, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9133998645557322, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.563338596830439, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 4.404557630858407, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.7388046677163347, enabled: true}
-  - id: 5443
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2137172756609134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.537123490151325, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.21610131732821736, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3128567278606959, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8007519659263482, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4606942831327, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.0783971488640143, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
-  - id: 5444
+      - {innovation: 0, source: 0, target: 5, weight: 2.1423890612300567, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.578429228399226, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4486085144784244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.5761220292644085, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09078490065829087, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6044302674825578, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.44226739150351424, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.335766732377907, enabled: true}
+  - id: 10095
     inputs: 5
     outputs: 2
     nodes:
@@ -1036,1285 +2158,163 @@ genomes:
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.14019533471164, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2137172756609134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.352799272821267, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.21610131732821736, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.3700875774678052, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.443036820314322, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4606942831327, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.0783971488640143, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.9559963993178693, enabled: true}
-  - id: 5445
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.6811027329099523, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.5615417565670575, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.05995260480283374, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.8008284000981258, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.6631277165187939, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2670963724403514, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3003774696613508, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.262518807868654, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7045514992998103, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.0735775697984513, enabled: true}
-  - id: 5446
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.05232975801552309, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.511593917785527, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5911528242367963, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.9582625653950285, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.2677173986521926, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.09377438443023689, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5945189491722289, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0630749488230138, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.2766161601634574, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.932625176713291, enabled: true}
-  - id: 5447
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7490933397930941, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.07423115076206, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8926427845484775, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.327427833440221, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.6631277165187939, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.09377438443023689, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3003774696613508, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.16702527699931782, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.9474339212778493, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7269769662784145, enabled: true}
-  - id: 5448
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9369851766607833, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9850539048769598, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2137172756609134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4018999517285873, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.13240396239662727, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7475233573021528, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8007519659263482, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4606942831327, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.310188402634316, enabled: true}
-  - id: 5449
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5498102030153942, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.1862711980111085, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7526208260838134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4107136605286574, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.3932408146847237, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7962531055076447, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.05910832104513575, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0630749488230138, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.2766161601634574, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.4188496575554983, enabled: true}
-  - id: 5450
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5028738242978342, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.474798069274457, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2983783227171548, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.327427833440221, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5898337217949896, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9432213162048246, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8701613838531442, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.9474339212778493, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.447009426137635, enabled: true}
-  - id: 5451
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6279946853689184, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7415015622783003, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.4006365835322407, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.264261118541857, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9396205949686728, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8280537723952461, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.000318070222915, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7255090921147177, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.964047212932952, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.7683841570946073, enabled: true}
-  - id: 5452
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.05232975801552309, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.325772894720361, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5911528242367963, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.8646855943382485, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6348070783804356, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9285830234376649, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.2766161601634574, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.7938266371653504, enabled: true}
-  - id: 5453
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.27529036308480903, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.919023287603387, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7670634195523498, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.8407460218673206, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.3139128950103134, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7636222264880648, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.101805311858131, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.8928463868553465, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.109943254379082, enabled: true}
-  - id: 5454
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.1980063512689172, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.07423115076206, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.878375007983671, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4997215149785377, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6332173064904846, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.19823927212510806, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9432213162048246, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0441681259530533, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.1552321191817727, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.5722344005254425, enabled: true}
-  - id: 5455
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.438307580620748, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9229962677868, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.906528966427786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.1347996612761495, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9459445895730569, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5599221338380419, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.012018706767643, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36227126157323036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.964047212932952, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.761860970345999, enabled: true}
-  - id: 5456
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.05180508899636904, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.952966191659122, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.056262087041282, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.2322690063187536, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.25789819878338766, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.3700875774678052, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7908403054647115, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8701613838531442, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.0783971488640143, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.467302752719859, enabled: true}
-  - id: 5457
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.1265948625464657, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9850539048769598, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0276955912449344, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4018999517285873, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9482069054474181, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7475233573021528, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.8619331524932576, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.1451398886205295, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.5460931701291187, enabled: true}
-  - id: 5458
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.3711655240176808, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5400271863793262, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7959922361661644, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.955431125149129, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3128567278606959, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8007519659263482, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8701613838531442, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.0783971488640143, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.082230128461582, enabled: true}
-  - id: 5459
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.025626358342781597, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.275597685395575, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.3610518216155725, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7959922361661644, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.955431125149129, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9791903511625539, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7744741471220027, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8701613838531442, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.8479458936859263, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.109943254379082, enabled: true}
-  - id: 5460
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7640924045220254, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7415015622783003, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7670634195523498, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.8407460218673206, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.4775177692010697, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7636222264880648, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7061320295001854, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.8992553340284564, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.175473856236576, enabled: true}
-  - id: 5461
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8942705629811774, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.7970337312585465, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7670634195523498, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.8407460218673206, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5832776640199759, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8000440673648297, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5153318689478505, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.7495155935623803, enabled: true}
-  - id: 5462
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.7779397524033276, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.3442581929729096, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7670634195523498, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.8407460218673206, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8166156897457012, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.32544058246579444, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7636222264880648, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6500120542139999, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.7644171263927424, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.7149161917066658, enabled: true}
-  - id: 5463
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.7779397524033276, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.6370069299252283, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7670634195523498, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.264261118541857, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.000318070222915, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.45698587852436845, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.4768107308907985, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.109943254379082, enabled: true}
-  - id: 5464
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5928428243745465, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2137172756609134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.352799272821267, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.284560205127125, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8007519659263482, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4606942831327, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.0481038629533272, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
-  - id: 5465
+      - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.306680362532327, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.131909961659419, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7250542265986639, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3790806070616717, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.13926691945715752, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.6849821219314998, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.094493455979886, enabled: true}
+  - id: 10096
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7312058882072217, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2137172756609134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.352799272821267, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.21610131732821736, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.693260784084059, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8007519659263482, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4606942831327, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.0783971488640143, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
-  - id: 5466
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.3495634304967008, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718803451667316, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.9981765322837544, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8659844999061628, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9800352860942325, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.297173668477864, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.20696595791684036, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5845321416129656, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
-  - id: 5467
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.1011635330444347, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.8140144297250202, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6236258349236954, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7959922361661644, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.955431125149129, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9791903511625539, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.352374535279962, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8701613838531442, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.247837948527265, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.290377511660436, enabled: true}
-  - id: 5468
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5028738242978342, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.07423115076206, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6536516277224647, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4997215149785377, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8917954509381741, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9791903511625539, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4162713492707926, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8701613838531442, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.298205486941199, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.109943254379082, enabled: true}
-  - id: 5469
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.9689472168326776, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 5.268931322176278, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7782282195236203, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.7780276476227423, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.4775177692010697, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9133998645557322, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4401213916095044, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.30864132181655585, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.8426716720802554, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7289507816252789, enabled: true}
-  - id: 5470
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8942705629811774, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.4150408578928593, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718803451667316, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.264261118541857, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.09377438443023689, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.000318070222915, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.34128944581429904, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.8376693940619027, enabled: true}
-  - id: 5471
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8942705629811774, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.07423115076206, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.666542636543011, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.353427172871081, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.09377438443023689, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3003774696613508, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7255090921147177, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.47576831474922043, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.233277848037739, enabled: true}
-  - id: 5472
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.05232975801552309, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3122232483797978, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.6984363407852414, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6683848436888898, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6348070783804356, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0511214188839109, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9788633737826377, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.2766161601634574, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.7938266371653504, enabled: true}
-  - id: 5473
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2137172756609134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.3082298031679365, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.4775177692010697, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9133998645557322, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8007519659263482, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8887049572592514, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 4.404557630858407, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.175473856236576, enabled: true}
-  - id: 5474
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.016263364999686, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.5806682932070433, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7670634195523498, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.3085043439429795, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8997264167824981, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.34978502307882064, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7161737545069683, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3848549834978625, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.832221716306548, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.7066102237552836, enabled: true}
-  - id: 5475
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.7396201804855287, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6236258349236954, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.2322690063187536, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.6207370393484686, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6348070783804356, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9432213162048246, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8701613838531442, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.2766161601634574, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.109943254379082, enabled: true}
-  - id: 5476
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7490933397930941, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7415015622783003, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.535268497068146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.327427833440221, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.955431125149129, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.09377438443023689, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4644666791917458, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.23921202400554034, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.8479458936859263, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.6946308504682284, enabled: true}
-  - id: 5477
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.7396201804855287, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.4190329229924, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6236258349236954, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.2322690063187536, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6332173064904846, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.3700875774678052, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9432213162048246, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8701613838531442, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.4455099063148884, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.109943254379082, enabled: true}
-  - id: 5478
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6595554677906827, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2137172756609134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.352799272821267, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6686757632811375, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.28704194913971237, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7636222264880648, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4606942831327, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.625601346099521, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.2680669557297937, enabled: true}
-  - id: 5479
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718803451667316, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.8512883003689513, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9482069054474181, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.8324309757378126, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6367643609993763, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5845321416129656, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
-  - id: 5480
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1812571859606336, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9850539048769598, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5944476588226295, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4018999517285873, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.07483914831318339, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9133998645557322, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9818231098642272, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.10130168202209411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 4.94570806900552, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.295109584201838, enabled: true}
-  - id: 5481
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.7396201804855287, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.759715778750937, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6236258349236954, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.356406718414377, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.42619108891445256, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.289548897363369, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0511214188839109, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0736069262793155, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.1552321191817727, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.109943254379082, enabled: true}
-  - id: 5482
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.504754922957459, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9850539048769598, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6536516277224647, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.483731624431799, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9482069054474181, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.09377438443023689, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.77820761567542, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17480577894648786, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.677020621535065, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.890751664071958, enabled: true}
-  - id: 5483
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1177559096399456, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2618111640365053, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.3749345024444137, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.012316262237460157, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.1015865038237336, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.21025838714218853, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.494893876315027, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.7938266371653504, enabled: true}
-  - id: 5484
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.1980063512689172, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.4190329229924, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9783233584442581, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.2322690063187536, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.09377438443023689, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6854216796134538, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8701613838531442, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.1552321191817727, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.109943254379082, enabled: true}
-  - id: 5485
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3351041457522865, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7415015622783003, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0276955912449344, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1576638116517597, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5773098925881688, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9727927765513908, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.563338596830439, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.10130168202209411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 4.404557630858407, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.482923416333844, enabled: true}
-  - id: 5486
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.855145907433929, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.874944141134742, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3176463583724374, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.7780276476227423, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8344207882640673, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.000336502976857, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.21025838714218853, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.188633819005314, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.761860970345999, enabled: true}
-  - id: 5487
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5498102030153942, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7415015622783003, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7526208260838134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1576638116517597, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.13297755816732604, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6599565242881533, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.563338596830439, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.10130168202209411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.2766161601634574, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.4188496575554983, enabled: true}
-  - id: 5488
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718803451667316, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.0183846441188935, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.603235083523682, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0511214188839109, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0630749488230138, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.2766161601634574, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
-  - id: 5489
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2137172756609134, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.0047559091132605, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5792630092359904, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7962531055076447, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.220997149354357, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.34829671939056306, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
-  - id: 5490
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.007905833370863924, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9850539048769598, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5944476588226295, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.327427833440221, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9482069054474181, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7475233573021528, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4644666791917458, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17480577894648786, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.9474339212778493, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.6946308504682284, enabled: true}
-  - id: 5491
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8942705629811774, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.4150408578928593, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7137295898070588, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.727303502374646, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0939655695221107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.35266975732674244, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.571822353845435, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7255090921147177, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.298205486941199, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.890751664071958, enabled: true}
-  - id: 5492
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.2811621229604727, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7415015622783003, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.906528966427786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7959922361661644, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9769291641886857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3003774696613508, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5111599070245806, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0956521740175473, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.197244297104107, enabled: true}
-  - id: 5493
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.4685029236472786, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0276955912449344, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.165562583977206, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.16098664859709175, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3128567278606959, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.712665828019151, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4606942831327, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.8426716720802554, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
-  - id: 5494
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.1980063512689172, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.7245624314425, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6536516277224647, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.0232644365635544, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8997264167824981, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.09377438443023689, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7161737545069683, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.06910573492815411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.832221716306548, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.890751664071958, enabled: true}
-  - id: 5495
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.2428706932610463, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.357621228375557, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.297833996361061, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4285970376714283, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9482069054474181, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.0585623333027772, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.77820761567542, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17480577894648786, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.8479458936859263, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.109943254379082, enabled: true}
-  - id: 5496
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.438307580620748, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.7245624314425, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718803451667316, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.5058970202431836, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8997264167824981, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.34978502307882064, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7161737545069683, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3848549834978625, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.832221716306548, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -3.7066102237552836, enabled: true}
-  - id: 5497
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.05232975801552309, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7415015622783003, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7782282195236203, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1576638116517597, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7821691435179918, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9133998645557322, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0511214188839109, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.10130168202209411, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 3.956258031714707, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -4.175473856236576, enabled: true}
-  - id: 5498
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.7779397524033276, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.07423115076206, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6536516277224647, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.46693958627672, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8166156897457012, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 3.330407811105757, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.34079832374286245, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.4277825202898646, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.315277613874074, enabled: true}
-  - id: 5499
+      - {innovation: 0, source: 0, target: 5, weight: 2.2800788050295338, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.199653698115718, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.9450736291816244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.885181082422403, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8724228080313097, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 3.091522656905814, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7203745907141874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.330300196809849, enabled: true}
+  - id: 10097
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.092518495446108, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.199653698115718, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.9355971461379022, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.04791146715288, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.755524529230282, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6044302674825578, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 4.072395572731246, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.949152522700035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8624750214587658, enabled: true}
+  - id: 10098
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: gaussian}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9324646572710189, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9040437280910414, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9111530960952806, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1576638116517597, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3607548518541882, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.6574332627633903, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.563338596830439, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4606942831327, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.284982507680106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.034335322276136, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 0.45837693776867783, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.287699041240699, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.711099413494279, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.11488566648207843, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7486547667583049, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.26948349280065576, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.7203745907141874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.122667383667293, enabled: true}
+  - id: 10099
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4615428033791082, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 6.723761881454218, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.571175060041587, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.0981192169955376, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.0199251134590863, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.17638965599875545, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.3578915908236415, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.12009306272835558, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.001119829296492, enabled: true}
 species:
   - id: 0
     best_fitness: 10
     last_improved: 11
     created: 0
-    members: [5400, 5401, 5402, 5403, 5404, 5405, 5406, 5407, 5408, 5409, 5410, 5411, 5412, 5413, 5414, 5415, 5416, 5417, 5418, 5419, 5420, 5421, 5422, 5423, 5424, 5425, 5426, 5427, 5428, 5429, 5430, 5431, 5432, 5433, 5434, 5435, 5436, 5437, 5438, 5439, 5440, 5441, 5442, 5443, 5444, 5445, 5446, 5447, 5448, 5449, 5450, 5451, 5452, 5453, 5454, 5455, 5456, 5457, 5458, 5459, 5460, 5461, 5462, 5463, 5464, 5465, 5466, 5467, 5468, 5470, 5471, 5472, 5473, 5474, 5475, 5476, 5477, 5478, 5479, 5480, 5481, 5482, 5483, 5484, 5485, 5486, 5487, 5488, 5489, 5490, 5491, 5492, 5493, 5494, 5495, 5496, 5497, 5498, 5499]
+    members: [10000, 10001, 10002, 10003, 10004, 10005, 10006, 10007, 10008, 10009, 10010, 10011, 10012, 10013, 10014, 10015, 10016, 10017, 10018, 10019, 10020, 10021, 10022, 10023, 10024, 10025, 10026, 10028, 10029, 10030, 10031, 10032, 10033, 10034, 10035, 10036, 10037, 10038, 10039, 10040, 10041, 10042, 10043, 10044, 10046, 10047, 10048, 10049, 10050, 10051, 10052, 10053, 10054, 10055, 10056, 10057, 10058, 10059, 10060, 10061, 10062, 10063, 10064, 10065, 10066, 10067, 10068, 10069, 10070, 10071, 10072, 10073, 10074, 10075, 10076, 10077, 10078, 10079, 10080, 10081, 10082, 10083, 10084, 10085, 10086, 10087, 10088, 10089, 10090, 10091, 10092, 10093, 10094, 10095, 10096, 10097, 10098, 10099]
     representative:
-      id: 5365
+      id: 9906
       inputs: 5
       outputs: 2
       nodes:
-        - {id: 0, kind: input, activation: sine}
-        - {id: 1, kind: input, activation: cosine}
-        - {id: 2, kind: input, activation: identity}
+        - {id: 0, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: gaussian}
+        - {id: 3, kind: input, activation: sigmoid}
+        - {id: 4, kind: input, activation: identity}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: sigmoid}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 0.2700632269211982, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 6.145819898364056, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 0.15789054887832044, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 3.5189701391316675, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 1.4022132687489153, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.2486149856130684, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 2.028588400255236, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.7070763071772943, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 3.545267275731971, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -4.1045054834198975, enabled: true}
+  - id: 27
+    best_fitness: 0
+    last_improved: 100
+    created: 100
+    members: [10027, 10045]
+    representative:
+      id: 10027
+      inputs: 5
+      outputs: 2
+      nodes:
+        - {id: 0, kind: input, activation: identity}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: gaussian}
         - {id: 3, kind: input, activation: sigmoid}
         - {id: 4, kind: input, activation: identity}
         - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: gaussian}
+        - {id: 6, kind: output, activation: sigmoid}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 1.7779397524033276, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 2.3442581929729096, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.450384080027201, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.28121535984055, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.8166156897457012, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 0.5757290891904874, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 1.7636222264880648, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.5804663695111612, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 2.8858076356864975, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -3.5198755409335987, enabled: true}
-  - id: 7
-    best_fitness: 0
-    last_improved: 54
-    created: 54
-    members: [5469]
-    representative:
-      id: 5469
-      inputs: 5
-      outputs: 2
-      nodes:
-        - {id: 0, kind: input, activation: sine}
-        - {id: 1, kind: input, activation: sine}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: sine}
-        - {id: 4, kind: input, activation: identity}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: identity}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: -2.9689472168326776, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 5.268931322176278, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.7782282195236203, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.7780276476227423, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.4775177692010697, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -0.9133998645557322, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 1.4401213916095044, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.30864132181655585, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 1.8426716720802554, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.7289507816252789, enabled: true}
+        - {innovation: 0, source: 0, target: 5, weight: 2.581921143688665, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -0.782024807360368, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -2.92277285616498, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 3.401399209620394, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 1.285139354825103, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -0.17638965599875545, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 2.3578915908236415, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.20992098479106885, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 3.670070373942453, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -2.800173224375788, enabled: true}
 champion:
   fitness: 10
   generation: 11
@@ -2396,4 +2396,50 @@ history:
   - [51, 10, 2.6668394401905773, 3.7824580086856896, 0, 5100, 1, 6, 10, 0]
   - [52, 10, 2.672601145582704, 4.020918853511282, 0, 5200, 1, 6, 10, 0]
   - [53, 10, 1.8766266815832109, 3.301547020169708, 0, 5300, 1, 6, 10, 0]
-# checksum fnv1a64 be0225052c155ae3
+  - [54, 10, 2.4906644667348785, 3.7043126707546654, 0, 5400, 2, 6, 10, 0]
+  - [55, 10, 2.542387709853281, 3.661572623394015, 0, 5500, 1, 6, 10, 0]
+  - [56, 10, 2.714547290910636, 3.9384288833603227, 0, 5600, 1, 6, 10, 0]
+  - [57, 10, 2.8174637259530266, 4.037666003738669, 0, 5700, 1, 6, 10, 0]
+  - [58, 10, 2.4530438221393656, 3.7612214992201145, 0, 5800, 1, 6, 10, 0]
+  - [59, 10, 2.7946268398007588, 4.071541843009548, 0, 5900, 1, 6, 10, 0]
+  - [60, 10, 2.612439639019858, 4.0604394383544, 0, 6000, 1, 6, 10.01, 0.01]
+  - [61, 10, 2.4681956917921393, 3.8265297650089893, 0, 6100, 1, 6, 10, 0]
+  - [62, 10, 2.213668790243639, 3.797102931085651, 0, 6200, 2, 6, 10, 0]
+  - [63, 10, 2.5686215302386217, 3.83876646427065, 0, 6300, 1, 6, 10, 0]
+  - [64, 10, 2.4586431037986456, 3.822386749090521, 0, 6400, 1, 6, 10.01, 0.01]
+  - [65, 10, 3.294786755103009, 4.074967045014244, 0, 6500, 1, 6, 10, 0]
+  - [66, 10, 2.133934861860738, 3.580430365174433, 0, 6600, 1, 6, 10, 0]
+  - [67, 10, 2.439008005915515, 3.633693086835536, 0, 6700, 1, 6, 10, 0]
+  - [68, 10, 1.878490219908795, 3.3715183545507177, 0, 6800, 2, 6, 10, 0]
+  - [69, 10, 2.5261368701841556, 3.6368205695044957, 0, 6900, 1, 6, 10, 0]
+  - [70, 10, 1.7888872080729745, 3.4231419048580634, 0, 7000, 2, 6, 10, 0]
+  - [71, 10, 2.11631121712391, 3.3434858627102515, 0, 7100, 2, 6, 10, 0]
+  - [72, 10, 2.426752587036132, 3.7266039700435725, 0, 7200, 2, 6, 10, 0]
+  - [73, 10, 2.2986832580399774, 3.6240429081028824, 0, 7300, 2, 6, 10, 0]
+  - [74, 10, 1.8757784254558703, 3.3834275947710903, 0, 7400, 3, 6, 10, 0]
+  - [75, 10, 2.5008500592757548, 3.9422931873337737, 0, 7500, 3, 6, 10, 0]
+  - [76, 10, 1.8609840871960004, 3.6252285026837945, 0, 7600, 3, 6, 10, 0]
+  - [77, 10, 2.8827648595105164, 3.87869462515607, 0, 7700, 3, 6, 10, 0]
+  - [78, 10, 1.8761095595375719, 3.062413627870096, 0, 7800, 3, 6, 10, 0]
+  - [79, 10, 3.1084768211687446, 3.811758515521464, 0, 7900, 2, 6, 10, 0]
+  - [80, 10, 3.0608065061245817, 4.133631223112555, 0, 8000, 2, 6, 10, 0]
+  - [81, 10, 3.1366544615812098, 4.242865089995782, 0, 8100, 3, 6, 10, 0]
+  - [82, 10, 1.767213470143985, 3.1368358780001304, 0, 8200, 4, 6, 10, 0]
+  - [83, 10, 2.1533110089948053, 3.6183200354570837, 0, 8300, 3, 6, 10, 0]
+  - [84, 10, 2.1281714308760256, 3.5933241367042474, 0, 8400, 3, 6, 10, 0]
+  - [85, 10, 2.2228322261671867, 3.5698950052899945, 0, 8500, 3, 6, 10.01, 0.01]
+  - [86, 10, 2.3868009145103413, 3.896881711502797, 0, 8600, 2, 6, 10.01, 0.01]
+  - [87, 10, 2.7484508022865515, 4.2812995599204555, 0, 8700, 2, 6, 10, 0]
+  - [88, 10, 3.138325253028605, 4.2567000959739145, 0, 8800, 2, 6, 10, 0]
+  - [89, 10, 2.862256674876983, 4.196376241627682, 0, 8900, 3, 6, 10, 0]
+  - [90, 10, 2.644335775569962, 4.0825398380255935, 0, 9000, 3, 6, 10, 0]
+  - [91, 10, 3.0367225875917443, 4.101777231862631, 0, 9100, 2, 6, 10, 0]
+  - [92, 10, 3.3486778383912155, 4.416776784871011, 0, 9200, 3, 6, 10, 0]
+  - [93, 10, 3.291367683871783, 4.329722383700624, 0, 9300, 4, 6, 10, 0]
+  - [94, 10, 3.704008889303371, 4.491248016810854, 0, 9400, 3, 6, 10, 0]
+  - [95, 10, 2.906477496562745, 4.090805725286849, 0, 9500, 2, 6, 10, 0]
+  - [96, 10, 2.96550382366145, 4.0671793449498885, 0, 9600, 2, 6, 10, 0]
+  - [97, 10, 3.3426337567380617, 4.3563187482213435, 0, 9700, 2, 6, 10, 0]
+  - [98, 10, 3.8555950684836433, 4.506098987336962, 0, 9800, 1, 6, 10, 0]
+  - [99, 10, 3.7818040565445012, 4.591257095877551, 0, 9900, 1, 6, 10.01, 0.01]
+# checksum fnv1a64 2fcce197ae31f688

@@ -1,5 +1,5 @@
 taugait_checkpoint: 1
-generation: 45
+generation: 99
 inputs: 5
 outputs: 4
 config: |
@@ -48,2335 +48,533 @@ config: |
   input_activation: sigmoid
   output_activation: sigmoid
 
-rng: 10511844220326461733 6960177893622801466 14643163846465759211 13169091180300930337 2496887854362129046 15160909092654984206 679919601488495580 15510925355874950515 16682750381288175855 10715000163541582140 16278128915315429260 5703423899798083444 1976845541965456954 7406661137218829945 5052941518023607431 15078486282965926108 2451439747328779182 6784379702388471512 287218589648142360 223760488514472730 3157732288568944486 11979717129333588196 12244685937784362166 2569571651854827266 8176035794001684082 5427164734338406543 16100721978733419240 6514326643253620516 6316418963249001610 10464679815415507863 17148159647583770316 7166304506696119271 1673848499272590984 15677682871316166221 15661474252666019 10932632891119021845 13119295336274659982 11460826377195337364 3299777754901066363 1538925455660469485 6778856200244458118 11120766520334134624 6089510219393823786 12558420394168398835 10055928653570396660 1388477048088753975 11174568619024833187 9722811615108505582 15697159614488489320 16120476130440483139 2952205981465508268 17099988224539325601 18063807267951768112 4476823700172272722 4020048745044621940 3219443328103774491 17319599288415916347 5614203912567626483 12899454447943459075 14368234921073588360 11911624114321560185 17114825189454657697 785857702691773484 11961094720726150534 13616681602489340814 2190169648959077024 12565448535469437686 5521631292478347280 9704412475711632757 13498258185604278450 5290797279653240875 13850503210489624279 452631720964679316 15154643177898807837 7643739288726954413 16917471738606128190 12523319669098914090 14334067984442986365 1397231168198368299 2141479818814671076 9286720769073420100 10870369331974535221 3298466591079192182 5669332306197928491 10520769160641800932 11085301153448333917 15872914664909588037 16000088437661171316 1521987842032698424 9798051460824123740 4452142906315198542 9476742070160173480 16646681870017171973 828529098944691942 10132555821606645809 13738516555954619735 11063333383186896566 12362980110656076469 15357815558542240833 2203828573917904537 8343813212233829160 4154698353166883412 12182210744749719988 1999094165753445028 14769656298824007928 14550939098252468969 1335349264027671558 5009956158265819337 574991889556086788 11777784778603896215 2095301385950573929 14021136191921558292 5504066817970597219 873556201533680868 10634877710687749504 16337487761934246997 7300139655155359470 15239265468331848200 18094012819987819268 18060180286763326331 11645514821876825763 6722738978196644081 4690188612038197443 2358046914149183963 3866159866860107466 6486792957944142269 6573040280282769884 1701901229900487655 17437217303681481613 6337525113639692575 7745186158822451222 12140597710068319924 1716409719482245251 4659889528648983067 5397354416289278356 15574222185070413749 8341346876893961746 13359461522377545995 4179666372502915082 14720654211656236310 2791275694528989504 10201883947335943251 4509063898881441634 3018476810757159266 10925873960210585219 7434798093436797670 11507579780213789269 13977806568596530140 9085547201460914217 7723218105119292193 11489851469619853239 5253720535717313866 6674087159594973220 17306945940245828924 5686704357962679428 5742271407463297299 10309803995893417153 2770339427654477908 12768348618942504902 15232880608971198269 10294496087887894710 10265695405713566007 7671211427656404220 6825987128014183114 104603997388089901 8316706965164124767 12052573698231591239 13784511631886748201 5284923216689528782 1961839225088916511 5520896646879136865 8313237799859627804 1626554239077988792 8672534951934951875 11606973701625075963 6794997542457442737 15575457833175753569 4716679295864849806 10484980326562503569 8354668984621145729 14511861691444871991 2128464223508102580 3036037218451741565 15728865697554142723 5314864039396570021 10474917161987645747 10957558760388211022 2921918392055515069 8311126962661774185 7510242635809645044 17461321881114069442 6110124812668499968 16177414150456732675 13208213684724535416 3861538690468051829 9976738971187278319 6692541581303188718 13106888215469302794 13943385672522755639 10126524278402681843 3751187083804763056 9942965117674968903 17946335019272684077 14033117233008456824 10930756395720175054 1843718652636202722 7626483490308951257 11405136204148908334 3092612837874088969 8744702073482513109 4652972378877097234 11161691922575952932 13377896722852946646 6503293628654057489 7531590231617134669 10067425164068460485 15577218725536058719 15031352412177126134 1947440101590238782 104008073205967209 5314736657571401999 13735255310947519854 8780699538734296754 6151097090124359722 9716707504664470271 9962934451922003600 1470454454774977540 555170235807248345 12142901479173289695 3596355999206078884 10574936346501607250 10612143976473240224 4356868813175491881 8741647297933995584 12185613109367484691 8610376748909215128 15818743261804927006 3216032260017233514 15726127142335434776 10945944446779482225 18207049729545980229 4334248814775992252 6611227160253185865 17439033423135007508 16268397290781549912 8602600410645574081 12976893467053956176 11226031890152481833 6681134223928811665 7437031262958703929 8320625371402297631 11184005266207294393 4823412763381402612 15284717366728341051 12007934046026216491 2469983575751939886 15695340480721621837 10225218722344510521 12982927864256220873 1872584525704088125 13575585897336664869 9867536555647115333 652818873476457616 14391328846753743895 8742226415256644888 16771895446928157660 9180521755943766331 15299182811933701496 10179409754240162954 3006364884530294954 17424755368373695303 1788129760038930079 12772034623375559772 9085997016227546423 13167619551014232818 11325283004103796121 12923874349042648734 892017649149560582 3296282662202978614 7382924726941170954 10895408154830412916 14129701091423679469 8880068241775514604 6681924139504802609 13630401448293823876 3477222611552182291 4331897255061290204 5679609429201896972 17380368535655184693 12983503995753308046 11087938407840320407 13676361643455842724 13106768281455259335 16047925165414843789 14184034753499474939 17231408121030300480 14937186328054398293 5304833124470264528 16744178903194881542 12814496716001603942 8226839795142095453 5005634521799492006 8668292921810744383 5389726752775787934 8786140476855027309 556681009226850504 10156517210302362543 17380466813074823332 18080612688988905555 14488575009124504353 5259959010098538909 9592858958800603240 186
-next_genome_id: 4600
-next_species_id: 73
+rng: 7827676191378374125 6183403087715956344 18253039167712033328 16306992255311573151 729235131311256554 14519407296374750343 4461273377927824315 10113386417371860624 75007336199864143 4539711384440424587 7432107508853990830 8589750408268599779 8044628083690196813 4887373955191336024 14898893118439835641 13675729691852954727 474546643210214454 1050994499126871257 17826473977731433087 10651385271001748742 11653276521141996340 5043968614609947747 4792481174433509926 1401760970387460183 16938235637381189540 412884380541577558 13308253523230118843 5268999379128919422 11868278735919772987 17687419655331002607 10874663615107645311 9196316334834689932 11391766944920433218 3479806426803920285 16253096360016414616 6633863302022782022 7096330902494197858 17237885413339741230 16972155507183971434 14600738974729246142 3118285864326552369 12895684770414059923 5402228047953967197 9268308475481788555 8487329013544274864 16920330459989862339 9983508818367116348 885276935592411947 193704758780060885 11060347261285502308 11497395225278672495 14102947283951819067 4747586088207631945 6000436247310433019 2909908153812953280 4621407522024592467 4169532347972580358 7919752427264684994 2932501289103138777 5273519171811559366 7225834766445389161 7320031543062385337 16274314740292498285 5763270724678425826 5342184621676024588 8930046702812719966 12075212443842008738 10145845395961369738 7851978395339140951 8529950239811020679 18402862451861757395 17051600447460003498 5013198779445138709 12343205138982530089 5419322376860966960 13218010300963018931 11254099347709836095 6655905031616858357 13060373066291852639 8078420381146063186 681547491499884908 15542006748428143580 11501335936195437648 5464358451613475697 3462937906687957195 3049593217526198510 5144273432916466842 11862489668517343085 17630352067319262242 4438498739559408721 16503062239581765339 16247765456255562735 8742132296210587802 4919693380842999180 5001869958913152141 1161661534394515636 10255686269441709433 17666636563711498812 16655488348900886742 2969660896515119127 10490745224093118060 16030287944929587964 10284258327780634015 3107451981650192487 1200926198428503145 4512290928915730956 9850022174462630537 16265931104853860486 15953517797100234133 12389166881434730947 11232636888811032790 4492493285636662553 4021468228628034715 12168044120395440036 14179766507946662228 13306119348584804392 9618463229496677107 990392711047368868 3253372582375193519 11796814556701174843 15987394083685686733 8881839666405505568 2546556488950746099 662966061935248063 6306452171259165971 11338833534486059474 11711432474964139686 15091517797949841829 7162304745559549249 14224275970029790810 10714998597131015660 15513644178186013620 3861834716047564292 18155846884711154214 749511615963106299 2082758778098816246 4213500132197210616 6074732473880153138 6701416474892799175 15373038691068314487 2188180372451143486 16395974399568956758 9118667024636208173 2069240105833085011 11755116172997592354 4448588829422062371 1753167591091067118 9853654700113346621 7109666815833343533 3165524582903133602 2464318522189416521 451121098309396290 563336064673102694 16941947881630165630 5219258108619424312 11745549921119430047 14506391935858281380 16470866856924241971 3495698398026198134 16611560447031310361 4961004472885177076 8920340406306468247 13642423511897514720 7178345790414224396 14322311288063493611 5809631310003614293 10490002027518905135 3233600158616293868 16349946813856878208 5354604175345930032 3785153574255994384 7783902704921808576 8654641954932136885 8218642667450519501 1936833767881004816 16039794854233661682 3328568617408482868 11542827571656145157 14795342471330485520 12187592785878197546 13123383669263745977 14007812228258855213 17968011266156183050 4261027061296723290 3590687495434241795 17686720332025809147 10946021510392268059 10478148480414361729 1096142361218621266 9945127523530490085 9392315447769750677 17830672336341717681 13451102468127731882 11870388491231931578 17933169180289241507 14911468518269617503 12290117670924737819 911995609783515590 2953418809827110734 3840555521814970271 9184955447011698544 14854470129878025955 8637108640689140131 15742413142078767667 8782791939881049170 16423759504544374477 17604357927399929274 5386515398491938945 655553510001586154 8291323024837196020 11698157778601697036 6321879852639542310 8198921793179689979 6146525231386567271 703562577199756005 5865846916038419595 18150007089636835382 7658524672592977732 9650619083244025070 16102332613926733157 1655296098119190113 395863937624413799 10000053943232161928 6677868073677752549 2824639652345058388 8708740941155752193 12098789213167269767 6447597387173266738 11737190614601356942 5071241529544442094 1278946082696583175 16314326600764952395 5799583101975831138 10062683404648728846 2677718012859294382 4984334232603618651 17547543060473987828 14484334656689015643 15257553765469738444 17040738369902687791 13542824183225702616 3665839530655305704 7008448148643899009 8955942104208541423 10046278253680529186 17873541232727150297 11814262267750546262 11292891617877299264 15181710002603479022 5998746841600751695 496559357455178584 14089976508201716243 17604629011625642530 6314704138751894185 17440151065247837973 695263319710388670 14148992313264619234 17218352995102194000 9923574549288283874 11637868700959316283 1775322667967033707 15789547899767335317 4838996369085939827 9495632153450514267 8250103401954401908 10161483014624997552 7166353398392004063 10524736185094301588 12726231325431379536 4799168649857351744 4087483262913425715 7007349817850806802 6041737111814978496 18176262450881951119 5836488310308809079 635922930425068254 5924359907009477619 15051553551988547918 1454842115484754870 13507707725644909431 14945399404955060392 3683314119764243007 11319790766389735859 4690183679437575751 17545723968019715647 7032309775337581405 2706487308238145495 6556717438483812744 6486089310323942115 9888879184619346591 15822450157658365365 3576531550851802479 18273970772547761399 13438504594863775601 16393638106841378541 4596331154979094768 16219981011861522457 9902974569640611743 12600273952201826820 7876535576798882453 14781850409868321952 15143943622493240856 3884299908967900436 6554208077202068527 153690546666822064 13788965327097235352 2203270316828829642 11919287181986803960 5315518341846501339 251971592003870208 4675162524056913426 5266625948134343296 135
+next_genome_id: 10000
+next_species_id: 170
 threshold: 6
 innovations:
-  next_node: 13
-  next_innovation: 28
-  connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [1, 12, 26], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [2, 10, 22], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [3, 9, 20], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19], [4, 11, 24], [9, 8, 21], [10, 7, 23], [11, 6, 25], [12, 7, 27]]
-  splits: [[1, 7, 12], [2, 7, 10], [3, 8, 9], [4, 6, 11]]
+  next_node: 14
+  next_innovation: 30
+  connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [1, 12, 26], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [2, 10, 22], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [3, 9, 20], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19], [4, 11, 24], [4, 13, 28], [9, 8, 21], [10, 7, 23], [11, 6, 25], [12, 7, 27], [13, 7, 29]]
+  splits: [[1, 7, 12], [2, 7, 10], [3, 8, 9], [4, 6, 11], [4, 7, 13]]
 genomes:
-  - id: 4500
+  - id: 9900
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.3501765543416424, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9906077675028344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6527580293487618, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1788692312451112, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.31783578083228026, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5932731543439327, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.05932680480916824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.28655507525372803, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7869277891628278, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7487143194380957, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.19528416539249238, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6990806858415197, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.050512498575408626, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2857976410101126, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.44740583433920317, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8418545659053607, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5920284260532701, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7018868561449665, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.0026652226198923823, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.0275506151852285, enabled: true}
-  - id: 4501
+      - {innovation: 0, source: 0, target: 5, weight: 0.2875511233099398, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.52969434686429, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6479575253906065, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.429418450885323, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.684343459853151, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.7415230413107305, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.323346442483078, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.02205779991858478, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.144781357507207, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.7036425204359529, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3891838127997824, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.1020099903961071, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.18370905481025673, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.733174512049405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.9930997390102242, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3101143339139383, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9934035189605627, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9402896421023756, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4394777643285729, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9075172744734334, enabled: true}
+  - id: 9901
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.23930393294620383, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9906077675028344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4637884451746239, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7252250455437725, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.31783578083228026, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1433208650523656, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.13491357615546076, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2447566800671939, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7869277891628278, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7487143194380957, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.19528416539249238, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6990806858415197, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.050512498575408626, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2857976410101126, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.44740583433920317, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8418545659053607, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5920284260532701, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9030092181011036, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.0026652226198923823, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.0275506151852285, enabled: true}
-  - id: 4502
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.3501765543416424, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9906077675028344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6527580293487618, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1788692312451112, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.1555017924352593, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5932731543439327, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.05932680480916824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5964132910423481, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7869277891628278, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.656175868867613, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.19528416539249238, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6990806858415197, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.050512498575408626, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2857976410101126, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.1325372164841741, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.5982590531103729, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5920284260532701, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7018868561449665, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.0026652226198923823, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.0275506151852285, enabled: true}
-  - id: 4503
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.3501765543416424, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9906077675028344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.4286869256333172, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1788692312451112, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.31783578083228026, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5932731543439327, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.26657025030716713, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.28655507525372803, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7869277891628278, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5361105400784996, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7207486522280485, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6990806858415197, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.050512498575408626, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.45015422898180635, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.19309849603096774, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8418545659053607, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.1761532449904194, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7960339537319768, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.0026652226198923823, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.0275506151852285, enabled: true}
-  - id: 4504
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6325884622139052, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9906077675028344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.6632162997266313, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1788692312451112, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.1362539855352205, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.08220537812483081, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.05932680480916824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.678558516782404, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7869277891628278, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7487143194380957, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7428336044233271, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7102533272182834, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7660968888672117, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2857976410101126, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.28730482556674414, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.2673405643074791, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.2355436636001562, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7111491077817645, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.8680711363030436, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7638038857519907, enabled: true}
-  - id: 4505
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.3501765543416424, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9906077675028344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.7156384421833981, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0122674746094602, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.31783578083228026, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.0123173290209577, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.05932680480916824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.28655507525372803, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.09163500265827296, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7487143194380957, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.42683233049205904, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6990806858415197, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.02095983943971269, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2857976410101126, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.44740583433920317, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8418545659053607, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.3581038898020066, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.4494285357362211, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.129931418263961, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2223722486087762, enabled: true}
-  - id: 4506
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6325884622139052, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9906077675028344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.745767803398999, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1788692312451112, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.13718893135215882, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.759398770305864, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.05932680480916824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.678558516782404, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7869277891628278, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7487143194380957, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5380269183830988, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5544169599493897, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0375024495930483, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2857976410101126, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.44740583433920317, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.2673405643074791, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.2355436636001562, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7111491077817645, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.7549311105380792, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.0275506151852285, enabled: true}
-  - id: 4507
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6325884622139052, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9906077675028344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6527580293487618, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1788692312451112, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6424842682613746, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.36411977268989176, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.05932680480916824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.678558516782404, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7869277891628278, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7487143194380957, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7428336044233271, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7102533272182834, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.02095983943971269, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2857976410101126, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.1864790490331703, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5341078349010896, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8409438525924502, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.8074525830696593, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.2817095285763083, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7638038857519907, enabled: true}
-  - id: 4508
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6325884622139052, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9906077675028344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6527580293487618, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1788692312451112, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8638731285312615, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.26252266116112694, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.05932680480916824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.678558516782404, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7869277891628278, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7487143194380957, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7428336044233271, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7102533272182834, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.02095983943971269, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2857976410101126, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.4927732290600219, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.2673405643074791, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9506819803805908, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7111491077817645, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8650555330206622, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.23664175038651836, enabled: true}
-  - id: 4509
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.3501765543416424, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9906077675028344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4637884451746239, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.9477709741723461, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.31783578083228026, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1433208650523656, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.01876762934941853, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.3178371728397435, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.20053515622520257, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0045431664761129, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6790543973760065, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.34536132398337305, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.03679238387946755, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2857976410101126, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8777720605153332, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8418545659053607, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5920284260532701, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.14022848726575787, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.0026652226198923823, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.28208204883664073, enabled: true}
-  - id: 4510
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.057941726853320774, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4846583740858893, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4637884451746239, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.9477709741723461, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.31783578083228026, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1433208650523656, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.13491357615546076, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7269564434124967, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7869277891628278, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7487143194380957, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.19528416539249238, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6990806858415197, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.050512498575408626, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2857976410101126, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7116615874179524, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8418545659053607, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5920284260532701, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7018868561449665, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.0026652226198923823, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.15050061973850798, enabled: true}
-  - id: 4511
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.23930393294620383, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.1793184325145771, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.1835843043532197, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.9477709741723461, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.31783578083228026, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.491264789316842, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.13491357615546076, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7269564434124967, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7869277891628278, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0305974481182043, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.19528416539249238, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6990806858415197, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.4610237038751325, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.8187410434963288, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.44740583433920317, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8418545659053607, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5920284260532701, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7018868561449665, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.580066939005629, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4186850624702395, enabled: true}
-  - id: 4512
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.3501765543416424, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9906077675028344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.08053263531550692, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1788692312451112, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.31783578083228026, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5932731543439327, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.05932680480916824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.28655507525372803, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8040966742786256, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.2429152267577168, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.19528416539249238, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6316042417327359, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.050512498575408626, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2857976410101126, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.3521196405883777, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5086254108879689, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.281296317746171, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.2623020430925258, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.15159393666154536, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.0275506151852285, enabled: true}
-  - id: 4513
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.08190502356651408, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7264221226027073, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6527580293487618, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5978380122837237, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.31783578083228026, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5932731543439327, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.03806828105802823, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.678558516782404, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.35290458642419853, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.152751415354339, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.5005999470636178, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7102533272182834, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.02095983943971269, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5952745594225584, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.4878767281844576, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.2673405643074791, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.014372965282356098, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7111491077817645, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.1015988897821128, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7638038857519907, enabled: true}
-  - id: 4514
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.3501765543416424, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5858990631672214, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6527580293487618, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1788692312451112, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.31783578083228026, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.36411977268989176, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.05932680480916824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.28655507525372803, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7869277891628278, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7487143194380957, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7428336044233271, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7102533272182834, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.02095983943971269, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2857976410101126, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.08963206216479619, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.2673405643074791, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.2355436636001562, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.17183051422835982, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.0026652226198923823, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7638038857519907, enabled: true}
-  - id: 4515
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.3501765543416424, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.1921822292550042, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6527580293487618, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.2203301061866114, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.31783578083228026, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.36411977268989176, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.05932680480916824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.468867089421172, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7869277891628278, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7487143194380957, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.3592065229979083, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6990806858415197, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.5932952680520995, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2857976410101126, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.44740583433920317, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8418545659053607, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5920284260532701, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7018868561449665, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8198775491217782, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7638038857519907, enabled: true}
-  - id: 4516
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.41112674081767897, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.146731658524241, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6527580293487618, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.8658051786072645, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6424842682613746, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.36411977268989176, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.05932680480916824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 4.471674269666518, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7869277891628278, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5515761761234129, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7428336044233271, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.37136680416772033, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.1956668065486067, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2857976410101126, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.4927732290600219, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.2673405643074791, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5920284260532701, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7111491077817645, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.379273387690076, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7638038857519907, enabled: true}
-  - id: 4517
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6100286019112446, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.5648864158359514, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6274159889953388, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.736208775445984, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6424842682613746, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.36411977268989176, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8256718310320974, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.678558516782404, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.4056445410822513, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.28397008184047356, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7428336044233271, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7102533272182834, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.20272323640650436, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.1791992170403922, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.4927732290600219, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.2673405643074791, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.2355436636001562, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.9501351836754746, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9542863086849075, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7638038857519907, enabled: true}
-  - id: 4518
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.0513465632659533, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.0668559069847054, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4863259178344501, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.644886653180978, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.98798606828765, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.9205091051667216, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9257149768319664, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.678558516782404, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.31076164758494773, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8356946741802965, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.7554929425191916, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.0340714202582646, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.43216865676668836, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9061232406389514, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.4927732290600219, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.4059449550551155, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6790674784689279, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.7910519607898316, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.08608501844223782, enabled: true}
-  - id: 4519
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7638357461558014, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.281758661477344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.33071089889614097, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.8930765319021066, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6424842682613746, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.4687878190115145, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.37253429510331587, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.678558516782404, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5856470124623228, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.16941061801155397, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.4132509606583004, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.8718334593598442, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.45455079442998225, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.2643435517937924, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.2848174287571028, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.23402544759205063, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9376320142566301, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.42022830497521224, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.07511986841203604, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.515885410861387, enabled: true}
-  - id: 4520
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6325884622139052, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.5648864158359514, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6274159889953388, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7034762411724778, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6424842682613746, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.9205091051667216, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.346139678963271, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.678558516782404, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.09422472948662403, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.28397008184047356, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.30889549760032065, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.152041103632204, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.11086790346234897, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.1610881135204665, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.6773713902776721, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.5995265751451846, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9829278631751581, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.9501351836754746, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.1267549353135256, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.567556632968166, enabled: true}
-  - id: 4521
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1419954328366838, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.821165332932396, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.27614383329184594, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.001699122982024, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6424842682613746, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.3384209743746158, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8256718310320974, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.21654221339252278, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.784238141112263, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.22886894577438566, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.970017735115577, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2699853278862423, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.9134189756089754, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.0828074801766947, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7434290765561824, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.21139113501809736, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9376320142566301, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.0412487045662542, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9640573389498992, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.3451801054138619, enabled: true}
-  - id: 4522
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6325884622139052, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.8294446776584934, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6430727522756987, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7034762411724778, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.474288441433533, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.066239980290847, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.346139678963271, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.678558516782404, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3137284626846087, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8356946741802965, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.30889549760032065, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.152041103632204, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.11086790346234897, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.1610881135204665, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.4927732290600219, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.7578640981946545, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.38995235827225616, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.06584674520022027, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.8016603574505217, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.567556632968166, enabled: true}
-  - id: 4523
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4744882501373389, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.6980587503433804, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4863259178344501, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.644886653180978, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5455091771399875, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.9205091051667216, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.346139678963271, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 4.283251384520359, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8709709428699839, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5459728979739565, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5161579738827033, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3726779849902562, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.11086790346234897, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.5538316897901105, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.4927732290600219, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.7578640981946545, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6790674784689279, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0341750431304573, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.5554178375413725, enabled: true}
-  - id: 4524
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4729341437862984, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.5648864158359514, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5775905466961635, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.736208775445984, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6424842682613746, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.36411977268989176, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8256718310320974, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.678558516782404, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.4056445410822513, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.28397008184047356, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7428336044233271, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7102533272182834, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.07769669455942202, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.1791992170403922, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.06809096385207952, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.9753616206723631, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.2355436636001562, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.9501351836754746, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9542863086849075, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7638038857519907, enabled: true}
-  - id: 4525
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7638357461558014, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.281758661477344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4603379986625032, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4168705207583385, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6424842682613746, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.3384209743746158, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5245062424182745, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.678558516782404, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.085587168657674, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.023325628693498246, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.1302198430164585, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5677600583284411, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.45455079442998225, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9253780765198535, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.3273688613813253, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.11287172004178431, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.2550948901532961, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.4515343554834437, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.601410564304425, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6439320800565708, enabled: true}
-  - id: 4526
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6100286019112446, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.5648864158359514, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5242614179980583, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.736208775445984, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8838747919524566, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.36411977268989176, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.153499027923044, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.678558516782404, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.085587168657674, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.09297020987857757, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.9235701772539655, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2609724617820355, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.45455079442998225, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.1791992170403922, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.5610062216312711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.2673405643074791, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.7767984674945274, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.42022830497521224, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.4053959734919106, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6439320800565708, enabled: true}
-  - id: 4527
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7638357461558014, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.281758661477344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.9945752424673344, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4168705207583385, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9052552778508806, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.3384209743746158, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8084409875003593, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.722317687294748, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.085587168657674, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8757432494901864, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.30889549760032065, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.152041103632204, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.11086790346234897, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9253780765198535, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.9213834023540796, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.738863395580192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9829278631751581, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2226136836088389, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.1113256979684465, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.7965543717772603, enabled: true}
-  - id: 4528
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.11152610696418905, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.281758661477344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.27614383329184594, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.001699122982024, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6424842682613746, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.3384209743746158, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8256718310320974, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.678558516782404, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.085587168657674, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.023325628693498246, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.0919402625648325, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2699853278862423, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.446369261836411, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9253780765198535, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.0284484276561012, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.11287172004178431, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9376320142566301, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.42022830497521224, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9640573389498992, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.09358983814387956, enabled: true}
-  - id: 4529
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6100286019112446, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.5406403016735397, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6274159889953388, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.736208775445984, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4887957692044371, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.36411977268989176, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6687849743418669, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.39052269864979094, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.4056445410822513, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.28397008184047356, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7428336044233271, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7102533272182834, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.2148073721918475, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.5737478321124232, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.4927732290600219, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.2673405643074791, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.2355436636001562, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.8758175201388648, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.889554128094926, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7622196869435307, enabled: true}
-  - id: 4530
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6789821124129032, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.8480594832892, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.06481883631448454, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.312093166225488, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7340050614539348, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.484908155768518, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9257149768319664, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.286466210699242, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.31076164758494773, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5107519585407505, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5161579738827033, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3726779849902562, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.43216865676668836, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.5538316897901105, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7663295828591159, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.4059449550551155, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.5121156503526851, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5814252804815342, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.5554178375413725, enabled: true}
-  - id: 4531
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6180830409774583, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.3200508107799696, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6430727522756987, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.644886653180978, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.98798606828765, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.9205091051667216, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.346139678963271, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.678558516782404, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5687188824583334, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8356946741802965, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.2745123000049765, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.152041103632204, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.11086790346234897, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9061232406389514, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.1671667496344883, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.7578640981946545, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9829278631751581, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6790674784689279, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0341750431304573, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.3806946256017235, enabled: true}
-  - id: 4532
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6100286019112446, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.281758661477344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6274159889953388, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.736208775445984, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5061389934933608, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9721383309114764, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8256718310320974, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 4.089072001892686, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.8299369563869732, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.023325628693498246, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.1302198430164585, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.9225288575410804, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.0994137911171531, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.1791992170403922, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.4927732290600219, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.32362677616851004, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.2550948901532961, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.4372939797599204, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.601410564304425, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7638038857519907, enabled: true}
-  - id: 4533
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4744882501373389, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.5648864158359514, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6274159889953388, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.1495840636775405, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.39239683950634624, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.484908155768518, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9257149768319664, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.678558516782404, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5943533157390823, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.28397008184047356, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.092293827807188, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7102533272182834, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.43216865676668836, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.408945854688444, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.4927732290600219, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.9338498944209794, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.2355436636001562, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.5121156503526851, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9542863086849075, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.5554178375413725, enabled: true}
-  - id: 4534
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7638357461558014, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.281758661477344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.829016851484726, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4168705207583385, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6424842682613746, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.3022194546806334, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6466904503911328, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.678558516782404, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.085587168657674, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.023325628693498246, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.1302198430164585, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.9225288575410804, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.45455079442998225, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9253780765198535, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.5937384100004939, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.11287172004178431, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.2550948901532961, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.4086685575083078, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.5242642437961411, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6439320800565708, enabled: true}
-  - id: 4535
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6325884622139052, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.8294446776584934, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6430727522756987, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4682096113116718, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.474288441433533, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.9205091051667216, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.346139678963271, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.895597387575357, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5687188824583334, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5212123587973903, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.30889549760032065, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.152041103632204, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.4391951142280972, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.1610881135204665, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.4874113739194126, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.05245053232188912, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9829278631751581, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.122980625532599, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.4948409489953942, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.24601026039474988, enabled: true}
-  - id: 4536
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1419954328366838, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.281758661477344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.27614383329184594, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7893518458795863, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6424842682613746, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.306034736824173, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8256718310320974, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.9182777724594526, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.085587168657674, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.023325628693498246, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.970017735115577, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.4421380241556832, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.22967206202188672, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9253780765198535, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.3273688613813253, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.11287172004178431, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9376320142566301, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.42022830497521224, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9640573389498992, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.25740028550940386, enabled: true}
-  - id: 4537
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7638357461558014, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.792945177142381, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.33071089889614097, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4168705207583385, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6424842682613746, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.3384209743746158, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.37253429510331587, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.232424874786054, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.528869869100292, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.16941061801155397, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6910108001552528, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.5632944539406415, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.45455079442998225, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9253780765198535, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.3273688613813253, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.15590780577816382, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9376320142566301, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7515797896234038, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.7063072478086041, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.1016475461306644, enabled: true}
-  - id: 4538
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7293770159110481, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9161948497836019, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.33071089889614097, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7034762411724778, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2332812458832243, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.540987454911394, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.628890523948278, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.678558516782404, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.570718996589413, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6324831816864003, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.30889549760032065, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.905948190577797, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.11086790346234897, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.307939901906119, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.232322980808109, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6167263864446332, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9829278631751581, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.746011275643426, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.62029299136041, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.515885410861387, enabled: true}
-  - id: 4539
+      - {innovation: 0, source: 0, target: 5, weight: -0.3720498416179969, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.1244096312434215, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5900623933509989, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.414711404825497, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.2259246521138245, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.838880996638291, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9762511056693455, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.608366783078775, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.01816905625053966, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7390452838731878, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4241068278183113, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4910598302967615, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3533057464866183, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.1675925100375504, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.39855843733148544, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6060881851490102, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.01797220662893856, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.6898824754194669, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.54049234682562, enabled: true}
+  - id: 9902
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6325884622139052, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.969586274924061, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6430727522756987, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7034762411724778, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.474288441433533, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.9205091051667216, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9327088077547041, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.678558516782404, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5687188824583334, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5212123587973903, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.612883542176784, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.08056768723445185, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.590775268191869, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.1610881135204665, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.4927732290600219, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.785107969696596, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9829278631751581, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.746011275643426, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.0311689493001905, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.567556632968166, enabled: true}
-  - id: 4540
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4744882501373389, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.281758661477344, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7018000179046991, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.1495840636775405, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.1047849254930004, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.539001029830591, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9257149768319664, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.286466210699242, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.03119105380470144, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5107519585407505, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.970017735115577, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2699853278862423, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.43216865676668836, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.5538316897901105, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7434290765561824, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.8901223432430829, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.42022830497521224, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5814252804815342, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.09358983814387956, enabled: true}
-  - id: 4541
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.27331625992858, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.4785774245848318, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.33071089889614097, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.105994624875658, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9218034326119371, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.3384209743746158, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.159119339771181, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.678558516782404, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.085587168657674, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.023325628693498246, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7325873458733791, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.624281376958497, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.45455079442998225, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9253780765198535, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.404035385551669, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.11287172004178431, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9376320142566301, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.42022830497521224, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5662930684120687, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6439320800565708, enabled: true}
-  - id: 4542
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6325884622139052, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.0668559069847054, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4863259178344501, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.8254716310870827, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.217330724946862, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.9205091051667216, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9257149768319664, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.286466210699242, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.1643644634152743, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5107519585407505, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5161579738827033, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3726779849902562, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.11086790346234897, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.1610881135204665, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.8866811021793265, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.5360126183475543, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.746011275643426, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5814252804815342, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5007532480317178, enabled: true}
-  - id: 4543
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3430734351524445, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.1444196726760336, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.47093451874451786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.746829790836652, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.3885007199962667, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.684611259840252, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.1576066232283826, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.8975075355680895, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5511698504635029, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.035637540198311, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5079700323936542, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9225769922431966, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.1223830397382772, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7663295828591159, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6505024916800912, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.3017620152815916, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0235250418094153, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.8863239834545706, enabled: true}
-  - id: 4544
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.714932138495986, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8785861968827504, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9636219021283507, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.746829790836652, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.650623486497339, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.3885007199962667, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6894623730126433, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.1576066232283826, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -3.2084213421448347, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.49157432284913316, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.952101944805216, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7195640521644564, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8139644250550103, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.1223830397382772, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7663295828591159, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6505024916800912, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.515663340380206, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0235250418094153, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.4675644568695525, enabled: true}
-  - id: 4545
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.713535394681444, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.1506365300912327, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6280002205149279, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.884213566723382, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7908317730685537, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.8130064835553092, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.684611259840252, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.424694449495506, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.958701333764832, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4512229075131028, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.035637540198311, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.0400089771932621, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.26453160192032465, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.409638310719777, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7073120274466358, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.01837798609572172, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7807388877787458, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.44562334201977, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6749203343568037, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.503359195390073, enabled: true}
-  - id: 4546
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1361255041621425, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.6427535097699204, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.541764805551527, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.746829790836652, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.934031367033637, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9706543171837321, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5220651664906785, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -3.9903589563717055, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5125503343373857, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.751113522155024, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.236009714103453, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.23795088765648387, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.790337802291887, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.8973941390385878, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6505024916800912, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7807388877787458, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.7626757452029267, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5814252804815342, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.227896529614348, enabled: true}
-  - id: 4547
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4038053063180707, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.6427535097699204, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.541764805551527, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.746829790836652, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.064955232512413, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6894623730126433, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.25361894350324204, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -4.734216628072703, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7462428687324065, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.762044872182885, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.236009714103453, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8688997132442657, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.1223830397382772, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7663295828591159, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6505024916800912, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.3017620152815916, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5814252804815342, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.4875367996582165, enabled: true}
-  - id: 4548
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4744882501373389, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.0980387628355945, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4863259178344501, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.746829790836652, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.217330724946862, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6562432070415569, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9257149768319664, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.286466210699242, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.202298360227398, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.1427659684819105, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5161579738827033, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3726779849902562, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.43216865676668836, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.5538316897901105, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7663295828591159, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.505276082374755, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.745837994537867, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5814252804815342, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.6182543969097827, enabled: true}
-  - id: 4549
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1361255041621425, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.1444196726760336, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.47093451874451786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.884213566723382, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3960079401504584, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.3885007199962667, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7819295577904353, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.711184536874514, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.10099915717142816, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4512229075131028, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.8581125564471421, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5079700323936542, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.353103704595069, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.896530562568006, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.33920327443944565, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6559547848256225, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7807388877787458, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.44562334201977, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.7065871805503604, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.6285212976248187, enabled: true}
-  - id: 4550
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3430734351524445, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.1444196726760336, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6280002205149279, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.928967998330038, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.3885007199962667, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.684611259840252, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.2488108710617887, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.958701333764832, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9540330693661367, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.035637540198311, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.0400089771932621, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8139644250550103, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.1223830397382772, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7663295828591159, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.01837798609572172, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.3017620152815916, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0235250418094153, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.914169314298365, enabled: true}
-  - id: 4551
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.2382958830315947, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.068595840878419, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9636219021283507, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.746829790836652, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.650623486497339, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.72187734123391, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6548100267540795, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.1576066232283826, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -3.347440166855286, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9772647840441615, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.035637540198311, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.6979442188046376, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8139644250550103, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5588191429653193, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7663295828591159, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6505024916800912, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.234812603697413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0235250418094153, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.4675644568695525, enabled: true}
-  - id: 4552
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.344517588294516, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.0980387628355945, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.47093451874451786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.746829790836652, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.217330724946862, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6562432070415569, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.2419400409307286, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.286466210699242, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.728361687255513, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5107519585407505, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.8581125564471421, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.08453459998557356, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.5507919082234082, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.1223830397382772, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7073120274466358, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.505276082374755, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.44562334201977, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8331390973724704, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.5083871697412383, enabled: true}
-  - id: 4553
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3430734351524445, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.1444196726760336, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.47093451874451786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.746829790836652, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.3885007199962667, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.684611259840252, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.1576066232283826, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.1931061472059445, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5511698504635029, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.035637540198311, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5079700323936542, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9225769922431966, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.1223830397382772, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7663295828591159, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6505024916800912, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.3017620152815916, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.2561822474773252, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6526898796363829, enabled: true}
-  - id: 4554
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4744882501373389, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.0980387628355945, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4863259178344501, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.595079667020377, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.217330724946862, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.290170497922415, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9257149768319664, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5220651664906785, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.31076164758494773, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5125503343373857, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5161579738827033, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.022144421584905483, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.0372341945159885, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.9839136808460398, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7663295828591159, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6505024916800912, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7807388877787458, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.5003689390017971, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.2806502801607982, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.5083871697412383, enabled: true}
-  - id: 4555
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: gaussian}
       - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3430734351524445, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.1444196726760336, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.47093451874451786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.746829790836652, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.3885007199962667, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.712032574769793, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.1576066232283826, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.958701333764832, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.3456909762133864, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.035637540198311, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7171995948221259, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8139644250550103, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.1223830397382772, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.4413438157967221, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.01837798609572172, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.3017620152815916, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0235250418094153, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.237793429636972, enabled: true}
-  - id: 4556
+      - {innovation: 0, source: 0, target: 5, weight: 0.2875511233099398, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.52969434686429, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6479575253906065, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.429418450885323, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.684343459853151, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.7714562668155225, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.1312109505347916, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.608366783078775, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0191239772653549, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.12989065676532213, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3891838127997824, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.3162323113762235, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.02091981553812458, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.733174512049405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.796692853067856, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.1743288752105905, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9402896421023756, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4394777643285729, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.123601272254934, enabled: true}
+  - id: 9903
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.2098818267324647, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.1244096312434215, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8398690079861916, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.170247255177536, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8336794732486579, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7551213069711076, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7516997622206847, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.608366783078775, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5200515996242229, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5880493955656545, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5994697340628952, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.076609469376451, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3533057464866183, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.9057956371160634, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.100479017434542, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.10907618844467293, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.01797220662893856, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.6898824754194669, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.3596009203013364, enabled: true}
+  - id: 9904
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.5451482285811291, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.1244096312434215, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8398690079861916, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.170247255177536, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.3611558772664534, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7551213069711076, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5679361536201265, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9427481805289017, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.3644857215941689, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9864186099767056, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5994697340628952, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4862916770093644, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3533057464866183, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.10277087159575, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.9518001618327131, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.1605705841836995, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.01797220662893856, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.9672136388818784, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.123601272254934, enabled: true}
+  - id: 9905
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.3418062491754876, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6358078466464374, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.02079355242996858, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.429418450885323, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.684343459853151, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.503682571334661, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4872898122452325, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3432682704598986, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.39819173848013667, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9189393442900748, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3891838127997824, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.1020099903961071, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.2371484808156459, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.769624247079494, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8377761076144989, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.8477164920606297, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9934035189605627, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9402896421023756, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4394777643285729, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.507398872699338, enabled: true}
+  - id: 9906
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.388612688871095, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.3214528896546733, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6479575253906065, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1439258782080675, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5120671986759942, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.0828915438692728, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.323346442483078, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7808616301298268, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.144781357507207, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.7036425204359529, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3891838127997824, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.1020099903961071, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.18370905481025673, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.733174512049405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.9930997390102242, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3101143339139383, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9934035189605627, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.7817502071139735, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.414496551321116, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.5774966408756972, enabled: true}
+  - id: 9907
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.11339602317331388, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.52969434686429, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6479575253906065, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1550218239207535, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.684343459853151, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.0828915438692728, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.323346442483078, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9134989571832544, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.144781357507207, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.7036425204359529, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3891838127997824, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.6020546214604239, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.18370905481025673, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.733174512049405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.9930997390102242, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3101143339139383, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.32043497684070643, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.06759410731379709, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.3654112307343106, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9075172744734334, enabled: true}
+  - id: 9908
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.3720498416179969, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.1244096312434215, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.20719960761405387, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.170247255177536, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8336794732486579, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.1963699415349307, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8424155727568508, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.0105760332193965, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5200515996242229, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5509555705088094, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5994697340628952, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4910598302967615, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3533057464866183, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.1675925100375504, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.100479017434542, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.1690675688049924, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.01797220662893856, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.2975021800017645, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.123601272254934, enabled: true}
+  - id: 9909
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3430734351524445, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.1444196726760336, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.47093451874451786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.6068622288294434, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.3885007199962667, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.2419400409307286, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.711184536874514, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.728361687255513, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4512229075131028, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.7803058718186955, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5079700323936542, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.353103704595069, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.1223830397382772, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7073120274466358, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6505024916800912, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.44562334201977, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.7065871805503604, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.8863239834545706, enabled: true}
-  - id: 4557
+      - {innovation: 0, source: 0, target: 5, weight: 0.5051005254637243, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.459535097375039, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.031702553545286366, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7398852880705484, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.3073453987401735, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5886357812991975, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6265727721117568, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.838564694213733, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7273269467029118, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7867958388717757, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1141670485803965, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.132237089934478, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.24256317640620625, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.6693574928612902, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8598993436731432, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.954954199533281, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.47779827138577957, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.1398900737180342, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.46730057121632373, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.123601272254934, enabled: true}
+  - id: 9910
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.3826969322252772, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.3391074320772853, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6479575253906065, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.429418450885323, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0794004797312606, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7551213069711076, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.323346442483078, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.5779979721765329, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.39819173848013667, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.560507711774979, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5841315976548539, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.6478862201263593, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.18370905481025673, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.9930997390102242, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.1700899679810812, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9871523058045035, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9402896421023756, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4394777643285729, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.27059164126687163, enabled: true}
+  - id: 9911
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.60269397522409, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.1444196726760336, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.541764805551527, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.746829790836652, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.9076314295017087, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.684611259840252, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5220651664906785, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -4.070381707684554, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9540330693661367, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.035637540198311, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.236009714103453, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3586837013929656, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.1223830397382772, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7663295828591159, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.01837798609572172, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7807388877787458, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.3017620152815916, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5814252804815342, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.5083871697412383, enabled: true}
-  - id: 4558
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4744882501373389, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.0980387628355945, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2784711359920913, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.746829790836652, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.217330724946862, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3658229116169769, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9257149768319664, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.0761843706341225, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.31076164758494773, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5107519585407505, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5161579738827033, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3726779849902562, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.43216865676668836, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.5538316897901105, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.0737913347264054, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.505276082374755, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.21793054666303757, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.5121156503526851, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.07054556076348917, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.6182543969097827, enabled: true}
-  - id: 4559
+      - {innovation: 0, source: 0, target: 5, weight: -0.8268878504786671, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.3391074320772853, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.07557885625840188, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.170247255177536, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.3258075606936472, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.4938917253510435, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7007175974982159, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.608366783078775, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.39819173848013667, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9189393442900748, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.02624887119184, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.299760629273232, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.02091981553812458, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4787977071036988, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.9574603674961921, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.498946640897455, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.16332562464773456, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4394777643285729, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.2224533521230487, enabled: true}
+  - id: 9912
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4038053063180707, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.089978895354551, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2824686526437643, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.746829790836652, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.3885007199962667, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6894623730126433, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.1576066232283826, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -3.5048352470280233, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7905373633193362, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.8581125564471421, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.9042999537780811, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.353103704595069, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.1223830397382772, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7073120274466358, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6559547848256225, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7807388877787458, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.3017620152815916, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0235250418094153, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.969041754662964, enabled: true}
-  - id: 4560
+      - {innovation: 0, source: 0, target: 5, weight: -0.388612688871095, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.52969434686429, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6479575253906065, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.276726292971269, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.684343459853151, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.0828915438692728, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.323346442483078, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9134989571832544, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.144781357507207, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.7129408828954094, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3891838127997824, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.1020099903961071, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2656408536928156, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.733174512049405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.9930997390102242, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3101143339139383, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9934035189605627, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.484329039289402, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.3654112307343106, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.6586020732284883, enabled: true}
+  - id: 9913
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4413759183908228, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.4089875383155683, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.47093451874451786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.746829790836652, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.650623486497339, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.8745368599594063, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6894623730126433, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.1576066232283826, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -3.206475110304346, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.35462012501919793, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.536570532415637, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5079700323936542, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.1965384944325532, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.6218196048683207, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.1846861253988417, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.5866351962784225, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.771993003196966, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0235250418094153, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.4675644568695525, enabled: true}
-  - id: 4561
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4413759183908228, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.1444196726760336, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6280002205149279, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.746829790836652, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.6845720734648373, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.3885007199962667, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.712032574769793, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.1576066232283826, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -4.125552584842993, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9540330693661367, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.035637540198311, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6261293435284379, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8139644250550103, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.1223830397382772, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.9083744767709062, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.01837798609572172, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.771993003196966, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0235250418094153, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.8863239834545706, enabled: true}
-  - id: 4562
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4413759183908228, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.1444196726760336, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.47093451874451786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.746829790836652, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8930786963341957, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.3885007199962667, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.712032574769793, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.1576066232283826, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.8975075355680895, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.2278832798785193, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.035637540198311, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7014750570068315, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9225769922431966, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.1223830397382772, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7663295828591159, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.0707287178897584, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.5678128309184842, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0235250418094153, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.8005100105515859, enabled: true}
-  - id: 4563
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3430734351524445, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.1444196726760336, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6280002205149279, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.377961284185138, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.3885007199962667, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.684611259840252, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.2488108710617887, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.958701333764832, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5511698504635029, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.288651247126435, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.0400089771932621, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8139644250550103, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.1095106868026043, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.9342937542606349, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.5510690934617996, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.3017620152815916, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0235250418094153, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.4773128082728997, enabled: true}
-  - id: 4564
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6930873236522848, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.1373772064505503, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.069878698097161, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.746829790836652, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.064955232512413, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.6129945756595094, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5220651664906785, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -4.070381707684554, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3358104055324702, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.035637540198311, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.9586697732374048, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.2816118177241196, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.1223830397382772, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.8973941390385878, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6505024916800912, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.3017620152815916, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0235250418094153, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.214017572871626, enabled: true}
-  - id: 4565
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4413759183908228, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.1444196726760336, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.47093451874451786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.954141085546612, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.3885007199962667, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.712032574769793, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.1576066232283826, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.8975075355680895, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.28297880129266306, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.035637540198311, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.0018902820740377413, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9225769922431966, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.1223830397382772, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7663295828591159, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.09061676416489661, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.3486328647175174, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0235250418094153, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.8863239834545706, enabled: true}
-  - id: 4566
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3430734351524445, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.1444196726760336, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6280002205149279, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.1701113022593668, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.3885007199962667, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.684611259840252, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.2488108710617887, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.17820699467545564, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9540330693661367, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.035637540198311, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.0400089771932621, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8139644250550103, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.1223830397382772, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5231352619710778, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.01837798609572172, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.3017620152815916, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0235250418094153, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.3732417363172058, enabled: true}
-  - id: 4567
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1361255041621425, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.1444196726760336, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.18203564718319543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.746829790836652, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.17031265690613506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1889038407704908, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.9789352390098123, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.728361687255513, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4512229075131028, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.8581125564471421, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7014750570068315, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.1408918779721464, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.1223830397382772, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7073120274466358, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6505024916800912, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7807388877787458, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.771993003196966, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.7065871805503604, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.8863239834545706, enabled: true}
-  - id: 4568
+      - {innovation: 0, source: 0, target: 5, weight: -0.30558349256642914, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.1244096312434215, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.7451415502737947, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.549531820067286, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.824485395864786, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.4949184791418328, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9923608959150949, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.608366783078775, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.2907974544520716, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.6807597636056164, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5994697340628952, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3533057464866183, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.5627421205566523, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.4406651193299078, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.9518001618327131, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.12634490938792303, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4861602204078841, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.123601272254934, enabled: true}
+  - id: 9914
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.3418062491754876, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.2236927321455573, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.031702553545286366, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.429418450885323, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5433724551588307, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5886357812991975, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.323346442483078, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.159121558880117, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.39819173848013667, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.4434711927780899, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1141670485803965, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.3477650059695754, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.067496177837984, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.6693574928612902, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.24004887134124175, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.498946640897455, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.6891627479595831, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.09929510628681495, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4394777643285729, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.1883659747733422, enabled: true}
+  - id: 9915
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
@@ -2384,571 +582,27 @@ genomes:
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4038053063180707, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.068595840878419, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9636219021283507, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.226847478700279, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.217330724946862, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.1268188116316376, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6894623730126433, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.1576066232283826, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.8975075355680895, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0504250235073798, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5161579738827033, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3334510175825892, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8139644250550103, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.1223830397382772, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.9030397480448735, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.8852373587452138, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.747695307715034, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8176193176984557, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.4675644568695525, enabled: true}
-  - id: 4569
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3430734351524445, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.1444196726760336, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.47093451874451786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.746829790836652, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.3885007199962667, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.684611259840252, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.6297055255920014, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.958701333764832, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9540330693661367, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.035637540198311, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.0400089771932621, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9225769922431966, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.1223830397382772, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.6476388777289118, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.3234892098348633, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.3017620152815916, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0235250418094153, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.8863239834545706, enabled: true}
-  - id: 4570
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sine}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3244348220127504, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.1444196726760336, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.47093451874451786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.884213566723382, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.3885007199962667, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8602945534688136, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.711184536874514, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.728361687255513, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8245268146420022, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.2366010827208855, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5079700323936542, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.353103704595069, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5030931226539475, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7073120274466358, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6559547848256225, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8045498687083996, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.44562334201977, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8936299772934003, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.5083871697412383, enabled: true}
-  - id: 4571
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4413759183908228, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.12765788292571933, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.2617165594400028, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.746829790836652, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.56242343668778, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.3885007199962667, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.712032574769793, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.1576066232283826, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -3.254939390452523, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.28297880129266306, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.3745843751363913, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.28307568522250093, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.7593796147175083, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.6218196048683207, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.1846861253988417, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6505024916800912, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.771993003196966, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0235250418094153, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.7595057953523903, enabled: true}
-  - id: 4572
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1361255041621425, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.1444196726760336, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.541764805551527, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.884213566723382, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.4770529004978747, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.064955232512413, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9157070700785462, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.373130575866164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -3.6203421515374252, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4512229075131028, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.710246190643268, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5079700323936542, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.353103704595069, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.9074688951232168, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.8973941390385878, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6559547848256225, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7807388877787458, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.44562334201977, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.7065871805503604, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.890492209247066, enabled: true}
-  - id: 4573
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.4396375142931137, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.6427535097699204, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.47093451874451786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.746829790836652, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.3885007199962667, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9257149768319664, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.2019962359377367, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -3.7805607635945355, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4512229075131028, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.05689492704526, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.236009714103453, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.2816118177241196, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.1223830397382772, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7073120274466358, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6505024916800912, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.27473648756063884, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.18474417255904463, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5814252804815342, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.5083871697412383, enabled: true}
-  - id: 4574
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1361255041621425, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.527279386665348, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4863259178344501, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.503197148470717, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.217330724946862, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.064955232512413, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9257149768319664, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 3.286466210699242, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -4.070381707684554, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5107519585407505, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.5076870832497327, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.112875704464594, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.47949851408560173, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.5538316897901105, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7663295828591159, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.677646192181338, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.875963420818346, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5814252804815342, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.5083871697412383, enabled: true}
-  - id: 4575
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1361255041621425, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.028967542150611, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.3989815935085066, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.746829790836652, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.812921575178394, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.3885007199962667, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.684611259840252, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5220651664906785, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -4.070381707684554, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.697104000805944, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.710246190643268, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.07720778653194993, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.2816118177241196, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.1223830397382772, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.8973941390385878, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.01837798609572172, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7807388877787458, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.875963420818346, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5814252804815342, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.5083871697412383, enabled: true}
-  - id: 4576
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3430734351524445, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.1444196726760336, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.47093451874451786, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.6772610669603623, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9195036360407776, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.4576463781373747, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.684611259840252, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 4.021668922179589, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.8975075355680895, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.28297880129266306, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.9984755954563123, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.0400089771932621, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8139644250550103, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.1223830397382772, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.0563267024063852, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.00015906150954259068, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.3017620152815916, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0235250418094153, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.4675644568695525, enabled: true}
-  - id: 4577
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9645540085825055, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8206591842325197, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.2517077756049813, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4522079402243684, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.602680954735677, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9257149768319664, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8510485140316336, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.25818588660712505, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8114243254783564, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.349941523883644, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6783972180938349, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8894271615875475, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9457909137743418, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.30358192040348303, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.03336696682691942, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.8620732629492522, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.7923653829916747, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.1292773792410844, enabled: true}
-  - id: 4578
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3719131344200999, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8206591842325197, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.5901062889402673, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7289553068532348, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8538591209616055, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.492442925454563, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9257149768319664, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8510485140316336, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.24231457826933364, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8114243254783564, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.333878826119412, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6783972180938349, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8894271615875475, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.6205833329923398, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.2885189369862799, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6965567345940474, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.673982041901257, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.8620732629492522, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9611682408291038, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.23995818610016056, enabled: true}
-  - id: 4579
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3719131344200999, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8206591842325197, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.2517077756049813, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4522079402243684, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.108985552427435, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9257149768319664, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8510485140316336, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3283154440255307, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8114243254783564, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.349941523883644, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6783972180938349, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8894271615875475, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.6205833329923398, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.3268290492029328, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.0794865904282879, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.8620732629492522, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.7923653829916747, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.1292773792410844, enabled: true}
-  - id: 4580
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3719131344200999, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3987779359602801, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.616948198043666, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7289553068532348, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8538591209616055, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.602680954735677, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.047245994494686, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8510485140316336, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3283154440255307, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.22789188773353053, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.2708391324073225, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6783972180938349, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.0321391324338631, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.6205833329923398, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.30358192040348303, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.03336696682691942, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8743587583717257, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.8620732629492522, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9611682408291038, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.23995818610016056, enabled: true}
-  - id: 4581
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9645540085825055, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4733689128866476, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.2517077756049813, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4522079402243684, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.602680954735677, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.24155622514134545, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8510485140316336, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.25818588660712505, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8114243254783564, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.349941523883644, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.694335573524977, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8894271615875475, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.5585282195098122, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.30358192040348303, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.47621856499974297, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.8620732629492522, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.7923653829916747, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04865135672382437, enabled: true}
-  - id: 4582
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3719131344200999, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8206591842325197, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.872080599347498, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6020276872063719, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8313635098071266, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.602680954735677, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4975821097651697, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8510485140316336, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3283154440255307, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6712654348326327, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.2708391324073225, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6783972180938349, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8894271615875475, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.7251399929520197, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.30358192040348303, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.16408805204197677, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8743587583717257, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.8620732629492522, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9611682408291038, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.23995818610016056, enabled: true}
-  - id: 4583
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3663354139500634, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.832182471690961, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.6207630302649514, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4522079402243684, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.602680954735677, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9257149768319664, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6814131126855352, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.25818588660712505, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8114243254783564, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.349941523883644, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6783972180938349, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.7573380611890486, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.6205833329923398, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.03583482885652062, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.8033885390731937, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9794771706070711, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 3.5626939505659183, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0235250418094153, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.23995818610016056, enabled: true}
-  - id: 4584
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: gaussian}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3719131344200999, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8206591842325197, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.616948198043666, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7289553068532348, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8538591209616055, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.602680954735677, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9257149768319664, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8510485140316336, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.02048170510601932, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8500897384095429, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.7549785187065035, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6783972180938349, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8894271615875475, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.7910405869165236, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.30358192040348303, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.03336696682691942, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8743587583717257, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.8620732629492522, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9611682408291038, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.23995818610016056, enabled: true}
-  - id: 4585
+      - {innovation: 0, source: 0, target: 5, weight: -0.3826969322252772, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.3391074320772853, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.07557885625840188, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.170247255177536, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0794004797312606, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5125768196672887, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7007175974982159, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5066550246391566, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5544689085859509, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.12989065676532213, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5841315976548539, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.02091981553812458, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8707215909173129, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.242678353945439, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.0958144240036827, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.6789931003403575, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.2224533521230487, enabled: true}
+  - id: 9916
     inputs: 5
     outputs: 4
     nodes:
@@ -2958,99 +612,167 @@ genomes:
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.7884161328969956, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8206591842325197, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.2517077756049813, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7289553068532348, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.483650230946379, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.260766298773725, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9257149768319664, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8510485140316336, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.1554345786892245, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.1486208282985095, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.349941523883644, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.9906867199043096, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8894271615875475, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9457909137743418, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.30358192040348303, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.03336696682691942, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7901044291974721, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.8620732629492522, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.1867024040069705, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.42994465527891423, enabled: true}
-  - id: 4586
+      - {innovation: 0, source: 0, target: 5, weight: 0.24966298653569075, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.1244096312434215, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2250165488593926, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9370547848997557, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8129077654375738, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.5674406959469138, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5679361536201265, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.608366783078775, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.271028640873063, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.12989065676532213, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.12006313634305316, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4876118311464603, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.6467341357273935, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8707215909173129, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.8717408772509796, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9740592199159538, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.01797220662893856, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.1678198265508022, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.0644896373107593, enabled: true}
+  - id: 9917
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9645540085825055, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.832182471690961, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.4908573288944076, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.219191221314331, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.602680954735677, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.3970359225164066, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4091920321280382, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.309291686138416, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.32975715664795624, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.349941523883644, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7407253577024162, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8894271615875475, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.0206407424745683, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.30358192040348303, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.03336696682691942, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.2597225431431016, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.956790011624621, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0235250418094153, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.23995818610016056, enabled: true}
-  - id: 4587
+      - {innovation: 0, source: 0, target: 5, weight: -1.3418062491754876, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.3277488600059755, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.7270654551807282, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.368880876919068, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0794004797312606, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6668346487741152, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.323346442483078, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.608366783078775, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.39819173848013667, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.12989065676532213, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3891838127997824, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.1862018560908698, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.02091981553812458, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8377761076144989, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.1743288752105905, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9934035189605627, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.01797220662893856, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0027443655754649, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9075172744734334, enabled: true}
+  - id: 9918
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: cosine}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.6440735567347877, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.832182471690961, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6141852472123104, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.219191221314331, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.602680954735677, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.3970359225164066, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6814131126855352, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.0716293599798876, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.32975715664795624, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.349941523883644, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6783972180938349, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8894271615875475, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.6205833329923398, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.2042556064059985, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.03336696682691942, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.6269712064541371, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.956790011624621, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0235250418094153, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.12876797866740253, enabled: true}
-  - id: 4588
+      - {innovation: 0, source: 0, target: 5, weight: -0.3826969322252772, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.3391074320772853, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.10941818011411164, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.394114355190588, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0794004797312606, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7551213069711076, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5679361536201265, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.0669753293148752, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.60079346641342, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.12989065676532213, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5841315976548539, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.14434042269805603, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.02091981553812458, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8707215909173129, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.8244747656934679, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7262122107795398, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.14409134975881002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.5841078899561489, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.123601272254934, enabled: true}
+  - id: 9919
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.38428045246846665, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.1244096312434215, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8398690079861916, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.8484041448065565, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5433724551588307, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5886357812991975, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5679361536201265, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.4731863354111658, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7595450715163695, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6120891052038222, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9717532855557351, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.5616216220954446, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.43174789629260335, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.2387542864185819, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.954954199533281, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.09415275961420821, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.1398900737180342, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.46730057121632373, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.5195572319478883, enabled: true}
+  - id: 9920
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.388612688871095, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.96098143863721, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.2929897798260766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.276726292971269, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.684343459853151, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.3672909256340783, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.2020503569446304, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.608366783078775, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.163703779794445, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7590635758078546, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3891838127997824, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.1020099903961071, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8917561034857964, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.733174512049405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.7255306878245603, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3101143339139383, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.561036884192828, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.01797220662893856, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.6898824754194669, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.997514916310161, enabled: true}
+  - id: 9921
     inputs: 5
     outputs: 4
     nodes:
@@ -3062,63 +784,233 @@ genomes:
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.546768969989853, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8206591842325197, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.2517077756049813, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4522079402243684, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.602680954735677, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9257149768319664, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9441981730495548, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.25818588660712505, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6869873079529465, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2157434620850391, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5834070213277257, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8894271615875475, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9457909137743418, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.5039611117167206, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.03336696682691942, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9074696496594631, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.8620732629492522, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5875582170994083, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.1292773792410844, enabled: true}
-  - id: 4589
+      - {innovation: 0, source: 0, target: 5, weight: -0.388612688871095, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.52969434686429, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7308805632950925, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.170247255177536, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.3611558772664534, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7551213069711076, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5679361536201265, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.608366783078775, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5200515996242229, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5509555705088094, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3891838127997824, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.8772594041048656, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3533057464866183, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.733174512049405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.2387542864185819, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3101143339139383, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.01797220662893856, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.3654112307343106, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.123601272254934, enabled: true}
+  - id: 9922
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.5451482285811291, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.1244096312434215, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.4879439219445899, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.170247255177536, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.3611558772664534, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.1498861148098759, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5679361536201265, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.6256812888032569, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5200515996242229, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5509555705088094, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5994697340628952, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.8661347439859222, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4097128509702572, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.2387542864185819, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.9518001618327131, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.01797220662893856, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.6898824754194669, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.123601272254934, enabled: true}
+  - id: 9923
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.0123356302692592, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.3277488600059755, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.10941818011411164, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.170247255177536, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0752988495499478, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.4089828647859912, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.6026204028780544, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.608366783078775, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5200515996242229, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.13617223496794328, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3891838127997824, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.02024150315848383, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.769624247079494, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.2200832541926507, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.701638518050356, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9934035189605627, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5506136003893886, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4394777643285729, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9075172744734334, enabled: true}
+  - id: 9924
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.5451482285811291, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.1244096312434215, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.09805369701022018, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.590101350612878, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.2259065976646168, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7551213069711076, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5679361536201265, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9770371344067768, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5200515996242229, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5509555705088094, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5585674174910136, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.17932989825510692, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.310867636289309, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.2387542864185819, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.9518001618327131, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.12634490938792303, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.6898824754194669, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.123601272254934, enabled: true}
+  - id: 9925
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.5451482285811291, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.1244096312434215, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.10941818011411164, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.170247255177536, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8336794732486579, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7551213069711076, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9377717277325704, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.608366783078775, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5200515996242229, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5509555705088094, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.3286359999794768, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3533057464866183, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.2387542864185819, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.9518001618327131, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.01797220662893856, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.306960619954442, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.123601272254934, enabled: true}
+  - id: 9926
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9645540085825055, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.832182471690961, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.616948198043666, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.378823734638753, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8538591209616055, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.48593846813027675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.3970359225164066, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6814131126855352, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3283154440255307, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4097721349805452, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.349941523883644, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.8096048881055213, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8894271615875475, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.6205833329923398, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.30358192040348303, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.03336696682691942, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8743587583717257, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 3.2740028168111097, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.04150226924747, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6507442476336582, enabled: true}
-  - id: 4590
+      - {innovation: 0, source: 0, target: 5, weight: 0.29964607978310176, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.1244096312434215, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6479575253906065, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.170247255177536, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8336794732486579, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.1963699415349307, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8468425267389028, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9521417262049952, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.144781357507207, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6962345219969863, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5994697340628952, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.1020099903961071, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3533057464866183, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.733174512049405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.1408670023575262, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.9202892960127458, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9934035189605627, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.12509384314864, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4394777643285729, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9075172744734334, enabled: true}
+  - id: 9927
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.068442179925905, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.52969434686429, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6479575253906065, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1550218239207535, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.672117125718036, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.37302098624771185, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.323346442483078, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9084336350375601, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.144781357507207, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.6407103537397312, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3891838127997824, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.1020099903961071, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.18370905481025673, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.733174512049405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.9930997390102242, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3101143339139383, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9934035189605627, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.17813965767519147, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4394777643285729, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9442581903483447, enabled: true}
+  - id: 9928
     inputs: 5
     outputs: 4
     nodes:
@@ -3127,778 +1019,2766 @@ genomes:
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3719131344200999, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8206591842325197, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.4738849364134596, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7289553068532348, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8538591209616055, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.7107921895356477, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.6160993462135331, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8510485140316336, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.17488593506499128, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8114243254783564, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.2406654324456485, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6783972180938349, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.578137433236519, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.6205833329923398, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.30358192040348303, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.03336696682691942, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7846679898709549, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.936785032371917, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9611682408291038, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.23995818610016056, enabled: true}
-  - id: 4591
+      - {innovation: 0, source: 0, target: 5, weight: -0.388612688871095, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.0381504894271165, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6479575253906065, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.429418450885323, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.684343459853151, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.0828915438692728, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.323346442483078, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9134989571832544, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.144781357507207, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.3375947702560784, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4937305058353656, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.1020099903961071, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.18370905481025673, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.950449476041544, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.9930997390102242, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.8955505191600026, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9792068516314048, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9402896421023756, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4394777643285729, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.0988893929404, enabled: true}
+  - id: 9929
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.3418062491754876, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.3277488600059755, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.15226166487530268, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.590101350612878, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8858675980260684, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.4938917253510435, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.323346442483078, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.5878691585805043, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.055082733914706805, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.6807597636056164, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3718802118287907, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.7104715059180087, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.067496177837984, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.769624247079494, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.2387542864185819, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.498946640897455, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.867685147652523, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.6823823540812549, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4394777643285729, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9075172744734334, enabled: true}
+  - id: 9930
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5051005254637243, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.0791408594536533, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.08521584292666676, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.389848309448426, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.4993230248088605, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.409620664053334, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6265727721117568, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.458048113682862, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.4772356855645337, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7867958388717757, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5841315976548539, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.132237089934478, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.02091981553812458, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.6693574928612902, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8826565281332556, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.2714092911277386, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.6658352372434229, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.42622998736506074, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.1678198265508022, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.626439413870096, enabled: true}
+  - id: 9931
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.047601228561149234, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.2873498458531154, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.031702553545286366, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.170247255177536, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5433724551588307, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7551213069711076, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6265727721117568, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.838564694213733, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.3871542220753292, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.715441299800073, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1141670485803965, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.02091981553812458, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.3486878294949616, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8826565281332556, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.954954199533281, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.1398900737180342, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.7203417654375674, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.123601272254934, enabled: true}
+  - id: 9932
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.3418062491754876, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.52969434686429, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6479575253906065, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.429418450885323, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.684343459853151, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.0828915438692728, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3497446896097549, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9134989571832544, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.39819173848013667, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.7036425204359529, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3891838127997824, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.1020099903961071, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.5958599270787772, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.769624247079494, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.3220895653964686, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3101143339139383, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9934035189605627, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.484329039289402, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.3654112307343106, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9075172744734334, enabled: true}
+  - id: 9933
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.48639761273077303, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.52969434686429, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6479575253906065, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.429418450885323, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.684343459853151, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7551213069711076, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7516997622206847, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8482258493241313, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.144781357507207, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5880493955656545, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5994697340628952, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.1020099903961071, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.03607843751191514, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.223736926620779, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.100479017434542, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9934035189605627, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.27847533490313986, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4394777643285729, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9075172744734334, enabled: true}
+  - id: 9934
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.5451482285811291, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.1244096312434215, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.10941818011411164, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.438650305467971, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0794004797312606, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.3672909256340783, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.40629016858770406, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.608366783078775, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.163703779794445, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5509555705088094, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.12298671996633215, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3533057464866183, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.2237417709495693, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.2387542864185819, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.988489748022684, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.05715217119193243, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.7203417654375674, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.2132894145331576, enabled: true}
+  - id: 9935
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5051005254637243, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.3391074320772853, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.7270654551807282, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7398852880705484, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.33013533033469056, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6668346487741152, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6265727721117568, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.838564694213733, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.4899309671106082, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.12989065676532213, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1141670485803965, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.1862018560908698, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.02091981553812458, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8826565281332556, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.4433991206519516, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.47779827138577957, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.01797220662893856, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6275641213601941, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.123601272254934, enabled: true}
+  - id: 9936
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.04716780199305809, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.52969434686429, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6710587152006566, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.438650305467971, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.684343459853151, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.22577772299791526, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8100655746389249, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.608366783078775, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.144781357507207, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6833929395258828, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5994697340628952, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4184271691836243, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.18370905481025673, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -2.0514740079922995, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.5103761423166944, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.100479017434542, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9934035189605627, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.17813965767519147, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.6898824754194669, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.123601272254934, enabled: true}
+  - id: 9937
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.6351043024708498, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.1244096312434215, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5900623933509989, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6519332485183862, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8336794732486579, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.1963699415349307, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7516997622206847, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.608366783078775, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5200515996242229, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5509555705088094, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5994697340628952, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4910598302967615, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.1753768261659618, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.2387542864185819, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.100479017434542, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.01797220662893856, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.6898824754194669, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.123601272254934, enabled: true}
+  - id: 9938
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.2875511233099398, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.8581371640671924, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.10941818011411164, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.170247255177536, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.684343459853151, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.7415230413107305, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5448611786068026, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.608366783078775, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.39819173848013667, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.12989065676532213, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5841315976548539, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.231939494587062, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.18370905481025673, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.733174512049405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8723375306530299, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.1743288752105905, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9934035189605627, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9402896421023756, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.7002438504930129, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.123601272254934, enabled: true}
+  - id: 9939
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.2875511233099398, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.520377025479283, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6479575253906065, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.889815236077895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.684343459853151, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.17386717358091486, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.256892062726212, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9084336350375601, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.144781357507207, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6962345219969863, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3891838127997824, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.1020099903961071, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.803926789271532, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.5113243289483176, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.9930997390102242, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.98980225806454, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9934035189605627, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.17813965767519147, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.4394777643285729, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.00807173918712, enabled: true}
+  - id: 9940
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.3826969322252772, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.88927810334529, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.16327898197942498, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.7210126853029664, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0794004797312606, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.09092725424856662, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7007175974982159, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.608366783078775, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.39819173848013667, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.20250118775361947, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5841315976548539, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.02091981553812458, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.0270432733680284, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.1743288752105905, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.0958144240036827, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.6789931003403575, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.2224533521230487, enabled: true}
+  - id: 9941
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.3542298598187119, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.3391074320772853, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9939251443789556, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.276726292971269, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.5372254556429352, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.9439935728948881, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.128769169513648, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.060024580467827, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.39819173848013667, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.4335501650670066, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5841315976548539, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.1020099903961071, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.18370905481025673, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -2.381783127913941, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8707215909173129, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.1743288752105905, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9934035189605627, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.33386008075744933, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.3654112307343106, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.761897931772057, enabled: true}
+  - id: 9942
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.8374388195004987, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8206591842325197, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.2517077756049813, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4522079402243684, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.1179075954061632, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9257149768319664, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8510485140316336, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.25818588660712505, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8114243254783564, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.349941523883644, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.9999960614258061, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8894271615875475, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9457909137743418, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.30358192040348303, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.03336696682691942, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.8620732629492522, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.7923653829916747, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.1292773792410844, enabled: true}
-  - id: 4592
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9645540085825055, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.4414841416601165, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.4908573288944076, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.219191221314331, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.6069048152427183, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.602680954735677, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.3970359225164066, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6814131126855352, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.4840341939187627, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.32975715664795624, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.349941523883644, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6783972180938349, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8894271615875475, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.6205833329923398, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.30358192040348303, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.03336696682691942, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5265706656422269, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.956790011624621, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0235250418094153, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.03442119405883656, enabled: true}
-  - id: 4593
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3719131344200999, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8206591842325197, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.2517077756049813, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4522079402243684, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8538591209616055, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.602680954735677, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9257149768319664, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8510485140316336, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.848008497897566, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8114243254783564, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.2708391324073225, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6783972180938349, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8894271615875475, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.3892414155968369, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.6217536299890841, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6216402296144526, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8743587583717257, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.8620732629492522, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.7923653829916747, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.1292773792410844, enabled: true}
-  - id: 4594
+      - {innovation: 0, source: 0, target: 5, weight: -0.388612688871095, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.5723374365510403, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6479575253906065, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.170247255177536, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.25545672426708266, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.0828915438692728, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.3399867257698732, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9134989571832544, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4898885262499264, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.7036425204359529, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5841315976548539, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.8886186456599515, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.02091981553812458, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.2247315476868563, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8707215909173129, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3101143339139383, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9934035189605627, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.01797220662893856, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.6357578705954425, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.41776995887503654, enabled: true}
+  - id: 9943
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9645540085825055, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8206591842325197, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.616948198043666, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6647186966395254, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8538591209616055, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.602680954735677, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9257149768319664, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7800136046964566, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.4176745101598647, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8114243254783564, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.24933026657582835, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6115980143660316, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8894271615875475, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9457909137743418, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5557126852248839, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.03336696682691942, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.8620732629492522, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.7923653829916747, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.1292773792410844, enabled: true}
-  - id: 4595
+      - {innovation: 0, source: 0, target: 5, weight: -0.4330030980218311, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -4.572461966249351, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1783449334301648, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.4005390707051735, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.3398290781726878, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.05700824691110623, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8752081324931154, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5885011457568494, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9434986220628477, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8573603708934487, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.037048436349622516, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.39632021519507366, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.5670032095183744, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5664294670862995, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.5790898100232367, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.1259649626755426, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2508286521642146, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.3422680476547575, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.3013453538921784, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.2091715578628826, enabled: true}
+  - id: 9944
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.28644096410441033, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -4.476750443306731, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.415350524779258, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.175235636070634, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.39431994395097414, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5930816493572908, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.0940789637490416, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5885011457568494, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.20356768490478316, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8573603708934487, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.037048436349622516, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.09467484169834817, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5691762007370852, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5664294670862995, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8055242289307225, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.393890020837597, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3760269070894334, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8567322228744834, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.47673983888744975, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.2091715578628826, enabled: true}
+  - id: 9945
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.28644096410441033, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -4.572461966249351, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.801439836423762, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.849617727894141, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.39431994395097414, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.05700824691110623, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8752081324931154, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.72419730807137, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.20356768490478316, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8573603708934487, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.037048436349622516, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.39632021519507366, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5691762007370852, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5664294670862995, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8055242289307225, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.8192965309913463, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3760269070894334, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.30018104605926, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.572254297922695, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.2091715578628826, enabled: true}
+  - id: 9946
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3719131344200999, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.832182471690961, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.616948198043666, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.219191221314331, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8538591209616055, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.602680954735677, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9257149768319664, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8510485140316336, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.2630787127546742, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8114243254783564, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.349941523883644, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6783972180938349, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8894271615875475, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.8178842408781268, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.30358192040348303, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.4064180181842694, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.6269712064541371, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.8620732629492522, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9312610301821174, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.2793113872741661, enabled: true}
-  - id: 4596
+      - {innovation: 0, source: 0, target: 5, weight: -0.6103375084764411, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -4.572461966249351, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1783449334301648, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.3194720699313915, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.1519469077293538, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.05700824691110623, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7894405304984589, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5885011457568494, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.2602665242137914, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.3389134677281462, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.037048436349622516, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.28955397918666553, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.5670032095183744, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.2224540192853486, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.031004507762125, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.6389725876771966, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2508286521642146, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.3422680476547575, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.7914963307118286, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.830586844779094, enabled: true}
+  - id: 9947
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.4330030980218311, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -4.572461966249351, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5224886721206172, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.803523634058443, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.2423710597280984, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.38981662206153445, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8752081324931154, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9506167448682727, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5774652277407935, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8573603708934487, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5011631466773018, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.33255777350449645, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.5670032095183744, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5664294670862995, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.5934897884648952, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.0933205564229307, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2508286521642146, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.3242246418853179, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8824321131057968, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.2091715578628826, enabled: true}
+  - id: 9948
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.4330030980218311, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -4.572461966249351, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.39036883428900393, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.4005390707051735, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.3398290781726878, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.05700824691110623, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.6067210156483778, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3460211013212149, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9434986220628477, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8573603708934487, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.05899081233437517, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.39632021519507366, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.5670032095183744, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5664294670862995, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.5934897884648952, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.1259649626755426, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8758541291162458, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.3422680476547575, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8824321131057968, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.2091715578628826, enabled: true}
+  - id: 9949
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.0955839140368089, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -4.572461966249351, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.3556266742691965, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.3194720699313915, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.3398290781726878, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.02503478722390272, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8752081324931154, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5885011457568494, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9434986220628477, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8573603708934487, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.037048436349622516, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.39632021519507366, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.5670032095183744, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.44993250198888085, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.5934897884648952, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.6402210540196567, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2508286521642146, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.9961270504714452, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.3013453538921784, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.275456046792318, enabled: true}
+  - id: 9950
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.4330030980218311, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -4.339346016563271, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1783449334301648, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.4005390707051735, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.3325972847550838, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.3318678461982812, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8752081324931154, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5885011457568494, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9434986220628477, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.0273461707152425, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.051252434375117506, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.9578426172254253, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.14288776242515655, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5664294670862995, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.5934897884648952, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.3521359051826414, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2508286521642146, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.3422680476547575, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.3013453538921784, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.784351659287363, enabled: true}
+  - id: 9951
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.5614816007205558, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -4.572461966249351, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5224886721206172, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.3194720699313915, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.3398290781726878, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.05700824691110623, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7894405304984589, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.7745412980136914, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.2602665242137914, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8573603708934487, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0154022754395844, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4710536061026307, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.5670032095183744, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.9245776149401428, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.5934897884648952, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 3.11423016586201, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2508286521642146, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.3422680476547575, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8824321131057968, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.275456046792318, enabled: true}
+  - id: 9952
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.6348674056288117, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -4.211233612614477, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1783449334301648, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.3194720699313915, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.39431994395097414, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.05700824691110623, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.1148714955265715, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5885011457568494, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0362933451897416, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8573603708934487, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.4107491686596429, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.35666800750734007, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.316933559095152, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.44993250198888085, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.09675894815458586, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.6402210540196567, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.03369059521670717, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.275772341956072, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.4602890732323064, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.140289748435437, enabled: true}
+  - id: 9953
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.6274841584858719, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -4.572461966249351, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1783449334301648, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.4005390707051735, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.39431994395097414, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.05700824691110623, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8752081324931154, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.4058795590856974, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9434986220628477, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8573603708934487, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.037048436349622516, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.39632021519507366, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.5670032095183744, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.07415306095958374, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.24746434781842835, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.6425234579561523, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.03369059521670717, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.275772341956072, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.7914963307118286, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.2091715578628826, enabled: true}
+  - id: 9954
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.28644096410441033, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -4.476750443306731, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1783449334301648, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.849617727894141, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.39431994395097414, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.4207324792777789, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.0940789637490416, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5885011457568494, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.20356768490478316, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8573603708934487, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.28056105273901444, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.39632021519507366, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.41890497164349466, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5664294670862995, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8055242289307225, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.1259649626755426, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3760269070894334, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.1203282328476152, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7432697598215798, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9551619461916654, enabled: true}
+  - id: 9955
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.6274841584858719, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -4.211233612614477, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1783449334301648, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.4005390707051735, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.39431994395097414, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.4015061376726531, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8752081324931154, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5885011457568494, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0362933451897416, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.932046666946993, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.051252434375117506, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.11838920358636129, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.7341847461425303, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5664294670862995, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.5934897884648952, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.6402210540196567, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2508286521642146, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.275772341956072, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.7914963307118286, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.2091715578628826, enabled: true}
+  - id: 9956
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.04687601043625589, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -4.339346016563271, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1783449334301648, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.4005390707051735, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.3398290781726878, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.05700824691110623, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8752081324931154, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5885011457568494, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9434986220628477, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.6294955395796924, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.051252434375117506, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.39632021519507366, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.5670032095183744, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5664294670862995, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.5790898100232367, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.1259649626755426, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.4156181182268052, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.3422680476547575, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.3013453538921784, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.2091715578628826, enabled: true}
+  - id: 9957
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.4330030980218311, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -4.572461966249351, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1783449334301648, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.4005390707051735, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.3398290781726878, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.05700824691110623, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8752081324931154, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9498149112768831, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9434986220628477, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.932046666946993, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.037048436349622516, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.010872299148014797, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.7341847461425303, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5664294670862995, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.7974411579253797, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.579367845960008, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5539950241440907, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9328903519689552, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.3013453538921784, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.2298693894984987, enabled: true}
+  - id: 9958
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.28644096410441033, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -4.952700194307462, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1783449334301648, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.849617727894141, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.39431994395097414, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5930816493572908, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.0940789637490416, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5885011457568494, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.20356768490478316, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8573603708934487, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.037048436349622516, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.39632021519507366, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5691762007370852, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5664294670862995, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8055242289307225, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.1259649626755426, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3760269070894334, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.1203282328476152, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.0986668829578479, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.2091715578628826, enabled: true}
+  - id: 9959
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.4330030980218311, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -4.572461966249351, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5224886721206172, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.4005390707051735, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.3398290781726878, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5175888798061503, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.5875350173824707, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5885011457568494, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.2602665242137914, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8573603708934487, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.7855464006225585, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.33255777350449645, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.059615017803604, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5664294670862995, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.5934897884648952, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.8905144556139957, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2508286521642146, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.3422680476547575, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8824321131057968, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.2091715578628826, enabled: true}
+  - id: 9960
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.4330030980218311, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -4.714541346176842, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.373790738718778, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.4005390707051735, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.3398290781726878, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.05700824691110623, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.34707907929962417, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5885011457568494, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0362933451897416, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8573603708934487, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.3007471059035085, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.39632021519507366, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.761547711813048, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.8106655107270448, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.5790898100232367, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.1259649626755426, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.2185975765067587, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.275772341956072, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.3013453538921784, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.7969415255066659, enabled: true}
+  - id: 9961
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.6274841584858719, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -4.339346016563271, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.159802489954936, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.3194720699313915, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.0791435805243319, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.05700824691110623, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.643181780591533, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6183241170782596, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5242672432218002, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.4954896500152746, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.051252434375117506, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.39632021519507366, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.7341847461425303, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5664294670862995, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.014345225022081798, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 3.1683660642077323, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2508286521642146, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6043686719946861, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.7914963307118286, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.2091715578628826, enabled: true}
+  - id: 9962
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.7008646161007477, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.992543062604528, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1783449334301648, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.3194720699313915, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.39431994395097414, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.27191672264595534, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7894405304984589, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7670850898861352, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0362933451897416, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8573603708934487, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5753541046563178, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.39632021519507366, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.6562708008984592, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.44993250198888085, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.004279212120954501, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.6402210540196567, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.03369059521670717, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.275772341956072, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -2.158316670901447, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.275456046792318, enabled: true}
+  - id: 9963
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.4330030980218311, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -4.572461966249351, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5224886721206172, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.4005390707051735, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.6146778098031063, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8110019362005647, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7758774255428362, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9172956081498869, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9434986220628477, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.932046666946993, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.051252434375117506, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.5160791583891237, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.5670032095183744, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5664294670862995, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.5934897884648952, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.60658864019902, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2508286521642146, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.3422680476547575, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8824321131057968, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.2091715578628826, enabled: true}
+  - id: 9964
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.4330030980218311, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -4.572461966249351, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4571139869244463, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.527708076526674, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.3398290781726878, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.05700824691110623, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8752081324931154, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7481978428719529, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9434986220628477, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.063900423947647, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.037048436349622516, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.39632021519507366, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.9694034495010044, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5664294670862995, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8106654791436686, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.221137056334106, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2508286521642146, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.3422680476547575, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.3013453538921784, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.2091715578628826, enabled: true}
+  - id: 9965
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.0363591902960792, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -4.476750443306731, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5224886721206172, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.354426847261865, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.1975834504593923, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.4575779399078428, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.0940789637490416, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5885011457568494, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.20356768490478316, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8573603708934487, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2891258598946562, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.8811937720980614, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.45753197422099556, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5664294670862995, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.29727326042290225, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.7740310761008302, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3760269070894334, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.1203282328476152, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.1849337025649336, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.2091715578628826, enabled: true}
+  - id: 9966
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.28644096410441033, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -4.572461966249351, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1783449334301648, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.60267499756634, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.8790531099786123, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5930816493572908, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8752081324931154, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5885011457568494, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9434986220628477, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8573603708934487, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.037048436349622516, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.39632021519507366, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5691762007370852, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5664294670862995, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.5840680373510745, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.1259649626755426, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3760269070894334, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.3422680476547575, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.7914963307118286, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.2232967542836, enabled: true}
+  - id: 9967
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.28644096410441033, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -4.409380523080499, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1783449334301648, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.4005390707051735, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.3398290781726878, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5930816493572908, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.0940789637490416, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.203890574147846, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7805145481519519, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8573603708934487, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5368038892425613, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.39632021519507366, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.6477664373743106, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5664294670862995, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8055242289307225, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.1259649626755426, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2508286521642146, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.1533520729884692, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.7914963307118286, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.2091715578628826, enabled: true}
+  - id: 9968
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.5451482285811291, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.1244096312434215, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.4422400434627819, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.170247255177536, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8336794732486579, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7551213069711076, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5679361536201265, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.507256637283234, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5200515996242229, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5509555705088094, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5994697340628952, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.24559364945367745, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.2387542864185819, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.100479017434542, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.01797220662893856, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.6178218701839122, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.123601272254934, enabled: true}
+  - id: 9969
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9645540085825055, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8206591842325197, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.616948198043666, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.3232461946211664, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.602680954735677, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7997485076470615, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.3289516184622583, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.25818588660712505, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8114243254783564, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.349941523883644, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.32203684387205134, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8894271615875475, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.398336061923364, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.30358192040348303, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.03336696682691942, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8743587583717257, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 3.1873399822061215, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.7776981639859643, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.1292773792410844, enabled: true}
-  - id: 4597
+      - {innovation: 0, source: 0, target: 5, weight: -0.5451482285811291, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.1244096312434215, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.4422400434627819, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.170247255177536, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8336794732486579, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7551213069711076, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5679361536201265, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.8155797730219314, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.697660436370816, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.033817838868087646, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5994697340628952, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.24559364945367745, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.2710991655068393, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.100479017434542, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.01797220662893856, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.6178218701839122, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.10380309314437, enabled: true}
+  - id: 9970
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.5451482285811291, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.1244096312434215, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.4422400434627819, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.170247255177536, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8336794732486579, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.1340804878887651, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5679361536201265, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.507256637283234, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5200515996242229, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5509555705088094, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5994697340628952, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.24559364945367745, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.2387542864185819, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.100479017434542, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.7147326213924331, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5576471294761325, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.6178218701839122, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.2772753542973145, enabled: true}
+  - id: 9971
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.5451482285811291, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.1244096312434215, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.4422400434627819, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.170247255177536, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8336794732486579, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7551213069711076, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.05844092556556024, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.4963481566223296, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.055825108320990136, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5509555705088094, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6934496936901208, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.24559364945367745, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.2387542864185819, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.100479017434542, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.01797220662893856, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.6178218701839122, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.123601272254934, enabled: true}
+  - id: 9972
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.5451482285811291, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.1244096312434215, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.4422400434627819, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.170247255177536, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8336794732486579, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.4131376476504958, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5679361536201265, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.507256637283234, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.33850302076156247, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5509555705088094, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5541184195255648, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.4341214317964611, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.2387542864185819, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.14723690419599522, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.01797220662893856, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.6178218701839122, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.123601272254934, enabled: true}
+  - id: 9973
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.3418062491754876, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.3391074320772853, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.10289740439624961, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7097588136687454, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0794004797312606, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.946626344042944, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6816324743136795, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.0001746619327325, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.11558356473971498, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9189393442900748, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.12106404668109538, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2388766334263761, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.9526260911444013, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.8658260851640309, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.152700944806485, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.7484547705511744, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.4887519861577424, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.1197887317527515, enabled: true}
+  - id: 9974
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6556791207001633, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.3391074320772853, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3326731097227732, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.2205290012756347, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0794004797312606, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.382754721727011, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.1465754359502386, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.4961444198638534, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.11558356473971498, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9189393442900748, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.12106404668109538, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.8073500793100206, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.6704882422508072, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.1960621412218897, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.0080778580987235, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.015233113697203371, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.1663662547765205, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.3591106427316175, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.1197887317527515, enabled: true}
+  - id: 9975
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.5451482285811291, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.4129777997373885, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.4422400434627819, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7097588136687454, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0794004797312606, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7551213069711076, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5679361536201265, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.7322392661031198, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.6987925794520324, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5509555705088094, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5994697340628952, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.07151461726085223, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.0080778580987235, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7231223444538397, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.040536517613279366, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.01797220662893856, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.6178218701839122, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.1197887317527515, enabled: true}
+  - id: 9976
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.3418062491754876, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.9785140101984178, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3326731097227732, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7097588136687454, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0794004797312606, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.382754721727011, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.364297089463257, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.0001746619327325, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6815778007931538, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9189393442900748, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.12106404668109538, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.24559364945367745, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.1960621412218897, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.44210854308596337, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7231223444538397, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.38158301359199825, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.6445725838943888, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.185991821930095, enabled: true}
+  - id: 9977
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.5451482285811291, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.1244096312434215, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.4422400434627819, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.08368962053427653, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8336794732486579, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.9736945666488862, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5679361536201265, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 3.4293160998446357, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5200515996242229, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5509555705088094, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5994697340628952, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.17565227566632696, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.2387542864185819, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.100479017434542, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7833633764244767, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.01797220662893856, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.6178218701839122, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.123601272254934, enabled: true}
+  - id: 9978
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.017624810301167027, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.3391074320772853, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.03641696568963598, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7097588136687454, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8336794732486579, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.382754721727011, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5146534321132307, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8566735048733007, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5200515996242229, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5509555705088094, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9855382458352087, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.6853508193663987, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.1960621412218897, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.0080778580987235, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7231223444538397, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.4138436960347549, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.9687311483530119, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.1197887317527515, enabled: true}
+  - id: 9979
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.5451482285811291, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.3391074320772853, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.014382062983383737, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7097588136687454, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0794004797312606, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7551213069711076, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.460928839249708, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.507256637283234, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7043730319561144, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5509555705088094, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.18535855355699418, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.24559364945367745, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.2676082790313121, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.2387542864185819, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.1429664457185764, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.1663662547765205, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.3866649714749825, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.3311141134071693, enabled: true}
+  - id: 9980
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.3418062491754876, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.3391074320772853, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3326731097227732, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7097588136687454, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0794004797312606, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.382754721727011, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.969182923277321, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9287450661404465, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.3370590152150243, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9189393442900748, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.4099320287912681, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.8098205137973304, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2388766334263761, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.1960621412218897, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.11844111559884, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7231223444538397, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.21520056206499055, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.4887519861577424, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.8095338384244783, enabled: true}
+  - id: 9981
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.8035297846308405, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.3391074320772853, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3326731097227732, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.170247255177536, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0794004797312606, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.382754721727011, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5679361536201265, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.507256637283234, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5200515996242229, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.096282798032004, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5994697340628952, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2388766334263761, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.9823732169261493, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.704908022195203, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7231223444538397, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5123317136899146, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5326616652399855, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.4887519861577424, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.0912255902589747, enabled: true}
+  - id: 9982
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.4624475730066173, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.1244096312434215, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.4993152388612025, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.170247255177536, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8336794732486579, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.382754721727011, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5679361536201265, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.6744967711017127, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.015839533240735393, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9189393442900748, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5994697340628952, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.24559364945367745, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4999489005662365, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.0080778580987235, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7231223444538397, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.01797220662893856, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.4887519861577424, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.123601272254934, enabled: true}
+  - id: 9983
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.3418062491754876, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.3391074320772853, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3326731097227732, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7097588136687454, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.1740526531796434, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.0890039626085368, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6816324743136795, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.0001746619327325, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.11558356473971498, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.1099921029621551, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.12106404668109538, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2388766334263761, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.965139554992725, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.0080778580987235, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7231223444538397, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.1663662547765205, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.9976822063199063, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.2119555720645385, enabled: true}
+  - id: 9984
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.5451482285811291, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.1244096312434215, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.4422400434627819, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.170247255177536, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8336794732486579, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7551213069711076, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5679361536201265, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.507256637283234, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9986609810309948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5509555705088094, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.1302670853624518, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.8758903751667243, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.24559364945367745, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.2917200276318261, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.2387542864185819, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.35491980924303657, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.4350822169565801, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.674219643939443, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.7668535784964328, enabled: true}
+  - id: 9985
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.3418062491754876, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.798668177711047, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.056766468856546404, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.170247255177536, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8336794732486579, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.04127263124915803, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5679361536201265, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.507256637283234, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.11558356473971498, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.08367387636094503, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.12106404668109538, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.24559364945367745, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.1960621412218897, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.0080778580987235, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7231223444538397, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4705231046224072, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.090680883712959, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.6178218701839122, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.1197887317527515, enabled: true}
+  - id: 9986
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.3107432666958063, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.0579553149412764, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8727483391697821, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.2178168478299956, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5704942935161395, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.446529837210998, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.045864610389127, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.6195057956299332, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7866543689173982, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8910863584455737, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.016396085835490293, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.1020099903961071, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.18370905481025673, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.178596648156692, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3101143339139383, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5613473508275909, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9402896421023756, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.5168321085818157, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9075172744734334, enabled: true}
+  - id: 9987
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.505782219255245, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.0579553149412764, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.42318332140689985, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.2178168478299956, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5704942935161395, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.096425320336407, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5328724146205424, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.6195057956299332, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7866543689173982, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.6161782480265314, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.016396085835490293, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.24095475077002315, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.18370905481025673, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.9175475147410004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3101143339139383, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5613473508275909, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9402896421023756, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.5168321085818157, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9075172744734334, enabled: true}
+  - id: 9988
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.9812583833881523, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -3.0619748362439836, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.027641434541907817, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7097588136687454, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.9364103410738793, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.151692144911469, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3219011308336666, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.0001746619327325, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.39819173848013667, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5699814562726011, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.18156410756482416, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.683216542103179, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2388766334263761, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.1960621412218897, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.0080778580987235, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7231223444538397, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5747138210554568, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.6539052919136941, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.8993215262953727, enabled: true}
+  - id: 9989
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3719131344200999, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8206591842325197, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.616948198043666, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9853319143689563, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8538591209616055, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.6481797737685744, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9257149768319664, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.9928393178086519, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3283154440255307, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.23437607823974804, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5293423002993392, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6783972180938349, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.975894856103972, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.6205833329923398, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.30358192040348303, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.03336696682691942, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8743587583717257, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 3.208979473481565, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9611682408291038, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.23995818610016056, enabled: true}
-  - id: 4598
+      - {innovation: 0, source: 0, target: 5, weight: -1.8788656490481084, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.0579553149412764, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3326731097227732, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.4831242817774926, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0794004797312606, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.5043684178127918, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3219011308336666, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.0001746619327325, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.39819173848013667, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8910863584455737, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.24593753126472606, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.18370905481025673, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.1960621412218897, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.0080778580987235, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6795270349767715, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3160152308545494, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.44792733924853834, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.5168321085818157, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9075172744734334, enabled: true}
+  - id: 9990
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9645540085825055, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8206591842325197, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.2517077756049813, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.038033850772046296, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.602680954735677, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3677101913249465, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8510485140316336, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.25818588660712505, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.4644627706092994, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.2420019519895953, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.40522120221414193, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8894271615875475, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.7839166703314091, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.30358192040348303, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.8003765648574364, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.74751042839042, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8935877162130275, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.1693295121108711, enabled: true}
-  - id: 4599
+      - {innovation: 0, source: 0, target: 5, weight: -0.3107432666958063, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.0579553149412764, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8522382191593787, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.2178168478299956, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5704942935161395, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.446529837210998, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.045864610389127, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.6195057956299332, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7866543689173982, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8910863584455737, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.10224507368831894, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.1020099903961071, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.18370905481025673, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.9633847752051197, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3101143339139383, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5613473508275909, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5675441429310004, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.6361095444106419, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9075172744734334, enabled: true}
+  - id: 9991
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3719131344200999, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3635441528780623, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.616948198043666, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.219191221314331, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8538591209616055, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.6489186125989983, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.117161021171752, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6814131126855352, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3283154440255307, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8114243254783564, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.2977459048447868, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6783972180938349, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.0409790553531089, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.6205833329923398, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.30358192040348303, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.03336696682691942, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.6269712064541371, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.8620732629492522, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0235250418094153, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.23995818610016056, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -0.3107432666958063, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.336573286225859, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8727483391697821, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.1325636900036442, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.3807600563715512, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.6579347765080144, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3219011308336666, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.41459155164507666, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.39819173848013667, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8910863584455737, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.24593753126472606, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.1020099903961071, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.8324906888688176, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.1960621412218897, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.0080778580987235, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.2506748926045899, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6781453051402191, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8539949101486761, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.6539052919136941, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9075172744734334, enabled: true}
+  - id: 9992
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.3418062491754876, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.4928450164499667, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5660958103054479, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7097588136687454, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0794004797312606, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.273041622850668, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3219011308336666, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.0001746619327325, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.39819173848013667, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9189393442900748, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3117205026405483, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.741814834111179, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.1960621412218897, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.0080778580987235, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3802332532226216, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.14805248743742527, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.6539052919136941, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.334558226508422, enabled: true}
+  - id: 9993
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.3418062491754876, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.3391074320772853, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3326731097227732, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7097588136687454, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0794004797312606, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.273041622850668, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3219011308336666, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.0001746619327325, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.33409365757224785, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.1013148861823985, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.24593753126472606, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.6890088418660558, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2388766334263761, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.1960621412218897, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.0080778580987235, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.2667457941852075, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.5340203837583156, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.44792733924853834, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.6539052919136941, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.1197887317527515, enabled: true}
+  - id: 9994
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.3418062491754876, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.3391074320772853, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3326731097227732, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6992013037741056, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0794004797312606, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.273041622850668, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3219011308336666, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.0089181116106913, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8605672756131315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9199834053772394, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.24593753126472606, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2388766334263761, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.3879978537352555, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.0080778580987235, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7231223444538397, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9672177342191073, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5040883066713087, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.6539052919136941, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.1197887317527515, enabled: true}
+  - id: 9995
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.3418062491754876, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.3391074320772853, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3326731097227732, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.75513566171987, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0794004797312606, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.273041622850668, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3219011308336666, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.0492762120408723, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.39819173848013667, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9189393442900748, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.35221732780728054, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.0360720852070438, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4863088912715074, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.0080778580987235, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7231223444538397, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5947893318943597, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.0119800531721157, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.1197887317527515, enabled: true}
+  - id: 9996
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.3107432666958063, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.5378625142725975, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8727483391697821, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.2178168478299956, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.24237383293878728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.446529837210998, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.22535321294338884, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.6195057956299332, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7866543689173982, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.6842022295627717, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.016396085835490293, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.1020099903961071, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.18370905481025673, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.178596648156692, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3101143339139383, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5613473508275909, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9402896421023756, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.5168321085818157, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.8979379989333085, enabled: true}
+  - id: 9997
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.3418062491754876, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.3391074320772853, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3326731097227732, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7097588136687454, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0120001709742632, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.5120812619782276, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3219011308336666, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.0001746619327325, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.39819173848013667, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.3868243840921612, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.24593753126472606, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2388766334263761, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.8687628073482825, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.0080778580987235, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7231223444538397, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.44792733924853834, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.6539052919136941, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.1197887317527515, enabled: true}
+  - id: 9998
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.3107432666958063, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.3563878126967126, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9426507656912106, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.2178168478299956, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5704942935161395, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.9845826070674955, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.045864610389127, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.6195057956299332, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7866543689173982, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8910863584455737, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.007792140549366236, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.1020099903961071, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.18370905481025673, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.009112028641065, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3101143339139383, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5613473508275909, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6292964176793314, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.5168321085818157, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9075172744734334, enabled: true}
+  - id: 9999
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.3418062491754876, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.3391074320772853, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3326731097227732, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7097588136687454, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.0794004797312606, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.961260038193266, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3219011308336666, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.0627329748669918, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.39819173848013667, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9189393442900748, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.24593753126472606, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.744829144338129, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.03548740871862016, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.1960621412218897, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.111808929750052, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7231223444538397, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.1813169950547031, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.386210499681857, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.6539052919136941, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.1197887317527515, enabled: true}
 species:
   - id: 0
     best_fitness: 10
     last_improved: 5
     created: 0
-    members: [4500, 4501, 4502, 4503, 4505, 4506, 4508, 4509, 4510, 4511, 4512, 4513, 4514, 4515]
+    members: [9900, 9901, 9902, 9903, 9904, 9906, 9907, 9908, 9909, 9910, 9911, 9912, 9913, 9914, 9915, 9916, 9917, 9918, 9919, 9920, 9921, 9922, 9923, 9924, 9925, 9926, 9927, 9928, 9930, 9931, 9932, 9933, 9934, 9935, 9936, 9937, 9938, 9939, 9940, 9941, 9968, 9969, 9970, 9971, 9972, 9973, 9974, 9975, 9976, 9977, 9978, 9979, 9980, 9981, 9982, 9983, 9984, 9985, 9986, 9988, 9989, 9990, 9992, 9993, 9994, 9995, 9996, 9997, 9998, 9999]
     representative:
-      id: 4414
+      id: 9847
       inputs: 5
       outputs: 4
       nodes:
         - {id: 0, kind: input, activation: sigmoid}
         - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: sigmoid}
         - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: sine}
+        - {id: 4, kind: input, activation: sigmoid}
         - {id: 5, kind: output, activation: sigmoid}
+        - {id: 6, kind: output, activation: gaussian}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: gaussian}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: -0.5451482285811291, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -3.1244096312434215, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 0.10941818011411164, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 2.061243968760414, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -0.8336794732486579, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 0.7551213069711076, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.5679361536201265, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 1.9703640038214008, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.5200515996242229, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -0.5509555705088094, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.5994697340628952, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 1.6425656313942378, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.10274279142832105, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -2.0465685849762116, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 1.2387542864185819, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -0.5486670848075557, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.5121949208124684, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.01797220662893856, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: -0.11164713577653695, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 3.123601272254934, enabled: true}
+  - id: 146
+    best_fitness: 9.004188471096057
+    last_improved: 97
+    created: 84
+    members: [9943, 9944, 9945, 9946, 9947, 9948, 9949, 9950, 9952, 9953, 9954, 9955, 9956, 9957, 9958, 9959, 9960, 9961, 9962, 9963, 9966, 9967]
+    representative:
+      id: 9842
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: gaussian}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: gaussian}
+        - {id: 3, kind: input, activation: sine}
+        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
         - {id: 6, kind: output, activation: sigmoid}
         - {id: 7, kind: output, activation: sigmoid}
         - {id: 8, kind: output, activation: identity}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: -0.3501765543416424, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -0.06976082622707391, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -1.5539536744943843, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 1.2842259819453155, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.31783578083228026, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 1.101015718462206, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.05932680480916824, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.28655507525372803, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -0.7869277891628278, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.7487143194380957, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.19528416539249238, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.1994563551008781, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.6803551986548677, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -0.2857976410101126, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 0.44740583433920317, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -1.2440335638533033, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 0.17870514195795506, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.7018868561449665, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 0.0026652226198923823, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.0275506151852285, enabled: true}
-  - id: 44
+        - {innovation: 0, source: 0, target: 5, weight: -0.3736450054906852, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -4.267102995296302, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -2.1783449334301648, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 5.408248660869016, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -2.058393987648585, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -0.05700824691110623, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 3.0253323144223687, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.48593854217532606, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -1.0481738110064382, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -2.987954099176104, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.037048436349622516, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 0.39632021519507366, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -1.6716327413710912, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 0.11711166842156473, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.9735623754753504, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 2.1259649626755426, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.06908668565861237, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -1.3422680476547575, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: -0.6626861661211013, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 2.2091715578628826, enabled: true}
+  - id: 157
     best_fitness: 10
-    last_improved: 33
-    created: 29
-    members: [4518, 4520, 4523, 4530, 4533, 4540, 4542, 4543, 4544, 4545, 4546, 4548, 4549, 4550, 4551, 4552, 4553, 4554, 4555, 4556, 4558, 4559, 4560, 4561, 4562, 4563, 4564, 4565, 4566, 4567, 4568, 4569, 4571, 4572, 4574, 4575, 4576, 4579]
+    last_improved: 94
+    created: 93
+    members: [9905, 9991]
     representative:
-      id: 4476
+      id: 9878
       inputs: 5
       outputs: 4
       nodes:
-        - {id: 0, kind: input, activation: identity}
+        - {id: 0, kind: input, activation: sigmoid}
         - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: sigmoid}
         - {id: 3, kind: input, activation: sigmoid}
         - {id: 4, kind: input, activation: sigmoid}
         - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sine}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: sigmoid}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 1.1361255041621425, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -2.6427535097699204, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.47093451874451786, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.425959930410369, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 2.3885007199962667, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.9257149768319664, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 4.012344902412417, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.8702471921462811, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.5511698504635029, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 2.2210549648348423, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.7649544233555748, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.9225769922431966, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -2.1223830397382772, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 0.8973941390385878, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.05919588808743792, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 2.3017620152815916, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.5814252804815342, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 1.8863239834545706, enabled: true}
-  - id: 51
-    best_fitness: 10
-    last_improved: 38
-    created: 33
-    members: [4582, 4587]
-    representative:
-      id: 4472
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: sigmoid}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: identity}
-        - {id: 3, kind: input, activation: sine}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sine}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: sigmoid}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 1.3430734351524445, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -1.1422741734880755, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.47093451874451786, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -0.1976688289885793, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 2.3885007199962667, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.684611259840252, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 3.878504555654591, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -2.8975075355680895, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.5511698504635029, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 2.035637540198311, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.3800245968036928, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.9225769922431966, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -2.1223830397382772, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.01992427942406516, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.6505024916800912, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -1.4228882147588922, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 2.2196413277579303, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -1.0235250418094153, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 1.6584114968119361, enabled: true}
-  - id: 60
-    best_fitness: 5.207548194448895
-    last_improved: 43
-    created: 40
-    members: [4577, 4578, 4580, 4581, 4583, 4584, 4585, 4586, 4588, 4589, 4590, 4591, 4592, 4593, 4594, 4595, 4596, 4597, 4598, 4599]
-    representative:
-      id: 4489
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: sigmoid}
-        - {id: 1, kind: input, activation: sine}
-        - {id: 2, kind: input, activation: identity}
-        - {id: 3, kind: input, activation: cosine}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sigmoid}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: sine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 1.4967410638592051, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -0.7838754259436651, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 1.9937634970881746, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -0.4522079402243684, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 2.5855827290264863, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.15297439166860904, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.6814131126855352, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.3283154440255307, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.8114243254783564, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 2.349941523883644, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.6783972180938349, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 1.4029466474500774, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -1.6205833329923398, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 0.30358192040348303, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.03336696682691942, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 1.9701476105668365, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -1.0235250418094153, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.4111916642441784, enabled: true}
-  - id: 62
-    best_fitness: 3.9868232408090902
-    last_improved: 42
-    created: 42
-    members: [4519, 4521, 4525, 4528, 4529, 4532, 4534, 4536, 4537, 4541]
-    representative:
-      id: 4442
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: sigmoid}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: identity}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: identity}
         - {id: 6, kind: output, activation: gaussian}
         - {id: 7, kind: output, activation: identity}
         - {id: 8, kind: output, activation: identity}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: -1.136048844441701, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -3.1557046447184636, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.05116406068544849, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.4168705207583385, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.07877837404286858, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 1.297863191657041, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.8256718310320974, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.5854300042219953, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -2.085587168657674, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.023325628693498246, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.6502562533826215, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 1.1339651732234435, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.012871225980012724, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -0.9253780765198535, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 1.29918018141515, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.7940172144748872, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 1.2550948901532961, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -1.043595024950592, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -1.601410564304425, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 1.0021078288527432, enabled: true}
-  - id: 64
-    best_fitness: 0
-    last_improved: 42
-    created: 42
-    members: [4504, 4507, 4516, 4517, 4524, 4531]
+        - {innovation: 0, source: 0, target: 5, weight: -1.3418062491754876, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -1.4536823718787817, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -0.46151291950099405, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 1.7097588136687454, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -0.8128789725187804, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -0.21942786243092882, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 1.0454276876795443, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 2.238775705073635, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.022571366060422204, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -0.9189393442900748, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.8418205720511229, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.2388766334263761, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -1.2756282459890265, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 1.0080778580987235, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -0.7231223444538397, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.5531263907253828, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: -0.7203417654375674, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 2.8362611268589095, enabled: true}
+  - id: 165
+    best_fitness: 10
+    last_improved: 97
+    created: 97
+    members: [9942]
     representative:
-      id: 4407
+      id: 9890
       inputs: 5
       outputs: 4
       nodes:
-        - {id: 0, kind: input, activation: sigmoid}
+        - {id: 0, kind: input, activation: gaussian}
         - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: sigmoid}
         - {id: 3, kind: input, activation: sigmoid}
         - {id: 4, kind: input, activation: sigmoid}
         - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sine}
+        - {id: 6, kind: output, activation: gaussian}
         - {id: 7, kind: output, activation: identity}
         - {id: 8, kind: output, activation: identity}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.6325884622139052, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -1.0193995241090648, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -1.606661233816779, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.4168705207583385, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.31783578083228026, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -0.36411977268989176, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.05932680480916824, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 3.159784464519168, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -1.636408166765957, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.8608454449983114, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -1.260616312440852, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.7102533272182834, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.02095983943971269, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -0.2857976410101126, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 0.44740583433920317, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.8418545659053607, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -2.041973912672368, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.7018868561449665, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.9640573389498992, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.0275506151852285, enabled: true}
-  - id: 68
+        - {innovation: 0, source: 0, target: 5, weight: -0.9960165411109938, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -2.3391074320772853, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -0.3326731097227732, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 1.7097588136687454, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -0.988879099662302, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 1.382754721727011, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.5960200984127205, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.05655201682070421, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.39819173848013667, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -0.9189393442900748, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.24593753126472606, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 1.4826093602345778, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.016094601934024122, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -0.3546767692851063, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 1.0399901207671394, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -0.7991050558315371, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.5781564704000094, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.4934610273660702, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: -0.4887519861577424, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 3.606391028531341, enabled: true}
+  - id: 166
     best_fitness: 0
-    last_improved: 45
-    created: 45
-    members: [4522, 4527, 4535, 4539]
+    last_improved: 99
+    created: 99
+    members: [9929]
     representative:
-      id: 4522
+      id: 9929
       inputs: 5
       outputs: 4
       nodes:
         - {id: 0, kind: input, activation: sigmoid}
         - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: identity}
-        - {id: 3, kind: input, activation: gaussian}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sine}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: cosine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.6325884622139052, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -2.8294446776584934, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -1.6430727522756987, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 1.7034762411724778, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -1.474288441433533, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 1.066239980290847, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 1.346139678963271, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 3.678558516782404, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -0.3137284626846087, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.8356946741802965, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.30889549760032065, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 1.152041103632204, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.11086790346234897, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -1.1610881135204665, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 0.4927732290600219, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.7578640981946545, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.38995235827225616, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.06584674520022027, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -1.8016603574505217, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.567556632968166, enabled: true}
-  - id: 69
-    best_fitness: 0
-    last_improved: 45
-    created: 45
-    members: [4526]
-    representative:
-      id: 4526
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: sigmoid}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: identity}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sine}
-        - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: sine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.6100286019112446, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -2.5648864158359514, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -1.5242614179980583, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.736208775445984, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.8838747919524566, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -0.36411977268989176, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 1.153499027923044, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 3.678558516782404, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -2.085587168657674, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.09297020987857757, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.9235701772539655, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 1.2609724617820355, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.45455079442998225, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -1.1791992170403922, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 0.5610062216312711, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.2673405643074791, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 1.7767984674945274, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.42022830497521224, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 0.4053959734919106, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.6439320800565708, enabled: true}
-  - id: 70
-    best_fitness: 0
-    last_improved: 45
-    created: 45
-    members: [4538]
-    representative:
-      id: 4538
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: sigmoid}
-        - {id: 1, kind: input, activation: sine}
-        - {id: 2, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: sine}
         - {id: 3, kind: input, activation: sigmoid}
         - {id: 4, kind: input, activation: sigmoid}
         - {id: 5, kind: output, activation: identity}
         - {id: 6, kind: output, activation: sine}
         - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: sine}
+        - {id: 8, kind: output, activation: identity}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: -0.7293770159110481, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -0.9161948497836019, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.33071089889614097, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 1.7034762411724778, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.2332812458832243, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 2.540987454911394, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 1.628890523948278, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 3.678558516782404, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -1.570718996589413, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.6324831816864003, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.30889549760032065, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 1.905948190577797, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.11086790346234897, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -1.307939901906119, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 2.232322980808109, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.6167263864446332, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.9829278631751581, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.746011275643426, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 0.62029299136041, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.515885410861387, enabled: true}
-  - id: 71
+        - {innovation: 0, source: 0, target: 5, weight: -1.3418062491754876, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -3.3277488600059755, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -0.15226166487530268, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 2.590101350612878, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -0.8858675980260684, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 1.4938917253510435, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 1.323346442483078, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.5878691585805043, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.055082733914706805, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -1.6807597636056164, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 1.3718802118287907, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 0.7104715059180087, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 1.067496177837984, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -1.769624247079494, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 1.2387542864185819, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -2.498946640897455, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 1.867685147652523, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.6823823540812549, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.4394777643285729, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 1.9075172744734334, enabled: true}
+  - id: 167
     best_fitness: 0
-    last_improved: 45
-    created: 45
-    members: [4547, 4557, 4573]
+    last_improved: 99
+    created: 99
+    members: [9951, 9965]
     representative:
-      id: 4547
+      id: 9951
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: gaussian}
+        - {id: 3, kind: input, activation: sine}
+        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: sigmoid}
+        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: sigmoid}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: -0.5614816007205558, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -4.572461966249351, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -0.5224886721206172, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 4.3194720699313915, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -1.3398290781726878, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -0.05700824691110623, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.7894405304984589, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -1.7745412980136914, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.2602665242137914, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -2.8573603708934487, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 1.0154022754395844, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 1.4710536061026307, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -1.5670032095183744, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -0.9245776149401428, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 0.5934897884648952, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 3.11423016586201, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.2508286521642146, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -1.3422680476547575, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.8824321131057968, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 2.275456046792318, enabled: true}
+  - id: 168
+    best_fitness: 0
+    last_improved: 99
+    created: 99
+    members: [9964]
+    representative:
+      id: 9964
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: gaussian}
+        - {id: 3, kind: input, activation: cosine}
+        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: sigmoid}
+        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: identity}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: -0.4330030980218311, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -4.572461966249351, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -2.4571139869244463, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -0.527708076526674, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -1.3398290781726878, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -0.05700824691110623, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 1.8752081324931154, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.7481978428719529, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.9434986220628477, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -4.063900423947647, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.037048436349622516, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 0.39632021519507366, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.9694034495010044, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -0.5664294670862995, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 0.8106654791436686, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 2.221137056334106, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.2508286521642146, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -1.3422680476547575, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: -1.3013453538921784, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 2.2091715578628826, enabled: true}
+  - id: 169
+    best_fitness: 0
+    last_improved: 99
+    created: 99
+    members: [9987]
+    representative:
+      id: 9987
       inputs: 5
       outputs: 4
       nodes:
         - {id: 0, kind: input, activation: sigmoid}
         - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: sine}
         - {id: 3, kind: input, activation: sigmoid}
         - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
         - {id: 6, kind: output, activation: sine}
         - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: cosine}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 1.4038053063180707, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -2.6427535097699204, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.541764805551527, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.746829790836652, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 2.064955232512413, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.6894623730126433, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.25361894350324204, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -4.734216628072703, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.7462428687324065, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.762044872182885, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 1.236009714103453, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.8688997132442657, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -2.1223830397382772, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 0.7663295828591159, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.6505024916800912, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -1.0056971680603886, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 2.3017620152815916, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.5814252804815342, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 3.4875367996582165, enabled: true}
-  - id: 72
-    best_fitness: 0
-    last_improved: 45
-    created: 45
-    members: [4570]
-    representative:
-      id: 4570
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: sigmoid}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: identity}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sine}
-        - {id: 7, kind: output, activation: sine}
-        - {id: 8, kind: output, activation: sigmoid}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 1.3244348220127504, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -2.1444196726760336, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.47093451874451786, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.884213566723382, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -1.9032725432502775, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 2.3885007199962667, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.8602945534688136, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 2.711184536874514, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -2.728361687255513, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.8245268146420022, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 2.2366010827208855, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.5079700323936542, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.353103704595069, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 0.5030931226539475, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 0.7073120274466358, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.6559547848256225, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 0.8045498687083996, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 2.44562334201977, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.8936299772934003, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 3.5083871697412383, enabled: true}
+        - {innovation: 0, source: 0, target: 5, weight: 0.505782219255245, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -2.0579553149412764, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 0.42318332140689985, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 2.2178168478299956, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -0.5704942935161395, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 3.096425320336407, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.5328724146205424, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.6195057956299332, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.7866543689173982, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -2.6161782480265314, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.016396085835490293, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 0.24095475077002315, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.18370905481025673, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -1.4667629877563986, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 0.9175475147410004, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -1.3101143339139383, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.5613473508275909, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.9402896421023756, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: -0.5168321085818157, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 1.9075172744734334, enabled: true}
 champion:
   fitness: 10
   generation: 4
@@ -3983,4 +3863,58 @@ history:
   - [42, 10, 1.4790640788447262, 2.93206480500047, 0, 4200, 7, 6, 20, 0]
   - [43, 10, 1.2398376267770594, 2.6672031558359124, 0, 4300, 9, 6, 20, 0]
   - [44, 10, 1.4499575149624528, 2.8737717174148516, 0, 4400, 6, 6, 20, 0]
-# checksum fnv1a64 9f38e55978347ba6
+  - [45, 10, 1.2682494388796244, 2.8120604541595156, 0, 4500, 11, 6, 20, 0]
+  - [46, 10, 1.204579395489503, 2.8797980376804535, 0, 4600, 11, 6, 20, 0]
+  - [47, 10, 2.2852216123560507, 3.751704569911119, 0, 4700, 9, 6, 20, 0]
+  - [48, 10, 1.1141434987982068, 2.530324120996399, 0, 4800, 6, 6, 20, 0]
+  - [49, 10, 1.4299237950080104, 2.975290620625253, 0, 4900, 6, 6, 20, 0]
+  - [50, 10, 1.4203588676420242, 3.1955801550171494, 0, 5000, 4, 6, 20, 0]
+  - [51, 10, 1.2111079680218684, 2.947399151754662, 0, 5100, 4, 6, 20, 0]
+  - [52, 10, 1.5869211986140506, 3.3787249459478788, 0, 5200, 6, 6, 20, 0]
+  - [53, 10, 1.2184425988472452, 2.8427855517145053, 0, 5300, 5, 6, 20, 0]
+  - [54, 10, 1.0681691841010124, 2.617586922860062, 0, 5400, 7, 6, 20, 0]
+  - [55, 10, 1.5000354163033143, 2.958347912647962, 0, 5500, 7, 6, 20, 0]
+  - [56, 10, 2.3066926384836055, 3.7946594414337036, 0, 5600, 7, 6, 20, 0]
+  - [57, 10, 1.7558728008380373, 3.459662143829348, 0, 5700, 7, 6, 20, 0]
+  - [58, 10, 2.151517783185399, 3.658174946996335, 0, 5800, 8, 6, 20.01, 0.01]
+  - [59, 10, 1.5780638937434452, 3.026892933965234, 0, 5900, 10, 6, 20, 0]
+  - [60, 10, 2.0101754935600358, 3.422634687100113, 0, 6000, 8, 6, 20, 0]
+  - [61, 10, 1.669892237257231, 3.344439382497538, 0, 6100, 10, 6, 20, 0]
+  - [62, 10, 2.0519478156024253, 3.6062170793157944, 0, 6200, 11, 6, 20, 0]
+  - [63, 10, 2.6171653319084047, 3.962674085000999, 0, 6300, 6, 6, 20, 0]
+  - [64, 10, 1.7288740588787734, 3.1808220423360996, 0, 6400, 6, 6, 20, 0]
+  - [65, 10, 1.8054877839529864, 3.398221381881125, 0, 6500, 8, 6, 20, 0]
+  - [66, 10, 1.8907651009065316, 3.4549890221968624, 0, 6600, 10, 6, 20, 0]
+  - [67, 10, 1.2735358594878592, 2.869418492410888, 0, 6700, 3, 6, 20, 0]
+  - [68, 10, 1.259253361208876, 2.7617026238993203, 0, 6800, 7, 6, 20, 0]
+  - [69, 10, 1.7546216811197064, 3.4113644026785974, 0, 6900, 4, 6, 20, 0]
+  - [70, 10, 1.7515977296963539, 3.365190550276682, 0, 7000, 7, 6, 20, 0]
+  - [71, 10, 2.0864405083335535, 3.2750895648358114, 0, 7100, 9, 6, 20, 0]
+  - [72, 10, 1.8955880012568826, 3.4423476171130165, 0, 7210, 7, 6, 20, 0]
+  - [73, 10, 1.2740279687947178, 2.889170317020769, 0, 7300, 9, 6, 20, 0]
+  - [74, 10, 1.53388364798619, 2.984403642127494, 0, 7400, 7, 6, 20, 0]
+  - [75, 10, 1.6418767318958445, 3.090405252262044, 0, 7500, 7, 6, 20, 0]
+  - [76, 10, 1.4851169126757506, 3.1094404073400446, 0, 7600, 6, 6, 20, 0]
+  - [77, 10, 1.5029686623400424, 2.7769344989966136, 0, 7700, 7, 6, 20, 0]
+  - [78, 10, 1.2887960924068491, 2.899793256387653, 0, 7800, 8, 6, 20, 0]
+  - [79, 10, 1.1270833531705073, 2.597587622992121, 0, 7900, 6, 6, 20, 0]
+  - [80, 10, 2.485474830594069, 3.8364340126996734, 0, 8000, 4, 6, 20, 0]
+  - [81, 10, 1.1704154282238513, 2.7603753740804176, 0, 8100, 4, 6, 20, 0]
+  - [82, 10, 1.5426243336329777, 2.9563498308263347, 0, 8200, 3, 6, 20, 0]
+  - [83, 10, 1.7492156460685515, 3.271218816369235, 0, 8300, 8, 6, 20, 0]
+  - [84, 10, 2.41421223398048, 3.6093866095235994, 0, 8400, 6, 6, 20, 0]
+  - [85, 10, 1.7116870254418501, 3.3061566933210016, 0, 8500, 7, 6, 20, 0]
+  - [86, 10, 1.7109979013789423, 3.240614482847177, 0, 8600, 3, 6, 20, 0]
+  - [87, 10, 1.2382172038020782, 2.8381553505679737, 0, 8700, 3, 6, 20, 0]
+  - [88, 10, 1.6991498798703644, 3.321891913265341, 0, 8800, 5, 6, 20, 0]
+  - [89, 10, 1.6324979266639814, 3.2300944040949853, 0, 8900, 5, 6, 20, 0]
+  - [90, 10, 1.4592966586697502, 3.186516843261333, 0, 9000, 3, 6, 20, 0]
+  - [91, 10, 1.066333500426864, 2.614138863302208, 0, 9100, 5, 6, 20, 0]
+  - [92, 10, 1.0322263507072098, 2.1810879679251496, 0, 9200, 6, 6, 20, 0]
+  - [93, 10, 0.7059196039911414, 1.7734354388757214, 0, 9300, 6, 6, 20, 0]
+  - [94, 10, 1.1681096898104775, 2.318601263939979, 0, 9400, 5, 6, 20, 0]
+  - [95, 10, 1.8662904778494593, 3.2791669710015876, 0, 9500, 6, 6, 20, 0]
+  - [96, 10, 1.952371987618007, 3.558015392594694, 0, 9600, 6, 6, 20, 0]
+  - [97, 10, 1.5870560520615768, 3.1175345488714057, 0, 9700, 4, 6, 20, 0]
+  - [98, 10, 1.259418558461622, 2.7290554983600126, 0, 9800, 4, 6, 20, 0]
+# checksum fnv1a64 5a26082c4f2530f4

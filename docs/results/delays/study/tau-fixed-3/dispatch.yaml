@@ -1,0 +1,12 @@
+requests: 10036
+redispatched: 115
+backup_copies: 0
+duplicate_results: 35
+stale_results: 1
+results_for_other_runs: 10366
+implausible_results: 0
+workers_lost: 59
+mismatched_workers: 0
+unreachable_workers: 0
+best_results_rescored: 100
+rescored_contradicted: 0

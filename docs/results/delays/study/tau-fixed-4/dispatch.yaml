@@ -1,0 +1,12 @@
+requests: 1726
+redispatched: 10
+backup_copies: 0
+duplicate_results: 4
+stale_results: 0
+results_for_other_runs: 1750
+implausible_results: 0
+workers_lost: 5
+mismatched_workers: 0
+unreachable_workers: 0
+best_results_rescored: 17
+rescored_contradicted: 0
