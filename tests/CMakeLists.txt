@@ -124,8 +124,11 @@ set_tests_properties(Slurm.AStudyCancelledAndSubmittedAgainEqualsTheLocalRun PRO
 add_test(NAME Deploy.TheSystemdUnitsVerifyAndATypoIsCaught
          COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/deploy/check_units.sh $<TARGET_FILE:taugait> ${PROJECT_SOURCE_DIR})
 set_tests_properties(Deploy.TheSystemdUnitsVerifyAndATypoIsCaught PROPERTIES LABELS unit)
-taugait_test(test_bench_workers LABEL integration DOMAIN 47 SOURCES integration/test_bench_workers.cpp LIBS taugait_dds)
-add_dependencies(test_bench_workers bench_service_capacity)
+# The benchmark's zero-cost workers against a real service (only where the benchmarks are built).
+if(TARGET bench_service_capacity)
+  taugait_test(test_bench_workers LABEL integration DOMAIN 47 SOURCES integration/test_bench_workers.cpp LIBS taugait_dds)
+  add_dependencies(test_bench_workers bench_service_capacity)
+endif()
 taugait_test(test_security LABEL security DOMAIN 24 SOURCES integration/test_security.cpp LIBS taugait_dds yaml-cpp TIMEOUT 300)
 taugait_test(test_forgery LABEL security DOMAIN 43 SOURCES integration/test_forgery.cpp LIBS yaml-cpp TIMEOUT 300)
 add_subdirectory(interop)
