@@ -98,9 +98,11 @@ srun --overlap --kill-on-bad-exit=0 --cpus-per-task=1 "$taugait" worker &
 srun_pid=$!
 pids+=("$srun_pid")
 
-# In a process group of its own: scancel signals the batch script's group, and a second SIGTERM
-# would make taugait quit at once instead of cleanly, so the study hears exactly one, from
-# stop_all. (Slurm's process tracking still kills it should the job be killed outright.)
+# In a process group of its own, so that only stop_all signals it when the time limit's warning
+# reaches the batch shell alone. On scancel, Slurm signals every process of the job and stop_all
+# signals the study again: taugait takes a second SIGTERM within a second for the same request
+# (a later one would make it quit at once), so the study still stops cleanly and waits for its
+# evolution services.
 setsid "$taugait" "${run[@]}" &
 study_pid=$!
 set +e

@@ -36,13 +36,21 @@ Shutdown& Shutdown::install() {
     pthread_sigmask(SIG_BLOCK, &set, nullptr);
     auto* s = new Shutdown();  // lives for the whole process: the signal thread uses it
     std::thread([s, set] {
+      std::chrono::steady_clock::time_point first;
       for (;;) {
         int sig = 0;
         if (sigwait(&set, &sig) != 0) continue;
         if (s->requested()) {
-          // Second signal: the user insists. Leave now, with the conventional status.
+          // A second signal within kRepeatedSignal of the first is the same request sent twice
+          // (a scheduler signals every process of a job, and the job's script its own child).
+          if (std::chrono::steady_clock::now() - first < kRepeatedSignal) {
+            spdlog::debug("a second {} at once: taken for the first", sig == SIGINT ? "SIGINT" : "SIGTERM");
+            continue;
+          }
+          // Later: the user insists. Leave now, with the conventional status.
           _exit(128 + sig);
         }
+        first = std::chrono::steady_clock::now();
         s->state_->signal = sig;
         spdlog::info("{} received, shutting down (send it again to quit at once)",
                      sig == SIGINT ? "SIGINT" : "SIGTERM");

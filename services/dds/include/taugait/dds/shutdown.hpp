@@ -1,6 +1,7 @@
 // Clean shutdown on SIGINT/SIGTERM. The signals are blocked in every thread and received by one
 // dedicated thread with sigwait(), so handlers run as ordinary code (they may lock, log, wake
-// WaitSets) instead of in async-signal context. A second signal ends the process at once.
+// WaitSets) instead of in async-signal context. A second signal ends the process at once, unless
+// it comes within kRepeatedSignal of the first: then it is the same request delivered twice.
 #pragma once
 
 #include <chrono>
@@ -18,6 +19,9 @@ struct ShutdownRequested : std::runtime_error {
 // How long a clean stop may take after the first signal before the process leaves regardless
 // (evolve waits up to 30 s for its service, then 10 s for its workers).
 inline constexpr std::chrono::seconds kShutdownGrace{60};
+// A signal this soon after the first is not a second request: Slurm's scancel signals every
+// process of a job, and a job script forwards the same signal to its own children.
+inline constexpr std::chrono::milliseconds kRepeatedSignal{1000};
 
 class Shutdown {
  public:
