@@ -118,12 +118,7 @@ void fake_worker(const std::string& id, const std::string& fingerprint, std::chr
     while (requests.take(req)) {
       if (req.worker_id().to_string() != id) continue;
       if (delay.count() > 0) std::this_thread::sleep_for(delay);
-      msg::EvaluationResult r;
-      r.run_id(req.run_id());
-      r.generation(req.generation());
-      r.request_id(req.request_id());
-      r.genome_id(req.genome().id());
-      r.worker_id(id);
+      msg::EvaluationResult r = gait::reply_to(req, id);
       gait::put_score(r, fake_trial(req.genome()));
       ++completed;
       results.write(r);

@@ -89,12 +89,7 @@ int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
     while (requests.take(req)) {
       if (req.worker_id().size() != 0 && req.worker_id().to_string() != id) continue;  // someone else's
       const auto t0 = std::chrono::steady_clock::now();
-      msg::EvaluationResult r;
-      r.run_id(req.run_id());
-      r.generation(req.generation());
-      r.request_id(req.request_id());
-      r.genome_id(req.genome().id());
-      r.worker_id(id);
+      msg::EvaluationResult r = gait::reply_to(req, id);
       try {
         const std::string method = req.genome().method().to_string();
         auto it = setups.find(method);

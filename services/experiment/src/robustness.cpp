@@ -398,7 +398,10 @@ fs::path write_robustness_report(const fs::path& dir, const StudyRobustness& r) 
     md << "Replayed by the binary of commit " << r.source_commit << runs << ".\n\n";
   }
   const bool robust_primary = r.plan.primary_endpoint == "robust_top10";
-  if (robust_primary) robust_top10_section(md, dir, r), secondary_section(md, dir, r);
+  if (robust_primary) {
+    robust_top10_section(md, dir, r);
+    secondary_section(md, dir, r);
+  }
   // The rows are collected first: each secondary row's Holm p depends on the others.
   struct Row {
     std::string what;

@@ -16,6 +16,16 @@ static_assert(
         msg::LEG_COUNT,
     "idl/evaluation.idl: leg_frequency has LEG_COUNT elements");
 
+msg::EvaluationResult reply_to(const msg::EvaluationRequest& request, const std::string& worker) {
+  msg::EvaluationResult r;
+  r.run_id(request.run_id());
+  r.generation(request.generation());
+  r.request_id(request.request_id());
+  r.genome_id(request.genome().id());
+  r.worker_id(worker);
+  return r;
+}
+
 void put_score(msg::EvaluationResult& r, const sim::TrialResult& t) {
   if (t.leg_frequency.size() > msg::LEG_COUNT)
     throw evolution::InvalidInput("the trial scores " + std::to_string(t.leg_frequency.size()) +
