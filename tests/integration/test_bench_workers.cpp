@@ -21,9 +21,14 @@ TEST(BenchWorkers, ARealServiceSendsTheZeroCostWorkersNothing) {
   const fs::path dir = fs::path(::testing::TempDir()) / "bench_workers_run";
   fs::remove_all(dir);
   Process fakes({bench.string(), "--fake-workers", "2", "--fingerprint", "bench-only test", "--delay-ms", "0"});
-  Process worker({taugait::test::taugait_bin(), "worker", "--id", "real"});
   Process evolution({taugait::test::taugait_bin(), "evolution", "--out", dir.string(), "--population", "8",
                      "--generations", "2", "--no-plot"});
+  // The real worker joins only once the service has seen both zero-cost ones: a run that ends
+  // before they announce themselves would show nothing.
+  for (const char* fake :
+       {"worker zero-cost-1 on bench has other configs", "worker zero-cost-2 on bench has other configs"})
+    ASSERT_TRUE(evolution.wait_for_stderr(fake, 60s)) << evolution.err();
+  Process worker({taugait::test::taugait_bin(), "worker", "--id", "real"});
   ASSERT_EQ(finish(evolution), 0) << evolution.err();
   fakes.signal(SIGTERM);
   ASSERT_EQ(fakes.wait(20s).value_or(-1), 0) << fakes.err();
