@@ -100,13 +100,15 @@ TEST(ClosedLoop, AWorkerDrivingASeparateSimulatorGivesTheSameRun) {
 
 TEST(ClosedLoop, AWorkerKilledMidGenerationLosesNothing) {
   const fs::path dir = fresh_dir("killed");
-  Process survivor({bin(), "worker", "--id", "survivor"});
+  // The victim is the only worker until it dies, so it certainly holds work then: generation 0
+  // cannot finish without a worker. (With both started at once, a loaded machine let the run
+  // finish before the victim had even joined.)
   Process victim({bin(), "worker", "--id", "victim"});
   Process evolution(evolution_args(dir));
-  // Let generation 0 get under way (a worker has joined), then kill one worker without warning.
-  ASSERT_TRUE(evolution.wait_for_stderr("joined", 30s)) << evolution.err();
+  ASSERT_TRUE(evolution.wait_for_stderr("worker victim on", 30s)) << evolution.err();
   std::this_thread::sleep_for(300ms);
   victim.signal(SIGKILL);
+  Process survivor({bin(), "worker", "--id", "survivor"});
   ASSERT_EQ(finish(evolution), 0) << evolution.err();
   EXPECT_EQ(statistics(dir), reference());  // every genome scored once, with the same result
   EXPECT_NE(evolution.err().find("worker victim silent"), std::string::npos) << evolution.err();
