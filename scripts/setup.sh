@@ -37,6 +37,7 @@ packages=(
   chromium                                     # the view's browser tests and `taugait render` (headless)
   ffmpeg                                       # `taugait render`: frames to GIF / MP4
   python3 python3-matplotlib python3-numpy     # figures
+  python3-yaml                                 # bench/multihost_dispatch.py reads dispatch.yaml
   pybind11-dev python3-dev python3-pytest      # the Python module (python/) and its tests
   munge slurmctld slurmd slurm-client          # deploy/slurm: a real one-node Slurm in the tests
   systemd                                      # systemd-analyze verify: deploy/systemd's units

@@ -71,7 +71,7 @@ taugait_test(test_replay_timeline LABEL unit SOURCES unit/test_replay_timeline.c
 
 taugait_test(test_sim LABEL unit SOURCES unit/test_sim.cpp LIBS taugait_sim taugait_config TIMEOUT 300)
 taugait_test(test_sim_node LABEL integration DOMAIN 16 SOURCES integration/test_sim_node.cpp LIBS taugait_dds)
-taugait_test(test_closed_loop LABEL integration DOMAIN 17 SOURCES integration/test_closed_loop.cpp LIBS taugait_dds TIMEOUT 600)
+taugait_test(test_closed_loop LABEL integration DOMAIN 17 SOURCES integration/test_closed_loop.cpp LIBS taugait_dds yaml-cpp TIMEOUT 600)
 taugait_test(test_setup_fingerprint LABEL unit SOURCES unit/test_setup_fingerprint.cpp LIBS taugait_gait)
 taugait_test(test_evaluation_msg LABEL unit SOURCES unit/test_evaluation_msg.cpp LIBS taugait_gait)
 taugait_test(test_controller_core LABEL unit SOURCES unit/test_controller_core.cpp LIBS taugait_controller)
@@ -111,7 +111,7 @@ taugait_test(test_faults LABEL fault DOMAIN 22 SOURCES integration/test_faults.c
 # Multi-host: the tests run inside with_hosts.sh, which builds 4 hosts (network namespaces on a
 # bridge) inside the suite's private namespace. Needs root in that namespace (scripts/test.sh).
 add_executable(test_multihost multihost/test_multihost.cpp)
-target_link_libraries(test_multihost PRIVATE taugait_dds_test_main taugait_warnings)
+target_link_libraries(test_multihost PRIVATE taugait_dds_test_main taugait_warnings yaml-cpp)
 add_dependencies(test_multihost taugait)
 add_test(NAME multihost COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multihost/with_hosts.sh 4 $<TARGET_FILE:test_multihost>)
 set_tests_properties(multihost PROPERTIES LABELS multihost ENVIRONMENT "TAUGAIT_DOMAIN=23" RESOURCE_LOCK test_multihost

@@ -4,6 +4,7 @@
 // champion, a worker killed mid-generation loses and double-counts nothing, and a resumed run
 // equals an uninterrupted one.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <csignal>
 #include <filesystem>
@@ -85,6 +86,18 @@ TEST(ClosedLoop, OneAndTwoWorkersGiveTheInProcessRun) {
     EXPECT_EQ(dispatch_count(dir, "backup_copies"), 0) << evolution.err();
     EXPECT_EQ(dispatch_count(dir, "best_results_rescored"), 3) << evolution.err();
     EXPECT_EQ(dispatch_count(dir, "rescored_contradicted"), 0) << evolution.err();
+    // Each worker's record: together they counted every result, and each was busy for some of it.
+    const YAML::Node dispatch = YAML::LoadFile((dir / "dispatch.yaml").string());
+    ASSERT_EQ(dispatch["workers"].size(), static_cast<std::size_t>(workers));
+    std::uint64_t results = 0;
+    for (const YAML::Node& w : dispatch["workers"]) {
+      results += w["results"].as<std::uint64_t>();
+      EXPECT_GT(w["busy_seconds"].as<double>(), 0) << w["id"];
+      EXPECT_GE(w["joined_after_seconds"].as<double>(), 0) << w["id"];
+    }
+    EXPECT_EQ(results, 36u);
+    EXPECT_LE(dispatch["evaluating_seconds"].as<double>(),
+              dispatch["evaluating_until_unix"].as<double>() - dispatch["evaluating_from_unix"].as<double>());
   }
 }
 

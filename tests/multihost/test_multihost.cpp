@@ -5,17 +5,21 @@
 //   - a `fastdds discovery` server on host 1 with every participant its client (the
 //     `discovery-server` profile): the same run, the same result;
 //   - a worker host's link cut mid-generation (ip link set down): survived like a worker crash;
+//   - a quarter of eight workers killed holding work and started again under new ids: the same run;
 //   - the simulator on host 2, the controller on host 3 and `taugait topic hz` on host 4: the
 //     joint states cross the bridge at 160 Hz.
 // Discovery-to-match times are printed (the time until the service sees its first worker).
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <thread>
 
@@ -164,6 +168,42 @@ TEST(MultiHost, AWorkerHostCutOffMidGenerationIsSurvived) {
   EXPECT_NE(service.err().find("worker host3 silent"), std::string::npos) << service.err();
   Process up({kIp, "link", "set", "tg-v3", "up"});
   finish(up);
+}
+
+TEST(MultiHost, AQuarterOfEightWorkersKilledAndRestartedChangesNothing) {
+  ASSERT_FALSE(reference().empty());
+  const fs::path dir = fresh("quarter");
+  // The two victims (hosts 2 and 3) are the run's only workers until they die, so both certainly
+  // hold work then; the six others and the two restarted ones (new ids, as a rebooted machine's
+  // default id would be) join after.
+  Process v2(on_host(2, "lan", {"worker", "--id", "victim2"}));
+  Process v3(on_host(3, "lan", {"worker", "--id", "victim3"}));
+  const auto start = std::chrono::steady_clock::now();
+  Process service(on_host(1, "lan", evolution_args(dir)));
+  ASSERT_GE(ms_until(service, "worker victim2 on", start), 0) << service.err();
+  ASSERT_GE(ms_until(service, "worker victim3 on", start), 0) << service.err();
+  std::this_thread::sleep_for(300ms);
+  v2.signal(SIGKILL);
+  v3.signal(SIGKILL);
+  std::vector<std::unique_ptr<Process>> others;
+  for (int k = 2; k <= 4; ++k) {
+    for (const char* name : {"a", "b"})
+      others.push_back(
+          std::make_unique<Process>(on_host(k, "lan", {"worker", "--id", "host" + std::to_string(k) + name})));
+  }
+  for (int k : {2, 3})
+    others.push_back(
+        std::make_unique<Process>(on_host(k, "lan", {"worker", "--id", "victim" + std::to_string(k) + "-again"})));
+  ASSERT_EQ(finish(service), 0) << service.err();
+  EXPECT_EQ(run_statistics(dir), reference());
+  // Nothing lost and nothing counted twice: the workers' counted results are exactly the run's 36
+  // evaluations, and both victims were lost with work that went to others.
+  const YAML::Node dispatch = YAML::LoadFile((dir / "dispatch.yaml").string());
+  EXPECT_EQ(dispatch["workers_lost"].as<int>(), 2) << service.err();
+  EXPECT_GE(dispatch["redispatched"].as<int>(), 2) << service.err();
+  long results = 0;
+  for (const YAML::Node& w : dispatch["workers"]) results += w["results"].as<long>();
+  EXPECT_EQ(results, 36) << service.err();
 }
 
 TEST(MultiHost, SimulatorControllerAndMonitorOnThreeHosts) {

@@ -1,6 +1,7 @@
 // The dispatch core under a fake clock: who gets which request when, and which results count.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 
 #include <taugait/evolution_service/dispatcher.hpp>
@@ -264,4 +265,36 @@ TEST(Dispatcher, ABatchThatOnlyWorkersWithOtherConfigsCouldTakeIsCalledStalledAf
   EXPECT_EQ(h.held_by("same"), 2u);
   h.advance(1s);
   EXPECT_EQ(h.d.stalled(h.now), "");
+}
+
+TEST(Dispatcher, EachWorkersRecordHasItsJoiningItsCountedResultsAndItsBusyTime) {
+  DispatchSettings s = Harness::settings();
+  s.setup_fingerprint = "sim/trial.yaml=3c103b31";
+  Harness h(s);
+  h.begin(3);
+  h.d.worker_seen("other-configs", 1, h.now, "h0", "sim/trial.yaml=00000000");
+  h.advance(250ms);
+  h.d.worker_seen("a", 1, h.now, "h1");
+  h.advance(250ms);
+  h.d.worker_seen("a", 1, h.now, "h1");  // seen again: joined stays the first time
+  h.tick();                              // a holds requests 1 and 2
+  auto timed = [&](std::uint64_t request, double wall) {
+    ArrivedResult r = h.honest(request);
+    r.wall_time = wall;
+    return r;
+  };
+  h.d.result(timed(1, 0.5), h.now);
+  h.d.result(timed(1, 0.25), h.now);  // the same request answered again: a late copy, still busy
+  ArrivedResult foreign = timed(2, 100);
+  foreign.run_id = "another-run";  // another run's work is that run's busy time
+  h.d.result(foreign, h.now);
+  h.d.result(timed(2, std::nan("")), h.now);  // an unreadable claim counts the result, not the time
+  const auto& records = h.d.worker_records();
+  ASSERT_EQ(records.size(), 1u) << "a worker with other configs is never usable, so it has no record";
+  const WorkerRecord& a = records.at("a");
+  EXPECT_EQ(a.host, "h1");
+  EXPECT_EQ(a.joined, Time{} + 250ms);
+  EXPECT_EQ(a.results, 2u);
+  EXPECT_EQ(a.late_copies, 1u);
+  EXPECT_DOUBLE_EQ(a.busy_seconds, 0.75);
 }

@@ -24,6 +24,7 @@ ArrivedResult arrived(const msg::EvaluationResult& r) {
   a.genome_id = r.genome_id();
   a.worker = r.worker_id().to_string();
   a.outcome = gait::outcome_of(r);
+  a.wall_time = r.wall_time();
   return a;
 }
 }  // namespace
@@ -34,6 +35,8 @@ struct DdsEvaluator::Impl {
   dds::Reader<msg::EvaluationResult> results;
   dds::Reader<msg::WorkerStatus> statuses;
   std::uint32_t generation = 0;
+  Clock::time_point listening_since = Clock::now();
+  EvaluatingSpan evaluating;
 
   static dds::ReaderOptions deep() {
     dds::ReaderOptions o;
@@ -67,6 +70,15 @@ void DdsEvaluator::set_generation(std::uint32_t generation) {
 const DispatchCounters& DdsEvaluator::counters() const {
   return impl_->core.counters();
 }
+const std::map<std::string, WorkerRecord>& DdsEvaluator::worker_records() const {
+  return impl_->core.worker_records();
+}
+Dispatcher::Time DdsEvaluator::listening_since() const {
+  return impl_->listening_since;
+}
+const DdsEvaluator::EvaluatingSpan& DdsEvaluator::evaluating() const {
+  return impl_->evaluating;
+}
 std::size_t DdsEvaluator::live_workers() const {
   return impl_->core.live_workers();
 }
@@ -76,6 +88,18 @@ const std::string& DdsEvaluator::answered_by(std::size_t index) const {
 
 std::vector<evolution::Outcome> DdsEvaluator::evaluate(std::span<const evolution::Genome> batch) {
   Impl& m = *impl_;
+  const auto wall_start = std::chrono::system_clock::now();
+  const auto start = Clock::now();
+  if (m.evaluating.from == std::chrono::system_clock::time_point{}) m.evaluating.from = wall_start;
+  // Counted however evaluate() ends (a shutdown throws out of it).
+  struct Span {
+    EvaluatingSpan& span;
+    Clock::time_point start;
+    ~Span() {
+      span.until = std::chrono::system_clock::now();
+      span.seconds += std::chrono::duration<double>(Clock::now() - start).count();
+    }
+  } span{m.evaluating, start};
   std::vector<msg::Genome> wire;
   std::vector<std::uint64_t> ids;
   for (const auto& g : batch) {

@@ -70,6 +70,10 @@ void Dispatcher::worker_seen(const std::string& worker, std::uint32_t capacity, 
   it->second.capacity = believed;
   it->second.last_seen = now;
   if (fresh) spdlog::info("worker {} on {} joined (capacity {})", worker, host, capacity);
+  if (auto [r, first] = records_.try_emplace(worker); first) {
+    r->second.host = host;
+    r->second.joined = now;
+  }
 }
 
 void Dispatcher::worker_unreachable(const std::string& worker, Time now, const std::string& host) {
@@ -145,8 +149,15 @@ void Dispatcher::result(const ArrivedResult& r, Time now) {
   }
   if (struck_.erase(r.worker)) spdlog::info("worker {} answers again: it gets requests again", r.worker);
   if (auto w = workers_.find(r.worker); w != workers_.end()) w->second.last_seen = now;
+  WorkerRecord* record = nullptr;
+  if (auto w = records_.find(r.worker); w != records_.end()) {
+    record = &w->second;
+    // A worker's own claim, so bounded: a NaN or a year would make the efficiency meaningless.
+    if (std::isfinite(r.wall_time) && r.wall_time > 0) record->busy_seconds += std::min(r.wall_time, 3600.0);
+  }
   if (!answered_.insert(r.request_id).second || outcomes_[index]) {
     ++counters_.duplicates;  // answered already (the same request twice, or another copy first)
+    if (record) ++record->late_copies;
     in_flight_.erase(r.request_id);
     return;
   }
@@ -160,6 +171,7 @@ void Dispatcher::result(const ArrivedResult& r, Time now) {
   outcomes_[index] = r.outcome;
   answered_by_[index] = r.worker;
   ++done_;
+  if (record) ++record->results;
   // The other copies of this genome no longer count as anyone's load; a worker that held one
   // since before the winning copy was sent was beaten by a backup.
   for (auto f = in_flight_.begin(); f != in_flight_.end();) {

@@ -73,7 +73,17 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
     evaluator = std::move(v);
   }
   // The dispatch's counts and the local re-scoring's, as dispatch.yaml keeps them.
-  auto tally = [&] { return DispatchTally{dds_evaluator->counters(), verifier->rescored(), verifier->contradicted()}; };
+  auto tally = [&] {
+    const auto& span = dds_evaluator->evaluating();
+    return DispatchTally{dds_evaluator->counters(),
+                         verifier->rescored(),
+                         verifier->contradicted(),
+                         dds_evaluator->worker_records(),
+                         dds_evaluator->listening_since(),
+                         span.from,
+                         span.until,
+                         span.seconds};
+  };
   spdlog::info("run {}: {} x {} genomes, {}, seed {}, {} evaluation; writing to {}", run.run_id, run.generations,
                run.population, run.method, run.seed, run.local ? "local" : "worker", dir.string());
 

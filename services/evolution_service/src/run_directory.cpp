@@ -85,7 +85,21 @@ void write_dispatch_file(const fs::path& dir, const DispatchTally& tally) {
       {"rescored_contradicted", tally.contradicted},
   };
   for (const auto& [key, value] : rows) e << YAML::Key << key << YAML::Value << value;
-  e << YAML::EndMap;
+  auto unix_seconds = [](std::chrono::system_clock::time_point t) {
+    return std::chrono::duration<double>(t.time_since_epoch()).count();
+  };
+  e << YAML::Key << "evaluating_from_unix" << YAML::Value << unix_seconds(tally.evaluating_from) << YAML::Key
+    << "evaluating_until_unix" << YAML::Value << unix_seconds(tally.evaluating_until) << YAML::Key
+    << "evaluating_seconds" << YAML::Value << tally.evaluating_seconds;
+  e << YAML::Key << "workers" << YAML::Value << YAML::BeginSeq;
+  for (const auto& [id, w] : tally.workers) {
+    e << YAML::BeginMap << YAML::Key << "id" << YAML::Value << id << YAML::Key << "host" << YAML::Value << w.host
+      << YAML::Key << "joined_after_seconds" << YAML::Value
+      << std::chrono::duration<double>(w.joined - tally.listening_since).count() << YAML::Key << "results"
+      << YAML::Value << w.results << YAML::Key << "late_copies" << YAML::Value << w.late_copies << YAML::Key
+      << "busy_seconds" << YAML::Value << w.busy_seconds << YAML::EndMap;
+  }
+  e << YAML::EndSeq << YAML::EndMap;
   ev::write_file_atomically(dir / "dispatch.yaml", std::string(e.c_str()) + "\n");
 }
 

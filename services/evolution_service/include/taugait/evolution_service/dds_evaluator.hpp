@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -22,6 +23,16 @@ class DdsEvaluator : public evolution::BatchEvaluator {
   void set_generation(std::uint32_t generation);
   std::vector<evolution::Outcome> evaluate(std::span<const evolution::Genome> batch) override;
   const DispatchCounters& counters() const;
+  const std::map<std::string, WorkerRecord>& worker_records() const;
+  // When this evaluator began to listen for workers (a worker's time to match is from here).
+  Dispatcher::Time listening_since() const;
+  // The wall-clock span of its evaluate() calls: from the first one's start to the last one's
+  // end, and their total; what dispatch efficiency is measured over.
+  struct EvaluatingSpan {
+    std::chrono::system_clock::time_point from, until;
+    double seconds = 0;
+  };
+  const EvaluatingSpan& evaluating() const;
   std::size_t live_workers() const;
   // The worker whose result the last batch used for genome `index`.
   const std::string& answered_by(std::size_t index) const;

@@ -62,6 +62,17 @@ struct ArrivedResult {
   std::uint64_t genome_id = 0;
   std::string worker;
   evolution::Outcome outcome;
+  double wall_time = 0;  // s the worker says it spent on the request (its busy time)
+};
+
+// What one worker did for this dispatcher, over all its batches: for dispatch efficiency (busy
+// time over wall time) and the time to match workers. Only results of requests it was sent count.
+struct WorkerRecord {
+  std::string host;
+  std::chrono::steady_clock::time_point joined;  // first usable announcement
+  std::uint64_t results = 0;                     // results that counted (first answer for a genome)
+  std::uint64_t late_copies = 0;                 // valid answers to requests already answered
+  double busy_seconds = 0;                       // its reported wall time, over both
 };
 
 // A request to write: genome `index` of the batch to `worker`.
@@ -97,6 +108,8 @@ class Dispatcher {
   std::vector<evolution::Outcome> outcomes() const;
   const std::string& answered_by(std::size_t index) const { return answered_by_.at(index); }
   const DispatchCounters& counters() const { return counters_; }
+  // Every worker that was ever usable, by id (kept after it is lost).
+  const std::map<std::string, WorkerRecord>& worker_records() const { return records_; }
   const DispatchSettings& settings() const { return settings_; }
   std::size_t live_workers() const { return workers_.size(); }
   std::chrono::milliseconds request_timeout() const;
@@ -129,6 +142,7 @@ class Dispatcher {
   DispatchSettings settings_;
   DispatchCounters counters_;
   std::map<std::string, Worker> workers_;
+  std::map<std::string, WorkerRecord> records_;
   std::set<std::string> mismatched_;  // workers refused for their configs
   std::string mismatch_files_;        // what differed, for the reason a run stops
   std::optional<Time> first_mismatch_, last_usable_;

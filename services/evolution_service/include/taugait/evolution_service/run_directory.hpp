@@ -2,8 +2,10 @@
 // one evolution service that runs it), and when a new run may start in it.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -47,11 +49,18 @@ std::string run_id_in(const std::filesystem::path& dir);
 
 // dir/dispatch.yaml: what the DDS dispatch did in this process's session of the run (counts of
 // requests, re-dispatches, backups, ignored and rejected results, lost, mismatched and
-// unreachable workers, best results re-scored here and contradicted). Rewritten after every
-// generation, so a stopped run keeps it; a resumed run's file counts from its restart.
+// unreachable workers, best results re-scored here and contradicted), then when it evaluated
+// (unix times of the first generation's start and the last one's end, and the seconds spent in
+// generations) and, under `workers:`, each worker's host, seconds from the service listening to
+// its joining, results counted, late copies and busy seconds. Rewritten after every generation,
+// so a stopped run keeps it; a resumed run's file counts from its restart.
 struct DispatchTally {
   DispatchCounters dispatch;
   std::uint64_t rescored = 0, contradicted = 0;  // the generations' best, scored again here
+  std::map<std::string, WorkerRecord> workers;
+  Dispatcher::Time listening_since{};
+  std::chrono::system_clock::time_point evaluating_from{}, evaluating_until{};
+  double evaluating_seconds = 0;
 };
 void write_dispatch_file(const std::filesystem::path& dir, const DispatchTally& tally);
 
