@@ -1,5 +1,5 @@
-wall_seconds: 9382.4390874279998
-evaluations: 182000
+wall_seconds: 10037.467826640001
+evaluations: 194200
 workers: 2
 parallel_runs: 2
 cores: 2

@@ -1,5 +1,5 @@
 taugait_checkpoint: 1
-generation: 16
+generation: 77
 inputs: 5
 outputs: 4
 config: |
@@ -48,17 +48,51 @@ config: |
   input_activation: sigmoid
   output_activation: sigmoid
 
-rng: 672850805052339074 18220436861326504058 6516596874859904098 15629279877909503500 5556709968183083905 13455825658655029770 2729381311535655638 14305398505534673988 11385685929960397955 2702809993110088881 7533948845032131530 14969103277318414844 9616165341642638794 6652703706493154384 15385096696984543296 10345316418429708730 8626247304589329605 11060573303600893252 14622782361700260024 4596974441393731764 9362072842583353204 9254705782817229588 1072075412404228468 14573499092325687861 11867669906176815963 13332954319229155482 11896134326362331420 4449833500685459560 18212778384790363339 867031839228956168 15017139229688337048 16785416622694808947 5450794745414271107 4678710524235228181 631090478504854865 6820320912229488132 6223512229838748130 13605596892821407077 9399413270974963248 14100753391692964512 8888529795534797498 2266205229676084258 2815868288907440739 13990065561082253412 17996742549479838944 9925006011925839807 3979025756431720616 4696030540862961645 18142069279292553827 11310739647883605587 123222189764840582 10277602511394246586 8757102889194587227 7182288576726618521 16635221052283793097 11966808643670256692 14901921894472182691 70255314843893217 12746964606920516195 4544322697879128705 6073746000385047073 10642470216908700332 15986783667394445296 2305929985029626732 8396668642828872743 211081434686288632 3629353937538608391 12270653983536693466 4679630937477430765 8832411585815167929 12009981949168298313 13454257254150558176 1390993759139330792 493426263432595024 9826933609559389459 14189528347979287534 1807067681019934508 3585924171356206579 2545687337859810679 13670983540466117694 2988996752880777624 16040943841257005040 5791355870939442984 2736676833498230238 16275858471444066848 9229780157856509374 13652235016146725162 2150531199017192096 13573346649370255121 6043839728463296644 7861843211202746190 3586766717865098674 4954810133821415253 16823552420455729991 4862020243311556880 1559676451985114535 15973853280005532737 16375319916888678350 9489865727020114914 11527951763116998047 357587183611380780 14478991996496736675 13480597062843789813 1469030721077703339 13193510217252234674 6394660587399386004 10264707671378738409 5115478691629876432 2340221910766895009 7623744068443831279 9097875723664266678 18109307161132129964 14927913695903271544 9674805485521414199 1749635702539008036 4093486026794133074 17588106725071189064 11512585666760861961 8382578549431371832 14173526466464587737 10539069179574408499 7706217027882372030 12758858913089783455 13260808617565064218 8363997046847566108 18209520826897801882 12299454797833890743 3336911255822803254 12713967653629726546 16280621912726886599 5460811886031704414 7480308657260187389 7749421835786220956 16203443510890463117 3075441221890039330 6610991035573301816 5782260955576946652 14749934314415413542 17484660195235709124 18264538844496749301 12889316562771993288 3236836844586507034 17814796157962986290 6356394528603737416 3981235066654858464 7428712705946983811 1249484735003934091 1788895980981804670 6399189981572602387 11202435406143088099 11614513181170445845 1913118648010463537 929958668126197029 13814423347525768786 15500934660699358719 17434765972668028915 3333813294581797643 6241842420331277400 14925539717270463204 3708206413276772496 8241091195458804540 11923771955587832077 9758066530320476728 5396566181608465970 3237495262707544260 2972989255112238800 5291546438542228892 7273229470637653099 16974202054940478518 3313332779234900970 3255570093642947043 6276947338085180583 9570700499126739550 13302010349114684883 5755766634229916426 8835251461707578011 15808994848176463477 5016762538515606034 18294917671179549534 17231164353732523833 14392552840775599412 10039322805186318644 3312078733689035618 10761346179668930999 10827213838422970966 5215874330344491534 14219958396456123027 13036409598678362881 2738939876554437456 6092955968537898018 7069964234716583719 7446869195688768194 14292022677719649680 15792066423879514321 11968298701064173844 16673648599135416170 5193509154660624345 7064194593749030452 4927677930261927611 12295764531113944573 10661822745327765920 14289233220302055373 8347665181836115244 16697562675635182727 11120108579595600170 7186553985621037940 3932219057975810706 6952714305757226685 1411389017555946559 3593493115342484258 8357952983821029432 9493238078654974096 2204729854331606863 17535521400914082436 11598643827127254025 11781296895141774794 8323780693853797585 5311423846914429963 10639707702365005904 14167535391130601495 10323265728922313857 13433627988151191947 3832348762431704322 1040378722468083553 3295072062589647722 3202398081137748007 2719717828947178197 501384647756859127 3885836223852686318 6694740785322919032 5175832112275394206 3268450593567628232 1351816809991860022 5202411117177458545 14073301033083201003 18161971520070784782 11832135733755618084 185542829375899269 7377897938337871542 13850270168838581438 10894818215492262191 10795558350029724015 15211920577179108369 3247788839979737274 16550870744437369904 12807900351317974196 11843938545144651810 10024577073265619667 10028898099405406407 8383568692924711278 17040000711692253637 4698245402477871155 17658365055418588940 4355058317745550557 16519862001724549828 18118580546123328605 433615816429508314 16819993539788143930 14278277573165618591 4180069328462318799 17839466058942825110 10486444524225080421 17285868751461163818 16208548437847360053 10428643655807459168 6437988474029503437 10145159279683337246 16206575706574562775 12134293805104797019 5946176205509371584 1320324922543231566 8748010593257112923 1736025375200756744 14723036843157413816 7077101101330808353 1511637710923251021 6044722659326123890 12544864786272923837 8745234979366399494 2737805476630376658 15264564424634869367 17659982384983291338 10155136474885563008 9366631069467428646 1722216982696137572 10544498973256721231 15758885740932945770 14052817533089617593 16354896949571578932 1363347999756701181 220788638563345749 3917524817887911149 4237909520877064982 12088108471130578799 9176674841107557091 2494149311470241006 4672756975295399832 2359735494069067649 9750359604447695236 10878175420665541920 7320972946996427621 2960333512395166273 13403731171849856521 16266695405117029025 113157169727507627 1479712619311485765 12291307979122467454 14462671524593943056 15920681596310336401 4695781115303081312 5962687826921279720 16031225552116346418 55
-next_genome_id: 1700
-next_species_id: 31
+rng: 15744726225175214249 6562976335397873479 322986936914263555 8641105465362815976 12838158458934773441 7626538166711197327 13554013289545327017 16556678312558194519 5695020991124257039 15480894316083975183 12206917706728116890 3041108343839269813 6145446489323690398 16508119760963826260 3507423713027937381 9316100954664731618 3903735862477035820 1354279089293578806 12564315819601011320 6566834150835750513 15168611409134081195 11016555728555796471 6839691824701165511 14007692946548733360 3623504628026376612 15848227400825937242 6652254405950537191 9055342024262199541 2050618799103048650 6727583698367292927 12944670567261511517 11934828175879236915 15340203305441720861 5513249770016016364 4416642345947235621 4219423423691141771 7843586494989191463 13629559389355564854 18086728196933543008 14719312346243112867 5259344116788954740 14959931969368221327 13322770583950498038 45069418806741385 9524506846820235885 11281480438055597268 469774935919761282 572809529759218877 4081479129019791674 1738741843492532252 6465922115970557364 11004031379391656482 4526786126919419036 837199864784282641 6659704826966435041 4798171407858791869 18125978571845801246 14971182894667248114 2651961332413157743 12903745060879669866 15754015617112412696 7731236184082169279 12815343475654928424 12370557705243654788 11642826893981054474 1027434365084281169 9603514520448548135 1357072221350128991 15012897324181350421 73885626640408150 2720626529318219809 11060781761652364445 12320373396075230933 4141587665844322931 1432368490764943522 14699650134253103619 9956651132437450265 4808572404917363576 15275699379412638876 17242506276243024687 16348675295858448462 2184504705381326334 17497016208760973177 14506416499768054539 12278384233258278523 15341991711686883786 4080594538582429293 16774690608364216623 14326472278499136984 8400451038381577475 17987625430219690355 14738784524716584696 10798360732306970134 17960537873345848907 8978422513818358341 10931322020318811711 6172499509421803608 2710525745261534435 11958284812002984982 6867251412864762825 9652478823439865077 8572480350294232531 393766669583119125 15967048219876645814 7302988460676821382 3383249216055327236 13470224786166495803 9127662737720195054 3266710854799325680 15879285558944698964 4765754269096716873 12126488174362508120 2882712966802101290 14405113292226479535 15594258737210179765 6355841412925913009 9777556174797910038 15762219408621914075 2369575322867676017 6301597055397302420 6816324073029265058 1988034736101748605 12756107061934095654 2329624347594981675 7019192839220637293 5106580011764280939 15370434151112787676 13619611386662670956 1416189260837702255 13151466082496236641 16916324485267512981 11039230240264634036 14025669930864872456 13932491764106748944 1903185872852212086 4587093283788254216 11223300060473581619 15871267545868146016 10456874283789537492 16230751370593609278 16137821188652137567 5158484275705063402 2097613029188933941 5361168599390673048 17355559503800722360 2356022477957894806 3027880021322133158 11727252904495465888 9448023635274623934 542075154300814294 1100908022040130200 5952985480969632787 17843433201330236106 5552794389000507678 10188171206778659278 3174758486321363708 296960765563642355 12605332127176254242 7802415406423973787 9021487121940580258 14562025367488256000 14114329205870060473 1943316095636835958 14806196823184413783 10000307575784403123 11530502377155171325 15399526614772712508 5810460724697321648 11330156211758464235 1374234316649581169 8577830333099248790 11464325468932906513 16509736823791246203 5702538209279816704 5139042198655205005 5710837515004831956 7796130178740761171 16499417394269919657 18351621111674989426 7384974682916779157 8009077959211749272 1489021972896762116 6502111957979398135 12797003352215445717 521513858480910640 14708885166298307578 2895964372868125839 15650803420812635648 4081115282497646562 3026066023760597017 10381096857751113859 17854668528340276739 3613872853202665634 12626293067964175732 5036802242606161021 17709591423200084351 1233712740047858479 11580221059652957555 412278635410471831 12992829698184614026 7441925944503667555 14613182447896508265 1105808368214759714 15250992214478581667 7386932749989653558 7920853173618861195 15667726299893964706 6134348462107772092 3345455453966248911 144976649753748269 540619015829367491 17721002142397583511 5898615974490559488 14749166936552817354 8346923696808450707 2214784648522816199 7897525049069577971 3475840780944008406 11362399265584360300 10147194213695452785 7066213421015680475 5255975178749027531 16024617186911533703 15152840596713417953 1538174375451399352 2802477677689743968 1456373731591228631 3773110817788871908 11586957021194528738 16035412208119754020 6727436659713959576 3615234661799479879 12332897060787866759 1809748590010033289 11622085719003646869 11350708698614760810 5649469366263143619 5527443202918181439 9828095395731345362 5100120953076866976 10485471857931485216 9183128522086405893 2407742326723810542 11224579008797502044 907003488913924956 6766416379944268185 7429948018228968357 5613614048369831595 10856332581574107380 442851185240516190 14817549517663335240 12214262127952842262 11497354872171082263 9665270339844846541 2347537153190082925 5185481019872488926 15184581693596460884 16187132331785254570 4984213887000830279 8798356005125341178 17874981549785612299 4830789676612390959 17395488069201239774 4741193345862686119 11727532830297628215 9223513496899972987 7309263442060784497 10825182681536719826 18005058419918486129 14092749992111655080 9340526510583630247 7070171417411044950 8426537366679194237 13637838854810979998 6844715874958976535 5410621303902875649 14075620956477382036 9404172484374744591 12536852985582493250 2098482251578654399 17202548004190355326 9583659870237640288 16325042106069649719 12189406128925453085 14540603514680277390 17304581940987065703 8381285218099369130 14300685939539135944 2183012835724444456 8415230298160744520 16213021875573937425 754674369779417158 9503649680294052881 33519975778489901 11621331249861692383 5921611281157383377 14422259366333176501 11662649962580405108 1919822057303150547 14910180896248947414 1808547516820047165 5945536978696588779 4234115405877835247 12302324577613068070 2692847461357643813 3412113817686964470 5198082280230122796 8189255419343110386 4034914766475214586 16826608134726294105 12425627478195969705 15939062862117166913 307
+next_genome_id: 7800
+next_species_id: 139
 threshold: 6
 innovations:
-  next_node: 9
-  next_innovation: 20
-  connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19]]
-  splits: []
+  next_node: 12
+  next_innovation: 26
+  connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [1, 10, 22], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [3, 11, 24], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19], [4, 9, 20], [9, 6, 21], [10, 6, 23], [11, 7, 25]]
+  splits: [[1, 6, 10], [3, 7, 11], [4, 6, 9]]
 genomes:
-  - id: 1600
+  - id: 7700
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.456582813005749, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.84881170898556, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
+  - id: 7701
     inputs: 5
     outputs: 4
     nodes:
@@ -67,32 +101,32 @@ genomes:
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8313189481330895, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0969143238603782, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.8501288219863986, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.9892775558975069, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7802625405764092, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0244742276848118, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9284217132468133, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.710256788733538, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.24001289310351767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5277743649032023, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.3797729015292861, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5869316972584084, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6734154946462261, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8505472111058112, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.5931728736397113, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.127746578971116, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.18000825059070164, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.5986885250271927, enabled: true}
-  - id: 1601
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.456582813005749, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.00054366252596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.8415377279278013, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.0131185721781713, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.820991552216069, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.84881170898556, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.240173135165005, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3032543157066752, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
+  - id: 7702
     inputs: 5
     outputs: 4
     nodes:
@@ -102,31 +136,133 @@ genomes:
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1673395812055947, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.751928368037023, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.05790702707739914, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.1481591386917716, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5568205132698888, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5793599440624756, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1988185465277712, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.8042235525414143, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.8620057644032444, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.6629905326954626, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.6193361307695364, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5195533457906054, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8973124517784338, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5761683078768922, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8857664681458977, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.30712421705194093, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5229018999446013, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.122056312736623, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9760331302814751, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.5497861633776364, enabled: true}
-  - id: 1602
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.456582813005749, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.985824503146154, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.316253792570407, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6159745179523708, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.2437555288706554, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.8729883767908886, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.47423727057171866, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.16744893753626233, enabled: true}
+  - id: 7703
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.23133024892891102, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.985824503146154, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -4.299224604785461, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5789815385148721, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7741591826190348, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.033721707213005825, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.240173135165005, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.1893770628253287, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.18602628704692936, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.7242468551834614, enabled: true}
+  - id: 7704
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.839284924657595, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.23133024892891102, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.985824503146154, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.6893755609250936, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.206005402974546, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.463969512427194, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.220004859597712, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.006038425034871134, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.1705175442102695, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.240173135165005, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.42591841969424116, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6036535463186243, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.2037387599879001, enabled: true}
+  - id: 7705
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.3145485287062462, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.785594534524357, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.087246549759817, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12833576484565762, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.463969512427194, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7741591826190348, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.7230651475563006, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.150707317963808, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.4646894763818952, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.16744893753626233, enabled: true}
+  - id: 7706
     inputs: 5
     outputs: 4
     nodes:
@@ -136,99 +272,201 @@ genomes:
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.510932596888609, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.030483499026271454, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.018018889729689458, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.638820695951907, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.05815339434188904, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9245174173835258, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.814191748902295, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5376633452158772, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9796019601322369, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8757326614458656, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.082306510373092, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.526882863174158, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.8234043535202751, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6734154946462261, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1302758584209011, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.008839127589752804, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.805965468735177, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.2659186660686761, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.2062051576335207, enabled: true}
-  - id: 1603
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5958239463602909, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2357201774795865, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.2828643594497322, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.5644631373097133, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.13734152012605919, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7802625405764092, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5967189949378211, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.7773092484820068, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7919406889022713, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.24001289310351767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5277743649032023, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5195533457906054, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8247610868941768, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.8234043535202751, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6734154946462261, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8505472111058112, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.6010345841617453, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.4120494395648867, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.2453926173217979, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.011468012004644978, enabled: true}
-  - id: 1604
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.01074640825098, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.985824503146154, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.4715810703305169, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7848250946311297, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.3221621743231289, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.395709625732075, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.150707317963808, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.2158275195701203, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6624285398190715, enabled: true}
+  - id: 7707
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.5468068451331816, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.785594534524357, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.076546163452764, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.463969512427194, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7741591826190348, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.04306692905409917, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.311270180925842, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.11577700007400782, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.47423727057171866, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6624285398190715, enabled: true}
+  - id: 7708
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7575390158176005, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.23133024892891102, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.0784978211138467, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.463969512427194, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7741591826190348, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.23719975655406017, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.240173135165005, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.47423727057171866, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.16744893753626233, enabled: true}
+  - id: 7709
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6334126816661075, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2984469609141733, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5775370877383545, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.3829435511285575, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.34393669433208135, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8473385521828005, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8250801640508689, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5376633452158772, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.42562199174484827, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5252729580120379, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7210570753508561, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.24400611373944614, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.8234043535202751, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6734154946462261, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0622233524179703, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.67785085137058, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 3.3371450850123883, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8335331547486056, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.5644888539980206, enabled: true}
-  - id: 1605
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5853689349648423, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.496471523581836, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5165423370095271, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.21102501964314846, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.47423727057171866, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
+  - id: 7710
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.286260850083282, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.23133024892891102, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.7293622008028913, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.235312395909074, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6842879552001989, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.390237336121908, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.1217980724683348, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.240173135165005, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.47423727057171866, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.14362852636237378, enabled: true}
+  - id: 7711
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3473045402804469, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.457745041698531, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.23133024892891102, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.5305155681292946, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.6972605901395573, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.45129454386719825, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.600264261530248, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8679115342991297, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8890122181861573, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.12003974537539909, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.029219343889244603, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.47423727057171866, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.3664894109046151, enabled: true}
+  - id: 7712
     inputs: 5
     outputs: 4
     nodes:
@@ -237,236 +475,236 @@ genomes:
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5958239463602909, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2357201774795865, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.8269469917581066, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.2296711925879618, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.0586642681959266, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7802625405764092, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.19310864823356583, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6060692747402254, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.403128990843737, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.24001289310351767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.11600826004949694, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.0721555007610411, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.32871427708814094, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.3383336982686409, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6734154946462261, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1699239570783337, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6147531366536634, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.3613742671118535, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.2453926173217979, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.12860158911817443, enabled: true}
-  - id: 1606
+      - {innovation: 0, source: 0, target: 5, weight: 0.6771156915823777, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.23133024892891102, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.16652211847628032, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.40012966270294936, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.609494461775465, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.1749194869507433, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.84881170898556, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.106214831551077, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.240173135165005, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.4443262528893286, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.4792417934703915, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.16744893753626233, enabled: true}
+  - id: 7713
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3473045402804469, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7080772327745468, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5225271606630988, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.6753281729822826, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.395709625732075, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.5421434866594538, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.150707317963808, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.23750979156433133, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6624285398190715, enabled: true}
+  - id: 7714
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.42048666956921743, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9190216066935402, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.985824503146154, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4745719256532885, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7741591826190348, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.1351860181201944, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.855669853079013, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.0003619280271017, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.4963805449413568, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.16744893753626233, enabled: true}
+  - id: 7715
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7773784972088843, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.38141090791035304, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.21532719219247, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.64438699549903, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.48766831759227, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5003866340775935, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.05514845139563501, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
+  - id: 7716
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.23133024892891102, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.985824503146154, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.45947407976595045, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7078598078981071, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7741591826190348, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.22396480124568, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.5487999887788577, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.47423727057171866, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.7029138915709074, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.16744893753626233, enabled: true}
+  - id: 7717
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5958239463602909, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.4414178539675975, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.8269469917581066, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7781918833230586, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.21319051191136407, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.9675785137202606, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.48182983120618, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4330647589610728, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8553325179415529, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.24001289310351767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8924045607534536, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7858797421310345, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.40785757418289253, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.8234043535202751, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6734154946462261, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8505472111058112, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.6010345841617453, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.2289789005371334, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.2453926173217979, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.854342853965981, enabled: true}
-  - id: 1607
+      - {innovation: 0, source: 0, target: 5, weight: 0.3473045402804469, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.01074640825098, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.7956089823814825, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.0555268025150748, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.45129454386719825, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.5153737400179488, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5440845284328992, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2606871417174839, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.395709625732075, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.150707317963808, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.019803869011067482, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5460366555046261, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.2158275195701203, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4431716167359228, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6624285398190715, enabled: true}
+  - id: 7718
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.6365306500854759, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4926209237766148, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.3101824127764605, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.5349036247329482, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.3216616608225775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3818791827811072, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.011039982444057905, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.30193698130385, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -3.4827717374271994, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.13397993749061082, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.2757381143676275, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.47384681615927365, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.3482752789076789, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.7826296712985803, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6734154946462261, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.4676899569655255, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.8998350490942757, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.0380841620567685, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.82020958284653, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.3544669894087371, enabled: true}
-  - id: 1608
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.0560372928157937, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0927084715210416, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.9757627573452086, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.5349036247329482, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.3216616608225775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.07885163175417115, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7962162215206761, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.009454377115669987, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -4.007375538357784, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.1544290741249048, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5012902093161682, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.033329015616911, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.3482752789076789, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.7826296712985803, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6734154946462261, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.4676899569655255, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6013243501012625, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9831844559167283, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.0516807893469093, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.0771892756272533, enabled: true}
-  - id: 1609
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.25355030984242877, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4926209237766148, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.3101824127764605, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1222011502853406, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8032406018573026, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3818791827811072, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.011039982444057905, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.0062607949718316, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -3.4827717374271994, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.004233677048450894, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.32979553913476667, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.47384681615927365, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.6061777513779467, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.4169463044534634, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6734154946462261, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.2623411764256198, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6804006087662733, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.9787434598939021, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5226780021270889, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.43037025557316266, enabled: true}
-  - id: 1610
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9418670318040094, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.7811072084160977, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.3101824127764605, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.5349036247329482, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5277941078083442, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3818791827811072, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.011039982444057905, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.67208279113872, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -3.4827717374271994, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.22511122266702865, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.28019887937379007, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.47384681615927365, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.6061777513779467, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.7826296712985803, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.5894999605243514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.9246640526423642, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.747635864795529, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.26385569229091543, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5226780021270889, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.11869584867438018, enabled: true}
-  - id: 1611
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.0706932555226933, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.67424963280448, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.9757627573452086, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6455781350674934, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.3216616608225775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.23863488768715452, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.011039982444057905, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.67208279113872, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -3.153274549192429, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4171154334370588, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.4280253689404657, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.36571351502614874, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.6061777513779467, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.8325248387849923, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.5894999605243514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.368928508855227, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9291907423153556, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.26385569229091543, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.7545430915657538, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9705871769692599, enabled: true}
-  - id: 1612
+      - {innovation: 0, source: 0, target: 5, weight: 0.3473045402804469, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.3123992293310185, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.20494960827173703, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.05845932933386955, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2624192480074694, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.27175759274553957, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.84881170898556, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.15142476006774191, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5460366555046261, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.14871717604683599, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.29932391920869006, enabled: true}
+  - id: 7719
     inputs: 5
     outputs: 4
     nodes:
@@ -475,372 +713,100 @@ genomes:
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9593880648817528, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.11498198016501648, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7781918833230586, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2871181112365182, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.04669187916793338, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.0164076295965936, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6570766214496724, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.9178957850492935, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6003595860988129, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8076736727959074, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.30712421705194093, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.24820075429530497, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.3122065553707893, enabled: true}
-  - id: 1613
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.4083938835356959, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.813937389084131, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.11498198016501648, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7781918833230586, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.44518929800289664, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.04669187916793338, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2758667015177063, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13539099545505218, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6570766214496724, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3548291589918773, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.43073015090048156, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8857664681458977, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.7341456396724722, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.6196413144084687, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.2767163601420918, enabled: true}
-  - id: 1614
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4663264087021042, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.984811177431209, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7781918833230586, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2871181112365182, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.04669187916793338, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.4019944025903914, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.08878632245159035, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.1026055136074717, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.08829719341608827, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3042449918639249, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6003595860988129, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8076736727959074, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.30712421705194093, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6556852906679977, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.24820075429530497, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.0661368094603232, enabled: true}
-  - id: 1615
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.459283403263867, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1452335411678733, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.984811177431209, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0774366593814824, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.21319051191136407, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.44518929800289664, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.04669187916793338, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.4019944025903914, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13539099545505218, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.1026055136074717, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.26247455458942315, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3042449918639249, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6003595860988129, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0502470866153928, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8857664681458977, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.7341456396724722, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.026962326691292227, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.0647944516498993, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9122193602770382, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.34718623876722043, enabled: true}
-  - id: 1616
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5332744753767809, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9593880648817528, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.08898048761597879, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7781918833230586, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.851210670683413, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2871181112365182, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.04669187916793338, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.0164076295965936, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6570766214496724, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.9178957850492935, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2168311412211377, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6003595860988129, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.2675466783080127, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.30712421705194093, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.2550391332742494, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.3122065553707893, enabled: true}
-  - id: 1617
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.41429012344734883, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.6678100166120631, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.984811177431209, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7781918833230586, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.21319051191136407, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.44518929800289664, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.04669187916793338, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0936943257620189, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13539099545505218, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.1026055136074717, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.26247455458942315, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.008703471473005986, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6003595860988129, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.8047423068015018, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8857664681458977, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.6602454195885792, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.47866217354750873, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.0647944516498993, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9122193602770382, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.2767163601420918, enabled: true}
-  - id: 1618
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.459283403263867, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.948231696630658, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5734788251533582, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6172219917992785, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.21319051191136407, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.44518929800289664, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.47083055536332885, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.4019944025903914, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6570766214496724, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.9178957850492935, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3042449918639249, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6003595860988129, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8857664681458977, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.7341456396724722, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.026962326691292227, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.0647944516498993, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9122193602770382, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.2767163601420918, enabled: true}
-  - id: 1619
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.459283403263867, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1452335411678733, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.984811177431209, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7781918833230586, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.21319051191136407, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.44518929800289664, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.04669187916793338, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.4019944025903914, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13539099545505218, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.1995811338060722, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5580783674807779, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.6915439906801382, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.5470575465813634, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0502470866153928, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.4448232062356766, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.7341456396724722, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.026962326691292227, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.0647944516498993, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9122193602770382, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6161690615856457, enabled: true}
-  - id: 1620
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.459283403263867, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.408382479075574, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.984811177431209, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6354214909026206, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6780371012282954, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.44518929800289664, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.04669187916793338, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.4019944025903914, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18468897193910777, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.439097026519538, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6852596823751087, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.07552734804264996, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6003595860988129, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.17037489395893002, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8857664681458977, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.7341456396724722, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.23030913828906502, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.930249576999014, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.1116799429484925, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.29153384801952936, enabled: true}
-  - id: 1621
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.456582813005749, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.272349071056867, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.3703594983034662, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5419666657224732, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.51857647233844, enabled: true}
+  - id: 7720
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.4749404388362131, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1452335411678733, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.7190269210544191, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4784111454033424, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.03594578413253474, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.44518929800289664, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.04669187916793338, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.216647260946077, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13539099545505218, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.1026055136074717, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.26247455458942315, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3042449918639249, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.4896186675143906, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0502470866153928, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8857664681458977, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.7341456396724722, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.026962326691292227, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.0647944516498993, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9122193602770382, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.2767163601420918, enabled: true}
-  - id: 1622
+      - {innovation: 0, source: 0, target: 5, weight: 0.3473045402804469, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.01074640825098, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.785594534524357, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.018168886593506, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.1288244632006823, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.10987873523174757, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.2864892901715617, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.021504609972899, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.150707317963808, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.11577700007400782, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3692370617258443, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.2158275195701203, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6624285398190715, enabled: true}
+  - id: 7721
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.459283403263867, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.11028060989511879, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.1749501237918207, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7781918833230586, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.21319051191136407, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.44518929800289664, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.04669187916793338, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.4019944025903914, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13539099545505218, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.1026055136074717, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.26247455458942315, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3042449918639249, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6003595860988129, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0502470866153928, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8857664681458977, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.4233571210968563, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.026962326691292227, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.0647944516498993, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9122193602770382, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.2767163601420918, enabled: true}
-  - id: 1623
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.456582813005749, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.985824503146154, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.6700496140063273, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.7514809632817605, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.9102694484453684, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.463969512427194, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7741591826190348, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.30972552760507094, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.1090541513290466, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.240173135165005, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.47759574527547255, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.6917233349969568, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.21051738424783734, enabled: true}
+  - id: 7722
     inputs: 5
     outputs: 4
     nodes:
@@ -849,752 +815,310 @@ genomes:
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9593880648817528, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.11498198016501648, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7781918833230586, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.29048237505819047, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.3410703241366881, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.29824684482334934, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.0164076295965936, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6570766214496724, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.9178957850492935, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.38864257096171484, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6003595860988129, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8076736727959074, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.30712421705194093, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.24820075429530497, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.6389230094993184, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.3122065553707893, enabled: true}
-  - id: 1624
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9593880648817528, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.11498198016501648, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7781918833230586, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.130177315142548, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.194378823886807, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.04669187916793338, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.0164076295965936, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6570766214496724, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.9178957850492935, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.5193558428685707, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.2552959962284433, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8076736727959074, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.30712421705194093, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2504209962262376, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.44984803755215, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.0479776701828516, enabled: true}
-  - id: 1625
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.36888858518752277, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1452335411678733, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.1043381159246444, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7781918833230586, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.427882481059478, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.44518929800289664, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.04669187916793338, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.5217159719609719, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13539099545505218, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.1026055136074717, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.26247455458942315, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3042449918639249, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6003595860988129, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.084027231077789, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8857664681458977, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.7341456396724722, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.5672491747552957, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.254437560439685, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9122193602770382, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.2767163601420918, enabled: true}
-  - id: 1626
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1452335411678733, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.984811177431209, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7781918833230586, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.21319051191136407, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2871181112365182, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.04669187916793338, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.1257174031851669, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6966293598407187, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.26247455458942315, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6003595860988129, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0502470866153928, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.41135822274140554, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.7769971497939239, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.24555284464753813, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.24820075429530497, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.4420363657789176, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.011278376935949463, enabled: true}
-  - id: 1627
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1452335411678733, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.11498198016501648, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8063005090203056, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.0169406746954723, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.3463306502089796, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.04669187916793338, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.1887983960356374, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.0889336124423494, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3214161055936022, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.26247455458942315, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.7805008622343679, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9793630632516177, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8857664681458977, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.2092043332985654, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.0723188805696688, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.24820075429530497, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9122193602770382, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.3122065553707893, enabled: true}
-  - id: 1628
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6459394973662246, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4165187935760195, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.6051094850353138, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5336651036416966, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.3760282106134644, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.44518929800289664, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7536395692098944, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.0164076295965936, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.1026055136074717, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.9178957850492935, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6003595860988129, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0502470866153928, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8076736727959074, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.42666191135680065, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.026962326691292227, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.0647944516498993, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.7635629943560129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.13823903268364995, enabled: true}
-  - id: 1629
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.018200831156242, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9593880648817528, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.11498198016501648, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.1090396184709643, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.21319051191136407, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2871181112365182, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.04669187916793338, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7640691716173047, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6339509963282297, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.26247455458942315, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6003595860988129, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8857664681458977, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.30712421705194093, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.4361589070941555, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.3122065553707893, enabled: true}
-  - id: 1630
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9593880648817528, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.984811177431209, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.669993024730847, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1131731402706262, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.04669187916793338, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.4019944025903914, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13539099545505218, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.1026055136074717, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6307366290694165, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6003595860988129, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0502470866153928, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8857664681458977, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.30712421705194093, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.026962326691292227, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.24820075429530497, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.2767163601420918, enabled: true}
-  - id: 1631
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.459283403263867, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1452335411678733, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.984811177431209, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7781918833230586, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.1448062317626979, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2871181112365182, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.019867691419312817, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.0164076295965936, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13539099545505218, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6570766214496724, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.9178957850492935, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2956055922120595, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6003595860988129, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9957900749052853, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8857664681458977, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.7341456396724722, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.026962326691292227, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.24820075429530497, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9056678287400224, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.2653074744169255, enabled: true}
-  - id: 1632
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9593880648817528, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.11498198016501648, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7781918833230586, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2871181112365182, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.04669187916793338, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.0164076295965936, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6570766214496724, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.9178957850492935, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5748541059371642, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6003595860988129, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8076736727959074, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.5061936864737904, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.24820075429530497, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.361553838862471, enabled: true}
-  - id: 1633
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.459283403263867, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1452335411678733, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.984811177431209, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.9017271797320585, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.21319051191136407, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.44518929800289664, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.04669187916793338, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0688048049257135, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.001547831904018332, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.1026055136074717, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.26247455458942315, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3042449918639249, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6003595860988129, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5450012637151934, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.7515230648305454, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.7341456396724722, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.026962326691292227, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.6143779919408079, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.5653562402272296, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5780523063683464, enabled: true}
-  - id: 1634
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.459283403263867, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9593880648817528, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.11498198016501648, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7781918833230586, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2871181112365182, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.2650553903647584, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.208686502684161, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.8022246553524348, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.1026055136074717, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.9178957850492935, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3042449918639249, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6003595860988129, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8076736727959074, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.7835195297678517, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.24820075429530497, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9122193602770382, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.2767163601420918, enabled: true}
-  - id: 1635
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.459283403263867, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1452335411678733, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.984811177431209, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.6191368511558, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.7952826649092413, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2939635979950777, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.04669187916793338, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.7917947596123551, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.19459674577283353, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.1026055136074717, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.26247455458942315, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3042449918639249, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6003595860988129, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.1367873693778705, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8857664681458977, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.30712421705194093, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.026962326691292227, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.1897772898581316, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9122193602770382, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.10381977445673102, enabled: true}
-  - id: 1636
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.459283403263867, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.6328091348842542, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.0414050501981147, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.5619836655964112, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.21319051191136407, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.44518929800289664, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.502077687515942, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.4019944025903914, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.4590945668875599, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.1026055136074717, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.49614186935831045, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3042449918639249, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6003595860988129, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0502470866153928, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8857664681458977, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.7341456396724722, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.19774216907657638, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.2477224592012006, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9122193602770382, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.2767163601420918, enabled: true}
-  - id: 1637
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6604640679336349, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9593880648817528, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.29328884161941277, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8052417222169728, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9053594315454607, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.4761077396242834, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.04669187916793338, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.0164076295965936, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6570766214496724, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.9178957850492935, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3194615919725587, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6003595860988129, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.8193946367574108, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8076736727959074, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1258800555016294, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.24820075429530497, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.3122065553707893, enabled: true}
-  - id: 1638
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.459283403263867, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1452335411678733, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.984811177431209, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7781918833230586, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.06017119542955491, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.44518929800289664, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3266165389003026, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.4019944025903914, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.035777873493051615, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7630430199872924, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3042449918639249, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6003595860988129, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0502470866153928, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8076736727959074, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.7341456396724722, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6101274130521732, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.4304575805003513, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.2767163601420918, enabled: true}
-  - id: 1639
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sine}
-      - {id: 8, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.08649830748562837, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.635631471390653, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.7306996667664127, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.9224989922098696, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1640
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.23837956908807678, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5969608476428674, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.84881170898556, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
+  - id: 7723
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.11241175351744592, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.0453383195485184, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.322840077521232, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5134771865646305, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.3656705126823412, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.390291673871075, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.2864511362957175, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6930359078378023, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8476871955221996, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1641
+      - {innovation: 0, source: 0, target: 5, weight: 0.3473045402804469, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.22203931156187, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.456582813005749, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8900701140382761, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.9713407200733912, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.45129454386719825, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.6683468477786634, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.395709625732075, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5027975714555497, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6383408533026325, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.150707317963808, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.8314698412598798, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5460366555046261, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.2158275195701203, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.4306916568238941, enabled: true}
+  - id: 7724
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.10348862281832305, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3398607635914214, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4196054318046682, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5415244217117945, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8138186258988593, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.706167589674739, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6522017983044499, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.3107807181282274, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8922067523132324, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1642
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.456582813005749, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.988473205294097, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.9141466735397745, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.84881170898556, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
+  - id: 7725
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.4526295515636162, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.29855757694650253, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.8334717399119944, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.44340493904759004, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.9803604149035827, enabled: true}
-  - id: 1643
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1195182168895008, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0911233135239138, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.0182843071334462, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.5911314020856486, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.0437950476127904, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.2909772140929498, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.08807010253128444, enabled: true}
-  - id: 1644
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.23133024892891102, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.985824503146154, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.8913342356672108, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7741591826190348, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7076052196787885, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.240173135165005, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.11577700007400782, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9565351093914456, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.16744893753626233, enabled: true}
+  - id: 7726
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.7071512202683701, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.8220118875833227, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.17774787022058458, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.39565745424901744, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5621768685383857, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.088234530215477, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5450740321432632, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1645
+      - {innovation: 0, source: 0, target: 5, weight: 0.5704385304014181, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.456582813005749, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7012473222148494, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.2019129563362767, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.022467727965805, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.84881170898556, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.76537890930713, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.005318036471607446, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
+  - id: 7727
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5487510260020629, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.152647723426057, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.7515158398866788, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.985824503146154, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.913096214652473, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.463969512427194, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7741591826190348, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1505288489870655, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.240173135165005, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.47423727057171866, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.16744893753626233, enabled: true}
+  - id: 7728
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.23133024892891102, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.4142544885003687, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.21167268491236013, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.6855608015191261, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.7323538374697276, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.463969512427194, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.134321000857765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.240173135165005, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.47423727057171866, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.16744893753626233, enabled: true}
+  - id: 7729
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.23133024892891102, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.116315096082336, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5760864409553155, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.656572965024905, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.463969512427194, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7741591826190348, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.6268157894997304, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.8121707870478905, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -3.2695348391448884, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5401240644501366, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.47423727057171866, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.4200294498343383, enabled: true}
+  - id: 7730
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.39998003608407506, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.1527068784988885, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.10684415560139415, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7712037148903483, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7741591826190348, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5343374481371623, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.150707317963808, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.11577700007400782, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.8361516021000858, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.47423727057171866, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7592583549946106, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.9517326167413741, enabled: true}
+  - id: 7731
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
@@ -1602,270 +1126,304 @@ genomes:
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.029641589088773457, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.0035370359249285, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.7311334385518173, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.04219320340738936, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8534669053367314, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.569914039965982, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.48894095246441505, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.0240234292493633, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1646
+      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.354632061281338, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.6158025986865563, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.03057961028259476, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8681465053166857, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9635273352934166, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9876710512299449, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5892944991689417, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.8559182937741863, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
+  - id: 7732
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.24442891580711257, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.0573603954416364, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.598912580803721, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.052113242123446965, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5350178885554961, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.2290684371751941, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1647
+      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.354632061281338, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.473143790391438, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.02353358778537018, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.5030233262624118, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -5.30053034388451, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9635273352934166, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0983534668009858, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.9844224037245816, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.055043030943956, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7654743932090274, enabled: true}
+  - id: 7733
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sine}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3101714982227013, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.03577474101541, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.6310238819391423, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.6534667072304017, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8602475066510191, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1648
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.696175842100351, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6011234815540412, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.430193750572005, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6569264157152399, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7206532869053788, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.2838815993466133, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 8.55739636704822e-05, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.98427539388424, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1649
+      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4012398923520157, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.0579325721713695, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.3001538294177032, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7919401113499147, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -4.89067331813823, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9635273352934166, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9790714798593022, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.756666982486374, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0356875017030436, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.855816120535052, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.8559182937741863, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.14633455180224592, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
+  - id: 7734
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.4343176639780677, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.046741633630232, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6781158923120851, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1670707599218146, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2990577192344599, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.6157430599976876, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.19784767334372882, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5892944991689417, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4867604948794007, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.055043030943956, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8002977633494682, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.0039889938834676, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5852221221930318, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
+  - id: 7735
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.20618087407292007, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.1990534924522667, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.6158025986865563, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6781158923120851, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1670707599218146, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.6157430599976876, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1044837447033906, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.73922349830073, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4867604948794007, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.449135205155245, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.2799661883620528, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5852221221930318, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.8209567740238675, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5817487873587613, enabled: true}
+  - id: 7736
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7142726572033684, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4507522596031286, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.6158025986865563, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6840192148381181, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.03057961028259476, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8681465053166857, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -5.4330130335542925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.363582972763055, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9876710512299449, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5892944991689417, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.8559182937741863, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
+  - id: 7737
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.897734553062522, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.587119968834473, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7232989355997713, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7767601938872759, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.2707483254896126, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.1164162409357275, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0481727540739807, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1650
+      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.2552431486602353, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.6158025986865563, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.03057961028259476, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8681465053166857, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9635273352934166, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9876710512299449, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5892944991689417, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3317336605545784, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5876237381466414, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.2170437711283177, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.4105783870570788, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
+  - id: 7738
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sine}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.1473453720695982, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.8125985074634068, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.056029533337856, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5489394842696106, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.4188252183534285, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.17569428422058186, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3013924405763317, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9645640442961299, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.1257558676748367, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.30591238517818886, enabled: true}
-  - id: 1651
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.553835359295889, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9124364257799169, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7831933625201228, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0024168462624088, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.20095844026047466, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9908694084800849, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5264769545921496, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1652
+      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.354632061281338, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.6158025986865563, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.03057961028259476, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.08877333744037974, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -4.891402581099943, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2519572438872923, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9876710512299449, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.868502911866634, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.8212309197304763, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.2793313240192763, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
+  - id: 7739
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.40426146896539833, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.309584129312504, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7397842403895007, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.4349623877984916, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7707270794099979, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.692771752913643, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.5057660171028169, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9333194637800601, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6292904482168776, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.3467167527699664, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.3852947731377253, enabled: true}
-  - id: 1653
+      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.1990534924522667, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.788884036682156, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.976981407785058, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.1360429716756277, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -4.326411937458342, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.08735388496808083, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0983534668009858, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.9844224037245816, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1695929634097597, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.0832361545888194, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.27143349522144944, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.630386492283511, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9463204644066135, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.42584827236704537, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4050579577806905, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.35161962434513094, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.14633455180224592, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7654743932090274, enabled: true}
+  - id: 7740
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
@@ -1874,33 +1432,101 @@ genomes:
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.489301425351247, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.5444186608887416, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1654
+      - {innovation: 0, source: 0, target: 5, weight: 0.6203556612687643, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.1990534924522667, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.0579325721713695, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.8381194722254945, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9499993465311019, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7919401113499147, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.6157430599976876, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9790714798593022, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5892944991689417, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4867604948794007, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.055043030943956, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.7909891099066917, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.8548307269238811, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.004390219653285954, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
+  - id: 7741
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.1990534924522667, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.219790288681518, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1670707599218146, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -5.705611513482144, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.08735388496808083, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6521885571857313, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.45648513095969867, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4867604948794007, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.386575253101139, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.055043030943956, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.5506657371214975, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.0406118049507707, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.14633455180224592, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6238041841723673, enabled: true}
+  - id: 7742
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4980053337261865, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.10686358581092, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.0579325721713695, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.17224276719707488, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7919401113499147, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9635273352934166, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7906998953066375, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.756666982486374, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.713917396418869, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.855816120535052, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.8559182937741863, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.9393905126678872, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.14633455180224592, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2872886492455944, enabled: true}
+  - id: 7743
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
@@ -1908,503 +1534,1115 @@ genomes:
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.26866242868052226, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.728500606785766, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.25425154082004836, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1655
+      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.4012398923520157, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.0579325721713695, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6893767140630933, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.20447738004011073, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9635273352934166, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9790714798593022, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 3.5545848419567374, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4867604948794007, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.7769800870888761, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.8559182937741863, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5105355006472465, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.4083333441493494, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.38380414086697295, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.9717068291569464, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
+  - id: 7744
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.031196967210118, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.5596441024827716, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.651894181687307, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.2305303312154476, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.20723977092451362, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1656
+      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.208778178460193, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.6158025986865563, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6781158923120851, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4261956539549022, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.269087305798581, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6521885571857313, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.8957037506748537, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4867604948794007, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.1355765083536226, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.5390620658705383, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8002977633494682, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5852221221930318, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.34499548220784065, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
+  - id: 7745
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.075052187579268, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.2388144550256137, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.3263560796792584, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.9138550305378301, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.203874461740911, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6264740024920096, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1657
+      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.1990534924522667, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.6723227132689114, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.6936078502150909, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.08735388496808083, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7674378217601963, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3377943273686432, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.26316735618274234, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.055043030943956, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.1141879766103093, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7654743932090274, enabled: true}
+  - id: 7746
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.058391146721143, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9204628009532958, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9292916974779637, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.521139763624919, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.7611239768607746, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.1529183319553764, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0719416365029208, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.34153097056732623, enabled: true}
-  - id: 1658
+      - {innovation: 0, source: 0, target: 5, weight: -0.16221245052138877, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.1990534924522667, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.788884036682156, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.33757069305001974, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.04452456977257857, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.1360429716756277, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6069710823740357, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0983534668009858, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.9844224037245816, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1695929634097597, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.0832361545888194, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.055043030943956, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9871161601036176, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.14633455180224592, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7307542475561862, enabled: true}
+  - id: 7747
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.3200267266374109, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.9057950698767459, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.48317742032182165, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.951728296944532, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0684099835469691, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1659
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7354950288930118, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0321364088783047, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7061348197744888, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.124510054676663, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.36130363105151775, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.2909039454188347, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1660
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.014912416158505339, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.3263337368348984, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.4191039489361316, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0577362069938858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.3189023351459024, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2265434164758734, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5841228105419458, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1661
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.31808495430619055, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5256167545173369, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.474773013350632, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.707096213962642, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.40207033056132035, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.05752166917862722, enabled: true}
-  - id: 1662
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0752864725037747, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.9110531210798687, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.678697882353184, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5638016664468262, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.2434488226616764, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.1985343532124328, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1663
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.21175734223384923, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.727065983930002, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.8001687594283484, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.9748718671514207, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.7013264070644425, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.5455252601623644, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9280884532655973, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.7907050124440365, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.3927004432253163, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.05179745958734222, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1664
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9266578782129264, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.0860973851559872, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.764179396335589, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.865654803093176, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.30134643126634864, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1665
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.7629271628183392, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8727213100165002, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.5352285483513843, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.573130568399188, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6638836948091673, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.8656206850767778, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.8114410790948796, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9863392437936538, enabled: true}
-  - id: 1666
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.3467504491758414, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.2093842724885275, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.2494576222450373, enabled: true}
-  - id: 1667
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.07330021414033405, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.138251169227696, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1668
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.616279576523226, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.8270697222144465, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.38616312543681397, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.119685442345573, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.253649964908223, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3414541570115848, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.818739077089085, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1669
+      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.981075767313335, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.0215635785455204, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6848532623293913, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.9350754295739199, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.6518734511850073, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8416876565044874, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -4.853526234844209, enabled: true}
+  - id: 7748
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.690508586477468, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.6416432336331854, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.8530838657400177, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23706574328846491, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.981075767313335, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.0215635785455204, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6848532623293913, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.8189449271863536, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.9350754295739199, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.6518734511850073, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8416876565044874, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -4.853526234844209, enabled: true}
+  - id: 7749
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.0112997298795996, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.1373361091020179, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.12636343439639097, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.8019465374715975, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.0351975166192329, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
+  - id: 7750
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.0112997298795996, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.00928448913116, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.12636343439639097, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.38928509208418105, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.172621851782374, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8068318566755995, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
+  - id: 7751
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9912420993903674, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.241724327660137, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.18301396917812918, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7802156009755439, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.172621851782374, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9019905886427942, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.3855592883650551, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
+  - id: 7752
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.241724327660137, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.09639952573687255, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6445733783936111, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.36637769553870414, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.0823987396594672, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.172621851782374, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
+  - id: 7753
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6542538430645317, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4564444123799008, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7802156009755439, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.011797952780804977, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.3060975758048291, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.6968408219213083, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.9675451479099113, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
+  - id: 7754
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.2631794716564246, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.3083489162779072, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.131090289394293, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.5833410717622112, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1042706619606502, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9938344696031884, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
+  - id: 7755
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.47283149714092015, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.907542373712015, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.4983479898995019, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.20442124405472017, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.981075767313335, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.6864035669217943, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6848532623293913, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.1897605236135966, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.964838103843113, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.828975594357953, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.6518734511850073, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8416876565044874, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -5.104404681021091, enabled: true}
+  - id: 7756
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.20759810482853047, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.241724327660137, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4371070745696578, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.2089423350725195, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.1445320913690415, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.172621851782374, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3248128145418373, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.3390464471455407, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
+  - id: 7757
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.247410054238653, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.07421566364768539, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3176475786473312, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.41633210989241887, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.282309073091623, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.053197053166583, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
+  - id: 7758
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.0607632560248836, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.0112997298795996, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.1277935857941337, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.3271345101456259, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3548707498341166, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.053197053166583, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5908273066530512, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.119419612671296, enabled: true}
+  - id: 7759
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6955236399641552, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.3498670592625182, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.241724327660137, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6522471470059701, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.6858332895946102, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.054392684056956, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
+  - id: 7760
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.131090289394293, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.8540858015817816, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.9750081415880285, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.3033813588160248, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9938344696031884, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
+  - id: 7761
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7842086340747582, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7802156009755439, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5086999910057142, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.9675451479099113, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.8495425149136144, enabled: true}
+  - id: 7762
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.057300725800172314, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.1002554455192735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.2813537766579278, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7802156009755439, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.6071077569055195, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9469094527461712, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.053197053166583, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.496276580355714, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5489282882064542, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.9675451479099113, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
+  - id: 7763
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3053793654393178, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.12636343439639097, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6505424327103244, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7073670282907136, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.46612462631966023, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.172621851782374, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.2773423869778433, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.29128696174778035, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
+  - id: 7764
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.06433536398681275, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6081849159849972, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.09615458166887214, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3531930840130326, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.7135963648173675, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.3811003607829364, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.727807546843669, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.84272290051932, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.053197053166583, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
+  - id: 7765
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.3553673549956353, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.4648369492758657, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.11007462643742472, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3021587075037542, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7802156009755439, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.6071077569055195, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.053197053166583, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6806576952293428, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.012802052777927564, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.745932099534481, enabled: true}
+  - id: 7766
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.09465746841883, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.12267048497506, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5767660486753854, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8680229101393759, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.12636343439639097, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.2813733443986455, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.105194262582696, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.264618571266525, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.017772094002130534, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.11586470957866501, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
+  - id: 7767
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.15355141526501034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.87222186080536, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.6858332895946102, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6371361924977061, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.6071077569055195, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.7527954045799757, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.0476008189547983, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.9281770197701646, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9019905886427942, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.3390464471455407, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
+  - id: 7768
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.735327080686754, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.1002554455192735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7802156009755439, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.13106180603074352, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.3746254309392454, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5832824968411584, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.053197053166583, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9019905886427942, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.434016129059114, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.3390464471455407, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.511029604417996, enabled: true}
+  - id: 7769
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.0112997298795996, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.15232107462565114, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.2515982993678103, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5644635009837534, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.9397564430109264, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.24071965696753223, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
+  - id: 7770
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.7786264978725321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.357963571794114, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.1667785009205311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.1667934603260819, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.0215635785455204, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8801151533060245, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.7352854556470136, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.794389630816478, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.053197053166583, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8416876565044874, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.304004140898516, enabled: true}
+  - id: 7771
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.47614841338961944, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.1254753158302807, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9747768761033929, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7160106199172076, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.1002554455192735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7802156009755439, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.6071077569055195, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.9738350162659064, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.702813291760125, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4599550000320837, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.03156996764990361, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.9675451479099113, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.574230973699264, enabled: true}
+  - id: 7772
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.06560986763731746, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.7328892457482277, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.241724327660137, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5774061537008102, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.36637769553870414, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2756843453595053, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.7610045951262197, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8893182145249612, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.053197053166583, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
+  - id: 7773
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5212571380257782, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.07829471354140222, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.6858332895946102, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.3317383270148062, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.6682380147182752, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.053197053166583, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.18304985307677923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.3390464471455407, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
+  - id: 7774
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.3511075256436442, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8438099411613305, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7295755654150833, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.612251434333065, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.4450394369006002, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.06902824900697413, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.9811598166062017, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.4566933433755578, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
+  - id: 7775
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.1718715080686946, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.469027132864838, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8682174476383235, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.2385256274091736, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.02344986969094595, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7631908911765795, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.114095813401463, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.2646865713007547, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.3154923317704077, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.4549607967927705, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.2507060649940499, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.72687668405984, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.746565624324238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5656641145020567, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.385633374881274, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.23958105024480164, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.3670173855920928, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.5578928853283267, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.48720998960814316, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.5271744335735582, enabled: true}
+  - id: 7776
     inputs: 5
     outputs: 4
     nodes:
@@ -2413,32 +2651,168 @@ genomes:
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.1718715080686946, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.7909111617012954, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5321617436061232, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.031935199938457, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.06070324337839095, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.475614878476112, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.5595590835745925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.13683124956766912, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.3545794516964502, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.4549607967927705, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.44156087942992234, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.72687668405984, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8413975608954698, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5656641145020567, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.6513919014099139, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.2662989295752406, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.2468935597696997, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.2836655116123723, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6773584258788101, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6786612249964981, enabled: true}
+  - id: 7777
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.1718715080686946, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.9445695235412215, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5119917438771489, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7647278664352677, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.06070324337839095, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.5595590835745925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.8117759799528614, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.9211809399752562, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.72687668405984, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.380930345246126, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.009816137774772, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.1939573340556775, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.09370354344360651, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9315895279070235, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.2522786637117851, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.5614037459860723, enabled: true}
+  - id: 7778
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.132919985217228, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.469027132864838, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.2358067575631306, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.2385256274091736, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.24064665328657556, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7631908911765795, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.2332931388926087, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.2646865713007547, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.3154923317704077, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.4549607967927705, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.2507060649940499, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.72687668405984, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.746565624324238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5656641145020567, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.385633374881274, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.23958105024480164, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.0108640643578364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.3625640616189774, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.6366455650682266, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.5271744335735582, enabled: true}
+  - id: 7779
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.1718715080686946, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.469027132864838, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8682174476383235, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.2385256274091736, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.6853286437196845, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7631908911765795, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.114095813401463, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.2646865713007547, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.4549607967927705, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.4852426782278877, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.72687668405984, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.746565624324238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5656641145020567, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.385633374881274, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.3670173855920928, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.3963400923265086, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.2522786637117851, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
+  - id: 7780
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.8593782334912703, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5636110442525792, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8380841970038155, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7415470001433369, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.7063247093821876, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1695673350408764, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.019641210063430226, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1670
+      - {innovation: 0, source: 0, target: 5, weight: 0.8565411152298827, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.544784195541018, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6340430566894453, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.144315283133593, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.0870208842769795, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.7870216902009788, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.0219449347299676, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6295431303644579, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.8567297079719616, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.838211304178981, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2277832968397974, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.1620748358676471, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.13967702383027508, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
+  - id: 7781
     inputs: 5
     outputs: 4
     nodes:
@@ -2446,67 +2820,441 @@ genomes:
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.7348648295089935, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.44201398325405, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.162862001712892, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1671
+      - {innovation: 0, source: 0, target: 5, weight: 1.1718715080686946, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.7909111617012954, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.1621942707040958, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.2385256274091736, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5464404880625603, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7631908911765795, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.5595590835745925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.13683124956766912, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.3154923317704077, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.2864892901715617, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.2507060649940499, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.6962088560444277, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.746565624324238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.0244605978802053, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.3185445877219997, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.8151291317642835, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.2468935597696997, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.6257755543891206, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.27124165989632154, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.5614037459860723, enabled: true}
+  - id: 7782
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.301032122814803, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8682174476383235, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.5533113944333543, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.6690599482550743, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.4941614054484007, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.7117097740016167, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.1389528620969993, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5880621993149363, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.5043936466711325, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.746565624324238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14170967551629488, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2277832968397974, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7054316369600722, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.2522786637117851, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
+  - id: 7783
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5656700673082351, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.469027132864838, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8682174476383235, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.2385256274091736, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.17316329604024053, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.4941614054484007, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.27524818455784694, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.2646865713007547, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.3154923317704077, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5113828576179804, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.2507060649940499, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.5066954484245327, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.746565624324238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5656641145020567, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.385633374881274, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.005156328385742509, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.3670173855920928, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.1953437063166668, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.2750738900952131, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.5271744335735582, enabled: true}
+  - id: 7784
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8943404978691952, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8645147439600275, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.4276283278980235, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1672
+      - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.685735208588597, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8146196312565686, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.028698384262427, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8821512102016966, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.114095813401463, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2705879513007847, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5880621993149363, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.72687668405984, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.5469766955013002, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9266408335717293, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.385633374881274, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.3670173855920928, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.7385631478389927, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.48720998960814316, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.17334541330344955, enabled: true}
+  - id: 7785
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.424206446579115, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.01161606433175516, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.028698384262427, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.3195600723538259, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.7870216902009788, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.4633633209766644, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.8622614668214563, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.380930345246126, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.38942705187903737, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.5666712160696677, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.38342368403731597, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.49518111354046435, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
+  - id: 7786
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.2791871067351429, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.1555332503057243, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.01161606433175516, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.028698384262427, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.6852469203305352, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.459483778493575, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.26987322523399526, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.43063601553095265, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.1081072100484506, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5686742581109581, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.8622614668214563, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.380930345246126, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.38942705187903737, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.12541412633031634, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.0228621160111944, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.3604179190394862, enabled: true}
+  - id: 7787
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.389244408215282, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.27925440946326285, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.028698384262427, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.11546074388175001, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.11286987312255703, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.0378314257786485, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.4596963262369298, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.5676839591411864, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.891337445376272, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.380930345246126, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.720253196392074, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.2913707543306443, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.12541412633031634, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.0615495880809036, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5347229961205474, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
+  - id: 7788
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.9032306323310095, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.01161606433175516, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.028698384262427, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.22736554540122245, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.154531677617974, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.4596963262369298, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.5676839591411864, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.9571941163595703, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.380930345246126, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.2445549874564215, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.2218046142739958, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.23313939817422502, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.12229608331040848, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.2352052638130413, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
+  - id: 7789
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.1718715080686946, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.424206446579115, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.7256554677875302, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.2385256274091736, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.02344986969094595, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.459483778493575, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.2716567301509738, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.221486306485919, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.1081072100484506, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.0667729641584527, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.3841014411576356, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.017677184983311056, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5656641145020567, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.9908461897804379, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.12541412633031634, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.5578928853283267, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.24433428103874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.4281123006344798, enabled: true}
+  - id: 7790
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.424206446579115, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.01161606433175516, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.661505195175066, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.33670714462534473, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.7870216902009788, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.36740484752366753, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.4633633209766644, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.8622614668214563, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.380930345246126, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.370129228261856, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.8680862169255651, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.70752578553639, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.38342368403731597, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.49518111354046435, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
+  - id: 7791
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.6268477147550566, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.424206446579115, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8157026008125615, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.2361972894563467, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.31171053971221174, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.459483778493575, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.079312970480463, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.4363089193855393, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.4399840838694038, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.02178492121347686, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.8622614668214563, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.746565624324238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.38942705187903737, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.3670173855920928, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.2553030664016906, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.2750738900952131, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
+  - id: 7792
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.424206446579115, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.01161606433175516, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.028698384262427, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.6852469203305352, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.459483778493575, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7916218858734285, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.1081072100484506, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.0667729641584527, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.8622614668214563, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.380930345246126, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.38942705187903737, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.535672531397257, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.0228621160111944, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
+  - id: 7793
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.9653872804063033, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.01161606433175516, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.028698384262427, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.3195600723538259, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.7870216902009788, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.129070207123461, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.8622614668214563, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.5355294242828348, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.119794431387196, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.38942705187903737, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.5666712160696677, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.38342368403731597, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.49518111354046435, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
+  - id: 7794
     inputs: 5
     outputs: 4
     nodes:
@@ -2515,542 +3263,66 @@ genomes:
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5261072037278132, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7024961461063761, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 2.0968559762246888, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.20920970397480443, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.2193440104129426, enabled: true}
-  - id: 1673
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1107442256940125, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.5751048392803708, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3728536302376401, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.0480744226043157, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.902310078695016, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.0157211601875784, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.2636037904471464, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.5624317891809416, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.3088863392915064, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1674
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.320025343864516, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.1022974645673473, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.8733487005160163, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9780078341200391, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.08766206967514723, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.7830329992255698, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5919935297055388, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1675
+      - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.6984902871073797, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.49580190495789356, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6272557446839104, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.06255456419362537, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7046975478412365, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.3746089349048677, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7467586906153981, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.17678295067774286, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.045619573500074, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.0487720792867048, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.183954296499538, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.6622039242786049, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.6793843588410844, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6344721142827988, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.522927370069723, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5695121538830896, enabled: true}
+  - id: 7795
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.14604493790854772, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.4862827682898659, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.6911917649310058, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.7040186371465857, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4507910726221858, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.4426373435591628, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1676
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.0914468470649994, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5134070439477461, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6304064796397226, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8442382390813248, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2847990196778665, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.2770493006008563, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1677
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.659138928178969, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8839383835202963, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.0985293906491989, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9113325053429512, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5675764784950372, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.084992219526779, enabled: true}
-  - id: 1678
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.306599169908651, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.2832567944660486, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.1980848390425283, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.551030283306383, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.856888333784365, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.3297778015386049, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.2653972643445025, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8150832990365311, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1679
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32272652757404946, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.4930400920641222, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.4337246756422013, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.949580220364728, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1680
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.0099791939680967, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0658885105654703, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.0989581206389367, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.2930282633129996, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.1030187879852345, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6377370886868505, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.21707710782894826, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.47820320784527937, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1681
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.2428135408394163, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.9983135070369773, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.745802590485795, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.9137376812795628, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8122769953729484, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.04594596731192835, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1682
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7266617600765595, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.1973677840744132, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.21706008226174411, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.0851429295609818, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1683
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.778061447643613, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3397376340499225, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.2482478528934648, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.30082093330539805, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.3580565654875991, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1583018423948517, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1684
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.16448215014412493, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.3455405008253505, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5073519372990808, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6066391633337365, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.2128598591409294, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1685
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.0338904976218246, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9191837805453766, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.4801500397147824, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.9988235194806385, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0813272663058593, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9699422401476154, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.3634261221637787, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.9468068524915616, enabled: true}
-  - id: 1686
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.587348146813233, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8654541209453654, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.1506546115003142, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.17966712787571493, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5966473117886547, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1687
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3101900287487203, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.5629650400901403, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8811128848454703, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.4009059178513129, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9039840805175025, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.9521134095163098, enabled: true}
-  - id: 1688
+      - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.153211447421836, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.11494613587378422, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6272557446839104, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.06255456419362537, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.762632800682034, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6606855892230937, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.1807139162582958, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3992481165677662, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.06254485178647626, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.337379421696134, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.0487720792867048, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.9000329538450844, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.6622039242786049, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.4082440909817526, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.05428450129589313, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.523122700192154, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.04121153461040741, enabled: true}
+  - id: 7796
     inputs: 5
     outputs: 4
     nodes:
@@ -3060,167 +3332,31 @@ genomes:
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9307025376162481, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.777562187463775, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.0066883357245326, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1689
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.037498352917571, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7876139359155405, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.4311206592878134, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.6027583510827765, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1690
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.8675144741777405, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.2593524648164818, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.6005235861678235, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.06974929823025455, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.835169372914096, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1691
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6687582504102346, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5077034560516414, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3801963029705933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1591766314872496, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.2750018653715558, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7804059507869017, enabled: true}
-  - id: 1692
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.39653745151624437, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.8188700817832364, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.5148854209211229, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.470142604542502, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.7471511851996901, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5474301083223831, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9148729815599075, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1693
+      - {innovation: 0, source: 0, target: 5, weight: 0.7201673936897568, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.9673739751188726, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5703776992499441, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6272557446839104, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.06292482998950763, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.06255456419362537, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.61469881180674, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5413100747130366, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3992481165677662, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.17678295067774286, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.062185134501751, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.0487720792867048, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.2597146540627444, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.6622039242786049, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.4082440909817526, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5254714625571671, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.3925552650999644, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.04121153461040741, enabled: true}
+  - id: 7797
     inputs: 5
     outputs: 4
     nodes:
@@ -3229,66 +3365,32 @@ genomes:
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9685134864785727, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.44792398981376474, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.9225103910390295, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9587034928190183, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.8458391475629707, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.047631180922843, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1694
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.879089868328264, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9143272484350518, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.4371547610976083, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.14787108682531963, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.5244059977343642, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1695
+      - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.9673739751188726, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.698542049531339, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6272557446839104, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.06255456419362537, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.61469881180674, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5413100747130366, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3992481165677662, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.17678295067774286, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.337379421696134, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.0487720792867048, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.9000329538450844, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.6622039242786049, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.4082440909817526, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.6004545275532993, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.522927370069723, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.04121153461040741, enabled: true}
+  - id: 7798
     inputs: 5
     outputs: 4
     nodes:
@@ -3297,335 +3399,313 @@ genomes:
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.10832012558169588, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07372237867245013, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.3567553258809752, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.8743400923441226, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6343231507754498, enabled: true}
-  - id: 1696
+      - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.9673739751188726, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2543359360804218, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.3400883903848744, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.06255456419362537, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.61469881180674, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5413100747130366, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.008345311596519522, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.17678295067774286, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.337379421696134, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.0487720792867048, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.502729480167224, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.6622039242786049, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6860657576541491, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5800686369978262, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.8568249556423155, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.04121153461040741, enabled: true}
+  - id: 7799
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.016581172580654, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.2425634103195073, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.46842970536459066, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.013945843221015, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.1795738779108365, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.057277097275754, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 1697
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.11852719538908181, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.985874141389669, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.9761690660222917, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.3367796668882498, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.6840894160521855, enabled: true}
-  - id: 1698
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.9858958946977334, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.26480186751892343, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9446967990679926, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.0098322633300403, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.4057676538558468, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8410936797659925, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5587144736353091, enabled: true}
-  - id: 1699
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9862858332886826, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0377263161119352, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.7891468406226712, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.0471935113376063, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.4373964323861552, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.4487234300820011, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.9673739751188726, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.698542049531339, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6272557446839104, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.3669731256736736, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2869427052415319, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5413100747130366, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3992481165677662, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.17678295067774286, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.337379421696134, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.0487720792867048, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.4375796535663563, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.3888950327181457, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.4082440909817526, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.2946992919521719, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.44837672980668947, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.1637222881704363, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.33031630372652265, enabled: true}
 species:
-  - id: 0
+  - id: 63
     best_fitness: 10
-    last_improved: 11
-    created: 0
-    members: [1600, 1601, 1605]
+    last_improved: 39
+    created: 38
+    members: [7700, 7701, 7702, 7703, 7704, 7705, 7706, 7707, 7708, 7709, 7710, 7711, 7712, 7713, 7714, 7715, 7716, 7718, 7719, 7720, 7721, 7722, 7723, 7724, 7725, 7726, 7727, 7728, 7729, 7730, 7775, 7776, 7779, 7782, 7785, 7789, 7790, 7791, 7792]
     representative:
-      id: 1588
+      id: 7603
       inputs: 5
       outputs: 4
       nodes:
-        - {id: 0, kind: input, activation: gaussian}
+        - {id: 0, kind: input, activation: identity}
         - {id: 1, kind: input, activation: sigmoid}
         - {id: 2, kind: input, activation: sigmoid}
         - {id: 3, kind: input, activation: sigmoid}
         - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
         - {id: 6, kind: output, activation: sigmoid}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: gaussian}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.8313189481330895, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 1.2357201774795865, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.8501288219863986, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.5644631373097133, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 0.7802625405764092, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 1.0244742276848118, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.7725773358111192, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -1.3815542054406835, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -2.3132212181327967, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.5277743649032023, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.1163002610897036, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.8233438634951118, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 0.5761683078768922, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.11878328890437417, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.9560213361842195, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 1.5931728736397113, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.4757761886482005, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.9760331302814751, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 2.5497861633776364, enabled: true}
-  - id: 13
-    best_fitness: 6.065853825256406
-    last_improved: 14
-    created: 9
-    members: [1607, 1608, 1609, 1610, 1611, 1612, 1623, 1624, 1627, 1634, 1637]
-    representative:
-      id: 1543
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: sigmoid}
-        - {id: 1, kind: input, activation: sine}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sigmoid}
-        - {id: 7, kind: output, activation: cosine}
-        - {id: 8, kind: output, activation: sigmoid}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: -0.6365306500854759, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 1.4926209237766148, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.015936934370588185, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 0.9419278931181119, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.3216616608225775, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 0.8658268535287137, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.011039982444057905, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -2.30193698130385, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -3.4827717374271994, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.5924677266158138, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.2757381143676275, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.47384681615927365, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.6061777513779467, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 1.0083168001292089, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.6734154946462261, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 1.2623411764256198, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 0.4388033398925134, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.039536997587406364, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 2.0989296401006197, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.3544669894087371, enabled: true}
-  - id: 24
-    best_fitness: 6.065853825256406
-    last_improved: 15
-    created: 13
-    members: [1614, 1615, 1617, 1619, 1620, 1621, 1622, 1625, 1626, 1628, 1629, 1630, 1631, 1633, 1635, 1636, 1638, 1639, 1658, 1668, 1695]
-    representative:
-      id: 1550
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: gaussian}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: sine}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: identity}
         - {id: 7, kind: output, activation: identity}
         - {id: 8, kind: output, activation: sigmoid}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.459283403263867, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 1.2014844858494427, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 1.984811177431209, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 1.7781918833230586, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.21319051191136407, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 0.44518929800289664, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.8975965618862711, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -1.4019944025903914, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -0.13539099545505218, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -2.3132212181327967, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.26247455458942315, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.3042449918639249, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 1.0527143554651621, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 0.33840578601485427, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.8857664681458977, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.8381451826832502, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 0.026962326691292227, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 2.0647944516498993, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 0.9122193602770382, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -1.2455550706594019, enabled: true}
-  - id: 27
-    best_fitness: 3.0283555133414097
-    last_improved: 15
-    created: 15
-    members: [1613, 1616, 1618, 1632, 1640, 1641, 1642, 1643, 1644, 1645, 1646, 1647, 1648, 1649, 1650, 1651, 1652, 1653, 1654, 1655, 1656, 1657, 1659, 1660, 1661, 1662, 1663, 1664, 1665, 1666, 1667, 1669, 1670, 1671, 1672, 1673, 1674, 1675, 1676, 1677, 1678, 1679, 1680, 1681, 1682, 1683, 1684, 1685, 1686, 1687, 1688, 1689, 1690, 1691, 1692, 1693, 1694, 1696, 1697, 1698, 1699]
+        - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 0.5260458571702397, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 2.6063011430296004, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -1.9503238351285628, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 1.7781605741099735, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.16744893753626233, enabled: true}
+  - id: 97
+    best_fitness: 10
+    last_improved: 58
+    created: 56
+    members: [7795, 7796, 7797]
     representative:
-      id: 1546
+      id: 7695
       inputs: 5
       outputs: 4
       nodes:
-        - {id: 0, kind: input, activation: gaussian}
+        - {id: 0, kind: input, activation: sine}
         - {id: 1, kind: input, activation: sigmoid}
         - {id: 2, kind: input, activation: sine}
         - {id: 3, kind: input, activation: sigmoid}
         - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: identity}
+        - {id: 7, kind: output, activation: cosine}
+        - {id: 8, kind: output, activation: sigmoid}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 3.9673739751188726, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -0.698542049531339, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 1.352066005546905, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.1129924366838184, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.9640522347422997, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.61469881180674, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.5413100747130366, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 1.3992481165677662, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.7847388624053706, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 0.18949129350477412, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.16210500012605233, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 3.2345789933308873, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -1.6622039242786049, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 1.4082440909817526, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.5800686369978262, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.5112731228173011, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.04121153461040741, enabled: true}
+  - id: 105
+    best_fitness: 10
+    last_improved: 65
+    created: 60
+    members: [7731, 7732, 7733, 7735, 7736, 7737, 7738, 7739, 7740, 7741, 7742, 7744, 7745, 7746]
+    representative:
+      id: 7630
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: identity}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: cosine}
+        - {id: 3, kind: input, activation: sigmoid}
+        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: sigmoid}
+        - {id: 6, kind: output, activation: sine}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: sine}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: -0.27780683161271874, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 3.354632061281338, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 2.6158025986865563, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 2.7997119316620305, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 0.4740195016051625, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -0.2319562705498619, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -1.6157430599976876, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.5262737210589893, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 1.4025208040574098, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 3.112967289732901, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.3187913288392409, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 1.8763112253448733, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -1.954050427889894, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -0.048677577698786445, enabled: true}
+  - id: 116
+    best_fitness: 10
+    last_improved: 67
+    created: 65
+    members: [7747, 7748, 7749, 7750, 7751, 7752, 7753, 7754, 7755, 7756, 7757, 7758, 7759, 7760, 7761, 7762, 7763, 7764, 7765, 7766, 7767, 7768, 7769, 7770, 7771, 7772, 7773, 7774]
+    representative:
+      id: 7652
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: identity}
+        - {id: 1, kind: input, activation: sigmoid}
+        - {id: 2, kind: input, activation: cosine}
+        - {id: 3, kind: input, activation: sine}
+        - {id: 4, kind: input, activation: identity}
         - {id: 5, kind: output, activation: sigmoid}
         - {id: 6, kind: output, activation: identity}
         - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: gaussian}
+        - {id: 8, kind: output, activation: cosine}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.5284146415426729, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 2.124823055405307, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.8124684056117953, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 1.6402952681507539, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.007717788858920216, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 2.022604331164955, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.32885290588568045, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.8416940064194935, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -0.9063233637850042, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -1.3446698450274268, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -1.438746052257334, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 1.179486225094125, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 1.3790108055747858, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -1.239888445794581, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.24188921137627206, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 0.9632857667681078, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.49263422685589986, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 0.8510558151732129, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.6027185289570862, enabled: true}
-  - id: 28
-    best_fitness: 0
-    last_improved: 16
-    created: 16
-    members: [1602]
+        - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.9388493454158998, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 0.6357736018687978, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -2.053197053166583, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.4825051867869527, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
+  - id: 127
+    best_fitness: 10
+    last_improved: 72
+    created: 71
+    members: [7777, 7778, 7780, 7783, 7784, 7786, 7787, 7788, 7793]
     representative:
-      id: 1602
+      id: 7676
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: gaussian}
+        - {id: 1, kind: input, activation: sigmoid}
+        - {id: 2, kind: input, activation: gaussian}
+        - {id: 3, kind: input, activation: sigmoid}
+        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: identity}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: sigmoid}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 3.424206446579115, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 0.01161606433175516, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 4.603265007426925, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 0.3195600723538259, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -1.7870216902009788, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.6047979135233849, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.6836961667903603, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 3.8622614668214563, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.380930345246126, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.551451954443326, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.38942705187903737, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.12541412633031634, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 1.2352052638130413, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
+  - id: 135
+    best_fitness: 3.128731690677351
+    last_improved: 76
+    created: 75
+    members: [7794, 7798, 7799]
+    representative:
+      id: 7696
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sine}
+        - {id: 1, kind: input, activation: sigmoid}
+        - {id: 2, kind: input, activation: gaussian}
+        - {id: 3, kind: input, activation: sigmoid}
+        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: sigmoid}
+        - {id: 6, kind: output, activation: identity}
+        - {id: 7, kind: output, activation: sine}
+        - {id: 8, kind: output, activation: sigmoid}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 4.85956709067751, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -0.698542049531339, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.9666304379845324, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.1129924366838184, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.61469881180674, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.5413100747130366, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 1.3992481165677662, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.7847388624053706, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 3.0357908999671035, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.29007570809901795, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 3.2345789933308873, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -1.8695640955037043, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 1.5887365281711843, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.5800686369978262, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 2.522927370069723, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -0.6861263769168332, enabled: true}
+  - id: 136
+    best_fitness: 0
+    last_improved: 77
+    created: 77
+    members: [7717]
+    representative:
+      id: 7717
       inputs: 5
       outputs: 4
       nodes:
@@ -3637,108 +3717,108 @@ species:
         - {id: 5, kind: output, activation: identity}
         - {id: 6, kind: output, activation: identity}
         - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: sine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.510932596888609, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 0.030483499026271454, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.018018889729689458, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.638820695951907, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.05815339434188904, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 0.9245174173835258, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 1.814191748902295, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.5376633452158772, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.9796019601322369, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.8757326614458656, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.082306510373092, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -1.526882863174158, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 0.8234043535202751, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.6734154946462261, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.1302758584209011, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.008839127589752804, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 2.805965468735177, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.2659186660686761, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 3.2062051576335207, enabled: true}
-  - id: 29
-    best_fitness: 0
-    last_improved: 16
-    created: 16
-    members: [1603, 1606]
-    representative:
-      id: 1603
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: gaussian}
-        - {id: 1, kind: input, activation: sine}
-        - {id: 2, kind: input, activation: identity}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: sigmoid}
-        - {id: 7, kind: output, activation: identity}
         - {id: 8, kind: output, activation: sigmoid}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.5958239463602909, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 1.2357201774795865, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 1.2828643594497322, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.5644631373097133, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.13734152012605919, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 0.7802625405764092, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.5967189949378211, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -1.7773092484820068, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.7919406889022713, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.24001289310351767, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.5277743649032023, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.5195533457906054, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.8247610868941768, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 0.8234043535202751, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.6734154946462261, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.8505472111058112, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.6010345841617453, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.4120494395648867, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.2453926173217979, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.011468012004644978, enabled: true}
-  - id: 30
+        - {innovation: 0, source: 0, target: 5, weight: 0.3473045402804469, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 1.01074640825098, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 2.7956089823814825, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -0.0555268025150748, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.45129454386719825, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.5153737400179488, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 0.5440845284328992, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 1.2606871417174839, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 2.395709625732075, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -1.150707317963808, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.019803869011067482, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.5460366555046261, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 1.2158275195701203, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 1.4431716167359228, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -0.6624285398190715, enabled: true}
+  - id: 137
     best_fitness: 0
-    last_improved: 16
-    created: 16
-    members: [1604]
+    last_improved: 77
+    created: 77
+    members: [7734, 7743]
     representative:
-      id: 1604
+      id: 7734
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: cosine}
+        - {id: 3, kind: input, activation: sigmoid}
+        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: gaussian}
+        - {id: 6, kind: output, activation: sine}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: gaussian}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -0.4343176639780677, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 2.046741633630232, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 1.6781158923120851, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.1670707599218146, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.2990577192344599, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -1.6157430599976876, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.19784767334372882, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 1.5892944991689417, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 1.4867604948794007, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 3.055043030943956, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.8002977633494682, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -1.0039889938834676, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.5852221221930318, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
+  - id: 138
+    best_fitness: 0
+    last_improved: 77
+    created: 77
+    members: [7781]
+    representative:
+      id: 7781
       inputs: 5
       outputs: 4
       nodes:
         - {id: 0, kind: input, activation: gaussian}
-        - {id: 1, kind: input, activation: sine}
+        - {id: 1, kind: input, activation: sigmoid}
         - {id: 2, kind: input, activation: sine}
         - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 4, kind: input, activation: sine}
         - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: cosine}
         - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: sine}
+        - {id: 8, kind: output, activation: cosine}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.6334126816661075, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 1.2984469609141733, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.5775370877383545, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 3.3829435511285575, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.34393669433208135, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -0.8473385521828005, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.8250801640508689, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.5376633452158772, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -0.42562199174484827, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.5252729580120379, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.7210570753508561, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.44058743171766074, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.24400611373944614, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 0.8234043535202751, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.6734154946462261, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -1.0622233524179703, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.67785085137058, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 3.3371450850123883, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.8335331547486056, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 2.5644888539980206, enabled: true}
+        - {innovation: 0, source: 0, target: 5, weight: 1.1718715080686946, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 2.7909111617012954, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -1.1621942707040958, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 3.2385256274091736, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -0.5464404880625603, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 3.7631908911765795, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -1.5595590835745925, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.13683124956766912, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -1.3154923317704077, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -1.2864892901715617, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.2507060649940499, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 2.6962088560444277, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.746565624324238, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 3.0244605978802053, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 0.3185445877219997, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -0.8151291317642835, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 1.2468935597696997, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 1.6257755543891206, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: -0.27124165989632154, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -0.5614037459860723, enabled: true}
 champion:
   fitness: 10
   generation: 11
@@ -3794,4 +3874,65 @@ history:
   - [13, 10, 1.2458788458332903, 2.475145461088435, 0, 1300, 3, 6, 20, 0]
   - [14, 10, 0.6141857918686856, 1.7390413645643, 0, 1400, 5, 6, 20, 0]
   - [15, 10, 0.43740683566661254, 1.3694218608068545, 0, 1500, 4, 6, 20, 0]
-# checksum fnv1a64 64e933dfc13b167d
+  - [16, 10, 0.8082634577596411, 1.7908956335744175, 0, 1600, 7, 6, 20, 0]
+  - [17, 10, 1.216178707320352, 2.461887249519566, 0, 1718, 10, 6, 20, 0]
+  - [18, 10, 1.1647614627297391, 2.354143313388302, 0, 1802, 3, 6, 20, 0]
+  - [19, 10, 1.5247102994037471, 2.750097205752456, 0, 1900, 5, 6, 20, 0]
+  - [20, 10, 1.3277455884275893, 2.729030484472036, 0, 2000, 5, 6, 20, 0]
+  - [21, 10, 1.0670778099463516, 2.362697714269788, 0, 2100, 5, 6, 20, 0]
+  - [22, 10, 0.9973403336237264, 2.196107447524666, 0, 2200, 5, 6, 20, 0]
+  - [23, 10, 1.0240819092771567, 2.22839386588403, 0, 2300, 6, 6, 20, 0]
+  - [24, 10, 0.8209522809528014, 2.1095664906709457, 0, 2400, 5, 6, 20, 0]
+  - [25, 10, 0.9017044634904441, 2.266118859136838, 0, 2500, 10, 6, 20.01, 0.01]
+  - [26, 10, 1.0930180361066262, 2.4780919017912937, 0, 2600, 10, 6, 20.09, 0.08]
+  - [27, 10, 2.1235558543485356, 3.107699815693052, 0, 2700, 8, 6, 20.01, 0.01]
+  - [28, 10, 1.1652715920614818, 2.6024053924319985, 0, 2800, 4, 6, 20, 0]
+  - [29, 10, 1.7176171587356344, 3.0491517348199633, 0, 2900, 6, 6, 20, 0]
+  - [30, 10, 1.7001845952912717, 3.0197999887012354, 0, 3000, 3, 6, 20, 0]
+  - [31, 10, 1.493176089236761, 2.9123100658700007, 0, 3100, 4, 6, 20, 0]
+  - [32, 10, 1.3596408749635922, 2.818129944684205, 0, 3200, 5, 6, 20.01, 0.01]
+  - [33, 10, 1.671630009757757, 2.9251060769842385, 0, 3300, 4, 6, 20, 0]
+  - [34, 10, 1.536351412954884, 2.8722820395452255, 0, 3400, 5, 6, 20, 0]
+  - [35, 10, 1.9441719222808833, 3.230484469970671, 0, 3500, 6, 6, 20, 0]
+  - [36, 10, 1.7488166680017612, 2.988257077758122, 0, 3600, 4, 6, 20, 0]
+  - [37, 10, 1.5270900465050343, 2.897626249334543, 0, 3700, 6, 6, 20, 0]
+  - [38, 10, 1.2440771954532488, 2.5507671912456797, 0, 3800, 7, 6, 20, 0]
+  - [39, 10, 1.0721593630888029, 2.4491034074121134, 0, 3900, 11, 6, 20, 0]
+  - [40, 10, 1.9895081460431032, 3.4157861515082204, 0, 4000, 8, 6, 20, 0]
+  - [41, 10, 2.222871581239357, 3.5775420827011457, 0, 4110, 5, 6, 20, 0]
+  - [42, 10, 1.1818670297073042, 2.5841365728587222, 0, 4223, 7, 6, 20, 0]
+  - [43, 10, 1.9040041226472417, 3.200515414286066, 0, 4300, 6, 6, 20, 0]
+  - [44, 10, 1.5078971815689248, 2.5550652979687523, 0, 4400, 6, 6, 20, 0]
+  - [45, 10, 1.381478986774831, 2.671953225421174, 0, 4500, 6, 6, 20, 0]
+  - [46, 10, 1.39408278859333, 2.6991707937659557, 0, 4600, 6, 6, 20, 0]
+  - [47, 10, 1.3459493726298684, 2.773876605671973, 0, 4719, 8, 6, 20, 0]
+  - [48, 10, 1.5801364948236298, 2.95457289089814, 0, 4800, 8, 6, 20, 0]
+  - [49, 10, 1.2885186412895009, 2.6077602850503294, 0, 4900, 8, 6, 20, 0]
+  - [50, 10, 1.2766172319100684, 2.7248581137170826, 0, 5024, 10, 6, 20, 0]
+  - [51, 10, 1.0835822125019603, 2.4467770595311054, 0, 5126, 9, 6, 20, 0]
+  - [52, 10, 2.229893251380213, 3.477117320593376, 0, 5207, 9, 6, 20, 0]
+  - [53, 10, 2.0632247546372673, 3.629206298756674, 0, 5308, 8, 6, 20.01, 0.01]
+  - [54, 10, 2.1742003714266267, 3.710406245791369, 0, 5408, 9, 6, 19.97, 0]
+  - [55, 10, 2.3562092549562537, 3.354261839258078, 0, 5511, 6, 6, 20, 0]
+  - [56, 10, 1.5402900975028777, 3.0790775248421, 0, 5611, 8, 6, 20, 0]
+  - [57, 10, 2.4866008232661394, 3.537933266001564, 0, 5719, 7, 6, 20, 0]
+  - [58, 10, 1.7592613712708391, 2.9438664117308577, 0, 5809, 10, 6, 20, 0]
+  - [59, 10, 1.8565828627676382, 3.269527202281795, 0, 5919, 5, 6, 20, 0]
+  - [60, 10, 1.8879793217052632, 3.256181698362408, 0, 6000, 4, 6, 20, 0]
+  - [61, 10, 2.2482682543810157, 3.360746374431551, 0, 6100, 4, 6, 20, 0]
+  - [62, 10, 1.8646951845754653, 3.1744858895460366, 0, 6200, 6, 6, 20, 0]
+  - [63, 10, 2.5406171397148825, 3.5272912571510027, 0, 6300, 9, 6, 20, 0]
+  - [64, 10, 2.2704523589191945, 3.449489114530458, 0, 6400, 8, 6, 20, 0]
+  - [65, 10, 2.6357865908465197, 3.547151938680804, 0, 6500, 14, 6, 20, 0]
+  - [66, 10, 2.447033798465907, 3.6446649751012345, 0, 6600, 8, 6, 20, 0]
+  - [67, 10, 2.6115459259686666, 3.8474173527040927, 0, 6700, 8, 6, 20, 0]
+  - [68, 10, 2.169557012654797, 3.752462411610634, 0, 6800, 8, 6, 20, 0]
+  - [69, 10, 2.7631568878731856, 4.114624116868675, 0, 6900, 8, 6, 20, 0]
+  - [70, 10, 2.6033878473522547, 3.8885454460155766, 0, 7000, 7, 6, 20, 0]
+  - [71, 10, 2.635363919722214, 3.906032768080814, 0, 7100, 10, 6, 20.01, 0.01]
+  - [72, 10, 3.035851001741666, 4.054151367520543, 0, 7200, 7, 6, 20, 0.01]
+  - [73, 10, 3.1244795736742583, 4.102052923145202, 0, 7300, 9, 6, 20, 0]
+  - [74, 10, 2.5259439205144423, 3.996887566546055, 0, 7400, 8, 6, 20, 0]
+  - [75, 10, 1.9321850824589557, 3.332574671625389, 0, 7500, 8, 6, 20, 0]
+  - [76, 10, 2.554707440447997, 3.845060087197841, 0, 7600, 7, 6, 20, 0]
+# checksum fnv1a64 250e64d99aac083b
