@@ -1,13 +1,17 @@
 #!/usr/bin/env python3
 """Reads the studies bench/multihost_dispatch.sh ran and prints what they show.
 
-  multihost_dispatch.py WORK WORKERS NAME...
+  multihost_dispatch.py WORK NAME:SEEN:WORKERS...
 
-For each study NAME in WORK (besides WORK/reference, the 1-worker study):
+For each study NAME in WORK (WORK/reference is the 1-worker study the others must equal), with
+WORKERS workers at a time, whose runs must each have seen exactly SEEN workers (more means a
+stray worker served it):
   - dispatch efficiency: the workers' reported busy seconds over all runs / (WORKERS x the span
-    from the first generation's start to the last one's end, over all runs);
+    from the first generation's start to the last one's end, over all runs); and the useful
+    efficiency, the same without the seconds spent on late copies (work done twice);
   - evaluations/s over that span;
-  - the time to match every worker: per run, the largest joined_after_seconds (the last worker's);
+  - the time to match every worker: per run, the largest joined_after_seconds (the last worker's),
+    over the workers started with the study (not those restarted later, named *-again);
   - whether every run equals the reference's: generations.csv (timing columns aside) and the
     champion's genome file byte for byte;
   - whether every evaluation counted exactly once: each run's workers counted generations x
@@ -31,20 +35,25 @@ def without_timing(csv: Path) -> str:
 
 
 def main() -> int:
-    work, workers, names = Path(sys.argv[1]), int(sys.argv[2]), sys.argv[3:]
+    work, names = Path(sys.argv[1]), sys.argv[2:]
     reference = {d.name: d for d in runs_of(work / "reference")}
     summary, ok = {}, True
-    for name in names:
+    for entry in names:
+        name, seen, workers = entry.split(":")
+        workers = int(workers)
         study = work / name
         runs = runs_of(study)
-        spans, busy, matched, counted, problems = [], 0.0, {}, 0, []
+        spans, busy, wasted, matched, counted, problems = [], 0.0, 0.0, {}, 0, []
         redispatched = late = lost = 0
         for run in runs:
             d = yaml.safe_load((run / "dispatch.yaml").read_text())
             spans.append((d["evaluating_from_unix"], d["evaluating_until_unix"]))
             busy += sum(w["busy_seconds"] for w in d["workers"])
-            matched[run.name] = max(w["joined_after_seconds"] for w in d["workers"])
+            wasted += sum(w["wasted_seconds"] for w in d["workers"])
+            matched[run.name] = max(w["joined_after_seconds"] for w in d["workers"] if not w["id"].endswith("-again"))
             results = sum(w["results"] for w in d["workers"])
+            if len(d["workers"]) != int(seen):
+                problems.append(f"{run.name}: {len(d['workers'])} workers seen, {seen} expected")
             counted += results
             redispatched += d["redispatched"]
             late += sum(w["late_copies"] for w in d["workers"])
@@ -69,6 +78,7 @@ def main() -> int:
             "span_seconds": round(span, 3),
             "evaluations_per_second": round(counted / span, 1),
             "dispatch_efficiency": round(busy / (workers * span), 4),
+            "useful_efficiency": round((busy - wasted) / (workers * span), 4),
             "all_workers_matched_after_seconds_first_run": round(matched[first_run.name], 3),
             "all_workers_matched_after_seconds_median": round(statistics.median(matched.values()), 3),
             "redispatched": redispatched,
@@ -80,7 +90,8 @@ def main() -> int:
         summary[name] = s
         ok = ok and not problems
         print(f"{name}: {s['runs']} runs, {counted} evaluations in {span:.1f} s ({s['evaluations_per_second']}/s); "
-              f"dispatch efficiency {100 * s['dispatch_efficiency']:.1f} %; every worker matched after "
+              f"dispatch efficiency {100 * s['dispatch_efficiency']:.1f} % ({100 * s['useful_efficiency']:.1f} % "
+              f"without late copies); every worker matched after "
               f"{s['all_workers_matched_after_seconds_first_run']:.2f} s (first run), median "
               f"{s['all_workers_matched_after_seconds_median']:.2f} s; {redispatched} redispatched, {late} late "
               f"copies, {lost} workers lost; " + ("equal to the 1-worker study" if not problems else "; ".join(problems)))

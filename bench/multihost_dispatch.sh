@@ -41,7 +41,8 @@ overrides:
     duration: ${TRIAL:-2.0}
 EOF
 say() { echo "multihost_dispatch: $*" >&2; }
-on() { local h=$1; shift; ip netns exec "$h" "$@"; }
+# Run on host H. In the background as `ip netns exec` itself (it execs the command, so $! is the
+# program's pid), never through a shell function, whose subshell a signal would stop instead.
 
 pids=()
 stop_workers() {
@@ -54,7 +55,7 @@ trap stop_workers EXIT
 # worker ID HOST PROFILE: one worker in the background, its log in $work/logs.
 declare -A worker_pid
 start_worker() {
-  on "$2" "$bin" --dds-profile "$3" worker --id "$1" > "$work/logs/$1.log" 2>&1 &
+  ip netns exec "$2" "$bin" --dds-profile "$3" worker --id "$1" > "$work/logs/$1.log" 2>&1 &
   pids+=($!)
   worker_pid[$1]=$!
 }
@@ -63,7 +64,7 @@ study() {  # study NAME PROFILE [--kill]: the study on host 1 with every worker 
   local name=$1 profile=$2 kill=${3:-} dir=$work/$1
   mkdir -p "$work/logs"
   if [[ $profile == discovery-server ]]; then
-    on "${hosts[0]}" fastdds discovery -i 0 -l 10.77.0.1 -p 11811 > "$work/logs/discovery-$name.log" 2>&1 &
+    ip netns exec "${hosts[0]}" fastdds discovery -i 0 -l 10.77.0.1 -p 11811 > "$work/logs/discovery-$name.log" 2>&1 &
     pids+=($!)
     export TAUGAIT_DISCOVERY_SERVER=10.77.0.1:11811
   fi
@@ -72,7 +73,7 @@ study() {  # study NAME PROFILE [--kill]: the study on host 1 with every worker 
   done
   local t0 status
   t0=$(date +%s.%N)
-  on "${hosts[0]}" "$bin" --dds-profile "$profile" experiment run "$work/experiment.yaml" --out "$dir" \
+  ip netns exec "${hosts[0]}" "$bin" --dds-profile "$profile" experiment run "$work/experiment.yaml" --out "$dir" \
     --workers 0 --parallel-runs "${PARALLEL:-4}" > "$work/logs/study-$name.log" 2>&1 &
   local study_pid=$!
   if [[ $kill == --kill ]]; then
@@ -94,20 +95,25 @@ study() {  # study NAME PROFILE [--kill]: the study on host 1 with every worker 
   awk -v a="$(date +%s.%N)" -v b="$t0" 'BEGIN { printf "%.3f\n", a - b }' > "$dir.wall"
   stop_workers
   unset TAUGAIT_DISCOVERY_SERVER
+  # A worker left over would serve, and skew, the next study.
+  if pgrep -f "$bin --dds-profile .* worker " > /dev/null; then
+    say "workers of study $name outlived it: $(pgrep -af "$bin --dds-profile .* worker " | head -3)"
+    exit 1
+  fi
   [[ $status == 0 ]] || { say "study $name exited $status (see $work/logs/study-$name.log)"; exit 1; }
 }
 
 say "$workers workers on ${#hosts[@]} hosts; the 1-worker reference study first"
 mkdir -p "$work/logs"
-on "${hosts[0]}" "$bin" --dds-profile lan experiment run "$work/experiment.yaml" --out "$work/reference" \
+ip netns exec "${hosts[0]}" "$bin" --dds-profile lan experiment run "$work/experiment.yaml" --out "$work/reference" \
   --workers 1 --parallel-runs 1 > "$work/logs/study-reference.log" 2>&1
-names=()
+names=("reference:1:1")
 for profile in "${profiles[@]}"; do
   say "profile $profile"
   study "$profile" "$profile"
-  names+=("$profile")
+  names+=("$profile:$workers:$workers")
 done
 say "profile ${profiles[-1]}, a quarter of the workers killed and restarted"
 study "${profiles[-1]}-kill" "${profiles[-1]}" --kill
-names+=("${profiles[-1]}-kill")
-python3 bench/multihost_dispatch.py "$work" "$workers" "${names[@]}"
+names+=("${profiles[-1]}-kill:$((workers + ${#hosts[@]})):$workers")
+python3 bench/multihost_dispatch.py "$work" "${names[@]}" | tee "$work/summary.txt"

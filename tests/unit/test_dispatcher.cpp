@@ -297,4 +297,5 @@ TEST(Dispatcher, EachWorkersRecordHasItsJoiningItsCountedResultsAndItsBusyTime) 
   EXPECT_EQ(a.results, 2u);
   EXPECT_EQ(a.late_copies, 1u);
   EXPECT_DOUBLE_EQ(a.busy_seconds, 0.75);
+  EXPECT_DOUBLE_EQ(a.wasted_seconds, 0.25);
 }

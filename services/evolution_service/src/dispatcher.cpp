@@ -150,14 +150,18 @@ void Dispatcher::result(const ArrivedResult& r, Time now) {
   if (struck_.erase(r.worker)) spdlog::info("worker {} answers again: it gets requests again", r.worker);
   if (auto w = workers_.find(r.worker); w != workers_.end()) w->second.last_seen = now;
   WorkerRecord* record = nullptr;
+  // A worker's own claim, so bounded: a NaN or a year would make the efficiency meaningless.
+  const double busy = std::isfinite(r.wall_time) && r.wall_time > 0 ? std::min(r.wall_time, 3600.0) : 0.0;
   if (auto w = records_.find(r.worker); w != records_.end()) {
     record = &w->second;
-    // A worker's own claim, so bounded: a NaN or a year would make the efficiency meaningless.
-    if (std::isfinite(r.wall_time) && r.wall_time > 0) record->busy_seconds += std::min(r.wall_time, 3600.0);
+    record->busy_seconds += busy;
   }
   if (!answered_.insert(r.request_id).second || outcomes_[index]) {
     ++counters_.duplicates;  // answered already (the same request twice, or another copy first)
-    if (record) ++record->late_copies;
+    if (record) {
+      ++record->late_copies;
+      record->wasted_seconds += busy;
+    }
     in_flight_.erase(r.request_id);
     return;
   }

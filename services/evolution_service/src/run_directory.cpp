@@ -97,7 +97,8 @@ void write_dispatch_file(const fs::path& dir, const DispatchTally& tally) {
       << YAML::Key << "joined_after_seconds" << YAML::Value
       << std::chrono::duration<double>(w.joined - tally.listening_since).count() << YAML::Key << "results"
       << YAML::Value << w.results << YAML::Key << "late_copies" << YAML::Value << w.late_copies << YAML::Key
-      << "busy_seconds" << YAML::Value << w.busy_seconds << YAML::EndMap;
+      << "busy_seconds" << YAML::Value << w.busy_seconds << YAML::Key << "wasted_seconds" << YAML::Value
+      << w.wasted_seconds << YAML::EndMap;
   }
   e << YAML::EndSeq << YAML::EndMap;
   ev::write_file_atomically(dir / "dispatch.yaml", std::string(e.c_str()) + "\n");

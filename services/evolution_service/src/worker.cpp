@@ -136,6 +136,10 @@ int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
       r.wall_time(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       ++completed;
       results.write(r);
+      // After every trial, not once the queue is empty: a worker holding requests of several
+      // runs works through all of them first, and the services whose requests wait would take
+      // its silence for a lost worker and send their work elsewhere as well.
+      announce();
       if (o.max_requests && completed >= o.max_requests) loop.stop();
     }
     announce();

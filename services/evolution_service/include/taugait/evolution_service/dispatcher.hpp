@@ -73,6 +73,7 @@ struct WorkerRecord {
   std::uint64_t results = 0;                     // results that counted (first answer for a genome)
   std::uint64_t late_copies = 0;                 // valid answers to requests already answered
   double busy_seconds = 0;                       // its reported wall time, over both
+  double wasted_seconds = 0;                     // of which on late copies
 };
 
 // A request to write: genome `index` of the batch to `worker`.

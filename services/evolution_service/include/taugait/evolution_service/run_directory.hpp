@@ -52,8 +52,8 @@ std::string run_id_in(const std::filesystem::path& dir);
 // unreachable workers, best results re-scored here and contradicted), then when it evaluated
 // (unix times of the first generation's start and the last one's end, and the seconds spent in
 // generations) and, under `workers:`, each worker's host, seconds from the service listening to
-// its joining, results counted, late copies and busy seconds. Rewritten after every generation,
-// so a stopped run keeps it; a resumed run's file counts from its restart.
+// its joining, results counted, late copies, busy seconds and the part of them spent on late copies. Rewritten after
+// every generation, so a stopped run keeps it; a resumed run's file counts from its restart.
 struct DispatchTally {
   DispatchCounters dispatch;
   std::uint64_t rescored = 0, contradicted = 0;  // the generations' best, scored again here
