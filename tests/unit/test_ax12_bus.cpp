@@ -1,6 +1,7 @@
 // The AX-12A bus driver against the virtual bus, over a real pseudo-terminal: scan, reads of what
 // the emulator holds, sync write moving all servos, a silent servo named while the others work,
 // overload recovery, the error bits, status return level and broadcast silence.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -18,6 +19,10 @@
 using namespace taugait::hardware;
 namespace a = ax12_address;
 using namespace std::chrono_literals;
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 namespace {
 const std::uint8_t kIds[] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
@@ -155,12 +160,9 @@ TEST(SerialPort, MissingPortIsNamed) {
 TEST(SerialPort, OnePortOneOpenerAndADeafDeviceFailsTheWrite) {
   Emulator emulator;
   SerialPort first(emulator.port());
-  try {
-    SerialPort second(emulator.port());
-    FAIL() << "a second opener";
-  } catch (const SerialError& e) {
-    EXPECT_NE(std::string(e.what()).find("is in use by another process"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { SerialPort second(emulator.port()); },
+              ThrowsMessage<SerialError>(HasSubstr("is in use by another process")))
+      << "a second opener";
   // The device stops reading: the pty's buffer fills, and a write fails in bounded time.
   emulator.stop_reading(true);
   const std::vector<std::uint8_t> packet(256, 0x55);
@@ -204,12 +206,9 @@ TEST(HardwareConfig, ANaNOrOutOfRangeCrouchPoseAndDuplicateIdsAreNamed) {
   n["joints"][3]["id"] = n["joints"][2]["id"].as<int>();
   const std::string path = ::testing::TempDir() + "/hardware-dup.yaml";
   std::ofstream(path) << n;
-  try {
-    taugait::hardware::load_hardware_config(path);
-    FAIL() << "duplicate servo id accepted";
-  } catch (const std::exception& ex) {
-    EXPECT_NE(std::string(ex.what()).find("is joint 2's too"), std::string::npos) << ex.what();
-  }
+  EXPECT_THAT([&] { taugait::hardware::load_hardware_config(path); },
+              ThrowsMessage<std::exception>(HasSubstr("is joint 2's too")))
+      << "duplicate servo id accepted";
 }
 
 TEST(HardwareConfig, EachJointsServoModelIsReadAndOneBusRunsOneProtocol) {
@@ -231,19 +230,12 @@ TEST(HardwareConfig, EachJointsServoModelIsReadAndOneBusRunsOneProtocol) {
   EXPECT_EQ(x.protocol(), taugait::robot::DxlProtocol::v2);
   EXPECT_EQ(x.joints[8].model->name, "XM430-W350");
   EXPECT_EQ(x.baud, 4000000u);
-  try {
-    load_with([](YAML::Node& n) { n["joints"][3]["model"] = "XL430-W250"; });
-    FAIL() << "a bus of two protocols was accepted";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("joints[3]"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("one bus runs one protocol"), std::string::npos) << e.what();
-  }
-  try {
-    load_with([](YAML::Node& n) { n["joints"][0]["model"] = "MX-64"; });
-    FAIL() << "an unknown model was accepted";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("'MX-64' is not a servo model taugait knows"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { load_with([](YAML::Node& n) { n["joints"][3]["model"] = "XL430-W250"; }); },
+              ThrowsMessage<std::exception>(AllOf(HasSubstr("joints[3]"), HasSubstr("one bus runs one protocol"))))
+      << "a bus of two protocols was accepted";
+  EXPECT_THAT([&] { load_with([](YAML::Node& n) { n["joints"][0]["model"] = "MX-64"; }); },
+              ThrowsMessage<std::exception>(HasSubstr("'MX-64' is not a servo model taugait knows")))
+      << "an unknown model was accepted";
   // Saved and loaded back with its models.
   const std::string saved = ::testing::TempDir() + "/hardware-models-saved.yaml";
   taugait::hardware::save_hardware_config(x, saved);

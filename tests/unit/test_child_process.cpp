@@ -1,5 +1,6 @@
 // Child processes: exit status, a program that is not there, the log, a cleared signal mask, and
 // a child stopped when its owner goes.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -12,8 +13,15 @@
 #include <taugait/process/child_process.hpp>
 
 namespace pr = taugait::process;
+using ::testing::AllOf;
+using ::testing::Field;
+using ::testing::Throws;
 
 namespace {
+MATCHER_P(WhatHas, text, "whose what() holds \"" + std::string(text) + "\"") {
+  return std::string(arg.what()).find(text) != std::string::npos;
+}
+
 pr::SpawnOptions program(const std::string& name, const std::string& log = "") {
   pr::SpawnOptions o;
   o.program = name;
@@ -24,13 +32,9 @@ pr::SpawnOptions program(const std::string& name, const std::string& log = "") {
 
 TEST(ChildProcess, ExitStatusAndAProgramThatIsNotThere) {
   EXPECT_EQ(pr::run_to_completion({"sh", "-c", "exit 3"}, program("sh")), 3);
-  try {
-    (void)pr::run_to_completion({"nope"}, program("taugait-no-such-program"));
-    FAIL() << "started a program that does not exist";
-  } catch (const pr::SpawnError& e) {
-    EXPECT_EQ(e.code, ENOENT);
-    EXPECT_NE(std::string(e.what()).find("taugait-no-such-program"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([] { (void)pr::run_to_completion({"nope"}, program("taugait-no-such-program")); },
+              Throws<pr::SpawnError>(AllOf(Field(&pr::SpawnError::code, ENOENT), WhatHas("taugait-no-such-program"))))
+      << "started a program that does not exist";
 }
 
 TEST(ChildProcess, StdoutAndStderrAreAppendedToTheLog) {
@@ -71,12 +75,11 @@ TEST(ChildProcess, AParentsBlockedSignalsAreNotPassedOnAndTheOwnerStopsItsChild)
 // directory used to read "cannot start `taugait`").
 TEST(ChildProcess, ALogThatCannotBeWrittenIsNamed) {
   const std::string log = "/nonexistent-dir/child.log";
-  try {
-    (void)pr::run_to_completion({"sh", "-c", "exit 0"}, program("sh", log));
-    FAIL() << "started with a log that cannot be written";
-  } catch (const pr::SpawnError& e) {
-    EXPECT_EQ(e.code, ENOENT);
-    EXPECT_NE(std::string(e.what()).find("its log '/nonexistent-dir/child.log' cannot be written"), std::string::npos)
-        << e.what();
-  }
+  EXPECT_THAT(
+      [&] {
+        (void)pr::run_to_completion({"sh", "-c", "exit 0"}, program("sh", log));
+      },
+      Throws<pr::SpawnError>(AllOf(Field(&pr::SpawnError::code, ENOENT),
+                                   WhatHas("its log '/nonexistent-dir/child.log' cannot be written"))))
+      << "started with a log that cannot be written";
 }

@@ -1,5 +1,6 @@
 // EvolutionRun: a run's generations as files, driven with outcomes of the test's own (no trial,
 // no DDS): the CSV row, the champion, the checkpoint, a failed generation, resuming.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -18,6 +19,10 @@ namespace es = taugait::evolution_service;
 namespace ev = taugait::evolution;
 namespace fs = std::filesystem;
 using taugait::test::read_text;
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 namespace {
 
@@ -100,13 +105,10 @@ TEST(EvolutionRun, AGenerationWithNoTrialThatRanIsRefusedAndNothingIsWritten) {
   es::EvolutionRun run(options(dir));
   run.record(outcomes(8, 1), 1.0);
   const std::string csv = read_text(dir / "generations.csv"), checkpoint = read_text(dir / "checkpoint.yaml");
-  try {
-    run.record(outcomes(8, 1, true), 1.0);
-    FAIL() << "a generation of errors was bred from";
-  } catch (const ev::InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("every trial of generation 1 failed (8 of 8)"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("no simulator"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { run.record(outcomes(8, 1, true), 1.0); },
+              ThrowsMessage<ev::InvalidInput>(
+                  AllOf(HasSubstr("every trial of generation 1 failed (8 of 8)"), HasSubstr("no simulator"))))
+      << "a generation of errors was bred from";
   EXPECT_EQ(run.population().generation(), 1u);
   EXPECT_EQ(read_text(dir / "generations.csv"), csv);
   EXPECT_EQ(read_text(dir / "checkpoint.yaml"), checkpoint);
@@ -171,12 +173,9 @@ TEST(EvolutionRun, ResumingWithConfigsOtherThanTheRunStartedWithIsRefusedNamingT
   std::ofstream(configs / "sim" / "trial.yaml") << trial;
   es::EvolutionOptions resume;
   resume.resume = dir.string();
-  try {
-    es::EvolutionRun run(resume);
-    FAIL() << "resumed with other configs";
-  } catch (const ev::InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("sim/trial.yaml differs"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { es::EvolutionRun run(resume); },
+              ThrowsMessage<ev::InvalidInput>(HasSubstr("sim/trial.yaml differs")))
+      << "resumed with other configs";
   // The same settings written differently are the same problem.
   trial.replace(trial.find("target_frequency: 0.50"), 22, "target_frequency: 1.320");
   std::ofstream(configs / "sim" / "trial.yaml") << trial;
@@ -207,17 +206,11 @@ TEST(EvolutionRun, EverySessionRecordsItsBinaryAndAnotherBinaryResumesOnlyWhenAl
   r.sessions.back().commit = "0123456789abcdef0123456789abcdef01234567";
   r.sessions.back().build_type = "Release";
   es::write_run_file(dir, r);
-  try {
-    es::EvolutionRun run(resume);
-    FAIL() << "resumed with another binary";
-  } catch (const ev::InvalidInput& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("computed by commit 0123456789abcdef0123456789abcdef01234567 (Release build)"),
-              std::string::npos)
-        << what;
-    EXPECT_NE(what.find(std::string(bi::commit())), std::string::npos) << what;
-    EXPECT_NE(what.find("--allow-other-binary"), std::string::npos) << what;
-  }
+  EXPECT_THAT([&] { es::EvolutionRun run(resume); },
+              ThrowsMessage<ev::InvalidInput>(
+                  AllOf(HasSubstr("computed by commit 0123456789abcdef0123456789abcdef01234567 (Release build)"),
+                        HasSubstr(std::string(bi::commit())), HasSubstr("--allow-other-binary"))))
+      << "resumed with another binary";
   EXPECT_EQ(es::read_run_file(dir).sessions.size(), 2u);  // nothing recorded by the refusal
   resume.allow_other_binary = true;
   { es::EvolutionRun forced(resume); }

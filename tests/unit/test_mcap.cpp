@@ -1,6 +1,7 @@
 // The MCAP writer and reader: what is written reads back (every compression, many chunks), a
 // file cut anywhere is refused, or read up to its last whole chunk on request, and a corrupt
 // chunk is named.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -10,6 +11,10 @@
 #include <taugait/recording/ros2msg_schemas.hpp>
 
 namespace rec = taugait::recording;
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 namespace {
 
@@ -95,13 +100,9 @@ TEST(Mcap, ACorruptChunkIsNamed) {
   f.seekp(200);  // inside the first chunk's records
   f.put('\x7f');
   f.close();
-  try {
-    rec::read_mcap(path);
-    FAIL() << "a corrupt chunk was read";
-  } catch (const rec::McapError& e) {
-    EXPECT_NE(std::string(e.what()).find("CRC"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { rec::read_mcap(path); },
+              ThrowsMessage<rec::McapError>(AllOf(HasSubstr("CRC"), HasSubstr(path.string()))))
+      << "a corrupt chunk was read";
 }
 
 TEST(Mcap, NotMcapIsRefused) {
@@ -201,14 +202,9 @@ TEST(Mcap, AChunkClaimingAHugeSizeIsRefusedWithoutAllocatingIt) {
   for (const std::uint64_t claim : {std::uint64_t{6} << 30, std::uint64_t{1} << 40}) {
     for (int i = 0; i < 8; ++i) bytes[first + 9 + 16 + i] = static_cast<char>((claim >> (8 * i)) & 0xff);
     put_bytes(temp("claims-bad.mcap"), bytes);
-    try {
-      rec::read_mcap(temp("claims-bad.mcap"));
-      FAIL() << "a chunk of " << claim << " bytes was believed";
-    } catch (const rec::McapError& e) {
-      EXPECT_NE(std::string(e.what()).find("bytes uncompressed, more than the 256 MiB a chunk may hold"),
-                std::string::npos)
-          << e.what();
-    }
+    EXPECT_THAT([&] { rec::read_mcap(temp("claims-bad.mcap")); },
+                ThrowsMessage<rec::McapError>(HasSubstr("bytes uncompressed, more than the 256 MiB a chunk may hold")))
+        << "a chunk of " << claim << " bytes was believed";
     EXPECT_FALSE(rec::read_mcap(temp("claims-bad.mcap"), true).complete);
   }
   EXPECT_THROW(rec::read_mcap("/dev/zero"), rec::McapError);

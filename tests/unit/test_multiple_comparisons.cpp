@@ -1,4 +1,5 @@
 // Holm's adjustment against values worked by hand (and the textbook properties it must keep).
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +9,9 @@
 
 using taugait::experiment::holm_adjusted;
 using taugait::experiment::holm_adjusted_secondary;
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 TEST(Holm, MatchesAHandWorkedExample) {
   // Sorted: 0.005 x 4 = 0.02; 0.01 x 3 = 0.03; 0.03 x 2 = 0.06; 0.04 x 1 = 0.04 -> max(0.06, 0.04).
@@ -45,12 +49,12 @@ TEST(Holm, NeverBelowTheRawPNorAboveBonferroni) {
 }
 
 TEST(Holm, ANonProbabilityIsNamed) {
-  try {
-    holm_adjusted({0.1, NAN});
-    FAIL() << "NaN accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("p[1]"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT(
+      [&] {
+        holm_adjusted({0.1, NAN});
+      },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("p[1]")))
+      << "NaN accepted";
   EXPECT_THROW(holm_adjusted({1.5}), std::invalid_argument);
   EXPECT_THROW(holm_adjusted({-0.1}), std::invalid_argument);
 }

@@ -1,3 +1,4 @@
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -6,6 +7,9 @@
 #include <taugait/evolution/neat_config.hpp>
 
 using namespace taugait::evolution;
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 namespace {
 std::string error_of(const std::string& yaml) {
@@ -67,16 +71,8 @@ TEST(NeatConfig, ARepeatedKeyOrAnEmptyFileIsAnError) {
   // An empty (or comments-only) file would mean the built-in 150 x 150, not the file's intent.
   const std::string empty = ::testing::TempDir() + "/empty-neat.yaml";
   std::ofstream(empty) << "# nothing here\n";
-  try {
-    load_neat_config(empty);
-    FAIL() << "an empty NEAT config was accepted";
-  } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("the file has no settings"), std::string::npos) << e.what();
-  }
-  try {
-    load_neat_config(::testing::TempDir());
-    FAIL() << "a directory was read as a config";
-  } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { load_neat_config(empty); }, ThrowsMessage<InvalidInput>(HasSubstr("the file has no settings")))
+      << "an empty NEAT config was accepted";
+  EXPECT_THAT([&] { load_neat_config(::testing::TempDir()); }, ThrowsMessage<InvalidInput>(HasSubstr("is a directory")))
+      << "a directory was read as a config";
 }

@@ -2,6 +2,7 @@
 // pseudo-terminal: ping, read and write with error codes, one Sync Read for 18 servos with a
 // silent one's gap, Sync Write of goals, scan in both protocols (and auto), renumbering, a baud
 // change to 2 Mbps, live readings and calibration; and the emulator's wire time.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <taugait/hardware/bus_tools.hpp>
@@ -12,6 +13,9 @@ using namespace taugait;
 using namespace taugait::hardware;
 namespace p2 = protocol2;
 using namespace std::chrono_literals;
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 namespace {
 std::vector<std::uint8_t> ids_upto(int n) {
@@ -140,12 +144,8 @@ TEST(BusToolsProtocol2, RenumberChangeBaudReadAndCalibrate) {
     set_servo_id(bus, 1, 9);
     EXPECT_TRUE(bus.ping(9));
     EXPECT_FALSE(bus.ping(1));
-    try {
-      set_servo_id(bus, 9, 2);
-      FAIL() << "a taken id was accepted";
-    } catch (const BusToolError& e) {
-      EXPECT_NE(std::string(e.what()).find("already answers as id 2"), std::string::npos) << e.what();
-    }
+    EXPECT_THAT([&] { set_servo_id(bus, 9, 2); }, ThrowsMessage<BusToolError>(HasSubstr("already answers as id 2")))
+        << "a taken id was accepted";
   }
   set_servo_baud(emulator.port(), 57600, 2, 2000000, robot::DxlProtocol::v2);
   SerialPort fast(emulator.port(), 2000000);

@@ -1,4 +1,5 @@
 // The ROS 2 mirrors' conversions: joint names in servo order, the base pose as odom -> root link.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <fastdds/rtps/common/SerializedPayload.h>
@@ -11,6 +12,9 @@
 
 namespace rd = taugait::robot_dds;
 namespace robot = taugait::robot;
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 namespace {
 
@@ -73,12 +77,9 @@ TEST(RosMirror, TfIsTheBasePoseFromOdomToTheRootLink) {
 
 TEST(RosMirror, RootLinkComesFromTheUrdf) {
   EXPECT_EQ(rd::urdf_root_link(quadratot_urdf(), "quadratot.urdf"), "torso_a");
-  try {
-    rd::urdf_root_link("<robot name='x'><oops/>", "broken.urdf");
-    FAIL() << "a broken URDF was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("broken.urdf"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { rd::urdf_root_link("<robot name='x'><oops/>", "broken.urdf"); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("broken.urdf")))
+      << "a broken URDF was accepted";
 }
 
 // The bytes ROS 2 readers decode, laid out by hand from the CDR rules and sensor_msgs/JointState

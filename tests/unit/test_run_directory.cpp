@@ -1,4 +1,5 @@
 // The run directory: unique run ids, the exclusive lock, run.yaml round trip.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
@@ -14,6 +15,9 @@
 
 namespace es = taugait::evolution_service;
 namespace fs = std::filesystem;
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 namespace {
 fs::path fresh(const std::string& name) {
@@ -69,12 +73,9 @@ TEST(RunDirectory, OnlyOneHolderOfTheLock) {
     std::string holder;
     EXPECT_TRUE(es::run_directory_locked(d, &holder));
     EXPECT_EQ(holder, "process " + std::to_string(::getpid()));
-    try {
-      es::RunDirectoryLock second(d);
-      FAIL() << "two holders";
-    } catch (const taugait::evolution::InvalidInput& e) {
-      EXPECT_NE(std::string(e.what()).find("is in use by process"), std::string::npos) << e.what();
-    }
+    EXPECT_THAT([&] { es::RunDirectoryLock second(d); },
+                ThrowsMessage<taugait::evolution::InvalidInput>(HasSubstr("is in use by process")))
+        << "two holders";
     // The lock file does not make the directory look like someone else's.
     EXPECT_NO_THROW(es::check_new_run_directory(d));
   }
@@ -138,12 +139,9 @@ TEST(RunDirectory, AFileMerelyNamedRunYamlDoesNotMakeADirectoryARun) {
   const fs::path d = fresh("not-a-run");
   std::ofstream(d / "run.yaml") << "steps: []\n";
   std::ofstream(d / "notes.txt") << "mine\n";
-  try {
-    es::check_new_run_directory(d);
-    FAIL() << "a directory of somebody's files was taken for a run";
-  } catch (const taugait::evolution::InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("is not empty"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { es::check_new_run_directory(d); },
+              ThrowsMessage<taugait::evolution::InvalidInput>(HasSubstr("is not empty")))
+      << "a directory of somebody's files was taken for a run";
   fs::remove(d / "notes.txt");
   EXPECT_THROW(es::check_new_run_directory(d), taugait::evolution::InvalidInput) << "run.yaml is not ours";
   // A run of ours that never finished a generation may start again.
@@ -157,22 +155,16 @@ TEST(RunDirectory, TheLockIsNeverFollowedThroughALinkNorTakenFromAnotherKindOfFi
   const fs::path precious = d.parent_path() / "precious.txt";
   std::ofstream(precious) << "keep me\n";
   fs::create_symlink(precious, d / "run.lock");
-  try {
-    es::RunDirectoryLock lock(d);
-    FAIL() << "the lock followed a symlink";
-  } catch (const taugait::evolution::InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("symbolic link"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { es::RunDirectoryLock lock(d); },
+              ThrowsMessage<taugait::evolution::InvalidInput>(HasSubstr("symbolic link")))
+      << "the lock followed a symlink";
   EXPECT_EQ(text_of(precious), "keep me\n");
   fs::remove(d / "run.lock");
   ASSERT_EQ(::mkfifo((d / "run.lock").c_str(), 0600), 0);
   EXPECT_THROW(es::RunDirectoryLock lock(d), taugait::evolution::InvalidInput);
   // Another purpose, another file and another message (a study's lock).
   es::RunDirectoryLock study(d, "study.lock", "this study is already running");
-  try {
-    es::RunDirectoryLock second(d, "study.lock", "this study is already running");
-    FAIL() << "two holders";
-  } catch (const taugait::evolution::InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("(this study is already running)"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { es::RunDirectoryLock second(d, "study.lock", "this study is already running"); },
+              ThrowsMessage<taugait::evolution::InvalidInput>(HasSubstr("(this study is already running)")))
+      << "two holders";
 }

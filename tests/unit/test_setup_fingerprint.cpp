@@ -1,5 +1,6 @@
 // The set-up fingerprint: equal for the same problem however the files are laid out, different
 // (naming the file) when a setting that changes a trial's score differs.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -12,6 +13,9 @@
 namespace fs = std::filesystem;
 using taugait::gait::fingerprint_difference;
 using taugait::gait::setup_fingerprint;
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 namespace {
 const fs::path kConfigs = fs::path(TAUGAIT_SOURCE_DIR) / "configs";
@@ -84,12 +88,9 @@ TEST(SetupFingerprint, AConfigThatIsADeviceIsRefusedAtOnce) {
   const fs::path dir = edited("device", "sim/trial.yaml", "duration", "duration");
   fs::remove(dir / "sim" / "trial.yaml");
   fs::create_symlink("/dev/zero", dir / "sim" / "trial.yaml");
-  try {
-    setup_fingerprint(dir.string());
-    FAIL() << "a device was read";
-  } catch (const taugait::evolution::InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("is a character device, not a regular file"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { setup_fingerprint(dir.string()); },
+              ThrowsMessage<taugait::evolution::InvalidInput>(HasSubstr("is a character device, not a regular file")))
+      << "a device was read";
 }
 
 TEST(SetupFingerprint, TheStandardFnv1aAndTheLegacyFormStillCompares) {

@@ -1,5 +1,6 @@
 // The trial signals file: what is written reads back bit for bit, old files still read, and a
 // bad one is named.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +9,9 @@
 #include <taugait/sim/signals_csv.hpp>
 
 using namespace taugait;
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 namespace {
 
@@ -97,10 +101,7 @@ TEST(SignalsCsv, RowsOutOfTimeOrderOrSpanningMoreThanADayAreRefused) {
   EXPECT_NE(refusal(-1).find(":3: time -1 is before the previous row's 0"), std::string::npos) << refusal(-1);
   EXPECT_NE(refusal(1e308).find("more than 86400 s after the first row's"), std::string::npos) << refusal(1e308);
   EXPECT_EQ(refusal(0.5 / 160), "");
-  try {
-    sim::read_signals_csv("/dev/zero", kNames);
-    FAIL() << "a device was read";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("is a character device, not a regular file"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { sim::read_signals_csv("/dev/zero", kNames); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("is a character device, not a regular file")))
+      << "a device was read";
 }

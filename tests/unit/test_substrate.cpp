@@ -1,4 +1,5 @@
 // CPPN evaluation, the HyperNEAT / tau-HyperNEAT decoder and the substrate's delay lines.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +14,9 @@
 #include <taugait/evolution/substrate_network.hpp>
 
 using namespace taugait::evolution;
+
+using ::testing::StrEq;
+using ::testing::ThrowsMessage;
 
 namespace {
 
@@ -196,13 +200,10 @@ TEST(Substrate, TheFixedDelaysAreUniformOverTheRangeAndPinnedBitForBit) {
 }
 
 TEST(Substrate, AnUnknownMethodIsNamedWithTheKnownOnes) {
-  try {
-    method_from_name("tau-hyper");
-    FAIL() << "no throw";
-  } catch (const InvalidInput& e) {
-    EXPECT_STREQ(e.what(),
-                 "unknown method 'tau-hyper' (hyperneat, tau-hyperneat, tau-zero, tau-fixed, hyperneat-leaky)");
-  }
+  EXPECT_THAT([&] { method_from_name("tau-hyper"); },
+              ThrowsMessage<InvalidInput>(
+                  StrEq("unknown method 'tau-hyper' (hyperneat, tau-hyperneat, tau-zero, tau-fixed, hyperneat-leaky)")))
+      << "no throw";
 }
 
 TEST(Substrate, WithoutTheOscillatorTheDriveCellsAreABias) {

@@ -1,6 +1,7 @@
 // The trial options that reproduce the paper's code where it differs from its text: frequency in
 // direction changes per second, 40 Hz command averaging, distance from 1 s, a still leg failing
 // the trial. Each on hand-made signals through the same TrialScorer every trial uses.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,9 @@
 #include <taugait/sim/trial.hpp>
 
 using namespace taugait;
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 namespace {
 // A trial of `ticks` at 160 Hz in which every joint follows a 1 Hz sine of 0.3 rad, except the
@@ -175,12 +179,9 @@ TEST(TrialOptions, AnUncappedDistanceKeepsPayingThroughTheProduct) {
   EXPECT_NEAR(far.fitness_distance, 19.2, 1e-9);
   EXPECT_NEAR(far.fitness, 19.2 * far.fitness_frequency / 10, 1e-9);
   EXPECT_GT(far.fitness, 10.0 * far.fitness_frequency / 10);
-  try {
-    sim::parse_trial_params("distance_cap: false\n", "t.yaml");
-    FAIL() << "an uncapped distance under min is still capped";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("combine: product"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { sim::parse_trial_params("distance_cap: false\n", "t.yaml"); },
+              ThrowsMessage<std::exception>(HasSubstr("combine: product")))
+      << "an uncapped distance under min is still capped";
   EXPECT_EQ(sim::parse_trial_params("distance_cap: false\ncombine: product\n", "t.yaml").combine,
             sim::FitnessCombination::product);
 }

@@ -3,6 +3,7 @@
 // limits, whole registers, read-only registers), Status Return Level, the Hardware Error Status
 // with its alert bit and what clears it, Sync Read in the order asked with a silent servo's gap,
 // Sync and Bulk Write, broadcast ping, and a CRC error answered as one.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <taugait/hardware/virtual_x_bus.hpp>
@@ -11,6 +12,10 @@
 using namespace taugait;
 using namespace taugait::hardware;
 namespace p2 = protocol2;
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 namespace {
 const robot::ServoModel& xl430() {
@@ -58,13 +63,9 @@ TEST(ServoModels, KnowTheirProtocolsUnitsAndAddressesAndRefuseAnUnknownName) {
   EXPECT_EQ(ax.position_count(0), 512);
   EXPECT_NEAR(xl.position_rad(1024), -std::numbers::pi / 2, 1e-12);
   EXPECT_GT(xm.stall_torque_nm, xl.stall_torque_nm);
-  try {
-    robot::servo_model("MX-28");
-    FAIL() << "an unknown model was accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("'MX-28'"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("XM430-W350"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { robot::servo_model("MX-28"); },
+              ThrowsMessage<std::invalid_argument>(AllOf(HasSubstr("'MX-28'"), HasSubstr("XM430-W350"))))
+      << "an unknown model was accepted";
   EXPECT_EQ(robot::find_servo_model("xl"), nullptr);  // too short to be a name
 }
 

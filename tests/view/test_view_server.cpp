@@ -1,5 +1,6 @@
 // The view's HTTP side on loopback, driven by cpp-httplib's client: the routes it serves, what it
 // refuses, the event stream's newest-only delivery, and a client that leaves mid-stream.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <httplib.h>
@@ -23,6 +24,9 @@
 
 using namespace taugait;
 using namespace std::chrono_literals;
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 namespace {
 
@@ -188,12 +192,9 @@ TEST(ViewServer, APortInUseIsNamed) {
   view::ViewServer first(model, page(), any_port());
   view::ServerOptions same = any_port();
   same.port = first.port();
-  try {
-    view::ViewServer second(model, page(), same);
-    FAIL() << "bound a port already in use";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("127.0.0.1:" + std::to_string(first.port())), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { view::ViewServer second(model, page(), same); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("127.0.0.1:" + std::to_string(first.port()))))
+      << "bound a port already in use";
 }
 
 TEST(ViewServer, StoppingEndsOpenStreams) {
