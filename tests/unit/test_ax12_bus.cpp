@@ -149,12 +149,8 @@ TEST(Ax12Bus, CorruptedRepliesAreRefused) {
 }
 
 TEST(SerialPort, MissingPortIsNamed) {
-  try {
-    SerialPort p("/dev/ttyNOPE");
-    FAIL();
-  } catch (const SerialError& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot open serial port '/dev/ttyNOPE'"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { SerialPort p("/dev/ttyNOPE"); },
+              ThrowsMessage<SerialError>(HasSubstr("cannot open serial port '/dev/ttyNOPE'")));
 }
 
 TEST(SerialPort, OnePortOneOpenerAndADeafDeviceFailsTheWrite) {
@@ -310,11 +306,6 @@ TEST(HardwareConfig, SaveThenLoadGivesTheSameConfigAndTheOldTimeoutKeyIsExplaine
   save_hardware_config(c, path);
   EXPECT_EQ(load_hardware_config(path), c);
   std::ofstream(path, std::ios::app) << "read_timeout_ms: 3\n";
-  try {
-    load_hardware_config(path);
-    FAIL();
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("read_timeout_ms"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("read_margin_ms"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { load_hardware_config(path); },
+              ThrowsMessage<std::exception>(AllOf(HasSubstr("read_timeout_ms"), HasSubstr("read_margin_ms"))));
 }

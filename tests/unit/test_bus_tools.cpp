@@ -1,6 +1,7 @@
 // The bus set-up tools against the emulator (scan at several baud rates, renumbering, baud
 // changes, calibration into a config copy) and the adapter-latency handling against a fake sysfs
 // tree (a latency timer lowered when writable; the exact fix named when it is not).
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -18,6 +19,9 @@ using namespace taugait::hardware;
 namespace a = ax12_address;
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 namespace {
 template <class Fn>
@@ -60,18 +64,9 @@ TEST(BusTools, SetIdRenumbersAndRefusesAnIdInUse) {
   Emulator emulator;
   SerialPort port(emulator.port());
   Ax12Bus bus(port, 20ms);
-  try {
-    set_servo_id(bus, 8, 3);
-    FAIL();
-  } catch (const BusToolError& e) {
-    EXPECT_NE(std::string(e.what()).find("a servo already answers as id 3"), std::string::npos) << e.what();
-  }
-  try {
-    set_servo_id(bus, 42, 43);
-    FAIL();
-  } catch (const BusToolError& e) {
-    EXPECT_NE(std::string(e.what()).find("no servo answers as id 42"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { set_servo_id(bus, 8, 3); },
+              ThrowsMessage<BusToolError>(HasSubstr("a servo already answers as id 3")));
+  EXPECT_THAT([&] { set_servo_id(bus, 42, 43); }, ThrowsMessage<BusToolError>(HasSubstr("no servo answers as id 42")));
   set_servo_id(bus, 8, 12);
   EXPECT_TRUE(bus.ping(12));
   EXPECT_FALSE(bus.ping(8));
@@ -83,13 +78,8 @@ TEST(BusTools, SetIdNamesAServoThatIsSilentAfterTheChange) {
   Ax12Bus bus(port, 20ms);
   // Servo 7 takes the write but never answers as 13 (as if it lost power during the EEPROM write).
   emulator.with_bus([](VirtualBus& b) { return b.faults().silent.insert(13); });
-  try {
-    set_servo_id(bus, 7, 13);
-    FAIL();
-  } catch (const BusToolError& e) {
-    EXPECT_NE(std::string(e.what()).find("servo 7 does not answer as id 13 after the change"), std::string::npos)
-        << e.what();
-  }
+  EXPECT_THAT([&] { set_servo_id(bus, 7, 13); },
+              ThrowsMessage<BusToolError>(HasSubstr("servo 7 does not answer as id 13 after the change")));
   EXPECT_FALSE(bus.ping(7));  // it did change: the error is about the silence, not a refused write
 }
 
@@ -139,12 +129,8 @@ TEST(BusTools, CalibrationRecordsTheZeroPoseOffsetsIntoACopyOfTheConfig) {
   EXPECT_EQ(load_hardware_config(path), cal);
   // A silent servo: nothing is produced, and it is named.
   emulator.with_bus([](VirtualBus& b) { return b.faults().silent.insert(8); });
-  try {
-    calibrate_offsets(bus, c);
-    FAIL();
-  } catch (const BusToolError& e) {
-    EXPECT_NE(std::string(e.what()).find("no answer from midline (servo 8)"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { calibrate_offsets(bus, c); },
+              ThrowsMessage<BusToolError>(HasSubstr("no answer from midline (servo 8)")));
 }
 
 TEST(AdapterLatency, ATimerOf16MsIsSetTo1WhereWritable) {

@@ -1,5 +1,6 @@
 // The gait-coordination metric on signals whose answer is known: legs in phase, in anti-phase
 // pairs (a trot), in a quarter-phase sequence (a four-beat walk), with a still leg, with noise.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +12,9 @@
 
 using taugait::experiment::measure_coordination;
 using taugait::experiment::pair_index;
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 namespace {
 
@@ -128,12 +132,8 @@ TEST(Coordination, BadInputIsNamed) {
   EXPECT_THROW(measure_coordination({}, kRate), std::invalid_argument);
   auto ragged = legs({0, 0});
   ragged[1].pop_back();
-  try {
-    measure_coordination(ragged, kRate);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("leg 1 has 959 samples"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { measure_coordination(ragged, kRate); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("leg 1 has 959 samples")));
   auto nan = legs({0, 0});
   nan[0][5] = std::nan("");
   EXPECT_THROW(measure_coordination(nan, kRate), std::invalid_argument);

@@ -1,3 +1,4 @@
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +8,9 @@
 #include <taugait/evolution/innovation_record.hpp>
 
 using namespace taugait::evolution;
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 namespace {
 // 2 inputs (0, 1), 1 output (2), hidden 3: 0->2, 1->3, 3->2
@@ -62,12 +66,7 @@ TEST(Genome, EveryDefectIsNamed) {
   g = small();
   g.nodes[2].kind = NodeKind::hidden;
   EXPECT_NE(defect(g).find("wrong kind"), std::string::npos);
-  try {
-    validate(small(), 5u, 4u);
-    FAIL();
-  } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("has 2 inputs, expected 5"), std::string::npos);
-  }
+  EXPECT_THAT([&] { validate(small(), 5u, 4u); }, ThrowsMessage<InvalidInput>(HasSubstr("has 2 inputs, expected 5")));
 }
 
 TEST(Genome, ReachesFollowsLinks) {

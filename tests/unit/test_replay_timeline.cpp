@@ -1,5 +1,6 @@
 // What `taugait view --replay` plays, from a `run --csv` file and from an MCAP recording with a
 // hot swap in it.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <fastdds/rtps/common/SerializedPayload.h>
@@ -14,6 +15,9 @@
 #include <taugait/view/replay_timeline.hpp>
 
 using namespace taugait;
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 namespace {
 
@@ -91,22 +95,13 @@ TEST(ReplayTimeline, AnMcapRecordingPosesEachJointStateWithTheNewestOdometryAndN
 TEST(ReplayTimeline, AFileThatCannotBePlayedIsNamed) {
   const std::string path = ::testing::TempDir() + "/not-a-trial.txt";
   std::ofstream(path) << "hello\n";
-  try {
-    view::load_replay(path);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { view::load_replay(path); }, ThrowsMessage<std::invalid_argument>(HasSubstr(path)));
   EXPECT_THROW(view::load_replay(::testing::TempDir() + "/missing.mcap"), std::invalid_argument);
   const std::string empty = ::testing::TempDir() + "/no-states.mcap";
   {
     recording::McapWriter w(empty, recording::Compression::none);
     w.close();
   }
-  try {
-    view::load_replay(empty);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("no rt/taugait/joint_state channel"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { view::load_replay(empty); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("no rt/taugait/joint_state channel")));
 }

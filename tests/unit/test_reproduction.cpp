@@ -1,4 +1,5 @@
 // The variation operators keep every genome valid, and each does what NEAT says it does.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +10,9 @@
 #include <taugait/evolution/reproduction.hpp>
 
 using namespace taugait::evolution;
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 namespace {
 NeatConfig cppn_config() {
@@ -183,10 +187,6 @@ TEST(Reproduction, GrowthStopsAtTheSizeCap) {
 TEST(Reproduction, TheSizeCapIsAConfigKeyBoundedByTheWire) {
   EXPECT_EQ(parse_neat_config("max_nodes: 40\nmax_connections: 90\n").max_connections, 90u);
   EXPECT_EQ(parse_neat_config("population_size: 10\n").max_nodes, kGenomeMaxNodes);
-  try {
-    parse_neat_config("max_nodes: 257\n", "n.yaml");
-    FAIL();
-  } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("key 'max_nodes': value 257 is outside [1, 256]"), std::string::npos);
-  }
+  EXPECT_THAT([&] { parse_neat_config("max_nodes: 257\n", "n.yaml"); },
+              ThrowsMessage<InvalidInput>(HasSubstr("key 'max_nodes': value 257 is outside [1, 256]")));
 }

@@ -74,15 +74,9 @@ TEST(SignalsCsv, AFileWithoutTheQuaternionReadsWithTheIdentity) {
 TEST(SignalsCsv, ABadFileIsNamedWithItsLineAndColumn) {
   const std::string path = write(sample());
   std::ofstream(path, std::ios::app) << "0.5,x\n";
-  try {
-    sim::read_signals_csv(path, kNames);
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(
-        std::string(e.what()).find(path + ":7: 2 cells, the header has 26: no value for 'position_upper_left_hip'"),
-        std::string::npos)
-        << e.what();
-  }
+  EXPECT_THAT([&] { sim::read_signals_csv(path, kNames); },
+              ThrowsMessage<std::invalid_argument>(
+                  HasSubstr(path + ":7: 2 cells, the header has 26: no value for 'position_upper_left_hip'")));
   EXPECT_THROW(sim::read_signals_csv(path, {"a", "b"}), std::invalid_argument);  // no position_a column
   EXPECT_THROW(sim::read_signals_csv(::testing::TempDir() + "/no-such.csv", kNames), std::invalid_argument);
 }

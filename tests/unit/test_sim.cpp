@@ -1,4 +1,5 @@
 // The simulator: the URDF, the servo model, physical sanity, the paper's fitness, determinism.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,6 +18,9 @@
 
 using namespace taugait;
 using namespace taugait::sim;
+
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 namespace {
 
@@ -63,15 +67,15 @@ TEST(RobotModel, MassJointsAndLimitsMatchTheRobot) {
 
 TEST(RobotModel, BadUrdfIsNamed) {
   EXPECT_THROW(parse_robot_model("<robot name='x'>", "bad.urdf"), ModelError);
-  try {
-    parse_robot_model(
-        "<robot name='x'><link name='a'><inertial><mass value='1'/><inertia ixx='1' ixy='0' ixz='0' iyy='1' iyz='0' "
-        "izz='1'/></inertial></link></robot>",
-        "one-link.urdf");
-    FAIL();
-  } catch (const ModelError& e) {
-    EXPECT_NE(std::string(e.what()).find("servo joint 'upper_left_hip' is missing"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT(
+      [&] {
+        parse_robot_model(
+            "<robot name='x'><link name='a'><inertial><mass value='1'/><inertia ixx='1' ixy='0' ixz='0' iyy='1' "
+            "iyz='0' "
+            "izz='1'/></inertial></link></robot>",
+            "one-link.urdf");
+      },
+      ThrowsMessage<ModelError>(HasSubstr("servo joint 'upper_left_hip' is missing")));
 }
 
 TEST(RobotModel, UnphysicalUrdfValuesAreNamed) {
@@ -343,18 +347,10 @@ TEST(Fitness, ReversalsAreCountedWithHysteresis) {
 }
 
 TEST(SimConfig, UnknownKeysAndBadValuesAreNamed) {
-  try {
-    parse_trial_params("duraton: 6\n", "trial.yaml");
-    FAIL();
-  } catch (const config::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("key 'duraton': unknown setting"), std::string::npos);
-  }
-  try {
-    parse_trial_params("fall_policy: bounce\n", "trial.yaml");
-    FAIL();
-  } catch (const config::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("'bounce' is not one of"), std::string::npos);
-  }
+  EXPECT_THAT([&] { parse_trial_params("duraton: 6\n", "trial.yaml"); },
+              ThrowsMessage<config::ConfigError>(HasSubstr("key 'duraton': unknown setting")));
+  EXPECT_THAT([&] { parse_trial_params("fall_policy: bounce\n", "trial.yaml"); },
+              ThrowsMessage<config::ConfigError>(HasSubstr("'bounce' is not one of")));
   EXPECT_THROW(parse_trial_params("legs: [[0, 9]]\n", "trial.yaml"), config::ConfigError);
   EXPECT_THROW(load_physics_params("/nonexistent.yaml"), config::ConfigError);
 }

@@ -15,6 +15,7 @@
 
 using namespace taugait::evolution;
 
+using ::testing::HasSubstr;
 using ::testing::StrEq;
 using ::testing::ThrowsMessage;
 
@@ -319,20 +320,14 @@ TEST(GaitController, OutputsMapOntoJointRangesAndFeedBack) {
 
 TEST(Substrate, LayoutErrorsNameTheKey) {
   EXPECT_THROW(parse_substrate_layout("inputs: []\n", "l.yaml"), InvalidInput);
-  try {
-    parse_substrate_layout("weight_threshold: 2\n", "l.yaml");
-    FAIL();
-  } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("key 'weight_threshold'"), std::string::npos);
-  }
-  try {
-    parse_substrate_layout("inputs: [{x: 0, y: 0, colour: red}]\nhidden: [{x: 0, y: 0}]\noutputs: [{x: 0, y: 0}]\n",
-                           "l.yaml");
-    FAIL();
-  } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("l.yaml: inputs[0]: key 'colour': unknown setting"), std::string::npos)
-        << e.what();
-  }
+  EXPECT_THAT([&] { parse_substrate_layout("weight_threshold: 2\n", "l.yaml"); },
+              ThrowsMessage<InvalidInput>(HasSubstr("key 'weight_threshold'")));
+  EXPECT_THAT(
+      [&] {
+        parse_substrate_layout("inputs: [{x: 0, y: 0, colour: red}]\nhidden: [{x: 0, y: 0}]\noutputs: [{x: 0, y: 0}]\n",
+                               "l.yaml");
+      },
+      ThrowsMessage<InvalidInput>(HasSubstr("l.yaml: inputs[0]: key 'colour': unknown setting")));
 }
 
 namespace {
@@ -403,12 +398,9 @@ TEST(Substrate, HyperNeatLeakyPaintsHyperNeatsWeightsOnLeakyNodesWithoutDelays) 
   std::ifstream in(kLayout);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_DOUBLE_EQ(parse_substrate_layout(text + "\nleak_ticks: 8\n").leak_ticks, 8.0);
-  try {
-    parse_substrate_layout(text + "\nleak_ticks: 0.5\n");
-    ADD_FAILURE() << "a time constant under one tick was accepted";
-  } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("leak_ticks"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { parse_substrate_layout(text + "\nleak_ticks: 0.5\n"); },
+              ThrowsMessage<InvalidInput>(HasSubstr("leak_ticks")))
+      << "a time constant under one tick was accepted";
 }
 
 TEST(SubstrateNetwork, ALeakyNodeMovesItsLeakOfTheWayToItsActivationEachTick) {

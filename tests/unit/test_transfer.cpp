@@ -1,4 +1,5 @@
 // The sim-to-real comparison's arithmetic on hand-made signals, and the signals file it reads.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +10,8 @@
 
 using namespace taugait::experiment;
 
+using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 namespace {
 JointSignals constant(std::size_t ticks, double command, double position, double dt = 1.0 / 160) {
   JointSignals s;
@@ -64,13 +67,7 @@ TEST(Transfer, TheSignalsFileIsReadAndABadOneNamed) {
   EXPECT_DOUBLE_EQ(s.command[1][4], 0.4);
   EXPECT_DOUBLE_EQ(s.position[1][4], -0.4);
   std::ofstream(path, std::ios::app) << "0.01875,1,2\n";
-  try {
-    read_signals_csv(path);
-    FAIL();
-  } catch (const taugait::evolution::InvalidInput& e) {
-    EXPECT_NE(
-        std::string(e.what()).find(path + ":5: 3 cells, the header has 22: no value for 'position_upper_left_hip'"),
-        std::string::npos)
-        << e.what();
-  }
+  EXPECT_THAT([&] { read_signals_csv(path); },
+              ThrowsMessage<taugait::evolution::InvalidInput>(
+                  HasSubstr(path + ":5: 3 cells, the header has 22: no value for 'position_upper_left_hip'")));
 }

@@ -119,12 +119,8 @@ TEST(TrialOptions, TheFrequencyRuleParsesAndABadOneIsNamed) {
   EXPECT_EQ(sim::parse_trial_params("frequency_rule: sustained\n", "t.yaml").frequency_rule,
             sim::FrequencyRule::sustained);
   EXPECT_EQ(sim::parse_trial_params("{}\n", "t.yaml").frequency_rule, sim::FrequencyRule::window);
-  try {
-    sim::parse_trial_params("frequency_rule: halves\n", "t.yaml");
-    FAIL();
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("'halves' is not one of sustained, window"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { sim::parse_trial_params("frequency_rule: halves\n", "t.yaml"); },
+              ThrowsMessage<std::exception>(HasSubstr("'halves' is not one of sustained, window")));
 }
 
 TEST(TrialOptions, CommandAveragingHoldsTheMeanOfFourTicks) {
@@ -149,18 +145,10 @@ TEST(TrialOptions, TheCodesSettingsParseAndBadOnesAreNamed) {
   EXPECT_EQ(p.distance_window_start, 1.0);
   EXPECT_TRUE(p.still_leg_fails);
   EXPECT_EQ(p.target_frequency, 2.64);
-  try {
-    sim::parse_trial_params("command_averaging: 0\n", "t.yaml");
-    FAIL();
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("command_averaging"), std::string::npos) << e.what();
-  }
-  try {
-    sim::parse_trial_params("frequency_unit: hertz\n", "t.yaml");
-    FAIL();
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("'hertz' is not one of cycles, reversals"), std::string::npos) << e.what();
-  }
+  EXPECT_THAT([&] { sim::parse_trial_params("command_averaging: 0\n", "t.yaml"); },
+              ThrowsMessage<std::exception>(HasSubstr("command_averaging")));
+  EXPECT_THAT([&] { sim::parse_trial_params("frequency_unit: hertz\n", "t.yaml"); },
+              ThrowsMessage<std::exception>(HasSubstr("'hertz' is not one of cycles, reversals")));
 }
 
 TEST(TrialOptions, AnUncappedDistanceKeepsPayingThroughTheProduct) {
