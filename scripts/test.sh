@@ -12,3 +12,10 @@ scripts/isolated ctest --test-dir build --output-on-failure -j"$(nproc)" --timeo
 if [[ $# -eq 0 && ${TAUGAIT_FUZZ_SECONDS:-30} != 0 ]]; then
   TAUGAIT_FUZZ_SECONDS=${TAUGAIT_FUZZ_SECONDS:-30} scripts/fuzz.sh
 fi
+# The cores that run threads of their own, under ThreadSanitizer (a report fails the run): the
+# thread-pool evaluator, the view server, and the serial port with the servo emulator's thread
+# under the bus and the servo robot. TAUGAIT_TSAN=0 skips it.
+if [[ $# -eq 0 && ${TAUGAIT_TSAN:-1} != 0 ]]; then
+  TAUGAIT_SANITIZE_TARGETS="test_batch_evaluator test_view_server test_ax12_bus test_servo_robot" \
+    scripts/sanitize.sh thread
+fi

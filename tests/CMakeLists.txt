@@ -59,6 +59,7 @@ taugait_test(test_substrate LABEL unit SOURCES unit/test_substrate.cpp LIBS taug
 taugait_test(test_population LABEL unit SOURCES unit/test_population.cpp LIBS taugait_evolution TIMEOUT 300)
 taugait_test(test_serialization LABEL unit SOURCES unit/test_serialization.cpp LIBS taugait_evolution taugait_config fmt::fmt)
 taugait_test(test_verified_evaluator LABEL unit SOURCES unit/test_verified_evaluator.cpp LIBS taugait_evolution)
+taugait_test(test_batch_evaluator LABEL unit SOURCES unit/test_batch_evaluator.cpp LIBS taugait_evolution)
 taugait_test(test_run_directory LABEL unit SOURCES unit/test_run_directory.cpp LIBS taugait_evolution_service)
 taugait_test(test_periodic_clock LABEL unit SOURCES unit/test_periodic_clock.cpp LIBS taugait_robot)
 taugait_test(test_child_process LABEL unit SOURCES unit/test_child_process.cpp LIBS taugait_process)
