@@ -1,5 +1,5 @@
-wall_seconds: 10037.467826640001
-evaluations: 194200
+wall_seconds: 10553.593403797
+evaluations: 200700
 workers: 2
 parallel_runs: 2
 cores: 2

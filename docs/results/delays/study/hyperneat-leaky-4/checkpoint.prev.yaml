@@ -1,5 +1,5 @@
 taugait_checkpoint: 1
-generation: 63
+generation: 96
 inputs: 5
 outputs: 2
 config: |
@@ -48,17 +48,17 @@ config: |
   input_activation: sigmoid
   output_activation: sigmoid
 
-rng: 5501368916946664455 6867574859784073215 1556583244249707135 4884553189925117292 11715341480065733108 706049572469108158 16469608005668624871 15274023604154599241 16090441821910257791 11506782521571863485 11208105444482763804 16230169469336594378 8081811494271924952 10632112489711882235 15133386788212561782 1258205889339173784 10731964857927729056 3136480891637068388 12344834708506705613 12315438499722448252 16839551621357051376 15333642547722300952 5352689317543153608 10424971190542938672 13517163778161724057 1163928546508496202 17002515058519322955 8537917587526568311 15861791813016031128 7072229238973187221 8551123931525744650 10217349821524168861 16169856406705789698 54782350406649963 9621402151098404791 3545387621100664948 5812682199624186204 8181602463783833183 969044341236984514 5421227107988225394 11158728425371095545 18411804309552053189 2699457358553130817 8257370380311661185 6609952095951922803 3731979535315305272 4093194014135014053 7266720523289385009 10616865247863865589 2030307396723058623 13392585840456856551 12311667344201360772 14776883392813214494 15472554213642778897 18276637586892803172 1616006320185550606 14579981542123152305 15448965909644669380 13109100431924091331 8914111191491947300 6291763853061252605 5381468337439014461 18215655826468879272 3809412100718554389 5844728482317920545 1407621891121769494 14937186828627617023 7567484564825616861 12128130251313801591 8000994468455685971 13865605659203740637 4102366168242005788 10614218004510101097 2043109069608477100 5096436871548781725 18230242024073379837 16292539772815314668 7428859580648593351 12591740230716230672 10250927746359733368 16947808376654339262 2618563510417628053 14237718233137952243 15590949261319994003 13194260392165809459 12317490256362929642 16422374760225529937 14044483043610832576 11790979136827496701 1259151457953132290 17358183453202386811 11590850315181376595 10414433274194899984 15496087575687289803 911372707388908050 6038039020749203537 10063800952668013272 2625530162203523030 5781348088389981685 15504310879575646796 4168278129386476508 10049142899576933678 15205202380347714049 7455879813066816068 5293355707823419267 9556162619461714652 625703317103565197 5209163735433253181 18017408350670757948 1173401658186947849 16279608795912995551 5877170188540014294 17807602211477033843 16680397669251668679 785300302461604370 2272316840986769012 13293596921345297524 1366500063369296299 8412127345504322126 10561511096220817233 894016374935934133 5375385916363576925 12617523460063647895 13960613113445338323 12356898712093631245 18303595108174580332 9769084852834455671 15382149587163556852 17736632470207840360 15544943854630346393 594510661244073336 3319250803433007140 12006883723513149142 15567590977494594107 11217630136070662100 2680292474357690168 9219172549425293049 813095497113186329 17316960107297719190 1757985600001103954 4465717855416856064 4808752500029531113 3355031847797406233 748023674141117413 3400220896183281517 5616029248214595962 1169044481886739255 15358419070235213223 14301565219458934873 12077234719109017431 14452290702554548920 3273738730173382454 14076834954127588409 1009059653798995246 12234674505381106971 16698446901523309139 9757284918298949532 17520859526585035013 5787787299717724272 6540260243485475200 813551927673482757 2233996550743484509 14310143827478461375 4909760859244912244 7625267950213839675 3910959030107686004 569337347036833454 1453479199583052137 4632679483561706212 9249950161448201658 12058332836659243258 16215883840272827272 4677641490890771516 15825261219531695668 5749339969029837957 10082160554664442279 11654900680132767505 17913898520629814012 2897757224705798823 1739900577348954996 12653169220761187163 7587829323569105525 4317259473619660158 5871259498594557006 2429638340782277254 11327239044959967680 8968032705933566652 901762495955909551 15339633252876872226 3894090599139037077 4501689447889953624 1453779415573258023 15562791980874576124 12713372438242014755 2271894117438767231 9496121805705653316 17416764036583370793 9998307186303640324 5651075786753610241 7177704605316505427 11296670695429650182 8082847564988839672 17588296521857151801 5326735381143208600 1916566511822654812 12730142637963286062 6692184831509641709 4173312180547076216 8094679257458688928 8221204194745929937 16955543915394891817 5474966236874624410 17962641977753664793 4796531182269283308 11115682194316781423 8491123362460258683 6976157927237966928 2846563655070874603 512721743603138144 467823829541101018 221064153891969980 1834353339556787756 14892815341395098730 36591243541843811 8837182279633565876 6428325030023240237 18301897983548438359 14591779391055102422 14667272909963082887 15485367157071587667 10431214677607331181 5983054865428780028 16455238909567400531 7595363300727814035 11118797876296134598 4285220799486724812 6248144359915231103 11260945738431609800 17481139239290201571 1358461487808949946 5312123697634842812 6007617672217987735 13710670076795959634 10227995686057335555 9825880790456293422 758582880097038486 15616289964906804376 6867422486712980949 17669890592415331603 17630357436052834406 17813498255520412466 7312617510154846344 1893412631448680692 4868238768126787785 7379075813248007843 1879987301581504009 8244328321073694818 12727550349889927489 16587110662193312884 5137243344804607965 5297025749261312025 7439248582958188398 879860181693692859 16352928280417072875 18102514178170669202 14342061448181882800 15595168456326982346 3608541164936950478 9720320777091120246 17495611826809799581 3304667310362170319 16582743615468014130 6311300448445111452 12900039782928326372 9920552864836910129 7896967720247166719 10295331817475551333 6119231654294082661 11425669232668615132 4257203486336367250 9889903771769750931 10478943185430590198 394465651868328484 10542566673520563640 9892017244790953553 16973227845313528389 18012307367601170679 418899774110959906 8837800444190173416 7120430254284438835 17268240679783857036 393636502353964809 4388423962656186641 12646535690804574086 228000879880207820 2236153637333677613 335326709965245965 18011936771923437975 6127847211929167521 5452612649006705520 15383161862323714946 18294888659275680752 11029794028875276042 762578116422112771 6630047563214423492 10893107116081768873 12756864846645808066 12526448243098434494 1767983468094631761 15390167898580430953 17349381136464306930 253389346015503801 124
-next_genome_id: 6400
-next_species_id: 16
+rng: 17814887983727184994 16811122027459227918 13817336121074355774 9753034317145360944 4438453652863201251 14819455405875858542 14696972797751598329 10683800769548227249 10265181061033860660 12106028698618456422 1589238248345735334 624957191900166649 258623444353367035 5384394724406397213 705197086560892888 2507895751223807165 14321613667050459387 2601158426632515075 12023698599050905385 1607304228766781405 17035902133140537178 2255981003557836599 17024504824812787298 7797004054539652962 3238387829765761571 13175102223668822876 12746107535330836649 13666567046264536872 11265949167248030781 6540370230249922120 1876259786659843935 4623658482188489957 1770369236792951146 11659613672191381761 6519041911157651083 9376854811566151274 13705480028026306135 3434043739524095757 14205350673215824735 1465924757265815310 6841736197467547667 3775526131835271834 4724810611692752730 17024968881655847502 6959916326863472692 8876396181470494267 14242673605677110129 3573514513615006999 15214818462244768998 8802536166326491852 5381594271378683230 12458078552995866278 9294391377911704439 15899668601338795539 7193891211438866616 14915372511154356398 3127801553329794977 4599128172751977903 12858919154573150735 15702892627069283017 13455136447103132525 8249954464243702405 7476759761574686533 15579596678070503377 10433286219440215625 3675466854997269846 17013762372790482620 3065281214844809187 4135994554905228110 5465617101073815209 3840971079013941752 6853501076093532337 8952769252682524345 8383403649405760608 7599416016302129677 8174697232240547737 13794890255604145816 2949351491690239012 10032691808979318662 3476323650525155402 4783952881585184761 4314434275310065170 4315866380590199445 8462701080816701018 8332281237354671134 13918476916429177897 15715754418280398129 5310383666269020372 13382870786945439720 15309562658085481697 4214316384762190444 5725451518345606111 17935800791822670442 13987751430864426731 11189554051686414799 11074814691082961083 11994094061488260537 10153416403344684563 13487992880720362176 9178480538404515820 11748876218557569687 1178088923434122599 1393266699722799496 17711904958644811197 11471534938209805880 17037568152752943560 3025129569929199538 6028569383784063856 9600472299875623561 2455240614687279595 10309085752676082119 13071690190529101688 13988694893444530236 9673008399538644537 349033758210655795 8853236972462788370 9089800009372676468 4976620886864329336 3634683642930252183 7075233294788512168 4088502239497270269 5386875442823922801 7258314072936178510 4405294221279161196 11485030572279981791 12108093689465649039 10335817720373545450 16746701999038644152 16140362241141701347 3254987253262641786 5531017798399871771 8047060109891129382 16323590275988739096 12911665276963201602 2771098971062074938 14802881044000644266 14892876451756139014 10554761281814813686 14666360307258991111 15138226231232528032 1907183642290125675 12972478484834684588 9434892510167782660 13181208400747266168 11623494279603804822 5103164534452980019 8505793575532613110 11378073103395610892 14655851672591561833 5577384376810592114 2357908285987939263 13650375433004509584 5555823528751859519 13672047023504366703 5855510222379433628 2534073093209662865 1189023351530306901 5619692645177146166 4840543164462923091 5404168285927610094 2166808115755835032 11009007052826643025 15723835034866899194 9576320216067048751 9944976528276143199 3231634053313418684 971281253864256145 12910972154763983244 1668850981618198103 9561367366930422747 2330486436798865614 12679370641943269866 17061943163394403107 603686578943067538 66365585375794667 6740052597566206740 10954149634958809529 1759782963422974011 7706656652552471960 11422878540364224238 15753228287549653149 7302312543943209706 5951706049731985597 10934585277567276305 8409381387123381663 9022048251097156812 5344682279090844445 4097935648744121798 14874200852147759785 12222984724357448569 13009294020359710584 5144979582308172163 7272271894858388572 14246591150438445386 11249253500539731782 15018211058448523606 311147455208142460 3615846582053877250 2057890302872418747 5439213368809480636 13924558168791169399 18022230885854255523 12978202985785539426 11184164084235360265 3251858138551143924 7724288494884434918 11778795218844201550 804029866836611860 2779499205666533108 10729002621954430310 3694329296323441388 12909984867081118126 11427397642422503045 11755172286240291740 6941817235511598904 17323437176036622839 15743270786012227703 15377642903311829163 17583396025434051723 2216042762301677861 4790563505335816284 7128056885157732285 2481046984298233489 14349203246615382986 12920003508937188546 3295621412114891084 1776280365075616873 14289450736892098299 7214084752005952251 10062066247448822790 14687096424375572958 11871216679699507435 18122391217019451855 11138060143864287114 6170073494800191860 3495202599937206537 12351057230701276731 12478560085124868673 15872005085404025335 16404831837991093969 6886130973529740974 9060785224960909224 4624462924573313731 2538377974094144233 5677346735960968249 14011530403959073681 12521641802331067423 14300900521545659302 12611167963334064664 7116097003511918858 15982799000523034606 12513450918972558192 5537045467947206155 3129994218884846212 1767108447238456738 11522462168882950663 18017226279548094231 1719071761991483450 6549490966494162302 5872528768288745872 3356254346815060403 12029845811740456898 18292484853362232114 12025837829542623125 6961958841278404841 5771252873623119327 17815645122759165295 15693506132277787102 4788139701134040010 8216956110208696013 14787914544494995825 13424845988245111975 3218413643176375013 2306346368927962311 2129288346367233100 7046351502100414393 14727516584711572245 16851023057351840018 9085858317142279613 5105256614272285911 7680996861593908603 8138559063642055844 3764726204289796140 12349751806417762475 11286054919025025667 3339335830212207476 16316737971031403358 6809773074011536180 5095454644433967939 4387489821922598431 9367022573166004178 14469337905759465181 10206051945196270573 1664363001154989975 3701313516219529746 190278594937755262 13143215984982792276 5081689467949659487 10520755073416081510 6587369129485816118 17394397650203314289 18242856265443428122 6153159920485149829 13154533419131608328 16643581255498356641 4348376960930028965 18405733060530732596 16848526969995932258 6940877824889661068 4222695113002637891 1638576613279175227 6502541910695256992 245
+next_genome_id: 9700
+next_species_id: 21
 threshold: 6
 innovations:
-  next_node: 12
-  next_innovation: 20
-  connections: [[0, 5, 0], [0, 6, 5], [0, 8, 12], [0, 9, 14], [1, 5, 1], [1, 6, 6], [1, 10, 16], [2, 5, 2], [2, 6, 7], [2, 7, 10], [3, 5, 3], [3, 6, 8], [4, 5, 4], [4, 6, 9], [4, 11, 18], [7, 6, 11], [8, 6, 13], [9, 5, 15], [10, 5, 17], [11, 5, 19]]
-  splits: [[0, 5, 9], [0, 6, 8], [1, 5, 10], [2, 6, 7], [4, 5, 11]]
+  next_node: 14
+  next_innovation: 24
+  connections: [[0, 5, 0], [0, 6, 5], [0, 8, 12], [0, 9, 14], [1, 5, 1], [1, 6, 6], [1, 10, 16], [1, 12, 20], [2, 5, 2], [2, 6, 7], [2, 7, 10], [3, 5, 3], [3, 6, 8], [3, 13, 22], [4, 5, 4], [4, 6, 9], [4, 11, 18], [7, 6, 11], [8, 6, 13], [9, 5, 15], [10, 5, 17], [11, 5, 19], [12, 6, 21], [13, 6, 23]]
+  splits: [[0, 5, 9], [0, 6, 8], [1, 5, 10], [1, 6, 12], [2, 6, 7], [3, 6, 13], [4, 5, 11]]
 genomes:
-  - id: 6300
+  - id: 9600
     inputs: 5
     outputs: 2
     nodes:
@@ -71,2278 +71,2222 @@ genomes:
       - {id: 6, kind: output, activation: sigmoid}
     connections:
       - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9221762924418319, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
       - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.6703455032741372, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
       - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
       - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3597636203746208, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
       - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
       - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 6301
+  - id: 9601
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.054479431825718, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.459379048258437, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.4945528000729662, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.287316585533201, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.4750409359915079, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.4099401110564265, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.9621584734691788, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6302
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.9992972292051174, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.070126222845091, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.8734768861682902, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.6324904108428469, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.76911280282617, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.1609023263843414, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2058508053920398, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6303875500644243, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3654367197177397, enabled: true}
-  - id: 6303
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.388598323390386, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.41606492897534353, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5100303332009926, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.288542076501908, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.369916697710451, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6565473870562846, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2851814387166191, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.6150512126564243, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.14727141511712416, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3654367197177397, enabled: true}
-  - id: 6304
+      - {innovation: 0, source: 0, target: 5, weight: -2.356086153501131, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5765584571940152, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8330882424554634, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.2783293446831612, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.521694189197172, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.553165466766737, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4849881361191824, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1516853930110524, enabled: true}
+  - id: 9602
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.818818987542361, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.17074453559331493, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.2990085077022453, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.241253369091735, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.291549580131981, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.19293071336187695, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.215037921985779, enabled: true}
-  - id: 6305
+      - {innovation: 0, source: 0, target: 5, weight: -2.6507852381722854, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.1735842165404033, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.414291162693853, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9603
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5996750681226382, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.9413662011655186, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.8734768861682902, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.6324904108428469, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.528109826385911, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6268542705146819, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2058508053920398, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.42201525007205315, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9407910854394823, enabled: true}
-  - id: 6306
+      - {innovation: 0, source: 0, target: 5, weight: 0.18055924168378934, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.3319633590357847, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.1084252620169703, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.807291046805056, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.410567399787108, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -6.513397654903532, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8517082310598063, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.260507844615227, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.007992884654262511, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5649820658804074, enabled: true}
+  - id: 9604
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.252630734752244, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.631716813464129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7868906118082384, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8039405100756212, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.864368758800371, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.6337948436510206, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9191237975064788, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.7666776965000413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8189828288185597, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8119782070151317, enabled: true}
-  - id: 6307
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.2166760087493165, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.400295374587788, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7868906118082384, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.105038814641683, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.4704721336933995, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.291549580131981, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4194470698380828, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.045934708874337, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8189828288185597, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6308
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.2676250425562925, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.025047145766990978, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.6538883228876897, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0494362062085276, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.04520200172132732, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6023881339952448, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8862995628123884, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.678074782952092, enabled: true}
-  - id: 6309
+      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.06588755899844499, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4006850318957493, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.336328341255651, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.900590883304542, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.502576776589446, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9467474517466743, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9605
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9421046380915952, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.051632911760981, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.9596978557526388, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.38166433314094683, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1873000702233334, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8380823000460903, enabled: true}
+  - id: 9606
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.0364530586344114, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.38223315664627466, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.751562588623332, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.907182015735738, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.553165466766737, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.25367482462133906, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3670520213509112, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.2404348341602722, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6132617482899039, enabled: true}
+  - id: 9607
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9804079882413685, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.1370069419057272, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.807291046805056, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.143756226347506, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4849881361191824, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.017110490582290718, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.8331917960236335, enabled: true}
+  - id: 9608
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8026435308489348, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1333520557037535, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9734555665981275, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9609
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6725552550910494, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.1055236824326853, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5467287690991172, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.099200876141852, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8020066302418358, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.9220042589307919, enabled: true}
+  - id: 9610
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.190345518454717, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -2.1030852948047762, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3277181678280396, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.1067457616203695, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1484008387114044, enabled: true}
+  - id: 9611
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.632001796276322, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.0428291655697, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1393097347459869, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6246089688655914, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.424639951671557, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01548807441018829, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.9985488504864348, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.243226957794838, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6310
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.322321690900992, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.1079607285516824, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.7263312669572612, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9879927995635147, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.287316585533201, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.970754250279879, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2851814387166191, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.364037961004981, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.7152577259033865, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3566504579242956, enabled: true}
-  - id: 6311
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8157250982087485, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.9433738144366566, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.13263252519509539, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
+  - id: 9612
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.5608417715402036, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.5899779147880264, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7361062159227121, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.631341638680122, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8818213735646081, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.29285716623966, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8252537434144056, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6312
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.105697487285375, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.9413662011655186, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.405343916180701, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7680064298890863, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.287316585533201, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.004607691449796579, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.3679523300349983, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.4197994293379086, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.13100400810729973, enabled: true}
-  - id: 6313
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.075453189963724, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.2366344805695506, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.1565896873929573, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.084952140375376, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0494362062085276, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8920818870877045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5747072211336766, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.908269184905837, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5321729648057489, enabled: true}
-  - id: 6314
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.8700023286080723, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -3.261450121999, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7361062159227121, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -5.578177264966214, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.340471911488494, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01548807441018829, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.1838035676678245, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.8922820478190527, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6315
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.7526753865755245, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.6225649374089912, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.025047145766990978, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7361062159227121, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.7650666056012847, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8818213735646081, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.6448397065443685, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6300421648157741, enabled: true}
-  - id: 6316
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -5.348283217675522, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.8700023286080723, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5100303332009926, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7361062159227121, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.7235429446635884, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.340471911488494, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6268542705146819, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.073221997840451, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.42201525007205315, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6317
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5996750681226382, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.070126222845091, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.8734768861682902, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.8381519546027714, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.76911280282617, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.626451833098238, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.3575566401892454, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06531714724152904, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9407910854394823, enabled: true}
-  - id: 6318
+      - {innovation: 0, source: 0, target: 5, weight: -3.0364530586344114, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7787526562040943, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.3958467071216816, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.758800129794775, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.345458874146628, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.054664766032273, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.20444789476082106, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.573180472338217, enabled: true}
+  - id: 9613
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.313474115541673, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.532330628011489, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7068280441949479, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5326330501919909, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.864368758800371, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.6337948436510206, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5705296659853174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.3292667345270432, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.4868123589960703, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6319
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.20557161260769907, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -3.4912555572748234, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6246089688655914, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.574759483326996, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.866537525135094, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8818213735646081, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.9545120535412943, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.09007596362227921, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6320
+      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1556582920780012, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8407382864667399, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.75845596532853, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3370043211500593, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9415454189777837, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.8331917960236335, enabled: true}
+  - id: 9614
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.313076205813152, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.4216001470656866, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5340932575861428, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.345458874146628, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.413256762411954, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.7437629516591708, enabled: true}
+  - id: 9615
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.2398865157047516, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1301074842249899, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2046846613033544, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.094413612869239, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.078198597859942, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.10753419351116728, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.1977064462696996, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6303875500644243, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3654367197177397, enabled: true}
-  - id: 6321
+      - {innovation: 0, source: 0, target: 5, weight: -0.12561007892345044, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.550746296238963, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4006850318957493, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.38166433314094683, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7607262929569593, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 9616
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.2981534788597513, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.8700023286080723, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.605760086761141, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4090200505538122, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.3387034107056315, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.250801090065618, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.06971756800216247, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.582938137347215, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.027921991088127582, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6322
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.7117764868046987, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5449038747097767, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1393097347459869, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -2.0239276765291714, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.372105028637173, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.240774906468851, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.045934708874337, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8209796934457552, enabled: true}
-  - id: 6323
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.6985098465632791, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.24252051646813966, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.6703455032741372, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4605413215274146, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6576781592607112, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.4751021635638715, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7143646767465042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 6324
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.105697487285375, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.85058245925548, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9796976415186107, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1737808053340908, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.476703750033819, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.340471911488494, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01548807441018829, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.279535681731913, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8252537434144056, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6325
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.756401202496201, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.35962651467347706, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.8252407408453313, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.1565896873929573, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.69509197079215, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6228569873859414, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8265855026946033, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.553173785695984, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.009954324212450127, enabled: true}
-  - id: 6326
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.464266099523782, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.35962651467347706, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.1565896873929573, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.9678359197350437, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.020272412823350905, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8265855026946033, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.908269184905837, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5321729648057489, enabled: true}
-  - id: 6327
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.516518547041353, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4826216663236151, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7361062159227121, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.092452591589038, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.004607691449796579, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.1705673121358595, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.19293071336187695, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.13100400810729973, enabled: true}
-  - id: 6328
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9561214539384116, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.1547064419961117, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7361062159227121, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.703371923037446, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.340471911488494, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01548807441018829, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.7958162176375154, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.764381679418674, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.44208792603872754, enabled: true}
-  - id: 6329
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.243300124214091, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.20557161260769907, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.2375064097798298, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.7776776790902082, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.241253369091735, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.291549580131981, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4194470698380828, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.045934708874337, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3005642295331329, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7613430541217469, enabled: true}
-  - id: 6330
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.2398865157047516, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5100303332009926, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2046846613033544, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.241253369091735, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.291549580131981, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2851814387166191, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.0942284937444473, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6303875500644243, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.215037921985779, enabled: true}
-  - id: 6331
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.1802043548466825, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.7263312669572612, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -2.4387627952470248, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.287316585533201, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.7296027179089695, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.577204042092205, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.4099401110564265, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9771332261343211, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6332
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.8613446375615306, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.054479431825718, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.05169637088754314, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1064830791844793, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.372105028637173, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.970754250279879, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.21382885870655446, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.6545206605976723, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8268865875981585, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5271900787488739, enabled: true}
-  - id: 6333
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.85058245925548, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9884614882793897, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.13342304641030212, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.726167360774014, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.340471911488494, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.0034500783769313426, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2684539727661996, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1892210464678064, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5321729648057489, enabled: true}
-  - id: 6334
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5995121353289496, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1094425912386483, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.864368758800371, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.143107776877081, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8189828288185597, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6335
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6843800952751578, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.0662876081560646, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.5899779147880264, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4600128788982325, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.110729503043685, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0494362062085276, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.22859612792573736, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.4099401110564265, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3332603369889127, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5779452535829092, enabled: true}
-  - id: 6336
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.569142059074351, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.1981443439396361, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.110729503043685, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.143107776877081, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.9406301846054, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6300421648157741, enabled: true}
-  - id: 6337
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.9413662011655186, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.005689393164489, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -2.023332364741614, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.287316585533201, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.21315674226759954, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.3575566401892454, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9109434559610285, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6338
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0308526926002064, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.02030734886501806, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4085146121921603, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.110729503043685, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.857172896718693, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8189828288185597, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.055220243233136, enabled: true}
-  - id: 6339
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.105697487285375, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.7532888936841875, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2515711453373204, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7975315069835172, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.287316585533201, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6268542705146819, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.3575566401892454, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.04349614697535348, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6340
+      - {innovation: 0, source: 0, target: 5, weight: -1.5929243159842312, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4789550334304645, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.19197011701530386, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.92871965020632, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.418622799078914, enabled: true}
+  - id: 9617
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.7376498367788935, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.8700023286080723, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.1547064419961117, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6246089688655914, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.476337690981547, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.340471911488494, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3460720421784069, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.7958162176375154, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8525020983056737, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5771095648828799, enabled: true}
-  - id: 6341
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.2676250425562925, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.025047145766990978, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.110729503043685, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0494362062085276, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.9406301846054, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2247775193839978, enabled: true}
-  - id: 6342
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: cosine}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9221762924418319, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.025047145766990978, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.6703455032741372, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0494362062085276, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7664914739760453, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3597636203746208, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.9406301846054, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.8174219735851298, enabled: true}
-  - id: 6343
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.313474115541673, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.532330628011489, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4826216663236151, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.7776776790902082, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.241253369091735, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.6337948436510206, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5705296659853174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.045934708874337, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.19293071336187695, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.215037921985779, enabled: true}
-  - id: 6344
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5996750681226382, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.9413662011655186, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5100303332009926, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8171659353656433, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.287316585533201, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9734816187094898, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2058508053920398, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9665471873365223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6345
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0970316796561508, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.69509197079215, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0494362062085276, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.145067067676171, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6346
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5996750681226382, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.542717540052341, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.8734768861682902, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.6324904108428469, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.76911280282617, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.6819694910557716, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2058508053920398, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9665471873365223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9407910854394823, enabled: true}
-  - id: 6347
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.5743993773786285, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5100303332009926, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1493799209542044, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.287316585533201, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.207234105016774, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.42201525007205315, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6348
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.9112150987125545, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.0662876081560646, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.7444577094101956, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.30775525871243636, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.5442153028130665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8818213735646081, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.4099401110564265, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.033762691860219685, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.539495976054212, enabled: true}
-  - id: 6349
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.26331377820303703, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.578922553716919, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.15914608404756725, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7607262929569593, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 9618
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7527843878297749, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.140278553287405, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9796976415186107, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.41663410855608923, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.287316585533201, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.340471911488494, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5533187827543792, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.582655700135741, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8252537434144056, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8116235541296378, enabled: true}
-  - id: 6350
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8353193271944732, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.7263312669572612, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5693187030469404, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.287316585533201, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.7296027179089695, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.577204042092205, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.4099401110564265, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.42201525007205315, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6961178306711375, enabled: true}
-  - id: 6351
+      - {innovation: 0, source: 0, target: 5, weight: -2.7323819546605104, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5765584571940152, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.6323206220812714, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8942844178739187, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.553165466766737, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7003258506789836, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
+  - id: 9619
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.818818987542361, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.953469389284298, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.16720004595416366, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.499628446578863, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.185263127790005, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.291549580131981, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4194470698380828, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.045934708874337, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.19293071336187695, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.215037921985779, enabled: true}
-  - id: 6352
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.2398865157047516, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5100303332009926, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.44232487814472793, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.5442153028130665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4638551909158073, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.335502292491203, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.570280927863206, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.42601916883366214, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7228501938616694, enabled: true}
-  - id: 6353
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.818818987542361, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.516518547041353, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6919907005214812, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.7776776790902082, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.241253369091735, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.291549580131981, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4194470698380828, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.8559758534521427, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.19293071336187695, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.215037921985779, enabled: true}
-  - id: 6354
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.105697487285375, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.8843982618654738, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5100303332009926, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8171659353656433, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9454282977681623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.048132392514686706, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.3575566401892454, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.42201525007205315, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6355
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.5743993773786285, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.770310643981297, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.1547064419961117, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7361062159227121, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.110729503043685, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.143107776877081, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.31294517923491516, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.180017517291791, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8424160654983444, enabled: true}
-  - id: 6356
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.8565199372865915, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.605760086761141, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.392010138155846, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0494362062085276, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.06971756800216247, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.132052987636537, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -3.65499229122246, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2497718453397693, enabled: true}
-  - id: 6357
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.5743993773786285, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4826216663236151, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.2990085077022453, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4114596474813177, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.143107776877081, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4194470698380828, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2995263646379995, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.19293071336187695, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.215037921985779, enabled: true}
-  - id: 6358
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.9698967238923437, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.7686686621130603, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.7263312669572612, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.887465066740432, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4761338635149777, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.7296027179089695, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3330627833269597, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.662379490845622, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0149883331478164, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6359
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.8565199372865915, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6429985805618728, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.605760086761141, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8991851703859086, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.287316585533201, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5987414003495942, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.364037961004981, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9987254760406659, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6360
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5057689696976857, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.20557161260769907, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.4255201401671061, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8171659353656433, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.535432700775935, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.6922785630777182, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.3928812104238453, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6361
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.313474115541673, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.866532605930013, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8298237152170096, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.6703455032741372, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.864368758800371, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.6337948436510206, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3597636203746208, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5585715676452676, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9983992075972143, enabled: true}
-  - id: 6362
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.9157864921344052, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0850804013915918, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9231275516173132, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.0558168765850104, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.143107776877081, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01548807441018829, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.582655700135741, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8252537434144056, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.517843306875295, enabled: true}
-  - id: 6363
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.85058245925548, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9796976415186107, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5655632444038641, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.264797837712863, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.340471911488494, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01548807441018829, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.8616267093231922, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8252537434144056, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.517843306875295, enabled: true}
-  - id: 6364
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.5608417715402036, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.4765707862954909, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7361062159227121, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.5442153028130665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8818213735646081, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.4099401110564265, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3332603369889127, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6365
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.253066472931625, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.054479431825718, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.459379048258437, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.3535160152274885, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.0794778927456825, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.143107776877081, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01548807441018829, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.670233817093243, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6366
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.49311828896782, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.85058245925548, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9796976415186107, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4082258241216709, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.241253369091735, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.291549580131981, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01910996133515615, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.582655700135741, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.19293071336187695, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.05334660646489331, enabled: true}
-  - id: 6367
+      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6672365718786479, enabled: true}
+  - id: 9620
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.7202500060452635, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.19355516810588688, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5584365279249413, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9621
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.0364530586344114, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.4220363567574221, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4231380583111286, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.9802671017086166, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9753573431477824, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9622
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4006850318957493, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.10660603788649, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4065414448335012, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.502576776589446, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.280506350816311, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9623
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8924320750755401, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.028964719652584, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.46743323122743446, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.75845596532853, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.099200876141852, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.519939695851087, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9624
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.122421453797121, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.38964937685257317, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.11837931691720216, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.7499397328109207, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.06373527617677743, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.944120900533098, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
+  - id: 9625
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.3319633590357847, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.9769985038059606, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -2.074045097426503, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.3779100036949545, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.572774932399648, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.260507844615227, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.7903340749335253, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.13798163008274522, enabled: true}
+  - id: 9626
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2416641210641677, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9795529299024033, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.32362392392927153, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2962825876759725, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3404151369774152, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6978133169048876, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.3558531939574287, enabled: true}
+  - id: 9627
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.0364530586344114, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.3222775573240981, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.444234124638855, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.345458874146628, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.35369816773209695, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9628
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9629
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.2735746081131465, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.6419433049040215, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4706814161430659, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.2755822900102998, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8771515360993464, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.8331917960236335, enabled: true}
+  - id: 9630
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: sine}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.347565705460409, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.9413662011655186, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7868906118082384, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5801313378484232, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.287316585533201, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.6337948436510206, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9013847218102671, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.3292667345270432, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.42201525007205315, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6368
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.036029077070314885, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.070126222845091, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.8734768861682902, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.6324904108428469, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.76911280282617, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.291549580131981, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4194470698380828, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.045934708874337, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9665471873365223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.215037921985779, enabled: true}
-  - id: 6369
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.0662876081560646, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.5899779147880264, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7361062159227121, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.5442153028130665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.950160848217171, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8818213735646081, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.4099401110564265, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3332603369889127, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6370
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.8700023286080723, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.1547064419961117, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7361062159227121, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -5.313452342473936, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.340471911488494, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01548807441018829, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.7958162176375154, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.8922820478190527, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6371
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.78838416959799, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.9413662011655186, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4826216663236151, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.7776776790902082, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.241253369091735, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4194470698380828, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.3575566401892454, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.42201525007205315, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5381233821758189, enabled: true}
-  - id: 6372
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.5947259201549016, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.025047145766990978, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -2.023332364741614, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.0927904912269137, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.364037961004981, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6531090732168194, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6373
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5996750681226382, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.5608417715402036, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.405343916180701, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7361062159227121, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.5442153028130665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.004607691449796579, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.4099401110564265, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8252537434144056, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.13100400810729973, enabled: true}
-  - id: 6374
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.803526755597604, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.85058245925548, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9796976415186107, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.3223214735109756, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.726167360774014, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.340471911488494, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.582655700135741, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7425977416566117, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.08897137429784696, enabled: true}
-  - id: 6375
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9221762924418319, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.5899779147880264, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7361062159227121, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.5442153028130665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.8390082324417323, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.4099401110564265, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3332603369889127, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6376
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.7686686621130603, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.708777761079957, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5693187030469404, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.7352513696021856, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.7296027179089695, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4194470698380828, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.045934708874337, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5819239590580958, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.215037921985779, enabled: true}
-  - id: 6377
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.105697487285375, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.052729246207763, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5431297110737022, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -5.139521205123937, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.968789600071407, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6268542705146819, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.3575566401892454, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.771765494788682, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.2884610649893222, enabled: true}
-  - id: 6378
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.313474115541673, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.2294110546358668, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0007287779716223, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.851925330349704, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.864368758800371, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.340471911488494, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5705296659853174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.3093965573948907, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.8922820478190527, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6379
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.7686686621130603, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.6703455032741372, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.577204042092205, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.1215211668171885, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9498899943693757, enabled: true}
-  - id: 6380
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.8565199372865915, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.8700023286080723, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.605760086761141, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7361062159227121, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.3387034107056315, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.805953161539135, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7107683422578, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.132052987636537, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.0927978153584594, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6381
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.940499662346132, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.2398865157047516, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5100303332009926, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8883437553989192, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.5442153028130665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.8036104380573748, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2851814387166191, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.5756324651096527, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8252537434144056, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.13100400810729973, enabled: true}
-  - id: 6382
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.322321690900992, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.0662876081560646, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.7263312669572612, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8991851703859086, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.287316585533201, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.3358623737601003, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8818213735646081, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.4099401110564265, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3332603369889127, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6383
+      - {innovation: 0, source: 0, target: 5, weight: -1.6485115119904685, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.8418643840720474, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7882593104002265, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.877148765146936, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6565368997962406, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.2745416552682132, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6132617482899039, enabled: true}
+  - id: 9631
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.632001796276322, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.47880631620461145, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1393097347459869, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6246089688655914, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.372105028637173, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.240774906468851, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.045934708874337, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.243226957794838, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5271900787488739, enabled: true}
-  - id: 6384
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.4996235341082369, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.054479431825718, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.08285685403946824, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8991851703859086, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.6290705986195055, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.291549580131981, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.2464181527011875, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.045934708874337, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.19293071336187695, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7777789624706826, enabled: true}
-  - id: 6385
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.9546974766868503, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8503024847060034, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -2.14788832960622, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3597636203746208, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 6386
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.75594449985152, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.0662876081560646, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.0356849684727285, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.17282529718716777, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -5.025478470870398, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.340471911488494, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01548807441018829, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.4099401110564265, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.206271354791919, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6387
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6710501038221515, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.2398865157047516, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5100303332009926, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6698366328047197, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.3862774172769345, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.337218550268536, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5996003375856782, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.364037961004981, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6303875500644243, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2630474772162121, enabled: true}
-  - id: 6388
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5996750681226382, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.070126222845091, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4826216663236151, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.6324904108428469, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.3025131206010165, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.291549580131981, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2058508053920398, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.19293071336187695, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.9492410614388633, enabled: true}
-  - id: 6389
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.013301934631209, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.20557161260769907, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1393097347459869, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6246089688655914, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.509249788903199, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.240774906468851, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.045934708874337, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.243226957794838, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5271900787488739, enabled: true}
-  - id: 6390
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5996750681226382, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.2292481163748188, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.8734768861682902, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.678003482934411, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -5.49692450881219, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.6960675099626485, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2058508053920398, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9665471873365223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.7200901461062315, enabled: true}
-  - id: 6391
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.035426960689249, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.6401214979548387, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -2.023332364741614, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.69509197079215, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.25618066948326, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01548807441018829, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.1325133911795713, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.145067067676171, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6392
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.8565199372865915, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.8700023286080723, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.8734768861682902, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7361062159227121, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.068443448993067, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.06971756800216247, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2058508053920398, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9665471873365223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9407910854394823, enabled: true}
-  - id: 6393
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.025047145766990978, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.5817081251390657, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.5442153028130665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.004607691449796579, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.1150107169401169, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.9406301846054, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6423456097962564, enabled: true}
-  - id: 6394
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.6275617757217002, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.2753809547914798, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.7263312669572612, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5020796591320249, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.287316585533201, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.7296027179089695, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.26960002356438817, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.4099401110564265, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9771332261343211, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6395
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.054479431825718, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6309555803490663, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -2.023332364741614, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -5.455568580364563, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.144220452027247, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 6396
+      - {innovation: 0, source: 0, target: 5, weight: -1.611340150177018, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8407382864667399, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6385873578588015, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.445529551614127, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9179702181427167, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8380823000460903, enabled: true}
+  - id: 9632
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.09565652039787, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9221762924418319, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -2.023332364741614, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.506132013016759, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01548807441018829, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.364037961004981, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.3033918731575342, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3915544229187704, enabled: true}
-  - id: 6397
+      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.976806693782258, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7882593104002265, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.877148765146936, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.5425821590344047, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1133163720533477, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6132617482899039, enabled: true}
+  - id: 9633
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8844712513136563, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.85058245925548, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5100303332009926, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2046846613033544, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.007535756753369, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.078198597859942, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01548807441018829, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.582655700135741, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6303875500644243, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3654367197177397, enabled: true}
-  - id: 6398
+      - {innovation: 0, source: 0, target: 5, weight: -2.122421453797121, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4006850318957493, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.261515223507744, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3095901714914844, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
+  - id: 9634
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.171605115628421, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8157250982087485, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.008341881980798, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.20559101001652247, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5025491097601376, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
+  - id: 9635
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.4442809436669313, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.0662876081560646, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.5899779147880264, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.0529796604841006, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.5442153028130665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8818213735646081, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.4099401110564265, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3332603369889127, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4360740098539326, enabled: true}
-  - id: 6399
+      - {innovation: 0, source: 0, target: 5, weight: -3.0364530586344114, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.38223315664627466, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.3853727705811945, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.852470710673951, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.250955364042603, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.122004234254489, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7860099669229801, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3670520213509112, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.35369816773209695, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6101232803446892, enabled: true}
+  - id: 9636
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.4555341760551548, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.297419746235677, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1004173913871624, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.587991302770674, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.223055581174221, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4208551737087949, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
+  - id: 9637
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.4408135398231136, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.29409340063129, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.048427374982391, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9253559398775777, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8771515360993464, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
+  - id: 9638
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.2603966664247339, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9783372050852683, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6686232131896135, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.8623794594869576, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1484008387114044, enabled: true}
+  - id: 9639
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.2176728033378628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.6651227249496117, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.025980116505315953, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6300851414495783, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 9640
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9804079882413685, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.807291046805056, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.836328814883418, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.9538680542858273, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4849881361191824, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5576045606640886, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.12779026327686135, enabled: true}
+  - id: 9641
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2332456816494624, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.131890936254582, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1408673517930033, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.5087945136346237, enabled: true}
+  - id: 9642
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8363894728029322, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.48003853720454925, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.907182015735738, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7361581275294247, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3670520213509112, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.158684539368812, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.2101761345601694, enabled: true}
+  - id: 9643
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.5938993291169203, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5455698253594581, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.18751532526008052, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9253559398775777, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7324391071662584, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
+  - id: 9644
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.122421453797121, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9337438036277961, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.38964937685257317, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.08116748408147012, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.876400369266833, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3277181678280396, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
+  - id: 9645
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.2176728033378628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.550746296238963, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.0511949041140825, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.718394410168828, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.38166433314094683, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.08562803744320768, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.9067032521053968, enabled: true}
+  - id: 9646
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.2307858672374494, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.26331377820303703, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.1651648437315636, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5584365279249413, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9647
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.1317430197370382, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.7338326340268309, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.9546118506911379, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -2.353786002561471, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.3779100036949545, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.572774932399648, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2317154769038665, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.7903340749335253, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.13798163008274522, enabled: true}
+  - id: 9648
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.263804420294714, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.9601481478581215, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.3779100036949545, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.12297208360772, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.260507844615227, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5735335613382149, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.13798163008274522, enabled: true}
+  - id: 9649
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.47255163136748557, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.836328814883418, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.008341881980798, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4126839055028568, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5576045606640886, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
+  - id: 9650
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.44324057187202204, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5377484770477059, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.8443861916868123, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.458377872436752, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.12297208360772, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.40188142472640265, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.132387199153614, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
+  - id: 9651
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.1853675665976335, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.05286789662931923, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.726167360774014, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.340471911488494, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3817090629591224, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -3.0364530586344114, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8780583349924214, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7347135792867102, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.328991068116969, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.0026067276991644794, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.502576776589446, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7720690657459488, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6172313988404575, enabled: true}
+  - id: 9652
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.0364530586344114, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.38223315664627466, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.214780820018229, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8341688517802933, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.5346354888973206, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.007926265195113302, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.25367482462133906, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.35369816773209695, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
+  - id: 9653
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9804079882413685, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.07922154539212467, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.807291046805056, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.836328814883418, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.008341881980798, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.941366817451988, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8771515360993464, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.12779026327686135, enabled: true}
+  - id: 9654
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.976806693782258, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.26331377820303703, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3645327045077678, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.303606150693564, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.5425821590344047, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3203652596322446, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0959201570714443, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.8923442062664662, enabled: true}
+  - id: 9655
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6970875129892875, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.907779416244675, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5672389228143522, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.8331917960236335, enabled: true}
+  - id: 9656
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.9382110982989338, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.3319633590357847, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.941059703862158, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.929441553502304, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3073308638441294, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.6023237196974196, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.7903340749335253, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.13798163008274522, enabled: true}
+  - id: 9657
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.0517051855294364, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.028964719652584, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.9795422549143296, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3669233323848005, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.75845596532853, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.223055581174221, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7948542200153818, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.02274504313472603, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8873847592104029, enabled: true}
       - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9658
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.122421453797121, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.38964937685257317, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.18751532526008052, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.976114568944505, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7317681691492215, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
+  - id: 9659
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.976806693782258, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7882593104002265, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.877148765146936, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.8436453248999, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4849881361191824, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3503538659232487, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.599832214060361, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.12779026327686135, enabled: true}
+  - id: 9660
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.0364530586344114, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.790006960118266, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.3853727705811945, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4846248505858557, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.566619515541715, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7946866591726308, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3670520213509112, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.35369816773209695, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.421117070588926, enabled: true}
+  - id: 9661
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.7974731400238179, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.2239806936096183, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5088729060674507, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.07140034087096003, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5344301039055586, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
+  - id: 9662
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7882593104002265, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.8292333110201386, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.5425821590344047, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.280506350816311, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
+  - id: 9663
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.2307858672374494, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.0563331617242349, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.19197011701530386, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.032231894709934, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.572774932399648, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5584365279249413, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.7903340749335253, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
+  - id: 9664
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.0364530586344114, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.19197011701530386, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5584365279249413, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.23307338436819147, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8806155266302198, enabled: true}
+  - id: 9665
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.122421453797121, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.38964937685257317, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.18751532526008052, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.939671077197774, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.19816478401432744, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
+  - id: 9666
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3603234504830906, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.7248110267692279, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.2239806936096183, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.807291046805056, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.0474520910702894, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.553165466766737, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4849881361191824, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8802003152374493, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5128325914490447, enabled: true}
+  - id: 9667
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3831955326336116, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6411620888633874, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.4465236703346076, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.8870458188045167, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.449873966773383, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7607262929569593, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5128325914490447, enabled: true}
+  - id: 9668
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.053597624439437, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.12633930324490256, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.42509102383383346, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9381310272411053, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3630937576008937, enabled: true}
+  - id: 9669
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.465029878422055, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.19622908217366977, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.836328814883418, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.97850502058061, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.30845291514093154, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5576045606640886, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9670
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.976806693782258, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7882593104002265, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8289020775390319, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.877148765146936, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.078749459887222, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.5425821590344047, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.280506350816311, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6132617482899039, enabled: true}
+  - id: 9671
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.028964719652584, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.099200876141852, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3277181678280396, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.9321074474729032, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9672
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.3802089916295373, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8780583349924214, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.09179522298666143, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.345458874146628, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3277181678280396, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.8623794594869576, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.35369816773209695, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1484008387114044, enabled: true}
+  - id: 9673
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.5591161053632798, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.06588755899844499, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.6381161242582105, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8407382864667399, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6385873578588015, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.458377872436752, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.12297208360772, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9885893061125888, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.17283157453605968, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8380823000460903, enabled: true}
+  - id: 9674
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.3319633590357847, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.8995177727459502, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.836328814883418, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5517367793240678, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.260507844615227, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.30819098677862355, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.49312681102991507, enabled: true}
+  - id: 9675
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.9326243471853668, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.2248944919621612, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.621695509214325, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.223055581174221, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5384602218656054, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3431902331152754, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183633336520117, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6330277113248249, enabled: true}
+  - id: 9676
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8534199284472817, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6215201481110842, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.6381161242582105, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.36081385199620236, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.601467859100918, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.9538680542858273, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.12297208360772, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8802003152374493, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5974589384230351, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5128325914490447, enabled: true}
+  - id: 9677
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.2307858672374494, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.19197011701530386, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.999184580704167, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 9678
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.7644561339759872, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.06588755899844499, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.3853727705811945, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8407382864667399, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6385873578588015, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.202903146011326, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7860099669229801, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.35369816773209695, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.2538054205059073, enabled: true}
+  - id: 9679
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.4216001470656866, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4830088201597135, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.8623794594869576, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.2993143917006975, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9680
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3831955326336116, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.5428460000127555, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.26331377820303703, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9922857999912846, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4006850318957493, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.97850502058061, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.923130552411562, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7607262929569593, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9681
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6768101795949604, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.606582630729944, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.6381161242582105, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8407382864667399, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.8443861916868123, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.9596978557526388, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.46158228975633553, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8380823000460903, enabled: true}
+  - id: 9682
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.122421453797121, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.10711946118725191, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.38964937685257317, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6359660109109736, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.834475406926754, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.573259896512575, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.752120257720341, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
+  - id: 9683
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.8213279941307134, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9379978784737232, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.6541484449038584, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8407382864667399, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.75845596532853, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.389508872132331, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9415454189777837, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9684
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.7638821665442572, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.8995177727459502, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.13798163008274522, enabled: true}
+  - id: 9685
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6912119363241374, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.2309838527765369, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.0557825026833982, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.9538680542858273, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4849881361191824, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5576045606640886, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.12779026327686135, enabled: true}
+  - id: 9686
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9804079882413685, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.807291046805056, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.3779100036949545, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.572774932399648, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8802003152374493, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.007992884654262511, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.13798163008274522, enabled: true}
+  - id: 9687
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.0036973600835424, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.244718714984258, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8787545816188261, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.38785497118510137, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.8331917960236335, enabled: true}
+  - id: 9688
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.44016779629919967, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.807291046805056, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.1234176421743296, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.9538680542858273, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.44846663896021294, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6738245784063384, enabled: true}
+  - id: 9689
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.801404672958534, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.8443861916868123, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.6650758057879465, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.12297208360772, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9885893061125888, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7607262929569593, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.522213084556467, enabled: true}
+  - id: 9690
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.2307858672374494, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.38223315664627466, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.3853727705811945, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.08041316217630198, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.823157849728381, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7860099669229801, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3670520213509112, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6132617482899039, enabled: true}
+  - id: 9691
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.122421453797121, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.37332133136662016, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8407382864667399, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.967373673975575, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.9596978557526388, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9253559398775777, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5656479619743104, enabled: true}
+  - id: 9692
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.7729489501558275, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6237300199400313, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0225107772275757, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.336328341255651, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5408323842611145, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8384634464959864, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.8331917960236335, enabled: true}
+  - id: 9693
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.5035596144641377, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.3319633590357847, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.9405050508952384, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.8738392897185516, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.05578439755674264, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.260507844615227, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3095901714914844, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6579665730388965, enabled: true}
+  - id: 9694
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.807291046805056, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.836328814883418, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.007830317336735, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4849881361191824, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5576045606640886, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.8331917960236335, enabled: true}
+  - id: 9695
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.1159448165958166, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.028964719652584, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.20913483936621424, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8407382864667399, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.750677297208718, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.641667044409005, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.04734518652205133, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
+  - id: 9696
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9844296954845788, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -2.0428907367712164, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.552623894106389, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.118448719621732, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7860099669229801, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3670520213509112, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.35369816773209695, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6132617482899039, enabled: true}
+  - id: 9697
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.0364530586344114, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.38223315664627466, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6765856802273835, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.45488044306899555, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.836328814883418, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.8397194719866814, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8393337883427737, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3710174763760146, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.35369816773209695, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6132617482899039, enabled: true}
+  - id: 9698
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8780583349924214, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.36081385199620236, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.8443861916868123, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.031567364238545, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5474894652842264, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.41163855346962375, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.9579221323707265, enabled: true}
+  - id: 9699
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4041752348778327, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8341688517802933, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.935415141067347, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.572774932399648, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.260507844615227, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.7903340749335253, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
 species:
-  - id: 0
+  - id: 18
     best_fitness: 10
-    last_improved: 29
-    created: 0
-    members: [6300, 6302, 6304, 6308, 6309, 6313, 6315, 6322, 6325, 6326, 6329, 6334, 6335, 6336, 6338, 6341, 6342, 6345, 6346, 6347, 6353, 6355, 6356, 6357, 6360, 6362, 6365, 6377, 6383, 6385, 6388, 6389, 6390, 6393, 6396, 6399]
+    last_improved: 67
+    created: 66
+    members: [9600, 9601, 9602, 9603, 9604, 9605, 9606, 9607, 9608, 9609, 9610, 9611, 9612, 9613, 9614, 9615, 9616, 9617, 9618, 9619, 9620, 9621, 9622, 9623, 9624, 9625, 9626, 9627, 9628, 9629, 9630, 9631, 9632, 9633, 9634, 9635, 9636, 9637, 9638, 9639, 9640, 9641, 9642, 9643, 9644, 9645, 9646, 9647, 9648, 9649, 9650, 9651, 9652, 9653, 9654, 9655, 9656, 9657, 9658, 9659, 9660, 9661, 9662, 9663, 9664, 9665, 9666, 9667, 9668, 9669, 9670, 9671, 9672, 9673, 9674, 9675, 9676, 9677, 9678, 9679, 9680, 9681, 9682, 9683, 9684, 9685, 9686, 9687, 9688, 9689, 9690, 9691, 9692, 9693, 9694, 9695, 9696, 9697, 9698, 9699]
     representative:
-      id: 6299
+      id: 9526
       inputs: 5
       outputs: 2
       nodes:
         - {id: 0, kind: input, activation: sine}
-        - {id: 1, kind: input, activation: gaussian}
-        - {id: 2, kind: input, activation: identity}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: identity}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: identity}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: -2.2676250425562925, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 2.2998704688467733, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.1230635743196001, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 1.7571758707862735, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -3.110729503043685, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -2.3696155440377553, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.3306703472351853, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -2.9406301846054, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 1.6300421648157741, enabled: true}
-  - id: 12
-    best_fitness: 1.0582569157902242
-    last_improved: 59
-    created: 59
-    members: [6301, 6303, 6305, 6306, 6307, 6310, 6311, 6312, 6314, 6316, 6317, 6318, 6319, 6320, 6321, 6323, 6324, 6327, 6328, 6330, 6331, 6332, 6333, 6337, 6339, 6340, 6343, 6344, 6348, 6349, 6350, 6351, 6352, 6354, 6358, 6359, 6361, 6363, 6364, 6366, 6367, 6369, 6370, 6371, 6372, 6373, 6374, 6375, 6376, 6378, 6379, 6380, 6381, 6382, 6384, 6386, 6387, 6391, 6392, 6394, 6395, 6397, 6398]
-    representative:
-      id: 6245
-      inputs: 5
-      outputs: 2
-      nodes:
-        - {id: 0, kind: input, activation: sine}
-        - {id: 1, kind: input, activation: gaussian}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: identity}
-        - {id: 4, kind: input, activation: identity}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: identity}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -1.8700023286080723, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.6019817361808308, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -0.4457715697959882, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -2.1892877044816896, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.8252537434144056, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.517843306875295, enabled: true}
-  - id: 15
-    best_fitness: 0
-    last_improved: 63
-    created: 63
-    members: [6368]
-    representative:
-      id: 6368
-      inputs: 5
-      outputs: 2
-      nodes:
-        - {id: 0, kind: input, activation: sine}
-        - {id: 1, kind: input, activation: gaussian}
-        - {id: 2, kind: input, activation: identity}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: sine}
         - {id: 3, kind: input, activation: gaussian}
         - {id: 4, kind: input, activation: identity}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: identity}
+        - {id: 5, kind: output, activation: sigmoid}
+        - {id: 6, kind: output, activation: sigmoid}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: -0.036029077070314885, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 2.070126222845091, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -1.8734768861682902, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -1.6324904108428469, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -4.76911280282617, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -4.291549580131981, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 1.4194470698380828, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -2.045934708874337, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -0.9665471873365223, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 1.215037921985779, enabled: true}
+        - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -0.2615199057514238, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -2.508564766189452, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -1.632288761705953, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 1.9620702529264609, enabled: true}
 champion:
   fitness: 10
   generation: 29
@@ -2433,4 +2377,37 @@ history:
   - [60, 10, 0.703359687670504, 1.5468144869044533, 0, 6000, 3, 6, 10, 0]
   - [61, 10, 0.553070931714258, 1.525497444005438, 0, 6100, 3, 6, 10, 0]
   - [62, 10, 0.5201823316784565, 1.5101467089167127, 0, 6200, 3, 6, 10, 0]
-# checksum fnv1a64 e7a15ed03a750ca7
+  - [63, 10, 0.6370109574271742, 1.6175922533465819, 0, 6300, 3, 6, 10, 0]
+  - [64, 10, 0.8742256355299506, 1.9369242595312404, 0, 6400, 4, 6, 10, 0]
+  - [65, 10, 0.8849363787945986, 1.79228204488746, 0, 6500, 2, 6, 10, 0]
+  - [66, 10, 1.0560102943374545, 1.9356700574215868, 0, 6600, 2, 6, 10, 0]
+  - [67, 10, 0.9029091144956815, 1.9005334529256306, 0, 6700, 3, 6, 10, 0]
+  - [68, 10, 1.5141767137727271, 2.878468737345661, 0, 6800, 1, 6, 10, 0]
+  - [69, 10, 1.3405010432707218, 2.784247407399142, 0, 6900, 1, 6, 10, 0]
+  - [70, 10, 1.2221724415833628, 2.476898586357797, 0, 7000, 1, 6, 10, 0]
+  - [71, 10, 1.8926395397712157, 2.9162657397354943, 0, 7100, 1, 6, 10, 0]
+  - [72, 10, 1.3537175295503445, 2.458063519312521, 0, 7200, 1, 6, 10, 0]
+  - [73, 10, 0.8461930705026159, 1.92724710199615, 0, 7300, 1, 6, 10, 0]
+  - [74, 10, 1.4687766706800767, 2.7011071157379467, 0, 7400, 1, 6, 10, 0]
+  - [75, 10, 1.5161835448687828, 2.80452514069683, 0, 7500, 1, 6, 10, 0]
+  - [76, 10, 0.9944168757996675, 2.374524769732448, 0, 7600, 1, 6, 10, 0]
+  - [77, 10, 1.0629371445162554, 2.275579673188291, 0, 7700, 1, 6, 10, 0]
+  - [78, 10, 1.4230894192109504, 2.763690357495699, 0, 7800, 1, 6, 10, 0]
+  - [79, 10, 0.9982512397429147, 2.2261153638095923, 0, 7900, 2, 6, 10, 0]
+  - [80, 10, 1.1404793622990579, 2.273832680189632, 0, 8000, 1, 6, 10, 0]
+  - [81, 10, 1.1591637428466868, 2.153803737273206, 0, 8100, 1, 6, 10, 0]
+  - [82, 10, 0.9115479468900355, 2.245554501381592, 0, 8200, 1, 6, 10.01, 0.01]
+  - [83, 10, 0.8157068971779401, 1.7653261849203803, 0, 8300, 1, 6, 10, 0]
+  - [84, 10, 1.2604969266931922, 2.374029926266994, 0, 8400, 1, 6, 10, 0]
+  - [85, 10, 1.3970321486198174, 2.569717940070755, 0, 8500, 1, 6, 10, 0]
+  - [86, 10, 1.3715286106146605, 2.746990748782484, 0, 8600, 1, 6, 10.02, 0.02]
+  - [87, 10, 1.0116560788667959, 2.03395729755959, 0, 8700, 1, 6, 10, 0]
+  - [88, 10, 1.036295525579587, 2.260310536612638, 0, 8800, 1, 6, 10, 0]
+  - [89, 10, 1.4893743404387054, 2.537548745030778, 0, 8900, 1, 6, 10, 0]
+  - [90, 10, 1.471905758012018, 2.5180284073931074, 0, 9000, 1, 6, 10, 0]
+  - [91, 10, 1.2229631325734898, 2.495899119016886, 0, 9100, 1, 6, 10, 0]
+  - [92, 10, 1.3838619162024526, 2.388933252554216, 0, 9200, 1, 6, 10, 0]
+  - [93, 10, 1.29258452680054, 2.5776646412239135, 0, 9300, 1, 6, 10, 0]
+  - [94, 10, 1.2456489832698008, 2.4677484417708686, 0, 9400, 1, 6, 10, 0]
+  - [95, 10, 0.8292731260781714, 1.836684991552276, 0, 9500, 1, 6, 10, 0]
+# checksum fnv1a64 7e4481fca567e5fc

@@ -1,5 +1,5 @@
 taugait_checkpoint: 1
-generation: 64
+generation: 97
 inputs: 5
 outputs: 2
 config: |
@@ -48,17 +48,17 @@ config: |
   input_activation: sigmoid
   output_activation: sigmoid
 
-rng: 13231503176078811399 15938360823068946207 14952095509374565226 16210728086834989404 15970126322168467145 12126333204110122448 10408728287089711059 18179805744178971425 16101937222385119412 10625536710796360099 15438744794694031301 18437661112338115168 12367714654373220379 7388251844206566654 17861202245551691676 3162618208939718985 11641203973989958993 6666007798647967470 9557458651291554584 15147990499872099493 11941312328416068329 1846872919496064859 9872479437703705843 9930972742121883140 15580996821863152369 1581829898236736554 13844255131920182668 6161030570685857109 307183195126148571 15382222886650611112 1425251127302177266 12961519949044138210 4505763536735145354 15925540020114510405 11986261264608486594 6249152159463639937 4047655575496053952 6362858236028519568 12926834936916559718 8351432579135773028 8050885112935357227 10848961375617454209 3770361955338403181 7181926795762937774 10037541154976055580 1805058722057059678 8792350867316638710 4964015539843852455 13988675972215442492 16760482618244956201 14422492420090538115 9144943433241811661 3308704350798364931 15788422610999049640 14168432785099883605 960390798553934355 15352021886926473926 4956442964751439358 14161119737106169799 11399709150199012925 758433438355318507 13203271616727138961 4452130055323200419 12980531378143104035 2138234593101345404 18030908993482677018 13971881529833511971 15837493185249345897 13924979452950094085 3642471542293800714 10355239112321770411 10790588125196233632 4256268109914540678 15458564455237828523 15032685363173527607 15057739238566657943 6407726752851556659 66253143949278485 5819288969164399212 15512898404338744427 1465074659544937640 7321894321219428964 16718991756087548862 11311720523147381743 9626575454945160346 14526272153091521533 15468088087946189043 8816254204714941911 3550983316662439687 14830186199910368732 7320391045709616821 4158233118118485131 7327548340139256652 1080786879842407171 907003707749844524 8790420883699879516 4922078205467978548 3716913917551773574 7563894624310540089 12597562873585119664 11779385631176407559 17956140627406455913 15940753812570485248 13354439762433768163 13012301834657712847 7965687889495279500 9181307345830362243 15144427619510260171 8519796450891154224 12843538550171227839 14912399155413360678 4609653205038926540 11061287529779295804 4305905023703373646 8207763075694840993 8028480162987624962 2659529495631910373 9048266675634306807 4144702266844131875 9903381421354938845 9367186051652348793 8897360965126900080 17608887261108786470 7434354314808153358 16401158752017638886 9247603113123996570 5898711554015281110 10717702792394939427 3037882822546357412 11090168455408985497 2545271818450816652 10662609060607304033 8096788047885256632 13926056795608365695 16456612353898893437 14638284938910727385 10067180443073381183 6768562806742394126 9491270698005043331 11295345850242916679 9608819750457232546 8890480708180291365 16549461747515904673 13574018992957033613 5524069071831015608 13615571822360078371 12849273762731379334 18183603099831704926 9484015880304339847 14844670451676970 11064428210061484041 7533138732422635911 9883093608720497953 10904405617384454689 16538721734119102260 16587910269148240128 10749388489364376297 4519993153362779230 4922539695530438689 3825023512340942818 17269053125387158913 18358875640804009155 18307758835828409909 2206780852200170019 5304971477891075607 7874213642645061775 353569539059730539 12594242114339132884 2481254587680798766 9753495710241955058 12111351394399571510 10062960775779495979 3662699858198538726 9753434518754824704 16452817409270895004 10304793752099272136 9485572668166371829 15769631647391082618 10336661712017458571 14557131716862516023 16028105825201703470 15818027456030640867 10666778314817888015 12958705060017244058 3411537712064962273 6852397800344901392 2850260248132221340 18146787591412595383 14035134967009093790 838334502341939639 18359115017489662576 11165267042484373028 696620987894445798 8660044280786424923 16118949443245190586 4570064940195022502 13505533795731273769 13734705770087526444 1065173232522343903 9893945472708414838 4140963762964124162 17514053425145091254 14948429560681856556 17959720907161191306 9459216173618211794 15099111799739719201 14395802019536103117 4145269358237017680 4534238601922731446 3191911604881212919 8236034102121814661 10218861043828606930 1469482380049789588 574201617128824712 5672348652656744352 14212333112392539404 5755663683149247110 775611515809265791 12288842484201418315 2804909536844575822 4497005785954141637 18243712832583410195 780342864960190748 8862416338229692270 11309877066543994404 18271383652000926741 1307301880451192692 11361912418323172054 14245340555435684284 4128393427083818055 4472387522121906008 8598012738240787427 12094698793484733515 16135602214731835000 11545912197329605351 9914592938425725562 2943528182324266343 1098493044465654429 6155295828624654407 16419274207826446019 10463224830595599773 3706470581694332400 17899436390961299525 6438494030164095328 4300481214669470408 12477164740172897303 14956970982333453919 8114823952811080311 16514335928253008068 9217050109612231302 6150540837822525888 10709702613922240732 12407501323514872916 17877811198425154830 10715876595750128059 10229436256382928944 8301156152666774729 7399190688860513631 13174072947061676466 11965482323133340432 2275102910804521948 13849172753153050285 15614575034240543074 8022901385347168652 17118931427855677433 8849469999982955292 8132438677737927499 18319038328477135569 12679314358707504695 509624091170477667 14623626074666634262 4432099032449428903 1701296479213886885 18028512950018746101 10673397179517097487 2257538420308893317 9994949222011502531 6233743490127340985 14124677626501888442 10920220075854597349 597734955568785652 4882585341579749032 3197264033435651425 10324047635156815304 13119416446701276065 8050730562984631332 13173372509267885227 3893945899323105356 6086381491268065292 4892436715593570521 12593808317562142123 10227884949757516619 5943053599133455101 865139783021367205 1279955497012726950 6851571314094571494 14106866696471686314 11493856121179908393 4616029706687992781 7457005668742850293 4143895965271631074 7847938328181314324 3552378764775876743 5405843047566664551 13836554311116583041 11728755102450172200 1321972510968728019 15728610522454189077 13733590355386887293 8141839146965731010 16205101744313493201 3214622686715326570 305
-next_genome_id: 6500
-next_species_id: 18
+rng: 4286819871505394467 16655732241657973690 2731770464417144300 7362306689224113570 2239261784975199436 4360747745300016133 477296278725623461 18300475129682657945 16762956257415415124 8426562605505769779 11900457733183219601 6249907186387635983 12868163331749561645 17306507127023806812 17824138738484917050 16972138491309180965 4500792589509315648 8895187695336846658 17371626420047466772 13503733597738848198 4476198740671448867 6521118739478423809 5027606129839499592 3820866842398942632 17680578686209932093 2591212280225896402 3487614426179597550 8162963754069387749 8953839937817630092 2515091382947383435 14625056506114632851 16734980504705878223 2353773813191644162 5825499881202470413 11175804355545948714 15674178223005305188 12050855188327458728 18051689479281435766 4248308357425621353 5516784826044367926 17140604664843782184 12387127854121301147 13502589455739684160 13364597577230911191 14978380880092507927 1041094780951332276 11628058033954280771 16078252875420051779 14633259782940712425 10420100971289012434 17051756078875329057 16949926997364725204 16617461388100827143 3089679442999206975 12850855146018165629 4547541961640105109 13590528406642544749 3587293028017641928 11752250786969015067 15885427336665192032 18275300768995838599 9062049314288307566 9475038959850597106 4921834763364107260 4103979898016409608 7649470112878935391 15496219155249343001 3830843049574864328 12400529392932395960 492506914122633761 3815859755542916744 16808642735578378881 13804409756072277201 15028681376763097380 15681984415102658782 9923010414474734164 12237235448665249681 14864022001138109148 9636911983398785655 13440707132128017363 14138124008589922977 11445086729387581388 18159021037715875181 10142606231140680355 8500295316817350505 8345453285053797199 14149667290298516114 3386189428826239643 7653019096018785461 4017783465035354336 11160540235064897356 6242801432191402757 17285853642006207808 7887177355823575738 8895456972446725317 10861779095875334361 1427600022969180226 18049221316352761970 8980765525856506463 7075205287542371655 3899956654808195959 15038753372413497349 1904091067502357341 8296614717651858059 12098845844077517728 2274197983877841637 14244144669839322770 5036458332370774454 1169442425137527264 13124475249894531338 8773772991462106880 2973475917174376500 11540076509130364184 9835067026752659906 17631510019523433435 6219859677369781142 2276411917213414889 11261891677382283596 6412288056540872726 16898046011294690167 7366987368885397947 12636124412278258529 17571356463376533174 12371338087092601499 5110225266999308367 480393905367299928 11477346486408579230 6935903756832727117 9920448647145466450 6094024322870623855 4568502804435728572 10112546216942486688 7056111407425669249 14768598819555995468 253827153661181905 11782556434232859938 258378787662094250 13894195257542757053 16605007165043804698 16457747278038272623 17847544006809329227 238575701925804306 17810371619794452419 11575504251088475127 15590847790654732400 755197869786547347 5766317670905531729 6770221338806327352 6330823081744462731 1250204986401638904 8657414288495462654 8337925513512508807 12083666378130312259 10159577565049810565 6627488604624572484 6283718345691680614 6572465497799886257 14304936445140753696 9612192922085989399 1298959799247077342 770818714899503104 10547862514815521886 1068213099734457394 14905682546163507221 2928168997291758885 11092102525302679035 15306234785424991750 9540951986665683175 10628453333797242526 13453416995324299525 16360073050617880672 16219996342753713666 6640189537749732060 6875958999618940241 8687378123378365951 9817864721222183512 15289720745965412197 15010656317680924326 13789655427571323091 16162566957930052345 17598790564407232736 4125028858837147211 16834400826031791632 1205721568798915463 16732510029628856508 2031007183705780791 112538704146408230 1798328295379604263 6105967957712873689 13160239984637077295 1958339910294097975 10205638611532235358 14024401579293129142 321744250231177137 10477527169529537975 7398221537582369855 1976569913649293752 12051589229297008728 9345791122683443633 485794843411477969 9820698489333192650 2041095893801933058 9992792580512776423 18346605950957087418 7276941178509841206 14453932360803002674 16779579209274875955 15908722127014298423 11741573482727923365 18230799558087955425 8875957433250984922 6462091778292132764 5678013725983239339 16998262732283160497 4064155975275293402 5834309983737969361 3452732369764050567 18109988501606624947 17373699340229448655 4481574426870559496 16253059837739700975 16252658413482540563 15978533677008932589 15743271264250768385 7561700351124743800 17749062187507835546 14954817708585400250 10456815211531083660 5158653334369114697 17763151075766673199 12658547239679846606 15878139502961591207 10167493146971392872 1103904851016449883 5307916640539795996 3186364026773281586 365675281790574036 14458840934459402122 7004827541687120887 16001796481830809865 17498299510322604369 7733301215573999140 9718295384100166196 10509326333011788006 16225025151603197452 17353316703781394623 17882056547517207443 8653958286363948688 1083077599789951853 548219615129832987 9840259860549683979 17549396336451747382 13655708408404871090 4855686131155032772 7415588921555858931 10278763609736763880 4472344543415878383 8531450955097360638 3501099198857078884 816709116244018154 10968110955402748349 10964849939405081091 2234972006029103648 11919459244373548948 12899400148291194968 18004216094299605742 8333208262792780489 6042131046729427232 7328089529765869014 16864414565592168946 1411944164588573845 2233280699571400682 6749489325185353902 351177876609266784 16645911257261700132 17768446741775930598 5259754456499714824 10051265707261087142 9370343028079779515 8814756540798805146 3669403849820908184 17814969299625550070 2542517578162255325 7810167960195266461 6356173886330430802 12136326093149935260 16406232537446931658 5752121506574424418 1835904788726928488 6000349476200177181 14185219579426226420 4390088450223137726 15504152417975450647 15743088828417027575 933463020526373614 8623451416803399294 5619871773949532096 11147643736580030152 14548788562271616968 8873892706093527228 2419653079273799983 3196507875117341284 17707397969233452781 13579502008805893288 17523455359625746566 6354601262845481472 9121002089502006201 10539813488854187416 14792862553577839651 13166118085694579634 1620043219471389324 12599736391559922462 164
+next_genome_id: 9800
+next_species_id: 21
 threshold: 6
 innovations:
-  next_node: 12
-  next_innovation: 20
-  connections: [[0, 5, 0], [0, 6, 5], [0, 8, 12], [0, 9, 14], [1, 5, 1], [1, 6, 6], [1, 10, 16], [2, 5, 2], [2, 6, 7], [2, 7, 10], [3, 5, 3], [3, 6, 8], [4, 5, 4], [4, 6, 9], [4, 11, 18], [7, 6, 11], [8, 6, 13], [9, 5, 15], [10, 5, 17], [11, 5, 19]]
-  splits: [[0, 5, 9], [0, 6, 8], [1, 5, 10], [2, 6, 7], [4, 5, 11]]
+  next_node: 14
+  next_innovation: 24
+  connections: [[0, 5, 0], [0, 6, 5], [0, 8, 12], [0, 9, 14], [1, 5, 1], [1, 6, 6], [1, 10, 16], [1, 12, 20], [2, 5, 2], [2, 6, 7], [2, 7, 10], [3, 5, 3], [3, 6, 8], [3, 13, 22], [4, 5, 4], [4, 6, 9], [4, 11, 18], [7, 6, 11], [8, 6, 13], [9, 5, 15], [10, 5, 17], [11, 5, 19], [12, 6, 21], [13, 6, 23]]
+  splits: [[0, 5, 9], [0, 6, 8], [1, 5, 10], [1, 6, 12], [2, 6, 7], [3, 6, 13], [4, 5, 11]]
 genomes:
-  - id: 6400
+  - id: 9700
     inputs: 5
     outputs: 2
     nodes:
@@ -71,170 +71,280 @@ genomes:
       - {id: 6, kind: output, activation: sigmoid}
     connections:
       - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9221762924418319, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
       - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.6703455032741372, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
       - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
       - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3597636203746208, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
       - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
       - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 6401
+  - id: 9701
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.232699831689216, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.1735842165404033, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3023900235410184, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.1386910212286425, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8181874089320722, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.4129509746406903, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9702
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.426688742915822, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9221762924418319, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.6703455032741372, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.715549769706668, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8483727218828716, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3597636203746208, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2163480740183767, enabled: true}
-  - id: 6402
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.632001796276322, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.030076015672014, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1393097347459869, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6246089688655914, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.727672837642455, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.859043405983639, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01548807441018829, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.9985488504864348, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.243226957794838, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6403
+      - {innovation: 0, source: 0, target: 5, weight: -2.7285901864625215, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.9778644973556774, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.18722311018482607, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.9433738144366566, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9109500005790043, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.05482573128272403, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0820892764757626, enabled: true}
+  - id: 9703
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.2676250425562925, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.970629163868422, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.29703059521613584, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.065398675502826, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0494362062085276, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.9406301846054, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2247775193839978, enabled: true}
-  - id: 6404
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.632001796276322, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0541718306128471, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.10141741332972057, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.034502713991458434, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.241253369091735, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.904871870567664, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.045934708874337, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.243226957794838, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.10013121841410155, enabled: true}
-  - id: 6405
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5995121353289496, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.47880631620461145, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.257468090548113, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0597197707528692, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.372105028637173, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.9054117186516626, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6788841266242606, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.243226957794838, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6406
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: cosine}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.243300124214091, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9221762924418319, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.19150290392528246, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.6703455032741372, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.333948535944405, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.976806693782258, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7882593104002265, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.877148765146936, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.078749459887222, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.970582757384427, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3005642295331329, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 6407
+      - {innovation: 7, source: 2, target: 6, weight: -0.5674850566236447, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.280506350816311, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6132617482899039, enabled: true}
+  - id: 9704
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: cosine}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.654196436865711, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.7974731400238179, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.2239806936096183, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.2389590501028641, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.21880439647978545, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.13867783611605516, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.22176642833614335, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5344301039055586, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
+  - id: 9705
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9872518611263348, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.26352100699991676, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8392181097043904, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8380823000460903, enabled: true}
+  - id: 9706
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.024393928757272, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.0495970035449183, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.3514466170970363, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1333520557037535, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7361581275294247, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9739763522643864, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9734555665981275, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9707
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.4329991439103313, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8026435308489348, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0252029994921812, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1333520557037535, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.9433738144366566, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6355577181902459, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.13263252519509539, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
+  - id: 9708
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.5784937073109284, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8157250982087485, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.998862904549546, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.155765490686549, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.13263252519509539, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
+  - id: 9709
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6963717836493384, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.414477482408187, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4648694574286751, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4006850318957493, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.261515223507744, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1516853930110524, enabled: true}
+  - id: 9710
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.0364530586344114, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.38223315664627466, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.3853727705811945, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.852470710673951, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.250955364042603, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -6.552210484601966, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7860099669229801, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9037030776958204, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.687731591247511, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.9423760031795745, enabled: true}
+  - id: 9711
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.632001796276322, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1393097347459869, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7918053960388183, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.110729503043685, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0494362062085276, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6542109283840125, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.9985488504864348, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.243226957794838, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2247775193839978, enabled: true}
-  - id: 6408
+      - {innovation: 0, source: 0, target: 5, weight: -1.8894791333984142, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.028964719652584, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.2600144771202567, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.814605095621949, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.099200876141852, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3277181678280396, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.883617104883115, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.13890828089322405, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9712
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.21810235822344654, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.099200876141852, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9713
     inputs: 5
     outputs: 2
     nodes:
@@ -244,24 +354,574 @@ genomes:
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.632001796276322, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.0428291655697, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.2906204447206031, enabled: true}
       - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.910689179537679, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.424639951671557, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.9630849747541363, enabled: true}
       - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01548807441018829, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.9985488504864348, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
       - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6409
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9714
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.2671195232749979, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9010597472723765, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.9433738144366566, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.08125980416850831, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 9715
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.976806693782258, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6820297130922188, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.078749459887222, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.681100715288569, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5522325651825875, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6132617482899039, enabled: true}
+  - id: 9716
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.467793067311086, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5765584571940152, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8330882424554634, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.2783293446831612, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.521694189197172, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.9595765143555637, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4849881361191824, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6075321108183254, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1516853930110524, enabled: true}
+  - id: 9717
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.43713081701441, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8363894728029322, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.48003853720454925, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5836087808681236, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3592127234768745, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3277181678280396, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.9321074474729032, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8824926365533007, enabled: true}
+  - id: 9718
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.5038417256694598, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1000243970292785, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6385873578588015, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.445529551614127, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9179702181427167, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8380823000460903, enabled: true}
+  - id: 9719
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.122421453797121, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.33125526179408504, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.47255163136748557, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.22969297292308788, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.06373527617677743, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.944120900533098, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5576045606640886, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
+  - id: 9720
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.9382110982989338, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.780444760326637, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.748578994079539, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7353027362284426, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.445529551614127, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.6023237196974196, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9179702181427167, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.40508247464490016, enabled: true}
+  - id: 9721
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.7067312234349035, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.398562468122298, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.6651227249496117, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5919285213700043, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.025980116505315953, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.004727127400049547, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 9722
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8363894728029322, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1333520557037535, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.907182015735738, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7685935989385712, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3670520213509112, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.222980318325057, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.093627219168615, enabled: true}
+  - id: 9723
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.9288221524247375, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.1585567683975111, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.597358130973762, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.077472634980754, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2357252358182242, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.13263252519509539, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1958108098354019, enabled: true}
+  - id: 9724
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.5574918212607978, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.5060684971899763, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.36081385199620236, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.877148765146936, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.078749459887222, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7653224068238387, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.41163855346962375, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.9579221323707265, enabled: true}
+  - id: 9725
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.931015445996967, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.42474156727545276, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.9785204149833227, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.2152002900002827, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2128985253416265, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.13263252519509539, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
+  - id: 9726
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.9694478742854947, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8363894728029322, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.36081385199620236, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.88045168289983, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.588053840484528, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3670520213509112, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.158684539368812, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.9579221323707265, enabled: true}
+  - id: 9727
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.23222496246530033, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.47255163136748557, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.5498292192062477, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -6.26982256695101, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.308952400321693, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.260507844615227, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.7903340749335253, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
+  - id: 9728
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.356086153501131, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5765584571940152, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.4215996968766133, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8513773179210916, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.3556807727017526, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.8433556844805308, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.6425264243754096, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8973932876185515, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1516853930110524, enabled: true}
+  - id: 9729
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8391235726916114, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.6651227249496117, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.663513462177526, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8648814417346276, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.43297470255903, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4833272867134836, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1882114113333535, enabled: true}
+  - id: 9730
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.611340150177018, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5315066240180704, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.7250034934578056, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6385873578588015, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.445529551614127, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8461961844569619, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9179702181427167, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8380823000460903, enabled: true}
+  - id: 9731
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.611340150177018, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.28090686182645774, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.926545146608237, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.059507360227355324, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5744071388351959, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5344301039055586, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
+  - id: 9732
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.47255163136748557, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.836328814883418, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.008341881980798, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4126839055028568, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1734317946235988, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5576045606640886, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
+  - id: 9733
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.980464467470937, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5765584571940152, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8298505907784507, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8289020775390319, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.521694189197172, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.078749459887222, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7962994230534937, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.07820603852861407, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5571182691030776, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2396404670858083, enabled: true}
+  - id: 9734
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7172961203603369, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1884492002843485, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2332456816494624, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.838214093374906, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.138377064692882, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1408673517930033, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.5087945136346237, enabled: true}
+  - id: 9735
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.976806693782258, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7882593104002265, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8341688517802933, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.993781223269639, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.9910722432442585, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.5425821590344047, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.260507844615227, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.280506350816311, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.862357086917515, enabled: true}
+  - id: 9736
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.356086153501131, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.595855285097201, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.1698564446671949, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5223182674868441, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.599488613604727, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.553165466766737, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4849881361191824, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3298762341970707, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3838423825348898, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1516853930110524, enabled: true}
+  - id: 9737
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.559839809040432, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.3771450374074896, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8407382864667399, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6385873578588015, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.131890936254582, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9179702181427167, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.2295906546095936, enabled: true}
+  - id: 9738
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.6507852381722854, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.1735842165404033, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.33870661617453574, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.11837931691720216, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.7499397328109207, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.06373527617677743, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.414291162693853, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9739
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
@@ -269,390 +929,346 @@ genomes:
       - {id: 6, kind: output, activation: sigmoid}
     connections:
       - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9221762924418319, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.6703455032741372, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.222364584498154, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
       - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
       - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3597636203746208, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.7555492163585116, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7911597663831421, enabled: true}
-  - id: 6410
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.2676250425562925, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.025047145766990978, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -2.14788832960622, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6694814045046854, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.9406301846054, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 6411
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.632001796276322, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.47880631620461145, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.08567791925632859, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6246089688655914, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.372105028637173, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.1108713023149472, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5936268125437492, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.243226957794838, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.05095653300268821, enabled: true}
-  - id: 6412
+      - {innovation: 7, source: 2, target: 6, weight: 0.47419826734059534, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.1867059533518507, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.5917899467357877, enabled: true}
+  - id: 9740
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.243300124214091, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5050630796260549, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1393097347459869, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.7776776790902082, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.424639951671557, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.291549580131981, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4194470698380828, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.9985488504864348, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.243226957794838, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6413
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.569142059074351, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8934509877250247, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.1981443439396361, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.110729503043685, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.3296094090780186, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.9406301846054, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6300421648157741, enabled: true}
-  - id: 6414
+      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.976806693782258, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7882593104002265, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8289020775390319, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.877148765146936, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.3803572100067156, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.5425821590344047, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.280506350816311, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6132617482899039, enabled: true}
+  - id: 9741
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.632001796276322, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.4588133859746355, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1393097347459869, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6246089688655914, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.424639951671557, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10757679865668468, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.9985488504864348, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.243226957794838, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6415
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3877230635020714, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.20557161260769907, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6835603588638186, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.7776776790902082, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.241253369091735, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.291549580131981, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1360951818503602, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3597636203746208, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3005642295331329, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 6416
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.632001796276322, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.0428291655697, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1393097347459869, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.854202864519528, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.406503148108538, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.37088069753305414, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.4377925828991944, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6300421648157741, enabled: true}
-  - id: 6417
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.9546974766868503, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8503024847060034, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -2.14788832960622, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.7538396118844009, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 6418
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5995121353289496, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1890272299483957, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1094425912386483, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.654365100508107, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8645159108807958, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 6419
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.4171777723901413, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.025047145766990978, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -2.14788832960622, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.110729503043685, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0494362062085276, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.12188251351669593, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3597636203746208, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 6420
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5995121353289496, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1094425912386483, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.864368758800371, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.143107776877081, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.3318930571519376, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.08737258017968763, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6421
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8861183649912514, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8503024847060034, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.7886410343684536, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -2.14788832960622, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8189828288185597, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 6422
+      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2332456816494624, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.093352120597918, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1408673517930033, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.266853953093678, enabled: true}
+  - id: 9742
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.0961949422311204, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9221762924418319, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1089443679923432, enabled: true}
       - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.7776776790902082, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
       - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.291549580131981, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4194470698380828, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.045934708874337, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3005642295331329, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0643387720230286, enabled: true}
-  - id: 6423
+      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.3710908083047895, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.2895185631844521, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9743
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5995121353289496, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1094425912386483, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.864368758800371, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.143107776877081, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3187262322037843, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8189828288185597, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6424
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.2676250425562925, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.2683516941867984, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.025047145766990978, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.712205303302712, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0494362062085276, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9664352964698735, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3249928415571999, enabled: true}
-  - id: 6425
+      - {innovation: 0, source: 0, target: 5, weight: -3.0770436058807995, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9529008585317569, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.8574264117736101, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3029074225139878, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.442441114365799, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.122004234254489, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7860099669229801, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3670520213509112, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.35369816773209695, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6213690001787637, enabled: true}
+  - id: 9744
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: cosine}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.9382110982989338, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.941059703862158, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.969694479682337, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.131890936254582, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.6023237196974196, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1408673517930033, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.13798163008274522, enabled: true}
+  - id: 9745
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.5702198962559175, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.9363239181759102, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.079898137318674, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7184944963565079, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5831640189614901, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
+  - id: 9746
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5995121353289496, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1094425912386483, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.864368758800371, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.143107776877081, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.453328723333847, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6426
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9452027242314343, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1333520557037535, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9734555665981275, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9747
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.9218064544369156, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8330882424554634, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.2761136603960683, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.521694189197172, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.553165466766737, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4849881361191824, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.28243288272110356, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8380823000460903, enabled: true}
+  - id: 9748
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.356086153501131, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5765584571940152, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.9537098031641071, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.20786173628257476, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.521694189197172, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.553165466766737, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4849881361191824, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4938744596047238, enabled: true}
+  - id: 9749
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.122421453797121, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8363894728029322, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.3265396023318772, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4006850318957493, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.046850946265112325, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8626955236723819, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.14683321686755002, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.2101761345601694, enabled: true}
+  - id: 9750
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.632001796276322, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.0428291655697, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1393097347459869, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6246089688655914, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.424639951671557, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01548807441018829, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.9985488504864348, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.243226957794838, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6427
+      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4041752348778327, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8341688517802933, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.935415141067347, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.260507844615227, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.41163855346962375, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
+  - id: 9751
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5263974775725367, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.22402455593289317, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.9433738144366566, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.07140034087096003, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.310535360985831, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
+  - id: 9752
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.611340150177018, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.1233171193357463, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6385873578588015, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.649001879095546, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7189863596207333, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8427591830500343, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2815562596950175, enabled: true}
+  - id: 9753
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.359543213616909, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.635571151149908, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7171035510538186, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.506365684242816, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.413965758654842, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4126839055028568, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5576045606640886, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.42206675752732065, enabled: true}
+  - id: 9754
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.611340150177018, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.2833028981766992, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6385873578588015, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.445529551614127, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.4393458681500317, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6231856601772154, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8380823000460903, enabled: true}
+  - id: 9755
     inputs: 5
     outputs: 2
     nodes:
@@ -661,130 +1277,108 @@ genomes:
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.9546974766868503, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8503024847060034, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.19764224543236, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -2.14788832960622, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -1.884149737773361, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
       - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3262111640992067, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3597636203746208, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.1272407538195672, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.2668749692043656, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.16254560019268594, enabled: true}
       - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 6428
+  - id: 9756
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.632001796276322, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.0428291655697, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1393097347459869, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6246089688655914, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.424639951671557, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.3128447789397819, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3459652001663083, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.7221328527942856, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.9071726087171639, enabled: true}
-  - id: 6429
+      - {innovation: 0, source: 0, target: 5, weight: -1.611340150177018, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5354725708124422, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7068311630049039, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8407382864667399, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6385873578588015, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.9300819991227005, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.10811915177836373, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8380823000460903, enabled: true}
+  - id: 9757
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.6068772225900654, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8332263254406954, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.1981443439396361, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.110729503043685, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.143107776877081, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5471207514495018, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.9406301846054, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6300421648157741, enabled: true}
-  - id: 6430
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5995121353289496, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.28058941406473337, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.926703063617148, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0494362062085276, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8189828288185597, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6431
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.2676250425562925, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9042355015794779, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1094425912386483, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.34691559406140837, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.0981363845688596, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8189828288185597, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6432
+      - {innovation: 0, source: 0, target: 5, weight: -1.5782399932251145, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.836117464030748, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8330882424554634, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.039503180061873, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4849881361191824, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1516853930110524, enabled: true}
+  - id: 9758
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: sine}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.569142059074351, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.352337295963569, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.025047145766990978, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.110729503043685, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.143107776877081, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.1361977924932263, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.8641061470148728, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.8711148932269084, enabled: true}
-  - id: 6433
+      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8363894728029322, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.48003853720454925, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.907182015735738, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.229527265796599, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3277181678280396, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.940126696559793, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9759
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.7062249543183983, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.028964719652584, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.099200876141852, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5721899695804346, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.807682203528388, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.584641642917219, enabled: true}
+  - id: 9760
     inputs: 5
     outputs: 2
     nodes:
@@ -792,1585 +1386,907 @@ genomes:
       - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5995121353289496, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2546781472503936, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1094425912386483, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.511351895100561, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.864368758800371, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.143107776877081, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8189828288185597, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6434
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.632001796276322, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.47880631620461145, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1393097347459869, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6246089688655914, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.209716581015399, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.9166947597123, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01548807441018829, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.7200606338364555, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.243226957794838, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5271900787488739, enabled: true}
-  - id: 6435
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.9546974766868503, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.10748920488763558, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -2.719187922217277, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3289715607237724, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.670171752387135, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.626042466961088, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 6436
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.16495461088126717, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.47255163136748557, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2294229496165254, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.008341881980798, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4126839055028568, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.39796453195562254, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.40132500893446593, enabled: true}
+  - id: 9761
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.632001796276322, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.47880631620461145, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.0836860950004088, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6246089688655914, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.2254447498072145, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.38694425533947086, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.045934708874337, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.243226957794838, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5271900787488739, enabled: true}
-  - id: 6437
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8157250982087485, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6315295883398735, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.54069981897497, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.3546970118400264, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9762
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.243300124214091, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.027068635862297658, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.2375064097798298, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.7776776790902082, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.241253369091735, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.291549580131981, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.2946446132356106, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.045934708874337, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3005642295331329, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7613430541217469, enabled: true}
-  - id: 6438
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.2676250425562925, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.0428291655697, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5474471211684611, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.110729503043685, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0494362062085276, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01548807441018829, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.9406301846054, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2247775193839978, enabled: true}
-  - id: 6439
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.4099295687475037, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.47880631620461145, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1393097347459869, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.093934938957283, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.240774906468851, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.045934708874337, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2398236553637454, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.534672273972564, enabled: true}
-  - id: 6440
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4174290311636166, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.47880631620461145, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1393097347459869, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6246089688655914, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.372105028637173, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.045934708874337, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.243226957794838, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6753496100257644, enabled: true}
-  - id: 6441
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3446242269722684, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8503024847060034, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.2986668509873128, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -2.4544244524349534, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.044320089220369, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.143107776877081, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.14054673667325557, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2411681435091944, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 6442
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.569142059074351, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.1981443439396361, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6246089688655914, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.8338291760733556, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.240774906468851, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5895216575258817, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.7527365303358502, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.243226957794838, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6300421648157741, enabled: true}
-  - id: 6443
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.632001796276322, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.724674107594743, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6246089688655914, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01548807441018829, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.9985488504864348, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.243226957794838, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6444
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.2676250425562925, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.0428291655697, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1393097347459869, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.424639951671557, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.4490850172460948, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.2186461755765934, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.9406301846054, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6445
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.500384343977173, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1393097347459869, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.6703455032741372, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01548807441018829, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.9985488504864348, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7755113643762493, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 6446
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.9546974766868503, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.316212507678837, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -2.14788832960622, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3871464830706621, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3597636203746208, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 6447
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.1114999638438388, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.1981443439396361, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.110729503043685, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.143107776877081, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.21654370850027693, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.9406301846054, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.0776148826941365, enabled: true}
-  - id: 6448
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9221762924418319, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7281957496421974, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.6703455032741372, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.6385175347349943, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.426616121460987, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 6449
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.5088565329059316, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.20557161260769907, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4061080689558435, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.308713172984827, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.38359272714841874, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.291549580131981, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4194470698380828, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.045934708874337, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3005642295331329, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7613430541217469, enabled: true}
-  - id: 6450
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.2676250425562925, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8242896916571374, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.025047145766990978, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4662809225530755, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.110729503043685, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.240774906468851, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.6769648697790958, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.29032562139888296, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.2051831366302377, enabled: true}
-  - id: 6451
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.632001796276322, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2547879844820051, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.2883520627977937, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6246089688655914, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.372105028637173, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.695370620950206, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.045934708874337, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.243226957794838, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5271900787488739, enabled: true}
-  - id: 6452
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.41516690149199, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.025047145766990978, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.0667694064218565, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.143107776877081, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.9406301846054, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2526124919141854, enabled: true}
-  - id: 6453
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.9546974766868503, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8936608014855825, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.025047145766990978, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.110729503043685, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.0494362062085276, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.15395776354520307, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2638056454250052, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -3.056094945868572, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2247775193839978, enabled: true}
-  - id: 6454
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.8966323429306042, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2669358536021376, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.1527449409305492, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.414291162693853, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9763
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8002193725709627, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.3268247880783464, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.710285454516653, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6069077723276814, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5576045606640886, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
+  - id: 9764
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.47255163136748557, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.836328814883418, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.008341881980798, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4126839055028568, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5576045606640886, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
+  - id: 9765
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.7974731400238179, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.986027240936265, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8939626768970392, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5344301039055586, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1572885629704293, enabled: true}
+  - id: 9766
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.122421453797121, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8026435308489348, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.3399073119779297, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1333520557037535, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.289114990755951, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.261515223507744, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3552072655013525, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9734555665981275, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.8111862672614416, enabled: true}
+  - id: 9767
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.8565199372865915, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.8700023286080723, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.605760086761141, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7361062159227121, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.3387034107056315, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.805953161539135, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7107683422578, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.132052987636537, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.0927978153584594, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6455
+      - {innovation: 0, source: 0, target: 5, weight: -3.379409993050159, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8363894728029322, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.48003853720454925, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.852470710673951, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.907182015735738, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.5916383747114815, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3670520213509112, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.11941425059027733, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.7097936487588434, enabled: true}
+  - id: 9768
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.2088609839104576, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6760485598220145, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7529540259755785, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.131890936254582, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7168489435853789, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5652485916236608, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3095901714914844, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 3.0415263075773638, enabled: true}
+  - id: 9769
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0760021382675067, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.5149536246275175, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.5438420407640647, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3901097278087478, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9770
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8780583349924214, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7882593104002265, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.795345676130815, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.8443861916868123, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.9382532241007073, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.049971809003885, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5474894652842264, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5955965954976367, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.9579221323707265, enabled: true}
+  - id: 9771
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -4.022365758094889, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6364871669560697, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5655632444038641, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.742365763738934, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.340471911488494, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.24572441025846026, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.8616267093231922, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8252537434144056, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.517843306875295, enabled: true}
-  - id: 6456
+      - {innovation: 0, source: 0, target: 5, weight: -3.4288176614009167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.38223315664627466, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.3853727705811945, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.852470710673951, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.250955364042603, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.596709669856873, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7860099669229801, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.9372437329092194, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.35369816773209695, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.5413268061388283, enabled: true}
+  - id: 9772
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4041752348778327, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.6398841939190254, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6822811489304839, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.107898225828656, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.572774932399648, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.700356356845074, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
+  - id: 9773
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3314375243188117, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.38964937685257317, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2280709727243353, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
+  - id: 9774
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.2883267211587697, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.6651227249496117, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6012684128491632, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.39101658150001, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.025980116505315953, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6300851414495783, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 9775
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8308583948473038, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.5486174977246492, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.620684789277613, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7361581275294247, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3670520213509112, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.3803609176341185, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.2199633577367477, enabled: true}
+  - id: 9776
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6470110476857732, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.2239806936096183, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.07140034087096003, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5344301039055586, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
+  - id: 9777
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.976806693782258, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8157250982087485, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.877148765146936, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.9433738144366566, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.13263252519509539, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6380836490588979, enabled: true}
+  - id: 9778
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.07702388403751292, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.3135947406820883, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.414291162693853, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9779
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8363894728029322, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.48003853720454925, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1333520557037535, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7361581275294247, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3670520213509112, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9734555665981275, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9780
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2332456816494624, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.497288325315947, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1408673517930033, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.5087945136346237, enabled: true}
+  - id: 9781
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.22686306093307607, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7882593104002265, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.2173806150072538, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.5425821590344047, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9782
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.2176728033378628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.6651227249496117, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.025980116505315953, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3585456384433285, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6300851414495783, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 9783
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: cosine}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.9112150987125545, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.2398865157047516, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5100303332009926, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9220940318268338, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.5442153028130665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.8036104380573748, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8818213735646081, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.5756324651096527, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6940706647304404, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.539495976054212, enabled: true}
-  - id: 6457
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.85058245925548, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5100303332009926, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.44232487814472793, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5608934652297786, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.5883814385885953, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2970584141361981, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.570280927863206, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.09674159605762056, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.35469442883411534, enabled: true}
-  - id: 6458
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.324798105685682, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.6690809981910526, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.849368306300228, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.30775525871243636, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.5442153028130665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8818213735646081, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.5102744826817753, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.033762691860219685, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.539495976054212, enabled: true}
-  - id: 6459
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.126151058264674, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.85058245925548, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.4039474325669974, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6536533035941481, enabled: true}
       - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8861889217302872, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9391165329137736, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.577204042092205, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.1215211668171885, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5398533731359965, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.935691876637877, enabled: true}
-  - id: 6460
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4006850318957493, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.33360696532607026, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4476702405605437, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
+  - id: 9784
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8026435308489348, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.9549428192416647, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1671340539073412, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9785
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.205907608759414, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.38223315664627466, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.053598133610834375, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.852470710673951, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.250955364042603, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.763813267045882, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7860099669229801, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.104235598023315, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6833627766162869, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
+  - id: 9786
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.7727452430036594, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.2176728033378628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8431518835810612, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.935415141067347, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.572774932399648, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.628881284726062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6300851414495783, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
+  - id: 9787
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.5608417715402036, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.4765707862954909, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7935978158077112, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.3387034107056315, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.157143259190442, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7107683422578, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.4099401110564265, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3332603369889127, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6461
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.498977730132375, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.8869582873575752, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4857191483233332, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7361062159227121, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.5442153028130665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.649352563848673, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.4099401110564265, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8252537434144056, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.13100400810729973, enabled: true}
-  - id: 6462
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -5.031561823150343, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.2398865157047516, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.21942149206682093, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.6703455032741372, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4638551909158073, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.335502292491203, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.122848215263741, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0213850654464138, enabled: true}
-  - id: 6463
+      - {innovation: 0, source: 0, target: 5, weight: -1.611340150177018, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.7974731400238179, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5088729060674507, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.866521994328684, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.07140034087096003, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9179702181427167, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8380823000460903, enabled: true}
+  - id: 9788
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.322321690900992, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.1079607285516824, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.7263312669572612, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9879927995635147, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.793693798005389, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.1188641914486785, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2851814387166191, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.887838014266139, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.7152577259033865, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3566504579242956, enabled: true}
-  - id: 6464
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.872730942427359, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.73388188695822, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.44232487814472793, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.287316585533201, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.267143520160976, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.4750409359915079, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.570280927863206, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.9621584734691788, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4466736773566191, enabled: true}
-  - id: 6465
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.218760751086109, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.880299871044013, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.7786522116017167, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7361062159227121, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.287316585533201, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.4750409359915079, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.132052987636537, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.9621584734691788, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6466
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.7796211833316826, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.459379048258437, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.4945528000729662, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.287316585533201, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.039562825560554, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.4750409359915079, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.374760572095492, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5244297198065917, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6467
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.160484617521745, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.7686686621130603, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5410675313207307, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.264797837712863, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.340471911488494, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.577204042092205, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.8616267093231922, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.09048232614441026, enabled: true}
-  - id: 6468
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.821327630283328, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.37805192198385695, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.7444577094101956, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5655632444038641, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.5442153028130665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01548807441018829, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.8616267093231922, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8252537434144056, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.517843306875295, enabled: true}
-  - id: 6469
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.193666309188284, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.85058245925548, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5100303332009926, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.44232487814472793, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.264797837712863, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4638551909158073, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01548807441018829, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.570280927863206, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8252537434144056, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7228501938616694, enabled: true}
-  - id: 6470
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.322321690900992, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.8582390964822535, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6386177627702285, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9879927995635147, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.287316585533201, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.2462242520861557, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.08583365503362633, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.8351666364740415, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.0720428811282363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3566504579242956, enabled: true}
-  - id: 6471
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.5899566813159167, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9494330126742574, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7443547983346571, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -5.313452342473936, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.340471911488494, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01548807441018829, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.046379047171808, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.8922820478190527, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.86270544526601, enabled: true}
-  - id: 6472
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.8700023286080723, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.605760086761141, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9298325173884023, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.9588504948352945, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7857375022935735, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.1215211668171885, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.0927978153584594, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9498899943693757, enabled: true}
-  - id: 6473
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.85058245925548, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9884614882793897, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.37070563196247325, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.726167360774014, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.340471911488494, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8471369380363262, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.8982908217374326, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1892210464678064, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5321729648057489, enabled: true}
-  - id: 6474
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.980884688788223, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.8700023286080723, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.605760086761141, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5738825249795441, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.3387034107056315, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.805953161539135, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7107683422578, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.132052987636537, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.0927978153584594, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6475
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.279562501650934, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.7686686621130603, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.635894540357341, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.6703455032741372, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.5442153028130665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2851814387166191, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.1215211668171885, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8252537434144056, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.13100400810729973, enabled: true}
-  - id: 6476
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.7379995562836066, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.0226317429210945, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9796976415186107, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5655632444038641, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.583263629808572, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.21504091358996, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4129857754325636, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.8616267093231922, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8252537434144056, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.517843306875295, enabled: true}
-  - id: 6477
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.493927594432592, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.85058245925548, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9884614882793897, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.13342304641030212, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.5442153028130665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.340471911488494, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2851814387166191, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2684539727661996, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1892210464678064, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5321729648057489, enabled: true}
-  - id: 6478
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.1079607285516824, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.7263312669572612, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9879927995635147, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.287316585533201, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.26893022856765236, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.364037961004981, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 6479
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.310461440646955, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.7686686621130603, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.6703455032741372, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.0034500783769313426, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7838816114829708, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.3584589517342418, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.2566467494862726, enabled: true}
-  - id: 6480
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.054479431825718, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6309555803490663, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.8341377486531558, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -5.455568580364563, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3805127056105169, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.144220452027247, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 6481
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.793227610138669, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.0662876081560646, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.4765707862954909, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4151719564054675, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.5442153028130665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.091129298028502, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.2184580596975525, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.838483958499803, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9007532154840097, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6482
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.270173935513399, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.2398865157047516, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5100303332009926, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5655632444038641, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.5442153028130665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4638551909158073, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01548807441018829, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.8616267093231922, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8252537434144056, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0728766889984733, enabled: true}
-  - id: 6483
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.1987318149089616, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.459379048258437, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7361062159227121, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.287316585533201, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7849118633021854, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.1187537305036255, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.4099401110564265, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.9621584734691788, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6484
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.054479431825718, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9884614882793897, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.4945528000729662, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.8893650847193713, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.0034500783769313426, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2684539727661996, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.9621584734691788, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6235665550177135, enabled: true}
-  - id: 6485
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.42905280967477, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.8700023286080723, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -3.6013499687201103, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6015342315957293, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.5442153028130665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.035255509069334945, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.01548807441018829, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.4099401110564265, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.8922820478190527, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.539495976054212, enabled: true}
-  - id: 6486
+      - {innovation: 0, source: 0, target: 5, weight: -1.611340150177018, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.30906906468573736, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4006850318957493, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.445529551614127, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.261515223507744, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9179702181427167, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6133844184375452, enabled: true}
+  - id: 9789
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.423926001883064, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9884614882793897, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.13342304641030212, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.726167360774014, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.340471911488494, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.0034500783769313426, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4710359304449304, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1892210464678064, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5321729648057489, enabled: true}
-  - id: 6487
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.5608417715402036, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.4765707862954909, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.0201952988726988, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.5442153028130665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8818213735646081, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.3496108009609253, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8690057103571349, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6488
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5647964332217306, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.4765707862954909, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7361062159227121, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.3387034107056315, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.3261444323880753, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7107683422578, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.5272284552354223, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8596974029418163, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5326772096389416, enabled: true}
-  - id: 6489
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.85058245925548, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9884614882793897, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7262186453823779, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.1553217457356553, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.340471911488494, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5065247432419201, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.4099401110564265, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.9621584734691788, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.598036002595967, enabled: true}
-  - id: 6490
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: sine}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.054479431825718, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4826216663236151, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.7776776790902082, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.241253369091735, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.2952957450834621, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.3575566401892454, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.42201525007205315, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9453215953117429, enabled: true}
-  - id: 6491
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.775953596231724, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.5608417715402036, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4826216663236151, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7361062159227121, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.5442153028130665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.970470195941384, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8818213735646081, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.3575566401892454, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3332603369889127, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 6492
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.378864695371603, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.4765707862954909, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7361062159227121, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.5442153028130665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8818213735646081, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.4099401110564265, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3332603369889127, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.821239896588482, enabled: true}
-  - id: 6493
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.812112791213, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.054479431825718, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.459379048258437, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.4945528000729662, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.287316585533201, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.4099401110564265, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3145759440784909, enabled: true}
-  - id: 6494
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.9555926589143058, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5100303332009926, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.44232487814472793, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.5442153028130665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.026173798551851, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.144220452027247, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7228501938616694, enabled: true}
-  - id: 6495
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.203978451241655, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.054479431825718, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.058492717644023, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -2.023332364741614, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -5.455568580364563, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.4805186546563203, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4194470698380828, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.144220452027247, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.0477705302074688, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.09228632540603993, enabled: true}
-  - id: 6496
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.842383004093501, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.054479431825718, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9884614882793897, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -2.023332364741614, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.434812074869192, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.9739707736539938, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.0034500783769313426, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.1962142515272898, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1892210464678064, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.2263031551443575, enabled: true}
-  - id: 6497
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.940499662346132, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.2398865157047516, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5433181316812769, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8883437553989192, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.5442153028130665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.299329870177072, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2851814387166191, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.5756324651096527, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8252537434144056, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.13036687621492396, enabled: true}
-  - id: 6498
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.5404620699279015, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -2.2398865157047516, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1741876673664795, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -2.4000776674402937, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.782043319357429, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -1.611340150177018, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5295123057331906, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.9085607421588207, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
       - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.14003418719915556, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.1215211668171885, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5624334891036042, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9498899943693757, enabled: true}
-  - id: 6499
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9179702181427167, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6062027091989464, enabled: true}
+  - id: 9790
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.356086153501131, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.7044430673226525, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.47255163136748557, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.521694189197172, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.553165466766737, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4126839055028568, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3432156112499955, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1221648168130414, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1516853930110524, enabled: true}
+  - id: 9791
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9878028895828408, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8206598044656775, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.8764759559670043, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.137670737557871, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3274552112016889, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.280506350816311, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6132617482899039, enabled: true}
+  - id: 9792
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.2176728033378628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.6651227249496117, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.596938585582027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2248823658000667, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2349960720325641, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9399851027613713, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.3071294885803828, enabled: true}
+  - id: 9793
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.7648921625868, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.261515223507744, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.08364530119977787, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5344301039055586, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
+  - id: 9794
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3837015945443802, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8780583349924214, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.6651227249496117, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.8443861916868123, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.031567364238545, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0215827911522095, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6659101502309278, enabled: true}
+  - id: 9795
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.9477234845596962, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.3724211463543754, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8544186009005523, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.1867707512750498, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.20272473794671, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8454036513021604, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5303341062913461, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.4736959846680404, enabled: true}
+  - id: 9796
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.2176728033378628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3319241904928195, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.8516346985754493, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.474629174887085, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3470912151714055, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7194152893358755, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 9797
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.122421453797121, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8341688517802933, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.7499397328109207, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.572774932399648, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.260507844615227, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.7903340749335253, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0661927802926607, enabled: true}
+  - id: 9798
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.122421453797121, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.46262338149559534, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.707718155920171, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.13269395314772747, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3095901714914844, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
+  - id: 9799
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -4.322321690900992, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -3.1079607285516824, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9884614882793897, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.2830796913460842, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.562096236310603, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.970754250279879, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.03955303583616232, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.364037961004981, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1892210464678064, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5321729648057489, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -1.2700175507776548, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.670188708016513, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.941059703862158, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.273420670789332, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.5990409713876135, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.43678650253819074, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.6023237196974196, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.7903340749335253, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5308122289210503, enabled: true}
 species:
-  - id: 0
+  - id: 18
     best_fitness: 10
-    last_improved: 29
-    created: 0
-    members: [6400, 6401, 6402, 6403, 6404, 6405, 6406, 6407, 6408, 6409, 6410, 6411, 6412, 6413, 6414, 6415, 6416, 6417, 6418, 6419, 6420, 6421, 6422, 6423, 6424, 6425, 6426, 6427, 6428, 6429, 6430, 6431, 6432, 6433, 6434, 6435, 6436, 6437, 6438, 6439, 6440, 6441, 6442, 6443, 6444, 6445, 6446, 6447, 6448, 6449, 6450, 6451, 6452, 6453, 6454, 6462, 6467, 6474, 6479, 6488, 6494, 6498]
+    last_improved: 67
+    created: 66
+    members: [9700, 9701, 9702, 9703, 9704, 9705, 9706, 9707, 9708, 9709, 9710, 9711, 9712, 9713, 9714, 9715, 9716, 9717, 9718, 9719, 9720, 9721, 9722, 9723, 9724, 9725, 9726, 9727, 9728, 9729, 9730, 9731, 9732, 9733, 9734, 9735, 9736, 9737, 9738, 9739, 9740, 9741, 9742, 9743, 9744, 9745, 9746, 9747, 9748, 9749, 9750, 9751, 9752, 9753, 9754, 9755, 9756, 9757, 9758, 9759, 9760, 9761, 9762, 9763, 9764, 9765, 9766, 9767, 9768, 9769, 9770, 9771, 9772, 9773, 9774, 9775, 9776, 9777, 9778, 9779, 9780, 9781, 9782, 9783, 9784, 9785, 9786, 9787, 9788, 9789, 9790, 9791, 9792, 9793, 9794, 9795, 9796, 9797, 9798, 9799]
     representative:
-      id: 6341
+      id: 9646
       inputs: 5
       outputs: 2
       nodes:
         - {id: 0, kind: input, activation: sine}
-        - {id: 1, kind: input, activation: gaussian}
-        - {id: 2, kind: input, activation: identity}
-        - {id: 3, kind: input, activation: identity}
-        - {id: 4, kind: input, activation: identity}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: identity}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: -2.2676250425562925, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 0.8581661243393641, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.025047145766990978, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 1.3458629581167396, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -3.110729503043685, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -3.0494362062085276, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.10687196007823074, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.6728315800472663, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -2.9406301846054, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 1.2247775193839978, enabled: true}
-  - id: 12
-    best_fitness: 7.741687762080728
-    last_improved: 63
-    created: 59
-    members: [6455, 6456, 6457, 6458, 6460, 6461, 6463, 6464, 6465, 6466, 6468, 6469, 6470, 6471, 6472, 6473, 6475, 6476, 6477, 6478, 6480, 6482, 6483, 6484, 6485, 6486, 6487, 6489, 6490, 6491, 6492, 6493, 6495, 6496, 6497, 6499]
-    representative:
-      id: 6321
-      inputs: 5
-      outputs: 2
-      nodes:
-        - {id: 0, kind: input, activation: sine}
-        - {id: 1, kind: input, activation: gaussian}
+        - {id: 1, kind: input, activation: sigmoid}
         - {id: 2, kind: input, activation: sine}
-        - {id: 3, kind: input, activation: sine}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: identity}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.2981534788597513, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -1.8700023286080723, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -2.605760086761141, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -0.4090200505538122, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -3.3387034107056315, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -3.250801090065618, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.06971756800216247, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -2.582938137347215, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.027921991088127582, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
-  - id: 16
-    best_fitness: 0
-    last_improved: 64
-    created: 64
-    members: [6459]
-    representative:
-      id: 6459
-      inputs: 5
-      outputs: 2
-      nodes:
-        - {id: 0, kind: input, activation: sine}
-        - {id: 1, kind: input, activation: gaussian}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: sigmoid}
+        - {id: 3, kind: input, activation: gaussian}
         - {id: 4, kind: input, activation: identity}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: identity}
+        - {id: 5, kind: output, activation: sigmoid}
+        - {id: 6, kind: output, activation: sine}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: -4.126151058264674, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -2.85058245925548, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -0.8861889217302872, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.9391165329137736, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.577204042092205, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -2.1215211668171885, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -1.5398533731359965, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.935691876637877, enabled: true}
-  - id: 17
-    best_fitness: 0
-    last_improved: 64
-    created: 64
-    members: [6481]
-    representative:
-      id: 6481
-      inputs: 5
-      outputs: 2
-      nodes:
-        - {id: 0, kind: input, activation: sine}
-        - {id: 1, kind: input, activation: gaussian}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: sine}
-        - {id: 4, kind: input, activation: identity}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: identity}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: -3.793227610138669, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -2.0662876081560646, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.4765707862954909, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -0.4151719564054675, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -4.5442153028130665, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -4.091129298028502, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 1.2184580596975525, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.838483958499803, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.9007532154840097, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.8172742899376895, enabled: true}
+        - {innovation: 0, source: 0, target: 5, weight: -2.2307858672374494, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -0.26331377820303703, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -0.1651648437315636, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.5584365279249413, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
 champion:
   fitness: 10
   generation: 29
@@ -2462,4 +2378,37 @@ history:
   - [61, 10, 0.553070931714258, 1.525497444005438, 0, 6100, 3, 6, 10, 0]
   - [62, 10, 0.5201823316784565, 1.5101467089167127, 0, 6200, 3, 6, 10, 0]
   - [63, 10, 0.6370109574271742, 1.6175922533465819, 0, 6300, 3, 6, 10, 0]
-# checksum fnv1a64 de3604e22203869e
+  - [64, 10, 0.8742256355299506, 1.9369242595312404, 0, 6400, 4, 6, 10, 0]
+  - [65, 10, 0.8849363787945986, 1.79228204488746, 0, 6500, 2, 6, 10, 0]
+  - [66, 10, 1.0560102943374545, 1.9356700574215868, 0, 6600, 2, 6, 10, 0]
+  - [67, 10, 0.9029091144956815, 1.9005334529256306, 0, 6700, 3, 6, 10, 0]
+  - [68, 10, 1.5141767137727271, 2.878468737345661, 0, 6800, 1, 6, 10, 0]
+  - [69, 10, 1.3405010432707218, 2.784247407399142, 0, 6900, 1, 6, 10, 0]
+  - [70, 10, 1.2221724415833628, 2.476898586357797, 0, 7000, 1, 6, 10, 0]
+  - [71, 10, 1.8926395397712157, 2.9162657397354943, 0, 7100, 1, 6, 10, 0]
+  - [72, 10, 1.3537175295503445, 2.458063519312521, 0, 7200, 1, 6, 10, 0]
+  - [73, 10, 0.8461930705026159, 1.92724710199615, 0, 7300, 1, 6, 10, 0]
+  - [74, 10, 1.4687766706800767, 2.7011071157379467, 0, 7400, 1, 6, 10, 0]
+  - [75, 10, 1.5161835448687828, 2.80452514069683, 0, 7500, 1, 6, 10, 0]
+  - [76, 10, 0.9944168757996675, 2.374524769732448, 0, 7600, 1, 6, 10, 0]
+  - [77, 10, 1.0629371445162554, 2.275579673188291, 0, 7700, 1, 6, 10, 0]
+  - [78, 10, 1.4230894192109504, 2.763690357495699, 0, 7800, 1, 6, 10, 0]
+  - [79, 10, 0.9982512397429147, 2.2261153638095923, 0, 7900, 2, 6, 10, 0]
+  - [80, 10, 1.1404793622990579, 2.273832680189632, 0, 8000, 1, 6, 10, 0]
+  - [81, 10, 1.1591637428466868, 2.153803737273206, 0, 8100, 1, 6, 10, 0]
+  - [82, 10, 0.9115479468900355, 2.245554501381592, 0, 8200, 1, 6, 10.01, 0.01]
+  - [83, 10, 0.8157068971779401, 1.7653261849203803, 0, 8300, 1, 6, 10, 0]
+  - [84, 10, 1.2604969266931922, 2.374029926266994, 0, 8400, 1, 6, 10, 0]
+  - [85, 10, 1.3970321486198174, 2.569717940070755, 0, 8500, 1, 6, 10, 0]
+  - [86, 10, 1.3715286106146605, 2.746990748782484, 0, 8600, 1, 6, 10.02, 0.02]
+  - [87, 10, 1.0116560788667959, 2.03395729755959, 0, 8700, 1, 6, 10, 0]
+  - [88, 10, 1.036295525579587, 2.260310536612638, 0, 8800, 1, 6, 10, 0]
+  - [89, 10, 1.4893743404387054, 2.537548745030778, 0, 8900, 1, 6, 10, 0]
+  - [90, 10, 1.471905758012018, 2.5180284073931074, 0, 9000, 1, 6, 10, 0]
+  - [91, 10, 1.2229631325734898, 2.495899119016886, 0, 9100, 1, 6, 10, 0]
+  - [92, 10, 1.3838619162024526, 2.388933252554216, 0, 9200, 1, 6, 10, 0]
+  - [93, 10, 1.29258452680054, 2.5776646412239135, 0, 9300, 1, 6, 10, 0]
+  - [94, 10, 1.2456489832698008, 2.4677484417708686, 0, 9400, 1, 6, 10, 0]
+  - [95, 10, 0.8292731260781714, 1.836684991552276, 0, 9500, 1, 6, 10, 0]
+  - [96, 10, 1.4622283367521454, 2.7557012890126322, 0, 9600, 1, 6, 10, 0]
+# checksum fnv1a64 ab646e084ec11657

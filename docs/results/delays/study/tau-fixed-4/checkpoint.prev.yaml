@@ -1,5 +1,5 @@
 taugait_checkpoint: 1
-generation: 77
+generation: 99
 inputs: 5
 outputs: 4
 config: |
@@ -48,17 +48,17 @@ config: |
   input_activation: sigmoid
   output_activation: sigmoid
 
-rng: 15744726225175214249 6562976335397873479 322986936914263555 8641105465362815976 12838158458934773441 7626538166711197327 13554013289545327017 16556678312558194519 5695020991124257039 15480894316083975183 12206917706728116890 3041108343839269813 6145446489323690398 16508119760963826260 3507423713027937381 9316100954664731618 3903735862477035820 1354279089293578806 12564315819601011320 6566834150835750513 15168611409134081195 11016555728555796471 6839691824701165511 14007692946548733360 3623504628026376612 15848227400825937242 6652254405950537191 9055342024262199541 2050618799103048650 6727583698367292927 12944670567261511517 11934828175879236915 15340203305441720861 5513249770016016364 4416642345947235621 4219423423691141771 7843586494989191463 13629559389355564854 18086728196933543008 14719312346243112867 5259344116788954740 14959931969368221327 13322770583950498038 45069418806741385 9524506846820235885 11281480438055597268 469774935919761282 572809529759218877 4081479129019791674 1738741843492532252 6465922115970557364 11004031379391656482 4526786126919419036 837199864784282641 6659704826966435041 4798171407858791869 18125978571845801246 14971182894667248114 2651961332413157743 12903745060879669866 15754015617112412696 7731236184082169279 12815343475654928424 12370557705243654788 11642826893981054474 1027434365084281169 9603514520448548135 1357072221350128991 15012897324181350421 73885626640408150 2720626529318219809 11060781761652364445 12320373396075230933 4141587665844322931 1432368490764943522 14699650134253103619 9956651132437450265 4808572404917363576 15275699379412638876 17242506276243024687 16348675295858448462 2184504705381326334 17497016208760973177 14506416499768054539 12278384233258278523 15341991711686883786 4080594538582429293 16774690608364216623 14326472278499136984 8400451038381577475 17987625430219690355 14738784524716584696 10798360732306970134 17960537873345848907 8978422513818358341 10931322020318811711 6172499509421803608 2710525745261534435 11958284812002984982 6867251412864762825 9652478823439865077 8572480350294232531 393766669583119125 15967048219876645814 7302988460676821382 3383249216055327236 13470224786166495803 9127662737720195054 3266710854799325680 15879285558944698964 4765754269096716873 12126488174362508120 2882712966802101290 14405113292226479535 15594258737210179765 6355841412925913009 9777556174797910038 15762219408621914075 2369575322867676017 6301597055397302420 6816324073029265058 1988034736101748605 12756107061934095654 2329624347594981675 7019192839220637293 5106580011764280939 15370434151112787676 13619611386662670956 1416189260837702255 13151466082496236641 16916324485267512981 11039230240264634036 14025669930864872456 13932491764106748944 1903185872852212086 4587093283788254216 11223300060473581619 15871267545868146016 10456874283789537492 16230751370593609278 16137821188652137567 5158484275705063402 2097613029188933941 5361168599390673048 17355559503800722360 2356022477957894806 3027880021322133158 11727252904495465888 9448023635274623934 542075154300814294 1100908022040130200 5952985480969632787 17843433201330236106 5552794389000507678 10188171206778659278 3174758486321363708 296960765563642355 12605332127176254242 7802415406423973787 9021487121940580258 14562025367488256000 14114329205870060473 1943316095636835958 14806196823184413783 10000307575784403123 11530502377155171325 15399526614772712508 5810460724697321648 11330156211758464235 1374234316649581169 8577830333099248790 11464325468932906513 16509736823791246203 5702538209279816704 5139042198655205005 5710837515004831956 7796130178740761171 16499417394269919657 18351621111674989426 7384974682916779157 8009077959211749272 1489021972896762116 6502111957979398135 12797003352215445717 521513858480910640 14708885166298307578 2895964372868125839 15650803420812635648 4081115282497646562 3026066023760597017 10381096857751113859 17854668528340276739 3613872853202665634 12626293067964175732 5036802242606161021 17709591423200084351 1233712740047858479 11580221059652957555 412278635410471831 12992829698184614026 7441925944503667555 14613182447896508265 1105808368214759714 15250992214478581667 7386932749989653558 7920853173618861195 15667726299893964706 6134348462107772092 3345455453966248911 144976649753748269 540619015829367491 17721002142397583511 5898615974490559488 14749166936552817354 8346923696808450707 2214784648522816199 7897525049069577971 3475840780944008406 11362399265584360300 10147194213695452785 7066213421015680475 5255975178749027531 16024617186911533703 15152840596713417953 1538174375451399352 2802477677689743968 1456373731591228631 3773110817788871908 11586957021194528738 16035412208119754020 6727436659713959576 3615234661799479879 12332897060787866759 1809748590010033289 11622085719003646869 11350708698614760810 5649469366263143619 5527443202918181439 9828095395731345362 5100120953076866976 10485471857931485216 9183128522086405893 2407742326723810542 11224579008797502044 907003488913924956 6766416379944268185 7429948018228968357 5613614048369831595 10856332581574107380 442851185240516190 14817549517663335240 12214262127952842262 11497354872171082263 9665270339844846541 2347537153190082925 5185481019872488926 15184581693596460884 16187132331785254570 4984213887000830279 8798356005125341178 17874981549785612299 4830789676612390959 17395488069201239774 4741193345862686119 11727532830297628215 9223513496899972987 7309263442060784497 10825182681536719826 18005058419918486129 14092749992111655080 9340526510583630247 7070171417411044950 8426537366679194237 13637838854810979998 6844715874958976535 5410621303902875649 14075620956477382036 9404172484374744591 12536852985582493250 2098482251578654399 17202548004190355326 9583659870237640288 16325042106069649719 12189406128925453085 14540603514680277390 17304581940987065703 8381285218099369130 14300685939539135944 2183012835724444456 8415230298160744520 16213021875573937425 754674369779417158 9503649680294052881 33519975778489901 11621331249861692383 5921611281157383377 14422259366333176501 11662649962580405108 1919822057303150547 14910180896248947414 1808547516820047165 5945536978696588779 4234115405877835247 12302324577613068070 2692847461357643813 3412113817686964470 5198082280230122796 8189255419343110386 4034914766475214586 16826608134726294105 12425627478195969705 15939062862117166913 307
-next_genome_id: 7800
-next_species_id: 139
+rng: 8531983365037915680 18338261289823680618 4925651289454279940 332971360136714885 3474104481658495430 10072748310942759522 13404168790956413036 8413525865704572276 998740497109863276 4358763060400882668 16459072894182042759 11132455276598294045 15216415772844961052 21772259295820921 2693794714725759541 10604015887041489111 3253092893932514733 3400495836577246392 5869046218528330473 3713504110246037073 3247861189690028085 8071781693843109195 926115678846087971 196889456719794768 2682739877963044248 14940297120065918922 1686246356852954540 17154516302027455182 8926154243772562998 18412550849543171997 979386409455197559 6477241127382044563 5564277585164654620 12853390107691543550 8918931642000182753 519874337644439492 6610477247765222066 10472281449249809779 2884693689410744115 5187818119663793325 1699461382348647495 756987924572211279 2298000479059356710 10664204242875527027 1502604902044925695 6924360549886522104 16620819129555140940 10260758428691294772 478986360033178257 4789455870282152476 1972607330415593752 3231899110193431537 2035890072720808983 7583667974800230511 9979048045414609081 18328303835864408407 15027100198534793101 5686930117193825221 14652605541077204227 7202475383893482955 11526132918997480403 3254216707131790026 3604253215285837544 7988356113602152847 15744232352866303070 3232602291652241253 11749934853237187586 11107418168829367733 7175859791131680384 4478655643966447390 9232871850101544335 9823330889966973453 4743200546901578327 15840219625493690549 6653243952887119853 17303363575950011502 8073595495270190332 13820780127651706658 18327012329808146711 2837619644582237188 16165164398850669700 9052015959048156098 11767477330265060473 174713571636213209 2832659125910802532 5531820686136101983 10829028246871310361 10808362049794007822 17736129310591692795 889578812773416496 11226600523666541064 16793207803628993789 10647668250017253984 7134799009214676581 4525985640740689261 11985105567662992068 9035534831966087030 18199727418806740585 5654526273135359284 5571910328358045703 16840533265387088359 12464782996062610707 11608577187457749547 1725014636323739743 11870998001138266294 1619979782038574838 14783872011935052537 8168933567968686158 12230804346782900968 9056802055667527081 12307465456238498950 15441276605898800663 3277190872329701067 4188111302640441449 10361792512602589835 7242471936680742431 14639973916693027839 243212781705847994 11429496485094546289 13513015219261415404 9052758932556188656 10720870374312049951 16077207691602314871 13084662754449802656 784304546566991583 8188651274040934987 6617163378964666402 3557780775934308379 15884232710290528949 2097441877021440673 17647611011944776913 10406635527831383428 6991301649653263279 16397108549067272670 13254023191607321550 16081388788264566851 18043759951119693874 14725560536883742936 18398709158824981064 14695259902257227124 4991482860792604071 13192240856130371095 5650738269028903306 11890861636496798640 10559517781191188739 6600780953524149839 882246730895353584 10289207599064295377 16044673485814683340 5619484122996775718 1927833628701021392 1309528925764615717 2494456834711109097 18246882043384834742 8646213695471239944 13713775549884193212 86212356753953851 4020221143053145744 6308532325773079929 16488487284850018497 12559419157486262416 3607806111596067571 15838822629095278916 1847441451155079034 17602472042075250585 17244766552767492722 10333571380027660665 1682994485425884690 10126167060773756428 1274801172904351247 16621724189983201044 11236387805761726555 15087801586205379875 17128754334121476865 12903144106530254589 11994303944359349889 10495474131995226855 2876476071825853466 17952107099938631168 10860657304506794506 14004796040743166387 14926620445675904327 16043829176360453173 8723853487592771715 14608288967830728295 5157682975007889915 13922072393600087477 800611657036248217 4197608417338876229 12924416523778882072 3394868394769835939 1199509205309431624 8652087264061367387 10259151345863103739 3856106341192950083 11566970671702870479 5417388551073882531 14512966806350806687 12976836828191656079 1736908734742537222 5738563488275973075 535446563014930856 15831894621243019870 11180898018952565750 9222328494352069239 17354764548438871234 7188973714991703183 7998110657025465525 15303684180446046634 7053503432967825036 16230315660430794142 13038288617418290184 7175777198258259621 12418246946589295816 15889658640014034330 168909381074867260 14739348379799972930 2523719056022203105 15954153037179541101 10973499146219507144 15190962144242856894 9998221157236283377 11239388218236145308 3402082936457625786 143245781071622155 1316559883004622245 899666221086473177 10551673004188505475 6556176128091541764 3337306796762008430 1716244282802116948 3948718256042406711 6734025290473639945 2448648478414801209 8496118782808293715 13133247690117238411 11390187218203446932 5585649028167167267 10867370237407233645 15687550273811847569 7155017937167120698 9778320099265705792 2623881368595395749 18379804836649311569 16253615574685935549 13405621999624142633 13132048685087673655 1086830405523822028 9771822063177179934 9954845637974530826 14540815663475215215 7519687824161818889 11524490302300470767 8531722815818637454 13004937402848448224 10084042734446557323 3514891764071420396 12965572762754357789 15523846161263920841 14650961125081861102 11643149810162875060 8374144256400252224 1418757820906856523 6198695084748257753 17814699242649325446 16559174107474751082 7379526848081397073 9638003805112504973 584487138470456744 2045571060055229788 7668472278983793884 11143719232557001516 5832807649287018820 3694218439208649668 2108070886771502415 13003671573322825635 13161238760535904688 8164288133159307036 16125994254556731724 7478277750499115931 18438351257415907997 12047408036095604562 16528253149275241527 15662727048709831314 3321244740255656895 10928268621475572807 2390234865864553936 7960412123590303239 1987349343231090376 6217650455067080640 13742149161578751571 17673485897923881749 10743744089344905735 10120224476791665052 15859994738677159634 6922698921920398048 106100293200357373 9118083879964540389 1398412151157157514 18270705221541305432 10229843954113546665 10650610605225250566 15514270025419689538 4252156020588700880 10327522711552702626 2655340448967354535 17656711212193970605 1473542766604502291 12798061814958895979 4305602835288399118 1076989881261375514 16694067458077157036 163
+next_genome_id: 10000
+next_species_id: 202
 threshold: 6
 innovations:
-  next_node: 12
-  next_innovation: 26
-  connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [1, 10, 22], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [3, 11, 24], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19], [4, 9, 20], [9, 6, 21], [10, 6, 23], [11, 7, 25]]
-  splits: [[1, 6, 10], [3, 7, 11], [4, 6, 9]]
+  next_node: 13
+  next_innovation: 28
+  connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [0, 12, 26], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [1, 10, 22], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [3, 11, 24], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19], [4, 9, 20], [9, 6, 21], [10, 6, 23], [11, 7, 25], [12, 7, 27]]
+  splits: [[0, 7, 12], [1, 6, 10], [3, 7, 11], [4, 6, 9]]
 genomes:
-  - id: 7700
+  - id: 9900
     inputs: 5
     outputs: 4
     nodes:
@@ -92,11 +92,11 @@ genomes:
       - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
       - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
       - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
-  - id: 7701
+  - id: 9901
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
@@ -109,24 +109,58 @@ genomes:
       - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
       - {innovation: 2, source: 2, target: 5, weight: -0.456582813005749, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.00054366252596, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.384049423071512, enabled: true}
       - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.8415377279278013, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.352211614898385, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3532691509147714, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.50609427707456, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.84881170898556, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.1968661489432377, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
+  - id: 9902
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.00666089704963696, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.226361083517347, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
       - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0131185721781713, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.820991552216069, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.84881170898556, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.240173135165005, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3032543157066752, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.853897802768889, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.941128014634377, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.34915028000436593, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.8337726187958743, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.8322588733726384, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3562921481953074, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.22187325925805546, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.15780339095080012, enabled: true}
       - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
-  - id: 7702
+  - id: 9903
     inputs: 5
     outputs: 4
     nodes:
@@ -135,7 +169,177 @@ genomes:
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.992432848308201, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.18220576011779926, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.3050207645510916, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.492213599180803, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.27449342770073104, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.437756961973397, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.17364547296630792, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.9670869937502606, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.11698416419681323, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.2408366842082377, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
+  - id: 9904
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.4264312955010369, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.9901295263459082, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.18220576011779926, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.941128014634377, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.17981294012561833, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.0256279024483757, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.4410133616865626, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.17134725993756428, enabled: true}
+  - id: 9905
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.3981483975673972, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.769786278611152, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.4614421797864818, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.640984210896325, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.24951699645271058, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.018693831586239, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1553173105741389, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.84881170898556, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.0697282039656195, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.9418199061128913, enabled: true}
+  - id: 9906
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9252535908741628, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.33174483933950116, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.226361083517347, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.8387284202817016, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6210476687587101, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.2797737086607786, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5404225564686223, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6371741101020034, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
+  - id: 9907
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6955866966263214, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.18660492812689056, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.2467099097493937, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.729777441418018, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.4979662787998453, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.8403665830446818, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.6873257969439751, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.575490990144664, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.3194811018073589, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.23893861419917278, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
+  - id: 9908
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
@@ -143,30 +347,30 @@ genomes:
       - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
       - {innovation: 2, source: 2, target: 5, weight: -0.456582813005749, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.985824503146154, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
       - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.316253792570407, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6159745179523708, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.2437555288706554, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.8729883767908886, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.47423727057171866, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.16744893753626233, enabled: true}
-  - id: 7703
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1553173105741389, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.5931233004235583, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.84881170898556, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.9127558939447807, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6618901450079, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.1086815174966147, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.11698416419681323, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8362447502447776, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
+  - id: 9909
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
@@ -174,66 +378,100 @@ genomes:
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.23133024892891102, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.985824503146154, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -4.299224604785461, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5789815385148721, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7741591826190348, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.033721707213005825, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.240173135165005, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.1893770628253287, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.18602628704692936, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.7242468551834614, enabled: true}
-  - id: 7704
+      - {innovation: 0, source: 0, target: 5, weight: 0.31841634732939805, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.9702450185083484, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.18220576011779926, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.226361083517347, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.8387284202817016, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8943300497540003, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.7525838651383254, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.941128014634377, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7294006892816733, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.8457047784604317, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.8322588733726384, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6409697590003719, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.3632049927114536, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.9418199061128913, enabled: true}
+  - id: 9910
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: cosine}
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.839284924657595, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.23133024892891102, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.985824503146154, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.6893755609250936, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 1.3849673520260033, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.18220576011779926, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.206005402974546, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.463969512427194, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.220004859597712, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.006038425034871134, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.1705175442102695, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.240173135165005, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.42591841969424116, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.6036535463186243, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.2037387599879001, enabled: true}
-  - id: 7705
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9525684246193349, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.9127230736483485, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.1991350733136876, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.17364547296630792, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6618901450079, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.0136160859197758, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6496016676559716, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9143524087606563, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.9418199061128913, enabled: true}
+  - id: 9911
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9252535908741628, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.18220576011779926, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.226361083517347, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.437756961973397, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.17364547296630792, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.435577938772033, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1995415744484008, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.8322588733726384, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.0798504294117053, enabled: true}
+  - id: 9912
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
@@ -244,59 +482,263 @@ genomes:
     connections:
       - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.3145485287062462, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.785594534524357, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.087246549759817, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.12833576484565762, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.463969512427194, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7741591826190348, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7230651475563006, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.150707317963808, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.456582813005749, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.17902463211678832, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.84881170898556, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
       - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.4646894763818952, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.16744893753626233, enabled: true}
-  - id: 7706
+      - {innovation: 16, source: 1, target: 8, weight: 0.5882040275898295, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5190821129231739, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.020080367493831325, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
+  - id: 9913
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.01074640825098, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.985824503146154, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.4715810703305169, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7848250946311297, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3221621743231289, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.395709625732075, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.150707317963808, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.2158275195701203, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6624285398190715, enabled: true}
-  - id: 7707
+      - {innovation: 0, source: 0, target: 5, weight: 2.5154678838285527, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.227782490471423, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.080178699230636, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.595864364265475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.06000733639422118, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4393380765474417, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.21401796086062116, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.04298755855442671, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6919756714119147, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.4074130319616725, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6154487053984742, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.155484384379747, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.4070543507294506, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.530575917416556, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.9136047230283801, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.4471979784058109, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.75097542665192, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.10812031779857556, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.214027359825811, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.7152975617729322, enabled: true}
+  - id: 9914
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.4611163457048445, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.523143826680433, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.595864364265475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.06000733639422118, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.011670328093280946, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.21401796086062116, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.04298755855442671, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5106029078578515, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.37086408547923294, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5743756770234034, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.155484384379747, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7347291528772549, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9318185435833097, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.245978674906784, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.04921745488975965, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.75097542665192, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.10812031779857556, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.5860231044646302, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.2537476881992584, enabled: true}
+  - id: 9915
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.1317376453181982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.9432870653870764, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.080178699230636, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.595864364265475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2837220757369185, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4393380765474417, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.21401796086062116, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.04298755855442671, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4701325415736973, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.12814027034532166, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.23795067403139625, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.155484384379747, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.8602616288041862, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.530575917416556, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.264665837443023, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9368605392101944, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.0376938501357442, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.10812031779857556, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.671489792543793, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.1818106809571805, enabled: true}
+  - id: 9916
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.1368375709875134, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.227782490471423, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.9198339670195987, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.595864364265475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.28983566955401086, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8319366851984257, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.1936518756055871, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.04298755855442671, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6919756714119147, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.4074130319616725, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6154487053984742, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.155484384379747, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7347291528772549, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9318185435833097, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.7791229081101556, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.4471979784058109, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.75097542665192, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.10812031779857556, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.5860231044646302, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.8001287532183128, enabled: true}
+  - id: 9917
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.1368375709875134, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.3123241214321983, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.523143826680433, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.496869175355584, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.06000733639422118, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6056335755799367, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.21401796086062116, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.13063630445278204, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5106029078578515, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.37086408547923294, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.23795067403139625, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.155484384379747, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7347291528772549, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9318185435833097, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.7791229081101556, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.9263293740109754, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.30465882922201026, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.2946184116507759, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.5860231044646302, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.8674381357767416, enabled: true}
+  - id: 9918
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.1368375709875134, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.523143826680433, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.595864364265475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07482594155666, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6056335755799367, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.21401796086062116, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.04298755855442671, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7984670119688999, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.37086408547923294, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.17984568095145753, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.155484384379747, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7347291528772549, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.5325766568694208, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.7791229081101556, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7808326688465452, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.75097542665192, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.10812031779857556, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.6060606178087629, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.2537476881992584, enabled: true}
+  - id: 9919
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.5154678838285527, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.227782490471423, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.523143826680433, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.595864364265475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.08198049345185589, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4393380765474417, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5592135069657639, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.22335604942877815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6919756714119147, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.02201296785132345, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.15856319106656797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.155484384379747, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7347291528772549, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.530575917416556, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.9136047230283801, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7808326688465452, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.75097542665192, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5887817854953206, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.6395297620303197, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.7152975617729322, enabled: true}
+  - id: 9920
     inputs: 5
     outputs: 4
     nodes:
@@ -308,29 +750,267 @@ genomes:
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5468068451331816, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.785594534524357, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.076546163452764, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.463969512427194, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7741591826190348, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.04306692905409917, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.311270180925842, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.11577700007400782, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.47423727057171866, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6624285398190715, enabled: true}
-  - id: 7708
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.3136907422680818, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.878012949768898, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4318348334196305, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.3410209323828433, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.8948931668743902, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.432418781444025, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.075541135885479, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2277832968397974, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.109547821121299, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9921
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.11333375572447, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.3136907422680818, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.471925983396669, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4318348334196305, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.3410209323828433, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6665867153060503, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.9086893355437998, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.432418781444025, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.075541135885479, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.10571589777481605, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7151261617718156, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.331851231637704, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.1946402232452908, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9922
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.3136907422680818, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.40957080925602685, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.878012949768898, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4318348334196305, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3108508900671767, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.548959623395869, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.622983911473005, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.2028345548430108, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.199309545518504, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.0134934282833332, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.8773596436844056, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.075541135885479, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2277832968397974, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.331851231637704, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9923
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.054846765494917, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6418245569585492, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.74637228708019, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.433605258366275, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6443866294202245, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4318348334196305, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3714269560980095, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.548959623395869, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.4284332148264618, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.9460939586185977, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.6097490533391854, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.432418781444025, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.675035427832695, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.07476729823683581, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.7572197416522577, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.3109485648553747, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4018209644476802, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6129217368676427, enabled: true}
+  - id: 9924
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.054846765494917, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6418245569585492, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.079136714331627, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6443866294202245, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4318348334196305, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.4456987206341305, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.548959623395869, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.0471956655506567, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.8948931668743902, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.989376247039819, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.8957341955789316, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.189455119397522, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.4378780626341685, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5902215852491364, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.7572197416522577, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.109547821121299, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0827008448356106, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.627504147989299, enabled: true}
+  - id: 9925
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.5282616638091997, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6418245569585492, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.079136714331627, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2123063231763871, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.0554195749488047, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.9522202831964148, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.24105901872609867, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.8183885742416375, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.8948931668743902, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.8949114639521984, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.8935801051334704, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.3370494640123614, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.2802929022163154, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.5183442951876753, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2277832968397974, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.331851231637704, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.5203907903763205, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.46431844653600807, enabled: true}
+  - id: 9926
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.054846765494917, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.3136907422680818, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.878012949768898, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.055509152130006, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7229816321678137, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.3410209323828433, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -3.0225929360312587, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.063254087541874, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3338857148748299, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.082968316708251, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.075541135885479, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3965405301264089, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.5922554731025962, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.331851231637704, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4018209644476802, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.4045999870035373, enabled: true}
+  - id: 9927
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.3128390670235061, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.4180044552033937, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.878012949768898, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4318348334196305, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.548959623395869, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.3410209323828433, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.8948931668743902, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.432418781444025, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.1407362242952882, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2277832968397974, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.109547821121299, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2286036624428927, enabled: true}
+  - id: 9928
     inputs: 5
     outputs: 4
     nodes:
@@ -342,29 +1022,981 @@ genomes:
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10377426588925354, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.237004544027822, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2123063231763871, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.23702448847267582, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.9522202831964148, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3045158475559693, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.35619105402990714, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.8824326449829005, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.8949114639521984, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3338857148748299, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.082968316708251, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4668966879638115, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3965405301264089, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.3887908865918057, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.1662578039833637, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4018209644476802, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.0935310800766578, enabled: true}
+  - id: 9929
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.054846765494917, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10377426588925354, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.7011922227372285, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.02500346353942623, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.23702448847267582, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.2385897241832504, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3045158475559693, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7607872505172324, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.8183885742416375, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.9550336838588307, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1209065356356316, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.4813401677006044, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.082968316708251, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4668966879638115, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3965405301264089, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.22264783001137167, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.1662578039833637, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.1607581632484854, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.0935310800766578, enabled: true}
+  - id: 9930
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.054846765494917, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.3136907422680818, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2123063231763871, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6443866294202245, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.9522202831964148, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8361482185804228, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7607872505172324, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.3410209323828433, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -3.4984725019336382, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.6097490533391854, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.189455119397522, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.075541135885479, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5169645341451383, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.24339041329520197, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4018209644476802, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5969308085842709, enabled: true}
+  - id: 9931
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.054846765494917, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6418245569585492, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.079136714331627, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2123063231763871, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6443866294202245, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.9522202831964148, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.931127730356285, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5364656944553212, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.069534099205821, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.9460939586185977, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.194625505748856, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.47131595542424376, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.189455119397522, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.6239933109234026, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.5183442951876753, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.9295902188802552, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.013584384224042567, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.5291850829473779, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6129217368676427, enabled: true}
+  - id: 9932
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.19102955290896606, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2625547014389893, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.079136714331627, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.14398875115465937, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.449498978851927, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.9351409576724325, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3714269560980095, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7607872505172324, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.3410209323828433, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.8948931668743902, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.47131595542424376, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.189455119397522, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.675035427832695, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.5183442951876753, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.0381019529449182, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.24339041329520197, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4018209644476802, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.7869644332285075, enabled: true}
+  - id: 9933
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.054846765494917, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10377426588925354, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.237004544027822, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2123063231763871, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.23702448847267582, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.6580462493413861, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3714269560980095, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7607872505172324, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.8183885742416375, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -3.0225929360312587, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1209065356356316, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7422124304610549, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.667456171695173, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4668966879638115, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.5183442951876753, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.9295902188802552, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.24339041329520197, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0951890610042043, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2501057508604894, enabled: true}
+  - id: 9934
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.280860499467928, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.3136907422680818, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.031045399682803, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.8310087114458877, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.0740590294407526, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.8189539739056682, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.1813687916990957, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.432418781444025, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.075541135885479, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8805700902059256, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.109547821121299, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8859826596154353, enabled: true}
+  - id: 9935
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.2148012219861963, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.3136907422680818, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.657289276143414, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.6619467154180887, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.658092304260976, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4318348334196305, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.8183885742416375, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.8948931668743902, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1209065356356316, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7717125134090554, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.432418781444025, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.075541135885479, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7738680318361931, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5084997709404234, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.1662578039833637, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.361432615541346, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9936
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.3136907422680818, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.878012949768898, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4318348334196305, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3108508900671767, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.3643960327768252, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.622983911473005, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.8948931668743902, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.8014555213249794, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.7783121418525454, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.6946041280669442, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5902215852491364, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.7572197416522577, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.276061191254508, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.361432615541346, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6203077828380273, enabled: true}
+  - id: 9937
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7575390158176005, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.23133024892891102, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.0784978211138467, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.463969512427194, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7741591826190348, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.23719975655406017, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.240173135165005, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.47423727057171866, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.16744893753626233, enabled: true}
-  - id: 7709
+      - {innovation: 0, source: 0, target: 5, weight: 0.8565411152298827, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.721112974758486, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.14266131076100966, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7567603799327025, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6018045220973258, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9256030029795291, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.357450192735519, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.17067893552640845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.075974216780888, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7364821964654542, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.217723354075309, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1304801879672017, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9682680871237734, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7666018327942695, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.18201600912036203, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.5183218641880118, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9807120769488695, enabled: true}
+  - id: 9938
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8565411152298827, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.19061780334634, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6321719150846281, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.09796700205706799, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.27398531412731536, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4250195507018665, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9256030029795291, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.357450192735519, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23736807411283561, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.075974216780888, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7364821964654542, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.3225166501714325, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.028800078405929, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8931839047475134, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.29946563425578454, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8011750846988314, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.18201600912036203, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.0404063025377821, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.8642972678770446, enabled: true}
+  - id: 9939
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8565411152298827, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.7030449989851015, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.14266131076100966, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7567603799327025, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6018045220973258, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9256030029795291, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.09253619843402228, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.17067893552640845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.075974216780888, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7364821964654542, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.26576781476984, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1304801879672017, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9682680871237734, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7666018327942695, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.18201600912036203, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.5183218641880118, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.0251610338880877, enabled: true}
+  - id: 9940
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.1604196527784325, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.721112974758486, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.14266131076100966, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.1179014450926115, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.12977169414122608, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7110631834132353, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.357450192735519, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.38904974090861655, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.042552794425564, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.7381288867245988, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.356719003444497, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.5468494518514064, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.6038380167548936, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.533720662737659, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.42260761774689315, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.0574741034776327, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.017060725444177888, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.0404063025377821, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.5736102193169432, enabled: true}
+  - id: 9941
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.459629795558687, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.721112974758486, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.047120079213487, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7567603799327025, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.5625369753945993, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9256030029795291, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.357450192735519, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.17067893552640845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.075974216780888, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7364821964654542, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.217723354075309, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1304801879672017, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9682680871237734, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7666018327942695, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.18201600912036203, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.14330606710112548, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9807120769488695, enabled: true}
+  - id: 9942
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7018450116151977, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.721112974758486, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.14266131076100966, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7567603799327025, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7668656562961546, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.888258790071662, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.357450192735519, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.17067893552640845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.075974216780888, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6340344613147291, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.4411811561964025, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.5661804100241401, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.217723354075309, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.3933729588250552, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.29946563425578454, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.4208205625433123, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.017060725444177888, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.5183218641880118, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.0049101498378783, enabled: true}
+  - id: 9943
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8565411152298827, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.481929447362464, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.14266131076100966, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7567603799327025, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.15841028185287892, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4552751309681087, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6456181093042341, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.357450192735519, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3453311185805228, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.075974216780888, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7364821964654542, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.0236522857316124, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.7739944080764, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9682680871237734, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5610339998369815, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.18201600912036203, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.0699936216027828, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.24875973334406, enabled: true}
+  - id: 9944
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8565411152298827, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.51871689197074, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6321719150846281, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.074853012732612, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.011154901866920808, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1597336875301472, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.888258790071662, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.1896340591316754, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.01871285625023919, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.250860919702463, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.9246393432858397, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.562256625642786, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.5661804100241401, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.028800078405929, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1304801879672017, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.030077857250759066, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.3795374044603825, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.017060725444177888, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.0404063025377821, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.8642972678770446, enabled: true}
+  - id: 9945
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.1604196527784325, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5576935519396518, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8248768388614651, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.074853012732612, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.4449235365791609, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7110631834132353, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.357450192735519, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.38904974090861655, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.0285045905940815, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6418465059453689, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.356719003444497, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.45688435015446094, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.6038380167548936, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1304801879672017, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.29946563425578454, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.0574741034776327, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.017060725444177888, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.0404063025377821, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9807120769488695, enabled: true}
+  - id: 9946
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.12655057411798026, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.721112974758486, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.14266131076100966, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.074853012732612, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.12977169414122608, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.3179322218865057, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.357450192735519, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.38904974090861655, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.0285045905940815, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7364821964654542, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.356719003444497, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.003453125876094143, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.217723354075309, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1304801879672017, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9682680871237734, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5610339998369815, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5135316258182521, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.9352568755339046, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9807120769488695, enabled: true}
+  - id: 9947
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.5687839294828423, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.51871689197074, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.14266131076100966, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.4691179617419996, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0866544244477372, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.9610746254620726, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.3245681403901917, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4392065792791513, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.2570309632925603, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7364821964654542, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.5661804100241401, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.217723354075309, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1304801879672017, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.03354647867718974, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3258657790219254, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.4400189030446918, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.0699936216027828, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.5036887087955177, enabled: true}
+  - id: 9948
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8565411152298827, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.2578308540609937, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.14266131076100966, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7567603799327025, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.011154901866920808, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4552751309681087, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.888258790071662, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 3.2169011723353917, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.17067893552640845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5303939159877018, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.9246393432858397, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.318183683646781, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1304801879672017, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.29946563425578454, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.22163362599193248, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.18201600912036203, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.0699936216027828, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.3432192255055693, enabled: true}
+  - id: 9949
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.2976028608560493, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.721112974758486, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6321719150846281, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.074853012732612, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4570403308081343, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7668656562961546, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.888258790071662, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.357450192735519, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.01871285625023919, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.086670387498409, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.7381288867245988, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.356719003444497, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.09302168238093422, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.4406083951789643, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.237876420546031, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.29946563425578454, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.0574741034776327, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.017060725444177888, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.0404063025377821, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.8642972678770446, enabled: true}
+  - id: 9950
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5757057551977433, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.51871689197074, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6321719150846281, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.074853012732612, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.4205420144818573, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7668656562961546, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.888258790071662, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.1896340591316754, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.03423673834807204, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9614815124568747, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.457099319611932, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.356719003444497, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.5661804100241401, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.028800078405929, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1304801879672017, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.29946563425578454, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 2.4208205625433123, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.017060725444177888, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.0404063025377821, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.7728946838594506, enabled: true}
+  - id: 9951
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.1368375709875134, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9818415709962299, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.0066679471305475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.7321080617107968, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5855137026492163, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.529461033870702, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.13063630445278204, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.36362019677281066, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.03257047249425, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5349204111066415, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5404951605806754, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.16948477727094946, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9318185435833097, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -3.6886214284697645, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7217437543614673, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5758238126082812, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.21378980680257198, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.6441528620508838, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6665629058654645, enabled: true}
+  - id: 9952
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.3928566712449686, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9818415709962299, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.0066679471305475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.103016523470795, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5749300871752706, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.529461033870702, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.13063630445278204, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.7964064874950783, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.03257047249425, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.6990370597940229, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5404951605806754, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.25396176625232114, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9318185435833097, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -3.6886214284697645, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7217437543614673, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.609775106164464, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.21378980680257198, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.6441528620508838, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.25825441474691435, enabled: true}
+  - id: 9953
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.0138518557359797, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8452637106179405, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.0066679471305475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.7321080617107968, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5749300871752706, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.529461033870702, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.34114290120815394, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.36362019677281066, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1021971725671957, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5349204111066415, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5404951605806754, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.16948477727094946, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9318185435833097, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -3.6886214284697645, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7217437543614673, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.609775106164464, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7666782224132961, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.6345014983183834, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.05232463124906506, enabled: true}
+  - id: 9954
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.0138518557359797, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9818415709962299, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.08163472306537312, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.1634079072199437, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5749300871752706, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.529461033870702, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.1494591208732732, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.3873013240423724, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.12814027034532166, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5349204111066415, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.557194970130971, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.16948477727094946, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.2912501801841363, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.8672964610456795, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3088056663990344, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.609775106164464, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9536769167612104, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.7295616535589116, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.4392184100767735, enabled: true}
+  - id: 9955
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.0138518557359797, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.18182667964970234, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.0066679471305475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.12594634776356883, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.11839242769641234, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7921357175941983, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7385029387964365, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7508521736465199, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.12814027034532166, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5349204111066415, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5404951605806754, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.16948477727094946, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.55891337557317, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.8672964610456795, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.0339874974589485, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9522745182059612, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.269878366594772, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.7584982249513648, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.0839945977510035, enabled: true}
+  - id: 9956
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8418979698447384, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.1220242415680446, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.844577061879872, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.791092039175563, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.0825486504618, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.529461033870702, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5081266537924147, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.36362019677281066, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.03257047249425, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.08964533784371487, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5404951605806754, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.3541231804091596, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.211678883763246, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -3.6886214284697645, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.2884237710405855, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5319061777821328, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8153810174551139, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.1326630829176854, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.24495376146120384, enabled: true}
+  - id: 9957
     inputs: 5
     outputs: 4
     nodes:
@@ -372,2345 +2004,305 @@ genomes:
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5853689349648423, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.496471523581836, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5165423370095271, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.21102501964314846, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.47423727057171866, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
-  - id: 7710
+      - {innovation: 0, source: 0, target: 5, weight: 1.860188461359278, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.09250432249858864, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.4978730526325967, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.6109981864925054, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.7321080617107968, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5749300871752706, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.181422517160792, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7385029387964365, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.5521019146283614, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.03257047249425, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.0608884487313873, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5404951605806754, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.3541231804091596, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.2912501801841363, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.8672964610456795, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7217437543614673, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.4812652987231143, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.967370542567749, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.6441528620508838, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7256641888203224, enabled: true}
+  - id: 9958
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.286260850083282, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.23133024892891102, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.7293622008028913, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.235312395909074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6842879552001989, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.390237336121908, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.1217980724683348, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.240173135165005, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.47423727057171866, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.14362852636237378, enabled: true}
-  - id: 7711
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3473045402804469, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.457745041698531, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.23133024892891102, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.5305155681292946, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6972605901395573, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.45129454386719825, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.600264261530248, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.8679115342991297, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8890122181861573, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.12003974537539909, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.029219343889244603, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.47423727057171866, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.3664894109046151, enabled: true}
-  - id: 7712
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6771156915823777, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.23133024892891102, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.16652211847628032, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.40012966270294936, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.609494461775465, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.1749194869507433, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.84881170898556, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.106214831551077, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.240173135165005, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.4443262528893286, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.4792417934703915, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.16744893753626233, enabled: true}
-  - id: 7713
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3473045402804469, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7080772327745468, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5225271606630988, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6753281729822826, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.395709625732075, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.5421434866594538, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.150707317963808, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.23750979156433133, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6624285398190715, enabled: true}
-  - id: 7714
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.42048666956921743, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.9190216066935402, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.985824503146154, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.4745719256532885, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7741591826190348, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.1351860181201944, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.855669853079013, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.0003619280271017, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.4963805449413568, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.16744893753626233, enabled: true}
-  - id: 7715
+      - {innovation: 0, source: 0, target: 5, weight: 0.5581180491635405, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.3843154809838142, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.0066679471305475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.16702272798698803, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5855137026492163, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.529461033870702, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7385029387964365, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7508521736465199, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.03257047249425, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5349204111066415, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5404951605806754, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.16948477727094946, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9318185435833097, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -3.6886214284697645, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.4632493991625544, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5758238126082812, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.967370542567749, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.6441528620508838, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6665629058654645, enabled: true}
+  - id: 9959
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7773784972088843, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.38141090791035304, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.21532719219247, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.64438699549903, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.48766831759227, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.5003866340775935, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.05514845139563501, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
-  - id: 7716
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.23133024892891102, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.985824503146154, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.45947407976595045, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7078598078981071, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7741591826190348, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.22396480124568, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.5487999887788577, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.47423727057171866, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.7029138915709074, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.16744893753626233, enabled: true}
-  - id: 7717
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3473045402804469, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.01074640825098, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.7956089823814825, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.0555268025150748, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.45129454386719825, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5153737400179488, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5440845284328992, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.2606871417174839, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.395709625732075, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.150707317963808, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.019803869011067482, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5460366555046261, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.2158275195701203, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.4431716167359228, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6624285398190715, enabled: true}
-  - id: 7718
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3473045402804469, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.3123992293310185, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.20494960827173703, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.05845932933386955, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2624192480074694, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.27175759274553957, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.84881170898556, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.15142476006774191, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5460366555046261, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.14871717604683599, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.29932391920869006, enabled: true}
-  - id: 7719
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.456582813005749, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.272349071056867, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3703594983034662, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.5419666657224732, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.51857647233844, enabled: true}
-  - id: 7720
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3473045402804469, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.01074640825098, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.785594534524357, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.018168886593506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.1288244632006823, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.10987873523174757, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.2864892901715617, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.021504609972899, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.150707317963808, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.11577700007400782, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.3692370617258443, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.2158275195701203, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6624285398190715, enabled: true}
-  - id: 7721
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.456582813005749, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.985824503146154, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6700496140063273, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.7514809632817605, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.9102694484453684, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.463969512427194, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7741591826190348, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.30972552760507094, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.1090541513290466, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.240173135165005, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.47759574527547255, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6917233349969568, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.21051738424783734, enabled: true}
-  - id: 7722
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sine}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.23837956908807678, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5969608476428674, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.84881170898556, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
-  - id: 7723
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3473045402804469, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.22203931156187, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.456582813005749, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8900701140382761, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.9713407200733912, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.45129454386719825, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6683468477786634, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.395709625732075, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5027975714555497, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.6383408533026325, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.150707317963808, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8314698412598798, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5460366555046261, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.2158275195701203, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.4306916568238941, enabled: true}
-  - id: 7724
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.456582813005749, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.988473205294097, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.9141466735397745, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.84881170898556, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
-  - id: 7725
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.23133024892891102, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.985824503146154, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8913342356672108, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7741591826190348, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.7076052196787885, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.240173135165005, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.11577700007400782, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.9565351093914456, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.16744893753626233, enabled: true}
-  - id: 7726
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5704385304014181, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.456582813005749, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.7012473222148494, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.2019129563362767, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.022467727965805, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.84881170898556, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.76537890930713, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005318036471607446, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
-  - id: 7727
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5487510260020629, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.152647723426057, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.7515158398866788, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.985824503146154, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.913096214652473, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.463969512427194, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7741591826190348, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.1505288489870655, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.240173135165005, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.47423727057171866, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.16744893753626233, enabled: true}
-  - id: 7728
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.23133024892891102, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.4142544885003687, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.21167268491236013, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.6855608015191261, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.7323538374697276, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.463969512427194, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.134321000857765, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.240173135165005, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.47423727057171866, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.16744893753626233, enabled: true}
-  - id: 7729
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.23133024892891102, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.116315096082336, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5760864409553155, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.656572965024905, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.463969512427194, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7741591826190348, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6268157894997304, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.8121707870478905, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -3.2695348391448884, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.5401240644501366, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.47423727057171866, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.4200294498343383, enabled: true}
-  - id: 7730
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.39998003608407506, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.1527068784988885, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.10684415560139415, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7712037148903483, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7741591826190348, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5343374481371623, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.150707317963808, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.11577700007400782, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8361516021000858, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.47423727057171866, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.7592583549946106, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.9517326167413741, enabled: true}
-  - id: 7731
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.354632061281338, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6158025986865563, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.03057961028259476, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8681465053166857, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9635273352934166, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9876710512299449, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5892944991689417, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.8559182937741863, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
-  - id: 7732
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.354632061281338, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.473143790391438, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.02353358778537018, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.5030233262624118, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -5.30053034388451, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9635273352934166, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0983534668009858, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9844224037245816, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.055043030943956, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7654743932090274, enabled: true}
-  - id: 7733
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.4012398923520157, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.0579325721713695, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.3001538294177032, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7919401113499147, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -4.89067331813823, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9635273352934166, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9790714798593022, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.756666982486374, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.0356875017030436, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.855816120535052, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.8559182937741863, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.14633455180224592, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
-  - id: 7734
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4343176639780677, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.046741633630232, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6781158923120851, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1670707599218146, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2990577192344599, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.6157430599976876, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.19784767334372882, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5892944991689417, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.4867604948794007, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.055043030943956, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8002977633494682, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0039889938834676, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5852221221930318, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
-  - id: 7735
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.20618087407292007, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.1990534924522667, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6158025986865563, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6781158923120851, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1670707599218146, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.6157430599976876, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.1044837447033906, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.73922349830073, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.4867604948794007, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.449135205155245, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.2799661883620528, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5852221221930318, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8209567740238675, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5817487873587613, enabled: true}
-  - id: 7736
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7142726572033684, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4507522596031286, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6158025986865563, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6840192148381181, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.03057961028259476, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8681465053166857, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -5.4330130335542925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.363582972763055, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9876710512299449, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5892944991689417, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.8559182937741863, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
-  - id: 7737
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.2552431486602353, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6158025986865563, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.03057961028259476, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8681465053166857, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9635273352934166, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9876710512299449, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5892944991689417, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3317336605545784, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.5876237381466414, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.2170437711283177, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.4105783870570788, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
-  - id: 7738
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.354632061281338, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6158025986865563, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.03057961028259476, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.08877333744037974, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -4.891402581099943, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2519572438872923, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9876710512299449, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.868502911866634, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.8212309197304763, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.2793313240192763, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
-  - id: 7739
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.1990534924522667, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.788884036682156, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.976981407785058, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.1360429716756277, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -4.326411937458342, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.08735388496808083, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0983534668009858, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9844224037245816, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1695929634097597, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.0832361545888194, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.27143349522144944, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.630386492283511, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9463204644066135, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.42584827236704537, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.4050579577806905, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.35161962434513094, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.14633455180224592, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7654743932090274, enabled: true}
-  - id: 7740
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6203556612687643, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.1990534924522667, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.0579325721713695, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.8381194722254945, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9499993465311019, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7919401113499147, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.6157430599976876, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9790714798593022, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5892944991689417, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.4867604948794007, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.055043030943956, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7909891099066917, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.8548307269238811, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.004390219653285954, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
-  - id: 7741
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.1990534924522667, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.219790288681518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1670707599218146, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -5.705611513482144, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.08735388496808083, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6521885571857313, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.45648513095969867, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.4867604948794007, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.386575253101139, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.055043030943956, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5506657371214975, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.0406118049507707, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.14633455180224592, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6238041841723673, enabled: true}
-  - id: 7742
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4980053337261865, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.10686358581092, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.0579325721713695, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.17224276719707488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7919401113499147, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9635273352934166, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7906998953066375, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.756666982486374, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.713917396418869, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.855816120535052, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.8559182937741863, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.9393905126678872, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.14633455180224592, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2872886492455944, enabled: true}
-  - id: 7743
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.4012398923520157, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.0579325721713695, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6893767140630933, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.20447738004011073, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9635273352934166, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9790714798593022, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 3.5545848419567374, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.4867604948794007, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7769800870888761, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.8559182937741863, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5105355006472465, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.4083333441493494, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.38380414086697295, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9717068291569464, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
-  - id: 7744
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.208778178460193, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6158025986865563, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6781158923120851, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4261956539549022, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.269087305798581, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6521885571857313, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.8957037506748537, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.4867604948794007, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.1355765083536226, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.5390620658705383, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8002977633494682, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5852221221930318, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.34499548220784065, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
-  - id: 7745
+      - {innovation: 0, source: 0, target: 5, weight: 1.1368375709875134, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.7779136612897243, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.0066679471305475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.7321080617107968, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.44895122335208404, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.529461033870702, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.13063630445278204, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.7964064874950783, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.12814027034532166, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.6990370597940229, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.546371951828527, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.16948477727094946, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.8583655054400787, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.8672964610456795, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3088056663990344, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.609775106164464, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.967370542567749, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.6441528620508838, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.4392184100767735, enabled: true}
+  - id: 9960
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.1990534924522667, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6723227132689114, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.6936078502150909, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.08735388496808083, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7674378217601963, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3377943273686432, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.26316735618274234, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.055043030943956, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1141879766103093, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7654743932090274, enabled: true}
-  - id: 7746
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.16221245052138877, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.1990534924522667, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.788884036682156, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.33757069305001974, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.04452456977257857, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.1360429716756277, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6069710823740357, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0983534668009858, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9844224037245816, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1695929634097597, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.0832361545888194, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.055043030943956, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.9871161601036176, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.14633455180224592, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7307542475561862, enabled: true}
-  - id: 7747
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.981075767313335, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.0215635785455204, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6848532623293913, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9350754295739199, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6518734511850073, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8416876565044874, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -4.853526234844209, enabled: true}
-  - id: 7748
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.1738140158219528, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.2303625692249438, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.1750038989678142, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.3758099922529541, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9961
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.4720285461499554, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20530086524074495, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5728666194744216, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.32172917343179097, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.3546653960477399, enabled: true}
+  - id: 9962
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.690508586477468, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6416432336331854, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8530838657400177, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.23706574328846491, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.981075767313335, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.0215635785455204, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6848532623293913, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.8189449271863536, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9350754295739199, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6518734511850073, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8416876565044874, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -4.853526234844209, enabled: true}
-  - id: 7749
+      - {innovation: 0, source: 0, target: 5, weight: 0.7059942570056115, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.7736872046169974, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.47371033120691053, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.456312635358043, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.6460163165882169, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.502853306715774, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.568156238910025, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.5460155066184464, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.7870531888831824, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.3203469637195805, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5372483989348246, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.07460677990072856, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9963
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.25586343231038217, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8753058892130141, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.500554237910899, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5317924984411571, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9964
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0112997298795996, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.1373361091020179, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.12636343439639097, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.8019465374715975, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.0351975166192329, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7750
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.122730350811029, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.0463947369972075, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.4991925691922252, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.761621888546836, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6222194507204044, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.4759196302700572, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.5941890409931123, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.3045451976851873, enabled: true}
+  - id: 9965
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0112997298795996, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.00928448913116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.12636343439639097, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.38928509208418105, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.172621851782374, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8068318566755995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7751
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9912420993903674, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.241724327660137, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.18301396917812918, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7802156009755439, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.172621851782374, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9019905886427942, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3855592883650551, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7752
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.241724327660137, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.09639952573687255, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6445733783936111, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.36637769553870414, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.0823987396594672, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.172621851782374, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7753
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6542538430645317, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.4564444123799008, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7802156009755439, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.011797952780804977, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.3060975758048291, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.6968408219213083, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9675451479099113, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7754
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.2631794716564246, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.3083489162779072, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.131090289394293, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.5833410717622112, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.1042706619606502, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.9938344696031884, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7755
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.47283149714092015, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.907542373712015, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.4983479898995019, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.20442124405472017, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.981075767313335, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.6864035669217943, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6848532623293913, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.1897605236135966, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.964838103843113, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.828975594357953, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6518734511850073, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8416876565044874, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -5.104404681021091, enabled: true}
-  - id: 7756
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.20759810482853047, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.241724327660137, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4371070745696578, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.2089423350725195, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.1445320913690415, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.172621851782374, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.3248128145418373, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3390464471455407, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7757
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.247410054238653, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.07421566364768539, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.3176475786473312, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.41633210989241887, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.282309073091623, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.053197053166583, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7758
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.0607632560248836, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0112997298795996, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.1277935857941337, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.3271345101456259, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.3548707498341166, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.053197053166583, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5908273066530512, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.119419612671296, enabled: true}
-  - id: 7759
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6955236399641552, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.3498670592625182, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.241724327660137, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6522471470059701, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6858332895946102, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.054392684056956, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7760
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.131090289394293, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.8540858015817816, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9750081415880285, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.3033813588160248, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.9938344696031884, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7761
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7842086340747582, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7802156009755439, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.5086999910057142, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9675451479099113, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.8495425149136144, enabled: true}
-  - id: 7762
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.057300725800172314, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.1002554455192735, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2813537766579278, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7802156009755439, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6071077569055195, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9469094527461712, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.053197053166583, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.496276580355714, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5489282882064542, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9675451479099113, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7763
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3053793654393178, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.12636343439639097, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6505424327103244, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7073670282907136, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.46612462631966023, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.172621851782374, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.2773423869778433, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.29128696174778035, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7764
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.06433536398681275, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6081849159849972, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.09615458166887214, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.3531930840130326, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7135963648173675, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.3811003607829364, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.727807546843669, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.84272290051932, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.053197053166583, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7765
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.3553673549956353, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.4648369492758657, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.11007462643742472, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.3021587075037542, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7802156009755439, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6071077569055195, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.053197053166583, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6806576952293428, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.012802052777927564, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.745932099534481, enabled: true}
-  - id: 7766
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.09465746841883, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.12267048497506, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5767660486753854, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8680229101393759, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.12636343439639097, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2813733443986455, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.105194262582696, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.264618571266525, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.017772094002130534, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.11586470957866501, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7767
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.15355141526501034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.87222186080536, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6858332895946102, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6371361924977061, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6071077569055195, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7527954045799757, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.0476008189547983, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.9281770197701646, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9019905886427942, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3390464471455407, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7768
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.735327080686754, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.1002554455192735, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7802156009755439, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.13106180603074352, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.3746254309392454, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5832824968411584, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.053197053166583, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9019905886427942, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.434016129059114, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3390464471455407, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.511029604417996, enabled: true}
-  - id: 7769
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0112997298795996, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.15232107462565114, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.2515982993678103, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5644635009837534, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.9397564430109264, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.24071965696753223, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7770
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.7786264978725321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.357963571794114, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.1667785009205311, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.1667934603260819, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.0215635785455204, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8801151533060245, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.7352854556470136, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.794389630816478, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.053197053166583, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8416876565044874, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.304004140898516, enabled: true}
-  - id: 7771
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.47614841338961944, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.1254753158302807, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9747768761033929, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7160106199172076, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.1002554455192735, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7802156009755439, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6071077569055195, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.9738350162659064, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.702813291760125, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.4599550000320837, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.03156996764990361, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9675451479099113, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.574230973699264, enabled: true}
-  - id: 7772
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.06560986763731746, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.7328892457482277, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.241724327660137, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.5774061537008102, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.36637769553870414, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2756843453595053, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.7610045951262197, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8893182145249612, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.053197053166583, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7773
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5212571380257782, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07829471354140222, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6858332895946102, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.3317383270148062, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.6682380147182752, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.053197053166583, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.18304985307677923, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3390464471455407, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7774
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.3511075256436442, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8438099411613305, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7295755654150833, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.612251434333065, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.4450394369006002, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06902824900697413, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.9811598166062017, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.4566933433755578, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7775
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1718715080686946, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.469027132864838, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.8682174476383235, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.2385256274091736, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.02344986969094595, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.7631908911765795, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.114095813401463, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2646865713007547, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.3154923317704077, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.4549607967927705, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.2507060649940499, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.72687668405984, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.746565624324238, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.5656641145020567, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.385633374881274, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.23958105024480164, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.3670173855920928, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.5578928853283267, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.48720998960814316, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.5271744335735582, enabled: true}
-  - id: 7776
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1718715080686946, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7909111617012954, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5321617436061232, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.031935199938457, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.06070324337839095, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.475614878476112, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.5595590835745925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.13683124956766912, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.3545794516964502, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.4549607967927705, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.44156087942992234, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.72687668405984, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.8413975608954698, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.5656641145020567, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.6513919014099139, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.2662989295752406, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.2468935597696997, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.2836655116123723, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.6773584258788101, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6786612249964981, enabled: true}
-  - id: 7777
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1718715080686946, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.9445695235412215, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5119917438771489, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.7647278664352677, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.06070324337839095, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.5595590835745925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.8117759799528614, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.9211809399752562, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.72687668405984, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.380930345246126, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.009816137774772, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.1939573340556775, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09370354344360651, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.9315895279070235, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.2522786637117851, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.5614037459860723, enabled: true}
-  - id: 7778
+      - {innovation: 0, source: 0, target: 5, weight: -0.08401140018371311, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.17741198670463354, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.01561188468912822, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.3843252687537779, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.5519810987413765, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.8143970055830495, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9966
     inputs: 5
     outputs: 4
     nodes:
@@ -2720,31 +2312,133 @@ genomes:
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: cosine}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7742578882545454, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.9391257486254108, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.06272104136290063, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1550477253926477, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.507430130737567, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9967
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.132919985217228, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.469027132864838, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.2358067575631306, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.2385256274091736, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.24064665328657556, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.7631908911765795, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.2332931388926087, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2646865713007547, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.3154923317704077, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.4549607967927705, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.2507060649940499, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.72687668405984, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.746565624324238, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.5656641145020567, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.385633374881274, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.23958105024480164, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0108640643578364, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.3625640616189774, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6366455650682266, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.5271744335735582, enabled: true}
-  - id: 7779
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.476546706741565, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9968
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.07308469427749789, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.035163235979572, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.021918886124247, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.0861616857667839, enabled: true}
+  - id: 9969
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.133343609116052, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.17907989802796304, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.9343328998710527, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2479646346886908, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6664725253212916, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6049974255216237, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.6283755207473105, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9970
     inputs: 5
     outputs: 4
     nodes:
@@ -2752,169 +2446,67 @@ genomes:
       - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1718715080686946, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.469027132864838, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.8682174476383235, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.2385256274091736, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6853286437196845, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.7631908911765795, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.114095813401463, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2646865713007547, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.4549607967927705, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.4852426782278877, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.72687668405984, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.746565624324238, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.5656641145020567, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.385633374881274, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.3670173855920928, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.3963400923265086, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.2522786637117851, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
-  - id: 7780
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: sine}
       - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8565411152298827, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.544784195541018, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.6340430566894453, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.144315283133593, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.0870208842769795, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7870216902009788, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.0219449347299676, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.6295431303644579, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.8567297079719616, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.838211304178981, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.2277832968397974, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1620748358676471, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.13967702383027508, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
-  - id: 7781
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1718715080686946, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.7909111617012954, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1621942707040958, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.2385256274091736, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5464404880625603, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.7631908911765795, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.5595590835745925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.13683124956766912, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.3154923317704077, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.2864892901715617, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.2507060649940499, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.6962088560444277, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.746565624324238, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.0244605978802053, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.3185445877219997, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8151291317642835, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.2468935597696997, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.6257755543891206, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.27124165989632154, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.5614037459860723, enabled: true}
-  - id: 7782
+      - {innovation: 0, source: 0, target: 5, weight: 0.6352171336790272, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.512004509569615, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.8145581969935587, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9971
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sine}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.301032122814803, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.8682174476383235, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.5533113944333543, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.6690599482550743, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.4941614054484007, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7117097740016167, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.1389528620969993, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5880621993149363, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.5043936466711325, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.746565624324238, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.14170967551629488, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.2277832968397974, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.7054316369600722, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.2522786637117851, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
-  - id: 7783
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: cosine}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5656700673082351, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.469027132864838, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.8682174476383235, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.2385256274091736, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.17316329604024053, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.4941614054484007, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.27524818455784694, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2646865713007547, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.3154923317704077, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5113828576179804, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.2507060649940499, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.5066954484245327, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.746565624324238, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.5656641145020567, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.385633374881274, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.005156328385742509, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.3670173855920928, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1953437063166668, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2750738900952131, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.5271744335735582, enabled: true}
-  - id: 7784
+      - {innovation: 0, source: 0, target: 5, weight: 2.0450879578260412, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.5081308357317176, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.46130481644984, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.07687942519012936, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.3170218732998998, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9972
     inputs: 5
     outputs: 4
     nodes:
@@ -2922,135 +2514,33 @@ genomes:
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.685735208588597, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8146196312565686, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.028698384262427, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8821512102016966, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.114095813401463, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.2705879513007847, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5880621993149363, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.72687668405984, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.5469766955013002, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.9266408335717293, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.385633374881274, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.3670173855920928, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.7385631478389927, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.48720998960814316, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.17334541330344955, enabled: true}
-  - id: 7785
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.424206446579115, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.01161606433175516, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.028698384262427, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.3195600723538259, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7870216902009788, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.4633633209766644, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.8622614668214563, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.380930345246126, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.38942705187903737, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5666712160696677, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.38342368403731597, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.49518111354046435, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
-  - id: 7786
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.2791871067351429, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.1555332503057243, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.01161606433175516, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.028698384262427, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.6852469203305352, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.459483778493575, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.26987322523399526, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.43063601553095265, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.1081072100484506, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5686742581109581, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.8622614668214563, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.380930345246126, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.38942705187903737, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.12541412633031634, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.0228621160111944, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.3604179190394862, enabled: true}
-  - id: 7787
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: cosine}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.389244408215282, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.27925440946326285, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.028698384262427, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.11546074388175001, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.11286987312255703, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -3.0378314257786485, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4596963262369298, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.5676839591411864, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.891337445376272, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.380930345246126, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.720253196392074, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.2913707543306443, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.12541412633031634, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.0615495880809036, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5347229961205474, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
-  - id: 7788
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.820068199283738, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5216583091232572, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.195698791596044, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.30933783209115945, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9973
     inputs: 5
     outputs: 4
     nodes:
@@ -3059,32 +2549,32 @@ genomes:
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.9032306323310095, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.01161606433175516, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.028698384262427, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.22736554540122245, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.154531677617974, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4596963262369298, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.5676839591411864, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.9571941163595703, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.380930345246126, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.2445549874564215, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.2218046142739958, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.23313939817422502, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.12229608331040848, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.2352052638130413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
-  - id: 7789
+      - {innovation: 0, source: 0, target: 5, weight: 1.2914888962710627, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.35139526581577246, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7299715911796876, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.07715580225911584, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9974
     inputs: 5
     outputs: 4
     nodes:
@@ -3092,33 +2582,135 @@ genomes:
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1718715080686946, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.424206446579115, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.7256554677875302, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.2385256274091736, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.02344986969094595, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.459483778493575, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2716567301509738, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.221486306485919, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.1081072100484506, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.0667729641584527, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.3841014411576356, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.017677184983311056, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.5656641145020567, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9908461897804379, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.12541412633031634, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.5578928853283267, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.24433428103874, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4281123006344798, enabled: true}
-  - id: 7790
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.168390658589035, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7855050388834477, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8177446962134659, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.1875609072098985, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.313097761899369, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5423175314509338, enabled: true}
+  - id: 9975
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.9902590073353537, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.29514860322302283, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.2129376879470914, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7541781306977335, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3159698612064215, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.5199797139386402, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.2666422726282254, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.6305112212284982, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5967160687524586, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.22768277005842008, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9976
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.4907080323650446, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.023467960681729, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6637165701341459, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.130670745274132, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.6817346436518035, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9977
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.4769848324336608, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9778651709559448, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5827986501493453, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.4395704486577361, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9978
     inputs: 5
     outputs: 4
     nodes:
@@ -3130,267 +2722,97 @@ genomes:
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.424206446579115, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.01161606433175516, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.661505195175066, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.33670714462534473, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7870216902009788, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36740484752366753, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.4633633209766644, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.8622614668214563, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.380930345246126, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.370129228261856, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.8680862169255651, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.70752578553639, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.38342368403731597, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.49518111354046435, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
-  - id: 7791
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.7656822504693619, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9044249770492225, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.125827904170152, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.054812916525808164, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.327115393685458, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.7941973291096844, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.8158092713783713, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9979
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6268477147550566, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.424206446579115, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.8157026008125615, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.2361972894563467, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.31171053971221174, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.459483778493575, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.079312970480463, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.4363089193855393, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4399840838694038, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.02178492121347686, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.8622614668214563, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.746565624324238, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.38942705187903737, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.3670173855920928, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.2553030664016906, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2750738900952131, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
-  - id: 7792
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.424206446579115, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.01161606433175516, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.028698384262427, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.6852469203305352, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.459483778493575, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7916218858734285, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.1081072100484506, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.0667729641584527, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.8622614668214563, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.380930345246126, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.38942705187903737, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.535672531397257, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.0228621160111944, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
-  - id: 7793
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9653872804063033, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.01161606433175516, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.028698384262427, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.3195600723538259, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7870216902009788, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.129070207123461, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.8622614668214563, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.5355294242828348, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.119794431387196, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.38942705187903737, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5666712160696677, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.38342368403731597, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.49518111354046435, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
-  - id: 7794
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.6984902871073797, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.49580190495789356, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6272557446839104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.06255456419362537, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7046975478412365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3746089349048677, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7467586906153981, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.17678295067774286, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.045619573500074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.0487720792867048, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.183954296499538, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.6622039242786049, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6793843588410844, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6344721142827988, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.522927370069723, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5695121538830896, enabled: true}
-  - id: 7795
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.153211447421836, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.11494613587378422, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6272557446839104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.06255456419362537, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.762632800682034, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6606855892230937, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.1807139162582958, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3992481165677662, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.06254485178647626, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.337379421696134, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.0487720792867048, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9000329538450844, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.6622039242786049, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.4082440909817526, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.05428450129589313, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.523122700192154, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.04121153461040741, enabled: true}
-  - id: 7796
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.28397236402913684, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.717213225873877, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.292113351794841, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.3715032355302782, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.4075153624228594, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9980
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7201673936897568, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9673739751188726, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5703776992499441, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6272557446839104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.06292482998950763, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.06255456419362537, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.61469881180674, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5413100747130366, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3992481165677662, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.17678295067774286, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 4.062185134501751, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.0487720792867048, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.2597146540627444, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.6622039242786049, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.4082440909817526, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5254714625571671, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.3925552650999644, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.04121153461040741, enabled: true}
-  - id: 7797
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9673739751188726, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.698542049531339, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6272557446839104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.06255456419362537, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.61469881180674, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5413100747130366, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3992481165677662, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.17678295067774286, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.337379421696134, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.0487720792867048, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9000329538450844, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.6622039242786049, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.4082440909817526, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6004545275532993, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.522927370069723, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.04121153461040741, enabled: true}
-  - id: 7798
+      - {innovation: 0, source: 0, target: 5, weight: 1.0058046006251995, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.3566131859497763, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.983386739735602, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.24339804838629475, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.4256367022799335, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.07382201077607226, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.0325662405702993, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.3007131194260533, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.3199209777495136, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9981
     inputs: 5
     outputs: 4
     nodes:
@@ -3400,425 +2822,963 @@ genomes:
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: gaussian}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9673739751188726, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2543359360804218, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.3400883903848744, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.06255456419362537, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.61469881180674, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5413100747130366, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.008345311596519522, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.17678295067774286, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.337379421696134, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.0487720792867048, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.502729480167224, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.6622039242786049, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6860657576541491, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5800686369978262, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.8568249556423155, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.04121153461040741, enabled: true}
-  - id: 7799
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.16159938129161847, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.1392509490508482, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.540848631087355, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.9509915475980201, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.8551014454388604, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.4839070228359801, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.7317744045687326, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.6858206862620724, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9982
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9673739751188726, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.698542049531339, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6272557446839104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3669731256736736, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2869427052415319, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5413100747130366, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3992481165677662, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.17678295067774286, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.337379421696134, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.0487720792867048, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.4375796535663563, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.3888950327181457, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.4082440909817526, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.2946992919521719, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.44837672980668947, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.1637222881704363, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.33031630372652265, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10741330794519338, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9983
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5700331535530865, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.05709851856724085, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.348623872955706, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.31528576234473116, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.99625570026793, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.4704423578924592, enabled: true}
+  - id: 9984
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.6537043739752195, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.4052820111221709, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7967462980419222, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.024016318774844, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9985
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.015796955799485674, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.902407681716481, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.47629708669072324, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5044023160854471, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2276005674041905, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.5229068049591001, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.110971817813499, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.038711159112396865, enabled: true}
+  - id: 9986
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.4133410248922422, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.154724978067327, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.332107048605829, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.3850754647751535, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.3241867378217713, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.06889043334000589, enabled: true}
+  - id: 9987
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.996467479004021, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7042104627257806, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.6991632056119723, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.165593134063812, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9556706710882086, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9476161701936909, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9988
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.6812212372656883, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.28333732035884507, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.351722271496533, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8806706387556529, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.632491662583204, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.92385527818266, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.549795775097698, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.036314464113716194, enabled: true}
+  - id: 9989
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5061466068385789, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.23047295778830668, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.7818235493612193, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.28813438184116646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.021516656110867, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.05316313678410023, enabled: true}
+  - id: 9990
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.0974574737376637, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.14451866010233302, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7142954307938983, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.560344581125728, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.275213822157172, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9544295132724228, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9991
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5639991647066427, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.9672801514927665, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6275747138568764, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.75989358084064, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.2032464493301647, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2853760622015376, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.4549590026791457, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4275943234178102, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.6128209771916124, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9992
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.997128776460945, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.530126634040999, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.272621948097485, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.285819760866101, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9993
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.232330483017588, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.07956801368899954, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.37033223280125355, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.8349293137971419, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9994
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9971189272268457, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.3424301386829924, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.173192429120156, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6666879781806794, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.406677533906999, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5661177151687142, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.4103512446032526, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.2983932394472233, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0608775396282168, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9995
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.403785421593327, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6279674011574132, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.495319614532088, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.730116853788211, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7849857499205626, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9996
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8412334362295217, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.166106041682877, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.915546946334929, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9654968600280003, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.04840391874823832, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9997
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.002327785351839, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.9974199935850803, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1527861832676916, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.70398926731607, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.3587372542694261, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.3167407547355252, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.1491202938768166, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9998
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8247149839655453, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.5838854962879563, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8368150237831736, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.11014553401789895, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 9999
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.166217084423843, enabled: true}
 species:
   - id: 63
     best_fitness: 10
     last_improved: 39
     created: 38
-    members: [7700, 7701, 7702, 7703, 7704, 7705, 7706, 7707, 7708, 7709, 7710, 7711, 7712, 7713, 7714, 7715, 7716, 7718, 7719, 7720, 7721, 7722, 7723, 7724, 7725, 7726, 7727, 7728, 7729, 7730, 7775, 7776, 7779, 7782, 7785, 7789, 7790, 7791, 7792]
+    members: [9900, 9901, 9902, 9903, 9904, 9905, 9906, 9907, 9908, 9909, 9910, 9911, 9912]
     representative:
-      id: 7603
+      id: 9811
       inputs: 5
       outputs: 4
       nodes:
-        - {id: 0, kind: input, activation: identity}
+        - {id: 0, kind: input, activation: gaussian}
+        - {id: 1, kind: input, activation: gaussian}
+        - {id: 2, kind: input, activation: gaussian}
+        - {id: 3, kind: input, activation: sigmoid}
+        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: identity}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: sigmoid}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 2.12938266444302, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -0.456582813005749, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -0.25414869082874747, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -2.308983246859734, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.12686253594624478, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 0.22449138927968593, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: -0.22929817879109304, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.34915028000436593, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -0.11698416419681323, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.08187740898517926, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -0.7288010709775743, enabled: true}
+  - id: 164
+    best_fitness: 10
+    last_improved: 87
+    created: 87
+    members: [9913, 9915, 9919, 9951, 9952, 9953, 9954, 9955, 9956, 9958, 9959]
+    representative:
+      id: 9898
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: gaussian}
+        - {id: 1, kind: input, activation: cosine}
+        - {id: 2, kind: input, activation: sigmoid}
+        - {id: 3, kind: input, activation: sine}
+        - {id: 4, kind: input, activation: sine}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: gaussian}
+        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: identity}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 1.1368375709875134, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 0.9818415709962299, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 2.934764970082883, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -0.7321080617107968, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 0.5855137026492163, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -1.867664379375576, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.13063630445278204, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.36362019677281066, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 0.015227237831218599, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.8411073958320426, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 2.343100330549529, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.16948477727094946, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 3.6715355287235245, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -3.6886214284697645, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.571842796771902, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.5758238126082812, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.21378980680257198, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 1.6441528620508838, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -0.6665629058654645, enabled: true}
+  - id: 182
+    best_fitness: 10
+    last_improved: 94
+    created: 94
+    members: [9923, 9924, 9925, 9928, 9929, 9930, 9931, 9933]
+    representative:
+      id: 9861
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: gaussian}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: sigmoid}
+        - {id: 3, kind: input, activation: sigmoid}
+        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: cosine}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: identity}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 1.054846765494917, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -0.6418245569585492, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 5.237004544027822, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 0.7231237540288288, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 0.6443866294202245, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -2.4333279709685516, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 1.1845342505680185, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.7607872505172324, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 0.3300384406508239, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -3.0225929360312587, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 2.5476116716208645, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.47131595542424376, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 4.082968316708251, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -1.675035427832695, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 1.5183442951876753, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.27791627643992156, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.04905994609772857, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 1.4018209644476802, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 1.0935310800766578, enabled: true}
+  - id: 183
+    best_fitness: 10
+    last_improved: 96
+    created: 94
+    members: [9937, 9938, 9939, 9940, 9941, 9942, 9943, 9944, 9945, 9946, 9947, 9948, 9949, 9950, 9966]
+    representative:
+      id: 9858
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: gaussian}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: sigmoid}
+        - {id: 3, kind: input, activation: sigmoid}
+        - {id: 4, kind: input, activation: sine}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: sigmoid}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: gaussian}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 0.5286254435745188, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 3.721112974758486, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -0.14266131076100966, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 4.074853012732612, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 0.5411811140196109, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -0.3739504062379294, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.7845375551992906, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 2.357450192735519, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.01871285625023919, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -2.659346302418017, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -2.5658501864710552, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.003453125876094143, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 3.455683649279715, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -1.7133364336418868, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.29946563425578454, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 2.0574741034776327, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.017060725444177888, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.0404063025377821, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 1.9807120769488695, enabled: true}
+  - id: 198
+    best_fitness: 9.940541955499565
+    last_improved: 98
+    created: 98
+    members: [9920, 9921, 9922, 9926, 9927, 9934, 9935, 9936, 9960, 9961, 9962, 9963, 9964, 9965, 9967, 9968, 9969, 9970, 9971, 9972, 9973, 9974, 9975, 9976, 9977, 9978, 9979, 9980, 9981, 9982, 9983, 9984, 9985, 9986, 9987, 9988, 9989, 9990, 9991, 9992, 9993, 9994, 9995, 9996, 9997, 9998, 9999]
+    representative:
+      id: 9828
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: gaussian}
         - {id: 1, kind: input, activation: sigmoid}
         - {id: 2, kind: input, activation: sigmoid}
         - {id: 3, kind: input, activation: sigmoid}
         - {id: 4, kind: input, activation: sigmoid}
         - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: sigmoid}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: sigmoid}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.5260458571702397, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.6063011430296004, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.07486621296774532, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -1.9503238351285628, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 1.7781605741099735, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.16744893753626233, enabled: true}
-  - id: 97
-    best_fitness: 10
-    last_improved: 58
-    created: 56
-    members: [7795, 7796, 7797]
-    representative:
-      id: 7695
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: sine}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sine}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: identity}
-        - {id: 7, kind: output, activation: cosine}
-        - {id: 8, kind: output, activation: sigmoid}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 3.9673739751188726, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.698542049531339, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 1.352066005546905, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -1.1129924366838184, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.9640522347422997, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.61469881180674, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.5413100747130366, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 1.3992481165677662, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.7847388624053706, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.18949129350477412, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.16210500012605233, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 3.2345789933308873, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -1.6622039242786049, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 1.4082440909817526, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.5800686369978262, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 0.5112731228173011, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.04121153461040741, enabled: true}
-  - id: 105
-    best_fitness: 10
-    last_improved: 65
-    created: 60
-    members: [7731, 7732, 7733, 7735, 7736, 7737, 7738, 7739, 7740, 7741, 7742, 7744, 7745, 7746]
-    representative:
-      id: 7630
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: identity}
-        - {id: 1, kind: input, activation: sine}
-        - {id: 2, kind: input, activation: cosine}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sine}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: sine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: -0.27780683161271874, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 3.354632061281338, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 2.6158025986865563, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.7997119316620305, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.4740195016051625, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -0.2319562705498619, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -1.6157430599976876, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.5262737210589893, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 1.4025208040574098, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 3.112967289732901, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.3187913288392409, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 1.8763112253448733, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -1.954050427889894, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.048677577698786445, enabled: true}
-  - id: 116
-    best_fitness: 10
-    last_improved: 67
-    created: 65
-    members: [7747, 7748, 7749, 7750, 7751, 7752, 7753, 7754, 7755, 7756, 7757, 7758, 7759, 7760, 7761, 7762, 7763, 7764, 7765, 7766, 7767, 7768, 7769, 7770, 7771, 7772, 7773, 7774]
-    representative:
-      id: 7652
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: identity}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: cosine}
-        - {id: 3, kind: input, activation: sine}
-        - {id: 4, kind: input, activation: identity}
-        - {id: 5, kind: output, activation: sigmoid}
         - {id: 6, kind: output, activation: identity}
         - {id: 7, kind: output, activation: identity}
         - {id: 8, kind: output, activation: cosine}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.9388493454158998, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.6357736018687978, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -2.053197053166583, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.4825051867869527, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 127
-    best_fitness: 10
-    last_improved: 72
-    created: 71
-    members: [7777, 7778, 7780, 7783, 7784, 7786, 7787, 7788, 7793]
+        - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 199
+    best_fitness: 0
+    last_improved: 98
+    created: 98
+    members: [9957]
     representative:
-      id: 7676
+      id: 9878
       inputs: 5
       outputs: 4
       nodes:
         - {id: 0, kind: input, activation: gaussian}
         - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: gaussian}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: identity}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: sigmoid}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 3.424206446579115, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.01161606433175516, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 4.603265007426925, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.3195600723538259, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -1.7870216902009788, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.6047979135233849, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.6836961667903603, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 3.8622614668214563, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.380930345246126, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 2.551451954443326, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.38942705187903737, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 0.12541412633031634, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 1.2352052638130413, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
-  - id: 135
-    best_fitness: 3.128731690677351
-    last_improved: 76
-    created: 75
-    members: [7794, 7798, 7799]
-    representative:
-      id: 7696
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: sine}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: gaussian}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: identity}
-        - {id: 7, kind: output, activation: sine}
-        - {id: 8, kind: output, activation: sigmoid}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 4.85956709067751, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.698542049531339, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 0.9666304379845324, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -1.1129924366838184, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.61469881180674, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.5413100747130366, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 1.3992481165677662, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.7847388624053706, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 3.0357908999671035, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.29007570809901795, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 3.2345789933308873, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -1.8695640955037043, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 1.5887365281711843, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.5800686369978262, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 2.522927370069723, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.6861263769168332, enabled: true}
-  - id: 136
-    best_fitness: 0
-    last_improved: 77
-    created: 77
-    members: [7717]
-    representative:
-      id: 7717
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: gaussian}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: cosine}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: identity}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: sigmoid}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.3473045402804469, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 1.01074640825098, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.7956089823814825, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -0.0555268025150748, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.45129454386719825, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.5153737400179488, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.5440845284328992, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 1.2606871417174839, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 2.395709625732075, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -1.150707317963808, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.019803869011067482, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 0.5460366555046261, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 1.2158275195701203, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 1.4431716167359228, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.6624285398190715, enabled: true}
-  - id: 137
-    best_fitness: 0
-    last_improved: 77
-    created: 77
-    members: [7734, 7743]
-    representative:
-      id: 7734
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: sigmoid}
-        - {id: 1, kind: input, activation: identity}
-        - {id: 2, kind: input, activation: cosine}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: gaussian}
-        - {id: 6, kind: output, activation: sine}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: gaussian}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -0.4343176639780677, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 2.046741633630232, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 1.6781158923120851, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -1.1670707599218146, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.2990577192344599, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -1.6157430599976876, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.19784767334372882, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 1.5892944991689417, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 1.4867604948794007, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 3.055043030943956, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.8002977633494682, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -1.0039889938834676, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.5852221221930318, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
-  - id: 138
-    best_fitness: 0
-    last_improved: 77
-    created: 77
-    members: [7781]
-    representative:
-      id: 7781
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: gaussian}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: identity}
         - {id: 3, kind: input, activation: sigmoid}
         - {id: 4, kind: input, activation: sine}
         - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: cosine}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: cosine}
+        - {id: 6, kind: output, activation: gaussian}
+        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: sine}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 1.1718715080686946, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 2.7909111617012954, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -1.1621942707040958, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 3.2385256274091736, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.5464404880625603, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 3.7631908911765795, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -1.5595590835745925, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.13683124956766912, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -1.3154923317704077, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -1.2864892901715617, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.2507060649940499, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 2.6962088560444277, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.746565624324238, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 3.0244605978802053, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 0.3185445877219997, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.8151291317642835, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 1.2468935597696997, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 1.6257755543891206, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.27124165989632154, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.5614037459860723, enabled: true}
+        - {innovation: 0, source: 0, target: 5, weight: 2.0138518557359797, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.34270586262314384, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 0.2423024998272315, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 3.0066679471305475, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -0.18367547122909766, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 1.215920549140769, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -2.529461033870702, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 1.1721555623269133, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.7508521736465199, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -0.04354469680145545, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -1.0083955711899455, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 3.578569770410692, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 1.381632298949929, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 3.5908785568415387, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -2.8672964610456795, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 1.3088056663990344, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.609775106164464, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.967370542567749, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.654495814442458, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -1.3776324244018021, enabled: true}
+  - id: 200
+    best_fitness: 0
+    last_improved: 99
+    created: 99
+    members: [9914, 9916, 9917, 9918]
+    representative:
+      id: 9914
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: gaussian}
+        - {id: 1, kind: input, activation: sigmoid}
+        - {id: 2, kind: input, activation: cosine}
+        - {id: 3, kind: input, activation: sine}
+        - {id: 4, kind: input, activation: gaussian}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: sine}
+        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: identity}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 0.4611163457048445, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 1.523143826680433, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 3.595864364265475, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 0.06000733639422118, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 0.011670328093280946, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.21401796086062116, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.04298755855442671, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.5106029078578515, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -0.37086408547923294, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.5743756770234034, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 2.155484384379747, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.7347291528772549, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.9318185435833097, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -2.245978674906784, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.04921745488975965, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -0.75097542665192, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.10812031779857556, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: -1.5860231044646302, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -1.2537476881992584, enabled: true}
+  - id: 201
+    best_fitness: 0
+    last_improved: 99
+    created: 99
+    members: [9932]
+    representative:
+      id: 9932
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: gaussian}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: sigmoid}
+        - {id: 3, kind: input, activation: sigmoid}
+        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: identity}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: sine}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: -0.19102955290896606, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -1.2625547014389893, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 5.079136714331627, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -0.14398875115465937, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 5.449498978851927, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -1.9351409576724325, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 1.3714269560980095, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.7607872505172324, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -2.3410209323828433, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -1.8948931668743902, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.47131595542424376, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 4.189455119397522, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -1.675035427832695, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 1.5183442951876753, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -1.0381019529449182, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.24339041329520197, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 1.4018209644476802, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -0.7869644332285075, enabled: true}
 champion:
   fitness: 10
   generation: 11
@@ -3935,4 +3895,26 @@ history:
   - [74, 10, 2.5259439205144423, 3.996887566546055, 0, 7400, 8, 6, 20, 0]
   - [75, 10, 1.9321850824589557, 3.332574671625389, 0, 7500, 8, 6, 20, 0]
   - [76, 10, 2.554707440447997, 3.845060087197841, 0, 7600, 7, 6, 20, 0]
-# checksum fnv1a64 250e64d99aac083b
+  - [77, 10, 2.320962562760921, 3.6336170493731554, 0, 7700, 9, 6, 20, 0]
+  - [78, 10, 2.368408487616355, 3.5322556456843266, 0, 7800, 9, 6, 20, 0]
+  - [79, 10, 2.165730239797181, 3.6571956558361483, 0, 7900, 11, 6, 20, 0]
+  - [80, 10, 2.3211318860229544, 3.4298501632503338, 0, 8000, 7, 6, 20, 0]
+  - [81, 10, 2.830591382223062, 3.6088516214730473, 0, 8100, 9, 6, 20, 0]
+  - [82, 10, 3.2198977353948446, 3.934172345543353, 0, 8200, 11, 6, 20, 0]
+  - [83, 10, 3.149845472071809, 4.074341328230102, 0, 8300, 10, 6, 20.01, 0.01]
+  - [84, 10, 2.6413137921219487, 3.820074149679348, 0, 8400, 3, 6, 20, 0]
+  - [85, 10, 2.518755002590575, 3.6631294963835406, 0, 8500, 3, 6, 20, 0]
+  - [86, 10, 1.9192379639902801, 3.2860106468659, 0, 8600, 7, 6, 20, 0]
+  - [87, 10, 2.223131396243173, 3.275375679685107, 0, 8700, 10, 6, 20, 0]
+  - [88, 10, 2.36211359653369, 3.4011350811596794, 0, 8800, 10, 6, 20, 0]
+  - [89, 10, 2.177867694704132, 3.1836662045936004, 0, 8900, 6, 6, 20, 0]
+  - [90, 10, 2.4437951230076593, 3.578972872971298, 0, 9000, 6, 6, 20, 0]
+  - [91, 10, 1.9467819120870131, 3.352848039423558, 0, 9100, 6, 6, 20, 0]
+  - [92, 10, 2.261100169310786, 3.4253689838032146, 0, 9200, 10, 6, 20, 0]
+  - [93, 10, 2.4927484315727892, 3.4491527999599696, 0, 9300, 9, 6, 20, 0]
+  - [94, 10, 2.6872705773396577, 3.8006468312621484, 0, 9400, 11, 6, 20, 0]
+  - [95, 10, 2.724769344187337, 3.80430866784293, 0, 9500, 10, 6, 20, 0]
+  - [96, 10, 2.554066645829629, 3.566710008187306, 0, 9600, 9, 6, 20, 0]
+  - [97, 10, 3.289294373834041, 3.994170461292128, 0, 9700, 12, 6, 20, 0]
+  - [98, 10, 3.048062822529241, 4.083104629278352, 0, 9800, 8, 6, 20, 0]
+# checksum fnv1a64 79a7dd40a0ca05d2

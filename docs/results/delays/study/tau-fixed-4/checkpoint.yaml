@@ -1,5 +1,5 @@
 taugait_checkpoint: 1
-generation: 78
+generation: 100
 inputs: 5
 outputs: 4
 config: |
@@ -48,17 +48,17 @@ config: |
   input_activation: sigmoid
   output_activation: sigmoid
 
-rng: 12461648942210522817 12541669111437222106 10910012419995762675 2597456267485721165 2244199684008839221 10791654348006334695 8050585666303296528 13104934268889658079 16422548989509832623 15328461429709762673 18160538114605690536 7652826472720278375 3079530265713781012 10735573230757637913 8975505124624174833 14052279197467140743 6268245758064332655 11693285308748360748 13073162505550901711 5949129835884621432 17838101201207661990 11696875079029405236 8343589286944561293 9921699536018494659 7027537152308422083 3556981375397106293 15082327604386362912 1976602162093879384 5963376348271211738 17938994740241280657 6397071982495258483 11744511572792822704 14375805015689129421 11346128382431402603 5326276431281595378 124771763574860806 13567118059479705062 13661262559135685071 15188348803015497668 14345753789934826955 2703878547979987306 14456093235018303726 3017822405485823481 655322271098018725 16266952387959848282 5252021845286001654 3619566357107690559 1858587360256999323 7457727040369807413 6246449283210548085 18251407261633613848 17758934192022006328 8420462565331492732 525146320415669466 13087103795520030125 12662749766827048235 3671591263863140721 4442361080894025076 5371710255739269091 10493573142025695069 6192408740956866942 14040484416927078462 12645802612902202714 12341081189859999523 9215564639410555213 12644769205873586030 17108539145022620314 15577820252837565733 12249906706822639278 17374399601723048561 9821354055385767732 106925531840217400 14442956632633138476 1940942542388844241 5198770635843039291 12388195542359937004 7613118801692531519 7002696578345173269 5652326332617910990 16045160707841022411 10800643969177552796 5831780917021362656 15176181651791240216 13321439599766663966 17743890727312611958 3940007478830155168 2766590361040212500 591963875605053414 11567320877820815986 15410168066909847184 12902046491174557449 17500884936628043148 9734055062694968740 15312883248418553936 12327132929295398513 7629253573592452591 7517427285957076585 13682767095367023773 2040834068040674625 14399266843801539535 913132024540152405 12306483182106358909 11683660444768931033 4689726027527473831 15164154096634317096 1650162588631167351 1224836858729551454 2224582026498325718 12084246220400779699 486385789669377064 6681852704171171224 11377316047283168207 13774898065250188558 3551470764009127226 126663063092529354 9551418627762952576 5579474351889834358 6319640543035784657 4470429929208357974 7320766374122082120 9356697956268093513 12627615264096937887 7111781146770719359 4199959338513672889 318520439082717854 3820067596920313731 6630296719964858425 10336272788088299238 6441101541346266135 13444937730927885270 12096922194635151471 3143064481243707747 14134486615796758878 8086796860255088613 4137252704423123537 3173806782953439641 933978591614793607 4115037518065702481 5849648019792412934 17205119042348106014 11324607292822332897 2563588332055681867 11812148586328800468 1685525656640019704 5114747659137625658 8091905543703881251 9563596928274353380 8500206618510412068 13545622043071571620 13638230707178921741 1346833885437787533 16628758053866468068 699058691708095779 569000332648053061 13530331719563468818 5086529827641259807 4194396819014877187 10526166540278863575 13465704823119661503 4874856920512576002 1897199107782201405 17821912104388918631 4441881514456058020 8155691045113945654 3509690578467879324 15320611567155617787 12130267511224427017 13412254717554073073 8053917703860107254 9724518314987610438 252501046590571455 6472052064207251049 5485453531883257548 1153210416679095496 5558565010424968847 14832993260867214704 1007897939005554123 1300882250654965652 5701289658993098433 9220903156993118488 10580347728516834622 10295916898395070153 16162313150412025681 17283214486474780110 14039159175715431809 4824786436655248813 11644215100412531235 6894655601563532601 317711368890054206 11510469108360536839 12922949782121963660 8720134695533763299 1356579808278596266 7853839817154245014 13246555886962589187 5670097478773112665 13329189582639322053 14027670224002438730 7373632066656306479 11290574040344754347 3882176543331451216 8850896513065962744 5520178448481151030 6234519303335593743 14893509167876766366 2524400329162785357 7151334885619451157 16619159715173421444 5836455352527365366 98103203821994250 12368495450910569420 9114314993196139559 593692712834054860 11295249805441474432 8739010784002159597 10718768367777875134 13168622752362231881 14639688833368895898 10962003536999190852 9506896596146100487 12815481653326702979 9511224426295046490 8453096856597719499 2068101747358638265 2885552752996610925 17991470262494632815 16623497492681481873 10815896959323747167 12702164146718842182 4420118758095869141 9531363951320235233 10442250076954455966 1532225545194897950 6812122165054296382 14069451566524393010 4596392449001821275 5399185111676914652 17070152853069878574 1262390865717475762 15159359683083979068 15151914826690311777 7197568118911079691 13091441913031778149 3814604872682859158 5861220474508111030 3152273978962382691 17732611780287794907 14824197866754811558 16596592844781407000 435022717765914042 8082905764671582290 6134834089981992285 5274413524387380058 8725993578744712625 1147374401211349279 11015374568982180581 14650066767053657920 7603223616287752612 15520800722571627394 14045016098243446807 14604696942914578746 7543862069194759163 11306346730999483871 4066788572301523331 18356324845110479763 4080025598643147394 3720552995231302853 8152851892102095917 7345900992292097034 9146285699319177381 4954499709381530457 14327361337653269694 14059598814936072754 16140540510842880969 9145929915070591893 827798008571164008 3365810008897389393 12170822085163342933 6880191268837599572 16941327153137500221 11820404325886440638 5089540105385155809 9741125388497305320 7980970497309758613 13422406882014354170 17738320763490831969 4634121729710744035 3691638322629427425 4226178136691385905 11110891182538562692 11803720895338766031 6010728404133290056 4260188994878904803 17357553417534433060 3239617113954194891 14533742657096406513 4805074424351598677 12665966959012515269 15960345691747987979 3993135790999536600 16150097994165848212 1082052467040520748 12316427659578838275 12491347638536240569 8410168533563882918 17538737311333746851 15059428557988364415 2395864551248090586 6727329516881087110 8554063489425539945 14387382187929181827 11806631880123490710 224
-next_genome_id: 7900
-next_species_id: 142
+rng: 4150151883087606866 1023593301029942947 9932060650586371153 12514550556406868862 216965945012028818 1608746777510509536 10663705312555441101 13062926327078187789 4580473625158751281 13024212161894175903 15367835639672455731 12180910728082628130 697807177262923045 13312387492104127254 4261183716057528761 10184556906300305082 12691515029479067540 4290524417332302829 17399395231690531996 5036299941052491960 5409397256413130497 9798705095920179834 12423298861490528228 9373896495520598942 17566076717632145787 16532656315549864011 4475988384236030922 13984463394808749001 667638741623982469 12385928336661947969 12167897029847287444 12218041915680639752 6395898766233560459 13206210335281306936 10215997407175420293 12860433405662189146 13579180424391094014 13311498620682950358 15036147459242056291 5617143541418425435 1140067289614626997 11543043110820232063 1082952296914864433 495024215662898013 3438433695168556507 13802486129388590245 10156569427505141448 13613111612872373377 8227150208953287147 4441577204535710617 588487472268901142 6102342885372543490 17681944496076610394 10470714770384066039 10656434034108313726 5991579580890303377 17092347674893884176 16169688587629295829 12183362195429057034 17973830851216507859 18067645670003107175 17788961618395826728 13073588931252709614 7561727622738461538 756114969949802920 8127939704697120165 2574459584102978775 14923355666408266475 17356062436610713304 8345927878228162687 9193573981650260768 861769538667371570 7313990458525547534 2346014414382470323 16272618164196759460 2634319657551057917 3974454492626364343 17006074045922074264 2773655201875829104 17793081273512948127 3608092574497507403 1774003292519109133 3028938989424200363 7059055886527876554 10383962721050102952 2327295317784298067 2290522304298542530 8153741953539762628 10622826804626857034 4314524674510461478 17842026196031106930 10562727010982520228 15128823443956061793 12770656933316650724 16366183477992139356 13683329767668979008 8376933362323255110 6908825104773037398 17598606844833138351 4824171074943532903 18391469029491748104 10833032854065884042 11794775203217188945 8812190071557758457 16372608414594950925 2340279860187317087 10389492137471200317 12594101349017473349 16046121584514455225 17767244284083985500 16591016320223406837 15754721617700030601 4245882061964498601 9892188625452767789 8979528263311047783 4240594078579963383 11965425002811723760 13287521897743817812 1052015314160141637 8190756981514756852 16847044103543395539 1982353964781682016 11980270260057506339 2823230219022981552 3463622408135360080 12409624338894706847 1993667879763316041 13185121906647325888 7958645887092347112 7506274986795056211 6714917805722020729 16543495817505297870 13304201042367549381 5885456806590786144 3572169660101878582 10410374066336719213 2147162721017823839 4696346962890779933 1056802503689224146 18230043564964900184 10189473941821678915 2241918038484120672 8502000050021252710 1623233057217080896 2835425649316439197 2637699432208710899 8069613718801306978 8659128669993833025 15766232569644131325 11904422299929449096 8264069740418345495 4910896866103513422 10522626154807166595 2173171265532676252 13184668311311788894 16110219267218557943 9241464332225632773 6103902773928137252 1889861974911633391 9105571672955593980 17461316088124464868 2161339910169112584 17569279955436237543 232461506648183122 1408649643070582077 7117046618797901098 11657058896372943673 9094662618921514877 6448527239412997896 5892743259245243161 1786007627262097086 14184032580293365165 13751622932789034480 15471327155409432646 14339234751019535710 1964421280180942796 6670677165498560681 2843842009793201917 13051207382337291513 1551595430275490931 12443280618480800493 12938783622480026393 16744446054721161755 1128023848683543304 11131535086697563475 4427619896713259955 6690607320884946755 13567140583271885802 12900198307827086749 9571102332785073672 9530223274627967527 10888912722283719186 12063135073184183243 5089482183786634279 9892429708472056799 13413997805204204434 14583829013195913381 8506773866796832604 12093597158584194008 16256377203084290272 1633056115445730747 15747576694067817955 12313395673441924819 7786130316277779635 1075130377562269115 6335346871097552077 15753665115728624501 734914479798101401 1008234553072678152 839366368313425447 13395789377758583486 18205829944858941943 1479309492371678983 16676809400292916910 12142195094544458804 7212838653233441029 10090227204700864476 13535225558086985391 4052112097169269581 3641650357955674035 17884401378835468111 9754209248068572598 13863602173384945536 10605332185268457567 12778175648380315890 7236724454348710770 13999761100537985847 11812179073850343926 5826061610280590183 12417781831916738270 8873920781643964626 6724032646970662407 16104978561348727397 9930193998749619082 9019233561876431235 281892111898865784 2289510182948582730 10305438684923316976 14914327277095831188 16036568681160910257 13448651820569838156 8614270667273006258 6569221692205022007 17515214255362464524 8143567677417825094 5119064512552940836 3232915218820069090 3074925256879960292 391238247901392192 8486449919793529774 17065000004675354416 15744386297657602969 18065509811162866903 9655963894186079624 17816969219855402121 1711290266462918151 11347435730048553235 7468170405758701000 8074839667183981772 13767346187870273667 14710184109211371647 17604337655769770648 17106240356740177486 3433513622026718073 11220394253891969600 1555634532831172703 13318220816756702751 18292912541902736856 15360853567149502775 14723800974863461272 14238146929872281399 18123858577078327980 6462125795622462418 14557049554859869634 13976175652058911610 16814511790456208420 13531045157224544358 14256018677668780759 994971667096591989 18120763001359545986 8258264947900447921 14962048401535975526 3604322130436654182 16026168371075918600 6123909847190655007 6748069362798520642 11491043318971314456 12803840340168487376 1909513257433645765 10928657097031262351 12784700985731789330 7186220565842469478 17399042925216385432 14038392078118570393 3043321177012859106 14629160386658602497 5830087711115229450 13523657341955713938 18273870574251279893 1904716264668641826 8239754839970821726 6252874756370923827 12697360284100397089 7843918574283657415 2753367846307420702 12473892855675323902 8882865841289921297 2285744556108078965 11202082330589834836 4750095316718997805 4976853750238187873 13185601220965446110 70
+next_genome_id: 10100
+next_species_id: 204
 threshold: 6
 innovations:
-  next_node: 12
-  next_innovation: 26
-  connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [1, 10, 22], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [3, 11, 24], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19], [4, 9, 20], [9, 6, 21], [10, 6, 23], [11, 7, 25]]
-  splits: [[1, 6, 10], [3, 7, 11], [4, 6, 9]]
+  next_node: 13
+  next_innovation: 28
+  connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [0, 12, 26], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [1, 10, 22], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [3, 11, 24], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19], [4, 9, 20], [9, 6, 21], [10, 6, 23], [11, 7, 25], [12, 7, 27]]
+  splits: [[0, 7, 12], [1, 6, 10], [3, 7, 11], [4, 6, 9]]
 genomes:
-  - id: 7800
+  - id: 10000
     inputs: 5
     outputs: 4
     nodes:
@@ -92,7 +92,177 @@ genomes:
       - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
       - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
       - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
-  - id: 7801
+  - id: 10001
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.1093281483632809, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.7627211985390923, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.18220576011779926, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.7478211198788136, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.9495994576997504, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.492213599180803, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.8842759962940046, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.1362612429813916, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.27449342770073104, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.3607579679828472, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.17364547296630792, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.6248974808467724, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9933138665119562, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.11698416419681323, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.2741990733920665, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.8453933325546591, enabled: true}
+  - id: 10002
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.049472641605857466, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.2297189814914327, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.226361083517347, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.853897802768889, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.0427283969287906, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.941128014634377, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.7325426153796055, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.8337726187958743, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.6827235266438476, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3562921481953074, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.31726182008276227, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.15480509326722589, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
+  - id: 10003
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.00666089704963696, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.226361083517347, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.120565026388503, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.853897802768889, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.0814636089398935, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.941128014634377, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.34915028000436593, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.8337726187958743, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.8322588733726384, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.2040537218970455, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.22187325925805546, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.15780339095080012, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
+  - id: 10004
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.18220576011779926, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.552588580279114, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.27449342770073104, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.684131941481783, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.1704814654586995, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.24854089382682165, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.14214732102685496, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.06883075419507342, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.09324309861722674, enabled: true}
+  - id: 10005
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.2963039245960031, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.456582813005749, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.913594149988738, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.492213599180803, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.153546774918369, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.3292712356283203, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.27449342770073104, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.8555484311620271, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.7477951812858596, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.304874586724333, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.2408366842082377, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
+  - id: 10006
     inputs: 5
     outputs: 4
     nodes:
@@ -103,7 +273,41 @@ genomes:
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.456582813005749, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.2676403359194914, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.638459113027271, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4350012664381247, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.39755302838266793, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.84881170898556, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3612642544131638, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1404130500131138, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.04801878057759308, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8430725569060561, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.1684476131879693, enabled: true}
+  - id: 10007
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
       - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
@@ -114,53 +318,87 @@ genomes:
       - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
       - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.2128726133921699, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5667439794588369, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.8013067922780914, enabled: true}
       - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.1154848902350043, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.6623349934405829, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2009654183218976, enabled: true}
       - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.9440616704796676, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.12451892468368317, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.9223674001284081, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.4517787511460894, enabled: true}
       - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7270556213569349, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.21586731578005125, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
-  - id: 7802
+      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0859376467745943, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.2613034869028037, enabled: true}
+  - id: 10008
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6332578834759167, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.992432848308201, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.7098122807826104, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.3050207645510916, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.492213599180803, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.2514421296227967, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.27449342770073104, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.628247442679303, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08709155072440092, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.9670869937502606, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.11698416419681323, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9340079524884264, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.18285533343949367, enabled: true}
+  - id: 10009
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1718715080686946, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.424206446579115, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.7256554677875302, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.1367816482883693, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.02344986969094595, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.819076303374608, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.079312970480463, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.27693626084144074, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.1081072100484506, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.02178492121347686, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.8622614668214563, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.017677184983311056, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.42648012298362104, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.38942705187903737, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.3670173855920928, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.2553030664016906, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.24433428103874, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4281123006344798, enabled: true}
-  - id: 7803
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.6404758540289457, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.00666089704963696, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.3050207645510916, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.38824990280236477, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.492213599180803, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.0134048178507427, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.24328271493595888, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.608148621769776, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.34915028000436593, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.976387920157695, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.11698416419681323, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3562921481953074, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.2408366842082377, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
+  - id: 10010
     inputs: 5
     outputs: 4
     nodes:
@@ -170,36 +408,1736 @@ genomes:
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.2358567150438606, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.01161606433175516, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.156396970319951, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.3195600723538259, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.201843736639644, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7870216902009788, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.27397046359795985, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0392206781175337, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.4633633209766644, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.8622614668214563, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.380930345246126, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.091150681158032, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.8243670471576354, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.38942705187903737, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.3245655957433602, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.38342368403731597, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.102347942198632, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.4573208166182705, enabled: true}
-  - id: 7804
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.456582813005749, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.374470066905002, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.0541601775581393, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.84881170898556, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.666155587217177, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.0818664061806621, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
+  - id: 10011
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.689973259097723, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.226361083517347, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.739267172873628, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5481286858872699, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7325448860163439, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.0157057878025747, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.84881170898556, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.8337726187958743, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3562921481953074, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.6346009966218915, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5464087297100091, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
+  - id: 10012
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.07550000652786071, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.992432848308201, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.18220576011779926, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.9908674505693593, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.070740209488479, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5004595331087978, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.6198929327013372, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.437756961973397, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.34915028000436593, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.111261428350809, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.8322588733726384, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.4055786658142053, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.22187325925805546, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.41281131917536706, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.9320956688845269, enabled: true}
+  - id: 10013
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.00666089704963696, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.538111560777459, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5451765799972094, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.9940848154234097, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.34915028000436593, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.8337726187958743, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.22187325925805546, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.009221557861244123, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.0419471599828087, enabled: true}
+  - id: 10014
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.992432848308201, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.18220576011779926, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.3050207645510916, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.492213599180803, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.27449342770073104, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.437756961973397, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.17364547296630792, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.0847051264202605, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.11698416419681323, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6742462365542344, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9158850757115076, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.3552382974008486, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
+  - id: 10015
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3061728858525272, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.06572837476055504, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.878266638947847, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.2274725185735045, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.84881170898556, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.7781916225452639, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.15075613454129821, enabled: true}
+  - id: 10016
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.2020052167992414, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.00666089704963696, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.5404435919313273, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.226361083517347, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.062612393505168, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.853897802768889, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.941128014634377, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.34915028000436593, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.49324779038224076, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.8322588733726384, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3562921481953074, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.2330498793261072, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.15780339095080012, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.23024793288960066, enabled: true}
+  - id: 10017
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.992432848308201, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.18220576011779926, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.7145613602876377, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.492213599180803, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5947716480484453, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.501360124246138, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.27449342770073104, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.655691721155207, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.17364547296630792, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.9670869937502606, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.11698416419681323, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9925874649007798, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.3062230699682989, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
+  - id: 10018
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.456582813005749, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.3114258238192869, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.84881170898556, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.3491136789066696, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7190471455206608, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.6396244060374743, enabled: true}
+  - id: 10019
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.90261320606887, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.00666089704963696, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.226361083517347, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.987594140668099, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.853897802768889, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.941128014634377, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.34915028000436593, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.8337726187958743, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.1131647197283463, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.3562921481953074, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.22187325925805546, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.15780339095080012, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
+  - id: 10020
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.992432848308201, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.18220576011779926, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.05352504690665816, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.492213599180803, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7213425442875034, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.08394699692862514, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.015686193603205945, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.8743157043223064, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.31050413695727064, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.9670869937502606, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.11698416419681323, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8155018930394525, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.2408366842082377, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.7929202455551755, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
+  - id: 10021
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.5154678838285527, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.227782490471423, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.080178699230636, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.595864364265475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.06000733639422118, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4393380765474417, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.21401796086062116, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.04298755855442671, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6919756714119147, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.4074130319616725, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6154487053984742, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.155484384379747, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.4070543507294506, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.530575917416556, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.9136047230283801, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.4471979784058109, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.75097542665192, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.10812031779857556, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.214027359825811, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.7152975617729322, enabled: true}
+  - id: 10022
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.1368375709875134, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9818415709962299, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.900336043788613, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.3391510442985601, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.9206270583353926, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.529461033870702, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.14185374834671752, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.14430496153301792, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.03257047249425, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.765560490735335, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5404951605806754, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.16948477727094946, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.925380968186479, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -3.6886214284697645, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.024519214489279628, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5758238126082812, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.40370380394028393, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.6441528620508838, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.2571624281905778, enabled: true}
+  - id: 10023
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.1670610086130346, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.227782490471423, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.523143826680433, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.595864364265475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2155143239833721, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4393380765474417, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5933598640186366, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.04298755855442671, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.310329707800353, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2630370633107784, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.15856319106656797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.44862254219145137, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.4070543507294506, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.530575917416556, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.9136047230283801, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.4471979784058109, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.75097542665192, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.10812031779857556, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.6395297620303197, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.7152975617729322, enabled: true}
+  - id: 10024
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.5154678838285527, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.227782490471423, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.523143826680433, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.595864364265475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.09488191051937062, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4393380765474417, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5592135069657639, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.22335604942877815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6919756714119147, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.10746432923650631, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.15856319106656797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.9000664107320224, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7347291528772549, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.011083397922075, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.9136047230283801, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.547035798971363, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.75097542665192, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.10812031779857556, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.519605616362474, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.7152975617729322, enabled: true}
+  - id: 10025
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.5154678838285527, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.080178699230636, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7005306005798326, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.06000733639422118, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4393380765474417, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.21401796086062116, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.04298755855442671, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.36362019677281066, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.4074130319616725, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5349204111066415, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.155484384379747, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.4070543507294506, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.142649373746075, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -3.6886214284697645, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.4471979784058109, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.853153249674679, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.21378980680257198, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.214027359825811, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.7152975617729322, enabled: true}
+  - id: 10026
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1917432907174272, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.227782490471423, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.523143826680433, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.882741496169415, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.08198049345185589, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4393380765474417, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.21401796086062116, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.22335604942877815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6919756714119147, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.4074130319616725, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.15856319106656797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.9459267339885198, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7347291528772549, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.530575917416556, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.9136047230283801, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7808326688465452, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.75097542665192, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.10812031779857556, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.214027359825811, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.7152975617729322, enabled: true}
+  - id: 10027
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.1368375709875134, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.525580391868348, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8073215131275311, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.4652818816578206, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.7321080617107968, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.4148608677193053, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.5910900597964637, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.13063630445278204, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.36362019677281066, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.03257047249425, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5349204111066415, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5404951605806754, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.16948477727094946, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9318185435833097, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -3.6886214284697645, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7217437543614673, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6031495879055554, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.4973053522027612, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.6441528620508838, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6753807104559666, enabled: true}
+  - id: 10028
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.197706794735171, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.227782490471423, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.523143826680433, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.13176993766029, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.006249867748804622, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4393380765474417, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5592135069657639, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.22335604942877815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.15196757847180342, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.419360963266858, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.15856319106656797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.155484384379747, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7347291528772549, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.530575917416556, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.9136047230283801, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7808326688465452, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.75097542665192, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5887817854953206, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.6395297620303197, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.7783980061092215, enabled: true}
+  - id: 10029
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.5154678838285527, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.523143826680433, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.0066679471305475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.9699231805988882, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5855137026492163, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5592135069657639, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.22335604942877815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7592425330910019, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.02201296785132345, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5349204111066415, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.155484384379747, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.16948477727094946, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9318185435833097, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -3.6886214284697645, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7808326688465452, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.75097542665192, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.1063152974669048, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.6395297620303197, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.7152975617729322, enabled: true}
+  - id: 10030
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.3207647369411744, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9818415709962299, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.595864364265475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.08198049345185589, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5855137026492163, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5592135069657639, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.13063630445278204, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5576175741315789, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.03257047249425, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.15856319106656797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5404951605806754, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.16948477727094946, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9318185435833097, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.9136047230283801, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7217437543614673, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.2927299815250068, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5887817854953206, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.6395297620303197, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.3385741082681701, enabled: true}
+  - id: 10031
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.584106655755169, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.09864482788925555, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.080178699230636, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.595864364265475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.08198049345185589, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7704353679921077, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.41041705546067553, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.22335604942877815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4454265724056914, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.02201296785132345, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6154487053984742, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.155484384379747, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.4070543507294506, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.599219964270212, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.9136047230283801, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.4471979784058109, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.75097542665192, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.8136308433029007, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.2424017198135449, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.7152975617729322, enabled: true}
+  - id: 10032
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.2860827019728998, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9818415709962299, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.0066679471305475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.7321080617107968, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5855137026492163, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.529461033870702, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.13063630445278204, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.36362019677281066, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.03257047249425, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5349204111066415, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.9223032686684327, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.09401347104831884, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.505947832343884, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -3.6886214284697645, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7217437543614673, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.49638300818450637, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.7332364449042923, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.6441528620508838, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.2853443811395642, enabled: true}
+  - id: 10033
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.1368375709875134, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.523143826680433, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.595864364265475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.08198049345185589, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4393380765474417, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5592135069657639, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.13063630445278204, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.36362019677281066, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.02201296785132345, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.15856319106656797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5404951605806754, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7347291528772549, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.2052622033230764, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -3.818874429718883, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7808326688465452, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5758238126082812, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5887817854953206, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.6395297620303197, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.30848198188808273, enabled: true}
+  - id: 10034
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.5154678838285527, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.523143826680433, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.595864364265475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.08198049345185589, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5855137026492163, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.529461033870702, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.13063630445278204, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.36362019677281066, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.02201296785132345, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.0940584342381785, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.155484384379747, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7347291528772549, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.298493842325217, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -4.564732171271526, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.8525996319268814, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.75097542665192, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.21378980680257198, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.6441528620508838, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.7152975617729322, enabled: true}
+  - id: 10035
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.5154678838285527, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.227782490471423, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.5256034433584345, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.595864364265475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.08198049345185589, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4393380765474417, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5592135069657639, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.19770151250684173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9207962728892665, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.02201296785132345, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.15856319106656797, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.155484384379747, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.24989921519586156, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.530575917416556, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.9136047230283801, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7808326688465452, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.75097542665192, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5887817854953206, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.595314914154226, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.39304999806669, enabled: true}
+  - id: 10036
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10377426588925354, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.237004544027822, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2123063231763871, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.23702448847267582, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.9522202831964148, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3045158475559693, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.35619105402990714, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.8824326449829005, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.8949114639521984, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3338857148748299, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.082968316708251, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4668966879638115, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3965405301264089, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.3887908865918057, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.1662578039833637, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4018209644476802, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.0935310800766578, enabled: true}
+  - id: 10037
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10377426588925354, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.237004544027822, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2123063231763871, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.23702448847267582, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.9522202831964148, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.947984266506494, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8808807304490349, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.041340017861469625, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.8824326449829005, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.8949114639521984, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3338857148748299, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.082968316708251, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.0325705559852087, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.364764676969477, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.3887908865918057, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.1662578039833637, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.488101626829197, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.0935310800766578, enabled: true}
+  - id: 10038
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7927387822355108, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.8959758335441723, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10377426588925354, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.237004544027822, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2123063231763871, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.23702448847267582, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.9151089151208185, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3714269560980095, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6820373404089963, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.0549072073424561, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -3.0225929360312587, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1209065356356316, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7422124304610549, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.456307926334972, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4668966879638115, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.5183442951876753, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.046241701230860244, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.24339041329520197, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0951890610042043, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2501057508604894, enabled: true}
+  - id: 10039
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.054846765494917, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10377426588925354, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.237004544027822, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2123063231763871, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.23702448847267582, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.6580462493413861, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3714269560980095, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1586422641983856, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.3922737678563566, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -3.3366168613962737, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.828291370149188, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.2126574308035778, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.667456171695173, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4668966879638115, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3965405301264089, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.3887908865918057, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.136816616843763, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0951890610042043, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.0935310800766578, enabled: true}
+  - id: 10040
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.054846765494917, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10377426588925354, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.295687112630356, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.35396786767711647, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.13323720461401728, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.6580462493413861, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3714269560980095, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.2741026070692313, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -3.0225929360312587, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1209065356356316, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.002164864211291, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.082968316708251, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.9854144076380553, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3965405301264089, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.3887908865918057, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.24339041329520197, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0951890610042043, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7335272712239942, enabled: true}
+  - id: 10041
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10377426588925354, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.237004544027822, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.041541829235221955, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.23702448847267582, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.6580462493413861, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3714269560980095, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.35619105402990714, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.8824326449829005, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1209065356356316, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.5312554335920975, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.082968316708251, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4668966879638115, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.456244003961293, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.3887908865918057, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.24339041329520197, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0951890610042043, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.0935310800766578, enabled: true}
+  - id: 10042
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.054846765494917, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.9377612993090194, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2575502901557228, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.237004544027822, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2123063231763871, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.15475451036796173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.3130954127313812, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3714269560980095, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7607872505172324, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.8183885742416375, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.818550967282686, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.9076150467217468, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.2676787710861597, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.057568551017714, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4668966879638115, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.6847843479092561, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.0774875585967592, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.24339041329520197, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0951890610042043, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2501057508604894, enabled: true}
+  - id: 10043
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8530866985049473, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10377426588925354, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.394687260101569, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2123063231763871, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.23702448847267582, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.3639554416520925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3714269560980095, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7607872505172324, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.8183885742416375, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.7360243793145083, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1209065356356316, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7422124304610549, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.667456171695173, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.0316050198963946, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.5183442951876753, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.9295902188802552, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.19093060784555102, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0951890610042043, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2501057508604894, enabled: true}
+  - id: 10044
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10377426588925354, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.627371381887823, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.038113421690366, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.901078517820284, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.9522202831964148, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3045158475559693, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.35619105402990714, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.8824326449829005, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.8949114639521984, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3338857148748299, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.491467764663486, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.3121563931008606, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3965405301264089, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.13844848133496496, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.1662578039833637, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4018209644476802, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.0935310800766578, enabled: true}
+  - id: 10045
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.18062779305509347, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.237004544027822, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2123063231763871, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.23702448847267582, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.7108648702561402, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3714269560980095, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.4646765647390095, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -3.0225929360312587, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.664206867964286, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7422124304610549, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.667456171695173, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4668966879638115, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3965405301264089, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.4749574202046805, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.24339041329520197, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0951890610042043, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.0935310800766578, enabled: true}
+  - id: 10046
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.1774961428531614, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.9554698121013318, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.237004544027822, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2123063231763871, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.3123992958909078, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -3.0174794824363578, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3045158475559693, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.11360184344741131, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.35619105402990714, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.8824326449829005, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.7806704772559456, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3338857148748299, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.082968316708251, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.7724301736573258, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3965405301264089, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.3887908865918057, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.1662578039833637, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4018209644476802, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.0935310800766578, enabled: true}
+  - id: 10047
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.48970206269318217, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10377426588925354, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.92487276051095, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.4671830275660432, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.23702448847267582, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.9563370166054033, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3714269560980095, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7607872505172324, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.35619105402990714, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.8824326449829005, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.8949114639521984, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.35382570091431986, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.667456171695173, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9186020299544813, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.5183442951876753, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.34765458039995856, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.24339041329520197, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0951890610042043, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.0935310800766578, enabled: true}
+  - id: 10048
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.753702139460819, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10377426588925354, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.3233164685952685, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2123063231763871, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.23702448847267582, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.6580462493413861, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3714269560980095, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.34526452458616663, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.8183885742416375, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.8272980990089844, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1209065356356316, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7422124304610549, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.667456171695173, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4668966879638115, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.6802436870484367, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.8547025720288798, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.24339041329520197, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0951890610042043, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9355326890026023, enabled: true}
+  - id: 10049
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.054846765494917, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10377426588925354, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.868015310333422, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2123063231763871, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6507243165634933, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.330936795841138, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3714269560980095, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7607872505172324, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.8183885742416375, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -3.0225929360312587, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1209065356356316, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7422124304610549, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.4463306439229147, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4668966879638115, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.5183442951876753, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.9295902188802552, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.24339041329520197, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0951890610042043, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2501057508604894, enabled: true}
+  - id: 10050
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.1583782682671756, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.237004544027822, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2123063231763871, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.0700461500944118, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.9522202831964148, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3045158475559693, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.976371388966796, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.35619105402990714, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.8824326449829005, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.382823587208412, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3338857148748299, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.082968316708251, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1607945577696288, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3965405301264089, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.2548373864248346, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.1662578039833637, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5773373665193747, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.0935310800766578, enabled: true}
+  - id: 10051
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.15795435897101712, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.340947894209579, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2123063231763871, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.3963512984950725, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.9522202831964148, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3045158475559693, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7524797502005748, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7800936689435873, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.8824326449829005, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.8949114639521984, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.79091105406602, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.595594072826494, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.0902878883910678, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3965405301264089, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.3887908865918057, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.1662578039833637, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4018209644476802, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.0935310800766578, enabled: true}
+  - id: 10052
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.5318324595056882, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10377426588925354, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.237004544027822, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.12475287569371035, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.23702448847267582, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.9522202831964148, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3045158475559693, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.35619105402990714, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -3.0225929360312587, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.8949114639521984, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3338857148748299, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.667456171695173, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4668966879638115, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3965405301264089, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.9295902188802552, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.24339041329520197, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4018209644476802, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8365824934686875, enabled: true}
+  - id: 10053
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.5926273135226054, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10377426588925354, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.1161406940131195, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2123063231763871, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.23702448847267582, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.9522202831964148, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.41998599799763725, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.17392037610608335, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.35619105402990714, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.8824326449829005, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.8949114639521984, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.058463431095265084, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.011142825829025371, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4668966879638115, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.35625115411489583, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.3887908865918057, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.1662578039833637, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4018209644476802, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.0935310800766578, enabled: true}
+  - id: 10054
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10377426588925354, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.237004544027822, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5857400079349957, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.23702448847267582, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.6580462493413861, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3714269560980095, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.8183885742416375, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -3.0225929360312587, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.8949114639521984, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3338857148748299, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.667456171695173, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4668966879638115, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3965405301264089, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.0080539050023987, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.1662578039833637, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.2565355265218103, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.4836779338655233, enabled: true}
+  - id: 10055
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10377426588925354, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 4.862331757888677, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2123063231763871, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.23702448847267582, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.9522202831964148, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3045158475559693, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.4906545155906057, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.35619105402990714, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.8824326449829005, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.8949114639521984, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3338857148748299, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.082968316708251, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.5567141397650377, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3965405301264089, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.3887908865918057, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.1662578039833637, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4018209644476802, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.4079560510299085, enabled: true}
+  - id: 10056
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.7420341878859231, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.982022976488861, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10377426588925354, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.237004544027822, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.093925943646651, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.23702448847267582, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.9522202831964148, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3045158475559693, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.35619105402990714, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.8824326449829005, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.8949114639521984, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3338857148748299, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.082968316708251, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4668966879638115, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.3965405301264089, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.14935026701655116, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.29514108704158726, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.2175288071044932, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.26554860360900334, enabled: true}
+  - id: 10057
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.544779668415267, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.034406147187600045, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.237004544027822, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2123063231763871, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.23702448847267582, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.8037545311357879, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3714269560980095, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6635101211031103, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.8183885742416375, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -3.0225929360312587, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1209065356356316, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7422124304610549, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.689358252966892, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4668966879638115, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.5183442951876753, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.9295902188802552, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.24339041329520197, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0951890610042043, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2501057508604894, enabled: true}
+  - id: 10058
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.892955661578808, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10377426588925354, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.237004544027822, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2123063231763871, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.23702448847267582, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.0547595588504204, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3045158475559693, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.35619105402990714, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.8824326449829005, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.756576988141809, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3338857148748299, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.082968316708251, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9344587172073043, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.6137889494355178, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.3887908865918057, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.1662578039833637, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.6086131060994069, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.0935310800766578, enabled: true}
+  - id: 10059
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.054846765494917, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6349940320823022, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10377426588925354, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 5.188409578031293, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.08520721234846962, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7052896425082349, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7013545006752986, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3714269560980095, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7607872505172324, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.1676847131712906, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -3.0225929360312587, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1209065356356316, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.18884779878009716, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 4.667456171695173, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1053668582504819, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.5183442951876753, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.9295902188802552, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.24339041329520197, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.47439041126515635, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2501057508604894, enabled: true}
+  - id: 10060
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8565411152298827, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.721112974758486, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.14266131076100966, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7567603799327025, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6018045220973258, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9256030029795291, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.357450192735519, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.17067893552640845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.075974216780888, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7364821964654542, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.217723354075309, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1304801879672017, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9682680871237734, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7666018327942695, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.18201600912036203, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.5183218641880118, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9807120769488695, enabled: true}
+  - id: 10061
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
@@ -208,469 +2146,197 @@ genomes:
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.424206446579115, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.01161606433175516, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 5.263786693191719, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.16135622831500804, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.9754789553273873, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7870216902009788, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.10452079518847612, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.4338049861894641, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 4.586538549018036, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.380930345246126, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.5978057286014495, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.746049671394134, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.864550034350457, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.25801977991304414, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.38342368403731597, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.04701073099278219, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.21900855669394695, enabled: true}
-  - id: 7805
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6230487372247844, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.104695534908552, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.21532719219247, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.64438699549903, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.46908769779559556, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.48766831759227, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.5003866340775935, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.19531235186453316, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
-  - id: 7806
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1718715080686946, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.424206446579115, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.7256554677875302, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.309057356979392, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.154307955612772, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.0447850385900423, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.47814908410890516, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9652527064728047, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.0667729641584527, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.84881170898556, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.009434978621043338, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.6978836277621174, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.5490726773511811, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9908461897804379, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.707576973233434, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
-  - id: 7807
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6679716005197416, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9833142859241573, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.7256554677875302, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.2361972894563467, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9035284877200409, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.459483778493575, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2716567301509738, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7501919448666838, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4399840838694038, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.0667729641584527, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.3841014411576356, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.017677184983311056, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.5656641145020567, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9908461897804379, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.3670173855920928, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.5578928853283267, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2750738900952131, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
-  - id: 7808
+      - {innovation: 0, source: 0, target: 5, weight: 1.0941291449029429, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.301010801771914, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.235168977478303, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6273709031127668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.15841028185287892, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4552751309681087, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6456181093042341, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.357450192735519, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3453311185805228, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.075974216780888, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7364821964654542, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.073948656430746, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.2294801907826907, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.7739944080764, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.5292732105161133, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.887468814986933, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.18201600912036203, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.0699936216027828, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.24875973334406, enabled: true}
+  - id: 10062
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.424206446579115, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.32830023121379454, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.359527915904927, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.02344986969094595, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.1509035396460465, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0413604356474397, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8557655901794221, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.5275448471256636, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.0667729641584527, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.017677184983311056, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.5656641145020567, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9908461897804379, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.12541412633031634, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.9565351093914456, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.3475249280078627, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7048304975843136, enabled: true}
-  - id: 7809
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.23133024892891102, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.985824503146154, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4679491441251196, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7078598078981071, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.3741979811216096, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.21948531160702517, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.4149708173878133, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.1881102175641932, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.0110988597711446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.47423727057171866, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.7029138915709074, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.16744893753626233, enabled: true}
-  - id: 7810
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1718715080686946, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.469027132864838, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.8682174476383235, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.2385256274091736, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.02344986969094595, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.071818344891085, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.114095813401463, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2646865713007547, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.3154923317704077, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.21835343975346166, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.2507060649940499, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.3045614000730743, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.16708650011575654, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.899918918468706, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.385633374881274, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.10360095973071604, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.3670173855920928, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.5578928853283267, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.48720998960814316, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.7272732817122709, enabled: true}
-  - id: 7811
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.424206446579115, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.01161606433175516, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.028698384262427, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.3195600723538259, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.64438699549903, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.8622614668214563, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.380930345246126, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4822511553400857, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.38942705187903737, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.38342368403731597, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.05514845139563501, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.537502367518675, enabled: true}
-  - id: 7812
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.8067498168057974, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.469027132864838, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.3065726601857979, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.2385256274091736, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.02344986969094595, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.7631908911765795, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.114095813401463, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.23219077021101397, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.3154923317704077, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.4549607967927705, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.2507060649940499, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.72687668405984, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.746565624324238, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.5656641145020567, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4651647420122371, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.23958105024480164, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.3670173855920928, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.5642141716352063, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.48720998960814316, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.5271744335735582, enabled: true}
-  - id: 7813
+      - {innovation: 0, source: 0, target: 5, weight: 0.8565411152298827, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.721112974758486, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.14266131076100966, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.4691179617419996, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0866544244477372, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9256030029795291, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5057267604551399, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.20659899204684068, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.3874824935074965, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7364821964654542, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.877859121326568, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.5661804100241401, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.217723354075309, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1304801879672017, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.03354647867718974, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7666018327942695, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.18201600912036203, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.1310123001775876, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.5036887087955177, enabled: true}
+  - id: 10063
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.8682174476383235, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.2385256274091736, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.02344986969094595, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.114095813401463, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9052044549930683, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8792888293495208, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.384901153101773, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.746565624324238, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.5656641145020567, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.23958105024480164, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.2916032894773172, enabled: true}
-  - id: 7814
+      - {innovation: 0, source: 0, target: 5, weight: 0.8565411152298827, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.481929447362464, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.14266131076100966, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.13930083921219, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.15841028185287892, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4552751309681087, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6456181093042341, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.357450192735519, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3453311185805228, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.075974216780888, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7364821964654542, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.7656288094321244, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.0236522857316124, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.7739944080764, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9682680871237734, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.16934264599641935, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.18201600912036203, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.0699936216027828, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.24875973334406, enabled: true}
+  - id: 10064
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.009671833352361547, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.985824503146154, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.438916859948256, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.21532719219247, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.64438699549903, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.31801211053603, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7741591826190348, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.4830262880949894, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.48766831759227, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.240173135165005, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.5003866340775935, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.9565351093914456, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.2308696958591938, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
-  - id: 7815
+      - {innovation: 0, source: 0, target: 5, weight: 0.8565411152298827, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.481929447362464, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.14266131076100966, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7567603799327025, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.15841028185287892, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4552751309681087, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6456181093042341, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.357450192735519, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3453311185805228, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8538215084730505, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7364821964654542, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.0236522857316124, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.7739944080764, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.4328694176386405, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5610339998369815, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6229675487211418, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.0699936216027828, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.24875973334406, enabled: true}
+  - id: 10065
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.424206446579115, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2274006798729441, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.2385256274091736, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.38141090791035304, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.21532719219247, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.4805289465455391, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.0667729641584527, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.3841014411576356, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.26688785036668816, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.882768130428538, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.078360413352143, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9908461897804379, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.06832739297319285, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5621381267382684, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.291352532142674, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
-  - id: 7816
+      - {innovation: 0, source: 0, target: 5, weight: 1.1766583351109314, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.51871689197074, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.14266131076100966, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.4691179617419996, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.1895722991718691, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0866544244477372, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.9610746254620726, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.3245681403901917, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4392065792791513, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.213256940562812, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.817560006544901, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.412449045192884, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.5661804100241401, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.233205122429793, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5196183419532671, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.03354647867718974, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3258657790219254, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.4400189030446918, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.0699936216027828, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.5036887087955177, enabled: true}
+  - id: 10066
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.34330274129810845, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.23133024892891102, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.985824503146154, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5063784176989246, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5282219571451123, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.349807747200846, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8913342356672108, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7741591826190348, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.7076052196787885, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.116515056830618, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.6833155162352256, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.6332837232704271, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.11577700007400782, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.35442038973054335, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0210552777332673, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.16744893753626233, enabled: true}
-  - id: 7817
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1718715080686946, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.469027132864838, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.06027980487759321, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.6956625565139842, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.02344986969094595, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.459483778493575, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.079312970480463, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.4363089193855393, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.248476447078994, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.11692088336417036, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 4.406833539551215, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.746565624324238, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.7120424062133166, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.385633374881274, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.511465810983196, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.3670173855920928, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.2553030664016906, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2750738900952131, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.5271744335735582, enabled: true}
-  - id: 7818
+      - {innovation: 0, source: 0, target: 5, weight: 1.5687839294828423, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.721112974758486, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.14266131076100966, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.943587693219107, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6018045220973258, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7289038617481325, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.357450192735519, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4392065792791513, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.075974216780888, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7364821964654542, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.5661804100241401, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.217723354075309, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8274203286625689, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.03354647867718974, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3258657790219254, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.03571008716437851, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.5183218641880118, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.5036887087955177, enabled: true}
+  - id: 10067
     inputs: 5
     outputs: 4
     nodes:
@@ -678,985 +2344,135 @@ genomes:
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7773784972088843, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.38141090791035304, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.7631908911765795, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.114095813401463, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.64438699549903, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.3154923317704077, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.4549607967927705, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.43255657873210196, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.4075067686500005, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.746565624324238, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4625890900728844, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.2100054971210697, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.08146818330059796, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.5578928853283267, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.48720998960814316, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
-  - id: 7819
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: gaussian}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.2017558072429413, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.1091723954090007, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.01161606433175516, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.028698384262427, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.38141090791035304, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.21532719219247, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.06514901075755991, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.59631159561471, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.48766831759227, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.380930345246126, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 4.296211218019351, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.38942705187903737, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5666712160696677, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5745399613665603, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.49518111354046435, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
-  - id: 7820
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1718715080686946, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.424206446579115, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.8157026008125615, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.2385256274091736, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.31171053971221174, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.9502094061225073, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.459483778493575, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.079312970480463, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6833235415295545, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.4549607967927705, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.2507060649940499, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.72687668405984, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.746565624324238, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.04276132681183653, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.38942705187903737, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.3670173855920928, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.5578928853283267, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2750738900952131, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.2179608711483027, enabled: true}
-  - id: 7821
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1718715080686946, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.263480395053648, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.7256554677875302, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.2385256274091736, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.02344986969094595, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.796710750019881, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.5824115932855047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2716567301509738, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.221486306485919, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.1081072100484506, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.0667729641584527, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.3841014411576356, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.017677184983311056, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.5656641145020567, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.064964568922819, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9908461897804379, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.12541412633031634, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.8361909072488252, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.2948280911686048, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.8210018187166217, enabled: true}
-  - id: 7822
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1150813125479193, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.424206446579115, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.7256554677875302, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.1010846794005027, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.02344986969094595, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8403223735263254, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2716567301509738, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.221486306485919, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.5660038644968652, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.0667729641584527, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.906165443952065, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.017677184983311056, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.6461875408597773, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.385633374881274, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9908461897804379, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.3670173855920928, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.8224330309329494, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.05155860822819197, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6773250068661691, enabled: true}
-  - id: 7823
+      - {innovation: 0, source: 0, target: 5, weight: 0.8565411152298827, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.335379521647156, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.245033394478452, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.1908618290407316, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5612571387358007, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0866544244477372, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.9610746254620726, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.357450192735519, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4392065792791513, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.2570309632925603, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7364821964654542, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.4759969065818576, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.217723354075309, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1304801879672017, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5755839025629623, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6224525037764891, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.4400189030446918, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.5183218641880118, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9807120769488695, enabled: true}
+  - id: 10068
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8565411152298827, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.721112974758486, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.14266131076100966, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7567603799327025, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6018045220973258, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9256030029795291, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.21519835028411105, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.14871493757515786, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.075974216780888, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5688065276812599, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.217723354075309, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1304801879672017, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9682680871237734, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5772271971114218, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.18201600912036203, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.5183218641880118, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9807120769488695, enabled: true}
+  - id: 10069
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.2646858139267807, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.23133024892891102, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.8456634968750367, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3013068219484345, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.7497784094719873, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.33032159928445504, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8307975203030737, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.9200763993709836, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.572883614613427, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.3482718023683793, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.240173135165005, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.38942705187903737, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.9565351093914456, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.16744893753626233, enabled: true}
-  - id: 7824
+      - {innovation: 0, source: 0, target: 5, weight: -0.4189528583365063, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.51871689197074, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8489757984376467, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.4691179617419996, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.3071139028054493, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7262867534984863, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4203669423763692, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.3245681403901917, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4392065792791513, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.2570309632925603, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7364821964654542, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.4545256290208175, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.8860250211190372, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.2660511748853289, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.5272187368869169, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3258657790219254, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.4400189030446918, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.0699936216027828, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.5036887087955177, enabled: true}
+  - id: 10070
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5873802901929441, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.8682174476383235, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.2583628423484898, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.38141090791035304, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.114932072059627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.114095813401463, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2646865713007547, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.71300486751899, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.2324390599408557, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.06785204651149396, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.5656641145020567, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.736321925534605, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.23958105024480164, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.48720998960814316, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.5271744335735582, enabled: true}
-  - id: 7825
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.97093777080094, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.3748357989452165, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.985824503146154, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.38141090791035304, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.21532719219247, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -3.02814050598699, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4213365857342233, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.7076052196787885, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.48766831759227, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.320926650391568, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.240173135165005, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.5003866340775935, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.9565351093914456, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0552909414588239, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.1724956138587819, enabled: true}
-  - id: 7826
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1718715080686946, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.424206446579115, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.7256554677875302, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.2385256274091736, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.02344986969094595, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.459483778493575, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2716567301509738, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.2022366155819173, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.1081072100484506, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.02178492121347686, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.3841014411576356, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.2122034967533539, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9974812327913432, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9908461897804379, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.6004923776692035, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.5578928853283267, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2750738900952131, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4281123006344798, enabled: true}
-  - id: 7827
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7773784972088843, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.18688116446838, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.38141090791035304, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.21532719219247, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.64438699549903, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7147939788184388, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.31043022860202063, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.5760294320989954, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.7166810582948351, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5544369964209799, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.0926243575761112, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.05514845139563501, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
-  - id: 7828
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.0594333229090247, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.424206446579115, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.8157026008125615, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.8640738243066686, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8100065664317986, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.459483778493575, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.079312970480463, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.3154923317704077, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4399840838694038, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.430004346418164, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.8953421995385282, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.529448017063654, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.5656641145020567, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.385633374881274, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.23958105024480164, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.3670173855920928, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.2553030664016906, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.7144383770287933, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.5271744335735582, enabled: true}
-  - id: 7829
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.756387848935959, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.09920742580612206, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.028698384262427, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.3195600723538259, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.100745081989202, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.5656868469360146, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2832374517418208, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.27653351821592054, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.900856758359484, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.16465417175907618, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.5487999887788577, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.38942705187903737, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.00015912839984125182, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.47423727057171866, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.322623837414313, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.8887801408517138, enabled: true}
-  - id: 7830
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.354632061281338, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6158025986865563, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.03057961028259476, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8681465053166857, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9635273352934166, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9876710512299449, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5892944991689417, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.8559182937741863, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
-  - id: 7831
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.301390776315298, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8760027563607111, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.689021773863651, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.6936078502150909, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.0005243631184791431, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7674378217601963, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3377943273686432, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.7448459676388466, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2781299969319107, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7654743932090274, enabled: true}
-  - id: 7832
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.153529129958481, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.4012398923520157, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.0579325721713695, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.0981403163576822, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7919401113499147, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -4.89067331813823, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9635273352934166, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.7728089105429066, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.756666982486374, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.0356875017030436, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.990239913307709, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.8559182937741863, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.43650223421406587, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5374254224696601, enabled: true}
-  - id: 7833
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.1990534924522667, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6723227132689114, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4304692780483033, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7919401113499147, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -4.89067331813823, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.08735388496808083, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.37568616786435594, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3377943273686432, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5481261436552887, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.19138274047203738, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.055043030943956, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1141879766103093, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.3508022941209905, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.14633455180224592, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
-  - id: 7834
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.5860421678763403, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.7443761518886642, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.009099544642977839, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8681465053166857, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.6052773576057207, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9876710512299449, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5892944991689417, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.9064619209603682, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.846246390944107, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.8559182937741863, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.8438233707632283, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.186695586692227, enabled: true}
-  - id: 7835
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.298726031524336, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6158025986865563, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.8178627297691676, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.3001538294177032, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7919401113499147, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9635273352934166, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9790714798593022, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5892944991689417, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.855816120535052, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.12575505922151534, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.8559182937741863, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8884748419864245, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 2.046464386911908, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.14633455180224592, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
-  - id: 7836
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.7847415127790556, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6723227132689114, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.6936078502150909, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.08735388496808083, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7674378217601963, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3377943273686432, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.26316735618274234, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.055043030943956, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1141879766103093, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.18776322809651355, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7654743932090274, enabled: true}
-  - id: 7837
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8296666853264965, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.979003254108877, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8240249039875254, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5184871308997966, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8681465053166857, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9635273352934166, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9876710512299449, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5892944991689417, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.7945373421900876, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.13014218639392047, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.8559182937741863, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
-  - id: 7838
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.354632061281338, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6158025986865563, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6134972215431878, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.03057961028259476, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.4818073913084366, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9635273352934166, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9876710512299449, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5892944991689417, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.17816788285372165, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.0029072277522006473, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.8559182937741863, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.8971719796085111, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3186334533377193, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8515526284478878, enabled: true}
-  - id: 7839
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.4012398923520157, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.2413039835866133, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.3001538294177032, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7919401113499147, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -4.844780297979089, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7153574571537404, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7262744512497178, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4620602281734294, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.0356875017030436, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.855816120535052, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.8612044685308573, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.8559182937741863, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.446662147636132, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.14633455180224592, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5713557219057115, enabled: true}
-  - id: 7840
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.1990534924522667, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6723227132689114, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.7032035753226253, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.6936078502150909, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.0711074955884028, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9513428474643448, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3377943273686432, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.26316735618274234, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.055043030943956, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1141879766103093, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.8801019554196552, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8920235991687515, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7826931181447536, enabled: true}
-  - id: 7841
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3647277416524497, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6723227132689114, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.550613217103874, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3393085271260772, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.08735388496808083, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7674378217601963, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.48766522831216363, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.9819403757664564, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.14595900700750836, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.553292603287074, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1141879766103093, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8276695187666689, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9651815443176952, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7654743932090274, enabled: true}
-  - id: 7842
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.354632061281338, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.05460570365291, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.037715921602139615, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8681465053166857, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.04781746638641837, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9635273352934166, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9876710512299449, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5892944991689417, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.6794918789628754, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.8229325422400646, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9030616224433103, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
-  - id: 7843
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.354632061281338, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6158025986865563, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1624916681964437, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.03057961028259476, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.2187733502610554, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -4.871971634936502, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.8710193277495275, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.280744070565433, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5892944991689417, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.8559182937741863, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.39873341933638073, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.221214838625746, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
-  - id: 7844
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7386504929392014, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.354632061281338, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6723227132689114, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8681465053166857, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -4.443358621820272, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.01519929180288175, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7674378217601963, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3377943273686432, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.2779833012306494, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.14633483255609203, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.41148418112526, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.6868337006326604, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9449216961360198, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.05343907194572328, enabled: true}
-  - id: 7845
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5527609380758185, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.1990534924522667, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.2431752992295544, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8681465053166857, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -5.417861145567447, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.08735388496808083, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7674378217601963, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5892944991689417, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.055043030943956, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4485542695215511, enabled: true}
-  - id: 7846
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9713500858897148, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.4012398923520157, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.0579325721713695, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.3001538294177032, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7060048853091841, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -4.529982450211647, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9635273352934166, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7957630673242072, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.756666982486374, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.020580020841226343, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.855816120535052, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3619530728142025, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.8559182937741863, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.678315060179039, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5697566547723087, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.14633455180224592, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
-  - id: 7847
+      - {innovation: 0, source: 0, target: 5, weight: 1.5687839294828423, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.354653305862042, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10838944381742266, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.7567603799327025, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4552751309681087, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7285493021215086, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.357450192735519, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9716635254776946, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.2570309632925603, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7364821964654542, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.5661804100241401, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.0236522857316124, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.7739944080764, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9682680871237734, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3258657790219254, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.4400189030446918, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.0699936216027828, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.24875973334406, enabled: true}
+  - id: 10071
     inputs: 5
     outputs: 4
     nodes:
@@ -1665,916 +2481,610 @@ genomes:
       - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.1990534924522667, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6723227132689114, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.32846004054775924, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.6936078502150909, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.08735388496808083, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9790714798593022, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.34637026481332645, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.855816120535052, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.26316735618274234, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6039839626575962, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.0289163073076515, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6893759060819408, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
-  - id: 7848
+      - {innovation: 0, source: 0, target: 5, weight: 1.663668025472166, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.721112974758486, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.14610998819951407, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.3355493961381697, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2696414643806868, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9256030029795291, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.357450192735519, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3453311185805228, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.075974216780888, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5151421069843949, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.4358874609133223, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.7739944080764, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9682680871237734, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7666018327942695, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.3498406199613442, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.5183218641880118, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.24875973334406, enabled: true}
+  - id: 10072
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.354632061281338, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6158025986865563, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6167189561177238, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.03057961028259476, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8681465053166857, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9635273352934166, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9876710512299449, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5892944991689417, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8143622449167685, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.7896924571757868, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
-  - id: 7849
+      - {innovation: 0, source: 0, target: 5, weight: 0.8565411152298827, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.714653868948895, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.418855743006345, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.40130044916854, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.15841028185287892, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7209299495572865, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.9011810550253863, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.3245681403901917, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.3453311185805228, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.075974216780888, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7364821964654542, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.285363198211952, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.5661804100241401, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.7294534543332345, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.8050852133165176, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.03354647867718974, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5610339998369815, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.18201600912036203, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.0699936216027828, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8589621247560812, enabled: true}
+  - id: 10073
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.354632061281338, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.6158025986865563, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.787023004991403, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.03057961028259476, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8681465053166857, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9635273352934166, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9876710512299449, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.8551534317178962, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.151332063693934, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.8559182937741863, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1463558137216259, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.32452306045531, enabled: true}
-  - id: 7850
+      - {innovation: 0, source: 0, target: 5, weight: 1.5687839294828423, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.51871689197074, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.14266131076100966, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.510812183797109, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0866544244477372, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.9610746254620726, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.3245681403901917, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4392065792791513, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.2570309632925603, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7364821964654542, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.076359741606578, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.217723354075309, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1304801879672017, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.03354647867718974, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3258657790219254, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.3274870771791225, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.0699936216027828, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7810407601865003, enabled: true}
+  - id: 10074
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.152184075101436, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.4012398923520157, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.0579325721713695, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.5707125207491361, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.1626873908974561, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7919401113499147, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -4.35055676675278, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9635273352934166, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9790714798593022, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.756666982486374, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.0356875017030436, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.855816120535052, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7774137144263144, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.8559182937741863, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09582089962333978, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.3557195905268178, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.14633455180224592, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.06856874293241433, enabled: true}
-  - id: 7851
+      - {innovation: 0, source: 0, target: 5, weight: 1.5687839294828423, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.126410811395559, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.14266131076100966, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6885744680255026, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.27599146451941836, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4552751309681087, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.9610746254620726, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.3245681403901917, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4392065792791513, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.075974216780888, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7364821964654542, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.458318281208879, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.0236522857316124, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1304801879672017, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.03354647867718974, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5610339998369815, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.18201600912036203, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.7602651645696334, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.24875973334406, enabled: true}
+  - id: 10075
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.981075767313335, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.0215635785455204, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6848532623293913, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9350754295739199, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6518734511850073, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8416876565044874, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -4.853526234844209, enabled: true}
-  - id: 7852
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5212571380257782, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.8923515471267054, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.9553897858633835, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6185172188241659, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6858332895946102, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.3317383270148062, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.4104344811925675, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.3347630596299727, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.4902975245056391, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6518734511850073, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6905377686160521, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5329590825817905, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3390464471455407, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7853
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9912420993903674, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.241724327660137, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.18301396917812918, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7802156009755439, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.6803068234478649, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.0189535454995224, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.172621851782374, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.591594321693929, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.27777104795580754, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3855592883650551, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7854
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6604689062099263, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8821751030220852, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.26952861839677733, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.981075767313335, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7842086340747582, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.31702111521264875, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.1445996256826767, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5565009388448543, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.5086999910057142, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9675451479099113, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.8495425149136144, enabled: true}
-  - id: 7855
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.3136907422680818, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.878012949768898, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4318348334196305, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.3410209323828433, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.8948931668743902, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.432418781444025, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.075541135885479, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2277832968397974, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.109547821121299, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 10076
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.3090914208956684, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.0432946510032624, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.47614841338961944, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9246978500887278, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9747768761033929, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10230301313158197, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.1002554455192735, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5422869127952168, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5073914446755972, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.43854809559392527, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3983109677878074, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.7441856876484745, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.702813291760125, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.4599550000320837, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.03156996764990361, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9328356997346169, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.574230973699264, enabled: true}
-  - id: 7856
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.47614841338961944, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.30684084290564484, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9747768761033929, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.0524206684603006, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.0215635785455204, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6848532623293913, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -2.0398443087275298, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4628571644495096, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.702813291760125, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8416876565044874, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6241596774431762, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9675451479099113, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.574230973699264, enabled: true}
-  - id: 7857
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.6850366341244363, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0112997298795996, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.00037540846412881246, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.00928448913116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5956935598111771, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.8635888024942866, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.8591872436213333, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9019905886427942, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.4167635570962267, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7858
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.7870761098110876, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.39967765030505586, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.530126634040999, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.406677533906999, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.2983932394472233, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0608775396282168, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 10077
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.241724327660137, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.18301396917812918, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.9768583322732836, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.0434914205943018, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.172621851782374, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5831570333711149, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3855592883650551, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7859
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9912420993903674, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.13246662035879414, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.241724327660137, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.4839656715234493, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.4285541803320956, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5938560754139981, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.1252124156280472, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.5247884333295159, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.8245390256898593, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.1566876600136649, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.2670490272407645, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.172621851782374, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9019905886427942, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.41430410277972846, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.32379085341611, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7860
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9912420993903674, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.479906488026536, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.241724327660137, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.28588947995671987, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.18301396917812918, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.090810856547964, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7802156009755439, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.06624456174220494, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.31992662154725, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.9804133174682779, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.172621851782374, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.293437438217681, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.6987701303670288, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7861
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7018044604733011, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.47614841338961944, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.12412503278953313, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9747768761033929, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7160106199172076, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5335895570473157, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8836638342075378, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7802156009755439, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6071077569055195, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.9149559703416317, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.3442860357158457, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.5520161880160994, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.4599550000320837, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.03156996764990361, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9675451479099113, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.574230973699264, enabled: true}
-  - id: 7862
+      - {innovation: 0, source: 0, target: 5, weight: 1.1216732969476786, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.05060408558768109, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.717213225873877, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.292113351794841, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.3715032355302782, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.4075153624228594, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 10078
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5212571380257782, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.18301396917812918, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6858332895946102, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.7185759635684306, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.200237477307181, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.527868268648732, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.18304985307677923, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.4344933695394576, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.6246397939733663, enabled: true}
-  - id: 7863
+      - {innovation: 0, source: 0, target: 5, weight: 0.9971189272268457, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.0020140079773245, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.5081308357317176, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.173192429120156, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0613412036530971, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6666879781806794, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.406677533906999, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5661177151687142, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.07687942519012936, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.65725926857571, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.453778091244569, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0608775396282168, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 10079
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.241724327660137, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6588982564044462, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3770066115218029, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.700338894904113, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.38928509208418105, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7802156009755439, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.1962010203998177, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.87932246522, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8580145275266209, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3855592883650551, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7864
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.017924735268027625, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.2452915591424116, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.17694602100820134, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.3410209323828433, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.3398638112898036, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.075541135885479, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.925357547640873, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.3170218732998998, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 10080
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5138217850253564, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.7656822504693619, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.797258444806868, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.878012949768898, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4318348334196305, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.3410209323828433, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.8948931668743902, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.0798274552442693, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.8158092713783713, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.432418781444025, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8415685185461022, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2277832968397974, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6032459193472681, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 10081
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.526285507069971, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.1183910844822797, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.00928448913116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2934835719635446, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -3.183466914537202, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6848532623293913, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -3.4084934968321066, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8416876565044874, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7865
+      - {innovation: 0, source: 0, target: 5, weight: 0.37765629090347375, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10741330794519338, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.556371189426343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.014733783332716355, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9383670084728463, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.08387040111237248, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 10082
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9971189272268457, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.21922169383816803, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.3424301386829924, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.173192429120156, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6828084986738774, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5988662180895694, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.334789827923391, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6666879781806794, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.406677533906999, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.24423793318728504, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.4103512446032526, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.2983932394472233, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.20775230017992, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0608775396282168, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 10083
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.3136907422680818, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.5642679288976984, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8242817473881079, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.8115966050250805, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4318348334196305, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.02765691920503116, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.530126634040999, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.412189827305777, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.1997647902586026, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.16431398103553096, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2277832968397974, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.109547821121299, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 10084
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.10741330794519338, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.526103702883592, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.224155499732116, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9960619612250131, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.17077891539781703, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.4804606580277696, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.32893060877224056, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.15736016951600756, enabled: true}
+  - id: 10085
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.6293753364806252, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.28397236402913684, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.96623851940105, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.717213225873877, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.5845996270878429, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.292113351794841, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.3715032355302782, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.4075153624228594, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 10086
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.9351663722240864, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.445179327630566, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.997128776460945, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.628189808767652, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.530126634040999, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.353465914834895, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.533831457836383, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.4558871931159991, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.285819760866101, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 10087
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.0624459815333937, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.8933574985582338, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.717213225873877, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.1999439232996767, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8600712748309214, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.3715032355302782, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 10088
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: cosine}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5212571380257782, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9868418639108207, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6858332895946102, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8382998484359026, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4934929162371205, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.05198211058781754, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.6682380147182752, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.053197053166583, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.18304985307677923, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3390464471455407, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -4.513071677346093, enabled: true}
-  - id: 7866
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.9890519342653596, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.241724327660137, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.18301396917812918, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.12636343439639097, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.37503202101726996, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7802156009755439, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.8238246512863443, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.172621851782374, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8068318566755995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.04119860636844619, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7867
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.17838473503229807, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5164894715385451, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0835029966242666, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8780523201196471, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8742174661891624, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.6975284021281372, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7802156009755439, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.9825848675919688, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.645981871316975, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.5086999910057142, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9675451479099113, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.8495425149136144, enabled: true}
-  - id: 7868
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5212571380257782, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.3116992124647051, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07829471354140222, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6858332895946102, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7842086340747582, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2720568969973687, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.6682380147182752, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.5576848623876345, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.418173198426313, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.18304985307677923, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7329117067771593, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9675451479099113, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.58887094193957, enabled: true}
-  - id: 7869
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.305065054951325, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.6477516819455358, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.09047405867437708, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.34746267202956826, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6123222049195883, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7802156009755439, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.181600527000897, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.2698933558047085, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.4366966829008607, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.5086999910057142, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9675451479099113, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -4.12422290439695, enabled: true}
-  - id: 7870
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.3548559782882873, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.981075767313335, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.125246060410743, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.377388064725553, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.4378978415776085, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.27381736358001985, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.7202217382926797, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6518734511850073, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5328245962517546, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.15576231930775536, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.18483331780371004, enabled: true}
-  - id: 7871
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5212571380257782, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.241724327660137, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07829471354140222, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.6858332895946102, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.3317383270148062, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7815442294965012, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.3282110644411107, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.2157134841130549, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.0407200592967554, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9019905886427942, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.21695437498628478, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3855592883650551, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -3.710882094160707, enabled: true}
-  - id: 7872
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9653872804063033, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.01161606433175516, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.028698384262427, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.3195600723538259, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7870216902009788, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.129070207123461, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.8622614668214563, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.5355294242828348, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.119794431387196, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.38942705187903737, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5666712160696677, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.38342368403731597, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.49518111354046435, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
-  - id: 7873
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.14487101637885547, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.544784195541018, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.6340430566894453, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.144315283133593, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8779453286497159, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.0870208842769795, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7870216902009788, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.0219449347299676, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -2.016768470642574, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.9873907096479124, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.686980650793287, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 1.4219624925773473, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.476546706741565, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.06665424438550627, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.753790948892645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.563697519513828, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.1589199060704524, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.1558348437410295, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.43961898020442, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.056335882463210196, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.2897539126866757, enabled: true}
       - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.47336299618893496, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1620748358676471, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.07446010280940583, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
-  - id: 7874
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.0571591167882225, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 10089
     inputs: 5
     outputs: 4
     nodes:
@@ -2582,896 +3092,386 @@ genomes:
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.476546706741565, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6750652628073182, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.7240299567730946, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.057384992731755, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5488847001832713, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.8822332441490994, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.382897633545464, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.2736611727090261, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.09758284814360385, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 10090
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.9740188824986267, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.5081308357317176, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.137638393999135, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.530126634040999, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.44219877070940267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.459813379756958, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.4356306815089423, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7691993537257991, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.285819760866101, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.3170218732998998, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 10091
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9653872804063033, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.02915063094363465, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.028698384262427, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.3195600723538259, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7870216902009788, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.48896948511526583, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 4.368054855317146, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.5355294242828348, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.119794431387196, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.38942705187903737, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5666712160696677, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.38342368403731597, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.49518111354046435, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.2583969494099472, enabled: true}
-  - id: 7875
+      - {innovation: 0, source: 0, target: 5, weight: 0.9317494773412679, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.476546706741565, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.6174925456479468, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.173192429120156, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23713660660518948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.459946246009735, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6666879781806794, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.09145920064893626, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.406677533906999, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.3449305086931127, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.4103512446032526, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.2983932394472233, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.4026335521918525, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0608775396282168, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 10092
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.7480306672688388, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.544784195541018, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.34433823986194884, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.144315283133593, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.0870208842769795, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7870216902009788, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3394788278249033, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.0219449347299676, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.6295431303644579, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.8567297079719616, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.8580987503788133, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.3514187606883388, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5369607595816147, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.4064822431366413, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5675967179945389, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
-  - id: 7876
+      - {innovation: 0, source: 0, target: 5, weight: 2.5000326002240874, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.523143826680433, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.595864364265475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07482594155666, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.5033227480686577, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.21401796086062116, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.04298755855442671, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7984670119688999, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.25494179284457796, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.17984568095145753, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.1498381092094023, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7347291528772549, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.5325766568694208, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.4088786501251795, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.8564600669961483, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.75097542665192, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.10812031779857556, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.6060606178087629, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.2537476881992584, enabled: true}
+  - id: 10093
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8565411152298827, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.544784195541018, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.6340430566894453, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.049850983095713, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.0870208842769795, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7870216902009788, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5590650777304896, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.2965515509455106, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8717379255311026, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.3261062117759304, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.838211304178981, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.13267929136212314, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1620748358676471, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.13967702383027508, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
-  - id: 7877
+      - {innovation: 0, source: 0, target: 5, weight: 1.1368375709875134, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.523143826680433, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.5234950070880497, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07482594155666, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.320794604651931, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.781713996975935, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.04298755855442671, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7984670119688999, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.37086408547923294, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.17984568095145753, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.155484384379747, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7347291528772549, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.5325766568694208, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.7791229081101556, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7808326688465452, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.28107723207783913, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.17601943620165758, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -2.196854064309191, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.2537476881992584, enabled: true}
+  - id: 10094
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: cosine}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8565411152298827, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.01938633673911827, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.6340430566894453, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.144315283133593, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.33111553166900737, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.0870208842769795, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7870216902009788, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9525908998532151, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.0219449347299676, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.6295431303644579, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.8567297079719616, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.838211304178981, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.2277832968397974, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1620748358676471, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.29557338469362365, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
-  - id: 7878
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.1368375709875134, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.2193097657177139, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.595864364265475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.26458601715175667, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6056335755799367, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.1387882514378973, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.04298755855442671, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7984670119688999, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.37086408547923294, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.20697070491778344, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.155484384379747, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7347291528772549, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.5325766568694208, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.2863506409889798, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7808326688465452, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.781244601795316, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.10812031779857556, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.6060606178087629, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.3131460930294587, enabled: true}
+  - id: 10095
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.1368375709875134, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.523143826680433, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.595864364265475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07482594155666, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6056335755799367, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9838368340533237, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.04298755855442671, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7984670119688999, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.37086408547923294, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.17984568095145753, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.149138016736565, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7347291528772549, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.5325766568694208, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.12216156816574308, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7808326688465452, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.8272671647017386, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.10812031779857556, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.6060606178087629, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.14931167927500888, enabled: true}
+  - id: 10096
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9375455072338507, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.523143826680433, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.595864364265475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3713470762171778, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2592036550132765, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.21401796086062116, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7243358297266493, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0784494603603898, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.8321067034619551, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.17984568095145753, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.155484384379747, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.771113951930159, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.5325766568694208, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.2608005440061625, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.8181132131892964, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.75097542665192, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.10812031779857556, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.6060606178087629, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.2537476881992584, enabled: true}
+  - id: 10097
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.1368375709875134, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.539253201850759, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.523143826680433, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.040040312505754, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07482594155666, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6271131149347973, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.21401796086062116, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.04298755855442671, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7555616912039224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.24652039512271812, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.17984568095145753, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.4398515040681097, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7347291528772549, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.5325766568694208, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.836132587894485, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7808326688465452, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.75097542665192, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.10812031779857556, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.6060606178087629, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.2537476881992584, enabled: true}
+  - id: 10098
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.1368375709875134, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.523143826680433, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.595864364265475, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07482594155666, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.10865657910135573, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.21401796086062116, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.04298755855442671, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7569587963619147, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.37086408547923294, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.389944487993479, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.155484384379747, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7347291528772549, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.5325766568694208, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.7791229081101556, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7808326688465452, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.75097542665192, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.14732121094792294, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.5730274027368345, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.0865491139858676, enabled: true}
+  - id: 10099
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8565411152298827, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.544784195541018, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.144315283133593, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.0870208842769795, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7870216902009788, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.0219449347299676, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.6295431303644579, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.8780647718313537, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.2568287093712045, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.2277832968397974, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1620748358676471, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
-  - id: 7879
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.8794197883737899, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9653872804063033, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.01161606433175516, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.028698384262427, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.4389014296832229, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 3.229613974698529, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7870216902009788, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.129070207123461, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.8622614668214563, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.20475498877839804, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.5216100690112024, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.886982531136939, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.38942705187903737, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5217050476892093, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.38342368403731597, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.49518111354046435, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.40082030039785665, enabled: true}
-  - id: 7880
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3636852639553709, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.544784195541018, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.6340430566894453, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.144315283133593, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.41493012384361083, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.0870208842769795, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.7870216902009788, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5173541088668041, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.0219449347299676, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.6295431303644579, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.934118726018122, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.838211304178981, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.3267698027984701, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1620748358676471, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.16211597211482032, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
-  - id: 7881
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9649224274778673, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.43486617245817705, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.6493687745550409, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.144315283133593, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.3195600723538259, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 4.0870208842769795, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -2.1770506947160815, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.041495502964960906, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8592663732083277, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.129070207123461, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.8567297079719616, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.7299897780742863, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.119794431387196, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.2277832968397974, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.38342368403731597, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.13967702383027508, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
-  - id: 7882
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.6984902871073797, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.08960103901550209, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6272557446839104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.06255456419362537, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6040821301956274, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3746089349048677, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7467586906153981, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.17678295067774286, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.045619573500074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.0487720792867048, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.1645736719097424, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.6622039242786049, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6793843588410844, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.20301621770637274, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.516877461617257, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5695121538830896, enabled: true}
-  - id: 7883
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.6984902871073797, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.49580190495789356, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6272557446839104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.06255456419362537, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.4080051427351745, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.14313226150796166, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3746089349048677, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7467586906153981, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.17678295067774286, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.045619573500074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9744184763824703, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.183954296499538, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.6622039242786049, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6793843588410844, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6344721142827988, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.522927370069723, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5695121538830896, enabled: true}
-  - id: 7884
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.6984902871073797, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.17789802146862166, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6272557446839104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.06255456419362537, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7046975478412365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8137092274836342, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7467586906153981, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.6495159041576173, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.8070939217755737, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.0487720792867048, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.183954296499538, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.2733881064943462, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6793843588410844, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.04083034944050443, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6344721142827988, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.522927370069723, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5695121538830896, enabled: true}
-  - id: 7885
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.6984902871073797, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.49580190495789356, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.3126653096426466, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.4979123549915303, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.19850835904235659, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7046975478412365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3746089349048677, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7893568491619675, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.215872001149916, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.2867217857221758, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.0487720792867048, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.183954296499538, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.0989408653129633, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.4586373639960011, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6344721142827988, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.522927370069723, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5695121538830896, enabled: true}
-  - id: 7886
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.6984902871073797, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.49580190495789356, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.2977878622524557, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.09383529792826942, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7046975478412365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3746089349048677, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7467586906153981, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.17678295067774286, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.045619573500074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -2.169562041738543, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.3958585240697319, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.6622039242786049, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6793843588410844, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.036129313779978196, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6344721142827988, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.522927370069723, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5695121538830896, enabled: true}
-  - id: 7887
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.025970795559856, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.076944156391701, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.49580190495789356, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6272557446839104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.06255456419362537, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6210509440714842, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3746089349048677, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7467586906153981, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.17678295067774286, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.9061945996557177, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.042044741189896095, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.4972421908214093, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.6622039242786049, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6793843588410844, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6344721142827988, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.522927370069723, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5695121538830896, enabled: true}
-  - id: 7888
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.3613169904526137, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.264886067989609, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.49580190495789356, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6272557446839104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.24054861933390762, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7046975478412365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.21878781074959783, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6651531386582675, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.17678295067774286, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.045619573500074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7624532473456074, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.183954296499538, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.38066875822519, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6793843588410844, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.4438016889757873, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.3616216041322037, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.522927370069723, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5695121538830896, enabled: true}
-  - id: 7889
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.4850691771435165, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.49580190495789356, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6272557446839104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.13730541725436352, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.06255456419362537, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7046975478412365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.230067732826386, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7467586906153981, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.8943379781281732, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.045619573500074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.0487720792867048, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.183954296499538, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.6622039242786049, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6793843588410844, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.07692514645393167, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.1885775703829973, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5695121538830896, enabled: true}
-  - id: 7890
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9281556842524052, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.6984902871073797, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.49580190495789356, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6121964656664314, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.4621587389646271, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.06255456419362537, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9190606894630452, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.8085857035381396, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3746089349048677, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7467586906153981, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.17678295067774286, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.045619573500074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9580240497725538, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.183954296499538, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.6622039242786049, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6793843588410844, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6344721142827988, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.323584497812366, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5695121538830896, enabled: true}
-  - id: 7891
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: gaussian}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.538632220971756, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.6984902871073797, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.49580190495789356, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6272557446839104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.43512889903725555, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.11976506362560801, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.725736656705291, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5808778365680544, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.387758947449524, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.17678295067774286, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.045619573500074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.11744218623412639, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.183954296499538, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.775542382316718, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6793843588410844, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.4811992856620927, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9632089176070628, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.522927370069723, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5695121538830896, enabled: true}
-  - id: 7892
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.6984902871073797, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.49580190495789356, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6897802381379021, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.10204278927833091, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.081664226430156, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7046975478412365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.43190070982996553, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7467586906153981, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.17678295067774286, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.045619573500074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.0487720792867048, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.183954296499538, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.5558041528046735, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6793843588410844, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6344721142827988, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.522927370069723, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5695121538830896, enabled: true}
-  - id: 7893
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.8999833088164144, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.49580190495789356, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6272557446839104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.037157018922115675, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5517384038588516, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7046975478412365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3746089349048677, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7467586906153981, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3059340148865398, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.976639101402825, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.0487720792867048, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.07624288874878937, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.6622039242786049, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6793843588410844, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6344721142827988, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.522927370069723, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5695121538830896, enabled: true}
-  - id: 7894
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.157157050855627, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.49580190495789356, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6272557446839104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.06255456419362537, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5567093404727229, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3746089349048677, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7467586906153981, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.17678295067774286, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.5153865329972454, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.115147628554541, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.183954296499538, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.8251009322735112, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6793843588410844, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.1877495165234535, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.522927370069723, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5695121538830896, enabled: true}
-  - id: 7895
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.6984902871073797, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.49580190495789356, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6272557446839104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.06255456419362537, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7046975478412365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3057720801691488, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7467586906153981, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.17678295067774286, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.19161413483486, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.0487720792867048, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.183954296499538, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.6622039242786049, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6793843588410844, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.48214231008562836, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.522927370069723, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5695121538830896, enabled: true}
-  - id: 7896
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.6984902871073797, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.49580190495789356, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6272557446839104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.06255456419362537, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.61121357090435, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3746089349048677, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7467586906153981, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.17678295067774286, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.045619573500074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.0487720792867048, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.6468685222249537, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.6622039242786049, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.3188900648094077, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6344721142827988, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.522927370069723, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7371650777208885, enabled: true}
-  - id: 7897
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.6984902871073797, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.41424395310093753, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.483805283439537, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.06255456419362537, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7046975478412365, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3746089349048677, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7467586906153981, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.17678295067774286, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.045619573500074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.2000490218924704, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.183954296499538, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.6622039242786049, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.36785063919068545, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6344721142827988, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.522927370069723, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5695121538830896, enabled: true}
-  - id: 7898
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: gaussian}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.6984902871073797, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7406936066216456, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6272557446839104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.06255456419362537, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.8476572363225123, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.844906281441628, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3746089349048677, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7467586906153981, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.17678295067774286, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.934647605238262, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.0487720792867048, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.183954296499538, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.5733429456078678, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.108501287146856, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6344721142827988, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.522927370069723, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5695121538830896, enabled: true}
-  - id: 7899
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.6984902871073797, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.49580190495789356, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6272557446839104, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.06255456419362537, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.24249236874748326, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3746089349048677, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7467586906153981, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.4004072394731779, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 3.045619573500074, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.8332980370998022, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.183954296499538, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.6622039242786049, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6793843588410844, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.0406810275952385, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6344721142827988, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.4490141370708063, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5695121538830896, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 1.3374296185476027, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.523143826680433, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.5385260072346707, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.07482594155666, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6056335755799367, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.21401796086062116, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.04298755855442671, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7984670119688999, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.37086408547923294, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.17984568095145753, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.5371219724196572, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7347291528772549, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.5325766568694208, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.7791229081101556, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1661962103487109, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.75097542665192, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.10812031779857556, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.6060606178087629, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.7490118536190384, enabled: true}
 species:
   - id: 63
     best_fitness: 10
     last_improved: 39
     created: 38
-    members: [7800, 7801, 7805, 7806, 7809, 7811, 7813, 7814, 7816, 7818, 7824, 7825, 7827]
+    members: [10000, 10001, 10002, 10003, 10004, 10005, 10006, 10007, 10008, 10009, 10010, 10011, 10012, 10013, 10014, 10015, 10016, 10017, 10018, 10019, 10020]
     representative:
-      id: 7726
+      id: 9908
       inputs: 5
       outputs: 4
       nodes:
         - {id: 0, kind: input, activation: gaussian}
         - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sigmoid}
+        - {id: 2, kind: input, activation: identity}
         - {id: 3, kind: input, activation: sigmoid}
         - {id: 4, kind: input, activation: sigmoid}
         - {id: 5, kind: output, activation: identity}
@@ -3479,346 +3479,306 @@ species:
         - {id: 7, kind: output, activation: identity}
         - {id: 8, kind: output, activation: sigmoid}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.5704385304014181, enabled: true}
+        - {innovation: 0, source: 0, target: 5, weight: 0.9122885706527785, enabled: true}
         - {innovation: 1, source: 1, target: 5, weight: 3.012649565701321, enabled: true}
         - {innovation: 2, source: 2, target: 5, weight: -0.456582813005749, enabled: true}
         - {innovation: 3, source: 3, target: 5, weight: 2.1251211936256476, enabled: true}
         - {innovation: 4, source: 4, target: 5, weight: -0.2551241020463261, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 3.7012473222148494, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.2019129563362767, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -2.4941388288247293, enabled: true}
         - {innovation: 7, source: 2, target: 6, weight: -3.161522094580815, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.050161938439708786, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -1.022467727965805, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.1553173105741389, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -1.5931233004235583, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.5720136304466797, enabled: true}
         - {innovation: 11, source: 1, target: 7, weight: 0.84881170898556, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.18831268115954847, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 2.3174629520982672, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -1.76537890930713, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.1352550380983994, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 0.8756992414118794, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.005318036471607446, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.9127558939447807, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.6618901450079, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -2.1086815174966147, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -0.11698416419681323, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.8362447502447776, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.5007115287172252, enabled: true}
         - {innovation: 18, source: 3, target: 8, weight: 0.26647899158997934, enabled: true}
         - {innovation: 19, source: 4, target: 8, weight: -0.46522523289008233, enabled: true}
-  - id: 97
+  - id: 164
     best_fitness: 10
-    last_improved: 58
-    created: 56
-    members: [7882, 7883, 7884, 7885, 7886, 7887, 7888, 7889, 7890, 7891, 7892, 7893, 7894, 7895, 7896, 7897, 7898, 7899]
+    last_improved: 87
+    created: 87
+    members: [10022, 10025, 10027, 10028, 10029, 10030, 10032, 10033, 10034]
     representative:
-      id: 7797
+      id: 9951
       inputs: 5
       outputs: 4
       nodes:
         - {id: 0, kind: input, activation: gaussian}
         - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sine}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 2, kind: input, activation: sigmoid}
+        - {id: 3, kind: input, activation: sine}
+        - {id: 4, kind: input, activation: sine}
         - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: cosine}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: sigmoid}
+        - {id: 6, kind: output, activation: gaussian}
+        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: identity}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.9725738095513203, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 3.9673739751188726, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.698542049531339, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 1.6272557446839104, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.26964250834905024, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 0.06255456419362537, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.8377866719028286, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.61469881180674, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.5413100747130366, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 1.3992481165677662, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.17678295067774286, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 3.337379421696134, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -1.0487720792867048, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 0.9000329538450844, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -1.6622039242786049, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 1.4082440909817526, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.002138104032465532, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.6004545275532993, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 2.522927370069723, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.04121153461040741, enabled: true}
-  - id: 105
+        - {innovation: 0, source: 0, target: 5, weight: 1.1368375709875134, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 0.9818415709962299, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 3.0066679471305475, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -0.7321080617107968, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 0.5855137026492163, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -2.529461033870702, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.13063630445278204, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.36362019677281066, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 1.03257047249425, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.5349204111066415, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 2.5404951605806754, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.16948477727094946, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.9318185435833097, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -3.6886214284697645, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.7217437543614673, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.5758238126082812, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.21378980680257198, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 1.6441528620508838, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -0.6665629058654645, enabled: true}
+  - id: 182
     best_fitness: 10
-    last_improved: 65
-    created: 60
-    members: [7830, 7831, 7832, 7833, 7834, 7835, 7836, 7837, 7838, 7839, 7840, 7842, 7843, 7844, 7845, 7846, 7847, 7848, 7849, 7850]
+    last_improved: 94
+    created: 94
+    members: [10036, 10037, 10038, 10039, 10040, 10041, 10042, 10043, 10044, 10045, 10046, 10047, 10048, 10049, 10050, 10051, 10052, 10053, 10054, 10055, 10056, 10057, 10058, 10059]
     representative:
-      id: 7740
+      id: 9923
       inputs: 5
       outputs: 4
       nodes:
-        - {id: 0, kind: input, activation: identity}
-        - {id: 1, kind: input, activation: sine}
+        - {id: 0, kind: input, activation: gaussian}
+        - {id: 1, kind: input, activation: sigmoid}
         - {id: 2, kind: input, activation: sigmoid}
         - {id: 3, kind: input, activation: sigmoid}
         - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
         - {id: 6, kind: output, activation: identity}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: sine}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 1.054846765494917, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 3.611724304254326, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -0.6418245569585492, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 5.74637228708019, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 0.433605258366275, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 0.6443866294202245, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -1.4318348334196305, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 1.3714269560980095, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.548959623395869, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -0.4284332148264618, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -2.9460939586185977, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 3.6097490533391854, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.851553406648238, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 3.432418781444025, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -1.675035427832695, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -0.07476729823683581, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -0.7572197416522577, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.3109485648553747, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 1.4018209644476802, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.6129217368676427, enabled: true}
+  - id: 183
+    best_fitness: 10
+    last_improved: 96
+    created: 94
+    members: [10060, 10061, 10062, 10065, 10066, 10067, 10068, 10070, 10071, 10072, 10073]
+    representative:
+      id: 9949
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: gaussian}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: sine}
+        - {id: 3, kind: input, activation: sigmoid}
+        - {id: 4, kind: input, activation: sine}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: sigmoid}
         - {id: 7, kind: output, activation: identity}
         - {id: 8, kind: output, activation: gaussian}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.6203556612687643, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 3.1990534924522667, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 2.0579325721713695, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 1.8381194722254945, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.9499993465311019, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -0.7919401113499147, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -1.6157430599976876, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.9790714798593022, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 1.5892944991689417, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 1.4867604948794007, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.08249249324905339, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 3.055043030943956, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -1.3456925337673271, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.7909891099066917, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.8548307269238811, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 0.004390219653285954, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.4328197598706316, enabled: true}
-  - id: 116
+        - {innovation: 0, source: 0, target: 5, weight: 1.2976028608560493, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 3.721112974758486, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 0.6321719150846281, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 4.074853012732612, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 1.4570403308081343, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -0.7668656562961546, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.888258790071662, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 2.357450192735519, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.01871285625023919, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -3.086670387498409, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -2.7381288867245988, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 3.356719003444497, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.09302168238093422, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 3.4406083951789643, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -1.237876420546031, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.29946563425578454, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 2.0574741034776327, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.017060725444177888, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.0404063025377821, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 1.8642972678770446, enabled: true}
+  - id: 198
     best_fitness: 10
-    last_improved: 67
-    created: 65
-    members: [7851, 7852, 7853, 7854, 7855, 7856, 7857, 7858, 7859, 7860, 7861, 7862, 7863, 7864, 7865, 7866, 7867, 7868, 7869, 7870, 7871]
+    last_improved: 99
+    created: 98
+    members: [10075, 10076, 10077, 10078, 10079, 10080, 10081, 10082, 10083, 10084, 10085, 10086, 10087, 10088, 10089, 10090, 10091]
     representative:
-      id: 7761
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: identity}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: cosine}
-        - {id: 3, kind: input, activation: sine}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: identity}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: cosine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.3123290340648693, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 2.847573396343059, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.2770807429811146, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 1.146122050079315, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.3057072776143396, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -0.4623990902744036, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.38958607381461174, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.8960860667590488, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -0.7842086340747582, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.7802156009755439, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -1.1014950086645823, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 2.825089670957201, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.9360431719121118, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 2.2283820216274237, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.9143398463750446, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.5086999910057142, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 0.8136200617859467, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.37446031381442413, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.9675451479099113, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -3.8495425149136144, enabled: true}
-  - id: 127
-    best_fitness: 10
-    last_improved: 72
-    created: 71
-    members: [7803, 7804, 7808, 7810, 7812, 7815, 7817, 7819, 7821, 7822, 7826, 7828, 7829, 7872, 7873, 7874, 7875, 7876, 7877, 7878, 7879, 7880, 7881]
-    representative:
-      id: 7777
+      id: 9993
       inputs: 5
       outputs: 4
       nodes:
         - {id: 0, kind: input, activation: gaussian}
         - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: sine}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: cosine}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: cosine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 1.1718715080686946, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 2.9445695235412215, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -1.5119917438771489, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 3.7647278664352677, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.06070324337839095, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -1.5595590835745925, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.21266467906875164, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -1.8117759799528614, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -1.243661712567326, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.9211809399752562, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 2.72687668405984, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.380930345246126, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 3.0008795438690976, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -2.009816137774772, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.1939573340556775, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.09370354344360651, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.9315895279070235, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.2522786637117851, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.5614037459860723, enabled: true}
-  - id: 138
-    best_fitness: 0
-    last_improved: 77
-    created: 77
-    members: [7820]
-    representative:
-      id: 7781
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: gaussian}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sine}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: sine}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: cosine}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: cosine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 1.1718715080686946, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 2.7909111617012954, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -1.1621942707040958, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 3.2385256274091736, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.5464404880625603, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 3.7631908911765795, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -1.5595590835745925, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.13683124956766912, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -1.3154923317704077, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -1.2864892901715617, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.2507060649940499, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 2.6962088560444277, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.746565624324238, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 3.0244605978802053, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 0.3185445877219997, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.8151291317642835, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 1.2468935597696997, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 1.6257755543891206, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.27124165989632154, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.5614037459860723, enabled: true}
-  - id: 139
-    best_fitness: 0
-    last_improved: 78
-    created: 78
-    members: [7802, 7823]
-    representative:
-      id: 7802
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: gaussian}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: identity}
-        - {id: 4, kind: input, activation: sine}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: identity}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: cosine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 1.1718715080686946, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 3.424206446579115, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.7256554677875302, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.1367816482883693, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.02344986969094595, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -1.819076303374608, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -2.079312970480463, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.27693626084144074, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -1.1081072100484506, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.02178492121347686, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 3.8622614668214563, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.017677184983311056, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -0.42648012298362104, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.38942705187903737, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.3670173855920928, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 1.2553030664016906, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 1.24433428103874, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.4281123006344798, enabled: true}
-  - id: 140
-    best_fitness: 0
-    last_improved: 78
-    created: 78
-    members: [7807]
-    representative:
-      id: 7807
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: gaussian}
-        - {id: 1, kind: input, activation: gaussian}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: sigmoid}
-        - {id: 4, kind: input, activation: cosine}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: identity}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: sigmoid}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 1.6679716005197416, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -0.9833142859241573, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.7256554677875302, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 3.2361972894563467, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.9035284877200409, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 3.5706700045178033, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -1.459483778493575, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.2716567301509738, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.7501919448666838, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.4399840838694038, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -1.0667729641584527, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 3.3841014411576356, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.017677184983311056, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 2.5656641145020567, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -1.882589501999943, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.9908461897804379, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.3670173855920928, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 1.5578928853283267, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 0.2750738900952131, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.008073648483889029, enabled: true}
-  - id: 141
-    best_fitness: 0
-    last_improved: 78
-    created: 78
-    members: [7841]
-    representative:
-      id: 7841
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: identity}
-        - {id: 1, kind: input, activation: sine}
         - {id: 2, kind: input, activation: cosine}
         - {id: 3, kind: input, activation: sigmoid}
         - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: identity}
+        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: cosine}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 1.0848686950098554, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 3.269147780351545, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 0.20433722809672905, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 3.6591940373732976, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 0.8803337641978728, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 5.232330483017588, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.7941974012713051, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.6333433997964735, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.07956801368899954, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -2.698372906157765, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -2.1103730308366027, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 4.330810263001765, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.37033223280125355, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 1.8349293137971419, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.6870230518018894, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.239704715142801, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.4654992346585818, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 1.319468279345002, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.17023012834987372, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.5420952138002604, enabled: true}
+  - id: 200
+    best_fitness: 6.79830458817566
+    last_improved: 99
+    created: 99
+    members: [10021, 10023, 10024, 10026, 10035, 10092, 10093, 10094, 10095, 10096, 10097, 10098, 10099]
+    representative:
+      id: 9914
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: gaussian}
+        - {id: 1, kind: input, activation: sigmoid}
+        - {id: 2, kind: input, activation: cosine}
+        - {id: 3, kind: input, activation: sine}
+        - {id: 4, kind: input, activation: gaussian}
         - {id: 5, kind: output, activation: identity}
         - {id: 6, kind: output, activation: sine}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: gaussian}
+        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: identity}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.8218081794506016, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -0.3647277416524497, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 2.6723227132689114, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.550613217103874, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.5406319399615505, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -0.3393085271260772, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -5.1453782268252715, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.08735388496808083, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.7674378217601963, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.48766522831216363, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 1.5571077427055484, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 2.9819403757664564, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.14595900700750836, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -0.553292603287074, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.8343779445892514, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -1.1141879766103093, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 0.8276695187666689, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.9651815443176952, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.3527264295248638, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.7654743932090274, enabled: true}
+        - {innovation: 0, source: 0, target: 5, weight: 0.4611163457048445, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 3.5157368727147227, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 1.523143826680433, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 3.595864364265475, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 0.06000733639422118, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 0.011670328093280946, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.21401796086062116, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.04298755855442671, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.5106029078578515, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -0.37086408547923294, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.5743756770234034, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 2.155484384379747, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.7347291528772549, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.9318185435833097, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -2.245978674906784, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.04921745488975965, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -0.75097542665192, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.10812031779857556, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: -1.5860231044646302, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -1.2537476881992584, enabled: true}
+  - id: 202
+    best_fitness: 0
+    last_improved: 100
+    created: 100
+    members: [10031]
+    representative:
+      id: 10031
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: gaussian}
+        - {id: 1, kind: input, activation: sigmoid}
+        - {id: 2, kind: input, activation: cosine}
+        - {id: 3, kind: input, activation: sine}
+        - {id: 4, kind: input, activation: sine}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: gaussian}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: identity}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 2.584106655755169, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.09864482788925555, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 2.080178699230636, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 3.595864364265475, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 0.08198049345185589, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -0.7704353679921077, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.41041705546067553, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.22335604942877815, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.4454265724056914, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 0.02201296785132345, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.6154487053984742, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 2.155484384379747, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.4070543507294506, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 3.599219964270212, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -1.9136047230283801, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.4471979784058109, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -0.75097542665192, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 1.8136308433029007, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 1.2424017198135449, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -0.7152975617729322, enabled: true}
+  - id: 203
+    best_fitness: 0
+    last_improved: 100
+    created: 100
+    members: [10063, 10064, 10069, 10074]
+    representative:
+      id: 10063
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: gaussian}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: cosine}
+        - {id: 3, kind: input, activation: sigmoid}
+        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: sigmoid}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: sigmoid}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 0.8565411152298827, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 4.481929447362464, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -0.14266131076100966, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 3.13930083921219, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 0.15841028185287892, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.4552751309681087, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.6456181093042341, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 2.357450192735519, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.3453311185805228, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -2.075974216780888, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -1.7364821964654542, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 3.4207713624241114, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 1.7656288094321244, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 3.0236522857316124, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -1.7739944080764, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.9682680871237734, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.16934264599641935, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.18201600912036203, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: -1.0699936216027828, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 1.24875973334406, enabled: true}
 champion:
   fitness: 10
   generation: 11
@@ -3936,4 +3896,26 @@ history:
   - [75, 10, 1.9321850824589557, 3.332574671625389, 0, 7500, 8, 6, 20, 0]
   - [76, 10, 2.554707440447997, 3.845060087197841, 0, 7600, 7, 6, 20, 0]
   - [77, 10, 2.320962562760921, 3.6336170493731554, 0, 7700, 9, 6, 20, 0]
-# checksum fnv1a64 b118f39281485b68
+  - [78, 10, 2.368408487616355, 3.5322556456843266, 0, 7800, 9, 6, 20, 0]
+  - [79, 10, 2.165730239797181, 3.6571956558361483, 0, 7900, 11, 6, 20, 0]
+  - [80, 10, 2.3211318860229544, 3.4298501632503338, 0, 8000, 7, 6, 20, 0]
+  - [81, 10, 2.830591382223062, 3.6088516214730473, 0, 8100, 9, 6, 20, 0]
+  - [82, 10, 3.2198977353948446, 3.934172345543353, 0, 8200, 11, 6, 20, 0]
+  - [83, 10, 3.149845472071809, 4.074341328230102, 0, 8300, 10, 6, 20.01, 0.01]
+  - [84, 10, 2.6413137921219487, 3.820074149679348, 0, 8400, 3, 6, 20, 0]
+  - [85, 10, 2.518755002590575, 3.6631294963835406, 0, 8500, 3, 6, 20, 0]
+  - [86, 10, 1.9192379639902801, 3.2860106468659, 0, 8600, 7, 6, 20, 0]
+  - [87, 10, 2.223131396243173, 3.275375679685107, 0, 8700, 10, 6, 20, 0]
+  - [88, 10, 2.36211359653369, 3.4011350811596794, 0, 8800, 10, 6, 20, 0]
+  - [89, 10, 2.177867694704132, 3.1836662045936004, 0, 8900, 6, 6, 20, 0]
+  - [90, 10, 2.4437951230076593, 3.578972872971298, 0, 9000, 6, 6, 20, 0]
+  - [91, 10, 1.9467819120870131, 3.352848039423558, 0, 9100, 6, 6, 20, 0]
+  - [92, 10, 2.261100169310786, 3.4253689838032146, 0, 9200, 10, 6, 20, 0]
+  - [93, 10, 2.4927484315727892, 3.4491527999599696, 0, 9300, 9, 6, 20, 0]
+  - [94, 10, 2.6872705773396577, 3.8006468312621484, 0, 9400, 11, 6, 20, 0]
+  - [95, 10, 2.724769344187337, 3.80430866784293, 0, 9500, 10, 6, 20, 0]
+  - [96, 10, 2.554066645829629, 3.566710008187306, 0, 9600, 9, 6, 20, 0]
+  - [97, 10, 3.289294373834041, 3.994170461292128, 0, 9700, 12, 6, 20, 0]
+  - [98, 10, 3.048062822529241, 4.083104629278352, 0, 9800, 8, 6, 20, 0]
+  - [99, 10, 3.8763474310108874, 4.181106685540182, 0, 9900, 8, 6, 20, 0]
+# checksum fnv1a64 baf6528bfba0254a

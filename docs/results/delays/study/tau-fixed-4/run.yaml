@@ -1,4 +1,4 @@
-# checksum fnv1a64 63be004ae25368f0
+# checksum fnv1a64 ad8f7e4bac57e02b
 taugait_run: 1
 run_id: tau-fixed-4-e7235751
 method: tau-fixed
@@ -18,3 +18,7 @@ sessions:
     build_type: RelWithDebInfo
     setup_fingerprint: fp3 robot/quadratot.urdf=88c7c975 robot/ax12a.yaml=cf1d2bb1 sim/bullet.yaml=bc80e483 sim/trial.yaml=9b0de245 substrate/quadratot.yaml=746b0bf8
     started: 2026-12-24T03:35:33Z
+  - commit: d7754b214ff3742ce3d2b8270618509f02512b82
+    build_type: RelWithDebInfo
+    setup_fingerprint: fp3 robot/quadratot.urdf=88c7c975 robot/ax12a.yaml=cf1d2bb1 sim/bullet.yaml=bc80e483 sim/trial.yaml=9b0de245 substrate/quadratot.yaml=746b0bf8
+    started: 2026-12-24T04:35:52Z
