@@ -76,7 +76,7 @@ taugait_test(test_closed_loop LABEL integration DOMAIN 17 SOURCES integration/te
 taugait_test(test_setup_fingerprint LABEL unit SOURCES unit/test_setup_fingerprint.cpp LIBS taugait_gait)
 taugait_test(test_evaluation_msg LABEL unit SOURCES unit/test_evaluation_msg.cpp LIBS taugait_gait)
 taugait_test(test_controller_core LABEL unit SOURCES unit/test_controller_core.cpp LIBS taugait_controller)
-taugait_test(test_controller LABEL integration DOMAIN 18 SOURCES integration/test_controller.cpp LIBS taugait_gait fmt::fmt TIMEOUT 300)
+taugait_test(test_controller LABEL integration DOMAIN 18 SOURCES integration/test_controller.cpp LIBS taugait_gait fmt::fmt yaml-cpp TIMEOUT 300)
 
 taugait_test(test_protocol1 LABEL unit SOURCES unit/test_protocol1.cpp LIBS taugait_hardware)
 taugait_test(test_protocol2 LABEL unit SOURCES unit/test_protocol2.cpp LIBS taugait_hardware)

@@ -17,6 +17,7 @@
 
 #include <taugait/config/fnv1a.hpp>
 #include <taugait/config/input_file.hpp>
+#include <taugait/config/output_file.hpp>
 #include <taugait/evolution/errors.hpp>
 
 namespace taugait::evolution {
@@ -660,22 +661,7 @@ LoadedCheckpoint load_run_checkpoint(const std::filesystem::path& dir) {
 }
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
-  const std::filesystem::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw InvalidInput("cannot write '" + tmp.string() + "'");
-  std::size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
-    if (n <= 0) {
-      ::close(fd);
-      std::filesystem::remove(tmp);
-      throw InvalidInput("cannot write '" + tmp.string() + "' (disk full?)");
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  ::fsync(fd);
-  ::close(fd);
-  std::filesystem::rename(tmp, path);
+  config::write_file_atomically_or_throw<InvalidInput>(path, content);
 }
 
 }  // namespace taugait::evolution

@@ -18,6 +18,7 @@
 #include <taugait/robot/ax12_units.hpp>
 
 #include "process.hpp"
+#include "waiting.hpp"
 
 namespace msg = taugait::msg;
 namespace tdds = taugait::dds;
@@ -45,11 +46,18 @@ void expect_torque_goes_off(hw::Emulator& emulator) {
 
 TEST(Bridge, DrivesTheServosReportsFaultsAndShutsDownSafely) {
   hw::Emulator emulator;
-  Process bridge({taugait::test::taugait_bin(), "bridge", "--port", emulator.port()});
+  const std::filesystem::path ready = std::filesystem::path(::testing::TempDir()) / "bridge.ready";
+  std::filesystem::remove(ready);
+  Process bridge({taugait::test::taugait_bin(), "bridge", "--port", emulator.port(), "--ready-file", ready.string()});
   tdds::Participant p(tdds::options_from_environment());
   tdds::Writer<msg::JointCommand> commands(p, msg::kJointCommandTopic);
   tdds::Reader<msg::JointState> states(p, msg::kJointStateTopic);
   ASSERT_TRUE(commands.wait_for_readers(1, 20s) && states.wait_for_writers(1, 20s)) << bridge.err();
+  // Once up, the bridge says so in its readiness file (what programs wait for, not its log).
+  ASSERT_TRUE(taugait::test::wait_for([&] { return std::filesystem::exists(ready); }, 20s)) << bridge.err();
+  const YAML::Node up = YAML::LoadFile(ready.string());
+  EXPECT_EQ(up["port"].as<std::string>(), emulator.port());
+  EXPECT_EQ(up["pid"].as<int>(), bridge.pid());
 
   // Command hip 0 to 0.3 rad and knee 1 beyond its limit at 50 Hz: for a second, and on until the
   // goals are there (the first commands after start-up are ramped in at the safe speed, which
@@ -112,6 +120,7 @@ TEST(Bridge, DrivesTheServosReportsFaultsAndShutsDownSafely) {
   EXPECT_NE(bridge.err().find("crouched, torque off"), std::string::npos) << bridge.err();
   expect_torque_goes_off(emulator);
   EXPECT_EQ(goal(0), static_cast<unsigned>(taugait::robot::ax12::position_units(0.5)));  // the crouch pose
+  EXPECT_FALSE(std::filesystem::exists(ready)) << "a stopped bridge must not look up";
 }
 
 TEST(Bridge, ReconnectsWhenItsPortVanishesAndReturns) {

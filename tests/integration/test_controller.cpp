@@ -10,6 +10,7 @@
 #include <thread>
 
 #include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
 #include <taugait/evolution/reproduction.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/gait/gait.hpp>
@@ -38,6 +39,19 @@ std::string genome_file(std::uint64_t seed) {
   return path;
 }
 
+// `run --result`'s file holds the in-process trial's score, every double exactly.
+void expect_result_file(const std::string& path, const taugait::sim::TrialResult& expected, const std::string& out) {
+  ASSERT_TRUE(std::filesystem::exists(path)) << out;
+  const YAML::Node r = YAML::LoadFile(path);
+  EXPECT_EQ(r["fitness"].as<double>(), expected.fitness) << out;
+  EXPECT_EQ(r["fitness_distance"].as<double>(), expected.fitness_distance);
+  EXPECT_EQ(r["fitness_frequency"].as<double>(), expected.fitness_frequency);
+  EXPECT_EQ(r["distance"].as<double>(), expected.distance);
+  EXPECT_EQ(r["fell"].as<bool>(), expected.fell);
+  ASSERT_EQ(r["leg_frequency"].size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(r["leg_frequency"][i].as<double>(), expected.leg_frequency[i]) << i;
+}
+
 }  // namespace
 
 TEST(Controller, LockstepTrialOverDdsEqualsTheInProcessTrial) {
@@ -46,15 +60,11 @@ TEST(Controller, LockstepTrialOverDdsEqualsTheInProcessTrial) {
     const auto in_process = taugait::gait::run_gait_trial(
         ev::load_genome(file).genome,
         taugait::gait::load_gait_setup(ev::Method::tau_hyperneat, std::string(TAUGAIT_SOURCE_DIR) + "/configs"));
-    Process run({taugait::test::taugait_bin(), "run", file, "--lockstep"});
+    const std::string result = ::testing::TempDir() + fmt::format("/result_{}.json", seed);
+    std::filesystem::remove(result);
+    Process run({taugait::test::taugait_bin(), "run", file, "--lockstep", "--result", result});
     ASSERT_EQ(run.wait(120s).value_or(-1), 0) << run.err();
-    const std::string expected = fmt::format(
-        "result: {{\"fitness\": {}, \"fitness_distance\": {}, \"fitness_frequency\": {}, \"distance\": {}, \"fell\": "
-        "{}}}",
-        in_process.fitness, in_process.fitness_distance, in_process.fitness_frequency, in_process.distance,
-        in_process.fell);
-    EXPECT_NE(run.out().find(expected), std::string::npos)
-        << "in process: " << expected << "\nover DDS:   " << run.out();
+    expect_result_file(result, in_process, run.out());
   }
 }
 
@@ -85,14 +95,20 @@ TEST(Controller, LockstepTrialWithCommandLatencyAndAveragingEqualsTheInProcessTr
       ev::load_genome(file).genome,
       taugait::gait::load_gait_setup(ev::Method::tau_hyperneat, std::string(TAUGAIT_SOURCE_DIR) + "/configs"));
   EXPECT_NE(in_process.distance, plain.distance) << "latency and averaging changed nothing: a weak test";
-  Process run({taugait::test::taugait_bin(), "run", file, "--lockstep", "--config-dir", configs.string()});
+  const std::string result = ::testing::TempDir() + "/result_latency.json";
+  std::filesystem::remove(result);
+  Process run(
+      {taugait::test::taugait_bin(), "run", file, "--lockstep", "--config-dir", configs.string(), "--result", result});
   ASSERT_EQ(run.wait(120s).value_or(-1), 0) << run.err();
-  const std::string expected = fmt::format(
-      "result: {{\"fitness\": {}, \"fitness_distance\": {}, \"fitness_frequency\": {}, \"distance\": {}, \"fell\": "
-      "{}}}",
-      in_process.fitness, in_process.fitness_distance, in_process.fitness_frequency, in_process.distance,
-      in_process.fell);
-  EXPECT_NE(run.out().find(expected), std::string::npos) << "in process: " << expected << "\nover DDS:   " << run.out();
+  expect_result_file(result, in_process, run.out());
+}
+
+TEST(Controller, ARunWhoseResultFileCannotBeWrittenIsRefusedBeforeItsTrial) {
+  Process run(
+      {taugait::test::taugait_bin(), "run", genome_file(15), "--lockstep", "--result", "/nonexistent-dir/result.json"});
+  EXPECT_NE(run.wait(60s).value_or(-1), 0);
+  EXPECT_NE(run.err().find("no directory '/nonexistent-dir' to write it in"), std::string::npos) << run.err();
+  EXPECT_EQ(run.err().find("replaying genome"), std::string::npos) << "the trial started: " << run.err();
 }
 
 TEST(Controller, HoldsTheLastCommandWhenTheSimulatorDies) {

@@ -1,5 +1,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+#include <unistd.h>
+#include <nlohmann/json.hpp>
 #include <taugait/bridge/bridge_node.hpp>
 
 #include <algorithm>
@@ -12,6 +14,7 @@
 #include <thread>
 #include <utility>
 
+#include <taugait/config/output_file.hpp>
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/participant.hpp>
 #include <taugait/dds/shutdown.hpp>
@@ -240,6 +243,19 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
   std::thread bus([&] { run_bus(h, config, mailbox, done); });
   spdlog::info("bridge up on {} ({} Hz bus cycles), ownership strength {}", config.port, config.cycle_rate,
                o.ownership_strength);
+  // Removed however this function ends, so a stale file never says a dead bridge is up.
+  struct ReadyFile {
+    std::string path;
+    ~ReadyFile() {
+      std::error_code ignored;
+      if (!path.empty()) std::filesystem::remove(path, ignored);
+    }
+  } ready;
+  if (!o.ready_file.empty()) {
+    const nlohmann::json j{{"port", config.port}, {"cycle_rate", config.cycle_rate}, {"pid", ::getpid()}};
+    config::write_file_atomically_or_throw<std::runtime_error>(o.ready_file, j.dump() + "\n");
+    ready.path = o.ready_file;
+  }
 
   std::uint64_t seq = 0;
   robot::PeriodicClock clock(160.0);  // the state role's deadline is two of these periods

@@ -43,6 +43,8 @@ void add_controller_commands(CLI::App& app, CommonOptions& common, int& status) 
       ->check(CLI::ExistingFile);
   r->add_flag("--lockstep", ro->lockstep, "Lock-step with the simulator (deterministic) instead of real time");
   r->add_option("--csv", ro->csv, "Write the commanded and measured joint signals here");
+  r->add_option("--result", ro->result_file,
+                "Write the score here as JSON once the trial has finished (what a program should read)");
   r->add_option("--config-dir", ro->config_dir, "Robot, sim and substrate configs")->check(CLI::ExistingDirectory);
   r->add_flag("!--no-sim", ro->start_simulator, "Use an already running `taugait sim` instead of starting one");
   auto view_port = std::make_shared<int>(-1);

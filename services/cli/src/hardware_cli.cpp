@@ -30,6 +30,9 @@ void add_hardware_commands(CLI::App& app, CommonOptions& common, int& status) {
       ->capture_default_str()
       ->check(CLI::Range(0, 2147483647));
   b->add_option("--source", bo->source, "Name in the source field of the states")->capture_default_str();
+  b->add_option("--ready-file", bo->ready_file,
+                "Write this file (JSON: port, cycle_rate, pid) once the servos are held and states published; "
+                "removed on exit");
   auto no_mirror = std::make_shared<bool>(false);
   b->add_flag("--no-ros-mirror", *no_mirror,
               "Do not publish the ROS 2 mirrors rt/joint_states and rt/robot_description");

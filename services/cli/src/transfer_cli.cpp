@@ -44,22 +44,22 @@ std::string read_all(const fs::path& p) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-// The `result: {...}` line `taugait run` prints.
-YAML::Node run_result(const fs::path& log) {
-  const std::string text = read_all(log);
-  const auto at = text.rfind("result: {");
-  if (at == std::string::npos)
-    throw evolution::InvalidInput("the replay logged in '" + log.string() + "' printed no result:\n" + text);
-  return YAML::Load(text.substr(at + 8, text.find('\n', at) - at - 8));
+// The result file `taugait run --result` wrote.
+YAML::Node run_result(const fs::path& file, const fs::path& log) {
+  if (!fs::exists(file))
+    throw evolution::InvalidInput("the replay logged in '" + log.string() + "' wrote no result file '" + file.string() +
+                                  "':\n" + read_all(log));
+  return YAML::LoadFile(file.string());  // JSON is YAML
 }
 
-bool wait_for_log(const fs::path& log, const std::string& needle, Child& child, std::chrono::seconds timeout) {
+// Whether `file` appeared within `timeout` while `child` runs: a readiness file, not a log line.
+bool wait_for_file(const fs::path& file, Child& child, std::chrono::seconds timeout) {
   const auto end = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < end && child.running()) {
-    if (read_all(log).find(needle) != std::string::npos) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (fs::exists(file)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  return read_all(log).find(needle) != std::string::npos;
+  return fs::exists(file);
 }
 
 struct Row {
@@ -86,15 +86,17 @@ int transfer(const dds::DdsOptions& dds, const TransferOptions& o) {
     std::cerr << "transfer: " << run.id() << " in the simulator";
     std::vector<std::string> common = dds_arguments(dds);
     auto replay = [&](std::vector<std::string> extra, const fs::path& csv, const fs::path& log) {
+      const fs::path result = fs::path(log).replace_extension(".result.json");
       std::vector<std::string> args = common;
-      args.insert(args.end(), {"run", genome.string(), "--csv", csv.string()});
+      args.insert(args.end(), {"run", genome.string(), "--csv", csv.string(), "--result", result.string()});
       if (!config_dir.empty()) args.insert(args.end(), {"--config-dir", config_dir});
       args.insert(args.end(), extra.begin(), extra.end());
       fs::remove(log);
+      fs::remove(result);
       Child c(args, log.string());
       if (c.wait() != 0)
         throw evolution::InvalidInput("the replay of " + genome.string() + " failed:\n" + read_all(log));
-      return run_result(log);
+      return run_result(result, log);
     };
     const YAML::Node sim = replay({"--lockstep"}, out / (run.id() + ".sim.csv"), out / (run.id() + ".sim.log"));
     std::cerr << ", through the bridge";
@@ -103,12 +105,14 @@ int transfer(const dds::DdsOptions& dds, const TransferOptions& o) {
       std::vector<std::uint8_t> ids;
       for (const auto& j : hw.joints) ids.push_back(j.id);
       hardware::Emulator emulator(ids, std::chrono::microseconds(static_cast<long>(o.latency_ms * 1000)));
-      const fs::path bridge_log = out / (run.id() + ".bridge.log");
+      const fs::path bridge_log = out / (run.id() + ".bridge.log"), ready = out / (run.id() + ".bridge.ready");
       fs::remove(bridge_log);
+      fs::remove(ready);
       std::vector<std::string> args = common;
-      args.insert(args.end(), {"bridge", "--port", emulator.port(), "--config", hw_config});
+      args.insert(args.end(),
+                  {"bridge", "--port", emulator.port(), "--config", hw_config, "--ready-file", ready.string()});
       Child bridge(args, bridge_log.string());
-      if (!wait_for_log(bridge_log, "bridge up", bridge, std::chrono::seconds(30)))
+      if (!wait_for_file(ready, bridge, std::chrono::seconds(30)))
         throw evolution::InvalidInput("the bridge did not come up:\n" + read_all(bridge_log));
       // The bridge's start-up ramp caps the first moves; the trial starts after it.
       std::this_thread::sleep_for(std::chrono::duration<double>(hw.ramp_time + 0.2));

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
 
 #include <atomic>
 #include <cerrno>
@@ -14,6 +15,7 @@
 #include <optional>
 #include <thread>
 
+#include <taugait/config/output_file.hpp>
 #include <taugait/controller/controller_core.hpp>
 #include <taugait/controller/dds_robot.hpp>
 #include <taugait/dds/shutdown.hpp>
@@ -66,6 +68,18 @@ void print_result(const sim::TrialResult& r) {
       "result: {{\"fitness\": {}, \"fitness_distance\": {}, \"fitness_frequency\": {}, \"distance\": {}, \"fell\": "
       "{}}}\n",
       r.fitness, r.fitness_distance, r.fitness_frequency, r.distance, r.fell);
+}
+
+std::string result_json(const sim::TrialResult& r) {
+  nlohmann::json j;
+  j["fitness"] = r.fitness;
+  j["fitness_distance"] = r.fitness_distance;
+  j["fitness_frequency"] = r.fitness_frequency;
+  j["distance"] = r.distance;
+  j["fell"] = r.fell;
+  j["fall_time"] = r.fall_time;
+  j["leg_frequency"] = std::vector<double>(std::begin(r.leg_frequency), std::end(r.leg_frequency));
+  return j.dump(2) + "\n";
 }
 
 ev::Method method_of(const ev::GenomeFile& f) {
@@ -156,6 +170,14 @@ int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
     csv.open(o.csv);
     if (!csv) throw std::runtime_error("cannot write the joint signals to '" + o.csv + "': " + std::strerror(errno));
   }
+  // And the result file's directory is checked before the trial, for the same reason.
+  if (!o.result_file.empty()) {
+    const auto dir = std::filesystem::absolute(o.result_file).parent_path();
+    if (!std::filesystem::is_directory(dir))
+      throw std::runtime_error("--result '" + o.result_file + "': no directory '" + dir.string() + "' to write it in");
+    if (std::filesystem::is_directory(o.result_file))
+      throw std::runtime_error("--result '" + o.result_file + "' is a directory");
+  }
   gait::GaitSetup setup = gait::load_gait_setup(method_of(file), o.config_dir);
   ControllerCore core(setup);
   core.offer(file.genome, setup.method);
@@ -191,6 +213,7 @@ int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
     return 130;
   }
   print_result(r);
+  if (!o.result_file.empty()) config::write_file_atomically_or_throw<std::runtime_error>(o.result_file, result_json(r));
   if (r.signals && csv.is_open()) {
     sim::write_signals_csv(csv, *r.signals, {std::begin(robot::kJointNames), std::end(robot::kJointNames)});
     csv.close();

@@ -69,7 +69,7 @@ std::string checksum_line(const std::string& body);
 // matches it, the text as it is when there is no such line, nullopt when the line does not match.
 std::optional<std::string> body_after_checksum_line(const std::string& text);
 
-// Writes `content` to `path` through a temporary file in the same directory, fsync and rename.
+// config::write_file_atomically (a temporary file beside it, fsync, rename), throwing InvalidInput.
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
 
 }  // namespace taugait::evolution

@@ -24,6 +24,9 @@ struct BridgeOptions {
   // beside the bus config's hardware/ directory.
   bool ros_mirror = true;
   std::string urdf;
+  // Written (atomically, as JSON: port, cycle_rate, pid) once the bridge holds every servo and
+  // publishes; removed when it stops. How a program waits for the bridge, instead of its log.
+  std::string ready_file;
 };
 
 int run_bridge(const dds::DdsOptions& dds, const BridgeOptions& options);
