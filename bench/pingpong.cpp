@@ -6,12 +6,17 @@
 //   bench_pingpong echo          # answers every ping until killed
 //   bench_pingpong ping [N [HZ]] # N round trips (default 5000), back to back or at HZ: p50 / p99 / max
 // TAUGAIT_PINGPONG_ROLE=command (both sides) measures the best-effort 160 Hz role instead.
+// TAUGAIT_PINGPONG_DATA_SHARING=1 (both sides) turns Fast DDS data-sharing delivery on for both
+// topics (the profiles turn it off): the writer's history in shared memory, no transport copy.
+// The types are bounded, so Fast DDS accepts it; the ping counts the data-sharing segments in
+// /dev/shm after matching, so a transport's number is not taken for data-sharing's.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <thread>
 #include <vector>
@@ -36,14 +41,19 @@ constexpr const char* kPong = "rt/taugait_bench/pong";
 // The QoS role of both topics: lockstep (default), or command for the best-effort 160 Hz role.
 msg::QosRole g_role = msg::QosRole::lockstep;
 
+bool g_data_sharing = false;
+
 tdds::WriterOptions lockstep_writer() {
   tdds::WriterOptions w;
   w.role = g_role;
+  // ON, not AUTO: entity creation fails if the writer cannot use data-sharing.
+  if (g_data_sharing) w.adjust = [](fdds::DataWriterQos& q) { q.data_sharing().on("/dev/shm"); };
   return w;
 }
 tdds::ReaderOptions lockstep_reader() {
   tdds::ReaderOptions r;
   r.role = g_role;
+  if (g_data_sharing) r.adjust = [](fdds::DataReaderQos& q) { q.data_sharing().on("/dev/shm"); };
   return r;
 }
 
@@ -97,6 +107,13 @@ int ping(tdds::Participant& p, int n, double rate) {
   // Matching completes on each side on its own: give the echo's writer time to match our reader,
   // or a best-effort first answer is lost.
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  if (g_data_sharing) {
+    int segments = 0;
+    for (const auto& e : std::filesystem::directory_iterator("/dev/shm"))
+      segments += e.path().filename().string().rfind("fast_datasharing_", 0) == 0;
+    std::printf("data-sharing segments in /dev/shm: %d\n", segments);
+    if (segments == 0) return 1;
+  }
   Waiter waiter(in);
   std::vector<double> rtt;
   msg::JointCommand c;
@@ -124,9 +141,9 @@ int ping(tdds::Participant& p, int n, double rate) {
     if (i > 100) rtt.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
   }
   std::printf(
-      "raw ping-pong (JointCommand -> JointState, %s QoS, %d round trips, %s): p50 %.3f ms  p99 %.3f ms  "
+      "raw ping-pong (JointCommand -> JointState, %s QoS%s, %d round trips, %s): p50 %.3f ms  p99 %.3f ms  "
       "max %.3f ms\n",
-      std::string(msg::role_name(g_role)).c_str(), n,
+      std::string(msg::role_name(g_role)).c_str(), g_data_sharing ? ", data-sharing" : "", n,
       rate > 0 ? (std::to_string(static_cast<int>(rate)) + " Hz").c_str() : "back to back", pct(rtt, 0.5),
       pct(rtt, 0.99), *std::max_element(rtt.begin(), rtt.end()));
   return 0;
@@ -143,6 +160,7 @@ int main(int argc, char** argv) {
   if (const char* r = std::getenv("TAUGAIT_PINGPONG_ROLE"); r && std::string(r) == "command") {
     g_role = msg::QosRole::command;
   }
+  if (const char* d = std::getenv("TAUGAIT_PINGPONG_DATA_SHARING"); d && std::string(d) == "1") g_data_sharing = true;
   tdds::Shutdown::install();
   tdds::Participant p(tdds::options_from_environment());
   return mode == "echo" ? echo(p)
