@@ -123,6 +123,20 @@ TEST(Bridge, DrivesTheServosReportsFaultsAndShutsDownSafely) {
   EXPECT_FALSE(std::filesystem::exists(ready)) << "a stopped bridge must not look up";
 }
 
+TEST(Bridge, AReadinessFileWithNoDirectoryIsRefusedBeforeTheServosAreTouched) {
+  hw::Emulator emulator;
+  Process bridge(
+      {taugait::test::taugait_bin(), "bridge", "--port", emulator.port(), "--ready-file", "/nonexistent-dir/ready"});
+  ASSERT_NE(bridge.wait(20s).value_or(0), 0) << bridge.err();
+  EXPECT_NE(bridge.err().find("--ready-file '/nonexistent-dir/ready': no directory '/nonexistent-dir'"),
+            std::string::npos)
+      << bridge.err();
+  for (std::uint8_t id = 0; id < 9; ++id) {
+    EXPECT_EQ(emulator.with_bus([&](hw::VirtualBus& b) { return b.servo(id)->read(a::torque_enable, 1)->front(); }), 0)
+        << int(id);
+  }
+}
+
 TEST(Bridge, ReconnectsWhenItsPortVanishesAndReturns) {
   // The bridge opens a stable path (a symlink, as udev gives a USB adapter); the virtual bus
   // behind it goes away and a new one appears under the same path.

@@ -11,6 +11,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
 #include <thread>
 #include <utility>
 
@@ -213,6 +214,13 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
   hw::HardwareConfig config =
       hw::load_hardware_config(o.config.empty() ? hw::default_hardware_config_path() : o.config);
   if (!o.port.empty()) config.port = o.port;
+  // The readiness file's directory, before the servos are touched: a bad path is an error now,
+  // not after the bridge has taken the robot.
+  if (!o.ready_file.empty()) {
+    const auto dir = std::filesystem::absolute(o.ready_file).parent_path();
+    if (!std::filesystem::is_directory(dir))
+      throw std::runtime_error("--ready-file '" + o.ready_file + "': no directory '" + dir.string() + "'");
+  }
   Hardware h;
   // Where the robot is, read before any DDS entity exists: joint_state is offered only by a bridge
   // that has read its robot (and a port that vanishes right after start-up is met by the bus
@@ -251,15 +259,21 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
       if (!path.empty()) std::filesystem::remove(path, ignored);
     }
   } ready;
+  // Not thrown: the bus thread runs, and the robot must still be crouched and switched off.
+  bool ready_failed = false;
   if (!o.ready_file.empty()) {
     const nlohmann::json j{{"port", config.port}, {"cycle_rate", config.cycle_rate}, {"pid", ::getpid()}};
-    config::write_file_atomically_or_throw<std::runtime_error>(o.ready_file, j.dump() + "\n");
-    ready.path = o.ready_file;
+    if (const std::string error = config::write_file_atomically(o.ready_file, j.dump() + "\n"); !error.empty()) {
+      spdlog::error("{}: stopping (whoever waits for the readiness file would wait in vain)", error);
+      ready_failed = true;
+    } else {
+      ready.path = o.ready_file;
+    }
   }
 
   std::uint64_t seq = 0;
   robot::PeriodicClock clock(160.0);  // the state role's deadline is two of these periods
-  while (!stopping() && !h.refused) {
+  while (!stopping() && !h.refused && !ready_failed) {
     msg::JointCommand cmd;
     while (commands.take(cmd)) {
       auto checked = robot_dds::check_command(cmd);
@@ -290,7 +304,7 @@ int run_bridge(const dds::DdsOptions& dds_in, const BridgeOptions& o) {
     spdlog::warn("the robot is unreachable: it was neither crouched nor switched off by the bridge");
   }
   spdlog::info("bridge down after {} states ({} commands rejected)", seq, rejected);
-  return h.refused ? 1 : 0;
+  return h.refused || ready_failed ? 1 : 0;
 }
 
 }  // namespace taugait::bridge
