@@ -19,18 +19,18 @@ CHAMPIONS = [
 
 
 @pytest.mark.parametrize("study,run", CHAMPIONS)
-def test_a_trial_scores_a_committed_champion_as_its_file_and_the_cli_do(study, run, taugait_bin, isolated):
+def test_a_trial_scores_a_committed_champion_as_its_file_and_the_cli_do(study, run, taugait_bin, isolated, tmp_path):
     configs = RESULTS / study / "configs"
     genome_file = RESULTS / study / run / "champion.genome.yaml"
     genome = taugait.load_genome(genome_file)
     result = taugait.Trial(config_dir=configs).run(genome)
     assert result.fitness == genome.info["fitness"]
     assert result.distance == genome.info["distance"]
-    cli = subprocess.run([taugait_bin, "run", str(genome_file), "--lockstep", "--config-dir", str(configs)],
-                         capture_output=True, text=True, timeout=300)
+    result_file = tmp_path / "result.json"
+    cli = subprocess.run([taugait_bin, "run", str(genome_file), "--lockstep", "--config-dir", str(configs),
+                          "--result", str(result_file)], capture_output=True, text=True, timeout=300)
     assert cli.returncode == 0, cli.stderr
-    line = next(l for l in (cli.stdout + cli.stderr).splitlines() if "result: {" in l)
-    scored = json.loads(line[line.index("result: ") + 8:])
+    scored = json.loads(result_file.read_text())
     assert scored["fitness"] == result.fitness
     assert scored["distance"] == result.distance
     assert scored["fitness_distance"] == result.fitness_distance

@@ -124,7 +124,6 @@ TEST(ClosedLoop, AWorkerKilledMidGenerationLosesNothing) {
   Process survivor({bin(), "worker", "--id", "survivor"});
   ASSERT_EQ(finish(evolution), 0) << evolution.err();
   EXPECT_EQ(statistics(dir), reference());  // every genome scored once, with the same result
-  EXPECT_NE(evolution.err().find("worker victim silent"), std::string::npos) << evolution.err();
   // It died holding work: at least one request went to the survivor instead.
   EXPECT_GE(dispatch_count(dir, "redispatched"), 1) << evolution.err();
   EXPECT_EQ(dispatch_count(dir, "workers_lost"), 1) << evolution.err();

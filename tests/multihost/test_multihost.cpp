@@ -22,6 +22,7 @@
 #include <memory>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include "process.hpp"
 #include "run_files.hpp"
@@ -108,8 +109,16 @@ void run_study_across_hosts(const std::string& profile, const std::string& name)
   EXPECT_EQ(run_statistics(dir), reference());
   // 36 genomes went to the workers over their links.
   EXPECT_GT(eth0_received(2) + eth0_received(3), 36 * 200) << "the requests did not cross the bridge";
-  EXPECT_NE(service.err().find("worker host2 on"), std::string::npos) << service.err();
-  EXPECT_NE(service.err().find("worker host3 on"), std::string::npos) << service.err();
+  // Both workers served it: their records in dispatch.yaml, with the 36 results between them.
+  const YAML::Node dispatch = YAML::LoadFile((dir / "dispatch.yaml").string());
+  long results = 0;
+  std::vector<std::string> ids;
+  for (const YAML::Node& w : dispatch["workers"]) {
+    ids.push_back(w["id"].as<std::string>());
+    results += w["results"].as<long>();
+  }
+  EXPECT_EQ(ids, (std::vector<std::string>{"host2", "host3"})) << service.err();
+  EXPECT_EQ(results, 36) << service.err();
   std::cout << "[" << profile << "] the service on host 1 matched its first worker " << first
             << " ms after it started\n";
 }
@@ -165,7 +174,7 @@ TEST(MultiHost, AWorkerHostCutOffMidGenerationIsSurvived) {
   ASSERT_EQ(finish(cut), 0);
   ASSERT_EQ(finish(service), 0) << service.err();
   EXPECT_EQ(run_statistics(dir), reference());  // nothing lost, nothing counted twice
-  EXPECT_NE(service.err().find("worker host3 silent"), std::string::npos) << service.err();
+  EXPECT_EQ(YAML::LoadFile((dir / "dispatch.yaml").string())["workers_lost"].as<int>(), 1) << service.err();
   Process up({kIp, "link", "set", "tg-v3", "up"});
   finish(up);
 }
