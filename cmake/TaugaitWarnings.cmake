@@ -1,7 +1,7 @@
 # Our own code is compiled with every warning as an error. Generated code (fastddsgen output) is
 # not ours and is consumed through SYSTEM include directories instead.
 add_library(taugait_warnings INTERFACE)
-target_compile_options(taugait_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+target_compile_options(taugait_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Werror)
 # No -ffast-math, no -march=native: bit-reproducible physics and control need IEEE semantics and
 # one instruction selection (docs/simulator-performance.md; determinism needs the same binary and CPU class).
 # GCC 12 reports false -Wrestrict (and -Warray-bounds) errors inside libstdc++'s std::string

@@ -10,10 +10,10 @@
 
 namespace taugait::evolution {
 
-const NodeGene* Genome::node(std::uint32_t id) const {
-  auto it =
-      std::lower_bound(nodes.begin(), nodes.end(), id, [](const NodeGene& n, std::uint32_t v) { return n.id < v; });
-  return it != nodes.end() && it->id == id ? &*it : nullptr;
+const NodeGene* Genome::node(std::uint32_t node_id) const {
+  auto it = std::lower_bound(nodes.begin(), nodes.end(), node_id,
+                             [](const NodeGene& n, std::uint32_t v) { return n.id < v; });
+  return it != nodes.end() && it->id == node_id ? &*it : nullptr;
 }
 
 const ConnectionGene* Genome::connection(std::uint32_t source, std::uint32_t target) const {

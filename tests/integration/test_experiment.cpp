@@ -516,8 +516,8 @@ INSTANTIATE_TEST_SUITE_P(Shipped, ExperimentVariant,
                          ::testing::Values("free-rhythm", "free-rhythm-tau-zero", "free-rhythm-tau-fixed", "uncapped",
                                            "tau-zero", "speciation-control", "paper-code", "delays",
                                            "delays-random-search"),
-                         [](const auto& info) {
-                           std::string n = info.param;
+                         [](const auto& variant) {
+                           std::string n = variant.param;
                            std::replace(n.begin(), n.end(), '-', '_');
                            return n;
                          });

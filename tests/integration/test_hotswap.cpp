@@ -144,6 +144,6 @@ TEST_P(HotSwap, AnXSeriesBridgeTakesJointStateAndTheSimulatorTakesItBack) {
            {"--config", std::string(TAUGAIT_SOURCE_DIR) + "/configs/hardware/quadratot-xl430.yaml"});
 }
 
-INSTANTIATE_TEST_SUITE_P(Profiles, HotSwap, ::testing::Values("loopback", "loopback-udp"), [](const auto& info) {
-  return std::string(info.param) == "loopback" ? "SharedMemory" : "Udp";
+INSTANTIATE_TEST_SUITE_P(Profiles, HotSwap, ::testing::Values("loopback", "loopback-udp"), [](const auto& profile) {
+  return std::string(profile.param) == "loopback" ? "SharedMemory" : "Udp";
 });

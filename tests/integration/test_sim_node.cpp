@@ -22,7 +22,7 @@ namespace {
 // The simulator's peer: the 160 Hz roles for a real-time simulator, the lock-step role
 // (reliable request/reply) for a lock-step one.
 struct Peer {
-  explicit Peer(std::optional<msg::QosRole> role = std::nullopt) : role(role) {}
+  explicit Peer(std::optional<msg::QosRole> qos_role = std::nullopt) : role(qos_role) {}
   std::optional<msg::QosRole> role;
   tdds::Participant participant{tdds::options_from_environment()};
   tdds::Writer<msg::JointCommand> commands{participant, msg::kJointCommandTopic, tdds::WriterOptions{role, {}, {}}};

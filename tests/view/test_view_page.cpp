@@ -145,8 +145,8 @@ TEST_F(ViewPage, LiveItDrawsTheUrdfAndFollowsTheSimulatedTrial) {
   const std::uint64_t last_seq = published.back()["seq"].as<std::uint64_t>();
   EXPECT_LE(last_seq - seq, 3u) << "the page shows seq " << seq << ", the last published was " << last_seq;
   const YAML::Node* match = nullptr;
-  for (const auto& p : published)
-    if (p["seq"].as<std::uint64_t>() == seq) match = &p;
+  for (const auto& sample : published)
+    if (sample["seq"].as<std::uint64_t>() == seq) match = &sample;
   ASSERT_NE(match, nullptr) << "seq " << seq << " was never published";
   for (std::size_t j = 0; j < taugait::robot::kJointCount; ++j) {
     const std::string name = taugait::robot::kJointNames[j];

@@ -88,8 +88,8 @@ void add_hardware_commands(CLI::App& app, CommonOptions& common, int& status) {
     if (*baud) {
       try {
         hardware::baud_register(*baud, m->protocol);
-      } catch (const hardware::BusToolError& e) {
-        throw CLI::ValidationError("--baud", e.what());
+      } catch (const hardware::BusToolError& error) {
+        throw CLI::ValidationError("--baud", error.what());
       }
     }
     hardware::Emulator emulator(options);

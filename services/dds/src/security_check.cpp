@@ -226,13 +226,13 @@ void grant_topics(const std::string& permissions, IdentityReport& id, std::optio
     const auto* after = validity ? validity->FirstChildElement("not_after") : nullptr;
     const auto from = epoch_seconds(before ? before->GetText() : nullptr);
     const auto until = epoch_seconds(after ? after->GetText() : nullptr);
-    const std::int64_t t = std::chrono::duration_cast<std::chrono::seconds>(now.time_since_epoch()).count();
+    const std::int64_t now_s = std::chrono::duration_cast<std::chrono::seconds>(now.time_since_epoch()).count();
     if (!from || !until)
       id.problems.push_back("permissions.smime: grant '" + grant +
                             "' has no readable validity (not_before, not_after)");
-    else if (t < *from)
+    else if (now_s < *from)
       id.problems.push_back("permissions.smime: grant '" + grant + "' is not valid before " + before->GetText());
-    else if (t > *until)
+    else if (now_s > *until)
       id.problems.push_back("permissions.smime: grant '" + grant + "' expired on " + std::string(after->GetText()));
     Domains allowed;
     for (const auto* rule = g->FirstChildElement("allow_rule"); rule; rule = rule->NextSiblingElement("allow_rule"))

@@ -85,8 +85,8 @@ void write_dispatch_file(const fs::path& dir, const DispatchTally& tally) {
       {"rescored_contradicted", tally.contradicted},
   };
   for (const auto& [key, value] : rows) e << YAML::Key << key << YAML::Value << value;
-  auto unix_seconds = [](std::chrono::system_clock::time_point t) {
-    return std::chrono::duration<double>(t.time_since_epoch()).count();
+  auto unix_seconds = [](std::chrono::system_clock::time_point when) {
+    return std::chrono::duration<double>(when.time_since_epoch()).count();
   };
   e << YAML::Key << "evaluating_from_unix" << YAML::Value << unix_seconds(tally.evaluating_from) << YAML::Key
     << "evaluating_until_unix" << YAML::Value << unix_seconds(tally.evaluating_until) << YAML::Key

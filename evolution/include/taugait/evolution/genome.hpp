@@ -43,9 +43,9 @@ struct Genome {
   std::vector<ConnectionGene> connections;  // sorted by innovation
   bool operator==(const Genome&) const = default;
 
-  const NodeGene* node(std::uint32_t id) const;
+  const NodeGene* node(std::uint32_t node_id) const;
   const ConnectionGene* connection(std::uint32_t source, std::uint32_t target) const;
-  bool has_node(std::uint32_t id) const { return node(id) != nullptr; }
+  bool has_node(std::uint32_t node_id) const { return node(node_id) != nullptr; }
   void add_node(const NodeGene& n);              // keeps order; the id must be new
   void add_connection(const ConnectionGene& c);  // keeps order; innovation and endpoints must be new
   // True when a path source -> ... -> target exists over enabled or disabled connections.

@@ -21,7 +21,7 @@ struct SpawnOptions {
 // The program could not be started; `code` is the errno (ENOENT: not installed).
 class SpawnError : public std::runtime_error {
  public:
-  SpawnError(const std::string& what, int code) : std::runtime_error(what), code(code) {}
+  SpawnError(const std::string& what, int error_number) : std::runtime_error(what), code(error_number) {}
   int code;
 };
 
