@@ -1,5 +1,5 @@
-wall_seconds: 10553.593403797
-evaluations: 200700
+wall_seconds: 12295.380297508
+evaluations: 230500
 workers: 2
 parallel_runs: 2
 cores: 2

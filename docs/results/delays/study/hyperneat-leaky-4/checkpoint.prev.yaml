@@ -1,5 +1,5 @@
 taugait_checkpoint: 1
-generation: 96
+generation: 99
 inputs: 5
 outputs: 2
 config: |
@@ -48,9 +48,9 @@ config: |
   input_activation: sigmoid
   output_activation: sigmoid
 
-rng: 17814887983727184994 16811122027459227918 13817336121074355774 9753034317145360944 4438453652863201251 14819455405875858542 14696972797751598329 10683800769548227249 10265181061033860660 12106028698618456422 1589238248345735334 624957191900166649 258623444353367035 5384394724406397213 705197086560892888 2507895751223807165 14321613667050459387 2601158426632515075 12023698599050905385 1607304228766781405 17035902133140537178 2255981003557836599 17024504824812787298 7797004054539652962 3238387829765761571 13175102223668822876 12746107535330836649 13666567046264536872 11265949167248030781 6540370230249922120 1876259786659843935 4623658482188489957 1770369236792951146 11659613672191381761 6519041911157651083 9376854811566151274 13705480028026306135 3434043739524095757 14205350673215824735 1465924757265815310 6841736197467547667 3775526131835271834 4724810611692752730 17024968881655847502 6959916326863472692 8876396181470494267 14242673605677110129 3573514513615006999 15214818462244768998 8802536166326491852 5381594271378683230 12458078552995866278 9294391377911704439 15899668601338795539 7193891211438866616 14915372511154356398 3127801553329794977 4599128172751977903 12858919154573150735 15702892627069283017 13455136447103132525 8249954464243702405 7476759761574686533 15579596678070503377 10433286219440215625 3675466854997269846 17013762372790482620 3065281214844809187 4135994554905228110 5465617101073815209 3840971079013941752 6853501076093532337 8952769252682524345 8383403649405760608 7599416016302129677 8174697232240547737 13794890255604145816 2949351491690239012 10032691808979318662 3476323650525155402 4783952881585184761 4314434275310065170 4315866380590199445 8462701080816701018 8332281237354671134 13918476916429177897 15715754418280398129 5310383666269020372 13382870786945439720 15309562658085481697 4214316384762190444 5725451518345606111 17935800791822670442 13987751430864426731 11189554051686414799 11074814691082961083 11994094061488260537 10153416403344684563 13487992880720362176 9178480538404515820 11748876218557569687 1178088923434122599 1393266699722799496 17711904958644811197 11471534938209805880 17037568152752943560 3025129569929199538 6028569383784063856 9600472299875623561 2455240614687279595 10309085752676082119 13071690190529101688 13988694893444530236 9673008399538644537 349033758210655795 8853236972462788370 9089800009372676468 4976620886864329336 3634683642930252183 7075233294788512168 4088502239497270269 5386875442823922801 7258314072936178510 4405294221279161196 11485030572279981791 12108093689465649039 10335817720373545450 16746701999038644152 16140362241141701347 3254987253262641786 5531017798399871771 8047060109891129382 16323590275988739096 12911665276963201602 2771098971062074938 14802881044000644266 14892876451756139014 10554761281814813686 14666360307258991111 15138226231232528032 1907183642290125675 12972478484834684588 9434892510167782660 13181208400747266168 11623494279603804822 5103164534452980019 8505793575532613110 11378073103395610892 14655851672591561833 5577384376810592114 2357908285987939263 13650375433004509584 5555823528751859519 13672047023504366703 5855510222379433628 2534073093209662865 1189023351530306901 5619692645177146166 4840543164462923091 5404168285927610094 2166808115755835032 11009007052826643025 15723835034866899194 9576320216067048751 9944976528276143199 3231634053313418684 971281253864256145 12910972154763983244 1668850981618198103 9561367366930422747 2330486436798865614 12679370641943269866 17061943163394403107 603686578943067538 66365585375794667 6740052597566206740 10954149634958809529 1759782963422974011 7706656652552471960 11422878540364224238 15753228287549653149 7302312543943209706 5951706049731985597 10934585277567276305 8409381387123381663 9022048251097156812 5344682279090844445 4097935648744121798 14874200852147759785 12222984724357448569 13009294020359710584 5144979582308172163 7272271894858388572 14246591150438445386 11249253500539731782 15018211058448523606 311147455208142460 3615846582053877250 2057890302872418747 5439213368809480636 13924558168791169399 18022230885854255523 12978202985785539426 11184164084235360265 3251858138551143924 7724288494884434918 11778795218844201550 804029866836611860 2779499205666533108 10729002621954430310 3694329296323441388 12909984867081118126 11427397642422503045 11755172286240291740 6941817235511598904 17323437176036622839 15743270786012227703 15377642903311829163 17583396025434051723 2216042762301677861 4790563505335816284 7128056885157732285 2481046984298233489 14349203246615382986 12920003508937188546 3295621412114891084 1776280365075616873 14289450736892098299 7214084752005952251 10062066247448822790 14687096424375572958 11871216679699507435 18122391217019451855 11138060143864287114 6170073494800191860 3495202599937206537 12351057230701276731 12478560085124868673 15872005085404025335 16404831837991093969 6886130973529740974 9060785224960909224 4624462924573313731 2538377974094144233 5677346735960968249 14011530403959073681 12521641802331067423 14300900521545659302 12611167963334064664 7116097003511918858 15982799000523034606 12513450918972558192 5537045467947206155 3129994218884846212 1767108447238456738 11522462168882950663 18017226279548094231 1719071761991483450 6549490966494162302 5872528768288745872 3356254346815060403 12029845811740456898 18292484853362232114 12025837829542623125 6961958841278404841 5771252873623119327 17815645122759165295 15693506132277787102 4788139701134040010 8216956110208696013 14787914544494995825 13424845988245111975 3218413643176375013 2306346368927962311 2129288346367233100 7046351502100414393 14727516584711572245 16851023057351840018 9085858317142279613 5105256614272285911 7680996861593908603 8138559063642055844 3764726204289796140 12349751806417762475 11286054919025025667 3339335830212207476 16316737971031403358 6809773074011536180 5095454644433967939 4387489821922598431 9367022573166004178 14469337905759465181 10206051945196270573 1664363001154989975 3701313516219529746 190278594937755262 13143215984982792276 5081689467949659487 10520755073416081510 6587369129485816118 17394397650203314289 18242856265443428122 6153159920485149829 13154533419131608328 16643581255498356641 4348376960930028965 18405733060530732596 16848526969995932258 6940877824889661068 4222695113002637891 1638576613279175227 6502541910695256992 245
-next_genome_id: 9700
-next_species_id: 21
+rng: 6060548495217470055 12216386771413773352 8996522961596252757 9590208269824727654 7311886705396109751 6916113974391267059 11139885301583830111 15244543371764737409 70203700769905970 9312717886779957461 9726433185791974127 6691088675455219162 5680127158388515914 6359992386962766300 9760078429499528475 695679355583872908 18201926385049973782 14024248886098643062 14164928871765765638 2534809722943051221 11089665416115171614 1537615782454743719 14058954225686327081 12488660066464918021 3782623859176112233 6202686158070285646 5431751255887048513 13479534107717006784 14003694353212701096 3681877355047878222 2322684219559200017 7481188081663526684 12247758839148014237 17466332297526707009 3057287187629402566 17866107167231308369 5277726254378235403 4549162744029160027 9299048330586331332 3330257695796961349 5667405010428250560 5200958843785613120 3432988547860731725 11253272291687452440 13203103575120509179 3060895874746140470 2331232714640884864 2722404698273478877 13651906011400081665 10974776098181633083 12542576358442227208 3066673036827747573 13230903381319403148 16953704197930630640 14408748046826453109 18007837328056001607 4646360533759670103 17103047982723847204 6719519903214092382 12229603236182015687 8105545884893030893 2372341255156667406 13734728226518741206 12760089908233770201 17733411692515701414 12682579723531380267 11908789737477580526 15117807805079493436 3481366887805471591 10502302041847698222 13735874878036850056 16745225619361528141 9224421702440813687 4318752845049819773 11884745958681805928 2291662172467558833 9751100208387775085 1904044306875843074 8532893977392371777 16604238663240455169 16118308839354680985 17608126119983504020 7510775521940073405 7442054923514930396 16689418548191831905 6530112655890588980 13955275412595891699 9344018704239582201 10931522521485531166 17383158632093056534 8827718699861221868 16666649899274132805 8070014965090461704 4088467473708273166 16375516061149075075 5442198478663428846 17531297354041940298 3721699026592521840 13715023552646746541 17924194238484968865 17661638578876414761 10226442137036603380 14799760840259636649 5546729507131882435 444876397266922017 5741709374900154433 16181117879385100340 785947942801189024 14474306511653196878 8496562790071797588 14045947995288200672 14819750176935226740 14205275437987603662 2725156358151299481 17205421346244858900 17723574662312581126 5847630997002084644 8312775718172396491 15907399883464948043 10888348993006624635 8734444992097625715 13706719758956804972 10511828963417168839 4050805937069527117 1588028907101532984 2864692586040819235 9214194815369704690 2684077770231278630 14796397284164950440 8634345274326541097 747852290580541848 9002537512360548191 12681101558102583247 8528144968013149034 2972886015931695928 14744052666965420900 44992248668657279 2520042654616207704 4434118701123423556 937863348685886963 9352081080839570680 4309639041131792408 18004666650494543017 6444257665864004188 5940017891950802129 18105731052565952152 9732454915986431181 9702266432812220377 2446341801796821010 8285117939512151859 17120684179124081852 2333848327059123481 13345299242157305141 8150888564184431091 11536721992175476384 12749638713635141741 4501160410268303034 9744409817883966978 17862711790518069887 10650120816198930016 14036381079963785392 3467651141802118295 509967944689549951 13277764861264523562 7694519057390123998 1594629828845379384 9936773965246842104 5900412178402244111 17391736300326264606 18315236462509859529 17334567718719173819 14044880567197257793 11453122180625362132 14540867889998042821 11698928430081051789 2082712831068370633 6525594996286597613 11794493143720655691 18216792202291959283 583343608252252744 3293168511186779546 14446836088299783800 4874050484403732260 4543642859089124938 4867536405324102811 10136062737358071674 2684192488905960310 392661124902444438 11154730004666625443 8272471039229763071 7100767281656534155 1283730336865292307 11066082945966134154 3667249391371505188 1215443374346508712 14830072035413742450 12408529047271495250 2747322648780934504 9635858966811479224 15357009808601764177 5992262801060695203 5677656733851641256 12181691665323503394 14387467819592655236 6463062622266852808 10286223118588160529 16944258633576815214 15648074381625117496 14333301721418953735 10118543932036949642 887248474593681746 2973138835240770509 9201494694269275338 5350557805681228 3515261561756371103 1623703526886126827 12331938618539206718 9721359794558364258 10063531541921299079 14198353599086544385 6160086021708155088 16256859377247164982 2534469346307285927 8042561167325849577 13833342458142492630 9442764479246684172 11443362669269285042 17688339784438665907 3239607538538891201 901213385158874404 18148617042013324284 14714289465459494823 1642405611653376698 2743904514687184840 1749205003706414821 8927167021735600705 5183988521680176856 11834785952774377057 10857587577099701225 13440758682514178331 12975720757241342673 15496744631687938249 1744370853726074648 6591678160872824197 3002099261470237701 12934878826408193424 10444795916357032351 2376187295039442804 13606563973610010848 16867652365812708190 2607680458553097850 3276284586857887431 10442179351859312017 860217664613869692 15073099344380125520 3939613506800582065 85773594390481681 5553249428062032938 7286782504728725573 1217050264643653717 5502178900690957264 5345600229523263217 858091967963996178 14864879507771957482 1772849180224051997 14533698542164693220 10911780938092521823 12293320842870217092 12484232862657246324 18331028806186127043 10596265752041367841 17472655858837653910 11411007159281217139 4174986866948881689 11147429838641482165 16756579209339936166 1788122964248533496 11522383808757364691 10984923533661062854 736470996591892195 16231040635375033566 1902192772968651006 8022744304901875381 11138317415370388103 17935477347652473846 16297378176343245450 15917974854266798199 17752320996960504918 14589662481561576184 16396586308573721066 12137281695793341801 10476224950501478190 14449572496542998935 9396982643785484714 1244142285353051925 15747599387638214411 4213460744755939684 5614636633473513877 5570138378763070194 5306778283437902035 9949051578517949563 14276135645748028315 13180658835196244728 10190005043535012095 15984788181032895377 5905349929853462866 14947852881290321431 14463889063434030345 3925683649713592950 6561362815866662625 15780771456515723 1080631796059075767 232
+next_genome_id: 10000
+next_species_id: 22
 threshold: 6
 innovations:
   next_node: 14
@@ -58,7 +58,7 @@ innovations:
   connections: [[0, 5, 0], [0, 6, 5], [0, 8, 12], [0, 9, 14], [1, 5, 1], [1, 6, 6], [1, 10, 16], [1, 12, 20], [2, 5, 2], [2, 6, 7], [2, 7, 10], [3, 5, 3], [3, 6, 8], [3, 13, 22], [4, 5, 4], [4, 6, 9], [4, 11, 18], [7, 6, 11], [8, 6, 13], [9, 5, 15], [10, 5, 17], [11, 5, 19], [12, 6, 21], [13, 6, 23]]
   splits: [[0, 5, 9], [0, 6, 8], [1, 5, 10], [1, 6, 12], [2, 6, 7], [3, 6, 13], [4, 5, 11]]
 genomes:
-  - id: 9600
+  - id: 9900
     inputs: 5
     outputs: 2
     nodes:
@@ -80,117 +80,29 @@ genomes:
       - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
       - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
       - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 9601
+  - id: 9901
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.356086153501131, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5765584571940152, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8330882424554634, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.2783293446831612, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.521694189197172, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.553165466766737, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4849881361191824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1516853930110524, enabled: true}
-  - id: 9602
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.6507852381722854, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.1735842165404033, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.414291162693853, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
-  - id: 9603
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.18055924168378934, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3319633590357847, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1084252620169703, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.807291046805056, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.410567399787108, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -6.513397654903532, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8517082310598063, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.260507844615227, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.007992884654262511, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5649820658804074, enabled: true}
-  - id: 9604
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.06588755899844499, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.4006850318957493, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.336328341255651, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.900590883304542, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.502576776589446, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9467474517466743, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 9605
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
     connections:
       - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9421046380915952, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.051632911760981, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.9596978557526388, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38166433314094683, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.1873000702233334, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8380823000460903, enabled: true}
-  - id: 9606
+      - {innovation: 1, source: 1, target: 5, weight: -1.2883267211587697, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.6651227249496117, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7793777003717792, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.2752424201362822, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.39101658150001, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6433214720315094, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4490476537045537, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.4893085968654799, enabled: true}
+  - id: 9902
     inputs: 5
     outputs: 2
     nodes:
@@ -199,372 +111,42 @@ genomes:
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.0364530586344114, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.38223315664627466, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.751562588623332, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.907182015735738, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.553165466766737, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.25367482462133906, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3670520213509112, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2404348341602722, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6132617482899039, enabled: true}
-  - id: 9607
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9804079882413685, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1370069419057272, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.807291046805056, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.143756226347506, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4849881361191824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.017110490582290718, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.8331917960236335, enabled: true}
-  - id: 9608
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: identity}
     connections:
       - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8026435308489348, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1333520557037535, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9734555665981275, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
-  - id: 9609
+      - {innovation: 1, source: 1, target: 5, weight: 0.9176648153319952, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5289836505206227, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7690012863506619, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.814605095621949, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.758766698912897, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.883617104883115, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7272241041015257, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.03160681069248383, enabled: true}
+  - id: 9903
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6725552550910494, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1055236824326853, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5467287690991172, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.099200876141852, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8020066302418358, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9220042589307919, enabled: true}
-  - id: 9610
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.190345518454717, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -2.1030852948047762, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3277181678280396, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.1067457616203695, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1484008387114044, enabled: true}
-  - id: 9611
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8157250982087485, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.9433738144366566, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13263252519509539, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
-  - id: 9612
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.0364530586344114, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7787526562040943, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3958467071216816, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.758800129794775, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.345458874146628, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.054664766032273, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.20444789476082106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.573180472338217, enabled: true}
-  - id: 9613
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1556582920780012, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8407382864667399, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.75845596532853, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3370043211500593, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9415454189777837, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.8331917960236335, enabled: true}
-  - id: 9614
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.313076205813152, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4216001470656866, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5340932575861428, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.345458874146628, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.413256762411954, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.7437629516591708, enabled: true}
-  - id: 9615
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.12561007892345044, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -1.7270656940611107, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.550746296238963, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.4006850318957493, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38166433314094683, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7607262929569593, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
-  - id: 9616
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5929243159842312, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4789550334304645, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.19197011701530386, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.92871965020632, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.418622799078914, enabled: true}
-  - id: 9617
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.26331377820303703, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.578922553716919, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.15914608404756725, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7607262929569593, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
-  - id: 9618
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.7323819546605104, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5765584571940152, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.6323206220812714, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8942844178739187, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.553165466766737, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7003258506789836, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
-  - id: 9619
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6672365718786479, enabled: true}
-  - id: 9620
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.7202500060452635, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.19355516810588688, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5584365279249413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 9621
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.0364530586344114, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4220363567574221, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.4231380583111286, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.9802671017086166, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9753573431477824, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
-  - id: 9622
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.4006850318957493, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.10660603788649, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4065414448335012, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.502576776589446, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.280506350816311, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 9623
+      - {innovation: 2, source: 2, target: 5, weight: -2.2239806936096183, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.328805154637304, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.169115966100547, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8373971044996332, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5344301039055586, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.3865772242420053, enabled: true}
+  - id: 9904
     inputs: 5
     outputs: 2
     nodes:
@@ -576,567 +158,127 @@ genomes:
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8924320750755401, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.028964719652584, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.46743323122743446, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.75845596532853, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.099200876141852, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.519939695851087, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 9624
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.122421453797121, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.38964937685257317, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.11837931691720216, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.7499397328109207, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.06373527617677743, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.944120900533098, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
-  - id: 9625
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3319633590357847, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9769985038059606, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -2.074045097426503, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.3779100036949545, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.572774932399648, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.260507844615227, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.7903340749335253, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.13798163008274522, enabled: true}
-  - id: 9626
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.2416641210641677, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9795529299024033, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.32362392392927153, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.2962825876759725, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3404151369774152, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6978133169048876, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3558531939574287, enabled: true}
-  - id: 9627
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.0364530586344114, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3222775573240981, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.444234124638855, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.345458874146628, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.35369816773209695, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
-  - id: 9628
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 9629
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.2735746081131465, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6419433049040215, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.4706814161430659, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.2755822900102998, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8771515360993464, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.8331917960236335, enabled: true}
-  - id: 9630
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6485115119904685, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.8418643840720474, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7882593104002265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.877148765146936, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6565368997962406, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2745416552682132, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6132617482899039, enabled: true}
-  - id: 9631
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.611340150177018, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8407382864667399, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.6385873578588015, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.445529551614127, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9179702181427167, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8380823000460903, enabled: true}
-  - id: 9632
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.976806693782258, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7882593104002265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.877148765146936, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5425821590344047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.1133163720533477, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6132617482899039, enabled: true}
-  - id: 9633
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.122421453797121, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.4006850318957493, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2939242929043362, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.798766116775079, enabled: true}
       - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: 1.261515223507744, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3095901714914844, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
-  - id: 9634
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.171605115628421, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8157250982087485, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.008341881980798, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.20559101001652247, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5025491097601376, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
-  - id: 9635
+      - {innovation: 7, source: 2, target: 6, weight: -0.9221295167316467, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1313296101323418, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9905
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.0364530586344114, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.38223315664627466, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3853727705811945, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.852470710673951, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.250955364042603, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.122004234254489, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7860099669229801, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3670520213509112, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.35369816773209695, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6101232803446892, enabled: true}
-  - id: 9636
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.4555341760551548, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -1.6885001124875914, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.297419746235677, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1004173913871624, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.587991302770674, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.223055581174221, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.4208551737087949, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
-  - id: 9637
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4408135398231136, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.29409340063129, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.048427374982391, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9253559398775777, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8771515360993464, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
-  - id: 9638
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.2603966664247339, enabled: true}
       - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9783372050852683, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6686232131896135, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.8623794594869576, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1484008387114044, enabled: true}
-  - id: 9639
+      - {innovation: 3, source: 3, target: 5, weight: 0.0526888282030733, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.71207503463393, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.1832757911489935, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.4393458681500317, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5344301039055586, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9906
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.2176728033378628, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5977233641270989, enabled: true}
       - {innovation: 2, source: 2, target: 5, weight: -1.6651227249496117, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.025980116505315953, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6300851414495783, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7350853459350397, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.600032258922795, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.9492853396894938, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.2783373023216642, enabled: true}
       - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
-  - id: 9640
+  - id: 9907
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9804079882413685, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.807291046805056, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.836328814883418, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.9538680542858273, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4849881361191824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5576045606640886, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.12779026327686135, enabled: true}
-  - id: 9641
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.2332456816494624, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.131890936254582, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.1408673517930033, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.5087945136346237, enabled: true}
-  - id: 9642
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8363894728029322, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.48003853720454925, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.907182015735738, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7361581275294247, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3670520213509112, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.158684539368812, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.2101761345601694, enabled: true}
-  - id: 9643
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.5938993291169203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5455698253594581, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.18751532526008052, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9253559398775777, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7324391071662584, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
-  - id: 9644
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.122421453797121, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9337438036277961, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.38964937685257317, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.08116748408147012, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.876400369266833, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3277181678280396, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -1.9602625867342642, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7353307777251312, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4648694574286751, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.017464669015981, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3206813423339221, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
       - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
-  - id: 9645
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9908
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.2176728033378628, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.550746296238963, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.0511949041140825, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.718394410168828, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.38166433314094683, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.08562803744320768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9067032521053968, enabled: true}
-  - id: 9646
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.2307858672374494, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.26331377820303703, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.1651648437315636, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5584365279249413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.2831706925735733, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4305527578845243, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.969623329847477, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.6372803867504997, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
       - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 9647
+  - id: 9909
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.1317430197370382, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.7338326340268309, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9546118506911379, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -2.353786002561471, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.3779100036949545, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.572774932399648, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.2317154769038665, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.7903340749335253, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.13798163008274522, enabled: true}
-  - id: 9648
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.263804420294714, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.9601481478581215, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.3779100036949545, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.12297208360772, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.260507844615227, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5735335613382149, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.13798163008274522, enabled: true}
-  - id: 9649
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.0443398423958459, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.806015627440587, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4648694574286751, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.814605095621949, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2711949776309375, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1164954883132652, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 9910
     inputs: 5
     outputs: 2
     nodes:
@@ -1149,258 +291,82 @@ genomes:
       - {id: 6, kind: output, activation: sigmoid}
     connections:
       - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.014877781003067414, enabled: true}
       - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.47255163136748557, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.836328814883418, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.008341881980798, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4126839055028568, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.596938585582027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6069077723276814, enabled: true}
       - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5576045606640886, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
-  - id: 9650
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.44324057187202204, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5377484770477059, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.8443861916868123, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.458377872436752, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.12297208360772, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.40188142472640265, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.132387199153614, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
-  - id: 9651
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.0364530586344114, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8780583349924214, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7347135792867102, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.328991068116969, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.0026067276991644794, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.502576776589446, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7720690657459488, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6172313988404575, enabled: true}
-  - id: 9652
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.0364530586344114, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.38223315664627466, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.214780820018229, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8341688517802933, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.5346354888973206, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.007926265195113302, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.25367482462133906, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.35369816773209695, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
-  - id: 9653
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9804079882413685, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.07922154539212467, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.807291046805056, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.836328814883418, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.008341881980798, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.941366817451988, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8771515360993464, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.12779026327686135, enabled: true}
-  - id: 9654
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.976806693782258, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.26331377820303703, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3645327045077678, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.303606150693564, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5425821590344047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3203652596322446, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.0959201570714443, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.8923442062664662, enabled: true}
-  - id: 9655
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6970875129892875, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.907779416244675, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5672389228143522, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.8331917960236335, enabled: true}
-  - id: 9656
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.9382110982989338, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3319633590357847, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.941059703862158, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.929441553502304, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3073308638441294, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.6023237196974196, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.7903340749335253, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.13798163008274522, enabled: true}
-  - id: 9657
+      - {innovation: 8, source: 3, target: 6, weight: -1.411400001898646, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.3071294885803828, enabled: true}
+  - id: 9911
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.0517051855294364, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.028964719652584, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.9795422549143296, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.3669233323848005, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.75845596532853, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.223055581174221, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7948542200153818, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.02274504313472603, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8873847592104029, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 9658
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.122421453797121, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.38964937685257317, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.18751532526008052, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.976114568944505, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7317681691492215, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
-  - id: 9659
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.976806693782258, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7882593104002265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.877148765146936, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.8436453248999, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4849881361191824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.3503538659232487, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.599832214060361, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.12779026327686135, enabled: true}
-  - id: 9660
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.0364530586344114, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.790006960118266, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3853727705811945, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4846248505858557, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.566619515541715, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7946866591726308, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3670520213509112, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.35369816773209695, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.421117070588926, enabled: true}
-  - id: 9661
+      - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.5519231893984329, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.43013860164463, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.16445021757743247, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6706383795149102, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.014106200745111819, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9912
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.7418397713092375, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.569042629233104, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.19537297676596532, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.3041645045845405, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9913
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5977233641270989, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.15780809660715034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7350853459350397, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3548981172297145, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.883617104883115, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1516853930110524, enabled: true}
+  - id: 9914
     inputs: 5
     outputs: 2
     nodes:
@@ -1413,82 +379,38 @@ genomes:
       - {id: 6, kind: output, activation: sigmoid}
     connections:
       - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7974731400238179, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.2239806936096183, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5088729060674507, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.014740225137288065, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.4176376798996906, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
       - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07140034087096003, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5344301039055586, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
-  - id: 9662
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9221295167316467, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8231665910463883, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1516853930110524, enabled: true}
+  - id: 9915
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7882593104002265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.8292333110201386, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5425821590344047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.280506350816311, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
-  - id: 9663
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.2307858672374494, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0563331617242349, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.19197011701530386, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.032231894709934, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.572774932399648, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5584365279249413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.7903340749335253, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
-  - id: 9664
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.0364530586344114, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.19197011701530386, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5584365279249413, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.23307338436819147, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8806155266302198, enabled: true}
-  - id: 9665
+      - {innovation: 0, source: 0, target: 5, weight: -0.241842758026944, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5977233641270989, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5289836505206227, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.47705831412691335, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.814605095621949, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7460763190497393, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.883617104883115, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9734555665981275, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9916
     inputs: 5
     outputs: 2
     nodes:
@@ -1500,61 +422,17 @@ genomes:
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.122421453797121, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.38964937685257317, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.18751532526008052, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.939671077197774, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.19816478401432744, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
-  - id: 9666
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3603234504830906, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7248110267692279, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.2239806936096183, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.807291046805056, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.0474520910702894, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.553165466766737, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4849881361191824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8802003152374493, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5128325914490447, enabled: true}
-  - id: 9667
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3831955326336116, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6411620888633874, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.4465236703346076, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.8870458188045167, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.449873966773383, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7607262929569593, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5128325914490447, enabled: true}
-  - id: 9668
+      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.014877781003067414, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4939256615728174, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6069077723276814, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.32761751786703985, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.3071294885803828, enabled: true}
+  - id: 9917
     inputs: 5
     outputs: 2
     nodes:
@@ -1566,39 +444,105 @@ genomes:
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.053597624439437, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.12633930324490256, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.42509102383383346, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.0283763590570616, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2671018573391413, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2612798489986132, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.044297976131904, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2248823658000667, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3585456384433285, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9399851027613713, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 9918
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.3351351550098385, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.485933805919098, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.743912862041791, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2612798489986132, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.297564833858799, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4545303591948855, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3585456384433285, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0435189462588548, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.230708131436408, enabled: true}
+  - id: 9919
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.611340150177018, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.014740225137288065, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6385873578588015, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.445529551614127, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9381310272411053, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.3630937576008937, enabled: true}
-  - id: 9669
+      - {innovation: 7, source: 2, target: 6, weight: -1.659883924698593, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8231665910463883, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.951286230088294, enabled: true}
+  - id: 9920
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.9619899942791421, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.2176728033378628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.651468214564185, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2887430481892705, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.2744414458414965, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2248823658000667, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.421738871083761, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9399851027613713, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9540077338724766, enabled: true}
+  - id: 9921
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.465029878422055, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.19622908217366977, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.836328814883418, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.97850502058061, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.30845291514093154, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5576045606640886, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 0.8266622868276279, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8080649469218439, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.585253346184228, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -2.795184172708729, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.2634173633208512, enabled: true}
       - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 9670
+  - id: 9922
     inputs: 5
     outputs: 2
     nodes:
@@ -1608,19 +552,195 @@ genomes:
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.976806693782258, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7882593104002265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8289020775390319, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.877148765146936, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.078749459887222, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5425821590344047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.280506350816311, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6132617482899039, enabled: true}
-  - id: 9671
+      - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.2239806936096183, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.816872037720276, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.261515223507744, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9221295167316467, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.585321999131453, enabled: true}
+  - id: 9923
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.34551998016614327, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7350853459350397, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.814605095621949, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.883617104883115, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.3863788975525413, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9924
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8894791333984142, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8363894728029322, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.328805154637304, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.16445021757743247, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.1550318235472523, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9734555665981275, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.0420875663247435, enabled: true}
+  - id: 9925
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4041752348778327, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.485933805919098, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.439739897138224, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.94648159907522, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5088987915289325, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.572774932399648, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3643052667094842, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9734555665981275, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6672906668315006, enabled: true}
+  - id: 9926
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.028964719652584, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.969623329847477, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8181874089320722, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.4897810293161151, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9927
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.0283763590570616, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2248823658000667, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.6733165913053645, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9399851027613713, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1001231736141075, enabled: true}
+  - id: 9928
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.5191341358125143, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.7742593408913836, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.468794748703585, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.3543905448245491, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7032251499779505, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.7005782577181794, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.16239861777040154, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 9929
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5977233641270989, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6984583923805978, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7350853459350397, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.6611332407018047, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.024257958292724, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.4393458681500317, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9734555665981275, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9930
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.9619899942791421, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.2176728033378628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.31185391433058, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.7104252212429443, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2887430481892705, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.52473872188663, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.465800807818689, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2232120525204, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9734555665981275, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.0420875663247435, enabled: true}
+  - id: 9931
     inputs: 5
     outputs: 2
     nodes:
@@ -1629,174 +749,86 @@ genomes:
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: 1.028964719652584, enabled: true}
       - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.099200876141852, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3277181678280396, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.9321074474729032, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 9672
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.3802089916295373, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8780583349924214, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09179522298666143, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.345458874146628, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3277181678280396, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.8623794594869576, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.35369816773209695, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1484008387114044, enabled: true}
-  - id: 9673
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5591161053632798, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.06588755899844499, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6381161242582105, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8407382864667399, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.6385873578588015, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.458377872436752, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.12297208360772, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9885893061125888, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.17283157453605968, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8380823000460903, enabled: true}
-  - id: 9674
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3319633590357847, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.8995177727459502, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.836328814883418, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5517367793240678, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.260507844615227, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.30819098677862355, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.49312681102991507, enabled: true}
-  - id: 9675
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9326243471853668, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.2248944919621612, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.621695509214325, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8157250982087485, enabled: true}
       - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.223055581174221, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5384602218656054, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3431902331152754, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8183633336520117, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6330277113248249, enabled: true}
-  - id: 9676
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.282918213977045, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.54069981897497, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.29863309993057263, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9932
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8534199284472817, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6215201481110842, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6381161242582105, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36081385199620236, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.601467859100918, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.9538680542858273, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.12297208360772, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8802003152374493, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5974589384230351, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5128325914490447, enabled: true}
-  - id: 9677
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.2307858672374494, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.19197011701530386, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.999184580704167, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.4412904566787978, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.4134332198762579, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2633907757200316, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.445529551614127, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
       - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
-  - id: 9678
+      - {innovation: 8, source: 3, target: 6, weight: -0.5590890082813433, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9933
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4041752348778327, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.439739897138224, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.969623329847477, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.7660524157890665, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8181874089320722, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9934
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.7644561339759872, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.06588755899844499, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3853727705811945, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8407382864667399, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.6385873578588015, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.202903146011326, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7860099669229801, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.35369816773209695, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.2538054205059073, enabled: true}
-  - id: 9679
+      - {innovation: 0, source: 0, target: 5, weight: -2.2676694822038668, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.38241839705152003, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.278968415163591, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8157250982087485, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.249335734589229, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.3546970118400264, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
+  - id: 9935
     inputs: 5
     outputs: 2
     nodes:
@@ -1804,65 +836,65 @@ genomes:
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4216001470656866, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4830088201597135, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.8623794594869576, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.2993143917006975, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 9680
+      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.38241839705152003, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.278968415163591, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.21382576488702365, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2887430481892705, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.359873263992714, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.249335734589229, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.421738871083761, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9399851027613713, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
+  - id: 9936
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: cosine}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: gaussian}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3831955326336116, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.5428460000127555, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.26331377820303703, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9922857999912846, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.4006850318957493, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.97850502058061, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.923130552411562, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7607262929569593, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 9681
+      - {innovation: 0, source: 0, target: 5, weight: -1.611340150177018, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.5285979682790516, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6385873578588015, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.36440053101926045, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9937
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6768101795949604, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.606582630729944, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6381161242582105, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8407382864667399, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.8443861916868123, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.9596978557526388, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.46158228975633553, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8380823000460903, enabled: true}
-  - id: 9682
+      - {innovation: 0, source: 0, target: 5, weight: -1.8894791333984142, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.014877781003067414, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.596938585582027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.16445021757743247, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.4897810293161151, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.033394485659246076, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9938
     inputs: 5
     outputs: 2
     nodes:
@@ -1871,218 +903,328 @@ genomes:
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: cosine}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.122421453797121, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.10711946118725191, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.38964937685257317, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6359660109109736, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.834475406926754, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.573259896512575, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.752120257720341, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
-  - id: 9683
+      - {innovation: 0, source: 0, target: 5, weight: -1.8098367145030374, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.651468214564185, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2887430481892705, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6338170640613, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2711949776309375, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9399851027613713, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5340156000525826, enabled: true}
+  - id: 9939
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.379409993050159, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8363894728029322, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1333520557037535, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.465800807818689, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6688577885809038, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9734555665981275, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.0420875663247435, enabled: true}
+  - id: 9940
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4041752348778327, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.485933805919098, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.439739897138224, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.94648159907522, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.14855648080535122, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.230708131436408, enabled: true}
+  - id: 9941
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.8213279941307134, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9379978784737232, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.6541484449038584, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8407382864667399, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.75845596532853, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.389508872132331, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9415454189777837, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
-  - id: 9684
+      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6179720364214776, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4648694574286751, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.235344187922125, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.710285454516653, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.4997235166243517, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9942
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.338208009857915, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.7077268437736277, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8002193725709627, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.40985943245069123, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.46172036185253673, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.550659742245331, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.3546970118400264, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
+  - id: 9943
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.7638821665442572, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.8995177727459502, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
       - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.13798163008274522, enabled: true}
-  - id: 9685
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6912119363241374, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2309838527765369, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.0557825026833982, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.9538680542858273, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4849881361191824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5576045606640886, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.12779026327686135, enabled: true}
-  - id: 9686
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9804079882413685, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.807291046805056, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.3779100036949545, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.572774932399648, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8802003152374493, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.007992884654262511, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.13798163008274522, enabled: true}
-  - id: 9687
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.0036973600835424, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.244718714984258, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8787545816188261, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.38785497118510137, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.8331917960236335, enabled: true}
-  - id: 9688
+      - {innovation: 5, source: 0, target: 6, weight: -4.990382723492927, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8821753168396961, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5735078220732543, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.16239861777040154, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9944
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6470110476857732, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.3009248587019173, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.527774291320441, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.2606091770848729, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5344301039055586, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
+  - id: 9945
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
       - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.44016779629919967, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.807291046805056, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.1234176421743296, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.9538680542858273, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.38241839705152003, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.278968415163591, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9019562523298319, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.3268247880783464, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.1581831249454304, enabled: true}
       - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.44846663896021294, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6738245784063384, enabled: true}
-  - id: 9689
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1516853930110524, enabled: true}
+  - id: 9946
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4319952159918903, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.556969976557848, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3930165548287493, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9221295167316467, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1516853930110524, enabled: true}
+  - id: 9947
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.801404672958534, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.8443861916868123, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.6650758057879465, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.12297208360772, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9885893061125888, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7607262929569593, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.522213084556467, enabled: true}
-  - id: 9690
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.1788903482823543, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.40546587796678, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6902654445764085, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.94648159907522, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.634427895918589, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.572774932399648, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9399851027613713, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.230708131436408, enabled: true}
+  - id: 9948
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.2307858672374494, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.38223315664627466, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3853727705811945, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.08041316217630198, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.823157849728381, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7860099669229801, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3670520213509112, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6132617482899039, enabled: true}
-  - id: 9691
+      - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6122414877647345, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1152088859944667, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.9986009951101007, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.2606091770848729, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
+  - id: 9949
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0874843091283397, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.7459001054462564, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.38564210169648, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.188008215152485, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.0950604127764831, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.09922962831033999, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
+  - id: 9950
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.4488473685864767, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.028964719652584, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.791496453000895, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7356040095649455, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.969623329847477, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.16445021757743247, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5309131624919001, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.606086080688756, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9951
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.122421453797121, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.37332133136662016, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8407382864667399, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.967373673975575, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.9596978557526388, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9253559398775777, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5656479619743104, enabled: true}
-  - id: 9692
+      - {innovation: 0, source: 0, target: 5, weight: -3.3097212953278676, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.22203887622702734, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1333520557037535, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.687266440387065, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.465800807818689, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.16239861777040154, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.0420875663247435, enabled: true}
+  - id: 9952
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8894791333984142, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.1709645707703824, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.47306347449381986, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.328805154637304, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.35959351057074207, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.4897810293161151, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4490476537045537, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9953
     inputs: 5
     outputs: 2
     nodes:
@@ -2094,17 +1236,193 @@ genomes:
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.7729489501558275, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6237300199400313, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0225107772275757, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.336328341255651, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5408323842611145, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8384634464959864, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.8331917960236335, enabled: true}
-  - id: 9693
+      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.367470846344354, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.0750971075310272, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.596938585582027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.2435663181686, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.2574899285750942, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.16239861777040154, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5721254078273816, enabled: true}
+  - id: 9954
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.4556507885692738, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.2831706925735733, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3007465321999638, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.969623329847477, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.5766245696511554, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8181874089320722, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9955
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.3009248587019173, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4648694574286751, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.26105492577267264, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.05237167999649789, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3239885247149954, enabled: true}
+  - id: 9956
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.10351344561586284, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5977233641270989, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5968896626011433, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5090713177318307, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.465800807818689, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.636575665656097, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9734555665981275, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9957
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.414477482408187, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3007465321999638, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.235344187922125, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9958
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3803615604395533, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.485933805919098, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4648694574286751, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.94648159907522, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8608830429538425, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5060548009675271, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8612505540321005, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9386725422018267, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 9959
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.448746807516796, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.429163948769989, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.8595001364309025, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3007465321999638, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.969623329847477, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8181874089320722, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.218679362375307, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9960
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.2239806936096183, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.8079425163045992, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.261515223507744, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9221295167316467, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1516853930110524, enabled: true}
+  - id: 9961
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.966992601405005, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.014740225137288065, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.3740030993481258, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8879440739586284, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6385873578588015, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8231665910463883, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.951286230088294, enabled: true}
+  - id: 9962
     inputs: 5
     outputs: 2
     nodes:
@@ -2113,20 +1431,64 @@ genomes:
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.014877781003067414, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.7365565139219754, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.087551940365138, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6069077723276814, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0211802467738536, enabled: true}
+  - id: 9963
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5035596144641377, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3319633590357847, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.9405050508952384, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.8738392897185516, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.05578439755674264, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.260507844615227, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3095901714914844, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6579665730388965, enabled: true}
-  - id: 9694
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4041752348778327, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.485933805919098, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8597861676390064, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.034291426749475, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.710285454516653, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.572774932399648, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6843979894997214, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
+  - id: 9964
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6470110476857732, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.9997512074771602, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -2.2515565754371503, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.540580920874144, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6138863055159528, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.43824974555633617, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.260784887817474, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.902272898078613, enabled: true}
+  - id: 9965
     inputs: 5
     outputs: 2
     nodes:
@@ -2135,86 +1497,746 @@ genomes:
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.807291046805056, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.836328814883418, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.007830317336735, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4849881361191824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5576045606640886, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.8331917960236335, enabled: true}
-  - id: 9695
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.1159448165958166, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.028964719652584, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.20913483936621424, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8407382864667399, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.750677297208718, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.641667044409005, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.04734518652205133, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
-  - id: 9696
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9844296954845788, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -2.0428907367712164, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.552623894106389, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.118448719621732, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7860099669229801, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3670520213509112, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.35369816773209695, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6132617482899039, enabled: true}
-  - id: 9697
+      - {innovation: 0, source: 0, target: 5, weight: -2.3317329830857543, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6879601720367412, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.6651227249496117, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2612798489986132, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2248823658000667, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.382620730907644, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.36717926650192423, enabled: true}
+  - id: 9966
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.0364530586344114, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.38223315664627466, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6765856802273835, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.45488044306899555, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.836328814883418, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.8397194719866814, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8393337883427737, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3710174763760146, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.35369816773209695, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6132617482899039, enabled: true}
-  - id: 9698
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5977233641270989, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5289836505206227, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7350853459350397, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.500132172915129, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.3196396992252195, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.025980116505315953, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2711949776309375, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9734555665981275, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 9967
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.2408420688893702, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.806015627440587, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4107627173447763, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3024933931466917, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.2626661157980066, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 9968
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.2823684287675763, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.7456108272885892, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.806015627440587, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4648694574286751, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.17914362458890792, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2711949776309375, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9386725422018267, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 9969
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6470110476857732, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.3009248587019173, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.394675575820154, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.45873239108248653, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6126366668020036, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3651590991858285, enabled: true}
+  - id: 9970
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.08210914240202905, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.300224691808338, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.6651227249496117, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.3543905448245491, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.39101658150001, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.21245358935932632, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5788058018261326, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4490476537045537, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6902614936612379, enabled: true}
+  - id: 9971
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3064708230585613, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.2176728033378628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.651468214564185, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2887430481892705, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2248823658000667, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.421738871083761, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9399851027613713, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.7025762959397255, enabled: true}
+  - id: 9972
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.611340150177018, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8210101360499502, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.2833028981766992, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.747653740153301, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.445529551614127, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.46172036185253673, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.4393458681500317, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.4924700682293164, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2313404020190728, enabled: true}
+  - id: 9973
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.367470846344354, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.258642386231653, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8002193725709627, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.0251744574829607, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.710285454516653, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7166745113899752, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5576045606640886, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
+  - id: 9974
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.495183773813313, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5977233641270989, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.3722726025704817, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7350853459350397, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.37791010857182, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.025980116505315953, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5093591584650925, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.34653179063688166, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4929768611050944, enabled: true}
+  - id: 9975
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.762340821808908, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.301962142379936, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.3543905448245491, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.328805154637304, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.025980116505315953, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.4897810293161151, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5344301039055586, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 9976
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.3009248587019173, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1501316155207668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6315295883398735, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.54069981897497, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.3546970118400264, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
+  - id: 9977
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.2214788586591245, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5289836505206227, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7350853459350397, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.814605095621949, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.883617104883115, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9734555665981275, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.3671385545384004, enabled: true}
+  - id: 9978
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.029743215407433, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8356513045790154, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.034291426749475, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.875414689021786, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2248823658000667, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8987464272144289, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.040983760769405, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6491666802472276, enabled: true}
+  - id: 9979
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6923013399293385, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.0774390612700247, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.6651227249496117, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8002193725709627, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2612798489986132, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.912323243132955, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.249335734589229, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5576045606640886, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.975567893086609, enabled: true}
+  - id: 9980
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.197268847384236, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.2831706925735733, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3007465321999638, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.2719849735674078, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4586998157263948, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5314279103999633, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0879989297004613, enabled: true}
+  - id: 9981
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8894791333984142, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6782354454272845, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.288970940839668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.328805154637304, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.16445021757743247, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5344301039055586, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9982
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.0739084978918254, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.367470846344354, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1333520557037535, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.674864126264117, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7468444556396203, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.16239861777040154, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9983
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.367470846344354, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1333520557037535, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.445529551614127, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.7057071725153792, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5455903816046859, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9984
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.764558896687647, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.2176728033378628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.651468214564185, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.1991016039353073, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.045818124159577, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.0738338230328384, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.4862372598070757, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9734555665981275, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7360729139905561, enabled: true}
+  - id: 9985
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6470110476857732, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.6835439680361706, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6521019392532903, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5308699550563286, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.230708131436408, enabled: true}
+  - id: 9986
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6963717836493384, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.806015627440587, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.104876229877691, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.025980116505315953, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3696199462255392, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9386725422018267, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 9987
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.367470846344354, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1333520557037535, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.81743362657137, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.16239861777040154, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9988
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8363894728029322, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.323428740511981, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.192092232620531, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6069077723276814, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.2626661157980066, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.0420875663247435, enabled: true}
+  - id: 9989
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.21439634327416, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.2883267211587697, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.1356633973454286, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.3543905448245491, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.39101658150001, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.025980116505315953, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.03498859998364, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.0140941662120115, enabled: true}
+  - id: 9990
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.4523877734463988, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3007465321999638, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.969623329847477, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8181874089320722, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.54069981897497, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5533103839891026, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9991
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3572967065965216, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.028964719652584, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3555965984581944, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.328805154637304, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.16445021757743247, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.4897810293161151, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5344301039055586, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9992
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.8183051901056655, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8157250982087485, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.235344187922125, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.396451367595935, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.3539619603489936, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9993
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.367470846344354, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2393945481443427, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1333520557037535, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.3362367155083654, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6069077723276814, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.16239861777040154, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.3071294885803828, enabled: true}
+  - id: 9994
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.048486574382914, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.729639600696502, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.6651227249496117, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4648694574286751, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2612798489986132, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6656302690957743, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.1841615386360969, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2711949776309375, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9386725422018267, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.38513671657059, enabled: true}
+  - id: 9995
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.2831706925735733, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.4523877734463988, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3007465321999638, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6315295883398735, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.8475907971542496, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 9996
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.7580323104600133, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.2239806936096183, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.2316675734159557, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.16239861777040154, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8275937577110581, enabled: true}
+  - id: 9997
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.812736687396826, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.278968415163591, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8002193725709627, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2612798489986132, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.973696950871308, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8379681464515427, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9399851027613713, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
+  - id: 9998
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.838587362131522, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.028964719652584, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.6651227249496117, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.09866341296537362, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.0089521311413579, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.4897810293161151, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4490476537045537, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 9999
     inputs: 5
     outputs: 2
     nodes:
@@ -2223,70 +2245,48 @@ genomes:
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8780583349924214, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36081385199620236, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.8443861916868123, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.031567364238545, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.5474894652842264, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.41163855346962375, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9579221323707265, enabled: true}
-  - id: 9699
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4041752348778327, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8341688517802933, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.935415141067347, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.572774932399648, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.260507844615227, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.7903340749335253, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -1.611340150177018, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.19261155440845065, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6385873578588015, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.445529551614127, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4063073307092462, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5908763452469579, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.7262424475010925, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.951286230088294, enabled: true}
 species:
   - id: 18
     best_fitness: 10
     last_improved: 67
     created: 66
-    members: [9600, 9601, 9602, 9603, 9604, 9605, 9606, 9607, 9608, 9609, 9610, 9611, 9612, 9613, 9614, 9615, 9616, 9617, 9618, 9619, 9620, 9621, 9622, 9623, 9624, 9625, 9626, 9627, 9628, 9629, 9630, 9631, 9632, 9633, 9634, 9635, 9636, 9637, 9638, 9639, 9640, 9641, 9642, 9643, 9644, 9645, 9646, 9647, 9648, 9649, 9650, 9651, 9652, 9653, 9654, 9655, 9656, 9657, 9658, 9659, 9660, 9661, 9662, 9663, 9664, 9665, 9666, 9667, 9668, 9669, 9670, 9671, 9672, 9673, 9674, 9675, 9676, 9677, 9678, 9679, 9680, 9681, 9682, 9683, 9684, 9685, 9686, 9687, 9688, 9689, 9690, 9691, 9692, 9693, 9694, 9695, 9696, 9697, 9698, 9699]
+    members: [9900, 9901, 9902, 9903, 9904, 9905, 9906, 9907, 9908, 9909, 9910, 9911, 9912, 9913, 9914, 9915, 9916, 9917, 9918, 9919, 9920, 9921, 9922, 9923, 9924, 9925, 9926, 9927, 9928, 9929, 9930, 9931, 9932, 9933, 9934, 9935, 9936, 9937, 9938, 9939, 9940, 9941, 9942, 9943, 9944, 9945, 9946, 9947, 9948, 9949, 9950, 9951, 9952, 9953, 9954, 9955, 9956, 9957, 9958, 9959, 9960, 9961, 9962, 9963, 9964, 9965, 9966, 9967, 9968, 9969, 9970, 9971, 9972, 9973, 9974, 9975, 9976, 9977, 9978, 9979, 9980, 9981, 9982, 9983, 9984, 9985, 9986, 9987, 9988, 9989, 9990, 9991, 9992, 9993, 9994, 9995, 9996, 9997, 9998, 9999]
     representative:
-      id: 9526
+      id: 9825
       inputs: 5
       outputs: 2
       nodes:
         - {id: 0, kind: input, activation: sine}
-        - {id: 1, kind: input, activation: sine}
+        - {id: 1, kind: input, activation: sigmoid}
         - {id: 2, kind: input, activation: sine}
         - {id: 3, kind: input, activation: gaussian}
         - {id: 4, kind: input, activation: identity}
         - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sigmoid}
+        - {id: 6, kind: output, activation: cosine}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -0.2615199057514238, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -2.508564766189452, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -1.632288761705953, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 1.9620702529264609, enabled: true}
+        - {innovation: 0, source: 0, target: 5, weight: -3.205907608759414, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.38223315664627466, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -0.053598133610834375, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -0.852470710673951, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -4.451123308820343, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -3.763813267045882, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.7860099669229801, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.5177015376103964, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.6833627766162869, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 1.472244963879998, enabled: true}
 champion:
   fitness: 10
   generation: 29
@@ -2410,4 +2410,7 @@ history:
   - [93, 10, 1.29258452680054, 2.5776646412239135, 0, 9300, 1, 6, 10, 0]
   - [94, 10, 1.2456489832698008, 2.4677484417708686, 0, 9400, 1, 6, 10, 0]
   - [95, 10, 0.8292731260781714, 1.836684991552276, 0, 9500, 1, 6, 10, 0]
-# checksum fnv1a64 7e4481fca567e5fc
+  - [96, 10, 1.4622283367521454, 2.7557012890126322, 0, 9600, 1, 6, 10, 0]
+  - [97, 10, 1.3947672783032738, 2.8040565943790416, 0, 9700, 1, 6, 10, 0]
+  - [98, 10, 1.372800763705644, 2.6303334098051847, 0, 9800, 2, 6, 10, 0]
+# checksum fnv1a64 48ab2edd36a2cbad

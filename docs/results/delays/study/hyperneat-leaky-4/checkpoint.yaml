@@ -1,5 +1,5 @@
 taugait_checkpoint: 1
-generation: 97
+generation: 100
 inputs: 5
 outputs: 2
 config: |
@@ -48,9 +48,9 @@ config: |
   input_activation: sigmoid
   output_activation: sigmoid
 
-rng: 4286819871505394467 16655732241657973690 2731770464417144300 7362306689224113570 2239261784975199436 4360747745300016133 477296278725623461 18300475129682657945 16762956257415415124 8426562605505769779 11900457733183219601 6249907186387635983 12868163331749561645 17306507127023806812 17824138738484917050 16972138491309180965 4500792589509315648 8895187695336846658 17371626420047466772 13503733597738848198 4476198740671448867 6521118739478423809 5027606129839499592 3820866842398942632 17680578686209932093 2591212280225896402 3487614426179597550 8162963754069387749 8953839937817630092 2515091382947383435 14625056506114632851 16734980504705878223 2353773813191644162 5825499881202470413 11175804355545948714 15674178223005305188 12050855188327458728 18051689479281435766 4248308357425621353 5516784826044367926 17140604664843782184 12387127854121301147 13502589455739684160 13364597577230911191 14978380880092507927 1041094780951332276 11628058033954280771 16078252875420051779 14633259782940712425 10420100971289012434 17051756078875329057 16949926997364725204 16617461388100827143 3089679442999206975 12850855146018165629 4547541961640105109 13590528406642544749 3587293028017641928 11752250786969015067 15885427336665192032 18275300768995838599 9062049314288307566 9475038959850597106 4921834763364107260 4103979898016409608 7649470112878935391 15496219155249343001 3830843049574864328 12400529392932395960 492506914122633761 3815859755542916744 16808642735578378881 13804409756072277201 15028681376763097380 15681984415102658782 9923010414474734164 12237235448665249681 14864022001138109148 9636911983398785655 13440707132128017363 14138124008589922977 11445086729387581388 18159021037715875181 10142606231140680355 8500295316817350505 8345453285053797199 14149667290298516114 3386189428826239643 7653019096018785461 4017783465035354336 11160540235064897356 6242801432191402757 17285853642006207808 7887177355823575738 8895456972446725317 10861779095875334361 1427600022969180226 18049221316352761970 8980765525856506463 7075205287542371655 3899956654808195959 15038753372413497349 1904091067502357341 8296614717651858059 12098845844077517728 2274197983877841637 14244144669839322770 5036458332370774454 1169442425137527264 13124475249894531338 8773772991462106880 2973475917174376500 11540076509130364184 9835067026752659906 17631510019523433435 6219859677369781142 2276411917213414889 11261891677382283596 6412288056540872726 16898046011294690167 7366987368885397947 12636124412278258529 17571356463376533174 12371338087092601499 5110225266999308367 480393905367299928 11477346486408579230 6935903756832727117 9920448647145466450 6094024322870623855 4568502804435728572 10112546216942486688 7056111407425669249 14768598819555995468 253827153661181905 11782556434232859938 258378787662094250 13894195257542757053 16605007165043804698 16457747278038272623 17847544006809329227 238575701925804306 17810371619794452419 11575504251088475127 15590847790654732400 755197869786547347 5766317670905531729 6770221338806327352 6330823081744462731 1250204986401638904 8657414288495462654 8337925513512508807 12083666378130312259 10159577565049810565 6627488604624572484 6283718345691680614 6572465497799886257 14304936445140753696 9612192922085989399 1298959799247077342 770818714899503104 10547862514815521886 1068213099734457394 14905682546163507221 2928168997291758885 11092102525302679035 15306234785424991750 9540951986665683175 10628453333797242526 13453416995324299525 16360073050617880672 16219996342753713666 6640189537749732060 6875958999618940241 8687378123378365951 9817864721222183512 15289720745965412197 15010656317680924326 13789655427571323091 16162566957930052345 17598790564407232736 4125028858837147211 16834400826031791632 1205721568798915463 16732510029628856508 2031007183705780791 112538704146408230 1798328295379604263 6105967957712873689 13160239984637077295 1958339910294097975 10205638611532235358 14024401579293129142 321744250231177137 10477527169529537975 7398221537582369855 1976569913649293752 12051589229297008728 9345791122683443633 485794843411477969 9820698489333192650 2041095893801933058 9992792580512776423 18346605950957087418 7276941178509841206 14453932360803002674 16779579209274875955 15908722127014298423 11741573482727923365 18230799558087955425 8875957433250984922 6462091778292132764 5678013725983239339 16998262732283160497 4064155975275293402 5834309983737969361 3452732369764050567 18109988501606624947 17373699340229448655 4481574426870559496 16253059837739700975 16252658413482540563 15978533677008932589 15743271264250768385 7561700351124743800 17749062187507835546 14954817708585400250 10456815211531083660 5158653334369114697 17763151075766673199 12658547239679846606 15878139502961591207 10167493146971392872 1103904851016449883 5307916640539795996 3186364026773281586 365675281790574036 14458840934459402122 7004827541687120887 16001796481830809865 17498299510322604369 7733301215573999140 9718295384100166196 10509326333011788006 16225025151603197452 17353316703781394623 17882056547517207443 8653958286363948688 1083077599789951853 548219615129832987 9840259860549683979 17549396336451747382 13655708408404871090 4855686131155032772 7415588921555858931 10278763609736763880 4472344543415878383 8531450955097360638 3501099198857078884 816709116244018154 10968110955402748349 10964849939405081091 2234972006029103648 11919459244373548948 12899400148291194968 18004216094299605742 8333208262792780489 6042131046729427232 7328089529765869014 16864414565592168946 1411944164588573845 2233280699571400682 6749489325185353902 351177876609266784 16645911257261700132 17768446741775930598 5259754456499714824 10051265707261087142 9370343028079779515 8814756540798805146 3669403849820908184 17814969299625550070 2542517578162255325 7810167960195266461 6356173886330430802 12136326093149935260 16406232537446931658 5752121506574424418 1835904788726928488 6000349476200177181 14185219579426226420 4390088450223137726 15504152417975450647 15743088828417027575 933463020526373614 8623451416803399294 5619871773949532096 11147643736580030152 14548788562271616968 8873892706093527228 2419653079273799983 3196507875117341284 17707397969233452781 13579502008805893288 17523455359625746566 6354601262845481472 9121002089502006201 10539813488854187416 14792862553577839651 13166118085694579634 1620043219471389324 12599736391559922462 164
-next_genome_id: 9800
-next_species_id: 21
+rng: 17936882843916448972 7590847407827238639 9566279587683192124 17545400487971241503 413714647225213043 11986191990394612783 636942378591342011 8677347654929524166 16955906612291553797 8771973665639154263 4251734657183923577 16346084315854900746 11170365512172191522 17387963430359720314 1601821744449666378 14368012393812163269 17452643321147735978 17191787492533431390 13448294859502957628 9906510841974857202 5314998020638386581 10844231814642117998 12448530969516580349 4387619688410556832 2837080892627942773 772672873875450430 12627941264298781201 529061225527425911 7248988414443019711 4359311347681053306 3559151589960299716 11302089697441918794 14910743700140666926 5409971694073538209 13088499914982292526 6854445790916490909 3365548950050311251 12653675144192672067 16201935355980429327 14362363766107683089 10629147486740410953 210134226265043985 8442708549079712395 8604942210555330490 10110064535352247028 16220302409282326927 1993637609656676021 14243718607885366758 12337328796795863995 17134200825221039163 11354869499186448461 11572815122064297247 11688763166515630816 15907488206749204201 13853080978426408671 11842917845285381553 6694520018726633553 7338698360801140256 12190376521594074883 9120545240800502746 7603952485306820022 16871823342671631305 1757008889955863055 8010171889899065124 14819925390011573435 16716335551235768382 12618242135559083555 9183639104113951688 14618451649258093911 16437210604136121561 2429413351128453271 6978847055185284596 15419358638305500435 15295597848346625992 5462848718615541529 5034157373060364340 908500073855962693 4122159244419900857 366323447370623234 7105423728190136389 2356780650153640173 1107705741553470169 322008719584175351 16448935441008188821 16862440432999124198 15225084044222931953 7264094935159034077 6953830736492950834 10121649793265986964 1797539573106774031 17382239450239127346 238362271328432349 14137869716699028456 13653740921061329908 8849589326625951907 16544653765597430408 7713633106525731482 640404512747336544 5397108237961389278 3257917988553434282 14707946524050732996 11262690014923988107 11622734912792348025 17086639936746226812 12008161954275665265 2031031552810277610 1741895301729736940 11837019813419938872 121682194225077019 1073464811655902246 17578259055958214376 3729836183431542823 6802283904375582888 11105668627689632334 5923072867734807692 13310578485529249677 12564839469332071674 7758312762788224470 10381347034953573213 1719848178622631732 12832185063558386106 1229653849700127316 12523239953283274934 14840386244197939228 6090705880460059350 967718028876943003 5809272564045229145 5125303451080633155 10704746831047367239 10231044360981426880 3018859522839368685 13795637616196805977 4669871713973140352 1493396021330469226 17634963013242785791 8899848172418236821 1245055074418853926 15971064004558629082 10851028120759985676 615902597061349145 7510264493102018222 15827965561531662816 5077787623487520651 7719664578326050286 18066933736859004120 10828086267092715712 11112655418288111489 14084842884670086707 6541051845286438265 16509043854587673146 13057158315858503949 12419350938098004726 14646348382565595303 16101437784722932505 18083396903444479612 1377954037171460133 3808065109920424163 11938593232206990811 9796865941791491660 8903032307355420855 18116377142569453939 13320200546097885766 8801672539107997952 3233283511407114116 12317519304182728028 557320833994943060 5572318580820318744 1498385657093191347 18215818554936173911 12224584909301536812 10854991096742521158 2701217424130023480 5237906721736327917 17390986537398823224 16665928487720383945 14837030800306325004 4016412970123800190 9993503818174474207 866794570026015507 3550705808932532030 17755665354421612357 7416104338115069110 13147503152364427871 9490257417437247534 13864942459292826010 5949206567917889824 16101933502815628888 14179015033421680149 15397317766271275689 445557364892605442 9592720923655143112 12705520021628696936 15728264673305948168 9911185616844395790 7934829606263100385 6199940538038748715 11494565612772659394 2812559773232508050 5203617688885577016 6706901128207231650 14630706505772882174 571097618084864536 11326540322924976972 3339506922935861841 15285809266814725575 10069483779207672796 3954201091012374046 11559984702873069450 2394944078310346767 10072257600235038201 2840150277430652291 10573861106813925020 3820416001574530662 8878339576458801519 5800393288758980369 12165814889134852317 13361785645907263256 4340316523099690089 1741346051680065557 1568617536564029392 11079974640024780483 14070600627183163302 17081844643490968606 16692139890342219941 11223067643752945084 4265771284721140130 5407644077359954035 7699366987457478585 16240453506954391422 1536932815082158584 3116434500685659748 17453832385325719532 6220085022074058871 12643914789211927249 12397717308624509202 16832579394215766913 14434595788519699368 10640214926030731997 10156737438007993470 5409039685894600695 11465065616061419741 115108664009580655 11581454675851186636 14247597091222527678 143456775174765428 6951346767597652151 14600142562521207333 5235737774122874707 8937967328198901568 8379122764039421225 8341114870967035551 3222811653303223437 14745092983587834926 6521790086628477741 17993953329676903947 3441937850769040888 439182595319396715 7897131572770916736 4759724404779000322 12740761525479663993 9838635823215252428 10811090381537984959 519137975997132455 16373876500249804027 7935630970444228052 8567367780337573349 14010026657060738616 578680626965559509 18184288490571324010 17796985503147881470 12071598478798465758 17419184792668679436 4715802475662165077 16178050510354382865 3277379146341695657 4152303508093010450 14528962311249680967 4870739241914499440 1169490522924188894 9826233045306988213 1052234817552861332 2097630011430029090 7821747279085500093 13526679851561063140 7293651963392924658 4688678418644040236 16816708937587212959 18314960869319642918 8008889426173674274 13779065473446518871 7951777094338588207 16777332568164051452 15708557911016042362 8534087264853215506 736096421916270652 15022950388027517201 18403788316426457919 3712417075218188473 7449067557312876238 4393978685624979629 5152373686403285915 17500386943082786357 5005546075157242664 1284017798314684932 3123716300397995978 14903821626709115844 2844495929217207484 13608305476080070430 15712651357738933909 2091129379908608863 12440024695901817490 3641678092450366019 224
+next_genome_id: 10100
+next_species_id: 22
 threshold: 6
 innovations:
   next_node: 14
@@ -58,7 +58,7 @@ innovations:
   connections: [[0, 5, 0], [0, 6, 5], [0, 8, 12], [0, 9, 14], [1, 5, 1], [1, 6, 6], [1, 10, 16], [1, 12, 20], [2, 5, 2], [2, 6, 7], [2, 7, 10], [3, 5, 3], [3, 6, 8], [3, 13, 22], [4, 5, 4], [4, 6, 9], [4, 11, 18], [7, 6, 11], [8, 6, 13], [9, 5, 15], [10, 5, 17], [11, 5, 19], [12, 6, 21], [13, 6, 23]]
   splits: [[0, 5, 9], [0, 6, 8], [1, 5, 10], [1, 6, 12], [2, 6, 7], [3, 6, 13], [4, 5, 11]]
 genomes:
-  - id: 9700
+  - id: 10000
     inputs: 5
     outputs: 2
     nodes:
@@ -80,51 +80,1041 @@ genomes:
       - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
       - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
       - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 9701
+  - id: 10001
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5270589701109837, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.034097100238784, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7350853459350397, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.686988181136928, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3908443564951969, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.230708131436408, enabled: true}
+  - id: 10002
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: gaussian}
       - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.232699831689216, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.1735842165404033, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.3023900235410184, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.1386910212286425, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.448746807516796, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.429163948769989, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.8403727668548115, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3007465321999638, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.969623329847477, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.552760269085197, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: 1.8181874089320722, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.4129509746406903, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
-  - id: 9702
+      - {innovation: 7, source: 2, target: 6, weight: -2.1608404129373304, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.1532567016720985, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.9815188815446274, enabled: true}
+  - id: 10003
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5998198008769846, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.2312085146444893, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.5364435936803593, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.518686552157927, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.025980116505315953, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3696199462255392, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7272241041015257, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.03160681069248383, enabled: true}
+  - id: 10004
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.429163948769989, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.2239806936096183, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3007465321999638, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.395048917434453, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.261515223507744, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9221295167316467, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 10005
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.514062192679285, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.429163948769989, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1820356723633396, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.42663836352887563, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.969623329847477, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.3089018217711965, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8181874089320722, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1859888449291913, enabled: true}
+  - id: 10006
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.0594405665745814, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.104876229877691, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4939256615728174, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.025980116505315953, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8544584963926588, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9386725422018267, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 10007
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.2317594206829743, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.3009248587019173, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8577945139664676, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.394675575820154, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.199247531760282, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5779307523155608, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6126366668020036, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6833384344619509, enabled: true}
+  - id: 10008
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.2239806936096183, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.2316675734159557, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4922876304081687, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.16239861777040154, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7360316355594403, enabled: true}
+  - id: 10009
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6963717836493384, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2472944337652092, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.104876229877691, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.6421719529360796, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.2375082608742668, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9386725422018267, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 10010
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.2239806936096183, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3007465321999638, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.588710323840952, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.261515223507744, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.585321999131453, enabled: true}
+  - id: 10011
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9176648153319952, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.8405915553339594, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.814605095621949, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6069077723276814, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.883617104883115, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.4958446749105403, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.3071294885803828, enabled: true}
+  - id: 10012
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.07923142529738669, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.028964719652584, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.819084033855598, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2248823658000667, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3794593032817317, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.29863309993057263, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 10013
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.414477482408187, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.592117285330711, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.493522795917665, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 10014
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.033501426385361, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.15780809660715034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7350853459350397, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.8837971218688403, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.0956581723580274, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.883617104883115, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1516853930110524, enabled: true}
+  - id: 10015
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.476632833774974, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.429163948769989, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.8595001364309025, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3007465321999638, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.969623329847477, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.5081954783597207, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.218679362375307, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 10016
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5977233641270989, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.414477482408187, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7350853459350397, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.416691012507546, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.201185242795982, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2629702787835126, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.07345272701431727, enabled: true}
+  - id: 10017
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.028964719652584, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2939242929043362, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.7422648170023742, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.798766116775079, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.2997777035354736, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.261515223507744, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9221295167316467, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.29863309993057263, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 10018
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5471499629939587, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.969623329847477, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.36063952798543863, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 10019
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3064708230585613, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.429163948769989, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.8019393002837871, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4753811029482495, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2887430481892705, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2248823658000667, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.421738871083761, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9399851027613713, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7585143552592069, enabled: true}
+  - id: 10020
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.7367790284912028, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6470110476857732, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.007778745180555768, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.45873239108248653, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6126366668020036, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
+  - id: 10021
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9176648153319952, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5289836505206227, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7690012863506619, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.625338245805711, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.758766698912897, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.883617104883115, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7272241041015257, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.03160681069248383, enabled: true}
+  - id: 10022
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.0255241928326333, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.8183051901056655, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8157250982087485, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.235344187922125, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.396451367595935, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.14818224226956223, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.3539619603489936, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.203616447635148, enabled: true}
+  - id: 10023
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.0896309856225053, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.5854222457522953, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0899608553679128, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 10024
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777619531399775, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.429163948769989, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8783359369300925, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3007465321999638, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.969623329847477, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8181874089320722, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.3492090151523493, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.4386218405153404, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 10025
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4343792885286058, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5141881131722155, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4939256615728174, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.1625353568912173, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.32761751786703985, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.3071294885803828, enabled: true}
+  - id: 10026
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.437304014528871, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5977233641270989, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.08686453397809435, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7350853459350397, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3548981172297145, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2354096267009207, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8577785580066698, enabled: true}
+  - id: 10027
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.273644839375215, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5863439670481787, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2939242929043362, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8157250982087485, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.235344187922125, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.396451367595935, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9221295167316467, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 10028
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6470110476857732, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.6835439680361706, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.354747083647619, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3677381817378591, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5308699550563286, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.230708131436408, enabled: true}
+  - id: 10029
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.944815540517273, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.3397994118585537, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.8595001364309025, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8828540570851073, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.969623329847477, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8181874089320722, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.6372825416758439, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9386725422018267, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 10030
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.302050648331544, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9176648153319952, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5289836505206227, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.3354193623881634, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.8268006932516605, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.758766698912897, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.883617104883115, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7272241041015257, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.03160681069248383, enabled: true}
+  - id: 10031
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.4411140607878097, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.8320846507224018, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8294625650347769, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.2316675734159557, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2887430481892705, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2248823658000667, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1738934501639626, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8275937577110581, enabled: true}
+  - id: 10032
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.34054266322342, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6470110476857732, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.3009248587019173, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.09764375390978597, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8986188368696759, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.214461986817923, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
+  - id: 10033
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.028964719652584, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.10316061879881633, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.282918213977045, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.54069981897497, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.32761751786703985, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.21248194252093344, enabled: true}
+  - id: 10034
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9104201158664851, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.2239806936096183, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.308416558627698, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6521019392532903, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.4478528792008305, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.16239861777040154, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8275937577110581, enabled: true}
+  - id: 10035
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.2270062749156463, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.9264831159818551, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8157250982087485, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.235344187922125, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.1248399545249494, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6069077723276814, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.763349436305271, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1631043832900003, enabled: true}
+  - id: 10036
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.014877781003067414, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.235344187922125, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.592794617562968, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6069077723276814, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7185467448918164, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.4121346581614077, enabled: true}
+  - id: 10037
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6470110476857732, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.6835439680361706, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6521019392532903, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5308699550563286, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.230708131436408, enabled: true}
+  - id: 10038
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.7681746281162036, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.281549320434761, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.4017183954491665, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.210739045672689, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.421738871083761, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9399851027613713, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.561449946405266, enabled: true}
+  - id: 10039
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2863547640509232, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.14124792430268918, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.394675575820154, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.261515223507744, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9221295167316467, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.914025684019476, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.30810719432609, enabled: true}
+  - id: 10040
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.1047764350346061, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2612798489986132, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.272310418107514, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.030348001983579814, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3585456384433285, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9399851027613713, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4854189797098671, enabled: true}
+  - id: 10041
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.3751779772118957, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.020201816142039197, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.539405266871478, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4649578840196948, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.816872037720276, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6521019392532903, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9221295167316467, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.4837796222729784, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.585321999131453, enabled: true}
+  - id: 10042
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6470110476857732, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.6835439680361706, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2248823658000667, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.9458785521028186, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5308699550563286, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.230708131436408, enabled: true}
+  - id: 10043
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.7285901864625215, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9778644973556774, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.18722311018482607, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.9433738144366566, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9109500005790043, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.05482573128272403, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0820892764757626, enabled: true}
-  - id: 9703
+      - {innovation: 2, source: 2, target: 5, weight: -1.6137410826834906, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.235344187922125, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.3381976566711287, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.1927859299737964, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.29711063641029867, enabled: true}
+  - id: 10044
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.774985120993863, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6470110476857732, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.2239806936096183, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3265129329376337, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4171060739517802, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.2755280097477493, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4759865776582803, enabled: true}
+  - id: 10045
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.429163948769989, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.2239806936096183, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.816872037720276, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.556855131676694, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.261515223507744, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.218679362375307, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.42184590527818827, enabled: true}
+  - id: 10046
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6470110476857732, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1927687903106294, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4648694574286751, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.814605095621949, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.45873239108248653, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1164954883132652, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3651590991858285, enabled: true}
+  - id: 10047
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.15483829771869662, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.798766116775079, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.044297976131904, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2248823658000667, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9221295167316467, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9399851027613713, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 10048
     inputs: 5
     outputs: 2
     nodes:
@@ -133,20 +1123,284 @@ genomes:
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.7580323104600133, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4316548489030479, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5783135862485387, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.2833924924625086, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.0245746816069783, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.326756558322146, enabled: true}
+  - id: 10049
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.080267438484298, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.2266582812931499, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.15780809660715034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7350853459350397, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.157507408706205, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3548981172297145, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.192219811225445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5467822454946264, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1516853930110524, enabled: true}
+  - id: 10050
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.028248811258476, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.8215105748210632, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7350853459350397, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.30719086046206, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.9492853396894938, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.2783373023216642, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 10051
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.24081929180176, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6284182885186755, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.1460495552408427, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.321541887467681, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.4302973123339042, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7486074470236508, enabled: true}
+  - id: 10052
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.976806693782258, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7882593104002265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.877148765146936, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.078749459887222, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.448746807516796, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.429163948769989, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5289836505206227, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.0537921760052984, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.3731370988820215, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.148383818531004, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.883617104883115, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.3555531689637121, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 10053
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.7468299199498498, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.808119672142646, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2612798489986132, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.044297976131904, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2248823658000667, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5073719893367219, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9399851027613713, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 10054
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.4814693011891436, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9176648153319952, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.806015627440587, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.104876229877691, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.814605095621949, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.025980116505315953, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3696199462255392, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9386725422018267, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.03160681069248383, enabled: true}
+  - id: 10055
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.15096292522489296, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.8183051901056655, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8157250982087485, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.600032258922795, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.396451367595935, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5674850566236447, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.280506350816311, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6132617482899039, enabled: true}
-  - id: 9704
+      - {innovation: 7, source: 2, target: 6, weight: -2.3539619603489936, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.2783373023216642, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 10056
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.448746807516796, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.38241839705152003, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.278968415163591, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3007465321999638, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.3268247880783464, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.262968679029643, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.218679362375307, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 10057
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.3064708230585613, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.2176728033378628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4939256615728174, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.918134674153041, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2248823658000667, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.421738871083761, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4126414290019872, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.3071294885803828, enabled: true}
+  - id: 10058
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.448746807516796, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.8183051901056655, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8157250982087485, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.235344187922125, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.396451367595935, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.3539619603489936, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.6660545470490726, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 10059
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.9861709808529255, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5712196512775649, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.8183051901056655, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9019562523298319, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.3268247880783464, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.396451367595935, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.1581831249454304, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 10060
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.429163948769989, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.806015627440587, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3007465321999638, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.814605095621949, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.9084095376576222, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0462030876884425, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 10061
     inputs: 5
     outputs: 2
     nodes:
@@ -156,107 +1410,415 @@ genomes:
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6470110476857732, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.3009248587019173, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.339913598682049, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.044297976131904, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.07351277909858692, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.1503362674419018, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6126366668020036, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3651590991858285, enabled: true}
+  - id: 10062
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.6900788805271638, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.2239806936096183, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2612798489986132, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.044297976131904, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.261515223507744, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3585456384433285, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9399851027613713, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 10063
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.20629913406694445, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2671018573391413, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.816872037720276, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.627238716909254, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2248823658000667, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3585456384433285, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 10064
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.414477482408187, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3007465321999638, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.9121931014392346, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.025980116505315953, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9838580891098048, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9386725422018267, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 10065
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.965909717987616, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2939242929043362, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3331101988266247, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.7741093068127674, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.261515223507744, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9221295167316467, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1313296101323418, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 10066
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.2476558924202865, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6470110476857732, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.15780809660715034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7350853459350397, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.2606091770848729, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
+  - id: 10067
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.7580323104600133, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.2239806936096183, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.2316675734159557, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.21495438657254445, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8275937577110581, enabled: true}
+  - id: 10068
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6963717836493384, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.157669048722977, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.07844009486804127, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.2887146498133832, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.282918213977045, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.54069981897497, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.29863309993057263, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 10069
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.448746807516796, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.8595001364309025, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8157250982087485, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.235344187922125, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.99567001119233, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8808040634301442, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.218679362375307, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 10070
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.0231187800758914, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.414477482408187, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.2640668058832167, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2612798489986132, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6126427826086458, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.514919148826718, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 10071
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.654196436865711, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7974731400238179, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.548841091647461, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.1294579604485433, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.8183051901056655, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8157250982087485, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.814605095621949, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.189830089426086, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.8335196081422014, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 10072
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.6020279888475126, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.19386968226418044, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9252332084762601, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.743037701163981, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.252022712197945, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3548981172297145, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.4276646188128197, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1516853930110524, enabled: true}
+  - id: 10073
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.5418903938247954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.414477482408187, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -2.083477942241551, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.235344187922125, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8581326091501049, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 10074
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
       - {innovation: 2, source: 2, target: 5, weight: -2.2239806936096183, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.2389590501028641, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.5088390792213326, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.1491145582012119, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7174027997753194, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.557288949907168, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.585321999131453, enabled: true}
+  - id: 10075
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.4731432331220273, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.049780545415795796, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.806015627440587, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.814605095621949, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.261515223507744, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2711949776309375, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6258552205270163, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.585321999131453, enabled: true}
+  - id: 10076
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6470110476857732, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2671018573391413, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
       - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.21880439647978545, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.13867783611605516, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.22176642833614335, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5344301039055586, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.010324811001114, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2248823658000667, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9399851027613713, enabled: true}
       - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
-  - id: 9705
+  - id: 10077
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.16970827083717743, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.752345691266979, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.235344187922125, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6521019392532903, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5308699550563286, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7203688425416618, enabled: true}
+  - id: 10078
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
       - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9872518611263348, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3007465321999638, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.235344187922125, enabled: true}
       - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.26352100699991676, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8392181097043904, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8380823000460903, enabled: true}
-  - id: 9706
+      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.6617222487919232, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.09080588420809788, enabled: true}
+  - id: 10079
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.024393928757272, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.0495970035449183, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3514466170970363, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1333520557037535, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7361581275294247, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9739763522643864, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9734555665981275, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
-  - id: 9707
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.4329991439103313, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8026435308489348, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0252029994921812, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1333520557037535, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.9433738144366566, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6355577181902459, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13263252519509539, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
-  - id: 9708
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.5784937073109284, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8157250982087485, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.998862904549546, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.155765490686549, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13263252519509539, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
-  - id: 9709
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7350853459350397, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.992771150037199, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.224975329437277, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5963389056338297, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.8436200916889918, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7461133950972698, enabled: true}
+  - id: 10080
     inputs: 5
     outputs: 2
     nodes:
@@ -270,763 +1832,15 @@ genomes:
     connections:
       - {innovation: 0, source: 0, target: 5, weight: -1.6963717836493384, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.414477482408187, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.4648694574286751, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.4006850318957493, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.261515223507744, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1516853930110524, enabled: true}
-  - id: 9710
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.0364530586344114, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.38223315664627466, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3853727705811945, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.852470710673951, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.250955364042603, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -6.552210484601966, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7860099669229801, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9037030776958204, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.687731591247511, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9423760031795745, enabled: true}
-  - id: 9711
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8894791333984142, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.028964719652584, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.2600144771202567, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.814605095621949, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.099200876141852, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3277181678280396, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.883617104883115, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13890828089322405, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 9712
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.21810235822344654, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.099200876141852, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 9713
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.2906204447206031, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9630849747541363, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 9714
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.2671195232749979, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9010597472723765, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.9433738144366566, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.08125980416850831, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
-  - id: 9715
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.976806693782258, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6820297130922188, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.078749459887222, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.681100715288569, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5522325651825875, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6132617482899039, enabled: true}
-  - id: 9716
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.467793067311086, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5765584571940152, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8330882424554634, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.2783293446831612, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.521694189197172, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.9595765143555637, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4849881361191824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6075321108183254, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1516853930110524, enabled: true}
-  - id: 9717
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.43713081701441, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8363894728029322, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.48003853720454925, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5836087808681236, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3592127234768745, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3277181678280396, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.9321074474729032, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8824926365533007, enabled: true}
-  - id: 9718
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5038417256694598, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1000243970292785, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.6385873578588015, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.445529551614127, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9179702181427167, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8380823000460903, enabled: true}
-  - id: 9719
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.122421453797121, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.33125526179408504, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.47255163136748557, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.22969297292308788, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.06373527617677743, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.944120900533098, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5576045606640886, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
-  - id: 9720
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.9382110982989338, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.780444760326637, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.748578994079539, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.7353027362284426, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.445529551614127, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.6023237196974196, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9179702181427167, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.40508247464490016, enabled: true}
-  - id: 9721
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.7067312234349035, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.398562468122298, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6651227249496117, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5919285213700043, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.6854453542169514, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.104876229877691, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2709821353160127, enabled: true}
       - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.025980116505315953, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.004727127400049547, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
-  - id: 9722
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8363894728029322, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1333520557037535, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.907182015735738, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7685935989385712, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3670520213509112, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.222980318325057, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.093627219168615, enabled: true}
-  - id: 9723
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.9288221524247375, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.1585567683975111, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.597358130973762, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.077472634980754, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2357252358182242, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13263252519509539, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1958108098354019, enabled: true}
-  - id: 9724
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5574918212607978, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5060684971899763, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36081385199620236, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.877148765146936, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.078749459887222, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7653224068238387, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.41163855346962375, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9579221323707265, enabled: true}
-  - id: 9725
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.931015445996967, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.42474156727545276, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.9785204149833227, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.2152002900002827, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2128985253416265, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13263252519509539, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
-  - id: 9726
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9694478742854947, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8363894728029322, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.36081385199620236, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.88045168289983, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.588053840484528, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3670520213509112, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.158684539368812, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9579221323707265, enabled: true}
-  - id: 9727
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.23222496246530033, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.47255163136748557, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.5498292192062477, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -6.26982256695101, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.308952400321693, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.260507844615227, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.7903340749335253, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
-  - id: 9728
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.356086153501131, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5765584571940152, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4215996968766133, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8513773179210916, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.3556807727017526, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.8433556844805308, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.6425264243754096, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8973932876185515, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1516853930110524, enabled: true}
-  - id: 9729
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8391235726916114, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6651227249496117, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.663513462177526, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8648814417346276, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.43297470255903, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.4833272867134836, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1882114113333535, enabled: true}
-  - id: 9730
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.611340150177018, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5315066240180704, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.7250034934578056, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.6385873578588015, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.445529551614127, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8461961844569619, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9179702181427167, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8380823000460903, enabled: true}
-  - id: 9731
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.611340150177018, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.28090686182645774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.926545146608237, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.059507360227355324, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5744071388351959, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5344301039055586, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
-  - id: 9732
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.47255163136748557, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.836328814883418, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.008341881980798, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4126839055028568, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.1734317946235988, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5576045606640886, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
-  - id: 9733
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.980464467470937, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5765584571940152, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8298505907784507, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8289020775390319, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.521694189197172, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.078749459887222, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7962994230534937, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.07820603852861407, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5571182691030776, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2396404670858083, enabled: true}
-  - id: 9734
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7172961203603369, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1884492002843485, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.2332456816494624, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.838214093374906, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.138377064692882, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.1408673517930033, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.5087945136346237, enabled: true}
-  - id: 9735
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.976806693782258, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7882593104002265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8341688517802933, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.993781223269639, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.9910722432442585, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5425821590344047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.260507844615227, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.280506350816311, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.862357086917515, enabled: true}
-  - id: 9736
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.356086153501131, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.595855285097201, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1698564446671949, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5223182674868441, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.599488613604727, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.553165466766737, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4849881361191824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.3298762341970707, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3838423825348898, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1516853930110524, enabled: true}
-  - id: 9737
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.559839809040432, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3771450374074896, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8407382864667399, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.6385873578588015, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.131890936254582, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9179702181427167, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.2295906546095936, enabled: true}
-  - id: 9738
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.6507852381722854, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.1735842165404033, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.33870661617453574, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.11837931691720216, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.7499397328109207, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.06373527617677743, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.414291162693853, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
-  - id: 9739
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.222364584498154, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.47419826734059534, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.1867059533518507, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5917899467357877, enabled: true}
-  - id: 9740
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.976806693782258, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7882593104002265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8289020775390319, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.877148765146936, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.3803572100067156, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5425821590344047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.280506350816311, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6132617482899039, enabled: true}
-  - id: 9741
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.2332456816494624, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.093352120597918, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.1408673517930033, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.266853953093678, enabled: true}
-  - id: 9742
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1089443679923432, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.3710908083047895, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2895185631844521, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 9743
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.0770436058807995, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9529008585317569, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.8574264117736101, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.3029074225139878, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.442441114365799, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.122004234254489, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7860099669229801, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3670520213509112, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.35369816773209695, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6213690001787637, enabled: true}
-  - id: 9744
+      - {innovation: 6, source: 1, target: 6, weight: -0.4820842082376977, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3696199462255392, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9386725422018267, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4716505192538256, enabled: true}
+  - id: 10081
     inputs: 5
     outputs: 2
     nodes:
@@ -1034,659 +1848,87 @@ genomes:
       - {id: 1, kind: input, activation: cosine}
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.9382110982989338, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.941059703862158, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.969694479682337, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.131890936254582, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.6023237196974196, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.1408673517930033, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.13798163008274522, enabled: true}
-  - id: 9745
+      - {innovation: 0, source: 0, target: 5, weight: -2.3064708230585613, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5774806820885334, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.104876229877691, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.9215585335928393, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2248823658000667, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.421738871083761, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9386725422018267, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 10082
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5702198962559175, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9363239181759102, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -1.9348648742729275, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
       - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.079898137318674, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7184944963565079, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5831640189614901, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
-  - id: 9746
+      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.1785787500927687, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4072200071528698, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.024377419217227247, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 10083
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
       - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9452027242314343, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1333520557037535, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9734555665981275, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
-  - id: 9747
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9218064544369156, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8330882424554634, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2761136603960683, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.521694189197172, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.553165466766737, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4849881361191824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.28243288272110356, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8380823000460903, enabled: true}
-  - id: 9748
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.356086153501131, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5765584571940152, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9537098031641071, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.20786173628257476, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.521694189197172, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.553165466766737, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4849881361191824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.4938744596047238, enabled: true}
-  - id: 9749
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.122421453797121, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8363894728029322, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3265396023318772, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.4006850318957493, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.046850946265112325, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8626955236723819, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.14683321686755002, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.2101761345601694, enabled: true}
-  - id: 9750
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4041752348778327, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8341688517802933, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.935415141067347, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.260507844615227, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.41163855346962375, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
-  - id: 9751
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5263974775725367, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.22402455593289317, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.9433738144366566, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07140034087096003, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.310535360985831, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
-  - id: 9752
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.611340150177018, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.1233171193357463, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.6385873578588015, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.649001879095546, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7189863596207333, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8427591830500343, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.2815562596950175, enabled: true}
-  - id: 9753
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.359543213616909, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.635571151149908, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7171035510538186, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.506365684242816, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.413965758654842, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4126839055028568, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5576045606640886, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.42206675752732065, enabled: true}
-  - id: 9754
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.611340150177018, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.2833028981766992, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.6385873578588015, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.445529551614127, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4393458681500317, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6231856601772154, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8380823000460903, enabled: true}
-  - id: 9755
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.884149737773361, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.1272407538195672, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2668749692043656, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.16254560019268594, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 9756
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.611340150177018, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5354725708124422, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7068311630049039, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8407382864667399, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.6385873578588015, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.9300819991227005, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.10811915177836373, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8380823000460903, enabled: true}
-  - id: 9757
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5782399932251145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.836117464030748, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8330882424554634, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.039503180061873, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4849881361191824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1516853930110524, enabled: true}
-  - id: 9758
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8363894728029322, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.48003853720454925, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.907182015735738, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.229527265796599, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3277181678280396, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.940126696559793, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 9759
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.7062249543183983, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.028964719652584, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1384570953194424, enabled: true}
       - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.099200876141852, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5721899695804346, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.807682203528388, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.584641642917219, enabled: true}
-  - id: 9760
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.16495461088126717, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.47255163136748557, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.2294229496165254, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.008341881980798, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4126839055028568, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.39796453195562254, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.40132500893446593, enabled: true}
-  - id: 9761
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
       - {innovation: 3, source: 3, target: 5, weight: -0.8157250982087485, enabled: true}
       - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6315295883398735, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.54069981897497, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3546970118400264, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
-  - id: 9762
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.8966323429306042, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2669358536021376, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.369781013122506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.1527449409305492, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.414291162693853, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.595099443655747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.599146702610468, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.15948479036115554, enabled: true}
       - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 9763
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8002193725709627, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.3268247880783464, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.710285454516653, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6069077723276814, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5576045606640886, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
-  - id: 9764
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.47255163136748557, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.836328814883418, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.008341881980798, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4126839055028568, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5576045606640886, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6517051982592664, enabled: true}
-  - id: 9765
+  - id: 10084
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7974731400238179, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.986027240936265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8939626768970392, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5344301039055586, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1572885629704293, enabled: true}
-  - id: 9766
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.122421453797121, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8026435308489348, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3399073119779297, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1333520557037535, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.289114990755951, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.261515223507744, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3552072655013525, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9734555665981275, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.8111862672614416, enabled: true}
-  - id: 9767
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.379409993050159, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8363894728029322, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.48003853720454925, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.852470710673951, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.907182015735738, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5916383747114815, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3670520213509112, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.11941425059027733, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.7097936487588434, enabled: true}
-  - id: 9768
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.2088609839104576, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6760485598220145, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.7529540259755785, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.131890936254582, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7168489435853789, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5652485916236608, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3095901714914844, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 3.0415263075773638, enabled: true}
-  - id: 9769
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0760021382675067, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.5149536246275175, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.5438420407640647, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3901097278087478, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 9770
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8780583349924214, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7882593104002265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.795345676130815, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.8443861916868123, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.9382532241007073, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.049971809003885, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.5474894652842264, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5955965954976367, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.9579221323707265, enabled: true}
-  - id: 9771
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.4288176614009167, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.38223315664627466, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3853727705811945, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.852470710673951, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.250955364042603, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.596709669856873, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7860099669229801, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.9372437329092194, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.35369816773209695, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.5413268061388283, enabled: true}
-  - id: 9772
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4041752348778327, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6398841939190254, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6822811489304839, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.107898225828656, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.572774932399648, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.700356356845074, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
-  - id: 9773
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3314375243188117, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.38964937685257317, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.2280709727243353, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -1.4319583296457254, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.414477482408187, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.2316675734159557, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.099706287881595, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.737436016778885, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
       - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
-  - id: 9774
+      - {innovation: 9, source: 4, target: 6, weight: 0.9797250827972103, enabled: true}
+  - id: 10085
     inputs: 5
     outputs: 2
     nodes:
@@ -1699,130 +1941,240 @@ genomes:
       - {id: 6, kind: output, activation: sigmoid}
     connections:
       - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.2883267211587697, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6651227249496117, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6012684128491632, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.39101658150001, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.025980116505315953, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6300851414495783, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
-  - id: 9775
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8308583948473038, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5486174977246492, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.620684789277613, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7361581275294247, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3670520213509112, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.3803609176341185, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.2199633577367477, enabled: true}
-  - id: 9776
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: -0.6470110476857732, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.2239806936096183, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.6835439680361706, enabled: true}
       - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
       - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
       - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07140034087096003, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5344301039055586, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
-  - id: 9777
+      - {innovation: 6, source: 1, target: 6, weight: 0.6521019392532903, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.640031477360778, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.2632268414559911, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.230708131436408, enabled: true}
+  - id: 10086
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5987160352072896, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.414477482408187, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8157250982087485, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.246432035000772, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.282918213977045, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.54069981897497, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 10087
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.976806693782258, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8157250982087485, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.877148765146936, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.9433738144366566, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13263252519509539, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6380836490588979, enabled: true}
-  - id: 9778
+      - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.2588750409961873, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.2239806936096183, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5019964880808585, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.816872037720276, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.8397320248521574, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7409492975256222, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9221295167316467, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.1763460661379748, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.585321999131453, enabled: true}
+  - id: 10088
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.488295189519483, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9176648153319952, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.44161622235151776, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9401796346907205, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.7510872192948945, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.758766698912897, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.883617104883115, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7272241041015257, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.03160681069248383, enabled: true}
+  - id: 10089
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5977233641270989, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.15780809660715034, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7350853459350397, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3968553422350267, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.883617104883115, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4334723771293765, enabled: true}
+  - id: 10090
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3490099124298656, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.07702388403751292, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5069902028813569, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.3135947406820883, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.414291162693853, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.610566145994188, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.2239806936096183, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.497488764436446, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9221295167316467, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.16239861777040154, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8275937577110581, enabled: true}
+  - id: 10091
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.028964719652584, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.2052514838088633, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.282918213977045, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1524813175767326, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5062395082407041, enabled: true}
       - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 9779
+  - id: 10092
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.1144537356893274, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6866862438753336, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8540426821685887, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.252443498189982, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.261515223507744, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5138406958485182, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1313296101323418, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+  - id: 10093
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8363894728029322, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.48003853720454925, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1333520557037535, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.007706837270682, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7361581275294247, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3670520213509112, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9734555665981275, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
-  - id: 9780
+      - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.25084289556222905, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.2918471064042456, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5492618462099397, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.534929004804278, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6521019392532903, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9221295167316467, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.7396003729271299, enabled: true}
+  - id: 10094
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5977233641270989, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.6651227249496117, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.4745976958544313, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.600032258922795, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.9547108883868944, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.9492853396894938, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.2783373023216642, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
+  - id: 10095
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5977233641270989, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.6835439680361706, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.9492853396894938, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5308699550563286, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6000874417436731, enabled: true}
+  - id: 10096
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: gaussian}
@@ -1830,259 +2182,61 @@ genomes:
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0402619388461223, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7588443873999766, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22261462357159556, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.2332456816494624, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.497288325315947, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7378864888547925, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.1408673517930033, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.5087945136346237, enabled: true}
-  - id: 9781
+      - {innovation: 0, source: 0, target: 5, weight: -2.0412653861966055, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.014877781003067414, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.315168041228002, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4939256615728174, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6069077723276814, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8336708404393355, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6674692288983894, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.3071294885803828, enabled: true}
+  - id: 10097
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6037661466518627, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.22686306093307607, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7882593104002265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.2173806150072538, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5425821590344047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5585842353585224, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
-  - id: 9782
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.2176728033378628, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6651227249496117, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.025980116505315953, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3585456384433285, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6300851414495783, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9176648153319952, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5289836505206227, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7690012863506619, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.591047437643159, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.758766698912897, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7408235326854782, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.883617104883115, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7272241041015257, enabled: true}
       - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
-  - id: 9783
+  - id: 10098
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.4039474325669974, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6536533035941481, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.4006850318957493, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.527930405755343, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.33360696532607026, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.4476702405605437, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
-  - id: 9784
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8026435308489348, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.9549428192416647, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.885313226388112, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.221083281241961, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2481319230032022, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.1671340539073412, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
-  - id: 9785
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.205907608759414, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.38223315664627466, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.053598133610834375, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.852470710673951, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.250955364042603, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.763813267045882, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7860099669229801, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.104235598023315, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6833627766162869, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
-  - id: 9786
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.7727452430036594, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.2176728033378628, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8431518835810612, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.935415141067347, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.572774932399648, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.628881284726062, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6300851414495783, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
-  - id: 9787
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.611340150177018, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7974731400238179, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5088729060674507, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.866521994328684, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07140034087096003, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9179702181427167, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8380823000460903, enabled: true}
-  - id: 9788
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.611340150177018, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
       - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.30906906468573736, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.4006850318957493, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.445529551614127, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.261515223507744, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7913673849911382, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9179702181427167, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6133844184375452, enabled: true}
-  - id: 9789
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.611340150177018, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5295123057331906, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.9085607421588207, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.7763338275242297, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.414477482408187, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.218889533086909, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.9569244041345137, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.448713004330362, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9179702181427167, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6062027091989464, enabled: true}
-  - id: 9790
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.356086153501131, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7044430673226525, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.47255163136748557, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.521694189197172, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.553165466766737, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4126839055028568, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.3432156112499955, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.1221648168130414, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1516853930110524, enabled: true}
-  - id: 9791
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.2120235252456335, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9878028895828408, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8206598044656775, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.8764759559670043, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.137670737557871, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3274552112016889, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.280506350816311, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6132617482899039, enabled: true}
-  - id: 9792
+      - {innovation: 7, source: 2, target: 6, weight: -0.977695928019851, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6890100063460969, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1991072141313832, enabled: true}
+  - id: 10099
     inputs: 5
     outputs: 2
     nodes:
@@ -2095,198 +2249,44 @@ genomes:
       - {id: 6, kind: output, activation: sigmoid}
     connections:
       - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.2176728033378628, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6651227249496117, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.0283763590570616, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.7977478961235129, enabled: true}
       - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.596938585582027, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.272402991527101, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -4.044297976131904, enabled: true}
       - {innovation: 6, source: 1, target: 6, weight: -0.2248823658000667, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2349960720325641, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9399851027613713, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3071294885803828, enabled: true}
-  - id: 9793
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3249249447695772, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.504776184113394, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.7648921625868, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.71103186841079, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.261515223507744, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.08364530119977787, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5344301039055586, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
-  - id: 9794
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3837015945443802, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8780583349924214, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6651227249496117, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.8443861916868123, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.031567364238545, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9459848546800238, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0822865761967184, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.0215827911522095, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6659101502309278, enabled: true}
-  - id: 9795
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.9477234845596962, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3724211463543754, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8544186009005523, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.1867707512750498, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.20272473794671, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8454036513021604, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5303341062913461, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4736959846680404, enabled: true}
-  - id: 9796
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.777601741753954, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.2176728033378628, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.3319241904928195, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8164381850982125, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.8516346985754493, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.474629174887085, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.3470912151714055, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7194152893358755, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.501373848038472, enabled: true}
-  - id: 9797
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.122421453797121, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8341688517802933, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.631056457369027, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.7499397328109207, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.572774932399648, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.260507844615227, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.7903340749335253, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0661927802926607, enabled: true}
-  - id: 9798
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.122421453797121, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9699742601637741, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0447550570546034, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.46262338149559534, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.3738299998986623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -3.707718155920171, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.13269395314772747, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9410505408571952, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3095901714914844, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0919098380938423, enabled: true}
-  - id: 9799
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.2700175507776548, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.670188708016513, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5673201511109278, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.941059703862158, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -4.273420670789332, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -5.5990409713876135, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.43678650253819074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.6023237196974196, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.7903340749335253, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5308122289210503, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5308699550563286, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.25649474640465425, enabled: true}
 species:
   - id: 18
     best_fitness: 10
     last_improved: 67
     created: 66
-    members: [9700, 9701, 9702, 9703, 9704, 9705, 9706, 9707, 9708, 9709, 9710, 9711, 9712, 9713, 9714, 9715, 9716, 9717, 9718, 9719, 9720, 9721, 9722, 9723, 9724, 9725, 9726, 9727, 9728, 9729, 9730, 9731, 9732, 9733, 9734, 9735, 9736, 9737, 9738, 9739, 9740, 9741, 9742, 9743, 9744, 9745, 9746, 9747, 9748, 9749, 9750, 9751, 9752, 9753, 9754, 9755, 9756, 9757, 9758, 9759, 9760, 9761, 9762, 9763, 9764, 9765, 9766, 9767, 9768, 9769, 9770, 9771, 9772, 9773, 9774, 9775, 9776, 9777, 9778, 9779, 9780, 9781, 9782, 9783, 9784, 9785, 9786, 9787, 9788, 9789, 9790, 9791, 9792, 9793, 9794, 9795, 9796, 9797, 9798, 9799]
+    members: [10000, 10001, 10002, 10003, 10004, 10005, 10006, 10007, 10008, 10009, 10010, 10011, 10012, 10013, 10014, 10015, 10016, 10017, 10018, 10019, 10020, 10021, 10022, 10023, 10024, 10025, 10026, 10027, 10028, 10029, 10030, 10031, 10032, 10033, 10034, 10035, 10036, 10037, 10038, 10039, 10040, 10041, 10042, 10043, 10044, 10045, 10046, 10047, 10048, 10049, 10050, 10051, 10052, 10053, 10054, 10055, 10056, 10057, 10058, 10059, 10060, 10061, 10062, 10063, 10064, 10065, 10066, 10067, 10068, 10069, 10070, 10071, 10072, 10073, 10074, 10075, 10076, 10077, 10078, 10079, 10080, 10081, 10082, 10083, 10084, 10085, 10086, 10087, 10088, 10089, 10090, 10091, 10092, 10093, 10094, 10095, 10096, 10097, 10098, 10099]
     representative:
-      id: 9646
+      id: 9948
       inputs: 5
       outputs: 2
       nodes:
         - {id: 0, kind: input, activation: sine}
-        - {id: 1, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: identity}
         - {id: 2, kind: input, activation: sine}
         - {id: 3, kind: input, activation: gaussian}
         - {id: 4, kind: input, activation: identity}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sine}
+        - {id: 5, kind: output, activation: gaussian}
+        - {id: 6, kind: output, activation: sigmoid}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: -2.2307858672374494, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -0.3321535593506464, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.26331377820303703, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -0.1651648437315636, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -3.4317385324909018, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -4.240335674148522, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.8892802243246674, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.5584365279249413, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -0.25073059420560195, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.7946515677342028, enabled: true}
+        - {innovation: 0, source: 0, target: 5, weight: -2.267064306399244, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -0.6122414877647345, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -2.1152088859944667, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -1.3202434921430113, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -3.9986009951101007, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -5.428116068732629, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.2606091770848729, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -1.055999750758445, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -1.5127784230238315, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 1.2261215136163834, enabled: true}
 champion:
   fitness: 10
   generation: 29
@@ -2411,4 +2411,7 @@ history:
   - [94, 10, 1.2456489832698008, 2.4677484417708686, 0, 9400, 1, 6, 10, 0]
   - [95, 10, 0.8292731260781714, 1.836684991552276, 0, 9500, 1, 6, 10, 0]
   - [96, 10, 1.4622283367521454, 2.7557012890126322, 0, 9600, 1, 6, 10, 0]
-# checksum fnv1a64 ab646e084ec11657
+  - [97, 10, 1.3947672783032738, 2.8040565943790416, 0, 9700, 1, 6, 10, 0]
+  - [98, 10, 1.372800763705644, 2.6303334098051847, 0, 9800, 2, 6, 10, 0]
+  - [99, 10, 1.0993869809411205, 2.5010757734062805, 0, 9900, 1, 6, 10, 0]
+# checksum fnv1a64 037c352fbc70a940

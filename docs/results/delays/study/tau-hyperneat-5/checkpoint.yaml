@@ -1,5 +1,5 @@
 taugait_checkpoint: 1
-generation: 10
+generation: 100
 inputs: 5
 outputs: 4
 config: |
@@ -48,3497 +48,3657 @@ config: |
   input_activation: sigmoid
   output_activation: sigmoid
 
-rng: 2013334897050526564 9291504064961861920 17077757634585965076 4652833608996941277 5130713295635208261 17087361315170926674 6275223839202009915 17379515700975036877 16536308476700718548 7011184694039054300 3765760752413161502 2122969519214617064 12861243526408826902 3434509813964267487 8939787274668313337 18263930003517501458 2825817141887213447 992521774352387200 5214674061020066744 17056743416591912387 12540446777316085135 286131759034402331 6050818892123868128 3986046104826476201 16787598775019897168 16139459907917597088 2729672783216047711 6827156048386711641 888780270674225358 5335905582060446022 13255194234951695447 14803869449940460470 7274673284261735348 4925866663869066916 6122448587197172287 7283467108970300401 5563518153339095842 8812723517799349744 11387481897807979600 18105699725394825677 15445778606946627887 8073614645908139685 7406537354895785630 8918952430420273592 16200614188595165939 6369311332445478979 16300544272268408906 3634417721584030326 6895022082410676188 13231552200174644985 11745194973166077280 18274325922612291607 1067207800335960435 10432342991134197057 7660550925170874175 11577272607295657061 4158214108479926458 15136586519728099605 7817383131638009555 14667498665839265926 4718177381853733391 15541017834334376230 15098853910094283949 5043690016207162380 7239969582473802205 3655215751179185412 9881459869654489795 8966054233409684898 4021745487768803625 9959053813959657465 12592591011681006266 12863847174989314806 8190527481294725797 16800306002358312042 2829600114384062963 2246761424580112181 2008094402689993436 5242404299702620061 14363671621868231552 10407926322723038060 9991425263779430418 14968792411167935207 14894190042439050535 12291948269051741180 3902152641149557984 18414417851982914175 7090980170963249402 15832583991237711433 12502300349026261321 3479292155010098942 17410612604113067606 17760074205932749939 5126295288060655579 3250989036501412125 12044670829826238512 9788883966692719554 7245711175409000967 8423888774528967882 7651888794642923641 15557616505156722208 13722240627309441789 16005895829165815975 2989128287093300123 14952917602357512662 4796754095964027311 9909978699898530636 148403590323958686 10231682678421788899 7298756164755597725 17563615045597517771 13289042685533916880 1036587568534501300 6098532944045328747 8307705016373867344 12985932764733801782 5029178431402232556 11812460021176266934 1215273211985224473 12295890677013273567 255212446878672354 13118881776475841037 580390643195694319 15881115869096674851 3635349075782714612 2642514972562340906 16645851734183450335 15038508059508840707 3704612776827603857 5980610739316520343 641151958055570070 10966502105670364795 16020688941618298266 2000667317365395020 7679873248338491805 14294219498352429670 9209027483790352005 17922989678634926171 5486309142909911816 1281714510824772464 6926757394462901643 11153319956187047496 13023210202113452375 758058834994231343 15226391803512158374 7846313133116645032 18244072104491101377 16932838706005181318 1964998785221158878 10382187621720981017 18145643685673247947 1726047540335284688 11118459042745932246 5579311246644037930 13072280073374813544 8183584334656877112 15340467983257682653 10687782292031740071 16209686078805545390 374112380349683045 9907398136301709038 13860345892707356587 10625858425194015291 8246843011082146368 13365433609097681314 18099355906387694349 5991979060044953506 2635684950125776433 9640418318836275868 12947265029958066048 2337942814700351250 16871002593413005953 16264835176712686913 5840653738362139533 8010807892034499211 1167486003452982057 15635299050818145843 16474812209839507824 1436908267165542881 2252510127246867054 3778703150333334638 8181221706699111701 2138462710577618979 930130636219732860 14164438657463059344 18266579963767436290 18242910145870485609 2635571917191667344 1427408796749930955 3511352610842053438 3576457753097603270 13803451526269086148 13286917670879636229 5537846006004645701 16724523866732089634 4921878164660222137 4701597150948821666 15613105558385255806 2733730000439309958 10562560849605641319 2215935441610781565 17087531886216232330 5779599862478015397 17656108251423580287 11857442596087252836 3808532876286021578 507863018852442051 16713502385807889783 2638009238684234565 3900861024141441544 361234007441733882 12281722693581057188 18211920713483136835 16139427337521089443 391160775171934295 8266117513810281156 4462958048407289184 733377718965774690 11401293590549008604 12235851171330982657 3554527737410394575 17442574547932371580 10270131549949506149 5053350575554001001 4374750623951525276 918937436072958621 17731995558664054818 936186341248419969 15576009247487669579 6348324860526075202 9147231211915686810 366064259887505701 352779087184378426 124493685687500507 1126498393638233999 10647133114549411005 15413891813135432026 11922596191590154581 16434215210118630830 12464512424370668468 10220353283519688015 1734875175084172577 6090086097580837047 1567848123984212492 3718023172665704075 6648943008601779678 14134309592027100419 11886491758337401761 8332635818172763031 8551676445491197305 18250952078707809217 15998509926330795232 5438088091144641213 1232856711487919939 9984079364744497093 12652386380620571022 9830574601328402273 13510621938108211372 13002365366647055218 14950836774272567944 2208534881576477613 12988310633189844427 13841391615379498318 16210744825700205719 322925928084478657 11128795744777881047 18228277311637161037 2010866128040728102 11042146655696707137 15926388694903871564 4309194129568221275 3556688812249348278 9896270984891561071 5503861323956504688 10186694930447489365 7344171314388258938 7694608932520949057 7096177646219775128 6320792113475096974 13874096238063879396 13455871668683239382 1796780792703011734 692280871763864443 12813471216800712502 10220601202147520788 7018565275675887113 18307453148039103816 7054191837654571037 13618118140319596619 11988974855578687286 16045987295456128310 2915322165475007265 6470636394892703870 4943606674476729036 2954430656720772833 12201692977545030800 1798009671958946001 17286262085100432848 2767377547428986739 15123556207474922997 8808437948397134322 15724043590647914213 94838031673141315 15875525321298678453 11777714524908532099 3122831207786203044 12470507263835454978 15598098742857208339 15577920905925823678 201680414358919780 14052286791926446711 1752271983169428896 12682957063410668399 241
-next_genome_id: 1100
-next_species_id: 10
+rng: 8827919776066334240 7052540679039589538 14684392525792499952 14774500576488579576 9248035197237545463 17536683813653793915 16677482236958307783 3499129743853352987 4614737870592408956 15031013992455243301 3970825308536419124 9549901271048199972 11091616871805242893 12469933754863794238 11112222616178803424 8905433305224831825 14891475249002767044 9118502014667829517 8598997832109638700 1969685262500668 5065559736988510494 13346788141237783251 5141553653413282435 1810533516204068508 1038517852323101120 16003942078621951192 248257817095992293 9148411259312441840 17863582337036988098 2003677262317246503 2220161762040562442 2854436094629709736 11195417058176498164 5255575053107423585 9363016012028427772 1338442917581910531 12362751945581025556 8319767494238148638 17715022083789569173 748250331350653192 17452440209932337988 7818809036506535255 526216020241008362 10146543267933330120 7128193447938818569 6055466403924367145 2597285458556980696 12306090529231243024 10728464284594885746 12907191566295418762 4596462370275008102 4908862571544928550 4273052446836060646 17861362897041430584 14628982342316878332 11311463113024661501 10781768091944880216 1275965602624903060 8052968511997420233 7678655311173565406 16381062802940152771 6558096368089192872 5943801923326688900 10076927700312380504 528593299986558144 4060364234681618073 17850557470967731971 10682026935324208275 8157619855951843562 10461273457088806997 3048430921734644779 4803825865392015404 13837962829733137103 9018580607298041905 16550176926702134104 1216650021677561281 15175856848628087539 8611346317402582094 6492295346004425884 17719267066518151528 16668585260751189018 999352900745548229 4325740967859367146 4884656873418398726 16417009216834946661 16681110315430392776 9542100483250254141 12516742386728331291 10856934811875966799 13365498046783591569 12178248122101097004 3612452556209022696 14825204561277236758 11135815902362352632 13295312975607912557 12381181982689957354 12704391734465484533 7388189529349436604 18360130732004832619 16031604713227201009 1646095552302443218 5673020690329098602 13782503461182110459 18020356195542779201 15785367122840765741 5687821448579731119 7065533296096634387 6845090466303211368 2720174250888173892 5291505375819288028 9094409670956052599 1047942401966845312 4387275996025360983 15660824684464755144 555578269732584256 6268486673464585706 5820415554268417957 14911247542271888658 2193720391462082707 14222888735522171255 12798693104905948589 18274362373160034417 3229639466106939316 10762804638578572404 4631271361243946195 14574611495292772996 6819053077335149256 17883329453253377846 17228978131967492907 14616687765893206946 12972226296900191275 14784871372389489500 4689791157575812951 8113468659485909623 15434561161232334377 15332930442064027098 288147689552220234 9746117414987671645 5009180000280646394 3656330536349550108 14901186151064531003 2740740218121691201 13445105734587021706 8718688957580661754 5193892321013082268 12760567236358380259 4663664538552435278 15453523139103962741 13239102113835781191 17239385763522655790 3536610796785223428 7898605640324067150 8304745967363805108 17177767211553423435 11837106268954082537 6349503126490499515 1673104722710761096 6169382457471457107 10116863185927483080 14251072033897998069 3424681774928228849 12209729082888770638 2634085152468127888 6803182668074614376 1897035753170370351 5886103067015075373 4066022738615520615 16383800499598332183 4228278135707631127 6994554220304244281 11832859623331779260 2601656404171909193 13988533300375017401 14656393346891241710 1639760408198927115 11219465193406369927 13049410393113050619 491971229924367393 4585017206993346209 16578171970110956055 16124817599199951753 10701526326877792304 2526663392750937376 11110925696482008475 16201857950887771645 1186852034530197240 10774601347444059420 16137922533985272555 1649927662231689817 13482255955978785087 4695540940075551802 1390029300689923487 14130608956010159126 15567503060057152483 813933732385740895 2009532349997792113 3035603813723811673 548809569648334214 16643001302284878025 2400659182662048699 14520582170093867473 7300892352776753656 14737308987646160646 4691296618905212685 10706792242496043997 12847193191843352188 3143220955492159854 17394267463433025772 7205862132101971524 12981795136413445871 9994297397384097751 10267579867008987270 4609418796972978520 10686841219188889535 3584842694592197513 7434877281846325574 9947480929461783891 4824470794039158420 16239188676495577004 4363771059296303160 9616352770058193154 13279009798875178885 1342577161585459538 8566174919992232162 9678903171565711817 1651727695993788831 5579579728714270181 18145250015903607756 13627451622112403736 17247553515759005141 9971492482253285754 689668002874881123 3330049523839877504 9659249967888959785 17248890698819225682 9753827646678089024 16705646380348784547 6315788767845268057 14271599023193136179 979442204725272770 4862606593907120718 559751966771023805 3956135502782788581 12948470735251632779 16950604686803456298 10537799340049932865 13463157146689540986 5874572552122886993 11414448947158694968 5322182015175184834 18095700386975100929 7177493042386335879 13801429220031200078 17349972533948825022 12180799986580106260 2649331323138844031 10237248786401770261 5849765840108760050 1671110862732524424 2544940840305660230 9115432214075454037 49292413731679365 3262300139930522917 14415613926727699627 9366150683448513897 4803008570527320200 3082174791880058665 10748250254346390488 5785894686332231218 16872018159485150344 10612953487521084821 5782882505192810493 2826637029812439982 4845157065141020432 12012183055639499581 6135657133255501075 10016695474345765522 3362000480422402553 13393875260723855650 1757256143568181689 3150334242984745175 15247262439364580303 193324655215025060 3707177964743171716 5982726852798311355 11534046353916219774 1824607846094156398 13232478458431772468 15151747245643294249 6763461339384906311 9098367003011399017 1201768599065589086 16609241419762319011 3329328065596969777 4401432240240594214 219933676780818600 2436264169395850914 2981063688826242084 10526754631991105666 4698100647009447074 8675373718510251543 15276953980115703034 13644769773196376660 6683864622215491311 4363204587749229592 675335362230453929 10601499820836592934 16962841521518465727 8145432494744486362 96393773413077797 10066185300504134385 2124818451028049579 219
+next_genome_id: 10100
+next_species_id: 145
 threshold: 6
 innovations:
-  next_node: 10
-  next_innovation: 22
-  connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [3, 9, 20], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19], [9, 6, 21]]
-  splits: [[3, 6, 9]]
+  next_node: 14
+  next_innovation: 30
+  connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [0, 13, 28], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [2, 10, 22], [2, 12, 26], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [3, 9, 20], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19], [4, 11, 24], [9, 6, 21], [10, 7, 23], [11, 6, 25], [12, 5, 27], [13, 7, 29]]
+  splits: [[0, 7, 13], [2, 5, 12], [2, 7, 10], [3, 6, 9], [4, 6, 11]]
 genomes:
-  - id: 1000
+  - id: 10000
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.4691490781126009, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5116859216838241, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9783522321817062, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5815478190181853, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.284688312511594, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5160126053416699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.40368983510256673, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.5450559283174135, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9491187232658536, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5526945653565665, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.0033079737814767363, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.891735365540506, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7951378613134552, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.1141827996632925, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.164571074077916, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8345817387667257, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9605431201800297, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8208761060576284, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.8492173686712253, enabled: true}
-  - id: 1001
+      - {innovation: 0, source: 0, target: 5, weight: 1.0262216498924848, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.2219038928508232, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.5187579425868023, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.59114818235354, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9352346670365681, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.08377849995890396, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6185069907063638, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7660990698673893, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.556861514309828, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.3504354986923113, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.04299646833450854, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.717250443973384, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.48702158372240384, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5562662746428022, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8067100822241831, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.11101828034864053, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4172404699384792, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5517562300172687, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9749732843199319, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.636077952629282, enabled: true}
+  - id: 10001
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.23575029172345757, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4509582362315385, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5694457175312644, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3146684595571672, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.32923160625214476, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.08675737169640202, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.17033776539158735, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.535272721191868, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.289810211362243, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.1839831678766197, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.0559705956542338, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2223141895694483, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.28031289881145743, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.1672089576045683, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.2644588115356763, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.654151868079504, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.41423196736552453, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7780111232364408, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6355202925612813, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.08470218383775122, enabled: true}
-  - id: 1002
+      - {innovation: 0, source: 0, target: 5, weight: 0.8966176988748547, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.4154967374663245, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6320504943102891, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.6828607007567227, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.5065960361114563, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2404523479699225, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.058215145289930215, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7830079986481071, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.236351585004387, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.6426083240584064, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.8730363383201596, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.717250443973384, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.83046479761032, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.131100300273361, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8067100822241831, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6145713380519466, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.0761824903939558, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.2613588440006565, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.2194040943410991, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.4083288469144355, enabled: true}
+  - id: 10002
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: cosine}
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0088732003360925, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.4154967374663245, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.28704796891151063, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.59114818235354, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.5651952941995848, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2404523479699225, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.2926663687215894, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7830079986481071, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.0412900524752442, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8643673327554529, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.8730363383201596, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.8159211175249204, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.36529192596987703, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5562662746428022, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.7464394488144099, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3004032219785477, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.29329536585486815, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.3771034963934612, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.2194040943410991, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.631027469686395, enabled: true}
+  - id: 10003
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0262216498924848, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.4154967374663245, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.5187579425868023, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.6828607007567227, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9352346670365681, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.08377849995890396, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.784587298179488, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7660990698673893, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0560636123527871, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.265874875452366, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.1611974339438702, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.717250443973384, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.36529192596987703, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5562662746428022, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8067100822241831, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.11101828034864053, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.6844772536365507, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.3771034963934612, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3600688121505888, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.4234285583300232, enabled: true}
+  - id: 10004
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.35296750101204566, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.3571516694481693, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.267502587058398, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.59114818235354, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.5651952941995848, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0232256517226774, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4062090249302631, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.2836419247773465, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6639642776332388, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.12019422162877358, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.04299646833450854, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.4469865671454594, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.48702158372240384, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5562662746428022, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8067100822241831, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.32134961315068056, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.0898795504873344, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.655977146540292, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.545315372327483, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.282405670740447, enabled: true}
+  - id: 10005
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.0088732003360925, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.4154967374663245, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6320504943102891, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.1497317459405196, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.5065960361114563, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2404523479699225, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.784587298179488, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7830079986481071, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.236351585004387, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.39876611990120825, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.8730363383201596, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.717250443973384, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.36529192596987703, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5835448369475391, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8067100822241831, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6145713380519466, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.6844772536365507, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.3771034963934612, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.2194040943410991, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.631027469686395, enabled: true}
+  - id: 10006
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: gaussian}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.28729758851305964, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.03783766065960692, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0788273032083078, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3497536373302712, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2540524494998001, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2283955062681522, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.26948731293024175, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.1933974835417764, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8590050154482121, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.059301612271029355, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.175834532500712, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.517654422291374, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3975356639211681, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.3170552683488774, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.3662611804989775, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7667133241150736, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.0103624276652623, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.71771239706205, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.1344961674156813, enabled: true}
-  - id: 1003
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1843921947256112, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7428460529956487, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4072513193788887, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.3583564103542465, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.516958866059606, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.4858172815038901, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.26948731293024175, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9689533043875596, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.3311987267669805, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.20747923162867976, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.09832567438511375, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.3265822410340866, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.4867078327527125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.48269630305189065, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.4169297423043652, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.33873901455387423, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.2026977998660886, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0522289847998048, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7669007322355543, enabled: true}
-  - id: 1004
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.4308302256069507, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1597706044542129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.3342489578544745, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.31041312544090205, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.298025192114012, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.800827632629999, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.3951130149191904, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.44904870540408015, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.514711351930119, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.18202246606849104, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.4757549679365327, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4105635448491893, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.24826667775943323, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.05548037406399242, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.1558796270218357, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.32302849639981257, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7215528540962384, enabled: true}
-  - id: 1005
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.16540164025089477, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5491593000990247, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.27074727301458457, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.9995292279864587, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3123825397803088, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.18930566504318602, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.26948731293024175, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.634676549957933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9491187232658536, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.22950523480051918, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.2563320345195501, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.39061281753713034, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.28031289881145743, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0454230195976177, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.082989929227626, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.0681177599848482, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.2394871211688412, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.0285228006672065, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8855884697018789, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.17672651366282965, enabled: true}
-  - id: 1006
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5319668667673326, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3061693043856609, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.061236909105228, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1483482924134134, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.1974249175681611, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3787193017802578, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.4590287074517175, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9491187232658536, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6208656228334131, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.27579878886675396, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.9365428032936374, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.28031289881145743, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.0163540156104274, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.9009062423659349, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.018086604924747562, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.41423196736552453, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.4487308927763951, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8855884697018789, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.3166523698382582, enabled: true}
-  - id: 1007
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.45798981589377047, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1597706044542129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.243141169486785, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7628172205027648, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4888173361010195, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8415943548727091, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.3135088487993545, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.27551189598566894, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6886231787004701, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9071789246685457, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.09832567438511375, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2964532656315733, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.8421943309917844, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.7671230579188463, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.24826667775943323, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.22300138391260121, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.097779990181331, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2832129261100891, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.05964523842795255, enabled: true}
-  - id: 1008
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5519666597253128, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.1341309911408437, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.41994631745532, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.516958866059606, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.4858172815038901, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.048543196966809005, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9497571534867992, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.47327738200984326, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6488255229217333, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.07804899453992886, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.4121971609236987, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.02444401458235257, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.4017539874430132, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.09617556526573745, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.05548037406399242, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9149479684112634, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2832129261100891, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8008348819252555, enabled: true}
-  - id: 1009
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.45798981589377047, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1597706044542129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4072513193788887, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.516958866059606, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.4858172815038901, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.048543196966809005, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0456505723483955, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.9826464981721845, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.06667595676828866, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.26768231497055306, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.3265822410340866, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.4867078327527125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.3028096508691222, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4105635448491893, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.24826667775943323, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.27636192837471474, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.2026977998660886, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5318737656909603, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8008348819252555, enabled: true}
-  - id: 1010
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.800170614369971, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3165896594133192, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7644202783528986, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.286611809119016, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2540524494998001, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2774717185237635, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.3756723564252573, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.2586335506300017, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8590050154482121, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.24151282934003143, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.8475013718878636, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.517654422291374, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3975356639211681, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9103202282436289, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.035892038950513, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8085562060283142, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.0103624276652623, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.38405068864269687, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.07281563126587356, enabled: true}
-  - id: 1011
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9378524615347172, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8111584069562896, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5694457175312644, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3146684595571672, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5900106640356856, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2192066246743652, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.17033776539158735, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2816026751219012, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.112119203311126, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.22698461272121095, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.0559705956542338, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3710324256270727, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3899159654686075, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.2644588115356763, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.654151868079504, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.41423196736552453, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7780111232364408, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6355202925612813, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.08374688439785571, enabled: true}
-  - id: 1012
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9070517055097331, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7428460529956487, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.14641538139846422, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8082176733006029, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.7976727719136456, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.18930566504318602, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8743092607664336, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9491187232658536, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4786942427139048, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.3721929691534216, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.9365428032936374, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.19563232416511953, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9345214819243568, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.620532018781881, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1541814204309786, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6985117273758279, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.007207649571749, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.6033729349132306, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04287315666581118, enabled: true}
-  - id: 1013
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.167632550111108, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7428460529956487, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6078253348733067, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4997920879502367, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5130905207937253, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6715444437700344, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.048543196966809005, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8013039600886692, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6506258381382621, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5800738510148068, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.4254846285010123, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.1018512730460188, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.1832260211338188, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.4209490469663373, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8901696743864822, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.4169297423043652, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.33873901455387423, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7029123420168928, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0522289847998048, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7669007322355543, enabled: true}
-  - id: 1014
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7521889849213756, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3061693043856609, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7644202783528986, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4729858414523556, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.03539627598212, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5160126053416699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.26948731293024175, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8013039600886692, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6506258381382621, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.24151282934003143, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5045017012025272, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.517654422291374, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3975356639211681, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9345214819243568, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.377899743102572, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6019448960379638, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.33873901455387423, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.2026977998660886, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0522289847998048, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.08374688439785571, enabled: true}
-  - id: 1015
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1843921947256112, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8016386393117492, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.363407000320446, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6109260560672292, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.31041312544090205, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5160126053416699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8216830477701673, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6164515620604321, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.13261971563472186, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.24151282934003143, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.45813085890074345, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5301115830663045, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3975356639211681, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9103202282436289, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.9009062423659349, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6019448960379638, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.41423196736552453, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9101661578549115, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.7448401774630184, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.3166523698382582, enabled: true}
-  - id: 1016
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1843921947256112, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7428460529956487, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5109402391681767, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.516958866059606, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.3152382536045957, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7523745933300245, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9497571534867992, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.9826464981721845, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6156946341443466, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.385129488811726, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.3265822410340866, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.05619727731611768, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.1815605896114032, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7021434492921662, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.09617556526573745, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8997078865860428, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.2026977998660886, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.6223700049581193, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8008348819252555, enabled: true}
-  - id: 1017
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.2338402244111049, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1597706044542129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5600105600914129, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.31041312544090205, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.41013612016714274, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5158285559547209, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.27551189598566894, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9071789246685457, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.09832567438511375, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3310254298051845, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5783681741559312, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.4982101310065226, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5478564659584988, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.3822502400305298, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.05548037406399242, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3518646948916861, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.027483907361727455, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4068795536949783, enabled: true}
-  - id: 1018
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1843921947256112, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3061693043856609, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.04664777670694864, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3146684595571672, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.7976727719136456, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2192066246743652, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.048543196966809005, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2873765193258283, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9491187232658536, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.12056917351274993, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.0559705956542338, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2223141895694483, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.31886844120001656, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.8592678706053332, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.654151868079504, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.41423196736552453, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.0285228006672065, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.1961656129707563, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.08374688439785571, enabled: true}
-  - id: 1019
+      - {innovation: 0, source: 0, target: 5, weight: -0.26512822532069835, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.775849675168243, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.45303057031023736, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.6828607007567227, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.5065960361114563, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2404523479699225, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5357683052776068, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.2836419247773465, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6639642776332388, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.12019422162877358, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.42133458423148223, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.4469865671454594, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.36529192596987703, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.623168264967485, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8067100822241831, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.5538186015476071, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.0898795504873344, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5517562300172687, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.2194040943410991, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.282405670740447, enabled: true}
+  - id: 10007
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.09649940521741156, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4277489261480031, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5694457175312644, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.414685956553471, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5130905207937253, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5160126053416699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.27551189598566894, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.3367237254022295, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.44904870540408015, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.21249554471056836, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.17340013795041595, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.02444401458235257, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.4411673464016872, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.5144012579052498, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.05548037406399242, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9149479684112634, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2832129261100891, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7215528540962384, enabled: true}
-  - id: 1020
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5519666597253128, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1597706044542129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.8859934893997439, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.2542953213270933, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4888173361010195, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.07923446660934769, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.27551189598566894, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.22430941389636727, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9071789246685457, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.07804899453992886, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2964532656315733, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.3681499130964716, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.4982101310065226, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.7671230579188463, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.451852314868618, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.41423196736552453, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9149479684112634, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2832129261100891, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.08374688439785571, enabled: true}
-  - id: 1021
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: gaussian}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.49668091233306827, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.6780074150713977, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.601044579998234, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1483482924134134, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8144197910230038, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.08689793958253877, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.18495545652657402, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8013039600886692, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0434388149516893, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.32780620316250414, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.44156629721696206, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.1850802572060797, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.19563232416511953, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6899867008988688, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9920518482355969, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.007207649571749, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.7828297376040458, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6444116868658893, enabled: true}
-  - id: 1022
+      - {innovation: 0, source: 0, target: 5, weight: 1.0088732003360925, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.3571516694481693, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6320504943102891, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.6828607007567227, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.5651952941995848, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2404523479699225, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.058215145289930215, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.05511879551848947, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6639642776332388, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.4011467831143332, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.8730363383201596, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.4469865671454594, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.0725960243941877, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5562662746428022, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9240552572954577, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.03613554314267853, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.30096669894530825, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5517562300172687, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.602381268098592, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9241928035952955, enabled: true}
+  - id: 10008
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5519666597253128, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3061693043856609, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7644202783528986, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1374995518259987, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2540524494998001, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.41013612016714274, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.26948731293024175, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.1866282536501549, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.44904870540408015, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5045017012025272, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.0996391717661216, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.02444401458235257, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6019448960379638, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8085562060283142, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9149479684112634, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.38405068864269687, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8799687569628867, enabled: true}
-  - id: 1023
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.13572800189600565, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.6644223409603704, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5694457175312644, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.85293973735618, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2008798749725138, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.005059047067539499, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9383043802642868, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9071789246685457, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.514711351930119, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.18202246606849104, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.2812964712052507, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.9724362177509809, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.4773016510790449, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3518646948916861, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2832129261100891, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.14088673824485942, enabled: true}
-  - id: 1024
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1843921947256112, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.22868426653535007, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.04664777670694864, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1483482924134134, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.7976727719136456, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2600614413822861, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8483352696887199, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5234102459562031, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9491187232658536, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4786942427139048, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.2420857846838096, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.1850802572060797, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.434986294256119, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.403345084020421, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.006667749246159316, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.4169297423043652, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.33873901455387423, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.326959107694063, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0522289847998048, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.17672651366282965, enabled: true}
-  - id: 1025
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.008995855309020723, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.22072330045790678, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.7670243876875245, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5815478190181853, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.03539627598212, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2600614413822861, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.658879744331688, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8013039600886692, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9491187232658536, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5800738510148068, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.4671161016908057, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.891735365540506, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.3102650789451693, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.1141827996632925, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.164571074077916, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.17207863685439687, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9605431201800297, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0522289847998048, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.8492173686712253, enabled: true}
-  - id: 1026
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.167632550111108, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1075873907801295, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.0871182022650098, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.737115434178591, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.18534801169077053, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.26948731293024175, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.0927514360647193, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3303440501626176, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.4494109318002475, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.19126977352869257, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.0706093041005669, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.47087979380435374, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.09617556526573745, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4935842829573396, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9444492390654832, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.6933966049600848, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.08374688439785571, enabled: true}
-  - id: 1027
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1843921947256112, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3061693043856609, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.363407000320446, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1483482924134134, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.31041312544090205, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5160126053416699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.12009821123253506, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2873765193258283, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9491187232658536, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5962843847097832, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.17057262966898945, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.9365428032936374, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.28031289881145743, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9345214819243568, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.9009062423659349, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.018086604924747562, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.009419794920536684, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.1578056364428253, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9972970129507297, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.479451852180613, enabled: true}
-  - id: 1028
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1843921947256112, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.23853011527487764, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.05410214588294245, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.110989100868131, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5800359046774747, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7691112157476119, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.048543196966809005, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8013039600886692, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6506258381382621, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.624187176962355, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.2420857846838096, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.1850802572060797, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.28031289881145743, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.8712921279010201, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9622704753019446, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.0681177599848482, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.33873901455387423, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.0285228006672065, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0522289847998048, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7669007322355543, enabled: true}
-  - id: 1029
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.23575029172345757, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0502596545867866, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4072513193788887, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6019759979192024, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.516958866059606, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.4858172815038901, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6253614475302955, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9497571534867992, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.9826464981721845, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9071789246685457, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.09832567438511375, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2964532656315733, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.4867078327527125, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.4982101310065226, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.7671230579188463, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2023034938743653, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9585264162152873, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7136901244526164, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5318737656909603, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8008348819252555, enabled: true}
-  - id: 1030
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.43695252622875647, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.16201605089606358, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5694457175312644, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3497536373302712, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.30462436539758936, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.014612941827679526, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.008152009627058254, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.2935949903136774, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9599400175308236, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.059301612271029355, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.6573530372134482, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.1850802572060797, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.28031289881145743, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.3662611804989775, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7667133241150736, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6852453656293352, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.7828297376040458, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.1069834231071025, enabled: true}
-  - id: 1031
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.23575029172345757, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5878539090640382, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.243141169486785, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5611766960646192, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4888173361010195, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8415943548727091, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.19754929160054285, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9221416353011531, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9071789246685457, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.09832567438511375, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2964532656315733, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5783681741559312, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.5128352256419095, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.0036706186871938, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.9335555902735571, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.41423196736552453, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3518646948916861, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.21225495236336905, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.08374688439785571, enabled: true}
-  - id: 1032
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3073005505417572, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1597706044542129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8680698068758275, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.06268229157107708, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.85293973735618, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5160126053416699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.694120508110051, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.27551189598566894, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.44904870540408015, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.514711351930119, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.18202246606849104, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.08113654452853283, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.45221395992204133, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.05548037406399242, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3841696120660003, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2832129261100891, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.47400226978699633, enabled: true}
-  - id: 1033
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1843921947256112, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7428460529956487, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6078253348733067, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4997920879502367, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.7976727719136456, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.18930566504318602, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.048543196966809005, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.634676549957933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9491187232658536, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.30411907913307085, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.2420857846838096, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2964532656315733, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.753746388885127, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.4209490469663373, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.7793012743205585, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1541814204309786, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6985117273758279, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.4218480294691989, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.6933966049600848, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.17672651366282965, enabled: true}
-  - id: 1034
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9577029195462456, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5491593000990247, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.243141169486785, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.737115434178591, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3361088362381078, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7230600636382638, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2360530408995156, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.2563320345195501, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2964532656315733, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5783681741559312, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.7393813727513556, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6825040218346625, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.09617556526573745, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.4935842829573396, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.009186054799691, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2832129261100891, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.44397117886402354, enabled: true}
-  - id: 1035
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1843921947256112, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5491593000990247, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.06847860494485913, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6781829106194923, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5160126053416699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2555808916539124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2873765193258283, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.022935056894153094, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2147286024692643, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.2563320345195501, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.9365428032936374, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.28031289881145743, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9345214819243568, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6825040218346625, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.17194787410378332, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.2316099954479546, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.009186054799691, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8855884697018789, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.27892025977811485, enabled: true}
-  - id: 1036
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1843921947256112, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3061693043856609, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.676897151785674, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1483482924134134, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.31041312544090205, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3276593147483542, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.26948731293024175, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8013039600886692, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6506258381382621, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5800738510148068, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.09832567438511375, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.9365428032936374, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.28031289881145743, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9345214819243568, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.5547342911162119, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.004976455231889568, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.33873901455387423, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.6387095337098656, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0522289847998048, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7669007322355543, enabled: true}
-  - id: 1037
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5519666597253128, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3118058450829322, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.41994631745532, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3660824611408773, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.6076492692505812, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.41013612016714274, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6244607268586584, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.4155561543142259, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.44904870540408015, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.514711351930119, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.18202246606849104, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9973038482783575, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.451852314868618, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.05548037406399242, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.0256952178866454, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2832129261100891, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7215528540962384, enabled: true}
-  - id: 1038
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.4691490781126009, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5116859216838241, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.3066379052731244, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.03647840880779585, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.284688312511594, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5160126053416699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.19662298808892564, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.5450559283174135, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9491187232658536, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5526945653565665, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.10373899138395891, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.0564410878153248, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7748984007775326, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.1141827996632925, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.5104338281542065, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.164571074077916, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.1071540140125298, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9605431201800297, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8208761060576284, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.8492173686712253, enabled: true}
-  - id: 1039
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.45798981589377047, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1597706044542129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.8752684345898354, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.31041312544090205, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7325944890810068, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4136692286426304, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.0927514360647193, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0665054585891254, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.2563320345195501, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.39061281753713034, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.28031289881145743, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6697026138427445, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.09617556526573745, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.22300138391260121, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.097779990181331, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8786478928703769, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.1639221716908662, enabled: true}
-  - id: 1040
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.642421743496879, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.6644223409603704, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.04664777670694864, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.768830406525346, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.1183436801022757, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.18930566504318602, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.27551189598566894, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4786942427139048, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.09832567438511375, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2964532656315733, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.753724701960917, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9345214819243568, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.1385542088504206, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.41423196736552453, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.0285228006672065, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8855884697018789, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.08374688439785571, enabled: true}
-  - id: 1041
+      - {innovation: 0, source: 0, target: 5, weight: 0.8289122589192912, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.28843772357632846, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.5187579425868023, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.6828607007567227, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.5065960361114563, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.08377849995890396, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.44809933317029205, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7830079986481071, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.556861514309828, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8685025068878958, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.8730363383201596, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.717250443973384, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.36529192596987703, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.6188136686889834, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8067100822241831, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.11101828034864053, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4172404699384792, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.8080774368939334, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9749732843199319, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.947868272833495, enabled: true}
+  - id: 10009
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.167632550111108, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1597706044542129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6078253348733067, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5130905207937253, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6715444437700344, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.048543196966809005, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.27551189598566894, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3303440501626176, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.4254846285010123, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2964532656315733, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.753746388885127, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.416418884826525, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6985117273758279, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9444492390654832, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2832129261100891, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.20737712917199214, enabled: true}
-  - id: 1042
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5519666597253128, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1597706044542129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.41994631745532, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6378151096076032, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.31041312544090205, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.41013612016714274, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.4155561543142259, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.12186405185195615, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.07804899453992886, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2964532656315733, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.42694397264705075, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.3343729462187923, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.199195482742759, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.05548037406399242, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.2590437719401248, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2832129261100891, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7215528540962384, enabled: true}
-  - id: 1043
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.008995855309020723, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1658785564275485, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6078253348733067, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1483482924134134, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4186675555592272, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5160126053416699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.26948731293024175, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9080685336545906, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6506258381382621, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5800738510148068, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.4921901415765348, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.1850802572060797, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.19563232416511953, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9345214819243568, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.9706305355591218, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.4169297423043652, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.33873901455387423, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.3801060962309872, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0522289847998048, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7598729266015454, enabled: true}
-  - id: 1044
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6283299714821831, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3061693043856609, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5694457175312644, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6416232224814802, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.250841222507152, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4943012126210746, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.17033776539158735, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.47619823332157885, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9599400175308236, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.3703335455960173, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.0942619595789966, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.1850802572060797, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.11050855215929412, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.654151868079504, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7667133241150736, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7780111232364408, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.7828297376040458, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.1657246494016403, enabled: true}
-  - id: 1045
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9070517055097331, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3061693043856609, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.363407000320446, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1483482924134134, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.31041312544090205, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5160126053416699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.026431597572185384, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2873765193258283, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9491187232658536, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8247570835814231, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.27579878886675396, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.9365428032936374, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.4524463918410577, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9345214819243568, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.9009062423659349, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.018086604924747562, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.042424801367282106, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.4973412278064824, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.6933966049600848, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.17768724780858292, enabled: true}
-  - id: 1046
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1843921947256112, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.39279592716577993, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7593517117396528, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.516958866059606, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8415943548727091, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.048543196966809005, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.27551189598566894, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9071789246685457, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.09832567438511375, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.6765639972463222, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.3857208300632895, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.07362191407206098, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7021434492921662, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.09617556526573745, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.41423196736552453, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.2026977998660886, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2832129261100891, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8008348819252555, enabled: true}
-  - id: 1047
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.008995855309020723, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4699176400735009, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6078253348733067, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4997920879502367, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5130905207937253, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.037136755510285, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.048543196966809005, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8013039600886692, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6506258381382621, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3303440501626176, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.6218072710427308, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2964532656315733, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.753746388885127, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.4209490469663373, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.04096080734456886, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.3188163872955559, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.33873901455387423, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9444492390654832, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.6933966049600848, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.39964485728878324, enabled: true}
-  - id: 1048
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.23575029172345757, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8343187376649623, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0788273032083078, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3497536373302712, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4486320943886364, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2283955062681522, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.26948731293024175, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.3261624076195354, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.289810211362243, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8085649624509708, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.3412059194273787, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3277729248098289, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.28031289881145743, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.654151868079504, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7667133241150736, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6852453656293352, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.43068024762386004, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2209617025400847, enabled: true}
-  - id: 1049
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1843921947256112, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.529892795526693, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.363407000320446, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.26060623419310486, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.516958866059606, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.4858172815038901, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.2924821623640647, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.4043252638036596, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9491187232658536, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.20747923162867976, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.9714135424143997, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.3265822410340866, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.28031289881145743, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9345214819243568, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7021434492921662, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.1822956183989709, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.27636192837471474, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.1883187286458443, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8855884697018789, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9458447085824733, enabled: true}
-  - id: 1050
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1843921947256112, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1597706044542129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.363407000320446, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5741326446750401, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2464193403634644, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2873765193258283, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.44904870540408015, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.27579878886675396, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.119962710460405, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.02444401458235257, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.2887921443198193, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.09617556526573745, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.3578866475319334, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9149479684112634, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2832129261100891, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7215528540962384, enabled: true}
-  - id: 1051
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1843921947256112, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3061693043856609, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.29826727349844995, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.26331841865079614, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5857616171826817, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.055193482889030476, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.3221186484493289, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.634676549957933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9491187232658536, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7735356288401863, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.2420857846838096, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.9365428032936374, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.753746388885127, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.4218103619741183, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.05166201878319263, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6985117273758279, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.8958033227885316, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8855884697018789, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.17672651366282965, enabled: true}
-  - id: 1052
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.33308995132042896, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5116859216838241, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9783522321817062, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5815478190181853, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.284688312511594, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5160126053416699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6598513055318681, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.5450559283174135, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9491187232658536, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9964096315404044, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.0033079737814767363, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.891735365540506, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7951378613134552, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.1141827996632925, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.25637665937449305, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.164571074077916, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8345817387667257, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9605431201800297, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8208761060576284, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.8492173686712253, enabled: true}
-  - id: 1053
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.18117079845549847, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3061693043856609, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4490817536461425, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4729858414523556, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.03539627598212, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5160126053416699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.27551189598566894, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.44904870540408015, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.42679760365284936, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2964532656315733, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.30819312728983267, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.7860449238390086, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.09617556526573745, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.03479877428277911, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9149479684112634, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0522289847998048, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7215528540962384, enabled: true}
-  - id: 1054
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.04763844805177464, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3061693043856609, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.422819359326829, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2824468807084073, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.4858172815038901, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.7272775035309009, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2873765193258283, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9954516478523423, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.403217337355036, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.15262892359545271, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.8556068419930882, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.28031289881145743, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.07362191407206098, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.9009062423659349, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.09617556526573745, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.41423196736552453, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.2026977998660886, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8855884697018789, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.3166523698382582, enabled: true}
-  - id: 1055
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.4148385896239206, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.44175826495354154, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.3945892949231128, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.22786746497611182, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.1996138545713792, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3968303390688092, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.26948731293024175, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2873765193258283, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.24862192195247013, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3743688826741193, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2964532656315733, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.02719711815710349, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.07085846615008512, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.05726813824919591, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.0868277980253769, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6439071329645485, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.7402616526035545, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.2924624211858924, enabled: true}
-  - id: 1056
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9070517055097331, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7428460529956487, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6078253348733067, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.09368832273565425, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7071249303410285, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.06563228404095917, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.3978420653030001, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6208656228334131, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.6017853028641644, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.4848745397382602, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.19563232416511953, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9345214819243568, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4105635448491893, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.7121334422887821, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5956651220781995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.007207649571749, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.7835619490682677, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.07674032745364029, enabled: true}
-  - id: 1057
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1843921947256112, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17857643125237255, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.363407000320446, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1483482924134134, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.31041312544090205, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5160126053416699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2873765193258283, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9491187232658536, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4614804241067636, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.27579878886675396, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.9365428032936374, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.28031289881145743, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9345214819243568, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.627195836591582, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.018086604924747562, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.41423196736552453, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.4487308927763951, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8855884697018789, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.3166523698382582, enabled: true}
-  - id: 1058
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5519666597253128, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1597706044542129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.41994631745532, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.31041312544090205, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.41013612016714274, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8696605059368439, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.4155561543142259, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.1995101698283284, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.07804899453992886, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2964532656315733, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.03392882238175517, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.451852314868618, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.19636956246619336, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9149479684112634, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2832129261100891, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6154771499078059, enabled: true}
-  - id: 1059
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5519666597253128, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1597706044542129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5694457175312644, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8454628556674082, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.41013612016714274, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.3054313597636733, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.27551189598566894, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5211370188122997, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.07804899453992886, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.0789535199733842, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.22406132388953592, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.917970755165042, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.6401801320362595, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.12209828138068513, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.05548037406399242, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.097779990181331, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2832129261100891, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7215528540962384, enabled: true}
-  - id: 1060
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5519666597253128, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1597706044542129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7912448373226317, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.31041312544090205, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.18930566504318602, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.048543196966809005, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.634676549957933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9491187232658536, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.44904870540408015, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6388853098778081, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2964532656315733, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.16633835922629867, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.01723367762781991, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.451852314868618, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6985117273758279, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7146021928154107, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2149471460962702, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.17672651366282965, enabled: true}
-  - id: 1061
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.23575029172345757, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.429943267791689, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5694457175312644, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.1663957341606015, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5900106640356856, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2192066246743652, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.17033776539158735, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2873765193258283, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6208656228334131, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.0559705956542338, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.4822574377414068, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5783681741559312, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.7671230579188463, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.654151868079504, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.41423196736552453, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3518646948916861, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.12995121975674662, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.08374688439785571, enabled: true}
-  - id: 1062
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.26467750783417465, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3061693043856609, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7261210819066481, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09043090170725468, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.250841222507152, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2283955062681522, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8013039600886692, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.14765814574796443, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.059301612271029355, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.218720294198338, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.6757265707076803, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.28031289881145743, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9345214819243568, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.9009062423659349, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.3662611804989775, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.41423196736552453, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6852453656293352, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8855884697018789, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.1344961674156813, enabled: true}
-  - id: 1063
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.764093676152616, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4374633401727761, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6192711467897233, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6019759979192024, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8498618979336798, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8415943548727091, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.47882039085250416, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9071789246685457, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.023486795995641532, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2964532656315733, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5783681741559312, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.023707823137963935, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.7671230579188463, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.1377494546357702, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.41423196736552453, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9953595305759988, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2832129261100891, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.08374688439785571, enabled: true}
-  - id: 1064
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.2157668620741552, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7428460529956487, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.0071207263246555, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3995382018640177, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.1996138545713792, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2252819155586914, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.308842105776824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2873765193258283, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.0222981042165169, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.44904870540408015, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.0849791021549933, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.883944075930902, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.19094564882161252, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5045519778487758, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.17097907440178645, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.12848904961984775, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7172592783830536, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.2554189880563533, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.847599645462678, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.4320317372853402, enabled: true}
-  - id: 1065
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5703487682223771, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.6728048785652212, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2473368606484262, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.1881709437914, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5900106640356856, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2192066246743652, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.17033776539158735, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.27551189598566894, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.3144142409134922, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6208656228334131, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.514711351930119, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3122226837207727, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.02444401458235257, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.2644588115356763, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.8759170355446526, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.10099484917718828, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.8148274534279187, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2832129261100891, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7215528540962384, enabled: true}
-  - id: 1066
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.4691490781126009, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1597706044542129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9783522321817062, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5815478190181853, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.284688312511594, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5160126053416699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.5450559283174135, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.44904870540408015, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.38352345487495326, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3249049943156811, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7951378613134552, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.0076014091879912, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.05548037406399242, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9149479684112634, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.006822218094285737, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6599308572136332, enabled: true}
-  - id: 1067
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5519666597253128, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4580811930264511, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.41994631745532, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.31041312544090205, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.41013612016714274, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.4155561543142259, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.44904870540408015, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.023503167842702344, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2964532656315733, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.02444401458235257, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.7942921184661945, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.451852314868618, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.05548037406399242, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9149479684112634, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.47360204484192847, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7215528540962384, enabled: true}
-  - id: 1068
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.23575029172345757, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.6644223409603704, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6078253348733067, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.5349980807694292, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4888173361010195, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8415943548727091, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6018549162185697, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.10451345349501828, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9491187232658536, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3303440501626176, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8942917171143898, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2964532656315733, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.16373706611914074, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.6965527236513378, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.7671230579188463, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.13379203735013495, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.10739814315171975, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9444492390654832, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2832129261100891, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.08374688439785571, enabled: true}
-  - id: 1069
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.6043449412745586, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.1470168701500043, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.008101893971678986, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1467826785597959, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.737115434178591, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5160126053416699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.2400758571735458, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.0927514360647193, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.673589105345083, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9188092107610201, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.0928196294395891, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.39061281753713034, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.28031289881145743, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.0915440013063609, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.09617556526573745, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.05548037406399242, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9149479684112634, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8786478928703769, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7546476291730132, enabled: true}
-  - id: 1070
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.167632550111108, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7428460529956487, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.029276394596750244, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8764243262281759, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.31041312544090205, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.41013612016714274, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2873765193258283, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.44904870540408015, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.2440210588764995, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2964532656315733, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.28031289881145743, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.18222824183692377, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.05726813824919591, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.4433203358441531, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.2554189880563533, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2832129261100891, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.08374688439785571, enabled: true}
-  - id: 1071
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.23575029172345757, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7428460529956487, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.136470076683386, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1483482924134134, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5900106640356856, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5160126053416699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.17033776539158735, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7704565368463188, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.481129130073234, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6208656228334131, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.44156629721696206, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7833827365219574, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.19563232416511953, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9345214819243568, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.2644588115356763, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.654151868079504, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.41423196736552453, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.007207649571749, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6355202925612813, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.17768724780858292, enabled: true}
-  - id: 1072
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.23575029172345757, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.1414825223564251, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.45386843255248865, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3146684595571672, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4495449232450819, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2192066246743652, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.17033776539158735, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2873765193258283, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.0222981042165169, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.44904870540408015, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.2440210588764995, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2223141895694483, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.320814819874539, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.4934460004412338, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.2644588115356763, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.654151868079504, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.615764023104556, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.2554189880563533, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.847599645462678, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.49147045639408277, enabled: true}
-  - id: 1073
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1843921947256112, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3061693043856609, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4072513193788887, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4392792563990457, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4154607014990548, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4530907445256204, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.2586335506300017, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.621292219369275, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.24151282934003143, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5045017012025272, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.3265822410340866, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.08470685975558234, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9103202282436289, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.5947611143688643, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6019448960379638, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8085562060283142, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.2026977998660886, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5318737656909603, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.08374688439785571, enabled: true}
-  - id: 1074
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9070517055097331, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5116859216838241, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9783522321817062, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5066946823937871, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.14169315476710953, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9935590750967769, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.40368983510256673, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7704565368463188, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6980986277899157, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.33138168911028115, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.0033079737814767363, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.891735365540506, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.19563232416511953, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.8833655586456877, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1541814204309786, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8345817387667257, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.007207649571749, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8208761060576284, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.8492173686712253, enabled: true}
-  - id: 1075
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9070517055097331, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5011085171543395, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.723746743719729, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1483482924134134, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.7215719073476801, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.143955476998591, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5376467880532116, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9491187232658536, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6208656228334131, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.44156629721696206, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.4986305343137354, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.19563232416511953, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9345214819243568, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.9009062423659349, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.1541814204309786, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.4594976611915129, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.007207649571749, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.6933966049600848, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.17768724780858292, enabled: true}
-  - id: 1076
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sine}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.6259225416428882, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3061693043856609, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7708101820542417, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.3241716710324759, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.1996138545713792, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5351792178020596, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.048543196966809005, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2873765193258283, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.0222981042165169, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4786942427139048, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.2440210588764995, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.9365428032936374, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.6567009194244662, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5045519778487758, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.0681177599848482, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6040434703613108, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.0285228006672065, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8855884697018789, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.08374688439785571, enabled: true}
-  - id: 1077
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.22784588477969597, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1597706044542129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.1591211954300944, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6949644890840947, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.31041312544090205, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2525697163373995, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.27551189598566894, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.43828137671671696, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.514711351930119, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.18202246606849104, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.02444401458235257, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4105635448491893, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.24826667775943323, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.1035612877176724, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.097779990181331, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2832129261100891, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7215528540962384, enabled: true}
-  - id: 1078
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.28729758851305964, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.20463126185001623, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7644202783528986, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3497536373302712, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2540524494998001, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.722165333466688, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.26948731293024175, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8013039600886692, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8590050154482121, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7849988435923396, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7751644305857989, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.7270835424724071, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3975356639211681, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5114410515479835, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1200638636879456, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7667133241150736, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6852453656293352, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.24187123987559558, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.1344961674156813, enabled: true}
-  - id: 1079
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.11839686648785913, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4509582362315385, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5694457175312644, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3146684595571672, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.163875196646369, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2192066246743652, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.4549030582782367, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.28011138413379577, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.289810211362243, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6208656228334131, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.0559705956542338, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2223141895694483, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.2050507476626523, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.7001654013282095, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.2644588115356763, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.654151868079504, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.41423196736552453, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.8642039057874525, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6355202925612813, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.08374688439785571, enabled: true}
-  - id: 1080
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9577029195462456, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.1318109742122594, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.27074727301458457, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1483482924134134, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.737115434178591, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.18930566504318602, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.26948731293024175, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8553705411881034, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.3319931871723123, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2147286024692643, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.8137484809118603, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.9365428032936374, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.28031289881145743, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9345214819243568, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.424263621719612, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.09617556526573745, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6985117273758279, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.0285228006672065, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9545753276173241, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.17672651366282965, enabled: true}
-  - id: 1081
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.167632550111108, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1597706044542129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5694457175312644, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.1996138545713792, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5160126053416699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5898488337322714, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.0222981042165169, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.44904870540408015, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.2440210588764995, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.4072115064426687, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.28031289881145743, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.7842267045294209, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.05726813824919591, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.3011155003713769, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9149479684112634, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2832129261100891, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.14633342055747708, enabled: true}
-  - id: 1082
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5519666597253128, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1597706044542129, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.41312607369216003, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.704763913406246, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.09651818691306291, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.41013612016714274, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.4155561543142259, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.44904870540408015, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.1053386331161214, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2964532656315733, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.7270869897912348, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.9762321877901412, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.451852314868618, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.05548037406399242, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9149479684112634, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2832129261100891, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7215528540962384, enabled: true}
-  - id: 1083
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.800170614369971, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3061693043856609, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7644202783528986, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.286611809119016, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2540524494998001, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.0220138973444848, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.26948731293024175, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.2586335506300017, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8590050154482121, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.24151282934003143, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.09832567438511375, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.08029094213281984, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.28031289881145743, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.9553529933595837, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.30512887832878954, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6019448960379638, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.2194816705000378, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.2026977998660886, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.38405068864269687, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7669007322355543, enabled: true}
-  - id: 1084
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.30836703008951516, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3061693043856609, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4072513193788887, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4729858414523556, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2540524494998001, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5160126053416699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.26948731293024175, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.1195849807831375, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3215836613731491, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.24151282934003143, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5045017012025272, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.517654422291374, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.7620299657533343, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9103202282436289, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.4169297423043652, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.33873901455387423, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.2026977998660886, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0522289847998048, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7059717460064973, enabled: true}
-  - id: 1085
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6809654032233929, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5491593000990247, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.41994631745532, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.31041312544090205, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.008577831615965148, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.26948731293024175, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.4155561543142259, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7334366209705205, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.2563320345195501, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2964532656315733, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.02444401458235257, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6825040218346625, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.09617556526573745, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.05548037406399242, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.009186054799691, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2832129261100891, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.6477490826481023, enabled: true}
-  - id: 1086
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.38342268898880294, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5491593000990247, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.27074727301458457, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.6146519108980241, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.008577831615965148, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.26948731293024175, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.054859649381226, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.8001429392885915, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.20747923162867976, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.05750049771283823, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.5363900729478792, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.28031289881145743, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7021434492921662, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6792471230524701, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9833458950560208, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7104141289069587, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.174177381191445, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.27892025977811485, enabled: true}
-  - id: 1087
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.800170614369971, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3061693043856609, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7644202783528986, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.286611809119016, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2540524494998001, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5160126053416699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.19284962481562445, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7911775686296192, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8590050154482121, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.1375391811210436, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5045017012025272, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.517654422291374, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.7927245548310571, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.0510817444139229, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6019448960379638, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8085562060283142, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.0103624276652623, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.7356637549156959, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.08374688439785571, enabled: true}
-  - id: 1088
+      - {innovation: 0, source: 0, target: 5, weight: 1.459262939758344, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.3571516694481693, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6320504943102891, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3947602479320056, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.5651952941995848, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2404523479699225, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.2290237130556647, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.2836419247773465, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.236351585004387, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9122095928572047, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.8730363383201596, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.4469865671454594, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.36529192596987703, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5562662746428022, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8067100822241831, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6145713380519466, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.0898795504873344, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5517562300172687, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6340908144775457, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.988516566886757, enabled: true}
+  - id: 10010
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.167632550111108, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7428460529956487, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5722875472060348, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4997920879502367, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5130905207937253, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6715444437700344, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.3282593895604794, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6992429580182113, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5815930409562629, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3303440501626176, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.4254846285010123, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2964532656315733, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.753746388885127, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.4209490469663373, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6620834658601255, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.2795134878173059, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6985117273758279, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.20074790654443342, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6355360795236917, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.4341981823126385, enabled: true}
-  - id: 1089
+      - {innovation: 0, source: 0, target: 5, weight: 1.6964476318362631, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.3571516694481693, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.5025008961006017, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.765361522253332, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.5651952941995848, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2404523479699225, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5357683052776068, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.1814044885062116, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.6639642776332388, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.12019422162877358, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6305852330580425, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.4469865671454594, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5029272310536219, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5562662746428022, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8067100822241831, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.03613554314267853, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.0898795504873344, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5517562300172687, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.545315372327483, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.8238999985287339, enabled: true}
+  - id: 10011
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.13572800189600565, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.105258447084423, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5694457175312644, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.85293973735618, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.4508556672060994, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.27551189598566894, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.44904870540408015, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1647459140496548, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.8932790178690668, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.02444401458235257, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.4512634002201681, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.5144012579052498, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.3141467840451729, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9149479684112634, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.4763936467757945, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.011740862434608257, enabled: true}
-  - id: 1090
+      - {innovation: 0, source: 0, target: 5, weight: 1.292081577429876, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.579401042506493, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.3978177678651562, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.355649442313419, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.5651952941995848, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2404523479699225, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5656807706995982, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3591651328446734, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.236351585004387, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.7814156467423221, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.4430045729470566, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.6233917310686508, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.0475983807203073, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5773094522458588, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1468046308800561, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.0096605991207757, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.0761824903939558, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.2613588440006565, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.602381268098592, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.7495042504428138, enabled: true}
+  - id: 10012
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.45798981589377047, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.6873941785969557, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5694457175312644, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5375989039654476, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.19125095164958067, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.10161596722794664, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.3135088487993545, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.0743655075187615, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8590050154482121, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.1499316552774757, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.514711351930119, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.517654422291374, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3975356639211681, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.8815352442723126, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4105635448491893, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6019448960379638, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8085562060283142, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.363933003019064, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.18789589948237867, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.23441465687238144, enabled: true}
-  - id: 1091
+      - {innovation: 0, source: 0, target: 5, weight: 1.0088732003360925, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.594979727170017, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.4085565910988067, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.6828607007567227, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.5651952941995848, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2404523479699225, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.058215145289930215, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.1304548843183135, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.751712827553174, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.8685025068878958, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.4921243093574994, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1481011157574823, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.83046479761032, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5773094522458588, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1468046308800561, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.03613554314267853, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.0761824903939558, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.9847463538226402, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.602381268098592, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.4083288469144355, enabled: true}
+  - id: 10013
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
       - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1843921947256112, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3061693043856609, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5694457175312644, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.26309504271931694, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.31041312544090205, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.09493011726557227, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.27551189598566894, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9491187232658536, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4786942427139048, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.2420857846838096, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.9365428032936374, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.753746388885127, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.40336631361159636, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.08539627792505058, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6985117273758279, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9149479684112634, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8855884697018789, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.17672651366282965, enabled: true}
-  - id: 1092
+      - {innovation: 0, source: 0, target: 5, weight: 0.5002846415073621, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.590940063194061, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6933635470822848, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6874463336432739, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7571452811801747, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7384175174642041, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8757245286814496, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.0543843021858328, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6497574310482195, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.33164033070741883, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.928731917451436, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.3539199053084925, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2657751973019389, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3608119335081437, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.04534396017396092, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8726139873058805, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5446828668445814, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.754715578993883, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.43959938450653424, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.6378087928284084, enabled: true}
+  - id: 10014
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.1843921947256112, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3061693043856609, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3033479231926863, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.1483482924134134, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.162505409410878, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.18930566504318602, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.1161099655394964, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.634676549957933, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.765357010593389, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4786942427139048, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.2937383454156026, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.739681649878705, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.2904478555491514, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9345214819243568, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.09982950770693075, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6985117273758279, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.0285228006672065, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8855884697018789, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.17672651366282965, enabled: true}
-  - id: 1093
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
       - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9070517055097331, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7428460529956487, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6078253348733067, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3146684595571672, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.09368832273565425, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2192066246743652, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.27881258308058565, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2873765193258283, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9387942685572284, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0885695459988054, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.44156629721696206, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.9365428032936374, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.28031289881145743, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9345214819243568, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.2644588115356763, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.06546152829677933, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.41423196736552453, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7780111232364408, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.6933966049600848, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.08374688439785571, enabled: true}
-  - id: 1094
+      - {innovation: 0, source: 0, target: 5, weight: 0.6842434750266629, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.0716920284972784, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6933635470822848, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.572316842605403, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7571452811801747, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7384175174642041, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5831601474344126, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.0543843021858328, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.5177897515690764, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.28690596995022066, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.5894558013999793, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.3539199053084925, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2657751973019389, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.996404326266942, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.24959552755330217, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.0540883456795607, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.285098194542922, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.754715578993883, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.07074285650380063, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.6378087928284084, enabled: true}
+  - id: 10015
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5002846415073621, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.2841868963094876, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8047886652056362, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9186255845073421, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7571452811801747, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.14613307296547684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5831601474344126, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.1547182901615527, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.3338979948390417, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.06431460041779784, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.387394362834073, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.269930171321066, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2657751973019389, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.4527473251288274, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.30887437884332203, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.170985268426662, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2067878993633126, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.046592976417204834, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.7047437193627644, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.3578629824697765, enabled: true}
+  - id: 10016
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8625142126798522, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.590940063194061, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8047886652056362, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18340928866023976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7571452811801747, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.14613307296547684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8757245286814496, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.7125677394934682, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6497574310482195, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.33164033070741883, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.4001813592827346, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.05597786787775, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2657751973019389, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3608119335081437, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.04534396017396092, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -2.377061496869331, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.22842678759375407, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.754715578993883, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.7047437193627644, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.3578629824697765, enabled: true}
+  - id: 10017
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5002846415073621, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.590940063194061, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8047886652056362, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.0483913448938036, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7571452811801747, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.14613307296547684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5831601474344126, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5485987973924369, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.5177897515690764, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.07113324719989955, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.6026721878935115, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.269930171321066, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2657751973019389, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.3526459933288979, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.30887437884332203, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.1005166182060515, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.7280517978585657, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5024499125404189, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.7047437193627644, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.3578629824697765, enabled: true}
+  - id: 10018
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5002846415073621, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.590940063194061, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8047886652056362, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9186255845073421, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7571452811801747, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.14613307296547684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5831601474344126, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5485987973924369, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.5177897515690764, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.07113324719989955, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -3.608103400981748, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.269930171321066, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.447694407625158, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3755423219655465, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.30887437884332203, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.170985268426662, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.6189527181136605, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.046592976417204834, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.156443137343558, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.3578629824697765, enabled: true}
+  - id: 10019
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5002846415073621, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.590940063194061, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8047886652056362, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9186255845073421, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7571452811801747, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.14613307296547684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5831601474344126, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5485987973924369, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.118998242707413, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.07113324719989955, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.5894558013999793, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.269930171321066, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2657751973019389, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.4527473251288274, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.30887437884332203, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.170985268426662, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.29978057423774296, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.35103617644297763, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.7047437193627644, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.3578629824697765, enabled: true}
+  - id: 10020
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.008995855309020723, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3061693043856609, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5694457175312644, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.3315108249267646, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.31041312544090205, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2600614413822861, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.26948731293024175, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8013039600886692, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.04843809805255511, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.09832567438511375, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.0789535199733842, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.02444401458235257, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4105635448491893, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.12387492130608596, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.33873901455387423, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.097779990181331, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.09284389001820825, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7943850482851098, enabled: true}
-  - id: 1095
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.008995855309020723, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.12563406570094138, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5309351046910334, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.03539627598212, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2600614413822861, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.26948731293024175, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.07963028885883339, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6506258381382621, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.04654811380157081, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.35739926889618867, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2964532656315733, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.637530601253386, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.451852314868618, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7142567349714559, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.2026977998660886, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.2085002905302933, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7669007322355543, enabled: true}
-  - id: 1096
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.167632550111108, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3061693043856609, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.35964932224179935, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8624767571040104, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5160126053416699, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.27551189598566894, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8590050154482121, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.44904870540408015, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.514711351930119, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2964532656315733, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8120265909984943, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9348104100839335, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.044205028536661896, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.05548037406399242, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6431075610910486, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5010997708090277, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.2702758896128065, enabled: true}
-  - id: 1097
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: cosine}
       - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5002846415073621, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.590940063194061, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6933635470822848, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6874463336432739, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7571452811801747, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.8762196027116395, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5831601474344126, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5485987973924369, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6497574310482195, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.33164033070741883, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -3.777083749985918, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.3539199053084925, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.5481323645981826, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.4527473251288274, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.19745808668511153, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.5182364105750104, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5446828668445814, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8992529198082514, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.7047437193627644, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.6378087928284084, enabled: true}
+  - id: 10021
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5848170797650558, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.7977642499269804, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6933635470822848, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6874463336432739, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.294593830260898, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.14613307296547684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8757245286814496, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.2610921789277705, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6497574310482195, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.4532825005435075, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.5160758414241187, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.3539199053084925, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.4965713695192697, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5812714046856766, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.04534396017396092, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8726139873058805, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.22842678759375407, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.754715578993883, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.43959938450653424, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.5390265611351692, enabled: true}
+  - id: 10022
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5002846415073621, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.590940063194061, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8047886652056362, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9186255845073421, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7571452811801747, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.14613307296547684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5831601474344126, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5485987973924369, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.5177897515690764, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.07113324719989955, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.08810417464345166, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.269930171321066, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2657751973019389, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.4527473251288274, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.30887437884332203, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.170985268426662, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.22842678759375407, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.046592976417204834, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.7047437193627644, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.3578629824697765, enabled: true}
+  - id: 10023
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5002846415073621, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.590940063194061, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5977758034580503, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.421511921252187, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7571452811801747, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7384175174642041, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8757245286814496, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.0543843021858328, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6497574310482195, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.33164033070741883, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.928731917451436, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.3539199053084925, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2657751973019389, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.1608201010020598, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.04534396017396092, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8726139873058805, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5446828668445814, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.754715578993883, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.43959938450653424, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.6378087928284084, enabled: true}
+  - id: 10024
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.4663031709971789, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.590940063194061, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6933635470822848, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6874463336432739, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7571452811801747, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7384175174642041, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8757245286814496, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5006218873045878, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.4016354805183634, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.33164033070741883, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.58890650159882, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.3539199053084925, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2657751973019389, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3608119335081437, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.04534396017396092, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8726139873058805, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5446828668445814, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.754715578993883, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.43959938450653424, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.6378087928284084, enabled: true}
+  - id: 10025
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5002846415073621, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.414630926729086, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8047886652056362, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6874463336432739, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7571452811801747, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.14613307296547684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5831601474344126, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5485987973924369, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2452486521503814, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.819667374492653, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.928731917451436, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.3539199053084925, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2657751973019389, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2607891999326917, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.30887437884332203, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8726139873058805, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.2964788788673616, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.046592976417204834, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.7047437193627644, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.6378087928284084, enabled: true}
+  - id: 10026
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5002846415073621, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.590940063194061, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6933635470822848, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6874463336432739, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7571452811801747, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6904321951970813, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8757245286814496, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.0543843021858328, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.05037908068195185, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6103441279906885, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.928731917451436, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.3539199053084925, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2657751973019389, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3608119335081437, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.04534396017396092, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8726139873058805, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5446828668445814, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.754715578993883, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.43959938450653424, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.6378087928284084, enabled: true}
+  - id: 10027
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5002846415073621, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.590940063194061, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6933635470822848, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6874463336432739, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.11174183051797226, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.14613307296547684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5831601474344126, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9162024447989956, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.3545112168469481, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.33164033070741883, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.928731917451436, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.1834001068802418, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2657751973019389, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.4527473251288274, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.30887437884332203, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.170985268426662, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.6629374527651446, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.754715578993883, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.7047437193627644, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.3578629824697765, enabled: true}
+  - id: 10028
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.2942628112663579, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.5798023399643695, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8047886652056362, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9186255845073421, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7571452811801747, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7384175174642041, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.23163157762708053, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5485987973924369, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.5177897515690764, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.17596734546751414, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.928731917451436, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.3539199053084925, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.685736315406978, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3608119335081437, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.30887437884332203, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.170985268426662, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5446828668445814, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.046592976417204834, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.7047437193627644, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.6378087928284084, enabled: true}
+  - id: 10029
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.03918301515792022, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.590940063194061, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8047886652056362, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9186255845073421, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7571452811801747, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.14613307296547684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5831601474344126, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5485987973924369, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.5177897515690764, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.1197626879063615, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.5894558013999793, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.269930171321066, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2657751973019389, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.499258663136914, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.30887437884332203, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.8877646406455777, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.22842678759375407, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.046592976417204834, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.7047437193627644, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.8687659372753012, enabled: true}
+  - id: 10030
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5002846415073621, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.590940063194061, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.15560996644259, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9186255845073421, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7571452811801747, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.14613307296547684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5831601474344126, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.4008383997606706, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.5177897515690764, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.3834981969629842, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.5894558013999793, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.269930171321066, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3232157102152011, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.4527473251288274, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.30887437884332203, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -3.170985268426662, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.22842678759375407, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.046592976417204834, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.7047437193627644, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.3578629824697765, enabled: true}
+  - id: 10031
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5002846415073621, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.590940063194061, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8047886652056362, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9186255845073421, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7571452811801747, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.14613307296547684, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5831601474344126, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.036968619023727, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 3.640067043438293, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.07113324719989955, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.5894558013999793, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.7490249197777128, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.607270595147327, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.4527473251288274, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.30887437884332203, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.546901018439532, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.22842678759375407, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.940475808871316, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.23508751237260345, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.8777302046203657, enabled: true}
+  - id: 10032
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.7867374475331004, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.590940063194061, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6933635470822848, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5295136803523899, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7571452811801747, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7384175174642041, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8757245286814496, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5485987973924369, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6497574310482195, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.07113324719989955, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.5894558013999793, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.269930171321066, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2657751973019389, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3608119335081437, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.04534396017396092, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.024098635578914118, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.62743161874224, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.046592976417204834, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.7047437193627644, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.0806940672290375, enabled: true}
+  - id: 10033
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6190636205050559, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.019390323339925852, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0600690561518846, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.1302100629414347, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.15604419793821744, enabled: true}
+  - id: 10034
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9352111768387835, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6663360342853983, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8667458390157292, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.0671913598795255, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.9868722755126633, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.8339095756920092, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6163158595267809, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.8984773493235685, enabled: true}
+  - id: 10035
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5177986235837754, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8832407179352983, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.2635771929658648, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.4315726251178456, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4744810398260497, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.7937508426577304, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.4395496207521843, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.62501659819869, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10036
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9833434959450851, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.06571686299553514, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.3743574846218687, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.2882458111887987, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10037
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.9305974240277832, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.0009889839453892, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.9068466847170886, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.62444220162308, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.6170504002144397, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.3381995116295769, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10038
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.03786058190675535, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.679558636597251, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.45985068429364806, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.3757737657205267, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.2194414637441341, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10039
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9169017008280111, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6031850937795606, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.6052910404941376, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.2130749841207416, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.9075046438693815, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.26856324177173, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8407870378695227, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.027199956644594, enabled: true}
+  - id: 10040
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9449131093505322, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.8069869976354558, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9287685887107681, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10041
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.069072636609599, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.763394878797388, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.2361117639229633, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.22504965159333468, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.022119507126681037, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10042
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.03482519284375196, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5602350499869055, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.8382955866445058, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.586318827330219, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.0048181838176036, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2167695379642973, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.04715373195713965, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.08625080176187269, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10043
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.716119382602996, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.7560616992467177, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.7488090739097206, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.442724102724858, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.39089987047133384, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.08411995918854742, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7168164286559935, enabled: true}
+  - id: 10044
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.2976320988226362, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.1701925671149611, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.3764652041770646, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.0848922116056348, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10045
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5058821094851238, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2959148350123775, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.084481286513188, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.1774422555887605, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8076329772865499, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.3806290875462546, enabled: true}
+  - id: 10046
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4635400480690397, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.5741251688047098, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.4115223173858098, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7120435143285146, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.25144864238480685, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5836019257651699, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10047
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8600576215648653, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3546421793224948, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8788657237945665, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.042824910004621186, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9617963602862389, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.2183016673372109, enabled: true}
+  - id: 10048
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.4530126844169504, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7421035803750431, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.0879499024971477, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6900701561752536, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.14858829545567065, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10049
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.09211327721981677, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.722357368050537, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5292249724288223, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.2918069062324708, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.939007815388781, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.522728619153858, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6854114794843014, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10050
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.1854878528370667, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.354336995709473, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6081903287173953, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.8577823585481874, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10051
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.583755976550754, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5982187220665423, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.4674650773979867, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.649847901065396, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.488344760327659, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.0928258981432037, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5066198294300504, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8820483388291751, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.2353928621601846, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7442498137783279, enabled: true}
+  - id: 10052
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.447531080711941, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.9998537245174175, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.11438619420101326, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.1680189685731301, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.357093639031522, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.3993484425046128, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.3941336863985594, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5271612232749465, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.27267661075348737, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10053
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.2749799030624453, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.3582988931085759, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4050375804449309, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -4.72118225324734, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7627728465611306, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.628645378752621, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10054
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.346015447807913, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.045334740978839, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.44934306319687867, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.4491319666238858, enabled: true}
+  - id: 10055
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.015346009378133053, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.460145607710958, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6686607470219359, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10056
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.3218718230588287, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.479013008754222, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.10391102525881157, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.5797698642805447, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10057
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.0109203620617797, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9528277553879677, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.9160436456002887, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.722026823087168, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10058
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6507263923375117, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.8498742678962583, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.0032731471262197886, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.5653844135781909, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6720675072039777, enabled: true}
+  - id: 10059
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6397921521506682, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.149573822777482, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5966919590601555, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7049629100056128, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.969525539110465, enabled: true}
+  - id: 10060
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.3394713480293024, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.39830826839053746, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.1462317603924315, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5954924133097874, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5299173656242427, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.8667162163476752, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.006554523532940337, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10061
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5945682503132321, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.167879915023426, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -4.947058507126061, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 3.0264238732441795, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5936904599450537, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8329183317518114, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10062
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7186843840752276, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.09760132405830901, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.44623096917171856, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.7834058142942149, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.05675356737389797, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9545600690281236, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10063
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.170733308632455, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9878576763420084, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10064
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.1283864692475598, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.2445819228216517, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.020831474144643, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.7178268438661117, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.594665424954419, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.679173422949375, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.33242446761598554, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10065
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.23575029172345757, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4509582362315385, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5694457175312644, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.4975026807879217, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5900106640356856, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2192066246743652, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.03904363272115116, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2873765193258283, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.289810211362243, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5316175435892051, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6076746440712367, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.1918318340673038, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.28031289881145743, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.2644588115356763, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.654151868079504, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.33730732234245236, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5492431891559765, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6355202925612813, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.08374688439785571, enabled: true}
-  - id: 1098
+      - {innovation: 0, source: 0, target: 5, weight: -0.07404492266512872, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.1135610882640452, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.2498407525732895, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.3029111263024897, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.1145350116521713, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0668652641501164, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10066
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.725595938775848, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0598299546733503, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.26901060186499, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.6204564466744104, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5003520898225986, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.415511831987156, enabled: true}
+  - id: 10067
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.2658848334704999, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.915017544241263, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.165447956443256, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -4.528752961055533, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.9251669926577568, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.9718321467066564, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.014745168939580208, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8345253251380915, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.4004885417297479, enabled: true}
+  - id: 10068
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.017822322229612747, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7897677778571508, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -4.77551583433945, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4688452264120666, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.9587034006981274, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.15636884964960032, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10069
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.8549991578351428, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.9935736791058554, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.1093253632012331, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.41920463928842217, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0630467868034352, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.182022841375087, enabled: true}
+  - id: 10070
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8904348429254323, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.042883784285604576, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.1616691432070288, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.915270999235856, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289702823015393, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5494511279808876, enabled: true}
+  - id: 10071
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.34576217084660427, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.3154829311168229, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.111800428727357, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.7686075486777435, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.47840744313081274, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10072
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8947407204235935, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.749278514623475, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.1968808027343259, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10073
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.0551079190863044, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.1955444629739413, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.24144486831719503, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.7659923380460965, enabled: true}
+  - id: 10074
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.4380788266236793, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.118466514223683, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10075
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6077006145766944, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.18422546231686, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9727489951241322, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.8486683151670011, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.772002225200376, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.30266753462454965, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8948852187067862, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.0650325984155684, enabled: true}
+  - id: 10076
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.7841412514377878, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.23007801130758498, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.401249609727999, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.216054879912244, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4051659903837408, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.8842672117872397, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.0853446310885302, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.0004060306410365, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10077
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6763575560243996, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1296547537864552, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.26347488619225284, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3557178657189188, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.966682912249265, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.274878051789405, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.18629035479913114, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.27930747521703614, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28348325339369923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.3768554004740558, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0403412092262214, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 10078
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.01517743487818, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.437038484543741, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.8514546380615169, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.6828607007567227, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.5651952941995848, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2404523479699225, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6590455379149087, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.4685126908609619, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.1122373239498726, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.3367588376891777, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7120942552538223, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.9932345615241234, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8283375327455292, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.2392777463321554, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8067100822241831, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.03613554314267853, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.03619556781065545, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.1041693029236836, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.3283830577503495, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.0465843107815864, enabled: true}
+  - id: 10079
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.01517743487818, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.3571516694481693, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.8514546380615169, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 3.28297464247584, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.5651952941995848, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2404523479699225, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.3748828987924134, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5763308368513491, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.1122373239498726, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.3367588376891777, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7120942552538223, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.338226097490318, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8283375327455292, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.4627149796539003, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9007847645353406, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.07543574155910979, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.2088159774436827, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.02612590529241, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.3283830577503495, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.0465843107815864, enabled: true}
+  - id: 10080
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.01517743487818, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 4.00850220742697, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.114434964271372, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.6828607007567227, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.5651952941995848, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2404523479699225, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.42944754377149846, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.1019751537910254, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.7246874874831493, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.3367588376891777, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7120942552538223, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.338226097490318, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8283375327455292, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.4627149796539003, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8067100822241831, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.5846141876193636, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.08437225342144006, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.7798661529606217, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.3283830577503495, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.2448967347858573, enabled: true}
+  - id: 10081
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.01517743487818, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.3571516694481693, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.8514546380615169, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.6828607007567227, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.6092700962501272, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2404523479699225, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.42944754377149846, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5763308368513491, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.1122373239498726, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5660945248795793, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0403335094916368, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.338226097490318, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8283375327455292, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.5912138782060483, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8067100822241831, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.10246082624080441, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.07452876428417543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.2063968464577937, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.3283830577503495, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.8845297015560414, enabled: true}
+  - id: 10082
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.01517743487818, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.2242007815607856, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.8514546380615169, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.6828607007567227, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.5651952941995848, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2404523479699225, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.42944754377149846, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5763308368513491, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.1122373239498726, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.0145722706295224, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6069144639548008, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.338226097490318, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8283375327455292, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.4627149796539003, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8067100822241831, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.03613554314267853, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.03619556781065545, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.1041693029236836, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.3283830577503495, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.0465843107815864, enabled: true}
+  - id: 10083
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.0013596099473023142, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.6401488638235653, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2201823000622694, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.5134225289366194, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9709172650856097, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6368876054500903, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.8607633143404319, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.8681027877408792, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.1253980824043093, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.9922093474601312, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.42085166522418715, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.1447027526634903, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7605037771386467, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2882634418259433, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.1756168598017376, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.2909982831958575, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6870113454838581, enabled: true}
+  - id: 10084
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.4497698275286254, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.4098932297532416, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2995661855539877, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.2647804818810586, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8703250227613297, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.0597314126714408, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.685516954643002, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.8681027877408792, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.3974221615818735, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5483043445836495, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.9860496565629779, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.012405359290135698, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.8267828230442134, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5579071575937898, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.9797853453768949, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2376512390697828, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.27669350208509497, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6405994269725643, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.5361054326925063, enabled: true}
+  - id: 10085
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.4497698275286254, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.2292895193056692, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2995661855539877, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3247001337104114, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.37427675077179856, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9468857590014127, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.685516954643002, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3395104398378634, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.3974221615818735, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5483043445836495, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.1508416525046998, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.012405359290135698, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.8267828230442134, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5579071575937898, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.9797853453768949, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2376512390697828, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.1010941471637623, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6405994269725643, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.5361054326925063, enabled: true}
+  - id: 10086
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.4497698275286254, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.3319059750383124, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6784203604504604, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.0760943038670665, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.4703451004013295, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.29770537024689503, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6609507430215855, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.685516954643002, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.8681027877408792, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5781415893271302, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5483043445836495, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.9860496565629779, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.012405359290135698, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.8267828230442134, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5579071575937898, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.5832113322061074, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.3716839891044693, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.27669350208509497, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6405994269725643, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.5361054326925063, enabled: true}
+  - id: 10087
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.0013596099473023142, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5190414813588207, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2201823000622694, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.5134225289366194, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9709172650856097, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6368876054500903, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.8607633143404319, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4572724178543852, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.2006318777051423, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.9922093474601312, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.42085166522418715, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.1447027526634903, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6997124721691457, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7605037771386467, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.47463128096873, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.1756168598017376, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.2909982831958575, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6870113454838581, enabled: true}
+  - id: 10088
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.11198323565364174, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7428460529956487, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.05507138458141407, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.1996138545713792, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.97111833936538, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2873765193258283, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2147286024692643, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.9452471610233614, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.4805314250571915, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5370618764313276, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5822498328416118, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.3188395559391477, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.09617556526573745, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.41423196736552453, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.009186054799691, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8730087462414411, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5665250552600227, enabled: true}
-  - id: 1099
+      - {innovation: 0, source: 0, target: 5, weight: 1.8996458182379627, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.2155892114261964, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8119532090725123, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.2647804818810586, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.062171192294914, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.37427675077179856, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.09990160641153656, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.685516954643002, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5134919953684967, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6762514677466778, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.9293086806585094, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.2179230610742418, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.6908467161379723, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.4911153991695687, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1570761175176318, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6237289015323821, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2376512390697828, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.1927902766702576, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6405994269725643, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.5361054326925063, enabled: true}
+  - id: 10089
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: cosine}
+      - {id: 0, kind: input, activation: gaussian}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.11041527557181, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.6401488638235653, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.7763142449356493, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.5134225289366194, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9709172650856097, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.37427675077179856, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.6511868682972812, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.685516954643002, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.8681027877408792, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.482033892501605, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.6460232927316651, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.6260143901435976, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.383849981185341, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1570761175176318, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8323410218050555, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2376512390697828, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.1756168598017376, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6405994269725643, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6870113454838581, enabled: true}
+  - id: 10090
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
       - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8187881337634507, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.994096325012102, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.9234899702954928, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7406111179792957, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.15819067350527982, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.8643109690506465, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.8914500468003803, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.016061442621855, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.8681027877408792, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.4646650675320968, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.3171008821906374, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.13303873198893967, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9191472826566454, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.3874419891903376, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7341013986729708, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.551748542871046, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.25337234012002274, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9023156368066179, enabled: true}
+  - id: 10091
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8675537165731062, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.683220417544675, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.9234899702954928, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.5134225289366194, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.658749111537414, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.8643109690506465, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.0179478487771076, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.0809617478396203, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.106269473305242, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.4646650675320968, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.3171008821906374, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.10272296981805368, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.258492524533003, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.02910717874055252, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7969122306710776, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.551748542871046, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.5300388947668155, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3173856452866137, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6352103569908345, enabled: true}
+  - id: 10092
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6944626484039982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.994096325012102, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9485614960151978, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.5134225289366194, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.9709265637400422, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.8643109690506465, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.8914500468003803, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9578006147591117, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.8681027877408792, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.4646650675320968, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.6153564069815385, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.3171008821906374, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.10272296981805368, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2402289946134184, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.02910717874055252, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7969122306710776, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.41067757277140593, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.5300388947668155, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6162091953186394, enabled: true}
+  - id: 10093
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6944626484039982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.994096325012102, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.9234899702954928, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.5134225289366194, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8742930493133811, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.8643109690506465, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.8914500468003803, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.9757092247814076, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.8681027877408792, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.4646650675320968, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.3171008821906374, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.20182356900903767, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2402289946134184, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.02910717874055252, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7969122306710776, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.551748542871046, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.5300388947668155, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6162091953186394, enabled: true}
+  - id: 10094
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6944626484039982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.994096325012102, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.9234899702954928, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.5134225289366194, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.9709265637400422, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.8643109690506465, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.6855895123590625, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.8607633143404319, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.8681027877408792, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.4646650675320968, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.3543652192531341, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.10272296981805368, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2402289946134184, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.02910717874055252, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7969122306710776, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.551748542871046, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.5300388947668155, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.12463222137588237, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.12720311780978205, enabled: true}
+  - id: 10095
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.800170614369971, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5987933391099982, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7644202783528986, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7178962932259991, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.7886479539034886, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.26017414468228334, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.26948731293024175, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 2.2272246562911695, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.3321946353264735, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5524263463950134, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7026625296568285, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.517654422291374, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3975356639211681, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9103202282436289, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6019448960379638, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7655019500756344, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.0103624276652623, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.38405068864269687, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.08374688439785571, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 0.6944626484039982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.994096325012102, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.9234899702954928, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.5134225289366194, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.7815086100496587, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.8643109690506465, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.0334552743789795, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.8607633143404319, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.05487970610529669, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.4646650675320968, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9110397968527162, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.3171008821906374, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.10272296981805368, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2402289946134184, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.02910717874055252, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7969122306710776, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.551748542871046, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.5300388947668155, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6162091953186394, enabled: true}
+  - id: 10096
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.689930690185736, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.994096325012102, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.9234899702954928, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.5134225289366194, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.9709265637400422, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.8643109690506465, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.8914500468003803, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.8607633143404319, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.2959132320012273, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.4646650675320968, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.3171008821906374, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.10272296981805368, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2402289946134184, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.02910717874055252, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7969122306710776, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.551748542871046, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.5300388947668155, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5639925776415629, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6162091953186394, enabled: true}
+  - id: 10097
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6944626484039982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.994096325012102, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.9234899702954928, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.5134225289366194, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8658452645926278, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.8643109690506465, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.8914500468003803, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.917365944559081, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.8681027877408792, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.4646650675320968, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.3290457956340993, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.3171008821906374, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.10272296981805368, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.8953874469919925, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.02910717874055252, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7969122306710776, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.551748542871046, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.5300388947668155, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6162091953186394, enabled: true}
+  - id: 10098
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6944626484039982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.994096325012102, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.9234899702954928, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.5134225289366194, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.9709265637400422, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.8643109690506465, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.8914500468003803, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.8607633143404319, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.8681027877408792, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.4646650675320968, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.8112662366450587, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.3171008821906374, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.10272296981805368, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2402289946134184, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.5266224141286158, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7969122306710776, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5622974223213888, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.5300388947668155, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.24616102812393398, enabled: true}
+  - id: 10099
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.6944626484039982, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.6802841777188227, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.9234899702954928, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.5134225289366194, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.9709265637400422, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.8643109690506465, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.8914500468003803, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.8607633143404319, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.8681027877408792, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.4646650675320968, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.3171008821906374, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.10272296981805368, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.792210768923187, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.02910717874055252, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7969122306710776, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.551748542871046, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 2.5300388947668155, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6162091953186394, enabled: true}
 species:
   - id: 0
     best_fitness: 10
     last_improved: 0
     created: 0
-    members: [1000, 1001, 1002, 1003, 1004, 1005, 1006, 1007, 1008, 1009, 1010, 1011, 1012, 1013, 1014, 1015, 1017, 1018, 1019, 1020, 1021, 1022, 1023, 1024, 1025, 1026, 1027, 1028, 1029, 1030, 1031, 1032, 1033, 1034, 1035, 1036, 1037, 1038, 1039, 1040, 1041, 1042, 1043, 1044, 1045, 1046, 1047, 1048, 1049, 1050, 1051, 1052, 1053, 1054, 1055, 1056, 1057, 1058, 1059, 1060, 1061, 1062, 1063, 1064, 1065, 1066, 1067, 1068, 1069, 1070, 1071, 1072, 1073, 1074, 1075, 1076, 1077, 1078, 1079, 1080, 1081, 1082, 1083, 1084, 1085, 1086, 1087, 1088, 1089, 1090, 1091, 1092, 1093, 1094, 1095, 1096, 1097, 1098, 1099]
+    members: [10000, 10001, 10002, 10003, 10005, 10006, 10007, 10008, 10009, 10011, 10012, 10078, 10079, 10080, 10081, 10082]
     representative:
-      id: 917
+      id: 9950
       inputs: 5
       outputs: 4
       nodes:
         - {id: 0, kind: input, activation: sigmoid}
-        - {id: 1, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: sine}
         - {id: 2, kind: input, activation: identity}
         - {id: 3, kind: input, activation: sine}
+        - {id: 4, kind: input, activation: sine}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: gaussian}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: sigmoid}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 1.0088732003360925, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 4.4154967374663245, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 0.6320504943102891, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 2.6828607007567227, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 1.0368141231825359, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -0.2404523479699225, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.058215145289930215, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.7830079986481071, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -2.236351585004387, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -2.525267556656663, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.8730363383201596, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 2.717250443973384, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.36529192596987703, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 1.5773094522458588, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.8067100822241831, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -0.022599626575141415, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.0761824903939558, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 1.3771034963934612, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: -0.38430847069722374, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 2.49833152672689, enabled: true}
+  - id: 117
+    best_fitness: 10
+    last_improved: 84
+    created: 83
+    members: [10083, 10084, 10085, 10086, 10088, 10089]
+    representative:
+      id: 9957
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: gaussian}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: gaussian}
+        - {id: 3, kind: input, activation: sine}
         - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: sigmoid}
+        - {id: 5, kind: output, activation: cosine}
+        - {id: 6, kind: output, activation: cosine}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: cosine}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 1.0135144149651025, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 1.699191308450362, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -0.870681170597386, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 2.399026619786894, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -0.37427675077179856, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.6609507430215855, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -3.685516954643002, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.8681027877408792, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -0.3974221615818735, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.5483043445836495, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 1.6460232927316651, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.012405359290135698, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.1447027526634903, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.5579071575937898, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -0.9797853453768949, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.2376512390697828, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.27669350208509497, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.6405994269725643, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -1.0234348457429074, enabled: true}
+  - id: 127
+    best_fitness: 10
+    last_improved: 91
+    created: 91
+    members: [10013, 10014, 10015, 10016, 10017, 10018, 10019, 10020, 10021, 10022, 10023, 10024, 10025, 10026, 10027, 10028, 10029, 10030, 10031, 10032]
+    representative:
+      id: 9924
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sine}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: gaussian}
+        - {id: 3, kind: input, activation: sine}
+        - {id: 4, kind: input, activation: identity}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: sine}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: cosine}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 0.07662893125350141, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 1.590940063194061, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -1.0995354613603976, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 1.4918581029585802, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 1.7571452811801747, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 0.7384175174642041, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.8757245286814496, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 1.0543843021858328, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.6497574310482195, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -0.17711766993584616, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -2.928731917451436, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 1.3539199053084925, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.5671421507396717, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.3608119335081437, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.04534396017396092, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -1.8726139873058805, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.3204437207504064, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.754715578993883, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: -0.24505505636378175, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -2.477432028918013, enabled: true}
+  - id: 136
+    best_fitness: 10
+    last_improved: 96
+    created: 96
+    members: [10033, 10034, 10035, 10036, 10037, 10038, 10039, 10040, 10041, 10042, 10043, 10044, 10045, 10046, 10047, 10048, 10049, 10050, 10051, 10052, 10053, 10054, 10055, 10056, 10057, 10058, 10059, 10060, 10061, 10062, 10063, 10064, 10065, 10066, 10067, 10068, 10069, 10070, 10071, 10072, 10073, 10074, 10075, 10076, 10077, 10087]
+    representative:
+      id: 9934
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: gaussian}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: gaussian}
+        - {id: 3, kind: input, activation: sine}
+        - {id: 4, kind: input, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: identity}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: sine}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 1.946910588118019, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -1.2665024585840525, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.82958797431895, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 1.063248523119222, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 0.6179216698477179, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -1.4488992013871669, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -5.023301290266062, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 1.3957530039285269, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 2.54522920502477, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -2.073217873708786, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 3.058063810696561, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.12272611660728439, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.2101711341341117, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.31189530891237166, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -0.8634760589627775, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.428478827745744, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.8051475320017963, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.9926245496324191, enabled: true}
+  - id: 141
+    best_fitness: 3.586415949839604
+    last_improved: 99
+    created: 99
+    members: [10090, 10091, 10092, 10093, 10094, 10095, 10096, 10097, 10098, 10099]
+    representative:
+      id: 9911
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: gaussian}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: gaussian}
+        - {id: 3, kind: input, activation: sine}
+        - {id: 4, kind: input, activation: cosine}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: cosine}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: cosine}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: -0.026247619898387746, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 3.1057421725944048, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -1.2201823000622694, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.8290134908211154, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 2.097346812815763, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 0.2044662199985639, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -1.3750136390731627, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -1.939956363506963, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.8291768232253327, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -0.18141941776207718, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -1.666240213234894, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: -0.474498827030877, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.11323148879675228, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.2402289946134184, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.098133268096541, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -0.6988502884574369, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.551748542871046, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 1.7185945747062628, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.7150344851657686, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -1.207613051571555, enabled: true}
+  - id: 144
+    best_fitness: 0
+    last_improved: 100
+    created: 100
+    members: [10004, 10010]
+    representative:
+      id: 10004
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: gaussian}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: sigmoid}
+        - {id: 3, kind: input, activation: sine}
+        - {id: 4, kind: input, activation: sine}
+        - {id: 5, kind: output, activation: identity}
         - {id: 6, kind: output, activation: cosine}
         - {id: 7, kind: output, activation: identity}
         - {id: 8, kind: output, activation: sigmoid}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.13572800189600565, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 1.1597706044542129, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.5694457175312644, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.85293973735618, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 0.5160126053416699, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.02298375738081959, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.27551189598566894, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.7113327704704762, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.44904870540408015, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.514711351930119, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.18202246606849104, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.02444401458235257, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 0.6945543932296137, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.5879589140078865, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.5144012579052498, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 0.05548037406399242, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.9149479684112634, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 0.2832129261100891, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.7215528540962384, enabled: true}
-  - id: 9
-    best_fitness: 0
-    last_improved: 10
-    created: 10
-    members: [1016]
-    representative:
-      id: 1016
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: cosine}
-        - {id: 1, kind: input, activation: cosine}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: identity}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sigmoid}
-        - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: sigmoid}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: -0.1843921947256112, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 0.7428460529956487, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.5109402391681767, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 0.7120284138296387, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.516958866059606, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 1.3152382536045957, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.7523745933300245, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.9497571534867992, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 1.9826464981721845, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.6156946341443466, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.385129488811726, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: -1.3265822410340866, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.05619727731611768, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -0.1815605896114032, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 0.7021434492921662, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.09617556526573745, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 0.8997078865860428, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -1.2026977998660886, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -1.6223700049581193, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.8008348819252555, enabled: true}
+        - {innovation: 0, source: 0, target: 5, weight: 0.35296750101204566, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 3.3571516694481693, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 0.267502587058398, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 1.59114818235354, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 1.5651952941995848, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.0232256517226774, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.4062090249302631, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.2836419247773465, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.6639642776332388, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -0.12019422162877358, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.04299646833450854, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 2.4469865671454594, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.48702158372240384, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 1.5562662746428022, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.8067100822241831, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -0.32134961315068056, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -0.0898795504873344, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.655977146540292, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 2.545315372327483, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 2.282405670740447, enabled: true}
 champion:
   fitness: 10
   generation: 0
@@ -3588,4 +3748,94 @@ history:
   - [7, 9.94385301612827, 0.3075864996594696, 1.2633781061964546, 0, 700, 4, 6, 20, 0]
   - [8, 9.9836888243723, 0.3379791194012147, 1.603073937632761, 0, 898, 2, 6, 20, 0]
   - [9, 10, 0.3124743791093185, 1.4718447288770724, 0, 968, 4, 6, 20, 0]
-# checksum fnv1a64 d3500554608256cc
+  - [10, 10, 0.24900854313711054, 1.0954070199656458, 0, 1000, 2, 6, 20, 0]
+  - [11, 10, 0.24086726281860837, 1.1353466425402596, 0, 1100, 7, 6, 20, 0]
+  - [12, 10, 0.6816328883608176, 2.012454827761687, 0, 1212, 6, 6, 20, 0]
+  - [13, 10, 0.6238500090691026, 1.854135173902169, 0, 1300, 4, 6, 20, 0]
+  - [14, 10, 0.8158335637811335, 2.178283652411659, 0, 1400, 4, 6, 20, 0]
+  - [15, 10, 1.3034415375054704, 2.9439870306120337, 0, 1554, 4, 6, 20, 0]
+  - [16, 10, 0.7575321864423767, 2.2084944498663592, 0, 1600, 3, 6, 20, 0]
+  - [17, 10, 0.6721289875456082, 1.8228576635668154, 0, 1700, 2, 6, 20, 0]
+  - [18, 10, 1.0436400467557523, 2.7053300477439555, 0, 1800, 5, 6, 20, 0]
+  - [19, 10, 1.3710810036647132, 3.1270035114177377, 0, 1900, 2, 6, 20, 0]
+  - [20, 10, 0.9654208197383602, 2.5343179694379336, 0, 2000, 2, 6, 20, 0]
+  - [21, 10, 0.8015286357594169, 2.3921017154695257, 0, 2100, 1, 6, 20, 0]
+  - [22, 10, 0.8462183261153321, 2.1991045698619556, 0, 2200, 2, 6, 20, 0]
+  - [23, 10, 0.9259641913760277, 1.9963342663295216, 0, 2300, 2, 6, 20, 0]
+  - [24, 10, 0.7655005325889982, 2.215536490587567, 0, 2400, 2, 6, 20, 0]
+  - [25, 10, 0.8327643965790728, 2.083565776869592, 0, 2500, 2, 6, 20, 0]
+  - [26, 10, 0.8947088154146229, 2.203669135460998, 0, 2600, 5, 6, 20, 0]
+  - [27, 10, 0.7524133533253787, 1.898503902178726, 0, 2700, 5, 6, 20, 0]
+  - [28, 10, 1.595022271278219, 2.847838576722244, 0, 2800, 3, 6, 20, 0]
+  - [29, 10, 0.7199371013102831, 1.8420727306722269, 0, 2900, 3, 6, 20, 0]
+  - [30, 10, 0.6578760495650273, 1.5982809515555307, 0, 3000, 4, 6, 20, 0]
+  - [31, 10, 1.119796224529487, 2.316314088271133, 0, 3100, 5, 6, 20, 0]
+  - [32, 10, 1.4095387232399714, 2.6716983414474447, 0, 3200, 5, 6, 20, 0]
+  - [33, 10, 0.7236395518741962, 2.104143258129695, 0, 3300, 7, 6, 20, 0]
+  - [34, 10, 0.652633433671403, 1.899523495384444, 0, 3400, 8, 6, 20, 0]
+  - [35, 10, 0.48615090794268845, 1.442631643631366, 0, 3500, 6, 6, 20, 0]
+  - [36, 10, 0.8501264044238457, 1.545709616279556, 0, 3600, 6, 6, 20, 0]
+  - [37, 10, 0.9752927502213272, 2.0851338729373503, 0, 3700, 4, 6, 20, 0]
+  - [38, 10, 1.1900295140277628, 2.5268878422063974, 0, 3800, 7, 6, 20, 0]
+  - [39, 10, 1.3142947254196256, 2.5867129743356103, 0, 3900, 8, 6, 20, 0]
+  - [40, 10, 1.4982434410167722, 2.8798904853728526, 0, 4000, 7, 6, 20, 0]
+  - [41, 10, 1.2098517632809338, 2.6670803717360285, 0, 4115, 8, 6, 20, 0]
+  - [42, 10, 1.3748545932806082, 2.750596154523817, 0, 4200, 9, 6, 20, 0]
+  - [43, 10, 1.5193095809842005, 3.120350289857845, 0, 4300, 8, 6, 20, 0]
+  - [44, 10, 1.2135609898903743, 2.6415597975273384, 0, 4400, 7, 6, 20, 0]
+  - [45, 10, 1.12455391697276, 2.5883106579454176, 0, 4500, 6, 6, 20, 0]
+  - [46, 10, 1.231570485238675, 2.7799685386335096, 0, 4600, 8, 6, 20.01, 0.01]
+  - [47, 10, 1.6955602929806721, 2.865007661807682, 0, 4700, 8, 6, 20, 0]
+  - [48, 10, 1.350453186734168, 2.82235330826014, 0, 4800, 7, 6, 20.01, 0.01]
+  - [49, 10, 1.805727474659339, 3.2148678918252576, 0, 4900, 5, 6, 20, 0]
+  - [50, 10, 2.0263872764997384, 3.2994240638493078, 0, 5000, 4, 6, 20, 0]
+  - [51, 10, 1.3164118510866498, 2.872040338854458, 0, 5100, 4, 6, 20, 0]
+  - [52, 10, 1.9368996521188566, 3.1882045338230314, 0, 5200, 4, 6, 20, 0]
+  - [53, 10, 2.0778612297342467, 3.308505243623118, 0, 5300, 4, 6, 20, 0]
+  - [54, 10, 2.4388565567907987, 3.501321844666863, 0, 5400, 7, 6, 20, 0]
+  - [55, 10, 1.7501018986192143, 3.123209123394187, 0, 5500, 4, 6, 20, 0]
+  - [56, 10, 1.4357884447284346, 2.7062792806401594, 0, 5600, 5, 6, 20, 0]
+  - [57, 10, 2.1254972375237084, 3.442289116308367, 0, 5700, 6, 6, 20.01, 0.01]
+  - [58, 10, 1.5999728567429992, 3.05032691573865, 0, 5800, 6, 6, 19.96, 0.02]
+  - [59, 10, 1.7417108436767839, 3.314757398312877, 0, 5900, 10, 6, 20, 0]
+  - [60, 10, 2.218588881297339, 3.410987006288274, 0, 6000, 5, 6, 20, 0]
+  - [61, 10, 2.56304151607816, 3.734472054280516, 0, 6100, 7, 6, 20, 0]
+  - [62, 10, 2.521122859710438, 3.8196490798357514, 0, 6200, 7, 6, 20, 0]
+  - [63, 10, 1.8617282007413913, 3.5041047420849543, 0, 6300, 7, 6, 20, 0]
+  - [64, 10, 2.517900893129261, 3.807966844391906, 0, 6400, 7, 6, 20, 0]
+  - [65, 10, 2.64913060051581, 3.8214163765838722, 0, 6500, 5, 6, 20, 0]
+  - [66, 10, 2.0513067117596835, 3.432964322277514, 0, 6600, 7, 6, 20, 0]
+  - [67, 10, 2.519610753428444, 3.644342994546498, 0, 6700, 3, 6, 20, 0]
+  - [68, 10, 1.6847009514379556, 3.1172111392488184, 0, 6800, 4, 6, 20, 0]
+  - [69, 10, 2.289926920901186, 3.4751270287848413, 0, 6900, 4, 6, 20, 0]
+  - [70, 10, 1.6887737942527972, 3.2560990027928027, 0, 7000, 7, 6, 20, 0]
+  - [71, 10, 1.6505920772237863, 3.147514234204969, 0, 7100, 6, 6, 20, 0]
+  - [72, 10, 0.8865003547543373, 2.2195602347599688, 0, 7200, 6, 6, 20, 0]
+  - [73, 10, 1.4918342405993663, 2.981956007838924, 0, 7300, 6, 6, 20, 0]
+  - [74, 10, 2.4159928650709146, 3.360583393527135, 0, 7400, 5, 6, 20, 0]
+  - [75, 10, 1.9325283637258064, 3.3780071225796386, 0, 7500, 8, 6, 20, 0]
+  - [76, 10, 2.026599685913936, 3.3263443495465927, 0, 7600, 8, 6, 20, 0]
+  - [77, 10, 2.0242222998776924, 3.3056623030530417, 0, 7700, 7, 6, 20, 0]
+  - [78, 10, 2.355278983743066, 3.504507188778337, 0, 7800, 6, 6, 20, 0]
+  - [79, 10, 1.904739836538904, 3.4036777447820437, 0, 7900, 7, 6, 20, 0]
+  - [80, 10, 1.9995846489387057, 3.698311874805748, 0, 8000, 4, 6, 20, 0]
+  - [81, 10, 1.908391805646489, 3.29029556973491, 0, 8100, 5, 6, 20.01, 0.01]
+  - [82, 10, 1.6804930599861065, 2.9129092024050554, 0, 8200, 5, 6, 20, 0]
+  - [83, 10, 2.243994849330189, 3.318329842812397, 0, 8300, 7, 6, 20, 0]
+  - [84, 10, 2.1705251034541626, 3.4792807499405747, 0, 8400, 8, 6, 20, 0]
+  - [85, 10, 2.3390292542238043, 3.613101484772767, 0, 8500, 6, 6, 20, 0]
+  - [86, 10, 2.037544529525975, 3.3900546672941028, 0, 8600, 4, 6, 20, 0]
+  - [87, 10, 2.103024893655863, 3.3817037152127427, 0, 8700, 4, 6, 20, 0]
+  - [88, 10, 2.407546301636011, 3.7712344282184342, 0, 8800, 3, 6, 20, 0]
+  - [89, 10, 2.572251301655177, 3.8113122832766266, 0, 8900, 4, 6, 20, 0]
+  - [90, 10, 2.822791487778967, 3.914329290417102, 0, 9000, 4, 6, 20, 0]
+  - [91, 10, 2.085606822601045, 3.46753022449294, 0, 9100, 4, 6, 20, 0]
+  - [92, 10, 2.255542865812698, 3.552720814715947, 0, 9200, 6, 6, 20, 0]
+  - [93, 10, 2.378690007395782, 3.7316320870357966, 0, 9300, 5, 6, 20.01, 0.01]
+  - [94, 10, 2.41578038226612, 3.6221382383646197, 0, 9400, 8, 6, 20, 0]
+  - [95, 10, 2.320641364916114, 3.2840776157815577, 0, 9500, 6, 6, 20, 0]
+  - [96, 10, 1.328989144082121, 3.032283385368123, 0, 9600, 7, 6, 20, 0]
+  - [97, 10, 2.6554634711084693, 3.629221545665465, 0, 9700, 6, 6, 20, 0]
+  - [98, 10, 2.0371268860538705, 3.4823117898088416, 0, 9800, 8, 6, 20, 0]
+  - [99, 10, 1.6347362745577354, 3.2754045833556504, 0, 9900, 9, 6, 20, 0]
+# checksum fnv1a64 e785eacc7d5ef855

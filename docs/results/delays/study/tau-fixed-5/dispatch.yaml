@@ -1,0 +1,12 @@
+requests: 4817
+redispatched: 119
+backup_copies: 0
+duplicate_results: 50
+stale_results: 1
+results_for_other_runs: 4679
+implausible_results: 0
+workers_lost: 66
+mismatched_workers: 0
+unreachable_workers: 0
+best_results_rescored: 47
+rescored_contradicted: 0

@@ -1,0 +1,12 @@
+requests: 5856
+redispatched: 138
+backup_copies: 0
+duplicate_results: 26
+stale_results: 0
+results_for_other_runs: 5904
+implausible_results: 0
+workers_lost: 73
+mismatched_workers: 0
+unreachable_workers: 0
+best_results_rescored: 58
+rescored_contradicted: 0
