@@ -1,7 +1,5 @@
 #include <taugait/evolution/serialization.hpp>
 
-#include <fcntl.h>
-#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
