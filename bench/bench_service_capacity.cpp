@@ -119,7 +119,7 @@ void fake_worker(const std::string& id, const std::string& fingerprint, std::chr
       if (req.worker_id().to_string() != id) continue;
       if (delay.count() > 0) std::this_thread::sleep_for(delay);
       msg::EvaluationResult r = gait::reply_to(req, id);
-      gait::put_score(r, fake_trial(req.genome()));
+      gait::put_score(r, gait::score_of(fake_trial(req.genome())));
       ++completed;
       results.write(r);
     }

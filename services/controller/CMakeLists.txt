@@ -1,7 +1,6 @@
 # The substrate controller participant, the robot across DDS, and `taugait run`.
-find_package(nlohmann_json 3 REQUIRED)
 add_library(taugait_controller src/dds_robot.cpp src/controller_core.cpp src/controller_node.cpp)
 target_include_directories(taugait_controller PUBLIC include)
 target_link_libraries(taugait_controller
   PUBLIC taugait_dds taugait_gait taugait_robot
-  PRIVATE taugait_robot_dds taugait_process taugait_config nlohmann_json::nlohmann_json taugait_warnings)
+  PRIVATE taugait_robot_dds taugait_process taugait_config taugait_warnings)

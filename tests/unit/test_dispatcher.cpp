@@ -105,11 +105,16 @@ TEST(Dispatcher, ResultsFromElsewhereAreCountedAndIgnored) {
   h.answer(2);
   EXPECT_TRUE(h.d.done());
   EXPECT_EQ(h.d.answered_by(0), "a");
-  EXPECT_EQ(Dispatcher::implausible({0.5, {0.5, 10, 0.1}, ""}), "");
+  // F, then F_d, F_m, distance, phi_0..4, fell (a gait score's parts).
+  auto outcome = [](double f, double fd, double fm, double distance) {
+    return taugait::evolution::Outcome{f, {fd, fm, distance, 1, 1, 1, 1, 1, 0}, ""};
+  };
+  EXPECT_EQ(Dispatcher::implausible(outcome(0.5, 0.5, 10, 0.1)), "");
+  EXPECT_EQ(Dispatcher::implausible({0.5, {0.5, 10, 0.1}, ""}), "3 metrics, not a gait score's 9");
   // An uncapped distance term raises the bound for F and F_d, not for F_m.
-  EXPECT_NE(Dispatcher::implausible({25, {25, 10, 2.5}, ""}), "");
-  EXPECT_EQ(Dispatcher::implausible({25, {25, 10, 2.5}, ""}, 1000), "");
-  EXPECT_EQ(Dispatcher::implausible({25, {25, 11, 2.5}, ""}, 1000), "F_m 11 outside [0, 10]");
+  EXPECT_NE(Dispatcher::implausible(outcome(25, 25, 10, 2.5)), "");
+  EXPECT_EQ(Dispatcher::implausible(outcome(25, 25, 10, 2.5), 1000), "");
+  EXPECT_EQ(Dispatcher::implausible(outcome(25, 25, 11, 2.5), 1000), "F_m 11 outside [0, 10]");
 }
 
 TEST(Dispatcher, ASilentWorkerIsDroppedAndItsRequestsGoElsewhere) {

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution_service/evolution_run.hpp>
+#include <taugait/evolution_service/generation_table.hpp>
 
 #include "run_files.hpp"
 
@@ -120,6 +122,33 @@ TEST(EvolutionRun, AGenerationWithNoTrialThatRanIsRefusedAndNothingIsWritten) {
   EXPECT_EQ(r.errors, 1);
   ASSERT_EQ(r.genome_errors.size(), 1u);
   EXPECT_NE(r.genome_errors[0].find("worker lost"), std::string::npos);
+}
+
+TEST(EvolutionRun, AnOutcomeThatIsNotAGaitScoreStopsTheGenerationWithNothingWritten) {
+  const fs::path dir = fresh("foreign");
+  es::EvolutionRun run(options(dir));
+  auto v = outcomes(8, 1);
+  v[5].metrics.pop_back();  // an evaluator that does not score `fell`
+  EXPECT_THAT([&] { run.record(v, 1.0); },
+              ThrowsMessage<ev::InvalidInput>(HasSubstr("an outcome with 8 metrics is not a gait score")));
+  EXPECT_EQ(run.population().generation(), 0u);
+  EXPECT_EQ(lines(dir / "generations.csv").size(), 1u) << "only the header";
+  EXPECT_FALSE(fs::exists(dir / "champion.genome.yaml"));
+}
+
+// The header and the rows come from one table, and it is the committed studies' layout.
+TEST(EvolutionRun, TheCsvHeaderIsTheCommittedStudiesAndEveryRowHasItsColumns) {
+  const std::string committed =
+      lines(fs::path(TAUGAIT_SOURCE_DIR) / "docs/results/paper-12/tau-hyperneat-1/generations.csv").at(0);
+  EXPECT_EQ(es::generation_csv_header(), committed + "\n");
+  const fs::path dir = fresh("columns");
+  es::EvolutionRun run(options(dir));
+  run.record(outcomes(8, 1), 2.0);
+  const auto rows = lines(dir / "generations.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0], committed);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(rows[1].begin(), rows[1].end(), ',')) + 1,
+            es::generation_columns().size());
 }
 
 TEST(EvolutionRun, ResumingDropsRowsAfterTheCheckpointAndGivesTheSameNextGeneration) {

@@ -30,7 +30,7 @@ EmulatorOptions x_bus(std::vector<std::uint8_t> ids, const char* model = "XL430-
   return o;
 }
 // Generous on a loaded test machine; a timeout here means "no answer", not "slow".
-constexpr auto kTimeout = 50ms;
+constexpr auto kTimeout = 250ms;  // 50 ms once missed an answer with both cores busy
 }  // namespace
 
 TEST(Protocol2Bus, PingReadAndWriteAnX430OnThePty) {

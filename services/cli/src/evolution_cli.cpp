@@ -1,6 +1,7 @@
 #include <taugait/cli/evolution_cli.hpp>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
@@ -23,6 +24,7 @@
 #include <taugait/evolution/substrate.hpp>
 #include <taugait/evolution_service/evolution_service.hpp>
 #include <taugait/evolution_service/worker.hpp>
+#include <taugait/gait/score.hpp>
 
 namespace taugait::cli {
 
@@ -193,13 +195,14 @@ int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned 
     return status < 0 ? 1 : status;
   }
   try {
-    const auto champion = evolution::load_genome(dir + "/champion.genome.yaml");
-    auto info = [&](const char* k) { return champion.info.count(k) ? champion.info.at(k) : 0.0; };
+    const std::string file = dir + "/champion.genome.yaml";
+    const gait::ChampionInfo champion = gait::read_champion_info(evolution::load_genome(file), file);
+    const gait::Score& c = champion.score;
     std::cout << fmt::format(
-        "champion: fitness {:.3f} (F_d {:.3f}, F_m {:.3f}), distance {:.3f} m, generation {:.0f}, leg frequencies "
-        "[{:.2f} {:.2f} {:.2f} {:.2f} {:.2f}] Hz\nrun directory: {}\n",
-        info("fitness"), info("fitness_distance"), info("fitness_frequency"), info("distance"), info("generation"),
-        info("phi_0"), info("phi_1"), info("phi_2"), info("phi_3"), info("phi_4"), dir);
+        "champion: fitness {:.3f} (F_d {:.3f}, F_m {:.3f}), distance {:.3f} m, generation {}, leg frequencies "
+        "[{:.2f}] Hz\nrun directory: {}\n",
+        c.fitness, c.fitness_distance, c.fitness_frequency, c.distance, champion.generation,
+        fmt::join(c.leg_frequency, " "), dir);
   } catch (const std::exception& e) {
     std::cerr << "no champion: " << e.what() << "\n";
     return 1;

@@ -14,14 +14,13 @@
 #include <map>
 #include <thread>
 
-#include <yaml-cpp/yaml.h>
-
 #include <taugait/cli/child.hpp>
 #include <taugait/cli/experiment_cli.hpp>
 #include <taugait/dds/shutdown.hpp>
 #include <taugait/evolution/errors.hpp>
 #include <taugait/experiment/study.hpp>
 #include <taugait/experiment/transfer.hpp>
+#include <taugait/gait/score.hpp>
 #include <taugait/hardware/emulator.hpp>
 #include <taugait/hardware/hardware_config.hpp>
 #include <taugait/robot/robot.hpp>
@@ -45,11 +44,11 @@ std::string read_all(const fs::path& p) {
 }
 
 // The result file `taugait run --result` wrote.
-YAML::Node run_result(const fs::path& file, const fs::path& log) {
+gait::Score run_result(const fs::path& file, const fs::path& log) {
   if (!fs::exists(file))
     throw evolution::InvalidInput("the replay logged in '" + log.string() + "' wrote no result file '" + file.string() +
                                   "':\n" + read_all(log));
-  return YAML::LoadFile(file.string());  // JSON is YAML
+  return gait::read_result_file(file);
 }
 
 // Whether `file` appeared within `timeout` while `child` runs: a readiness file, not a log line.
@@ -98,9 +97,9 @@ int transfer(const dds::DdsOptions& dds, const TransferOptions& o) {
         throw evolution::InvalidInput("the replay of " + genome.string() + " failed:\n" + read_all(log));
       return run_result(result, log);
     };
-    const YAML::Node sim = replay({"--lockstep"}, out / (run.id() + ".sim.csv"), out / (run.id() + ".sim.log"));
+    const gait::Score sim = replay({"--lockstep"}, out / (run.id() + ".sim.csv"), out / (run.id() + ".sim.log"));
     std::cerr << ", through the bridge";
-    YAML::Node servo;
+    gait::Score servo;
     {
       std::vector<std::uint8_t> ids;
       for (const auto& j : hw.joints) ids.push_back(j.id);
@@ -123,10 +122,10 @@ int transfer(const dds::DdsOptions& dds, const TransferOptions& o) {
     const ex::JointSignals a = ex::read_signals_csv((out / (run.id() + ".sim.csv")).string());
     const ex::JointSignals b = ex::read_signals_csv((out / (run.id() + ".bridge.csv")).string());
     Row r{run.id(),
-          sim["fitness"].as<double>(),
-          sim["fitness_distance"].as<double>(),
-          sim["fitness_frequency"].as<double>(),
-          servo["fitness_frequency"].as<double>(),
+          sim.fitness,
+          sim.fitness_distance,
+          sim.fitness_frequency,
+          servo.fitness_frequency,
           ex::compare_signals(a, b, 0.0)};
     std::cerr << fmt::format(": F_m {:.2f} / {:.2f}, joints differ by {:.3f} rad RMS\n", r.sim_fm, r.servo_fm,
                              r.c.position_rms);

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
-#include <nlohmann/json.hpp>
 
 #include <atomic>
 #include <cerrno>
@@ -22,6 +21,7 @@
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/gait/genome_msg.hpp>
+#include <taugait/gait/score.hpp>
 #include <taugait/process/child_process.hpp>
 #include <taugait/robot/periodic_clock.hpp>
 #include <taugait/sim/signals_csv.hpp>
@@ -68,18 +68,6 @@ void print_result(const sim::TrialResult& r) {
       "result: {{\"fitness\": {}, \"fitness_distance\": {}, \"fitness_frequency\": {}, \"distance\": {}, \"fell\": "
       "{}}}\n",
       r.fitness, r.fitness_distance, r.fitness_frequency, r.distance, r.fell);
-}
-
-std::string result_json(const sim::TrialResult& r) {
-  nlohmann::json j;
-  j["fitness"] = r.fitness;
-  j["fitness_distance"] = r.fitness_distance;
-  j["fitness_frequency"] = r.fitness_frequency;
-  j["distance"] = r.distance;
-  j["fell"] = r.fell;
-  j["fall_time"] = r.fall_time;
-  j["leg_frequency"] = std::vector<double>(std::begin(r.leg_frequency), std::end(r.leg_frequency));
-  return j.dump(2) + "\n";
 }
 
 ev::Method method_of(const ev::GenomeFile& f) {
@@ -213,7 +201,9 @@ int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
     return 130;
   }
   print_result(r);
-  if (!o.result_file.empty()) config::write_file_atomically_or_throw<std::runtime_error>(o.result_file, result_json(r));
+  if (!o.result_file.empty())
+    config::write_file_atomically_or_throw<std::runtime_error>(o.result_file,
+                                                               gait::result_json(gait::score_of(r), r.fall_time));
   if (r.signals && csv.is_open()) {
     sim::write_signals_csv(csv, *r.signals, {std::begin(robot::kJointNames), std::end(robot::kJointNames)});
     csv.close();

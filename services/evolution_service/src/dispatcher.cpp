@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include <taugait/gait/gait.hpp>
+#include <taugait/gait/score.hpp>
 #include <taugait/gait/setup_fingerprint.hpp>
 
 namespace taugait::evolution_service {
@@ -22,8 +22,10 @@ Dispatcher::Dispatcher(DispatchSettings settings) : settings_(std::move(settings
 std::string Dispatcher::implausible(const evolution::Outcome& o, double max_fitness) {
   auto within = [](double v, double hi) { return std::isfinite(v) && v >= 0 && v <= hi; };
   if (!within(o.fitness, max_fitness)) return fmt::format("fitness {} outside [0, {}]", o.fitness, max_fitness);
-  const double fd = gait::metric(o, gait::Metric::fitness_distance),
-               fm = gait::metric(o, gait::Metric::fitness_frequency);
+  if (o.error.empty() && o.metrics.size() != gait::score_parts().size())
+    return fmt::format("{} metrics, not a gait score's {}", o.metrics.size(), gait::score_parts().size());
+  const gait::Score score = gait::score_of(o);
+  const double fd = score.fitness_distance, fm = score.fitness_frequency;
   if (!within(fd, max_fitness)) return fmt::format("F_d {} outside [0, {}]", fd, max_fitness);
   if (!within(fm, 10)) return fmt::format("F_m {} outside [0, 10]", fm);
   for (double m : o.metrics)

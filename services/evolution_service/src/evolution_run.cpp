@@ -12,6 +12,7 @@
 #include <taugait/build_info/build_info.hpp>
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
+#include <taugait/evolution_service/generation_table.hpp>
 #include <taugait/gait/gait.hpp>
 #include <taugait/gait/setup_fingerprint.hpp>
 #include <taugait/sim/sim_config.hpp>
@@ -33,11 +34,6 @@ Moments moments(const std::vector<double>& v) {
   m.stddev = std::sqrt(m.stddev / static_cast<double>(v.size()));
   return m;
 }
-
-const char* kCsvHeader =
-    "generation,best_fitness,mean_fitness,std_fitness,best_fd,mean_fd,std_fd,best_fm,mean_fm,std_fm,"
-    "best_distance,mean_distance,falls,errors,species,threshold,mean_connections,mean_hidden,evaluations,"
-    "seconds,evaluations_per_second\n";
 
 // Drops the rows of generations at or after `generation` (written after the checkpoint resumed from).
 void keep_generations_before(const fs::path& csv, std::uint32_t generation) {
@@ -147,7 +143,7 @@ EvolutionRun::EvolutionRun(const EvolutionOptions& o) {
     const auto layout = ev::load_substrate_layout(run_.config_dir + "/substrate/quadratot.yaml");
     population_.emplace(config, ev::cppn_inputs(layout), ev::cppn_outputs(method), run_.seed);
     write_run_file(dir_, run_);
-    std::ofstream(dir_ / "generations.csv") << kCsvHeader;
+    std::ofstream(dir_ / "generations.csv") << generation_csv_header();
   }
   best_ever_ = population_->champion() ? population_->champion()->fitness : 0;
 }
@@ -157,6 +153,9 @@ GenerationRecord EvolutionRun::record(const std::vector<ev::Outcome>& outcomes, 
   GenerationRecord r;
   r.generation = population.generation();
   const std::uint32_t g = r.generation;
+  // Every outcome read as a score first: one from another evaluator stops the run before anything is written.
+  std::vector<gait::Score> scores;
+  for (const ev::Outcome& out : outcomes) scores.push_back(gait::score_of(out));
   std::vector<double> f, fd, fm, dist;
   for (std::size_t i = 0; i < outcomes.size(); ++i) {
     const auto& out = outcomes[i];
@@ -165,10 +164,10 @@ GenerationRecord EvolutionRun::record(const std::vector<ev::Outcome>& outcomes, 
       r.genome_errors.push_back(fmt::format("genome {}: {}", population.genomes()[i].id, out.error));
     }
     f.push_back(out.fitness);
-    fd.push_back(gait::metric(out, gait::Metric::fitness_distance));
-    fm.push_back(gait::metric(out, gait::Metric::fitness_frequency));
-    dist.push_back(gait::metric(out, gait::Metric::distance));
-    r.falls += gait::metric(out, gait::Metric::fell) > 0.5;
+    fd.push_back(scores[i].fitness_distance);
+    fm.push_back(scores[i].fitness_frequency);
+    dist.push_back(scores[i].distance);
+    r.falls += scores[i].fell;
   }
   // A generation in which no trial could run is no generation: stop before breeding from it,
   // so the checkpoint stays at the last real one and the reason reaches the user.
@@ -183,29 +182,16 @@ GenerationRecord EvolutionRun::record(const std::vector<ev::Outcome>& outcomes, 
   r.stats = population.advance(f);  // F's best, mean and std are the population's own statistics
   if (f[best] > best_ever_ || g == 0) {
     best_ever_ = std::max(best_ever_, f[best]);
-    ev::GenomeFile file{best_genome,
-                        run_.method,
-                        {{"fitness", f[best]},
-                         {"fitness_distance", fd[best]},
-                         {"fitness_frequency", fm[best]},
-                         {"distance", dist[best]},
-                         {"generation", g}}};
-    for (std::size_t leg = 0; leg < gait::kLegMetrics; ++leg)
-      file.info["phi_" + std::to_string(leg)] = gait::metric(outcomes[best], gait::leg_metric(leg));
+    ev::GenomeFile file{best_genome, run_.method, gait::champion_info(scores[best], g)};
     ev::save_genome(dir_ / "champion.genome.yaml", file);
     r.new_champion = std::move(file);
+    r.new_champion_score = scores[best];
   }
   r.best_ever = best_ever_;
   r.fitness_distance = moments(fd);
   r.fitness_frequency = moments(fm);
   r.distance = moments(dist);
-  const ev::GenerationStats& st = r.stats;
-  std::ofstream(dir_ / "generations.csv", std::ios::app)
-      << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.3f},{:.2f}\n", g, st.best, st.mean,
-                     st.stddev, r.fitness_distance.best, r.fitness_distance.mean, r.fitness_distance.stddev,
-                     r.fitness_frequency.best, r.fitness_frequency.mean, r.fitness_frequency.stddev, r.distance.best,
-                     r.distance.mean, r.falls, r.errors, st.species, st.threshold, st.mean_connections, st.mean_hidden,
-                     f.size(), seconds, static_cast<double>(f.size()) / seconds);
+  std::ofstream(dir_ / "generations.csv", std::ios::app) << generation_csv_row({r, f.size(), seconds});
   ev::save_run_checkpoint(dir_, population.config(), population.state());
   return r;
 }

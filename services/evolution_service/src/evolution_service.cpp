@@ -20,6 +20,7 @@
 #include <taugait/evolution_service/evolution_run.hpp>
 #include <taugait/evolution_service/plot_script.hpp>
 #include <taugait/evolution_service/run_directory.hpp>
+#include <taugait/gait/evaluation_msg.hpp>
 #include <taugait/gait/gait.hpp>
 #include <taugait/gait/genome_msg.hpp>
 #include <taugait/gait/setup_fingerprint.hpp>
@@ -109,10 +110,7 @@ int run_evolution(const dds::DdsOptions& dds_in, const EvolutionOptions& o) {
       msg::Champion c;
       c.run_id(run.run_id);
       c.generation(g);
-      c.fitness(file.info.at("fitness"));
-      c.fitness_distance(file.info.at("fitness_distance"));
-      c.fitness_frequency(file.info.at("fitness_frequency"));
-      c.distance(file.info.at("distance"));
+      gait::put_score(c, r.new_champion_score);
       c.genome(gait::to_msg(file.genome, run.method));
       champion_writer.write(c);
     }

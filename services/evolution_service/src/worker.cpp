@@ -127,7 +127,7 @@ int run_worker(const dds::DdsOptions& dds_in, const WorkerOptions& o) {
         } else {
           t = gait::run_gait_trial(gait::from_msg(req.genome()), setup);
         }
-        gait::put_score(r, t);
+        gait::put_score(r, gait::score_of(t));
       } catch (const std::exception& e) {
         ++refused;
         r.error(std::string(e.what()).substr(0, 255));

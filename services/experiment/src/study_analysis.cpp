@@ -16,6 +16,7 @@
 #include <taugait/evolution/substrate.hpp>
 #include <taugait/experiment/rank_sum_test.hpp>
 #include <taugait/gait/gait.hpp>
+#include <taugait/gait/score.hpp>
 #include <taugait/sim/signals_csv.hpp>
 #include <taugait/sim/sim_config.hpp>
 
@@ -210,13 +211,13 @@ StudyAnalysis analyse_study(const fs::path& dir) {
     }
 
     const ev::GenomeFile champion = ev::load_genome(run.dir / "champion.genome.yaml");
-    auto info = [&](const char* k) { return champion.info.count(k) ? champion.info.at(k) : 0.0; };
+    const gait::ChampionInfo info = gait::read_champion_info(champion, run.dir / "champion.genome.yaml");
     ChampionSummary& c = r.champion;
-    c.fitness = info("fitness");
-    c.fitness_distance = info("fitness_distance");
-    c.fitness_frequency = info("fitness_frequency");
-    c.distance = info("distance");
-    c.generation = static_cast<std::uint32_t>(info("generation"));
+    c.fitness = info.score.fitness;
+    c.fitness_distance = info.score.fitness_distance;
+    c.fitness_frequency = info.score.fitness_frequency;
+    c.distance = info.score.distance;
+    c.generation = info.generation;
     const ev::Method method = ev::method_from_name(run.method);
     const gait::GaitSetup setup = gait::load_gait_setup(method, a.plan.config_dir);
     const ev::SubstrateSpec spec = ev::decode(champion.genome, method, setup.layout);

@@ -6,11 +6,10 @@
 #include <utility>
 
 #include <taugait/evolution/errors.hpp>
-#include <taugait/gait/gait.hpp>
 
 namespace taugait::gait {
 
-static_assert(msg::LEG_COUNT == kLegMetrics, "the wire's legs and the score's legs are the same list");
+static_assert(msg::LEG_COUNT == kLegs, "the wire's legs and the score's legs are the same list");
 static_assert(
     std::tuple_size_v<std::remove_reference_t<decltype(std::declval<msg::EvaluationResult&>().leg_frequency())>> ==
         msg::LEG_COUNT,
@@ -26,32 +25,38 @@ msg::EvaluationResult reply_to(const msg::EvaluationRequest& request, const std:
   return r;
 }
 
-void put_score(msg::EvaluationResult& r, const sim::TrialResult& t) {
-  if (t.leg_frequency.size() > msg::LEG_COUNT)
-    throw evolution::InvalidInput("the trial scores " + std::to_string(t.leg_frequency.size()) +
-                                  " legs; an evaluation result carries " + std::to_string(msg::LEG_COUNT) +
-                                  " (trial.yaml: legs)");
-  r.fitness(t.fitness);
-  r.fitness_distance(t.fitness_distance);
-  r.fitness_frequency(t.fitness_frequency);
-  r.distance(t.distance);
-  r.leg_frequency().fill(0.0);
-  for (std::size_t i = 0; i < t.leg_frequency.size(); ++i) r.leg_frequency()[i] = t.leg_frequency[i];
-  r.fell(t.fell);
+void put_score(msg::EvaluationResult& r, const Score& s) {
+  r.fitness(s.fitness);
+  r.fitness_distance(s.fitness_distance);
+  r.fitness_frequency(s.fitness_frequency);
+  r.distance(s.distance);
+  r.leg_frequency() = s.leg_frequency;
+  r.fell(s.fell);
+}
+
+Score score_of(const msg::EvaluationResult& r) {
+  Score s;
+  s.fitness = r.fitness();
+  s.fitness_distance = r.fitness_distance();
+  s.fitness_frequency = r.fitness_frequency();
+  s.distance = r.distance();
+  s.leg_frequency = r.leg_frequency();
+  s.fell = r.fell();
+  return s;
 }
 
 evolution::Outcome outcome_of(const msg::EvaluationResult& r) {
-  sim::TrialResult t;
-  t.fitness = r.fitness();
-  t.fitness_distance = r.fitness_distance();
-  t.fitness_frequency = r.fitness_frequency();
-  t.distance = r.distance();
-  t.leg_frequency.assign(r.leg_frequency().begin(), r.leg_frequency().end());
-  t.fell = r.fell();
-  evolution::Outcome o = to_outcome(t);
+  evolution::Outcome o = to_outcome(score_of(r));
   o.error = r.error().to_string();
   if (!o.error.empty()) o.fitness = 0;
   return o;
+}
+
+void put_score(msg::Champion& c, const Score& s) {
+  c.fitness(s.fitness);
+  c.fitness_distance(s.fitness_distance);
+  c.fitness_frequency(s.fitness_frequency);
+  c.distance(s.distance);
 }
 
 }  // namespace taugait::gait

@@ -42,31 +42,9 @@ sim::TrialResult run_substrate_trial(const ev::SubstrateSpec& spec, const GaitSe
   return sim::run_trial(s, [controller](const robot::RobotState&) { return controller->step(); });
 }
 
-double metric(const ev::Outcome& o, Metric m) {
-  const auto i = static_cast<std::size_t>(m);
-  return i < o.metrics.size() ? o.metrics[i] : 0.0;
-}
-
-ev::Outcome to_outcome(const sim::TrialResult& r) {
-  static_assert(static_cast<std::size_t>(Metric::count) == 3 + kLegMetrics + 1);
-  if (r.leg_frequency.size() > kLegMetrics)
-    throw ev::InvalidInput("the trial scores " + std::to_string(r.leg_frequency.size()) +
-                           " legs; results carry at most " + std::to_string(kLegMetrics) + " (trial.yaml: legs)");
-  ev::Outcome o;
-  o.fitness = r.fitness;
-  o.metrics.assign(static_cast<std::size_t>(Metric::count), 0.0);
-  o.metrics[static_cast<std::size_t>(Metric::fitness_distance)] = r.fitness_distance;
-  o.metrics[static_cast<std::size_t>(Metric::fitness_frequency)] = r.fitness_frequency;
-  o.metrics[static_cast<std::size_t>(Metric::distance)] = r.distance;
-  for (std::size_t i = 0; i < r.leg_frequency.size(); ++i)
-    o.metrics[static_cast<std::size_t>(leg_metric(i))] = r.leg_frequency[i];
-  o.metrics[static_cast<std::size_t>(Metric::fell)] = r.fell ? 1.0 : 0.0;
-  return o;
-}
-
 ev::GenomeEvaluator gait_evaluator(GaitSetup setup) {
   auto shared = std::make_shared<const GaitSetup>(std::move(setup));
-  return [shared](const ev::Genome& g) { return to_outcome(run_gait_trial(g, *shared)); };
+  return [shared](const ev::Genome& g) { return to_outcome(score_of(run_gait_trial(g, *shared))); };
 }
 
 }  // namespace taugait::gait

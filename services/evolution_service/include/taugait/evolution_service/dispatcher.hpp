@@ -54,7 +54,7 @@ struct DispatchCounters {
                 workers_lost = 0, mismatched_workers = 0, unreachable_workers = 0;
 };
 
-// One result as it arrives; `outcome` follows gait::kMetricNames (F_d, F_m, distance, phi_0..4, fell).
+// One result as it arrives; `outcome` is a gait::Score's (gait/score.hpp: F, then F_d, F_m, distance, phi_0..4, fell).
 struct ArrivedResult {
   std::string run_id;
   std::uint32_t generation = 0;
@@ -121,7 +121,7 @@ class Dispatcher {
   std::string stalled(Time now) const;
 
   // Why an outcome cannot be a trial's ("" if it can): F and F_d in [0, max_fitness], F_m in
-  // [0, 10], every metric finite and not negative.
+  // [0, 10], every metric finite and not negative, and as many as a gait score has.
   static std::string implausible(const evolution::Outcome& o, double max_fitness = 10);
 
  private:

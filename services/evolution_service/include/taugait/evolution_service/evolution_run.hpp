@@ -21,6 +21,7 @@
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution_service/evolution_service.hpp>
 #include <taugait/evolution_service/run_directory.hpp>
+#include <taugait/gait/score.hpp>
 
 namespace taugait::evolution_service {
 
@@ -37,6 +38,7 @@ struct GenerationRecord {
   std::vector<std::string> genome_errors;  // "genome <id>: <error>" per failed trial
   // The run's champion, if this generation's best became it (champion.genome.yaml rewritten).
   std::optional<evolution::GenomeFile> new_champion;
+  gait::Score new_champion_score;  // its score, when new_champion
   double best_ever = 0;
 };
 

@@ -9,6 +9,7 @@
 #include <taugait/evolution/batch_evaluator.hpp>
 #include <taugait/evolution/gait_controller.hpp>
 #include <taugait/evolution/substrate.hpp>
+#include <taugait/gait/score.hpp>
 #include <taugait/sim/trial.hpp>
 
 namespace taugait::gait {
@@ -35,29 +36,8 @@ sim::TrialResult run_gait_trial(const evolution::Genome& genome, const GaitSetup
 sim::TrialResult run_substrate_trial(const evolution::SubstrateSpec& spec, const GaitSetup& setup,
                                      bool record_signals = false);
 
-// The evaluator the evolution core sees. Outcome::metrics, in this order (kMetricNames):
-enum class Metric : std::size_t {
-  fitness_distance,
-  fitness_frequency,
-  distance,
-  phi_0,
-  phi_1,
-  phi_2,
-  phi_3,
-  phi_4,
-  fell,
-  count
-};
-inline constexpr std::size_t kLegMetrics = 5;  // phi_0..phi_4: the wire's msg::LEG_COUNT
-inline const std::vector<std::string> kMetricNames = {
-    "fitness_distance", "fitness_frequency", "distance", "phi_0", "phi_1", "phi_2", "phi_3", "phi_4", "fell"};
-// A metric of an outcome; 0 when the outcome has none (an error, or another evaluator's).
-double metric(const evolution::Outcome& o, Metric m);
-inline Metric leg_metric(std::size_t leg) {
-  return static_cast<Metric>(static_cast<std::size_t>(Metric::phi_0) + leg);
-}
-// InvalidInput when the trial scores more than kLegMetrics legs.
-evolution::Outcome to_outcome(const sim::TrialResult& r);
+// The evaluator the evolution core sees: each genome's trial as an Outcome of its Score
+// (score.hpp: F and the parts in score_parts() order).
 evolution::GenomeEvaluator gait_evaluator(GaitSetup setup);
 
 }  // namespace taugait::gait

@@ -1,0 +1,77 @@
+// A gait trial's score, typed: F (what evolution maximises) and its named parts, after
+// SharpNEAT's FitnessInfo (a primary fitness and auxiliary scores). One table, score_parts(),
+// names and orders the parts for every place a score is written or read: the evolution core's
+// Outcome, the wire's EvaluationResult, a champion file's info, the result file of `taugait run`.
+// A part a reader expects and does not find is an error that names it, never a zero.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include <taugait/evolution/batch_evaluator.hpp>
+#include <taugait/evolution/serialization.hpp>
+#include <taugait/sim/trial.hpp>
+
+namespace taugait::gait {
+
+// Legs a score carries: four legs plus the midline joint as a one-joint leg (the wire's
+// msg::LEG_COUNT). A trial scoring fewer legs leaves the rest 0.
+inline constexpr std::size_t kLegs = 5;
+
+struct Score {
+  double fitness = 0;                         // F = min(F_d, F_m), or 0 after a fall with fall_policy fail
+  double fitness_distance = 0;                // F_d
+  double fitness_frequency = 0;               // F_m
+  double distance = 0;                        // m, planar, trial start to end
+  std::array<double, kLegs> leg_frequency{};  // phi_i, Hz
+  bool fell = false;
+  friend bool operator==(const Score&, const Score&) = default;
+};
+
+// One part of a score after F. `leg` is the leg index of a phi part (-1 otherwise); a flag part
+// (fell) is 1 or 0 where a number is needed.
+struct ScorePart {
+  std::string_view name;
+  double (*get)(const Score&);
+  void (*set)(Score&, double);
+  int leg = -1;
+  bool flag = false;
+  bool in_champion_file = true;  // champion files have never carried `fell`; the committed ones must read
+};
+
+// The parts after F, in Outcome::metrics order: fitness_distance, fitness_frequency, distance,
+// phi_0..phi_4, fell.
+std::span<const ScorePart> score_parts();
+
+// The trial's score. InvalidInput when it scores more than kLegs legs (trial.yaml: legs): never
+// truncated silently.
+Score score_of(const sim::TrialResult& r);
+
+// The outcome the evolution core sees: fitness F, metrics the parts in score_parts() order.
+evolution::Outcome to_outcome(const Score& s);
+// Back from an outcome. An outcome with an error scores nothing (every part 0); one whose
+// metrics are not exactly score_parts() is InvalidInput (it came from another evaluator).
+Score score_of(const evolution::Outcome& o);
+
+// A champion file's info: F, every part with in_champion_file, and the generation it was
+// evaluated in (the keys the committed champion files have).
+std::map<std::string, double> champion_info(const Score& s, std::uint32_t generation);
+struct ChampionInfo {
+  Score score;
+  std::uint32_t generation = 0;
+};
+// What a champion file says of its genome; InvalidInput naming `file` and the missing key.
+ChampionInfo read_champion_info(const evolution::GenomeFile& champion, const std::filesystem::path& file);
+
+// `taugait run --result`'s JSON: the score's keys (legs as one array "leg_frequency", fell as a
+// boolean) and the fall time; doubles written exactly.
+std::string result_json(const Score& s, double fall_time);
+// Reads such a file back; InvalidInput naming the file and the missing or malformed key.
+Score read_result_file(const std::filesystem::path& file);
+
+}  // namespace taugait::gait
