@@ -21,6 +21,7 @@ add_library(taugait_sim
   src/bullet_robot.cpp
   src/fitness.cpp
   src/trial.cpp
+  src/trial_loop.cpp
   src/signals_csv.cpp)
 target_include_directories(taugait_sim PUBLIC include)
 target_link_libraries(taugait_sim

@@ -1,5 +1,5 @@
 # The substrate controller participant, the robot across DDS, and `taugait run`.
-add_library(taugait_controller src/dds_robot.cpp src/controller_core.cpp src/controller_node.cpp)
+add_library(taugait_controller src/dds_robot.cpp src/dds_trial.cpp src/controller_core.cpp src/controller_node.cpp)
 target_include_directories(taugait_controller PUBLIC include)
 target_link_libraries(taugait_controller
   PUBLIC taugait_dds taugait_gait taugait_robot

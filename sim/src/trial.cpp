@@ -6,9 +6,9 @@
 #include <mutex>
 #include <type_traits>
 
-#include <taugait/sim/actuation.hpp>
 #include <taugait/sim/bullet_robot.hpp>
 #include <taugait/sim/fitness.hpp>
+#include <taugait/sim/trial_loop.hpp>
 
 namespace taugait::sim {
 
@@ -182,25 +182,12 @@ std::unique_ptr<BulletRobot> settled_robot(const SimSetup& setup) {
 }
 
 TrialResult run_trial(const SimSetup& setup, const Controller& controller) {
-  const TrialParams& p = setup.trial;
-  const std::unique_ptr<BulletRobot> robot_ptr = settled_robot(setup);
-  BulletRobot& robot = *robot_ptr;
-  robot::JointTargets targets;
-  robot::RobotState state = robot.read();
-  TrialScorer scorer(p, state);
-  const auto ticks = static_cast<long>(std::lround(p.duration * p.control_rate));
-  Actuation actuation(p);
-  for (long t = 0; t < ticks; ++t) {
-    targets.position = actuation.push(controller(state));
-    targets.seq = static_cast<std::uint64_t>(t + 1);
-    robot.write(targets);
-    state = robot.read();
-    if (!scorer.tick(targets.position, state)) break;
-  }
-  TrialResult r = scorer.finish();
-  r.max_foot_penetration = robot.max_foot_penetration();
-  r.solver_rows = robot.solver_rows();
-  r.state_hash = robot.state_hash();
+  const std::unique_ptr<BulletRobot> robot = settled_robot(setup);
+  InProcessRobot in_process(*robot, setup.trial.control_rate);
+  TrialResult r = run_trial(in_process, setup.trial, controller);
+  r.max_foot_penetration = robot->max_foot_penetration();
+  r.solver_rows = robot->solver_rows();
+  r.state_hash = robot->state_hash();
   return r;
 }
 

@@ -18,7 +18,7 @@ bool ControllerCore::has_genome() {
   return running_ || staged_;
 }
 
-robot::JointTargets ControllerCore::tick() {
+robot::JointArray ControllerCore::step() {
   {
     std::lock_guard lock(mutex_);
     if (staged_) {  // the tick boundary: swap whole controllers, never inside step()
@@ -26,9 +26,14 @@ robot::JointTargets ControllerCore::tick() {
       genome_id_ = staged_id_;
     }
   }
+  return running_ ? running_->step() : robot::JointArray{};
+}
+
+robot::JointTargets ControllerCore::tick() {
   robot::JointTargets t;
   t.seq = ++seq_;
-  if (running_) t.position = actuation_.push(running_->step());
+  const robot::JointArray out = step();
+  if (running_) t.position = actuation_.push(out);
   return t;
 }
 

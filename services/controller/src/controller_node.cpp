@@ -17,6 +17,7 @@
 #include <taugait/config/output_file.hpp>
 #include <taugait/controller/controller_core.hpp>
 #include <taugait/controller/dds_robot.hpp>
+#include <taugait/controller/dds_trial.hpp>
 #include <taugait/dds/shutdown.hpp>
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/serialization.hpp>

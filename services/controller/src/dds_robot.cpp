@@ -5,9 +5,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include <taugait/controller/controller_core.hpp>
-#include <taugait/robot/periodic_clock.hpp>
-
 #include <taugait/robot_dds/conversions.hpp>
 
 namespace taugait::controller {
@@ -115,54 +112,6 @@ std::optional<robot::RobotState> DdsRobot::wait_for(std::uint64_t command_seq, s
     arrivals_.wait(active, eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(ns / 1000000000),
                                                           static_cast<std::uint32_t>(ns % 1000000000)));
   }
-}
-
-sim::TrialResult run_lockstep_trial(DdsRobot& robot, ControllerCore& core, const sim::TrialParams& params) {
-  // The reset is sent again until answered: our reader may have matched the simulator's writer
-  // before that writer matched our reader, and a reply written in between never reaches us. A
-  // repeated reset is harmless (the same settled world; its extra reply answers seq 0, not 1).
-  robot::JointTargets reset;
-  reset.seq = 0;
-  std::optional<robot::RobotState> start;
-  for (int attempt = 0; attempt < 20 && !start; ++attempt) {
-    robot.write(reset);
-    start = robot.wait_for(0, std::chrono::milliseconds(500));
-  }
-  if (!start) throw std::runtime_error("the lock-step simulator sent no settled state within 10 s");
-  sim::TrialScorer scorer(params, *start);
-  const auto ticks = static_cast<long>(std::lround(params.duration * params.control_rate));
-  for (long t = 0; t < ticks; ++t) {
-    const robot::JointTargets targets = core.tick();
-    robot.write(targets);
-    const std::optional<robot::RobotState> state = robot.wait_for(targets.seq, std::chrono::seconds(5));
-    if (!state) {
-      throw std::runtime_error("the lock-step simulator did not answer command " + std::to_string(targets.seq) +
-                               " within 5 s");
-    }
-    if (!scorer.tick(targets.position, *state)) break;
-  }
-  return scorer.finish();
-}
-
-sim::TrialResult run_realtime_trial(DdsRobot& robot, ControllerCore& core, const sim::TrialParams& params,
-                                    bool (*stop)()) {
-  std::optional<robot::RobotState> start = robot.wait_for(0, std::chrono::seconds(10));
-  if (!start) throw std::runtime_error("the simulator sent no state");
-  sim::TrialScorer scorer(params, *start);
-  const auto ticks = static_cast<long>(std::lround(params.duration * params.control_rate));
-  robot::PeriodicClock ticker(params.control_rate);
-  for (long t = 0; t < ticks && !stop(); ++t) {
-    const robot::JointTargets targets = core.tick();
-    robot.write(targets);
-    ticker.sleep();
-    if (!scorer.tick(targets.position, robot.read())) break;
-  }
-  if (ticker.skipped())
-    spdlog::warn(
-        "the controller fell behind real time: {} control periods skipped; a stalled real-time trial is not the "
-        "trial the simulator scores in lock-step",
-        ticker.skipped());
-  return scorer.finish();
 }
 
 bool DdsRobot::connect(std::chrono::milliseconds timeout, std::chrono::milliseconds odometry_timeout) {

@@ -12,6 +12,7 @@
 
 #include <taugait/controller/controller_core.hpp>
 #include <taugait/controller/dds_robot.hpp>
+#include <taugait/controller/dds_trial.hpp>
 #include <taugait/dds/endpoint.hpp>
 #include <taugait/dds/participant.hpp>
 #include <taugait/dds/take_loop.hpp>

@@ -24,6 +24,9 @@ class ControllerCore {
   // The next tick's targets (the staged genome, if any, starts here from its first tick).
   // Without any genome: the zero pose.
   robot::JointTargets tick();
+  // The same tick without the actuation and the seq: the controller's own output, for a trial
+  // loop that applies the trial's actuation itself (sim::run_trial).
+  robot::JointArray step();
   std::uint64_t genome_id() const { return genome_id_; }
   std::uint64_t ticks() const { return seq_; }
   const gait::GaitSetup& setup() const { return setup_; }

@@ -57,19 +57,4 @@ class DdsRobot : public robot::Robot {
   eprosima::fastdds::dds::WaitSet arrivals_;                 // states_ and odometry_ have data
 };
 
-// One lock-step trial against a lock-step simulator across DDS (a DdsRobot with Loop::lockstep):
-// ask it for a fresh settled world (command seq 0), then one command per tick, each answered
-// before the next; scored with the same TrialScorer as the in-process trial, so the result is
-// bit-identical to it. Reliable delivery: a command is written once (a resent one would step the
-// world twice); no answer within the timeout is an error.
-class ControllerCore;
-sim::TrialResult run_lockstep_trial(DdsRobot& robot, ControllerCore& core, const sim::TrialParams& params);
-
-// One real-time trial (a DdsRobot with Loop::realtime): the robot's next state is the start, then
-// one command per control period on the wall clock, scored from whatever state is newest. A
-// stall is skipped, not caught up (robot::PeriodicClock), and said. `stop` is asked every tick:
-// true ends the trial early (the caller must not report such a result as a score).
-sim::TrialResult run_realtime_trial(DdsRobot& robot, ControllerCore& core, const sim::TrialParams& params,
-                                    bool (*stop)());
-
 }  // namespace taugait::controller
