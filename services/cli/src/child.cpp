@@ -16,16 +16,34 @@
 
 namespace taugait::cli {
 
-std::vector<Child> start_workers(unsigned count, const std::string& id_prefix, const dds::DdsOptions& dds,
-                                 const std::string& config_dir, const std::string& log) {
-  std::vector<Child> workers;
+std::vector<std::vector<std::string>> worker_arguments(unsigned count, const std::string& id_prefix,
+                                                       const dds::DdsOptions& dds, const std::string& config_dir) {
+  std::vector<std::vector<std::string>> workers;
   for (unsigned w = 0; w < count; ++w) {
     std::vector<std::string> args = dds_arguments(dds);
     args.insert(args.end(), {"worker", "--id", id_prefix + "-" + std::to_string(getpid()) + "-" + std::to_string(w)});
     if (!config_dir.empty()) args.insert(args.end(), {"--config-dir", config_dir});
-    workers.emplace_back(args, log);
+    workers.push_back(std::move(args));
   }
   return workers;
+}
+
+namespace {
+class ChildAsProcess : public process::Process {
+ public:
+  ChildAsProcess(const std::vector<std::string>& args, const std::string& log) : child_(args, log) {}
+  bool running() override { return child_.running(); }
+  void terminate() override { child_.terminate(); }
+  void kill() override { child_.kill(); }
+  int wait(int timeout_ms) override { return child_.wait(timeout_ms); }
+
+ private:
+  Child child_;
+};
+}  // namespace
+
+std::unique_ptr<process::Process> ChildLauncher::start(const std::vector<std::string>& args) {
+  return std::make_unique<ChildAsProcess>(args, log_);
 }
 
 namespace {

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <map>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -121,8 +123,10 @@ int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned 
     return args;
   };
   SessionRecording recording(dds_options, record);  // first, so it sees the run from its start
-  std::vector<Child> children = start_workers(workers, "worker", dds_options, o.config_dir, log);
-  Child evolution(with_common(service), log);
+  ChildLauncher launcher(log);
+  process::RunSupervisor supervisor(launcher);
+  for (const auto& args : worker_arguments(workers, "worker", dds_options, o.config_dir)) supervisor.start_worker(args);
+  supervisor.start_service("evolution", with_common(service));
   std::cerr << fmt::format("taugait evolve: {} with {} worker process(es); run directory {} (logs: {})\n", o.method,
                            workers, dir, log);
 
@@ -147,16 +151,17 @@ int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned 
                 << (tty ? "" : "\n") << std::flush;
     }
   });
+  std::optional<int> exited;  // the service's status, once it ended by itself
   loop.run(std::chrono::milliseconds(100), [&] {
-    if (!evolution.running()) loop.stop();
+    for (const process::ServiceExit& e : supervisor.take_exits()) exited = e.status;
+    if (exited) loop.stop();
   });
   if (tty) std::cerr << "\n";
   auto* shutdown = dds::Shutdown::instance();
   const bool interrupted = shutdown && shutdown->requested();
-  if (interrupted) evolution.terminate();
-  const int status = evolution.wait(30000);
-  for (auto& c : children) c.terminate();
-  for (auto& c : children) (void)c.wait(10000);  // the rest: killed by the destructor
+  // The service first (it writes its last generation), then the workers.
+  const std::map<std::string, int> stopped = supervisor.stop();
+  const int status = exited ? *exited : stopped.at("evolution");
   if (interrupted) {
     if (evolution::has_run_checkpoint(dir)) {
       std::cerr << fmt::format(

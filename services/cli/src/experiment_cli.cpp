@@ -138,8 +138,10 @@ int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const e
       scheduler.runs_to_evolve(), scheduler.runs(), plan.generations, plan.population, o.workers, o.parallel_runs, log);
 
   const std::vector<std::string> common = dds_arguments(dds_options);
-  std::vector<Child> workers = start_workers(o.workers, "study", dds_options, plan.config_dir, log);
-  std::map<std::string, std::unique_ptr<Child>> services;  // by study run id
+  ChildLauncher launcher(log);
+  process::RunSupervisor supervisor(launcher);  // services by study run id
+  for (const auto& args : worker_arguments(o.workers, "study", dds_options, plan.config_dir))
+    supervisor.start_worker(args);
   auto start = [&](const ex::StudyRun& r) {
     std::vector<std::string> args = common;
     args.insert(args.end(), {"evolution", "--generations", std::to_string(plan.generations)});
@@ -151,7 +153,7 @@ int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const e
                   {"--out", r.dir.string(), "--method", r.method, "--seed", std::to_string(r.seed), "--population",
                    std::to_string(plan.population), "--neat", plan.neat_config, "--config-dir", plan.config_dir});
     }
-    services[r.id()] = std::make_unique<Child>(args, log);
+    supervisor.start_service(r.id(), args);
   };
 
   const dds::DdsOptions mine = dds::for_component(dds_options, "taugait experiment", "monitor");
@@ -210,19 +212,13 @@ int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const e
       loop.stop();
       return;
     }
-    for (auto it = services.begin(); it != services.end();) {
-      if (it->second->running()) {
-        ++it;
-        continue;
-      }
-      const int status = it->second->wait();
+    for (const process::ServiceExit& e : supervisor.take_exits()) {
       const ex::StudyRun& r = *std::find_if(scheduler.active().begin(), scheduler.active().end(),
-                                            [&](const ex::StudyRun& a) { return a.id() == it->first; });
+                                            [&](const ex::StudyRun& a) { return a.id() == e.name; });
       const std::uint32_t done = ex::finished_generations(r.dir);
-      scheduler.exited(it->first, status, done);
-      if (status != 0 || done < plan.generations)
-        spdlog::error("run {} stopped at generation {} (status {}); see {}", it->first, done, status, log);
-      it = services.erase(it);
+      scheduler.exited(e.name, e.status, done);
+      if (e.status != 0 || done < plan.generations)
+        spdlog::error("run {} stopped at generation {} (status {}); see {}", e.name, done, e.status, log);
       save_timing();
     }
     if (scheduler.failed()) {
@@ -237,10 +233,7 @@ int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const e
   });
   if (tty) std::cerr << "\n";
   const bool interrupted = shutdown && shutdown->requested();
-  for (auto& [id, service] : services) service->terminate();
-  for (auto& [id, service] : services) (void)service->wait(30000);  // the rest: killed by the destructor
-  for (auto& w : workers) w.terminate();
-  for (auto& w : workers) (void)w.wait(10000);
+  (void)supervisor.stop();  // the services first (each writes its last generation), then the workers
   save_timing();
   if (interrupted || scheduler.failed()) {
     std::cerr << fmt::format(

@@ -2,11 +2,13 @@
 // arguments, in the same network namespace, with the caller's environment.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <taugait/dds/options.hpp>
 #include <taugait/process/child_process.hpp>
+#include <taugait/process/run_supervisor.hpp>
 
 namespace taugait::cli {
 
@@ -53,9 +55,19 @@ class SessionView {
   std::vector<Child> view_;  // zero or one
 };
 
-// `count` `taugait worker` children on `dds`'s profile and domain, with ids <prefix>-<pid>-<k>,
-// logging to `log`.
-std::vector<Child> start_workers(unsigned count, const std::string& id_prefix, const dds::DdsOptions& dds,
-                                 const std::string& config_dir, const std::string& log);
+// The arguments of `count` `taugait worker` children on `dds`'s profile and domain, with ids
+// <prefix>-<pid>-<k>.
+std::vector<std::vector<std::string>> worker_arguments(unsigned count, const std::string& id_prefix,
+                                                       const dds::DdsOptions& dds, const std::string& config_dir);
+
+// The real launcher of a RunSupervisor: `taugait` children (as Child) logging to `log`.
+class ChildLauncher : public process::Launcher {
+ public:
+  explicit ChildLauncher(std::string log) : log_(std::move(log)) {}
+  std::unique_ptr<process::Process> start(const std::vector<std::string>& args) override;
+
+ private:
+  std::string log_;
+};
 
 }  // namespace taugait::cli
