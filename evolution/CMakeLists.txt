@@ -18,4 +18,4 @@ add_library(taugait_evolution
   src/serialization.cpp
   src/network_dot.cpp)
 target_include_directories(taugait_evolution PUBLIC include)
-target_link_libraries(taugait_evolution PUBLIC yaml-cpp Threads::Threads PRIVATE taugait_config taugait_warnings)
+target_link_libraries(taugait_evolution PUBLIC yaml-cpp taugait_errors Threads::Threads PRIVATE taugait_config taugait_warnings)

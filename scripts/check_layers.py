@@ -12,13 +12,15 @@ from pathlib import Path
 
 # Lowest first. A component may include its own layer's listed peers and anything below.
 LAYERS = [
-    ["robot", "config", "process", "msg", "build_info"],  # the robot seam, the strict config reader, child processes, the IDL types, version and commit
+    ["errors", "robot", "config", "process", "msg", "build_info"],  # the error vocabulary, the robot seam, the strict config reader, child processes, the IDL types, version and commit
     ["evolution", "sim", "hardware", "dds"],          # NEAT/HyperNEAT, Bullet, AX-12A bus, Fast DDS wrapper
     ["gait", "robot_dds", "recording"],               # genome -> trial; robot <-> messages; MCAP
     ["controller", "sim_node", "bridge", "evolution_service", "topic", "experiment", "view"],  # participants, studies
     ["cli"],                                          # the one binary
 ]
 PEERS = {  # allowed arrows within a layer: (from, to)
+    ("config", "errors"),  # ConfigError is a BadInput
+    ("process", "errors"),  # SpawnError is an Unavailable
     ("evolution_service", "controller"),  # a worker's --loop dds drives the lock-step trial through DdsRobot
 }
 # The top-level folders, lowest first: an arrow from one folder to another points to a lower one

@@ -25,6 +25,6 @@ add_library(taugait_sim
   src/signals_csv.cpp)
 target_include_directories(taugait_sim PUBLIC include)
 target_link_libraries(taugait_sim
-  PUBLIC taugait_robot Eigen3::Eigen PkgConfig::BULLET
+  PUBLIC taugait_robot taugait_errors Eigen3::Eigen PkgConfig::BULLET
   PRIVATE taugait_config PkgConfig::URDFDOM fmt::fmt taugait_warnings)
 

@@ -1,9 +1,8 @@
 // The `taugait._taugait` extension: genomes, trials, studies and evolution as Python objects.
 // Errors are Python exceptions that carry the C++ message: taugait.InvalidInput (a ValueError)
 // for input the library refuses, RuntimeError for anything else.
-#include <taugait/config/field_reader.hpp>
+#include <taugait/errors/errors.hpp>
 #include <taugait/evolution/errors.hpp>
-#include <taugait/sim/robot_model.hpp>
 
 #include "bindings.hpp"
 
@@ -14,11 +13,7 @@ PYBIND11_MODULE(_taugait, m) {
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
-    } catch (const taugait::evolution::InvalidInput& e) {
-      invalid(e.what());
-    } catch (const taugait::config::ConfigError& e) {
-      invalid(e.what());
-    } catch (const taugait::sim::ModelError& e) {
+    } catch (const taugait::BadInput& e) {  // InvalidInput, ConfigError, ModelError, McapError
       invalid(e.what());
     }
   });

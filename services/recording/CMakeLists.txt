@@ -26,4 +26,4 @@ inline const std::map<std::string_view, std::string_view> kTaugaitMsgDefinitions
 
 add_library(taugait_recording src/mcap.cpp src/ros2msg_schemas.cpp)
 target_include_directories(taugait_recording PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(taugait_recording PRIVATE taugait_config PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB taugait_warnings)
+target_link_libraries(taugait_recording PUBLIC taugait_errors PRIVATE taugait_config PkgConfig::ZSTD PkgConfig::LZ4 ZLIB::ZLIB taugait_warnings)

@@ -294,6 +294,19 @@ TEST(BadInput, AViewOnANonLoopbackAddressMustBeAskedFor) {
                  "--bind 0.0.0.0 is not a loopback address");
 }
 
+// An error reaching the top of the command is said once and exits with its kind's status
+// (taugait/errors): bad input 2, something unavailable 3.
+TEST(BadInput, AnErrorsKindIsItsExitStatus) {
+  const fs::path genome = fs::path(::testing::TempDir()) / "broken.genome.yaml";
+  std::ofstream(genome) << "taugait_genome: 1\nnonsense: [\n";
+  const Outcome bad = run({"genome", "draw", genome.string(), "-o", (genome.parent_path() / "broken.dot").string()});
+  EXPECT_EQ(bad.status, 2) << bad.err;
+  EXPECT_NE(bad.err.find("not valid YAML"), std::string::npos) << bad.err;
+  const Outcome absent = run({"bus", "scan", "--port", (genome.parent_path() / "no-such-port").string()});
+  EXPECT_EQ(absent.status, 3) << absent.err;
+  EXPECT_NE(absent.err.find("cannot open serial port"), std::string::npos) << absent.err;
+}
+
 // --version: the project's version from CMake and the commit the binary was built from.
 TEST(BadInput, VersionSaysTheProjectVersionAndTheSourceCommit) {
   const Outcome o = run({"--version"}, {});

@@ -21,7 +21,7 @@
 #include <taugait/dds/participant.hpp>
 #include <taugait/dds/shutdown.hpp>
 #include <taugait/dds/take_loop.hpp>
-#include <taugait/evolution/errors.hpp>
+#include <taugait/errors/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution/substrate.hpp>
 #include <taugait/evolution_service/evolution_service.hpp>
@@ -80,27 +80,27 @@ int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned 
   namespace fs = std::filesystem;
   if (!o.resume.empty() && !fs::exists(fs::path(dir) / "run.yaml")) {
     std::cerr << fmt::format("taugait evolve: '{}' is not a run directory (no run.yaml): nothing to resume\n", dir);
-    return 2;
+    return kExitBadInput;
   }
   if (o.resume.empty()) {
     try {
       es::check_new_run_directory(dir);  // the service's own rule, before processes.log is written
-    } catch (const evolution::InvalidInput& e) {
+    } catch (const BadInput& e) {
       std::cerr << "taugait evolve: " << e.what() << "\n";
-      return 2;
+      return kExitBadInput;
     }
   }
   try {
     SessionRecording::check_target(record);
   } catch (const std::invalid_argument& e) {
     std::cerr << "taugait evolve: " << e.what() << "\n";
-    return 2;
+    return kExitBadInput;
   }
   // The service takes the lock itself; this only refuses early, before workers start.
   if (std::string holder; es::run_directory_locked(dir, &holder)) {
     std::cerr << fmt::format("taugait evolve: '{}' is in use by {} (an evolution of this run is already running)\n",
                              dir, holder);
-    return 2;
+    return kExitBadInput;
   }
   std::filesystem::create_directories(dir);
   const std::string log = dir + "/processes.log";
@@ -171,7 +171,7 @@ int evolve(const dds::DdsOptions& dds_options, es::EvolutionOptions o, unsigned 
     } else {
       std::cerr << "interrupted before the first generation finished: nothing to resume\n";
     }
-    return 130;
+    return kExitInterrupted;
   }
   if (status != 0) {
     // The service's own words, not just its status: the last errors it logged.

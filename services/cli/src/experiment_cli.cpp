@@ -23,7 +23,7 @@
 #include <taugait/dds/participant.hpp>
 #include <taugait/dds/shutdown.hpp>
 #include <taugait/dds/take_loop.hpp>
-#include <taugait/evolution/errors.hpp>
+#include <taugait/errors/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution_service/plot_script.hpp>
 #include <taugait/evolution_service/run_directory.hpp>
@@ -240,7 +240,7 @@ int evolve_runs(const dds::DdsOptions& dds_options, const fs::path& dir, const e
         "{}: every run keeps its last finished generation in {}; continue with\n"
         "  taugait experiment run --resume {}\n",
         interrupted ? "interrupted" : "a run failed", dir.string(), dir.string());
-    return interrupted ? 130 : scheduler.failed();
+    return interrupted ? kExitInterrupted : scheduler.failed();
   }
   return 0;
 }
@@ -254,8 +254,7 @@ std::string source_commit() {
 // "fnv1a64:<16 hex digits>" of a file's bytes; `like` "<16 hex digits>" alone (studies begun by a
 // build with the legacy FNV basis) gives the hash in that form.
 std::string file_hash(const std::string& path, const std::string& like = "") {
-  const std::string text =
-      config::read_input_file_or_throw<evolution::InvalidInput>(path, config::kMaxConfigBytes, "NEAT config");
+  const std::string text = config::read_input_file_or_throw<BadInput>(path, config::kMaxConfigBytes, "NEAT config");
   const bool legacy = !like.empty() && like.find(':') == std::string::npos;
   if (legacy) return fmt::format("{:016x}", config::fnv1a64(text, config::kLegacyBasis));
   return fmt::format("fnv1a64:{:016x}", config::fnv1a64(text));
@@ -277,15 +276,15 @@ std::pair<fs::path, ex::StudyPlan> begin_study(const StudyOptions& o) {
   plan.primary_endpoint = ex::endpoint_name(def.primary_endpoint);
   const fs::path dir = o.out.empty() ? fs::path(fmt::format("studies/{}-s{}", plan.name, plan.seed)) : fs::path(o.out);
   if (fs::exists(dir / "study.yaml")) {
-    throw evolution::InvalidInput("'" + dir.string() + "' already holds a study; continue it with --resume " +
-                                  dir.string() + " or choose another --out");
+    throw BadInput("'" + dir.string() + "' already holds a study; continue it with --resume " + dir.string() +
+                   " or choose another --out");
   }
   // A study writes only into a directory it creates (or an empty one): never over somebody's
   // files, and so never over base configs inside it.
   if (fs::exists(dir) && !fs::is_empty(dir)) {
-    throw evolution::InvalidInput("'" + dir.string() + "' is not empty (it holds '" +
-                                  fs::directory_iterator(dir)->path().filename().string() +
-                                  "'): a study is written into a new directory; choose another --out");
+    throw BadInput("'" + dir.string() + "' is not empty (it holds '" +
+                   fs::directory_iterator(dir)->path().filename().string() +
+                   "'): a study is written into a new directory; choose another --out");
   }
   fs::create_directories(dir);
   const fs::path neat = ex::write_study_configs(def, file, base, dir / "configs", o.neat_config);
@@ -314,18 +313,18 @@ int run_study(const dds::DdsOptions& dds_options, StudyOptions o) {
     } else if (!plan.setup_fingerprint.empty()) {
       const std::string now = gait::setup_fingerprint(plan.config_dir, plan.setup_fingerprint);
       if (const std::string diff = gait::fingerprint_difference(now, plan.setup_fingerprint); !diff.empty())
-        throw evolution::InvalidInput("'" + dir.string() + "' was begun with other configs (" + diff +
-                                      " changed since): its runs and new ones would not be comparable; start a new "
-                                      "study");
+        throw BadInput("'" + dir.string() + "' was begun with other configs (" + diff +
+                       " changed since): its runs and new ones would not be comparable; start a new "
+                       "study");
     }
     if (!plan.neat_config_hash.empty() && file_hash(plan.neat_config, plan.neat_config_hash) != plan.neat_config_hash)
-      throw evolution::InvalidInput("'" + dir.string() + "' was begun with other NEAT parameters (" + plan.neat_config +
-                                    " changed since); start a new study");
+      throw BadInput("'" + dir.string() + "' was begun with other NEAT parameters (" + plan.neat_config +
+                     " changed since); start a new study");
     // One study, one binary: runs of another build are not from one program (the simulator, the
     // fitness or the decoder may differ), unless asked for, and then each run's run.yaml says so.
     if (const std::string commit = source_commit(); !plan.source_commit.empty() && commit != plan.source_commit) {
       if (!o.allow_other_binary)
-        throw evolution::InvalidInput(fmt::format(
+        throw BadInput(fmt::format(
             "'{}' was begun by commit {}; this binary is from {}: its runs and the ones this binary would add or "
             "continue are not from one program. Resume with that binary, or pass --allow-other-binary (each "
             "run's run.yaml then records which sessions were computed by which binary)",

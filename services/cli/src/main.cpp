@@ -26,6 +26,7 @@
 #include <taugait/cli/topic_cli.hpp>
 #include <taugait/cli/view_cli.hpp>
 #include <taugait/dds/shutdown.hpp>
+#include <taugait/errors/errors.hpp>
 
 namespace {
 
@@ -85,7 +86,7 @@ int main(int argc, char** argv) {
     taugait::cli::add_common_options(app, common);  // reads TAUGAIT_* from the environment
   } catch (const std::exception& e) {
     std::fprintf(stderr, "taugait: %s\n", e.what());
-    return 2;
+    return taugait::kExitBadInput;
   }
   app.parse_complete_callback([&] { taugait::cli::setup_logging(common.log_level); });
 
@@ -107,9 +108,12 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const taugait::dds::ShutdownRequested&) {
+    return taugait::kExitInterrupted;
   } catch (const std::exception& e) {
+    // The one place an error becomes an exit status (taugait/errors: BadInput 2, Unavailable 3).
     spdlog::error("{}", e.what());
-    return 1;
+    return taugait::exit_status_of(e);
   }
   return status;
 }

@@ -17,7 +17,7 @@
 #include <taugait/cli/child.hpp>
 #include <taugait/cli/experiment_cli.hpp>
 #include <taugait/dds/shutdown.hpp>
-#include <taugait/evolution/errors.hpp>
+#include <taugait/errors/errors.hpp>
 #include <taugait/experiment/study.hpp>
 #include <taugait/experiment/transfer.hpp>
 #include <taugait/gait/score.hpp>
@@ -46,8 +46,8 @@ std::string read_all(const fs::path& p) {
 // The result file `taugait run --result` wrote.
 gait::Score run_result(const fs::path& file, const fs::path& log) {
   if (!fs::exists(file))
-    throw evolution::InvalidInput("the replay logged in '" + log.string() + "' wrote no result file '" + file.string() +
-                                  "':\n" + read_all(log));
+    throw BadInput("the replay logged in '" + log.string() + "' wrote no result file '" + file.string() + "':\n" +
+                   read_all(log));
   return gait::read_result_file(file);
 }
 
@@ -81,7 +81,7 @@ int transfer(const dds::DdsOptions& dds, const TransferOptions& o) {
     const fs::path genome = run.dir / "champion.genome.yaml";
     if (!o.runs.empty() && std::find(o.runs.begin(), o.runs.end(), run.id()) == o.runs.end()) continue;
     if (!fs::exists(genome)) continue;
-    if (auto* s = dds::Shutdown::instance(); s && s->requested()) return 130;
+    if (auto* s = dds::Shutdown::instance(); s && s->requested()) return kExitInterrupted;
     std::cerr << "transfer: " << run.id() << " in the simulator";
     std::vector<std::string> common = dds_arguments(dds);
     auto replay = [&](std::vector<std::string> extra, const fs::path& csv, const fs::path& log) {
@@ -93,8 +93,7 @@ int transfer(const dds::DdsOptions& dds, const TransferOptions& o) {
       fs::remove(log);
       fs::remove(result);
       Child c(args, log.string());
-      if (c.wait() != 0)
-        throw evolution::InvalidInput("the replay of " + genome.string() + " failed:\n" + read_all(log));
+      if (c.wait() != 0) throw BadInput("the replay of " + genome.string() + " failed:\n" + read_all(log));
       return run_result(result, log);
     };
     const gait::Score sim = replay({"--lockstep"}, out / (run.id() + ".sim.csv"), out / (run.id() + ".sim.log"));
@@ -112,7 +111,7 @@ int transfer(const dds::DdsOptions& dds, const TransferOptions& o) {
                   {"bridge", "--port", emulator.port(), "--config", hw_config, "--ready-file", ready.string()});
       Child bridge(args, bridge_log.string());
       if (!wait_for_file(ready, bridge, std::chrono::seconds(30)))
-        throw evolution::InvalidInput("the bridge did not come up:\n" + read_all(bridge_log));
+        throw BadInput("the bridge did not come up:\n" + read_all(bridge_log));
       // The bridge's start-up ramp caps the first moves; the trial starts after it.
       std::this_thread::sleep_for(std::chrono::duration<double>(hw.ramp_time + 0.2));
       servo = replay({"--no-sim"}, out / (run.id() + ".bridge.csv"), out / (run.id() + ".servo.log"));
@@ -131,7 +130,7 @@ int transfer(const dds::DdsOptions& dds, const TransferOptions& o) {
                              r.c.position_rms);
     rows.push_back(r);
   }
-  if (rows.empty()) throw evolution::InvalidInput("'" + dir.string() + "' has no champion.genome.yaml in its runs");
+  if (rows.empty()) throw BadInput("'" + dir.string() + "' has no champion.genome.yaml in its runs");
 
   std::ofstream csv(out / "transfer.csv");
   csv << "run,sim_F,sim_F_d,sim_F_m,servo_F_m,ticks,position_rms,command_rms,sim_tracking_rms,servo_tracking_rms";

@@ -19,6 +19,7 @@
 #include <taugait/controller/dds_robot.hpp>
 #include <taugait/controller/dds_trial.hpp>
 #include <taugait/dds/shutdown.hpp>
+#include <taugait/errors/errors.hpp>
 #include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/gait/genome_msg.hpp>
@@ -199,7 +200,7 @@ int run_replay(const dds::DdsOptions& dds_in, const ReplayOptions& o) {
   if (stopping()) {
     // Part of a trial is not a score: nothing is printed or written as if it were.
     std::cerr << "interrupted: the trial did not finish, so there is no fitness\n";
-    return 130;
+    return kExitInterrupted;
   }
   print_result(r);
   if (!o.result_file.empty())

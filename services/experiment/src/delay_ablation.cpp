@@ -7,8 +7,8 @@
 #include <iostream>
 #include <sstream>
 
+#include <taugait/errors/errors.hpp>
 #include <taugait/evolution/batch_evaluator.hpp>
-#include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/gait/gait.hpp>
 
@@ -89,7 +89,7 @@ StudyAblation ablate_study(const fs::path& dir, const AblationOptions& o) {
       jobs.push_back({g, DelayAblation::redrawn, ablate_delays(spec, DelayAblation::redrawn, rng)});
   }
   for (const auto& why : a.left_out) std::cerr << "ablation: left out " << why << "\n";
-  if (champions.empty()) throw ev::InvalidInput("'" + dir.string() + "' has no finished tau-hyperneat run to ablate");
+  if (champions.empty()) throw BadInput("'" + dir.string() + "' has no finished tau-hyperneat run to ablate");
 
   std::vector<int> physics{a.study_substeps};
   if (o.fine_substeps > 0 && o.fine_substeps != a.study_substeps) physics.push_back(o.fine_substeps);

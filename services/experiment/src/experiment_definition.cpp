@@ -6,7 +6,7 @@
 
 #include <taugait/config/field_reader.hpp>
 #include <taugait/config/input_file.hpp>
-#include <taugait/evolution/errors.hpp>
+#include <taugait/errors/errors.hpp>
 #include <taugait/evolution/neat_config.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution/substrate.hpp>
@@ -15,7 +15,6 @@
 namespace taugait::experiment {
 
 namespace fs = std::filesystem;
-using evolution::InvalidInput;
 
 std::string endpoint_name(PrimaryEndpoint e) {
   switch (e) {
@@ -29,13 +28,13 @@ std::string endpoint_name(PrimaryEndpoint e) {
 PrimaryEndpoint endpoint_from_name(const std::string& name) {
   for (auto e : {PrimaryEndpoint::last20_mean, PrimaryEndpoint::final_best, PrimaryEndpoint::robust_top10})
     if (name == endpoint_name(e)) return e;
-  throw InvalidInput("unknown primary endpoint '" + name + "' (last20_mean, final_best, robust_top10)");
+  throw BadInput("unknown primary endpoint '" + name + "' (last20_mean, final_best, robust_top10)");
 }
 
 namespace {
 
 std::string read_all(const fs::path& p) {
-  return config::read_input_file_or_throw<InvalidInput>(p, config::kMaxConfigBytes, "experiment file");
+  return config::read_input_file_or_throw<BadInput>(p, config::kMaxConfigBytes, "experiment file");
 }
 
 std::uint32_t whole(config::FieldReader& r, const std::string& key, std::uint32_t fallback, int lo, int hi) {
@@ -71,7 +70,7 @@ ExperimentDefinition load_experiment(const fs::path& file) {
         const std::string name = x.IsScalar() ? x.Scalar() : "";
         try {
           evolution::method_from_name(name);
-        } catch (const InvalidInput& e) {
+        } catch (const BadInput& e) {
           r.fail("methods", e.what());
         }
         if (std::count(d.methods.begin(), d.methods.end(), name)) r.fail("methods", "'" + name + "' appears twice");
@@ -84,7 +83,7 @@ ExperimentDefinition load_experiment(const fs::path& file) {
     d.seed = whole(r, "seed", static_cast<std::uint32_t>(d.seed), 0, 1 << 30);
     try {
       d.primary_endpoint = endpoint_from_name(r.text("primary_endpoint", endpoint_name(d.primary_endpoint)));
-    } catch (const InvalidInput& e) {
+    } catch (const BadInput& e) {
       r.fail("primary_endpoint", e.what());
     }
     d.neat = r.text("neat", d.neat);
@@ -102,7 +101,7 @@ ExperimentDefinition load_experiment(const fs::path& file) {
     }
     r.finish();
   } catch (const config::ConfigError& e) {
-    throw InvalidInput(e.what());
+    throw BadInput(e.what());
   }
   return d;
 }
@@ -124,8 +123,8 @@ fs::path find_experiment(const std::string& name_or_file, const std::string& con
   if (fs::is_regular_file(file)) return file;
   std::string known;
   for (const auto& n : known_experiments(config_dir)) known += (known.empty() ? "" : ", ") + n;
-  throw InvalidInput("no experiment '" + name_or_file + "'" + (is_file ? "" : " in " + config_dir + "/experiments") +
-                     " (known: " + (known.empty() ? "none" : known) + ")");
+  throw BadInput("no experiment '" + name_or_file + "'" + (is_file ? "" : " in " + config_dir + "/experiments") +
+                 " (known: " + (known.empty() ? "none" : known) + ")");
 }
 
 fs::path write_study_configs(const ExperimentDefinition& e, const fs::path& file, const std::string& base_config_dir,
@@ -142,7 +141,7 @@ fs::path write_study_configs(const ExperimentDefinition& e, const fs::path& file
   write("", "robot/quadratot.urdf");
   for (const ConfigFile& c : kOverridableConfigs) write(c.key, c.path);
   const fs::path neat_base = neat_file.empty() ? base / "neat" / e.neat : neat_file;
-  if (!fs::exists(neat_base)) throw InvalidInput(where + ": key 'neat': no " + neat_base.string());
+  if (!fs::exists(neat_base)) throw BadInput(where + ": key 'neat': no " + neat_base.string());
   const fs::path neat = fs::path("neat") / neat_base.filename();
   write("neat", neat.string(), neat_base);
   // Every file through its own strict loader now, not in a worker an hour later.
@@ -150,7 +149,7 @@ fs::path write_study_configs(const ExperimentDefinition& e, const fs::path& file
     for (const auto& m : e.methods) gait::load_gait_setup(evolution::method_from_name(m), out.string());
     evolution::load_neat_config((out / neat).string());
   } catch (const std::exception& x) {
-    throw InvalidInput(where + ": " + x.what());
+    throw BadInput(where + ": " + x.what());
   }
   return out / neat;
 }

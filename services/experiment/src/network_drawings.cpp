@@ -5,7 +5,7 @@
 
 #include <fstream>
 
-#include <taugait/evolution/errors.hpp>
+#include <taugait/errors/errors.hpp>
 #include <taugait/evolution/network_dot.hpp>
 #include <taugait/process/child_process.hpp>
 
@@ -60,7 +60,7 @@ namespace {
 
 ev::Method method_of(const ev::GenomeFile& file) {
   if (file.method.empty())
-    throw ev::InvalidInput(
+    throw BadInput(
         "the genome file names no method (hyperneat or tau-hyperneat): cannot tell what its "
         "CPPN outputs mean");
   return ev::method_from_name(file.method);

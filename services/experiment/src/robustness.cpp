@@ -9,8 +9,8 @@
 #include <map>
 #include <sstream>
 
+#include <taugait/errors/errors.hpp>
 #include <taugait/evolution/batch_evaluator.hpp>
-#include <taugait/evolution/errors.hpp>
 #include <taugait/evolution/random.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/experiment/multiple_comparisons.hpp>
@@ -276,7 +276,7 @@ StudyRobustness assess_robustness(const fs::path& dir, const RobustnessOptions& 
     for (auto& c : candidates(run, setups.at(run.method), o.top, o.threads)) all.push_back(std::move(c));
   }
   for (const auto& why : r.left_out) std::cerr << "\nrobustness: left out " << why << "\n";
-  if (all.empty()) throw ev::InvalidInput("'" + dir.string() + "' has no finished run to assess");
+  if (all.empty()) throw BadInput("'" + dir.string() + "' has no finished run to assess");
   // Nominal, then perturbation by perturbation: each a batch of every method's genomes.
   for (std::size_t p = 0; p <= r.perturbations.size(); ++p) {
     for (const auto& [method, setup] : setups) {

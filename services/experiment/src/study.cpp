@@ -3,7 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <taugait/config/input_file.hpp>
-#include <taugait/evolution/errors.hpp>
+#include <taugait/errors/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution/substrate.hpp>
 #include <taugait/experiment/experiment_definition.hpp>
@@ -63,13 +63,13 @@ void write_study_file(const fs::path& study_dir, const StudyPlan& p) {
 StudyPlan read_study_file(const fs::path& study_dir) {
   const fs::path file = study_dir / "study.yaml";
   if (!fs::exists(file)) {
-    throw evolution::InvalidInput("'" + study_dir.string() + "' is not a study directory: it has no study.yaml");
+    throw BadInput("'" + study_dir.string() + "' is not a study directory: it has no study.yaml");
   }
   YAML::Node n;
   try {
-    n = YAML::Load(config::read_input_file_or_throw<evolution::InvalidInput>(file, 1u << 20, "study file"));
+    n = YAML::Load(config::read_input_file_or_throw<BadInput>(file, 1u << 20, "study file"));
   } catch (const YAML::Exception& e) {
-    throw evolution::InvalidInput("cannot read '" + file.string() + "': " + e.what());
+    throw BadInput("cannot read '" + file.string() + "': " + e.what());
   }
   StudyPlan p;
   const char* field = "";
@@ -98,22 +98,22 @@ StudyPlan read_study_file(const fs::path& study_dir) {
       if (n[key]) *value = n[key].as<std::string>();
     }
   } catch (const YAML::Exception& e) {
-    throw evolution::InvalidInput("'" + file.string() + "': field '" + field + "' is missing or malformed");
+    throw BadInput("'" + file.string() + "': field '" + field + "' is missing or malformed");
   }
   for (const auto& m : p.methods) {
     try {
       evolution::method_from_name(m);
-    } catch (const evolution::InvalidInput& e) {
-      throw evolution::InvalidInput("'" + file.string() + "': " + e.what());
+    } catch (const BadInput& e) {
+      throw BadInput("'" + file.string() + "': " + e.what());
     }
   }
   try {
     endpoint_from_name(p.primary_endpoint);
-  } catch (const evolution::InvalidInput& e) {
-    throw evolution::InvalidInput("'" + file.string() + "': " + e.what());
+  } catch (const BadInput& e) {
+    throw BadInput("'" + file.string() + "': " + e.what());
   }
   if (p.methods.empty() || p.runs == 0 || p.generations == 0 || p.population < 2) {
-    throw evolution::InvalidInput("'" + file.string() + "': needs a method, a run, a generation and 2 genomes");
+    throw BadInput("'" + file.string() + "': needs a method, a run, a generation and 2 genomes");
   }
   return p;
 }
@@ -123,14 +123,14 @@ RunProvenance read_run_provenance(const fs::path& run_dir) {
   RunProvenance p;
   try {
     // The checksum line is a YAML comment; the run file's own reader checks it when a run resumes.
-    const YAML::Node root = YAML::Load(
-        config::read_input_file_or_throw<evolution::InvalidInput>(file, config::kMaxConfigBytes, "run file"));
+    const YAML::Node root =
+        YAML::Load(config::read_input_file_or_throw<BadInput>(file, config::kMaxConfigBytes, "run file"));
     for (const auto& s : root["sessions"]) {
       p.commits.push_back(s["commit"] ? s["commit"].as<std::string>() : "");
       p.other_binary = p.other_binary || (s["other_binary"] && s["other_binary"].as<bool>());
     }
   } catch (const YAML::Exception& e) {
-    throw evolution::InvalidInput("'" + file.string() + "' is not a readable run file: " + e.msg);
+    throw BadInput("'" + file.string() + "' is not a readable run file: " + e.msg);
   }
   return p;
 }

@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include <taugait/config/input_file.hpp>
-#include <taugait/evolution/errors.hpp>
+#include <taugait/errors/errors.hpp>
 #include <taugait/evolution/serialization.hpp>
 #include <taugait/evolution/substrate.hpp>
 #include <taugait/experiment/rank_sum_test.hpp>
@@ -36,7 +36,7 @@ using Table = std::vector<std::map<std::string, double>>;
 
 // generations.csv as rows of named numbers.
 Table read_csv(const fs::path& file) {
-  std::istringstream in(config::read_input_file_or_throw<ev::InvalidInput>(file, config::kMaxTableBytes, "table"));
+  std::istringstream in(config::read_input_file_or_throw<BadInput>(file, config::kMaxTableBytes, "table"));
   std::string line;
   std::vector<std::string> header;
   if (std::getline(in, line)) {
@@ -56,12 +56,12 @@ Table read_csv(const fs::path& file) {
       try {
         row[header[col]] = std::stod(cell);
       } catch (const std::exception&) {
-        throw ev::InvalidInput(
+        throw BadInput(
             fmt::format("'{}' line {}: column '{}' is not a number: '{}'", file.string(), line_no, header[col], cell));
       }
     }
     if (col != header.size()) {
-      throw ev::InvalidInput(
+      throw BadInput(
           fmt::format("'{}' line {}: {} columns, the header has {}", file.string(), line_no, col, header.size()));
     }
     rows.push_back(std::move(row));
@@ -71,7 +71,7 @@ Table read_csv(const fs::path& file) {
 
 double at(const std::map<std::string, double>& row, const std::string& key, const fs::path& file) {
   auto it = row.find(key);
-  if (it == row.end()) throw ev::InvalidInput("'" + file.string() + "' has no column '" + key + "'");
+  if (it == row.end()) throw BadInput("'" + file.string() + "' has no column '" + key + "'");
   return it->second;
 }
 
@@ -150,7 +150,7 @@ std::vector<ScoredGenome> final_population_best(const StudyRun& run, const ev::G
 RunTail read_run_tail(const fs::path& run_dir) {
   const fs::path csv = run_dir / "generations.csv";
   const Table rows = read_csv(csv);
-  if (rows.empty()) throw ev::InvalidInput("'" + csv.string() + "' has no generations");
+  if (rows.empty()) throw BadInput("'" + csv.string() + "' has no generations");
   RunTail t;
   t.final_best = at(rows.back(), "best_fitness", csv);
   // The last 20 generations (or all, in a shorter run): the primary endpoint and the speciation.
@@ -173,8 +173,8 @@ StudyAnalysis analyse_study(const fs::path& dir) {
     if (run_finished(run.dir, a.plan.generations)) finished.push_back(run);
   // Nothing to analyse leaves what an earlier analysis wrote as it is.
   if (finished.empty())
-    throw ev::InvalidInput("'" + dir.string() + "' has no finished run (of " + std::to_string(a.plan.generations) +
-                           " generations): nothing was analysed or overwritten");
+    throw BadInput("'" + dir.string() + "' has no finished run (of " + std::to_string(a.plan.generations) +
+                   " generations): nothing was analysed or overwritten");
   const fs::path out = dir / "analysis";
   fs::create_directories(out / "signals");
   std::ofstream links(out / "champion_links.csv");
@@ -190,7 +190,7 @@ StudyAnalysis analyse_study(const fs::path& dir) {
     r.run = run;
     const fs::path csv = run.dir / "generations.csv";
     const Table rows = read_csv(csv);
-    if (rows.empty()) throw ev::InvalidInput("'" + csv.string() + "' has no generations");
+    if (rows.empty()) throw BadInput("'" + csv.string() + "' has no generations");
     r.generations = static_cast<std::uint32_t>(rows.size());
     const RunTail tail_values = read_run_tail(run.dir);
     r.final_best = tail_values.final_best;

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include <taugait/evolution/errors.hpp>
+#include <taugait/errors/errors.hpp>
 #include <taugait/sim/signals_csv.hpp>
 
 namespace taugait::experiment {
@@ -17,11 +17,10 @@ JointSignals read_signals_csv(const std::string& path) {
   try {
     file = sim::read_signals_csv(path, {std::begin(robot::kJointNames), std::end(robot::kJointNames)});
   } catch (const std::invalid_argument& e) {
-    throw evolution::InvalidInput(std::string(e.what()) + " (expected a `taugait run --csv` file)");
+    throw BadInput(std::string(e.what()) + " (expected a `taugait run --csv` file)");
   }
   if (!file.has_command)
-    throw evolution::InvalidInput("'" + path +
-                                  "' has no command_<joint> columns (expected a `taugait run --csv` file)");
+    throw BadInput("'" + path + "' has no command_<joint> columns (expected a `taugait run --csv` file)");
   return {std::move(file.signals.time), std::move(file.signals.command), std::move(file.signals.position)};
 }
 
@@ -32,8 +31,8 @@ TransferComparison compare_signals(const JointSignals& sim, const JointSignals& 
   const std::size_t start = std::max(first(sim), first(servos));
   const std::size_t end = std::min(sim.time.size(), servos.time.size());
   if (start >= end)
-    throw evolution::InvalidInput(fmt::format("no ticks to compare from {} s (the signals have {} and {} ticks)",
-                                              from_time, sim.time.size(), servos.time.size()));
+    throw BadInput(fmt::format("no ticks to compare from {} s (the signals have {} and {} ticks)", from_time,
+                               sim.time.size(), servos.time.size()));
   TransferComparison c;
   c.ticks = end - start;
   robot::JointArray sum_joint{};

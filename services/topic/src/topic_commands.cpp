@@ -15,6 +15,7 @@
 #include <taugait/dds/participant.hpp>
 #include <taugait/dds/shutdown.hpp>
 #include <taugait/dds/take_loop.hpp>
+#include <taugait/errors/errors.hpp>
 #include <taugait/topic/rate_meter.hpp>
 
 #include "tool_participant.hpp"
@@ -149,18 +150,18 @@ int topic_pub(const dds::DdsOptions& options, const PubOptions& pub, std::ostrea
   if (!known) {
     spdlog::error("'{}' is not a taugait topic (see `taugait topic list`); pub publishes taugait types only",
                   pub.topic);
-    return 2;
+    return kExitBadInput;
   }
   if (!(pub.rate_hz > 0)) {
     spdlog::error("rate must be positive, got {}", pub.rate_hz);
-    return 2;
+    return kExitBadInput;
   }
   YAML::Node values;
   try {
     values = YAML::Load(pub.values);
   } catch (const YAML::Exception& e) {
     spdlog::error("values are not YAML/JSON: {}", e.what());
-    return 2;
+    return kExitBadInput;
   }
   if (values.IsNull()) values = YAML::Node(YAML::NodeType::Map);
   dds::Participant participant(dds::for_component(ToolParticipant::monitor(options), "taugait topic pub", "monitor"));
@@ -174,7 +175,7 @@ int topic_pub(const dds::DdsOptions& options, const PubOptions& pub, std::ostrea
     dds::from_yaml(values, *data, type->type);
   } catch (const std::invalid_argument& e) {
     spdlog::error("{}", e.what());
-    return 2;
+    return kExitBadInput;
   }
   const bool auto_stamp = data->get_member_id_by_name("stamp_sec") != MEMBER_ID_INVALID && !values["stamp_sec"];
   const bool auto_seq = data->get_member_id_by_name("seq") != MEMBER_ID_INVALID && !values["seq"];

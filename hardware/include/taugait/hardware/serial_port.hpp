@@ -10,11 +10,13 @@
 #include <string>
 #include <vector>
 
+#include <taugait/errors/errors.hpp>
+
 namespace taugait::hardware {
 
 // Opening, configuring, reading or writing the port failed; the message names the port and why.
-struct SerialError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct SerialError : Unavailable {
+  using Unavailable::Unavailable;
 };
 
 // The rates a port can be set to here (termios), ascending; and as text for messages.

@@ -12,6 +12,8 @@
 
 #include <taugait/robot/robot.hpp>
 
+#include <taugait/errors/errors.hpp>
+
 namespace taugait::sim {
 
 struct ShapeSpec {
@@ -55,8 +57,8 @@ struct RobotModel {
 RobotModel load_robot_model(const std::filesystem::path& urdf);
 RobotModel parse_robot_model(const std::string& urdf_xml, const std::string& origin = "(string)");
 
-struct ModelError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct ModelError : BadInput {
+  using BadInput::BadInput;
 };
 
 }  // namespace taugait::sim

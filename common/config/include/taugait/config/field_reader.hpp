@@ -11,10 +11,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <taugait/errors/errors.hpp>
+
 namespace taugait::config {
 
-struct ConfigError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct ConfigError : BadInput {
+  using BadInput::BadInput;
 };
 
 // Parses a file (or text) into a mapping; a missing file, an empty file or bad YAML is a

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <taugait/errors/errors.hpp>
+
 namespace taugait::process {
 
 struct SpawnOptions {
@@ -19,9 +21,9 @@ struct SpawnOptions {
 };
 
 // The program could not be started; `code` is the errno (ENOENT: not installed).
-class SpawnError : public std::runtime_error {
+class SpawnError : public Unavailable {
  public:
-  SpawnError(const std::string& what, int error_number) : std::runtime_error(what), code(error_number) {}
+  SpawnError(const std::string& what, int error_number) : Unavailable(what), code(error_number) {}
   int code;
 };
 

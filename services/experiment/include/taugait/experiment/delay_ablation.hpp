@@ -50,7 +50,7 @@ struct StudyAblation {
 };
 
 // Scores every finished τ-HyperNEAT run's champion under the ablations and writes
-// <study>/ablation/ablation.csv (one row per genome, physics, ablation and draw). InvalidInput
+// <study>/ablation/ablation.csv (one row per genome, physics, ablation and draw). BadInput
 // when the study has no finished τ-HyperNEAT run.
 StudyAblation ablate_study(const std::filesystem::path& study_dir, const AblationOptions& options);
 // <study>/ablation/report.md: per physics, each ablation's F against the evolved delays', run by

@@ -24,7 +24,7 @@ enum class PrimaryEndpoint {
   robust_top10,
 };
 std::string endpoint_name(PrimaryEndpoint e);
-PrimaryEndpoint endpoint_from_name(const std::string& name);  // InvalidInput naming the choices
+PrimaryEndpoint endpoint_from_name(const std::string& name);  // BadInput naming the choices
 
 // The config files a study may change, by the name an experiment file uses for them.
 struct ConfigFile {
@@ -47,10 +47,10 @@ struct ExperimentDefinition {
   std::map<std::string, YAML::Node> overrides;  // "neat" or a kOverridableConfigs key -> mapping
 };
 
-// Strict: an unknown key, method, endpoint or config name is an InvalidInput naming the file.
+// Strict: an unknown key, method, endpoint or config name is a BadInput naming the file.
 ExperimentDefinition load_experiment(const std::filesystem::path& file);
 // A NAME means <config dir>/experiments/NAME.yaml; anything with a '/' or ending in .yaml is a
-// file. InvalidInput listing the known names when there is no such experiment.
+// file. BadInput listing the known names when there is no such experiment.
 std::filesystem::path find_experiment(const std::string& name_or_file, const std::string& config_dir);
 std::vector<std::string> known_experiments(const std::string& config_dir);
 

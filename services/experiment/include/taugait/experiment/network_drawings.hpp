@@ -17,7 +17,7 @@ namespace taugait::experiment {
 bool render_dot(const std::string& dot, const std::filesystem::path& out, bool fixed_positions, std::string& problem);
 
 // The CPPN and substrate drawings of one genome file (titles count what grew and what is
-// expressed). Throws InvalidInput for a file without a method.
+// expressed). Throws BadInput for a file without a method.
 std::string genome_cppn_dot(const evolution::GenomeFile& file, const std::string& name);
 std::string genome_substrate_dot(const evolution::GenomeFile& file, const evolution::SubstrateLayout& layout,
                                  const std::string& name);

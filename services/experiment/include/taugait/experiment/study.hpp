@@ -42,16 +42,16 @@ struct StudyRun {
 std::vector<StudyRun> study_runs(const StudyPlan& plan, const std::filesystem::path& study_dir);
 
 void write_study_file(const std::filesystem::path& study_dir, const StudyPlan& plan);
-// InvalidInput naming the file and the field for a missing, unreadable or inconsistent study.yaml.
+// BadInput naming the file and the field for a missing, unreadable or inconsistent study.yaml.
 StudyPlan read_study_file(const std::filesystem::path& study_dir);
 
 // Generations a run directory has finished (its newest readable checkpoint's generation); 0 when
-// it has none. InvalidInput if it has checkpoints but none is readable.
+// it has none. BadInput if it has checkpoints but none is readable.
 std::uint32_t finished_generations(const std::filesystem::path& run_dir);
 
 // Which binaries computed a run: the commit of each session (start or resume) its run.yaml lists,
 // and whether a session was forced past a binary check (--allow-other-binary). Empty commits: the
-// run predates session records. InvalidInput when run.yaml is missing or unreadable.
+// run predates session records. BadInput when run.yaml is missing or unreadable.
 struct RunProvenance {
   std::vector<std::string> commits;  // per session, in order
   bool other_binary = false;

@@ -82,7 +82,7 @@ inline double tail_mean(const std::vector<double>& values) {
 
 // What a run's generations.csv says about its end: the last generation's best F, and the
 // population mean F and the species count averaged over the last 20 generations (tail_mean).
-// InvalidInput naming the file when it is missing, empty or malformed.
+// BadInput naming the file when it is missing, empty or malformed.
 struct RunTail {
   double final_best = 0, last20_mean = 0, last20_species = 0;
 };
@@ -95,7 +95,7 @@ struct StudyAnalysis {
 
 // Reads every finished run of the study (all of its generations done), replays the champions and
 // writes analysis/{runs,fitness_by_generation,champion_links,coordination}.csv and
-// analysis/signals/<run>.csv. InvalidInput naming the run for a missing or malformed file.
+// analysis/signals/<run>.csv. BadInput naming the run for a missing or malformed file.
 StudyAnalysis analyse_study(const std::filesystem::path& study_dir);
 
 // A method's best champion for the report's figures: among the runs whose champion has the

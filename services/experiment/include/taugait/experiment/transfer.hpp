@@ -18,7 +18,7 @@ struct JointSignals {
   std::vector<double> time;
   std::vector<robot::JointArray> command, position;
 };
-// InvalidInput naming the file and line for a file that is not such a table.
+// BadInput naming the file and line for a file that is not such a table.
 JointSignals read_signals_csv(const std::string& path);
 
 struct TransferComparison {
@@ -30,7 +30,7 @@ struct TransferComparison {
   double servo_tracking_rms = 0;           // rad: command - measured, on the servos
 };
 // Tick k of one against tick k of the other (both at the control rate), from the first tick at or
-// after `from_time` in either, up to the shorter; InvalidInput when nothing is left to compare.
+// after `from_time` in either, up to the shorter; BadInput when nothing is left to compare.
 TransferComparison compare_signals(const JointSignals& sim, const JointSignals& servos, double from_time);
 
 }  // namespace taugait::experiment

@@ -14,11 +14,13 @@
 #include <string>
 #include <vector>
 
+#include <taugait/errors/errors.hpp>
+
 namespace taugait::recording {
 
 // A file that is not MCAP, or is broken; the message names the file and the byte offset.
-struct McapError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct McapError : BadInput {
+  using BadInput::BadInput;
 };
 
 struct McapSchema {
