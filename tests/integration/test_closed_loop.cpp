@@ -160,6 +160,6 @@ TEST(ClosedLoop, AnExistingRunIsNotOverwritten) {
   auto args = evolution_args(dir);
   args.push_back("--local");
   Process again(args);
-  EXPECT_EQ(finish(again), 1);
+  EXPECT_EQ(finish(again), 2) << "bad input";
   EXPECT_NE(again.err().find("already holds a run; resume it with --resume"), std::string::npos) << again.err();
 }

@@ -341,7 +341,7 @@ TEST_F(Experiment, AStudyBegunByAnotherBinaryResumesOnlyWhenAllowedAndEachRunRec
 TEST_F(Experiment, RefusesToOverwriteAStudy) {
   ASSERT_EQ(status_, 0) << *err_;
   Process p(study_args(*dir_));
-  EXPECT_EQ(finish(p), 1);
+  EXPECT_EQ(finish(p), 2) << "bad input";
   EXPECT_NE(p.err().find("already holds a study"), std::string::npos) << p.err();
   EXPECT_NE(p.err().find("--resume"), std::string::npos) << p.err();
 }
@@ -371,7 +371,7 @@ TEST(ExperimentErrors, ResumeOfANonStudyIsNamed) {
   const fs::path d = fresh("not_a_study");
   fs::create_directories(d);
   Process p({taugait::test::taugait_bin(), "experiment", "paper", "--resume", d.string()});
-  EXPECT_EQ(p.wait(60s).value_or(-1), 1);
+  EXPECT_EQ(p.wait(60s).value_or(-1), 2) << "bad input";
   EXPECT_NE(p.err().find("is not a study directory"), std::string::npos) << p.err();
 }
 
@@ -524,7 +524,7 @@ INSTANTIATE_TEST_SUITE_P(Shipped, ExperimentVariant,
 
 TEST(ExperimentErrors, AnUnknownExperimentIsNamedWithTheKnownOnes) {
   Process p({taugait::test::taugait_bin(), "experiment", "run", "free-rythm", "--out", fresh("unknown").string()});
-  EXPECT_EQ(p.wait(60s).value_or(-1), 1);
+  EXPECT_EQ(p.wait(60s).value_or(-1), 2) << "bad input";
   EXPECT_NE(p.err().find("no experiment 'free-rythm'"), std::string::npos) << p.err();
   EXPECT_NE(p.err().find("free-rhythm"), std::string::npos) << p.err();
 }

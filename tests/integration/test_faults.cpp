@@ -139,7 +139,7 @@ TEST(Faults, WithBothCheckpointsDamagedTheResumeIsRefusedAndNothingDeleted) {
   std::ofstream(dir / "checkpoint.prev.yaml", std::ios::trunc) << prev;
   const std::string csv = read_text(dir / "generations.csv");
   Process resumed({bin(), "evolution", "--resume", dir.string(), "--generations", "3", "--no-plot"});
-  EXPECT_EQ(finish(resumed), 1);
+  EXPECT_EQ(finish(resumed), 2) << "bad input";
   EXPECT_NE(resumed.err().find("checkpoint.yaml: checkpoint is truncated"), std::string::npos) << resumed.err();
   EXPECT_NE(resumed.err().find("previous checkpoint is unusable too"), std::string::npos) << resumed.err();
   EXPECT_NE(resumed.err().find("checksum does not match"), std::string::npos) << resumed.err();
