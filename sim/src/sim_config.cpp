@@ -5,6 +5,7 @@
 
 #include <taugait/config/data_dir.hpp>
 #include <taugait/config/field_reader.hpp>
+#include <taugait/config/field_visitor.hpp>
 
 namespace taugait::sim {
 
@@ -13,18 +14,8 @@ using config::FieldReader;
 ServoParams load_servo_params(const std::string& path) {
   FieldReader r(config::load_file(path), path);
   ServoParams p;
-  p.stall_torque = r.number("stall_torque", p.stall_torque, 0.01, 100);
-  p.no_load_speed = r.number("no_load_speed", p.no_load_speed, 0.01, 100);
-  p.compliance_margin = r.integer("compliance_margin", p.compliance_margin, 0, 255);
-  p.compliance_slope = r.integer("compliance_slope", p.compliance_slope, 1, 254);
-  p.punch = r.integer("punch", p.punch, 0, 1023);
-  p.torque_limit = r.integer("torque_limit", p.torque_limit, 0, 1023);
-  p.overload_shutdown = r.flag("overload_shutdown", p.overload_shutdown);
-  p.overload_torque = r.number("overload_torque", p.overload_torque, 0, 100);
-  p.overload_time = r.number("overload_time", p.overload_time, 0, 1000);
-  p.ambient_temperature = r.number("ambient_temperature", p.ambient_temperature, -40, 100);
-  p.heating = r.number("heating", p.heating, 0, 1000);
-  p.cooling_time = r.number("cooling_time", p.cooling_time, 0.001, 1e6);
+  config::ReadFields read{r};
+  visit_fields(read, p);
   r.finish();
   return p;
 }
@@ -32,23 +23,8 @@ ServoParams load_servo_params(const std::string& path) {
 PhysicsParams load_physics_params(const std::string& path) {
   FieldReader r(config::load_file(path), path);
   PhysicsParams p;
-  p.substeps = r.integer("substeps", p.substeps, 1, 100);
-  p.solver_iterations = r.integer("solver_iterations", p.solver_iterations, 1, 1000);
-  p.erp = r.number("erp", p.erp, 0, 1);
-  p.contact_erp = r.number("contact_erp", p.contact_erp, 0, 1);
-  p.friction_erp = r.number("friction_erp", p.friction_erp, 0, 1);
-  p.linear_slop = r.number("linear_slop", p.linear_slop, 0, 0.1);
-  p.residual_threshold = r.number("residual_threshold", p.residual_threshold, 0, 1);
-  p.gravity = r.number("gravity", p.gravity, 0, 100);
-  p.ground_friction = r.number("ground_friction", p.ground_friction, 0, 10);
-  p.foot_friction = r.number("foot_friction", p.foot_friction, 0, 10);
-  p.link_friction = r.number("link_friction", p.link_friction, 0, 10);
-  p.restitution = r.number("restitution", p.restitution, 0, 1);
-  p.link_damping = r.number("link_damping", p.link_damping, 0, 10);
-  p.self_collision = r.flag("self_collision", p.self_collision);
-  p.collision_margin = r.number("collision_margin", p.collision_margin, 0, 0.1);
-  p.spawn_clearance = r.number("spawn_clearance", p.spawn_clearance, 0, 1);
-  p.max_joint_velocity = r.number("max_joint_velocity", p.max_joint_velocity, 0.1, 1000);
+  config::ReadFields read{r};
+  visit_fields(read, p);
   r.finish();
   return p;
 }

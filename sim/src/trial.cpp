@@ -111,20 +111,14 @@ TrialResult TrialScorer::finish() const {
 
 namespace {
 
-// Everything the settling depends on, as bytes: the key of the settled-state cache.
+// Everything the settling depends on, as bytes: the key of the settled-state cache. The servo and
+// physics fields are their visit_fields lists, so a field added there joins the key.
 class SettleKey {
  public:
   explicit SettleKey(const SimSetup& s) {
     add(s.trial.control_rate), add(s.trial.settle_time);
-    const ServoParams& v = s.servo;
-    add(v.stall_torque), add(v.no_load_speed), add(v.compliance_margin), add(v.compliance_slope), add(v.punch);
-    add(v.torque_limit), add(v.overload_shutdown), add(v.overload_torque), add(v.overload_time);
-    add(v.ambient_temperature), add(v.heating), add(v.cooling_time);
-    const PhysicsParams& p = s.physics;
-    add(p.substeps), add(p.solver_iterations), add(p.erp), add(p.contact_erp), add(p.friction_erp);
-    add(p.linear_slop), add(p.residual_threshold), add(p.gravity), add(p.ground_friction), add(p.foot_friction);
-    add(p.link_friction), add(p.restitution), add(p.link_damping), add(p.self_collision), add(p.collision_margin);
-    add(p.spawn_clearance), add(p.max_joint_velocity);
+    visit_fields(*this, s.servo);
+    visit_fields(*this, s.physics);
     for (const LinkSpec& l : s.model.links) {
       bytes_ += l.name + '\0';
       add(l.parent), add(l.joint), add(l.mass), add(l.inertial.matrix()), add(l.inertia), add(l.zero_pose.matrix());
@@ -138,6 +132,11 @@ class SettleKey {
   }
   const std::string& bytes() const { return bytes_; }
 
+  // The field visitor's calls (visit_fields): each field's value, its name and range left out.
+  void number(const char*, double v, double, double) { add(v); }
+  void integer(const char*, int v, int, int) { add(v); }
+  void flag(const char*, bool v) { add(v); }
+
  private:
   template <class T>
   void add(const T& v) {
@@ -149,21 +148,22 @@ class SettleKey {
   }
   std::string bytes_;
 };
-// A new field in these structs must join the key: their sizes (x86-64) with the fields above.
-static_assert(sizeof(ServoParams) == 80 && sizeof(PhysicsParams) == 128,
-              "ServoParams or PhysicsParams changed: add the new field to SettleKey");
 
 }  // namespace
+
+std::string settle_key(const SimSetup& setup) {
+  return SettleKey(setup).bytes();
+}
 
 std::unique_ptr<BulletRobot> settled_robot(const SimSetup& setup) {
   static std::mutex mutex;
   static std::map<std::string, BulletRobot::Snapshot> cache;
   const TrialParams& p = setup.trial;
   auto robot = std::make_unique<BulletRobot>(setup.model, setup.servo, setup.physics, p.control_rate);
-  const SettleKey key(setup);
+  const std::string key = settle_key(setup);
   {
     std::lock_guard lock(mutex);
-    if (auto it = cache.find(key.bytes()); it != cache.end()) {
+    if (auto it = cache.find(key); it != cache.end()) {
       robot->restore(it->second);
       return robot;
     }
@@ -177,7 +177,7 @@ std::unique_ptr<BulletRobot> settled_robot(const SimSetup& setup) {
   robot->restore(settled);
   std::lock_guard lock(mutex);
   if (cache.size() >= 16) cache.clear();  // a process rarely sees more than a few setups
-  cache.emplace(key.bytes(), settled);
+  cache.emplace(key, settled);
   return robot;
 }
 

@@ -3,7 +3,9 @@
 // loader refuses unknown keys and out-of-range values, naming them (config::ConfigError).
 #pragma once
 
+#include <concepts>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace taugait::sim {
@@ -33,6 +35,52 @@ struct PhysicsParams {
   double spawn_clearance = 0.002;
   double max_joint_velocity = 20;
 };
+
+// The fields of ServoParams and PhysicsParams, each listed once (config/field_visitor.hpp): the
+// loaders, the settled-state cache key and writers visit these lists.
+template <class Visitor, class P>
+requires std::same_as<std::remove_const_t<P>, ServoParams>
+void visit_fields(Visitor& v, P& p) {
+  v.number("stall_torque", p.stall_torque, 0.01, 100);
+  v.number("no_load_speed", p.no_load_speed, 0.01, 100);
+  v.integer("compliance_margin", p.compliance_margin, 0, 255);
+  v.integer("compliance_slope", p.compliance_slope, 1, 254);
+  v.integer("punch", p.punch, 0, 1023);
+  v.integer("torque_limit", p.torque_limit, 0, 1023);
+  v.flag("overload_shutdown", p.overload_shutdown);
+  v.number("overload_torque", p.overload_torque, 0, 100);
+  v.number("overload_time", p.overload_time, 0, 1000);
+  v.number("ambient_temperature", p.ambient_temperature, -40, 100);
+  v.number("heating", p.heating, 0, 1000);
+  v.number("cooling_time", p.cooling_time, 0.001, 1e6);
+}
+
+template <class Visitor, class P>
+requires std::same_as<std::remove_const_t<P>, PhysicsParams>
+void visit_fields(Visitor& v, P& p) {
+  v.integer("substeps", p.substeps, 1, 100);
+  v.integer("solver_iterations", p.solver_iterations, 1, 1000);
+  v.number("erp", p.erp, 0, 1);
+  v.number("contact_erp", p.contact_erp, 0, 1);
+  v.number("friction_erp", p.friction_erp, 0, 1);
+  v.number("linear_slop", p.linear_slop, 0, 0.1);
+  v.number("residual_threshold", p.residual_threshold, 0, 1);
+  v.number("gravity", p.gravity, 0, 100);
+  v.number("ground_friction", p.ground_friction, 0, 10);
+  v.number("foot_friction", p.foot_friction, 0, 10);
+  v.number("link_friction", p.link_friction, 0, 10);
+  v.number("restitution", p.restitution, 0, 1);
+  v.number("link_damping", p.link_damping, 0, 10);
+  v.flag("self_collision", p.self_collision);
+  v.number("collision_margin", p.collision_margin, 0, 0.1);
+  v.number("spawn_clearance", p.spawn_clearance, 0, 1);
+  v.number("max_joint_velocity", p.max_joint_velocity, 0.1, 1000);
+}
+
+// A member added to ServoParams or PhysicsParams must join its list above: their sizes (x86-64)
+// with the fields listed.
+static_assert(sizeof(ServoParams) == 80 && sizeof(PhysicsParams) == 128,
+              "ServoParams or PhysicsParams changed: list the new field in its visit_fields");
 
 enum class FallPolicy { fail, stop, ignore };
 enum class FrequencySignal { commanded, measured };

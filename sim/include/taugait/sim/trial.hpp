@@ -82,6 +82,9 @@ class TrialScorer {
 // time) in a process and its end state restored into a fresh world for every call, so the result
 // is the same whichever call settled first. Thread-safe.
 std::unique_ptr<BulletRobot> settled_robot(const SimSetup& setup);
+// The bytes that cache is keyed by: the control rate, the settle time, every servo and physics
+// field (visit_fields) and the model.
+std::string settle_key(const SimSetup& setup);
 
 // Runs one trial in a fresh world. Deterministic: the same controller and setup give a
 // bit-identical result on the same binary.

@@ -1,0 +1,35 @@
+// One field list per config struct, after Drake's Serialize(Archive*): a struct's fields are
+// named once, in a function template `visit_fields(visitor, params)` that calls
+// visitor.number / .integer / .flag with (key, member, lower bound, upper bound) for each. The
+// loader, cache keys and writers are visitors, so a field added to the list is read, keyed and
+// written alike, and one left out of it is refused as an unknown key by the loader.
+#pragma once
+
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include <taugait/config/field_reader.hpp>
+
+namespace taugait::config {
+
+// Reads each field from a FieldReader (its default kept when absent; out of range refused).
+struct ReadFields {
+  FieldReader& reader;
+  void number(const char* key, double& field, double lo, double hi) { field = reader.number(key, field, lo, hi); }
+  void integer(const char* key, int& field, int lo, int hi) { field = reader.integer(key, field, lo, hi); }
+  void flag(const char* key, bool& field) { field = reader.flag(key, field); }
+};
+
+// Writes each field as `key: value` (doubles shortest-exact) into a YAML map.
+struct WriteFields {
+  YAML::Node& map;
+  template <class T>
+  void number(const char* key, const T& field, double, double) {
+    map[key] = field;
+  }
+  void integer(const char* key, int field, int, int) { map[key] = field; }
+  void flag(const char* key, bool field) { map[key] = field; }
+};
+
+}  // namespace taugait::config
