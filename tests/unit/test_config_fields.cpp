@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -24,13 +25,25 @@ struct NudgeOne {
   int which;
   int seen = 0;
   void number(const char*, double& f, double lo, double hi) {
-    if (seen++ == which) f = f + (hi - lo) / 7 <= hi ? f + (hi - lo) / 7 : lo;
+    if (seen++ == which) f = f + (hi - lo) / 1e4 <= hi ? f + (hi - lo) / 1e4 : lo;
   }
   void integer(const char*, int& f, int lo, int hi) {
     if (seen++ == which) f = f < hi ? f + 1 : lo;
   }
   void flag(const char*, bool& f) {
     if (seen++ == which) f = !f;
+  }
+  template <class E>
+  void choice(const char*, E& f, const std::map<std::string, E>& options) {
+    if (seen++ == which)
+      for (const auto& [name, value] : options)
+        if (value != f) {
+          f = value;
+          return;
+        }
+  }
+  void index_lists(const char*, std::vector<std::vector<int>>& f, int max) {
+    if (seen++ == which) f = {{0}, {1, max}};
   }
 };
 
@@ -85,6 +98,19 @@ TEST(ConfigFields, EveryServoAndPhysicsFieldIsReadBackAsWritten) {
     visit_fields(nudge, p);
     const sim::PhysicsParams read = sim::load_physics_params(write_file("physics_fields.yaml", yaml_of(p)).string());
     EXPECT_TRUE(same(read, p)) << "physics field " << i << ":\n" << yaml_of(p);
+  }
+}
+
+TEST(ConfigFields, EveryTrialFieldIsReadBackAsWritten) {
+  EXPECT_EQ(field_count<sim::TrialParams>(), 22);
+  for (int i = 0; i < field_count<sim::TrialParams>(); ++i) {
+    sim::TrialParams p;
+    NudgeOne nudge{i};
+    visit_fields(nudge, p);
+    if (!p.distance_cap) p.combine = sim::FitnessCombination::product;  // what the loader asks of it
+    ASSERT_NE(yaml_of(p), yaml_of(sim::TrialParams{})) << "field " << i;
+    const sim::TrialParams read = sim::parse_trial_params(yaml_of(p), "nudged trial.yaml");
+    EXPECT_EQ(yaml_of(read), yaml_of(p)) << "trial field " << i;
   }
 }
 

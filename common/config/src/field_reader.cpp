@@ -1,4 +1,5 @@
 #include <taugait/config/field_reader.hpp>
+#include <taugait/config/field_visitor.hpp>
 
 #include <charconv>
 #include <cmath>
@@ -99,6 +100,28 @@ void FieldReader::finish() const {
     if (!kv.first.IsScalar()) fail("(a key that is not a name)", "every key must be a plain setting name");
     const std::string k = kv.first.Scalar();
     if (!used_.count(k)) fail(k, "unknown setting");
+  }
+}
+
+void ReadFields::index_lists(const char* key, std::vector<std::vector<int>>& field, int max) {
+  const YAML::Node lists = reader.node(key);
+  if (!lists) return;
+  if (!lists.IsSequence() || lists.size() == 0) reader.fail(key, "expected a list of index lists");
+  field.clear();
+  for (const auto& list : lists) {
+    if (!list.IsSequence() || list.size() == 0) reader.fail(key, "each entry is a non-empty list of indices");
+    std::vector<int> indices;
+    for (const auto& j : list) {
+      int v = -1;
+      try {
+        v = j.IsScalar() ? j.as<int>() : -1;
+      } catch (const YAML::Exception&) {
+        reader.fail(key, "index '" + j.Scalar() + "' is not an integer");
+      }
+      if (v < 0 || v > max) reader.fail(key, "index " + std::to_string(v) + " is outside 0.." + std::to_string(max));
+      indices.push_back(v);
+    }
+    field.push_back(indices);
   }
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <concepts>
+#include <map>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -118,6 +119,46 @@ struct TrialParams {
   // Ticks between the controller's command and the motors (a slower link; experiment robustness).
   int command_latency_ticks = 0;
 };
+
+// TrialParams' fields, listed once (config/field_visitor.hpp; visitors also call choice and
+// index_lists). The loader checks what spans fields (windows before the trial's end, distance_cap
+// with combine) after the visit.
+template <class Visitor, class P>
+requires std::same_as<std::remove_const_t<P>, TrialParams>
+void visit_fields(Visitor& v, P& p) {
+  static const std::map<std::string, FrequencySignal> signals{{"commanded", FrequencySignal::commanded},
+                                                              {"measured", FrequencySignal::measured}};
+  static const std::map<std::string, FrequencyRule> rules{{"window", FrequencyRule::window},
+                                                          {"sustained", FrequencyRule::sustained}};
+  static const std::map<std::string, FallPolicy> falls{
+      {"fail", FallPolicy::fail}, {"stop", FallPolicy::stop}, {"ignore", FallPolicy::ignore}};
+  static const std::map<std::string, FrequencyUnit> units{{"cycles", FrequencyUnit::cycles},
+                                                          {"reversals", FrequencyUnit::reversals}};
+  static const std::map<std::string, FitnessCombination> combinations{{"min", FitnessCombination::min},
+                                                                      {"product", FitnessCombination::product}};
+  v.number("control_rate", p.control_rate, 1, 10000);
+  v.number("duration", p.duration, 0.01, 3600);
+  v.number("settle_time", p.settle_time, 0, 60);
+  v.number("frequency_window_start", p.frequency_window_start, 0, 3600);
+  v.number("frequency_hysteresis", p.frequency_hysteresis, 0, 1);
+  v.choice("frequency_signal", p.frequency_signal, signals);
+  v.choice("frequency_rule", p.frequency_rule, rules);
+  v.index_lists("legs", p.legs, 8);  // joint indices 0..8
+  v.number("target_distance", p.target_distance, 1e-6, 1e6);
+  v.number("distance_sigma", p.distance_sigma, 1e-6, 1e6);
+  v.number("target_frequency", p.target_frequency, 0, 1e3);
+  v.number("frequency_sigma", p.frequency_sigma, 1e-6, 1e3);
+  v.number("frequency_saturation", p.frequency_saturation, 0, 10);
+  v.choice("fall_policy", p.fall_policy, falls);
+  v.flag("record_signals", p.record_signals);
+  v.choice("frequency_unit", p.frequency_unit, units);
+  v.integer("command_averaging", p.command_averaging, 1, 64);
+  v.number("distance_window_start", p.distance_window_start, 0, 3600);
+  v.flag("still_leg_fails", p.still_leg_fails);
+  v.flag("distance_cap", p.distance_cap);
+  v.integer("command_latency_ticks", p.command_latency_ticks, 0, 64);
+  v.choice("combine", p.combine, combinations);
+}
 
 // The largest F a trial can honestly score: 10, or for an uncapped distance the F of 100 m (no
 // Quadratot walks that far in a trial); a worker's result above it is implausible.

@@ -5,7 +5,9 @@
 // written alike, and one left out of it is refused as an unknown key by the loader.
 #pragma once
 
+#include <map>
 #include <string>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -19,6 +21,12 @@ struct ReadFields {
   void number(const char* key, double& field, double lo, double hi) { field = reader.number(key, field, lo, hi); }
   void integer(const char* key, int& field, int lo, int hi) { field = reader.integer(key, field, lo, hi); }
   void flag(const char* key, bool& field) { field = reader.flag(key, field); }
+  template <class E>
+  void choice(const char* key, E& field, const std::map<std::string, E>& options) {
+    field = reader.choice(key, field, options);
+  }
+  // A non-empty list of non-empty lists of integers in [0, max] (e.g. joints per leg).
+  void index_lists(const char* key, std::vector<std::vector<int>>& field, int max);
 };
 
 // Writes each field as `key: value` (doubles shortest-exact) into a YAML map.
@@ -30,6 +38,12 @@ struct WriteFields {
   }
   void integer(const char* key, int field, int, int) { map[key] = field; }
   void flag(const char* key, bool field) { map[key] = field; }
+  template <class E>
+  void choice(const char* key, E field, const std::map<std::string, E>& options) {
+    for (const auto& [name, value] : options)
+      if (value == field) map[key] = name;
+  }
+  void index_lists(const char* key, const std::vector<std::vector<int>>& field, int) { map[key] = field; }
 };
 
 }  // namespace taugait::config
