@@ -1,5 +1,5 @@
-wall_seconds: 12295.380297508
-evaluations: 230500
+wall_seconds: 17875.536294777001
+evaluations: 305000
 workers: 2
 parallel_runs: 2
 cores: 2

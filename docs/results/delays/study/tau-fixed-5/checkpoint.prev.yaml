@@ -1,5 +1,5 @@
 taugait_checkpoint: 1
-generation: 46
+generation: 99
 inputs: 5
 outputs: 4
 config: |
@@ -48,1275 +48,17 @@ config: |
   input_activation: sigmoid
   output_activation: sigmoid
 
-rng: 1702167574218690785 14416858289568046573 14721235672540803780 12159621303169781532 8234314327998283411 8295243653585156875 17186001574847583722 8638084312118966720 18111879017387406825 10667206427485845927 13364111771474814089 38338015794583194 8254068397961159297 16947577864273693002 1195946613501091587 8814308182152726056 1229873687201283075 12810220779791019705 10039017364035042213 6579480146271540678 9517826686060615037 312276453232341097 10168255025068071764 10888568608324747941 9463970932043575743 13786487080226364882 11075750452668589004 3122338810645239475 3598645271696918055 15512064075667086426 430212561890750361 12010129073438972375 3961445621057556900 14087082361367112582 10980109818541927544 7383621303629218168 14975309115854167341 2144893015451471760 8961205592224768579 7820622596224360770 4766859224056995541 16354516067807222246 4532046473223209464 2807216256381889543 5807127604864516446 14882594583968735667 16393316552134493930 5708962785016607140 18391329291569547014 11072005655021130361 18174299881590285281 8199898271771341042 6655411705740454467 12283737951799834029 8530153607300893178 11893550812720331009 18332571029018939095 10571701842158820165 17526213367315645428 6070747494469631270 1232561732261984681 16132835109603328019 7322336733120078890 16580226397074391717 7694038509332600420 12802211950978220161 16434251283693191201 4263576025431869315 4414577356376073194 18251328813644552090 12008693619859827185 8751135717046320267 2008290155061881087 13246182431638205493 7246597164190347819 5951738615826341976 400242728014156605 7590997450186264136 3317952919806679918 6193308600591501860 5729107245206595487 4780127469574963878 4207264452602051369 14490169434828509799 10525443793690186689 9608939597069288421 5343241023614616 14496664054745831072 8184619251113361551 17077724996738762307 13047021038816606179 16936327149060310512 10752306082117982561 3529202693034346780 1585778119691767310 10790341239652969878 16047562890626644798 13273045470865889756 5083401865107481927 7211039379180694048 5722940295118997521 14571971575830231456 15055186256381361245 5397948861600597274 12778507256155311518 8716872267257666376 6187936878168204001 768783033713658412 9766852279014473854 13662628826640955190 14881016303831582615 5463338316923808086 16550087014068685154 12397947569826960797 17892081619642506254 9939110864826418620 3218317710266080218 8035204167650100698 17141093750150024593 10814065146863110870 12175750440965838650 11685346321079297064 1996909699986793960 9502161403994620920 9651251517038859707 2129386165825506633 1069638566744946077 11167248551471865914 2726375114942260340 13434411708576654830 8765355433607488882 6129709872671409976 9548146837963967436 4011488145297983194 3832308005970927789 3931266667904210030 7539041779210119798 16212529867945323047 4591653488086093814 277213932549667972 278122945418701599 11315344227461011092 10086353296930131079 482874922354171715 15708090525548901359 12702854494107501592 16513366796795436437 4413658776737102303 14814891219929942413 13354779124520977093 13883255658126185415 11490365953158404497 4409281657046089303 5721246454795443173 4531120770926329723 14710741123555098269 12481416086782401612 11733776908980202704 7995382849295220582 15144190873086898025 14250365214999194733 11582311905865260235 4953192345583175778 12940120565240116509 15684946686593533724 7342365932502707673 14649874352976828942 14858715215100510291 16730745557373346876 4134239678716507499 1952654863924915320 4475727495520166851 6582713268609383049 12705224025338237533 8627611528392496793 3416396742242687775 11284067574183962730 12537268037855760075 14959011011211103461 7318499001939830833 15949984880212165715 12878246197760763273 12440347004709469349 7188314001484662142 4484267444541622498 3655172552164658903 8112130167182144952 2854236796306709043 12057074619388986535 5035782340246703666 16667542275743946298 12726870170967132896 1645803050732181883 7996104124465279817 17578166672346274185 8101239069584711646 8292809626987207951 11584889428730419737 2487448773729080689 4937119501021068949 13952971348178814910 5126539285209499943 2666440239161296619 10830544976146702147 14114029476367262737 5298169497068558497 10812743932256860046 13063474326881785689 5102762899059826748 4329994349981053472 17382656930098332256 15612886095597520326 16774783215315328715 15782286374411520124 167671787960056135 4659855592222742626 6011849011848053936 15913836517350874071 2789403379225752953 5917366350505720176 3718274309616048551 5834670525559556352 6614239712683548963 17261449296890581454 5957398643208039843 16720996438303420074 12371365960547361884 14879460289199290634 863297526229952644 12579151080562903974 9289181422515269085 18381556161724177167 10816714560651786156 8052198848778231092 11449169858628480669 17142174596015557309 1638241870312751442 17489191086346885539 8103925679143645498 7706611297811686843 10450687644749317136 1408115301122970768 14137401818075486302 8065408624645930561 1358762286173075016 12904427066512217818 9981182286303651929 2030322821980927357 2178813241083810469 16409225255293757849 8433815546548766808 8916037023719608558 6173931575283429476 10105918971384939324 560081124728109131 15238672978454757097 3232517577374401333 13743666900879992029 753970918932506747 8413351304583906893 1660823227376315274 15309539015371702600 11933929533260927501 4940138987859710884 1859299234811393957 2997421920000965402 4797371100814687974 12738664301756466652 18045056209539726623 8390925750308533059 5896224488620381141 15636857115750396339 18155027908960699739 16677047978075467365 7842847655645048896 5386542283704942723 3966219085505660297 4448846423966415672 12437969080481170817 6774597268878130161 166660782571240903 5587915601237135343 9416883430459504447 2052773279276237198 13155386600722652267 9420153018821026670 17551227910121524005 4349924455943806709 7794596490976185891 3696618771820547094 15525239726579796215 350825482135200607 15941943581662457048 2507632380696955063 17360484032859882087 6053591163356581200 765632316159293731 10341102410703338586 13057015065986660103 14819898513794457565 9674878340470452476 12847056451360341186 8259411211740580271 1325267858213909755 13833263353162153021 17329866984778088895 3179852685277435345 9902687533533396107 6372834797376264472 2389425160590356452 4360952262992887794 4978256826528321284 155
-next_genome_id: 4700
-next_species_id: 65
+rng: 4369947287526715265 18013612900393712562 5303854728906327591 10216188832715836214 3779263924849788105 13070366810580871726 8541352933562240213 13964971680267453748 3638908422406252218 6551969619722921712 1786387782940486129 11238082812391383659 9400275597624886281 2267709599198900025 5698435154218693574 4332380993741841457 12382123922417728334 6489766324580088824 11351857795522622639 11299880423289662407 13738369630881524206 11375596287649034732 12182282867478858850 14379083526040071811 10174207115502719985 5034722869597738121 10221060752059304488 17552869979433847443 10622885643129009275 424707625760093716 9366066181962195168 16621989321818494489 16104312392673196776 6435165416816102617 8591439323708218642 9610925602398654676 15976858807408912447 11366810856210067153 14609757991170816443 13670626628391823018 9069043045663521246 2976384050765546239 9490289960130992007 15792397893749110193 5143743228373842205 8705162972425449009 5021767012040596875 8801225985875639854 17004442421476781240 8842634426008098058 5783910100812542652 4983352958170329637 6109032584705762712 4660799278771502821 6379503984780001187 1430024122314058347 10568559234616142477 15987982133593926588 13576026947744494092 17029228644261675331 13538498744665829701 10914914145188852162 14934561410713587393 17726364370716786562 13882855120976431572 8721871149648285550 3384169289617792399 1705597415824180302 3372806012583978543 1630108734973681826 16732826883102225941 5342132156839171329 12110380721104179197 9701351891515808075 10316089069855129929 12112030726823252653 17784717963869014631 4473108700359489835 7018829390524379802 10544338490262910293 998947913734534046 13464330565579005721 8420179249530814774 1349371310954994943 14562437169091101292 9820285531583208327 13441219002790567192 5993226826403145533 4933512806347009469 2965267082782689388 100480770606458207 17379448651266748275 17349627438791449926 6822961785666261943 3170351174553854975 14587984745252551762 7573437817118427394 16593050074063803267 6330303917670802435 98041011710892251 106416048406432011 4370489683820125317 8260090390650294159 14255875724217092565 147779586782782110 10068891859171674137 16862882351582520232 6570008163583695340 14983399596375533480 8180447202531610206 2308689167843254594 5539892116225446209 10747407020985483924 9167206751341010824 15780518976529391584 2149716967205197349 17932830938671778734 17699107723819251980 11107033831637453606 17185444849007850571 17814817648154405061 6118965664587066844 14947895665373852536 5422130508309050256 5800923130803266855 7073719015346192401 9368968577001081303 10203657243400078508 8739226706507961639 16716761786869358609 4956413932701976482 17135611378863958340 16022237603549795817 17167762941790468609 3531129658901649932 18121419278578686904 18073755240581733427 13726995684342378472 9243585820996111692 14182893466978332726 10115601564452053255 2004398514189251954 1433482354254855546 16930733652410465676 3183286533086545032 6797908379361912088 14539612509323312497 7296487596055745369 4384354886804082579 3150197563234881351 6716581802165048185 17263959475966085576 17157966971066888255 9408968450039259528 17823049141834327192 2247105897852794854 7392196182233395918 13106060785019925038 15287668543069826790 1056467368155334695 10128509153128822932 12109055106471616658 11100883331380509073 12835490236744408817 7673917690361525560 1683981495800503112 13168131132440969908 591398218216440093 12898057404021749600 2373705214471805494 4426699600265101829 16034227367564263399 14283290426494163309 18280291680128991998 2524060567454940217 6960749352531120975 3192280489646415439 16017523326624944531 9791618376041077007 965224268783811465 17596923760692895933 13538280800873921444 17231089466476281472 16837845613216082205 15217337924493560986 1525995550249025237 11242462033078008054 12761562840943769079 6473909951509653172 7402771828751110402 2326560263418366055 18388925358804224156 14268390332860532297 4555589363277453102 5862820895111902114 18361965411546836389 14672143183509093517 2471697710348317745 15667823125197583160 3071168202431854595 9910243565134405148 7582412077131078123 16170635059522504336 1240033361349652103 17529820068113988708 5318226997392256289 2607627848664905353 13404829090272170295 8196704884319125573 14780956169845049835 17918310401216130271 10023815377900045931 13665056333551410631 4216592984039308107 10678901747238361123 9258018042147927103 3813138522107142456 15321410726951800149 13052028134824299876 15742400406808427925 2254205434996908511 11656320221459016965 15841388627975919513 15355501608454883701 14227963903314370633 13985052819533985663 3196873325872041381 16178735006648261754 1484383427328370280 1936404435562800243 15549006883072396440 11365350190426062850 9568180699878096267 17114472122303900044 569414454649865742 11520991761524214576 120273291649374615 13965899573921356270 1861271964177287508 4348779911010216382 16817718037376168998 5359107189835771738 1184780304819017982 8290024195092342905 11796817699665694671 9814474949783779115 16565908815414661976 4553355591393825815 397990645368227363 6625839985479000060 15236215747231919675 14547915083521728880 9614504874161702553 17331848342960507193 3742638887873130784 15413392106828204443 14166915720806199321 9542297447938085025 16761703523602280193 14157561154743305891 4909150730268288911 8047373130440541855 7186225487772766120 874557391513010983 10042086430262973390 284583951247185301 7411609927867510401 4776841888081216329 14277897504145529159 1603281668910388128 6551008560911139688 11891395087921267511 2085993542767522351 1949481767273846929 11093980025597987628 9406124986650584632 4886844590826466449 5191858510830400940 8322040938957841841 8792468023688490722 990811828998951107 11995890774937413560 15005397154058742714 5111174579143016473 15986469380164618646 15593732362060256882 6713232874266485439 2339139138312372985 6617737046879846656 18115305253967512532 8728122043284399193 10282657101576791539 15217136860029501823 6172049937944756534 6806279635506294322 12043692673167408850 7152778258262968377 5560862014018958878 16510009150610291805 1918302119438089650 7732127950217367975 14272735814611981130 18323061273558421479 5227521713634320843 1431946432173936735 11649250153693998356 10903698456599877824 13982111271388085037 4185938628155539239 3445103574713868411 8638637818073715116 11934775979824544207 96
+next_genome_id: 10000
+next_species_id: 180
 threshold: 6
 innovations:
-  next_node: 12
-  next_innovation: 26
-  connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [0, 11, 24], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [2, 9, 20], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19], [4, 10, 22], [9, 5, 21], [10, 8, 23], [11, 6, 25]]
-  splits: [[0, 6, 11], [2, 5, 9], [4, 8, 10]]
+  next_node: 15
+  next_innovation: 32
+  connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [0, 11, 24], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [2, 9, 20], [2, 13, 28], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [3, 14, 30], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19], [4, 10, 22], [4, 12, 26], [9, 5, 21], [10, 8, 23], [11, 6, 25], [12, 7, 27], [13, 6, 29], [14, 7, 31]]
+  splits: [[0, 6, 11], [2, 5, 9], [2, 6, 13], [3, 7, 14], [4, 7, 12], [4, 8, 10]]
 genomes:
-  - id: 4600
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.9506862324855887, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.47354990059259344, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.787472851464386, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.8242483884006115, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.18216287993587454, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.22286152846455615, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9628919933726592, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -3.286986266891111, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.6027608019740969, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6787001454623576, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5716899370622579, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.41223584627965937, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.612646493120186, enabled: true}
-  - id: 4601
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.60455724881441, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.0812049049715844, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.42866701366492627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7778481790845847, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.35114633394099304, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.227179379719212, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.34568755470817786, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.7918685686933393, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.44694487009864914, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.219997156502635, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.315241396212066, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.016232015249634246, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.1842453292549289, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6800939922947433, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.04743302623311191, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.9499592816813927, enabled: true}
-  - id: 4602
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6805117809928838, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5325959781121685, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.175025951542271, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9639288575051136, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.115571716058988, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.19016059458317947, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0739884714925494, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6746781444708392, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.46326771916856846, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.020326725716653893, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3400160156356822, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.8318835978415035, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.881544474989542, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.270065312459704, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8669583115067814, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.1842453292549289, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.1744206030878365, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.11010359053568591, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.05499121541133456, enabled: true}
-  - id: 4603
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.7733148906064937, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.6310222937828054, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.854966487622169, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.47354990059259344, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7778481790845847, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.8172459451776592, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.506787565765201, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.2356135952294845, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.07245031931193263, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3400160156356822, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.577565893173704, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -3.990648447544204, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.82908736703256, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.11469728413403257, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8077774158758055, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.1744206030878365, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.11010359053568591, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.6723062817791121, enabled: true}
-  - id: 4604
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.08905664066363261, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.9506862324855887, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.47354990059259344, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.046325342852402, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.14518593669842783, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.22286152846455615, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.10529573361754646, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.12404314582700016, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.6027608019740969, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6787001454623576, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.08659813235169556, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.42173690325658014, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.41223584627965937, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.182116528089123, enabled: true}
-  - id: 4605
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.440440704915961, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3746469724229235, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.9506862324855887, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8732844021126145, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9362667387551655, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.35114633394099304, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.6100368495267596, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.22286152846455615, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9628919933726592, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -3.286986266891111, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.654251164439054, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.016232015249634246, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5716899370622579, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.09453552071179082, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.034144518593912, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.612646493120186, enabled: true}
-  - id: 4606
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6805117809928838, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.3422811480462746, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.7631833532816108, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.556247881718354, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.29925766369726187, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4484931028107604, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.9108006541766438, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7467052422032832, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.4566648904807292, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.012410095490124673, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.470490268811163, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.25667036845018, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.17100131715635858, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.1842453292549289, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.1744206030878365, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.7159504837811828, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.10796413446098252, enabled: true}
-  - id: 4607
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6805117809928838, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9426859009380522, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.061966958019407714, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.1879494876408154, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.42866701366492627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4524790656022805, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.35114633394099304, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.1133845053435865, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.48608145898434385, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.4566648904807292, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.44694487009864914, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.219997156502635, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.9876417663430508, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8023250121987542, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.1842453292549289, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.21634208215843892, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9248331204982707, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.9499592816813927, enabled: true}
-  - id: 4608
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.2375983069506074, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.1271742150839994, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9685931419309061, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.53383445490876, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.787472851464386, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.35114633394099304, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.9442876326320189, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.18216287993587454, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.07245031931193263, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.31060749973345236, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.44694487009864914, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.142295477898833, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.315241396212066, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6787001454623576, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.1842453292549289, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.21634208215843892, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.06248632977262808, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.9499592816813927, enabled: true}
-  - id: 4609
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.2132061871067803, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.074413203398802, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6669874605134624, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.47354990059259344, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.787472851464386, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.06131733477220297, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.8242483884006115, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.18216287993587454, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.48384839948842834, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5024235606821985, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.039251779731599545, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -3.604800775890709, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.6027608019740969, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9735829266313343, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8077774158758055, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.1744206030878365, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.23632441189944348, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.6723062817791121, enabled: true}
-  - id: 4610
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.7733148906064937, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.924547687012809, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2540600927594969, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.843461761125166, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.506787565765201, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.14518593669842783, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.020326725716653893, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3400160156356822, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.04204767096368586, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.437050421675306, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.270065312459704, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8669583115067814, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.4138835357283994, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5584024108003941, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.11010359053568591, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.612646493120186, enabled: true}
-  - id: 4611
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sine}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.361399990820786, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.7733148906064937, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5202350790502563, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.854966487622169, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9244195393111665, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3078637236289494, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.5102509527075407, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.8242483884006115, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.11902882296495158, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.020326725716653893, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.4051726665201043, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9628919933726592, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -3.286986266891111, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.869778964606233, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8669583115067814, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.2966454843309352, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.019628691144828764, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.41223584627965937, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.612646493120186, enabled: true}
-  - id: 4612
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.12671940494597966, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.9506862324855887, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.1758332889764462, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.42866701366492627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.22344503786710435, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2505967603906618, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.8242483884006115, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.772720871130445, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.22286152846455615, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.31060749973345236, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.579276101671621, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -3.286986266891111, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.3344874925545285, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6787001454623576, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.1842453292549289, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.41223584627965937, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.166993724692062, enabled: true}
-  - id: 4613
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5814712246657388, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.2773896860967019, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7108001044702743, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.20271249144318151, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.14518593669842783, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.07245031931193263, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.31060749973345236, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.44694487009864914, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.21578243624088222, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.82908736703256, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.11464612870848029, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0239204240790105, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5280648444587571, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.40536435363640444, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.6723062817791121, enabled: true}
-  - id: 4614
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.60455724881441, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.25580513521822706, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.040519747936592, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2540600927594969, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.0693626172248607, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2505967603906618, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.8242483884006115, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.18216287993587454, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.15199559405072913, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.04204767096368586, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6697557413622777, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.7774866535847575, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0757849706029368, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.6741117526148257, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5183816677391375, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.612646493120186, enabled: true}
-  - id: 4615
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.60455724881441, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.3097041729764354, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.140441770895151, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9685931419309061, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.42866701366492627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7778481790845847, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.35114633394099304, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.1133845053435865, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.07245031931193263, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.5441091978047643, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.44694487009864914, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.219997156502635, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.315241396212066, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.016232015249634246, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0327321501829951, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.21634208215843892, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.06248632977262808, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.9499592816813927, enabled: true}
-  - id: 4616
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5014488918664708, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8444947433582837, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.3422811480462746, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.7664996412252162, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.42866701366492627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7778481790845847, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4484931028107604, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.865108447522067, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7467052422032832, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.28767592152273314, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.44694487009864914, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.398195897290573, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.9436491686266255, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8023250121987542, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.839842990007748, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.21634208215843892, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.06248632977262808, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.371615954558588, enabled: true}
-  - id: 4617
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.60455724881441, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.140441770895151, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9685931419309061, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.42866701366492627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7778481790845847, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.35114633394099304, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5023368906907617, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.07245031931193263, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.31060749973345236, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.44694487009864914, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.282544134958557, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.315241396212066, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.016232015249634246, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.2135630900590024, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.31948116751452715, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.06248632977262808, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.837107367302412, enabled: true}
-  - id: 4618
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: gaussian}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.9506862324855887, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.47354990059259344, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.787472851464386, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6813802813084869, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.3776808806321852, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.18216287993587454, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.33273412756275783, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9628919933726592, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -3.286986266891111, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.6027608019740969, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6787001454623576, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5716899370622579, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.41223584627965937, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.6188134110444472, enabled: true}
-  - id: 4619
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6805117809928838, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.3422811480462746, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.1879494876408154, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.556247881718354, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7778481790845847, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4484931028107604, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.9108006541766438, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.47304913878527777, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.9095200435567428, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.4566648904807292, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.8473860472706859, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.225691087170146, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.913067150449803, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8023250121987542, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.1842453292549289, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.4370318009279134, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.1280160060805131, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.05499121541133456, enabled: true}
-  - id: 4620
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6805117809928838, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.20059154813338345, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6904698261052093, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.25580513521822706, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.110578965994732, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.42866701366492627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7442485991889229, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2505967603906618, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.9108006541766438, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.18216287993587454, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.07245031931193263, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.31060749973345236, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.44694487009864914, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.470490268811163, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.3344874925545285, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0757849706029368, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.1842453292549289, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.1744206030878365, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.06248632977262808, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.3735143840760824, enabled: true}
-  - id: 4621
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9622198364891559, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.8841938195270698, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.2773896860967019, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.854966487622169, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2881866887924608, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.2679368969781661, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.5102509527075407, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.506787565765201, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.2356135952294845, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.8154175176835403, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.31060749973345236, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9724831058968229, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.806575378896769, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.82908736703256, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.11469728413403257, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.2966454843309352, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.49752110740103084, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.025562560838931214, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.612646493120186, enabled: true}
-  - id: 4622
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.47354990059259344, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.826350930596292, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9228437287978346, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.12665421454093295, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -3.4250109657427603, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.6027608019740969, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.11469728413403257, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8077774158758055, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.28465621424463483, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.6723062817791121, enabled: true}
-  - id: 4623
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: gaussian}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.361399990820786, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.16520634157225755, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.0812049049715844, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5071835844167605, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9244195393111665, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7162235808369799, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.1668507360493217, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.8242483884006115, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.16079513700167208, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.34568755470817786, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.8685602010290303, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.828333787603931, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -3.286986266891111, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.3547720644871284, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.21831615905368612, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.12025678528383765, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.41223584627965937, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.3141641332299616, enabled: true}
-  - id: 4624
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.7733148906064937, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.25753442544205485, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.854966487622169, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.14618059510045572, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.2679368969781661, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.5102509527075407, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9669619295601193, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.2356135952294845, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.020326725716653893, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3400160156356822, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.577565893173704, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -5.456973525173747, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.270065312459704, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8669583115067814, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.2966454843309352, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.019628691144828764, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.11010359053568591, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.612646493120186, enabled: true}
-  - id: 4625
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.60455724881441, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.1391738861308207, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.6992612438209682, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.42866701366492627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7778481790845847, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.26291955880412354, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.9108006541766438, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7467052422032832, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.4566648904807292, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.03291048664583057, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.470490268811163, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.315241396212066, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.016232015249634246, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.1842453292549289, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.21634208215843892, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.06248632977262808, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.07965157610006755, enabled: true}
-  - id: 4626
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.2132061871067803, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.2773896860967019, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.47354990059259344, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.71162016773089, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.38545585300543994, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.14518593669842783, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.06008863970797096, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.04204767096368586, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -3.5393846317906976, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.82908736703256, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6787001454623576, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8077774158758055, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.8157548970723438, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.41223584627965937, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.612646493120186, enabled: true}
-  - id: 4627
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5159422187735532, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6877583900383111, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.646211241521979, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2295623563774223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6245357032323415, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8535247644397037, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4628
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5159422187735532, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.0955553181543443, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6877583900383111, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.646211241521979, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2295623563774223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.366049690012697, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.8233356544641527, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.41793026400169, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6245357032323415, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6204825730872465, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4629
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7659288842365438, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.45329776041169223, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.9926549140489622, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8342170833059319, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8148908006386888, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2295623563774223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.7552742329833533, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5359091858270317, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.6027608019740969, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -3.527594637721709, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.5726645218456583, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.20122994237283776, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4630
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7678641894787301, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.0473543727087953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0379102511351963, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.646211241521979, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.186562475747158, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2570737404467758, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.37887919236446777, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.9264542067784672, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -3.815159032933214, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.861723150905839, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4631
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8730643783235961, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5531158125657564, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.646211241521979, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5337516410124326, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.427552902683086, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.32245601263160256, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.7385406326666208, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.7552742329833533, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.6027608019740969, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6245357032323415, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.3642535121908557, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.5005630682957734, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4632
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.0291416534277733, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0379102511351963, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.9926549140489622, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2295623563774223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.04903891801002144, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.4500696426403554, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.7552742329833533, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.23438073446575813, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.99667072465307, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -3.4822855283467335, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5108497547386089, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6745120774611293, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8988027356107126, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5118760514019234, enabled: true}
-  - id: 4633
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5797568408127203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8730643783235961, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0174837667257177, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.646211241521979, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.0436466297528888, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.13912219315243796, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2295623563774223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.882702590329512, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.7552742329833533, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5276877343008526, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.2439639668006626, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -3.4822855283467335, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.3001228928661828, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8535247644397037, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4634
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.247370850736614, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.0009374988317696, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8947235096843499, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.646211241521979, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7862493763193903, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.7864735182217217, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.6455077818751458, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.030716412616966254, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.9663256615636993, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.3919804737216075, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9036091010239357, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6149887649141367, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8535247644397037, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7461581753990056, enabled: true}
-  - id: 4635
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5159422187735532, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.661718177148048, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.4628905292914715, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.7021047908048623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.3021797959473618, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4309830177150252, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.31957793481842467, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2295623563774223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.35994918886926, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8535247644397037, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4636
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.2460476583553937, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.079665381028294, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.45329776041169223, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6997192524341773, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.2618932645220275, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.13912219315243796, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2295623563774223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.04903891801002144, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.7552742329833533, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.6027608019740969, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -3.4822855283467335, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.11187965426416546, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6745120774611293, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8988027356107126, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8691977394876904, enabled: true}
-  - id: 4637
+  - id: 9900
     inputs: 5
     outputs: 4
     nodes:
@@ -1330,2335 +72,3713 @@ genomes:
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.3353965165412083, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.453299174313046, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0379102511351963, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8327571564169507, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.039674150713185974, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7862493763193903, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.7864735182217217, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7471768969061046, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.7445589787981227, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7722130747302338, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.9578060583198487, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9134598920358499, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6964611750927703, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9416098441969227, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.3704230226198983, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3124000436387723, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.15301923004109197, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2957896093245913, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7182092875946674, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.1819570994709592, enabled: true}
       - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.6327252775862426, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -3.527594637721709, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6149887649141367, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.20122994237283776, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.4219753419398597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7642542469647156, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.49787901862259987, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8378085110042401, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7248202493409344, enabled: true}
       - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4638
+  - id: 9901
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.0291416534277733, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.06754693374198428, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.646211241521979, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7862493763193903, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.467740946831681, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.05977274696767354, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.13249111393473317, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6245357032323415, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.03921086397490253, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6149887649141367, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5116064539395047, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5721715895283987, enabled: true}
-  - id: 4639
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.8818970451000774, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.0291416534277733, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.06754693374198428, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.646211241521979, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.9262450340599309, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.09376010827466953, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8467079449343567, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6845942310532787, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.11716084473560884, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6245357032323415, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8988027356107126, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.2067027353977685, enabled: true}
-  - id: 4640
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.8818970451000774, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.0291416534277733, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.960303263456106, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.09727303815910918, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.646211241521979, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.12596961733747136, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.8106457339545117, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8502402276135002, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -2.0967612647656972, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.1967713889151845, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6245357032323415, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.36173366053121525, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.4412550952980451, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8988027356107126, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.899046068044469, enabled: true}
-  - id: 4641
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.7090282664838883, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.0291416534277733, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.530304279809885, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7374284293807415, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.646211241521979, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.16672970167195955, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.6465864589056494, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.4700868040858752, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6510961216349722, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.18641816029762912, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6245357032323415, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8988027356107126, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4642
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.3353965165412083, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.0291416534277733, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.0473543727087953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0379102511351963, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2234332375481143, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1794194086023635, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.38480366188490844, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7609229181760776, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4586041104886746, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.7445589787981227, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.20745948831165106, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.6327252775862426, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -3.527594637721709, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.7378230036458163, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.20122994237283776, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4643
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9612629077727495, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.2466918687851707, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.11161909020407002, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.2212984796954673, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.00925760180951185, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.861643360725701, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.0493491259713121, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.04304383770065745, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6245357032323415, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7447081893086773, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8535247644397037, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4644
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.8818970451000774, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6149133553531663, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 3.1703057719130356, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.06754693374198428, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.646211241521979, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.667547346094589, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7787648102207538, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -3.088991104007715, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.36173366053121525, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8988027356107126, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5721715895283987, enabled: true}
-  - id: 4645
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.0291416534277733, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6629460748408322, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.027882559529405, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.10061780321371439, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2295623563774223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5361682790709049, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.5239540043892931, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.0152287903970494, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.826758015594868, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.7039406362134915, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4646
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3233969066780171, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.750688582481677, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6877583900383111, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.2594618137375604, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.23752791918060367, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7862493763193903, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2295623563774223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.08830928724090653, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.7552742329833533, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.689931360067283, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6245357032323415, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5587988704018436, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6745120774611293, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8535247644397037, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4647
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5159422187735532, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7971209481985186, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.7633546289424418, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.7864735182217217, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8137367076490354, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.8468906530137505, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.1682903766532808, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.1125489689810903, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6245357032323415, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5099567825330055, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9809445046023316, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6525639963733373, enabled: true}
-  - id: 4648
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.8818970451000774, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.0291416534277733, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.479888910563349, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.46952733023302407, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.7467097253068595, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.7170180376560205, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.17323345603958995, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.4768520530576477, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.36173366053121525, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.19577040278779267, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5721715895283987, enabled: true}
-  - id: 4649
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0094753078234024, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.157178578309523, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.18393684856034737, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.9885147534842298, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3204113160988614, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.051743799939469204, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7953335431325759, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.08360017677413281, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.23880574554423944, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.039123424823654, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9645043122702258, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.885937927556674, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.731476341517284, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.3431536082745215, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4026485042966592, enabled: true}
-  - id: 4650
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.708715650338298, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0094753078234024, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.157178578309523, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.48275225864642746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.9885147534842298, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.2664825829149198, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.08885091350740348, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7101477879071162, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.08360017677413281, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.23880574554423944, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.2085263210664048, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9739659611318733, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.885937927556674, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.6552759694959014, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.1243987390645234, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4651
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.2497024717461116, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.2119729295955099, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.2330127058407188, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5730066674329911, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6398906112819784, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0340598218990515, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.656510707817736, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8305836401365025, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.0704643310476587, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3323124138812645, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7152913054396284, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6964980836463064, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.3174334068084361, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.8125794370979165, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.3913522589279499, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.07531075432103296, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.381760268508366, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8895954923462175, enabled: true}
+  - id: 9902
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.42732384921510413, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.9578060583198487, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9134598920358499, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.5876275380494413, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9416098441969227, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.3704230226198983, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5841931038505317, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.15301923004109197, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7966531102913594, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0044576950722697, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6964980836463064, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.8125794370979165, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.4219753419398597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5894871553676355, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.49787901862259987, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.381760268508366, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.8884077983848089, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8895954923462175, enabled: true}
+  - id: 9903
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4530785097373545, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.13575665960505745, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.02867659327660052, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.854030990073776, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.46269648566556565, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.0099415282693405, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.7370180018839663, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.655119277227385, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7953335431325759, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.1217484709109888, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.23880574554423944, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9731120073736239, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0128293281246807, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.522742640732351, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3896298130759557, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.8479475733779993, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4652
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7722130747302338, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.9578060583198487, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9134598920358499, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.0992835861752557, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9416098441969227, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.3704230226198983, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.32215200743842887, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8602382532799702, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2957896093245913, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7891247782140762, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.05789218427579468, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.4219753419398597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7642542469647156, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.459899533513624, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5036753325799915, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7248202493409344, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.5559249275367666, enabled: true}
+  - id: 9904
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.2497024717461116, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.2810089246619898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.1432065485919383, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9134598920358499, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.5876275380494413, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7021222761195451, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.656510707817736, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.452157133863091, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.15301923004109197, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.3568946184909762, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7152913054396284, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.1819570994709592, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.3174334068084361, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.8125794370979165, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5894871553676355, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.07531075432103296, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.4564358607867152, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.2502613650065815, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8895954923462175, enabled: true}
+  - id: 9905
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7919346201542593, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.925404493353918, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5270679677380927, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4885712352586666, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8533085107164275, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.3704230226198983, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3124000436387723, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.15301923004109197, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2957896093245913, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7965782673434387, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.1819570994709592, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.218702286865892, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.4219753419398597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7642542469647156, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.2865354447238251, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6557328529393668, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7248202493409344, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.3766778071924997, enabled: true}
+  - id: 9906
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.2497024717461116, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.42732384921510413, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.528249124369953, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.07828845862931466, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.5876275380494413, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9189818046394002, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.656510707817736, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.452157133863091, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5750154472947588, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7966531102913594, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6164885396884713, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.5358002145090077, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.3174334068084361, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.8125794370979165, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5894871553676355, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.07531075432103296, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.381760268508366, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.442597411401029, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8895954923462175, enabled: true}
+  - id: 9907
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5984461975832496, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.157178578309523, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.18393684856034737, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.9885147534842298, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3204113160988614, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.17444466136488226, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7953335431325759, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.08360017677413281, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.6071423661195903, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.15449289103340158, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.03196267114229201, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.366110853035942, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.1099811106805815, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.3431536082745215, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4026485042966592, enabled: true}
-  - id: 4653
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7722130747302338, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.313994915187804, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7921988690292694, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.5876275380494413, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9416098441969227, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.2952562954204725, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3124000436387723, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.15301923004109197, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.008431083409247697, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.023314917105061, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.1819570994709592, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5894871553676355, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.07531075432103296, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.523399162518409, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.4596895233582161, enabled: true}
+  - id: 9908
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.077259280343997, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4530785097373545, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6954904685067991, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8351480950386476, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.904907977841691, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.7400223952517515, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.46269648566556565, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.67431564347308, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.939695660829205, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.655119277227385, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.0938562060659565, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.19810591943026007, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.059405006521315806, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9731120073736239, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.046177234427516, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.522742640732351, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3896298130759557, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.8479475733779993, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4654
+      - {innovation: 0, source: 0, target: 5, weight: 3.862158276181785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.2810089246619898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.4898227799415746, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9134598920358499, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6964611750927703, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7021222761195451, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.1987553338290695, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3124000436387723, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.15301923004109197, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.3568946184909762, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7182092875946674, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.4081651573188843, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.4219753419398597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7483460146472872, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5290545862385204, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9261119983858599, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7248202493409344, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.19603632857637177, enabled: true}
+  - id: 9909
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.708715650338298, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4530785097373545, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.7071838306825519, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5135090231649994, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.8053027178744459, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5029234251815513, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.09774991459136961, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.5526740560612784, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.655119277227385, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7101477879071162, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3820142506930675, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.23880574554423944, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.912335023880633, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9739659611318733, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.522742640732351, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.7319090428747868, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.736573461176895, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4655
+      - {innovation: 0, source: 0, target: 5, weight: 3.13548804757159, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.42732384921510413, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.969623074891129, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7015397902559045, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.470549142158769, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4006129661691675, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.656510707817736, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.452157133863091, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5750154472947588, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7966531102913594, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3191627388959404, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6964980836463064, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.3174334068084361, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.8125794370979165, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5894871553676355, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.07531075432103296, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.9689837299744004, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2916043854707122, enabled: true}
+  - id: 9910
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.708715650338298, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5375679071681667, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.157178578309523, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.48275225864642746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.8053027178744459, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.2886830666627609, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.15858056149302105, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.655119277227385, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7101477879071162, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.6248761032623671, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.23880574554423944, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.039123424823654, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6020752406522158, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.885937927556674, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.731476341517284, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.3431536082745215, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4656
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.708715650338298, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8048558893016993, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.885628592249291, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.48275225864642746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.1612173170273814, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.6559726031910242, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.05297384685063489, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.9928830031442195, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.655119277227385, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.014160040836613041, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3707187179453087, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.14630715770260277, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9731120073736239, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.7302433097862572, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9739659611318733, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.1169721673240374, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.7319090428747868, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.7428314689938522, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4657
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.1531152338317656, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.20217272940988268, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.885628592249291, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8245248425335296, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.9573570486941463, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.836996932382669, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6344434381471193, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7883485803266397, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.939695660829205, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8711597699999374, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7953335431325759, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.08976470227141947, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.23880574554423944, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.0427748549927194, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9739659611318733, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.522742640732351, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3896298130759557, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.998325768362876, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4658
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.708715650338298, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4530785097373545, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.7071838306825519, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.18393684856034737, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2291936401387431, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.9885147534842298, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5416433636836749, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.389278662380209, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.051743799939469204, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7953335431325759, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.6248761032623671, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.23880574554423944, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.1186964460416373, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9739659611318733, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.885937927556674, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.4542544558180657, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.3431536082745215, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.050003467543517796, enabled: true}
-  - id: 4659
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0094753078234024, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.885628592249291, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6520335101585726, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.854030990073776, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.939695660829205, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.655119277227385, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7953335431325759, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.08360017677413281, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.09815357781405265, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9731120073736239, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.6617193921727675, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.5453088621024473, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.522742640732351, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3896298130759557, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.3431536082745215, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4026485042966592, enabled: true}
-  - id: 4660
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.708715650338298, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4530785097373545, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.885628592249291, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.37430214325547806, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.8053027178744459, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.46269648566556565, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.2664825829149198, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.655119277227385, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7101477879071162, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3707187179453087, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3634571630734909, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9731120073736239, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9739659611318733, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.016970502245419, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3896298130759557, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.8479475733779993, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4661
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.1812548870320083, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4530785097373545, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.885628592249291, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.13084593295785601, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.5216725679983547, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9895777653374668, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.857320022303093, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.939695660829205, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.008938697190137401, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7801447945268708, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.41820030285586657, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.23880574554423944, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9731120073736239, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9739659611318733, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.522742640732351, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.22834276570765466, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.8479475733779993, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4662
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0094753078234024, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.4480610972309789, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.18393684856034737, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3420537055669244, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.597015232648657, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.28271984652238996, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3204113160988614, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.655119277227385, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7101477879071162, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.08360017677413281, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.15658684256529687, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.6516253554367704, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.152870054611476, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9739659611318733, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.885937927556674, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.731476341517284, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.3431536082745215, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6421087974954492, enabled: true}
-  - id: 4663
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.5752455527314844, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0094753078234024, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.157178578309523, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.18393684856034737, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.280192677537592, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.9885147534842298, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.1649642650997465, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9031166083362456, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7953335431325759, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.08360017677413281, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3570305886023723, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.039123424823654, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9645043122702258, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.885937927556674, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.731476341517284, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.3431536082745215, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4026485042966592, enabled: true}
-  - id: 4664
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.971715099006029, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.157178578309523, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.48275225864642746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5713251657330418, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.8053027178744459, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.05297384685063489, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3204113160988614, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.051743799939469204, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7101477879071162, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.6248761032623671, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.23880574554423944, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.039123424823654, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9739659611318733, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.2683452068519254, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.021995986427831, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.4031740744066212, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4665
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4530785097373545, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.885628592249291, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.18393684856034737, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.854030990073776, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.20721060568902205, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7883485803266397, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7080102920064679, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9897086747193844, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1112989581419703, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3707187179453087, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.23880574554423944, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9731120073736239, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.44448378690853785, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9739659611318733, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.522742640732351, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -2.168275385802162, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.8479475733779993, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.18128869041396567, enabled: true}
-  - id: 4666
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0094753078234024, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.157178578309523, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.18393684856034737, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3259532330784676, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.4249182387795298, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6416907139386698, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6893669330297993, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6398860459296376, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7953335431325759, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.08360017677413281, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.23753266859628297, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.039123424823654, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9645043122702258, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.885937927556674, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.731476341517284, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.3431536082745215, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4026485042966592, enabled: true}
-  - id: 4667
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4530785097373545, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.885628592249291, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.13084593295785601, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.854030990073776, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.46269648566556565, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7883485803266397, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.8301707133575547, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.655119277227385, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7953335431325759, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3707187179453087, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.093153807949999, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.5249647216432287, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.4865104406273328, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9739659611318733, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.522742640732351, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3896298130759557, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.8479475733779993, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4668
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.708715650338298, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4530785097373545, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.8797192057691988, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.48275225864642746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.8882834067306227, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3270680333568134, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.48330170318077603, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.2664825829149198, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.655119277227385, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7101477879071162, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.5381848139529, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.16459000829429304, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9731120073736239, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.27255620349571785, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.9737882948259904, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.522742640732351, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.8947202327820074, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.4031740744066212, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4669
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.136755607442796, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.885628592249291, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.13084593295785601, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.854030990073776, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.46269648566556565, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8380747484032879, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.939695660829205, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.655119277227385, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7953335431325759, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3707187179453087, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.23880574554423944, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.5904860630703705, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9739659611318733, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.522742640732351, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3896298130759557, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.8479475733779993, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4670
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0094753078234024, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.0347156482689788, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.48275225864642746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.8053027178744459, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.05297384685063489, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.794019757200219, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.051743799939469204, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7101477879071162, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.6248761032623671, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.23880574554423944, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.039123424823654, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9645043122702258, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.522742640732351, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.7319090428747868, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.3431536082745215, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4026485042966592, enabled: true}
-  - id: 4671
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.40325767003806967, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1030942404016102, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2476639496707529, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.07499189749061674, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5096392559576267, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.021514304183794, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4499766099834588, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7409406306170244, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.699404229271803, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.5131024021971533, enabled: true}
-  - id: 4672
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.42956724021794657, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.5932951796341128, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.2466740063817319, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9376906463871127, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.40325767003806967, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.05365636992956971, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.2582926399267577, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.5670084481919972, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.11167245791349345, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8589594444387565, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5096392559576267, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.2536725385998695, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4499766099834588, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9381389184487019, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2056268676525208, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2152002236803385, enabled: true}
-  - id: 4673
+      - {innovation: 0, source: 0, target: 5, weight: 3.862158276181785, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.2810089246619898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.4898227799415746, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9134598920358499, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.0656072484730594, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7021222761195451, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.1987553338290695, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7800791893779518, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.04856198650690835, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4140262021338619, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7182092875946674, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.1819570994709592, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.4219753419398597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.0448444720265238, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5290545862385204, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.4043156597970031, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7248202493409344, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.19603632857637177, enabled: true}
+  - id: 9911
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.2531520818287434, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5396448722730792, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.07346848380657, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4678916349691211, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2476639496707529, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.07499189749061674, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5096392559576267, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.8006897295332602, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4499766099834588, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.026513154650172507, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.5627149059692276, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.007085409380061414, enabled: true}
-  - id: 4674
+      - {innovation: 0, source: 0, target: 5, weight: -0.83752447875084, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.3980575411082279, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.4898227799415746, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9134598920358499, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6964611750927703, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7021222761195451, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.6491506583777626, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3124000436387723, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.45244121875886434, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.3568946184909762, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1029065943644971, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.3863120256475852, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.14604534271355551, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.8026214870697013, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.516081993214941, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5290545862385204, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.9288955615324919, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.3795653453157929, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.19603632857637177, enabled: true}
+  - id: 9912
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.5932951796341128, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9376906463871127, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.20089795307648997, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.011392031165143646, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.2582926399267577, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.324057452117804, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.08901444555474694, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.25565753659933843, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7765338278789515, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.0989934334926579, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.290104003875771, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4499766099834588, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.4762339051394702, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2056268676525208, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2152002236803385, enabled: true}
-  - id: 4675
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4974469850699603, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7540184589814615, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1030942404016102, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2476639496707529, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1926651360123617, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.34228072905719253, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.17167843301729022, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.5071380048414476, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5096392559576267, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.216150813402984, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4499766099834588, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7409406306170244, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.5990479168606078, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.7982237880309384, enabled: true}
-  - id: 4676
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5362136872859866, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.3984080878117373, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.2344553993621371, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.720734117020823, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5789683943915338, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5908613269069434, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.39965304091807674, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.8998471608134264, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.2361117435402823, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.3446433572607415, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.118046093565239, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.455616599630956, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.48829691094512356, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.5627149059692276, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9062462753277536, enabled: true}
-  - id: 4677
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5753519911626517, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8310222452842049, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.537122531626651, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7867281780697353, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.48705039157746366, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.6704416260465818, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.635359575051, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.6254812793367572, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.04909377536387566, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.2536725385998695, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9734728228054034, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9788376359275668, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2152002236803385, enabled: true}
-  - id: 4678
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.2344553993621371, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.2527228020289596, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.023409800478005116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.39965304091807674, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.1935609726931746, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.17631266960294711, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.3410905501246362, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.29705064179079343, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.0768034608195545, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7731915030324967, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.9333703845825327, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.7396764668224876, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2152002236803385, enabled: true}
-  - id: 4679
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.5932951796341128, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9376906463871127, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.20089795307648997, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.2582926399267577, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.324057452117804, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.7530276039860939, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.3164088514320493, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.3446433572607415, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.2536725385998695, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4499766099834588, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2056268676525208, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.6417078681381476, enabled: true}
-  - id: 4680
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.5932951796341128, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.7917448408766119, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.20089795307648997, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1030942404016102, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7765338278789515, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.3446433572607415, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.021514304183794, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.7978617204404248, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4499766099834588, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7409406306170244, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5711284061737916, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.3499317095229546, enabled: true}
-  - id: 4681
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.941203849682358, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.5175909573862008, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.13646505640820084, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.716256769629224, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.20089795307648997, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.2582926399267577, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.324057452117804, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.11167245791349345, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7765338278789515, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.3446433572607415, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.2536725385998695, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4499766099834588, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2056268676525208, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.631067023592492, enabled: true}
-  - id: 4682
+      - {innovation: 0, source: 0, target: 5, weight: 0.5317300052782468, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.0189395975308835, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7126279094716557, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.2232508659491446, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.202513082185571, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.9200261336232294, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8131478935775274, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.2637354254600421, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21246194964445317, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.915444068250005, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.6877722610947649, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.0633094029685797, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.4852572145254852, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -2.334990481894736, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.388169486056622, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5931598045163082, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.6581870180258342, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.3329365867941854, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.8079236697323844, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.134129771117049, enabled: true}
+  - id: 9913
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9845156423953212, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.4537487495678407, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5618623520398036, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5586505271332398, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2476639496707529, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1151412189153063, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.3702433584373321, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.2361117435402823, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.12404314582700016, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.462847549816467, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.6048116865791222, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6559210220566873, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2378832084561865, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.8847550325925293, enabled: true}
-  - id: 4683
+      - {innovation: 0, source: 0, target: 5, weight: 0.5317300052782468, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.0189395975308835, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7126279094716557, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5404802964631301, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.7104829785635145, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.9200261336232294, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7724076413065852, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.2637354254600421, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21246194964445317, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.915444068250005, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.7964806118049329, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.0633094029685797, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.4852572145254852, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -2.334990481894736, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.388169486056622, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.4263065593439094, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.0878139568701086, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.042211498256898156, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.8079236697323844, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.27930747521703614, enabled: true}
+  - id: 9914
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5317300052782468, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.0189395975308835, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7126279094716557, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9551917893417502, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.202513082185571, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.9200261336232294, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8131478935775274, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.2637354254600421, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21246194964445317, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.915444068250005, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.23119446346003472, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.066837925674773, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.4852572145254852, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -2.334990481894736, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.388169486056622, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5931598045163082, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.6581870180258342, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.042211498256898156, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.8079236697323844, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.134129771117049, enabled: true}
+  - id: 9915
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5317300052782468, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.0189395975308835, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7126279094716557, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.2232508659491446, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.202513082185571, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.9200261336232294, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8131478935775274, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.2637354254600421, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.05691435727116548, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.915444068250005, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.7733867342866166, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.4679659213100016, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2754002304438019, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -2.334990481894736, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.9889814906592824, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.30919979925352126, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.6581870180258342, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.042211498256898156, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.8079236697323844, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.5976531199751418, enabled: true}
+  - id: 9916
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.21638225280774326, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.0189395975308835, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.097352344606763, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5648090105655816, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.456922749603295, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.3457275533816804, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8131478935775274, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.2432407093148905, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21246194964445317, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.915444068250005, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.7352311278220993, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.0633094029685797, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.4852572145254852, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -2.334990481894736, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.388169486056622, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5931598045163082, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.6581870180258342, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.042211498256898156, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.8079236697323844, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.42857894735679525, enabled: true}
+  - id: 9917
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5317300052782468, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6592708717674118, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7126279094716557, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.2232508659491446, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.202513082185571, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.9200261336232294, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.227822555125203, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.2637354254600421, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21246194964445317, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.7703982901676147, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.23119446346003472, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.0633094029685797, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.4852572145254852, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -2.334990481894736, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.3286375158635426, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9499785507530756, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.6581870180258342, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.6737485571428703, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8803478921261443, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.134129771117049, enabled: true}
+  - id: 9918
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.05578909841034513, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.0189395975308835, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7126279094716557, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.2232508659491446, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.202513082185571, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.2356478579648082, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8131478935775274, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.2637354254600421, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21246194964445317, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.915444068250005, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.23119446346003472, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.0633094029685797, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.5461505890436327, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.6673634271216284, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.388169486056622, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.09403208127047069, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.6581870180258342, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.042211498256898156, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.8079236697323844, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.134129771117049, enabled: true}
+  - id: 9919
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5317300052782468, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.1333746286416124, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7126279094716557, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.2232508659491446, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.202513082185571, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.9200261336232294, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8131478935775274, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.2637354254600421, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21246194964445317, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3828971451003123, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.23119446346003472, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.0633094029685797, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.4852572145254852, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -2.334990481894736, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.388169486056622, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.8978903612324132, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.6581870180258342, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.042211498256898156, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.8079236697323844, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.134129771117049, enabled: true}
+  - id: 9920
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.880059342837358, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.0189395975308835, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7126279094716557, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.2232508659491446, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.202513082185571, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.9200261336232294, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.48118505240321774, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.2637354254600421, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21246194964445317, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2751685185179646, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.07274640508684252, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.0633094029685797, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.6584505943960243, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -2.334990481894736, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.388169486056622, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.23894016354313874, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.39269430639455105, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.042211498256898156, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.8079236697323844, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.134129771117049, enabled: true}
+  - id: 9921
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5317300052782468, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.0189395975308835, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4095063413459616, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5483043445836495, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.202513082185571, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.48676910910890653, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8131478935775274, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7511722280402132, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21246194964445317, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.915444068250005, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.23119446346003472, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.0633094029685797, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.09481835433036268, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -2.334990481894736, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.388169486056622, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5931598045163082, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.6581870180258342, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.042211498256898156, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.8079236697323844, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.6604284024286526, enabled: true}
+  - id: 9922
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: cosine}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.0685552389810793, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5398890722600588, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.6572402309196783, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.6211062141138717, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.2841338196958887, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8108361699889073, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0361283260588847, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.30169906489764675, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23240925379652788, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7750115439175587, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.1552066900117084, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.7302215174462672, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3941028755520569, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.0277554388913581, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.9119472519961977, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.850041642289427, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3775907022036121, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.463766390296318, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.2865545716904044, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6961327563518342, enabled: true}
+  - id: 9923
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.0685552389810793, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6592909779175192, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.577087586546583, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.6211062141138717, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.2841338196958887, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8108361699889073, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0361283260588847, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.30169906489764675, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23240925379652788, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7750115439175587, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5970068692706991, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.4758416531469911, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3941028755520569, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.0277554388913581, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.9119472519961977, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.850041642289427, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.19294476625164003, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.9977220274318128, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.2865545716904044, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6961327563518342, enabled: true}
+  - id: 9924
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.4895575020622434, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.21549665080704705, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.577087586546583, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.6211062141138717, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.2841338196958887, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4439903275852077, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0361283260588847, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.30169906489764675, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23240925379652788, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7750115439175587, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5970068692706991, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.4758416531469911, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.5338850080442095, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.4624864638313122, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 4.3373617140343725, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 3.238157307841321, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.376833378596505, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.15733789873908832, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.2865545716904044, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6961327563518342, enabled: true}
+  - id: 9925
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5730992133095212, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7682397259004906, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.39965304091807674, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.17631266960294711, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.07499189749061674, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5096392559576267, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.0768034608195545, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4499766099834588, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.1579460157310173, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.5627149059692276, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2152002236803385, enabled: true}
-  - id: 4684
+      - {innovation: 0, source: 0, target: 5, weight: 2.60928832712532, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.1771332384686637, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.577087586546583, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.6211062141138717, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.2841338196958887, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.5524702942350408, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.4696148053895516, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.30169906489764675, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23240925379652788, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7750115439175587, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.5970068692706991, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.4758416531469911, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3941028755520569, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.0277554388913581, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.9119472519961977, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.8971843301730456, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3775907022036121, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.0535326853836113, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.2652224990153903, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.4740385102718888, enabled: true}
+  - id: 9926
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5713830181463715, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4677700046104665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.12201103966301627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1030942404016102, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6018822925024512, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6654876447368698, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3285833465434698, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.3410905501246362, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.3446433572607415, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.113303335020016, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.07903125761973051, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.49144598354728886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.48829691094512356, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.5627149059692276, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.16786106206941823, enabled: true}
-  - id: 4685
+      - {innovation: 0, source: 0, target: 5, weight: 2.0685552389810793, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.1771332384686637, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.577087586546583, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.6211062141138717, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.2841338196958887, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8108361699889073, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7704920837837013, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.34576736454357976, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23240925379652788, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7750115439175587, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.4568540640419291, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.4758416531469911, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3941028755520569, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.0277554388913581, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.9119472519961977, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 3.105183031964849, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3775907022036121, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.9977220274318128, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.2865545716904044, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6961327563518342, enabled: true}
+  - id: 9927
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.015351149604319, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.40325767003806967, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1030942404016102, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2476639496707529, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.03908985375189161, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.07499189749061674, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5096392559576267, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.021514304183794, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.43639840199292623, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4499766099834588, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7409406306170244, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.699404229271803, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.6678438606863125, enabled: true}
-  - id: 4686
+      - {innovation: 0, source: 0, target: 5, weight: 3.4248679970167695, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.6241993518867557, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1033098735403872, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.3253926975638075, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.953494230799117, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.5327465300356492, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2725466804409091, enabled: true}
+  - id: 9928
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17468381498614632, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.750958699321391, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8390339258049245, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.509868956172438, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9248282672553222, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1030942404016102, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.36995347422466185, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.2582926399267577, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.324057452117804, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7765338278789515, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.46576197218773846, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.021514304183794, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4499766099834588, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2056268676525208, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2152002236803385, enabled: true}
-  - id: 4687
+      - {innovation: 0, source: 0, target: 5, weight: 3.1452829808236964, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.173290709755769, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.458103485814129, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.8136519431056435, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.094083660274594, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9930133204897493, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.12850504568782817, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.3916507931420423, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.493460308932419, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 9929
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.42794972541174847, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.4537487495678407, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4677700046104665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.537122531626651, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.6795255279807701, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2476639496707529, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.889151460283049, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.2747461501944923, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.3702433584373321, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9548162357004695, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.061427241180280645, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.021514304183794, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8410606931588164, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7731915030324967, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.48829691094512356, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.5627149059692276, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.1548623785889438, enabled: true}
-  - id: 4688
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7668487777017927, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.2344553993621371, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.537122531626651, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.027335019992917986, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.4655991493628457, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.17631266960294711, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7500715874250073, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.12404314582700016, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.0768034608195545, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.3004276163537671, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.38778679547064443, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.105664951954985, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2152002236803385, enabled: true}
-  - id: 4689
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9845156423953212, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.6751776441359298, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.537122531626651, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2476639496707529, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1151412189153063, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.17631266960294711, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.2361117435402823, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.04200447745239494, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.462847549816467, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.3004276163537671, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7242857531736469, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.5627149059692276, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2152002236803385, enabled: true}
-  - id: 4690
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.0121081189554895, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.2284394442745742, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.3635994183507605, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.24693469380140204, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.23019884732005413, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 9930
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.9771371502963735, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.953706592115571, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.6175645380214028, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6851937086157638, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.017487499128334, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.454920220780945, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.056359071176181164, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -3.111454525397379, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 9931
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4412201739650157, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5382964191219946, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1984374294922673, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.9493831726680697, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8297531611591404, enabled: true}
+  - id: 9932
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.0547807639406654, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.2097067851602996, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.8501841441250746, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1319082553699404, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3333107087584017, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.1660618905679989, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.22111985847002746, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6607579639297299, enabled: true}
+  - id: 9933
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.7087118665245256, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.22398853766261784, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.270624203635558, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.4482634102693512, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.2360134391161117, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.2959558497343073, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -3.03527051261749, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 9934
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.0686685651452925, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.4206074272403813, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4753355324539128, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.995373825826664, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7010434951755469, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.6812672435053875, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.04434185119421466, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.7946874597300133, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.22921538945013253, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 9935
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.17790763898419482, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.6138960527901514, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2631269012684813, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3035489545660964, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 9936
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9081668805981218, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.06265472336548356, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.5117063095571085, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9402967347670259, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.20483876901150544, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6768880988451565, enabled: true}
+  - id: 9937
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9735843976217189, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.001300726332790214, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.629676649848313, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8187971032578765, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.381266926517653, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 9938
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7007143641961977, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5144656732881545, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5713830181463715, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.537122531626651, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1030942404016102, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6018822925024512, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.8998471608134264, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.2361117435402823, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.12404314582700016, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.021514304183794, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2782788566719979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.4623942581782003, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6559210220566873, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8861133466846247, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04822781684605748, enabled: true}
-  - id: 4691
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.8193678853389073, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.08973832578472327, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.9209316445163056, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2707934990643834, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9034834176372709, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.4445523533703396, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.2959095470349102, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 9939
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.22588578014173755, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.2702342762554197, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.533662250787587, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5713830181463715, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4677700046104665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.10675363066867355, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.1566617241571824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6018822925024512, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.776764420158608, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.3410905501246362, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.3446433572607415, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.021514304183794, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.07903125761973051, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7731915030324967, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.48829691094512356, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.2496553519905995, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6353246330810547, enabled: true}
-  - id: 4692
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9376906463871127, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.20089795307648997, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1030942404016102, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2476639496707529, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5709787529377672, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8958288763545623, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7765338278789515, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6403046670681045, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.2536725385998695, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4499766099834588, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7409406306170244, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.699404229271803, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.5131024021971533, enabled: true}
-  - id: 4693
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.47531446419756984, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.0339608470378474, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.40325767003806967, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1030942404016102, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2476639496707529, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.8998471608134264, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.3410905501246362, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.8178502606466673, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.573014480682307, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.07903125761973051, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7731915030324967, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7409406306170244, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.5627149059692276, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2173130054324688, enabled: true}
-  - id: 4694
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -2.1123419376404824, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.42252499400696975, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.2640098929920256, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.111210736125196, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.20932788946062392, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.08805669982606978, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.5571985441718983, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.3377735653583469, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.21413690675880487, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.2197587414948114, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 9940
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2648635974134046, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4615445993123513, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.48527058821660185, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.7092133610671754, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 9941
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5725010114891316, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.050773134802650305, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.0700136917435437, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -3.3989503454291023, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 9942
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: gaussian}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.33266074700115666, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.5932951796341128, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.9613250547303182, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3178460327080022, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.20089795307648997, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.09335861438649876, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.1277062464800673, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.0512742711948907, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5650053348179973, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.3446433572607415, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.2536725385998695, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.0913100374430795, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8152991919172923, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.14663677767582164, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.7454572316049366, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2898753057471906, enabled: true}
-  - id: 4695
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5469504233948528, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.5110546900722297, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6772802134726196, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2074944193223127, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.4084679536589186, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.6370762501450313, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 9943
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.0378304495432915, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9845156423953212, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.4537487495678407, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.08012228456300403, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9342618084105907, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2476639496707529, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1151412189153063, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.3702433584373321, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.2361117435402823, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16146121287257498, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.462847549816467, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.3004276163537671, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6559210220566873, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9788376359275668, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2152002236803385, enabled: true}
-  - id: 4696
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.656089733845862, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.023367985467564, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.34001498917565964, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -3.4753541340220644, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 9944
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.5587171401569995, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5713830181463715, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.9224958214299168, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.17249369757534913, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1030942404016102, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6018822925024512, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.8998471608134264, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.6150894658512538, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.3410905501246362, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.3446433572607415, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.6477240373037487, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.07903125761973051, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7731915030324967, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.23466223064386765, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.5627149059692276, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04822781684605748, enabled: true}
-  - id: 4697
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.7951936499662579, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.9709355654002763, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5414353340198123, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.7341974738070842, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 9945
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.013771590656579, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.09212275348169323, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8312271710122694, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.4583011597197053, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.824545762600687, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.37843190290780176, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.412886150546684, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.25800608939507136, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.091328815228052, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 9946
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4431643337297206, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6816982422154978, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.234343112416667, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.7294629303515463, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9941342158838854, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08874263352757211, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 9947
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.004972378704479, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.2342152444945373, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1800139127360165, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9186255845073421, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.691143088508246, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.013345892649317181, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.9555425972285057, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9109340327558325, enabled: true}
+  - id: 9948
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4294027816167487, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.37720193971661287, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9805205534870711, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 9949
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.7639045544075562, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.654595594771291, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4431619069804347, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.43201572708424985, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.25419880651438465, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 9950
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.801505747478657, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.610274267566602, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -5.101971839042262, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3216872988002268, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.0550870188833477, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5183216458866703, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 9951
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9993273302353323, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.48790379447817955, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.2958973042014845, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6664589259648739, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.192885866818418, enabled: true}
+  - id: 9952
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.831678593006911, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.1774215523545353, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.428443841708731, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.0288013519152, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 9953
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.6280222404868634, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7885299930411296, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.897840648986806, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.346822847393044, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.7397283812231217, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.30346016982394297, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.33044007417209, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.944376332692002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 9954
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5861313921514193, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3307052225632154, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.14689657654658556, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.21150745344446759, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.8633323555130177, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.933590814972249, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.4634307637319809, enabled: true}
+  - id: 9955
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.387013980754708, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.602995788647366, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.717486222287125, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7260723018679176, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.19652639704650499, enabled: true}
+  - id: 9956
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5431668251786175, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.34286401175766423, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.528513538751369, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.6111973521211898, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 9957
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.9887205791404257, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.7548800193235222, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.385918809721942, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.6731525403521467, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2387327206903813, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.28174822861346716, enabled: true}
+  - id: 9958
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.616945974256168, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7769737968079407, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.26385478712488714, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5645702513340471, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2037377002787319, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.12044185149443751, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.01294440050325868, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 9959
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.9087471511936984, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7240246299208217, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9434803021594584, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.557559126263181, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.4751223903068136, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.3216395935413392, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.8816442428114124, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.32945648134470146, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5824980551798506, enabled: true}
+  - id: 9960
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.312428185309232, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.5098804513280664, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9933918311387029, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.761315369915176, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3410630910052277, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 9961
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.3015761911284739, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.2362243463149696, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.357324479533607, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.714924963841058, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.0014881761404504, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.329636590717281, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.6990111019716555, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9216453006337755, enabled: true}
+  - id: 9962
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.043129303487651136, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.828977193496396, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.40079493712780184, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.5876275380494413, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.3430749572184766, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.9148628910404566, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.452157133863091, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5750154472947588, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.134724256441038, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7152913054396284, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6964980836463064, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.4229002166480124, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.35257627568482, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5894871553676355, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.07531075432103296, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.8116811318133923, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.7580129655355572, enabled: true}
+  - id: 9963
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.0914289608330217, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.1685386468038199, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.313994915187804, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7921988690292694, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.0453311188153243, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4790325303502903, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.1934527331795244, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -4.422911117868371, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.033335107511119344, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.33180668327888385, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6002668481903003, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.00543824794147596, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.6887116922298999, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.5037183869674393, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.2451638886419825, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.07064840877567047, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.0396854327824283, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9251021385373686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6601105689427762, enabled: true}
+  - id: 9964
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sine}
-      - {id: 8, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.3934854098485996, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4677700046104665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.20089795307648997, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1030942404016102, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.46075079861695367, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.2582926399267577, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6314150037588775, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.11167245791349345, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7765338278789515, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.3446433572607415, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.021514304183794, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7731915030324967, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.5627149059692276, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2152002236803385, enabled: true}
-  - id: 4698
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9929329544504137, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.2344553993621371, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.40325767003806967, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6842149874447003, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.39965304091807674, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.940672779980487, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9066430514588655, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.17631266960294711, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.24763235038919035, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.12404314582700016, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.0768034608195545, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.455616599630956, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.5627149059692276, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2152002236803385, enabled: true}
-  - id: 4699
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4229607839275569, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.3014016231918863, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5263340259000912, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3071941586181689, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9373300580780601, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5217480131944052, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.11167245791349345, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.07499189749061674, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5096392559576267, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.021514304183794, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8427392906407865, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4499766099834588, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7409406306170244, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.699404229271803, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.5131024021971533, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 2.7098829057872313, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.31793525039427817, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.392221766424304, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7921988690292694, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.3773302031054904, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9207936186050434, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4345548931813787, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.7934194328162913, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9450712270916107, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.36783462370377895, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2758996306040085, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.00543824794147596, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.4480773263532031, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7363291719981375, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.0090488852083697, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.06184168904803474, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.1938193417521027, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.1819353588164143, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9251021385373686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6247607430462571, enabled: true}
+  - id: 9965
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4981959118150177, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.08359102660233417, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.392221766424304, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7921988690292694, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.464839551137592, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0340598218990515, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.432673777876305, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.7934194328162913, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3093570093419005, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7080611027553758, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0188715193812659, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.00543824794147596, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.49608727765379523, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7363291719981375, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.550679818492008, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.006322623194568944, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.486760964865296, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.1819353588164143, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9251021385373686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6601105689427762, enabled: true}
+  - id: 9966
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.043129303487651136, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.828977193496396, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.40079493712780184, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.5876275380494413, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.3430749572184766, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.9148628910404566, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.0238364016620283, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5750154472947588, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.134724256441038, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7152913054396284, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6964980836463064, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.4229002166480124, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.35257627568482, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5894871553676355, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.07531075432103296, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.8116811318133923, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.1784666468314247, enabled: true}
+  - id: 9967
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.0914289608330217, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.4067193363394501, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.7599488735996922, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7921988690292694, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.1596735479099394, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4790325303502903, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8948045735073293, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -4.319978885725502, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9450712270916107, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.36783462370377895, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6002668481903003, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.00543824794147596, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.7093386352496718, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.27973331317461536, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.7514871103440006, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.006322623194568944, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.07064840877567047, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.1819353588164143, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9251021385373686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6601105689427762, enabled: true}
+  - id: 9968
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.2333331809607233, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.1685386468038199, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.392221766424304, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.995821862121523, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.464839551137592, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0340598218990515, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4345548931813787, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.725877021767134, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9450712270916107, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.36783462370377895, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0188715193812659, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.00543824794147596, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7363291719981375, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.550679818492008, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.006322623194568944, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.062247079899883, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.5649900549970845, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9251021385373686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8000824801753992, enabled: true}
+  - id: 9969
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4981959118150177, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.639350847819653, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.392221766424304, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.25943686894827367, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.444434633213714, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0340598218990515, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4345548931813787, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.7934194328162913, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3672754488454146, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20428991056498982, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4453718083950358, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.486329370277607, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5009986417721202, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.550679818492008, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.36698871297919233, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.49787901862259987, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.3929332976567426, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9251021385373686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.09533725653032366, enabled: true}
+  - id: 9970
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4981959118150177, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9017161924412065, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.392221766424304, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7921988690292694, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.1596735479099394, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.864369439318087, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4345548931813787, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -4.422911117868371, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3103336790606215, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.3945215931326461, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6002668481903003, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.00543824794147596, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7363291719981375, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.4853341827019051, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.2451638886419825, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.10517914758971392, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.0396854327824283, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9251021385373686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6601105689427762, enabled: true}
+  - id: 9971
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4981959118150177, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.043129303487651136, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.392221766424304, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7921988690292694, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.5876275380494413, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7909203474886614, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4345548931813787, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.452157133863091, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9450712270916107, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.134724256441038, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.10778293797822025, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6964980836463064, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.3699192292973361, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.35257627568482, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.006322623194568944, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.07531075432103296, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7593749047636427, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9251021385373686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6601105689427762, enabled: true}
+  - id: 9972
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.1685386468038199, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.828977193496396, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7921988690292694, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.464839551137592, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0340598218990515, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.9148628910404566, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.779387271234805, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9450712270916107, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.134724256441038, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.064042692884962, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.00543824794147596, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7363291719981375, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.021906438467794054, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5894871553676355, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.28856752174865324, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.0915666719447783, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3048621258258724, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6601105689427762, enabled: true}
+  - id: 9973
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4981959118150177, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.1685386468038199, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.392221766424304, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7921988690292694, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.464839551137592, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3644808015781655, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4345548931813787, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.7934194328162913, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.772128134260437, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.36783462370377895, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0188715193812659, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.00543824794147596, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7363291719981375, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.550679818492008, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.03198887266079939, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.49787901862259987, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.1819353588164143, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.5935774015720259, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6601105689427762, enabled: true}
+  - id: 9974
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.328616904123579, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8127187714338997, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.2181265938244103, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.397216415230993, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7690599906841847, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5631723867719766, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.452157133863091, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.410962398561479, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.134724256441038, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7152913054396284, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6964980836463064, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.18187064777934453, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.35257627568482, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9902357338952329, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7214101003295306, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9806524902284899, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9883991208090406, enabled: true}
+  - id: 9975
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.328616904123579, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.2917052600421024, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.2181265938244103, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.6869860045087774, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7690599906841847, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9510393632500787, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.452157133863091, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.891780724466077, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6226940665532354, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7152913054396284, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6964980836463064, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.3183471331399821, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.18187064777934453, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.4104720591745954, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.5950377410886551, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7214101003295306, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9806524902284899, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3382299633413606, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.4130895393365147, enabled: true}
+  - id: 9976
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4146512240652545, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.328616904123579, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.6247785444461373, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6117635874905745, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.0529189310534557, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.341752535188663, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.6120144111541292, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8276666643086927, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.756557229135448, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.7290277145694826, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7152913054396284, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.1658917954964754, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6207327596503334, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.35257627568482, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.8788087880802197, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.10523381606143845, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.1473478231589906, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.8243006675268572, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.3009257475244644, enabled: true}
+  - id: 9977
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4670951991998451, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.828977193496396, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.3169157814265247, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5644242573509075, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7690599906841847, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8615231488105048, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.452157133863091, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.307419539659418, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.931142387890523, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.4802910978541113, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6964980836463064, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.18187064777934453, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.6735630234204097, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5894871553676355, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.2594248642716819, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9806524902284899, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.7580129655355572, enabled: true}
+  - id: 9978
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.7193797618379265, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8220514564556183, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.701780984656165, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.40079493712780184, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.487060626681741, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5666525910426919, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4380390313228792, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.652956023389039, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.522387516684831, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.134724256441038, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7152913054396284, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6964980836463064, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.18187064777934453, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.4104720591745954, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5894871553676355, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.20902396952104163, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.0646422242159164, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7192695764614183, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.0260735272259798, enabled: true}
+  - id: 9979
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4794080380693098, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1551178648692377, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8127187714338997, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.10547396664995656, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8915774812880317, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7690599906841847, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.2497200487475282, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3744123121205916, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.410962398561479, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.134724256441038, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6395209802329763, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6964980836463064, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.18187064777934453, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.262152514574101, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.44343988710561605, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.04138035299811982, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9806524902284899, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.7580129655355572, enabled: true}
+  - id: 9980
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4670951991998451, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.828977193496396, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.104895575585151, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.224465425575187, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.232725436061015, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0195218771535899, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.452157133863091, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -5.048540833607337, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.134724256441038, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.4629601886875532, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6964980836463064, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.6316899405787113, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.254227141235724, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5894871553676355, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.21396605056362294, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9806524902284899, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.7580129655355572, enabled: true}
+  - id: 9981
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 1.7963440772617854, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7738044047015115, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.828977193496396, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.40079493712780184, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3936303095064875, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5666525910426919, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8615231488105048, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.452157133863091, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5756526500274515, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.134724256441038, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7152913054396284, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6964980836463064, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.23380926035315164, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.4145766691658945, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5156133315011133, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7214101003295306, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.5564191206243287, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.7822707202272434, enabled: true}
+  - id: 9982
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.076530688359065, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8220514564556183, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8127187714338997, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.40079493712780184, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3936303095064875, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7690599906841847, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5013523515272864, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.452157133863091, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.393235074296965, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.134724256441038, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7152913054396284, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.9738236843232488, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.18187064777934453, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.4145766691658945, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5894871553676355, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.15149608749658028, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.0646422242159164, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.7580129655355572, enabled: true}
+  - id: 9983
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.328616904123579, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8127187714338997, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.104895575585151, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3923605609853023, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7690599906841847, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5631723867719766, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.452157133863091, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.410962398561479, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8112415529510786, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.3294793832129578, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.0782550007794167, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.18187064777934453, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.4104720591745954, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5966398536908417, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.5844751778681672, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.3727892554033434, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.0260735272259798, enabled: true}
+  - id: 9984
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8709390530183505, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.5763308368513491, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.3095086291337964, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.0188042958804595, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7690599906841847, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.1223280050442204, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.3085480081291934, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.393235074296965, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.134724256441038, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7152913054396284, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6964980836463064, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.3387704293244094, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.35257627568482, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.6425170499310091, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.9615413369838981, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9806524902284899, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6950937910257863, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.6820820071413876, enabled: true}
+  - id: 9985
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.157406040901292, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.09540611909737343, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.0519191620537689, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9667935488885462, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.039188705255197354, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.4372912801802347, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9877844561733234, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.18627319641885975, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.0033476378601302453, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.2255473705922504, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9363848231012815, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4192037051578272, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.508951470960926, enabled: true}
+  - id: 9986
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.157406040901292, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.026848473382950995, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.0519191620537689, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9667935488885462, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8615231488105048, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.4372912801802347, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9877844561733234, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.18627319641885975, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.6579969685142215, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9363848231012815, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.7936243929702558, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.6464682140711706, enabled: true}
+  - id: 9987
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.157406040901292, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.026848473382950995, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.2155176638091216, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.0519191620537689, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.5588356797919116, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8615231488105048, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.7709881873456244, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.3874829828642676, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9877844561733234, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.18627319641885975, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.2255473705922504, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9363848231012815, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.508951470960926, enabled: true}
+  - id: 9988
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.058215145289930215, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.026848473382950995, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.0519191620537689, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.08506614250211397, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.1987617332598086, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.4372912801802347, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9877844561733234, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.18627319641885975, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2194040943410991, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.1894846938411328, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9363848231012815, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.0900234032261604, enabled: true}
+  - id: 9989
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.157406040901292, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.026848473382950995, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.0519191620537689, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9667935488885462, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8615231488105048, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.4372912801802347, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9877844561733234, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.18627319641885975, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.05273581934829907, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.2255473705922504, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9363848231012815, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.4386471239798855, enabled: true}
+  - id: 9990
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.157406040901292, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.48240700112913526, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.4002971354403666, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.0519191620537689, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.239371130975746, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7924943337156254, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.4372912801802347, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9877844561733234, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.18627319641885975, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7618330481921066, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.194767355061112, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.2255473705922504, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.11664035297992628, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9363848231012815, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.9746863864582851, enabled: true}
+  - id: 9991
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.157406040901292, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.13546157887765423, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.0519191620537689, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5081907007319639, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.536177816983066, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8615231488105048, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.4372912801802347, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9877844561733234, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.18627319641885975, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.4440491389506702, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.46853770641926684, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9363848231012815, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.454753201430817, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.610179141337489, enabled: true}
+  - id: 9992
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.157406040901292, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.31833658250668423, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 4.144121120855187, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.0519191620537689, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9667935488885462, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.937466505432913, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8615231488105048, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.4372912801802347, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9877844561733234, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.18627319641885975, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.7031469662622429, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.2255473705922504, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9363848231012815, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.508951470960926, enabled: true}
+  - id: 9993
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.157406040901292, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.026848473382950995, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.0519191620537689, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8956059885333749, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8703854246175462, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8615231488105048, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.4372912801802347, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9877844561733234, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.18627319641885975, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.9026038712948217, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9363848231012815, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.508951470960926, enabled: true}
+  - id: 9994
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.157406040901292, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.026848473382950995, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.0519191620537689, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9667935488885462, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8615231488105048, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.4372912801802347, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.11182893704795105, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.5640614109781947, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.2202859019248162, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.2255473705922504, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9363848231012815, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.178226046274469, enabled: true}
+  - id: 9995
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.157406040901292, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6294368842431827, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.0519191620537689, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8947963133640473, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3069051224093753, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1639791494990952, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.59046867479648, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.19397244223845944, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2503683297592998, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.18627319641885975, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.7414147472393751, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.6587787925473823, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.2255473705922504, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9363848231012815, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.508951470960926, enabled: true}
+  - id: 9996
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.157406040901292, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.026848473382950995, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8663541756095063, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.1778552948451044, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.7040881620972281, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.9934272669306126, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8615231488105048, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.7944343754970702, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.4372912801802347, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9877844561733234, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.18627319641885975, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.2255473705922504, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9363848231012815, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.3896066339660207, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.508951470960926, enabled: true}
+  - id: 9997
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.6403714157169826, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.026848473382950995, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.0032272594656986356, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.050060488566393335, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.024409824409861, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8615231488105048, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.439857404915535, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9877844561733234, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.009846869803961406, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.18452207104154347, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.307918364786393, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9363848231012815, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.073093314548308, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.8245906185977008, enabled: true}
+  - id: 9998
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.157406040901292, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.08774599920900755, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.0519191620537689, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9268066263052458, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.601001699014795, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7264677768752352, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.004998856762525, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.3828710653642142, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.576487211391735, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.18627319641885975, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.2255473705922504, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.325942211883532, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9363848231012815, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.508951470960926, enabled: true}
+  - id: 9999
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.157406040901292, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.026848473382950995, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.0519191620537689, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9667935488885462, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7257780908578946, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8615231488105048, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.059184233030099, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.4372912801802347, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9877844561733234, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.5850837142020987, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7445515438750009, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.0871693105971363, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.47621024975114945, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 3.3126917233751834, enabled: true}
 species:
-  - id: 0
-    best_fitness: 10
-    last_improved: 14
-    created: 0
-    members: [4600, 4601, 4602, 4605, 4606, 4607, 4608, 4609, 4610, 4611, 4612, 4614, 4615, 4616, 4617, 4618, 4619, 4620, 4621, 4622, 4623, 4625, 4626]
-    representative:
-      id: 4544
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: sine}
-        - {id: 1, kind: input, activation: identity}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: gaussian}
-        - {id: 4, kind: input, activation: gaussian}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sigmoid}
-        - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: cosine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 3.3396879408386977, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.9506862324855887, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -0.6845244750407287, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.30161656381816493, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.35114633394099304, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -2.6303626792414567, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.18216287993587454, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.2508229465722134, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.15706266653486234, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.9628919933726592, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -4.219997156502635, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 1.939460235303506, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.8023250121987542, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -1.256986972479142, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.5816584756526604, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.06248632977262808, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 1.3141641332299616, enabled: true}
   - id: 32
     best_fitness: 10
     last_improved: 41
     created: 17
-    members: [4627, 4628, 4629, 4630, 4631, 4632, 4633, 4634, 4635, 4636, 4637, 4638, 4639, 4640, 4641, 4642, 4643, 4644, 4645, 4646, 4647, 4648]
+    members: [9900, 9901, 9902, 9903, 9904, 9905, 9906, 9907, 9908, 9909, 9910, 9911, 9928, 9931, 9932, 9934, 9935, 9938, 9939, 9942, 9943, 9945, 9947, 9948, 9952, 9954, 9955, 9956, 9958, 9960, 9962, 9966, 9971, 9973]
     representative:
-      id: 4558
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: cosine}
-        - {id: 1, kind: input, activation: sine}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: gaussian}
-        - {id: 4, kind: input, activation: gaussian}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: sigmoid}
-        - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: sine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 3.888121253357619, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -0.5159422187735532, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 0.6877583900383111, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 1.646211241521979, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -1.2295623563774223, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.24552613864924683, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -1.9663320367657025, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 0.4515494018305608, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.8535247644397037, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 1.5993622715760822, enabled: true}
-  - id: 50
-    best_fitness: 10
-    last_improved: 40
-    created: 39
-    members: [4649, 4650, 4651, 4652, 4653, 4654, 4655, 4656, 4657, 4658, 4659, 4660, 4661, 4662, 4663, 4664, 4665, 4666, 4667, 4668, 4669, 4670]
-    representative:
-      id: 4573
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: identity}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sine}
-        - {id: 3, kind: input, activation: gaussian}
-        - {id: 4, kind: input, activation: gaussian}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sigmoid}
-        - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: cosine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 2.6035921552998125, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 0.4530785097373545, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 1.157178578309523, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 0.48275225864642746, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 1.854030990073776, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.2962195648811219, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -1.8242483884006115, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -1.5334948625771732, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.5104935118828995, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: -0.6248761032623671, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.23880574554423944, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -0.9731120073736239, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.9645043122702258, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 2.5467703296572743, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.8847326356959344, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -1.3431536082745215, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.5484932692075345, enabled: true}
-  - id: 57
-    best_fitness: 5.996579084997267
-    last_improved: 45
-    created: 43
-    members: [4603, 4604, 4613, 4624, 4671, 4672, 4673, 4674, 4675, 4676, 4677, 4678, 4679, 4680, 4681, 4682, 4683, 4684, 4685, 4686, 4688, 4689, 4690, 4692, 4693, 4694, 4695, 4696, 4697, 4698, 4699]
-    representative:
-      id: 4533
+      id: 9805
       inputs: 5
       outputs: 4
       nodes:
         - {id: 0, kind: input, activation: sigmoid}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: gaussian}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: sine}
+        - {id: 3, kind: input, activation: identity}
         - {id: 4, kind: input, activation: gaussian}
-        - {id: 5, kind: output, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
         - {id: 6, kind: output, activation: sigmoid}
-        - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: cosine}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: sine}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -0.6286118888941408, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -0.998181868989723, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.854966487622169, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 0.06554076305421014, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -1.5102509527075407, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.5328341382020753, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.22286152846455615, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.36359665692642207, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.1147680855970658, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 0.12404314582700016, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 2.677437415162381, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.8669583115067814, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.013355013438957508, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.7825115628724646, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 0.40536435363640444, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.8884149851711045, enabled: true}
-  - id: 64
-    best_fitness: 0
-    last_improved: 46
-    created: 46
-    members: [4687, 4691]
+        - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -0.9134598920358499, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 1.6398906112819784, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 1.305709202358229, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.3124000436387723, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.9654193027629485, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 0.2957896093245913, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.7182092875946674, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: -1.3019453831736116, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.13345484076929104, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 2.4219753419398597, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -0.11555780337398922, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.49787901862259987, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -1.264971380328976, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.7248202493409344, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.7244511113775223, enabled: true}
+  - id: 141
+    best_fitness: 10
+    last_improved: 86
+    created: 84
+    members: [9912, 9914, 9915, 9917, 9918, 9919, 9920]
     representative:
-      id: 4687
+      id: 9825
       inputs: 5
       outputs: 4
       nodes:
-        - {id: 0, kind: input, activation: identity}
-        - {id: 1, kind: input, activation: sigmoid}
+        - {id: 0, kind: input, activation: sine}
+        - {id: 1, kind: input, activation: cosine}
         - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: gaussian}
+        - {id: 3, kind: input, activation: cosine}
         - {id: 4, kind: input, activation: gaussian}
         - {id: 5, kind: output, activation: sigmoid}
+        - {id: 6, kind: output, activation: identity}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: sine}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 2.712405616302063, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -0.5192793534948812, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 1.736429060442715, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 1.330171840334535, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 2.602745330391671, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 0.12257950845059762, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.12645440310836475, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.3497675877733555, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.6863443525246988, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 0.9862982369946613, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.7587558674237999, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: -0.6964980836463064, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.8857794117131124, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -1.2663322268958552, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 3.677807724196273, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 1.2453642921773485, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -0.6984628018414163, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.5655849833572655, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 1.3538897824689222, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -0.9239913571218632, enabled: true}
+  - id: 151
+    best_fitness: 10
+    last_improved: 92
+    created: 88
+    members: [9922, 9923, 9924, 9925, 9926]
+    representative:
+      id: 9828
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: sine}
+        - {id: 3, kind: input, activation: identity}
+        - {id: 4, kind: input, activation: gaussian}
+        - {id: 5, kind: output, activation: identity}
         - {id: 6, kind: output, activation: sigmoid}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: identity}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 2.0685552389810793, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -0.1771332384686637, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 0.577087586546583, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -1.6211062141138717, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 2.2841338196958887, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.8108361699889073, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -1.0361283260588847, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.30169906489764675, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.23240925379652788, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -0.7750115439175587, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.5970068692706991, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 0.4758416531469911, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.3941028755520569, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 1.0277554388913581, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 3.9119472519961977, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 2.850041642289427, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.3775907022036121, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -1.9977220274318128, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.2865545716904044, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.6961327563518342, enabled: true}
+  - id: 155
+    best_fitness: 10
+    last_improved: 94
+    created: 93
+    members: [9927, 9929, 9930, 9933, 9936, 9937, 9940, 9941, 9944, 9946, 9949, 9950, 9951, 9953, 9957, 9959, 9961, 9976, 9979, 9985, 9986, 9987, 9989, 9990, 9991, 9993, 9994, 9995, 9998, 9999]
+    representative:
+      id: 9831
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: sine}
+        - {id: 3, kind: input, activation: identity}
+        - {id: 4, kind: input, activation: gaussian}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: gaussian}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: gaussian}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 164
+    best_fitness: 8.750622197702729
+    last_improved: 97
+    created: 96
+    members: [9963, 9964, 9965, 9967, 9968, 9969, 9970, 9972, 9974, 9977, 9978, 9980, 9981, 9982, 9983]
+    representative:
+      id: 9844
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: sine}
+        - {id: 3, kind: input, activation: identity}
+        - {id: 4, kind: input, activation: gaussian}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: gaussian}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: sigmoid}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.043129303487651136, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 2.828977193496396, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.40079493712780184, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 2.5876275380494413, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 1.3430749572184766, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 1.9148628910404566, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -2.452157133863091, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.5750154472947588, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 1.134724256441038, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.7152913054396284, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: -0.6964980836463064, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -0.4229002166480124, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 2.35257627568482, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.5894871553676355, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -0.07531075432103296, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -1.8116811318133923, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 1.7580129655355572, enabled: true}
+  - id: 165
+    best_fitness: 10
+    last_improved: 98
+    created: 96
+    members: [9975, 9984]
+    representative:
+      id: 9833
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: sine}
+        - {id: 3, kind: input, activation: identity}
+        - {id: 4, kind: input, activation: gaussian}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: gaussian}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: sigmoid}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 2.076530688359065, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.8220514564556183, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 2.828977193496396, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.40079493712780184, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 2.3936303095064875, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 0.5666525910426919, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.8615231488105048, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -2.452157133863091, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -4.522387516684831, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 1.134724256441038, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.7152913054396284, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: -0.6964980836463064, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -0.23380926035315164, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 2.4145766691658945, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.5894871553676355, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.7214101003295306, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -1.0646422242159164, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 1.7580129655355572, enabled: true}
+  - id: 177
+    best_fitness: 4.297536131056311
+    last_improved: 98
+    created: 98
+    members: [9988, 9992, 9996, 9997]
+    representative:
+      id: 9837
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: sine}
+        - {id: 3, kind: input, activation: identity}
+        - {id: 4, kind: input, activation: gaussian}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: gaussian}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: gaussian}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 3.157406040901292, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.026848473382950995, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.0519191620537689, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 0.9667935488885462, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.8615231488105048, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 2.4372912801802347, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.9877844561733234, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 0.18627319641885975, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -1.2255473705922504, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.9363848231012815, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 2.508951470960926, enabled: true}
+  - id: 179
+    best_fitness: 0
+    last_improved: 99
+    created: 99
+    members: [9913, 9916, 9921]
+    representative:
+      id: 9913
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sine}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: gaussian}
+        - {id: 3, kind: input, activation: cosine}
+        - {id: 4, kind: input, activation: gaussian}
+        - {id: 5, kind: output, activation: sigmoid}
+        - {id: 6, kind: output, activation: identity}
         - {id: 7, kind: output, activation: sigmoid}
         - {id: 8, kind: output, activation: cosine}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.42794972541174847, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 2.4537487495678407, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 1.4677700046104665, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 0.537122531626651, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 1.6795255279807701, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.2476639496707529, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.889151460283049, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -2.2747461501944923, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: -1.3702433584373321, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.9548162357004695, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -0.061427241180280645, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 3.021514304183794, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.8410606931588164, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.7731915030324967, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.48829691094512356, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 1.5627149059692276, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.1548623785889438, enabled: true}
+        - {innovation: 0, source: 0, target: 5, weight: 0.5317300052782468, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -1.0189395975308835, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 2.7126279094716557, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.5404802964631301, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 2.7104829785635145, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 0.9200261336232294, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.7724076413065852, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 1.2637354254600421, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.21246194964445317, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 1.915444068250005, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.7964806118049329, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: -1.0633094029685797, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.4852572145254852, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -2.334990481894736, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 2.388169486056622, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.4263065593439094, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -1.0878139568701086, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.042211498256898156, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 1.8079236697323844, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.27930747521703614, enabled: true}
 champion:
   fitness: 10
   generation: 14
@@ -3744,4 +3864,57 @@ history:
   - [43, 10, 1.0607954530322379, 2.230735198684272, 0, 4300, 8, 6, 20, 0]
   - [44, 10, 0.9147058821276032, 1.8949992759616872, 0, 4400, 6, 6, 20, 0]
   - [45, 10, 1.3218853900656813, 2.2513841591913883, 0, 4500, 5, 6, 20, 0]
-# checksum fnv1a64 a1e8d01bfc18bdd8
+  - [46, 10, 1.3161896929648282, 2.2804622160413706, 0, 4600, 5, 6, 20, 0]
+  - [47, 10, 1.781175575110926, 2.422946324209269, 0, 4700, 6, 6, 20, 0]
+  - [48, 10, 1.6657789749621716, 2.614850631840068, 0, 4800, 5, 6, 20, 0]
+  - [49, 10, 2.4185164165263386, 3.1710098556206967, 0, 4900, 9, 6, 20, 0]
+  - [50, 10, 3.079161157490059, 3.4057814067298127, 0, 5000, 8, 6, 20, 0]
+  - [51, 10, 2.7550167442170124, 3.6105012445490594, 0, 5100, 6, 6, 20, 0]
+  - [52, 10, 2.5176463126196116, 3.4690347435953397, 0, 5250, 5, 6, 20, 0]
+  - [53, 10, 2.648575362978134, 3.4404439829129223, 0, 5304, 6, 6, 20, 0]
+  - [54, 10, 2.297611538954502, 3.18769745315948, 0, 5400, 6, 6, 20, 0]
+  - [55, 10, 2.6264610466054314, 3.3663101933290394, 0, 5500, 8, 6, 20, 0]
+  - [56, 10, 2.9426224076825487, 3.6271659647474697, 0, 5600, 9, 6, 20, 0]
+  - [57, 10, 2.442664175652197, 3.2706768822596444, 0, 5700, 10, 6, 20, 0]
+  - [58, 10, 3.1507201813332997, 3.7773047534525848, 0, 5800, 11, 6, 20, 0]
+  - [59, 10, 3.1774016955648094, 3.7579958271981977, 0, 5900, 10, 6, 20, 0]
+  - [60, 10, 3.400622007136203, 3.808350545010881, 0, 6000, 8, 6, 20, 0]
+  - [61, 10, 2.7890519941049887, 3.5560075534326394, 0, 6100, 10, 6, 20, 0]
+  - [62, 10, 3.1128200222315496, 3.8467901124980424, 0, 6200, 8, 6, 20, 0]
+  - [63, 10, 2.65709407271412, 3.907682577954953, 0, 6300, 9, 6, 20, 0]
+  - [64, 10, 2.8406230578550535, 3.6573018495991336, 0, 6400, 7, 6, 20.01, 0.01]
+  - [65, 10, 2.8622094650271617, 3.7112045589132197, 0, 6500, 7, 6, 20, 0]
+  - [66, 10, 2.0530465558930047, 3.2186325471549426, 0, 6600, 9, 6, 20, 0]
+  - [67, 10, 3.504038975122013, 3.6341925407818723, 0, 6700, 8, 6, 20, 0]
+  - [68, 10, 2.5998867744068854, 3.4467752513829693, 0, 6800, 10, 6, 20, 0]
+  - [69, 10, 2.164776165795677, 3.195195773322193, 0, 6900, 4, 6, 20, 0]
+  - [70, 10, 2.5391665180708967, 3.4273607359479503, 0, 7000, 9, 6, 20, 0]
+  - [71, 10, 2.694358219806118, 3.503205235672915, 0, 7100, 4, 6, 20, 0]
+  - [72, 10, 2.609585338744409, 3.634885739666564, 0, 7200, 9, 6, 20, 0]
+  - [73, 10, 2.4907782022777045, 3.2912172908798, 0, 7300, 6, 6, 20, 0]
+  - [74, 10, 2.3673575259884583, 3.5028455651704635, 0, 7400, 7, 6, 20, 0]
+  - [75, 10, 2.773888341676852, 3.2950686546225154, 0, 7500, 11, 6, 20, 0]
+  - [76, 10, 2.276189560815185, 3.426329531938125, 0, 7600, 10, 6, 20, 0]
+  - [77, 10, 2.5693052432934937, 3.325020195127159, 0, 7700, 10, 6, 20, 0]
+  - [78, 10, 2.651394481532031, 3.4094370088198045, 0, 7800, 7, 6, 20, 0]
+  - [79, 10, 2.9012588154210137, 3.8055347514626914, 0, 7900, 7, 6, 20, 0]
+  - [80, 10, 2.8827621431352486, 3.7074231539564657, 0, 8000, 8, 6, 20, 0]
+  - [81, 10, 2.9807615839577988, 3.85644300376477, 0, 8100, 8, 6, 20, 0]
+  - [82, 10, 2.730431167436508, 3.5990511317977654, 0, 8200, 5, 6, 20.01, 0.01]
+  - [83, 10, 2.868451478102458, 3.7045666731839453, 0, 8300, 6, 6, 20, 0]
+  - [84, 10, 2.530517386397881, 3.6380717823730357, 0, 8400, 6, 6, 20, 0]
+  - [85, 10, 1.9802216255422322, 3.3301228804171106, 0, 8500, 9, 6, 20, 0]
+  - [86, 10, 2.2292787190115706, 3.334843906897752, 0, 8600, 6, 6, 20, 0]
+  - [87, 10, 2.6923395817251135, 3.3455751905200835, 0, 8700, 7, 6, 20, 0]
+  - [88, 10, 1.9656418495415426, 2.798493258977312, 0, 8800, 8, 6, 20, 0]
+  - [89, 10, 2.4123649349101424, 2.89113686138714, 0, 8900, 9, 6, 20, 0]
+  - [90, 10, 2.9720424473951135, 3.5511820592867407, 0, 9000, 5, 6, 20, 0]
+  - [91, 10, 2.7254954627846013, 3.3964490500204896, 0, 9100, 6, 6, 20, 0]
+  - [92, 10, 2.4892172555757544, 3.2177722218663622, 0, 9200, 4, 6, 20, 0]
+  - [93, 10, 1.9587980766439685, 3.0617662436823787, 0, 9300, 11, 6, 20, 0]
+  - [94, 10, 2.6280068396523744, 3.4376146354860517, 0, 9400, 8, 6, 20.02, 0.02]
+  - [95, 10, 2.327334867214533, 3.251601357190059, 0, 9500, 7, 6, 20.05, 0.04]
+  - [96, 10, 2.4662060122828664, 3.373541954931043, 0, 9600, 13, 6, 20.01, 0.01]
+  - [97, 10, 2.1595795006613696, 3.386518921215206, 0, 9700, 14, 6, 20, 0]
+  - [98, 10, 3.0852904689718614, 3.640720629465625, 0, 9800, 12, 6, 20, 0]
+# checksum fnv1a64 27a10d139ee65745

@@ -1,5 +1,5 @@
 taugait_checkpoint: 1
-generation: 47
+generation: 100
 inputs: 5
 outputs: 4
 config: |
@@ -48,1105 +48,17 @@ config: |
   input_activation: sigmoid
   output_activation: sigmoid
 
-rng: 13656265938688995814 18280719508896020954 18005241228754366736 16397841414815694358 14011422494743310279 5215428616608284437 3114335079508506418 13590343421847741532 8108908046022715857 8648214939672080453 11270547372977446424 16733015515734250419 6415446999346407 11040091608577795438 14997808180618329479 8252503144134748246 5217409443330325940 15502312176895538056 8914588429634245043 12040067011886468700 7077858164658326670 6383266954141985070 7893072599489922826 16762319246636291193 7408622735132892548 18348083582544742241 16477695289387146856 5888156783093890790 5512763414095733711 3056832542151253905 8017018549343746376 2702071198816674825 1151739476223213493 1558201365302003671 15263556705327319092 2534505998396146084 8130355072236530853 4543497063280286210 2598173350206461219 9028758071353416957 8553118326831903492 16665871031253824412 2098105199579492090 14842266673917689559 12480559786546838853 6577429091575664669 7884693919446483283 11679282728546462536 10104222236966822864 10370112104586408847 2953688876143897480 8300433139048864443 15749426861647186534 13202923204050842678 7567279625254900785 7603891855769671618 1593263358646178555 13773191062824476032 4204411520286257992 5719191941787019686 460725008919979575 6992237218076105016 12657162619787413359 6432181756741728241 4752004817554555879 6534437513447688331 1185581581737924242 3750545659586659499 9199648512712085731 1955064103161199436 8774909929339839909 17828983954964604012 703987763473056159 15885661289844731801 13418878531661235886 15590346931823243229 10564791576410635706 11054245557877842462 16892832207980317804 12559766628979198490 7858981210339373593 16668938359841825390 376552586667943822 904517246513277741 17280367781866527418 8382062036381910832 17329817738175898238 10233199776854886835 12099310052077410257 16818734332173040298 9163785795282531526 11103105964060244756 14409770722920887357 11607894048057079360 11817216792109248710 9447986236240907242 13730054828020694067 11623253279856839722 15921243230104881563 13921266512831662321 327722617453901500 13998070602929578837 2659891362065372909 2886859528979805072 8986556937873646846 3512615352752878226 10295833028664810802 2146639643852645918 261252819517713215 9991662972863579064 6627499454102093405 10932325114735598206 11856704588676587374 6260413031805792095 7612214761377967990 14131536673713998121 8594092750918064030 7720835927656440557 10563960021815673246 11312724475258944463 8027966586090865262 3935963026573145837 6433484416514606435 16973035690600291750 17939002674627010184 8355854993825738841 2649276591809326555 13417665833490981544 4843475887130145811 9975361811096221741 9491085147960586422 7282434979193947966 17946998455988418913 12641125599355605287 7803548399531339538 12469260758496471032 14362990637801506203 1270271693765007338 1164509313716441393 3831155926135383691 18203159755601177000 13958343330048082625 16869926035789413572 16819248051686823760 6893394928813260933 16148207197549772701 5092211184078637964 5404619950772631843 3048576230071944743 5617615221588064680 2638282349068717738 7326798910121225865 17968275485478058188 16082970820280261134 9146705338298172783 7183425637355286200 10742983892205498254 16360448897687011932 2099207371486759740 13568834589826210829 9540358069695181761 2408279876757933723 18166335487927488708 18314851330160042705 2404534175755898372 3147124430378904175 9731274486158680787 5895461321269712615 4428127989252860656 13580412590107785781 7038583763378758017 7910010591319481469 14563002512722075236 8650927713756289711 5022738032999730123 7427453021198960759 1534951806542627033 16872038067927771586 7284327674052314369 6170262752675153261 16101824026303699238 14765662407692383516 17988435572319333605 6287365950302726262 3362048812436809778 15416588385796312937 5605027112954249857 18104524818337375978 12045252437650301275 13401532214917236648 5837311842845632840 15247825978111168255 13933133891157826438 5807080274919844910 3567628899119036942 9550813742131214637 14787011938706439051 6050647094728103629 11731895724591399575 14183842905463737149 15756178381037562139 11490788841455634837 18377796672136675912 7025892144236646126 16973112706688541310 1210164764060680992 11306436314232820251 17746525130044433875 2502549268083863355 10553374102127937424 17211868780637974193 10091839530902661891 11879274035711871884 756105369819184159 15183577787970841095 11014433757347615134 13834499403423901580 16972589219768166857 12674841556853780542 7871859587018499089 15724933145596898666 16465836799777371285 5751599903777833110 12768316923199296184 1379293181310058384 9699815140571548910 6534598059387266082 2760141970706169750 4340784554043130714 14566067416337838900 6000036432245541065 14235450098455935941 16461987364896267914 6083927998575211720 15604505567817822615 2988878992875518523 432694585028008239 14931960577385768322 13206335763719966001 1407376291253131247 7631090294252248487 13560621064853172282 14209787678155606287 4648384592893093519 5746082016667470513 10986023357674972185 6994119356946004734 4969322713003836142 10963678839526220043 8935702474879108585 14249743635841038356 3993803689426671747 13016157993248580363 9223643302661472993 2542042458842203959 16603408136088346494 1638054048864995838 15941331463657782904 4688741663204449726 12042129661094410510 14581048504047983282 14605521630078602461 12228492472723258398 9553405762189545797 15916098189139872520 710067376430624190 4380493069261138981 14439554090830916620 8982838111252509338 5986044474365988088 11592875673733203458 15212161562106278594 2691536923846996489 15692812358762539627 14953838546662401166 9033631658526914571 10475652054275138234 4313811599912617493 11487815170418262628 15575210740217298961 10818172545198649239 15258206489507315880 9698994711536646741 10003722644219111308 2681409010847159058 11432792792035936368 7451502546578837427 17936713927480370374 6481285363027012416 9829276732165364257 16107499356848775320 14170379152217865571 585309853352341376 6842803732997540672 9872599937925348234 9881625492891320037 3062164425830260570 16638011102934414813 13470668174458871981 16574503045381375820 11559851868016267867 6950116779133342206 3368232716678081743 1766851168121865264 9678650360216244599 17145147277938916272 16747320593236106503 4724146626192115830 15861673436177352036 12016274453724152140 13683758228218198047 5791555923752752715 98
-next_genome_id: 4800
-next_species_id: 66
+rng: 8289142741660184796 328789688700451923 16797846785455726848 8350264110770996280 9996386694219714641 5477153201641160102 18286322838441721525 12033796360956070601 395807356446332861 6360966516328201405 8398440215010690529 7197600986162639112 16330486908525281450 14934156179618768054 15307831096088298587 10062309260965633417 16682586996546694316 288771224433406715 2584197763362623129 15569358257362720665 1243833130027420470 14466010970465650861 9924699934876113149 8587226515568966073 7618623504041617706 1116934162333334454 9766967322372386442 5694158792913388986 6785019949123160619 911083914177143858 17274944563832836414 5914890225492942004 9249538942193802139 17501682240902684990 6575253727473770930 4850335437942926186 2093650033431442530 9572319872890375911 3361515502940831445 14069233379831661245 17449702253702872705 11544519353857147733 3304546324514170604 7741897535171808666 1336225605602385478 8869477769329893165 5122638722667102989 18355219554882340383 18343125794859388922 7427108350330389081 9257230781647838227 1640084179134163684 18393930834581992583 129395172426519111 8068831220240957619 5713355568521491987 11269623058060985723 18087961429802633567 5074024779332826122 7529613351635474453 8491692564133682661 10244368697236312381 11803789031072503090 7240383824088425859 6341324510010607790 3447055698092673297 10917180187016977573 10181513503337649544 4072904800458842281 8414444124486478274 15480954612659466763 1134507834967812836 9851657923719294374 1042745071439254628 8052672469856455666 536087591708565080 7070804220007745216 8944090057498948686 720982124269708599 7083118027680067244 3289187530312381153 8127833430535610572 5264626995645704948 14400826017239449916 17583352129929087849 11745121006453743390 12295155600235452346 15125849176203916106 12765477466106528157 2198747151520863656 12338228053544097882 8239552015797166003 4297684691981529276 14463807706239421197 14820642518572334452 17556613082855821474 3812519710912706545 9143753068329348769 3580630892544208689 5645537187638036202 13561776908650550093 17747966794742326601 13124814384295384468 3476307742964671426 7632008787298777763 15822270521205859292 4214916899669074332 10080168761484698123 16714245282353928286 1963123880109439980 16471418106639750660 1808201454502593479 17257528781598090681 4287810643511016816 9933748385684976487 17844993701590964247 18184312081393442622 6058558944381757588 7718541306212610077 6228805303985888632 5306695201708985509 18041081508820003429 7739337985236486195 17578642652038362360 4033318485737656945 5849285397004242076 6244514709165741103 2121725545129666831 16719101920908439239 5790579933835460130 9693826342925782332 8824316601481621239 8313237264485042326 6287096155298496810 13118776318886698256 10167652073271891825 8198154721095710685 11790078341932212421 4369821706672806062 15017429342832704949 14453812642264678531 13666836233042941397 15630024943864295773 1155747477716526031 7523882693062524419 6919366298613397967 16134859720852523085 2499735146399906933 13844028460393404687 9436540139625729778 9278650715862914040 6442517299754287104 16012139337695710507 12842774129323963462 4497452526445950092 2251137080071825654 4602791506249986809 1537509199360346267 1131882386040335275 2996534112932680230 2217018361588539354 1016129293205129210 2390231338492882303 10647103511444947660 18218887086035363708 12095569530166143946 1321558237984902078 15886803026280337984 1021617161609953684 7085507706652479720 3994412299449565345 17139502840401228453 472865270191608368 14289890610584701543 12303420930506250273 8153238755793004653 10552931162239116963 973810319948931308 14202490042856694061 2532011060391176288 9592449336421801254 8909257568856005352 320406644447680218 5504519610006876738 16319038817337382100 17995736097748269744 13324175290122630529 17806944038811068578 15045938645005690153 3314421893100870922 16863424532669555510 4793037036927745441 95446481458918961 15471589340744961131 18184568295586925110 14582603105814049421 2856397805257126811 16454822757652860233 9041547204896165669 14959944549614563987 16301745988333992134 1192874463434014172 5408970795694821116 15772147599860506910 18371499532192899330 7906003991708154935 17562768872962716824 3250126694661679695 749104298218684390 11796765831293102053 8593423791389789502 8203527435977940950 9409000954483862452 12769727987178459988 17312329058864157511 16281536190248798240 11244506166970091890 5189066699884102937 16995310801619712841 7669221381786362737 6538311561719154704 1043405886501628649 4253074418772019835 4843771520864205427 14811666043956923434 6841998726228809202 11970594901248049159 5966234216998906314 17757373824413794793 14161392278712764284 1576435960519853547 6727472678547769765 971063102858096797 11375539297084448916 17185116287550238008 14274028019809970664 4277956404908631092 3454453216900578270 16120729696747240962 2484252376648013461 4099708117835649615 15086128323397190238 1696581226321665935 17548499410348690990 11727482736886982454 3137116979804768314 2599814292255226967 17515243502770126584 9340882198545429905 12485201468649543094 15672507794627739327 11513066448446597259 13673102721625512476 749850147261445061 16006748672249041566 4330962728497550901 16471292302563783935 10624039070560772048 5568989471299437508 2600756459585245602 9052982665638439156 12641040687529712170 436849321900179021 2714654082144497562 1192127542307412361 8450959222485397805 9293788425238338387 3890672309311738218 6377135051225797804 5046374280506797748 9197156961047443191 2980979559846121101 15094895709704698966 16119535695792324828 165549393612274651 17218759579045240327 1879160085313921162 7190077283815328807 5461185489128013611 13288864820612394611 8487423906480030713 7945524582774128948 2500329598724611996 12358560816151023467 5981951119804991210 15466423766948791238 16814858286974825820 16084324506162707069 2147975928449920218 3988028809687722692 7315118685113878239 6178852058035519049 6860147838764796721 5555926282523454451 14537257749324100072 17053177113340424725 7783698676081723496 15962536404488256276 964820089138401433 9727021074597277583 17477470442661155585 16793428681408910622 3084518658837169721 7099905688510529331 15661095198355246616 8271954707506879743 2923181847278601468 11818069720326257029 1958163482378830569 17763141346925113714 9478015417444293709 4053502452189687960 217
+next_genome_id: 10100
+next_species_id: 182
 threshold: 6
 innovations:
-  next_node: 12
-  next_innovation: 26
-  connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [0, 11, 24], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [2, 9, 20], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19], [4, 10, 22], [9, 5, 21], [10, 8, 23], [11, 6, 25]]
-  splits: [[0, 6, 11], [2, 5, 9], [4, 8, 10]]
+  next_node: 15
+  next_innovation: 32
+  connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [0, 11, 24], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [2, 9, 20], [2, 13, 28], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [3, 14, 30], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19], [4, 10, 22], [4, 12, 26], [9, 5, 21], [10, 8, 23], [11, 6, 25], [12, 7, 27], [13, 6, 29], [14, 7, 31]]
+  splits: [[0, 6, 11], [2, 5, 9], [2, 6, 13], [3, 7, 14], [4, 7, 12], [4, 8, 10]]
 genomes:
-  - id: 4700
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.9506862324855887, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.47354990059259344, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.787472851464386, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.8242483884006115, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.18216287993587454, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.22286152846455615, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9628919933726592, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -3.286986266891111, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.6027608019740969, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6787001454623576, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5716899370622579, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.41223584627965937, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.612646493120186, enabled: true}
-  - id: 4701
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.47354990059259344, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0430723069720742, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.4171688371821478, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.826350930596292, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9228437287978346, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.06247805357417041, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.44694487009864914, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.219997156502635, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.9876417663430508, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.4413905518505724, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.1842453292549289, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.21634208215843892, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9248331204982707, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.3919624632355452, enabled: true}
-  - id: 4702
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.9252931118414227, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.9506862324855887, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6575568740461145, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.71162016773089, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.021866386036725804, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.04845191128633275, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.14518593669842783, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.14430978615203593, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.06008863970797096, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9628919933726592, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -3.286986266891111, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.6027608019740969, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6787001454623576, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5716899370622579, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.41223584627965937, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.41455069247359133, enabled: true}
-  - id: 4703
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.2132061871067803, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.0575054492710294, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.2773896860967019, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.6283571427132464, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.71162016773089, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.38545585300543994, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6724294082235396, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.06008863970797096, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.0138613436261967, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -3.5393846317906976, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.82908736703256, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.3967172066858409, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8077774158758055, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3858373702160605, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.41223584627965937, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.612646493120186, enabled: true}
-  - id: 4704
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.60455724881441, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9553543988047158, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.140441770895151, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6307493670070701, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9685931419309061, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.02898179837147169, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7778481790845847, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.35114633394099304, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5023368906907617, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.07245031931193263, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.31060749973345236, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.44694487009864914, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.282544134958557, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.315241396212066, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6129977701565913, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.2135630900590024, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.31948116751452715, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.06248632977262808, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.837107367302412, enabled: true}
-  - id: 4705
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sine}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.172879315947093, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.3068135955721554, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.0019083297731730675, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.4142253582719553, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.42866701366492627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7778481790845847, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.3546866734870275, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5023368906907617, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.1971563437804629, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.19282286258310405, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.31060749973345236, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.44694487009864914, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.6321373751968582, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.055317953505557, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.016232015249634246, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.2135630900590024, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7462003551800889, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.06248632977262808, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.837107367302412, enabled: true}
-  - id: 4706
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.4406059214689573, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.2875801216090566, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8420579280323925, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1300546820166084, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.826350930596292, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9228437287978346, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9187346979095632, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -3.4250109657427603, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.6027608019740969, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.0949395773404699, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8077774158758055, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.42372163354275966, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.6723062817791121, enabled: true}
-  - id: 4707
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.288445346704168, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.140441770895151, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9685931419309061, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.42866701366492627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7778481790845847, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.35114633394099304, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5023368906907617, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.07245031931193263, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.31060749973345236, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.44694487009864914, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.92826389541297, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.315241396212066, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.016232015249634246, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.5067488951532835, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.39817429281796346, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.06248632977262808, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.837107367302412, enabled: true}
-  - id: 4708
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.60455724881441, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.3178451014523005, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.1879494876408154, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.42866701366492627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5967126618693923, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2119683056712174, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.8966887254514395, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8894774029091796, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.48608145898434385, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.4566648904807292, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.44694487009864914, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.219997156502635, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.315241396212066, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8023250121987542, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.2076341897937894, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.31948116751452715, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9248331204982707, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.837107367302412, enabled: true}
-  - id: 4709
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.60455724881441, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.9740858066463265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9685931419309061, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.42866701366492627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7778481790845847, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.35114633394099304, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5023368906907617, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.2432391136951781, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.07245031931193263, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.31060749973345236, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.44694487009864914, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.282544134958557, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.315241396212066, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.016232015249634246, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.5581026577282309, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.31948116751452715, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.06248632977262808, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.97534557458473, enabled: true}
-  - id: 4710
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7535957242968123, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.725724820442847, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.47354990059259344, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.787472851464386, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8282417764387502, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.8242483884006115, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9228437287978346, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5596720038327387, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.12665421454093295, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -3.286986266891111, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.6170721949443874, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6436609033797192, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.3640208698885135, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.28465621424463483, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.6723062817791121, enabled: true}
-  - id: 4711
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.60455724881441, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.0802364125954722, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9685931419309061, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.42866701366492627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.742094569614136, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.35114633394099304, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5023368906907617, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.07245031931193263, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6306062842406357, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.44694487009864914, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.282544134958557, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.315241396212066, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.016232015249634246, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.2135630900590024, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.4814718468572025, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.06248632977262808, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.6097196410810977, enabled: true}
-  - id: 4712
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.7744070091376862, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5329448520549913, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.47354990059259344, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7271679880571468, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.826350930596292, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8237380159901552, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.16822359799677483, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -2.985956632329743, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.2563199854234697, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.32773620655460906, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.36741374865480975, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.28465621424463483, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.6723062817791121, enabled: true}
-  - id: 4713
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9237309081398668, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.47354990059259344, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.127026339513644, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6169396473754307, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.826350930596292, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.14518593669842783, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.06008863970797096, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.46249939492852554, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -3.4250109657427603, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.82908736703256, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.11469728413403257, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8077774158758055, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.8157548970723438, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.28465621424463483, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.2781903297478765, enabled: true}
-  - id: 4714
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.084867890158971, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.140441770895151, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.3988345361418797, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.47354990059259344, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.71162016773089, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.38545585300543994, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.14518593669842783, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.07245031931193263, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.6857425729016146, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.44694487009864914, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5388288036246953, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.315241396212066, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6787001454623576, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4755643230973967, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.8157548970723438, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.41223584627965937, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.829073484607442, enabled: true}
-  - id: 4715
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.2132061871067803, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.2971636326728606, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.2773896860967019, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.3984282734436685, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6616402397550978, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.71162016773089, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.09351527808048221, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5618359335247936, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.06008863970797096, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.04204767096368586, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -3.5393846317906976, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.2488035911206428, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6787001454623576, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8077774158758055, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.8739784304808782, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3016865751437172, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.612646493120186, enabled: true}
-  - id: 4716
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.797979924999988, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8201414235288405, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.07286609488008833, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.42866701366492627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7778481790845847, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.35114633394099304, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9326962316036915, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.05224436354594046, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.2270754344375558, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9577594663277618, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.315241396212066, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.016232015249634246, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.2135630900590024, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.13252568512686197, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.06248632977262808, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.6723062817791121, enabled: true}
-  - id: 4717
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.2132061871067803, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9426859009380522, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4829209148484838, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.1879494876408154, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.42866701366492627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4524790656022805, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.38545585300543994, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.14518593669842783, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.48608145898434385, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.2353370328563609, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.04204767096368586, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.219997156502635, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.82908736703256, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8023250121987542, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.4627636169526962, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5468371927994687, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9248331204982707, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.612646493120186, enabled: true}
-  - id: 4718
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.60455724881441, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9424097315541444, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.140441770895151, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9685931419309061, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.49709966632392094, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7778481790845847, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.35114633394099304, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.4276969551530403, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.07245031931193263, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.31060749973345236, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.4795810582016687, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.282544134958557, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.315241396212066, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.11954753542255811, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.2135630900590024, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.31948116751452715, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.06248632977262808, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.344117714278366, enabled: true}
-  - id: 4719
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.60455724881441, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.578958829813836, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.14949447525759, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.20677521165228385, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.42866701366492627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.35114633394099304, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5023368906907617, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.7037409024414731, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.12665421454093295, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.282544134958557, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.617270419185067, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.016232015249634246, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.2135630900590024, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.31948116751452715, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.28465621424463483, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.6723062817791121, enabled: true}
-  - id: 4720
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.4181881489771007, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.05074497917040105, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8070352915273296, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.42866701366492627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8803294014327471, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.19578499566962343, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5023368906907617, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.14518593669842783, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.28784286780033064, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.31060749973345236, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9321022668675537, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -3.5393846317906976, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.315241396212066, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6787001454623576, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8077774158758055, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6451958445452265, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.838221924135609, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.292821565112852, enabled: true}
-  - id: 4721
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.6171933403724692, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.9506862324855887, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8293751697434555, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.060451997005732, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.47354990059259344, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07372862794855584, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.8242483884006115, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9228437287978346, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.564843813506126, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.5979253713186801, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7698249214733743, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -3.635813966819399, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.6027608019740969, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6787001454623576, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9590336578124092, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.28465621424463483, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.5365298982701858, enabled: true}
-  - id: 4722
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.3652385794248471, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1441883684217318, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.9506862324855887, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8499370020564785, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.787472851464386, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.14855323153492705, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.8256352959860174, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.18216287993587454, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.9190265847797545, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9628919933726592, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -3.4250109657427603, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.6027608019740969, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.11469728413403257, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5716899370622579, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.28465621424463483, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.6723062817791121, enabled: true}
-  - id: 4723
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.1852315605351875, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9426859009380522, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.061966958019407714, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.1879494876408154, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.42866701366492627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.4044211704838491, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.35114633394099304, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.1133845053435865, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4862876375609315, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.48608145898434385, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.4566648904807292, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.44694487009864914, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.219997156502635, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.9876417663430508, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8023250121987542, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.1842453292549289, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.2377094358702572, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9248331204982707, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.9499592816813927, enabled: true}
-  - id: 4724
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.0438968179046107, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1359123437173382, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3595894477353605, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.787472851464386, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.775517135149034, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.4245839921426413, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.18133166435367387, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.22286152846455615, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9628919933726592, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -3.286986266891111, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.3019034490366759, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6787001454623576, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8136664751444127, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.016256921752962394, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.5449072712366985, enabled: true}
-  - id: 4725
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.60455724881441, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8337444200068128, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.2217430874558444, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.42866701366492627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7778481790845847, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5023368906907617, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.6864040031147238, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.12665421454093295, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.20008225528017576, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.6027608019740969, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.11469728413403257, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8077774158758055, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.31948116751452715, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.2673689369598323, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.6723062817791121, enabled: true}
-  - id: 4726
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.21185471139867773, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5897949552891562, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.061966958019407714, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.6943872364674069, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.42866701366492627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6360543743609657, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5765583578534217, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.1133845053435865, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.22286152846455615, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.4566648904807292, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.44694487009864914, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -3.286986266891111, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.9876417663430508, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6787001454623576, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.5716899370622579, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.41223584627965937, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.9499592816813927, enabled: true}
-  - id: 4727
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.6805117809928838, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.1879494876408154, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.47354990059259344, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4524790656022805, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.5315413098604619, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.1133845053435865, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.4566648904807292, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.44694487009864914, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.219997156502635, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.9876417663430508, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.7112201858624694, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.1842453292549289, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.21634208215843892, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.28465621424463483, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.6723062817791121, enabled: true}
-  - id: 4728
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.2431562011887412, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5850077216267, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.47354990059259344, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.38545585300543994, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.08318060172553257, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.04204767096368586, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -3.769785805937307, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.0826852957045654, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.11469728413403257, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9434652828285206, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.28465621424463483, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.477310187012708, enabled: true}
-  - id: 4729
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.689939005033627, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9685931419309061, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.42866701366492627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7778481790845847, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.34827229998755094, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.5023368906907617, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.14518593669842783, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.07245031931193263, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.31060749973345236, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.36953985204715045, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -4.282544134958557, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.9013567485549303, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6787001454623576, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.2135630900590024, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.5204587280530844, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.06248632977262808, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 3.837107367302412, enabled: true}
-  - id: 4730
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.2132061871067803, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5288152434518241, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.2773896860967019, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.20289808401161818, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.71162016773089, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.38545585300543994, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.2565267738763509, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.094073597507424, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.265206428503254, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.04204767096368586, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.15140661408172673, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.82908736703256, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.1437053225916993, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8077774158758055, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.8157548970723438, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.41223584627965937, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.7686491486444105, enabled: true}
-  - id: 4731
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.2161408690777832, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.9506862324855887, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.47354990059259344, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.8242483884006115, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9228437287978346, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.22286152846455615, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.9628919933726592, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -3.4250109657427603, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.6027608019740969, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.6787001454623576, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.09240895134579497, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.41223584627965937, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.7039065931221393, enabled: true}
-  - id: 4732
+  - id: 10000
     inputs: 5
     outputs: 4
     nodes:
@@ -1160,27 +72,1489 @@ genomes:
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.3353965165412083, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.453299174313046, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0379102511351963, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8327571564169507, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.039674150713185974, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7862493763193903, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.7864735182217217, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7471768969061046, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.7445589787981227, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7722130747302338, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.9578060583198487, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9134598920358499, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6964611750927703, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9416098441969227, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.3704230226198983, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3124000436387723, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.15301923004109197, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2957896093245913, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7182092875946674, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.1819570994709592, enabled: true}
       - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.6327252775862426, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -3.527594637721709, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6149887649141367, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.20122994237283776, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.4219753419398597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7642542469647156, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.49787901862259987, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8378085110042401, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7248202493409344, enabled: true}
       - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4733
+  - id: 10001
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4294027816167487, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7722130747302338, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.6675337044314686, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7642159174809569, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.2452990962282464, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.1819570994709592, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.37720193971661287, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5500346674718622, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8378085110042401, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.026221251494161, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 10002
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.2810089246619898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.4898227799415746, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9134598920358499, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6964611750927703, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3785184188544792, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.3704230226198983, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.4957974056929795, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.15301923004109197, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4140262021338619, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6495198389613533, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8438545029825766, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.19849533907656047, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.4219753419398597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.1981551019535792, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5290545862385204, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8378085110042401, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4972454127674397, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.19603632857637177, enabled: true}
+  - id: 10003
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.3114205180624863, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.312428185309232, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.5098804513280664, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.04321988640833896, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.14040499319698285, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.6474425430625206, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7574982819466238, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.8145281626012935, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.520146386523285, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 10004
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.958681283298176, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.312428185309232, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.5098804513280664, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9383149804027751, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.8501841441250746, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3410630910052277, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.8609466932880432, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.008906521074224, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.180900728014041, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.22111985847002746, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6607579639297299, enabled: true}
+  - id: 10005
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.3739839861997907, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8702750169438745, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.9578060583198487, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3704821771313247, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6964611750927703, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.01546592641696, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.5935710257127027, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3124000436387723, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.15301923004109197, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.1432876863818931, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.17966401240840735, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.1819570994709592, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.4219753419398597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7642542469647156, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.49787901862259987, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8378085110042401, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7248202493409344, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9360248848205934, enabled: true}
+  - id: 10006
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5076053707557069, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7769737968079407, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.26385478712488714, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.1378524874839233, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.228359448758146, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2037377002787319, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.12044185149443751, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.30740149475968526, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -3.4753541340220644, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6904476451154262, enabled: true}
+  - id: 10007
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5724574043829257, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6964611750927703, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9416098441969227, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0160009876548202, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.2238213802063107, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2957896093245913, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7775433272250787, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.226770152916904, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.4219753419398597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.501053696026239, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8378085110042401, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9805205534870711, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 10008
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: identity}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.301869742030164, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.312428185309232, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.6639228118151195, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9933918311387029, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.761315369915176, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3410630910052277, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.9831100055913924, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.07727793996852556, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.10612196099095128, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.3391697460738214, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 10009
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.0547807639406654, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.2097067851602996, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.494329901452871, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.8501841441250746, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1319082553699404, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3333107087584017, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8043228975299659, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.10148199977050501, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.22111985847002746, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6607579639297299, enabled: true}
+  - id: 10010
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.0547807639406654, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.2097067851602996, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.312428185309232, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.31984469953673506, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9933918311387029, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.8501841441250746, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1319082553699404, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3333107087584017, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.9920910167344317, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.12638778745171575, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5437761545494789, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7894749420094778, enabled: true}
+  - id: 10011
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.0547807639406654, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.2810089246619898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.2097067851602996, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.09151565901254155, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.8501841441250746, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.6658336773211453, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7182092875946674, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.37116765696207, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.4219753419398597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.3812841248488039, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5290545862385204, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6017287271113281, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.3310545558471077, enabled: true}
+  - id: 10012
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4294027816167487, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8212360946858394, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.15137767033608784, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.9718271545881265, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.546860366965089, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.7538882760017982, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6793938578365505, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.6270589835795186, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9805205534870711, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 10013
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.3408147230019543, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.2810089246619898, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.4898227799415746, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9134598920358499, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.0656072484730594, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7021222761195451, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.1987553338290695, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5693608758926982, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.15301923004109197, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2957896093245913, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.439672784701044, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.4614968228104085, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.4219753419398597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7642542469647156, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.49787901862259987, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8378085110042401, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7248202493409344, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.19603632857637177, enabled: true}
+  - id: 10014
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.8308834186643188, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.006046416012571755, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.2097067851602996, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.7660606896875688, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.9184007444054014, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.7616918144668712, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3570325983714606, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3333107087584017, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.37720193971661287, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.07051140862045455, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.22111985847002746, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.6988768955395264, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6607579639297299, enabled: true}
+  - id: 10015
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9134598920358499, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6964611750927703, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9416098441969227, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3124000436387723, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.15301923004109197, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.6223049804826162, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.4219753419398597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.2827411240219204, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.49787901862259987, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -3.4753541340220644, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 10016
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4294027816167487, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.9499614134067993, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6298367893779577, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5372189595557957, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6015066694899447, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.565187240082538, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 10017
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4294027816167487, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6476001878120894, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.9362668226766284, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5276374440949072, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.7848653019613476, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.37720193971661287, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.0276104396986896, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 10018
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.0500479908276987, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7047902758475019, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.5938176340336705, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8063073077929193, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7788000594945093, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5467051432644316, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.181859716272458, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.8501841441250746, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.37720193971661287, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -3.323004998513003, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9805205534870711, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6607579639297299, enabled: true}
+  - id: 10019
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7722130747302338, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.0095437283186355, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.4670301812598596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6964611750927703, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3124000436387723, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.023367985467564, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2957896093245913, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.2523827591670926, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.4044853308104791, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.8695127586149504, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 1.7134542946945819, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.7275217842771011, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.49787901862259987, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -3.4753541340220644, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7248202493409344, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7017277472030349, enabled: true}
+  - id: 10020
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5131040082569313, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.2100973915031203, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8432219812274215, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.312428185309232, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.5098804513280664, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9933918311387029, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.761315369915176, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.670325736028347, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3410630910052277, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.2504971489881456, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5789047911738529, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.2178305706002945, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.08449181828006663, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.4026849011796085, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 10021
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.616945974256168, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.7769737968079407, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.40927264647193323, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5645702513340471, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.3826602685593494, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2037377002787319, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.12044185149443751, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.2397459101348547, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.01294440050325868, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 10022
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4294027816167487, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3399881304474275, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3414880057320278, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3333107087584017, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.015476607216842, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.37720193971661287, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.4341089852736153, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.496870914569199, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.640417158331276, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6607579639297299, enabled: true}
+  - id: 10023
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.7193819827324783, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.656089733845862, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.5192384733973854, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3711018536203696, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.023367985467564, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2516772810264825, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.34001498917565964, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.570573952173349, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -3.4753541340220644, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 10024
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.0547807639406654, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.656089733845862, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.845261242958025, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3960611203262394, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.8501841441250746, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.43533228660184153, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -3.4753541340220644, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2072248775801298, enabled: true}
+  - id: 10025
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.477637011204399, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.006417131772218, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.8501841441250746, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.19705692974051048, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.10149100327367479, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.34001498917565964, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.22111985847002746, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -3.4753541340220644, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9559975178388487, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.019131840627041208, enabled: true}
+  - id: 10026
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.9774777797155236, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7722130747302338, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9134598920358499, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.312428185309232, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9416098441969227, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.27236490542916436, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.3414842472947153, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3410630910052277, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.1819570994709592, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.3385598938121298, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8634760589627775, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.28929775500955984, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8378085110042401, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7248202493409344, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 10027
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.022824812707098, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9583248567743294, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.2035835908982033, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.26385478712488714, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3124000436387723, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.15301923004109197, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.18532804896455563, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.2501033332193239, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.1819570994709592, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7642542469647156, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.29349515870037196, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8208137845758781, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
+  - id: 10028
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4294027816167487, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5981204841511244, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.200985638606557, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.9680966578855372, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.389447580857663, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.4708097393564184, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.37720193971661287, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.4363154383901424, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9805205534870711, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 10029
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.4272552841267219, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.656089733845862, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2575695796573182, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.8471234046018794, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.118281130601715, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.34001498917565964, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.18135326049308043, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -4.25432105371501, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 10030
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.0469667057803944, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7722130747302338, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.9578060583198487, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9134598920358499, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6964611750927703, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9416098441969227, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6213662285602501, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3124000436387723, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.15301923004109197, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.2957896093245913, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.23888103547373563, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.6430371731875433, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.500790677840292, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.4062035280517192, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.4219753419398597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7642542469647156, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 1.1657632464060217, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.8378085110042401, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7248202493409344, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
+  - id: 10031
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.042854019523309, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.14616560334885878, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.971934187821843, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9644078272834676, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8310038180305608, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.22313154532155188, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.37720193971661287, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.482450555380872, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9805205534870711, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 10032
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.1497942706672157, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7788659122510125, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.3502514684175821, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7588006053820386, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3410630910052277, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.9857680441077292, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.56518686820729, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 10033
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.1851678488997241, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4655554078401702, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.023367985467564, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.34290525917394266, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.28085145275402623, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.49327718080870975, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.8757742343639223, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.0170912282307816, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 10034
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.0547807639406654, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.1711003878692243, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.41730672570015453, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.11640153483880655, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9933918311387029, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.761315369915176, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.0329809384720354, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.29066551824474396, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.6897725248109228, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6316520468034532, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.14560332536940845, enabled: true}
+  - id: 10035
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.711730805131915, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.05092722252172638, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8196256382461935, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.5098804513280664, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.20662333937516, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.761315369915176, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1934854390449354, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6171899972973955, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.8960368753440466, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2653027589234545, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 10036
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5317300052782468, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6592708717674118, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7126279094716557, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.2232508659491446, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.202513082185571, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.9200261336232294, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.227822555125203, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.2637354254600421, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21246194964445317, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.7703982901676147, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.23119446346003472, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.0633094029685797, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.4852572145254852, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -2.334990481894736, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.3286375158635426, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9499785507530756, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.6581870180258342, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.6737485571428703, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8803478921261443, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.134129771117049, enabled: true}
+  - id: 10037
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5317300052782468, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6592708717674118, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.3205843115405544, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.855242039188986, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.558315397676431, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.9200261336232294, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0161471400765294, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.2637354254600421, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5124424776350739, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.7703982901676147, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.6223338416080104, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.4679659213100016, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2754002304438019, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -2.334990481894736, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.9889814906592824, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.30919979925352126, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.6581870180258342, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.13471347149361346, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8803478921261443, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.134129771117049, enabled: true}
+  - id: 10038
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5317300052782468, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6592708717674118, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7126279094716557, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.2232508659491446, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.202513082185571, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.9200261336232294, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8131478935775274, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.2637354254600421, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21246194964445317, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.915444068250005, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.3478254989184674, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.0633094029685797, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.4852572145254852, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -2.334990481894736, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.3286375158635426, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.30919979925352126, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.7226577051076457, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.6737485571428703, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8803478921261443, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.134129771117049, enabled: true}
+  - id: 10039
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5317300052782468, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.1496813793744969, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8765322145118244, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.2232508659491446, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.202513082185571, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.9200261336232294, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8131478935775274, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.2637354254600421, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7886190838410194, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.7703982901676147, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.7733867342866166, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.0633094029685797, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2754002304438019, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.8698176102542932, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.3286375158635426, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.030894749402351818, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.6581870180258342, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.6737485571428703, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.69217901733958, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.602381268098592, enabled: true}
+  - id: 10040
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5317300052782468, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8154786740752022, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.714149690834529, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.2232508659491446, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.8573485131264165, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 1.504469292528038, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.227822555125203, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.2637354254600421, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21246194964445317, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.7703982901676147, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.23119446346003472, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.4178281789410252, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5660639738017861, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -2.334990481894736, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.5409909098698042, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9499785507530756, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.6581870180258342, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.14536738612582123, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8803478921261443, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.134129771117049, enabled: true}
+  - id: 10041
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.7820171583340452, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6592708717674118, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7126279094716557, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6343537353764395, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.202513082185571, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.9200261336232294, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.227822555125203, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.2637354254600421, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21246194964445317, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.7424713134247034, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.23119446346003472, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.0633094029685797, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 1.640912076782005, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -2.334990481894736, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.3286375158635426, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9499785507530756, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.6581870180258342, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.9858951416187416, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.5828347400246563, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -2.052985817573914, enabled: true}
+  - id: 10042
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5317300052782468, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.0189395975308835, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7126279094716557, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.1927902766702576, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.202513082185571, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8011506733604439, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.160800359199754, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.5615019476955353, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.05691435727116548, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.7703982901676147, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.23119446346003472, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.4679659213100016, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.2754002304438019, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -2.334990481894736, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.3975939888415136, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.30919979925352126, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.5952927238196617, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.3699720927706362, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.802446247486017, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.134129771117049, enabled: true}
+  - id: 10043
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5317300052782468, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9218465743158806, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7126279094716557, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.2232508659491446, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.202513082185571, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.9200261336232294, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.227822555125203, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.2768324387602095, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21246194964445317, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.397329279156169, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.23119446346003472, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.0633094029685797, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.4852572145254852, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -2.698846275347848, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.3286375158635426, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9499785507530756, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.6581870180258342, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.6737485571428703, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8803478921261443, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -1.134129771117049, enabled: true}
+  - id: 10044
     inputs: 5
     outputs: 4
     nodes:
@@ -1191,370 +1565,1594 @@ genomes:
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.0685552389810793, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.1771332384686637, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.7832704580427107, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.6211062141138717, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.2841338196958887, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8108361699889073, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7704920837837013, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.34576736454357976, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23240925379652788, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7750115439175587, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.4568540640419291, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.4758416531469911, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3941028755520569, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.8786911774836816, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.785194481062954, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 3.105183031964849, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.30329442403106754, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.9977220274318128, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.2865545716904044, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.2141608099419558, enabled: true}
+  - id: 10045
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.8805280346110336, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7678641894787301, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.0473543727087953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0379102511351963, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5761201324304726, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.9262450340599309, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.30419393231667896, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2570737404467758, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.37887919236446777, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.47415721157315754, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2833933538374778, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6245357032323415, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5638325805327942, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4734
+      - {innovation: 0, source: 0, target: 5, weight: 2.0685552389810793, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.1771332384686637, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.577087586546583, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.6211062141138717, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.2841338196958887, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.4096706205074732, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.381418297591205, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.34576736454357976, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23240925379652788, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.4974038976155621, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.4568540640419291, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.4758416531469911, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3878683243374185, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.0277554388913581, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.9119472519961977, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9083893024377512, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6733546771520993, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.5123734111328333, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.2865545716904044, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6961327563518342, enabled: true}
+  - id: 10046
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.453299174313046, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0379102511351963, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8327571564169507, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.7864735182217217, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.46952148708086616, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.16422310877694546, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.6327252775862426, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -3.112163672484719, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.600418174630858, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.2244923591489765, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.310003417794245, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.8689210582858371, enabled: true}
-  - id: 4735
+      - {innovation: 0, source: 0, target: 5, weight: 2.0685552389810793, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.1771332384686637, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.577087586546583, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.6211062141138717, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.2841338196958887, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8108361699889073, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.40320675037165166, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7746523795001814, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.366655391702363, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7750115439175587, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.4568540640419291, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.4758416531469911, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3941028755520569, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.0277554388913581, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.9119472519961977, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 3.105183031964849, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3775907022036121, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.9977220274318128, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.2865545716904044, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6961327563518342, enabled: true}
+  - id: 10047
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.0685552389810793, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.1771332384686637, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.577087586546583, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.2967741502385952, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.4145437020333187, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7892675764978767, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7704920837837013, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.34576736454357976, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23240925379652788, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7750115439175587, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.4568540640419291, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.4473996810836283, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3941028755520569, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.0277554388913581, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.6445497683422867, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 3.6085660085211595, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3775907022036121, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.9977220274318128, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.2865545716904044, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6961327563518342, enabled: true}
+  - id: 10048
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.8818970451000774, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.0291416534277733, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.22966662799726983, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.646211241521979, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.483785843991618, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8467079449343567, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6845942310532787, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.385376774093786, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.5722052878649846, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.2067027353977685, enabled: true}
-  - id: 4736
+      - {innovation: 0, source: 0, target: 5, weight: 2.0685552389810793, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.1771332384686637, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.2407611506911539, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.6211062141138717, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.559837656617542, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3611597664774084, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7704920837837013, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.34576736454357976, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23240925379652788, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5609303584792334, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.4568540640419291, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.20767706287506854, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3941028755520569, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.0277554388913581, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.9119472519961977, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.9788296105191128, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3775907022036121, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.9977220274318128, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.2865545716904044, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.47954278129988503, enabled: true}
+  - id: 10049
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.0685552389810793, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.1771332384686637, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.632301453071604, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3617474480333427, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.9544276402053997, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8108361699889073, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6961990619797431, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.6776350619702269, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.19970926392637195, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.929886710073661, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.4568540640419291, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.4758416531469911, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3941028755520569, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.0277554388913581, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.985110434528445, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 3.105183031964849, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3775907022036121, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.13714056799831598, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.2865545716904044, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6961327563518342, enabled: true}
+  - id: 10050
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.0685552389810793, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.1771332384686637, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.577087586546583, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.6211062141138717, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.2841338196958887, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8108361699889073, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7704920837837013, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.34576736454357976, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.23240925379652788, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7750115439175587, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.4568540640419291, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.4758416531469911, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3941028755520569, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.0277554388913581, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.9119472519961977, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 3.105183031964849, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3775907022036121, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.9977220274318128, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.2865545716904044, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6961327563518342, enabled: true}
+  - id: 10051
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.1992113171139662, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.1771332384686637, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6880068542367413, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.6211062141138717, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.8193485287356608, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8108361699889073, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.64356046529402, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.34576736454357976, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.24024694476956054, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.5718558972844683, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.4568540640419291, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.7456743635629421, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.3941028755520569, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.0277554388913581, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.9976801498253396, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 3.105183031964849, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3775907022036121, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.990278538018416, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.2865545716904044, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6961327563518342, enabled: true}
+  - id: 10052
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.6280222404868634, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7885299930411296, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.897840648986806, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.346822847393044, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.7397283812231217, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.30346016982394297, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.33044007417209, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.944376332692002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 10053
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4794080380693098, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.6230148990902917, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8127187714338997, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8915774812880317, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7690599906841847, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.2497200487475282, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.410962398561479, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.7386496352770582, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1033098735403872, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.7657945149246999, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.3253926975638075, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.016524174016351, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.5327465300356492, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.42589380322785364, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9806524902284899, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 3.3041862723761612, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.7580129655355572, enabled: true}
+  - id: 10054
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.35349931989875416, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1812831362730327, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.4002971354403666, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.0519191620537689, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.239371130975746, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7924943337156254, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.6762027885961794, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9877844561733234, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.1940447500924483, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.6604767783012526, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.194767355061112, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.2255473705922504, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.13906075643893767, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9363848231012815, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.6680683373651576, enabled: true}
+  - id: 10055
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4248679970167695, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.6241993518867557, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.6136236179613945, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.455326165080218, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.346822847393044, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1033098735403872, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.3253926975638075, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.30346016982394297, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.33044007417209, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.7282805196282724, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2725466804409091, enabled: true}
+  - id: 10056
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4248679970167695, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.050497909289566, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.25502559325269, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.057434204674709, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7310202819427551, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1033098735403872, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.7834219107886529, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.47278156722158654, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.5127897243021613, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.953494230799117, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.5327465300356492, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2725466804409091, enabled: true}
+  - id: 10057
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.6280222404868634, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.48240700112913526, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.7623150981864295, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.239371130975746, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7924943337156254, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.346822847393044, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.4372912801802347, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9877844561733234, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.11023353286738329, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.06998391546838578, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.7397283812231217, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.30346016982394297, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7988175190173435, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.3923839517767458, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.9746863864582851, enabled: true}
+  - id: 10058
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.157406040901292, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.48240700112913526, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8127187714338997, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.0519191620537689, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8915774812880317, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.413049702587175, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3744123121205916, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.410962398561479, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8459212195033978, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6395209802329763, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.18627319641885975, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.18187064777934453, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.29540107816756, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.44343988710561605, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.04138035299811982, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9806524902284899, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.363572319911666, enabled: true}
+  - id: 10059
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4431643337297206, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6816982422154978, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.0772542036316155, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.5670454905310243, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2030161052547665, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9522536012205098, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08874263352757211, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5012921535320446, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 10060
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4431643337297206, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.234343112416667, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.159834835252283, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.6783177676157064, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.585252231870015, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9941342158838854, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08874263352757211, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.7653044598659573, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.5327465300356492, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9677663668314067, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2725466804409091, enabled: true}
+  - id: 10061
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7678641894787301, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.0473543727087953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.4628905292914715, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.101767843748852, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.3021797959473618, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.4648737952006904, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.047879791880729106, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2295623563774223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.23413294153760406, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.9264542067784672, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.1794391266570044, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.35994918886926, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9756961787103604, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8535247644397037, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4737
+      - {innovation: 0, source: 0, target: 5, weight: 3.4248679970167695, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.6241993518867557, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1925788795485213, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.2227632997628617, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.2925460023950865, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.7166782932068427, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1033098735403872, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.3253926975638075, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.953494230799117, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.5327465300356492, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2725466804409091, enabled: true}
+  - id: 10062
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5159422187735532, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6877583900383111, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4952274811136246, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2295623563774223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.12388446014396229, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.05163220922416101, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.11513051759470816, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6245357032323415, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8535247644397037, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4738
+      - {innovation: 0, source: 0, target: 5, weight: 2.6280222404868634, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.051655933866483, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7885299930411296, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.897840648986806, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.346822847393044, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.8227168303294399, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9769953023518988, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.0271806620022037, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.7397283812231217, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.30346016982394297, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.5123366775086384, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.1868235107941498, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.5159401927702403, enabled: true}
+  - id: 10063
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.6280222404868634, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1551178648692377, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8127187714338997, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.5280695974464398, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6635169391964596, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.12920061779999, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6395209802329763, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.7397283812231217, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.44343988710561605, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.04138035299811982, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9806524902284899, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.7580129655355572, enabled: true}
+  - id: 10064
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5159422187735532, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.661718177148048, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.4628905292914715, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.7021047908048623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.3021797959473618, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4309830177150252, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.31957793481842467, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3132835143340016, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4125179480762917, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.912887160332318, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.35994918886926, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3242887813224087, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.22136182710040586, enabled: true}
-  - id: 4739
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.609994212354245, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.0291416534277733, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.06754693374198428, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.646211241521979, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.9262450340599309, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5514813885120174, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.2326028922156003, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6845942310532787, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.13956681713280067, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.27242408782959626, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6245357032323415, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.716190134009054, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8688336427606079, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.2067027353977685, enabled: true}
-  - id: 4740
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.3626225330519492, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5159422187735532, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6877583900383111, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.646211241521979, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.21147213062789932, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8467079449343567, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6845942310532787, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3137526193635677, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.2706893739086088, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.1325611782476637, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.02609357718297295, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -3.2087387218319217, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6912773862097785, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8535247644397037, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.2067027353977685, enabled: true}
-  - id: 4741
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.8818970451000774, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.772381042534444, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6877583900383111, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.646211241521979, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.772087076027472, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.12355184209839552, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8129928514183733, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6845942310532787, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.11716084473560884, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6245357032323415, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.8799611507604995, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.036061369221414785, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.1504311872092026, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4742
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.3353965165412083, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.0291416534277733, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.06754693374198428, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8327571564169507, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.9262450340599309, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.039674150713185974, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8467079449343567, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6845942310532787, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.580799999561515, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.24448768281385555, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.6327252775862426, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6245357032323415, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.9387219310824726, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6149887649141367, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8988027356107126, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4743
+      - {innovation: 0, source: 0, target: 5, weight: 4.204138090962357, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1551178648692377, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8127187714338997, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6358891462259093, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9333606063006071, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7690599906841847, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9446273401602931, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0438235367680586, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.4286247181842331, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.680721700882973, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.04138035299811982, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 10065
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4248679970167695, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.6193306395351778, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8127187714338997, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.819953314191083, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.2497200487475282, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1678689614793756, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.134724256441038, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1033098735403872, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.4025494719569995, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.18187064777934453, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.262152514574101, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.2139416727967298, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.04138035299811982, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.7580129655355572, enabled: true}
+  - id: 10066
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.890690561819093, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.6241993518867557, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.22560867440117, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7885299930411296, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.955215912535921, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.779421807701481, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5531958915852805, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1033098735403872, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.0980282045684806, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.085025093282106, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.953494230799117, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.5327465300356492, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2725466804409091, enabled: true}
+  - id: 10067
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4248679970167695, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.0519191620537689, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9667935488885462, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.24590652769513685, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.0377592705180945, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.8993301626013368, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1033098735403872, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.05273581934829907, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.3253926975638075, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6455638833209043, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.4386471239798855, enabled: true}
+  - id: 10068
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4431643337297206, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.0455326160736607, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.234343112416667, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.2143363428236416, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.7294629303515463, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1255778518004995, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9941342158838854, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08874263352757211, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.6694442445082742, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.14799256172832642, enabled: true}
+  - id: 10069
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.6907148433310804, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.48240700112913526, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.4002971354403666, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.0519191620537689, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.239371130975746, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.1712771395451237, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.874991857223804, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9877844561733234, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.18627319641885975, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7618330481921066, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.8512627881414288, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.2255473705922504, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.40264152250873275, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.09802610523061173, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.8195007333605105, enabled: true}
+  - id: 10070
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.157406040901292, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.48240700112913526, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.4002971354403666, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.28903054697914854, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8473474108248056, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7924943337156254, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.825253053080202, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9877844561733234, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.18627319641885975, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7618330481921066, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.194767355061112, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.16279486632000517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.007193740016749883, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9363848231012815, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5748615752986967, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.9746863864582851, enabled: true}
+  - id: 10071
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.157406040901292, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.026848473382950995, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.6540821944108147, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.6390653481146726, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8615231488105048, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.27314513829796994, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.05475876263065271, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.4372912801802347, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0696179016372407, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.18627319641885975, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.1615445677047267, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.7397283812231217, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.2255473705922504, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9363848231012815, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8478037251886531, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 10072
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.6280222404868634, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.14585712154639857, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.869154704171166, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.762768981413821, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.8554347766596869, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.2972593888219026, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7885299930411296, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.897840648986806, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.346822847393044, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5848415487367244, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.7397283812231217, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.8672047572604201, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.33044007417209, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.944376332692002, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 10073
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4248679970167695, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.48240700112913526, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.6241993518867557, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.245714378639259, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.938407095001363, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7924943337156254, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.4372912801802347, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.650042252188425, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.4090963458841246, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7618330481921066, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.953494230799117, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.8280775426591558, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7525444852547194, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9363848231012815, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.9746863864582851, enabled: true}
+  - id: 10074
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.157406040901292, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.48240700112913526, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.4002971354403666, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9611429426147449, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.239371130975746, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.434498406035572, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9808938406848332, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 2.4372912801802347, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9877844561733234, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.9138870925266529, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7618330481921066, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.7422903128336307, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.2255473705922504, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.11664035297992628, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.8900514809252913, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.9746863864582851, enabled: true}
+  - id: 10075
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4248679970167695, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.1093635606846715, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9579383130765633, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.4764604699745754, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.124837570865184, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1033098735403872, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.1713095119500245, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.05273581934829907, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.3253926975638075, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.6684046583460614, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.5327465300356492, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9363848231012815, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.4386471239798855, enabled: true}
+  - id: 10076
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.6280222404868634, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6816982422154978, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.234343112416667, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.6359065897970375, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.212555741898467, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1968678821348286, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.9941342158838854, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.5996698587820324, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.08874263352757211, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.7397283812231217, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.0716953689601665, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 10077
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4431643337297206, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6816982422154978, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.3548208313160264, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.7075468807465245, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.7294629303515463, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.11632205150214159, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.636261511731471, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.32208291739176326, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.9749196830872382, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6438854259078303, enabled: true}
+  - id: 10078
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4794080380693098, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8428372369205172, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.9571681570099901, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.10547396664995656, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8915774812880317, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.5640358291571235, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.3773543069903251, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.897840648986806, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.23867067443674, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2656885561113769, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -2.3778331275671905, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.18187064777934453, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.44343988710561605, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.04138035299811982, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9806524902284899, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8569207511853526, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.0991876460061762, enabled: true}
+  - id: 10079
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4794080380693098, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.04675742576317134, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.10547396664995656, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.5529720672029232, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.1500719281599816, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3744123121205916, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.662833949378102, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5996591159161849, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6395209802329763, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6964980836463064, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.18187064777934453, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.44343988710561605, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.04138035299811982, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9806524902284899, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.7580129655355572, enabled: true}
+  - id: 10080
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4794080380693098, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.6153418831612154, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8127187714338997, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5925787833066596, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8915774812880317, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7690599906841847, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.8828918355019968, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.3478681780269461, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.410962398561479, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.134724256441038, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6395209802329763, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.7446024474913864, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.5026485923676434, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.05799560118243058, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.262152514574101, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.44343988710561605, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.0037562535048524595, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9806524902284899, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4629900063291075, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.7580129655355572, enabled: true}
+  - id: 10081
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4794080380693098, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.5689177721256544, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8127187714338997, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.10547396664995656, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8915774812880317, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7690599906841847, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.2497200487475282, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.4718321693795049, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.410962398561479, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.134724256441038, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6395209802329763, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6964980836463064, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.18187064777934453, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.262152514574101, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.44343988710561605, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.04138035299811982, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9806524902284899, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4334410313883976, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 2.5062063828506917, enabled: true}
+  - id: 10082
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.328616904123579, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8127187714338997, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.2181265938244103, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.397216415230993, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7690599906841847, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5631723867719766, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.452157133863091, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.410962398561479, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.134724256441038, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7152913054396284, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6964980836463064, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.18187064777934453, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.35257627568482, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9902357338952329, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7214101003295306, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9806524902284899, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9883991208090406, enabled: true}
+  - id: 10083
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.3525490852125266, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1660996148274922, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8127187714338997, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.18675237893142044, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.397216415230993, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7690599906841847, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4423833224862794, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.5586779783500817, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6419787803792824, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.134724256441038, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.7152913054396284, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.1882700530664838, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.558251971297193, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.35257627568482, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9902357338952329, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.32666291491838173, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9806524902284899, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9251021385373686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8000824801753992, enabled: true}
+  - id: 10084
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6426737434796534, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.7004361788900355, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8384027852568186, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5956523668344208, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4309830177150252, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.31957793481842467, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2295623563774223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.3867778935095693, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5866112728755402, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.35994918886926, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6912008909252717, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.3135667108435873, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4744
+      - {innovation: 0, source: 0, target: 5, weight: 4.271325857164526, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.1685386468038199, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.392221766424304, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.25943686894827367, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.41346496649681, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.775835907023645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.09107476235716128, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.7934194328162913, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1817474655935754, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20428991056498982, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4453718083950358, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.269102674030362, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.6681243540510334, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7363291719981375, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.550679818492008, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.36698871297919233, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.49787901862259987, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.3929332976567426, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9251021385373686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.09533725653032366, enabled: true}
+  - id: 10085
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.2333331809607233, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.1685386468038199, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.9398777781786358, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.995821862121523, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.3981808943517002, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.681864573680353, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.9014259383651755, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.725877021767134, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9450712270916107, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.36783462370377895, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0188715193812659, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.00543824794147596, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.39876611990120825, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7363291719981375, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.550679818492008, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.006322623194568944, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.10187050791982896, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.5649900549970845, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9251021385373686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8000824801753992, enabled: true}
+  - id: 10086
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.2333331809607233, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.105462778852971, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.7525747041262227, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.995821862121523, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.464839551137592, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0340598218990515, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4345548931813787, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.725877021767134, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9450712270916107, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.36783462370377895, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0188715193812659, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.4462635061472014, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7363291719981375, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.550679818492008, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.006322623194568944, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.0014943433955434196, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.5649900549970845, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9251021385373686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8000824801753992, enabled: true}
+  - id: 10087
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.5928281467452403, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.1685386468038199, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8127187714338997, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.995821862121523, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.464839551137592, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5405368614253276, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4345548931813787, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.258521297993571, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.410962398561479, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.134724256441038, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2610027461651336, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.00543824794147596, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.00942637638344998, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7363291719981375, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.7434225251174627, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.006322623194568944, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.062247079899883, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9241928035952955, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8000824801753992, enabled: true}
+  - id: 10088
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 2.9629125544107664, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.28843772357632846, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.392221766424304, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.2181265938244103, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.397216415230993, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0340598218990515, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.44809933317029205, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.7934194328162913, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3672754488454146, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20428991056498982, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4453718083950358, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.486329370277607, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.18622524405784627, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.35257627568482, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.36698871297919233, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.7214101003295306, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9619593571562703, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.5878219403225763, enabled: true}
+  - id: 10089
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.2610112197370986, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.639350847819653, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.392221766424304, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.06304893452673926, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.444434633213714, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0340598218990515, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7412994854033208, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.7934194328162913, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3672754488454146, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9122095928572047, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4453718083950358, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.486329370277607, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5009986417721202, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.550679818492008, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.36698871297919233, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.49787901862259987, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.3929332976567426, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6340908144775457, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.8014481526766337, enabled: true}
+  - id: 10090
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 3.4981959118150177, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.639350847819653, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.4416920922146685, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4336502088480658, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.444434633213714, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0340598218990515, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4345548931813787, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.828114458038269, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3672754488454146, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20428991056498982, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.6064602841048, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.00543824794147596, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.28975862348805453, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5009986417721202, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.550679818492008, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.36698871297919233, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.49787901862259987, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.3929332976567426, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9251021385373686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.34157680796368606, enabled: true}
+  - id: 10091
     inputs: 5
     outputs: 4
     nodes:
@@ -1564,2141 +3162,623 @@ genomes:
       - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7678641894787301, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.0473543727087953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.131093166450235, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.646211241521979, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.186562475747158, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2570737404467758, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1483994789608816, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.9264542067784672, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.8469671273897025, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.47063308397510734, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -3.111119666415432, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.31681926839848196, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.861723150905839, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4745
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.8818970451000774, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.39780199657905646, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.06754693374198428, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.529547973353361, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.9262450340599309, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5362476126895023, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8467079449343567, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6845942310532787, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.4721519468360377, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.7397003427868243, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5835718218718362, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8988027356107126, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.2067027353977685, enabled: true}
-  - id: 4746
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.5830299987344856, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5159422187735532, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.4628905292914715, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.646211241521979, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.27591423970153867, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2295623563774223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.9614508942169231, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.0386524484152395, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.35994918886926, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8535247644397037, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4747
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.1537224179254975, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.4135185013032552, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0379102511351963, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8327571564169507, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.067839564901, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.1075653414984057, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.7445589787981227, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.060200135463325, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.8023431558738284, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.6327252775862426, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -3.527594637721709, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.9716806748155311, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.38649263970022185, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.20122994237283776, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4748
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.6444598750068207, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.16485685653049054, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0379102511351963, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.646211241521979, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.186562475747158, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5651591784948933, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.4291189639370518, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.1561293710528151, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.7182092875946674, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.7445589787981227, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.17541108352816537, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.6327252775862426, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -3.815159032933214, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6149887649141367, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.4168762401302226, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4749
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.3353965165412083, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.6859843228343807, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.4989557088365282, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0379102511351963, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.855158689392284, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.027166435818413, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.039674150713185974, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8467079449343567, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6845942310532787, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.2478427161542693, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.11716084473560884, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6245357032323415, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.16310554967279306, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4750
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.3353965165412083, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.21170246220447922, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0379102511351963, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.083089276897572, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.7864735182217217, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7471768969061046, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9673054405947048, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.7510454090822902, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -3.527594637721709, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.14373516512703444, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.2963329023756324, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.21373647648724292, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.6972759662072767, enabled: true}
-  - id: 4751
+      - {innovation: 0, source: 0, target: 5, weight: 3.781404288908801, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.639350847819653, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.1579890399791712, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06777438949503023, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.444434633213714, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0340598218990515, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9270892677717107, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.7934194328162913, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3672754488454146, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.11720305041941614, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.8754035737681388, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.5801880831823404, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.05671939304684909, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5009986417721202, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.550679818492008, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6065363429989048, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.49787901862259987, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.3929332976567426, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9251021385373686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.436512660058702, enabled: true}
+  - id: 10092
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sine}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.833720286016358, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.2948551712578351, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6877583900383111, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.646211241521979, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2295623563774223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5531266184870364, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6245357032323415, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.113555230318545, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8535247644397037, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4752
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7678641894787301, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.0473543727087953, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.557341422104577, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.646211241521979, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.186562475747158, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5379009334154217, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8972944708238368, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.37887919236446777, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3961698648433055, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.8004855549095358, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6245357032323415, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.861723150905839, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.7839685877953824, enabled: true}
-  - id: 4753
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5159422187735532, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.661718177148048, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.2376884793166234, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.7021047908048623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.4524109257136626, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4309830177150252, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.31957793481842467, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2295623563774223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.26629754740060063, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.216425767099929, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.35994918886926, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.4104568139881204, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4754
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sine}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.25011111524347673, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.661718177148048, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.06754693374198428, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3139462049759367, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.3021797959473618, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.43639247098381145, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8467079449343567, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2295623563774223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.11716084473560884, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.1595290541835581, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.198731455369073, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.35994918886926, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.21148345855968087, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8988027356107126, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2002596853521832, enabled: true}
-  - id: 4755
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: gaussian}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5159422187735532, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.661718177148048, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.4628905292914715, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.7021047908048623, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.3021797959473618, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5007598834572419, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.31957793481842467, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2295623563774223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4271419600061725, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.35994918886926, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9837533743598492, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8535247644397037, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4756
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.17097997066793968, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.633772917513764, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.7959524492661003, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.7344945689567642, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.2295623563774223, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5219310979545051, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.39325096599016474, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.358191063647445, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5654049686586342, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.5549969200951717, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.6245357032323415, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.6686061641844635, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.482456153852592, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8535247644397037, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
-  - id: 4757
+      - {innovation: 0, source: 0, target: 5, weight: 3.2333331809607233, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.18411733146734405, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 3.1687278632128217, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.995821862121523, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.464839551137592, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0340598218990515, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4345548931813787, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.954587270293494, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.42970998454282416, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.36783462370377895, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.39978354834392604, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.42541242384262223, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7363291719981375, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.550679818492008, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.006322623194568944, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.062247079899883, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.8416025451751008, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9251021385373686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8000824801753992, enabled: true}
+  - id: 10093
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.708715650338298, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4530785097373545, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.885628592249291, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.37430214325547806, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.8053027178744459, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.46269648566556565, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.2664825829149198, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.655119277227385, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7101477879071162, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3707187179453087, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3634571630734909, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9731120073736239, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9739659611318733, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.016970502245419, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3896298130759557, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.8479475733779993, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4758
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: gaussian}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.520785368400059, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4530785097373545, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.9942170915332533, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5067008057683042, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.854030990073776, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.46269648566556565, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7883485803266397, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.8301707133575547, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9575539066479091, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7953335431325759, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.8989480834101244, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.093153807949999, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.5249647216432287, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.632084599049183, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.6724571680824503, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 1.6360557542441638, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3896298130759557, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.4222651450750603, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4759
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.7602275666200535, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4530785097373545, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.885628592249291, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.18497342460952218, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.5216725679983547, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9895777653374668, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9676891468232787, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.939695660829205, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.008938697190137401, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7953335431325759, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3707187179453087, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.23880574554423944, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.5249647216432287, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9739659611318733, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.522742640732351, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.22834276570765466, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.8479475733779993, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4760
+      - {innovation: 0, source: 0, target: 5, weight: 3.417292014480024, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.8093688694267964, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8127187714338997, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.572316842605403, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.464839551137592, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7690599906841847, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4345548931813787, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.452157133863091, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9450712270916107, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.009795406553658736, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0188715193812659, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6964980836463064, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -1.192672170860023, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.609958669782028, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.19123862447844708, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.1189184868490512, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9806524902284899, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.07074285650380063, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9883991208090406, enabled: true}
+  - id: 10094
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.708715650338298, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4530785097373545, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.885628592249291, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.37430214325547806, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.264469412082344, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.3037245265939925, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.22241217794801824, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.2664825829149198, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.655119277227385, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.7831738492436806, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.08360017677413281, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3634571630734909, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.039123424823654, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9739659611318733, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.3078259928610363, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.731476341517284, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.8479475733779993, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4026485042966592, enabled: true}
-  - id: 4761
+      - {innovation: 0, source: 0, target: 5, weight: 3.2333331809607233, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.13821452008075352, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.392221766424304, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.995821862121523, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.464839551137592, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0340598218990515, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4345548931813787, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -4.119757528998019, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.7611794703615757, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.36101597692167725, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2209329579471722, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.00543824794147596, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7363291719981375, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.550679818492008, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.006322623194568944, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3729676070571837, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.5649900549970845, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9251021385373686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8000824801753992, enabled: true}
+  - id: 10095
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5047652875092636, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.885628592249291, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.13084593295785601, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8675962315388437, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.896307537079057, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.46269648566556565, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7883485803266397, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.8301707133575547, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.008938697190137401, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7953335431325759, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.41820030285586657, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.2049728524225591, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.8365304014913146, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9739659611318733, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.522742640732351, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3896298130759557, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.8479475733779993, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4762
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4530785097373545, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.885628592249291, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.13084593295785601, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.854030990073776, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.46269648566556565, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.4783185785919057, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.655119277227385, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7953335431325759, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3707187179453087, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3634571630734909, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.5904860630703705, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9739659611318733, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.522742640732351, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3896298130759557, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.8479475733779993, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4763
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.1812548870320083, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4530785097373545, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.885628592249291, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.520297054830114, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.5216725679983547, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9895777653374668, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.857320022303093, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.939695660829205, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.24489627571646433, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7801447945268708, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.41820030285586657, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.05120030721167396, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9731120073736239, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9739659611318733, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.522742640732351, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.024792123288992496, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.8479475733779993, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4764
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.1812548870320083, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4530785097373545, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.4027940387230582, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.3381594959401772, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.0640454981606164, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9895777653374668, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.08767114455814651, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.939695660829205, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.11868864462455889, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.300351046902694, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.41820030285586657, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.1664838064250303, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.6987177880701279, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9739659611318733, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.522742640732351, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3896298130759557, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.0256707717191547, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.5390832542199411, enabled: true}
-  - id: 4765
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.7679556049058407, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0094753078234024, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.29272407137257717, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.04853422812607877, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.854030990073776, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8547836106675687, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3204113160988614, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.633102127577329, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.365788014344919, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.26448548320396176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.093153807949999, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.5249647216432287, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.4865104406273328, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9645043122702258, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.885937927556674, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3896298130759557, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.5689969561182664, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4766
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.708715650338298, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4530785097373545, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.0174378570914873, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.20008647895352516, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.8053027178744459, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.46269648566556565, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.2664825829149198, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.655119277227385, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.1141075601330719, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3707187179453087, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.5368361473362137, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9731120073736239, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5553231326057035, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.016970502245419, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3896298130759557, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.8479475733779993, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4767
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.1812548870320083, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4530785097373545, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.157178578309523, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9999908619939413, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.0831923240284063, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.5216725679983547, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9895777653374668, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.939695660829205, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.051743799939469204, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7801447945268708, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.41820030285586657, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.23880574554423944, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9731120073736239, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.549132518289488, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.648625659484735, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.22834276570765466, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.3431536082745215, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4026485042966592, enabled: true}
-  - id: 4768
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.708715650338298, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.30215234991204076, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.885628592249291, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.37430214325547806, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.8053027178744459, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.46269648566556565, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.2664825829149198, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6542371197836259, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7101477879071162, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3707187179453087, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3634571630734909, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9731120073736239, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.9375671984899728, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9739659611318733, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.016970502245419, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3896298130759557, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.1963907951521358, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4769
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4530785097373545, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.885628592249291, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.011290233106250325, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.013148884460930432, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.22547953008597066, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.7883485803266397, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.8301707133575547, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.655119277227385, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7953335431325759, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3707187179453087, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.23880574554423944, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.5249647216432287, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.8188054668494225, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9739659611318733, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.522742640732351, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.8229310389596924, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.7645695083650508, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4770
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4530785097373545, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.885628592249291, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.13084593295785601, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.7806065503224573, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.578897497489336, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.029262824093970075, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.8301707133575547, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.655119277227385, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.2007089396017031, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3707187179453087, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.093153807949999, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.5249647216432287, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.3855964122655007, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9739659611318733, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.5552033099352194, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3896298130759557, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.8479475733779993, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.5055855212204072, enabled: true}
-  - id: 4771
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.708715650338298, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8259432201415795, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.885628592249291, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.37430214325547806, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.41016208271736, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.3291649549554476, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.46269648566556565, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.2664825829149198, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.2447155676867816, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7953335431325759, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3707187179453087, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.6660246293586962, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.4131236715311464, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9739659611318733, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.016970502245419, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.3896298130759557, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.8479475733779993, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4303428891469227, enabled: true}
-  - id: 4772
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.1812548870320083, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0094753078234024, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5753991965823431, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.13084593295785601, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.7825738603483936, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.9895777653374668, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3204113160988614, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.051743799939469204, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7801447945268708, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.41820030285586657, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.23880574554423944, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9731120073736239, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.4953061579224135, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 3.113804691394134, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.731476341517284, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.7326650268757793, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.4748657005570698, enabled: true}
-  - id: 4773
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sine}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4530785097373545, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.157178578309523, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.18393684856034737, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.200788881813183, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.4299104335423722, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.2664825829149198, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.2647965884412011, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7101477879071162, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3707187179453087, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.4466807269687654, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.039123424823654, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.2389287638137367, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9645043122702258, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.885937927556674, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.731476341517284, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.3431536082745215, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4774
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.9049619351260203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.136755607442796, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.885628592249291, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.38024741136713364, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 2.1638114465141927, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6244316048360945, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.8380747484032879, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.939695660829205, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.655119277227385, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7953335431325759, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.34688087237215126, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.23880574554423944, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.5696520049794678, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0024363217712953, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.522742640732351, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.3798520869182518, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.8479475733779993, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 4775
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.708715650338298, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4530785097373545, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.36221806594895734, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.16684651934722067, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.0759225927907012, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.46269648566556565, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -2.439062256231467, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.655119277227385, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7101477879071162, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3707187179453087, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3634571630734909, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.9731120073736239, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.1594621844704185, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9739659611318733, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 2.016970502245419, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.129144098645349, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.8479475733779993, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.827645273338184, enabled: true}
-  - id: 4776
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.40325767003806967, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1030942404016102, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2476639496707529, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.07499189749061674, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5096392559576267, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.021514304183794, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4499766099834588, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7409406306170244, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.699404229271803, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.5131024021971533, enabled: true}
-  - id: 4777
+      - {innovation: 0, source: 0, target: 5, weight: 3.860425482987508, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.1685386468038199, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.392221766424304, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.4917848171384889, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.444434633213714, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0340598218990515, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4345548931813787, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.62945049071526, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9450712270916107, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.36783462370377895, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.6346462505122803, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.3033802853722185, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7363291719981375, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.550679818492008, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.5107701327580192, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.49787901862259987, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.5649900549970845, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9251021385373686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.09533725653032366, enabled: true}
+  - id: 10096
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.9001928916802091, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17468381498614632, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.750958699321391, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.2773896860967019, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7108001044702743, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1030942404016102, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.3856425908076041, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.20271249144318151, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.14518593669842783, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.687975077399589, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.31060749973345236, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.44694487009864914, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.46576197218773846, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.249396127279227, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0239204240790105, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5280648444587571, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.40536435363640444, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.9479565187819485, enabled: true}
-  - id: 4778
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5814712246657388, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5713830181463715, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4677700046104665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.12201103966301627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.649397208591429, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6018822925024512, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.1062569936760431, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.23657235138626231, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3285833465434698, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.3410905501246362, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.21578243624088222, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.82908736703256, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.11464612870848029, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.1635117740200575, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.48829691094512356, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.5269515446151958, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.8863558558041073, enabled: true}
-  - id: 4779
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17468381498614632, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.750958699321391, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8390339258049245, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.509868956172438, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8739822944485485, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1030942404016102, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.15832084588661333, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.11466002640277889, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0668689490509577, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7765338278789515, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.46576197218773846, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.021514304183794, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4499766099834588, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2056268676525208, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2152002236803385, enabled: true}
-  - id: 4780
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7390700788113962, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1030942404016102, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.011039000886808648, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7605142350072025, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.6545631500015904, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5096392559576267, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.021514304183794, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9734728228054034, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7409406306170244, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.699404229271803, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2152002236803385, enabled: true}
-  - id: 4781
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.310778165430346, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7668487777017927, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.537122531626651, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1030942404016102, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.027335019992917986, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.361738850177836, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.17631266960294711, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.07499189749061674, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.6220221992384098, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.0768034608195545, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.3004276163537671, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7409406306170244, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.4844431351437695, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.085146188584829, enabled: true}
-  - id: 4782
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.11344874063036992, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17468381498614632, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.0165688512825675, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8390339258049245, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.509868956172438, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.537122531626651, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.027335019992917986, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.2582926399267577, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.7810463263297853, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.17631266960294711, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.984323804654458, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.12404314582700016, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.021514304183794, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.3004276163537671, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.2056268676525208, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2152002236803385, enabled: true}
-  - id: 4783
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.0944659496434321, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9698035031398555, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5713830181463715, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8163416990811074, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5451337546602739, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1030942404016102, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6018822925024512, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6654876447368698, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3285833465434698, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.3410905501246362, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.18939448872681947, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.113303335020016, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.07903125761973051, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.49144598354728886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.150786895121273, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.344287152236985, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.16786106206941823, enabled: true}
-  - id: 4784
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8310222452842049, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.537122531626651, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.2157184696418624, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2476639496707529, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.171978027142688, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.07499189749061674, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.04909377536387566, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.6451617883882226, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4499766099834588, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9788376359275668, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.031023239855783, enabled: true}
-  - id: 4785
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.5933796640892597, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.47531446419756984, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.0339608470378474, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.5127898767540375, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2476639496707529, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5813890687985103, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.4655991493628457, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.17631266960294711, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7500715874250073, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5415102699441323, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.0768034608195545, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.07903125761973051, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.3004276163537671, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7409406306170244, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.285419813886606, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2173130054324688, enabled: true}
-  - id: 4786
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.637030164914929, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7882333710769553, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.1085653934653523, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7209387537965175, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.3622679599403917, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.537122531626651, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3853788418088695, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.027335019992917986, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.2383319312259233, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.4655991493628457, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7500715874250073, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5096392559576267, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.021514304183794, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2752120659100369, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.5271200329894272, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.020401557743415566, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.699404229271803, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2152002236803385, enabled: true}
-  - id: 4787
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5814712246657388, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.22290877318278557, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.4936964545950505, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.14605197328346853, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.20271249144318151, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.14518593669842783, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.07245031931193263, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.31060749973345236, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.32345541326293, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.21578243624088222, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.4418551168306966, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.03214996944141735, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0239204240790105, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5280648444587571, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.7013627738996895, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.6723062817791121, enabled: true}
-  - id: 4788
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.2531284001302907, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.2773896860967019, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4630280627525616, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2108272125490036, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.20271249144318151, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.14518593669842783, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.20703803913799346, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.31060749973345236, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.44694487009864914, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.21578243624088222, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.82908736703256, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5543704294011842, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.919163693313865, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6880364646453756, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.0822242376526563, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.6723062817791121, enabled: true}
-  - id: 4789
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.734818927656166, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.2344553993621371, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3691789432596896, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.25171914322503414, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.4655991493628457, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.17631266960294711, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.07097362151545195, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.12404314582700016, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.3286059932788836, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.553934098601393, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.38778679547064443, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.105664951954985, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.222898299310591, enabled: true}
-  - id: 4790
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.17468381498614632, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.750958699321391, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8390339258049245, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.509868956172438, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.20590920250403855, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1030942404016102, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4343957809697543, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7420815750566341, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.324057452117804, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.22210482556150857, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.8139277481832491, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.3819636010523454, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.337054818961964, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0616723662200716, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.618944250193746, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2152002236803385, enabled: true}
-  - id: 4791
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.4088789302443399, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5753519911626517, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.30490603638042646, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.650912231996077, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.537122531626651, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7867281780697353, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.08491390926404291, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.48705039157746366, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.6704416260465818, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -1.635359575051, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.6254812793367572, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.04909377536387566, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.2536725385998695, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.8365916377541296, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9734728228054034, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.1427946705203111, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2152002236803385, enabled: true}
-  - id: 4792
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: cosine}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -1.1289605561480434, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.7869367803866772, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.537122531626651, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7867281780697353, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.027335019992917986, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.41835888492365914, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.4655991493628457, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.17631266960294711, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.7489072876216911, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.04909377536387566, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.804736797867682, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.4390848105233114, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.105664951954985, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2152002236803385, enabled: true}
-  - id: 4793
+      - {innovation: 0, source: 0, target: 5, weight: 3.2333331809607233, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.1685386468038199, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.392221766424304, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.38920262933473515, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.464839551137592, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0340598218990515, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4345548931813787, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.725877021767134, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3672754488454146, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.36783462370377895, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0056551328877337, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.486329370277607, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.3526459933288979, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.550679818492008, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.4374573631998029, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.5618720901646945, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9370763615335285, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9251021385373686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8000824801753992, enabled: true}
+  - id: 10097
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.47531446419756984, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.537122531626651, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.838724207266028, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7433803721777784, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8775871524870058, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0670646335738967, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.3410905501246362, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.452746462389596, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.573014480682307, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.07903125761973051, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.1715195238411389, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.38778679547064443, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.2110412374490125, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2173130054324688, enabled: true}
-  - id: 4794
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8134321283701427, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.45690056261407413, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.40325767003806967, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.20271249144318151, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.14518593669842783, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.44433928891480406, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.44694487009864914, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -1.1676036619457877, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 2.573014480682307, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.30220046836298303, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7731915030324967, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5345758314887241, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.64608710133573, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2173130054324688, enabled: true}
-  - id: 4795
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.22750311822558483, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.7347980162881247, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.2344553993621371, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4677700046104665, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.04744867702762953, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.023746107265364802, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7388982320118109, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.4655991493628457, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.17631266960294711, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.05988506052881354, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.12404314582700016, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.0768034608195545, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.49144598354728886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.48829691094512356, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.105664951954985, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.49854842678005107, enabled: true}
-  - id: 4796
+      - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.328616904123579, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.8127187714338997, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.2181265938244103, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.397216415230993, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.7690599906841847, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5631723867719766, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -2.452157133863091, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -4.410962398561479, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.134724256441038, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.3033562941421406, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6964980836463064, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.031403786877929385, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.2590756509426253, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 2.35257627568482, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9902357338952329, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.3308841698096242, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9806524902284899, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.974291864053336, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.9883991208090406, enabled: true}
+  - id: 10098
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: cosine}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8767941861535304, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4081280824322437, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.509868956172438, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.537122531626651, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1030942404016102, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5082028217335453, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.48705039157746366, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.7765338278789515, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.46576197218773846, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.021514304183794, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5141915644708979, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7973630242862036, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8452446342357418, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2152002236803385, enabled: true}
-  - id: 4797
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5713830181463715, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9862270969363245, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.12201103966301627, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1030942404016102, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6018822925024512, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.17648514251293745, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6654876447368698, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.3142821720581409, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3285833465434698, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.3410905501246362, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9687709224035328, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.113303335020016, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.19846470017668955, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.49144598354728886, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7763178530711554, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.5727275419992244, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.16786106206941823, enabled: true}
-  - id: 4798
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.6205352775476296, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.2773896860967019, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.2419741031651488, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.2858249576989381, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9275422756541507, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.282995164016682, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.4959448327100828, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.3791393330646817, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.2950300874597852, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.07499189749061674, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.5096392559576267, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.021514304183794, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.11464612870848029, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4499766099834588, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5280648444587571, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.40536435363640444, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.5131024021971533, enabled: true}
-  - id: 4799
+      - {innovation: 0, source: 0, target: 5, weight: 3.2333331809607233, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.1685386468038199, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.392221766424304, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.995821862121523, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 3.464839551137592, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0340598218990515, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4345548931813787, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.725877021767134, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5462797182299477, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.36783462370377895, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0188715193812659, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.00543824794147596, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.7363291719981375, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.550679818492008, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.006322623194568944, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.13360086654387188, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.2605468549713117, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9251021385373686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8000824801753992, enabled: true}
+  - id: 10099
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8665671951785392, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.5713830181463715, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8798745169483813, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4334553756707412, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6075459332394194, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2601520015803805, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6497116919849768, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.7104123654152759, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.9598497136901001, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.37001790910989873, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.3446433572607415, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 3.113303335020016, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.07903125761973051, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.24312843020075928, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.48829691094512356, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.5627149059692276, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.16786106206941823, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 3.4981959118150177, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.639350847819653, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 2.392221766424304, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.25943686894827367, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.444434633213714, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8962577366516162, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4345548931813787, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -3.7934194328162913, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.3672754488454146, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.20428991056498982, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.25774385980909686, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.486329370277607, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.5481323645981826, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.5009986417721202, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 3.662096110650219, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7213662897100623, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.49787901862259987, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.338779193882199, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.9251021385373686, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.09533725653032366, enabled: true}
 species:
-  - id: 0
-    best_fitness: 10
-    last_improved: 14
-    created: 0
-    members: [4700, 4701, 4702, 4703, 4704, 4706, 4707, 4708, 4709, 4710, 4711, 4712, 4713, 4714, 4715, 4717, 4718, 4719, 4720, 4721, 4722, 4723, 4724, 4726, 4727, 4728, 4729, 4731, 4776, 4779, 4780, 4796, 4798]
-    representative:
-      id: 4612
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: identity}
-        - {id: 1, kind: input, activation: identity}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: gaussian}
-        - {id: 4, kind: input, activation: gaussian}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sigmoid}
-        - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: cosine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: -0.12671940494597966, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.9506862324855887, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -0.22644321879529167, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 2.1758332889764462, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -0.42866701366492627, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.22344503786710435, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.2505967603906618, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -1.8242483884006115, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.772720871130445, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.22286152846455615, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.31060749973345236, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.579276101671621, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -3.286986266891111, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 2.3344874925545285, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.6787001454623576, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -1.1842453292549289, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.005386322769647345, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.41223584627965937, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 1.166993724692062, enabled: true}
   - id: 32
     best_fitness: 10
     last_improved: 41
     created: 17
-    members: [4732, 4733, 4734, 4735, 4736, 4737, 4738, 4739, 4740, 4741, 4742, 4743, 4744, 4745, 4746, 4747, 4748, 4749, 4750, 4751, 4752, 4753, 4754, 4755, 4756]
+    members: [10080, 10081, 10082, 10083, 10085, 10089, 10090, 10092, 10093, 10096, 10097, 10098, 10099]
     representative:
-      id: 4634
+      id: 9962
       inputs: 5
       outputs: 4
       nodes:
         - {id: 0, kind: input, activation: sigmoid}
         - {id: 1, kind: input, activation: sine}
-        - {id: 2, kind: input, activation: gaussian}
-        - {id: 3, kind: input, activation: gaussian}
+        - {id: 2, kind: input, activation: sine}
+        - {id: 3, kind: input, activation: identity}
         - {id: 4, kind: input, activation: gaussian}
         - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: identity}
-        - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: sine}
+        - {id: 6, kind: output, activation: gaussian}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: sigmoid}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 3.247370850736614, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -1.0009374988317696, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 2.766082899996658, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -0.8947235096843499, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 1.646211241521979, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -1.1475246967577506, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -0.08112896427440047, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.7862493763193903, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -1.7864735182217217, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.31305297679686767, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.6455077818751458, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: -1.320335843029787, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.40903635494883994, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 0.030716412616966254, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 2.9663256615636993, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -2.3919804737216075, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 0.9036091010239357, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.6149887649141367, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.8535247644397037, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.7461581753990056, enabled: true}
-  - id: 50
+        - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.043129303487651136, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 2.828977193496396, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.40079493712780184, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 2.5876275380494413, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 1.3430749572184766, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 1.9148628910404566, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -2.452157133863091, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.5750154472947588, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 1.134724256441038, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.7152913054396284, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: -0.6964980836463064, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -0.4229002166480124, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 2.35257627568482, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.5894871553676355, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -0.07531075432103296, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -1.8116811318133923, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 1.4259912820341296, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 1.7580129655355572, enabled: true}
+  - id: 141
     best_fitness: 10
-    last_improved: 40
-    created: 39
-    members: [4757, 4758, 4759, 4760, 4761, 4762, 4763, 4764, 4765, 4766, 4767, 4768, 4769, 4770, 4771, 4772, 4773, 4774, 4775]
+    last_improved: 86
+    created: 84
+    members: [10036, 10037, 10038, 10039, 10040, 10041, 10042, 10043]
     representative:
-      id: 4655
+      id: 9920
       inputs: 5
       outputs: 4
       nodes:
-        - {id: 0, kind: input, activation: identity}
-        - {id: 1, kind: input, activation: gaussian}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: gaussian}
+        - {id: 0, kind: input, activation: sine}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: sine}
+        - {id: 3, kind: input, activation: cosine}
         - {id: 4, kind: input, activation: gaussian}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sigmoid}
+        - {id: 5, kind: output, activation: sine}
+        - {id: 6, kind: output, activation: identity}
         - {id: 7, kind: output, activation: sigmoid}
         - {id: 8, kind: output, activation: cosine}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 2.708715650338298, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 0.5375679071681667, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 1.157178578309523, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 0.48275225864642746, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 1.935537534777231, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 1.8053027178744459, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.2886830666627609, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.17274961375128406, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -0.15858056149302105, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.655119277227385, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.7101477879071162, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: -0.6248761032623671, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.23880574554423944, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -1.039123424823654, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 1.109778374420711, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.6020752406522158, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 2.885937927556674, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -1.731476341517284, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -1.3431536082745215, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.04756475655277381, enabled: true}
-  - id: 57
-    best_fitness: 5.996579084997267
-    last_improved: 45
-    created: 43
-    members: [4784, 4793, 4794]
+        - {innovation: 0, source: 0, target: 5, weight: 0.880059342837358, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -1.0189395975308835, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 2.7126279094716557, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 1.2232508659491446, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 3.202513082185571, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 0.9200261336232294, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.48118505240321774, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 1.2637354254600421, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.21246194964445317, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 1.2751685185179646, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.07274640508684252, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: -1.0633094029685797, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.6584505943960243, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -2.334990481894736, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 2.388169486056622, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.23894016354313874, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -0.39269430639455105, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.042211498256898156, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 1.8079236697323844, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -1.134129771117049, enabled: true}
+  - id: 151
+    best_fitness: 10
+    last_improved: 92
+    created: 88
+    members: [10044, 10045, 10046, 10047, 10048, 10049, 10050, 10051]
     representative:
-      id: 4624
+      id: 9924
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: sine}
+        - {id: 3, kind: input, activation: identity}
+        - {id: 4, kind: input, activation: gaussian}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: sigmoid}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: identity}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 1.4895575020622434, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.21549665080704705, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 0.577087586546583, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -1.6211062141138717, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 2.2841338196958887, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.4439903275852077, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -1.0361283260588847, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.30169906489764675, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.23240925379652788, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -0.7750115439175587, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.5970068692706991, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 0.4758416531469911, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 1.5338850080442095, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 1.4624864638313122, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 4.3373617140343725, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 3.238157307841321, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.376833378596505, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.15733789873908832, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.2865545716904044, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.6961327563518342, enabled: true}
+  - id: 155
+    best_fitness: 10
+    last_improved: 94
+    created: 93
+    members: [10001, 10003, 10004, 10006, 10007, 10008, 10009, 10010, 10011, 10012, 10014, 10015, 10016, 10017, 10018, 10019, 10020, 10021, 10022, 10023, 10024, 10025, 10026, 10027, 10028, 10029, 10031, 10032, 10033, 10034, 10035, 10052, 10053, 10055, 10056, 10058, 10059, 10060, 10061, 10062, 10063, 10064, 10065, 10066, 10067, 10068, 10072, 10073, 10075, 10076, 10077, 10078, 10079]
+    representative:
+      id: 9946
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: sine}
+        - {id: 3, kind: input, activation: identity}
+        - {id: 4, kind: input, activation: gaussian}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: gaussian}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: gaussian}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 3.4431643337297206, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -0.6816982422154978, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 2.234343112416667, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -0.7793960060242668, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 1.4095139852046517, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -2.3280675055450173, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.151408451851474, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -1.7294629303515463, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 1.3985787072612088, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.9941342158838854, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: -1.8116429393540727, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.08874263352757211, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.14430218065751507, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -2.45441901424672, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 2.2539138783492874, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.6560774809659223, enabled: true}
+  - id: 164
+    best_fitness: 10
+    last_improved: 99
+    created: 96
+    members: [10087]
+    representative:
+      id: 9978
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: sine}
+        - {id: 3, kind: input, activation: identity}
+        - {id: 4, kind: input, activation: gaussian}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: gaussian}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: sigmoid}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 1.7193797618379265, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.8220514564556183, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 2.701780984656165, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.40079493712780184, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 2.487060626681741, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 0.5666525910426919, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.4380390313228792, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -2.652956023389039, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -4.522387516684831, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 1.134724256441038, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.7152913054396284, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: -0.6964980836463064, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -0.18187064777934453, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 1.4104720591745954, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.5894871553676355, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.20902396952104163, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -1.0646422242159164, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.7192695764614183, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 1.0260735272259798, enabled: true}
+  - id: 177
+    best_fitness: 4.297536131056311
+    last_improved: 98
+    created: 98
+    members: [10054, 10057, 10069, 10070, 10071, 10074]
+    representative:
+      id: 9997
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: sine}
+        - {id: 3, kind: input, activation: identity}
+        - {id: 4, kind: input, activation: gaussian}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: gaussian}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: gaussian}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 2.6403714157169826, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.026848473382950995, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 2.7380548398424476, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -0.0032272594656986356, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -0.050060488566393335, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -3.024409824409861, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.8615231488105048, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -1.1345436655691103, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -3.950980125966791, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 2.439857404915535, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.9877844561733234, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: -0.009846869803961406, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.2133229972011485, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 0.18452207104154347, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 3.1561862783208414, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -1.307918364786393, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.34907635406419923, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.9363848231012815, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 1.073093314548308, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 3.8245906185977008, enabled: true}
+  - id: 180
+    best_fitness: 0
+    last_improved: 100
+    created: 100
+    members: [10000, 10002, 10005, 10013, 10030, 10088]
+    representative:
+      id: 10000
       inputs: 5
       outputs: 4
       nodes:
         - {id: 0, kind: input, activation: sigmoid}
         - {id: 1, kind: input, activation: sine}
         - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: gaussian}
+        - {id: 3, kind: input, activation: identity}
         - {id: 4, kind: input, activation: gaussian}
-        - {id: 5, kind: output, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
         - {id: 6, kind: output, activation: sigmoid}
-        - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: cosine}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: sine}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.7878223774726145, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 1.7733148906064937, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 0.25753442544205485, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.854966487622169, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 0.14618059510045572, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 1.2679368969781661, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -1.5102509527075407, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.9669619295601193, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.2356135952294845, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.020326725716653893, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: -0.3400160156356822, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.577565893173704, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -5.456973525173747, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 2.270065312459704, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.8669583115067814, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.2966454843309352, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.019628691144828764, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.11010359053568591, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 1.612646493120186, enabled: true}
-  - id: 64
-    best_fitness: 0.026179489398593353
-    last_improved: 46
-    created: 46
-    members: [4777, 4778, 4781, 4782, 4783, 4785, 4786, 4787, 4789, 4790, 4791, 4792, 4795, 4797, 4799]
-    representative:
-      id: 4687
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: identity}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: gaussian}
-        - {id: 4, kind: input, activation: gaussian}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sigmoid}
-        - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: cosine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 0.42794972541174847, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -0.4438644574604567, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 2.4537487495678407, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 0.09176657905055674, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 1.4677700046104665, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 0.537122531626651, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 1.6795255279807701, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.2476639496707529, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.889151460283049, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -2.2747461501944923, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.5129915673406158, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: -1.3702433584373321, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.9548162357004695, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -0.061427241180280645, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 3.021514304183794, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.8410606931588164, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.7731915030324967, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.48829691094512356, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 1.5627149059692276, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.1548623785889438, enabled: true}
-  - id: 65
+        - {innovation: 0, source: 0, target: 5, weight: 3.16022194538396, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.7722130747302338, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 2.9578060583198487, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -0.9134598920358499, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 1.6964611750927703, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -0.9416098441969227, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -1.3704230226198983, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.3124000436387723, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.15301923004109197, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 0.2957896093245913, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.7182092875946674, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: -1.1819570994709592, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.27385297615683646, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -0.11408627146757952, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 2.4219753419398597, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.7642542469647156, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.49787901862259987, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.8378085110042401, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.7248202493409344, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.9788339791733545, enabled: true}
+  - id: 181
     best_fitness: 0
-    last_improved: 47
-    created: 47
-    members: [4705, 4716, 4725, 4730, 4788]
+    last_improved: 100
+    created: 100
+    members: [10084, 10086, 10091, 10094, 10095]
     representative:
-      id: 4705
+      id: 10084
       inputs: 5
       outputs: 4
       nodes:
-        - {id: 0, kind: input, activation: identity}
-        - {id: 1, kind: input, activation: identity}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: gaussian}
+        - {id: 0, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: sine}
+        - {id: 3, kind: input, activation: sigmoid}
         - {id: 4, kind: input, activation: gaussian}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: sigmoid}
-        - {id: 7, kind: output, activation: sine}
-        - {id: 8, kind: output, activation: cosine}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: sine}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: sine}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 2.172879315947093, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: -0.30797504489292615, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 1.3068135955721554, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 0.0019083297731730675, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.4142253582719553, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -0.42866701366492627, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.7778481790845847, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.3546866734870275, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -1.5023368906907617, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -1.1971563437804629, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.19282286258310405, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.31060749973345236, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.44694487009864914, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -0.6321373751968582, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: 3.055317953505557, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.016232015249634246, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -1.2135630900590024, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.7462003551800889, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.06248632977262808, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 3.837107367302412, enabled: true}
+        - {innovation: 0, source: 0, target: 5, weight: 4.271325857164526, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.1685386468038199, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 2.392221766424304, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.25943686894827367, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 3.41346496649681, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -0.775835907023645, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.09107476235716128, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -3.7934194328162913, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 1.1817474655935754, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -0.20428991056498982, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 1.4453718083950358, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: -1.269102674030362, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: 0.6681243540510334, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: -0.7363291719981375, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: 3.550679818492008, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.36698871297919233, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: 0.49787901862259987, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -1.3929332976567426, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 1.9251021385373686, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.09533725653032366, enabled: true}
 champion:
   fitness: 10
   generation: 14
@@ -3785,4 +3865,57 @@ history:
   - [44, 10, 0.9147058821276032, 1.8949992759616872, 0, 4400, 6, 6, 20, 0]
   - [45, 10, 1.3218853900656813, 2.2513841591913883, 0, 4500, 5, 6, 20, 0]
   - [46, 10, 1.3161896929648282, 2.2804622160413706, 0, 4600, 5, 6, 20, 0]
-# checksum fnv1a64 1d032b3f82216253
+  - [47, 10, 1.781175575110926, 2.422946324209269, 0, 4700, 6, 6, 20, 0]
+  - [48, 10, 1.6657789749621716, 2.614850631840068, 0, 4800, 5, 6, 20, 0]
+  - [49, 10, 2.4185164165263386, 3.1710098556206967, 0, 4900, 9, 6, 20, 0]
+  - [50, 10, 3.079161157490059, 3.4057814067298127, 0, 5000, 8, 6, 20, 0]
+  - [51, 10, 2.7550167442170124, 3.6105012445490594, 0, 5100, 6, 6, 20, 0]
+  - [52, 10, 2.5176463126196116, 3.4690347435953397, 0, 5250, 5, 6, 20, 0]
+  - [53, 10, 2.648575362978134, 3.4404439829129223, 0, 5304, 6, 6, 20, 0]
+  - [54, 10, 2.297611538954502, 3.18769745315948, 0, 5400, 6, 6, 20, 0]
+  - [55, 10, 2.6264610466054314, 3.3663101933290394, 0, 5500, 8, 6, 20, 0]
+  - [56, 10, 2.9426224076825487, 3.6271659647474697, 0, 5600, 9, 6, 20, 0]
+  - [57, 10, 2.442664175652197, 3.2706768822596444, 0, 5700, 10, 6, 20, 0]
+  - [58, 10, 3.1507201813332997, 3.7773047534525848, 0, 5800, 11, 6, 20, 0]
+  - [59, 10, 3.1774016955648094, 3.7579958271981977, 0, 5900, 10, 6, 20, 0]
+  - [60, 10, 3.400622007136203, 3.808350545010881, 0, 6000, 8, 6, 20, 0]
+  - [61, 10, 2.7890519941049887, 3.5560075534326394, 0, 6100, 10, 6, 20, 0]
+  - [62, 10, 3.1128200222315496, 3.8467901124980424, 0, 6200, 8, 6, 20, 0]
+  - [63, 10, 2.65709407271412, 3.907682577954953, 0, 6300, 9, 6, 20, 0]
+  - [64, 10, 2.8406230578550535, 3.6573018495991336, 0, 6400, 7, 6, 20.01, 0.01]
+  - [65, 10, 2.8622094650271617, 3.7112045589132197, 0, 6500, 7, 6, 20, 0]
+  - [66, 10, 2.0530465558930047, 3.2186325471549426, 0, 6600, 9, 6, 20, 0]
+  - [67, 10, 3.504038975122013, 3.6341925407818723, 0, 6700, 8, 6, 20, 0]
+  - [68, 10, 2.5998867744068854, 3.4467752513829693, 0, 6800, 10, 6, 20, 0]
+  - [69, 10, 2.164776165795677, 3.195195773322193, 0, 6900, 4, 6, 20, 0]
+  - [70, 10, 2.5391665180708967, 3.4273607359479503, 0, 7000, 9, 6, 20, 0]
+  - [71, 10, 2.694358219806118, 3.503205235672915, 0, 7100, 4, 6, 20, 0]
+  - [72, 10, 2.609585338744409, 3.634885739666564, 0, 7200, 9, 6, 20, 0]
+  - [73, 10, 2.4907782022777045, 3.2912172908798, 0, 7300, 6, 6, 20, 0]
+  - [74, 10, 2.3673575259884583, 3.5028455651704635, 0, 7400, 7, 6, 20, 0]
+  - [75, 10, 2.773888341676852, 3.2950686546225154, 0, 7500, 11, 6, 20, 0]
+  - [76, 10, 2.276189560815185, 3.426329531938125, 0, 7600, 10, 6, 20, 0]
+  - [77, 10, 2.5693052432934937, 3.325020195127159, 0, 7700, 10, 6, 20, 0]
+  - [78, 10, 2.651394481532031, 3.4094370088198045, 0, 7800, 7, 6, 20, 0]
+  - [79, 10, 2.9012588154210137, 3.8055347514626914, 0, 7900, 7, 6, 20, 0]
+  - [80, 10, 2.8827621431352486, 3.7074231539564657, 0, 8000, 8, 6, 20, 0]
+  - [81, 10, 2.9807615839577988, 3.85644300376477, 0, 8100, 8, 6, 20, 0]
+  - [82, 10, 2.730431167436508, 3.5990511317977654, 0, 8200, 5, 6, 20.01, 0.01]
+  - [83, 10, 2.868451478102458, 3.7045666731839453, 0, 8300, 6, 6, 20, 0]
+  - [84, 10, 2.530517386397881, 3.6380717823730357, 0, 8400, 6, 6, 20, 0]
+  - [85, 10, 1.9802216255422322, 3.3301228804171106, 0, 8500, 9, 6, 20, 0]
+  - [86, 10, 2.2292787190115706, 3.334843906897752, 0, 8600, 6, 6, 20, 0]
+  - [87, 10, 2.6923395817251135, 3.3455751905200835, 0, 8700, 7, 6, 20, 0]
+  - [88, 10, 1.9656418495415426, 2.798493258977312, 0, 8800, 8, 6, 20, 0]
+  - [89, 10, 2.4123649349101424, 2.89113686138714, 0, 8900, 9, 6, 20, 0]
+  - [90, 10, 2.9720424473951135, 3.5511820592867407, 0, 9000, 5, 6, 20, 0]
+  - [91, 10, 2.7254954627846013, 3.3964490500204896, 0, 9100, 6, 6, 20, 0]
+  - [92, 10, 2.4892172555757544, 3.2177722218663622, 0, 9200, 4, 6, 20, 0]
+  - [93, 10, 1.9587980766439685, 3.0617662436823787, 0, 9300, 11, 6, 20, 0]
+  - [94, 10, 2.6280068396523744, 3.4376146354860517, 0, 9400, 8, 6, 20.02, 0.02]
+  - [95, 10, 2.327334867214533, 3.251601357190059, 0, 9500, 7, 6, 20.05, 0.04]
+  - [96, 10, 2.4662060122828664, 3.373541954931043, 0, 9600, 13, 6, 20.01, 0.01]
+  - [97, 10, 2.1595795006613696, 3.386518921215206, 0, 9700, 14, 6, 20, 0]
+  - [98, 10, 3.0852904689718614, 3.640720629465625, 0, 9800, 12, 6, 20, 0]
+  - [99, 10, 3.1975138303437918, 3.749553899445361, 0, 9900, 8, 6, 20, 0]
+# checksum fnv1a64 07fefe103d1aac7d

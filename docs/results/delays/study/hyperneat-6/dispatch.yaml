@@ -1,0 +1,12 @@
+requests: 10141
+redispatched: 392
+backup_copies: 0
+duplicate_results: 131
+stale_results: 10
+results_for_other_runs: 9837
+implausible_results: 0
+workers_lost: 203
+mismatched_workers: 0
+unreachable_workers: 0
+best_results_rescored: 100
+rescored_contradicted: 0

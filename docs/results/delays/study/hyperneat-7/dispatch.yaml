@@ -1,0 +1,12 @@
+requests: 1994
+redispatched: 52
+backup_copies: 0
+duplicate_results: 19
+stale_results: 0
+results_for_other_runs: 1881
+implausible_results: 0
+workers_lost: 26
+mismatched_workers: 0
+unreachable_workers: 0
+best_results_rescored: 19
+rescored_contradicted: 0

@@ -1,0 +1,12 @@
+requests: 10044
+redispatched: 139
+backup_copies: 0
+duplicate_results: 40
+stale_results: 4
+results_for_other_runs: 9924
+implausible_results: 0
+workers_lost: 72
+mismatched_workers: 0
+unreachable_workers: 0
+best_results_rescored: 100
+rescored_contradicted: 0

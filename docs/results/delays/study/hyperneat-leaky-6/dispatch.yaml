@@ -1,0 +1,12 @@
+requests: 10096
+redispatched: 255
+backup_copies: 0
+duplicate_results: 93
+stale_results: 3
+results_for_other_runs: 9906
+implausible_results: 0
+workers_lost: 130
+mismatched_workers: 0
+unreachable_workers: 0
+best_results_rescored: 100
+rescored_contradicted: 0

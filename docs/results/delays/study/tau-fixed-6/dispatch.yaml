@@ -1,0 +1,12 @@
+requests: 10071
+redispatched: 174
+backup_copies: 0
+duplicate_results: 69
+stale_results: 2
+results_for_other_runs: 10110
+implausible_results: 0
+workers_lost: 88
+mismatched_workers: 0
+unreachable_workers: 0
+best_results_rescored: 100
+rescored_contradicted: 0

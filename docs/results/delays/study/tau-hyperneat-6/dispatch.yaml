@@ -1,0 +1,12 @@
+requests: 10050
+redispatched: 136
+backup_copies: 0
+duplicate_results: 48
+stale_results: 2
+results_for_other_runs: 10109
+implausible_results: 0
+workers_lost: 69
+mismatched_workers: 0
+unreachable_workers: 0
+best_results_rescored: 100
+rescored_contradicted: 0

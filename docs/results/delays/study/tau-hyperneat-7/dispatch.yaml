@@ -1,0 +1,12 @@
+requests: 3249
+redispatched: 133
+backup_copies: 0
+duplicate_results: 47
+stale_results: 2
+results_for_other_runs: 3336
+implausible_results: 0
+workers_lost: 68
+mismatched_workers: 0
+unreachable_workers: 0
+best_results_rescored: 31
+rescored_contradicted: 0

@@ -1,0 +1,12 @@
+requests: 10136
+redispatched: 392
+backup_copies: 0
+duplicate_results: 130
+stale_results: 6
+results_for_other_runs: 10188
+implausible_results: 0
+workers_lost: 199
+mismatched_workers: 0
+unreachable_workers: 0
+best_results_rescored: 100
+rescored_contradicted: 0
