@@ -1,5 +1,5 @@
-wall_seconds: 17875.536294777001
-evaluations: 305000
+wall_seconds: 19916.158702672001
+evaluations: 377400
 workers: 2
 parallel_runs: 2
 cores: 2

@@ -1,5 +1,5 @@
 taugait_checkpoint: 1
-generation: 18
+generation: 99
 inputs: 5
 outputs: 2
 config: |
@@ -48,1865 +48,149 @@ config: |
   input_activation: sigmoid
   output_activation: sigmoid
 
-rng: 143356444075488721 3883238913836984372 10766302825609619098 11038113071793542641 16173801461970029861 8533961326508412186 3670947814018896941 1188674445354090169 1499152736404207092 3140100176199831356 6072667963173361587 7525160237519750835 3724303066379965781 14896945821513833926 4998165747025745678 14119843581853242855 1614399347855075820 9921528462158550380 7153534775661734435 12991024677022632164 14451519693825778725 15857159462293236300 4332610499131292887 14000181948627196456 5841211202268503695 5639364995655333740 172800281058847878 9230432772127890997 11945103754525367047 16589875538181872074 9726267171105198075 1010063716537991154 1121039976038517820 16537439651121636132 17596438461575051892 10562768700820941970 7403974061207861828 2792405178879118934 175087871829212352 16164109614303176445 6620611534915423566 17550326207256535503 9880291899589518332 14096715255478475955 17070776736506956845 14126341670440309043 14740776420906377323 1244438087469992600 10514203258668571226 5835025857636624928 4200147446520705324 17110300828908180709 9613349587787336626 18131189690609286163 12504316600005975437 418914670448662965 12691568209362913268 15387970563566577880 7812962863149940739 3931381863629771767 1958280900978814010 8665109466057357156 10358005101867636015 9731797288965680445 8373156700420812793 2412314672865177725 4621205589171179610 16327472380366615504 4786859886767824284 9493400019559709856 14970610714239600987 14045648288607567234 6678737906112130060 9950531701315989353 748275780245867108 14602418194675287469 5744997585045285697 3341216652265709019 2780140145179490494 14161611533635095871 3221626901617317699 13394308098126079769 3244569642086945475 17754302801439478904 5755494220886168452 11880558221565244939 11811123169883643413 12143391655632260593 17128552648691491782 16916759174742065540 5145974362703197338 9538958802828556561 8000790471579805247 8295926418695789152 15370313161442051822 16046803847648601113 5635466832990586151 3733786588854505561 3299105162220554505 7667635035055892217 15932759826336465138 7438902908648374730 6220169940932165824 621961487705507861 5740375815322199585 2522916790809280031 17729417830745367889 11513118005429730939 9973421695740631186 17030330119976641276 6961973090559985055 8029520862914596188 6277212355665548839 196317295922677635 8079775448241919756 9772857082694377031 3438337475048640158 12829474144991676022 9702828219242928151 10314098302531162393 18117781037140495253 6746377589691168235 3064097402138618867 4941511243708497747 13078001906927677025 15963271588202603845 10074119684336781571 993062551313041488 17937294742180613155 6021530526834533374 2657248431289816188 10189925423601420742 12283600826001065782 13393882095122807860 9557977659686060224 12126627123411075523 15079947679651291042 2331592331635872711 9118574375131769686 10568661446041577204 10550690115510166536 891031801437126897 12876844847190412918 16991210875359591748 2063197625032468365 2916415556260064928 2308281501986935886 3011095942296164767 17486089139290111735 1027300261092634439 3247538836391882167 12425684537058997284 10412428739365837158 4761884573556789951 5312112235403886610 379847241692788596 13184194957929917598 9008800741290615889 1103197190548645727 18069559372868875807 3405958946646707664 12985964240144338342 10859286930959924431 292380158640838986 9897999551996316402 3313937382350228826 3612940430471952188 549028967877929909 14662614186555545265 6240249602342363708 5077414165137557886 11450302906646476198 2818644325995496491 14609398531358521406 13472579304471243519 6267549032994707103 13452296992278930 12964283716665341659 1237908258774805045 5666545775400030685 3477327647618684056 4373391987668198807 15303332614909628300 3481207161997146269 169993258980124960 12318668113496259810 8863806332299759962 7064037887746076339 6009546916675124218 14407464929205144899 6743401912554706617 1446659458294070122 3051952199524805933 12624914837044823094 3928813287199535372 5807310566767849359 14684818343259673490 12054604112954750504 14238046456971418902 6800661120915600794 16448123995864328216 2183085908425430135 9025219477203255357 4042435023306355642 15282512664611725645 736871787539112059 9937003115949362026 15005152761282406716 2490145665276518287 10466934325777395949 1142152623833081751 14578358051920223268 7285062367378636162 16467049625854215618 5558184556357258558 11178920873121584532 16919764351249592765 14956449426826784946 1209040358063953813 3018937642751916088 16134249501873164124 5715495821126602801 12469781001559662630 14257126728475372184 921241313173398108 331893623559192801 8586928883562932387 14154097647670573147 9219155425690141799 10198349518889424328 10136053917052012569 11815440192726955299 2125106170680790847 9676796517515158667 15364408250190135661 1986317419488078020 17289520919567282898 2930540754387792665 7548697046979790441 3187946099182515198 7805865047467157580 16680984980218142948 9856244635226841464 14719192006149621896 1668950620267383883 11291171976260508070 15112048901943304350 4439506972832878567 6549193581068692627 12380015828345602198 18400487449686293161 6681399626420118353 10508268710683171762 10148119404062616557 8172292821022525730 15401498285067579263 15760426140999326279 18221150697475057657 17201633874195307145 17005216740799596441 13021527883350515082 4727731143075360366 11871899790606749500 4853493381018505993 17776138570008506487 4541414646852296901 9506633455654282400 2364283388740934972 16391399119394252498 15960693938739104109 8561991041551987920 7851156455657786799 5369128809745201898 10745625254090122285 6634637161644802242 7546953609773125921 8413613937772257097 11627645079595344070 15484346907233219082 7403945157437131617 11057242171664659199 3605362412524189950 7230318143391903975 13063947158113696227 6339934658478669830 11360284910519970165 1553578718877692806 3695181521675164 16383818698122153815 2176840742212149014 9791779977346718643 16670005951683036251 8983322087055201946 7107874414554856608 8752750865102237732 10847849638809766672 12965687475960225988 10290016236557868882 16532480956938856109 9693386206088868371 17637387587025782139 14410013353760608080 16607853787556793916 2570076293099211750 10432943346490621662 391353927896672447 13870611837001192277 11077667148706031372 17679105403434917649 8407415490949753936 9287254971551080433 12002834953916404853 306
-next_genome_id: 1900
-next_species_id: 3
+rng: 9839153119529952888 15074107659904745769 4147421755545477781 10991019092096967910 12034973528701335821 10226602272301915668 8056378996546087893 10301599499758668964 1479456626162196714 10772720415036670286 5248565530330837107 15281947918067580063 1408721614086350703 10523276260601091801 5737433379113529700 331143281733393702 7241795760753615835 17157573938682089288 16545986817770462763 677367145075951399 665257047146143103 3393380882469931509 14934791514083067850 18047659529519572250 6176228052703280077 11239227976085317715 16516523420250871220 14333537127957083040 13889303594661718017 18273183366445174399 16870579751670472775 2784165674096052064 14147569825734969986 16534884613727407151 1822391976856341076 17598695259102915664 11459625633230181686 11640535613342681645 10894754202516108379 833562334126160567 15947215300019288748 7808478033680517924 2530668972976225754 9710559177967703388 3860856744647175019 17607581470546323735 11266432731783081070 7347231060529009730 14026858917423935938 5520106990429987601 13278342635439715358 15569058794660263384 5965957830975782936 8745433330188779889 9655442625018593462 671399132827734232 17692427227411547057 8259108490506377268 13183572523040533161 5408270965394367698 12999723436154231093 6876395216097137410 11348081718256939617 16554459543111611749 577005662416815491 16790318251055803605 3853126855087352901 1585673365679560941 11350056895889239051 9116477396629412107 18192641025651828510 15018596108795157228 15424379349729584953 15684246874080575793 16380042139727615412 6149066810929770491 530233187359806016 10144550424339519260 12180502013107907796 17752722690936818919 11963031287089321318 7992881940848349644 15583008003468349726 4694486141637356741 1438419482966789106 15961300302974089674 11629019691594799457 13956350035225219144 3009265644376853095 17867235275816877961 15654280821976586269 17820247935541800788 3927433640042612862 9215048294444432985 10866633716379497167 12679627407003343515 9527645010952620567 3010584376366602092 8377752264884214879 8289986850153832113 55021072052172413 17456437527278575647 8987863157900652183 5222342564156399181 2878436522509439652 15800149810158382671 4359533643314204194 12424095069789584069 3687185504639190062 15890395630390637232 13885811729754989587 10969900752243955256 9733822185271062554 9782960865147956945 11892090668613457817 14610861671274382770 2791371258429460586 14601116917388421034 15392408462045707818 13918284180391589641 4265781011449659258 15384412884072695308 4347857533232301084 3081508729876706573 6071277176172941885 16328003345477727041 16186965752745216092 9088140532391239882 15263708942175148769 16128559408910634148 3543595234957331079 14801835338948263375 13740854460297615814 6638364468409619589 635327896069531726 15968421783305710741 9412652492081378483 8624602538972331305 9400998185639797639 16883535326374462753 10699687105293697513 11021813946177616025 1173502487152839409 1374780684409120764 16591979813323624191 6404205504437795580 12351517118293980075 13976879153136273716 9944976616981832139 3567992858196664089 999009307747993576 7100930226387515890 5687578319679719950 15740789226388028686 15262675637637524052 4279740984109293973 9402894213869089577 10443187176662087373 13108563341379300211 16113633644459062577 11797225682789664022 13627225632504457285 6731216535608592464 18237655044681899720 380896982790132000 10789908660074693164 10830128405134863976 2106356399335506111 5519615588690388875 5319277861065653136 7997297487649735366 1957505113866381817 8522956738243193317 15903581240878790606 9486349694341750048 11165237122905053849 8508161068609357577 18148458515482705342 17038543007112200646 16741678926849287684 14794986072361959669 13843266876193091193 8952755632776315632 2835065995289650618 1974790827469980465 370504063378521027 14558412883066709126 11605184521613502155 10325900752171817099 8375881653788269526 4302737639946082372 13848524729695873560 793735953323787719 17928765277546434506 4140557354397647467 2059289725478560594 14628601044949281797 17588064440128510011 7916706551832587299 4476302122546564643 6398695886842322215 4529040804894620731 274088080702342015 5393314762423891250 2978884810544182056 8705190181358915516 78690331481288679 6019416436647495831 784189314290591301 12953025472706867054 417506660698977200 13204179038487611480 4429954037895389993 17590777437043094003 17458781762082283459 13867025366262637338 11515971373366995999 229726030106384924 4863887582807774974 7112332383612485606 7522462350001215313 6766837700059637983 2152212931452593298 15113521225020357943 13379098521109077365 3485922357654138607 8421973764422881290 1401825513824927668 11690189553290369385 11956297406822887278 1681089768495994546 6457890299111910056 13824789884639899034 12648476503549009005 5385744856621876587 12487217345995671539 1027233386169945108 3067332897738447624 18045749619243096556 12772483573558302716 5241733256233133736 17307745795758894561 15894896451250941760 7521713403969946947 16757750870563583960 3032377989925462879 5470411545592499179 8886445695285487890 10893392977669049127 2827025627406145587 11963368719633497858 17241026046759480566 4296173182618387575 3145678792359309865 15206895407707061062 571780529616728137 10534319482101979580 3479103079906914259 12797999101788096412 6254680204294154987 889327957992473182 111975097899485502 2620388190708952771 3938300044643544376 9813084166196420447 8578270690958898976 5795273724397959974 2026997736914936982 14073189433121606125 13740598264347759242 9019894815014384926 15789431157963650712 14153673035081531928 9829349519159434204 9915165169741547802 10186949408022251525 12238249889970745404 6703641876304103478 7303270266175141187 9154143496848681549 17943897813736605321 1242413145386702244 13370359762998121531 15235056169201090465 10491347664555302883 15398474663851878257 2642343544310087453 18273083237444392064 17611151666507367299 6750549827315016520 10595036042422143681 1353527918866811243 14960775433556448725 5369712194795901336 12540484320502121523 7636051232306472471 18317765306185241883 10208427712231928449 4339146519663325679 2158625514378982962 6801112466555031044 13472298150335845947 2877522944677501121 4089759990326128140 17637290629302464496 14990431261614964542 17445698135069252731 5353557867199281860 3142906915434505956 9001809841503487489 12506859203976879515 1054107319444624041 226
+next_genome_id: 10000
+next_species_id: 23
 threshold: 6
 innovations:
-  next_node: 8
-  next_innovation: 12
-  connections: [[0, 5, 0], [0, 6, 5], [1, 5, 1], [1, 6, 6], [1, 7, 10], [2, 5, 2], [2, 6, 7], [3, 5, 3], [3, 6, 8], [4, 5, 4], [4, 6, 9], [7, 6, 11]]
-  splits: [[1, 6, 7]]
+  next_node: 12
+  next_innovation: 20
+  connections: [[0, 5, 0], [0, 6, 5], [0, 10, 16], [1, 5, 1], [1, 6, 6], [1, 7, 10], [1, 9, 14], [2, 5, 2], [2, 6, 7], [2, 8, 12], [3, 5, 3], [3, 6, 8], [4, 5, 4], [4, 6, 9], [4, 11, 18], [7, 6, 11], [8, 6, 13], [9, 5, 15], [10, 5, 17], [11, 6, 19]]
+  splits: [[0, 5, 10], [1, 5, 9], [1, 6, 7], [2, 6, 8], [4, 6, 11]]
 genomes:
-  - id: 1800
+  - id: 9900
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7363483162750067, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5766705065284063, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9647894508739445, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8402772818233578, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.48144733545262475, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5816947534292896, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1801
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6756622027462944, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.579082766465643, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9647894508739445, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8402772818233578, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.48144733545262475, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7178844000868527, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.1753009619194944, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.01946610304560914, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6989265857895053, enabled: true}
-  - id: 1802
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.730624872686164, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.78731916369544, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.660989367053368, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.923847568007907, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1880764399122234, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4087716873462015, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21031609696779796, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1246093394708874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.062505583659051, enabled: true}
+  - id: 9901
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.1041175002715613, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7956300322613096, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8033486740713252, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7510006082969672, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7793777579978312, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5874122915581566, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.23678330848101803, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.09735221342025308, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.35985168731810085, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.721254848850314, enabled: true}
-  - id: 1803
+      - {innovation: 0, source: 0, target: 5, weight: -3.814717902327602, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.2666988113995088, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.60786247208664, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.2974746785434075, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.8375335795419465, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9796660531026686, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.0062756527040152416, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18899661373393717, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.6889410479170495, enabled: true}
+  - id: 9902
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0676620676757977, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.13566545878285496, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.724220549986701, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.47386601354657615, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.807985930366671, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5874122915581566, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.021413067578829104, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.28153828122410723, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.35985168731810085, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.721254848850314, enabled: true}
-  - id: 1804
+      - {innovation: 0, source: 0, target: 5, weight: -2.8999388571172866, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.16240724812342372, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.977615517526306, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -2.7842321599037976, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.559168434821957, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8353038762229521, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3522183537292524, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.10116663011828926, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.526478623199633, enabled: true}
+  - id: 9903
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.672496039879262, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6804631278276647, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6911236051494596, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7038698294657517, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3591858481166237, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.15321346781432377, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.515422086765555, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1805
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.477236801033889, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -3.095601958680035, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.723640388547811, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1470682526494043, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3522183537292524, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.10116663011828926, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 9904
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.21572361437396936, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.724220549986701, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.14384418462311865, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7038698294657517, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9650250209621345, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5844671333096572, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5214537098348363, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.026139766048678403, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1806
+      - {innovation: 0, source: 0, target: 5, weight: -4.015481138574187, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.7406334798975416, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.0516788579571745, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.660989367053368, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4468174230565136, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.999131788513218, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.2514242625048254, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21031609696779796, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5986319641401454, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.03253426067059295, enabled: true}
+  - id: 9905
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.12982526870279587, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4971781878536827, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718023639993866, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.08167743009768746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.1977392077925288, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5668113532439412, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07359709070984169, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2115990330461175, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0897990859322986, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5888959330273107, enabled: true}
-  - id: 1807
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.5857111862720505, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.13566545878285496, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1988471112527128, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4781497274533726, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8772748087596143, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.3082677640226248, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.13787932098123856, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.276799650629505, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0878696788550428, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1808
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.25150629320748186, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.097682183451247, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6310455694913127, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.6538168452962951, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5844671333096572, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9589430269365273, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.12061119833797, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1809
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.275313797127163, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3602292891507917, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2239991043882805, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.001703173072004, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9830794769651279, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6367075048968085, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9158893482043342, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1810
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.483779902084215, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.579082766465643, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6076639550325744, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7793777579978312, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.49002254741727735, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2115990330461175, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7881399718943158, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.9063721533585052, enabled: true}
-  - id: 1811
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.5857111862720505, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.13566545878285496, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0786104807598726, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6193407784449487, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.48144733545262475, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8549595265683887, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9179356927296107, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.362132704865647, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.223760717705312, enabled: true}
-  - id: 1812
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0676620676757977, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2735984826194855, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.14384418462311865, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.5365352401922368, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.108453615066266, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.13684109556724744, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9163927008171956, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8911595468007106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.571436511865877, enabled: true}
-  - id: 1813
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4265895760530791, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3602292891507917, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.7801854697044066, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5577786801518696, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3235827540811368, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10328972544880669, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.06656112743224041, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.42215137437173156, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9390056633151942, enabled: true}
-  - id: 1814
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.9722272841106463, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.13566545878285496, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.724220549986701, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.14384418462311865, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.807985930366671, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.34147941799450254, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4305272692347952, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9179356927296107, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7899864673672412, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.223760717705312, enabled: true}
-  - id: 1815
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.5857111862720505, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.579082766465643, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.4995070048506114, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1880651669629376, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.3138857035393245, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6333523829577317, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.39217164713044883, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6367075048968085, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.011077373804621225, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.9063721533585052, enabled: true}
-  - id: 1816
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.483779902084215, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7444832532506056, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6076639550325744, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7793777579978312, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.021413067578829104, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2115990330461175, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06806802439805495, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.0266275325885, enabled: true}
-  - id: 1817
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.5857111862720505, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.13566545878285496, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1988471112527128, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.14384418462311865, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.6422353464551898, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9650250209621345, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.45236412054859887, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.43989392842367175, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6712948748442669, enabled: true}
-  - id: 1818
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5237884853633066, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.36611927069308087, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4136702311411602, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.14302384280648484, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.3084222128791585, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5100706949787646, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1646728658003997, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4827515094448498, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3406745985279065, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.164669898733806, enabled: true}
-  - id: 1819
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8236292994195364, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.4995070048506114, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1880651669629376, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.06540863800648977, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.0284930362033341, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.34583689563579056, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4389359360449848, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06806802439805495, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1820
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0676620676757977, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9235964006666182, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.724220549986701, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9684343173425998, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.2602201732793151, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5520732500845547, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.35168722397226954, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.03731794437062019, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.20361159286153974, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.2279661648612072, enabled: true}
-  - id: 1821
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5288068550258125, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.36611927069308087, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.14302384280648484, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3311783001082516, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5100706949787646, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.0012977071983448218, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.31954043407340355, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.26645200233702404, enabled: true}
-  - id: 1822
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.33291612682216154, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9235964006666182, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.08167743009768746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0184735247707735, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07359709070984169, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.03731794437062019, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.2279661648612072, enabled: true}
-  - id: 1823
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.5857111862720505, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5766705065284063, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.4995070048506114, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1880651669629376, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.1734351032224217, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.55751502255609, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06806802439805495, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1824
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5237884853633066, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.579082766465643, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2239991043882805, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.454549330083926, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1646728658003997, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.44094248746868125, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3406745985279065, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.9063721533585052, enabled: true}
-  - id: 1825
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7363483162750067, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5766705065284063, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.724220549986701, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.14384418462311865, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.807985930366671, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9650250209621345, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5816947534292896, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.383424340914133, enabled: true}
-  - id: 1826
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7363483162750067, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5766705065284063, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.7837505347312014, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8096814064333493, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.6422353464551898, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9650250209621345, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9179356927296107, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6296048596727262, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.223760717705312, enabled: true}
-  - id: 1827
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.5857111862720505, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.04066489873532711, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1988471112527128, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6759783022656569, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.6422353464551898, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.30852325342757836, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3148497682203142, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17468492530599472, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7899864673672412, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.223760717705312, enabled: true}
-  - id: 1828
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.8836053709348315, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7444832532506056, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.4995070048506114, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1880651669629376, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.1734351032224217, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.39217164713044883, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4389359360449848, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06806802439805495, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1829
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5237884853633066, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.36611927069308087, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.4934866596367466, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.39088520668070514, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4026889372633553, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9650250209621345, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.37660301963200477, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.4821085152504971, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0486959091044528, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.164669898733806, enabled: true}
-  - id: 1830
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5154121152160969, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5766705065284063, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9851905395510265, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5577786801518696, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.012408152428154531, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4273908060426053, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.015778030571401813, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.19760862575346827, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9390056633151942, enabled: true}
-  - id: 1831
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4265895760530791, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3602292891507917, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.686654786999479, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.977650894440992, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3441366684758078, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3235827540811368, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8984675167393991, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6399131381728334, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1832
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5237884853633066, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.36611927069308087, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4136702311411602, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6964275751373521, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4241982460605351, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5100706949787646, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.0017024033787750859, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.143765152900818, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.1843993172464332, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.164669898733806, enabled: true}
-  - id: 1833
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7858468176464354, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.047668599831675484, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.5682805758977696, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.229732127718217, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2319802965207874, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5844671333096572, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6367075048968085, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3126236443594813, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.9063721533585052, enabled: true}
-  - id: 1834
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7858468176464354, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.579082766465643, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.1043750558102543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2239991043882805, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.229732127718217, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8912777107561924, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6367075048968085, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.32070565704407006, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.9063721533585052, enabled: true}
-  - id: 1835
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6531323170840284, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7444832532506056, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.4995070048506114, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.14302384280648484, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0554564252360823, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1646728658003997, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4389359360449848, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3406745985279065, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.75210360693241, enabled: true}
-  - id: 1836
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.6017691037522898, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4971781878536827, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.686654786999479, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.08167743009768746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9286851534115157, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3235827540811368, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07359709070984169, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2115990330461175, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9807529071413477, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5888959330273107, enabled: true}
-  - id: 1837
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.03404173570698, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.30263366884980886, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9412549353803185, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2615089941087043, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5577786801518696, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5844671333096572, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.43479372434190255, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.42215137437173156, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9390056633151942, enabled: true}
-  - id: 1838
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3993285092843393, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.36611927069308087, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9320688721466788, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.14302384280648484, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9635412437568412, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9650250209621345, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1646728658003997, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17468492530599472, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7899864673672412, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.164669898733806, enabled: true}
-  - id: 1839
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.25150629320748186, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5620778972897613, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6911236051494596, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.7221606451076807, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5844671333096572, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.23395308760974842, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0878696788550428, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1840
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5237884853633066, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.36611927069308087, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.8644873757717357, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6911236051494596, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3311783001082516, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.14737737996878542, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1646728658003997, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17468492530599472, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3406745985279065, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1841
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.3774257747147226, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9235964006666182, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6293064979537588, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.479737670795008, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7793777579978312, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3888926597188924, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.35168722397226954, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.03731794437062019, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2515627142686251, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.3318574350190766, enabled: true}
-  - id: 1842
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.5857111862720505, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.13566545878285496, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1988471112527128, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.14302384280648484, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5203454615465379, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1695561869701862, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3148497682203142, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17468492530599472, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.3103435962665079, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4054399408420015, enabled: true}
-  - id: 1843
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9961481483702974, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.047668599831675484, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.1545164000336463, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6076639550325744, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7599421877217778, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.021413067578829104, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9589430269365273, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1844
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.693844523099112, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0157787713796886, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.14384418462311865, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.5365352401922368, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.18456344857374285, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0241769863824666, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.3343956356215443, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.43989392842367175, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.9063721533585052, enabled: true}
-  - id: 1845
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5237884853633066, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4764667396822768, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4136702311411602, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.14302384280648484, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3311783001082516, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3235827540811368, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10328972544880669, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.574401690030636, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3406745985279065, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.164669898733806, enabled: true}
-  - id: 1846
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7363483162750067, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5766705065284063, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9647894508739445, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1880651669629376, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.1734351032224217, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.48144733545262475, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.39217164713044883, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5816947534292896, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1847
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.35080052074984325, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3906047103049572, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.479737670795008, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7793777579978312, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.35168722397226954, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.03731794437062019, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.0664902210199652, enabled: true}
-  - id: 1848
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8827019575146022, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.40774530140790155, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.14302384280648484, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5203454615465379, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.1228282536397431, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.03731794437062019, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.2279661648612072, enabled: true}
-  - id: 1849
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9961481483702974, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.047668599831675484, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.14384418462311865, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7793777579978312, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.1222904031166734, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9179356927296107, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.1527918875177654, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.029985640385852, enabled: true}
-  - id: 1850
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.35080052074984325, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7956300322613096, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7510006082969672, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7793777579978312, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5874122915581566, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.021413067578829104, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6750186498428176, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3801383595112286, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.2279661648612072, enabled: true}
-  - id: 1851
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7033702878617982, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.733453674055383, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9925027266215889, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.1977392077925288, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.506574704099604, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9347500603170449, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5816947534292896, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0008164937845596, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5888959330273107, enabled: true}
-  - id: 1852
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4265895760530791, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.13566545878285496, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.724220549986701, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.16609047717698, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.5606135858999464, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3235827540811368, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9179356927296107, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.223760717705312, enabled: true}
-  - id: 1853
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.14851667602298715, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4527959338054832, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3731647753200087, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.479737670795008, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7793777579978312, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.35168722397226954, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.31998335884648266, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.2279661648612072, enabled: true}
-  - id: 1854
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.5857111862720505, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5985500453197863, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.4995070048506114, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7146703035278906, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.1734351032224217, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9732926743717324, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.08223958184046637, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.15230630152090818, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06806802439805495, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1855
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5154121152160969, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7141870043112223, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4136702311411602, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.14302384280648484, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3311783001082516, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.2574488071717401, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5285066709251653, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5816947534292896, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.1204291620232025, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.164669898733806, enabled: true}
-  - id: 1856
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.4956250146236774, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.9149287038073488, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.4995070048506114, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.9175739729449977, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.1734351032224217, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.39217164713044883, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4389359360449848, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6770372189035101, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1857
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.35080052074984325, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.7170575345480126, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.16609047717698, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7793777579978312, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10328972544880669, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2115990330461175, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6179666043760077, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1858
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.5857111862720505, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5654547615559171, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.4995070048506114, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1880651669629376, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.1734351032224217, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5884111757298911, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6732667885630943, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4389359360449848, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1859
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.12982526870279587, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4971781878536827, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.823552772865668, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.08167743009768746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.1977392077925288, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3235827540811368, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07359709070984169, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2115990330461175, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0008164937845596, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5888959330273107, enabled: true}
-  - id: 1860
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.5857111862720505, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.13566545878285496, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.49014878639707393, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.679494082033665, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.6422353464551898, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9650250209621345, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3148497682203142, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4389359360449848, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06806802439805495, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1861
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8236292994195364, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.4350377543839112, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.340594802819575, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.48144733545262475, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.3741386448673057, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0680411695330745, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.1423849283243446, enabled: true}
-  - id: 1862
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.5237884853633066, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.579082766465643, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.14302384280648484, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.478937850392475, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1646728658003997, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4618495236710771, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.6178072771407077, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.164669898733806, enabled: true}
-  - id: 1863
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0676620676757977, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.33837859806717624, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.724220549986701, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.14384418462311865, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.807985930366671, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9650250209621345, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.2196059582388112, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9179356927296107, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.28956658660107015, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.223760717705312, enabled: true}
-  - id: 1864
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7532840806836977, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4971781878536827, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.7479909198707877, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7809406029204442, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8402772818233578, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3235827540811368, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9347500603170449, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5816947534292896, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.362132704865647, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6989265857895053, enabled: true}
-  - id: 1865
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.12982526870279587, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4971781878536827, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.686654786999479, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8296180299744496, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.1977392077925288, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3235827540811368, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07359709070984169, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2115990330461175, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.36157469724622515, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5888959330273107, enabled: true}
-  - id: 1866
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8827019575146022, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3817123809539815, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.2649442042794545, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.14302384280648484, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.041298459919671626, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.0704468734414352, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3148497682203142, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.04786087898812991, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7899864673672412, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6580040170370531, enabled: true}
-  - id: 1867
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3815670535334648, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9235964006666182, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.818774789280411, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5577786801518696, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.025961924488356936, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.35168722397226954, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9589430269365273, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.010781045454616112, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8755328239316192, enabled: true}
-  - id: 1868
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0676620676757977, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2735984826194855, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.2399290018683455, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6835660534365037, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.5365352401922368, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.273304921346764, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.3343956356215443, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9394521006499443, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6979934660442462, enabled: true}
-  - id: 1869
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4265895760530791, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3602292891507917, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.686654786999479, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.16609047717698, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.001703173072004, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3235827540811368, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.542853406496688, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2503104319869826, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.11263239100216538, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.4377907359196904, enabled: true}
-  - id: 1870
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.2872399471280884, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7444832532506056, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3255697713059817, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1880651669629376, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.1734351032224217, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.39217164713044883, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4389359360449848, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06806802439805495, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1871
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5654547615559171, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1270995304769036, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9866925605891821, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.041298459919671626, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.0704468734414352, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5069751703838759, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.1799832642434955, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.5542139444150795, enabled: true}
-  - id: 1872
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7363483162750067, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4971781878536827, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0897046408177617, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.08167743009768746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8402772818233578, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3235827540811368, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.015548303471680569, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2115990330461175, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5888959330273107, enabled: true}
-  - id: 1873
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8236292994195364, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.4350377543839112, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9866925605891821, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.36327189343987515, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.0284930362033341, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5069751703838759, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.08160709305660285, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.443918538619747, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1874
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7757549146651167, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3602292891507917, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.686654786999479, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.16609047717698, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.001703173072004, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3235827540811368, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10328972544880669, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2115990330461175, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1875
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0676620676757977, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.48472826347076725, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.4136702311411602, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.14384418462311865, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.29253871818725696, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.08291701661353978, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17468492530599472, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7899864673672412, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.223760717705312, enabled: true}
-  - id: 1876
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.666181670356422, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5766705065284063, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.4995070048506114, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2158731287179037, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5113567599394212, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.16870310054387228, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0904655986997915, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1877
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.4581204491568167, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7444832532506056, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.22872796202392623, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6076639550325744, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.9702037157992354, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.021413067578829104, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8096576056647864, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06806802439805495, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1878
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7858468176464354, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.13566545878285496, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.6007768567535168, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2239991043882805, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.807985930366671, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6367075048968085, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.901097362666754, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.223760717705312, enabled: true}
-  - id: 1879
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: cosine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5154121152160969, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.30263366884980886, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.662928648201318, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5577786801518696, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.025961924488356936, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.03211804892224568, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5816947534292896, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5532860147687728, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9390056633151942, enabled: true}
-  - id: 1880
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7858468176464354, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8933771340655061, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2239991043882805, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.229732127718217, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9744521696211628, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5816947534292896, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.32070565704407006, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.9063721533585052, enabled: true}
-  - id: 1881
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.35080052074984325, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.13566545878285496, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1988471112527128, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4781497274533726, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7793777579978312, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3148497682203142, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.03731794437062019, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8214088896728908, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.2279661648612072, enabled: true}
-  - id: 1882
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.483779902084215, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7444832532506056, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9866925605891821, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7793777579978312, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5069751703838759, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.14911241206684617, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.06806802439805495, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1883
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.09952217364833071, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4971781878536827, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.14384418462311865, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.5365352401922368, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9650250209621345, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07359709070984169, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2115990330461175, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7856375343596629, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.9063721533585052, enabled: true}
-  - id: 1884
+      - {innovation: 0, source: 0, target: 5, weight: -3.6646718795208155, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.165772046529867, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.2520255901828742, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7483955936624396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7208450230355048, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.630184639799976, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.1591936687380726, enabled: true}
+  - id: 9906
     inputs: 5
     outputs: 2
     nodes:
@@ -1914,21 +198,263 @@ genomes:
       - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0676620676757977, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7902115638925902, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.724220549986701, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9861380855477837, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.807985930366671, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.0704468734414352, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6506754531206376, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5699917869989912, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.2389824761286543, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.223760717705312, enabled: true}
-  - id: 1885
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.6142064391458508, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.1315323819238956, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2129492346305284, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7573813514299067, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1136283485502436, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 9907
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.43241295202419056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.0516788579571745, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4468174230565136, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8083214714585261, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.561418580538926, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21031609696779796, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1246093394708874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.062505583659051, enabled: true}
+  - id: 9908
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.618142789084956, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.013688557549255909, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -6.018623615892843, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.11738735764312658, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6255507844083557, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.043933141614712, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7055694890307351, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7899532113439071, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -6.962134811377432, enabled: true}
+  - id: 9909
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.193179402266032, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4360256350747465, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7055694890307351, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1136283485502436, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -7.383135581045495, enabled: true}
+  - id: 9910
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.7516333425655874, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.6789620633032168, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.7889679851474676, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -2.602677373493993, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4622394513379717, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4259346218928053, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.33533304097767747, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.32342305411537614, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0620373391533664, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.702214325765264, enabled: true}
+  - id: 9911
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8305369945077649, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.477236801033889, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.723640388547811, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21514751532013676, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 9912
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.7599737885816324, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.2666988113995088, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.1308201521840164, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.4681294916782615, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.8375335795419465, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.478105277745313, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.534599645643256, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.33701188344305333, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5660055124373413, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.40048316898779, enabled: true}
+  - id: 9913
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.3926522227343363, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.27420828841633677, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.0498688764112183, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4660843737464768, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.6222099659521825, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.221513347563376, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.333305226874275, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7289945954460781, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 9914
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.8325955113434573, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.3512521239791797, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.477236801033889, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.8486623376950653, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.1366752032323952, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21514751532013676, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 9915
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.015481138574187, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.2277164319043141, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.1018233680693634, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3481315699571588, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.0941888594247167, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.999131788513218, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.29648055720395394, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21031609696779796, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.37044363536953784, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9817039072258225, enabled: true}
+  - id: 9916
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: cosine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.037215474205684, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.13018574290269358, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.2316835497005236, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4660843737464768, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.113590783581566, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.33533304097767747, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8649603693728309, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7899532113439071, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -7.812458045385598, enabled: true}
+  - id: 9917
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.847100603096851, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.013688557549255909, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4364124311938298, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4660843737464768, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6255507844083557, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.0093671906117345, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3522183537292524, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7055694890307351, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7899532113439071, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -6.863369840785997, enabled: true}
+  - id: 9918
     inputs: 5
     outputs: 2
     nodes:
@@ -1936,383 +462,1941 @@ genomes:
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -5.362470343348651, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.9357960325759311, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.1018233680693634, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.21000376460650877, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.211464307239235, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.804985865466287, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.2514242625048254, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21031609696779796, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.8834019708827864, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.062362937315427, enabled: true}
+  - id: 9919
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.015481138574187, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.8417313617805045, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.35320768245795775, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.44651391291287745, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.58139091917608, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.5027408239454427, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.2514242625048254, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.52304612088182, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.37044363536953784, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.062362937315427, enabled: true}
+  - id: 9920
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.0709040440289463, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.02206154409476846, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.308031192627741, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4968788162064777, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.250247665567718, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.33533304097767747, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8848082771777975, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.4051815723239938, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 9921
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.366802472935064, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.477236801033889, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.14800064952768677, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.723640388547811, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9338359703707091, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.4467981902309408, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21514751532013676, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 9922
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.937517851338276, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.977615517526306, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7332561154418065, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.6608717115691105, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.147533984123458, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3522183537292524, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3619428082634818, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -5.019310648592592, enabled: true}
+  - id: 9923
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.4578717650279564, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.165772046529867, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.660989367053368, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.633621536866716, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.69488938790829, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.27333169919872624, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21031609696779796, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.114911940109485, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.062505583659051, enabled: true}
+  - id: 9924
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.8568360461223716, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4676373323734473, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.776526331732736, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.7925930435894144, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.657490136272978, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.0093671906117345, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.06926126478288354, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3118068210339679, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.807096559937096, enabled: true}
+  - id: 9925
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.78731916369544, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.196241958560697, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1880764399122234, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4087716873462015, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5179638308206693, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.062505583659051, enabled: true}
+  - id: 9926
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.3782645197986527, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.165772046529867, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7483955936624396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8957836027712966, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.10152858015407129, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.9529354443819558, enabled: true}
+  - id: 9927
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.7516333425655874, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.977615517526306, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3481315699571588, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.657490136272978, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.0093671906117345, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2870282569667596, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.10116663011828926, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9881012156526732, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.317295472605326, enabled: true}
+  - id: 9928
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.9141557876620574, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.2465556910487034, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.413410921616442, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.44651391291287745, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.723640388547811, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.147533984123458, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9338359703707091, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5673189519645727, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8057077882267594, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 9929
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.9141557876620574, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.30258031461510493, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.57071414491698, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.689893752983301, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21514751532013676, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.2431975938625817, enabled: true}
+  - id: 9930
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.43241295202419056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.1315323819238956, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5798926208394328, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.0062506486575025, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.05207849781557691, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1136283485502436, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.782721586542499, enabled: true}
+  - id: 9931
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.618142789084956, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.165772046529867, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7483955936624396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8957836027712966, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.890249525933174, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7899532113439071, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -5.727389624781029, enabled: true}
+  - id: 9932
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4265895760530791, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3602292891507917, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.221894049443609, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.16609047717698, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.001703173072004, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3235827540811368, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.4748478008609611, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.21141828878708355, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7206392014166445, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1886
+      - {innovation: 0, source: 0, target: 5, weight: -3.7758174984516897, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.0232587836889118, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -1.8840255005546973, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -2.602677373493993, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2309590880994166, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.1583591006202743, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.33533304097767747, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.44901778267633236, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.4051815723239938, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -5.27468760156593, enabled: true}
+  - id: 9933
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.7758174984516897, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.308031192627741, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2309590880994166, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.1583591006202743, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.6148415107775715, enabled: true}
+  - id: 9934
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.026101282438248, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.013688557549255909, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.193179402266032, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.831184509161133, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.4478447545314823, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.3074279404149693, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3522183537292524, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7055694890307351, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7899532113439071, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -6.962134811377432, enabled: true}
+  - id: 9935
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.730624872686164, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.949399301435589, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.0267593298884552, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4560812713491798, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9796660531026686, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.0062756527040152416, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.2616179365542114, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.438076270596796, enabled: true}
+  - id: 9936
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.9141557876620574, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.13018574290269358, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.3128228376322078, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7068335351464194, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.689893752983301, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.147533984123458, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.2514242625048254, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.49265135940686466, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8854819338081337, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.3714619456995956, enabled: true}
+  - id: 9937
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.331777341175978, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6584014063405319, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.016422010580531, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.11738735764312658, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.8343294197597015, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.5200041923457567, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.612723439535424, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9286050005339019, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.30132626802405377, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -5.727389624781029, enabled: true}
+  - id: 9938
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.013688557549255909, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.193179402266032, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6255507844083557, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.521804869273666, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.515914494813147, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7055694890307351, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.812797028974238, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 9939
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.2445853570671812, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.660989367053368, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.923847568007907, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1880764399122234, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.459103599282599, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.30849692170355814, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.2918742355009631, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 9940
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.730624872686164, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -6.1631486126225585, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.660989367053368, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.923847568007907, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.9256901197148262, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4087716873462015, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.16287687336876422, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1246093394708874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.53972332797131, enabled: true}
+  - id: 9941
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.551604603828689, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.7918307958695343, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.38223107343779694, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2129492346305284, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8094798810657685, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.11625991648100675, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4013449941716214, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 9942
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.265072007759648, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.15056208272509147, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.977615517526306, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -3.095601958680035, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.6608717115691105, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.999131788513218, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9211373641065306, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.08201685107543089, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.34938009517411894, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.062362937315427, enabled: true}
+  - id: 9943
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.540229395561531, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.21629546441873831, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.308031192627741, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.11738735764312658, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2502054431267284, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.34320245562881335, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.648117563732268, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7055694890307351, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5433382674615534, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -5.727389624781029, enabled: true}
+  - id: 9944
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.840489889439678, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.866003326942944, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.776526331732736, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.2974746785434075, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.657490136272978, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2049059699503637, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.17455165292610997, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.05961184845382478, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0615294604287902, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.3714619456995956, enabled: true}
+  - id: 9945
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.650693690032603, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.752030322104242, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -2.460920842982758, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.6608717115691105, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8957836027712966, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.890249525933174, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.526478623199633, enabled: true}
+  - id: 9946
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.891862178867475, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.30258031461510493, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.431019995497825, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.1389947546147441, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.443349384838207, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.15319621565704256, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.2514242625048254, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.748823935335989, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1106672551506862, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6389354869437978, enabled: true}
+  - id: 9947
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.14942548977551046, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.165772046529867, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7483955936624396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8957836027712966, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.890249525933174, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8154633661756007, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7929913709693541, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.804713222330039, enabled: true}
+  - id: 9948
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.3257596708326487, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.2292481667094537, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.23371095855527, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.1491142505489789, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.8375335795419465, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.478105277745313, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.1327564678856185, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.13442693222497493, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5660055124373413, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.40048316898779, enabled: true}
+  - id: 9949
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.7516333425655874, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.13018574290269358, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.308031192627741, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4660843737464768, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6767882423939846, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.849113784190459, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.45337500634790606, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9894805174801793, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.4051815723239938, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 9950
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.7516333425655874, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.776526331732736, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3481315699571588, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.657490136272978, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.0093671906117345, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.17455165292610997, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3118068210339679, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0615294604287902, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.277051712478257, enabled: true}
+  - id: 9951
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.689900201687992, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.2666988113995088, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.1308201521840164, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -2.400621361851324, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.8375335795419465, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.478105277745313, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7892264883507066, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.32342305411537614, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0620373391533664, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.3714619456995956, enabled: true}
+  - id: 9952
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.540229395561531, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.013688557549255909, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.308031192627741, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.7801754818819489, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2057561743557823, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.221513347563376, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.7949144426753119, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.3959094473460327, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.202898846396267, enabled: true}
+  - id: 9953
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.808272567030961, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.723640388547811, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.919521957633225, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.58217517458418, enabled: true}
+  - id: 9954
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.186264779805381, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8319074577710027, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.723640388547811, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.1782678382628471, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.1695878877862091, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 9955
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.8999388571172866, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6584014063405319, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.977615517526306, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.26492534187136435, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6255507844083557, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.44480942250673994, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3522183537292524, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.10116663011828926, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.526478623199633, enabled: true}
+  - id: 9956
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.730624872686164, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.829238337169468, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.0914898222085407, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.8486623376950653, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.990120025096263, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8622362581301535, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3619428082634818, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.4208981210953941, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.526478623199633, enabled: true}
+  - id: 9957
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.8984682711981367, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.165772046529867, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7483955936624396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.6464387826416664, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.5771010696017562, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.0062756527040152416, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18899661373393717, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 9958
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.847100603096851, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.1652610748511141, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.193179402266032, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4660843737464768, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6255507844083557, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7112488587841093, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7055694890307351, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7899532113439071, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -8, enabled: true}
+  - id: 9959
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.7758174984516897, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -2.1152145790141006, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7959486083109186, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.10564075593351914, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2309590880994166, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.1583591006202743, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.34121542163695207, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.44901778267633236, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.917194211948222, enabled: true}
+  - id: 9960
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.3439240607712557, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.1176688546987703, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.723640388547811, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3281139314888564, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9338359703707091, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -1.0423834776152252, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 9961
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.6640798642542975, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.0516788579571745, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.29386170757554075, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4468174230565136, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1880764399122234, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4087716873462015, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21031609696779796, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1685663131899429, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.062505583659051, enabled: true}
+  - id: 9962
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.713164423144444, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.2865221948759082, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.5687610157164684, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.1491142505489789, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.723640388547811, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.478105277745313, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.09044526565771016, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.02516935037696222, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5627116328369951, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.3714619456995956, enabled: true}
+  - id: 9963
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.8386986015465268, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3301875141509281, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.1315323819238956, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4660843737464768, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2129492346305284, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8094798810657685, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.05570677525112022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7289945954460781, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 9964
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.6640798642542975, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.976484881661415, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.271123297201005, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4468174230565136, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1880764399122234, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.342126850029622, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1246093394708874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.062505583659051, enabled: true}
+  - id: 9965
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.295711925691604, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.308031192627741, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.44651391291287745, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.0941888594247167, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.7692018557980158, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.2514242625048254, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9973178114358272, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 9966
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.8887129739065001, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.30258031461510493, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.413410921616442, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.0864054556412648, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.689893752983301, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.147533984123458, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4087716873462015, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.05343322794665581, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.054762810295866, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.9311813793153583, enabled: true}
+  - id: 9967
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.730624872686164, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.949399301435589, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.0914898222085407, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.8626580864171483, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.147533984123458, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8622362581301535, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.4576360694832722, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6516487882439566, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.6170976205309575, enabled: true}
+  - id: 9968
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.540229395561531, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.013688557549255909, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.199300360393469, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.44651391291287745, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.0941888594247167, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.999131788513218, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.2514242625048254, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.20577098299251645, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.37044363536953784, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 9969
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.9062748196581882, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.013688557549255909, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.413410921616442, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4660843737464768, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6255507844083557, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0858954062417179, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.2514242625048254, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5065038075537933, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.054762810295866, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -6.962134811377432, enabled: true}
+  - id: 9970
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.689900201687992, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.105495380731544, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.1491142505489789, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.6971105600654015, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.9072438403937686, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.1193037292574779, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.33701188344305333, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1136283485502436, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7087698246385914, enabled: true}
+  - id: 9971
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.023334607983986677, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.013688557549255909, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.308031192627741, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.44651391291287745, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2057561743557823, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.272359703405183, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.333305226874275, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7289945954460781, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6389354869437978, enabled: true}
+  - id: 9972
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.7694024085553495, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.13018574290269358, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.277720434393312, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.5300044857443191, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.489243751299501, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.0093671906117345, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3808730088490981, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.2120758070249275, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.4051815723239938, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.3714619456995956, enabled: true}
+  - id: 9973
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.015481138574187, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.8417313617805045, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.1018233680693634, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.12924145146433969, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7483955936624396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8957836027712966, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.2514242625048254, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.11467829259135803, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.37044363536953784, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.062362937315427, enabled: true}
+  - id: 9974
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.8999388571172866, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.308031192627741, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -5.2316445231814654, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5360312867902741, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.526478623199633, enabled: true}
+  - id: 9975
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.832458294197714, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7483955936624396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8957836027712966, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.890249525933174, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.43464546564512463, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.21042268372498463, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 9976
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.2666988113995088, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.1308201521840164, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.1491142505489789, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.8375335795419465, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.5847643335549515, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.534599645643256, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.495574210521826, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.40048316898779, enabled: true}
+  - id: 9977
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.961040208304306, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7069757072221055, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.3128228376322078, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -2.602677373493993, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4560812713491798, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9796660531026686, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.1949456248761174, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.4051815723239938, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.3714619456995956, enabled: true}
+  - id: 9978
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.273044424159376, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.2781217869797698, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.158701230916225, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.44651391291287745, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.689893752983301, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.147533984123458, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4630749101537126, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.371116423399545, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.054762810295866, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6389354869437978, enabled: true}
+  - id: 9979
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.7758174984516897, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.0232587836889118, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.1315323819238956, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.0587897636840594, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.2309590880994166, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.11746999647473122, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.44901778267633236, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.2987007344713275, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.668479819577153, enabled: true}
+  - id: 9980
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.730624872686164, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.534585872576369, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.660989367053368, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.923847568007907, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1880764399122234, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4087716873462015, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21031609696779796, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1246093394708874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.062505583659051, enabled: true}
+  - id: 9981
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: cosine}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.083622389600771, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.949399301435589, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8552677690444084, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.6608717115691105, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6077167935880692, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8622362581301535, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3619428082634818, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.6516487882439566, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.526478623199633, enabled: true}
+  - id: 9982
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.1041175002715613, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.11052801311495164, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6294611199646436, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.13624378435598905, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7793777579978312, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5874122915581566, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.35687150347047114, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.337945816346106, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.366441408205365, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.9030503676338912, enabled: true}
-  - id: 1887
+      - {innovation: 0, source: 0, target: 5, weight: -3.8200624954122477, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.165772046529867, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.660989367053368, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7483955936624396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.643627683871526, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.27563291299609805, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9043444338482424, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.6599333561303755, enabled: true}
+  - id: 9983
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.03692861688177529, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.866003326942944, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.5687610157164684, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -2.400621361851324, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7483955936624396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.7892264883507066, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.32342305411537614, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0620373391533664, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.5066107000201328, enabled: true}
+  - id: 9984
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.924314170694133, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -3.134878944089245, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.723640388547811, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1470682526494043, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3522183537292524, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.1695878877862091, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 9985
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.525706477895586, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.828409224383697, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4721121644877326, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.5671614369585223, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1880764399122234, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.890249525933174, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.15060093058260915, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 9986
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.45467340736920603, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2735984826194855, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.14302384280648484, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.4789010892018621, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9650250209621345, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.3343956356215443, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3406745985279065, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.9402019126723766, enabled: true}
-  - id: 1888
+      - {innovation: 0, source: 0, target: 5, weight: -3.0194832115741446, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.413410921616442, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -3.095601958680035, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.6608717115691105, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.4598353976230283, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5997684103301446, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.554942758421003, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.054762810295866, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.398333112519451, enabled: true}
+  - id: 9987
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.483779902084215, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5921304015069371, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6076639550325744, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8468487134917715, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.27195251551806604, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.4735581703226743, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.15605845725981055, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1889
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.12982526870279587, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8236292994195364, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.701406265524482, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9866925605891821, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.06540863800648977, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7024401233471196, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.014011241108288872, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.3741386448673057, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.4259185786114785, enabled: true}
-  - id: 1890
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7363483162750067, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.19629817071685127, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9647894508739445, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3755136721926964, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5816947534292896, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9683138680779733, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1891
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6756622027462944, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0030227620320669, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9757223920226668, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8402772818233578, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.48144733545262475, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9347500603170449, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8960566925464111, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9087159164808611, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.8377665933475498, enabled: true}
-  - id: 1892
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4265895760530791, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.047668599831675484, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8636944766299846, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7793777579978312, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7509913734425427, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9589430269365273, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.542536219411098, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.029985640385852, enabled: true}
-  - id: 1893
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0966347679635335, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5654547615559171, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1270995304769036, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7510006082969672, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.10421464199754273, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.0704468734414352, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.09027508014258401, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.17064013088798555, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3406745985279065, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.88717188367751, enabled: true}
-  - id: 1894
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8827019575146022, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7444832532506056, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.2649442042794545, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6076639550325744, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5203454615465379, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.2687577825139648, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.021413067578829104, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.09520960941563017, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7899864673672412, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1895
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8303495812384322, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.477236801033889, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.723640388547811, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.34320245562881335, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7899532113439071, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -5.727389624781029, enabled: true}
+  - id: 9988
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: cosine}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.25150629320748186, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.14384418462311865, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.5365352401922368, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9650250209621345, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4943206133699218, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.3343956356215443, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.43989392842367175, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.407314841049793, enabled: true}
-  - id: 1896
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.43241295202419056, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.6467309243146997, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8319074577710027, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6492616373741, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.2735394000416917, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9338359703707091, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.6033889934452938, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.317673151185091, enabled: true}
+  - id: 9989
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.1041175002715613, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.6070090896311222, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6294611199646436, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.14302384280648484, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3311783001082516, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5100706949787646, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.1646728658003997, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.4620334258791683, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.35985168731810085, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.164669898733806, enabled: true}
-  - id: 1897
+      - {innovation: 0, source: 0, target: 5, weight: -4.248989758044384, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.30258031461510493, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.413410921616442, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.44651391291287745, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.494728485408653, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.9713126980237266, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8369403159584344, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.054762810295866, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.2235356577113645, enabled: true}
+  - id: 9990
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8827019575146022, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3817123809539815, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.2649442042794545, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.14302384280648484, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.08447620954087048, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.23880438698951062, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3148497682203142, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.17468492530599472, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7899864673672412, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.164669898733806, enabled: true}
-  - id: 1898
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0676620676757977, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.5654547615559171, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.724220549986701, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7515301981182174, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.041298459919671626, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9650250209621345, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9179356927296107, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.2279661648612072, enabled: true}
-  - id: 1899
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.477236801033889, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.11738735764312658, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.400955544031498, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.34320245562881335, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7899532113439071, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -5.727389624781029, enabled: true}
+  - id: 9991
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.8999388571172866, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.5720123433252635, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.090933303401198, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -3.0152786794690867, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.3663939118623982, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.999131788513218, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.22348531350561024, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.10116663011828926, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.11502028256873253, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.062362937315427, enabled: true}
+  - id: 9992
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.6640798642542975, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.0516788579571745, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.660989367053368, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4468174230565136, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1880764399122234, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4087716873462015, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21031609696779796, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1246093394708874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.1740280398191496, enabled: true}
+  - id: 9993
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.8999388571172866, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.1308201521840164, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -3.095601958680035, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.6608717115691105, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1470682526494043, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3522183537292524, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.10116663011828926, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.5660055124373413, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.40048316898779, enabled: true}
+  - id: 9994
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.3195782421150217, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.019251220823352344, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.165772046529867, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7483955936624396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8957836027712966, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.890249525933174, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.30313963426344104, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9824138912897243, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 9995
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.6640798642542975, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.2639818231008844, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.731326136352989, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -2.602677373493993, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4468174230565136, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.0093671906117345, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3466264847419089, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21031609696779796, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.12174734512750107, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6314226413975006, enabled: true}
+  - id: 9996
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.0299080745277724, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.30263366884980886, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.479737670795008, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7793777579978312, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.6346156897498954, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.35168722397226954, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9589430269365273, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.2279661648612072, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.3128228376322078, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -2.8119926045169947, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7483955936624396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8957836027712966, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8633068381777117, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8649603693728309, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -2.0487347889737513, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.3714619456995956, enabled: true}
+  - id: 9997
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.847100603096851, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.37126883695992513, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.574695233970312, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4660843737464768, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6255507844083557, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1880764399122234, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4087716873462015, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3309371687863951, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1246093394708874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -6.2197708928195485, enabled: true}
+  - id: 9998
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.8653558569015616, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.977615517526306, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -3.095601958680035, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.213814720219272, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1470682526494043, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3522183537292524, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.24926168485669842, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.25615770254582904, enabled: true}
+  - id: 9999
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.7516333425655874, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.776526331732736, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3481315699571588, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.657490136272978, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.0093671906117345, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.17455165292610997, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3118068210339679, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0615294604287902, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.3714619456995956, enabled: true}
 species:
   - id: 0
-    best_fitness: 0.27145863207889986
-    last_improved: 6
+    best_fitness: 3.4175793956560203
+    last_improved: 96
     created: 0
-    members: [1800, 1801, 1802, 1803, 1804, 1805, 1806, 1807, 1808, 1809, 1810, 1811, 1812, 1813, 1814, 1815, 1816, 1817, 1818, 1819, 1820, 1821, 1822, 1823, 1824, 1825, 1826, 1827, 1828, 1829, 1830, 1831, 1832, 1833, 1834, 1835, 1836, 1837, 1838, 1839, 1840, 1841, 1842, 1843, 1844, 1845, 1846, 1847, 1848, 1849, 1850, 1851, 1852, 1853, 1854, 1855, 1856, 1857, 1858, 1859, 1860, 1861, 1862, 1863, 1864, 1865, 1866, 1867, 1868, 1869, 1870, 1871, 1872, 1873, 1874, 1875, 1876, 1877, 1878, 1879, 1880, 1881, 1882, 1883, 1884, 1885, 1886, 1887, 1888, 1889, 1890, 1891, 1892, 1893, 1894, 1895, 1896, 1897, 1898, 1899]
+    members: [9900, 9901, 9902, 9903, 9904, 9905, 9906, 9907, 9908, 9909, 9910, 9911, 9912, 9913, 9914, 9915, 9917, 9918, 9919, 9920, 9921, 9922, 9923, 9924, 9925, 9926, 9927, 9928, 9929, 9930, 9931, 9933, 9934, 9935, 9936, 9937, 9938, 9940, 9941, 9942, 9943, 9944, 9946, 9947, 9948, 9949, 9950, 9951, 9952, 9953, 9954, 9955, 9956, 9957, 9958, 9961, 9962, 9963, 9964, 9965, 9966, 9967, 9968, 9969, 9971, 9973, 9974, 9975, 9976, 9977, 9978, 9979, 9980, 9981, 9982, 9984, 9985, 9986, 9987, 9988, 9989, 9990, 9991, 9992, 9994, 9995, 9997, 9999]
     representative:
-      id: 1726
+      id: 9840
       inputs: 5
       outputs: 2
       nodes:
         - {id: 0, kind: input, activation: sigmoid}
-        - {id: 1, kind: input, activation: sine}
+        - {id: 1, kind: input, activation: cosine}
+        - {id: 2, kind: input, activation: sigmoid}
+        - {id: 3, kind: input, activation: sigmoid}
+        - {id: 4, kind: input, activation: gaussian}
+        - {id: 5, kind: output, activation: sigmoid}
+        - {id: 6, kind: output, activation: gaussian}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: -4.942680611626631, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 1.8417313617805045, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -5.78731916369544, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.6329213471764112, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -2.061726061606019, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.999131788513218, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.1832199770111771, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.21031609696779796, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.7468269029052692, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -3.666620866428526, enabled: true}
+  - id: 20
+    best_fitness: 1.0515780172765779e-118
+    last_improved: 97
+    created: 97
+    members: [9970, 9972, 9983, 9996, 9998]
+    representative:
+      id: 9866
+      inputs: 5
+      outputs: 2
+      nodes:
+        - {id: 0, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: identity}
         - {id: 2, kind: input, activation: gaussian}
-        - {id: 3, kind: input, activation: sine}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: sine}
+        - {id: 3, kind: input, activation: sigmoid}
+        - {id: 4, kind: input, activation: gaussian}
+        - {id: 5, kind: output, activation: sigmoid}
         - {id: 6, kind: output, activation: sigmoid}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: -1.4500084311850872, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 1.202743947995558, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.9647894508739445, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -1.3869201890973257, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.14963097150106178, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 0.4628737768888788, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: -1.9760697464959376, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.2115990330461175, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.919058669488956, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -1.134183291102641, enabled: true}
+        - {innovation: 0, source: 0, target: 5, weight: -4.015481138574187, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 1.8417313617805045, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -5.78731916369544, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -1.2251885650732954, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -2.0941888594247167, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.999131788513218, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 1.2960673024737885, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.21031609696779796, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -1.1246093394708874, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 0.5219671569010089, enabled: true}
+  - id: 21
+    best_fitness: 0
+    last_improved: 98
+    created: 98
+    members: [9932, 9939, 9945, 9960, 9993]
+    representative:
+      id: 9884
+      inputs: 5
+      outputs: 2
+      nodes:
+        - {id: 0, kind: input, activation: sine}
+        - {id: 1, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: sigmoid}
+        - {id: 3, kind: input, activation: sigmoid}
+        - {id: 4, kind: input, activation: gaussian}
+        - {id: 5, kind: output, activation: sigmoid}
+        - {id: 6, kind: output, activation: sigmoid}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 0.5324592384935558, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.866003326942944, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -5.17530867740363, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -1.4660843737464768, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -2.689893752983301, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.6731759063415561, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 22
+    best_fitness: 0
+    last_improved: 99
+    created: 99
+    members: [9916, 9959]
+    representative:
+      id: 9916
+      inputs: 5
+      outputs: 2
+      nodes:
+        - {id: 0, kind: input, activation: sine}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: sigmoid}
+        - {id: 3, kind: input, activation: cosine}
+        - {id: 4, kind: input, activation: gaussian}
+        - {id: 5, kind: output, activation: sigmoid}
+        - {id: 6, kind: output, activation: identity}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: -4.037215474205684, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.13018574290269358, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -1.2316835497005236, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -1.4660843737464768, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -2.113590783581566, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.33533304097767747, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.8649603693728309, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.7899532113439071, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -7.812458045385598, enabled: true}
 champion:
-  fitness: 0.27145863207889986
-  generation: 6
+  fitness: 3.4175793956560203
+  generation: 96
   genome:
-    id: 647
+    id: 9613
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7363483162750067, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5766705065284063, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9647894508739445, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8402772818233578, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.48144733545262475, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5816947534292896, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -3.730624872686164, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.78731916369544, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.660989367053368, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.923847568007907, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1880764399122234, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4087716873462015, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21031609696779796, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1246093394708874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.062505583659051, enabled: true}
 history:
   - [0, 1.8353762253647846e-195, 1.8353762253647846e-197, 0, 0, 52, 1, 6, 10, 0]
   - [1, 0.10781187490482218, 0.0010781187490482218, 0.010727146110120867, 0, 112, 1, 6, 10, 0]
@@ -2332,4 +2416,85 @@ history:
   - [15, 0.27145863207889986, 0.002714586320788999, 0.027009792861265366, 0, 1500, 1, 6, 10, 0]
   - [16, 0.27145863207889986, 0.002714586320788999, 0.027009792861265366, 0, 1600, 1, 6, 10, 0]
   - [17, 0.27145863207889986, 0.002714586320788999, 0.027009792861265366, 0, 1700, 1, 6, 10, 0]
-# checksum fnv1a64 93ab89f023a988ce
+  - [18, 0.27145863207889986, 0.002714586320788999, 0.027009792861265366, 0, 1800, 1, 6, 10, 0]
+  - [19, 0.27145863207889986, 0.002714586320788999, 0.027009792861265366, 0, 1900, 1, 6, 10, 0]
+  - [20, 0.27145863207889986, 0.002714586320788999, 0.027009792861265366, 0, 2000, 1, 6, 10, 0]
+  - [21, 0.27145863207889986, 0.0027195880410998225, 0.027009336013845177, 0, 2100, 1, 6, 10, 0]
+  - [22, 0.27145863207889986, 0.002714586320788999, 0.027009792861265366, 0, 2200, 1, 6, 10, 0]
+  - [23, 0.27145863207889986, 0.00271458632113138, 0.02700979286123097, 0, 2300, 1, 6, 10.01, 0.01]
+  - [24, 0.27145863207889986, 0.00271458632079118, 0.027009792861265182, 0, 2400, 1, 6, 10.01, 0.05]
+  - [25, 0.27145863207889986, 0.0027145863207889993, 0.027009792861265366, 0, 2500, 1, 6, 10, 0]
+  - [26, 0.27145863207889986, 0.0027145901096643625, 0.027009792480495422, 0, 2600, 1, 6, 10, 0]
+  - [27, 1.0088925335287813, 0.015633395007438756, 0.10710153295363488, 0, 2755, 1, 6, 10, 0]
+  - [28, 1.0088925335287813, 0.01011970717782891, 0.10038090487858785, 0, 2800, 2, 6, 10, 0]
+  - [29, 1.0088925335287813, 0.010088925335301447, 0.10038353962517921, 0, 2900, 1, 6, 10, 0]
+  - [30, 1.0088925335287813, 0.019376727570415492, 0.13575533472629134, 0, 3000, 1, 6, 10, 0]
+  - [31, 1.0088925335287813, 0.010088925335287813, 0.10038353962518083, 0, 3100, 1, 6, 10, 0]
+  - [32, 1.0088925335287813, 0.010088925335708803, 0.10038353962513825, 0, 3200, 1, 6, 10, 0]
+  - [33, 1.0088925335287813, 0.010088925335287813, 0.10038353962518083, 0, 3300, 1, 6, 10.01, 0.01]
+  - [34, 1.0088925335287813, 0.010088925335289888, 0.10038353962518042, 0, 3400, 1, 6, 10, 0]
+  - [35, 1.0088925335287813, 0.018082595940056234, 0.12683880080444443, 0, 3500, 1, 6, 10, 0]
+  - [36, 1.0088925335287813, 0.010095177485665295, 0.10038293053389415, 0, 3600, 1, 6, 10, 0]
+  - [37, 1.0088925335287813, 0.01008911088560345, 0.10038352099364739, 0, 3700, 1, 6, 10, 0]
+  - [38, 1.0088925335287813, 0.010227052328895621, 0.10037906529450766, 0, 3800, 1, 6, 10, 0]
+  - [39, 1.0088925335287813, 0.01040102446264406, 0.1004000581259362, 0, 3900, 1, 6, 10, 0]
+  - [40, 1.0088925335287813, 0.010102815494975517, 0.10038218886740954, 0, 4000, 1, 6, 10, 0]
+  - [41, 1.0088925335287813, 0.010088925388903491, 0.10038353961979203, 0, 4100, 1, 6, 10, 0]
+  - [42, 1.0088925335287813, 0.01019870665460818, 0.10037554336415505, 0, 4200, 1, 6, 10, 0]
+  - [43, 1.0088925335287813, 0.01569721072398383, 0.1063154295837502, 0, 4300, 1, 6, 10, 0]
+  - [44, 1.0088925335287813, 0.012261084354111107, 0.1024693088051108, 0, 4400, 1, 6, 10, 0]
+  - [45, 1.0088925335287813, 0.0100889368071595, 0.10038353847227878, 0, 4500, 1, 6, 10, 0]
+  - [46, 1.0088925335287813, 0.010089350074708325, 0.10038349698794573, 0, 4600, 1, 6, 10, 0]
+  - [47, 1.0088925335287813, 0.010513074209998923, 0.100429234152477, 0, 4700, 1, 6, 10, 0]
+  - [48, 1.0088925335287813, 0.019752591364364396, 0.13830083401283766, 0, 4800, 1, 6, 10, 0]
+  - [49, 1.0088925335287813, 0.01689450028981236, 0.12049823815593205, 0, 4900, 1, 6, 10, 0]
+  - [50, 1.0088925335287813, 0.010089598442331904, 0.1003834721133245, 0, 5000, 1, 6, 10, 0]
+  - [51, 1.0088925335287813, 0.01018252182053277, 0.10037845247701638, 0, 5100, 1, 6, 10.01, 0.01]
+  - [52, 1.0088925335287813, 0.019770117643798362, 0.1384208520964497, 0, 5200, 1, 6, 10, 0]
+  - [53, 1.314645635130338, 0.025854055477234704, 0.16576756606566306, 0, 5304, 1, 6, 10, 0]
+  - [54, 1.314645635130338, 0.013146513532021278, 0.13080558337453244, 0, 5400, 1, 6, 10, 0]
+  - [55, 1.314645635130338, 0.01314645635130338, 0.13080558912017437, 0, 5500, 2, 6, 10, 0]
+  - [56, 1.314645635130338, 0.014878812713062083, 0.13176364539710736, 0, 5600, 3, 6, 10, 0]
+  - [57, 1.314645635130338, 0.013146456351304334, 0.13080558912017415, 0, 5700, 1, 6, 10, 0]
+  - [58, 1.314645635130338, 0.013146456970193501, 0.13080558905797332, 0, 5800, 1, 6, 10, 0]
+  - [59, 3.0676386042195096, 0.06127528525158448, 0.37160612630776607, 0, 5944, 1, 6, 10, 0]
+  - [60, 3.0676386042195096, 0.030682796888467888, 0.3052255495001128, 0, 6000, 1, 6, 10, 0]
+  - [61, 3.0676386042195096, 0.04109745894551591, 0.3213205123853751, 0, 6100, 1, 6, 10, 0]
+  - [62, 3.0676386042195096, 0.030676514197785623, 0.30522617440052413, 0, 6200, 3, 6, 10, 0]
+  - [63, 3.0676386042195096, 0.03339097239172783, 0.3061470347937636, 0, 6300, 1, 6, 10.01, 0.01]
+  - [64, 3.0676386042195096, 0.030676540437110572, 0.30522617176476174, 0, 6400, 1, 6, 10, 0]
+  - [65, 3.0676386042195096, 0.03067638631197805, 0.3052261872510564, 0, 6500, 3, 6, 10, 0]
+  - [66, 3.0676386042195096, 0.030676401577418248, 0.3052261857168606, 0, 6600, 2, 6, 10, 0]
+  - [67, 3.0676386042195096, 0.030676386098697526, 0.3052261872724902, 0, 6700, 1, 6, 10.01, 0.01]
+  - [68, 3.0676386042195096, 0.030739003633901453, 0.3052205297972625, 0, 6800, 2, 6, 10, 0]
+  - [69, 3.0676386042195096, 0.030676600538817236, 0.3052261657279091, 0, 6900, 2, 6, 10, 0]
+  - [70, 3.0676386042195096, 0.030766506974509677, 0.3052184468267962, 0, 7000, 1, 6, 10, 0]
+  - [71, 3.0676386042195096, 0.031058408467151192, 0.3052108052757343, 0, 7100, 2, 6, 10, 0]
+  - [72, 3.0676386042195096, 0.041562943525650785, 0.32124370910574973, 0, 7200, 1, 6, 10, 0]
+  - [73, 3.0676386042195096, 0.03975224654274777, 0.31742865220550237, 0, 7300, 1, 6, 10, 0]
+  - [74, 3.0676386042195096, 0.03067638724907803, 0.3052261871568744, 0, 7400, 2, 6, 10, 0]
+  - [75, 3.0676386042195096, 0.033749923332341905, 0.3064468500135411, 0, 7500, 1, 6, 10, 0]
+  - [76, 3.0676386042195096, 0.030676386445332632, 0.3052261872376541, 0, 7600, 2, 6, 10, 0]
+  - [77, 3.0676386042195096, 0.04887015807991028, 0.329033273681532, 0, 7700, 2, 6, 10.01, 0.01]
+  - [78, 3.0676386042195096, 0.03073235909625336, 0.305220955205292, 0, 7800, 2, 6, 10, 0]
+  - [79, 3.0676386042195096, 0.030760658463822085, 0.3052188692330797, 0, 7900, 1, 6, 10, 0]
+  - [80, 3.0676386042195096, 0.03067645384610434, 0.3052261804643648, 0, 8000, 2, 6, 10, 0]
+  - [81, 3.0676386042195096, 0.03067640945392107, 0.3052261849252914, 0, 8100, 1, 6, 10, 0]
+  - [82, 3.0676386042195096, 0.03374992335166863, 0.3064468500114116, 0, 8200, 2, 6, 10, 0]
+  - [83, 3.0676386042195096, 0.030689510899818778, 0.3052248961141549, 0, 8300, 1, 6, 10, 0]
+  - [84, 3.0676386042195096, 0.07599103771615638, 0.45148748342840445, 0, 8400, 2, 6, 10, 0]
+  - [85, 3.0676386042195096, 0.030681548316747617, 0.30522567233106157, 0, 8500, 1, 6, 10.01, 0.01]
+  - [86, 3.0676386042195096, 0.030676386909322898, 0.3052261871910199, 0, 8600, 1, 6, 10, 0]
+  - [87, 3.0676386042195096, 0.035206219529572744, 0.3080845114324586, 0, 8700, 1, 6, 10, 0]
+  - [88, 3.0676386042195096, 0.031322417180726245, 0.30521139432489264, 0, 8800, 1, 6, 10, 0]
+  - [89, 3.0676386042195096, 0.04205996450514516, 0.3244879034740369, 0, 8900, 1, 6, 10, 0]
+  - [90, 3.0676386042195096, 0.040119205319745804, 0.3184322260015802, 0, 9000, 1, 6, 10, 0]
+  - [91, 3.0676386042195096, 0.046918510186265944, 0.3243853505221704, 0, 9100, 1, 6, 10, 0]
+  - [92, 3.0676386042195096, 0.0387748288610401, 0.314894567334762, 0, 9200, 1, 6, 10, 0]
+  - [93, 3.0676386042195096, 0.030732969515133334, 0.30522101961480547, 0, 9300, 2, 6, 10, 0]
+  - [94, 3.0676386042195096, 0.0565675531116319, 0.39240964739309775, 0, 9400, 3, 6, 10, 0]
+  - [95, 3.0676386042195096, 0.033617245246777734, 0.3063312131812745, 0, 9500, 1, 6, 10, 0]
+  - [96, 3.4175793956560203, 0.0738614800133769, 0.4621296200880008, 0, 9613, 1, 6, 10, 0]
+  - [97, 3.4175793956560203, 0.06269069588095576, 0.440653563724636, 0, 9700, 2, 6, 10, 0]
+  - [98, 3.4175793956560203, 0.034175812335594025, 0.3400448545521031, 0, 9800, 3, 6, 10, 0]
+# checksum fnv1a64 ae04d57add6021ac

@@ -1,5 +1,5 @@
 taugait_checkpoint: 1
-generation: 19
+generation: 100
 inputs: 5
 outputs: 2
 config: |
@@ -48,945 +48,65 @@ config: |
   input_activation: sigmoid
   output_activation: sigmoid
 
-rng: 15541158416791181174 17554623718293599826 15195779965691531668 14661583167669171238 12182785409237245101 8526963282438226897 2072726187850283203 5477631878888438298 3125620814398376548 8679723199685626380 8597871112810909625 3662502409065360823 4578770716893491592 16110942212377579260 18346830534261295998 4556882390082493758 9985179958978397065 8376928594966803315 15471789095154487358 2101867618508582029 18089286637429005430 12848924665760702099 18422735517749886088 417466898572348525 13308510771911887011 5954441880455553437 14993306507960902457 14454706243115361455 10553153160817101753 3513292632459467501 15245326179484028188 5863364591376221029 606672475687322748 9929378510793462237 369906682379153865 11655223206072699641 3475398458569770175 14500754775582919869 13172576497843472921 11100068197574664665 15250666311362849923 894843847320140803 13669624061587170435 12349651552597800673 2707518941101433290 18247771703206438564 1566642275538374342 6987877089926247868 13344372948237299876 6503836082567193427 2937865091831048796 9130470808825968179 7758533915179230831 11871275604698247762 12199751836607124392 2433047929789744552 631286482076449012 8628270299617846515 13528029333823815577 7417565817972510119 7085851676969029050 9549537085011809058 792537799666825619 14212609099058670956 5054565901474215309 10455281472113184788 11586427222937098052 8175333425402152224 3730729056369875912 14289664814834756012 6685584956329623397 12667224147615675257 1667508652500911592 15464897236377148818 9238453576279009268 18042396720125566457 10393491546144101735 839336556630906099 1008166430730722048 12533814191771053032 2604243651253376541 11087456008746729627 2108360281098863301 6946223414671583621 4128957907931028576 12658640677299857038 17207596747446560462 2978708971668534188 15650303884313948942 8419781211542347673 2225540598612291984 17475229410484302504 9004234051718624785 9377577674099667600 3685285893260257565 137118821300164940 8114917217205308093 9894804293933292027 13475181939750916215 17516112535241497357 7615031026728971154 5650632853393251471 7873430408232621090 15273665727921703820 14273796549769395577 15459647425871384098 6366555088009862710 17274799686747274286 13520909139538750983 4946094077579221748 14807087785265006561 4177428406947128729 18023380415964148441 10856077707264387742 2724481382641711776 4515621782975034580 8045759032306298526 15220476765393856782 6328549671504281798 12670195127400635004 8004280664650165315 13818873603779045236 5602782884861716390 2921823331764323768 17242868643320400010 2721959765255133710 9636504235243513173 11804239925881768641 6174847081406295082 11804939561496746357 9905964835704501150 12219441675740712826 16485479746690701307 2444992524882210333 8693853386027733511 15377472855386295383 17726659357542497900 8098609215494462484 2287826566900127888 18040506830047472471 2149520481219348775 11071578046085480593 3944926704475987940 7580865364854278958 8415182575723229279 16008177885069520371 13811651587692030563 4844248461478759658 13780473337371573658 11736438798062400353 17423226370439759467 9131606390813535410 1585976142777176994 12656109761720341936 13299888746229173950 17308052781056619236 17697120814701197283 5657816521957097654 16998329619289011143 17662150719863260023 8227852876903143804 7324078482658359063 2887199664863864848 15723185645081979272 995880946335320735 1725126806335887961 7101687034950651239 16498834051918630866 4783088131578854555 16238466211148393326 11273231924046672956 2538323032990197442 10919938456254382677 6223404640330237988 10056775496067276176 2565221345899605726 2143243735925503201 11835944726234931979 8034068157981600034 11679185733386065704 12206428861368009021 13198141716583028537 9506029469384844912 10259022714378084198 922281201778196886 2630336180052252272 4585206499792954800 15903215549364014885 13234803304558179711 8617188401163612143 10054131026720100731 2626166316940122168 10946996868971430152 1182684904389564836 1071748902029875118 7677156588826800897 8166775355829966843 4106068752319334818 1579837274671722128 16039787854094404771 10141569360375511480 9972106522844769606 14606245505725819415 9478064374646276901 17815282903412732240 2836148736282477312 17712940781946258826 9063576792633353020 17025751762068096436 4688089979902433048 6382618509970372650 808024373774198685 1169182855053003048 7924205607512411830 14436773613916973819 5188616763899429109 6356106745735917601 8390115577913604319 5047130885629714909 2306853748607815507 631360305938786552 12138548447128312991 17827720227768607802 8952416149883738683 12638238059829026765 5480285638597926064 15689328808343048690 16618097051638852898 14502314792636280192 8735855846518541195 14275174019689630545 8037137994436486540 16513854439362482349 13635003773907434919 13199352927019978560 12027633239593319118 4454160076679592523 3447040637240753365 8752788467751251040 4916413872264688598 9444542510630947834 7436423023528117902 2968432602983384582 9168448713630983522 2268080114172932726 16397368211852592846 15500553000654961626 3505187061678653849 10159290840079503201 279799630363438126 12962775251096394313 654460768676316778 13041632578073871635 13918857358211643789 16160625954796417598 17728595250117247595 3092153295870284517 17234770378873110976 3941726209016447098 10801022780034778699 202998464363246634 14227469944024822193 3267128867517132052 3901276944452463492 4475221248408476276 8443270388103989383 7806441698468017881 10402711532272199296 13660783544389777725 2578275611906635665 9476789125863844312 8301828625554465752 17755806146178554148 6922212066827873537 2526662401098618500 18102754592413114450 12883553094696610922 1742906552979282782 2540121762352295180 5828811048114025566 7731877955356874135 9383398214494522270 4147799104831071629 18423628392885428610 8259928502838581587 13379447029412664503 10196970275920353820 15049511360986205103 16525609770061157525 2148937350735885626 13348102563370082882 6801246648079253392 17811533399073812114 1106744820696831973 7789145268693290121 10918135533917508710 16605936459473194422 5744912187061039820 652248679111232360 16909853624657078314 2975211303439171102 1622279861115448921 16395983755500788531 5562695748833576630 3616981010764052159 309555438760573965 11063357268908445711 8345505705033702651 13140349088789249310 8032443296232369180 17117301264451478953 10228504748938754399 20
-next_genome_id: 2000
-next_species_id: 3
+rng: 15487803820026824380 1322266052827361645 720021280516133969 8302390730808110821 10600702052101769122 3472961367785038748 12104438449960688612 12075304172378791652 11230379351006019618 13927755719499622751 9947064576586616180 16270668337808766694 7105391146429139342 6368110968809632538 10227354940224451203 2009729719771984742 8210223880356807759 2125506652795613517 11691874899262569889 1816011493058058092 8938616042210175654 8643801591015941829 2895479359346650795 877096585881344940 14969550618261187885 10542044167895415986 4907838170970047635 14521707090295238249 1365778858686413534 7148819854589474735 8613810919831637175 2255900576782877874 15797133529809274409 8718226379309404921 10857871738844919828 2299001106013728303 3639609315399210611 4308450062477185775 7296814581566431225 14771551872571049774 5672017220618085632 4360292327808238779 1678531969720730580 5472939497437916334 6189193839614775926 9738051267575036520 3209190949252949383 9221060172931450586 1904549105369142546 17834586329769778113 7726242778753445835 3023284919703129147 3482820699763232726 8337783112785409964 7642164068875652407 3350941742095641885 214850455218539626 6238122651802238075 9709088147637599421 13107761562050390258 7796846513849485649 2261487353022675785 36801959344908761 17133081711110115548 6783093735087722561 7288545308319545400 10776676613063325971 135784735614895054 13621448332287192300 11508121587905697400 13707565282277518160 14129759620411837632 16809337277018002551 1095464393166398623 9287943037719125842 9236552873205173778 5374127763761019816 18186413972820534158 8566879968125899016 10967171503864605148 6872904874949327555 10169051847883527645 5418587267872049761 10137286191186467443 14852553303212049329 15116894797769704090 8051087816781617024 15924967977532599953 11302673687093853551 5195228235266198948 12610901162950696343 4055308618404138651 18156925527985614675 1272791159220284927 15482594107631409404 9044009420813020101 2830502336178759602 657261127276608824 3035520367507167703 12079894451487534112 13745754096747863575 1216157941330817934 13564087734954445114 4833314121761327861 18331132091570362584 17933332932660240166 11541072335409895830 2104021835952855464 5109972413405863577 1990257527500248937 6175060359519508873 6942788713903595687 9732179221422181785 5396739479388297107 6341612097234762516 9630601381943059780 17118791290810105416 13472048899718806031 124281411551916079 12666912611711291133 4854607306274057308 10964084157559757523 9707846856942202811 12295422945027511957 7485582635539337586 6961423267671268919 7417133843251990247 5952359087513254252 17422225764551475143 17016672142810097757 2020955578651696487 530102983778179570 7839076669491830215 2265304850120727246 3990266695782762811 1011019959781268646 4168142045658880875 1992194250591931667 14515260051791343157 515040354851970487 13544566708546106889 15202762700904542336 3684168871605265083 16515965692386978108 786341721248418518 493975976531293919 4569634335000232585 2377324200112787927 6137412996447886288 15221401465568910682 15419949413021399773 15839864952635443250 14668919952493880064 17203759776507025731 11076123841952276660 4814337620468471596 3276372995126360630 13330707461176752567 15380313825189508489 7608668043872943181 6742595909035195389 9926269733548478915 5303295152298663394 15870996111700026288 1863343982212780156 15474662078998788285 8418824543539044002 7979686916956647602 14499978326111795675 2255608236417588762 13565949603763074125 5432851103678322392 1367891647791515888 8461589615723204756 3789111437004782666 6550777486592000777 11796303197562352141 10007191455291948462 14414773230772745777 9458918524643983030 6673600929214552896 2950076515621751 6304259696500704029 9836846974456886337 8639463046586012529 16288524098727096977 1660064737242110641 18430404693596133562 14670300332340025896 11357413711997167119 8511938450581499802 8802398957546253956 7639149564197101234 16882129455538712023 16386998051627917851 1406813940717848522 814890534473431454 563678377051652801 8371393390430882223 6270155705266084489 7730832187343204342 16680016168310197539 4632815700599879471 6554904841174674772 15700062515281557428 3595804390835208492 2699943244561544467 1897471425705915540 10149465280026441201 8724657099207252463 15126041662957196092 13163614014858761 8821253680618336251 13093443087231563371 6081609478317026655 11972321940149884651 806153985900030863 13282330914361699167 10169799660480256227 1954291961111042309 15999986100575734169 11060715116750971339 9364091810660037973 2546858998980111225 560719854480842714 18258739694334865075 5336554587159242501 1759938660167861847 5955074999574234617 13911431608953821915 14560326814941457695 4584165274636701019 12829602913592558128 16958447933136985069 7683820437889651044 7406327647088283794 3097233095886231647 10142698510100173330 5909496272154975938 6674460142583022809 15960932829483442435 6511305771570561156 6588684241715552191 2712861201160327239 6749759511486602691 5687325882684297417 9488300985403359919 13341598056390322684 5538450311776671514 40773193797847674 13656508442625184088 16162936229419498801 4512515905722725537 3826223704369796197 12660967648598709934 13955169074619304496 12882308993868851170 7907089363861063246 6955049640036864061 7477240513225963322 17715752910407367685 15523117666636451452 13855854789844977298 10115481488960731877 16490914625563123950 9975791343152276516 7061097965068536010 6550433502323701571 10117025045465167586 12689322689110260946 13710126904092555284 11425742752315014299 10382574658156427671 4627584658450553273 15101745411442986337 12357874782864267545 15925687134975988763 6599469382107981503 7402796028527838 724098660691274582 10991692881573350730 14017323207693681711 5285320707120174575 8252946910589333071 4343487956079015964 3547705424285515060 9664061220507531635 1331169102317308568 7377124820190979799 8325932009862747945 81220937760954482 9136509676973078012 9695073551029195106 15125132130273522710 3070416165587619628 3850321524275769878 17425945298362175865 6063907241378584137 2211261020361803789 2306336056008689752 1008363499466803510 8890508684402600070 11122625274640829841 15961510523897540084 8105377921042429255 13778861132104090899 6278133806281800490 6632734065465344818 3718455848076323869 6152047381010323982 7314073516252156439 1160437142938391666 15
+next_genome_id: 10100
+next_species_id: 23
 threshold: 6
 innovations:
-  next_node: 8
-  next_innovation: 12
-  connections: [[0, 5, 0], [0, 6, 5], [1, 5, 1], [1, 6, 6], [1, 7, 10], [2, 5, 2], [2, 6, 7], [3, 5, 3], [3, 6, 8], [4, 5, 4], [4, 6, 9], [7, 6, 11]]
-  splits: [[1, 6, 7]]
+  next_node: 12
+  next_innovation: 20
+  connections: [[0, 5, 0], [0, 6, 5], [0, 10, 16], [1, 5, 1], [1, 6, 6], [1, 7, 10], [1, 9, 14], [2, 5, 2], [2, 6, 7], [2, 8, 12], [3, 5, 3], [3, 6, 8], [4, 5, 4], [4, 6, 9], [4, 11, 18], [7, 6, 11], [8, 6, 13], [9, 5, 15], [10, 5, 17], [11, 6, 19]]
+  splits: [[0, 5, 10], [1, 5, 9], [1, 6, 7], [2, 6, 8], [4, 6, 11]]
 genomes:
-  - id: 1900
+  - id: 10000
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7363483162750067, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5766705065284063, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9647894508739445, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8402772818233578, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.48144733545262475, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5816947534292896, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1901
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7956300322613096, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.260109131382168, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7510006082969672, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7793777579978312, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5174128767984494, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5647586500535957, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.09735221342025308, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.058922484056904, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.721254848850314, enabled: true}
-  - id: 1902
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.12982526870279587, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7145913627961102, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.9890345995253553, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6796626048703281, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -3.4005356386392767, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7045266337924234, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4440015558126645, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2115990330461175, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.35985168731810085, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.721254848850314, enabled: true}
-  - id: 1903
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -3.0961547037191552, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.928789954712828, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.43909498432330873, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4781497274533726, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.0143456747922617, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.3082677640226248, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6776124796998226, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.6008012397185196, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0878696788550428, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.47724843164835473, enabled: true}
-  - id: 1904
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5121722952585168, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5620778972897613, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.566436686311773, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.0469170821237404, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9475156116301209, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.1753009619194944, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.0018444947650644722, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1905
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.21572361437396936, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.724220549986701, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.14384418462311865, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0341834041780862, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -2.404359293937394, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5844671333096572, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5214537098348363, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.026139766048678403, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1906
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0676620676757977, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.13566545878285496, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4781497274533726, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8772748087596143, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.108453615066266, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.13787932098123856, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.1421543532261091, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9183422207290791, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1907
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7858468176464354, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.579082766465643, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.1043750558102543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2239991043882805, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.229732127718217, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.48144733545262475, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5816947534292896, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.4138405495446373, enabled: true}
-  - id: 1908
+      - {innovation: 0, source: 0, target: 5, weight: -3.730624872686164, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.78731916369544, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.660989367053368, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.923847568007907, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1880764399122234, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4087716873462015, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21031609696779796, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1246093394708874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.062505583659051, enabled: true}
+  - id: 10001
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.218740373383871, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.3405265801380474, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.724220549986701, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.14384418462311865, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.3336939664657341, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9650250209621345, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5844671333096572, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4483852879340456, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.18494169460942286, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.793505027773501, enabled: true}
-  - id: 1909
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.44437923681692915, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5422263855388669, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.3584273554062957, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7038698294657517, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.48144733545262475, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8549595265683887, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9179356927296107, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.362132704865647, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1910
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9961481483702974, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.047668599831675484, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.9044055874813166, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2501552774965128, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7599421877217778, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.33461710082795526, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8936597536930868, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9589430269365273, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1911
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.25150629320748186, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5219461102205445, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8449103013521693, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.7221606451076807, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5844671333096572, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.23395308760974842, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0878696788550428, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1912
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3886710957568875, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7956300322613096, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7510006082969672, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7793777579978312, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2568247668207074, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2115990330461175, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7881399718943158, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.721254848850314, enabled: true}
-  - id: 1913
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4265895760530791, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5996396523529701, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.742920653148481, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.08167743009768746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7244683846429532, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3235827540811368, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10328972544880669, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.03731794437062019, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.2279661648612072, enabled: true}
-  - id: 1914
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4265895760530791, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3602292891507917, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.7801854697044066, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3755136721926964, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5816947534292896, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9683138680779733, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1915
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.5471362673485398, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9235964006666182, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9390049911758857, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3755136721926964, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07359709070984169, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.7229377204017493, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1916
+      - {innovation: 0, source: 0, target: 5, weight: -3.551604603828689, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8758332085841367, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.7918307958695343, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.38223107343779694, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2129492346305284, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.750382964393458, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8094798810657685, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8303675615525312, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4013449941716214, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 10002
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.5857111862720505, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.25150629320748186, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.9954174885242366, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6193407784449487, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7192428150228555, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9999811941150583, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6521729873615434, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.12061119833797, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7218425014943175, enabled: true}
-  - id: 1917
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.1532045472908923, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4971781878536827, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.8332137540831097, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.08167743009768746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.1977392077925288, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5668113532439412, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07359709070984169, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6367075048968085, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2883831630215782, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5888959330273107, enabled: true}
-  - id: 1918
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9961481483702974, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.047668599831675484, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.1482630596749499, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6076639550325744, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.693965111072274, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5148397897009063, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.47772493922317216, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1919
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.483779902084215, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.13566545878285496, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0786104807598726, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6076639550325744, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.32653541395778, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.48144733545262475, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.10685811617379659, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6298449626969262, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7881399718943158, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6994552584792284, enabled: true}
-  - id: 1920
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.6597417031877432, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4971781878536827, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718023639993866, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.08167743009768746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.1977392077925288, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5668113532439412, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2115990330461175, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.8655608176895067, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.761809844902629, enabled: true}
-  - id: 1921
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.232627229136268, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8189590835353038, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9647894508739445, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8402772818233578, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.48144733545262475, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7178844000868527, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.1753009619194944, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8651806867626859, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.510501437362799, enabled: true}
-  - id: 1922
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.2051011736329812, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.063441466933898, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.08167743009768746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0184735247707735, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.23143032129940766, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07359709070984169, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9163927008171956, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.571436511865877, enabled: true}
-  - id: 1923
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7363483162750067, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.047668599831675484, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.1545164000336463, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9428271459857527, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.4960019676608571, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.48144733545262475, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.532856422875132, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1924
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6756622027462944, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.672496039879262, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8316698985756448, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6911236051494596, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7038698294657517, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3591858481166237, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.26979667806115676, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.515422086765555, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6989265857895053, enabled: true}
-  - id: 1925
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6232031878562954, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3602292891507917, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.7801854697044066, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5577786801518696, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9737352158510573, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10328972544880669, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6367075048968085, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.1547590771338658, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.4935775299713643, enabled: true}
-  - id: 1926
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.6040741223087046, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3602292891507917, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4138554523191783, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.001703173072004, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.05972425709161472, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.1732230442421798, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9697947181978117, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1927
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.35080052074984325, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.13566545878285496, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.1043750558102543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4781497274533726, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7793777579978312, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8912777107561924, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.689462570266633, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8214088896728908, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.2279661648612072, enabled: true}
-  - id: 1928
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.33291612682216154, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.38296485068990904, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8518113159037332, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6193407784449487, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.48144733545262475, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07359709070984169, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.03731794437062019, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7675664193440087, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.6955997888679849, enabled: true}
-  - id: 1929
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6756622027462944, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9051587207827978, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8402772818233578, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.108453615066266, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7178844000868527, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9163927008171956, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8911595468007106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.065553396117755, enabled: true}
-  - id: 1930
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0676620676757977, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.2954405544858728, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4814074791730145, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.47386601354657615, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.6875369174702843, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5874122915581566, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.021413067578829104, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2672646629324847, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6176941728986074, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.800181184016005, enabled: true}
-  - id: 1931
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.21572361437396936, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.724220549986701, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.08167743009768746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7038698294657517, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9650250209621345, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07359709070984169, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.10647654842436566, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.026139766048678403, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1932
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.40081398447091304, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.579082766465643, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718023639993866, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.2456496202221381, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.229732127718217, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6879582387400999, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07359709070984169, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.28468076555501043, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 2.0981842320882524, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5888959330273107, enabled: true}
-  - id: 1933
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7363483162750067, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5766705065284063, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9647894508739445, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5350475587952248, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.54978603559941, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5816947534292896, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.7843936793608264, enabled: true}
-  - id: 1934
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.483779902084215, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.579082766465643, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6076639550325744, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7793777579978312, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.20513863725400072, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.49002254741727735, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2115990330461175, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7881399718943158, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.9063721533585052, enabled: true}
-  - id: 1935
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8882999743331705, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9647894508739445, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6310455694913127, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8402772818233578, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.01966790787417183, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.1753009619194944, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.12061119833797, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1936
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.12982526870279587, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.4971781878536827, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.3989700995766572, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.08167743009768746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.1977392077925288, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7540675461264705, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07359709070984169, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2115990330461175, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.222710098685082, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.4183033736533939, enabled: true}
-  - id: 1937
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7363483162750067, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.19629817071685127, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9647894508739445, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3755136721926964, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.22221832724320995, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4603120353635484, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5816947534292896, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9683138680779733, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1938
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3489483120846935, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.18032919637434514, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.578639766529866, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6310455694913127, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.6538168452962951, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8394257308119599, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5844671333096572, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9589430269365273, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.12061119833797, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1939
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.35080052074984325, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.25150629320748186, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1988471112527128, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6310455694913127, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7793777579978312, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5844671333096572, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.03731794437062019, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8214088896728908, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.2279661648612072, enabled: true}
-  - id: 1940
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9961481483702974, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.21572361437396936, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.724220549986701, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.0920036793163672, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7599421877217778, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.3461046208244434, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5844671333096572, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5480582779482788, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.026139766048678403, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1941
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7284471794379037, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.047668599831675484, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.1545164000336463, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.34945669182487027, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7599421877217778, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.07033587348422532, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.021413067578829104, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9589430269365273, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6196944028401621, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1942
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
@@ -994,149 +114,479 @@ genomes:
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0676620676757977, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7956300322613096, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.8033486740713252, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.47386601354657615, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8955373534439097, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.868912632812262, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5439997010380108, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.09735221342025308, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.35985168731810085, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.721254848850314, enabled: true}
-  - id: 1943
+      - {innovation: 0, source: 0, target: 5, weight: -3.551604603828689, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.7918307958695343, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.11109537402329162, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2129492346305284, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4087716873462015, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.11625991648100675, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4013449941716214, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.790791854612331, enabled: true}
+  - id: 10003
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.458847936726365, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.808272567030961, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.8799747824953335, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.162794429139133, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8699740072496142, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.919521957633225, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.2235356577113645, enabled: true}
+  - id: 10004
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.5030697784164295, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.2781217869797698, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.78731916369544, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.660989367053368, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.923847568007907, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1880764399122234, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4630749101537126, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21031609696779796, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1246093394708874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.8789220227219507, enabled: true}
+  - id: 10005
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.481022824942652, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.6730706422735288, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.5971819354330918, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.2428264429129534, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.0059308007613055, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1880764399122234, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.5771010696017562, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21031609696779796, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.04674435934886689, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.160768026068369, enabled: true}
+  - id: 10006
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5233660439363126, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6584014063405319, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.977615517526306, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -2.1060186806240235, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2129492346305284, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.44480942250673994, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3522183537292524, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.48225571279314283, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7289945954460781, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 10007
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.2070988348301634, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.468638303573588, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.723640388547811, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1319245976324845, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -5.019310648592592, enabled: true}
+  - id: 10008
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.8835316453417885, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.6428112973498423, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.352604613012714, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.44651391291287745, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.494728485408653, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.9713126980237266, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7979642324659604, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.054762810295866, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.2235356577113645, enabled: true}
+  - id: 10009
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.477236801033889, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -3.5117523285560677, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.723640388547811, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.10116663011828926, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.7447337725635874, enabled: true}
+  - id: 10010
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.618142789084956, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.776526331732736, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3481315699571588, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.657490136272978, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.247073763056132, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.043933141614712, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7055694890307351, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7899532113439071, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.277051712478257, enabled: true}
+  - id: 10011
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1136237755491774, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9473493388688146, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6911236051494596, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.6572534343413263, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.09902202779556146, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.23395308760974842, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0878696788550428, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1944
+      - {innovation: 0, source: 0, target: 5, weight: -4.820756054405429, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8305369945077649, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.477236801033889, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4560812713491798, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.788897222916261, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7088391750867338, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21514751532013676, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.438076270596796, enabled: true}
+  - id: 10012
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.12982526870279587, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.43478627425538163, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718023639993866, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.08167743009768746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.1977392077925288, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5668113532439412, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07359709070984169, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2115990330461175, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0897990859322986, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5888959330273107, enabled: true}
-  - id: 1945
+      - {innovation: 0, source: 0, target: 5, weight: -2.937517851338276, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.9183878469378195, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.8848681714376427, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.147533984123458, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3619428082634818, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.4839889652453389, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 10013
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4265895760530791, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3602292891507917, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.6235976698218153, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6193407784449487, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.48144733545262475, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10328972544880669, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.06656112743224041, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.42215137437173156, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.223760717705312, enabled: true}
-  - id: 1946
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3026697523616693, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2735984826194855, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.7801854697044066, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.9492238287580514, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.108453615066266, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.13684109556724744, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.4432065516044177, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.42215137437173156, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.5992877055097563, enabled: true}
-  - id: 1947
+      - {innovation: 0, source: 0, target: 5, weight: -2.8999388571172866, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6584014063405319, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.619186533587808, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.022171424498594244, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.6365540195827148, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.147533984123458, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4630749101537126, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.10116663011828926, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8910778644476359, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6389354869437978, enabled: true}
+  - id: 10014
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
       - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7363483162750067, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5766705065284063, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9647894508739445, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6076639550325744, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.025690854415620135, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.48144733545262475, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9589430269365273, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.64233707342608, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1948
+      - {innovation: 0, source: 0, target: 5, weight: -3.8984682711981367, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9648023425286194, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.165772046529867, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.40541789062888794, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7483955936624396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.6526205139504968, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.5771010696017562, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.14394730712343218, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18899661373393717, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 10015
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.273044424159376, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.158701230916225, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.44651391291287745, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.6608717115691105, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.018089120110083, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8123447934096188, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3619428082634818, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.054762810295866, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6389354869437978, enabled: true}
+  - id: 10016
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.7512121981021889, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.477236801033889, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.723640388547811, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.10152858015407129, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.2127340596944114, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.130721255303028, enabled: true}
+  - id: 10017
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.672496039879262, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.1545164000336463, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6076639550325744, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7599421877217778, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.021413067578829104, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.3090408666877319, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1949
+      - {innovation: 0, source: 0, target: 5, weight: -3.730624872686164, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8305369945077649, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.477236801033889, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.9271321720646188, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.923847568007907, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1880764399122234, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21031609696779796, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21514751532013676, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 10018
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.8386986015465268, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3301875141509281, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.140528134980578, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7332561154418065, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2129492346305284, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3617049303196448, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.05841438071196797, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7289945954460781, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 10019
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.8999388571172866, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6310508439823064, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.308031192627741, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.0730509931067663, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -5.2316445231814654, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9233282705446502, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.0302095676089017, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.4389383293003388, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.526478623199633, enabled: true}
+  - id: 10020
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8305369945077649, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.477236801033889, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.48029201341676764, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.723640388547811, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7905471177008176, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21514751532013676, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.58217517458418, enabled: true}
+  - id: 10021
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.4144257470593584, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.850262532446403, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.158701230916225, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.44651391291287745, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.689893752983301, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.147533984123458, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.4630749101537126, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.371116423399545, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.054762810295866, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6389354869437978, enabled: true}
+  - id: 10022
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.7516333425655874, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.776526331732736, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3481315699571588, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.657490136272978, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.0093671906117345, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.17455165292610997, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3118068210339679, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0615294604287902, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.3714619456995956, enabled: true}
+  - id: 10023
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.489094808894474, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6584014063405319, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.977615517526306, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6771808431015018, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2235951433333887, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.24218664360114928, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.24045438786825868, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.41504187478949617, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.978413099328605, enabled: true}
+  - id: 10024
     inputs: 5
     outputs: 2
     nodes:
@@ -1144,949 +594,861 @@ genomes:
       - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4265895760530791, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.003165322025619449, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.7801854697044066, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.47386601354657615, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5577786801518696, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.14481534136561885, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.021413067578829104, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.28153828122410723, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.35985168731810085, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9276697959901383, enabled: true}
-  - id: 1950
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0676620676757977, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.09407962907500775, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.097682183451247, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.47386601354657615, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.6538168452962951, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5874122915581566, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5844671333096572, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.28153828122410723, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.35985168731810085, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.721254848850314, enabled: true}
-  - id: 1951
+      - {innovation: 0, source: 0, target: 5, weight: -4.6640798642542975, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.165772046529867, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.1128271591524369, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4468174230565136, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8957836027712966, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.382105346967726, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21031609696779796, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.1740280398191496, enabled: true}
+  - id: 10025
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9961481483702974, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.047668599831675484, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.1545164000336463, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6076639550325744, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7599421877217778, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.2183835272626141, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5846164239477261, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1952
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.8634183787897767, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.6735650834024702, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6804631278276647, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6911236051494596, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.113422134327852, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.24841953710538284, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3591858481166237, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 1.2759923698154705, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.515422086765555, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1953
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.21572361437396936, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.724220549986701, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.16576493442741047, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.9236750174762864, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5874122915581566, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8021021704663371, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.24908933429983646, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.026139766048678403, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.721254848850314, enabled: true}
-  - id: 1954
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9961481483702974, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.7132300171928088, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.1545164000336463, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6076639550325744, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6545016919515455, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.021413067578829104, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.4547233285135066, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8750025692109902, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1955
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.46461152603840095, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.672496039879262, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2239991043882805, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.001703173072004, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.03752312600679, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6367075048968085, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.515422086765555, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9542640298634225, enabled: true}
-  - id: 1956
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.6348036589457298, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.9235964006666182, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3720034675090118, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.08167743009768746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0184735247707735, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07359709070984169, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.03731794437062019, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.4326499339975634, enabled: true}
-  - id: 1957
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.579082766465643, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.8246127075447226, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.046913821692373237, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.3624836996225813, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9589430269365273, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.5414190065360713, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.485361256895355, enabled: true}
-  - id: 1958
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.35080052074984325, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4621532808365334, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.1545164000336463, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.16822440606920974, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7599421877217778, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.12782631866872401, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9589430269365273, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8214088896728908, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.2279661648612072, enabled: true}
-  - id: 1959
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.079331588868066, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8390127067304076, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.097682183451247, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.9132704484491341, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.473066948571369, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9830794769651279, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5844671333096572, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9113183067836492, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.3706814622916959, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1960
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7858468176464354, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.672496039879262, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6804631278276647, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.5719114823225362, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.229732127718217, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6367075048968085, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.32070565704407006, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.9063721533585052, enabled: true}
-  - id: 1961
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.275313797127163, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.672496039879262, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.9376171527194506, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2239991043882805, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7038698294657517, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.3156330758844825, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6367075048968085, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.515422086765555, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.1642566338810894, enabled: true}
-  - id: 1962
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7363483162750067, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.19629817071685127, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1988471112527128, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4781497274533726, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7793777579978312, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3148497682203142, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5816947534292896, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.8214088896728908, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1963
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.2194950510264266, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0967256124234208, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2239991043882805, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.001703173072004, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9830794769651279, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6367075048968085, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9158893482043342, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3409110163837319, enabled: true}
-  - id: 1964
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.5857111862720505, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.13566545878285496, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.3824602660365246, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.4781497274533726, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8772748087596143, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.3965624645248416, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.13787932098123856, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.13572407259746222, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0878696788550428, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1965
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7640211857999323, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.097682183451247, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.14384418462311865, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.6538168452962951, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.6554529350102596, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5844671333096572, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5214537098348363, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.2762089039004363, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1966
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0676620676757977, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.656403363585667, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718023639993866, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.35119070531040075, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.5365352401922368, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.2839741876801616, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.07359709070984169, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2115990330461175, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.0897990859322986, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.571436511865877, enabled: true}
-  - id: 1967
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.8317002115400618, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.13566545878285496, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1988471112527128, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6310455694913127, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.6538168452962951, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5844671333096572, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.03731794437062019, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.08362644528744512, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1968
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.5857111862720505, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.16819250806402675, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.1043750558102543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.17956739449996828, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.8772748087596143, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.3082677640226248, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6367075048968085, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.0028973307815132743, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1969
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.901204031014819, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.808272567030961, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.22110433842737315, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.657490136272978, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.17455165292610997, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.03501391777666657, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.919521957633225, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.628214214251965, enabled: true}
+  - id: 10026
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.39829334011120254, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.1545164000336463, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6911236051494596, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.0620676269239069, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.24355961460800413, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5844671333096572, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.23395308760974842, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1970
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.483779902084215, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.579082766465643, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6076639550325744, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7793777579978312, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.108453615066266, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.13684109556724744, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9163927008171956, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8911595468007106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.9063721533585052, enabled: true}
-  - id: 1971
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.275313797127163, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.0447220756210944, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.007054561375147594, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8402772818233578, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9830794769651279, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4705120542473957, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6367075048968085, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9158893482043342, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1972
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.1041175002715613, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7539176244459904, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9647894508739445, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8402772818233578, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.48144733545262475, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.054418058694324284, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.09735221342025308, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.35985168731810085, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.721254848850314, enabled: true}
-  - id: 1973
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.13566545878285496, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1988471112527128, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6310455694913127, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7479334104263895, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.3082677640226248, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.09245513245045073, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9589430269365273, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.1788523207790071, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1974
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7363483162750067, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.19629817071685127, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9647894508739445, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3755136721926964, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5816947534292896, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9683138680779733, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1975
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7726331080431907, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.724220549986701, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.14384418462311865, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7038698294657517, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.48144733545262475, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5718053605106029, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5816947534292896, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.026139766048678403, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1976
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.006179042445039196, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.21572361437396936, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.724220549986701, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.11156698372360901, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.50851849157551, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.506264967054896, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.4090627108706255, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.026139766048678403, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1977
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.653122760357377, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7332561154418065, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.6387365958431146, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.5372682960607347, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3619428082634818, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -5.019310648592592, enabled: true}
+  - id: 10027
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: gaussian}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.5857111862720505, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.3838257774941748, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0786104807598726, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.7221606451076807, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.41268330389601887, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8549595265683887, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.23395308760974842, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.362132704865647, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1978
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.4381324358696328, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.25150629320748186, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.48199604814720565, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.04301605989036679, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.6538168452962951, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.9316452274675918, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5844671333096572, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9163927008171956, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.31735982360101633, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1979
+      - {innovation: 0, source: 0, target: 5, weight: -2.7516333425655874, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.776526331732736, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3481315699571588, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.657490136272978, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.0093671906117345, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.1485135445942132, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.33032845400857097, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0615294604287902, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.3714619456995956, enabled: true}
+  - id: 10028
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.0811695560929695, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.09159007923700663, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.776526331732736, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7458995407365521, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.657490136272978, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.0093671906117345, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3118068210339679, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.919521957633225, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.3714619456995956, enabled: true}
+  - id: 10029
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.8929953059006183, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8584719229279891, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.5086740351146015, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2239991043882805, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.229732127718217, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9482575482227975, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9589430269365273, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6953664722027166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.9063721533585052, enabled: true}
-  - id: 1980
+      - {innovation: 0, source: 0, target: 5, weight: -3.730624872686164, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.949399301435589, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.0267593298884552, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.6507618871476377, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9796660531026686, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.0885621407058792, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.0599676627549166, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.438076270596796, enabled: true}
+  - id: 10030
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.378345341973683, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3602292891507917, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.1043750558102543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.2239991043882805, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.001703173072004, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8912777107561924, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6367075048968085, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9158893482043342, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1981
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.483779902084215, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.579082766465643, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.4657075965128543, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6076639550325744, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7793777579978312, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.49002254741727735, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2115990330461175, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7881399718943158, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.9063721533585052, enabled: true}
-  - id: 1982
+      - {innovation: 0, source: 0, target: 5, weight: -3.551604603828689, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.1840732230254512, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.7918307958695343, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.38223107343779694, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2129492346305284, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.7633431632699046, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8094798810657685, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.11625991648100675, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5745192801135722, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 10031
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.483779902084215, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5612375847843163, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5862897521226058, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.08167743009768746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7793777579978312, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.49002254741727735, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.3860355702086889, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.7215136873635977, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.0927922022298586, enabled: true}
-  - id: 1983
+      - {innovation: 0, source: 0, target: 5, weight: -4.248989758044384, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.30258031461510493, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.413410921616442, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.44651391291287745, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.494728485408653, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.9713126980237266, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 2.057063246349107, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8369403159584344, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.054762810295866, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.2235356577113645, enabled: true}
+  - id: 10032
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.8194727686274209, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5191511312625973, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6804631278276647, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -2.3079784794133857, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.704660392639588, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.6170143439992521, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.6773712448807891, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.15321346781432377, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.42215137437173156, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9390056633151942, enabled: true}
-  - id: 1984
+      - {innovation: 0, source: 0, target: 5, weight: -3.730624872686164, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9601496635423392, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.660989367053368, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.977097163290454, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1880764399122234, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4087716873462015, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3634461162782071, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1246093394708874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.062505583659051, enabled: true}
+  - id: 10033
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.248989758044384, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.30258031461510493, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.413410921616442, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.13231448498625714, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.494728485408653, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.4167955853614993, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.5771010696017562, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.0062756527040152416, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18899661373393717, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.2235356577113645, enabled: true}
+  - id: 10034
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0676620676757977, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2735984826194855, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.2508666480639503, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.14384418462311865, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.5365352401922368, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.8555627070745406, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.13684109556724744, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.32731585696741283, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8911595468007106, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.571436511865877, enabled: true}
-  - id: 1985
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: identity}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.33291612682216154, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7242252974159026, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6032190112947675, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6510980319470621, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.9375885960790094, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.3015651138127815, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3591858481166237, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.4996781304506514, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.2279661648612072, enabled: true}
-  - id: 1986
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7858468176464354, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.579082766465643, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.457401298688958, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.08167743009768746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.229732127718217, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.03731794437062019, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.32070565704407006, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.8194139489784942, enabled: true}
-  - id: 1987
+      - {innovation: 0, source: 0, target: 5, weight: -3.730624872686164, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.78731916369544, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -2.113558231322384, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.4316231682138785, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1880764399122234, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4087716873462015, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21031609696779796, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1246093394708874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.912715308327819, enabled: true}
+  - id: 10035
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4265895760530791, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.712626736092122, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.7801854697044066, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6375733442026853, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3235827540811368, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.10328972544880669, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.06656112743224041, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5217706145787424, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9390056633151942, enabled: true}
-  - id: 1988
+      - {innovation: 0, source: 0, target: 5, weight: -2.7516333425655874, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.19880482713279365, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.344830893245651, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3481315699571588, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.657490136272978, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.0093671906117345, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.17455165292610997, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3118068210339679, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0615294604287902, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.3714619456995956, enabled: true}
+  - id: 10036
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.329448944168543, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8305369945077649, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.8255548586595265, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6597654321793783, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.6309310735030804, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.371116423399545, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21514751532013676, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.382335550814211, enabled: true}
+  - id: 10037
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.730624872686164, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.949399301435589, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6965190428756867, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.923847568007907, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8790448945239762, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4087716873462015, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.0062756527040152416, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.2616179365542114, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.19764132620363, enabled: true}
+  - id: 10038
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.730624872686164, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.949399301435589, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.6756502297349218, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7483955936624396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.9595896447052759, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3528903329007005, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.0062756527040152416, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0027556797410664, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7397443090455225, enabled: true}
+  - id: 10039
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.7516333425655874, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.977615517526306, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.6695396668880353, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.657490136272978, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.30324819736066, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.34005501463838406, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.10116663011828926, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.329102409482497, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.526478623199633, enabled: true}
+  - id: 10040
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.8386986015465268, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.010584414421500377, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.1315323819238956, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4660843737464768, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.764830393732513, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.268902603737274, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8094798810657685, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.05570677525112022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7289945954460781, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 10041
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: gaussian}
       - {id: 2, kind: input, activation: sine}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.7777427641837191, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.25150629320748186, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.2332412845263163, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -1.1979141042090289, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.7221606451076807, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9934565591906355, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5844671333096572, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.23395308760974842, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.01946610304560914, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6989265857895053, enabled: true}
-  - id: 1989
+      - {innovation: 0, source: 0, target: 5, weight: -2.8386986015465268, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.776526331732736, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.13974680641895487, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2129492346305284, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.3209328623023042, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8094798810657685, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3118068210339679, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7289945954460781, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 10042
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.248989758044384, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.13797935424583463, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.413410921616442, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.44651391291287745, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7399346899377135, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.957437452996646, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.17455165292610997, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3118068210339679, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.2029176563182974, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6624052390525033, enabled: true}
+  - id: 10043
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.273044424159376, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8595932379035728, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.50280735062962, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -3.095601958680035, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.689893752983301, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1470682526494043, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3522183537292524, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.371116423399545, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6389354869437978, enabled: true}
+  - id: 10044
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.148435153713342, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.13566545878285496, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0786104807598726, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.001703173072004, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9830794769651279, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0547758992773038, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6367075048968085, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.45785147952578353, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.8946243431536534, enabled: true}
-  - id: 1990
+      - {innovation: 0, source: 0, target: 5, weight: -2.2574066608148877, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.977615517526306, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.6608717115691105, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3522183537292524, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.354922300197097, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -6.099500704297334, enabled: true}
+  - id: 10045
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.973589791056241, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.776526331732736, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.058429229075214195, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.657490136272978, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.0093671906117345, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.17455165292610997, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3118068210339679, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0615294604287902, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.277051712478257, enabled: true}
+  - id: 10046
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.12982526870279587, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.8410102816984497, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.3718023639993866, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.08167743009768746, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.1977392077925288, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5668113532439412, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.12721201354262635, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9772199650483633, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.4220096275863294, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.8686513817600372, enabled: true}
-  - id: 1991
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.2781217869797698, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.808272567030961, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.5511969971834847, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.463178647419368, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.054762810295866, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.58217517458418, enabled: true}
+  - id: 10047
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.220779341729726, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3301875141509281, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.413410921616442, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.063918952328724, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2129492346305284, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.9713126980237266, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8369403159584344, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.626158754598024, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.2235356577113645, enabled: true}
+  - id: 10048
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.8386986015465268, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3301875141509281, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.7918307958695343, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.38223107343779694, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2129492346305284, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8094798810657685, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.4107284688428036, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0422407273468037, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 10049
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.7516333425655874, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.776526331732736, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3481315699571588, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.674626967707214, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.0093671906117345, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.17455165292610997, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3118068210339679, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.3714619456995956, enabled: true}
+  - id: 10050
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.618142789084956, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.013688557549255909, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.1315323819238956, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4660843737464768, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.0622810503460514, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.27443204812247335, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.05570677525112022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7289945954460781, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 10051
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.248989758044384, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5294499675528493, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.949399301435589, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.44651391291287745, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -1.7669551680857194, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9796660531026686, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.22348679601081706, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.054762810295866, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.2235356577113645, enabled: true}
+  - id: 10052
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.248989758044384, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.1332601652401517, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.413410921616442, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.44651391291287745, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.494728485408653, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.9713126980237266, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8369403159584344, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.054762810295866, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.414405723132503, enabled: true}
+  - id: 10053
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.8999388571172866, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.977615517526306, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.660989367053368, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6255507844083557, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1880764399122234, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.3343024841329955, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.10116663011828926, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1246093394708874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.00945052422296, enabled: true}
+  - id: 10054
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.7516333425655874, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3004191905828144, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.4358924405784346, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.657490136272978, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.0093671906117345, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8527065540194434, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.919521957633225, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.288497048022912, enabled: true}
+  - id: 10055
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.759301741525229, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.579082766465643, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9647894508739445, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7510765359814763, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.0057946983007725605, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.0179866809424833, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.1753009619194944, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.01946610304560914, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6989265857895053, enabled: true}
-  - id: 1992
+      - {innovation: 0, source: 0, target: 5, weight: -3.274763295626566, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.98591313646485, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.5075573653928425, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.723640388547811, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8460524900218012, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.58217517458418, enabled: true}
+  - id: 10056
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.8984682711981367, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.165772046529867, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -3.095601958680035, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7483955936624396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.6464387826416664, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.5771010696017562, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.10116663011828926, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.09007764421581754, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 10057
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.6296610734291788, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8305369945077649, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.776526331732736, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3481315699571588, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.723640388547811, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.683711996738213, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3118068210339679, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0615294604287902, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.3714619456995956, enabled: true}
+  - id: 10058
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.3782645197986527, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.165772046529867, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4096581600049087, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7483955936624396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.6137306934430709, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.10152858015407129, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.562315888580506, enabled: true}
+  - id: 10059
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.3782645197986527, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -1.112163312727467, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.165772046529867, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7483955936624396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.6464387826416664, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.1741222254292265, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.11374233597795891, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.2370210719968786, enabled: true}
+  - id: 10060
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.618142789084956, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.48940478753563116, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -6.018623615892843, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.11738735764312658, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6255507844083557, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.043933141614712, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7055694890307351, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7899532113439071, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -6.962134811377432, enabled: true}
+  - id: 10061
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.477236801033889, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.11550898267267842, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2129492346305284, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8094798810657685, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.19639368485961767, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21514751532013676, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 10062
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.4866461845206307, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.949399301435589, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6325565737869474, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3409306108932713, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.3999579927294157, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.438076270596796, enabled: true}
+  - id: 10063
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
@@ -2094,225 +1456,891 @@ genomes:
       - {id: 5, kind: output, activation: sine}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.664283702898075, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.13566545878285496, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -3.2917815187690778, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.47386601354657615, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.2524733698304518, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5874122915581566, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.0740190591151209, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9206698292187503, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.35985168731810085, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.721254848850314, enabled: true}
-  - id: 1993
+      - {innovation: 0, source: 0, target: 5, weight: -1.9329358395110945, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.4452254055808611, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.776526331732736, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3481315699571588, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.657490136272978, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.6464387826416664, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.17455165292610997, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3118068210339679, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0615294604287902, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -5.132863569530516, enabled: true}
+  - id: 10064
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.7516333425655874, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.6973516857363107, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3481315699571588, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.657490136272978, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.0093671906117345, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.17455165292610997, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3118068210339679, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0615294604287902, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.277051712478257, enabled: true}
+  - id: 10065
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.104981312790321, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.776526331732736, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3481315699571588, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.723640388547811, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7072530314206884, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3118068210339679, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0615294604287902, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.0254212177416666, enabled: true}
+  - id: 10066
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.8386986015465268, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3301875141509281, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.477236801033889, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -2.98808348085075, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.3235398540249492, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.3353404528854824, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8094798810657685, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.10116663011828926, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.2962461910661067, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 10067
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.1384150220555513, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.188891418727002, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.0695166478889195, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.1108239063526275, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6863778581322338, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.22877779798288506, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.919521957633225, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.277051712478257, enabled: true}
+  - id: 10068
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.0676620676757977, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.13566545878285496, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.1988471112527128, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.47386601354657615, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -2.8223574645235567, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -1.4544281804667056, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.021413067578829104, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.03731794437062019, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.27327008674092, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.982321509267809, enabled: true}
-  - id: 1994
+      - {innovation: 0, source: 0, target: 5, weight: -2.432382834140089, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8305369945077649, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.477236801033889, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.3024622460142481, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.8646506307609334, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.17455165292610997, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21514751532013676, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6301661315917664, enabled: true}
+  - id: 10069
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7363483162750067, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.380298345368168, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.057141030993243, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5577786801518696, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.06656112743224041, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.9683138680779733, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9390056633151942, enabled: true}
-  - id: 1995
-    inputs: 5
-    outputs: 2
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.8386986015465268, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.1411509553731262, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.740693685077065, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4660843737464768, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.8289856440893546, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8094798810657685, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.20966577511076634, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4563572121734404, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -5.019310648592592, enabled: true}
+  - id: 10070
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.672496039879262, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.6804631278276647, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6332374485099542, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -1.7038698294657517, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3591858481166237, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.15321346781432377, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.515422086765555, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1996
+      - {innovation: 0, source: 0, target: 5, weight: -2.6042027186228727, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.3301875141509281, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.1315323819238956, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.660989367053368, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2129492346305284, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4087716873462015, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.05570677525112022, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.4929313878998385, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.1740280398191496, enabled: true}
+  - id: 10071
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.5997990289331312, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -6.018623615892843, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.6255507844083557, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.2124258186951251, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.5771010696017562, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7055694890307351, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.030855009111107057, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -6.962134811377432, enabled: true}
+  - id: 10072
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.8838677984823216, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8894129312642767, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -6.018623615892843, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.11738735764312658, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.127500511236143, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.07476529272797838, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7055694890307351, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8294083009161686, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -6.962134811377432, enabled: true}
+  - id: 10073
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.7516333425655874, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8255905561136301, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.2887501717336558, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7483955936624396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.6464387826416664, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.17455165292610997, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3118068210339679, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.01808132839266835, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.2515188627727487, enabled: true}
+  - id: 10074
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8305369945077649, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.022536370658984, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.851963368451641, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.0178749124320392, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7065723825138396, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21514751532013676, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 10075
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.248989758044384, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.165772046529867, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.494728485408653, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8957836027712966, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.67088883028665, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.3432652206565625, enabled: true}
+  - id: 10076
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sigmoid}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3587488514837864, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.25150629320748186, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9647894508739445, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.44223222714587723, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8402772818233578, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.3388601960687116, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7178844000868527, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.23395308760974842, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 1.3224568612564764, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -2.450371091207658, enabled: true}
-  - id: 1997
+      - {innovation: 0, source: 0, target: 5, weight: -2.576334420539916, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.6004528526311341, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.308031192627741, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.912782732230394, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.101277161342448, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5360312867902741, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.526478623199633, enabled: true}
+  - id: 10077
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.6319776776847816, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6060987962310297, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.413410921616442, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.9507920982496101, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.099665872983616, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.147533984123458, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3619428082634818, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8873929356364035, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.2235356577113645, enabled: true}
+  - id: 10078
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9961481483702974, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.047668599831675484, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -2.1545164000336463, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.6076639550325744, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.7599421877217778, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35533339177766077, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.021413067578829104, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9589430269365273, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.7177312488687394, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
-  - id: 1998
+      - {innovation: 0, source: 0, target: 5, weight: -3.3782645197986527, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.165772046529867, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.9296840041858304, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -5.628644326604044, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2447085405293108, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3522183537292524, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3619428082634818, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.9529354443819558, enabled: true}
+  - id: 10079
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: gaussian}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.7951051204988127, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.2938704958295174, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.775374449140028, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.660989367053368, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.923847568007907, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1880764399122234, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4087716873462015, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.18695788965847981, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7564268163574759, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.062505583659051, enabled: true}
+  - id: 10080
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.9373097385212072, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.308031192627741, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -5.2316445231814654, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5360312867902741, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.533423040224992, enabled: true}
+  - id: 10081
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.8608653241439095, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.671895760503114, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7802404899628161, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -5.2316445231814654, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.147533984123458, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.5360312867902741, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9155107543303503, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8862854608458144, enabled: true}
+  - id: 10082
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.7516333425655874, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.5579834791571749, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.9031541762034068, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3481315699571588, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4468174230565136, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.0093671906117345, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.17455165292610997, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3118068210339679, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1246093394708874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.1740280398191496, enabled: true}
+  - id: 10083
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4265895760530791, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3602292891507917, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.5127458125444277, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.22086358059606065, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.13986179451379838, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8549595265683887, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.8578891463336804, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.362132704865647, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.9390056633151942, enabled: true}
-  - id: 1999
+      - {innovation: 0, source: 0, target: 5, weight: -3.3782645197986527, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.165772046529867, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3481315699571588, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7483955936624396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8957836027712966, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.17455165292610997, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0615294604287902, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.9529354443819558, enabled: true}
+  - id: 10084
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.248989758044384, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.46729279171374627, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.477236801033889, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -3.095601958680035, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.494728485408653, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1470682526494043, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8369403159584344, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 10085
     inputs: 5
     outputs: 2
     nodes:
       - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sine}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sine}
       - {id: 4, kind: input, activation: cosine}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6756622027462944, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.579082766465643, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9647894508739445, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.08261263532945806, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.4775945689060379, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.48144733545262475, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7178844000868527, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.2115990330461175, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.01946610304560914, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5888959330273107, enabled: true}
-species:
-  - id: 0
-    best_fitness: 0.27145863207889986
-    last_improved: 6
-    created: 0
-    members: [1900, 1901, 1902, 1903, 1904, 1905, 1906, 1907, 1908, 1909, 1910, 1911, 1912, 1913, 1914, 1915, 1916, 1917, 1918, 1919, 1920, 1921, 1922, 1923, 1924, 1925, 1926, 1927, 1928, 1929, 1930, 1931, 1932, 1933, 1934, 1935, 1936, 1937, 1938, 1939, 1940, 1941, 1942, 1943, 1944, 1945, 1946, 1947, 1948, 1949, 1950, 1951, 1952, 1953, 1954, 1955, 1956, 1957, 1958, 1959, 1960, 1961, 1962, 1963, 1964, 1965, 1966, 1967, 1968, 1969, 1970, 1971, 1972, 1973, 1974, 1975, 1976, 1977, 1978, 1979, 1980, 1981, 1982, 1983, 1984, 1985, 1986, 1987, 1988, 1989, 1990, 1991, 1992, 1993, 1994, 1995, 1996, 1997, 1998, 1999]
-    representative:
-      id: 1825
-      inputs: 5
-      outputs: 2
-      nodes:
-        - {id: 0, kind: input, activation: sigmoid}
-        - {id: 1, kind: input, activation: gaussian}
-        - {id: 2, kind: input, activation: identity}
-        - {id: 3, kind: input, activation: gaussian}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: sigmoid}
-        - {id: 6, kind: output, activation: identity}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: -0.7363483162750067, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 0.5766705065284063, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -2.724220549986701, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: -0.14384418462311865, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -2.807985930366671, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -0.9650250209621345, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.5816947534292896, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -1.383424340914133, enabled: true}
-champion:
-  fitness: 0.27145863207889986
-  generation: 6
-  genome:
-    id: 647
+      - {innovation: 0, source: 0, target: 5, weight: -4.273044424159376, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.23434539132291718, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.093698803669816, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6881509565737352, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.470120805667211, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.147533984123458, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.02017692449326014, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9046601157540848, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -5.019310648592592, enabled: true}
+  - id: 10086
     inputs: 5
     outputs: 2
     nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.618142789084956, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.29271662153712485, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.977615517526306, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.7332561154418065, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.6608717115691105, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.147533984123458, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3522183537292524, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3619428082634818, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.905773283797503, enabled: true}
+  - id: 10087
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: sigmoid}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7363483162750067, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5766705065284063, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9647894508739445, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.7637568245350879, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.8402772818233578, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.48144733545262475, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9905236535573287, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.5816947534292896, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5568900448741166, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -1.6196974131764676, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: -3.8984682711981367, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.165772046529867, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7483955936624396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.6464387826416664, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.5771010696017562, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.0062756527040152416, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.18899661373393717, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.3504756473925925, enabled: true}
+  - id: 10088
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.8305369945077649, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.303104704512815, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.10976110294012631, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.723640388547811, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.34268786575434584, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.21514751532013676, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 10089
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.3773219894013361, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.229437081544713, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.06729922265485966, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7483955936624396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.9418335550090311, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6989130325568782, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.919521957633225, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.58217517458418, enabled: true}
+  - id: 10090
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.4916808482354194, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.165772046529867, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.660989367053368, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7483955936624396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.464490193412433, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.10152858015407129, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21031609696779796, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.062505583659051, enabled: true}
+  - id: 10091
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.1993058984462266, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.013688557549255909, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -6.018623615892843, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.11738735764312658, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -3.02790612136726, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.4165569986157127, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3522183537292524, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.6942847086256435, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.825141876053793, enabled: true}
+  - id: 10092
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.3782645197986527, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.337240265957104, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -6.018623615892843, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.11433048667948266, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.7483955936624396, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.10152858015407129, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7055694890307351, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7899532113439071, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.9529354443819558, enabled: true}
+  - id: 10093
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.109125067434115, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6084077772762346, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.165772046529867, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.08773445438652, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.664134138510618, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.043933141614712, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7055694890307351, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7232943346722811, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -6.962134811377432, enabled: true}
+  - id: 10094
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.7516333425655874, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.19397116826724628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -2.776526331732736, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.3481315699571588, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.657490136272978, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -3.264568806728305, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.17455165292610997, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3118068210339679, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.535902873462181, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.277051712478257, enabled: true}
+  - id: 10095
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.9760599422163172, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.017793185851232907, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -3.1315323819238956, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.4660843737464768, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2129492346305284, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.8094798810657685, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.52780033173891, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7289945954460781, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.6594223007979476, enabled: true}
+  - id: 10096
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -2.937517851338276, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9077951989089672, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.977615517526306, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6845925478525652, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -4.6608717115691105, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.147533984123458, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.14418282593097148, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3619428082634818, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8473484623230736, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -5.019310648592592, enabled: true}
+  - id: 10097
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.551604603828689, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.0516788579571745, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.660989367053368, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.2129492346305284, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4087716873462015, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21031609696779796, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.742601335330804, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.1740280398191496, enabled: true}
+  - id: 10098
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -4.86446788874484, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.2664158579529039, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.0516788579571745, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.660989367053368, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.4560812713491798, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -2.292450083737435, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.32972483857081, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21031609696779796, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1246093394708874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -5.324657259786709, enabled: true}
+  - id: 10099
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.6559454171793355, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.36556445982889435, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -4.304036535315022, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.0352850352755804, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.723640388547811, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.8957836027712966, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.0005461619007794682, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.12299625008949419, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.4124924712340305, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -3.9529354443819558, enabled: true}
+species:
+  - id: 0
+    best_fitness: 3.4175793956560203
+    last_improved: 96
+    created: 0
+    members: [10000, 10001, 10002, 10003, 10004, 10005, 10006, 10007, 10008, 10009, 10010, 10011, 10012, 10013, 10014, 10015, 10016, 10017, 10018, 10019, 10020, 10021, 10022, 10023, 10024, 10025, 10026, 10027, 10028, 10029, 10030, 10031, 10032, 10033, 10034, 10035, 10036, 10037, 10038, 10039, 10040, 10041, 10042, 10043, 10044, 10045, 10046, 10047, 10048, 10049, 10050, 10051, 10052, 10053, 10054, 10055, 10056, 10057, 10058, 10059, 10060, 10061, 10062, 10063, 10064, 10065, 10066, 10067, 10068, 10069, 10070, 10071, 10072, 10073, 10074, 10075, 10076, 10077, 10078, 10079, 10080, 10082, 10083, 10084, 10085, 10086, 10087, 10088, 10089, 10090, 10091, 10092, 10093, 10094, 10095, 10096, 10097, 10098, 10099]
+    representative:
+      id: 9961
+      inputs: 5
+      outputs: 2
+      nodes:
+        - {id: 0, kind: input, activation: sine}
+        - {id: 1, kind: input, activation: cosine}
+        - {id: 2, kind: input, activation: sigmoid}
+        - {id: 3, kind: input, activation: identity}
+        - {id: 4, kind: input, activation: gaussian}
+        - {id: 5, kind: output, activation: cosine}
+        - {id: 6, kind: output, activation: sigmoid}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: -4.6640798642542975, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -5.0516788579571745, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -0.29386170757554075, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -2.4468174230565136, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.1880764399122234, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 1.4087716873462015, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.21031609696779796, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -1.1685663131899429, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -4.062505583659051, enabled: true}
+  - id: 20
+    best_fitness: 1.0515780172765779e-118
+    last_improved: 97
+    created: 97
+    members: [10081]
+    representative:
+      id: 9983
+      inputs: 5
+      outputs: 2
+      nodes:
+        - {id: 0, kind: input, activation: sine}
+        - {id: 1, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: sigmoid}
+        - {id: 3, kind: input, activation: identity}
+        - {id: 4, kind: input, activation: gaussian}
+        - {id: 5, kind: output, activation: sigmoid}
+        - {id: 6, kind: output, activation: sigmoid}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 0.03692861688177529, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 0.866003326942944, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -3.5687610157164684, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -2.400621361851324, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -2.7483955936624396, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.92086897712058, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: 0.7892264883507066, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 0.32342305411537614, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -1.0620373391533664, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -3.5066107000201328, enabled: true}
+champion:
+  fitness: 3.4175793956560203
+  generation: 96
+  genome:
+    id: 9613
+    inputs: 5
+    outputs: 2
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -3.730624872686164, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.6599896898062855, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -5.78731916369544, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -1.660989367053368, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -2.923847568007907, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.1880764399122234, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 1.4087716873462015, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.21031609696779796, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.1246093394708874, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -4.062505583659051, enabled: true}
 history:
   - [0, 1.8353762253647846e-195, 1.8353762253647846e-197, 0, 0, 52, 1, 6, 10, 0]
   - [1, 0.10781187490482218, 0.0010781187490482218, 0.010727146110120867, 0, 112, 1, 6, 10, 0]
@@ -2333,4 +2361,85 @@ history:
   - [16, 0.27145863207889986, 0.002714586320788999, 0.027009792861265366, 0, 1600, 1, 6, 10, 0]
   - [17, 0.27145863207889986, 0.002714586320788999, 0.027009792861265366, 0, 1700, 1, 6, 10, 0]
   - [18, 0.27145863207889986, 0.002714586320788999, 0.027009792861265366, 0, 1800, 1, 6, 10, 0]
-# checksum fnv1a64 2c0dac72b1c11f52
+  - [19, 0.27145863207889986, 0.002714586320788999, 0.027009792861265366, 0, 1900, 1, 6, 10, 0]
+  - [20, 0.27145863207889986, 0.002714586320788999, 0.027009792861265366, 0, 2000, 1, 6, 10, 0]
+  - [21, 0.27145863207889986, 0.0027195880410998225, 0.027009336013845177, 0, 2100, 1, 6, 10, 0]
+  - [22, 0.27145863207889986, 0.002714586320788999, 0.027009792861265366, 0, 2200, 1, 6, 10, 0]
+  - [23, 0.27145863207889986, 0.00271458632113138, 0.02700979286123097, 0, 2300, 1, 6, 10.01, 0.01]
+  - [24, 0.27145863207889986, 0.00271458632079118, 0.027009792861265182, 0, 2400, 1, 6, 10.01, 0.05]
+  - [25, 0.27145863207889986, 0.0027145863207889993, 0.027009792861265366, 0, 2500, 1, 6, 10, 0]
+  - [26, 0.27145863207889986, 0.0027145901096643625, 0.027009792480495422, 0, 2600, 1, 6, 10, 0]
+  - [27, 1.0088925335287813, 0.015633395007438756, 0.10710153295363488, 0, 2755, 1, 6, 10, 0]
+  - [28, 1.0088925335287813, 0.01011970717782891, 0.10038090487858785, 0, 2800, 2, 6, 10, 0]
+  - [29, 1.0088925335287813, 0.010088925335301447, 0.10038353962517921, 0, 2900, 1, 6, 10, 0]
+  - [30, 1.0088925335287813, 0.019376727570415492, 0.13575533472629134, 0, 3000, 1, 6, 10, 0]
+  - [31, 1.0088925335287813, 0.010088925335287813, 0.10038353962518083, 0, 3100, 1, 6, 10, 0]
+  - [32, 1.0088925335287813, 0.010088925335708803, 0.10038353962513825, 0, 3200, 1, 6, 10, 0]
+  - [33, 1.0088925335287813, 0.010088925335287813, 0.10038353962518083, 0, 3300, 1, 6, 10.01, 0.01]
+  - [34, 1.0088925335287813, 0.010088925335289888, 0.10038353962518042, 0, 3400, 1, 6, 10, 0]
+  - [35, 1.0088925335287813, 0.018082595940056234, 0.12683880080444443, 0, 3500, 1, 6, 10, 0]
+  - [36, 1.0088925335287813, 0.010095177485665295, 0.10038293053389415, 0, 3600, 1, 6, 10, 0]
+  - [37, 1.0088925335287813, 0.01008911088560345, 0.10038352099364739, 0, 3700, 1, 6, 10, 0]
+  - [38, 1.0088925335287813, 0.010227052328895621, 0.10037906529450766, 0, 3800, 1, 6, 10, 0]
+  - [39, 1.0088925335287813, 0.01040102446264406, 0.1004000581259362, 0, 3900, 1, 6, 10, 0]
+  - [40, 1.0088925335287813, 0.010102815494975517, 0.10038218886740954, 0, 4000, 1, 6, 10, 0]
+  - [41, 1.0088925335287813, 0.010088925388903491, 0.10038353961979203, 0, 4100, 1, 6, 10, 0]
+  - [42, 1.0088925335287813, 0.01019870665460818, 0.10037554336415505, 0, 4200, 1, 6, 10, 0]
+  - [43, 1.0088925335287813, 0.01569721072398383, 0.1063154295837502, 0, 4300, 1, 6, 10, 0]
+  - [44, 1.0088925335287813, 0.012261084354111107, 0.1024693088051108, 0, 4400, 1, 6, 10, 0]
+  - [45, 1.0088925335287813, 0.0100889368071595, 0.10038353847227878, 0, 4500, 1, 6, 10, 0]
+  - [46, 1.0088925335287813, 0.010089350074708325, 0.10038349698794573, 0, 4600, 1, 6, 10, 0]
+  - [47, 1.0088925335287813, 0.010513074209998923, 0.100429234152477, 0, 4700, 1, 6, 10, 0]
+  - [48, 1.0088925335287813, 0.019752591364364396, 0.13830083401283766, 0, 4800, 1, 6, 10, 0]
+  - [49, 1.0088925335287813, 0.01689450028981236, 0.12049823815593205, 0, 4900, 1, 6, 10, 0]
+  - [50, 1.0088925335287813, 0.010089598442331904, 0.1003834721133245, 0, 5000, 1, 6, 10, 0]
+  - [51, 1.0088925335287813, 0.01018252182053277, 0.10037845247701638, 0, 5100, 1, 6, 10.01, 0.01]
+  - [52, 1.0088925335287813, 0.019770117643798362, 0.1384208520964497, 0, 5200, 1, 6, 10, 0]
+  - [53, 1.314645635130338, 0.025854055477234704, 0.16576756606566306, 0, 5304, 1, 6, 10, 0]
+  - [54, 1.314645635130338, 0.013146513532021278, 0.13080558337453244, 0, 5400, 1, 6, 10, 0]
+  - [55, 1.314645635130338, 0.01314645635130338, 0.13080558912017437, 0, 5500, 2, 6, 10, 0]
+  - [56, 1.314645635130338, 0.014878812713062083, 0.13176364539710736, 0, 5600, 3, 6, 10, 0]
+  - [57, 1.314645635130338, 0.013146456351304334, 0.13080558912017415, 0, 5700, 1, 6, 10, 0]
+  - [58, 1.314645635130338, 0.013146456970193501, 0.13080558905797332, 0, 5800, 1, 6, 10, 0]
+  - [59, 3.0676386042195096, 0.06127528525158448, 0.37160612630776607, 0, 5944, 1, 6, 10, 0]
+  - [60, 3.0676386042195096, 0.030682796888467888, 0.3052255495001128, 0, 6000, 1, 6, 10, 0]
+  - [61, 3.0676386042195096, 0.04109745894551591, 0.3213205123853751, 0, 6100, 1, 6, 10, 0]
+  - [62, 3.0676386042195096, 0.030676514197785623, 0.30522617440052413, 0, 6200, 3, 6, 10, 0]
+  - [63, 3.0676386042195096, 0.03339097239172783, 0.3061470347937636, 0, 6300, 1, 6, 10.01, 0.01]
+  - [64, 3.0676386042195096, 0.030676540437110572, 0.30522617176476174, 0, 6400, 1, 6, 10, 0]
+  - [65, 3.0676386042195096, 0.03067638631197805, 0.3052261872510564, 0, 6500, 3, 6, 10, 0]
+  - [66, 3.0676386042195096, 0.030676401577418248, 0.3052261857168606, 0, 6600, 2, 6, 10, 0]
+  - [67, 3.0676386042195096, 0.030676386098697526, 0.3052261872724902, 0, 6700, 1, 6, 10.01, 0.01]
+  - [68, 3.0676386042195096, 0.030739003633901453, 0.3052205297972625, 0, 6800, 2, 6, 10, 0]
+  - [69, 3.0676386042195096, 0.030676600538817236, 0.3052261657279091, 0, 6900, 2, 6, 10, 0]
+  - [70, 3.0676386042195096, 0.030766506974509677, 0.3052184468267962, 0, 7000, 1, 6, 10, 0]
+  - [71, 3.0676386042195096, 0.031058408467151192, 0.3052108052757343, 0, 7100, 2, 6, 10, 0]
+  - [72, 3.0676386042195096, 0.041562943525650785, 0.32124370910574973, 0, 7200, 1, 6, 10, 0]
+  - [73, 3.0676386042195096, 0.03975224654274777, 0.31742865220550237, 0, 7300, 1, 6, 10, 0]
+  - [74, 3.0676386042195096, 0.03067638724907803, 0.3052261871568744, 0, 7400, 2, 6, 10, 0]
+  - [75, 3.0676386042195096, 0.033749923332341905, 0.3064468500135411, 0, 7500, 1, 6, 10, 0]
+  - [76, 3.0676386042195096, 0.030676386445332632, 0.3052261872376541, 0, 7600, 2, 6, 10, 0]
+  - [77, 3.0676386042195096, 0.04887015807991028, 0.329033273681532, 0, 7700, 2, 6, 10.01, 0.01]
+  - [78, 3.0676386042195096, 0.03073235909625336, 0.305220955205292, 0, 7800, 2, 6, 10, 0]
+  - [79, 3.0676386042195096, 0.030760658463822085, 0.3052188692330797, 0, 7900, 1, 6, 10, 0]
+  - [80, 3.0676386042195096, 0.03067645384610434, 0.3052261804643648, 0, 8000, 2, 6, 10, 0]
+  - [81, 3.0676386042195096, 0.03067640945392107, 0.3052261849252914, 0, 8100, 1, 6, 10, 0]
+  - [82, 3.0676386042195096, 0.03374992335166863, 0.3064468500114116, 0, 8200, 2, 6, 10, 0]
+  - [83, 3.0676386042195096, 0.030689510899818778, 0.3052248961141549, 0, 8300, 1, 6, 10, 0]
+  - [84, 3.0676386042195096, 0.07599103771615638, 0.45148748342840445, 0, 8400, 2, 6, 10, 0]
+  - [85, 3.0676386042195096, 0.030681548316747617, 0.30522567233106157, 0, 8500, 1, 6, 10.01, 0.01]
+  - [86, 3.0676386042195096, 0.030676386909322898, 0.3052261871910199, 0, 8600, 1, 6, 10, 0]
+  - [87, 3.0676386042195096, 0.035206219529572744, 0.3080845114324586, 0, 8700, 1, 6, 10, 0]
+  - [88, 3.0676386042195096, 0.031322417180726245, 0.30521139432489264, 0, 8800, 1, 6, 10, 0]
+  - [89, 3.0676386042195096, 0.04205996450514516, 0.3244879034740369, 0, 8900, 1, 6, 10, 0]
+  - [90, 3.0676386042195096, 0.040119205319745804, 0.3184322260015802, 0, 9000, 1, 6, 10, 0]
+  - [91, 3.0676386042195096, 0.046918510186265944, 0.3243853505221704, 0, 9100, 1, 6, 10, 0]
+  - [92, 3.0676386042195096, 0.0387748288610401, 0.314894567334762, 0, 9200, 1, 6, 10, 0]
+  - [93, 3.0676386042195096, 0.030732969515133334, 0.30522101961480547, 0, 9300, 2, 6, 10, 0]
+  - [94, 3.0676386042195096, 0.0565675531116319, 0.39240964739309775, 0, 9400, 3, 6, 10, 0]
+  - [95, 3.0676386042195096, 0.033617245246777734, 0.3063312131812745, 0, 9500, 1, 6, 10, 0]
+  - [96, 3.4175793956560203, 0.0738614800133769, 0.4621296200880008, 0, 9613, 1, 6, 10, 0]
+  - [97, 3.4175793956560203, 0.06269069588095576, 0.440653563724636, 0, 9700, 2, 6, 10, 0]
+  - [98, 3.4175793956560203, 0.034175812335594025, 0.3400448545521031, 0, 9800, 3, 6, 10, 0]
+  - [99, 3.4175793956560203, 0.08258019900419447, 0.47660847790410926, 0, 9900, 4, 6, 10, 0]
+# checksum fnv1a64 0f57957e321a9db2

@@ -1,4 +1,4 @@
-# checksum fnv1a64 cae18507d40464eb
+# checksum fnv1a64 cf76e2099082a983
 taugait_run: 1
 run_id: hyperneat-7-44fbcfa1
 method: hyperneat
@@ -14,3 +14,7 @@ sessions:
     build_type: RelWithDebInfo
     setup_fingerprint: fp3 robot/quadratot.urdf=88c7c975 robot/ax12a.yaml=cf1d2bb1 sim/bullet.yaml=bc80e483 sim/trial.yaml=9b0de245 substrate/quadratot.yaml=746b0bf8
     started: 2026-12-24T08:10:48Z
+  - commit: d7754b214ff3742ce3d2b8270618509f02512b82
+    build_type: RelWithDebInfo
+    setup_fingerprint: fp3 robot/quadratot.urdf=88c7c975 robot/ax12a.yaml=cf1d2bb1 sim/bullet.yaml=bc80e483 sim/trial.yaml=9b0de245 substrate/quadratot.yaml=746b0bf8
+    started: 2026-12-24T08:44:31Z

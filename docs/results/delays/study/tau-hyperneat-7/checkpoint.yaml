@@ -1,5 +1,5 @@
 taugait_checkpoint: 1
-generation: 31
+generation: 100
 inputs: 5
 outputs: 4
 config: |
@@ -48,9 +48,9 @@ config: |
   input_activation: sigmoid
   output_activation: sigmoid
 
-rng: 5891122656647590653 14793821983331372817 16929352457734646849 16452500395242446625 10481046186298977597 9398395812547820946 3347014090052569268 7935921833614970416 6481148111549617661 8153342284796965051 11018954301783279387 4985247701728449804 6195627115721817182 7847767774011700597 4896314186984467235 14522659991848457628 11130332252813543114 16512339894907144692 1485467071740756650 11665189801692030546 7865864109058949104 1996338288784964430 10581581651232477476 10507005011040262383 4891304539481207452 1902396398671123749 13064113865914171767 16525493312856733279 8190873391020352736 10813301410373335386 5482504300328042775 10758442711968804493 16337627050473035972 5925272140154335604 13418091175709427329 14099900331270592668 5147126270237285996 7953686594174238536 6830945391858083712 6432806190228739023 15036549482658906425 17285133890976331891 2992435959648548615 1413559382190866634 12516923286868954025 16126538975369544075 13136689083428154519 4203778408230895649 1519100743638888890 13865103952618612613 4175122531754111295 3501529295278618494 1473385331693198457 5892060476660544384 8467117739605648148 1182379638187982005 5647403590401152154 10587945289430754603 706202009297894442 3788515738998104373 4943917693196771897 1218208437254829626 17406943819907550213 9972181166970739801 7181360739314669054 9490968958875256406 13624240126567091652 15751777856081694672 2730314935162517514 5561577298990346358 9041777718052332231 11354343781571233166 3182025954138650633 17192972201594748955 13643351040788203364 4305889053211301621 6740829594260913884 2673061734779346252 10416511060212519476 4657709916457319934 14151060696972714784 1434630395046739805 2509290628619195416 2638307067727404472 11112633934086624733 1796290642116837108 1139732583097902725 2898896974907734134 1340672132557154975 4530815419171943359 11490152460272128698 11317792516734846469 13317137565977530026 13345656728807990174 7903709770199547656 16941483538170207391 117419757483101238 16180355630097516229 940339523048840948 15368164277895717913 1530674469197907599 13526236914732467056 9501761024121420565 7777997153746727920 8082812713344801931 8918814598183096796 4849421469764340266 254187216482366816 15195430059250629391 11229470073917337295 8415683048569096431 2882199286459325479 5375408915353529652 6193065007797226723 16062092555591139084 3442095672140421465 3204506579735412071 16165304708936932384 10573956178895819671 13860385082183312573 7518882226227145161 3754509439515188271 10400212704978916849 11169006180344519623 17918109096006373530 9918377224408125017 12230366152182136417 8159501279209883107 9099795710481287185 12066744935429085639 3948391645046027629 5449562075209920582 752824744021081072 6110555413609624584 17397494693262635879 16275495585219726749 17021272170586036618 11325516273581181320 10056038542144669614 11039758676275517756 1683727181314409689 5220968383091239460 16614143995427787226 11034980904499505745 11630083000815507563 15551426472162959224 8899755677696566904 8133633202148378228 9779335928927154993 10332372893002918220 17364783100393939412 6712370262961236156 5798222932716794141 1207311234857246977 7971988159988717741 4211143731076716523 4129467153762821366 18202824128700448433 9457259760335951591 16982206774031366319 15024231814250478395 15035255930954641266 4673562305922997104 16378850731683895515 9144129078486500589 6165586243419411293 17752140174496055100 9605175392448608938 17783212368074403162 5206475286945051038 8926323748016942766 1040218853838156623 13561589958825343959 5106171780863511618 699430651913181901 2450652116789715800 10867906513988461917 9973428928514478370 5020132567279734510 15672772766440776441 15773813804222611963 5250480665595866108 1651432712784474517 2651092175464804184 14180047445987430211 15727405416924185910 16901981852751294415 2237614346025134742 8319395835757362241 3654593853283181236 1063009135724070286 4501225617645331413 6168734797671394080 5497961913241987634 1641191631131980383 3450141021122331733 13077398986235423138 12782437139515184822 14156956823089586536 4936746641097622325 12065383812890845936 16876330846386859727 16420416347915052542 2350352844438023332 10930512844492720739 7700132470245862827 4493776220574973005 7868003936718045048 1968346113896974025 8687087915716672261 10308067481003542543 3184899863381391874 16080563655131014373 5190891873136419112 10936978591445290576 10920552393639514378 13926599465933519652 2167601453777387145 16126202621435292618 10434749129727732787 14006213217029079348 10434213652109148183 6002557921573264990 4622007750052212328 3026045528219008905 3427160172743579389 15292928155254165235 13430331839831311067 12614633882732037813 5264479930500495464 3875222212696863498 863087923298646459 4436367801902563426 16628282322416206803 14417020471094213074 10100100498448469432 4138729643226724674 17723232545492622151 5525513872407356590 9825080448429972608 2083133600472841231 2736224536054222806 13826444525122910161 1745154759075229798 8078225185373672803 7567971702910948906 12531863111720163967 6827306230720068784 16079218170227121739 265247698203632310 6024222660972299995 15458626771669955934 10707331631736553858 11045486709142742407 4503539225823308028 5982678976530486668 5833427641439896349 18391865492810794226 8168162378135982948 12629066811194494486 9083782892904739142 6386332467055801471 17668205691007403072 1550139850455805784 16852787462961238347 17764940023966652371 12602374244765542473 16782456885674983877 1460851305770407603 10461880061940940484 7109956950346318488 9556403850737851554 12944354625194536180 9193487839349047802 11501728352307108732 2775158689324202334 6198215200851409332 18178060791793756543 17602603820013544148 7480058613775132000 6037227369976973199 17951725314827731445 5441263919501185373 18088784652065720662 11763788891197674997 1374767229879620218 6443425060682406738 716861601145989280 6686093319409509447 6535716670113031809 4252961724736820698 8705152899495647443 6525318896297361987 11666650753395060771 15529952772181898878 15532352516806985491 5446599339432680694 8174562262975055284 8986779989043264772 9021359874420296369 371886596146187837 11266726031905575444 935409201474092716 429973243411398413 13692165454470837995 733420854965935246 7694123757017775067 13044748734330700098 5646203605317913327 11064042530092265746 8372560158114450417 12183101315471693692 62
-next_genome_id: 3200
-next_species_id: 43
+rng: 11280338691124396562 3374485618379879408 3419851484842906140 18335837050540642231 12345272029232218451 4299461424723500326 3047191029034546481 8034704374439705898 11559233721154532161 11649334790730604567 3871908156471989758 7100984551789335855 9393064989647532374 2006983055083034042 6187537679881614651 1906693584388372767 4554548718306882286 17084489764618477003 13135573063792252125 4964072937475841995 7597718849031316479 7042594840180895146 17987358479323110700 8465666593302187398 7015901186090589438 3402286955377899527 13075606465017579030 17117884891743589040 15806822344278674735 876574171419250967 18251934786860988051 3182173606241537847 14584573671897427432 9903054049041757953 8164678496583993863 12044819068120837565 18006313447671059385 16063188453576193244 17570208293190981884 12931166443404004960 16085402412642764947 6619784710313939896 11973106751459386169 9835690948214080515 14870541718850810421 14741805481652461682 17128175644858965908 1388615388835037047 3718675071206623644 15515423372649223488 6124231451033683141 5238288608916660154 14560014483544022195 14028082221365119198 3007649635602062405 17536191729672646600 1509564736397746198 427323647919785596 6974439268164916260 17267528685433476082 1479060962069424552 16506309304173035451 11250351181166123080 5118247739414498779 12012929401153425410 11113872787265276790 17467070082058027876 17034891831801978307 710103445638283851 8142601793092663426 5879256838642053730 9576949082116356092 10800760274835547830 3975799140726097816 5585838044504026659 511528710790383360 957531819978377138 3109095927083118235 17072793581500980818 793334735082269282 11612307906235091082 6796594291129888261 7526389891911854605 16973961285285095690 6135197673584061370 453390440477096119 3852193620689654644 6116924680234592068 6776287099440416795 13733091306254193100 17544201381016596513 17337146955160772046 11748896225476479115 2219697472806328394 24866555345067998 13388933444358814884 9584726226856549951 7656558456255176653 5787544900567672291 448732455303935386 4352162639970308007 16419026320196976580 12959132581346349598 1687697335081802592 14903392336736081558 4793299941854642488 12839356709337957773 7479625840117807407 12615220703267736721 12333234643540818515 11902396003350918126 17798955652676150770 7063207086444429455 1489571342564068992 1982856063497816830 5273167681446716162 1164111783058049645 8772357221527660913 1718259857289760862 2827940945040696368 12410016769596178878 1836389993711843781 10369195570614712421 10945994899226109629 17133601637699911582 5770755371928576775 15069300270343747917 13018758803893726786 14129448934031718698 17226009973046315930 4961898435165997546 2991262830895852370 1468790825013664535 8782230113353896613 16583995687979742720 13134771083608717892 7701132709497744223 8024567388028472305 3799167533877752399 18360758499960685282 465387072384259468 9222627322230823947 6529482272935750349 7841555192233192322 15273613004155666104 10914679878606685336 12829255075856095137 3444331000496855844 11892972968391684541 9014790471487345914 16606718914094279248 12562051241063946556 11545470314490751133 10766557499389169840 5055004879002066714 3382546438039998264 16439533780933905516 6901584979076040379 11616287956611117101 3495353939981392765 9199405838037656326 13845107698255684533 7810286990973387619 6223098257918476370 287576535610022493 1056500526714573895 16613330509822690782 7627490359710435851 14286298603806108598 11703005629790119848 6347137127266459479 6405958606278611103 6704488787181955614 2132084124699170281 6419844132813098879 3156599075329530938 15319807379562067588 13038830745479857297 16676730023455485640 18294767330234134446 16012717847915052540 70478775701763710 2268952606110197801 14836334631799467502 12236544031347812318 768021855364928925 8864220574622081913 3410499850315104213 1942449084562927711 18233655874249391015 17779831999787496093 1310477184774118478 2628331880977004145 2941600034565336409 10579077325131695161 4155425342971489700 3034796159596745291 11254834836071081647 7261504018690084985 7396033941648022377 10831576222376991852 7982848703137972325 12341022470946829470 11480862734416784340 1342403009962188950 10866116369755087905 1864651111628246713 6989923191666812013 14856842786942785289 12614496651015532932 14982650941695569319 10590632169288157285 13012543587589306925 3525463982886819868 14205850903534495552 13115112112506010449 10485398447269759752 9339755736336193468 13963392641944205035 2569147527523410959 9928075272996269406 7084247045694426 15317700350431067848 4095625343327726386 16811583122797295781 16758408223522461015 14148653643521240563 6633778406087422546 13498315752453612381 385705128697121904 3312479699759251324 12696675894451871124 10857692962628620874 13973920590437295202 4774831848722610459 12700373447454717413 2581654840479111241 8387470217862902661 15732514896924153482 6032892826716330420 11086043971046869839 15882714252036325405 10388634202895047511 18424763860892818095 16085669654769192869 8543085230181379819 14882952899972398019 16538480354022137415 6182191855604575826 16297082899716951091 3155799805648865269 5937357048154552724 11825403486375373777 8811592391081968582 14308007043716912055 17540243812075241070 2692408253615989412 4669897064944894522 4910155840998258826 16025941571798802697 14824734688090595785 3519624255485230540 4226775430820775044 1341788275771529173 12083329888420683123 2645952897609142307 4525252417084941323 2386822391673603385 14168801687136251393 5965604274804674936 13877867869756351027 9340372214208874482 17168823154329940155 100661337158676177 15126950824848011383 7101856047815068845 4452788167477345014 1691629450208665653 1069514871028753498 13980576573763124365 9065961802199545393 10810108702480345395 14441018496883924919 5971448776502546408 16064704291449455720 14214027202190487468 16858197689970350714 2572164862756069877 452170163073235431 15998467101288643679 4815918074828367419 12073153290461900739 4406540939040821629 9401003753985222760 9965398469632984116 10320544592046741670 11204384424968022553 7420448997940677482 12467747999299048106 7250707251621709951 14343878086554199627 9356051231228749717 12865856463219391782 12548415334375066957 12982299356950904382 6998403076372063065 2937190171050964942 2003188388658685903 4329184145368152466 9748955054185346027 13804172287120994537 6061985383093849649 280
+next_genome_id: 10100
+next_species_id: 152
 threshold: 6
 innovations:
   next_node: 12
@@ -58,795 +58,1475 @@ innovations:
   connections: [[0, 5, 0], [0, 6, 5], [0, 7, 10], [0, 8, 15], [1, 5, 1], [1, 6, 6], [1, 7, 11], [1, 8, 16], [1, 11, 24], [2, 5, 2], [2, 6, 7], [2, 7, 12], [2, 8, 17], [3, 5, 3], [3, 6, 8], [3, 7, 13], [3, 8, 18], [4, 5, 4], [4, 6, 9], [4, 7, 14], [4, 8, 19], [4, 9, 20], [4, 10, 22], [9, 6, 21], [10, 7, 23], [11, 7, 25]]
   splits: [[1, 7, 11], [4, 6, 9], [4, 7, 10]]
 genomes:
-  - id: 3100
+  - id: 10000
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.563108408788544, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7340204649592381, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.42644667266505, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.802970513620439, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.04827641159461149, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2328469180220643, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6159412796079371, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.260994445032466, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9497439872676393, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6282882814628493, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.376047087553771, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.013493698984880176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5787375727682733, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5928517136864258, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.068118190550382, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6091552208480351, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.0440546468083447, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.10158449501540928, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.43518693315125656, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.2171267119651417, enabled: true}
-  - id: 3101
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.093128614783179, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.3881958247635646, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.4925380340771389, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.802970513620439, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.09428600414252764, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1180286399228574, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5527090074361002, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.260994445032466, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.630937081577035, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.1024415499420768, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.376047087553771, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.013493698984880176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5787375727682733, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.1824055179267483, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.068118190550382, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.7072137927968158, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.0440546468083447, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7006460655155894, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.4014181237822605, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.5694438494004506, enabled: true}
-  - id: 3102
+      - {innovation: 0, source: 0, target: 5, weight: 0.27766018603495485, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.2582631569348774, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.37001017459535557, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.9640878765341063, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.747363644724494, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8611714210014528, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.11807306696518194, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9303856950941014, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.773037176963556, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.46716637487706025, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5714079051088773, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.698083454786226, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2687395939885543, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.569436507820385, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.7326192217194452, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9037847235020229, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -2.181005404962872, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.7547897781554398, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.7122848052970698, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.20766942995517665, enabled: true}
+  - id: 10001
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.3871508994806658, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5971150594840247, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.3297683571386622, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.802970513620439, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.3539310152565716, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2328469180220643, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6159412796079371, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.260994445032466, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.19893055504523127, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.2611709308158269, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.6321031886633821, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.009092875705876097, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5787375727682733, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.220903169522495, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.657032852310629, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.7072137927968158, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.105826488629802, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6715044888632886, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.3557375337160239, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.7637887160150236, enabled: true}
-  - id: 3103
+      - {innovation: 0, source: 0, target: 5, weight: -0.8128866119835877, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9777414917043992, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.5249745477404587, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.1706191732463442, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.2976648452838333, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7235986090892776, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.5420229124088443, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.6176972959544509, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.799645025326346, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.4334460072771877, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.011436443668973506, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.08283522632479, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.2737124649952913, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.389232364061392, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5279830601463797, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.4064152974484261, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -2.9792154803818494, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.4394924503772105, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.6719229242238616, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.11347217256249803, enabled: true}
+  - id: 10002
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sigmoid}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.8128866119835877, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.2582631569348774, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.13803042675616678, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.1706191732463442, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.2976648452838333, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4600898607358202, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.5420229124088443, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.3268040554634877, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2182545538652743, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.5834723772692114, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6256637939679691, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.72908446309186, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.4753106444800453, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.389232364061392, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5279830601463797, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.6953190380383578, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -2.9792154803818494, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.4976262507739979, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -2.325329228971749, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.04107189148065134, enabled: true}
+  - id: 10003
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.8128866119835877, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.5985277736095895, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9381157773115331, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.9640878765341063, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.1509262441367953, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8532584368797487, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.11807306696518194, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9303856950941014, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7468991445485746, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.048137586863161386, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.8704615013011405, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.354667442363386, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.934242305536898, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.215292742862224, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.0343778891902289, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.8821585923614923, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.270538786258274, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.612200833398193, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -2.5691458478479685, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.3519867499861408, enabled: true}
+  - id: 10004
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.563108408788544, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5412823710874529, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.42644667266505, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.802970513620439, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.04006324037775075, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2328469180220643, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.38742826501547056, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.10120352151288192, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.19893055504523127, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.02188790678936381, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.376047087553771, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.013493698984880176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.3470105807382008, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5928517136864258, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9660681300610949, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6091552208480351, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.5284119902556106, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.4672811639227101, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 2.215528426303723, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.9445730261137772, enabled: true}
-  - id: 3104
+      - {innovation: 0, source: 0, target: 5, weight: -1.1474230390081923, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5697523487738854, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.5249745477404587, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.1706191732463442, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.2976648452838333, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7235986090892776, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.8275926140845604, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9303856950941014, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.799645025326346, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -2.041312374363846, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.10268146369637132, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.08283522632479, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.9524230623722901, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.543086439497176, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5279830601463797, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.4064152974484261, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.270538786258274, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 1.0828768000389504, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -2.130547097334471, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.11347217256249803, enabled: true}
+  - id: 10005
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6639366453106026, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7340204649592381, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5944802538136678, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.802970513620439, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.2595925997388642, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2328469180220643, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6159412796079371, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.205878912535708, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.15374115637220076, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.2431834009315575, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.376047087553771, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.013493698984880176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.4784597037444272, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5928517136864258, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.7250756954342599, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6091552208480351, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.0440546468083447, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.010878310200717944, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.43518693315125656, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -2.2200487677925786, enabled: true}
-  - id: 3105
+      - {innovation: 0, source: 0, target: 5, weight: 0.27766018603495485, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.2582631569348774, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.909869865100629, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.1706191732463442, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.2976648452838333, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.7235986090892776, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.4447480547054452, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 3.1102826199272218, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.4826343002652618, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.46716637487706025, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6256637939679691, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.354667442363386, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8317047184134085, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.569436507820385, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.7326192217194452, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9037847235020229, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -2.9792154803818494, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.7547897781554398, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.7592137266264825, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.14186654560850315, enabled: true}
+  - id: 10006
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.08616113570397357, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.2582631569348774, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.909869865100629, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.9925256395278392, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.5177660883985782, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4600898607358202, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.4447480547054452, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.3268040554634877, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.10294630359878226, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.46716637487706025, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6256637939679691, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.834418712083293, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.4753106444800453, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.569436507820385, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.7326192217194452, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9037847235020229, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -2.181005404962872, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.46113113480910656, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.8368197806880595, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.20766942995517665, enabled: true}
+  - id: 10007
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.8128866119835877, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.0160606214547108, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6029703763920706, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.9640878765341063, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.2976648452838333, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6956162488817864, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.11807306696518194, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9303856950941014, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.505032892583462, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -1.1253924790300371, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.010909122410461575, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.354667442363386, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.0866793982158913, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.389232364061392, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5279830601463797, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.49825274876132675, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -2.865153134535745, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.9002583335997232, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -2.130547097334471, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.11347217256249803, enabled: true}
+  - id: 10008
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.8128866119835877, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.5985277736095895, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.1745223970422589, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.9640878765341063, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.619283887052295, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6956162488817864, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.11807306696518194, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9303856950941014, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.2980064877766655, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.048137586863161386, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5714079051088773, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 5.468242056512359, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.934242305536898, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.854960164592299, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.7922482590489566, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9037847235020229, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.270538786258274, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.024442287051294254, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -2.1263149300280415, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.20766942995517665, enabled: true}
+  - id: 10009
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9043546138505252, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7902651389167312, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.623085627733572, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7480504824966747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.5041806893717036, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0343403849820874, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.7722226587870192, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.6145328994713004, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.11733437791571, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10010
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9043546138505252, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.623085627733572, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.4209160344413895, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.409251883766884, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.003456828825647573, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2429697854177153, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.0358866980460517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.7122352828647536, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10011
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9043546138505252, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.623085627733572, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7480504824966747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.670758656588208, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0343403849820874, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6804346171828378, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.422568965167387, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.6911580176175647, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.9660875601213219, enabled: true}
+  - id: 10012
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.0297573603287935, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.4364132944988789, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.623085627733572, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.6518509682107783, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.4140530343193904, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0134905358062845, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.003204813313682, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.0358866980460517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.7090666253889686, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6209954073206599, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10013
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.960869935054869, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.3298527003605863, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7480504824966747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.0684196968412847, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.4766534678696641, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.9190536982255517, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.7593930239555222, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.6713082596337325, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10014
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: gaussian}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9043546138505252, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.590687188154757, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7480504824966747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0725652588593357, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0343403849820874, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -1.1276562865844664, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8463750823738296, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.5209936445564423, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -2.8704254852878384, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.1794916169140328, enabled: true}
+  - id: 10015
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.10410175213202913, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.073228688155908, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.2468775145743076, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.623085627733572, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.636212948490468, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.9863480136975062, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.5785834504264429, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0343403849820874, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.3734273359724194, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.1209630840953846, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.20563437853051575, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10016
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9043546138505252, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.623085627733572, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.107948344786178, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.3863409404684761, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0343403849820874, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.5239415661196172, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.905824960223419, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.41856162128717816, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10017
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.4958815337717875, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9667404406898812, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.3075960784630521, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7480504824966747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0343403849820874, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.03775125482659791, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.4990929095157164, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10018
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9043546138505252, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.2389304873932074, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.33082996314717206, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7480504824966747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.33359280669131636, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0343403849820874, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.15786649878387837, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.4982554007292437, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.0358866980460517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.06539525044188443, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7142780104634805, enabled: true}
+  - id: 10019
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.16550962222071, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.623085627733572, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7480504824966747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.280832642971129, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.310044927238039, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.18083616079519926, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.0358866980460517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10020
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9531363987646253, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7340204649592381, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.42644667266505, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.802970513620439, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.27253542254630625, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1939848131532975, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.02282793711058924, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.9721671038628896, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.31107741532452027, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6282882814628493, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.066925270471202, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.013493698984880176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5787375727682733, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0649799436157625, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.068118190550382, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6091552208480351, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.0440546468083447, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6824379972035255, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8459225651602448, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.2171267119651417, enabled: true}
-  - id: 3106
+      - {innovation: 0, source: 0, target: 5, weight: 0.49912274112564364, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9043546138505252, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.23083882886483814, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7480504824966747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.7686150653945814, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.497771955746364, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.0358866980460517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6370925997792083, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.7019618269341161, enabled: true}
+  - id: 10021
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.563108408788544, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.8622094152225104, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.4531837912547575, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.7813725801079405, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.27253542254630625, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2328469180220643, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.010694801956484978, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.205878912535708, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.19893055504523127, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.2431834009315575, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.376047087553771, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.028367004215479552, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.3470105807382008, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5928517136864258, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.2289459840052208, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6091552208480351, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.5284119902556106, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6715044888632886, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.43518693315125656, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -2.2200487677925786, enabled: true}
-  - id: 3107
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9043546138505252, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.623085627733572, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.37850114312012395, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.222522732604577, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.5129809033897483, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.40036082416305785, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.09095016979959807, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.0358866980460517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.3301764433464744, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10022
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9043546138505252, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.623085627733572, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7480504824966747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.3245844059963447, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9828633040391799, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.0358866980460517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8658539790248478, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10023
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9043546138505252, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.9737009673005614, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.22592459172874246, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7480504824966747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.0039050750027383, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0343403849820874, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.775841889086577, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.4764917654420169, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.32153210757241657, enabled: true}
+  - id: 10024
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9043546138505252, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.15090007807405414, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.073291226525306, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.8173055214268138, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.4336814096467476, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -2.21137202963773, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.4683278548811702, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8514459742443828, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10025
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.7931099837114917, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.24446149860122, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.623085627733572, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7480504824966747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.09837224219618257, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.6212545942097997, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0343403849820874, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.6467343283721545, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.0358866980460517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7194470986803426, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.235658785596836, enabled: true}
+  - id: 10026
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.7835592388425123, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.623085627733572, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.725309537272808, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.286383756152989, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0343403849820874, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.14045064524362783, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9699675332446809, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.0358866980460517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10027
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.5958167872660927, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.623085627733572, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7480504824966747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0343403849820874, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.0358866980460517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.464095989111684, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10028
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.2581960481897627, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9043546138505252, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.7015478756874018, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.623085627733572, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.6310089235679534, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7480504824966747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9712904306373723, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0343403849820874, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1858584004105512, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.72303646547629, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.619331498458747, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10029
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9043546138505252, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9208463640284825, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.623085627733572, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7480504824966747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9751495399958504, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.2829896868316488, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.0358866980460517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10030
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6639366453106026, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.8655142371461828, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5944802538136678, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 4.641955283784235, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.48788527114783126, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.4535444632006009, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.4488296288094928, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.205878912535708, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5654880002579736, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.2431834009315575, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.141800774024243, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.013493698984880176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.4784597037444272, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5928517136864258, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.068118190550382, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.901017425964094, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.0440546468083447, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.010878310200717944, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.43518693315125656, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -2.2200487677925786, enabled: true}
-  - id: 3108
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.7383931411458144, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.12027189085376833, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.42439940687441835, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7480504824966747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0343403849820874, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.12051496552514297, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.297633849315585, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.626367836436069, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.0358866980460517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3920092268818944, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10031
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.20978145680478932, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7076450795648905, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.4925380340771389, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.802970513620439, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.27253542254630625, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.945424729457705, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.12075288935561007, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0393955216414954, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.610694581877265, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.43456300983530527, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.6321031886633821, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.4006356765396118, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5787375727682733, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0649799436157625, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.019705001827409, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.7726203505729421, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.0440546468083447, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6715044888632886, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8453759510612635, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.7637887160150236, enabled: true}
-  - id: 3109
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.7719714418607496, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5971150594840247, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5944802538136678, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.802970513620439, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.27253542254630625, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.4535444632006009, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6159412796079371, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6285836135219176, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.19893055504523127, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.43456300983530527, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.6321031886633821, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.4006356765396118, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.27444327246106065, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.8104181804771411, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.019705001827409, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6091552208480351, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.0440546468083447, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.010878310200717944, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.14222038584347663, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.7637887160150236, enabled: true}
-  - id: 3110
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.563108408788544, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.7238934383422033, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.18682668179648093, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.802970513620439, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.714524131292499, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2328469180220643, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6159412796079371, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.11967278357847577, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9497439872676393, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6282882814628493, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.376047087553771, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.013493698984880176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.28184704976881597, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5928517136864258, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6251303927366216, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.25780005849731613, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.0440546468083447, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6715044888632886, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.4014181237822605, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9588468235008341, enabled: true}
-  - id: 3111
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9531363987646253, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5971150594840247, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.691923327791174, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.802970513620439, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.27253542254630625, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2328469180220643, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.12075288935561007, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.20691416811791993, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9497439872676393, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.43456300983530527, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.376047087553771, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.013493698984880176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5787375727682733, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.6676281483586721, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.068118190550382, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6091552208480351, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.0440546468083447, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.8373784892502109, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8453759510612635, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.7637887160150236, enabled: true}
-  - id: 3112
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.514926356279956, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5971150594840247, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.2858021418397151, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.802970513620439, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.27253542254630625, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1939848131532975, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.12075288935561007, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6300711578089562, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.19893055504523127, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.43456300983530527, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.6321031886633821, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.3819990237642707, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5787375727682733, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0649799436157625, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8279017964398939, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.7072137927968158, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.7546971845126216, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6715044888632886, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8453759510612635, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.8735316970440459, enabled: true}
-  - id: 3113
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: gaussian}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.260926337719609, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.16990224281556265, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.42644667266505, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.802970513620439, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.04827641159461149, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2328469180220643, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6159412796079371, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.260994445032466, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9497439872676393, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6282882814628493, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.376047087553771, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.013493698984880176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5787375727682733, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5928517136864258, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.068118190550382, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6091552208480351, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.0440546468083447, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.22578612528232228, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8748299879895445, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.2171267119651417, enabled: true}
-  - id: 3114
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.563108408788544, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7340204649592381, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.42644667266505, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.802970513620439, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.04006324037775075, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2328469180220643, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.8189691607481124, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.260994445032466, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.5417110879492542, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7562855136420643, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.376047087553771, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.013493698984880176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.4813309128949905, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5928517136864258, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.507666660694155, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.5262647900610729, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.9176507773940976, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.10158449501540928, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.4014181237822605, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.2526441315356405, enabled: true}
-  - id: 3115
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.563108408788544, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.6939412625976402, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.42644667266505, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.636153753183237, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.23733911294241003, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2328469180220643, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.719344347650779, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0157837982184919, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9497439872676393, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7562855136420643, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.437371675399202, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.013493698984880176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.21775954265249525, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5928517136864258, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9660681300610949, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6091552208480351, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.7023457056570153, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.1567157028700069, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8053213509413013, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.5705243763457597, enabled: true}
-  - id: 3116
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6639366453106026, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7340204649592381, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.5944802538136678, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.802970513620439, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.10767675547746236, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1180286399228574, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6159412796079371, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.260994445032466, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.29509729971744225, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.2431834009315575, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.7326234552300165, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.25134568005531294, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5787375727682733, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.407892840036813, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.8096007253261948, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.24075568674536263, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.0440546468083447, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7006460655155894, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.4014181237822605, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.3524362160465886, enabled: true}
-  - id: 3117
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: sigmoid}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9531363987646253, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.2607992632494247, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.4925380340771389, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.802970513620439, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.27253542254630625, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1180286399228574, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.15712562153199838, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2466526753928378, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.19893055504523127, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.119888765332187, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.6321031886633821, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.24732237052737183, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.3532358823555105, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0649799436157625, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.019705001827409, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.11986503954731886, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.0440546468083447, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6715044888632886, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8453759510612635, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 2.77908156848203, enabled: true}
-  - id: 3118
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9043546138505252, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9187804717753423, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.06274080912713464, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.427312025461291, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.238466430949132, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8911751360939852, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 2.142278958624492, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.24300829268289673, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8497125118753602, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.9867827810311092, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.0135787477024734, enabled: true}
+  - id: 10032
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.563108408788544, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.4822780917046199, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.4925380340771389, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.802970513620439, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.27253542254630625, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7066815102088821, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.38742826501547056, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0157837982184919, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.2202431388810444, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.43456300983530527, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.376047087553771, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.013493698984880176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5787375727682733, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.1824055179267483, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9660681300610949, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.7072137927968158, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.0440546468083447, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.10158449501540928, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.4014181237822605, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.9445730261137772, enabled: true}
-  - id: 3119
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: cosine}
-      - {id: 4, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.563108408788544, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.29986124487576643, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.4925380340771389, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.802970513620439, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.04986652778395004, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.5047531151896558, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.12075288935561007, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9122495936752111, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9497439872676393, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.4114875333812783, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.7734743127807205, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.5866186453803683, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5787375727682733, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0649799436157625, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.32991055077673515, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.15701178655652626, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.0440546468083447, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6715044888632886, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8453759510612635, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.7637887160150236, enabled: true}
-  - id: 3120
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9043546138505252, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.647623855615427, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.623085627733572, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7480504824966747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.5538454102167187, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.1347247883066296, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0343403849820874, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.4360165151193798, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.0358866980460517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.961038925210639, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.6313217824358799, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10033
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: gaussian}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.4013585675609888, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7340204649592381, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.42644667266505, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.9270515721007493, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5611464301876635, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2328469180220643, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.12075288935561007, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2466526753928378, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.19893055504523127, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6282882814628493, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.376047087553771, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.4006356765396118, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5787375727682733, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5928517136864258, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.019705001827409, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6091552208480351, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.0440546468083447, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6715044888632886, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.43518693315125656, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.68581352072984, enabled: true}
-  - id: 3121
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9043546138505252, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.623085627733572, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7480504824966747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.881698891152026, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.40240524624108565, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.102059846322401, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.07332368150000812, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5929519599565367, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.2316551164614995, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.1494245276501984, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10034
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.9204398287343203, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.09851861966874265, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.16351471787695004, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.8771972935615688, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.27253542254630625, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2328469180220643, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.2182385801720701, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3055130010343956, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.19893055504523127, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7562855136420643, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.4797594586693439, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.3234176330706213, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.6039951563532363, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5928517136864258, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.007228849128008141, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.7072137927968158, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -3.043612664943611, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.10158449501540928, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8053213509413013, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.870669313306125, enabled: true}
-  - id: 3122
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9043546138505252, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.5203004646944973, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.40601967490971963, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7480504824966747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.9883834541935839, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.9417482174935148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0343403849820874, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.26990465591909574, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2825087718409813, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.5207010424455634, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.0358866980460517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.7250455381631156, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7045276339999689, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10035
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9043546138505252, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9544446575548975, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.623085627733572, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.3492765027211502, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.9390808023682817, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5545373204789477, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0343403849820874, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.0942815872823277, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.0358866980460517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.6612206318134424, enabled: true}
+  - id: 10036
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9043546138505252, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.5949326117048961, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.8891980398524273, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.2024536015430273, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.37325798415159, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9402288128620141, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0343403849820874, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.246598496542853, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.0358866980460517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.2635176700267734, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.25359201745937476, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10037
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.15673445014713094, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9043546138505252, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.4343364400133996, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7480504824966747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.0755781529455668, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0343403849820874, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6132320746586397, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 3.247995703712264, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.2341078384387996, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.0083854361060383, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7676629317991364, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10038
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9043546138505252, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.623085627733572, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7480504824966747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.1098703284554599, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.1440487869536564, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5563964437789746, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.0358866980460517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.2399423210375845, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0331959663463732, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.7453898114354711, enabled: true}
+  - id: 10039
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9043546138505252, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.2266251432798319, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.623085627733572, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7480504824966747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.111745545041432, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7303522321936512, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0343403849820874, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2841951656970805, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.0358866980460517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10040
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.29028423626006467, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.1236436700907264, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.623085627733572, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.5428411183793268, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7480504824966747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.0316759669102569, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0343403849820874, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.0358866980460517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.540296803524029, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10041
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.5022458875499558, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9043546138505252, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.623085627733572, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.8077998257122069, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7480504824966747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0343403849820874, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.19321150539114706, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2968071637984675, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.9382246686543663, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6088750149881869, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.5786764878414945, enabled: true}
+  - id: 10042
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.563108408788544, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.823268049121819, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.42644667266505, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.636153753183237, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.27253542254630625, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1180286399228574, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.38742826501547056, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.260994445032466, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.48329894913982346, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.43456300983530527, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.3072715102909402, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.013493698984880176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5787375727682733, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5928517136864258, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.8219184314256873, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6091552208480351, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.0493342506533336, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.09584136515925035, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.8053213509413013, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.5704954121586352, enabled: true}
-  - id: 3123
+      - {innovation: 0, source: 0, target: 5, weight: -0.6311725944848448, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.7535832088143504, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.25099335497478387, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.387135554384313, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9232227390394043, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.759263872272721, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.30550626889015653, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8879091915265, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7842483076281488, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.2080611223642193, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.36790401087740365, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.302292057332301, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.46764859285239607, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.5843114020283404, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.7327730953295771, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.4502437281830665, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.5146266608717156, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.3986588669433537, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8357417386966177, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.351425651602582, enabled: true}
+  - id: 10043
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sine}
       - {id: 5, kind: output, activation: identity}
@@ -854,1269 +1534,1591 @@ genomes:
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.7848769638360193, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7340204649592381, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.42644667266505, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.802970513620439, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.04827641159461149, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.4535444632006009, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6159412796079371, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.16436934351790675, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9497439872676393, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6282882814628493, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 2.025947965794921, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.06461324819046484, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.8402865331723179, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5928517136864258, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.068118190550382, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.32077247419980975, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.0440546468083447, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7410235294777239, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.43518693315125656, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.3495399774034575, enabled: true}
-  - id: 3124
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.6639366453106026, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.5850594096756796, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.057601459946599, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.4985341116006294, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.27253542254630625, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2328469180220643, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.1774887439631176, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6528605940174256, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.19893055504523127, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.2431834009315575, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.376047087553771, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.013493698984880176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.3470105807382008, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5928517136864258, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.068118190550382, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6039484528403594, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.94515553348344, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6715044888632886, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8579672289368749, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -2.2200487677925786, enabled: true}
-  - id: 3125
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9531363987646253, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.5971150594840247, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.4925380340771389, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.8427635676748566, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.27253542254630625, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1939848131532975, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.4799886327710852, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.2466526753928378, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.19893055504523127, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.43456300983530527, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.6321031886633821, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.2591375581735893, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5787375727682733, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0649799436157625, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.019705001827409, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6233062570956778, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.0440546468083447, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6715044888632886, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 1.2517779902681214, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.7637887160150236, enabled: true}
-  - id: 3126
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sine}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.563108408788544, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.7238934383422033, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.4531837912547575, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.802970513620439, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.27253542254630625, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2328469180220643, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.9800765825738476, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.260994445032466, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.002204425855898834, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4051478614335955, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8622206153217719, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.013493698984880176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.8661560846077514, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5928517136864258, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.068118190550382, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.25780005849731613, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -3.1755374648454695, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6715044888632886, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.4014181237822605, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.9588468235008341, enabled: true}
-  - id: 3127
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.137423636872663, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7340204649592381, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.42644667266505, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.802970513620439, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.903731422069992, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.7590910906237824, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.8141007301731338, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.260994445032466, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.879184173673754, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6282882814628493, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.376047087553771, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.40286326627669106, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5787375727682733, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5928517136864258, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.068118190550382, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6091552208480351, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.0440546468083447, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.10158449501540928, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.43518693315125656, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.2171267119651417, enabled: true}
-  - id: 3128
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.2718448188373994, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1130926923493702, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.6903250630708984, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.802970513620439, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.27253542254630625, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1180286399228574, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.5656842115747207, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.35514700140533817, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.19893055504523127, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.698346357870517, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.376047087553771, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.013493698984880176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5787375727682733, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.1824055179267483, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6346899411862377, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.7072137927968158, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.0440546468083447, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7006460655155894, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.4014181237822605, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.5704954121586352, enabled: true}
-  - id: 3129
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: sine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -2.3054252584465407, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.7772343263276598, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.42644667266505, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.636153753183237, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.04827641159461149, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9500243454878868, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.4648898610811165, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.0157837982184919, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9497439872676393, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.7562855136420643, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.6516820188101289, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.013493698984880176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5787375727682733, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.5928517136864258, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.7533552364402203, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6091552208480351, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.0440546468083447, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.10158449501540928, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.9517217131437955, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.2171267119651417, enabled: true}
-  - id: 3130
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.2718448188373994, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.1420172422485078, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.7332222108541004, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.802970513620439, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.27253542254630625, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.7079204236118442, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -1.1909372573835597, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.260994445032466, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.19893055504523127, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.24546948899979537, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6244088068737661, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.013493698984880176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.5027070508082618, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.1824055179267483, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.068118190550382, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.21416810987478146, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.0440546468083447, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7006460655155894, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.4014181237822605, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.5704954121586352, enabled: true}
-  - id: 3131
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.190060452119355, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.586905814571791, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.1547493334767518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8868246006402852, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5884611860599487, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.08951957405060018, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.73636665641546, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.4105508551253674, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.4332559492145974, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.7387284589907974, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.27255959856418227, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3366622378498665, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.47398515188739754, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9112947772613669, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.32007316242915806, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.5351642464499666, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2553303269998081, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6926494710720341, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.3306451728534085, enabled: true}
-  - id: 3132
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5964563791125235, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.586905814571791, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9695969282334069, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4124201281615338, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5884611860599487, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4175694504739218, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6620561127641932, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3408403172112147, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.8877686612555702, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.20607035508094984, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.811535397204572, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3066533100194295, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.23372979775162572, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2731175024478962, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6855907266290329, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9644855612801791, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.5351642464499666, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.12691079411555561, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.7594674985832781, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.223592217309782, enabled: true}
-  - id: 3133
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.406980599422464, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.116323677889756, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.0232324656348757, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.1383635806779613, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8540985888570685, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5591830839480593, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.73636665641546, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.6135376169414737, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.0349461027785125, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3560297122035827, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.03518353115634176, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.4230104613480954, enabled: false}
-      - {innovation: 12, source: 2, target: 7, weight: 0.4138124938862669, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.029372893259649, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9644855612801791, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.8611233194714967, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2553303269998081, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6926494710720341, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.5802052679426724, enabled: true}
-  - id: 3134
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.406980599422464, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.9794122201184003, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.6809540151847377, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.067540983073818, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5884611860599487, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5591830839480593, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6576848025350932, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9567436627389742, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.03475287974155572, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5077828495557577, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.03518353115634176, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.85783675163482, enabled: false}
-      - {innovation: 12, source: 2, target: 7, weight: 1.1090371238150873, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.734770175048938, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.029372893259649, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.4601896575612281, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.18601369376080096, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.19599082218867458, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.944614193401336, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.7312578335096223, enabled: true}
-  - id: 3135
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.2595002509062305, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.037623161015816, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.6809540151847377, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.827331802170435, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.0169611300332155, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7380974884508131, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6620561127641932, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3408403172112147, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.007659053104989905, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3560297122035827, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.41753682875554493, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3021764217587677, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.22511421354038633, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6855907266290329, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5345797231689706, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.18601369376080096, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7771084380167119, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.5582337069675842, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.33836946552045855, enabled: true}
-  - id: 3136
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-      - {id: 11, kind: hidden, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5964563791125235, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.586905814571791, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.6809540151847377, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: -0.06653884098152774, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.898179333383853, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.19637866614875155, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6620561127641932, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.507835182736659, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.1977340548967819, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.20607035508094984, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.811535397204572, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 2.173001215202934, enabled: false}
-      - {innovation: 12, source: 2, target: 7, weight: -0.19176658527240295, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2169085690622468, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.7891023967396198, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9868337023070771, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.32006750064754846, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.12691079411555561, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.7594674985832781, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.15633879561612624, enabled: true}
-      - {innovation: 24, source: 1, target: 11, weight: 0.7531918670993375, enabled: true}
-      - {innovation: 25, source: 11, target: 7, weight: 1.3351497643824204, enabled: true}
-  - id: 3137
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5964563791125235, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.586905814571791, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.243933019993961, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8868246006402852, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5884611860599487, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.45640218550684897, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.73636665641546, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3408403172112147, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.1977340548967819, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.20607035508094984, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.4177000509049878, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.4230104613480954, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.02014869405959807, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2169085690622468, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6855907266290329, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9644855612801791, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.5351642464499666, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.5176049157455531, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.7594674985832781, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6542516183274243, enabled: true}
-  - id: 3138
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.641959035501293, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.248579837218177, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.6949346295828271, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0636962219136827, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.584387650312186, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8067325199878207, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.5761234230577348, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3844661418091935, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.4780327701389295, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3560297122035827, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.0661850979732979, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3021764217587677, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.2649086011959514, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4242950038091544, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.7752931248450246, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9324766276036555, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.057313323577020236, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.270549294472537, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6889254170230087, enabled: true}
-  - id: 3139
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: gaussian}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.190060452119355, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.586905814571791, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.858334354591969, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8868246006402852, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.6876294615406047, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8826229281815621, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.1333001995381506, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.4105508551253674, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13629349694063758, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.1391387527461083, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8046305346127645, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3366622378498665, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.47398515188739754, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0296072049997702, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.678695969210664, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.0967895818372442, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9324766276036555, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2553303269998081, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.7116355652391584, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.09541930350555095, enabled: true}
-  - id: 3140
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-      - {id: 11, kind: hidden, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.695887384783392, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.444807974459482, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.6809540151847377, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4124201281615338, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.2298468215632028, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.33442533188576706, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.1333001995381506, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9030457045226497, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13629349694063758, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3560297122035827, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.41753682875554493, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.43192137856105794, enabled: false}
-      - {innovation: 12, source: 2, target: 7, weight: 1.348728910591052, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.2937692827164413, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.6981055994567003, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.67356784368592, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.4862033977378442, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2553303269998081, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.8461790594695604, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.3007087897151389, enabled: true}
-      - {innovation: 24, source: 1, target: 11, weight: 0.4008326957501991, enabled: true}
-      - {innovation: 25, source: 11, target: 7, weight: 1.3351497643824204, enabled: true}
-  - id: 3141
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-      - {id: 11, kind: hidden, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.5199142734603845, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.444807974459482, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.855640415872039, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.349032996390921, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8540985888570685, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.36150861227202913, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6576848025350932, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9567436627389742, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9384511386516698, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3560297122035827, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.1519633875962596, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.7506189925407367, enabled: false}
-      - {innovation: 12, source: 2, target: 7, weight: 0.7205852000419741, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.7891023967396198, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.45259450120094247, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.18601369376080096, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.39611772891718755, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.4063943023637044, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.23294842954939282, enabled: true}
-      - {innovation: 24, source: 1, target: 11, weight: 0.7531918670993375, enabled: true}
-      - {innovation: 25, source: 11, target: 7, weight: 1.3351497643824204, enabled: true}
-  - id: 3142
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.406980599422464, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.037623161015816, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.0232324656348757, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8868246006402852, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.094862264067361, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.7649653067936517, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.73636665641546, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3408403172112147, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.3031881148315942, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5077828495557577, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.03518353115634176, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.1444455387978418, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.3278220037731734, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.734770175048938, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.029372893259649, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9644855612801791, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.5351642464499666, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2553303269998081, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6926494710720341, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6978006545549814, enabled: true}
-  - id: 3143
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.190060452119355, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.267226142816925, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.1547493334767518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.0463715769027577, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.943119190305493, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.08951957405060018, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.538760831556788, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3408403172112147, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.23005742290999726, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.7387284589907974, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.039227920856237, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3366622378498665, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.47398515188739754, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 0.9414083166206971, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9112947772613669, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.20430921942768565, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.5351642464499666, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2553303269998081, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6926494710720341, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.3306451728534085, enabled: true}
-  - id: 3144
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.406980599422464, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.037623161015816, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.327524806265046, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1388360817969871, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.700553781007118, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.4783938935867471, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: -0.6138424217181067, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3408403172112147, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.5164412702074943, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.01752468161241527, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5216073679181188, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.901052435126888, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.4694900058434208, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.8511740161142152, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.538852618992148, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.636442729038008, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7059265422470573, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.5600071892187117, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.7594674985832781, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.33836946552045855, enabled: true}
-  - id: 3145
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: cosine}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7308148860726261, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.037623161015816, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.1547493334767518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1388360817969871, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.700553781007118, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9816114203474009, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.334754338885215, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3408403172112147, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.1817837555180248, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.01752468161241527, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5216073679181188, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.46125789643289616, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.4694900058434208, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.538852618992148, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.717051445169562, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9324766276036555, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.16562386489634107, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.7594674985832781, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.33836946552045855, enabled: true}
-  - id: 3146
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5964563791125235, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.586905814571791, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.2192508472103154, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8868246006402852, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5884611860599487, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.19637866614875155, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.582188812468944, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.103461466775606, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.1977340548967819, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.017091947365712373, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.811535397204572, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3066533100194295, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.029119761943882855, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2169085690622468, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6855907266290329, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.32007316242915806, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.5351642464499666, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.19570972548201016, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.7594674985832781, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.3306451728534085, enabled: true}
-  - id: 3147
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: sigmoid}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: cosine}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.190060452119355, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.560156876013518, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.1547493334767518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.3781553291227167, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5884611860599487, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1549812610027339, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.3445635138921483, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6049186617888825, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.4818095556846291, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.7387284589907974, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5216073679181188, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.0717518956102272, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.8934370281789208, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9112947772613669, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5600311744002595, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.5351642464499666, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.4350392700218664, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: 0.11891959842506827, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.3306451728534085, enabled: true}
-  - id: 3148
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.2595002509062305, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.444807974459482, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.6809540151847377, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.0463715769027577, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8540985888570685, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.029817098589308796, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.3445635138921483, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3408403172112147, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.4332559492145974, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.7387284589907974, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.41753682875554493, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7966104244959595, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.2840139339148312, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.7891023967396198, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5600311744002595, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.7532127581787275, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.9633232032806227, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.8199476312200353, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.5049274062016059, enabled: true}
-  - id: 3149
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.641959035501293, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.248579837218177, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.858334354591969, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8353783589130855, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6788781834275412, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.07773623143272135, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.1333001995381506, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3408403172112147, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.6165687667780548, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.2592452771356635, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8046305346127645, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.752655005138558, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.4355665479527955, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0296072049997702, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6855907266290329, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9247404417591059, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9324766276036555, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7771084380167119, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0893754512126739, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.10291809337887992, enabled: true}
-  - id: 3150
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.406980599422464, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.586905814571791, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.1547493334767518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8868246006402852, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5884611860599487, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5591830839480593, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9298725932617191, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.4105508551253674, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.4332559492145974, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5077828495557577, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.27255959856418227, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.9911046124725291, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.4138124938862669, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9112947772613669, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.5142512010430393, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.8524205135425493, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2553303269998081, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6926494710720341, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.3306451728534085, enabled: true}
-  - id: 3151
+      - {innovation: 0, source: 0, target: 5, weight: -0.6311725944848448, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.0402416902854434, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7500877529832519, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.744024387866365, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.7575927926927892, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.021523080763305558, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.30550626889015653, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.466617835672614, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.667581845455707, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.46716637487706025, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6942925443303618, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.037808822101607, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.539474805144899, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.0587898369276707, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5642152588137394, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.5058789842023774, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.461442842602329, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.061863959444604, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0769972084021078, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.25018222142930047, enabled: true}
+  - id: 10044
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.6311725944848448, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.0402416902854434, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7500877529832519, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.6064758370508603, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.7575927926927892, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.1418943493746978, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.9033661423777745, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.4761236493628458, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4276955974178975, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.8296704081376005, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.7466126207381114, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.950488289044619, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2687395939885543, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.0587898369276707, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5642152588137394, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.4502437281830665, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -2.2558824243675963, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.061863959444604, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8357417386966177, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.25018222142930047, enabled: true}
+  - id: 10045
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sine}
-      - {id: 11, kind: hidden, activation: identity}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5964563791125235, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.9761681605760546, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9695969282334069, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.858705005632725, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8540985888570685, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.19637866614875155, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6576848025350932, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9510067150121235, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.1977340548967819, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6881451735931545, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -1.2428384590989738, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.7506189925407367, enabled: false}
-      - {innovation: 12, source: 2, target: 7, weight: -0.23646425264821716, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2169085690622468, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6855907266290329, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9644855612801791, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.5351642464499666, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.8154616983088889, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.8199476312200353, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.223592217309782, enabled: true}
-      - {innovation: 24, source: 1, target: 11, weight: 0.7531918670993375, enabled: true}
-      - {innovation: 25, source: 11, target: 7, weight: 1.3351497643824204, enabled: true}
-  - id: 3152
+      - {innovation: 0, source: 0, target: 5, weight: -0.5482684805265828, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.7535832088143504, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7500877529832519, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.387135554384313, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.7575927926927892, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.021523080763305558, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.30550626889015653, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9202113776079164, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.2508768599251816, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.2080611223642193, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.6942925443303618, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.302292057332301, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.2149955192904354, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.244355415120608, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.7327730953295771, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.4502437281830665, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -2.2558824243675963, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.061863959444604, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8357417386966177, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.25018222142930047, enabled: true}
+  - id: 10046
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.011070323721752762, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.145114524595878, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.725484301556664, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.744024387866365, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.1065217139943263, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.003952484814349955, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.2649763627777721, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.0288616792603635, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 2.5343261324959485, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.46716637487706025, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -2.076020035612527, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.257201930752365, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2514980589671893, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2901053049904783, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.2102187037758505, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.6276164677911433, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -2.625949150233486, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.3325092172638973, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8357417386966177, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.1663228267226923, enabled: true}
+  - id: 10047
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.6311725944848448, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.486355290251542, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.6791245012885703, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.1779830628383454, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5165033557176643, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.759263872272721, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6304893323776852, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8879091915265, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7842483076281488, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.32623930008795976, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.36790401087740365, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.257201930752365, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2687395939885543, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2901053049904783, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9805140170985324, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.4502437281830665, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.5146266608717156, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.0684811430167462, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8357417386966177, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.1663228267226923, enabled: true}
+  - id: 10048
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: gaussian}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.6311725944848448, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.0402416902854434, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.7500877529832519, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 2.624473959326619, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.7575927926927892, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 0.759263872272721, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.9033661423777745, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.8879091915265, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.4276955974178975, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.46716637487706025, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.4802530852615436, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.6499568733959349, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.35576742403142175, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.0587898369276707, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5642152588137394, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.7958010333598424, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.3616434397655601, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -2.061863959444604, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8357417386966177, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.351425651602582, enabled: true}
+  - id: 10049
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.695887384783392, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.586905814571791, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.778121302834751, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4124201281615338, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.5660234792887362, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.19637866614875155, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.0956334910582024, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3408403172112147, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13629349694063758, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3560297122035827, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.30948048146149054, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.43192137856105794, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.023142319590854804, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.1911450895042295, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6855907266290329, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9644855612801791, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9324766276036555, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2553303269998081, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.7594674985832781, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.0968480025304166, enabled: true}
-  - id: 3153
+      - {innovation: 0, source: 0, target: 5, weight: 0.4314721192173074, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.0958645861873286, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8859349892687964, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.840523777629871, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8212221853562174, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.240888596091423, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8873870476976372, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9245080482220743, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.18567368934743111, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2682254237778658, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.4281926628844911, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.7481982453321536, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5634444788525648, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.520984805220989, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5779482428385834, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3879656502011355, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -7.044551653124106, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.8320703030532979, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5254082365857123, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.4738698956496465, enabled: true}
+  - id: 10050
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-      - {id: 11, kind: hidden, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9128708228786391, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.535410433686477, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.1547493334767518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.8991729089303964, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.07120714338311, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.35640617311933087, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.2856283197854266, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9567436627389742, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7609820684891473, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3560297122035827, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.27255959856418227, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.1102152549266622, enabled: false}
-      - {innovation: 12, source: 2, target: 7, weight: -0.03187985921855832, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.5384624399815974, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.5714154854179123, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5600311744002595, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.1430812832576426, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.728029072496114, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.8199476312200353, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.5489472930777383, enabled: true}
-      - {innovation: 24, source: 1, target: 11, weight: 0.7531918670993375, enabled: true}
-      - {innovation: 25, source: 11, target: 7, weight: 1.3351497643824204, enabled: true}
-  - id: 3154
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: gaussian}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: gaussian}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.065704615357188, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.96808472897735, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.1547493334767518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.0463715769027577, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.943119190305493, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.08951957405060018, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.3445635138921483, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3408403172112147, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.3807537822705864, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.7387284589907974, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5216073679181188, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3366622378498665, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.47398515188739754, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.004677351503160843, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.120175771148858, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.1462584068684869, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.3314148859967033, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.1869100539502888, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.3306451728534085, enabled: true}
-  - id: 3155
+      - {innovation: 0, source: 0, target: 5, weight: 0.4314721192173074, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.149980652567313, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.1927238287698037, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.5096651065292082, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8212221853562174, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.683995291821313, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8873870476976372, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9245080482220743, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7531133361891428, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4352241230771807, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.198415933264398, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.8872932795615776, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5676777882418167, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.751382206792464, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.8892630471424359, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3879656502011355, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -6.8139771415251955, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.8320703030532979, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.3674119033177946, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9810429058565003, enabled: true}
+  - id: 10051
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8341023962542706, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 3.1836215246033124, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8859349892687964, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.840523777629871, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.4858971618925052, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.651114628734265, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.7643129199599608, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.13441427785006765, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.18567368934743111, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7923386239695344, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.9157249402251963, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5343228397303856, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.31852485577657, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.922827471951748, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5860973341375052, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3879656502011355, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -6.8139771415251955, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.9341501293646123, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.6786177890518026, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.5201997030904874, enabled: true}
+  - id: 10052
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.065704615357188, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.6396325080264007, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.1547493334767518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.0463715769027577, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5858322048516267, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.08951957405060018, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.9715486517292495, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.08945699138733576, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.4332559492145974, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.7387284589907974, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5216073679181188, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.7653593132388159, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.017603259697713, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.3625008113395314, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.1214093237187037, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5600311744002595, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.9750871041472706, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.04991787219938432, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6926494710720341, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.3306451728534085, enabled: true}
-  - id: 3156
+      - {innovation: 0, source: 0, target: 5, weight: 0.4314721192173074, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.867778628184543, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.7166400121624958, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.840523777629871, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.9855359525570173, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.693798043718778, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.8592445074515571, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.8382616063789914, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.9467005002928313, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7923386239695344, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.73314400899565, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.575069929865755, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.20918927752298627, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.627198402040296, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.10525468651263836, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.37978364596428404, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -5.508808652033809, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04935165707350864, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.57262309450664, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.832933401113415, enabled: true}
+  - id: 10053
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.4314721192173074, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.867778628184543, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.7166400121624958, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.840523777629871, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.9855359525570173, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 6.022079557177416, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.8592445074515571, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.17680204530957905, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.42888716218381856, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.4352241230771807, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4782851473244323, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.575069929865755, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.20918927752298627, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.751382206792464, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.944084732707605, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3879656502011355, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -5.677681357641605, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.8320703030532979, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.57262309450664, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.832933401113415, enabled: true}
+  - id: 10054
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: cosine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.4314721192173074, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.867778628184543, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8859349892687964, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7123146208095452, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.5772015651434441, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.885203955817416, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.8592445074515571, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.13441427785006765, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5844390547910381, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.23016052995221292, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2487453591843058, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.6383771461493626, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.4268779899558578, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.751382206792464, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.20633633057104012, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.8979346956728055, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -4.845351257042245, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.0423511910146521, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.176456019303433, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.4740768920967204, enabled: true}
+  - id: 10055
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.4314721192173074, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.0958645861873286, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8859349892687964, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.0196525783790606, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.5577131534940576, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.5481901083462954, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.8592445074515571, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.3158143151945586, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5844390547910381, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7923386239695344, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.4281926628844911, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.0814909486494946, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.68366837231391, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.6756960447103766, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5779482428385834, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3879656502011355, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -6.623035517810447, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.04935165707350864, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -0.57262309450664, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.0860188152973023, enabled: true}
+  - id: 10056
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.4314721192173074, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.149980652567313, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8859349892687964, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7123146208095452, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8212221853562174, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.499879135210168, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8873870476976372, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.4455219934938506, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.18567368934743111, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.24944126734048566, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.2487453591843058, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.7481982453321536, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.31852485577657, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.8904629271227766, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: 0.2415724249385922, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.3754920261481096, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -7.044551653124106, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.3051622443143184, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0066809279366464, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.4738698956496465, enabled: true}
+  - id: 10057
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.4314721192173074, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.8248794114453628, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8859349892687964, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.840523777629871, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.5772015651434441, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.582517460164543, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.44582373665743263, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.13441427785006765, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.19032794862871988, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2682254237778658, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.4281926628844911, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.4118630199030333, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.31852485577657, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.751382206792464, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.20633633057104012, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.3879656502011355, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -6.200728093370382, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.8320703030532979, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0066809279366464, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.4738698956496465, enabled: true}
+  - id: 10058
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: sine}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-      - {id: 11, kind: hidden, activation: sine}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.2595002509062305, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.444807974459482, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.7885831205857847, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 3.1628144328870764, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.3461284101261553, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.43000875296298485, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6576848025350932, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8080417645671054, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.16524301607737102, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3560297122035827, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.41753682875554493, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.7506189925407367, enabled: false}
-      - {innovation: 12, source: 2, target: 7, weight: -0.03187985921855832, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 0.10106565086872199, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.45259450120094247, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.18601369376080096, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.26647383917775774, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.8199476312200353, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.7312578335096223, enabled: true}
-      - {innovation: 24, source: 1, target: 11, weight: 0.7531918670993375, enabled: true}
-      - {innovation: 25, source: 11, target: 7, weight: 1.3351497643824204, enabled: true}
-  - id: 3157
+      - {innovation: 0, source: 0, target: 5, weight: 0.4314721192173074, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.149980652567313, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8859349892687964, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.3303630500746414, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8212221853562174, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 6.022079557177416, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8873870476976372, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7953979640229234, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7531133361891428, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.3954918513990684, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4782851473244323, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 4.0014427304034035, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5676777882418167, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.751382206792464, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5779482428385834, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.48629542128741166, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -6.036052799138815, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.8320703030532979, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8458674501080614, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9810429058565003, enabled: true}
+  - id: 10059
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.4314721192173074, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.867778628184543, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.7312167737268267, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7123146208095452, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.513650985242502, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.5481901083462954, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.8592445074515571, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.13441427785006765, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5844390547910381, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7923386239695344, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.73314400899565, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5343228397303856, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.20918927752298627, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.751382206792464, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.20633633057104012, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.5103139364308384, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -5.508808652033809, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.3051622443143184, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.7665530599778739, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.73129559952127, enabled: true}
+  - id: 10060
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: identity}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.4314721192173074, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.7372900315988358, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8859349892687964, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.7011463900977855, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3149376326629114, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.462570503463132, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.8592445074515571, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7648827975600099, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.13100550006703338, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.47682470204274163, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.73314400899565, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.073582322601566, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.4268779899558578, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.520984805220989, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.20633633057104012, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.8979346956728055, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -4.845351257042245, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.21710103562704353, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.2658222351710961, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.4611835970418379, enabled: true}
+  - id: 10061
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.8021621057049036, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.0958645861873286, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8859349892687964, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.840523777629871, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8212221853562174, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.748249586903734, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8873870476976372, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.5551849480109015, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.18567368934743111, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 1.2682254237778658, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.4281926628844911, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.7481982453321536, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5634444788525648, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 3.1784236631073663, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.6465354345407472, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -1.0155017362642154, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -7.044551653124106, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.359733762212373, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5254082365857123, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.4738698956496465, enabled: true}
+  - id: 10062
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.5725821593143758, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.149980652567313, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8859349892687964, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7123146208095452, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.3149376326629114, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.651114628734265, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.8592445074515571, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3694188935225612, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.5844390547910381, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7923386239695344, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.73314400899565, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 1.6383771461493626, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.4268779899558578, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.2778450488870865, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.20633633057104012, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.8979346956728055, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -5.508808652033809, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.26024362643670057, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0066809279366464, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.832933401113415, enabled: true}
+  - id: 10063
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.4314721192173074, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.149980652567313, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8859349892687964, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.7123146208095452, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.8212221853562174, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 5.651114628734265, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.8873870476976372, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.9245080482220743, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.7531133361891428, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7923386239695344, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4782851473244323, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.5343228397303856, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.5676777882418167, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.751382206792464, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5779482428385834, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.8979346956728055, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -6.8139771415251955, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.8320703030532979, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.0066809279366464, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.4740768920967204, enabled: true}
+  - id: 10064
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5964563791125235, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.586905814571791, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.9695969282334069, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4124201281615338, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5884611860599487, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.19637866614875155, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6620561127641932, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -2.573886632542461, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.1977340548967819, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.20607035508094984, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.7619818214514439, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3066533100194295, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.22511421354038633, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2169085690622468, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6855907266290329, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9644855612801791, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.5351642464499666, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.12691079411555561, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.3220581554220767, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.223592217309782, enabled: true}
-  - id: 3158
+      - {innovation: 0, source: 0, target: 5, weight: -0.3379067837949282, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.739362980706122, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.23448230164040218, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.9062897227326467, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.449572893135601, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0663382070813936, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.271383297055608, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.945623080038663, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10065
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: gaussian}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: cosine}
+      - {id: 7, kind: output, activation: cosine}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.12506820813673192, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.152722114845561, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.23448230164040218, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.20676150237876326, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.130005696818343, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.449572893135601, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8699750463910815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.06589670795898228, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0663382070813936, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.278404585797951, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.271383297055608, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.945623080038663, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.943547306356994, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.632615959280804, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10066
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: cosine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.12506820813673192, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.739362980706122, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.23448230164040218, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.784505172445236, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -2.0120971769272473, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.21765255744126777, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.14346543527864097, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.7274722307696015, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.932253552574728, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.945623080038663, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.943547306356994, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.6845987515644956, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10067
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.190060452119355, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.3917958839952163, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.9813927526251254, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.0463715769027577, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.07120714338311, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.08951957405060018, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.5041592473043974, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.4105508551253674, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.18675518852646453, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.6560286187687825, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.27255959856418227, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.1102152549266622, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.45475234719475577, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.218223149350365, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.5714154854179123, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5600311744002595, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.5351642464499666, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2553303269998081, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6926494710720341, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 0.2597375638349537, enabled: true}
-  - id: 3159
+      - {innovation: 0, source: 0, target: 5, weight: -0.3521219281859747, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.42954082979026, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.2763509222160558, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 4.342768146529309, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.8845954591015672, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8699750463910815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0663382070813936, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.05293575657459315, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.271383297055608, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.40052108264509545, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.312909794841857, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.943547306356994, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.7869266706725939, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10068
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.12506820813673192, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.8863159713126222, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.14681225275618992, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.9062897227326467, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.449572893135601, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.19240691848006863, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.001232664795098537, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0663382070813936, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.271383297055608, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.087917805439798, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.4073033329727185, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8574642700222774, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9894906637596929, enabled: true}
+  - id: 10069
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.27699919407030116, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.5981109171986438, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.583784180611242, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.23448230164040218, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.9062897227326467, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.449572893135601, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.2073538122080596, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0663382070813936, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.14346543527864097, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.271383297055608, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.945623080038663, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.675360851617969, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10070
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.12506820813673192, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.3798876860595244, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.23448230164040218, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.9062897227326467, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.449572893135601, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8579274390540099, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6504923260688008, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.14346543527864097, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.464960355888866, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.9744193683312692, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.945623080038663, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.943547306356994, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.3054450431930853, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.9714151131191762, enabled: true}
+  - id: 10071
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.7950252586718183, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.739362980706122, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: -0.4992573180212826, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.4893240992071022, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.9062897227326467, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.449572893135601, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.5535422341759925, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.37143425762437293, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.008204274832404601, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.356939266483466, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: -0.8844320591498487, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.945623080038663, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.2908260885445332, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 1.1127710599237188, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10072
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.3379067837949282, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.739362980706122, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.23448230164040218, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.9062897227326467, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.449572893135601, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0663382070813936, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.18335593241645087, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.4053381614375446, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.4044170112969812, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.945623080038663, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: 0.575753966504774, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.665170285406529, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.5505048428299413, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10073
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.4330837668686067, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.3337051099724446, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.23448230164040218, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.16708800393334006, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.9062897227326467, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.449572893135601, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.880314771355281, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0663382070813936, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.28931928660512835, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.271383297055608, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.2620934093664957, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -4.110812546984482, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10074
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: cosine}
       - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.12506820813673192, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.1186428986835315, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.23448230164040218, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.13626434769440235, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.9062897227326467, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.449572893135601, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8699750463910815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.2534901809899353, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.14928040507245416, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.18735847828569896, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 0.7534925028240508, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.271383297055608, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.945623080038663, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.943547306356994, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10075
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.3379067837949282, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.739362980706122, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6462069062012068, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7727121239161097, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.449572893135601, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.7549341966713332, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0663382070813936, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.271383297055608, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.2319456426006248, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.9127065000141186, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10076
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sigmoid}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.3745772303097472, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.739362980706122, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.886437609339552, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.23448230164040218, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.12258855411050318, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.6576782318058862, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.449572893135601, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.2825028751849992, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0663382070813936, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.271383297055608, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.945623080038663, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.43715273205906025, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.5403657352025082, enabled: true}
+  - id: 10077
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.12506820813673192, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.79322736918741, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.739646550838984, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.9062897227326467, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.34207853892959483, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8699750463910815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0663382070813936, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.14346543527864097, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.9364898108578276, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.271383297055608, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.945623080038663, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -4.2038694409430954, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10078
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.3379067837949282, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.739362980706122, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.113202489038133, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.23448230164040218, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.531754295936603, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.449572893135601, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.5743151991212585, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -1.2182293437207319, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.9373721717840444, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.8429303521541629, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.271383297055608, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.8908345198955643, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -0.5560586703210522, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10079
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.3379067837949282, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.739362980706122, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8031203908759252, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.23448230164040218, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.9062897227326467, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.449572893135601, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0663382070813936, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.3628827022673373, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.271383297055608, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.945623080038663, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.7037521131895295, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5638164196098983, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8252968904666582, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10080
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.12506820813673192, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.739362980706122, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.23448230164040218, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.21280706556572548, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.9062897227326467, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.449572893135601, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3938092387257029, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.6352514358950239, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.14346543527864097, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.271383297055608, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.0329306830332361, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.943547306356994, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.3321276853544411, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10081
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.12506820813673192, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.739362980706122, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.23448230164040218, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 2.951865651184213, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.5214075456545301, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8699750463910815, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0663382070813936, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.14346543527864097, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.271383297055608, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.945623080038663, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.943547306356994, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.551268871747796, enabled: true}
+  - id: 10082
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.047777788058035287, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.739362980706122, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.23448230164040218, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.9630090802428939, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.9062897227326467, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.0986104533724976, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.3328498782739199, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0663382070813936, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.600698032105637, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.271383297055608, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.945623080038663, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.943547306356994, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10083
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: cosine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.3379067837949282, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.739362980706122, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.7938697979650917, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.23448230164040218, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.9062897227326467, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.449572893135601, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0663382070813936, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.6144684749434417, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.271383297055608, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.7351187517646919, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.5725728626598583, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.5603314861515956, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.8486525039114686, enabled: true}
+  - id: 10084
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.12506820813673192, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.22255647546831, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.23448230164040218, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.9062897227326467, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.449572893135601, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.3391872147891977, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.4048442908324241, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.14346543527864097, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.271383297055608, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.623997387144593, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.945623080038663, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.943547306356994, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -1.6029757109712226, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10085
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.12506820813673192, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.06304625897299099, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.8424889472605885, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.23448230164040218, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.3229963870046043, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.8292206214384805, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.449572893135601, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.4209209302426788, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0663382070813936, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.14346543527864097, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8506004713406755, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.271383297055608, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.945623080038663, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.943547306356994, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10086
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.406980599422464, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.462016984903693, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.7101780887351203, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1388360817969871, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.700553781007118, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8067325199878207, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.566227067552835, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3377341001105874, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.007659053104989905, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5822526659597496, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.30948048146149054, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3021764217587677, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.6730135484080133, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.538852618992148, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.9633728301033186, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9324766276036555, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7355945115574964, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.8267686839552775, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.1081316051920715, enabled: true}
-  - id: 3160
+      - {innovation: 0, source: 0, target: 5, weight: -0.8128866119835877, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.8769605057016772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.01719554114904681, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.9640878765341063, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.241142822308932, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.8000399233299094, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.11807306696518194, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.842923985424953, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1887897626911796, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.46716637487706025, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5714079051088773, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.6134032671518503, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.1029099310687476, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.854960164592299, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.44165018660400923, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9037847235020229, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.270538786258274, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.024442287051294254, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -2.393550385958412, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.11109524758417492, enabled: true}
+  - id: 10087
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sigmoid}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.8128866119835877, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.2582631569348774, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.01719554114904681, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.9640878765341063, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.747363644724494, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.6860633946452988, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.11807306696518194, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.842923985424953, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7172873348945006, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.13122959394041978, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.808576882024397, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.607624644231254, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8049768868291647, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.854960164592299, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.44165018660400923, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5091256307345474, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.270538786258274, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.7547897781554398, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.7122848052970698, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.20766942995517665, enabled: true}
+  - id: 10088
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -0.8128866119835877, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 0.9668755141381324, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8658087019515668, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.606523751808005, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 1.3527486414189718, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4600898607358202, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: 0.3192119667727123, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.515037516203768, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1887897626911796, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.46716637487706025, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5714079051088773, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.16082407595234693, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.1214491284161075, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.569436507820385, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.7326192217194452, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.9037847235020229, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -2.181005404962872, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.7547897781554398, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.7122848052970698, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: -0.20176204537114348, enabled: true}
+  - id: 10089
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: sine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.27766018603495485, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.8769605057016772, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.06581883753580466, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.9640878765341063, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.241142822308932, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.177703171090645, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.11807306696518194, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.515037516203768, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7172873348945006, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.46716637487706025, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5714079051088773, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 3.6134032671518503, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: 0.20311542912018749, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.569436507820385, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.44165018660400923, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.3171001791351322, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -2.6997004400035403, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.024442287051294254, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.9031261177457517, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.20766942995517665, enabled: true}
+  - id: 10090
     inputs: 5
     outputs: 4
     nodes:
@@ -2125,1681 +3127,578 @@ genomes:
       - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.2673719039566596, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.037623161015816, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.0232324656348757, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.6993468224811465, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5884611860599487, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.4818200104966871, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.73636665641546, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3408403172112147, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.1977340548967819, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5077828495557577, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.03518353115634176, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.4230104613480954, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.41414017901927547, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.734770175048938, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.029372893259649, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9644855612801791, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.0734849656923755, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2553303269998081, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.8338732501221415, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6542516183274243, enabled: true}
-  - id: 3161
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: sine}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.065704615357188, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 0.848201886779052, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.264112517805815, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.5521475599318282, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.943119190305493, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.08951957405060018, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6620561127641932, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.0434673056123529, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.1977340548967819, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.20607035508094984, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.17100883658350718, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3066533100194295, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.47398515188739754, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.4973135656018315, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9112947772613669, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.05820149520527529, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.5351642464499666, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.8042931062333442, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6926494710720341, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.3306451728534085, enabled: true}
-  - id: 3162
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.065704615357188, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.2129090957962996, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.1547493334767518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.0463715769027577, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.4330256156665575, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.9184133550783493, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.3445635138921483, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8017448325773229, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.007659053104989905, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3560297122035827, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.2878283792978743, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3021764217587677, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.9479318531517904, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4242950038091544, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.9633728301033186, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.5351642464499666, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.04991787219938432, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6926494710720341, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.3306451728534085, enabled: true}
-  - id: 3163
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5964563791125235, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.8529850150649265, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -0.12523325550883269, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4124201281615338, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5884611860599487, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.7506699418641806, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6620561127641932, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.742628932072931, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.1977340548967819, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.5482687115309702, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.811535397204572, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3066533100194295, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.40981237307538926, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2169085690622468, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6855907266290329, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9644855612801791, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.5351642464499666, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.12691079411555561, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.4746598915320208, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.0146788780585842, enabled: true}
-  - id: 3164
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: sigmoid}
       - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.2595002509062305, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.444807974459482, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.778121302834751, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8353783589130855, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8540985888570685, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.43000875296298485, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6576848025350932, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3408403172112147, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.007659053104989905, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3560297122035827, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.41753682875554493, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3021764217587677, enabled: false}
-      - {innovation: 12, source: 2, target: 7, weight: -0.03187985921855832, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6855907266290329, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5345797231689706, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9324766276036555, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7771084380167119, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -3.014723421890277, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.33836946552045855, enabled: true}
-  - id: 3165
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: gaussian}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: sigmoid}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.641959035501293, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.444807974459482, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.8982101765485253, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.1912852041469977, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.0169611300332155, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.1284532267861098, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.566227067552835, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8423953096766832, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.1541761792035164, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3560297122035827, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.30948048146149054, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3021764217587677, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.348728910591052, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.4242950038091544, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 1.5470524564155972, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9324766276036555, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.057313323577020236, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.684973440750523, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.1081316051920715, enabled: true}
-  - id: 3166
+      - {innovation: 0, source: 0, target: 5, weight: 0.27766018603495485, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.030289427939858, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.8735172454117671, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.606523751808005, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.06836532967741082, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.4600898607358202, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.11807306696518194, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 2.515037516203768, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.7172873348945006, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.46716637487706025, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5153786181530124, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.834418712083293, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.1214491284161075, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.3716467335953797, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.7326192217194452, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: -0.8444096733090283, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -2.181005404962872, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.7547897781554398, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.7122848052970698, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.20766942995517665, enabled: true}
+  - id: 10091
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: sine}
+      - {id: 0, kind: input, activation: sigmoid}
+      - {id: 1, kind: input, activation: cosine}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
+      - {id: 6, kind: output, activation: sine}
       - {id: 7, kind: output, activation: identity}
       - {id: 8, kind: output, activation: sine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.2595002509062305, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.444807974459482, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.1547493334767518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8726371269090664, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5884611860599487, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5282502390772414, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.73636665641546, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.4105508551253674, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.16524301607737102, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.7387284589907974, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.41753682875554493, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.7506189925407367, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.07146908419054428, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.2515205958129396, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.7891023967396198, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.45259450120094247, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.5351642464499666, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2553303269998081, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.5013553852243122, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.3306451728534085, enabled: true}
-  - id: 3167
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.2006846833936238, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.037623161015816, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.1547493334767518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1388360817969871, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8763615024840203, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1549812610027339, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.334754338885215, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3828631989402258, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13629349694063758, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7179069497182373, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.9517564304600832, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.147805073907856, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.4694900058434208, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9112947772613669, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.717051445169562, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.8922280140727918, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.7506798390034706, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.368293991547425, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.33836946552045855, enabled: true}
-  - id: 3168
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.7835049101385565, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.037623161015816, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.2940966746642624, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8353783589130855, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.40227096169474175, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.07773623143272135, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6620561127641932, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.4210475067882538, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.007659053104989905, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.8294856359368878, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8046305346127645, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3021764217587677, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.4355665479527955, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.6529705873313842, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6855907266290329, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5345797231689706, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9324766276036555, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.1344935084553744, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0893754512126739, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6889254170230087, enabled: true}
-  - id: 3169
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.406980599422464, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.266764313590725, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.0232324656348757, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.2503757023778084, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5884611860599487, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.38907277791811756, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.73636665641546, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6049186617888825, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.1977340548967819, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.4817355205291611, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.3737573767914847, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3366622378498665, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.4138124938862669, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.504733469315652, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9112947772613669, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9644855612801791, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.5351642464499666, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2553303269998081, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6926494710720341, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6542516183274243, enabled: true}
-  - id: 3170
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.4140350875187466, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.586905814571791, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.2504075024587293, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1388360817969871, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.700553781007118, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.08951957405060018, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.334754338885215, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3408403172112147, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.4332559492145974, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.01752468161241527, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.15159813136081085, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.1102152549266622, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.47398515188739754, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9112947772613669, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.717051445169562, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.554130463315216, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2553303269998081, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.1138882211312304, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.3306451728534085, enabled: true}
-  - id: 3171
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.057063620307827, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.535410433686477, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.1547493334767518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4102117141792694, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.07120714338311, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.5381055336479897, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.5041592473043974, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.1948954198414097, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.38924674161953204, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.9307949177360362, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.27255959856418227, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.1102152549266622, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.348728910591052, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.07830896268542875, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.5714154854179123, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5600311744002595, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9324766276036555, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.6007351664413867, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.2007521044916802, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.5489472930777383, enabled: true}
-  - id: 3172
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.406980599422464, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.037623161015816, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.0232324656348757, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8353783589130855, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5884611860599487, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5591830839480593, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.73636665641546, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3408403172112147, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.007659053104989905, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7949743474241635, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6417530152581964, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3021764217587677, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.4138124938862669, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6855907266290329, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9644855612801791, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9324766276036555, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7771084380167119, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.528949056832545, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.43984262578404115, enabled: true}
-  - id: 3173
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.190060452119355, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.7667151089805575, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.0232324656348757, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0146411679794216, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5884611860599487, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5591830839480593, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.789300928706663, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3408403172112147, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.4332559492145974, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5077828495557577, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.02793246413672379, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6322530298081563, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.4138124938862669, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.734770175048938, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.029372893259649, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.32007316242915806, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.7205958832364372, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2553303269998081, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6926494710720341, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6542516183274243, enabled: true}
-  - id: 3174
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.641959035501293, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.484512209800539, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.3339577934427171, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.8639556394789378, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.0169611300332155, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8826229281815621, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.1333001995381506, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8017448325773229, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.46308193633875316, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.15491983141698706, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.30948048146149054, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.25647810531472004, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.348728910591052, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0296072049997702, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.6981055994567003, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.45259450120094247, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9324766276036555, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2553303269998081, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.9003657812312518, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6889254170230087, enabled: true}
-  - id: 3175
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.190060452119355, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.586905814571791, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.1547493334767518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8868246006402852, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4015239442825735, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.1945692490220589, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.799272134070832, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.4816387994892102, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.7526215887248164, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.7387284589907974, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.27255959856418227, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3366622378498665, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.47398515188739754, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9112947772613669, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6155241216983744, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.0254041796178543, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2553303269998081, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6926494710720341, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.3306451728534085, enabled: true}
-  - id: 3176
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sigmoid}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.190060452119355, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.540718724321627, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.778121302834751, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4124201281615338, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.0169611300332155, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.3190032592891561, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.1333001995381506, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6049186617888825, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13629349694063758, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7179069497182373, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.12559586007602397, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.43192137856105794, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.47398515188739754, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -2.5742028403481, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.32007316242915806, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9324766276036555, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2553303269998081, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.1763813656303266, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6889254170230087, enabled: true}
-  - id: 3177
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.406980599422464, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.037623161015816, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.4579805185217622, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8353783589130855, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5884611860599487, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.07773623143272135, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.73636665641546, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3408403172112147, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.15032815831191432, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5077828495557577, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.03518353115634176, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.4230104613480954, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.5057997543358013, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.734770175048938, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6855907266290329, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5345797231689706, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.5351642464499666, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2553303269998081, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6926494710720341, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.622689222707219, enabled: true}
-  - id: 3178
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.406980599422464, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.037623161015816, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.6844304018312706, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8868246006402852, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5884611860599487, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.05613180566400855, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.73636665641546, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3408403172112147, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -1.1977340548967819, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5077828495557577, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.03518353115634176, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.4230104613480954, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 1.0692557083529513, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 3.092625012319511, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.029372893259649, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.9644855612801791, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.5351642464499666, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2553303269998081, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6926494710720341, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6542516183274243, enabled: true}
-  - id: 3179
+      - {innovation: 0, source: 0, target: 5, weight: 0.27766018603495485, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.701136287045689, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: -0.01719554114904681, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.606523751808005, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.241142822308932, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.23165267688249558, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.11807306696518194, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 1.9894397605719552, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 1.1887897626911796, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.46716637487706025, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.5153786181530124, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.927162375052818, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -1.1029099310687476, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 1.854960164592299, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.44165018660400923, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.5091256307345474, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -2.0974401163689618, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 0.5835388750543656, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -2.92118781891558, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.11109524758417492, enabled: true}
+  - id: 10092
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.2837545481123622, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9571383006463587, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9765416936687925, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6938598249431454, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.2115923186759643, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2633875492625801, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.1748249841509877, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.13983622461053724, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.00753212087824684, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.4715914185255591, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5566811846288213, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.843926028655477, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.15038122107385624, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9056532169433607, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5101296639640617, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.28082759483143127, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.3249032127510447, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 3.0082332465576442, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -2.161013743302326, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.21481823482843598, enabled: true}
+  - id: 10093
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: gaussian}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: identity}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: -1.6278280125031983, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: -0.7388113247882975, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9765416936687925, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.6938598249431454, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.2115923186759643, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2633875492625801, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.6932106840423667, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: -0.7269884005842829, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.00753212087824684, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.31250503907530514, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.5566811846288213, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.843926028655477, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.15038122107385624, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9056532169433607, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5101296639640617, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.28082759483143127, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.3249032127510447, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 3.0082332465576442, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -2.161013743302326, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.21481823482843598, enabled: true}
+  - id: 10094
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: sigmoid}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.14491400550726952, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 2.2459890705215773, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9030896081292762, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.1706191732463442, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.2115923186759643, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -0.14506082147536237, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -0.014621729745769085, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7207523247346711, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.00753212087824684, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.34383922913644605, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -1.9331887798523602, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.408416940459806, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2687395939885543, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9056532169433607, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.5101296639640617, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.40710175905415613, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.5146266608717156, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 3.0142965968875166, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.5790163011682703, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.4168001355744557, enabled: true}
+  - id: 10095
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
+      - {id: 5, kind: output, activation: sigmoid}
+      - {id: 6, kind: output, activation: gaussian}
+      - {id: 7, kind: output, activation: identity}
+      - {id: 8, kind: output, activation: sine}
+    connections:
+      - {innovation: 0, source: 0, target: 5, weight: 0.2670088256491121, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9571383006463587, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9765416936687925, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 1.1706191732463442, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 2.01019299962654, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: -1.2633875492625801, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.5585079839009262, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.7207523247346711, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.00753212087824684, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: -0.34383922913644605, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: -0.8705133937324103, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: 2.408416940459806, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.2687395939885543, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.9056532169433607, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -0.060733045118589235, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 0.40710175905415613, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -1.3249032127510447, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: 3.0082332465576442, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: -1.5790163011682703, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 0.21481823482843598, enabled: true}
+  - id: 10096
+    inputs: 5
+    outputs: 4
+    nodes:
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
       - {id: 6, kind: output, activation: identity}
       - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.7788526137125564, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.037623161015816, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.778121302834751, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8353783589130855, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.0169611300332155, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.07773623143272135, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6620561127641932, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3408403172112147, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.007659053104989905, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.7949743474241635, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.779671479311127, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7620581255371155, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.7838411515556569, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6855907266290329, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5345797231689706, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9324766276036555, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.8980805474871063, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.0893754512126739, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.5686264744482588, enabled: true}
-  - id: 3180
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: cosine}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.641959035501293, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 5.2445048394342795, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.858334354591969, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8890472911331778, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.386325637911127, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8826229281815621, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.1333001995381506, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9917751636163585, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.13629349694063758, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3560297122035827, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.8046305346127645, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.05298178195663872, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 2.6719523830751903, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0296072049997702, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.678695969210664, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.7752931248450246, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.31318131322153553, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7416828169920813, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.7370275180171861, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6889254170230087, enabled: true}
-  - id: 3181
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5964563791125235, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.586905814571791, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: -1.0985227879169686, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4124201281615338, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.781028766351638, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: -0.5469986704224283, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.73636665641546, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.3408403172112147, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.861386037979124, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 2.6312621499427236, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.811535397204572, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.8928716367211211, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.38540266077501595, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9112947772613669, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -2.440210075029662, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.5351642464499666, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.12691079411555561, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.42316267816319236, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.223592217309782, enabled: true}
-  - id: 3182
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -0.9610973974668857, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.248579837218177, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.1365503056538246, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0636962219136827, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.6788781834275412, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.8826229281815621, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.1333001995381506, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9917751636163585, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9641536897979498, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.5077828495557577, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.03518353115634176, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3021764217587677, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.4138124938862669, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.734770175048938, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.678695969210664, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.7752931248450246, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9324766276036555, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2553303269998081, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6926494710720341, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6542516183274243, enabled: true}
-  - id: 3183
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.065704615357188, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.444807974459482, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9271566556125481, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.0463715769027577, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.0169611300332155, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.08951957405060018, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.1555509576718492, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8017448325773229, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.007659053104989905, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.7387284589907974, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.30948048146149054, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3021764217587677, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.47398515188739754, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9112947772613669, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.9633728301033186, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.2141290147828765, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.057313323577020236, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.979561418362315, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -1.1081316051920715, enabled: true}
-  - id: 3184
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.406980599422464, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.758618490411892, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.9946532104748507, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.0463715769027577, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.0169611300332155, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.08951957405060018, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.3445635138921483, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.540805100403741, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.007659053104989905, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.7387284589907974, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5216073679181188, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7967282650697243, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.47398515188739754, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.8831164189911171, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.6855907266290329, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5024972776484044, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9271846109721454, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.04991787219938432, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9463432100534994, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.3306451728534085, enabled: true}
-  - id: 3185
+      - {innovation: 0, source: 0, target: 5, weight: -0.3379067837949282, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.9779693634519708, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.23448230164040218, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.9062897227326467, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.449572893135601, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.18498144952694884, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0663382070813936, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 0.3198151101397526, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 1.945623080038663, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10097
     inputs: 5
     outputs: 4
     nodes:
       - {id: 0, kind: input, activation: cosine}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.322260883836991, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.444807974459482, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.6809540151847377, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.923738088748802, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.8540985888570685, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.26458626339154534, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.6576848025350932, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6340588369540828, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.16524301607737102, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3560297122035827, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.7630979499268717, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3366622378498665, enabled: false}
-      - {innovation: 12, source: 2, target: 7, weight: 0.47398515188739754, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.6640063761211659, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9112947772613669, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.45259450120094247, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.8264854127978576, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.269571690416025, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6926494710720341, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.8381503632509759, enabled: true}
-  - id: 3186
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.065704615357188, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.535410433686477, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.1547493334767518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6459409853303246, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.943119190305493, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.08951957405060018, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.3445635138921483, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.041665293867359, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.07411850384575824, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.7387284589907974, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5216073679181188, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3366622378498665, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.47398515188739754, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.360653207637484, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.3944803501570187, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.5600311744002595, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.5351642464499666, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.04991787219938432, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.9126466255281747, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.3306451728534085, enabled: true}
-  - id: 3187
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sine}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 0.695887384783392, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.444807974459482, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.1547493334767518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1388360817969871, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.8187111650777326, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.20651003702958648, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.334754338885215, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9714834717136591, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.6396094618834316, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3560297122035827, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6311753100331902, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.43192137856105794, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.4694900058434208, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.8729786464437261, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.538852618992148, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.717051445169562, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9324766276036555, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2553303269998081, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -1.7594674985832781, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.6889254170230087, enabled: true}
-  - id: 3188
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.5559808892314455, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.6691944362372904, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.1547493334767518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.1388360817969871, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.2111152434537815, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.6646474637022162, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.73636665641546, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.6049186617888825, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.13607665042199857, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: -0.01752468161241527, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.5216073679181188, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.1102152549266622, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.05683268605531727, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.7740973630642607, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: 1.5256956342302175e-05, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -1.717051445169562, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.520647058591336, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2553303269998081, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6926494710720341, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.3306451728534085, enabled: true}
-  - id: 3189
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: sigmoid}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 1.641959035501293, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.6906463705559895, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.96387157383848, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.0636962219136827, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 2.5522205027300453, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.4466100511879434, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.47302289373256845, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.9567436627389742, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.16524301607737102, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.29233012851833884, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: -0.6894632387991906, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.5508886108237099, enabled: false}
-      - {innovation: 12, source: 2, target: 7, weight: -0.16644874821382882, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.0296072049997702, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.7891023967396198, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.2882890924600523, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.18601369376080096, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -0.2553303269998081, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.8199476312200353, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.7312578335096223, enabled: true}
-  - id: 3190
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: cosine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: identity}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 2.190060452119355, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 2.4114297366926247, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.1547493334767518, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 0.8868246006402852, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.5884611860599487, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.08951957405060018, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.5930523792896096, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: 0.4105508551253674, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.4332559492145974, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 1.7387284589907974, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.27255959856418227, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.3366622378498665, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: 0.47398515188739754, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.3927173548712535, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9112947772613669, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.32007316242915806, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.5351642464499666, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: -1.1952387406724696, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.6926494710720341, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.3306451728534085, enabled: true}
-  - id: 3191
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
       - {id: 1, kind: input, activation: identity}
       - {id: 2, kind: input, activation: identity}
-      - {id: 3, kind: input, activation: sigmoid}
-      - {id: 4, kind: input, activation: sine}
+      - {id: 3, kind: input, activation: identity}
+      - {id: 4, kind: input, activation: identity}
       - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 6, kind: output, activation: sine}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.563108408788544, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: -0.17516624971191785, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.6676624513177964, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.6073224953437923, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.04827641159461149, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2328469180220643, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 0.7770167291595709, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.260994445032466, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.9497439872676393, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6282882814628493, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.376047087553771, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: -0.013493698984880176, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.2309796120735286, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2739055249836031, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.068118190550382, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.043223101420651666, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: 0.5924977511399492, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.10158449501540928, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.2517211380908027, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -2.011867117450016, enabled: true}
-  - id: 3192
+      - {innovation: 0, source: 0, target: 5, weight: -0.1566109322645035, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.1096716784226068, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.6921157917026042, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.81573546004148, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: -0.5037439444322758, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.7480504824966747, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.1238529931114583, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 0.585823229997873, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.415330046420219, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.271383297055608, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.0358866980460517, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10098
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
+      - {id: 0, kind: input, activation: sine}
       - {id: 1, kind: input, activation: identity}
-      - {id: 2, kind: input, activation: sine}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.563108408788544, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.119381325604225, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.4925380340771389, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.2016643338838957, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: -0.5549863957286978, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 1.2144564105349818, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.3827945186327426, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.48121173595386557, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.4923378690485535, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.6282882814628493, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.9364810013772162, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.09912682487683146, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -1.2309796120735286, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: -0.2739055249836031, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.44048028070271283, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.8050374268014246, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.226758398824695, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.0705091618170357, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3939193812643085, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.3465481627455373, enabled: true}
-  - id: 3193
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: sigmoid}
-      - {id: 5, kind: output, activation: sigmoid}
-      - {id: 6, kind: output, activation: gaussian}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: -1.0081334710011292, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 1.119381325604225, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.4925380340771389, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 2.46656009913991, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 0.27253542254630625, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.14252356717611736, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 2.156219939646398, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.48121173595386557, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.4923378690485535, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.43456300983530527, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 1.1269659948175121, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.6214892548700801, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.4692836777126465, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.1027525281266084, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.9349054921081377, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.6988351205980127, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -2.180404734368639, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.6715044888632886, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -0.3939193812643085, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: 1.3465481627455373, enabled: true}
-  - id: 3194
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: gaussian}
-      - {id: 6, kind: output, activation: sigmoid}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.156348714297729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.3846710783613405, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.778121302834751, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4124201281615338, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.0169611300332155, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.005063725319704004, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7631896114508119, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -1.097276769642889, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.718556576728212, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3560297122035827, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.639438010717626, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.7437045428286124, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.1575620246647138, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.1821273531412584, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.678695969210664, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.45259450120094247, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9324766276036555, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.3871808850038627, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.433872870901975, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.7758057218540252, enabled: true}
-  - id: 3195
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.156348714297729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 3.8680243772724374, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.778121302834751, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4124201281615338, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.0169611300332155, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.19637866614875155, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7631896114508119, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8017448325773229, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.007659053104989905, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3560297122035827, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.639438010717626, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.6768977735205355, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.1575620246647138, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.678695969210664, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.686449264563491, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9324766276036555, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7771084380167119, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.433872870901975, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.7758057218540252, enabled: true}
-  - id: 3196
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.156348714297729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.3846710783613405, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.778121302834751, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4124201281615338, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.0169611300332155, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.19637866614875155, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7631896114508119, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8017448325773229, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: -0.021838787772772452, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3560297122035827, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.639438010717626, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.7437045428286124, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.1575620246647138, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.678695969210664, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.1527466193866811, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9324766276036555, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.7771084380167119, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.433872870901975, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.5516968479718154, enabled: true}
-  - id: 3197
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
-      - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
-    connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.156348714297729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.686668490294672, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 1.778121302834751, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4124201281615338, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.4633624500035176, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.19637866614875155, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7631896114508119, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8017448325773229, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.007659053104989905, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.4234393186839589, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.639438010717626, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.7088324576940546, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.1575620246647138, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 2.4103666790382774, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -0.16512404551060333, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: 0.23071899495108017, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9324766276036555, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.4222315371962053, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.433872870901975, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.7758057218540252, enabled: true}
-  - id: 3198
-    inputs: 5
-    outputs: 4
-    nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
       - {id: 4, kind: input, activation: sine}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: cosine}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: gaussian}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.156348714297729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.3846710783613405, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 0.39393793021226253, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4124201281615338, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.0169611300332155, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.19637866614875155, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7631896114508119, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8017448325773229, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.007659053104989905, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3560297122035827, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.639438010717626, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 1.7437045428286124, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.1575620246647138, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.6515731996512022, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.45259450120094247, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -0.9324766276036555, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 1.0233363111369174, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.80289186630095, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.7758057218540252, enabled: true}
-  - id: 3199
+      - {innovation: 0, source: 0, target: 5, weight: 0.88901643433814, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.140571733911459, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 1.0944400213520535, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.23448230164040218, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.9062897227326467, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.449572893135601, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.9030345458458173, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: 0.03905344779836373, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.7315470461185675, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0663382070813936, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.271383297055608, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.7200486965977, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 10099
     inputs: 5
     outputs: 4
     nodes:
-      - {id: 0, kind: input, activation: identity}
-      - {id: 1, kind: input, activation: sigmoid}
-      - {id: 2, kind: input, activation: sigmoid}
+      - {id: 0, kind: input, activation: sine}
+      - {id: 1, kind: input, activation: identity}
+      - {id: 2, kind: input, activation: identity}
       - {id: 3, kind: input, activation: identity}
-      - {id: 4, kind: input, activation: identity}
-      - {id: 5, kind: output, activation: identity}
-      - {id: 6, kind: output, activation: cosine}
-      - {id: 7, kind: output, activation: identity}
-      - {id: 8, kind: output, activation: sine}
+      - {id: 4, kind: input, activation: sine}
+      - {id: 5, kind: output, activation: gaussian}
+      - {id: 6, kind: output, activation: identity}
+      - {id: 7, kind: output, activation: sigmoid}
+      - {id: 8, kind: output, activation: cosine}
     connections:
-      - {innovation: 0, source: 0, target: 5, weight: 3.156348714297729, enabled: true}
-      - {innovation: 1, source: 1, target: 5, weight: 4.3846710783613405, enabled: true}
-      - {innovation: 2, source: 2, target: 5, weight: 2.8528037678742475, enabled: true}
-      - {innovation: 3, source: 3, target: 5, weight: 1.4695152655467214, enabled: true}
-      - {innovation: 4, source: 4, target: 5, weight: 1.262922743776838, enabled: true}
-      - {innovation: 5, source: 0, target: 6, weight: 0.19637866614875155, enabled: true}
-      - {innovation: 6, source: 1, target: 6, weight: 1.7631896114508119, enabled: true}
-      - {innovation: 7, source: 2, target: 6, weight: -0.8017448325773229, enabled: true}
-      - {innovation: 8, source: 3, target: 6, weight: 0.007659053104989905, enabled: true}
-      - {innovation: 9, source: 4, target: 6, weight: 0.3560297122035827, enabled: true}
-      - {innovation: 10, source: 0, target: 7, weight: 0.1808734238331577, enabled: true}
-      - {innovation: 11, source: 1, target: 7, weight: 0.4893972793413339, enabled: true}
-      - {innovation: 12, source: 2, target: 7, weight: -0.1575620246647138, enabled: true}
-      - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-      - {innovation: 14, source: 4, target: 7, weight: -1.759390662236111, enabled: true}
-      - {innovation: 15, source: 0, target: 8, weight: -0.45259450120094247, enabled: true}
-      - {innovation: 16, source: 1, target: 8, weight: -1.0281728820292373, enabled: true}
-      - {innovation: 17, source: 2, target: 8, weight: 0.24508386317228337, enabled: true}
-      - {innovation: 18, source: 3, target: 8, weight: -2.433872870901975, enabled: true}
-      - {innovation: 19, source: 4, target: 8, weight: -0.7758057218540252, enabled: true}
+      - {innovation: 0, source: 0, target: 5, weight: 0.27780474574439395, enabled: true}
+      - {innovation: 1, source: 1, target: 5, weight: 1.140571733911459, enabled: true}
+      - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+      - {innovation: 3, source: 3, target: 5, weight: 0.23448230164040218, enabled: true}
+      - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+      - {innovation: 5, source: 0, target: 6, weight: 3.9062897227326467, enabled: true}
+      - {innovation: 6, source: 1, target: 6, weight: -1.449572893135601, enabled: true}
+      - {innovation: 7, source: 2, target: 6, weight: 0.8525205016690589, enabled: true}
+      - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+      - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+      - {innovation: 10, source: 0, target: 7, weight: 1.0663382070813936, enabled: true}
+      - {innovation: 11, source: 1, target: 7, weight: -0.20120079775905375, enabled: true}
+      - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+      - {innovation: 13, source: 3, target: 7, weight: 2.271383297055608, enabled: true}
+      - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+      - {innovation: 15, source: 0, target: 8, weight: 2.7200486965977, enabled: true}
+      - {innovation: 16, source: 1, target: 8, weight: -3.015980756794552, enabled: true}
+      - {innovation: 17, source: 2, target: 8, weight: -0.5289989840481611, enabled: true}
+      - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+      - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
 species:
   - id: 0
     best_fitness: 10
     last_improved: 4
     created: 0
-    members: [3100, 3102, 3103, 3104, 3105, 3106, 3107, 3113, 3114, 3118, 3122, 3123, 3124, 3126, 3129, 3191, 3192]
+    members: [10001, 10002, 10003, 10004, 10005, 10007, 10008, 10086, 10087]
     representative:
-      id: 3033
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: identity}
-        - {id: 1, kind: input, activation: gaussian}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: identity}
-        - {id: 4, kind: input, activation: sigmoid}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: sine}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: cosine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: -1.563108408788544, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 1.1211954421745587, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.9556982276585189, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 3.5555708420744274, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.04827641159461149, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 1.2328469180220643, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 1.0194372194741308, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.260994445032466, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -0.4157061593070963, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.36085609085712445, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.6359230791134007, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: -0.013493698984880176, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.9575524865833454, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -0.35714875210973396, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -1.7043152028319781, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.9900252886525933, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 0.3115568964107265, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.4150323371922666, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 0.9275335531402464, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -1.227016398514476, enabled: true}
-  - id: 19
-    best_fitness: 9.957726913874827
-    last_improved: 29
-    created: 19
-    members: [3131, 3132, 3133, 3134, 3135, 3136, 3137, 3141, 3142, 3143, 3144, 3145, 3146, 3148, 3151, 3152, 3153, 3154, 3156, 3157, 3160, 3163, 3164, 3166, 3167, 3170, 3172, 3173, 3177, 3178, 3179, 3183, 3184, 3185, 3186, 3189, 3190, 3194, 3195, 3196, 3197, 3199]
-    representative:
-      id: 3088
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: identity}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: identity}
-        - {id: 4, kind: input, activation: identity}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: cosine}
-        - {id: 7, kind: output, activation: sigmoid}
-        - {id: 8, kind: output, activation: gaussian}
-        - {id: 11, kind: hidden, activation: sine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 2.2595002509062305, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 2.412096424866462, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 1.6203556202307479, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.6284851731102354, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 1.8540985888570685, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -0.43000875296298485, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.6576848025350932, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.8017448325773229, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -1.1977340548967819, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.3560297122035827, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.09394503196960652, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 1.3351497643824204, enabled: false}
-        - {innovation: 12, source: 2, target: 7, weight: -0.4348200667601646, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 2.813214651793008, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.7891023967396198, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.3766329078389263, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.03058837202899034, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.43354668941895735, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -2.342858024318235, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.7312578335096223, enabled: true}
-        - {innovation: 24, source: 1, target: 11, weight: 0.7531918670993375, enabled: true}
-        - {innovation: 25, source: 11, target: 7, weight: 1.717069011332737, enabled: true}
-  - id: 36
-    best_fitness: 1.027665459500292
-    last_improved: 30
-    created: 30
-    members: [3101, 3110, 3111, 3112, 3115, 3120, 3127, 3128]
-    representative:
-      id: 3023
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: identity}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: identity}
-        - {id: 3, kind: input, activation: identity}
-        - {id: 4, kind: input, activation: sine}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: gaussian}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: sine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: -1.563108408788544, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 1.9353692162768197, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -0.9111814794535578, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 1.6073224953437923, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: -0.04827641159461149, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 1.2328469180220643, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.2975818681404094, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.20851159570048602, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -0.9497439872676393, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.3890864982723723, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 1.376047087553771, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: -0.013493698984880176, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.6264514868950621, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: -0.9142628420679961, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -1.068118190550382, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.9900252886525933, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: 0.9361644102090023, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.45040732009106116, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 0.43518693315125656, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 0.20354345719191835, enabled: true}
-  - id: 38
-    best_fitness: 1.1257716334125267e-261
-    last_improved: 30
-    created: 30
-    members: [3138, 3140, 3149, 3155, 3159, 3162, 3165, 3168, 3171, 3174, 3175, 3176, 3182, 3187]
-    representative:
-      id: 3044
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: identity}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: identity}
-        - {id: 4, kind: input, activation: identity}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: identity}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: gaussian}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: -0.9128708228786391, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 3.535410433686477, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 1.778121302834751, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 1.5310919437704422, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.7642569657885739, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 0.6391832303910923, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 2.3445635138921483, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -1.3408403172112147, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -0.29742876991434175, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 1.7387284589907974, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.5216073679181188, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.9698356979821183, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 1.348728910591052, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -1.678695969210664, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.7084309183892303, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.9324766276036555, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.2553303269998081, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -1.6509980649640914, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.6889254170230087, enabled: true}
-  - id: 39
-    best_fitness: 0.14447854978747618
-    last_improved: 30
-    created: 30
-    members: [3139, 3180, 3198]
-    representative:
-      id: 3079
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: identity}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: identity}
-        - {id: 4, kind: input, activation: identity}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: cosine}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: sine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: 3.156348714297729, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 4.3846710783613405, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 1.778121302834751, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 1.4124201281615338, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 1.0169611300332155, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 0.19637866614875155, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 1.7631896114508119, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.8017448325773229, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: 0.007659053104989905, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.3560297122035827, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.639438010717626, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 1.7437045428286124, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.1575620246647138, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -1.678695969210664, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.45259450120094247, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -0.9324766276036555, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.7771084380167119, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -2.433872870901975, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.7758057218540252, enabled: true}
-  - id: 40
-    best_fitness: 0
-    last_improved: 31
-    created: 31
-    members: [3108, 3109, 3116, 3117, 3119, 3121, 3125, 3130, 3193]
-    representative:
-      id: 3108
-      inputs: 5
-      outputs: 4
-      nodes:
-        - {id: 0, kind: input, activation: identity}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sigmoid}
-        - {id: 3, kind: input, activation: identity}
-        - {id: 4, kind: input, activation: sine}
-        - {id: 5, kind: output, activation: identity}
-        - {id: 6, kind: output, activation: gaussian}
-        - {id: 7, kind: output, activation: identity}
-        - {id: 8, kind: output, activation: sine}
-      connections:
-        - {innovation: 0, source: 0, target: 5, weight: -0.20978145680478932, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 0.7076450795648905, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 0.4925380340771389, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 1.802970513620439, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 0.27253542254630625, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 1.945424729457705, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.12075288935561007, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -1.0393955216414954, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -0.610694581877265, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 0.43456300983530527, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.6321031886633821, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 0.4006356765396118, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.5787375727682733, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 1.0649799436157625, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -1.019705001827409, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: 0.7726203505729421, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -2.0440546468083447, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.6715044888632886, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 0.8453759510612635, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: 1.7637887160150236, enabled: true}
-  - id: 41
-    best_fitness: 0
-    last_improved: 31
-    created: 31
-    members: [3147, 3150, 3158, 3169, 3188]
-    representative:
-      id: 3147
+      id: 9987
       inputs: 5
       outputs: 4
       nodes:
         - {id: 0, kind: input, activation: sigmoid}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: cosine}
+        - {id: 1, kind: input, activation: gaussian}
+        - {id: 2, kind: input, activation: identity}
         - {id: 3, kind: input, activation: identity}
         - {id: 4, kind: input, activation: identity}
-        - {id: 5, kind: output, activation: cosine}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: sine}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: sine}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: -0.8128866119835877, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 1.9777414917043992, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 0.6554164816885515, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: -0.2862242791522831, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: -0.4388240579640821, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -0.7235986090892776, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -1.009245340425871, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 1.9303856950941014, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.799645025326346, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -1.5834723772692114, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.10268146369637132, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 4.354667442363386, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.8317047184134085, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.389232364061392, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.8576658722619819, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -0.4064152974484261, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -3.270538786258274, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 1.0828768000389504, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: -2.1561806291084533, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: -0.14186654560850315, enabled: true}
+  - id: 125
+    best_fitness: 10
+    last_improved: 85
+    created: 84
+    members: [10009, 10010, 10011, 10012, 10013, 10014, 10015, 10016, 10017, 10018, 10019, 10020, 10021, 10022, 10023, 10024, 10025, 10026, 10027, 10028, 10029, 10030, 10031, 10032, 10033, 10034, 10035, 10036, 10037, 10038, 10039, 10040, 10041, 10064, 10065, 10066, 10067, 10068, 10069, 10070, 10071, 10072, 10073, 10074, 10075, 10076, 10077, 10078, 10079, 10080, 10081, 10082, 10083, 10084, 10085, 10096, 10097, 10098, 10099]
+    representative:
+      id: 9929
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sine}
+        - {id: 1, kind: input, activation: identity}
+        - {id: 2, kind: input, activation: identity}
+        - {id: 3, kind: input, activation: identity}
+        - {id: 4, kind: input, activation: identity}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: sine}
+        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 8, kind: output, activation: cosine}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: -0.4720346904263927, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 1.739362980706122, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 0.9941814673931322, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.47877654883276644, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 0.18505397780231034, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 4.177522495663727, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -1.0434385531326131, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 1.7050965425676796, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.8183802136512113, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 0.320506664120148, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 1.0663382070813936, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 0.12176321093239761, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.8295579545652646, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.271383297055608, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -1.1706339729955597, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 2.0358866980460517, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -3.3196573292454543, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -0.1685078807004577, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.8247786257349996, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 1.2431287006132141, enabled: true}
+  - id: 132
+    best_fitness: 10
+    last_improved: 90
+    created: 87
+    members: [10000, 10006, 10042, 10043, 10044, 10045, 10046, 10047, 10048]
+    representative:
+      id: 9903
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sine}
+        - {id: 1, kind: input, activation: sigmoid}
+        - {id: 2, kind: input, activation: identity}
+        - {id: 3, kind: input, activation: identity}
+        - {id: 4, kind: input, activation: identity}
+        - {id: 5, kind: output, activation: sigmoid}
         - {id: 6, kind: output, activation: identity}
         - {id: 7, kind: output, activation: identity}
         - {id: 8, kind: output, activation: sine}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 2.190060452119355, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 4.560156876013518, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: 1.1547493334767518, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 2.3781553291227167, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 1.5884611860599487, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: -0.1549812610027339, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 2.3445635138921483, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: 0.6049186617888825, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -1.4818095556846291, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: 1.7387284589907974, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: -0.5216073679181188, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 1.0717518956102272, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: -0.8934370281789208, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 1.9008461927001843, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.9112947772613669, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.5600311744002595, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -1.5351642464499666, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: -0.4350392700218664, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: 0.11891959842506827, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.3306451728534085, enabled: true}
-  - id: 42
-    best_fitness: 0
-    last_improved: 31
-    created: 31
-    members: [3161, 3181]
+        - {innovation: 0, source: 0, target: 5, weight: -0.6311725944848448, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 1.7535832088143504, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -0.25099335497478387, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 2.387135554384313, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 0.9232227390394043, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 0.759263872272721, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.30550626889015653, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 1.8879091915265, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 0.7842483076281488, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -0.2080611223642193, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: -0.36790401087740365, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 2.302292057332301, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.46764859285239607, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.5843114020283404, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.7327730953295771, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 1.4502437281830665, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -1.5146266608717156, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -1.3986588669433537, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.8357417386966177, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 1.351425651602582, enabled: true}
+  - id: 139
+    best_fitness: 10
+    last_improved: 90
+    created: 90
+    members: [10049, 10050, 10051, 10052, 10053, 10054, 10055, 10056, 10057, 10058, 10059, 10060, 10061, 10062, 10063]
     representative:
-      id: 3161
+      id: 9958
       inputs: 5
       outputs: 4
       nodes:
-        - {id: 0, kind: input, activation: identity}
-        - {id: 1, kind: input, activation: sigmoid}
-        - {id: 2, kind: input, activation: sigmoid}
+        - {id: 0, kind: input, activation: sine}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: identity}
         - {id: 3, kind: input, activation: identity}
         - {id: 4, kind: input, activation: identity}
-        - {id: 5, kind: output, activation: sine}
-        - {id: 6, kind: output, activation: identity}
-        - {id: 7, kind: output, activation: sigmoid}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: cosine}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: cosine}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: 0.5725821593143758, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 1.8553830203115933, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 0.8859349892687964, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.840523777629871, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 1.8212221853562174, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: 6.044237753923244, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.45517282326464387, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.7648827975600099, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.18567368934743111, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 0.7923386239695344, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.73314400899565, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 2.3205159608136956, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.5634444788525648, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.317268746669578, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.5779482428385834, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: -1.2693359594641893, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -5.508808652033809, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: -2.08047428158365, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: 0.5002176609978515, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 1.4740768920967204, enabled: true}
+  - id: 144
+    best_fitness: 10
+    last_improved: 97
+    created: 96
+    members: [10088, 10089, 10090, 10091]
+    representative:
+      id: 9977
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sigmoid}
+        - {id: 1, kind: input, activation: sine}
+        - {id: 2, kind: input, activation: identity}
+        - {id: 3, kind: input, activation: identity}
+        - {id: 4, kind: input, activation: identity}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: sine}
+        - {id: 7, kind: output, activation: identity}
         - {id: 8, kind: output, activation: sine}
       connections:
-        - {innovation: 0, source: 0, target: 5, weight: 2.065704615357188, enabled: true}
-        - {innovation: 1, source: 1, target: 5, weight: 0.848201886779052, enabled: true}
-        - {innovation: 2, source: 2, target: 5, weight: -1.264112517805815, enabled: true}
-        - {innovation: 3, source: 3, target: 5, weight: 1.5521475599318282, enabled: true}
-        - {innovation: 4, source: 4, target: 5, weight: 1.943119190305493, enabled: true}
-        - {innovation: 5, source: 0, target: 6, weight: 0.08951957405060018, enabled: true}
-        - {innovation: 6, source: 1, target: 6, weight: 0.6620561127641932, enabled: true}
-        - {innovation: 7, source: 2, target: 6, weight: -0.0434673056123529, enabled: true}
-        - {innovation: 8, source: 3, target: 6, weight: -1.1977340548967819, enabled: true}
-        - {innovation: 9, source: 4, target: 6, weight: -0.20607035508094984, enabled: true}
-        - {innovation: 10, source: 0, target: 7, weight: 0.17100883658350718, enabled: true}
-        - {innovation: 11, source: 1, target: 7, weight: 1.3066533100194295, enabled: true}
-        - {innovation: 12, source: 2, target: 7, weight: 0.47398515188739754, enabled: true}
-        - {innovation: 13, source: 3, target: 7, weight: 1.4973135656018315, enabled: true}
-        - {innovation: 14, source: 4, target: 7, weight: -0.9112947772613669, enabled: true}
-        - {innovation: 15, source: 0, target: 8, weight: -0.05820149520527529, enabled: true}
-        - {innovation: 16, source: 1, target: 8, weight: -1.5351642464499666, enabled: true}
-        - {innovation: 17, source: 2, target: 8, weight: 0.8042931062333442, enabled: true}
-        - {innovation: 18, source: 3, target: 8, weight: -0.6926494710720341, enabled: true}
-        - {innovation: 19, source: 4, target: 8, weight: -0.3306451728534085, enabled: true}
+        - {innovation: 0, source: 0, target: 5, weight: -0.8128866119835877, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 1.8769605057016772, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: -0.01719554114904681, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 1.9640878765341063, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 2.241142822308932, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -0.8000399233299094, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -0.11807306696518194, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: 1.842923985424953, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: 1.1887897626911796, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: 0.46716637487706025, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.5714079051088773, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 3.6134032671518503, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -1.1029099310687476, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 1.854960164592299, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.44165018660400923, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.9037847235020229, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -3.270538786258274, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 0.024442287051294254, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: -2.393550385958412, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.11109524758417492, enabled: true}
+  - id: 148
+    best_fitness: 3.7573628702263067
+    last_improved: 99
+    created: 98
+    members: [10092, 10093, 10094, 10095]
+    representative:
+      id: 9990
+      inputs: 5
+      outputs: 4
+      nodes:
+        - {id: 0, kind: input, activation: sine}
+        - {id: 1, kind: input, activation: sigmoid}
+        - {id: 2, kind: input, activation: identity}
+        - {id: 3, kind: input, activation: identity}
+        - {id: 4, kind: input, activation: identity}
+        - {id: 5, kind: output, activation: identity}
+        - {id: 6, kind: output, activation: identity}
+        - {id: 7, kind: output, activation: identity}
+        - {id: 8, kind: output, activation: sine}
+      connections:
+        - {innovation: 0, source: 0, target: 5, weight: -1.2837545481123622, enabled: true}
+        - {innovation: 1, source: 1, target: 5, weight: 1.9571383006463587, enabled: true}
+        - {innovation: 2, source: 2, target: 5, weight: 0.9765416936687925, enabled: true}
+        - {innovation: 3, source: 3, target: 5, weight: 0.6938598249431454, enabled: true}
+        - {innovation: 4, source: 4, target: 5, weight: 2.2115923186759643, enabled: true}
+        - {innovation: 5, source: 0, target: 6, weight: -1.2633875492625801, enabled: true}
+        - {innovation: 6, source: 1, target: 6, weight: -1.1748249841509877, enabled: true}
+        - {innovation: 7, source: 2, target: 6, weight: -0.13983622461053724, enabled: true}
+        - {innovation: 8, source: 3, target: 6, weight: -0.00753212087824684, enabled: true}
+        - {innovation: 9, source: 4, target: 6, weight: -0.4715914185255591, enabled: true}
+        - {innovation: 10, source: 0, target: 7, weight: 0.5566811846288213, enabled: true}
+        - {innovation: 11, source: 1, target: 7, weight: 2.843926028655477, enabled: true}
+        - {innovation: 12, source: 2, target: 7, weight: -0.15038122107385624, enabled: true}
+        - {innovation: 13, source: 3, target: 7, weight: 2.9056532169433607, enabled: true}
+        - {innovation: 14, source: 4, target: 7, weight: -0.5101296639640617, enabled: true}
+        - {innovation: 15, source: 0, target: 8, weight: 0.28082759483143127, enabled: true}
+        - {innovation: 16, source: 1, target: 8, weight: -1.3249032127510447, enabled: true}
+        - {innovation: 17, source: 2, target: 8, weight: 3.0082332465576442, enabled: true}
+        - {innovation: 18, source: 3, target: 8, weight: -2.161013743302326, enabled: true}
+        - {innovation: 19, source: 4, target: 8, weight: 0.21481823482843598, enabled: true}
 champion:
   fitness: 10
   generation: 4
@@ -3870,4 +3769,73 @@ history:
   - [28, 10, 0.5893472553473069, 1.9723182461041715, 0, 2800, 4, 6, 20.01, 0.01]
   - [29, 10, 0.65921232618335, 2.0300662345568536, 0, 2900, 3, 6, 20.06, 0.07]
   - [30, 10, 1.0958623306098247, 2.368671181481958, 0, 3000, 6, 6, 20.2, 0.13]
-# checksum fnv1a64 fe8510d89097d59f
+  - [31, 10, 1.1129845723534166, 2.5012707166040533, 0, 3100, 8, 6, 20.01, 0.06]
+  - [32, 10, 1.090863702629394, 2.574615137749015, 0, 3200, 7, 6, 19.96, 0]
+  - [33, 10, 0.6666364557780685, 2.0748043832623915, 0, 3300, 6, 6, 20, 0]
+  - [34, 10, 0.5993452169453083, 1.9165539131478924, 0, 3400, 6, 6, 20, 0]
+  - [35, 10, 0.6887469175490979, 1.970374339082927, 0, 3500, 6, 6, 20, 0]
+  - [36, 10, 0.9677454237075784, 2.4300833651881564, 0, 3600, 6, 6, 20.01, 0.01]
+  - [37, 10, 1.3494751726015723, 2.7950534656354766, 0, 3700, 6, 6, 20, 0]
+  - [38, 10, 1.376286855248058, 2.7443040095609894, 0, 3800, 4, 6, 20, 0]
+  - [39, 10, 1.4087703826707545, 2.7963639236204823, 0, 3900, 6, 6, 20, 0]
+  - [40, 10, 1.118153282385942, 2.3878698111557815, 0, 4000, 6, 6, 20, 0]
+  - [41, 10, 0.9738782273864349, 2.4764132551851596, 0, 4100, 10, 6, 20, 0]
+  - [42, 10, 1.3808197361627759, 2.8130306970961887, 0, 4200, 6, 6, 20, 0]
+  - [43, 10, 1.0856723555171666, 2.5088555147579217, 0, 4300, 8, 6, 20, 0]
+  - [44, 10, 1.053261839227506, 2.3371033483622066, 0, 4400, 9, 6, 20, 0]
+  - [45, 10, 1.4018332295121865, 2.874393130738598, 0, 4500, 8, 6, 20, 0]
+  - [46, 10, 1.0854903749012508, 2.499119648388245, 0, 4600, 11, 6, 20, 0]
+  - [47, 10, 1.460011289623236, 2.8053840339750353, 0, 4700, 4, 6, 20, 0]
+  - [48, 10, 1.4216739960542333, 2.76472121044471, 0, 4800, 3, 6, 20, 0]
+  - [49, 10, 0.9617788903245926, 2.4114571604021213, 0, 4900, 3, 6, 20, 0]
+  - [50, 10, 0.7593545212057687, 2.1160643270685107, 0, 5000, 2, 6, 20, 0]
+  - [51, 10, 0.42163081950030445, 1.5515763077917628, 0, 5100, 2, 6, 20, 0]
+  - [52, 10, 0.24003329491517952, 1.131306270727509, 0, 5200, 5, 6, 20, 0]
+  - [53, 10, 0.4981759059130508, 1.6467895452341035, 0, 5300, 4, 6, 20, 0]
+  - [54, 10, 0.418512877394318, 1.4757148563069673, 0, 5400, 5, 6, 20, 0]
+  - [55, 10, 0.4405817094624331, 1.539867782667301, 0, 5500, 9, 6, 20, 0]
+  - [56, 10, 0.5641535449558333, 1.8174408242170668, 0, 5600, 7, 6, 20, 0]
+  - [57, 10, 0.5293712536033329, 1.8062046352024625, 0, 5700, 6, 6, 20, 0]
+  - [58, 10, 0.33807362326068713, 1.4937656241659163, 0, 5800, 5, 6, 20, 0]
+  - [59, 10, 0.3845837691935483, 1.3118446456689874, 0, 5900, 8, 6, 20, 0]
+  - [60, 10, 0.6136685714453742, 1.9993542929168462, 0, 6000, 6, 6, 20, 0]
+  - [61, 10, 0.7011038734459231, 1.8388807969214394, 0, 6100, 7, 6, 20, 0]
+  - [62, 10, 0.7633990960800741, 1.829246719793704, 0, 6200, 7, 6, 20, 0]
+  - [63, 10, 0.7330274030108026, 2.101581640989759, 0, 6300, 4, 6, 20, 0]
+  - [64, 10, 0.8689484607082097, 1.9836653265215145, 0, 6400, 4, 6, 20, 0]
+  - [65, 10, 0.949444696468107, 2.0686451697294403, 0, 6500, 6, 6, 20, 0]
+  - [66, 10, 1.052382557275836, 2.1816529342632043, 0, 6600, 6, 6, 20, 0]
+  - [67, 10, 1.1810680179317148, 2.560185207570798, 0, 6700, 5, 6, 20, 0]
+  - [68, 10, 1.0107869894386687, 2.3490116711944067, 0, 6800, 7, 6, 20, 0]
+  - [69, 10, 1.0084777678660195, 2.446823358675066, 0, 6900, 9, 6, 20, 0]
+  - [70, 10, 1.7434988915064331, 3.109578379609875, 0, 7000, 6, 6, 20, 0]
+  - [71, 10, 1.7352656355518044, 3.0623157841349373, 0, 7100, 7, 6, 20, 0]
+  - [72, 10, 1.4817033819747072, 2.9985329158569294, 0, 7200, 5, 6, 20, 0]
+  - [73, 10, 2.178299074238644, 3.5433865503834436, 0, 7300, 5, 6, 20, 0]
+  - [74, 10, 1.4437124079843155, 3.1886858657846715, 0, 7400, 6, 6, 20, 0]
+  - [75, 10, 1.3552678562291192, 3.0534354738770464, 0, 7500, 6, 6, 20, 0]
+  - [76, 10, 1.4734879437959847, 3.1160913112320245, 0, 7600, 7, 6, 20, 0]
+  - [77, 10, 1.5928269021806845, 3.3993092746802986, 0, 7700, 8, 6, 20, 0]
+  - [78, 10, 1.561285044767267, 3.2214217590494947, 0, 7800, 9, 6, 20, 0]
+  - [79, 10, 1.4119372662530696, 3.1213221700001927, 0, 7900, 7, 6, 20, 0]
+  - [80, 10, 1.3582266263686607, 3.040181292775896, 0, 8000, 5, 6, 20, 0]
+  - [81, 10, 1.7931595867787997, 3.214764185126199, 0, 8100, 5, 6, 20, 0]
+  - [82, 10, 2.0408141877203745, 3.433215344850024, 0, 8200, 6, 6, 20, 0]
+  - [83, 10, 1.6125143097311467, 3.116167369182852, 0, 8300, 7, 6, 20, 0]
+  - [84, 10, 1.3565881106610171, 3.011553810872745, 0, 8400, 7, 6, 20, 0]
+  - [85, 10, 1.5282782194888593, 3.0859167997848402, 0, 8500, 8, 6, 20, 0]
+  - [86, 10, 1.870353052591718, 3.3502607709906864, 0, 8600, 9, 6, 20, 0]
+  - [87, 10, 1.8049058118805856, 3.2576087283036803, 0, 8700, 8, 6, 20, 0]
+  - [88, 10, 1.537034559829506, 2.9976461159319303, 0, 8800, 9, 6, 20, 0]
+  - [89, 10, 1.5067769511681701, 2.789605913825557, 0, 8900, 9, 6, 20, 0]
+  - [90, 10, 2.055447337978143, 3.5365382952204523, 0, 9000, 6, 6, 20, 0]
+  - [91, 10, 1.4720413598006565, 3.0922197870401247, 0, 9118, 7, 6, 20, 0]
+  - [92, 10, 2.3986646572156602, 3.7588914029877385, 0, 9200, 7, 6, 20, 0]
+  - [93, 10, 1.9442753258644248, 3.386637050076182, 0, 9300, 7, 6, 20, 0]
+  - [94, 10, 1.8965673947838362, 3.3424408177999383, 0, 9400, 7, 6, 20, 0]
+  - [95, 10, 1.603239312891138, 2.9607546940975116, 0, 9500, 6, 6, 20, 0]
+  - [96, 10, 1.7292617430775883, 2.9549733516199193, 0, 9600, 8, 6, 20, 0]
+  - [97, 10, 1.59142347486454, 2.9879474485111306, 0, 9700, 8, 6, 20, 0]
+  - [98, 10, 1.655951607687891, 3.1382854273752376, 0, 9800, 10, 6, 20, 0]
+  - [99, 10, 1.655257968712266, 3.2757823943156703, 0, 9900, 9, 6, 20, 0]
+# checksum fnv1a64 4a2f59b416db541f

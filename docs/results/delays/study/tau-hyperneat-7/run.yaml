@@ -1,4 +1,4 @@
-# checksum fnv1a64 7f6bd5fa7d4cd07d
+# checksum fnv1a64 9464b3a93ff42885
 taugait_run: 1
 run_id: tau-hyperneat-7-fb7b72ec
 method: tau-hyperneat
@@ -14,3 +14,7 @@ sessions:
     build_type: RelWithDebInfo
     setup_fingerprint: fp3 robot/quadratot.urdf=88c7c975 robot/ax12a.yaml=cf1d2bb1 sim/bullet.yaml=bc80e483 sim/trial.yaml=9b0de245 substrate/quadratot.yaml=746b0bf8
     started: 2026-12-24T08:04:44Z
+  - commit: d7754b214ff3742ce3d2b8270618509f02512b82
+    build_type: RelWithDebInfo
+    setup_fingerprint: fp3 robot/quadratot.urdf=88c7c975 robot/ax12a.yaml=cf1d2bb1 sim/bullet.yaml=bc80e483 sim/trial.yaml=9b0de245 substrate/quadratot.yaml=746b0bf8
+    started: 2026-12-24T08:44:31Z
