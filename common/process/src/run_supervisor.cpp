@@ -8,12 +8,13 @@ namespace taugait::process {
 
 namespace {
 // SIGTERM to all, then each waited for until one deadline for the kind (`timeout_ms` from now),
-// so n slow processes cost one timeout, not n; those still running then are killed (status -1).
-template <class Each>
-void stop_all(const std::vector<Process*>& processes, int timeout_ms, Each&& on_status) {
+// so n slow processes cost one timeout, not n; those still running then are killed. Each one's
+// status, in order (-1: killed).
+std::vector<int> stop_all(const std::vector<Process*>& processes, int timeout_ms) {
   using Clock = std::chrono::steady_clock;
   for (Process* p : processes) p->terminate();
   const auto deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);
+  std::vector<int> statuses;
   for (Process* p : processes) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
     const int status = p->wait(static_cast<int>(std::max<long long>(0, left)));
@@ -21,8 +22,9 @@ void stop_all(const std::vector<Process*>& processes, int timeout_ms, Each&& on_
       p->kill();
       (void)p->wait(1000);
     }
-    on_status(p, status);
+    statuses.push_back(status);
   }
+  return statuses;
 }
 }  // namespace
 
@@ -55,17 +57,15 @@ std::vector<ServiceExit> RunSupervisor::take_exits() {
 }
 
 std::map<std::string, int> RunSupervisor::stop() {
-  std::map<std::string, int> statuses;
-  std::vector<Process*> services;
+  std::vector<Process*> services, workers;
   for (auto& [name, p] : services_) services.push_back(p.get());
-  stop_all(services, timeouts_.service_ms, [&](Process* p, int status) {
-    for (auto& [name, q] : services_)
-      if (q.get() == p) statuses[name] = status;
-  });
-  services_.clear();
-  std::vector<Process*> workers;
   for (auto& p : workers_) workers.push_back(p.get());
-  stop_all(workers, timeouts_.worker_ms, [](Process*, int) {});
+  const std::vector<int> service_statuses = stop_all(services, timeouts_.service_ms);
+  std::map<std::string, int> statuses;
+  std::size_t i = 0;
+  for (const auto& [name, p] : services_) statuses[name] = service_statuses[i++];
+  services_.clear();
+  (void)stop_all(workers, timeouts_.worker_ms);
   workers_.clear();
   return statuses;
 }

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <stdexcept>
 #include <thread>
 
 #include <taugait/cli/child.hpp>
@@ -46,8 +47,8 @@ std::string read_all(const fs::path& p) {
 // The result file `taugait run --result` wrote.
 gait::Score run_result(const fs::path& file, const fs::path& log) {
   if (!fs::exists(file))
-    throw BadInput("the replay logged in '" + log.string() + "' wrote no result file '" + file.string() + "':\n" +
-                   read_all(log));
+    throw std::runtime_error("the replay logged in '" + log.string() + "' wrote no result file '" + file.string() +
+                             "':\n" + read_all(log));
   return gait::read_result_file(file);
 }
 
@@ -93,7 +94,7 @@ int transfer(const dds::DdsOptions& dds, const TransferOptions& o) {
       fs::remove(log);
       fs::remove(result);
       Child c(args, log.string());
-      if (c.wait() != 0) throw BadInput("the replay of " + genome.string() + " failed:\n" + read_all(log));
+      if (c.wait() != 0) throw std::runtime_error("the replay of " + genome.string() + " failed:\n" + read_all(log));
       return run_result(result, log);
     };
     const gait::Score sim = replay({"--lockstep"}, out / (run.id() + ".sim.csv"), out / (run.id() + ".sim.log"));
@@ -111,7 +112,7 @@ int transfer(const dds::DdsOptions& dds, const TransferOptions& o) {
                   {"bridge", "--port", emulator.port(), "--config", hw_config, "--ready-file", ready.string()});
       Child bridge(args, bridge_log.string());
       if (!wait_for_file(ready, bridge, std::chrono::seconds(30)))
-        throw BadInput("the bridge did not come up:\n" + read_all(bridge_log));
+        throw std::runtime_error("the bridge did not come up:\n" + read_all(bridge_log));
       // The bridge's start-up ramp caps the first moves; the trial starts after it.
       std::this_thread::sleep_for(std::chrono::duration<double>(hw.ramp_time + 0.2));
       servo = replay({"--no-sim"}, out / (run.id() + ".bridge.csv"), out / (run.id() + ".servo.log"));

@@ -39,12 +39,6 @@ constexpr std::array<GenerationColumn, 21> kColumns{{
      [](const GenerationRow& r) { return fmt::format("{:.2f}", static_cast<double>(r.evaluations) / r.seconds); }},
 }};
 
-std::string joined(std::string (*text)(const GenerationColumn&, const GenerationRow*), const GenerationRow* row) {
-  std::string line;
-  for (std::size_t i = 0; i < kColumns.size(); ++i) line += (i ? "," : "") + text(kColumns[i], row);
-  return line + "\n";
-}
-
 }  // namespace
 
 std::span<const GenerationColumn> generation_columns() {
@@ -52,11 +46,15 @@ std::span<const GenerationColumn> generation_columns() {
 }
 
 std::string generation_csv_header() {
-  return joined([](const GenerationColumn& c, const GenerationRow*) { return std::string(c.name); }, nullptr);
+  std::string line;
+  for (std::size_t i = 0; i < kColumns.size(); ++i) line += (i ? "," : "") + std::string(kColumns[i].name);
+  return line + "\n";
 }
 
 std::string generation_csv_row(const GenerationRow& row) {
-  return joined([](const GenerationColumn& c, const GenerationRow* r) { return c.cell(*r); }, &row);
+  std::string line;
+  for (std::size_t i = 0; i < kColumns.size(); ++i) line += (i ? "," : "") + kColumns[i].cell(row);
+  return line + "\n";
 }
 
 }  // namespace taugait::evolution_service
